@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_program(AUVPLAN_CCACHE ccache)
+if(AUVPLAN_CCACHE)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${AUVPLAN_CCACHE})
+endif()
+
+option(AUVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# Shared warnings: every target links this, so warnings are errors everywhere.
+add_library(auvplan_warnings INTERFACE)
+target_compile_options(auvplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Werror)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict on ordinary std::string concatenation at -O2 (GCC bug 105329).
+  target_compile_options(auvplan_warnings INTERFACE -Wno-restrict)
+endif()
+
+add_library(auvplan_sanitizers INTERFACE)
+if(AUVPLAN_SANITIZE)
+  target_compile_options(auvplan_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
+                                                      -fno-omit-frame-pointer)
+  target_link_options(auvplan_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+
+# Project-wide defaults for every auvplan target: the source root on the include path, warnings, sanitizers.
+function(auvplan_target_defaults target)
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC auvplan_warnings auvplan_sanitizers)
+endfunction()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(doctest REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+# Debian's libz3-dev ships no CMake package: find the library and the C++ header directly.
+find_path(Z3_INCLUDE_DIR z3++.h REQUIRED)
+find_library(Z3_LIBRARY z3 REQUIRED)
+find_program(Z3_EXECUTABLE z3)
+add_library(auvplan_z3 INTERFACE)
+target_include_directories(auvplan_z3 SYSTEM INTERFACE ${Z3_INCLUDE_DIR})
+target_link_libraries(auvplan_z3 INTERFACE ${Z3_LIBRARY})
+
+enable_testing()
+include(doctest)
+
+# Modules, in dependency order: model <- planner, verify, generator <- sim <- the program.
+add_subdirectory(model)
+add_subdirectory(planner)
+add_subdirectory(verify)
+add_subdirectory(generator)
+add_subdirectory(sim)
+add_subdirectory(proofs)
+add_subdirectory(tests)

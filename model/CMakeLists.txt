@@ -1,0 +1,12 @@
+# model: the typed planning DSL, PDDL reader/writer, grounding, the survey domain. Knows no geometry, search or Z3.
+add_library(model
+  condition.cpp
+  domain.cpp
+  effect.cpp
+  error.cpp
+  expression.cpp
+  ground_task.cpp
+  number.cpp
+)
+auvplan_target_defaults(model)
+target_link_libraries(model PUBLIC Boost::headers)

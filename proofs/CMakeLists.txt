@@ -1,0 +1,1 @@
+# proofs: the survey domain's generated SMT-LIB2 obligations and their CI gate

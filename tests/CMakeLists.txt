@@ -1,0 +1,11 @@
+# One doctest executable per module; every test case is registered with CTest.
+function(auvplan_add_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE doctest::doctest)
+  auvplan_target_defaults(${name})
+  target_compile_definitions(${name} PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             AUVPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  doctest_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_subdirectory(model)
