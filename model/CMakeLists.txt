@@ -2,11 +2,14 @@
 add_library(model
   condition.cpp
   domain.cpp
+  dsl.cpp
   effect.cpp
   error.cpp
   expression.cpp
   ground_task.cpp
   number.cpp
+  survey_domain.cpp
+  survey_problem.cpp
 )
 auvplan_target_defaults(model)
 target_link_libraries(model PUBLIC Boost::headers)

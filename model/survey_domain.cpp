@@ -1,0 +1,159 @@
+#include "model/survey_domain.hpp"
+
+#include "model/dsl.hpp"
+
+namespace auvplan::model {
+
+using namespace dsl;
+
+SurveyModel survey_model(const SurveyDomainOptions& options) {
+  DomainBuilder d("auv_survey");
+  const Type waypoint = d.type("waypoint");  // waypoints to move between
+  const Type area = d.type("area");          // revisit or communication area
+
+  // The location of the AUV, what it is supposed to do next, and which moves the Problem Generator permits.
+  const Predicate auv_at = d.predicate("auv_at", {{"?wp", waypoint}});
+  const Predicate can_survey = d.predicate("can_survey");
+  const Predicate can_transit = d.predicate("can_transit");
+  const Predicate is_survey = d.predicate("is_survey", {{"?from", waypoint}, {"?to", waypoint}});
+  const Predicate is_transit = d.predicate("is_transit", {{"?from", waypoint}, {"?to", waypoint}});
+  const Predicate is_gps = d.predicate("is_gps", {{"?from", waypoint}, {"?to", waypoint}});
+  const Predicate is_revisit = d.predicate("is_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Predicate is_comm = d.predicate("is_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Predicate has_survey = options.deadlock_free ? d.predicate("has_survey", {{"?wp", waypoint}}) : Predicate{};
+
+  // Planning variables.
+  const Function total_time = d.function("total_time");                // operation time, the metric [s]
+  const Function total_uncertainty = d.function("total_uncertainty");  // 3-sigma location uncertainty [m]
+  const Function total_data = d.function("total_data");                // data still to communicate [byte]
+  const Function total_width = d.function("total_width");              // width covered so far [m]
+  // Survey functions.
+  const Function sonar_range = d.function("sonar_range");    // range of the sonar (both sides) [m]
+  const Function survey_speed = d.function("survey_speed");  // [m/s]
+  const Function area_width = d.function("area_width");      // width to cover [m]
+  const Function leg_length = d.function("leg_length");      // [m]
+  // Communication functions.
+  const Function bit_rate = d.function("bit_rate", {{"?a", area}});  // [byte/s]
+  const Function survey_data = d.function("survey_data");            // data per survey leg [byte]
+  const Function data_threshold = d.function("data_threshold");      // maximum data held [byte]
+  // Time [s] and uncertainty growth [m] of surveying and of each transit type.
+  const Function time_transit = d.function("time_transit", {{"?from", waypoint}, {"?to", waypoint}});
+  const Function time_gps = d.function("time_gps", {{"?from", waypoint}, {"?to", waypoint}});
+  const Function time_revisit = d.function("time_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Function time_comm = d.function("time_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Function uncertainty_survey = d.function("uncertainty_survey");
+  const Function uncertainty_transit = d.function("uncertainty_transit", {{"?from", waypoint}, {"?to", waypoint}});
+  const Function uncertainty_gps = d.function("uncertainty_gps", {{"?from", waypoint}, {"?to", waypoint}});
+  const Function uncertainty_revisit =
+      d.function("uncertainty_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Function uncertainty_comm =
+      d.function("uncertainty_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  const Function comm_radius = options.comm_guard ? d.function("comm_radius", {{"?a", area}}) : Function{};
+
+  // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2).
+  ActionBuilder survey = d.action("survey");
+  const Var from = survey.parameter("?from", waypoint);
+  const Var to = survey.parameter("?to", waypoint);
+  survey.precondition(auv_at(from) && can_survey() && is_survey(from, to) &&
+                      sonar_range() > total_uncertainty() &&  // the uncertainty must not exceed the sonar range
+                      total_data() + survey_data() < data_threshold());
+  survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
+                 increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
+                 increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
+                 increase(total_width(), sonar_range() - total_uncertainty())});
+  if (options.deadlock_free) survey.effect({!has_survey(from), !has_survey(to)});
+
+  // The four transit types; each alternates with surveys through can_transit / can_survey.
+  const auto guarded = [&](Cond pre, const Var& target) {
+    return options.deadlock_free ? pre && has_survey(target) : pre;
+  };
+  const auto move = [&](const Var& a, const Var& b) -> std::vector<Eff> {
+    return {!auv_at(a), auv_at(b), !can_transit(), can_survey()};
+  };
+  const auto with = [](std::vector<Eff> effects, std::vector<Eff> more) {
+    effects.insert(effects.end(), more.begin(), more.end());
+    return effects;
+  };
+
+  ActionBuilder transit = d.action("transit");
+  {
+    const Var a = transit.parameter("?from", waypoint);
+    const Var b = transit.parameter("?to", waypoint);
+    transit.precondition(guarded(auv_at(a) && can_transit() && is_transit(a, b), b));
+    transit.effect(with(move(a, b), {increase(total_time(), time_transit(a, b)),
+                                     increase(total_uncertainty(), uncertainty_transit(a, b))}));
+  }
+  ActionBuilder transit_gps = d.action("transit_gps");  // surface for a GPS fix: the uncertainty is reset
+  {
+    const Var a = transit_gps.parameter("?from", waypoint);
+    const Var b = transit_gps.parameter("?to", waypoint);
+    transit_gps.precondition(guarded(auv_at(a) && can_transit() && is_gps(a, b), b));
+    transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
+                                         assign(total_uncertainty(), uncertainty_gps(a, b)),
+                                         assign(total_data(), 0)}));
+  }
+  ActionBuilder transit_revisit = d.action("transit_revisit");  // revisit known contacts (SLAM)
+  {
+    const Var a = transit_revisit.parameter("?from", waypoint);
+    const Var b = transit_revisit.parameter("?to", waypoint);
+    const Var via = transit_revisit.parameter("?via", area);
+    transit_revisit.precondition(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b));
+    transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
+                                             assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
+  }
+  ActionBuilder transit_comm = d.action("transit_comm");  // hand over data: t += t_comm + d / r_b (eq. 4-3)
+  {
+    const Var a = transit_comm.parameter("?from", waypoint);
+    const Var b = transit_comm.parameter("?to", waypoint);
+    const Var via = transit_comm.parameter("?via", area);
+    Cond pre = auv_at(a) && can_transit() && is_comm(a, b, via);
+    if (options.comm_guard) pre = pre && total_uncertainty() < comm_radius(via);
+    transit_comm.precondition(guarded(pre, b));
+    transit_comm.effect(with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
+                                          increase(total_uncertainty(), uncertainty_comm(a, b, via)),
+                                          assign(total_data(), 0)}));
+  }
+
+  SurveyModel model;
+  model.domain = d.build();
+
+  // Invariants (section 6-2, figure 6-8 and appendix C), each with a name the proofs report.
+  const Var w = DomainBuilder::variable("?w", waypoint);
+  const Var w1 = DomainBuilder::variable("?w1", waypoint);
+  const Var w2 = DomainBuilder::variable("?w2", waypoint);
+  const Var v = DomainBuilder::variable("?v", area);
+  model.invariants = {
+      {"auv_at_some_waypoint", exists({w}, auv_at(w)).c},
+      {"auv_at_one_waypoint", forall({w1, w2}, implies(auv_at(w1) && auv_at(w2), same(w1, w2))).c},
+      {"survey_xor_transit", xor_of(can_survey(), can_transit()).c},
+      {"total_time_nonnegative", (total_time() >= 0).c},
+      {"total_uncertainty_nonnegative", (total_uncertainty() >= 0).c},
+      {"total_data_nonnegative", (total_data() >= 0).c},
+      {"total_data_below_threshold", (total_data() < data_threshold()).c},
+      {"total_width_nonnegative", (total_width() >= 0).c},
+  };
+
+  // Assumptions every generated survey problem satisfies; proofs over all problems may use them.
+  model.assumptions = {
+      {"survey_speed_positive", (survey_speed() > 0).c},
+      {"sonar_range_positive", (sonar_range() > 0).c},
+      {"leg_length_nonnegative", (leg_length() >= 0).c},
+      {"survey_data_nonnegative", (survey_data() >= 0).c},
+      {"data_threshold_positive", (data_threshold() > 0).c},
+      {"uncertainty_survey_nonnegative", (uncertainty_survey() >= 0).c},
+      {"bit_rate_positive", forall({v}, bit_rate(v) > 0).c},
+      {"time_transit_nonnegative", forall({w1, w2}, time_transit(w1, w2) >= 0).c},
+      {"time_gps_nonnegative", forall({w1, w2}, time_gps(w1, w2) >= 0).c},
+      {"time_revisit_nonnegative", forall({w1, w2, v}, time_revisit(w1, w2, v) >= 0).c},
+      {"time_comm_nonnegative", forall({w1, w2, v}, time_comm(w1, w2, v) >= 0).c},
+      {"uncertainty_transit_nonnegative", forall({w1, w2}, uncertainty_transit(w1, w2) >= 0).c},
+      {"uncertainty_gps_nonnegative", forall({w1, w2}, uncertainty_gps(w1, w2) >= 0).c},
+      {"uncertainty_revisit_nonnegative", forall({w1, w2, v}, uncertainty_revisit(w1, w2, v) >= 0).c},
+      {"uncertainty_comm_nonnegative", forall({w1, w2, v}, uncertainty_comm(w1, w2, v) >= 0).c},
+  };
+  return model;
+}
+
+Domain survey_domain(const SurveyDomainOptions& options) { return survey_model(options).domain; }
+
+}  // namespace auvplan::model

@@ -1,0 +1,58 @@
+#pragma once
+// Survey problems for the survey domain (model/survey_domain.hpp), from plain data: what the Problem Generator
+// computes (generator/) and what benchmarks and tests write by hand. Names of predicates and functions live only in
+// the domain definition and here.
+#include <string>
+#include <vector>
+
+#include "model/number.hpp"
+#include "model/problem.hpp"
+#include "model/survey_domain.hpp"
+
+namespace auvplan::model {
+
+struct SurveyProblemData {
+  std::string name = "survey_task";
+  std::string start = "start";          // the waypoint the vehicle starts at (also listed in `waypoints`)
+  std::vector<std::string> waypoints;   // every waypoint object, "start" included
+  std::vector<std::string> areas;       // revisit and communication areas
+
+  Number sonar_range = Number::from_integer(100);
+  Number survey_speed = Number::parse("1.2");
+  Number area_width;
+  Number leg_length;
+  Number uncertainty_survey;
+  Number survey_data = Number::from_integer(0);
+  Number data_threshold = Number::from_integer(1000000);
+  Number initial_uncertainty = Number::from_integer(0);
+
+  struct Leg {  // a survey leg, flyable in both directions
+    std::string a, b;
+  };
+  struct Move {  // a transit or GPS transit from -> to
+    std::string from, to;
+    Number time_s, uncertainty_m;
+  };
+  struct MoveVia {  // a revisit or communication transit from -> to via an area
+    std::string from, to, via;
+    Number time_s, uncertainty_m;
+  };
+  struct AreaValue {
+    std::string area;
+    Number value;
+  };
+  std::vector<Leg> legs;
+  std::vector<Move> transits;
+  std::vector<Move> gps_transits;
+  std::vector<MoveVia> revisits;
+  std::vector<MoveVia> comms;
+  std::vector<AreaValue> bit_rates;     // byte/s per communication area
+  std::vector<AreaValue> comm_radii;    // m per communication area (used with comm_guard)
+  bool require_data_handover = true;    // goal (<= (total_data) 0), as in the thesis
+};
+
+// The problem in the domain's vocabulary: init facts, numeric values, goal (>= total_width area_width) and
+// (<= total_data 0), metric minimize total_time. With options.deadlock_free every leg end gets (has_survey ?wp).
+Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions& options = {});
+
+}  // namespace auvplan::model

@@ -1,0 +1,10 @@
+# The `auvplan` program: one executable, one source file per subcommand. Sits on top of every module.
+add_executable(auvplan
+  main.cpp
+  output.cpp
+  domain_command.cpp
+  ground_command.cpp
+)
+auvplan_target_defaults(auvplan)
+target_link_libraries(auvplan PRIVATE model CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(auvplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,10 @@
+#pragma once
+// One registrar per subcommand (add yours here and in main.cpp's list).
+#include "planner/cli/command.hpp"
+
+namespace auvplan::cli {
+
+void register_domain_command(CLI::App& app, CommandAction& selected);
+void register_ground_command(CLI::App& app, CommandAction& selected);
+
+}  // namespace auvplan::cli

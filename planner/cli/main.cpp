@@ -1,0 +1,39 @@
+// auvplan: a verified mission planner for AUV side-scan-sonar surveys. One program, one subcommand per job.
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+
+#include "model/error.hpp"
+#include "planner/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace auvplan::cli;
+  CLI::App app{"auvplan: verified mission planning for AUV side-scan-sonar surveys"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "auvplan 0.1.0");
+
+  CommandAction selected;
+  for (const CommandRegistrar registrar : {
+           &register_domain_command,
+           &register_ground_command,
+       }) {
+    registrar(app, selected);
+  }
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kSuccess : kBadInput;
+  }
+  try {
+    return selected ? selected() : kBadInput;
+  } catch (const auvplan::model::InputError& e) {
+    std::cerr << "auvplan: error: " << e.what() << "\n";
+    return kBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "auvplan: internal error: " << e.what() << "\n";
+    return kInternal;
+  }
+}

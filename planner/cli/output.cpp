@@ -1,0 +1,31 @@
+#include "planner/cli/output.hpp"
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "model/error.hpp"
+
+namespace auvplan::cli {
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw model::InputError(path + ": cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) throw model::InputError(path + ": read error");
+  return buffer.str();
+}
+
+void write_text_output(const std::string& path, const std::string& text) {
+  if (path.empty() || path == "-") {
+    std::cout << text;
+    return;
+  }
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw model::InputError(path + ": cannot open file for writing");
+  out << text;
+  if (!out) throw model::InputError(path + ": write error");
+}
+
+}  // namespace auvplan::cli

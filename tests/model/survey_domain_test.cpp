@@ -1,0 +1,69 @@
+#include "model/survey_domain.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+using namespace auvplan::model;
+
+namespace {
+bool has_atom_effect(const Action& a, Effect::Kind kind, const std::string& predicate) {
+  return std::any_of(a.effects.begin(), a.effects.end(),
+                     [&](const Effect& e) { return e.kind == kind && e.atom.predicate == predicate; });
+}
+std::size_t conjunct_count(const Action& a) {
+  return a.precondition.kind == Condition::Kind::And ? a.precondition.children.size() : 1;
+}
+}  // namespace
+
+TEST_CASE("the survey domain has appendix B's shape with its options off") {
+  const Domain d = survey_domain();
+  CHECK(d.name == "auv_survey");
+  CHECK(d.types.size() == 2);
+  CHECK(d.predicates.size() == 8);
+  CHECK(d.functions.size() == 21);
+  REQUIRE(d.actions.size() == 5);
+  CHECK(d.actions[0].name == "survey");
+  CHECK(d.actions[4].name == "transit_comm");
+  CHECK(conjunct_count(d.actions[0]) == 5);
+  CHECK(d.actions[0].effects.size() == 10);
+  CHECK(conjunct_count(d.actions[1]) == 3);
+  CHECK(d.find_predicate("has_survey") == nullptr);
+  CHECK(d.find_function("comm_radius") == nullptr);
+}
+
+TEST_CASE("the deadlock-free option guards every transit with has_survey of its target") {
+  const Domain d = survey_domain({.deadlock_free = true, .comm_guard = false});
+  REQUIRE(d.find_predicate("has_survey") != nullptr);
+  const Action* survey = d.find_action("survey");
+  REQUIRE(survey != nullptr);
+  CHECK(has_atom_effect(*survey, Effect::Kind::Delete, "has_survey"));
+  for (const char* name : {"transit", "transit_gps", "transit_revisit", "transit_comm"}) {
+    const Action* a = d.find_action(name);
+    REQUIRE(a != nullptr);
+    const auto& last = a->precondition.children.back();
+    CHECK(last.kind == Condition::Kind::Atom);
+    CHECK(last.atom.predicate == "has_survey");
+    CHECK(last.atom.arguments[0].name == "?to");
+  }
+}
+
+TEST_CASE("the communication guard compares the uncertainty with the area's radius") {
+  const Domain d = survey_domain({.deadlock_free = false, .comm_guard = true});
+  REQUIRE(d.find_function("comm_radius") != nullptr);
+  const Action* comm = d.find_action("transit_comm");
+  REQUIRE(comm != nullptr);
+  const auto& guard = comm->precondition.children.back();
+  CHECK(guard.kind == Condition::Kind::Compare);
+  CHECK(guard.comparison == Comparison::Less);
+  CHECK(guard.rhs.fluent.function == "comm_radius");
+  CHECK(conjunct_count(*d.find_action("transit")) == 3);  // other transits unchanged
+}
+
+TEST_CASE("invariants and assumptions are named") {
+  const SurveyModel m = survey_model();
+  CHECK(m.invariants.size() == 8);
+  CHECK(m.invariants[3].name == "total_time_nonnegative");
+  CHECK(std::any_of(m.assumptions.begin(), m.assumptions.end(),
+                    [](const NamedCondition& a) { return a.name == "survey_speed_positive"; }));
+}
