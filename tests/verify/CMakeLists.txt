@@ -1,0 +1,6 @@
+auvplan_add_test_executable(verify_tests
+  main.cpp
+  rational_test.cpp
+  smt_invariants_test.cpp
+)
+target_link_libraries(verify_tests PRIVATE verify)

@@ -1,0 +1,85 @@
+#include "verify/rational.hpp"
+
+#include <doctest/doctest.h>
+
+#include <stdexcept>
+
+using auvplan::model::Number;
+using auvplan::verify::DivisionByZero;
+using auvplan::verify::Rational;
+
+namespace {
+Rational dec(const char* text) { return Rational(Number::parse(text)); }
+}  // namespace
+
+TEST_CASE("a Number converts exactly") {
+  const Rational r = dec("31.08");
+  CHECK(r.numerator() == "777");
+  CHECK(r.denominator() == "25");
+  CHECK(r.to_string() == "31.08");
+  CHECK(dec("-12.5e2").to_string() == "-1250");
+  CHECK(dec("2.5e-3").to_string() == "0.0025");
+  CHECK(dec("0").to_string() == "0");
+  CHECK(dec("1e30").to_string() == "1000000000000000000000000000000");
+}
+
+TEST_CASE("arithmetic is exact where double is not") {
+  CHECK(dec("0.1") + dec("0.2") == dec("0.3"));
+  CHECK((dec("0.1") + dec("0.2")).to_string() == "0.3");
+  CHECK(dec("356.27") + Rational(2) * dec("6.31") == dec("368.89"));
+  CHECK(((dec("356.27") + Rational(2) * dec("6.31")) / dec("1.2")).to_string() == "36889/120 (~307.408333)");
+  CHECK((Rational(1) / Rational(3)) * Rational(3) == Rational(1));
+  CHECK((dec("5") - dec("7.5")).to_string() == "-2.5");
+  CHECK((-dec("0.05")).to_string() == "-0.05");
+  CHECK((Rational(-2) / Rational(3)).to_string() == "-2/3 (~-0.666667)");
+  CHECK((Rational(1) / Rational(8)).to_string() == "0.125");
+}
+
+TEST_CASE("comparisons") {
+  CHECK(dec("100") < dec("104.2"));
+  CHECK(dec("104.2") > dec("100"));
+  CHECK(dec("1.50") == dec("1.5"));
+  CHECK(dec("-1") < Rational(0));
+  CHECK(Rational(1) / Rational(3) < dec("0.3333334"));
+  CHECK(Rational(1) / Rational(3) > dec("0.3333333"));
+  CHECK(dec("2") <= Rational(2));
+  CHECK(dec("2") >= Rational(2));
+  CHECK(dec("2") != dec("2.0000001"));
+}
+
+TEST_CASE("division by zero throws") {
+  CHECK_THROWS_AS(Rational(1) / Rational(0), DivisionByZero);
+  CHECK_THROWS_AS(Rational::fraction("1", "0"), std::invalid_argument);
+  CHECK_THROWS_AS(Rational::fraction("1x", "2"), std::invalid_argument);
+  CHECK_THROWS_AS(Rational::fraction("", "2"), std::invalid_argument);
+}
+
+TEST_CASE("fractions are reduced, sign on the numerator") {
+  const Rational r = Rational::fraction("6", "-4");
+  CHECK(r.numerator() == "-3");
+  CHECK(r.denominator() == "2");
+  CHECK(r.sign() == -1);
+  CHECK(Rational().is_zero());
+  CHECK(Rational().sign() == 0);
+  CHECK_FALSE((Rational(1) / Rational(3)).is_finite_decimal());
+  CHECK((Rational(1) / Rational(20)).is_finite_decimal());
+}
+
+TEST_CASE("conversion to double") {
+  CHECK(dec("31.08").to_double() == 31.08);
+  CHECK((Rational(1) / Rational(3)).to_double() == 1.0 / 3.0);
+  CHECK(dec("-1250").to_double() == -1250.0);
+  CHECK(dec("0.1").to_double() == 0.1);
+}
+
+TEST_CASE("copies are independent, moved-from objects can be reassigned") {
+  Rational a = dec("1.5");
+  Rational b = a;
+  b += Rational(1);
+  CHECK(a.to_string() == "1.5");
+  CHECK(b.to_string() == "2.5");
+  Rational c = std::move(b);
+  b = Rational(7);
+  CHECK(b == Rational(7));
+  CHECK(c.to_string() == "2.5");
+}

@@ -1,0 +1,67 @@
+#pragma once
+// Exact rational numbers for the plan validator. Boost.Multiprecision stays inside rational.cpp.
+#include <compare>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "model/number.hpp"
+
+namespace auvplan::verify {
+
+// Thrown by Rational division (and scale-down) by zero.
+class DivisionByZero : public std::domain_error {
+public:
+  DivisionByZero() : std::domain_error("division by zero") {}
+};
+
+// A value type: an arbitrary-precision fraction in lowest terms.
+class Rational {
+public:
+  Rational();
+  Rational(std::int64_t value);  // NOLINT(google-explicit-constructor): integers convert implicitly
+  // Exact: numerator() / denominator() of the decimal.
+  explicit Rational(const model::Number& number);
+  // From decimal integer strings ("-3108", "100"); throws std::invalid_argument on malformed text or a zero
+  // denominator.
+  static Rational fraction(std::string_view numerator, std::string_view denominator);
+
+  Rational(const Rational& other);
+  Rational(Rational&& other) noexcept;
+  Rational& operator=(const Rational& other);
+  Rational& operator=(Rational&& other) noexcept;
+  ~Rational();
+
+  Rational& operator+=(const Rational& other);
+  Rational& operator-=(const Rational& other);
+  Rational& operator*=(const Rational& other);
+  Rational& operator/=(const Rational& other);  // throws DivisionByZero
+  friend Rational operator+(Rational a, const Rational& b) { return a += b; }
+  friend Rational operator-(Rational a, const Rational& b) { return a -= b; }
+  friend Rational operator*(Rational a, const Rational& b) { return a *= b; }
+  friend Rational operator/(Rational a, const Rational& b) { return a /= b; }
+  Rational operator-() const;
+
+  friend bool operator==(const Rational& a, const Rational& b);
+  friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
+
+  bool is_zero() const;
+  int sign() const;  // -1, 0, 1
+  std::string numerator() const;    // carries the sign
+  std::string denominator() const;  // > 0
+  // True when the value has a finite decimal expansion (the reduced denominator has no prime factors but 2, 5).
+  bool is_finite_decimal() const;
+  // Exact decimal when finite ("31.08", "-0.5", "12"), else the fraction and a rounded decimal:
+  // "10/3 (~3.333333)".
+  std::string to_string() const;
+  // The nearest double (exact conversion, correctly rounded by Boost).
+  double to_double() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace auvplan::verify

@@ -1,0 +1,71 @@
+#pragma once
+// The exact plan validator (VAL-equivalent for sequential plans): replays a plan on the LIFTED domain and problem
+// with exact rational arithmetic and reports either "valid, metric = X" or the first failure with the values of
+// the terms involved. Independent of grounding, so grounding bugs are caught.
+//
+// Semantics (PDDL 2.1, as VAL): preconditions and every effect's condition and value are evaluated in the state
+// before the action; deletes are applied before adds, so an atom both deleted and added stays true (reported as a
+// note, not a failure); several increase/decrease effects on one fluent add up, as do several scale-ups/downs
+// (multiplicatively); two assigns of the same value are accepted; any other combination of updates of one fluent
+// is a failure (their result would depend on an order PDDL does not define). Reading an undefined fluent is a
+// failure, as is a division by zero. The metric's `total-time`, when the domain declares no such fluent, is the
+// number of steps (each step takes one time unit, as VAL counts untimed plans).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "model/domain.hpp"
+#include "model/problem.hpp"
+#include "verify/plan_file.hpp"
+#include "verify/rational.hpp"
+#include "verify/state.hpp"
+
+namespace auvplan::verify {
+
+struct ValidationFailure {
+  enum class Kind {
+    UnknownAction,
+    WrongArity,
+    UnknownObject,
+    WrongType,
+    PreconditionFalse,
+    UndefinedFluent,
+    DivisionByZero,
+    ConflictingEffects,
+    GoalFalse,
+    MetricUndefined,
+  };
+  Kind kind = Kind::PreconditionFalse;
+  std::size_t step = 0;  // 1-based; 0 for the goal and the metric
+  std::string action;    // "(survey wp3 wp2)"; empty for the goal and the metric
+  int line = 0;          // the step's line in the plan file (0 when unknown)
+  std::string detail;    // "(> (sonar_range) (total_uncertainty)) is false: 100 > 104.2"
+  // "step 7 (survey wp3 wp2): DETAIL", or "goal: DETAIL" / "metric: DETAIL".
+  std::string message() const;
+};
+
+struct ValidationResult {
+  bool valid = false;
+  std::optional<ValidationFailure> failure;  // set exactly when !valid
+  // The metric's value in the final state (valid plans of problems with a metric).
+  std::optional<Rational> metric;
+  bool minimize = true;
+  // trace[0] is the initial state, trace[i] the state after step i; on a failure at step k it ends at k - 1.
+  std::vector<State> trace;
+  // Things worth knowing that are not failures, e.g. "step 3 (a x): (p x) is both deleted and added; delete
+  // then add: it stays true".
+  std::vector<std::string> notes;
+
+  std::optional<double> metric_value() const;
+  // "valid, metric = 1504.25" / "valid" (no metric) / the failure's message().
+  std::string summary() const;
+};
+
+ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
+                          const std::vector<PlanStep>& plan);
+
+// The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined.
+State initial_state(const model::Problem& problem);
+
+}  // namespace auvplan::verify
