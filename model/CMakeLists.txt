@@ -1,5 +1,6 @@
 # model: the typed planning DSL, PDDL reader/writer, grounding, the survey domain. Knows no geometry, search or Z3.
 add_library(model
+  check.cpp
   condition.cpp
   domain.cpp
   dsl.cpp
@@ -8,6 +9,9 @@ add_library(model
   expression.cpp
   ground_task.cpp
   number.cpp
+  pddl_lexer.cpp
+  pddl_reader.cpp
+  requirements.cpp
   survey_domain.cpp
   survey_problem.cpp
 )
