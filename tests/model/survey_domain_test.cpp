@@ -21,7 +21,7 @@ TEST_CASE("the survey domain has appendix B's shape with its options off") {
   CHECK(d.name == "auv_survey");
   CHECK(d.types.size() == 2);
   CHECK(d.predicates.size() == 8);
-  CHECK(d.functions.size() == 21);
+  CHECK(d.functions.size() == 20);
   REQUIRE(d.actions.size() == 5);
   CHECK(d.actions[0].name == "survey");
   CHECK(d.actions[4].name == "transit_comm");
@@ -66,4 +66,24 @@ TEST_CASE("invariants and assumptions are named") {
   CHECK(m.invariants[3].name == "total_time_nonnegative");
   CHECK(std::any_of(m.assumptions.begin(), m.assumptions.end(),
                     [](const NamedCondition& a) { return a.name == "survey_speed_positive"; }));
+}
+
+#include "model/pddl_reader.hpp"
+
+TEST_CASE("the appendix B domain of the thesis is structurally identical to the DSL's (options off)") {
+  const Domain from_thesis =
+      read_domain_file(std::string(AUVPLAN_SOURCE_DIR) + "/tests/model/data/appendix_b_domain.pddl");
+  Domain from_dsl = survey_domain();
+  CHECK(from_thesis.name == from_dsl.name);
+  CHECK(from_thesis.types == from_dsl.types);
+  CHECK(from_thesis.predicates == from_dsl.predicates);
+  CHECK(from_thesis.functions == from_dsl.functions);
+  REQUIRE(from_thesis.actions.size() == from_dsl.actions.size());
+  for (std::size_t i = 0; i < from_dsl.actions.size(); ++i) {
+    CAPTURE(from_dsl.actions[i].name);
+    CHECK(from_thesis.actions[i] == from_dsl.actions[i]);
+  }
+  // The thesis declares (:requirements :strips :typing :fluents); the DSL declares what the domain uses.
+  from_dsl.requirements = from_thesis.requirements;
+  CHECK(from_thesis == from_dsl);
 }
