@@ -11,6 +11,7 @@ add_library(model
   number.cpp
   pddl_lexer.cpp
   pddl_reader.cpp
+  pddl_writer.cpp
   requirements.cpp
   survey_domain.cpp
   survey_problem.cpp
