@@ -1,1 +1,15 @@
-# verify: see docs/architecture.md
+# verify: SMT encodings (Z3), invariant obligations, deadlock BMC, optimality certificates, plan validator.
+add_library(verify
+  counterexample_problem.cpp
+  evaluator.cpp
+  invariants.cpp
+  lifted_encoder.cpp
+  obligation.cpp
+  plan_file.cpp
+  rational.cpp
+  state.cpp
+  validator.cpp
+  z3_run.cpp
+)
+auvplan_target_defaults(verify)
+target_link_libraries(verify PUBLIC model PRIVATE auvplan_z3 nlohmann_json::nlohmann_json)
