@@ -1,1 +1,20 @@
-# sim: see docs/architecture.md
+# sim: the simulated vehicle, navigation, guidance, coverage and Monte Carlo (docs/simulation.md).
+# Depends on the path type of generator/ (header generator/path.hpp) and on model/ (errors).
+find_package(CGAL REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(sim
+  random.cpp
+  vehicle.cpp
+  current.cpp
+  sensors.cpp
+  axis_filter.cpp
+  dvl_filter.cpp
+  navigation.cpp
+  segment_geometry.cpp
+  pid.cpp
+  guidance.cpp
+  simulation.cpp
+)
+auvplan_target_defaults(sim)
+target_link_libraries(sim PUBLIC model Eigen3::Eigen PRIVATE Threads::Threads)

@@ -9,3 +9,5 @@ function(auvplan_add_test_executable name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(verify)
+add_subdirectory(sim)

@@ -1,0 +1,103 @@
+#include "sim/guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/segment_geometry.hpp"
+
+namespace auvplan::sim {
+
+using generator::PathSegment;
+
+Tracker::Tracker(const generator::Path& path, const GuidanceParams& params)
+    : path_(path), params_(params), heading_pid_(params.heading), speed_pid_(params.speed), depth_pid_(params.depth) {}
+
+double Tracker::segment_speed(std::size_t index) const {
+  const double v = path_.segments[index].speed_mps;
+  return v > 0.0 ? v : params_.default_speed_mps;
+}
+
+void Tracker::advance(double /*time_s*/) {
+  ++segment_;
+  progress_m_ = 0.0;
+  hold_started_s_ = -1.0;
+  extra_turn_ = false;
+}
+
+ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, double dt_s) {
+  const double x = est.position.x();
+  const double y = est.position.y();
+  const double depth = est.position.z();
+  // Move on past every segment the vehicle has completed.
+  while (!finished()) {
+    const PathSegment& seg = path_.segments[segment_];
+    if (seg.kind == PathSegment::Kind::SurfaceHold) {
+      if (depth > params_.surface_depth_m) {
+        hold_started_s_ = -1.0;
+        const double pitch = depth_pid_.update(depth, dt_s);  // reference depth 0: climb
+        return ActuatorCommand{params_.ascent_speed_mps, 0.0, pitch};
+      }
+      if (hold_started_s_ < 0.0) hold_started_s_ = time_s;
+      if (time_s - hold_started_s_ + 1e-9 >= seg.duration_s) {
+        advance(time_s);
+        continue;
+      }
+      return ActuatorCommand{0.0, 0.0, 0.0};
+    }
+    const double length = segment_length(seg);
+    const double s = segment_project(seg, x, y, progress_m_);
+    if (s >= length) {
+      const bool helix_short = seg.kind == PathSegment::Kind::Helix &&
+                               std::abs(depth - seg.end_depth_m) > params_.helix_depth_tolerance_m &&
+                               seg.signed_radius_m != 0.0;
+      if (helix_short) {
+        progress_m_ = s - 2.0 * M_PI * std::abs(seg.signed_radius_m);  // once more round the same circle
+        extra_turn_ = true;
+        break;
+      }
+      advance(time_s);
+      continue;
+    }
+    progress_m_ = s;
+    break;
+  }
+  if (finished()) return ActuatorCommand{0.0, 0.0, 0.0};
+
+  // The carrot: look-ahead distance further along the path, across segment ends, never past a surface hold.
+  const PathSegment& seg = path_.segments[segment_];
+  double remaining = std::max(progress_m_, 0.0) + params_.look_ahead_m;
+  std::size_t index = segment_;
+  SegmentPoint carrot;
+  while (true) {
+    const PathSegment& s = path_.segments[index];
+    const double length = segment_length(s);
+    const bool last = index + 1 >= path_.segments.size() ||
+                      path_.segments[index + 1].kind == PathSegment::Kind::SurfaceHold;
+    if (remaining <= length || last) {
+      carrot = segment_point(s, remaining);
+      if (remaining > length) {  // beyond the end: continue along the end tangent
+        carrot.x_m += (remaining - length) * std::cos(carrot.heading_rad);
+        carrot.y_m += (remaining - length) * std::sin(carrot.heading_rad);
+      }
+      break;
+    }
+    remaining -= length;
+    ++index;
+  }
+
+  const double desired_heading = std::atan2(carrot.y_m - y, carrot.x_m - x);
+  const double heading_error = std::remainder(desired_heading - est.heading_rad, 2.0 * M_PI);
+  const double yaw_feed_forward = segment_curvature(seg) * std::max(est.speed_mps, 0.0);
+  const double yaw_rate = heading_pid_.update(heading_error, dt_s, yaw_feed_forward);
+
+  const double speed_reference = segment_speed(segment_);
+  const double speed = speed_reference + speed_pid_.update(speed_reference - est.speed_mps, dt_s);
+
+  const double length = segment_length(seg);
+  const double slope = length > 0.0 ? (seg.end_depth_m - seg.start_depth_m) / length : 0.0;
+  const double depth_reference = extra_turn_ ? seg.end_depth_m : segment_point(seg, progress_m_).depth_m;
+  const double pitch = depth_pid_.update(depth - depth_reference, dt_s, extra_turn_ ? 0.0 : -std::atan(slope));
+  return ActuatorCommand{speed, yaw_rate, pitch};
+}
+
+}  // namespace auvplan::sim

@@ -1,0 +1,54 @@
+#pragma once
+// Guidance and control on the ESTIMATED pose (figure 2-3 of the thesis): the estimated position is projected on the
+// current segment, the carrot is the point a look-ahead distance further along the path (into the next segments if
+// need be), and a cascaded controller steers: heading to the carrot -> yaw-rate demand (PID plus the path's
+// curvature as feed-forward), along-path speed -> speed demand (PI on the DVL speed), depth on the path -> pitch demand
+// (PID plus the path's slope as feed-forward). Segments run in order: a straight, arc or helix ends when the
+// projection passes its end (a helix that has not reached its end depth goes round once more: ascents take the time
+// they take); a surface hold first climbs to the surface and then waits there for its duration, engine stopped.
+#include <cstddef>
+
+#include "generator/path.hpp"
+#include "sim/navigation.hpp"
+#include "sim/pid.hpp"
+#include "sim/vehicle.hpp"
+
+namespace auvplan::sim {
+
+struct GuidanceParams {
+  double look_ahead_m = 8.0;
+  double default_speed_mps = 1.5;        // for segments that give no speed
+  double helix_depth_tolerance_m = 1.0;  // a helix ends only within this of its end depth
+  double surface_depth_m = 0.3;          // a surface hold starts its clock above this (estimated) depth
+  double ascent_speed_mps = 1.0;         // to reach the surface for a hold that starts submerged
+  PidGains heading{1.0, 0.0, 0.3, -1.0, 1.0};       // rad error -> rad/s
+  PidGains speed{0.8, 0.1, 0.0, -1.0, 1.0};         // m/s error -> m/s added to the reference
+  PidGains depth{0.08, 0.002, 0.2, -0.6, 0.6};      // m error (down positive) -> rad pitch (nose up positive)
+};
+
+class Tracker {
+ public:
+  Tracker(const generator::Path& path, const GuidanceParams& params);
+  // The demands for this step; advances segments as the estimated pose passes them.
+  ActuatorCommand update(const NavigationEstimate& estimate, double time_s, double dt_s);
+  bool finished() const { return segment_ >= path_.segments.size(); }
+  std::size_t segment() const { return segment_; }
+  bool sonar_on() const { return !finished() && path_.segments[segment_].sonar_on(); }
+  double progress_m() const { return progress_m_; }
+
+ private:
+  void advance(double time_s);
+  double segment_speed(std::size_t index) const;
+
+  const generator::Path& path_;
+  GuidanceParams params_;
+  std::size_t segment_ = 0;
+  double progress_m_ = 0.0;
+  double hold_started_s_ = -1.0;
+  bool extra_turn_ = false;  // a helix going round again to reach its end depth
+  Pid heading_pid_;
+  Pid speed_pid_;
+  Pid depth_pid_;
+};
+
+}  // namespace auvplan::sim

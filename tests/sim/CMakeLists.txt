@@ -1,0 +1,5 @@
+auvplan_add_test_executable(sim_tests
+  main.cpp
+  navigation_test.cpp
+)
+target_link_libraries(sim_tests PRIVATE sim)

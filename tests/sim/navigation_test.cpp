@@ -1,0 +1,123 @@
+// The navigation filter against the truth: its error stays inside its own 3-sigma bound, and GPS fixes collapse it.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "sim/current.hpp"
+#include "sim/guidance.hpp"
+#include "sim/navigation.hpp"
+#include "sim/random.hpp"
+#include "sim/sensors.hpp"
+#include "sim/vehicle.hpp"
+#include "tests/sim/test_paths.hpp"
+
+namespace {
+
+using namespace auvplan::sim;
+
+SensorParams drifting_sensors() {
+  SensorParams s;
+  s.heading_bias_initial_rad = 0.01;
+  s.heading_bias_walk_rad_rts = 5e-4;
+  s.dvl_scale_sigma = 0.005;
+  return s;
+}
+
+struct Counts {
+  long steps = 0;
+  long inside = 0;
+  double nees = 0.0;
+};
+
+// Drives the vehicle along `path` with the tracker on the estimate; counts steps with both position errors inside
+// 3 sigma of the filter's covariance.
+Counts run(const auvplan::generator::Path& path, const SensorParams& sensors, std::uint64_t seed, double dt) {
+  Rng rng(seed);
+  VehicleState initial;
+  initial.position = {path.segments[0].start.x_m, path.segments[0].start.y_m, path.segments[0].start_depth_m};
+  initial.heading_rad = path.segments[0].start.heading_rad;
+  initial.surge_mps = 1.2;
+  Vehicle vehicle(VehicleParams{}, initial);
+  SensorSuite suite(sensors, rng);
+  CurrentParams water;
+  water.mean_mps = {0.1, 0.05};
+  water.variation_sigma_mps = 0.05;
+  OceanCurrent current(water);
+  Navigation nav(initial.position + Eigen::Vector3d(rng.normal(0.0, 1.5), rng.normal(0.0, 1.5), 0.0), 1.5, sensors);
+  Tracker tracker(path, GuidanceParams{});
+  Counts c;
+  while (!tracker.finished() && vehicle.state().time_s < 4000.0) {
+    const auto command = tracker.update(nav.estimate(), vehicle.state().time_s, dt);
+    vehicle.step(command, current.step(dt, rng), dt);
+    nav.step(suite.read(vehicle.state(), dt, rng), dt);
+    const Eigen::Vector2d error = vehicle.state().position.head<2>() - nav.horizontal().position();
+    const Eigen::Matrix2d P = nav.horizontal().position_covariance();
+    ++c.steps;
+    c.nees += error.x() * error.x() / P(0, 0) + error.y() * error.y() / P(1, 1);
+    if (std::abs(error.x()) <= 3.0 * std::sqrt(P(0, 0)) && std::abs(error.y()) <= 3.0 * std::sqrt(P(1, 1))) ++c.inside;
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("the filter's horizontal error stays inside its 3-sigma bound in at least 99 % of the steps") {
+  const auto path = auvplan::sim::testing::lawnmower(600.0, 350.0, 50.0, 20.0, 1.2);
+  Counts total;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    const Counts c = run(path, drifting_sensors(), seed, 0.2);
+    CHECK(c.steps > 10000);  // about 2400 s of survey at 0.2 s per step
+    total.steps += c.steps;
+    total.inside += c.inside;
+    total.nees += c.nees;
+  }
+  const double fraction = static_cast<double>(total.inside) / static_cast<double>(total.steps);
+  MESSAGE("inside 3 sigma: " << fraction * 100.0 << " % of " << total.steps << " steps; mean normalised squared error per axis " << total.nees / (2.0 * static_cast<double>(total.steps)));
+  CHECK(fraction >= 0.99);
+  // And not by being loose: the normalised squared error averages near 1 (a consistent filter).
+  const double nees = total.nees / (2.0 * static_cast<double>(total.steps));
+  CHECK(nees > 0.5);
+  CHECK(nees < 2.0);
+}
+
+TEST_CASE("GPS fixes at the surface collapse the horizontal covariance") {
+  using namespace auvplan::sim::testing;
+  auvplan::generator::Path path;
+  path.segments.push_back(straight(0.0, 0.0, 1200.0, 0.0, 0.0, 0.0, 1.5, Activity::Transit));  // at the surface
+  SensorParams sensors = drifting_sensors();
+  sensors.gps_surface_time_s = 1e9;  // no fix during the run
+  // First the drift builds up without fixes ...
+  Rng rng(7);
+  Navigation nav(Eigen::Vector3d::Zero(), 1.5, sensors);
+  VehicleState truth;
+  truth.surge_mps = 1.5;
+  truth.ground_velocity = {1.5, 0.0, 0.0};
+  SensorSuite no_gps(sensors, rng);
+  for (int i = 0; i < 8000; ++i) {  // 800 s at 0.1 s, straight east at the surface
+    truth.time_s += 0.1;
+    truth.position.x() += 0.15;
+    nav.step(no_gps.read(truth, 0.1, rng), 0.1);
+  }
+  const double drifted = std::sqrt(nav.horizontal().position_covariance()(1, 1));
+  const double bias_sigma_before = std::sqrt(nav.horizontal().covariance()(2, 2));
+  CHECK(drifted > 5.0);  // across-track sigma grows with the heading-bias walk
+  // ... then the same vehicle receives a fix per second once it has been at the surface for 7.5 s.
+  SensorParams with_fix = sensors;
+  with_fix.gps_surface_time_s = 7.5;
+  SensorSuite gps(with_fix, rng);
+  int fixes = 0;
+  for (int i = 0; i < 300; ++i) {  // 30 s
+    truth.time_s += 0.1;
+    truth.position.x() += 0.15;
+    const SensorReadings r = gps.read(truth, 0.1, rng);
+    fixes += r.gps ? 1 : 0;
+    nav.step(r, 0.1);
+  }
+  CHECK(fixes == 23);  // the first after 7.5 s, then one per second until 30 s
+  const Eigen::Matrix2d P = nav.horizontal().position_covariance();
+  MESSAGE("across-track sigma " << drifted << " m before, " << std::sqrt(P(1, 1)) << " m after the fixes");
+  CHECK(std::sqrt(P(0, 0)) < 1.0);
+  CHECK(std::sqrt(P(1, 1)) < 1.0);
+  // The heading bias becomes observable from the fixes while moving: its sigma shrinks below the prior's.
+  CHECK(std::sqrt(nav.horizontal().covariance()(2, 2)) < 0.5 * bias_sigma_before);
+}
