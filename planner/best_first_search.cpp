@@ -1,0 +1,167 @@
+#include "planner/best_first_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+#include "planner/state_registry.hpp"
+
+namespace auvplan::planner {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Node {
+  double g = 0.0;
+  double h = 0.0;
+  StateId parent = 0;
+  int action = -1;
+  bool closed = false;
+};
+
+struct Entry {
+  double f, h, g;
+  StateId id;
+  bool operator>(const Entry& o) const {
+    if (f != o.f) return f > o.f;
+    if (h != o.h) return h > o.h;
+    return id < o.id;  // newer states first among equals (depth-first flavour)
+  }
+};
+
+// Tolerance for "cheaper": the same plan cost reached by another order of additions must not count as better.
+double margin(double bound) { return 1e-9 * std::max(1.0, std::abs(bound)); }
+
+}  // namespace
+
+BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristic, const BestFirstOptions& options,
+                                   Budget& budget, const PlanCallback& on_plan) {
+  BestFirstOutcome out;
+  const bool monotone = task.monotone_cost();
+  const bool prune_h = options.prune_with_h && monotone;
+  // Bound in g-space: plan metric value = metric_value(g); metric_value is g + M(s0) (negated for maximize, which the
+  // min-form accounts for), so compare g-values: bound_g = the g of a plan with metric value `bound`.
+  const double m0 = task.metric_value(0.0);
+  const bool maximize = task.cost_model().has_metric && !task.cost_model().minimize;
+  auto g_of = [&](double metric) { return maximize ? m0 - metric : metric - m0; };
+  double bound_g = options.incumbent ? g_of(*options.incumbent) : kInf;
+
+  StateRegistry registry(task.words(), task.slots());
+  std::vector<Node> nodes;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  std::vector<int> applicable;
+  std::vector<Word> succ_bits(task.words());
+  std::vector<double> succ_values(task.slots());
+  ApplyScratch scratch;
+
+  auto trace = [&](StateId id) {
+    std::vector<int> plan;
+    while (nodes[id].action >= 0) {
+      plan.push_back(nodes[id].action);
+      id = nodes[id].parent;
+    }
+    std::reverse(plan.begin(), plan.end());
+    return plan;
+  };
+  // Records a goal state reached with cost g; true if it improved the incumbent.
+  auto record = [&](StateId id, double g) {
+    if (!(g < bound_g - margin(bound_g))) return false;
+    Plan p;
+    p.actions = trace(id);
+    const auto cost = replay(task, p.actions);
+    if (!cost) return false;  // cannot happen for a consistent task; never report an unreplayable plan
+    p.cost = *cost;
+    const double pg = g_of(p.cost);
+    if (!(pg < bound_g - margin(bound_g))) return false;
+    bound_g = pg;
+    out.best = p;
+    if (on_plan) on_plan(p);
+    return true;
+  };
+  auto bytes = [&] {
+    return registry.bytes() + nodes.capacity() * sizeof(Node) + open.size() * sizeof(Entry) * 2;
+  };
+
+  const auto [root, inserted] = registry.insert(task.initial_bits().data(), task.initial_values().data());
+  (void)inserted;
+  nodes.push_back({});
+  nodes[root].h = heuristic.evaluate(registry.get(root));
+  const auto root_view = registry.get(root);
+  if (task.is_goal(root_view.bits, root_view.values)) {
+    record(root, 0.0);
+    if (options.stop_at_first && out.best) {
+      out.end = BestFirstOutcome::End::FirstPlan;
+      return out;
+    }
+  }
+  if (std::isfinite(nodes[root].h)) open.push({options.h_weight * nodes[root].h, nodes[root].h, 0.0, root});
+
+  std::uint64_t ticks = 0;
+  while (!open.empty()) {
+    if (budget.out_of_time()) {
+      out.end = BestFirstOutcome::End::Timeout;
+      break;
+    }
+    if (budget.out_of_expansions()) {
+      out.end = BestFirstOutcome::End::NodeLimit;
+      break;
+    }
+    if ((++ticks & 255U) == 0) {
+      const std::size_t b = bytes();
+      budget.peak_bytes = std::max(budget.peak_bytes, b);
+      if (budget.out_of_memory(b)) {
+        out.end = BestFirstOutcome::End::Memory;
+        break;
+      }
+    }
+    const Entry e = open.top();
+    open.pop();
+    Node& n = nodes[e.id];
+    if (e.g > n.g || (n.closed && e.g >= n.g)) continue;  // stale entry
+    if (monotone && n.g + (prune_h ? n.h : 0.0) >= bound_g - margin(bound_g)) continue;
+    const StateView s = registry.get(e.id);
+    if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
+    n.closed = true;
+    ++budget.expanded;
+    const double g = n.g;
+    task.applicable_actions(s.bits, s.values, applicable);
+    for (int a : applicable) {
+      double cost = 0.0;
+      // `s` stays valid: the registry only grows after the copy below.
+      const StateView cur = registry.get(e.id);
+      if (!task.apply(a, cur.bits, cur.values, succ_bits.data(), succ_values.data(), cost, scratch)) continue;
+      ++budget.generated;
+      const double ng = g + cost;
+      if (monotone && ng >= bound_g - margin(bound_g)) continue;
+      const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
+      if (is_new) {
+        nodes.push_back({ng, 0.0, e.id, a, false});
+      } else {
+        Node& old = nodes[sid];
+        if (!monotone || std::isinf(old.h) || !(ng < old.g - margin(old.g))) continue;
+        old.g = ng;
+        old.parent = e.id;
+        old.action = a;
+        old.closed = false;
+      }
+      const bool goal = task.is_goal(succ_bits.data(), succ_values.data());
+      if (goal && record(sid, ng) && options.stop_at_first) {
+        out.end = BestFirstOutcome::End::FirstPlan;
+        return out;
+      }
+      if (goal && monotone) continue;
+      if (is_new) {
+        nodes[sid].h = heuristic.evaluate(registry.get(sid));
+        if (std::isinf(nodes[sid].h)) continue;
+      }
+      const double h = nodes[sid].h;
+      if (prune_h && ng + h >= bound_g - margin(bound_g)) continue;
+      open.push({options.g_weight * ng + options.h_weight * h, h, ng, sid});
+    }
+  }
+  budget.peak_bytes = std::max(budget.peak_bytes, bytes());
+  return out;
+}
+
+}  // namespace auvplan::planner

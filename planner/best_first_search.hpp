@@ -1,0 +1,31 @@
+#pragma once
+// One best-first search over the compiled task: f = g_weight * g + h_weight * h. Greedy best-first is
+// (0, 1), weighted A* (1, w), A* (1, 1). Duplicate states are detected; a cheaper path to a known state updates it
+// and reopens it (when costs are monotone). Goal states are recognised when generated; every plan cheaper than the
+// incumbent is reported through the callback. With monotone costs, paths with g (+ h when the heuristic is
+// admissible) >= the incumbent cost are pruned, so an exhausted search proves the incumbent optimal.
+#include <optional>
+
+#include "planner/heuristic.hpp"
+#include "planner/plan.hpp"
+
+namespace auvplan::planner {
+
+struct BestFirstOptions {
+  double g_weight = 1.0;
+  double h_weight = 1.0;
+  bool stop_at_first = false;
+  std::optional<double> incumbent;  // metric value of the best known plan: only better plans are wanted
+  bool prune_with_h = false;  // also prune g + h >= bound (only sound for an admissible heuristic)
+};
+
+struct BestFirstOutcome {
+  enum class End { Exhausted, FirstPlan, Timeout, Memory, NodeLimit };
+  End end = End::Exhausted;
+  std::optional<Plan> best;  // the best plan this search found (cost < the initial bound)
+};
+
+BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristic, const BestFirstOptions& options,
+                                   Budget& budget, const PlanCallback& on_plan);
+
+}  // namespace auvplan::planner

@@ -1,0 +1,20 @@
+#include "planner/heuristic.hpp"
+
+#include "model/error.hpp"
+#include "planner/relaxation_heuristic.hpp"
+
+namespace auvplan::planner {
+
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task) {
+  if (name == "blind") return std::make_unique<BlindHeuristic>();
+  if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Max);
+  if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add);
+  if (name == "hmrp") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan);
+  std::string known;
+  for (const auto& n : heuristic_names()) known += " " + n;
+  throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");
+}
+
+std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp"}; }
+
+}  // namespace auvplan::planner

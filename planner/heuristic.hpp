@@ -1,0 +1,36 @@
+#pragma once
+// The heuristic interface (one narrow call) and the registry of heuristics by name.
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "planner/compiled_task.hpp"
+#include "planner/state_registry.hpp"
+
+namespace auvplan::planner {
+
+class Heuristic {
+public:
+  virtual ~Heuristic() = default;
+  virtual std::string_view name() const = 0;
+  // h(s) never exceeds the cost of a cheapest plan from s (when action costs are monotone, see CompiledTask).
+  virtual bool admissible() const = 0;
+  // An estimate of the remaining metric cost; +infinity only when the goal is unreachable from s (proven dead end).
+  virtual double evaluate(StateView s) = 0;
+};
+
+// "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
+// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects). Throws model::InputError for an
+// unknown name.
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task);
+std::vector<std::string> heuristic_names();
+
+class BlindHeuristic final : public Heuristic {
+public:
+  std::string_view name() const override { return "blind"; }
+  bool admissible() const override { return true; }
+  double evaluate(StateView) override { return 0.0; }
+};
+
+}  // namespace auvplan::planner

@@ -1,0 +1,50 @@
+#include "planner/plan.hpp"
+
+#include <cmath>
+
+namespace auvplan::planner {
+
+std::optional<double> replay(const CompiledTask& task, std::span<const int> actions) {
+  std::vector<Word> bits = task.initial_bits(), next_bits(bits.size());
+  std::vector<double> values = task.initial_values(), next_values(values.size());
+  ApplyScratch scratch;
+  double g = 0.0;
+  for (int a : actions) {
+    if (a < 0 || static_cast<std::size_t>(a) >= task.actions().size()) return std::nullopt;
+    if (!task.applicable(a, bits.data(), values.data())) return std::nullopt;
+    double c = 0.0;
+    if (!task.apply(a, bits.data(), values.data(), next_bits.data(), next_values.data(), c, scratch))
+      return std::nullopt;
+    g += c;
+    bits.swap(next_bits);
+    values.swap(next_values);
+  }
+  if (!task.is_goal(bits.data(), values.data())) return std::nullopt;
+  return task.metric_value(g);
+}
+
+std::string_view to_string(SearchStatus s) {
+  switch (s) {
+    case SearchStatus::Solved: return "solved";
+    case SearchStatus::Unsolvable: return "unsolvable";
+    case SearchStatus::Timeout: return "timeout";
+    case SearchStatus::Memory: return "memory";
+    case SearchStatus::NodeLimit: return "node_limit";
+  }
+  return "?";
+}
+
+Budget::Budget(const SearchLimits& limits) : limits_(limits), start_(std::chrono::steady_clock::now()) {
+  if (std::isfinite(limits.time_limit_s) && limits.time_limit_s < 1e7) {
+    deadline_ = start_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(std::max(0.0, limits.time_limit_s)));
+  } else {
+    deadline_ = std::chrono::steady_clock::time_point::max();
+  }
+}
+
+double Budget::elapsed_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+}
+
+}  // namespace auvplan::planner

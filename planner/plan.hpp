@@ -1,0 +1,65 @@
+#pragma once
+// Plans, search limits and results.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "planner/compiled_task.hpp"
+
+namespace auvplan::planner {
+
+// A sequence of ground action ids (indices into GroundTask::actions) and its metric value (plan length without
+// metric).
+struct Plan {
+  std::vector<int> actions;
+  double cost = 0.0;
+  friend bool operator==(const Plan&, const Plan&) = default;
+};
+
+using PlanCallback = std::function<void(const Plan&)>;
+
+// The metric value of the plan, or nullopt if some action is inapplicable or the goal does not hold at the end.
+std::optional<double> replay(const CompiledTask& task, std::span<const int> actions);
+
+struct SearchLimits {
+  double time_limit_s = std::numeric_limits<double>::infinity();
+  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
+  std::size_t memory_limit_bytes = std::size_t{2} << 30;  // closed + open lists, approximately
+};
+
+enum class SearchStatus { Solved, Unsolvable, Timeout, Memory, NodeLimit };
+std::string_view to_string(SearchStatus s);
+
+struct SearchResult {
+  SearchStatus status = SearchStatus::Unsolvable;
+  std::optional<Plan> plan;  // the best plan found (set iff status == Solved)
+  bool optimal = false;      // the plan is proven optimal (search space exhausted under its cost)
+  // Why the search stopped (Solved when it ended normally: exhausted, or first plan wanted).
+  SearchStatus stopped = SearchStatus::Solved;
+  std::uint64_t expanded = 0, generated = 0;
+  std::size_t peak_bytes = 0;
+  double time_s = 0.0;
+};
+
+// The shared resource budget of one planner run (possibly several search phases).
+class Budget {
+public:
+  explicit Budget(const SearchLimits& limits);
+  double elapsed_s() const;
+  bool out_of_time() const { return std::chrono::steady_clock::now() >= deadline_; }
+  bool out_of_expansions() const { return expanded >= limits_.max_expansions; }
+  bool out_of_memory(std::size_t bytes) const { return bytes > limits_.memory_limit_bytes; }
+  std::uint64_t expanded = 0, generated = 0;
+  std::size_t peak_bytes = 0;
+
+private:
+  SearchLimits limits_;
+  std::chrono::steady_clock::time_point start_, deadline_;
+};
+
+}  // namespace auvplan::planner

@@ -1,0 +1,104 @@
+#include "planner/planner.hpp"
+
+#include <algorithm>
+
+#include "model/error.hpp"
+#include "planner/best_first_search.hpp"
+
+namespace auvplan::planner {
+
+namespace {
+
+SearchStatus status_of(BestFirstOutcome::End end) {
+  switch (end) {
+    case BestFirstOutcome::End::Timeout: return SearchStatus::Timeout;
+    case BestFirstOutcome::End::Memory: return SearchStatus::Memory;
+    case BestFirstOutcome::End::NodeLimit: return SearchStatus::NodeLimit;
+    case BestFirstOutcome::End::Exhausted:
+    case BestFirstOutcome::End::FirstPlan: break;
+  }
+  return SearchStatus::Solved;
+}
+
+bool metric_in_state(const CompiledTask& task) {
+  const auto& p = task.cost_model().projected;
+  return std::none_of(p.begin(), p.end(), [](bool b) { return b; });
+}
+
+}  // namespace
+
+SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
+  Budget budget(options.limits);
+  SearchResult result;
+  auto finish = [&] {
+    result.expanded = budget.expanded;
+    result.generated = budget.generated;
+    result.peak_bytes = budget.peak_bytes;
+    result.time_s = budget.elapsed_s();
+    if (result.plan) {
+      result.status = SearchStatus::Solved;
+    } else {
+      result.status = result.stopped == SearchStatus::Solved ? SearchStatus::Unsolvable : result.stopped;
+    }
+    return result;
+  };
+  const bool monotone = task.monotone_cost();
+  auto guide = make_heuristic(options.heuristic, task);
+  std::unique_ptr<Heuristic> proving;
+  if (options.algorithm == Algorithm::AStar && !guide->admissible())
+    throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
+  if (options.algorithm == Algorithm::Anytime) {
+    proving = make_heuristic(options.admissible_heuristic, task);
+    if (!proving->admissible())
+      throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
+                              "' is not");
+  }
+  if (!task.goal_relaxed_reachable()) return finish();  // unsolvable even in the relaxation
+
+  auto improve = [&](const Plan& p) {
+    result.plan = p;
+    if (options.on_plan) options.on_plan(p);
+  };
+  using End = BestFirstOutcome::End;
+  // One search phase, pruned by the incumbent. When it exhausts its space with a plan in hand, every path cheaper
+  // than the incumbent was considered (monotone costs: pruning by g, or by g + h with an admissible h), so the
+  // incumbent is optimal; without a plan the task is unsolvable.
+  auto phase = [&](Heuristic& h, double gw, double hw, bool first_only, bool admissible_pruning) {
+    BestFirstOptions o;
+    o.g_weight = gw;
+    o.h_weight = hw;
+    o.stop_at_first = first_only;
+    if (result.plan) o.incumbent = result.plan->cost;
+    o.prune_with_h = admissible_pruning;
+    const auto out = best_first_search(task, h, o, budget, improve);
+    result.stopped = status_of(out.end);
+    if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
+    return out.end;
+  };
+
+  switch (options.algorithm) {
+    case Algorithm::Greedy: phase(*guide, 0.0, 1.0, true, false); break;
+    case Algorithm::WeightedAStar: phase(*guide, 1.0, options.weight, false, false); break;
+    case Algorithm::AStar: phase(*guide, 1.0, 1.0, false, true); break;
+    case Algorithm::Anytime: {
+      if (phase(*guide, 0.0, 1.0, true, false) != End::FirstPlan) break;
+      if (monotone) {
+        // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
+        bool stop = false;
+        for (double w : options.anytime_weights) {
+          const End end = phase(*guide, 1.0, w, true, false);
+          if (end != End::FirstPlan) {
+            stop = true;  // out of budget, or exhausted (then optimal)
+            break;
+          }
+        }
+        if (stop) break;
+      }
+      phase(*proving, 1.0, 1.0, false, true);
+      break;
+    }
+  }
+  return finish();
+}
+
+}  // namespace auvplan::planner

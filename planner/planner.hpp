@@ -1,0 +1,30 @@
+#pragma once
+// The planner entry point: runs one algorithm, or the anytime schedule
+//   greedy best-first (first plan) -> restarting weighted A* with decreasing weights, pruned by the incumbent ->
+//   A* with an admissible heuristic pruned by the incumbent,
+// and reports every improved plan through the callback. A plan is flagged optimal only when a search with monotone
+// costs exhausted the space under the incumbent's cost with admissible pruning (or, for non-monotone costs over a
+// metric held entirely in the state, when every reachable state was enumerated).
+#include <string>
+#include <vector>
+
+#include "planner/plan.hpp"
+
+namespace auvplan::planner {
+
+enum class Algorithm { Greedy, WeightedAStar, AStar, Anytime };
+
+struct PlannerOptions {
+  Algorithm algorithm = Algorithm::Anytime;
+  std::string heuristic = "hadd";             // guides greedy and weighted A*; A* when algorithm == AStar
+  std::string admissible_heuristic = "hmax";  // the final, proving phase of Anytime
+  double weight = 2.0;                        // WeightedAStar
+  std::vector<double> anytime_weights = {3.0, 1.5};
+  SearchLimits limits;
+  PlanCallback on_plan;
+};
+
+// Throws model::InputError for an unknown heuristic or an inadmissible one where optimality is required.
+SearchResult solve(const CompiledTask& task, const PlannerOptions& options);
+
+}  // namespace auvplan::planner

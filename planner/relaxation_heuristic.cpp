@@ -1,0 +1,299 @@
+#include "planner/relaxation_heuristic.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+namespace auvplan::planner {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using Key = std::tuple<std::vector<std::pair<int, double>>, double, bool>;
+
+// The change of the effect's target, as an interval over the bounds or as a value in a state.
+Interval change(const CompiledNumericEffect& e, const std::vector<Interval>& b) {
+  const Interval v = e.value.evaluate(b.data());
+  const Interval& x = b[e.slot];
+  const Interval one = Interval::point(1.0);
+  switch (e.op) {
+    case model::NumericOp::Increase: return v;
+    case model::NumericOp::Decrease: return -v;
+    case model::NumericOp::Assign: return v - x;
+    case model::NumericOp::ScaleUp: return x * (v - one);
+    case model::NumericOp::ScaleDown: return x * (one / v - one);
+  }
+  return Interval::all();
+}
+
+double change(const CompiledNumericEffect& e, const double* s) {
+  const double v = e.value.evaluate(s);
+  const double x = s[e.slot];
+  switch (e.op) {
+    case model::NumericOp::Increase: return v;
+    case model::NumericOp::Decrease: return -v;
+    case model::NumericOp::Assign: return v - x;
+    case model::NumericOp::ScaleUp: return x * (v - 1.0);
+    case model::NumericOp::ScaleDown: return x * (1.0 / v - 1.0);
+  }
+  return 0.0;
+}
+}  // namespace
+
+RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind) : task_(task), kind_(kind) {
+  facts_ = task.proposition_count();
+  const auto& ground = task.ground();
+  std::map<Key, int> linear_index;
+  // Pseudo-facts of one ground numeric condition (two for an equality), deduplicated by linear form.
+  auto numeric_nodes = [&](const model::NumericCondition& gn, const CompiledCondition& cn, std::vector<int>& nodes) {
+    model::GroundExpression diff;
+    diff.kind = model::GroundExpression::Kind::Arithmetic;
+    diff.op = model::ArithmeticOp::Subtract;
+    diff.operands = {gn.lhs, gn.rhs};
+    const auto lin = linear_form(diff);
+    std::vector<std::pair<model::Comparison, double>> parts;  // test comparison, sign of L = sign * (lhs - rhs)
+    switch (gn.comparison) {
+      case model::Comparison::Less: parts = {{model::Comparison::Less, -1.0}}; break;
+      case model::Comparison::LessEqual: parts = {{model::Comparison::LessEqual, -1.0}}; break;
+      case model::Comparison::GreaterEqual: parts = {{model::Comparison::GreaterEqual, 1.0}}; break;
+      case model::Comparison::Greater: parts = {{model::Comparison::Greater, 1.0}}; break;
+      case model::Comparison::Equal:
+        parts = {{model::Comparison::GreaterEqual, 1.0}, {model::Comparison::LessEqual, -1.0}};
+        break;
+    }
+    for (const auto& [cmp, sign] : parts) {
+      NumericFact f;
+      f.test = {cmp, cn.lhs, cn.rhs};
+      if (lin) {
+        f.linear = true;
+        f.constant = sign * lin->constant;
+        for (const auto& [v, c] : lin->terms) f.terms.emplace_back(task.slot_of(v), sign * c);
+        std::sort(f.terms.begin(), f.terms.end());
+        const bool strict = cmp == model::Comparison::Less || cmp == model::Comparison::Greater;
+        Key key{f.terms, f.constant, strict};
+        auto it = linear_index.find(key);
+        if (it != linear_index.end()) {
+          nodes.push_back(it->second);
+          continue;
+        }
+        linear_index.emplace(std::move(key), facts_ + static_cast<int>(numeric_.size()));
+      }
+      nodes.push_back(facts_ + static_cast<int>(numeric_.size()));
+      numeric_.push_back(std::move(f));
+    }
+  };
+  auto conjunction_nodes = [&](const model::GroundConjunction& g, const CompiledConjunction& c) {
+    std::vector<int> nodes(c.positive.begin(), c.positive.end());
+    for (std::size_t i = 0; i < c.numeric.size(); ++i) numeric_nodes(g.numeric[i], c.numeric[i], nodes);
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    return nodes;
+  };
+  goal_ = conjunction_nodes(ground.goal, task.goal());
+  const auto& bounds = task.bounds();
+  for (std::size_t a = 0; a < task.actions().size(); ++a) {
+    const auto& act = task.actions()[a];
+    if (!act.reachable) continue;
+    const auto& ga = ground.actions[a];
+    const std::vector<int> pre = conjunction_nodes(ga.precondition, act.precondition);
+    const double base_lb = act.cost.evaluate(bounds.data()).lo;
+    for (std::size_t k = 0; k <= act.conditional.size(); ++k) {
+      RelaxedAction r;
+      r.action = static_cast<int>(a);
+      r.group = static_cast<int>(k);
+      r.pre = pre;
+      double lb = base_lb;
+      if (k > 0) {
+        const auto extra = conjunction_nodes(ga.conditional_effects[k - 1].condition, act.conditional[k - 1].condition);
+        r.pre.insert(r.pre.end(), extra.begin(), extra.end());
+        std::sort(r.pre.begin(), r.pre.end());
+        r.pre.erase(std::unique(r.pre.begin(), r.pre.end()), r.pre.end());
+        const double c = act.conditional[k - 1].cost.evaluate(bounds.data()).lo;
+        lb += std::max(0.0, c);
+      }
+      if (std::isnan(lb) || (task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a])) lb = 0.0;
+      r.cost_lower_bound = std::max(0.0, lb);
+      const CompiledEffects& eff = k == 0 ? act.effects : act.conditional[k - 1].effects;
+      r.add = eff.add;
+      if (!eff.add.empty() || !eff.numeric.empty() || k == 0) actions_.push_back(std::move(r));
+    }
+  }
+  // Achievers of the numeric pseudo-facts.
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri) {
+    auto& r = actions_[ri];
+    const auto& act = task.actions()[r.action];
+    const CompiledEffects& eff = r.group == 0 ? act.effects : act.conditional[r.group - 1].effects;
+    if (eff.numeric.empty()) continue;
+    for (int n = 0; n < static_cast<int>(numeric_.size()); ++n) {
+      const auto& f = numeric_[n];
+      Contribution c;
+      if (f.linear) {
+        Interval total = Interval::point(0.0);
+        for (const auto& e : eff.numeric) {
+          for (const auto& [slot, w] : f.terms) {
+            if (slot != e.slot) continue;
+            c.effects.emplace_back(&e, w);
+            total = total + Interval::point(w) * change(e, bounds);
+          }
+        }
+        if (c.effects.empty()) continue;
+        c.upper = total.is_empty() ? -kInf : (std::isnan(total.hi) ? kInf : total.hi);
+        if (!(c.upper > 0.0)) continue;
+      } else {
+        const auto l = f.test.lhs.slots(), rr = f.test.rhs.slots();
+        bool touches = false;
+        for (const auto& e : eff.numeric)
+          touches = touches || std::binary_search(l.begin(), l.end(), e.slot) ||
+                    std::binary_search(rr.begin(), rr.end(), e.slot);
+        if (!touches) continue;
+      }
+      r.numeric.emplace_back(facts_ + n, static_cast<int>(contributions_.size()));
+      contributions_.push_back(std::move(c));
+    }
+  }
+  for (auto& f : numeric_) f.ratio = kInf;
+  for (const auto& r : actions_)
+    for (const auto& [node, ci] : r.numeric) {
+      auto& f = numeric_[node - facts_];
+      const double up = contributions_[ci].upper;
+      f.ratio = std::min(f.ratio, std::isinf(up) ? 0.0 : r.cost_lower_bound / up);
+    }
+  for (auto& f : numeric_)
+    if (std::isinf(f.ratio) || !f.linear) f.ratio = 0.0;
+  const std::size_t nodes = static_cast<std::size_t>(facts_) + numeric_.size();
+  consumers_.assign(nodes, {});
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
+    for (int p : actions_[ri].pre) consumers_[p].push_back(ri);
+  cost_.resize(nodes);
+  supporter_.resize(nodes);
+  support_reps_.resize(nodes);
+  seen_.resize(nodes);
+  unsatisfied_.resize(actions_.size());
+  accumulated_.resize(actions_.size());
+  plan_reps_.resize(actions_.size());
+}
+
+std::string_view RelaxationHeuristic::name() const {
+  switch (kind_) {
+    case Kind::Max: return "hmax";
+    case Kind::Add: return "hadd";
+    case Kind::RelaxedPlan: return "hmrp";
+  }
+  return "?";
+}
+
+double RelaxationHeuristic::state_cost(const RelaxedAction& r, const double* values) const {
+  if (kind_ == Kind::Max) return r.cost_lower_bound;
+  const auto& act = task_.actions()[r.action];
+  double c = act.cost.evaluate(values);
+  if (r.group > 0) c += act.conditional[r.group - 1].cost.evaluate(values);
+  if (task_.cost_model().nonlinear && task_.cost_model().touches_nonlinear_metric[r.action]) c = 0.0;
+  return std::isnan(c) ? r.cost_lower_bound : std::max(c, r.cost_lower_bound);
+}
+
+double RelaxationHeuristic::gap(int node, const double* values) const {
+  const auto& f = numeric_[node - facts_];
+  if (!f.linear) return 0.0;
+  double l = f.constant;
+  for (const auto& [slot, w] : f.terms) l += w * values[slot];
+  return std::isnan(l) ? 0.0 : std::max(0.0, -l);
+}
+
+double RelaxationHeuristic::contribution(const Contribution& c, const double* values) const {
+  if (c.effects.empty()) return kInf;
+  double total = 0.0;
+  for (const auto& [e, w] : c.effects) total += w * change(*e, values);
+  return total;
+}
+
+double RelaxationHeuristic::evaluate(StateView s) {
+  const double* values = s.values;
+  const int nodes = static_cast<int>(cost_.size());
+  heap_.clear();
+  auto push = [&](int node, double c, int supporter, double reps) {
+    if (c < cost_[node]) {
+      cost_[node] = c;
+      supporter_[node] = supporter;
+      support_reps_[node] = reps;
+      heap_.emplace_back(c, node);
+      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+    }
+  };
+  for (int n = 0; n < nodes; ++n) {
+    cost_[n] = kInf;
+    supporter_[n] = -1;
+  }
+  for (int p = 0; p < facts_; ++p)
+    if (test_bit(s.bits, p)) push(p, 0.0, -1, 0.0);
+  for (int n = facts_; n < nodes; ++n)
+    if (numeric_[n - facts_].test.holds(values)) push(n, 0.0, -1, 0.0);
+  auto fire = [&](int ri) {
+    const auto& r = actions_[ri];
+    const double base = accumulated_[ri];
+    const double c = state_cost(r, values);
+    for (int p : r.add) push(p, base + c, ri, 1.0);
+    for (const auto& [node, ci] : r.numeric) {
+      if (cost_[node] == 0.0) continue;
+      const double d = gap(node, values);
+      if (kind_ == Kind::Max) {
+        push(node, std::max(base + c, d * numeric_[node - facts_].ratio), ri, 1.0);
+      } else {
+        const double k = contribution(contributions_[ci], values);
+        const double reps = (k > 0.0 && std::isfinite(k)) ? std::max(1.0, std::ceil(d / k - 1e-9)) : 1.0;
+        push(node, base + reps * c, ri, reps);
+      }
+    }
+  };
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri) {
+    unsatisfied_[ri] = static_cast<int>(actions_[ri].pre.size());
+    accumulated_[ri] = 0.0;
+  }
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
+    if (unsatisfied_[ri] == 0) fire(ri);
+  int goal_left = static_cast<int>(goal_.size());
+  while (goal_left > 0 && !heap_.empty()) {
+    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
+    const auto [c, node] = heap_.back();
+    heap_.pop_back();
+    if (c > cost_[node]) continue;
+    if (std::binary_search(goal_.begin(), goal_.end(), node)) --goal_left;
+    for (int ri : consumers_[node]) {
+      accumulated_[ri] = kind_ == Kind::Max ? std::max(accumulated_[ri], c) : accumulated_[ri] + c;
+      if (--unsatisfied_[ri] == 0) fire(ri);
+    }
+  }
+  double h = 0.0;
+  for (int g : goal_) {
+    if (std::isinf(cost_[g])) return kInf;
+    h = kind_ == Kind::Max ? std::max(h, cost_[g]) : h + cost_[g];
+  }
+  if (kind_ == Kind::RelaxedPlan) return extract_relaxed_plan(values);
+  return h;
+}
+
+double RelaxationHeuristic::extract_relaxed_plan(const double* values) {
+  std::fill(seen_.begin(), seen_.end(), false);
+  std::fill(plan_reps_.begin(), plan_reps_.end(), 0.0);
+  stack_.assign(goal_.begin(), goal_.end());
+  for (int g : goal_) seen_[g] = true;
+  while (!stack_.empty()) {
+    const int node = stack_.back();
+    stack_.pop_back();
+    const int ri = supporter_[node];
+    if (ri < 0) continue;
+    if (plan_reps_[ri] == 0.0)
+      for (int p : actions_[ri].pre)
+        if (!seen_[p]) {
+          seen_[p] = true;
+          stack_.push_back(p);
+        }
+    plan_reps_[ri] = std::max(plan_reps_[ri], support_reps_[node]);
+  }
+  double h = 0.0;
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
+    if (plan_reps_[ri] > 0.0) h += plan_reps_[ri] * state_cost(actions_[ri], values);
+  return h;
+}
+
+}  // namespace auvplan::planner

@@ -1,0 +1,73 @@
+#pragma once
+// Numeric relaxation heuristics estimating the metric (not the action count). Delete effects and negative
+// conditions are ignored; every numeric condition is a pseudo-fact, achieved by the actions that can move its linear
+// form towards satisfaction (static upper bound of the contribution over the relaxed bounds of the task > 0).
+// - hmax (admissible): costs are sound lower bounds of each action's cost over all reachable states; a numeric
+//   condition with gap d costs at least max(cheapest achiever, d * min over achievers of cost / max contribution).
+// - hadd: costs evaluated in the current state; an achiever is repeated ceil(d / contribution) times (h-add with
+//   repeated numeric effects, in the spirit of ENHSP's h-add / h-mrp).
+// - hmrp: the relaxed plan of the hadd best supporters, each action counted once with its largest repetition.
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "planner/heuristic.hpp"
+
+namespace auvplan::planner {
+
+class RelaxationHeuristic final : public Heuristic {
+public:
+  enum class Kind { Max, Add, RelaxedPlan };
+  RelaxationHeuristic(const CompiledTask& task, Kind kind);
+
+  std::string_view name() const override;
+  bool admissible() const override { return kind_ == Kind::Max; }
+  double evaluate(StateView s) override;
+
+private:
+  struct NumericFact {
+    CompiledCondition test;                      // exact satisfaction test
+    bool linear = false;                         // L(s) = constant + sum w * value >= 0 (or > 0)
+    std::vector<std::pair<int, double>> terms;   // (slot, w)
+    double constant = 0.0;
+    double ratio = 0.0;                          // min over achievers of cost lower bound / max contribution
+  };
+  struct Contribution {
+    std::vector<std::pair<const CompiledNumericEffect*, double>> effects;  // effect on a slot of L, weight of slot
+    double upper = std::numeric_limits<double>::infinity();
+  };
+  struct RelaxedAction {
+    int action = -1;
+    int group = 0;  // 0: unconditional effects; k > 0: conditional effect k-1 (its condition added to pre)
+    std::vector<int> pre;
+    std::vector<int> add;
+    std::vector<std::pair<int, int>> numeric;  // (numeric fact node, contribution index)
+    double cost_lower_bound = 0.0;
+  };
+
+  double state_cost(const RelaxedAction& r, const double* values) const;
+  double gap(int node, const double* values) const;
+  double contribution(const Contribution& c, const double* values) const;
+  double extract_relaxed_plan(const double* values);
+
+  const CompiledTask& task_;
+  Kind kind_;
+  int facts_ = 0;
+  std::vector<NumericFact> numeric_;
+  std::vector<Contribution> contributions_;
+  std::vector<RelaxedAction> actions_;
+  std::vector<std::vector<int>> consumers_;  // node -> relaxed actions with it in pre
+  std::vector<int> goal_;
+  // Per-evaluation buffers.
+  std::vector<double> cost_;
+  std::vector<int> unsatisfied_;
+  std::vector<double> accumulated_;
+  std::vector<int> supporter_;
+  std::vector<double> support_reps_;
+  std::vector<std::pair<double, int>> heap_;
+  std::vector<double> plan_reps_;
+  std::vector<int> stack_;
+  std::vector<bool> seen_;
+};
+
+}  // namespace auvplan::planner

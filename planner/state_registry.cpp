@@ -1,0 +1,70 @@
+#include "planner/state_registry.hpp"
+
+#include <cstring>
+#include <stdexcept>
+
+namespace auvplan::planner {
+
+namespace {
+inline std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
+  h ^= x + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  h *= 0xff51afd7ed558ccdULL;
+  return h ^ (h >> 32);
+}
+}  // namespace
+
+StateRegistry::StateRegistry(int words, int slots) : words_(words), slots_(slots), table_(1024, kEmpty) {}
+
+std::uint64_t StateRegistry::hash(const Word* bits, const double* values) const {
+  std::uint64_t h = 0x12345678ULL;
+  for (int i = 0; i < words_; ++i) h = mix(h, bits[i]);
+  for (int i = 0; i < slots_; ++i) {
+    std::uint64_t x;
+    std::memcpy(&x, values + i, sizeof x);
+    h = mix(h, x);
+  }
+  return h;
+}
+
+bool StateRegistry::equal(StateId id, const Word* bits, const double* values) const {
+  const StateView s = get(id);
+  return std::memcmp(s.bits, bits, sizeof(Word) * words_) == 0 &&
+         std::memcmp(s.values, values, sizeof(double) * slots_) == 0;
+}
+
+void StateRegistry::grow() {
+  std::vector<StateId> t(table_.size() * 2, kEmpty);
+  const std::size_t mask = t.size() - 1;
+  for (StateId id = 0; id < hashes_.size(); ++id) {
+    std::size_t i = hashes_[id] & mask;
+    while (t[i] != kEmpty) i = (i + 1) & mask;
+    t[i] = id;
+  }
+  table_ = std::move(t);
+}
+
+std::pair<StateId, bool> StateRegistry::insert(const Word* bits, const double* values) {
+  const std::uint64_t h = hash(bits, values);
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = h & mask;
+  while (table_[i] != kEmpty) {
+    const StateId id = table_[i];
+    if (hashes_[id] == h && equal(id, bits, values)) return {id, false};
+    i = (i + 1) & mask;
+  }
+  if (hashes_.size() >= kEmpty - 1) throw std::length_error("state registry full");
+  const auto id = static_cast<StateId>(hashes_.size());
+  table_[i] = id;
+  hashes_.push_back(h);
+  bits_.insert(bits_.end(), bits, bits + words_);
+  values_.insert(values_.end(), values, values + slots_);
+  if (hashes_.size() * 10 > table_.size() * 7) grow();
+  return {id, true};
+}
+
+std::size_t StateRegistry::bytes() const {
+  return bits_.capacity() * sizeof(Word) + values_.capacity() * sizeof(double) +
+         hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(StateId);
+}
+
+}  // namespace auvplan::planner
