@@ -6,8 +6,14 @@ add_library(model
   dsl.cpp
   effect.cpp
   error.cpp
+  exact_arithmetic.cpp
   expression.cpp
+  ground_printing.cpp
   ground_task.cpp
+  grounding.cpp
+  grounding_compile.cpp
+  grounding_instantiate.cpp
+  grounding_reachability.cpp
   number.cpp
   pddl_lexer.cpp
   pddl_reader.cpp

@@ -102,6 +102,10 @@ struct GroundTask {
   GroundConjunction goal;
   std::optional<GroundMetric> metric;
   GroundingStatistics statistics;
+  // Non-empty when grounding alone proved the goal unsatisfiable (a false static atom, an undefined static fluent,
+  // a false constant comparison, or a goal part that is not relaxed-reachable): the reason. The goal then holds
+  // only the parts that could be represented; consumers must answer "unsolvable" without searching.
+  std::string unsolvable;
 };
 
 }  // namespace auvplan::model

@@ -9,5 +9,6 @@ function(auvplan_add_test_executable name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(bench)
 add_subdirectory(verify)
 add_subdirectory(sim)

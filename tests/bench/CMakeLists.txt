@@ -1,0 +1,5 @@
+# Benchmarks: executables, not tests (run by hand; results in docs/).
+add_executable(ground_bench ground_bench.cpp)
+target_link_libraries(ground_bench PRIVATE model)
+auvplan_target_defaults(ground_bench)
+target_compile_definitions(ground_bench PRIVATE AUVPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -1,0 +1,72 @@
+// Grounds every instance of the shared IPC 2023 numeric benchmarks and prints one table row per instance:
+//   ground_bench [BENCHMARK_DIR]     (default: AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
+// Each row: domain, instance, facts, numeric variables, actions, actions before pruning, static facts, static
+// fluents, grounding time (s; parsing excluded), or the error that stopped parsing or grounding.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+
+namespace fs = std::filesystem;
+using namespace auvplan::model;
+
+namespace {
+
+int instance_number(const fs::path& p) {
+  const std::string stem = p.stem().string();
+  const auto digits = stem.find_first_of("0123456789");
+  return digits == std::string::npos ? 0 : std::stoi(stem.substr(digits));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric";
+  std::vector<fs::path> domains;
+  for (const auto& entry : fs::directory_iterator(root))
+    if (entry.is_directory() && fs::exists(entry.path() / "domain.pddl")) domains.push_back(entry.path());
+  std::sort(domains.begin(), domains.end());
+
+  std::printf(
+      "| domain | instance | facts | vars | actions | before pruning | static facts | static fluents | time (s) |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  double total = 0, slowest = 0;
+  std::string slowest_name;
+  int grounded = 0, failed = 0;
+  for (const auto& dir : domains) {
+    std::vector<fs::path> instances;
+    for (const auto& entry : fs::directory_iterator(dir / "instances"))
+      if (entry.path().extension() == ".pddl") instances.push_back(entry.path());
+    std::sort(instances.begin(), instances.end(),
+              [](const fs::path& a, const fs::path& b) { return instance_number(a) < instance_number(b); });
+    const std::string name = dir.filename().string();
+    for (const auto& instance : instances) {
+      const std::string file = instance.filename().string();
+      try {
+        const Domain domain = read_domain_file((dir / "domain.pddl").string());
+        const Problem problem = read_problem_file(instance.string(), domain);
+        const GroundTask task = ground(domain, problem);
+        const auto& s = task.statistics;
+        std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.3f |%s\n", name.c_str(), file.c_str(), s.facts,
+                    s.numeric_variables, s.actions, s.actions_before_pruning, s.static_facts, s.static_fluents,
+                    s.time_s, task.unsolvable.empty() ? "" : (" unsolvable: " + task.unsolvable).c_str());
+        total += s.time_s;
+        if (s.time_s > slowest) slowest = s.time_s, slowest_name = name + "/" + file;
+        ++grounded;
+      } catch (const std::exception& e) {
+        std::printf("| %s | %s | error: %s |\n", name.c_str(), file.c_str(), e.what());
+        ++failed;
+      }
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\ngrounded %d, failed %d; total grounding time %.3f s; slowest %.3f s (%s)\n", grounded, failed, total,
+              slowest, slowest_name.c_str());
+  return 0;
+}
