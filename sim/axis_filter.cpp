@@ -1,5 +1,7 @@
 #include "sim/axis_filter.hpp"
 
+#include <algorithm>
+
 namespace auvplan::sim {
 
 AxisFilter::AxisFilter(const Eigen::Vector3d& initial, const Eigen::Matrix3d& covariance, double acceleration_noise)
@@ -15,7 +17,9 @@ void AxisFilter::predict(double dt_s) {
   P_ = A * P_ * A.transpose() + B * acceleration_noise_ * B.transpose();
 }
 
-void AxisFilter::update(State measured, double value, double variance) {
+void AxisFilter::update(State measured, double value, double variance_in) {
+  // A perfect sensor (variance 0, as in the noise-free tests) would make the gain 0/0 with an exact prior: floor it.
+  const double variance = std::max(variance_in, 1e-12);
   const int i = measured;
   const double innovation_variance = variance + P_(i, i);  // R + C P C^T for C = e_i^T
   const Eigen::Vector3d K = P_.col(i) / innovation_variance;

@@ -2,6 +2,7 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
 
 #include "sim/vehicle.hpp"
@@ -36,7 +37,8 @@ void DvlFilter::predict(double heading_measured_rad, double pitch_rad, const Eig
   P_ = Phi * P_ * Phi.transpose() + Q;
 }
 
-void DvlFilter::update_gps(const Eigen::Vector2d& fix, double variance_m2) {
+void DvlFilter::update_gps(const Eigen::Vector2d& fix, double variance_in) {
+  const double variance_m2 = std::max(variance_in, 1e-12);  // a perfect fix on an exact prior would give 0/0
   // Measurement of the error state: z = fix - position = [I 0] e + n.
   const Eigen::Vector2d z = fix - position_;
   const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + variance_m2 * Eigen::Matrix2d::Identity();

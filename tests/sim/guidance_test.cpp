@@ -1,0 +1,111 @@
+// The tracker without noise: it follows straight lines, arcs and helices with a small, stated error.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/guidance.hpp"
+#include "sim/simulation.hpp"
+#include "tests/sim/test_paths.hpp"
+
+namespace {
+
+using namespace auvplan::sim;
+using namespace auvplan::sim::testing;
+
+SimulationParams noise_free() {
+  SimulationParams p;
+  p.step_s = 0.1;
+  p.record_interval_s = 0.5;
+  p.initial_position_sigma_m = 0.0;
+  p.sensors = SensorParams{0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 7.5, 1.0, 0.3};
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("the tracker follows a straight line within 10 cm without noise") {
+  Path path;
+  path.segments.push_back(straight(0.0, 0.0, 600.0, 200.0, 20.0, 20.0, 1.5));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  const double heading = std::atan2(200.0, 600.0);
+  double worst = 0.0;
+  for (const auto& s : t.samples) {
+    worst = std::max(worst, std::abs(-std::sin(heading) * s.true_x_m + std::cos(heading) * s.true_y_m));
+    CHECK(s.true_depth_m == doctest::Approx(20.0).epsilon(0.001));
+  }
+  MESSAGE("largest cross-track error on the straight: " << worst << " m");
+  CHECK(worst < 0.1);  // the start-up transient; it settles under 2 cm within 10 s
+  // It ends where the straight ends, at the planned speed (632.5 m at 1.5 m/s = 421.6 s).
+  CHECK(t.operation_time_s == doctest::Approx(421.6).epsilon(0.005));
+}
+
+// Follow-the-carrot aims along the chord to a carrot on the circle, so on an arc of radius R with look-ahead L it
+// settles on the inner circle of radius sqrt(R^2 - L^2) (1.09 m inside for R = 30 m, L = 8 m; 0.64 m for the
+// lawnmower's 50 m turns). The sonar is off on arcs, so this bias does not touch coverage.
+TEST_CASE("the tracker follows a 30 m arc within 1.1 m without noise, at the carrot's geometric offset") {
+  Path path;
+  path.segments.push_back(straight(-60.0, -30.0, 0.0, -30.0, 10.0, 10.0, 1.5, Activity::Transit));
+  path.segments.push_back(circle(PathSegment::Kind::Arc, 0.0, 0.0, 30.0, -M_PI / 2, M_PI, 10.0, 10.0, 1.5));
+  path.segments.push_back(straight(0.0, 30.0, -60.0, 30.0, 10.0, 10.0, 1.5, Activity::Transit));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  double worst = 0.0;
+  int on_arc = 0;
+  for (const auto& s : t.samples) {
+    if (s.segment != 1) continue;
+    ++on_arc;
+    worst = std::max(worst, std::abs(std::hypot(s.true_x_m, s.true_y_m) - 30.0));
+  }
+  MESSAGE("largest radial error on the arc: " << worst << " m over " << on_arc << " samples");
+  CHECK(on_arc > 100);
+  CHECK(worst < 1.1);
+  double settled = 0.0;  // radius half way round
+  for (const auto& s : t.samples) {
+    if (s.segment == 1 && s.true_x_m > 0.0 && std::abs(s.true_y_m) < 1.5) settled = std::hypot(s.true_x_m, s.true_y_m);
+  }
+  CHECK(settled == doctest::Approx(std::sqrt(30.0 * 30.0 - 8.0 * 8.0)).epsilon(0.003));
+  // Back on the straight after the arc, the cross-track error settles under 5 cm.
+  const auto& last = t.samples.back();
+  CHECK(std::abs(last.true_y_m - 30.0) < 0.05);
+}
+
+TEST_CASE("a helix ascent to the surface, a hold and a fix: the hold waits for its duration at the surface") {
+  Path path;
+  path.segments.push_back(straight(0.0, -20.0, 50.0, -20.0, 30.0, 30.0, 1.5, Activity::Transit));
+  // Two turns of radius 20 m (251 m) climbing 30 m: a slope of 0.12, inside the 20-degree pitch limit.
+  path.segments.push_back(circle(PathSegment::Kind::Helix, 50.0, 0.0, 20.0, -M_PI / 2, 4 * M_PI, 30.0, 0.0, 1.5,
+                                 Activity::GpsFix));
+  path.segments.push_back(surface_hold(50.0, -20.0, 20.0));
+  path.segments.push_back(straight(50.0, -20.0, 150.0, -20.0, 0.0, 0.0, 1.5, Activity::Transit));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  double hold_start = -1.0;
+  double hold_end = -1.0;
+  for (const auto& s : t.samples) {
+    if (s.segment == 2 && hold_start < 0.0) hold_start = s.time_s;
+    if (s.segment == 3 && hold_end < 0.0) hold_end = s.time_s;
+  }
+  REQUIRE(hold_start > 0.0);
+  CHECK(hold_end - hold_start > 19.99);
+  CHECK(hold_end - hold_start < 30.0);
+  CHECK(t.samples.back().true_depth_m < 0.3);
+}
+
+TEST_CASE("a helix steeper than the pitch limit allows takes extra turns") {
+  Path path;
+  // One turn of radius 15 m (94 m) climbing 40 m: slope 0.42 needs 23 degrees, more than the 20-degree limit.
+  path.segments.push_back(circle(PathSegment::Kind::Helix, 0.0, 0.0, 15.0, -M_PI / 2, 2 * M_PI, 40.0, 0.0, 1.5));
+  path.segments.push_back(straight(0.0, -15.0, 50.0, -15.0, 0.0, 0.0, 1.5, Activity::Transit));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  double helix_end = 0.0;
+  for (const auto& s : t.samples) {
+    if (s.segment == 0) helix_end = s.time_s;
+  }
+  const double planned = 2 * M_PI * 15.0 / 1.5;  // 62.8 s
+  MESSAGE("helix took " << helix_end << " s, planned " << planned << " s");
+  CHECK(helix_end > planned + 30.0);  // at least half a turn more
+  CHECK(t.samples.back().true_depth_m < 1.0);
+}
