@@ -159,17 +159,31 @@ Binding bind(const Evaluator& ev, const model::Action& action, const PlanStep& s
   return binding;
 }
 
+// Throws Failure{PreconditionFalse, explanation} when `condition` is false; conjunct by conjunct, so that an
+// undefined fluent or a division by zero names the conjunct it is in ("... in the precondition (> ...)").
+void check(const Evaluator& ev, const model::Condition& condition, const Binding& binding, const State& state,
+           const char* context) {
+  std::vector<const model::Condition*> conjuncts;
+  if (condition.kind == model::Condition::Kind::And) {
+    for (const auto& child : condition.children) conjuncts.push_back(&child);
+  } else {
+    conjuncts.push_back(&condition);
+  }
+  for (const model::Condition* conjunct : conjuncts) {
+    bool holds = false;
+    try {
+      holds = ev.holds(*conjunct, binding, state);
+    } catch (const EvaluationError& error) {
+      throw Failure{kind_of(error), std::string(error.what()) + " in the " + context + " " + ev.text(*conjunct, binding)};
+    }
+    if (!holds) throw Failure{Kind::PreconditionFalse, ev.explain_false(*conjunct, binding, state)};
+  }
+}
+
 // The state after `step` from `before`; throws Failure.
 State apply(const Evaluator& ev, const model::Action& action, const Binding& binding, const State& before,
             const std::string& where, std::vector<std::string>& notes) {
-  try {
-    if (!ev.holds(action.precondition, binding, before)) {
-      throw Failure{Kind::PreconditionFalse, ev.explain_false(action.precondition, binding, before)};
-    }
-  } catch (const EvaluationError& error) {
-    throw Failure{kind_of(error), std::string(error.what()) + " in the precondition " +
-                                      ev.text(action.precondition, binding)};
-  }
+  check(ev, action.precondition, binding, before, "precondition");
   const StepReplay replay(ev, before);
   Collected effects;
   for (const auto& e : action.effects) replay.collect(e, binding, effects);
@@ -257,11 +271,10 @@ ValidationResult validate(const model::Domain& domain, const model::Problem& pro
 
   const State& final_state = result.trace.back();
   try {
-    if (!ev.holds(problem.goal, {}, final_state)) {
-      return fail(Kind::GoalFalse, 0, "goal not satisfied: " + ev.explain_false(problem.goal, {}, final_state));
-    }
-  } catch (const EvaluationError& error) {
-    return fail(kind_of(error), 0, std::string(error.what()) + " in the goal " + ev.text(problem.goal, {}));
+    check(ev, problem.goal, {}, final_state, "goal");
+  } catch (const Failure& f) {
+    if (f.kind == Kind::PreconditionFalse) return fail(Kind::GoalFalse, 0, "goal not satisfied: " + f.detail);
+    return fail(f.kind, 0, f.detail);
   }
   if (problem.metric) {
     State with_time = final_state;
