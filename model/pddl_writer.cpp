@@ -185,6 +185,7 @@ std::string to_pddl(const Condition& c) {
 
 std::string to_pddl(const Effect& e) {
   const auto list = [](const std::vector<Effect>& effects) {
+    if (effects.size() == 1) return to_pddl(effects.front());
     std::string s = "(and";
     for (const Effect& child : effects) s += " " + to_pddl(child);
     return s + ")";

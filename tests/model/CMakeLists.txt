@@ -1,7 +1,12 @@
 auvplan_add_test_executable(model_tests
   main.cpp
+  check_test.cpp
   dsl_test.cpp
   number_test.cpp
+  pddl_lexer_test.cpp
+  pddl_reader_test.cpp
+  pddl_writer_test.cpp
+  requirements_test.cpp
   survey_domain_test.cpp
 )
 target_link_libraries(model_tests PRIVATE model)
