@@ -58,5 +58,5 @@ add_subdirectory(verify)
 add_subdirectory(generator)
 add_subdirectory(sim)
 add_subdirectory(proofs)
-# add_subdirectory(planner/cli)  -- enabled once its commands build
+add_subdirectory(planner/cli)
 add_subdirectory(tests)
