@@ -2,6 +2,9 @@ auvplan_add_test_executable(model_tests
   main.cpp
   check_test.cpp
   dsl_test.cpp
+  ground_printing_test.cpp
+  grounding_test.cpp
+  grounding_ipc_test.cpp
   number_test.cpp
   pddl_lexer_test.cpp
   pddl_reader_test.cpp

@@ -1,0 +1,316 @@
+// Grounding the shared IPC 2023 numeric benchmarks: every instance that parses grounds, counts on a few are
+// pinned, and the static join agrees with a naive enumeration of all type-correct bindings.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "model/error.hpp"
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+
+using namespace auvplan::model;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kIpc = fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric";
+
+struct Loaded {
+  Domain domain;
+  Problem problem;
+};
+
+Loaded load(const std::string& domain, int instance) {
+  Domain d = read_domain_file((kIpc / domain / "domain.pddl").string());
+  Problem p =
+      read_problem_file((kIpc / domain / "instances" / ("pfile" + std::to_string(instance) + ".pddl")).string(), d);
+  return {std::move(d), std::move(p)};
+}
+
+// Every id in range, statistics consistent with the contents.
+void check_well_formed(const GroundTask& t) {
+  const auto props = static_cast<int>(t.propositions.size()), vars = static_cast<int>(t.numeric_variables.size());
+  auto prop_ok = [&](const std::vector<PropositionId>& ids) {
+    return std::all_of(ids.begin(), ids.end(), [&](int p) { return p >= 0 && p < props; });
+  };
+  std::function<bool(const GroundExpression&)> expr_ok = [&](const GroundExpression& e) {
+    if (e.kind == GroundExpression::Kind::Variable) return e.variable >= 0 && e.variable < vars;
+    return std::all_of(e.operands.begin(), e.operands.end(), expr_ok);
+  };
+  auto conj_ok = [&](const GroundConjunction& c) {
+    return prop_ok(c.positive) && prop_ok(c.negative) &&
+           std::all_of(c.numeric.begin(), c.numeric.end(),
+                       [&](const NumericCondition& n) { return expr_ok(n.lhs) && expr_ok(n.rhs); });
+  };
+  auto effects_ok = [&](const GroundEffects& e) {
+    return prop_ok(e.add) && prop_ok(e.del) &&
+           std::all_of(e.numeric.begin(), e.numeric.end(),
+                       [&](const NumericEffect& n) { return n.target >= 0 && n.target < vars && expr_ok(n.value); });
+  };
+  CHECK(t.statistics.facts == t.propositions.size());
+  CHECK(t.statistics.numeric_variables == t.numeric_variables.size());
+  CHECK(t.statistics.actions == t.actions.size());
+  CHECK(t.statistics.actions <= t.statistics.actions_before_pruning);
+  CHECK(t.initial_values.size() == t.numeric_variables.size());
+  CHECK(prop_ok(t.initial_true));
+  CHECK(conj_ok(t.goal));
+  for (const auto& a : t.actions) {
+    REQUIRE(conj_ok(a.precondition));
+    REQUIRE(effects_ok(a.effects));
+    for (const auto& ce : a.conditional_effects) REQUIRE((conj_ok(ce.condition) && effects_ok(ce.effects)));
+  }
+}
+
+// A naive count of the bindings that pass the static part of each precondition: every type-correct binding is
+// enumerated and checked against the initial state by name. For conjunctive domains this must equal the
+// grounder's action count without reachability pruning.
+class NaiveCount {
+ public:
+  NaiveCount(const Domain& d, const Problem& p) : d_(d) {
+    for (const auto& a : d.actions)
+      for (const auto& e : a.effects) updated(e);
+    for (const auto& c : d.constants) objects_.push_back(c);
+    for (const auto& o : p.objects) objects_.push_back(o);
+    for (const auto& atom : p.initial_atoms) atoms_.insert(text(atom.predicate, atom.arguments, {}));
+    for (const auto& v : p.initial_values) values_[text(v.fluent.function, v.fluent.arguments, {})] = v.value.value();
+  }
+
+  std::size_t count(const Action& a) {
+    std::vector<std::vector<std::string>> domains;
+    for (const auto& param : a.parameters) {
+      std::vector<std::string> members;
+      for (const auto& o : objects_)
+        for (const auto& t : o.types)
+          if (std::any_of(param.types.begin(), param.types.end(), [&](const auto& w) { return d_.is_subtype(t, w); })) {
+            members.push_back(o.name);
+            break;
+          }
+      domains.push_back(members);
+    }
+    std::size_t n = 0;
+    std::map<std::string, std::string> binding;
+    std::function<void(std::size_t)> rec = [&](std::size_t i) {
+      if (i == a.parameters.size()) {
+        n += passes(a, binding) ? 1 : 0;
+        return;
+      }
+      for (const auto& o : domains[i]) {
+        binding[a.parameters[i].name] = o;
+        rec(i + 1);
+      }
+    };
+    rec(0);
+    return n;
+  }
+
+ private:
+  void updated(const Effect& e) {
+    if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) fluent_predicates_.insert(e.atom.predicate);
+    if (e.kind == Effect::Kind::Numeric) fluent_functions_.insert(e.target.function);
+    for (const auto& c : e.children) updated(c);
+  }
+
+  static std::string text(const std::string& head, const std::vector<Term>& args,
+                          const std::map<std::string, std::string>& b) {
+    std::string s = head;
+    for (const auto& t : args) s += " " + (t.is_variable() ? b.at(t.name) : t.name);
+    return s;
+  }
+
+  // The value of an expression over static fluents only; nullopt if it reads a changing or undefined fluent.
+  std::optional<double> value(const Expression& e, const std::map<std::string, std::string>& b, bool& undefined) const {
+    switch (e.kind) {
+      case Expression::Kind::Constant:
+        return e.constant.value();
+      case Expression::Kind::Fluent: {
+        if (fluent_functions_.count(e.fluent.function)) return std::nullopt;
+        const auto it = values_.find(text(e.fluent.function, e.fluent.arguments, b));
+        if (it == values_.end()) {
+          undefined = true;
+          return std::nullopt;
+        }
+        return it->second;
+      }
+      case Expression::Kind::Arithmetic:
+        break;
+    }
+    std::vector<double> xs;
+    bool constant = true;
+    for (const auto& o : e.operands) {
+      const auto v = value(o, b, undefined);
+      if (!v)
+        constant = false;
+      else
+        xs.push_back(*v);
+    }
+    if (!constant) return std::nullopt;
+    double r = xs.front();
+    for (std::size_t i = 1; i < xs.size(); ++i) {
+      if (e.op == ArithmeticOp::Add) r += xs[i];
+      if (e.op == ArithmeticOp::Subtract) r -= xs[i];
+      if (e.op == ArithmeticOp::Multiply) r *= xs[i];
+      if (e.op == ArithmeticOp::Divide) r /= xs[i];
+    }
+    return e.op == ArithmeticOp::Negate ? -r : r;
+  }
+
+  bool literal(const Condition& c, const std::map<std::string, std::string>& b, bool positive) const {
+    switch (c.kind) {
+      case Condition::Kind::Atom:
+        if (fluent_predicates_.count(c.atom.predicate)) return true;
+        return atoms_.count(text(c.atom.predicate, c.atom.arguments, b)) == (positive ? 1u : 0u);
+      case Condition::Kind::TermEqual: {
+        auto v = [&](const Term& t) { return t.is_variable() ? b.at(t.name) : t.name; };
+        return (v(c.left) == v(c.right)) == positive;
+      }
+      case Condition::Kind::Not:
+        return literal(c.children.front(), b, !positive);
+      case Condition::Kind::Compare: {
+        bool undefined = false;
+        const auto l = value(c.lhs, b, undefined), r = value(c.rhs, b, undefined);
+        if (undefined) return false;
+        if (!l || !r) return true;
+        bool holds = false;
+        switch (c.comparison) {
+          case Comparison::Less:
+            holds = *l < *r;
+            break;
+          case Comparison::LessEqual:
+            holds = *l <= *r;
+            break;
+          case Comparison::Equal:
+            holds = *l == *r;
+            break;
+          case Comparison::GreaterEqual:
+            holds = *l >= *r;
+            break;
+          case Comparison::Greater:
+            holds = *l > *r;
+            break;
+        }
+        return holds == positive;
+      }
+      default:
+        return true;
+    }
+  }
+
+  bool effect_defined(const Effect& e, const std::map<std::string, std::string>& b) const {
+    bool undefined = false;
+    if (e.kind == Effect::Kind::Numeric) value(e.value, b, undefined);
+    return !undefined;
+  }
+
+  bool passes(const Action& a, const std::map<std::string, std::string>& b) const {
+    const Condition& pre = a.precondition;
+    if (pre.kind == Condition::Kind::And) {
+      for (const auto& c : pre.children)
+        if (!literal(c, b, true)) return false;
+    } else if (!literal(pre, b, true)) {
+      return false;
+    }
+    return std::all_of(a.effects.begin(), a.effects.end(), [&](const Effect& e) { return effect_defined(e, b); });
+  }
+
+  const Domain& d_;
+  std::vector<TypedName> objects_;
+  std::set<std::string> fluent_predicates_, fluent_functions_, atoms_;
+  std::map<std::string, double> values_;
+};
+
+struct Expected {
+  const char* domain;
+  int instance;
+  std::size_t facts, variables, actions, before, static_facts, static_fluents;
+};
+
+}  // namespace
+
+TEST_CASE("IPC 2023 numeric: pinned grounding counts") {
+  const Expected cases[] = {
+      {"counters", 1, 0, 4, 8, 8, 0, 1},           {"expedition", 1, 12, 8, 44, 168, 5, 2},
+      {"farmland", 1, 0, 3, 4, 8, 2, 0},           {"fo-counters", 1, 0, 5, 8, 8, 0, 1},
+      {"markettrader", 1, 2, 15, 51, 73, 2, 70},   {"rover", 1, 27, 2, 55, 317, 38, 0},
+      {"rover", 20, 479, 9, 4040, 423264, 778, 0}, {"sailing", 1, 1, 4, 16, 16, 0, 1},
+      {"sugar", 1, 28, 38, 172, 338, 37, 9},       {"zenotravel", 1, 15, 3, 31, 37, 0, 13},
+  };
+  for (const auto& e : cases) {
+    const std::string name = e.domain;
+    CAPTURE(name);
+    CAPTURE(e.instance);
+    const Loaded l = load(e.domain, e.instance);
+    const GroundTask t = ground(l.domain, l.problem);
+    const auto& s = t.statistics;
+    CHECK(s.facts == e.facts);
+    CHECK(s.numeric_variables == e.variables);
+    CHECK(s.actions == e.actions);
+    CHECK(s.actions_before_pruning == e.before);
+    CHECK(s.static_facts == e.static_facts);
+    CHECK(s.static_fluents == e.static_fluents);
+    CHECK(t.unsolvable.empty());
+  }
+}
+
+TEST_CASE("IPC 2023 numeric: the static join equals a naive enumeration") {
+  const std::pair<const char*, int> cases[] = {{"rover", 3}, {"rover", 8},        {"zenotravel", 1}, {"zenotravel", 8},
+                                               {"sugar", 2}, {"markettrader", 6}, {"expedition", 5}, {"farmland", 10}};
+  GroundingOptions no_reachability;
+  no_reachability.relaxed_reachability = false;
+  for (const auto& [domain, instance] : cases) {
+    const std::string name = domain;
+    CAPTURE(name);
+    CAPTURE(instance);
+    const Loaded l = load(domain, instance);
+    NaiveCount naive(l.domain, l.problem);
+    const GroundTask t = ground(l.domain, l.problem, no_reachability);
+    for (const auto& a : l.domain.actions) {
+      CAPTURE(a.name);
+      const auto grounded = static_cast<std::size_t>(
+          std::count_if(t.actions.begin(), t.actions.end(), [&](const GroundAction& g) { return g.schema == a.name; }));
+      CHECK(grounded == naive.count(a));
+    }
+  }
+}
+
+TEST_CASE("IPC 2023 numeric: every instance grounds or fails for a stated reason") {
+  std::size_t grounded = 0, disjunctive_goal = 0, total_time = 0;
+  for (const auto& dir : fs::directory_iterator(kIpc)) {
+    if (!dir.is_directory()) continue;
+    const std::string domain = dir.path().filename().string();
+    for (int i = 1; i <= 20; ++i) {
+      CAPTURE(domain);
+      CAPTURE(i);
+      std::optional<Loaded> l;
+      try {
+        l = load(domain, i);
+      } catch (const ParseError& e) {
+        // The reader rejects total-time (durative PDDL) in zenotravel's metrics.
+        CHECK(std::string(e.what()).find("total-time") != std::string::npos);
+        ++total_time;
+        continue;
+      }
+      try {
+        const GroundTask t = ground(l->domain, l->problem);
+        check_well_formed(t);
+        CHECK(t.unsolvable.empty());
+        CHECK(t.statistics.actions > 0);
+        ++grounded;
+      } catch (const InputError& e) {
+        // block-grouping's goals are conjunctions of disjunctions of negated numeric equalities.
+        CHECK(domain == "block-grouping");
+        CHECK(std::string(e.what()).find("unsupported feature: disjunctive goal") != std::string::npos);
+        ++disjunctive_goal;
+      }
+    }
+  }
+  CHECK(grounded == 162);
+  CHECK(disjunctive_goal == 20);
+  CHECK(total_time == 18);
+}

@@ -1,0 +1,325 @@
+#include "model/grounding.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+#include "model/error.hpp"
+#include "model/ground_printing.hpp"
+#include "model/pddl_reader.hpp"
+
+using namespace auvplan::model;
+
+namespace {
+
+GroundTask ground_text(const std::string& domain_text, const std::string& problem_text,
+                       const GroundingOptions& options = {}) {
+  const Domain domain = read_domain(domain_text, "domain.pddl");
+  const Problem problem = read_problem(problem_text, domain, "problem.pddl");
+  return ground(domain, problem, options);
+}
+
+std::vector<std::string> plan_names(const GroundTask& task) {
+  std::vector<std::string> names;
+  for (const auto& a : task.actions) names.push_back(a.to_string());
+  return names;
+}
+
+std::size_t count_named(const GroundTask& task, const std::string& name) {
+  const auto names = plan_names(task);
+  return static_cast<std::size_t>(std::count(names.begin(), names.end(), name));
+}
+
+const GroundAction& action_named(const GroundTask& task, const std::string& name, std::size_t nth = 0) {
+  for (const auto& a : task.actions)
+    if (a.to_string() == name && nth-- == 0) return a;
+  FAIL("no ground action " << name);
+  return task.actions.front();
+}
+
+int proposition(const GroundTask& task, const std::string& name) {
+  const auto it = std::find(task.propositions.begin(), task.propositions.end(), name);
+  return it == task.propositions.end() ? -1 : static_cast<int>(it - task.propositions.begin());
+}
+
+bool has_variable(const GroundTask& task, const std::string& name) {
+  return std::find(task.numeric_variables.begin(), task.numeric_variables.end(), name) != task.numeric_variables.end();
+}
+
+const char* const kLogistics = R"(
+(define (domain logi)
+  (:requirements :strips :typing :equality :negative-preconditions)
+  (:types place - object location airport - place truck package - object)
+  (:constants depot - location)
+  (:predicates (at ?x - (either truck package) ?l - place) (road ?a ?b - place) (in ?p - package ?t - truck)
+               (closed ?l - place))
+  (:action drive :parameters (?t - truck ?a ?b - place)
+    :precondition (and (at ?t ?a) (road ?a ?b) (not (= ?a ?b)) (not (closed ?b)))
+    :effect (and (not (at ?t ?a)) (at ?t ?b)))
+  (:action load :parameters (?p - package ?t - truck ?l - place)
+    :precondition (and (at ?p ?l) (at ?t ?l)) :effect (and (not (at ?p ?l)) (in ?p ?t)))
+  (:action unload :parameters (?p - package ?t - truck ?l - place)
+    :precondition (and (in ?p ?t) (at ?t ?l)) :effect (and (at ?p ?l) (not (in ?p ?t))))
+  (:action touch :parameters (?x - (either truck package) ?l - location)
+    :precondition (at ?x ?l) :effect (at ?x ?l)))
+)";
+
+const char* const kLogisticsProblem = R"(
+(define (problem logi1) (:domain logi)
+  (:objects a b island - location port - airport t1 - truck p1 p2 - package)
+  (:init (at t1 depot) (at p1 a) (at p2 island)
+         (road depot a) (road a depot) (road a b) (road b a) (road b port) (road port b) (road a a) (road island a)
+         (closed port))
+  (:goal (at p1 b)))
+)";
+
+}  // namespace
+
+TEST_CASE("logistics: static join, type hierarchy, constants, either, reachability") {
+  const GroundTask task = ground_text(kLogistics, kLogisticsProblem);
+  const auto& s = task.statistics;
+  // drive 1*5*5 + load 2*1*5 + unload 2*1*5 + touch 3*4 (port is an airport, not a location).
+  CHECK(s.actions_before_pruning == 57);
+  CHECK(s.static_facts == 9);  // 8 roads and (closed port)
+  CHECK(s.static_fluents == 0);
+  // The roads minus (a a) (equality) and (b port) (closed), minus the two from places t1 never reaches.
+  CHECK(count_named(task, "(drive t1 depot a)") == 1);
+  CHECK(count_named(task, "(drive t1 a depot)") == 1);
+  CHECK(count_named(task, "(drive t1 a b)") == 1);
+  CHECK(count_named(task, "(drive t1 b a)") == 1);
+  CHECK(count_named(task, "(drive t1 a a)") == 0);
+  CHECK(count_named(task, "(drive t1 b port)") == 0);
+  CHECK(count_named(task, "(drive t1 port b)") == 0);
+  CHECK(count_named(task, "(drive t1 island a)") == 0);
+  CHECK(count_named(task, "(load p2 t1 island)") == 0);  // t1 never gets to the island
+  CHECK(count_named(task, "(touch p2 island)") == 1);
+  CHECK(count_named(task, "(touch t1 port)") == 0);
+  // 4 drive + 3 load + 3 unload + 7 touch.
+  CHECK(s.actions == 17);
+  CHECK(task.actions.size() == 17);
+  CHECK(s.facts == 8);
+  CHECK(task.propositions[0] == "(at t1 depot)");  // the initial state is numbered first
+  CHECK(task.propositions[1] == "(at p1 a)");
+  CHECK(task.propositions[2] == "(at p2 island)");
+  CHECK(task.initial_true == std::vector<PropositionId>{0, 1, 2});
+  CHECK(proposition(task, "(in p2 t1)") == -1);
+  CHECK(proposition(task, "(road a b)") == -1);  // static: folded away
+  CHECK(task.numeric_variables.empty());
+  CHECK(task.unsolvable.empty());
+  CHECK(task.goal.positive == std::vector<PropositionId>{proposition(task, "(at p1 b)")});
+  const GroundAction& drive = action_named(task, "(drive t1 a b)");
+  CHECK(to_string(drive.precondition, GroundNames(task)) == "(at t1 a)");
+  CHECK(to_string(drive.effects, GroundNames(task)) == "(and (at t1 b) (not (at t1 a)))");
+}
+
+TEST_CASE("logistics without reachability keeps every statically possible action") {
+  GroundingOptions options;
+  options.relaxed_reachability = false;
+  const GroundTask task = ground_text(kLogistics, kLogisticsProblem, options);
+  // drive: 6 roads; load/unload: 2*5 each; touch: 12.
+  CHECK(task.statistics.actions == 6 + 10 + 10 + 12);
+  CHECK(count_named(task, "(drive t1 island a)") == 1);
+  CHECK(count_named(task, "(drive t1 b port)") == 0);
+}
+
+TEST_CASE("an unreachable goal atom makes the task unsolvable, not an error") {
+  const std::string problem = R"(
+    (define (problem logi2) (:domain logi)
+      (:objects a b island - location port - airport t1 - truck p1 p2 - package)
+      (:init (at t1 depot) (at p1 a) (at p2 island) (road depot a) (road a depot) (closed port))
+      (:goal (and (at p1 a) (at p2 depot))))
+  )";
+  const GroundTask task = ground_text(kLogistics, problem);
+  CHECK(task.unsolvable.find("(at p2 depot)") != std::string::npos);
+  const int goal_atom = proposition(task, "(at p2 depot)");
+  REQUIRE(goal_atom >= 0);  // kept so that the goal stays visibly unsatisfiable
+  CHECK(std::find(task.goal.positive.begin(), task.goal.positive.end(), goal_atom) != task.goal.positive.end());
+}
+
+namespace {
+
+const char* const kTanks = R"(
+(define (domain tanks)
+  (:requirements :typing :fluents)
+  (:types tank)
+  (:functions (level ?t - tank) (cap ?t - tank) (calibrations))
+  (:action drain :parameters (?t - tank) :precondition (>= (level ?t) 1) :effect (decrease (level ?t) 1))
+  (:action fill :parameters (?t - tank) :precondition (< (level ?t) (cap ?t)) :effect (assign (level ?t) (cap ?t)))
+  (:action overflow :parameters (?t - tank) :precondition (> (level ?t) (+ (cap ?t) 0.5))
+    :effect (decrease (level ?t) 1))
+  (:action calibrate :parameters () :precondition (>= 0.3 (+ 0.1 0.2)) :effect (increase (calibrations) 1))
+  (:action bogus :parameters () :precondition (> 0.3 (+ 0.1 0.2)) :effect (increase (calibrations) 1))
+  (:action divzero :parameters () :precondition (> (/ 1 0) 0) :effect (increase (calibrations) 1)))
+)";
+
+std::string tanks_problem(const std::string& goal) {
+  return R"(
+    (define (problem tanks1) (:domain tanks)
+      (:objects t1 t2 t3 - tank)
+      (:init (= (level t1) 3) (= (cap t1) 10) (= (cap t2) 4) (= (level t3) 2) (= (calibrations) 0))
+      (:goal )" +
+         goal + R"()
+      (:metric minimize (calibrations))))";
+}
+
+}  // namespace
+
+TEST_CASE("numeric: static fluents folded to exact constants, undefined ones prune, intervals prune") {
+  const GroundTask task = ground_text(kTanks, tanks_problem("(<= (level t1) 0)"));
+  const auto& s = task.statistics;
+  CHECK(s.actions_before_pruning == 3 * 3 + 3);
+  CHECK(s.static_fluents == 2);  // (cap t1), (cap t2)
+  // t1: drain, fill; overflow needs level > 10.5 but fill assigns the constant 10 (joined exactly) and nothing
+  // else increases it. t2: its level is undefined, so every condition reading it is false. t3: its cap is
+  // undefined, so fill and overflow read an undefined static fluent. calibrate: 0.3 >= 0.1 + 0.2 holds exactly
+  // (not in double); bogus: 0.3 > 0.1 + 0.2 is false; divzero divides by zero.
+  CHECK(plan_names(task) == std::vector<std::string>{"(drain t1)", "(drain t3)", "(fill t1)", "(calibrate)"});
+  CHECK(s.actions == 4);
+  CHECK(s.facts == 0);
+  CHECK(s.numeric_variables == 3);
+  CHECK(has_variable(task, "(level t1)"));
+  CHECK(has_variable(task, "(level t3)"));
+  CHECK(has_variable(task, "(calibrations)"));
+  CHECK_FALSE(has_variable(task, "(level t2)"));
+  CHECK_FALSE(has_variable(task, "(cap t1)"));
+  const GroundNames names(task);
+  const GroundAction& fill = action_named(task, "(fill t1)");
+  CHECK(to_string(fill.precondition, names) == "(< (level t1) 10)");
+  CHECK(to_string(fill.effects, names) == "(assign (level t1) 10)");
+  REQUIRE(fill.precondition.numeric.size() == 1);
+  CHECK(fill.precondition.numeric[0].rhs.kind == GroundExpression::Kind::Constant);
+  CHECK(fill.precondition.numeric[0].rhs.constant == Number::from_integer(10));
+  CHECK(action_named(task, "(calibrate)").precondition == GroundConjunction{});
+  for (std::size_t v = 0; v < task.numeric_variables.size(); ++v) {
+    if (task.numeric_variables[v] == "(level t1)") CHECK(task.initial_values[v] == Number::from_integer(3));
+    if (task.numeric_variables[v] == "(calibrations)") CHECK(task.initial_values[v] == Number::from_integer(0));
+  }
+  REQUIRE(task.metric.has_value());
+  CHECK(task.metric->minimize);
+  CHECK(to_string(task.metric->expression, names) == "(calibrations)");
+  CHECK(to_string(task.goal, names) == "(<= (level t1) 0)");
+  CHECK(task.unsolvable.empty());
+}
+
+TEST_CASE("numeric goals: relaxed-unreachable, statically false, statically true, negated") {
+  const GroundTask high = ground_text(kTanks, tanks_problem("(>= (level t1) 11)"));
+  CHECK(high.unsolvable.find("(>= (level t1) 11)") != std::string::npos);
+  const GroundTask undefined = ground_text(kTanks, tanks_problem("(>= (cap t3) 1)"));
+  CHECK(undefined.unsolvable.find("statically false") != std::string::npos);
+  const GroundTask folded = ground_text(kTanks, tanks_problem("(and (>= (cap t1) 10) (<= (level t3) 0))"));
+  CHECK(folded.unsolvable.empty());
+  CHECK(to_string(folded.goal, GroundNames(folded)) == "(<= (level t3) 0)");
+  const GroundTask negated = ground_text(kTanks, tanks_problem("(not (< (level t1) 3))"));
+  CHECK(to_string(negated.goal, GroundNames(negated)) == "(>= (level t1) 3)");
+  CHECK_THROWS_WITH_AS(ground_text(kTanks, tanks_problem("(not (= (level t1) 3))")),
+                       doctest::Contains("unsupported feature: disjunctive goal"), InputError);
+}
+
+TEST_CASE("a negated numeric equality in a precondition splits into < and >") {
+  const std::string domain = R"(
+    (define (domain dial) (:requirements :fluents :negative-preconditions)
+      (:functions (v))
+      (:action turn :parameters () :precondition (not (= (v) 5)) :effect (increase (v) 1)))
+  )";
+  const GroundTask task =
+      ground_text(domain, "(define (problem d1) (:domain dial) (:init (= (v) 0)) (:goal (>= (v) 7)))");
+  REQUIRE(task.actions.size() == 2);
+  const GroundNames names(task);
+  CHECK(task.actions[0].to_string() == "(turn)");
+  CHECK(task.actions[1].to_string() == "(turn)");
+  CHECK(to_string(task.actions[0].precondition, names) == "(< (v) 5)");
+  CHECK(to_string(task.actions[1].precondition, names) == "(> (v) 5)");
+  CHECK(task.statistics.actions_before_pruning == 1);
+}
+
+namespace {
+
+const char* const kRobots = R"(
+(define (domain robots)
+  (:requirements :adl :typing)
+  (:types block robot)
+  (:predicates (holding ?r - robot ?b - block) (clean ?b - block) (painted ?b - block) (heavy ?b - block)
+               (strong ?r - robot) (ready ?r - robot) (wet ?b - block))
+  (:action paint :parameters (?r - robot)
+    :precondition (exists (?b - block) (holding ?r ?b))
+    :effect (forall (?b - block) (and (when (clean ?b) (painted ?b)) (when (holding ?r ?b) (wet ?b)))))
+  (:action pick :parameters (?r - robot ?b - block)
+    :precondition (and (ready ?r) (imply (heavy ?b) (strong ?r)) (forall (?x - block) (not (holding ?r ?x))))
+    :effect (holding ?r ?b))
+  (:action drop :parameters (?r - robot ?b - block)
+    :precondition (or (holding ?r ?b) (wet ?b))
+    :effect (not (holding ?r ?b))))
+)";
+
+const char* const kRobotsProblem = R"(
+(define (problem robots1) (:domain robots)
+  (:objects b1 b2 b3 - block r1 r2 - robot)
+  (:init (clean b1) (heavy b3) (strong r1) (ready r1) (ready r2))
+  (:goal (and (painted b1) (wet b3))))
+)";
+
+}  // namespace
+
+TEST_CASE("quantifiers, imply, disjunctive preconditions and conditional effects") {
+  const GroundTask task = ground_text(kRobots, kRobotsProblem);
+  const auto& s = task.statistics;
+  const GroundNames names(task);
+  CHECK(s.actions_before_pruning == 2 + 6 + 6);
+  CHECK(s.static_facts == 5);
+  // pick: (imply (heavy b3) (strong r2)) is false, so (pick r2 b3) is pruned; the forall became 3 negatives.
+  CHECK(count_named(task, "(pick r2 b3)") == 0);
+  const GroundAction& pick = action_named(task, "(pick r1 b2)");
+  CHECK(to_string(pick.precondition, names) ==
+        "(and (not (holding r1 b1)) (not (holding r1 b2)) (not (holding r1 b3)))");
+  // paint: the exists split into one action per block, same name and arguments; (holding r2 b3) is unreachable.
+  CHECK(count_named(task, "(paint r1)") == 3);
+  CHECK(count_named(task, "(paint r2)") == 2);
+  const GroundAction& paint = action_named(task, "(paint r1)", 2);
+  CHECK(to_string(paint.precondition, names) == "(holding r1 b3)");
+  // (when (clean b1) ...) is static and true: unconditional; (clean b2), (clean b3) are false: dropped.
+  CHECK(to_string(paint.effects, names) == "(painted b1)");
+  REQUIRE(paint.conditional_effects.size() == 3);
+  CHECK(to_string(paint.conditional_effects[0].condition, names) == "(holding r1 b1)");
+  CHECK(to_string(paint.conditional_effects[0].effects, names) == "(wet b1)");
+  CHECK(action_named(task, "(paint r2)").conditional_effects.size() == 2);  // (holding r2 b3) never holds
+  // drop: split in two, (holding r2 b3) unreachable removes one alternative.
+  CHECK(count_named(task, "(drop r1 b1)") == 2);
+  CHECK(count_named(task, "(drop r2 b3)") == 1);
+  CHECK(to_string(action_named(task, "(drop r2 b3)").precondition, names) == "(wet b3)");
+  CHECK(s.actions == 5 + 5 + 11);
+  CHECK(s.facts == 9);  // 5 holding, (painted b1), 3 wet
+  CHECK(proposition(task, "(painted b2)") == -1);
+  CHECK(task.unsolvable.empty());
+  CHECK(to_string(task.goal, names) == "(and (painted b1) (wet b3))");
+}
+
+TEST_CASE("unsupported disjunctions are clear InputErrors") {
+  std::string when_or = kRobots;
+  when_or.replace(when_or.find("(when (holding ?r ?b) (wet ?b))"), 31, "(when (or (holding ?r ?b) (wet ?b)) (wet ?b))");
+  CHECK_THROWS_WITH_AS(ground_text(when_or, kRobotsProblem),
+                       doctest::Contains("(paint r1): unsupported feature: a disjunctive 'when' condition"),
+                       InputError);
+
+  GroundingOptions small;
+  small.max_disjuncts = 4;
+  std::string forall_or = kRobots;
+  forall_or.replace(forall_or.find("(or (holding ?r ?b) (wet ?b))"), 29,
+                    "(forall (?x - block) (or (holding ?r ?x) (wet ?x)))");
+  CHECK_THROWS_WITH_AS(ground_text(forall_or, kRobotsProblem, small),
+                       doctest::Contains("(drop r1 b1): disjunctive condition too large"), InputError);
+  CHECK_NOTHROW(ground_text(forall_or, kRobotsProblem));  // 2^3 = 8 alternatives: within the default 64
+
+  std::string goal_or = kRobotsProblem;
+  goal_or.replace(goal_or.find("(and (painted b1) (wet b3))"), 27, "(or (painted b1) (wet b3))");
+  CHECK_THROWS_WITH_AS(ground_text(kRobots, goal_or), doctest::Contains("unsupported feature: disjunctive goal"),
+                       InputError);
+}
+
+TEST_CASE("the ground-action bound is an InputError") {
+  GroundingOptions tiny;
+  tiny.max_ground_actions = 5;
+  CHECK_THROWS_WITH_AS(ground_text(kLogistics, kLogisticsProblem, tiny), doctest::Contains("grounding too large"),
+                       InputError);
+}
