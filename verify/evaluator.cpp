@@ -15,22 +15,32 @@ namespace {
 
 const char* op_text(ArithmeticOp op) {
   switch (op) {
-    case ArithmeticOp::Add: return "+";
-    case ArithmeticOp::Subtract: return "-";
-    case ArithmeticOp::Multiply: return "*";
-    case ArithmeticOp::Divide: return "/";
-    case ArithmeticOp::Negate: return "-";
+    case ArithmeticOp::Add:
+      return "+";
+    case ArithmeticOp::Subtract:
+      return "-";
+    case ArithmeticOp::Multiply:
+      return "*";
+    case ArithmeticOp::Divide:
+      return "/";
+    case ArithmeticOp::Negate:
+      return "-";
   }
   return "?";
 }
 
 bool compare(Comparison c, const Rational& a, const Rational& b) {
   switch (c) {
-    case Comparison::Less: return a < b;
-    case Comparison::LessEqual: return a <= b;
-    case Comparison::Equal: return a == b;
-    case Comparison::GreaterEqual: return a >= b;
-    case Comparison::Greater: return a > b;
+    case Comparison::Less:
+      return a < b;
+    case Comparison::LessEqual:
+      return a <= b;
+    case Comparison::Equal:
+      return a == b;
+    case Comparison::GreaterEqual:
+      return a >= b;
+    case Comparison::Greater:
+      return a > b;
   }
   return false;
 }
@@ -79,11 +89,16 @@ std::string type_text(const std::vector<std::string>& types) {
 
 const char* comparison_text(Comparison c) {
   switch (c) {
-    case Comparison::Less: return "<";
-    case Comparison::LessEqual: return "<=";
-    case Comparison::Equal: return "=";
-    case Comparison::GreaterEqual: return ">=";
-    case Comparison::Greater: return ">";
+    case Comparison::Less:
+      return "<";
+    case Comparison::LessEqual:
+      return "<=";
+    case Comparison::Equal:
+      return "=";
+    case Comparison::GreaterEqual:
+      return ">=";
+    case Comparison::Greater:
+      return ">";
   }
   return "?";
 }
@@ -140,14 +155,16 @@ GroundName Evaluator::ground(const model::FluentTerm& fluent, const Binding& bin
 
 Rational Evaluator::value(const Expression& e, const Binding& binding, const State& state) const {
   switch (e.kind) {
-    case Expression::Kind::Constant: return Rational(e.constant);
+    case Expression::Kind::Constant:
+      return Rational(e.constant);
     case Expression::Kind::Fluent: {
       const GroundName g = ground(e.fluent, binding);
       auto v = state.value(g);
       if (!v) throw EvaluationError(EvaluationError::Kind::UndefinedFluent, "undefined fluent " + g.to_string());
       return std::move(*v);
     }
-    case Expression::Kind::Arithmetic: break;
+    case Expression::Kind::Arithmetic:
+      break;
   }
   if (e.operands.empty()) throw model::ModelError("arithmetic expression without operands");
   Rational result = value(e.operands.front(), binding, state);
@@ -155,9 +172,15 @@ Rational Evaluator::value(const Expression& e, const Binding& binding, const Sta
   for (std::size_t i = 1; i < e.operands.size(); ++i) {
     const Rational operand = value(e.operands[i], binding, state);
     switch (e.op) {
-      case ArithmeticOp::Add: result += operand; break;
-      case ArithmeticOp::Subtract: result -= operand; break;
-      case ArithmeticOp::Multiply: result *= operand; break;
+      case ArithmeticOp::Add:
+        result += operand;
+        break;
+      case ArithmeticOp::Subtract:
+        result -= operand;
+        break;
+      case ArithmeticOp::Multiply:
+        result *= operand;
+        break;
       case ArithmeticOp::Divide:
         if (operand.is_zero()) {
           std::string message = "division by zero in " + text(e, binding);
@@ -166,7 +189,8 @@ Rational Evaluator::value(const Expression& e, const Binding& binding, const Sta
         }
         result /= operand;
         break;
-      case ArithmeticOp::Negate: break;
+      case ArithmeticOp::Negate:
+        break;
     }
   }
   return result;
@@ -174,13 +198,15 @@ Rational Evaluator::value(const Expression& e, const Binding& binding, const Sta
 
 bool Evaluator::holds(const Condition& c, const Binding& binding, const State& state) const {
   switch (c.kind) {
-    case Condition::Kind::True: return true;
+    case Condition::Kind::True:
+      return true;
     case Condition::Kind::Atom:
       if (c.atom.predicate == "=" && c.atom.arguments.size() == 2) {
         return ground(c.atom.arguments[0], binding) == ground(c.atom.arguments[1], binding);
       }
       return state.holds(ground(c.atom, binding));
-    case Condition::Kind::TermEqual: return ground(c.left, binding) == ground(c.right, binding);
+    case Condition::Kind::TermEqual:
+      return ground(c.left, binding) == ground(c.right, binding);
     case Condition::Kind::Compare:
       return compare(c.comparison, value(c.lhs, binding, state), value(c.rhs, binding, state));
     case Condition::Kind::And:
@@ -189,14 +215,16 @@ bool Evaluator::holds(const Condition& c, const Binding& binding, const State& s
     case Condition::Kind::Or:
       return std::any_of(c.children.begin(), c.children.end(),
                          [&](const Condition& child) { return holds(child, binding, state); });
-    case Condition::Kind::Not: return !holds(c.children.at(0), binding, state);
+    case Condition::Kind::Not:
+      return !holds(c.children.at(0), binding, state);
     case Condition::Kind::Imply:
       return !holds(c.children.at(0), binding, state) || holds(c.children.at(1), binding, state);
     case Condition::Kind::Exists:
       return !for_each_binding(c.variables, binding,
                                [&](const Binding& b) { return !holds(c.children.at(0), b, state); });
     case Condition::Kind::Forall:
-      return for_each_binding(c.variables, binding, [&](const Binding& b) { return holds(c.children.at(0), b, state); });
+      return for_each_binding(c.variables, binding,
+                              [&](const Binding& b) { return holds(c.children.at(0), b, state); });
   }
   return false;
 }
@@ -223,8 +251,10 @@ std::string Evaluator::explain_false(const Condition& c, const Binding& binding,
   switch (c.kind) {
     case Condition::Kind::True:
     case Condition::Kind::Atom:
-    case Condition::Kind::TermEqual: return me;
-    case Condition::Kind::Compare: return me + ": " + compare_values(c, binding, state);
+    case Condition::Kind::TermEqual:
+      return me;
+    case Condition::Kind::Compare:
+      return me + ": " + compare_values(c, binding, state);
     case Condition::Kind::And:
       for (const auto& child : c.children) {
         if (!holds(child, binding, state)) return explain_false(child, binding, state);
@@ -236,7 +266,8 @@ std::string Evaluator::explain_false(const Condition& c, const Binding& binding,
       for (const auto& child : c.children) parts.push_back(explain_false(child, binding, state));
       return me + ": none of: " + join(parts, "; ");
     }
-    case Condition::Kind::Not: return me + ": " + explain_true(c.children.at(0), binding, state);
+    case Condition::Kind::Not:
+      return me + ": " + explain_true(c.children.at(0), binding, state);
     case Condition::Kind::Imply:
       return me + ": " + explain_true(c.children.at(0), binding, state) + " and " +
              explain_false(c.children.at(1), binding, state);
@@ -267,8 +298,10 @@ std::string Evaluator::explain_true(const Condition& c, const Binding& binding, 
   switch (c.kind) {
     case Condition::Kind::True:
     case Condition::Kind::Atom:
-    case Condition::Kind::TermEqual: return me;
-    case Condition::Kind::Compare: return me + ": " + compare_values(c, binding, state);
+    case Condition::Kind::TermEqual:
+      return me;
+    case Condition::Kind::Compare:
+      return me + ": " + compare_values(c, binding, state);
     case Condition::Kind::And: {
       std::vector<std::string> parts;
       for (const auto& child : c.children) parts.push_back(explain_true(child, binding, state));
@@ -279,7 +312,8 @@ std::string Evaluator::explain_true(const Condition& c, const Binding& binding, 
         if (holds(child, binding, state)) return me + ": " + explain_true(child, binding, state);
       }
       return me;
-    case Condition::Kind::Not: return me + ": " + explain_false(c.children.at(0), binding, state);
+    case Condition::Kind::Not:
+      return me + ": " + explain_false(c.children.at(0), binding, state);
     case Condition::Kind::Imply:
       if (!holds(c.children.at(0), binding, state)) return me + ": " + explain_false(c.children.at(0), binding, state);
       return me + ": " + explain_true(c.children.at(1), binding, state);
@@ -306,13 +340,15 @@ std::string Evaluator::explain_true(const Condition& c, const Binding& binding, 
 
 std::string Evaluator::text(const Expression& e, const Binding& binding) const {
   switch (e.kind) {
-    case Expression::Kind::Constant: return e.constant.canonical();
+    case Expression::Kind::Constant:
+      return e.constant.canonical();
     case Expression::Kind::Fluent: {
       std::string s = "(" + e.fluent.function;
       for (const auto& t : e.fluent.arguments) s += " " + (binding.contains(t.name) ? binding.at(t.name) : t.name);
       return s + ")";
     }
-    case Expression::Kind::Arithmetic: break;
+    case Expression::Kind::Arithmetic:
+      break;
   }
   std::string s = std::string("(") + op_text(e.op);
   for (const auto& operand : e.operands) s += " " + text(operand, binding);
@@ -327,20 +363,26 @@ std::string Evaluator::text(const Condition& c, const Binding& binding) const {
     return s + ")";
   };
   switch (c.kind) {
-    case Condition::Kind::True: return "(and)";
+    case Condition::Kind::True:
+      return "(and)";
     case Condition::Kind::Atom: {
       std::string s = "(" + c.atom.predicate;
       for (const auto& t : c.atom.arguments) s += " " + term(t);
       return s + ")";
     }
-    case Condition::Kind::TermEqual: return "(= " + term(c.left) + " " + term(c.right) + ")";
+    case Condition::Kind::TermEqual:
+      return "(= " + term(c.left) + " " + term(c.right) + ")";
     case Condition::Kind::Compare:
       return std::string("(") + comparison_text(c.comparison) + " " + text(c.lhs, binding) + " " +
              text(c.rhs, binding) + ")";
-    case Condition::Kind::And: return children("and", binding);
-    case Condition::Kind::Or: return children("or", binding);
-    case Condition::Kind::Not: return children("not", binding);
-    case Condition::Kind::Imply: return children("imply", binding);
+    case Condition::Kind::And:
+      return children("and", binding);
+    case Condition::Kind::Or:
+      return children("or", binding);
+    case Condition::Kind::Not:
+      return children("not", binding);
+    case Condition::Kind::Imply:
+      return children("imply", binding);
     case Condition::Kind::Exists:
     case Condition::Kind::Forall: {
       const Binding inner = shadowed(binding, c.variables);

@@ -22,17 +22,17 @@ using Binding = std::map<std::string, std::string>;
 // A read of an undefined fluent or a division by zero; what() says which, e.g.
 // "undefined fluent (total_uncertainty)" or "division by zero in (/ (total_data) (bit_rate c0)): (bit_rate c0) = 0".
 class EvaluationError : public std::runtime_error {
-public:
+ public:
   enum class Kind { UndefinedFluent, DivisionByZero };
   EvaluationError(Kind kind, const std::string& message) : std::runtime_error(message), kind_(kind) {}
   Kind kind() const { return kind_; }
 
-private:
+ private:
   Kind kind_;
 };
 
 class Evaluator {
-public:
+ public:
   // Keeps references: domain and problem must outlive the evaluator.
   Evaluator(const model::Domain& domain, const model::Problem& problem);
 
@@ -70,7 +70,7 @@ public:
     return enumerate(variables, 0, base, visit);
   }
 
-private:
+ private:
   template <typename Visit>
   bool enumerate(const std::vector<model::TypedName>& variables, std::size_t i, const Binding& binding,
                  Visit& visit) const {

@@ -11,7 +11,9 @@ namespace auvplan::verify {
 
 namespace {
 
-bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool is_space(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 bool is_name_char(char c) {
   return !is_space(c) && c != '(' && c != ')' && c != '[' && c != ']' && c != ';' && c != ':' && c != '\n';
 }
@@ -24,7 +26,7 @@ std::string lower(std::string_view s) {
 
 // Scans one line. Columns are 1-based.
 class LineParser {
-public:
+ public:
   LineParser(std::string_view line, const std::string& file, int number) : line_(line), file_(file), number_(number) {}
 
   // Returns nullopt for a blank or comment-only line.
@@ -62,7 +64,7 @@ public:
     return step;
   }
 
-private:
+ private:
   bool at_end() const { return pos_ >= line_.size() || line_[pos_] == ';'; }
   char peek() const { return line_[pos_]; }
   void skip_space() {

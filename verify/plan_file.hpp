@@ -13,9 +13,9 @@
 namespace auvplan::verify {
 
 struct PlanStep {
-  std::string action;                  // "survey", lower case
-  std::vector<std::string> arguments;  // {"wp0", "wp1"}, lower case
-  int line = 0;                        // source line (1-based); 0 when not read from a file
+  std::string action;                     // "survey", lower case
+  std::vector<std::string> arguments;     // {"wp0", "wp1"}, lower case
+  int line = 0;                           // source line (1-based); 0 when not read from a file
   std::optional<model::Number> time;      // "0.000:" prefix, if any
   std::optional<model::Number> duration;  // "[12.5]" suffix, if any
   // "(survey wp0 wp1)".

@@ -91,16 +91,26 @@ Rational Rational::operator-() const {
   return r;
 }
 
-bool operator==(const Rational& a, const Rational& b) { return a.impl_->value == b.impl_->value; }
+bool operator==(const Rational& a, const Rational& b) {
+  return a.impl_->value == b.impl_->value;
+}
 std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
   const int c = a.impl_->value.compare(b.impl_->value);
   return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
 }
 
-bool Rational::is_zero() const { return impl_->value.is_zero(); }
-int Rational::sign() const { return impl_->value.sign(); }
-std::string Rational::numerator() const { return mp::numerator(impl_->value).str(); }
-std::string Rational::denominator() const { return mp::denominator(impl_->value).str(); }
+bool Rational::is_zero() const {
+  return impl_->value.is_zero();
+}
+int Rational::sign() const {
+  return impl_->value.sign();
+}
+std::string Rational::numerator() const {
+  return mp::numerator(impl_->value).str();
+}
+std::string Rational::denominator() const {
+  return mp::denominator(impl_->value).str();
+}
 
 bool Rational::is_finite_decimal() const {
   mp::cpp_int d = mp::denominator(impl_->value);
@@ -130,6 +140,8 @@ std::string Rational::to_string() const {
   return n.str() + "/" + d.str() + " (~" + place_point(rounded, kPlaces) + ")";
 }
 
-double Rational::to_double() const { return impl_->value.convert_to<double>(); }
+double Rational::to_double() const {
+  return impl_->value.convert_to<double>();
+}
 
 }  // namespace auvplan::verify

@@ -13,13 +13,13 @@ namespace auvplan::verify {
 
 // Thrown by Rational division (and scale-down) by zero.
 class DivisionByZero : public std::domain_error {
-public:
+ public:
   DivisionByZero() : std::domain_error("division by zero") {}
 };
 
 // A value type: an arbitrary-precision fraction in lowest terms.
 class Rational {
-public:
+ public:
   Rational();
   Rational(std::int64_t value);  // NOLINT(google-explicit-constructor): integers convert implicitly
   // Exact: numerator() / denominator() of the decimal.
@@ -48,7 +48,7 @@ public:
   friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
 
   bool is_zero() const;
-  int sign() const;  // -1, 0, 1
+  int sign() const;                 // -1, 0, 1
   std::string numerator() const;    // carries the sign
   std::string denominator() const;  // > 0
   // True when the value has a finite decimal expansion (the reduced denominator has no prime factors but 2, 5).
@@ -59,7 +59,7 @@ public:
   // The nearest double (exact conversion, correctly rounded by Boost).
   double to_double() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -22,11 +22,16 @@ struct Failure {
 
 const char* numeric_op_text(NumericOp op) {
   switch (op) {
-    case NumericOp::Assign: return "assign";
-    case NumericOp::Increase: return "increase";
-    case NumericOp::Decrease: return "decrease";
-    case NumericOp::ScaleUp: return "scale-up";
-    case NumericOp::ScaleDown: return "scale-down";
+    case NumericOp::Assign:
+      return "assign";
+    case NumericOp::Increase:
+      return "increase";
+    case NumericOp::Decrease:
+      return "decrease";
+    case NumericOp::ScaleUp:
+      return "scale-up";
+    case NumericOp::ScaleDown:
+      return "scale-down";
   }
   return "?";
 }
@@ -49,13 +54,17 @@ struct Collected {
 };
 
 class StepReplay {
-public:
+ public:
   StepReplay(const Evaluator& ev, const State& before) : ev_(ev), before_(before) {}
 
   void collect(const Effect& e, const Binding& b, Collected& out) const {
     switch (e.kind) {
-      case Effect::Kind::Add: out.adds.push_back(ev_.ground(e.atom, b)); return;
-      case Effect::Kind::Delete: out.deletes.push_back(ev_.ground(e.atom, b)); return;
+      case Effect::Kind::Add:
+        out.adds.push_back(ev_.ground(e.atom, b));
+        return;
+      case Effect::Kind::Delete:
+        out.deletes.push_back(ev_.ground(e.atom, b));
+        return;
       case Effect::Kind::Numeric: {
         const std::string text = std::string("(") + numeric_op_text(e.op) + " " +
                                  ev_.text(model::Expression::of(e.target), b) + " " + ev_.text(e.value, b) + ")";
@@ -114,20 +123,27 @@ public:
     Rational result = std::move(*current);
     for (const auto& u : updates) {
       switch (u.op) {
-        case NumericOp::Increase: result += u.value; break;
-        case NumericOp::Decrease: result -= u.value; break;
-        case NumericOp::ScaleUp: result *= u.value; break;
+        case NumericOp::Increase:
+          result += u.value;
+          break;
+        case NumericOp::Decrease:
+          result -= u.value;
+          break;
+        case NumericOp::ScaleUp:
+          result *= u.value;
+          break;
         case NumericOp::ScaleDown:
           if (u.value.is_zero()) throw Failure{Kind::DivisionByZero, "division by zero in the effect " + u.text};
           result /= u.value;
           break;
-        case NumericOp::Assign: break;
+        case NumericOp::Assign:
+          break;
       }
     }
     return result;
   }
 
-private:
+ private:
   const Evaluator& ev_;
   const State& before_;
 };
@@ -174,7 +190,8 @@ void check(const Evaluator& ev, const model::Condition& condition, const Binding
     try {
       holds = ev.holds(*conjunct, binding, state);
     } catch (const EvaluationError& error) {
-      throw Failure{kind_of(error), std::string(error.what()) + " in the " + context + " " + ev.text(*conjunct, binding)};
+      throw Failure{kind_of(error),
+                    std::string(error.what()) + " in the " + context + " " + ev.text(*conjunct, binding)};
     }
     if (!holds) throw Failure{Kind::PreconditionFalse, ev.explain_false(*conjunct, binding, state)};
   }
@@ -284,8 +301,8 @@ ValidationResult validate(const model::Domain& domain, const model::Problem& pro
     try {
       result.metric = ev.value(problem.metric->expression, {}, with_time);
     } catch (const EvaluationError& error) {
-      return fail(Kind::MetricUndefined, 0, std::string(error.what()) + " in the metric " +
-                                                ev.text(problem.metric->expression, {}));
+      return fail(Kind::MetricUndefined, 0,
+                  std::string(error.what()) + " in the metric " + ev.text(problem.metric->expression, {}));
     }
   }
   result.valid = true;

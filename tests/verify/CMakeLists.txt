@@ -3,6 +3,7 @@ auvplan_add_test_executable(verify_tests
   plan_file_test.cpp
   rational_test.cpp
   smt_invariants_test.cpp
+  validator_pddl_test.cpp
   validator_test.cpp
 )
 target_link_libraries(verify_tests PRIVATE verify)

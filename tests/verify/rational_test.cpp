@@ -9,7 +9,9 @@ using auvplan::verify::DivisionByZero;
 using auvplan::verify::Rational;
 
 namespace {
-Rational dec(const char* text) { return Rational(Number::parse(text)); }
+Rational dec(const char* text) {
+  return Rational(Number::parse(text));
+}
 }  // namespace
 
 TEST_CASE("a Number converts exactly") {

@@ -60,7 +60,8 @@ struct Delivery {
     ActionBuilder drop = d.action("drop");
     const Var dr = drop.parameter("?r", robot), di = drop.parameter("?i", item), dp = drop.parameter("?p", place);
     drop.precondition(at(dr, dp) && holding(dr, di));
-    drop.effect({!holding(dr, di), item_at(di, dp), decrease(load(dr), weight(di)), increase(total_cost(), num("0.5"))});
+    drop.effect(
+        {!holding(dr, di), item_at(di, dp), decrease(load(dr), weight(di)), increase(total_cost(), num("0.5"))});
 
     const Var q = DomainBuilder::variable("?p", place);
     const Var any_item = DomainBuilder::variable("?i", item);
@@ -125,9 +126,13 @@ struct Delivery {
 };
 
 // The failure's message, or "valid" / "valid, metric = X".
-std::string outcome(const ValidationResult& r) { return r.summary(); }
+std::string outcome(const ValidationResult& r) {
+  return r.summary();
+}
 
-Rational dec(const char* text) { return Rational(Number::parse(text)); }
+Rational dec(const char* text) {
+  return Rational(Number::parse(text));
+}
 
 }  // namespace
 
@@ -257,16 +262,19 @@ TEST_CASE("invalid: wrong arity") {
 TEST_CASE("invalid: wrong type") {
   const auto r = Delivery().run("(move box1 depot a)\n");
   CHECK(r.failure->kind == ValidationFailure::Kind::WrongType);
-  CHECK(r.failure->message() == "step 1 (move box1 depot a): argument 1 'box1' has type item, but ?r of move needs robot");
+  CHECK(r.failure->message() ==
+        "step 1 (move box1 depot a): argument 1 'box1' has type item, but ?r of move needs robot");
   const auto s = Delivery().run("(pick r1 depot a)\n");  // a constant of the wrong type
-  CHECK(s.failure->message() == "step 1 (pick r1 depot a): argument 2 'depot' has type place, but ?i of pick needs item");
+  CHECK(s.failure->message() ==
+        "step 1 (pick r1 depot a): argument 2 'depot' has type place, but ?i of pick needs item");
 }
 
 TEST_CASE("invalid: undefined fluent read in a precondition, in an effect, and updated") {
   const auto r = Delivery().run("(move r1 depot c)\n");
   CHECK(r.failure->kind == ValidationFailure::Kind::UndefinedFluent);
-  CHECK(r.failure->message() ==
-        "step 1 (move r1 depot c): undefined fluent (dist depot c) in the precondition (>= (battery r1) (dist depot c))");
+  CHECK(
+      r.failure->message() ==
+      "step 1 (move r1 depot c): undefined fluent (dist depot c) in the precondition (>= (battery r1) (dist depot c))");
   const auto u = Delivery().run("(charge r3)\n(drain r2)\n");  // (load r2) is undefined
   CHECK(u.failure->step == 2);
   CHECK(u.failure->message() ==
@@ -282,7 +290,8 @@ TEST_CASE("invalid: division by zero in an effect and in a scale-down") {
         "(increase (total_cost) (/ (dist depot a) (speed r2)))");
   const auto s = Delivery().run("(drain r1)\n");  // (load r1) = 0
   CHECK(s.failure->kind == ValidationFailure::Kind::DivisionByZero);
-  CHECK(s.failure->message() == "step 1 (drain r1): division by zero in the effect (scale-down (battery r1) (load r1))");
+  CHECK(s.failure->message() ==
+        "step 1 (drain r1): division by zero in the effect (scale-down (battery r1) (load r1))");
 }
 
 TEST_CASE("invalid: unmet goal, naming the failing conjunct with its values") {
