@@ -15,6 +15,8 @@ add_library(sim
   pid.cpp
   guidance.cpp
   simulation.cpp
+  swaths.cpp
+  coverage.cpp
 )
 auvplan_target_defaults(sim)
-target_link_libraries(sim PUBLIC model Eigen3::Eigen PRIVATE Threads::Threads)
+target_link_libraries(sim PUBLIC model Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)

@@ -2,5 +2,7 @@ auvplan_add_test_executable(sim_tests
   main.cpp
   navigation_test.cpp
   guidance_test.cpp
+  coverage_test.cpp
+  swaths_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim)
