@@ -1,1 +1,27 @@
-# generator: see docs/architecture.md
+# generator: mission files, the Problem Generator's sub-planners, the Dubins/helix Path Planner, exporters.
+# CGAL and GeographicLib stay inside geometry.cpp and geodesy.cpp (private dependencies).
+find_package(CGAL REQUIRED)
+find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
+find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
+
+add_library(generator
+  comm_planner.cpp
+  dubins.cpp
+  geodesy.cpp
+  geometry.cpp
+  gps_path.cpp
+  gps_planner.cpp
+  json_reader.cpp
+  layout.cpp
+  mission.cpp
+  path.cpp
+  problem_generator.cpp
+  revisit_planner.cpp
+  sonar.cpp
+  survey_planner.cpp
+  transit_planner.cpp
+  via_pairs.cpp
+)
+auvplan_target_defaults(generator)
+target_link_libraries(generator PUBLIC model nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
+target_include_directories(generator SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})

@@ -1,0 +1,20 @@
+#pragma once
+// Planar geometry of polygons in the local frame (computed with CGAL in geometry.cpp; CGAL stays there).
+#include <optional>
+#include <utility>
+
+#include "generator/mission.hpp"
+
+namespace auvplan::generator {
+
+// The first pair of non-adjacent edges (indices i < j, edge i runs from vertex i to i+1) that intersect, or
+// nullopt when the polygon is simple. Repeated vertices count as intersections.
+std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const Polygon2& polygon);
+double polygon_area_m2(const Polygon2& polygon);  // absolute value
+// The minimum-area enclosing rectangle (CGAL::min_rectangle_2 of the convex hull), counter-clockwise corners.
+Polygon2 min_area_rectangle(const Polygon2& polygon);
+Point2 centroid(const Polygon2& polygon);  // area centroid
+bool contains(const Polygon2& polygon, Point2 p);  // inside or on the boundary
+double distance_to_boundary_m(const Polygon2& polygon, Point2 p);
+
+}  // namespace auvplan::generator

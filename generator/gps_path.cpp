@@ -1,0 +1,139 @@
+#include "generator/gps_path.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "generator/uncertainty.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+struct Piece {
+  int turn;  // +1 left, -1 right, 0 straight
+  double length_m;
+};
+
+int first_turn(DubinsWord w) {
+  return (w == DubinsWord::LSL || w == DubinsWord::LSR || w == DubinsWord::LRL) ? 1 : -1;
+}
+
+std::vector<Piece> pieces(const GpsTransit& g) {
+  std::vector<Piece> out;
+  for (int i = 0; i < g.loops; ++i) out.push_back({g.loop_turn, kTwoPi * g.dubins.radius_m});
+  const std::string word = to_string(g.dubins.word);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const int turn = word[i] == 'L' ? 1 : (word[i] == 'R' ? -1 : 0);
+    out.push_back({turn, g.dubins.lengths_m[i]});
+  }
+  return out;
+}
+
+// Straight and turning lengths of the pieces within [s0, s1].
+std::pair<double, double> lengths_within(const std::vector<Piece>& ps, double s0, double s1) {
+  double straight = 0.0, turning = 0.0, s = 0.0;
+  for (const Piece& p : ps) {
+    const double overlap = std::max(0.0, std::min(s1, s + p.length_m) - std::max(s0, s));
+    (p.turn == 0 ? straight : turning) += overlap;
+    s += p.length_m;
+  }
+  return {straight, turning};
+}
+
+}  // namespace
+
+bool needs_helix(double d_total_m, double depth_m, double max_pitch_rad, double d_gps_m) {
+  return d_total_m < 2.0 * depth_m / std::tan(max_pitch_rad) + d_gps_m;
+}
+
+GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& m) {
+  GpsTransit g;
+  const double rho = m.vehicle.min_turn_radius_m;
+  g.dubins = dubins_shortest(from, to, rho);
+  g.loop_turn = first_turn(g.dubins.word);
+  g.climb_m = m.depth_m / std::tan(m.vehicle.max_pitch_rad);
+  const double need = 2.0 * g.climb_m + m.gps.surface_distance_m;
+  const double d_total = g.dubins.length_m();
+  if (needs_helix(d_total, m.depth_m, m.vehicle.max_pitch_rad, m.gps.surface_distance_m)) {
+    g.loops = static_cast<int>(std::ceil((need - d_total) / (kTwoPi * rho) - 1e-12));
+    if (g.loops < 1) g.loops = 1;
+  }
+  g.length_m = d_total + g.loops * kTwoPi * rho;
+  const double v = m.vehicle.transit_speed_mps;
+  const double sloped = 2.0 * g.climb_m;
+  g.time_s = sloped / (v * std::cos(m.vehicle.max_pitch_rad)) + (g.length_m - sloped) / v + m.gps.surface_time_s;
+  const auto [straight, turning] = lengths_within(pieces(g), g.length_m - g.climb_m, g.length_m);
+  g.reset_uncertainty_m = m.gps.fix_uncertainty_m + growth_m(m.navigation, straight, turning);
+  return g;
+}
+
+std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, const std::string& action) {
+  const double rho = g.dubins.radius_m;
+  const double z = m.depth_m;
+  const double v = m.vehicle.transit_speed_mps;
+  const double a = g.climb_m;
+  const double total = g.length_m;
+  const auto depth_at = [&](double s) {
+    if (a <= 0.0) return 0.0;
+    if (s <= a) return z * (1.0 - s / a);
+    if (s >= total - a) return z * (s - (total - a)) / a;
+    return 0.0;
+  };
+  // Cut points: the phase changes at a and total - a.
+  const double cuts[2] = {a, total - a};
+  std::vector<PathSegment> out;
+  Pose2 pose = g.dubins.start;
+  double s = 0.0;
+  bool held = m.gps.surface_time_s <= 0.0;
+  const auto hold = [&](const Pose2& p) {
+    PathSegment seg;
+    seg.kind = PathSegment::Kind::SurfaceHold;
+    seg.activity = Activity::GpsFix;
+    seg.start = seg.end = p;
+    seg.duration_s = m.gps.surface_time_s;
+    seg.action = action;
+    out.push_back(seg);
+    held = true;
+  };
+  for (const Piece& piece : pieces(g)) {
+    double done = 0.0;
+    while (done < piece.length_m - 1e-9) {
+      double next = s + (piece.length_m - done);
+      for (double c : cuts) {
+        if (c > s + 1e-9 && c < next - 1e-9) next = c;
+      }
+      const double len = next - s;
+      const Pose2 end = advance(pose, piece.turn, rho, len);
+      PathSegment seg;
+      seg.activity = Activity::GpsFix;
+      seg.start = pose;
+      seg.end = end;
+      seg.start_depth_m = depth_at(s);
+      seg.end_depth_m = depth_at(next);
+      const bool level = std::abs(seg.start_depth_m - seg.end_depth_m) < 1e-9;
+      if (piece.turn == 0) {
+        seg.kind = PathSegment::Kind::Straight;
+      } else {
+        seg.kind = level ? PathSegment::Kind::Arc : PathSegment::Kind::Helix;
+        seg.signed_radius_m = piece.turn * rho;
+        seg.centre_x_m = pose.x_m - piece.turn * rho * std::sin(pose.heading_rad);
+        seg.centre_y_m = pose.y_m + piece.turn * rho * std::cos(pose.heading_rad);
+      }
+      seg.length_m = len;
+      seg.speed_mps = level ? v : v * std::cos(m.vehicle.max_pitch_rad);
+      seg.duration_s = len / seg.speed_mps;
+      seg.action = action;
+      if (!held && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0) hold(pose);
+      out.push_back(seg);
+      if (!held && std::abs(next - a) < 1e-9 && a > 0.0 && std::abs(total - 2.0 * a) < 1e-9) hold(end);
+      pose = end;
+      done += len;
+      s = next;
+    }
+  }
+  if (!held) hold(out.empty() ? g.dubins.start : out.back().end);
+  return out;
+}
+
+}  // namespace auvplan::generator

@@ -1,0 +1,34 @@
+#pragma once
+// A transit with a GPS fix (section 5-1-2, figure 5-3, eq. 5-1). The horizontal track is the Dubins path between
+// the two poses; the vehicle climbs at its maximum pitch from the start, stays at the surface, and descends at the
+// maximum pitch to arrive at depth. The climb and descent each need z / tan(theta) metres horizontally and the fix
+// needs d_gps at the surface, so when the Dubins length d_total < 2 z / tan(theta) + d_gps (eq. 5-1) full turns at
+// the minimum radius are inserted at the start, on the circle of the path's first turn: a helix up and over.
+#include <string>
+#include <vector>
+
+#include "generator/dubins.hpp"
+#include "generator/mission.hpp"
+
+namespace auvplan::generator {
+
+struct GpsTransit {
+  DubinsPath dubins;
+  int loops = 0;              // full turns inserted before the Dubins path (0 for a simple fix)
+  int loop_turn = 1;          // +1 left, -1 right
+  double climb_m = 0.0;       // horizontal distance of the climb (and of the descent): z / tan(theta)
+  double length_m = 0.0;      // horizontal length: Dubins + loops
+  double time_s = 0.0;        // including the surface hold
+  double reset_uncertainty_m = 0.0;  // GPS fix + growth over the descent
+  bool helix() const { return loops > 0; }
+};
+
+// True when eq. 5-1 asks for a helix.
+bool needs_helix(double d_total_m, double depth_m, double max_pitch_rad, double d_gps_m);
+
+GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& mission);
+
+// The 3-D segments (straight / arc / helix / surface hold), activity GpsFix.
+std::vector<PathSegment> gps_segments(const GpsTransit& transit, const Mission& mission, const std::string& action);
+
+}  // namespace auvplan::generator

@@ -1,0 +1,81 @@
+#pragma once
+// What the Problem Generator's sub-planners decide (section 5-1): the survey rectangle, legs and waypoints, the
+// revisit and communication areas, and every allowed move with its duration and uncertainty. The PDDL problem is
+// derived from it (problem_generator.hpp); the Path Planner flies it (path_planner.hpp).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "generator/mission.hpp"
+
+namespace auvplan::generator {
+
+struct Waypoint {
+  std::string name;
+  Point2 position;
+  friend bool operator==(const Waypoint&, const Waypoint&) = default;
+};
+
+// A survey leg between waypoints a and b (flyable both ways), across_m its offset from the rectangle's first side.
+struct Leg {
+  std::string a, b;
+  double across_m = 0.0;
+  friend bool operator==(const Leg&, const Leg&) = default;
+};
+
+struct RevisitArea {
+  std::string name;
+  std::vector<std::size_t> contacts;  // indices into Mission::contacts
+  Pose2 entry;                        // start of the straight crossing, heading = the contacts' direction
+  Pose2 exit;                         // end of the crossing, same heading
+  double length_m = 0.0;              // entry to exit
+  double fix_along_m = 0.0;           // distance from entry to the last contact (where the SLAM fix is complete)
+  double fix_uncertainty_m = 0.0;     // 3-sigma after fusing the contacts (revisit_planner.hpp states the model)
+  Polygon2 outline;                   // the swath imaged on the crossing, for drawings
+  friend bool operator==(const RevisitArea&, const RevisitArea&) = default;
+};
+
+struct CommCentre {
+  std::string name;
+  std::size_t area = 0;   // index into Mission::comm_areas
+  Point2 centre;          // the point passed through
+  double radius_m = 0.0;  // distance from the centre to the area's border (the comm guard's value)
+  double bit_rate_bytes_per_s = 0.0;
+  friend bool operator==(const CommCentre&, const CommCentre&) = default;
+};
+
+// One allowed move of a transit-type action: transit / transit_gps (via empty), transit_revisit / transit_comm.
+struct Move {
+  std::string from, to, via;
+  double time_s = 0.0;
+  double uncertainty_m = 0.0;  // growth (transit, comm) or the value assigned (gps, revisit)
+  double length_m = 0.0;       // horizontal length of the move's path
+  bool helix = false;          // GPS fixes only: eq. 5-1 asked for a helix
+  friend bool operator==(const Move&, const Move&) = default;
+};
+
+struct SurveyLayout {
+  Polygon2 rectangle;     // minimum-area bounding rectangle, counter-clockwise
+  Point2 origin;          // the rectangle corner where along = across = 0
+  Point2 along;           // unit vector along the legs (from the waypoints a towards b)
+  Point2 across;          // unit vector across the legs (from leg 0 onwards)
+  double leg_length_m = 0.0;
+  double area_width_m = 0.0;
+  double spacing_m = 0.0;
+  double uncertainty_survey_m = 0.0;  // growth over one leg
+  std::vector<Waypoint> waypoints;    // "start" first, then wp0 wp1 ... (leg i joins wp2i and wp2i+1)
+  std::vector<Leg> legs;
+  std::vector<RevisitArea> revisit_areas;
+  std::vector<CommCentre> comm_centres;
+  std::vector<Move> transits, gps_transits, revisits, comms;
+
+  const Waypoint* find_waypoint(const std::string& name) const;
+  const Leg* leg_of(const std::string& waypoint) const;  // nullptr for "start"
+  // The heading the vehicle has when it leaves `waypoint` after surveying the leg into it, and the heading it needs
+  // to arrive with to survey the leg out of it. "start" gives the start pose both ways.
+  Pose2 departure_pose(const std::string& waypoint, const Pose2& start) const;
+  Pose2 arrival_pose(const std::string& waypoint, const Pose2& start) const;
+  Point2 leg_point(double along_m, double across_m) const;
+};
+
+}  // namespace auvplan::generator

@@ -1,0 +1,287 @@
+#include "generator/mission.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "generator/geodesy.hpp"
+#include "generator/geometry.hpp"
+#include "generator/json_reader.hpp"
+#include "generator/sonar.hpp"
+#include "model/error.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+// Compass degrees (clockwise from north) to the math convention (counter-clockwise from east), in [-pi, pi).
+double heading_from_compass(double degrees) {
+  const double a = (90.0 - degrees) * kDegree;
+  return std::remainder(a, 2.0 * std::numbers::pi);
+}
+
+class MissionReader {
+public:
+  explicit MissionReader(std::string source) : source_(std::move(source)) {}
+
+  Mission read(const json& root) {
+    JsonObject top(root, "", source_);
+    Mission m;
+    m.name = top.string("name", "survey_task");
+    const std::string coordinates = top.string("coordinates", "local_m");
+    if (coordinates != "local_m" && coordinates != "wgs84") top.fail("coordinates", "\"local_m\" or \"wgs84\"");
+    geographic_ = coordinates == "wgs84";
+    if (auto origin = top.optional_object("origin")) {
+      GeoOrigin o;
+      o.lat_deg = origin->number("lat_deg");
+      o.lon_deg = origin->number("lon_deg");
+      if (std::abs(o.lat_deg) > 89.0) origin->fail("lat_deg", "a latitude within [-89, 89] degrees");
+      if (std::abs(o.lon_deg) > 180.0) origin->fail("lon_deg", "a longitude within [-180, 180] degrees");
+      origin->finish();
+      m.origin = o;
+    }
+
+    JsonObject area = top.object("area");
+    if (geographic_ && !m.origin) m.origin = first_vertex(area.raw("polygon"), area.child_pointer("polygon"));
+    origin_ = m.origin;
+    m.area = polygon(area.raw("polygon"), area.child_pointer("polygon"));
+    m.depth_m = area.non_negative("depth_m");
+    area.finish();
+
+    JsonObject vehicle = top.object("vehicle");
+    m.vehicle.survey_speed_mps = vehicle.positive("survey_speed_mps");
+    m.vehicle.transit_speed_mps = vehicle.positive("transit_speed_mps", m.vehicle.survey_speed_mps);
+    m.vehicle.min_turn_radius_m = vehicle.positive("min_turn_radius_m");
+    const double pitch = vehicle.positive("max_pitch_deg");
+    if (pitch >= 90.0) vehicle.fail("max_pitch_deg", "a pitch in (0, 90) degrees");
+    m.vehicle.max_pitch_rad = pitch * kDegree;
+    vehicle.finish();
+
+    JsonObject navigation = top.object("navigation");
+    m.navigation.growth_straight_per_m = navigation.non_negative("growth_straight_per_m");
+    m.navigation.growth_turning_per_m =
+        navigation.non_negative("growth_turning_per_m", m.navigation.growth_straight_per_m);
+    navigation.finish();
+
+    JsonObject start = top.object("start");
+    const Point2 p = point(start.raw("position"), start.child_pointer("position"));
+    m.start = Pose2{p.x_m, p.y_m, heading_from_compass(start.number("heading_deg", 0.0))};
+    m.navigation.initial_uncertainty_m = start.non_negative("uncertainty_m", 0.0);
+    start.finish();
+
+    read_sonar(top.object("sonar"), m);
+
+    if (auto gps = top.optional_object("gps")) {
+      m.gps.allowed = gps->boolean("allowed", true);
+      m.gps.surface_distance_m = gps->non_negative("surface_distance_m", 0.0);
+      m.gps.surface_time_s = gps->non_negative("surface_time_s", 0.0);
+      m.gps.fix_uncertainty_m = gps->non_negative("fix_uncertainty_m", 0.0);
+      if (m.gps.fix_uncertainty_m >= 2.0 * m.sonar_range_per_side_m) {
+        gps->fail("fix_uncertainty_m", "an uncertainty below the sonar swath (" +
+                                           std::to_string(2.0 * m.sonar_range_per_side_m) + " m)");
+      }
+      gps->finish();
+    }
+
+    if (top.has("contacts")) read_contacts(top.raw("contacts"), top.child_pointer("contacts"), m);
+    if (top.has("communication_areas")) {
+      read_comm_areas(top.raw("communication_areas"), top.child_pointer("communication_areas"), m);
+    }
+
+    if (auto data = top.optional_object("data")) {
+      m.data_per_leg_bytes = data->non_negative("per_leg_bytes", 0.0);
+      if (data->has("threshold_bytes")) {
+        m.data_threshold_bytes = data->positive("threshold_bytes");
+        if (*m.data_threshold_bytes <= m.data_per_leg_bytes) {
+          data->fail("threshold_bytes", "a threshold above per_leg_bytes (the survey action needs data + per_leg < threshold)");
+        }
+      }
+      if (m.data_per_leg_bytes > 0.0 && m.comm_areas.empty() && !m.gps.allowed) {
+        throw_input_error(source_, data->child_pointer("per_leg_bytes"),
+                          "data must be handed over but there is no communication area and GPS fixes are not allowed");
+      }
+      data->finish();
+    }
+
+    if (auto generator = top.optional_object("generator")) read_parameters(*generator, m.parameters);
+    top.finish();
+    check_geometry(m);
+    return m;
+  }
+
+private:
+  GeoOrigin first_vertex(const json& value, const std::string& pointer) {
+    if (!value.is_array() || value.empty()) throw_input_error(source_, pointer, "expected an array of [lon, lat] points");
+    const Point2 p = raw_point(value.at(0), pointer + "/0");
+    return GeoOrigin{p.y_m, p.x_m};
+  }
+
+  // [x, y] (or [lon, lat]) as written.
+  Point2 raw_point(const json& value, const std::string& pointer) {
+    const std::string expected = geographic_ ? "[lon_deg, lat_deg]" : "[x_m, y_m]";
+    if (!value.is_array() || value.size() != 2 || !value.at(0).is_number() || !value.at(1).is_number()) {
+      throw_input_error(source_, pointer, "expected a point " + expected + ", got " + describe_json_type(value));
+    }
+    const Point2 p{value.at(0).get<double>(), value.at(1).get<double>()};
+    if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) throw_input_error(source_, pointer, "expected finite numbers");
+    if (geographic_ && (std::abs(p.x_m) > 180.0 || std::abs(p.y_m) > 89.0)) {
+      throw_input_error(source_, pointer, "expected a longitude in [-180, 180] and a latitude in [-89, 89]");
+    }
+    return p;
+  }
+
+  Point2 point(const json& value, const std::string& pointer) {
+    const Point2 p = raw_point(value, pointer);
+    if (!geographic_) return p;
+    return to_local(*origin_, LonLat{p.x_m, p.y_m});
+  }
+
+  Polygon2 polygon(const json& value, const std::string& pointer) {
+    if (!value.is_array() || value.size() < 3) {
+      throw_input_error(source_, pointer, "expected an array of at least 3 points, got " + describe_json_type(value));
+    }
+    Polygon2 result;
+    for (std::size_t i = 0; i < value.size(); ++i) result.push_back(point(value.at(i), pointer + "/" + std::to_string(i)));
+    if (result.size() > 3 && result.front() == result.back()) result.pop_back();  // a closed ring, GeoJSON style
+    if (result.size() < 3) throw_input_error(source_, pointer, "expected at least 3 distinct vertices");
+    if (auto crossing = first_self_intersection(result)) {
+      throw_input_error(source_, pointer,
+                        "expected a simple polygon, but edges " + std::to_string(crossing->first) + " and " +
+                            std::to_string(crossing->second) + " intersect (edge i joins vertex i and i+1)");
+    }
+    if (polygon_area_m2(result) <= 1e-6) throw_input_error(source_, pointer, "expected a polygon with a positive area");
+    return result;
+  }
+
+  void read_sonar(JsonObject sonar, Mission& m) {
+    if (sonar.has("range_per_side_m") == sonar.has("pod_curve")) {
+      throw_input_error(source_, sonar.pointer(), "expected exactly one of range_per_side_m or pod_curve (with pod_threshold)");
+    }
+    if (sonar.has("range_per_side_m")) {
+      m.sonar_range_per_side_m = sonar.positive("range_per_side_m");
+    } else {
+      const json& curve = sonar.raw("pod_curve");
+      const std::string pointer = sonar.child_pointer("pod_curve");
+      if (!curve.is_array() || curve.size() < 2) {
+        throw_input_error(source_, pointer, "expected an array of at least 2 {range_m, probability} points");
+      }
+      std::vector<PodPoint> points;
+      for (std::size_t i = 0; i < curve.size(); ++i) {
+        JsonObject p(curve.at(i), pointer + "/" + std::to_string(i), source_);
+        PodPoint q{p.non_negative("range_m"), p.non_negative("probability")};
+        if (q.probability > 1.0) p.fail("probability", "a probability in [0, 1]");
+        if (!points.empty() && q.range_m <= points.back().range_m) p.fail("range_m", "ranges in increasing order");
+        p.finish();
+        points.push_back(q);
+      }
+      const double k = sonar.positive("pod_threshold");
+      if (k > 1.0) sonar.fail("pod_threshold", "a probability in (0, 1]");
+      const double range = range_from_pod(points, k);
+      if (!(range > 0.0)) {
+        throw_input_error(source_, pointer, "the curve never reaches the threshold k = " + std::to_string(k) +
+                                                " at a positive range, so nothing is covered");
+      }
+      m.sonar_range_per_side_m = range;
+    }
+    sonar.finish();
+  }
+
+  void read_contacts(const json& value, const std::string& pointer, Mission& m) {
+    if (!value.is_array()) throw_input_error(source_, pointer, "expected an array of contacts");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      JsonObject c(value.at(i), pointer + "/" + std::to_string(i), source_);
+      Contact contact;
+      contact.name = c.string("name", "contact" + std::to_string(i));
+      contact.position = point(c.raw("position"), c.child_pointer("position"));
+      contact.uncertainty_m = c.non_negative("uncertainty_m");
+      contact.heading_rad = heading_from_compass(c.number("heading_deg"));
+      c.finish();
+      m.contacts.push_back(contact);
+    }
+  }
+
+  void read_comm_areas(const json& value, const std::string& pointer, Mission& m) {
+    if (!value.is_array()) throw_input_error(source_, pointer, "expected an array of communication areas");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      JsonObject c(value.at(i), pointer + "/" + std::to_string(i), source_);
+      CommArea area;
+      area.name = c.string("name", "c" + std::to_string(i));
+      area.polygon = polygon(c.raw("polygon"), c.child_pointer("polygon"));
+      area.bit_rate_bytes_per_s = c.positive("bit_rate_bytes_per_s");
+      c.finish();
+      m.comm_areas.push_back(area);
+    }
+  }
+
+  void read_parameters(JsonObject g, GeneratorParameters& p) {
+    const std::string along = g.string("legs_along", "longest_edge");
+    if (along == "longest_edge") p.legs_along = GeneratorParameters::LegsAlong::LongestEdge;
+    else if (along == "shortest_edge") p.legs_along = GeneratorParameters::LegsAlong::ShortestEdge;
+    else g.fail("legs_along", "\"longest_edge\" or \"shortest_edge\"");
+    p.nearest_connections = g.integer("nearest_connections", 1, p.nearest_connections);
+    p.distance_threshold_m = g.positive("distance_threshold_m", p.distance_threshold_m);
+    p.cluster_max_length_m = g.non_negative("cluster_max_length_m", p.cluster_max_length_m);
+    const double angle = g.non_negative("cluster_max_angle_deg", p.cluster_max_angle_rad / kDegree);
+    if (angle > 180.0) g.fail("cluster_max_angle_deg", "an angle in [0, 180] degrees");
+    p.cluster_max_angle_rad = angle * kDegree;
+    p.decimals = g.integer("decimals", 0, p.decimals);
+    if (p.decimals > 6) g.fail("decimals", "an integer in [0, 6]");
+    p.deadlock_free = g.boolean("deadlock_free", p.deadlock_free);
+    p.comm_guard = g.boolean("comm_guard", p.comm_guard);
+    g.finish();
+  }
+
+  // Checks that need the whole mission: the area must be wider than one swath, and one leg must not use up the
+  // sonar's margin by itself.
+  void check_geometry(const Mission& m) {
+    const Polygon2 r = min_area_rectangle(m.area);
+    const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);
+    const double b = std::hypot(r[2].x_m - r[1].x_m, r[2].y_m - r[1].y_m);
+    const bool longest = m.parameters.legs_along == GeneratorParameters::LegsAlong::LongestEdge;
+    const double length = longest ? std::max(a, b) : std::min(a, b);
+    const double width = longest ? std::min(a, b) : std::max(a, b);
+    const double swath = 2.0 * m.sonar_range_per_side_m;
+    if (width <= swath) {
+      throw_input_error(source_, "/area/polygon",
+                        "expected an area wider than one sonar swath (" + std::to_string(swath) +
+                            " m across the legs), but it is " + std::to_string(width) + " m wide");
+    }
+    const double leg_growth = m.navigation.growth_straight_per_m * length;
+    if (swath <= leg_growth + m.navigation.initial_uncertainty_m) {
+      throw_input_error(source_, "/sonar",
+                        "expected a sonar swath (" + std::to_string(swath) +
+                            " m) larger than the uncertainty after one leg (" +
+                            std::to_string(leg_growth + m.navigation.initial_uncertainty_m) + " m)");
+    }
+  }
+
+  std::string source_;
+  bool geographic_ = false;
+  std::optional<GeoOrigin> origin_;
+};
+
+}  // namespace
+
+Mission parse_mission(const std::string& text, const std::string& source) {
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw model::InputError(source + ": not valid JSON: " + e.what());
+  }
+  return MissionReader(source).read(root);
+}
+
+Mission load_mission(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw model::InputError(path + ": cannot open the mission file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_mission(text.str(), path);
+}
+
+}  // namespace auvplan::generator

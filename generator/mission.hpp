@@ -1,0 +1,102 @@
+#pragma once
+// A survey mission, as the user describes it in a mission file (docs/mission-format.md), converted to the local
+// east-north frame in metres. Angles here are radians, headings counter-clockwise from east (generator/path.hpp);
+// the file uses compass degrees. Uncertainties are 3-sigma radii in metres.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "generator/path.hpp"
+
+namespace auvplan::generator {
+
+struct Point2 {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  friend bool operator==(const Point2&, const Point2&) = default;
+};
+
+using Polygon2 = std::vector<Point2>;  // simple polygon, vertices in order, not closed (first != last)
+
+// The WGS84 point the local frame is centred at, when the mission was given in longitude/latitude.
+struct GeoOrigin {
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+  friend bool operator==(const GeoOrigin&, const GeoOrigin&) = default;
+};
+
+struct Vehicle {
+  double survey_speed_mps = 1.2;
+  double transit_speed_mps = 1.2;
+  double min_turn_radius_m = 10.0;
+  double max_pitch_rad = 0.26;
+  friend bool operator==(const Vehicle&, const Vehicle&) = default;
+};
+
+struct Navigation {
+  double initial_uncertainty_m = 0.0;
+  double growth_straight_per_m = 0.0;  // 3-sigma growth per metre flown straight
+  double growth_turning_per_m = 0.0;   // 3-sigma growth per metre flown on a turn
+  friend bool operator==(const Navigation&, const Navigation&) = default;
+};
+
+struct Gps {
+  bool allowed = false;
+  double surface_distance_m = 0.0;  // d_gps of eq. 5-1: distance flown at the surface for a reliable fix
+  double surface_time_s = 0.0;      // extra time held at the surface (e.g. to send data)
+  double fix_uncertainty_m = 0.0;   // 3-sigma of the GPS fix itself
+  friend bool operator==(const Gps&, const Gps&) = default;
+};
+
+struct Contact {
+  std::string name;
+  Point2 position;
+  double uncertainty_m = 0.0;
+  double heading_rad = 0.0;  // the vehicle's heading when it saw the contact (math convention)
+  friend bool operator==(const Contact&, const Contact&) = default;
+};
+
+struct CommArea {
+  std::string name;
+  Polygon2 polygon;
+  double bit_rate_bytes_per_s = 0.0;
+  friend bool operator==(const CommArea&, const CommArea&) = default;
+};
+
+struct GeneratorParameters {
+  enum class LegsAlong { LongestEdge, ShortestEdge };
+  LegsAlong legs_along = LegsAlong::LongestEdge;
+  int nearest_connections = 4;              // k nearest waypoints per waypoint
+  double distance_threshold_m = 1.0e9;      // no connection longer than this (straight-line distance)
+  double cluster_max_length_m = 100.0;      // revisit clusters: along-heading extent
+  double cluster_max_angle_rad = 0.35;      // revisit clusters: spread of headings
+  int decimals = 2;                         // digits after the point in the problem's numbers
+  bool deadlock_free = true;                // emit (has_survey ?wp) and use the domain's deadlock fix
+  bool comm_guard = false;                  // the domain's communication-uncertainty guard
+  friend bool operator==(const GeneratorParameters&, const GeneratorParameters&) = default;
+};
+
+struct Mission {
+  std::string name = "survey_task";
+  std::optional<GeoOrigin> origin;  // set when the file was in WGS84
+  Polygon2 area;                    // local metres
+  double depth_m = 0.0;
+  Pose2 start;
+  Vehicle vehicle;
+  double sonar_range_per_side_m = 50.0;
+  Navigation navigation;
+  Gps gps;
+  std::vector<Contact> contacts;
+  std::vector<CommArea> comm_areas;
+  double data_per_leg_bytes = 0.0;
+  std::optional<double> data_threshold_bytes;
+  GeneratorParameters parameters;
+  friend bool operator==(const Mission&, const Mission&) = default;
+};
+
+// Parses mission JSON text; `source` names it in error messages. Throws model::InputError with the JSON pointer of
+// the offending value and what was expected.
+Mission parse_mission(const std::string& text, const std::string& source = "mission");
+Mission load_mission(const std::string& path);
+
+}  // namespace auvplan::generator

@@ -1,0 +1,59 @@
+#include "generator/problem_generator.hpp"
+
+#include "generator/comm_planner.hpp"
+#include "generator/gps_planner.hpp"
+#include "generator/revisit_planner.hpp"
+#include "generator/rounding.hpp"
+#include "generator/transit_planner.hpp"
+
+namespace auvplan::generator {
+
+model::SurveyProblemData problem_data(const SurveyLayout& layout, const Mission& m) {
+  const int d = m.parameters.decimals;
+  const auto up = [d](double v) { return to_number(round_up(v, d), d); };
+  const auto down = [d](double v) { return to_number(round_down(v, d), d); };
+  model::SurveyProblemData p;
+  p.name = m.name;
+  for (const Waypoint& w : layout.waypoints) p.waypoints.push_back(w.name);
+  for (const RevisitArea& a : layout.revisit_areas) p.areas.push_back(a.name);
+  for (const CommCentre& c : layout.comm_centres) p.areas.push_back(c.name);
+  p.sonar_range = down(2.0 * m.sonar_range_per_side_m);
+  p.survey_speed = down(m.vehicle.survey_speed_mps);
+  p.area_width = up(layout.area_width_m);
+  p.leg_length = up(layout.leg_length_m);
+  p.uncertainty_survey = up(layout.uncertainty_survey_m);
+  p.survey_data = up(m.data_per_leg_bytes);
+  // Without a threshold: one that never binds (more than every leg's data together).
+  const double threshold = m.data_threshold_bytes
+                               ? round_down(*m.data_threshold_bytes, d)
+                               : round_up(m.data_per_leg_bytes, d) * static_cast<double>(layout.legs.size() + 1) + 1.0;
+  p.data_threshold = to_number(threshold, d);
+  p.initial_uncertainty = up(m.navigation.initial_uncertainty_m);
+  for (const Leg& l : layout.legs) p.legs.push_back({l.a, l.b});
+  for (const Move& t : layout.transits) p.transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});
+  for (const Move& t : layout.gps_transits) p.gps_transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});
+  for (const Move& t : layout.revisits) p.revisits.push_back({t.from, t.to, t.via, up(t.time_s), up(t.uncertainty_m)});
+  for (const Move& t : layout.comms) p.comms.push_back({t.from, t.to, t.via, up(t.time_s), up(t.uncertainty_m)});
+  for (const CommCentre& c : layout.comm_centres) {
+    p.bit_rates.push_back({c.name, down(c.bit_rate_bytes_per_s)});
+    p.comm_radii.push_back({c.name, down(c.radius_m)});
+  }
+  p.require_data_handover = m.data_per_leg_bytes > 0.0;
+  return p;
+}
+
+GeneratedProblem generate_problem(const Mission& m) {
+  GeneratedProblem g;
+  g.layout = plan_survey(m, &g.leg_count);
+  plan_transits(g.layout, m);
+  plan_gps(g.layout, m);
+  plan_revisits(g.layout, m);
+  plan_comms(g.layout, m);
+  g.data = problem_data(g.layout, m);
+  g.options.deadlock_free = m.parameters.deadlock_free;
+  g.options.comm_guard = m.parameters.comm_guard;
+  g.problem = model::survey_problem(g.data, g.options);
+  return g;
+}
+
+}  // namespace auvplan::generator

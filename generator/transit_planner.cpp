@@ -1,0 +1,53 @@
+#include "generator/transit_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "generator/dubins.hpp"
+#include "generator/uncertainty.hpp"
+
+namespace auvplan::generator {
+
+std::vector<std::pair<std::string, std::string>> transit_pairs(const SurveyLayout& layout,
+                                                               const GeneratorParameters& parameters) {
+  const auto& wps = layout.waypoints;
+  std::set<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < wps.size(); ++i) {
+    const Leg* own = layout.leg_of(wps[i].name);
+    std::vector<std::pair<double, std::size_t>> candidates;
+    for (std::size_t j = 0; j < wps.size(); ++j) {
+      if (j == i || wps[j].name == "start") continue;
+      if (own != nullptr && (own->a == wps[j].name || own->b == wps[j].name)) continue;
+      const double d = std::hypot(wps[j].position.x_m - wps[i].position.x_m, wps[j].position.y_m - wps[i].position.y_m);
+      if (d <= parameters.distance_threshold_m) candidates.emplace_back(d, j);
+    }
+    std::sort(candidates.begin(), candidates.end());
+    const std::size_t k = std::min(candidates.size(), static_cast<std::size_t>(parameters.nearest_connections));
+    for (std::size_t c = 0; c < k; ++c) {
+      const std::size_t j = candidates[c].second;
+      pairs.insert({i, j});
+      if (wps[i].name != "start") pairs.insert({j, i});
+    }
+  }
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const auto& [i, j] : pairs) out.emplace_back(wps[i].name, wps[j].name);
+  return out;
+}
+
+void plan_transits(SurveyLayout& layout, const Mission& m) {
+  layout.transits.clear();
+  for (const auto& [from, to] : transit_pairs(layout, m.parameters)) {
+    const DubinsPath p = dubins_shortest(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start),
+                                         m.vehicle.min_turn_radius_m);
+    Move move;
+    move.from = from;
+    move.to = to;
+    move.length_m = p.length_m();
+    move.time_s = p.length_m() / m.vehicle.transit_speed_mps;
+    move.uncertainty_m = growth_m(m.navigation, p);
+    layout.transits.push_back(move);
+  }
+}
+
+}  // namespace auvplan::generator

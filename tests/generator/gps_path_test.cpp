@@ -1,0 +1,82 @@
+#include "generator/gps_path.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <doctest/doctest.h>
+
+#include "test_missions.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+Mission gps_mission() {
+  nlohmann::json j = testing::box_mission();
+  j["gps"] = {{"allowed", true}, {"surface_distance_m", 20}, {"surface_time_s", 5}, {"fix_uncertainty_m", 1.5}};
+  return parse_mission(j.dump());  // depth 10 m, pitch 30 deg, radius 10 m, transit 2 m/s
+}
+
+TEST_CASE("eq. 5-1: helix exactly when d_total < 2 z / tan(theta) + d_gps") {
+  const double boundary = 2.0 * 10.0 / std::tan(std::numbers::pi / 6) + 20.0;  // 54.641 m
+  CHECK(needs_helix(boundary - 1e-6, 10.0, std::numbers::pi / 6, 20.0));
+  CHECK(!needs_helix(boundary, 10.0, std::numbers::pi / 6, 20.0));
+  const Mission m = gps_mission();
+  const GpsTransit simple = plan_gps_transit({0, 0, 0}, {boundary + 0.01, 0, 0}, m);
+  CHECK(!simple.helix());
+  CHECK(simple.length_m == doctest::Approx(boundary + 0.01));
+  const GpsTransit helix = plan_gps_transit({0, 0, 0}, {boundary - 0.01, 0, 0}, m);
+  CHECK(helix.helix());
+  CHECK(helix.loops == 1);
+  CHECK(helix.length_m == doctest::Approx(boundary - 0.01 + 2.0 * std::numbers::pi * 10.0));
+}
+
+TEST_CASE("simple fix: time at pitch, surface hold, reset = fix + growth while descending") {
+  const Mission m = gps_mission();
+  const GpsTransit g = plan_gps_transit({0, 0, 0}, {100, 0, 0}, m);
+  const double a = 10.0 / std::tan(std::numbers::pi / 6);  // 17.32 m up and 17.32 m down
+  CHECK(g.climb_m == doctest::Approx(a));
+  const double sloped_time = 2 * a / (2.0 * std::cos(std::numbers::pi / 6));
+  CHECK(g.time_s == doctest::Approx(sloped_time + (100 - 2 * a) / 2.0 + 5.0));
+  CHECK(g.reset_uncertainty_m == doctest::Approx(1.5 + 0.04 * a));
+  const auto segs = gps_segments(g, m, "(transit_gps a b)");
+  REQUIRE(segs.size() == 4);  // climb, hold, surface, descent
+  CHECK(segs[0].start_depth_m == doctest::Approx(10.0));
+  CHECK(segs[0].end_depth_m == doctest::Approx(0.0));
+  CHECK(segs[1].kind == PathSegment::Kind::SurfaceHold);
+  CHECK(segs[1].duration_s == 5.0);
+  CHECK(segs[3].end_depth_m == doctest::Approx(10.0));
+  double t = 0.0;
+  for (const auto& s : segs) t += s.duration_s;
+  CHECK(t == doctest::Approx(g.time_s));
+}
+
+TEST_CASE("helix fix: climbs on full turns at the minimum radius and arrives at depth with the goal pose") {
+  const Mission m = gps_mission();
+  const GpsTransit g = plan_gps_transit({0, 0, 0}, {30, 0, 0}, m);
+  REQUIRE(g.helix());
+  const auto segs = gps_segments(g, m, "(transit_gps a b)");
+  bool has_helix = false;
+  double length = 0.0;
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    has_helix = has_helix || segs[i].kind == PathSegment::Kind::Helix;
+    length += segs[i].length_m;
+    if (i > 0) {
+      CHECK(segs[i].start.x_m == doctest::Approx(segs[i - 1].end.x_m).scale(1));
+      CHECK(segs[i].start.y_m == doctest::Approx(segs[i - 1].end.y_m).scale(1));
+      CHECK(segs[i].start_depth_m == doctest::Approx(segs[i - 1].end_depth_m).scale(1));
+    }
+    // never steeper than the maximum pitch
+    if (segs[i].length_m > 0) {
+      CHECK(std::abs(segs[i].end_depth_m - segs[i].start_depth_m) / segs[i].length_m <=
+            std::tan(std::numbers::pi / 6) + 1e-9);
+    }
+  }
+  CHECK(has_helix);
+  CHECK(length == doctest::Approx(g.length_m));
+  CHECK(segs.back().end.x_m == doctest::Approx(30.0));
+  CHECK(segs.back().end.y_m == doctest::Approx(0.0).scale(1));
+  CHECK(segs.back().end_depth_m == doctest::Approx(10.0));
+}
+
+}  // namespace
+}  // namespace auvplan::generator

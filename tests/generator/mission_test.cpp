@@ -1,0 +1,132 @@
+#include "generator/mission.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include <doctest/doctest.h>
+
+#include "model/error.hpp"
+#include "test_missions.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+using nlohmann::json;
+
+// The InputError message of parsing `mission`, or "" when it parses.
+std::string error_of(const json& mission) {
+  try {
+    parse_mission(mission.dump(), "m.json");
+  } catch (const model::InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST_CASE("a valid local mission is read with its units converted") {
+  const Mission m = parse_mission(testing::box_mission().dump(), "m.json");
+  CHECK(m.name == "box");
+  CHECK(m.area.size() == 4);
+  CHECK(m.depth_m == 10.0);
+  CHECK(m.start.heading_rad == doctest::Approx(std::numbers::pi / 2));  // compass 0 = north
+  CHECK(m.vehicle.max_pitch_rad == doctest::Approx(std::numbers::pi / 6));
+  CHECK(m.sonar_range_per_side_m == 50.0);
+  CHECK(!m.origin);
+  CHECK(!m.gps.allowed);
+}
+
+TEST_CASE("a WGS84 mission is converted to local metres around its origin") {
+  json j = testing::box_mission();
+  j["coordinates"] = "wgs84";
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}};
+  // ~300 m east and ~350 m north of the origin at 41 degrees north.
+  const double dlon = 300.0 / (111320.0 * std::cos(41.0 * std::numbers::pi / 180.0));
+  const double dlat = 350.0 / 111035.0;
+  j["area"]["polygon"] = {{-8.7, 41.0}, {-8.7 + dlon, 41.0}, {-8.7 + dlon, 41.0 + dlat}, {-8.7, 41.0 + dlat}};
+  j["start"]["position"] = {-8.7 + dlon / 10, 41.0 - dlat / 7};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  REQUIRE(m.origin);
+  CHECK(m.area[0].x_m == doctest::Approx(0.0).epsilon(1e-9).scale(1));
+  CHECK(m.area[2].x_m == doctest::Approx(300.0).epsilon(0.005));
+  CHECK(m.area[2].y_m == doctest::Approx(350.0).epsilon(0.005));
+}
+
+TEST_CASE("a POD curve and threshold give the sonar range (eq. 3-1)") {
+  json j = testing::box_mission();
+  j["sonar"] = {{"pod_curve", {{{"range_m", 0}, {"probability", 0.2}},
+                               {{"range_m", 10}, {"probability", 0.95}},
+                               {{"range_m", 40}, {"probability", 0.9}},
+                               {{"range_m", 80}, {"probability", 0.5}}}},
+                {"pod_threshold", 0.8}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  CHECK(m.sonar_range_per_side_m == doctest::Approx(50.0));  // 0.9 -> 0.5 over 40 m crosses 0.8 at 40 + 10
+}
+
+TEST_CASE("bad missions are rejected with the JSON pointer and what was expected") {
+  SUBCASE("self-intersecting polygon") {
+    json j = testing::box_mission();
+    j["area"]["polygon"] = {{0, 0}, {300, 350}, {300, 0}, {0, 350}};
+    const std::string e = error_of(j);
+    CHECK(e.find("m.json: /area/polygon: expected a simple polygon, but edges 0 and 2 intersect") == 0);
+  }
+  SUBCASE("area smaller than one swath") {
+    json j = testing::box_mission();
+    j["area"]["polygon"] = {{0, 0}, {80, 0}, {80, 350}, {0, 350}};
+    CHECK(error_of(j).find("m.json: /area/polygon: expected an area wider than one sonar swath (100.000000 m") == 0);
+  }
+  SUBCASE("zero bit rate") {
+    json j = testing::box_mission();
+    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0}}});
+    CHECK(error_of(j) ==
+          "m.json: /communication_areas/0/bit_rate_bytes_per_s: expected a number > 0, got number 0");
+  }
+  SUBCASE("speed <= 0") {
+    json j = testing::box_mission();
+    j["vehicle"]["survey_speed_mps"] = -1.5;
+    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a number > 0, got number -1.5");
+  }
+  SUBCASE("sonar range below one leg's growth") {
+    json j = testing::box_mission();
+    j["navigation"]["growth_straight_per_m"] = 0.3;  // 105 m over a 350 m leg, swath 100 m
+    CHECK(error_of(j).find("m.json: /sonar: expected a sonar swath (100.000000 m) larger than the uncertainty after "
+                           "one leg (105.000000 m)") == 0);
+  }
+  SUBCASE("unknown key") {
+    json j = testing::box_mission();
+    j["vehicle"]["max_speed_mps"] = 2;
+    CHECK(error_of(j).find("m.json: /vehicle/max_speed_mps: unknown key (expected one of: max_pitch_deg, "
+                           "min_turn_radius_m, survey_speed_mps, transit_speed_mps)") == 0);
+  }
+  SUBCASE("wrong type") {
+    json j = testing::box_mission();
+    j["area"]["depth_m"] = "deep";
+    CHECK(error_of(j) == "m.json: /area/depth_m: expected a number, got string \"deep\"");
+  }
+  SUBCASE("missing required key") {
+    json j = testing::box_mission();
+    j["vehicle"].erase("min_turn_radius_m");
+    CHECK(error_of(j) == "m.json: /vehicle/min_turn_radius_m: required key is missing (expected a number)");
+  }
+  SUBCASE("bad point") {
+    json j = testing::box_mission();
+    j["start"]["position"] = {1, 2, 3};
+    CHECK(error_of(j) == "m.json: /start/position: expected a point [x_m, y_m], got an array");
+  }
+  SUBCASE("data with nowhere to hand it over") {
+    json j = testing::box_mission();
+    j["data"] = {{"per_leg_bytes", 30}};
+    CHECK(error_of(j).find("m.json: /data/per_leg_bytes: data must be handed over") == 0);
+  }
+  SUBCASE("not JSON at all") {
+    try {
+      parse_mission("{\"name\": ", "m.json");
+      FAIL("no error");
+    } catch (const model::InputError& e) {
+      CHECK(std::string(e.what()).find("m.json: not valid JSON") == 0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::generator
