@@ -31,7 +31,9 @@ TEST_CASE("one strip per sonar-on leg, ending where the sonar switched off; turn
   Trajectory t;
   for (int i = 0; i <= 100; ++i) t.samples.push_back(sample(i, 2.0 * i, 0.0, 0.0, 0, true, 0.05 * i));
   // A turn (sonar off), then a leg back west at y = 100.
-  for (int i = 0; i < 10; ++i) t.samples.push_back(sample(101 + i, 200.0 + 5 * std::sin(i * 0.3), 10.0 * i, 1.5, 1, false));
+  for (int i = 0; i < 10; ++i) {
+    t.samples.push_back(sample(101 + i, 200.0 + 5 * std::sin(i * 0.3), 10.0 * i, 1.5, 1, false, 5.0));
+  }
   for (int i = 0; i <= 50; ++i) t.samples.push_back(sample(111 + i, 200.0 - 4.0 * i, 100.0, M_PI, 2, true));
   t.samples.push_back(sample(162, 0.0, 110.0, M_PI, 3, false));
 
