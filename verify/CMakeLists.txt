@@ -1,10 +1,13 @@
 # verify: SMT encodings (Z3), invariant obligations, deadlock BMC, optimality certificates, plan validator.
 add_library(verify
   counterexample_problem.cpp
+  deadlock.cpp
   evaluator.cpp
+  ground_encoder.cpp
   invariants.cpp
   lifted_encoder.cpp
   obligation.cpp
+  optimality.cpp
   plan_file.cpp
   rational.cpp
   state.cpp

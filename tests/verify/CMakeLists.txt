@@ -2,6 +2,7 @@ auvplan_add_test_executable(verify_tests
   main.cpp
   plan_file_test.cpp
   rational_test.cpp
+  smt_deadlock_test.cpp
   smt_invariants_test.cpp
   validator_pddl_test.cpp
   validator_test.cpp

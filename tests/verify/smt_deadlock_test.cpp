@@ -1,0 +1,113 @@
+#include <doctest/doctest.h>
+
+#include "model/grounding.hpp"
+#include "smt_problems.hpp"
+#include "verify/deadlock.hpp"
+#include "verify/evaluator.hpp"
+#include "verify/validator.hpp"
+
+using namespace auvplan;
+using Status = verify::DeadlockResult::Status;
+
+namespace {
+
+std::vector<verify::PlanStep> steps(const model::GroundTask& task, const std::vector<int>& ids) {
+  std::vector<verify::PlanStep> out;
+  for (int id : ids) {
+    verify::PlanStep s;
+    s.action = task.actions[static_cast<std::size_t>(id)].schema;
+    s.arguments = task.actions[static_cast<std::size_t>(id)].arguments;
+    out.push_back(s);
+  }
+  return out;
+}
+
+// The validator confirms the trace: every step applicable, then no action applicable (for every binding of every
+// schema) and the goal false.
+void confirm_deadlock(const model::Domain& domain, const model::Problem& problem, const model::GroundTask& task,
+                      const verify::DeadlockResult& r) {
+  const verify::ValidationResult v = verify::validate(domain, problem, steps(task, r.actions));
+  REQUIRE(v.failure);
+  CHECK(v.failure->kind == verify::ValidationFailure::Kind::GoalFalse);
+  REQUIRE(v.trace.size() == r.actions.size() + 1);
+  const verify::State& dead = v.trace.back();
+  const verify::Evaluator ev(domain, problem);
+  for (const auto& a : domain.actions)
+    ev.for_each_binding(a.parameters, {}, [&](const verify::Binding& b) {
+      INFO(a.name);
+      CHECK_FALSE(ev.holds(a.precondition, b, dead));
+      return true;
+    });
+}
+
+}  // namespace
+
+TEST_CASE("the thesis deadlock (figure 6-10) is found on the appendix C problem and confirmed by the validator") {
+  const model::Domain domain = model::survey_domain();
+  const model::Problem problem = test::appendix_c_problem();
+  const model::GroundTask task = model::ground(domain, problem);
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 10});
+  REQUIRE(r.status == Status::Found);
+  // survey, transit, survey, then a transit back to a waypoint whose leg is done.
+  CHECK(r.bound == 4);
+  REQUIRE(r.trace.size() == 4);
+  CHECK(r.trace[0].rfind("(survey ", 0) == 0);
+  CHECK(r.trace[2].rfind("(survey ", 0) == 0);
+  confirm_deadlock(domain, problem, task, r);
+  MESSAGE("appendix C deadlock: " << r.trace[0] << " " << r.trace[1] << " " << r.trace[2] << " " << r.trace[3]
+                                  << " in " << r.time_s << " s");
+}
+
+TEST_CASE("the deadlock-free option (has_survey) is proven deadlock-free for every bound on appendix C") {
+  const model::SurveyDomainOptions options{.deadlock_free = true};
+  const model::GroundTask task = model::ground(model::survey_domain(options), test::appendix_c_problem(options));
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 10});
+  CHECK(r.status == Status::ProvenFree);
+  // Three surveys, two transits between them: no execution has more than 5 steps.
+  REQUIRE(r.longest_execution);
+  CHECK(*r.longest_execution == 5);
+  CHECK(verify::execution_length_bound(task) == 5);
+}
+
+TEST_CASE("thesis-size problem: the deadlock is found on the original domain") {
+  const model::Domain domain = model::survey_domain();
+  const model::Problem problem = test::thesis_size_problem();
+  const model::GroundTask task = model::ground(domain, problem);
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 12});
+  REQUIRE(r.status == Status::Found);
+  CHECK(r.bound == 5);  // the vehicle starts with a transit
+  confirm_deadlock(domain, problem, task, r);
+  MESSAGE("thesis-size deadlock (" << task.actions.size() << " ground actions) found in " << r.time_s << " s");
+}
+
+TEST_CASE("thesis-size problem: a survey blocked by the data threshold is a deadlock in both domains") {
+  // Not the thesis's deadlock: after three legs (93.24 bytes on board) a plain transit leaves the vehicle where
+  // survey needs total_data + 31.08 < 100 and no transit may follow a transit. has_survey does not remove it.
+  for (const bool deadlock_free : {false, true}) {
+    const model::SurveyDomainOptions options{.deadlock_free = deadlock_free};
+    const model::Domain domain = model::survey_domain(options);
+    const model::Problem problem = test::thesis_size_problem(options);
+    const model::GroundTask task = model::ground(domain, problem);
+    const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 12});
+    REQUIRE(r.status == Status::Found);
+    confirm_deadlock(domain, problem, task, r);
+    if (deadlock_free) {
+      CHECK(r.bound == 7);
+      CHECK(r.trace.back().rfind("(transit ", 0) == 0);
+    }
+  }
+}
+
+TEST_CASE("thesis-size problem: has_survey forbids the final hand-over transit (table 6-2, problem 4)") {
+  // With a threshold that never binds, the only dead end left is the one item 8 of issue 8 predicts: the last
+  // survey leaves data on board and has_survey forbids every transit, so the goal (total_data <= 0) is lost.
+  const model::SurveyDomainOptions options{.deadlock_free = true};
+  const model::Domain domain = model::survey_domain(options);
+  const model::Problem problem = test::thesis_size_problem(options, true, 1000);
+  const model::GroundTask task = model::ground(domain, problem);
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 12});
+  REQUIRE(r.status == Status::Found);
+  confirm_deadlock(domain, problem, task, r);
+  CHECK(r.bound == 10);
+  CHECK(r.trace.back().rfind("(survey ", 0) == 0);
+}

@@ -1,0 +1,88 @@
+#pragma once
+// Survey problems for the SMT tests: the thesis's appendix C problem (the one ProB found the deadlock in) and a
+// thesis-size problem (5 legs, every action type).
+#include <string>
+
+#include "model/survey_domain.hpp"
+#include "model/survey_problem.hpp"
+
+namespace auvplan::test {
+
+// Appendix C (figure C-7): six waypoints, legs wp0-wp1, wp2-wp3, wp4-wp5, the vehicle at wp0 ready to survey;
+// sonar range 6, leg length 5, speed 1, area width 12, uncertainty growth 1 per leg, no data to hand over.
+inline model::Problem appendix_c_problem(const model::SurveyDomainOptions& options = {}) {
+  using N = model::Number;
+  model::SurveyProblemData d;
+  d.name = "appendix_c";
+  d.start = "wp0";
+  d.waypoints = {"wp0", "wp1", "wp2", "wp3", "wp4", "wp5"};
+  d.sonar_range = N::from_integer(6);
+  d.survey_speed = N::from_integer(1);
+  d.area_width = N::from_integer(12);
+  d.leg_length = N::from_integer(5);
+  d.uncertainty_survey = N::from_integer(1);
+  d.survey_data = N::from_integer(0);
+  d.data_threshold = N::from_integer(100);
+  d.legs = {{"wp0", "wp1"}, {"wp2", "wp3"}, {"wp4", "wp5"}};
+  const struct { const char *a, *b; int t, g; } pairs[] = {{"wp1", "wp3", 1, 2}, {"wp1", "wp5", 2, 3},
+                                                           {"wp3", "wp5", 1, 2}, {"wp0", "wp2", 1, 2},
+                                                           {"wp0", "wp4", 2, 3}, {"wp2", "wp4", 1, 2}};
+  for (const auto& p : pairs)
+    for (const auto& [from, to] : {std::pair{p.a, p.b}, std::pair{p.b, p.a}}) {
+      d.transits.push_back({from, to, N::from_integer(p.t), N::from_integer(0)});
+      d.gps_transits.push_back({from, to, N::from_integer(p.g), N::from_integer(0)});
+    }
+  model::Problem problem = model::survey_problem(d, options);
+  // The Event-B initialisation starts with can_survey (the survey problem builder starts with can_transit).
+  for (auto& a : problem.initial_atoms)
+    if (a.predicate == "can_transit") a.predicate = "can_survey";
+  return problem;
+}
+
+// Five legs (wp0-wp1, ..., wp8-wp9) from a start waypoint, transits / GPS transits between the ends of different
+// legs, revisits (via r0) and communication transits (via c0) between the ends of neighbouring legs; the data
+// threshold forces a hand-over after three legs, and the goal needs all data handed over.
+inline model::Problem thesis_size_problem(const model::SurveyDomainOptions& options = {},
+                                          bool data_handover = true, int data_threshold = 100) {
+  using N = model::Number;
+  model::SurveyProblemData d;
+  d.name = "five_legs";
+  d.start = "start";
+  d.waypoints = {"start"};
+  for (int i = 0; i < 10; ++i) d.waypoints.push_back("wp" + std::to_string(i));
+  d.areas = {"r0", "c0"};
+  d.sonar_range = N::from_integer(100);
+  d.survey_speed = N::parse("1.2");
+  d.area_width = N::from_integer(400);
+  d.leg_length = N::parse("356.27");
+  d.uncertainty_survey = N::parse("6.31");
+  d.survey_data = data_handover ? N::parse("31.08") : N::from_integer(0);
+  d.data_threshold = N::from_integer(data_threshold);
+  d.require_data_handover = data_handover;
+  d.bit_rates = {{"c0", N::from_integer(10)}};
+  for (int l = 0; l < 5; ++l) d.legs.push_back({"wp" + std::to_string(2 * l), "wp" + std::to_string(2 * l + 1)});
+  auto leg_of = [](int w) { return w / 2; };
+  auto name = [](int w) { return "wp" + std::to_string(w); };
+  auto dec = [](int hundredths) { return N::parse(std::to_string(hundredths / 100) + "." +
+                                                  (hundredths % 100 < 10 ? "0" : "") + std::to_string(hundredths % 100)); };
+  for (int w = 0; w < 10; ++w) {
+    // From the start to every leg end.
+    const int t0 = 4722 + 2500 * leg_of(w) + 300 * (w % 2);
+    d.transits.push_back({"start", name(w), dec(t0), dec(120 + 40 * leg_of(w))});
+    d.gps_transits.push_back({"start", name(w), dec(t0 + 7571), dec(34)});
+    for (int v = 0; v < 10; ++v) {
+      if (leg_of(v) == leg_of(w)) continue;
+      const int gap = leg_of(v) > leg_of(w) ? leg_of(v) - leg_of(w) : leg_of(w) - leg_of(v);
+      const int t = 3734 + 2300 * (gap - 1) + 400 * ((v + w) % 2);
+      d.transits.push_back({name(w), name(v), dec(t), dec(95 + 30 * gap)});
+      d.gps_transits.push_back({name(w), name(v), dec(t + 7571), dec(34)});
+      if (gap == 1) {
+        d.revisits.push_back({name(w), name(v), "r0", dec(t + 5301), dec(82)});
+        d.comms.push_back({name(w), name(v), "c0", dec(t + 17990), dec(554)});
+      }
+    }
+  }
+  return model::survey_problem(d, options);
+}
+
+}  // namespace auvplan::test

@@ -1,0 +1,55 @@
+#pragma once
+// Internal to verify/ (includes z3++.h): the step-unrolled SMT encoding of a model::GroundTask for bounded model
+// checking. Step t has one Bool per proposition ("(auv_at wp0)@t") and one Real per numeric variable
+// ("(total_time)@t"); step t's action is one Bool per ground action, "(survey wp0 wp1)@t", exactly one true
+// (with stutter, "(end-of-plan)@t" may be chosen instead, and then repeats: plans of fewer steps). Sequential semantics: values are
+// read at t, written at t + 1, adds win over deletes, and every proposition and variable an action does not touch
+// keeps its value (explanatory frame axioms). Constants are exact rationals.
+#include <string>
+#include <vector>
+
+#include <z3++.h>
+
+#include "model/ground_task.hpp"
+
+namespace auvplan::verify::detail {
+
+class GroundEncoder {
+public:
+  GroundEncoder(z3::context& ctx, const model::GroundTask& task, bool stutter);
+
+  z3::context& ctx() const { return ctx_; }
+  const model::GroundTask& task() const { return task_; }
+  int stutter_index() const { return static_cast<int>(task_.actions.size()); }
+
+  z3::expr proposition(int id, int t);
+  z3::expr variable(int id, int t);
+  // Step t chooses action a (a == actions.size(): the end-of-plan marker).
+  z3::expr chooses(int a, int t);
+
+  z3::expr initial();                  // state 0 is the initial state
+  z3::expr transition(int t);          // step t: state t -> state t + 1
+  z3::expr applicable(int a, int t);   // action a's precondition in state t
+  z3::expr none_applicable(int t);
+  z3::expr goal(int t);
+  z3::expr metric(int t);              // the metric's expression in state t (negated when maximised)
+  z3::expr conjunction(const model::GroundConjunction& c, int t);
+  z3::expr expression(const model::GroundExpression& e, int t);
+
+  // The actions of steps 0..length-1 in a model, without the trailing stutter steps.
+  std::vector<int> plan(const z3::model& m, int length);
+
+private:
+  void index_effects();
+  void ensure_step(int t);
+
+  z3::context& ctx_;
+  const model::GroundTask& task_;
+  bool stutter_;
+  std::vector<std::vector<z3::expr>> props_, vars_;  // [t][id]
+  std::vector<std::vector<z3::expr>> choices_;  // [t][action]
+  // Per proposition / variable: the actions whose (conditional) effects touch it.
+  std::vector<std::vector<int>> adders_, deleters_, writers_;
+};
+
+}  // namespace auvplan::verify::detail
