@@ -1,0 +1,10 @@
+# End-to-end tests of the auvplan program: exit codes, stdout/stderr, JSON.
+auvplan_add_test_executable(cli_tests
+  main.cpp
+  run_program.cpp
+  domain_command_test.cpp
+  ground_command_test.cpp
+)
+target_link_libraries(cli_tests PRIVATE model nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>")
+add_dependencies(cli_tests auvplan)
