@@ -12,9 +12,11 @@ add_library(generator
   gps_path.cpp
   gps_planner.cpp
   json_reader.cpp
+  lawnmower.cpp
   layout.cpp
   mission.cpp
   path.cpp
+  path_planner.cpp
   problem_generator.cpp
   revisit_planner.cpp
   sonar.cpp

@@ -5,6 +5,7 @@ auvplan_add_test_executable(generator_tests
   geometry_test.cpp
   gps_path_test.cpp
   mission_test.cpp
+  path_planner_test.cpp
   problem_generator_test.cpp
   revisit_planner_test.cpp
   sonar_test.cpp

@@ -1,0 +1,218 @@
+#include "generator/path_planner.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <sstream>
+
+#include "generator/comm_planner.hpp"
+#include "generator/dubins.hpp"
+#include "generator/gps_path.hpp"
+#include "model/error.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+[[noreturn]] void fail(std::size_t step, const std::string& message) {
+  throw model::InputError("plan step " + std::to_string(step + 1) + ": " + message);
+}
+
+const Move* find_move(const std::vector<Move>& moves, const PlanStep& s) {
+  for (const Move& m : moves) {
+    if (m.from == s.arguments[0] && m.to == s.arguments[1] && (s.arguments.size() < 3 || m.via == s.arguments[2])) {
+      return &m;
+    }
+  }
+  return nullptr;
+}
+
+void append(Path& path, std::vector<PathSegment> segments) {
+  for (PathSegment& s : segments) path.segments.push_back(std::move(s));
+}
+
+PathSegment straight(const Pose2& from, double length, double depth, double speed, Activity activity,
+                     const std::string& action) {
+  PathSegment s;
+  s.kind = PathSegment::Kind::Straight;
+  s.activity = activity;
+  s.start = from;
+  s.end = advance(from, 0, 1.0, length);
+  s.start_depth_m = s.end_depth_m = depth;
+  s.length_m = length;
+  s.speed_mps = speed;
+  s.duration_s = length / speed;
+  s.action = action;
+  return s;
+}
+
+}  // namespace
+
+PlanStep parse_plan_step(const std::string& text) {
+  const auto open = text.find('('), close = text.find(')');
+  if (open == std::string::npos || close == std::string::npos || close < open) {
+    throw model::InputError("plan: expected a ground action like (survey wp0 wp1), got \"" + text + "\"");
+  }
+  std::string inner = text.substr(open + 1, close - open - 1);
+  for (char& c : inner) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::istringstream in(inner);
+  PlanStep step;
+  in >> step.schema;
+  for (std::string a; in >> a;) step.arguments.push_back(a);
+  static const std::map<std::string, std::size_t> arity{
+      {"survey", 2}, {"transit", 2}, {"transit_gps", 2}, {"transit_revisit", 3}, {"transit_comm", 3}};
+  const auto it = arity.find(step.schema);
+  if (it == arity.end() || it->second != step.arguments.size()) {
+    throw model::InputError("plan: unknown action or wrong number of arguments in \"" + text + "\"");
+  }
+  return step;
+}
+
+std::vector<PlanStep> parse_plan_text(const std::string& text) {
+  std::vector<PlanStep> steps;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == ';') continue;
+    steps.push_back(parse_plan_step(line));
+  }
+  return steps;
+}
+
+PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem& g, const Mission& m,
+                      const PathPlannerOptions& options) {
+  PlannedPath out;
+  out.layout = g.layout;
+  SurveyLayout& layout = out.layout;
+  const double swath = 2.0 * m.sonar_range_per_side_m;
+
+  // Pass 1: check the plan and predict the uncertainty and data before each step.
+  double u = m.navigation.initial_uncertainty_m, data = 0.0;
+  std::string at = "start";
+  std::vector<double> data_before;
+  std::vector<std::pair<const Leg*, double>> surveyed;  // leg, uncertainty at its start
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const PlanStep& s = plan[i];
+    out.uncertainty_before.push_back(u);
+    data_before.push_back(data);
+    for (std::size_t a = 0; a < 2; ++a) {
+      if (layout.find_waypoint(s.arguments[a]) == nullptr) fail(i, "unknown waypoint " + s.arguments[a]);
+    }
+    if (s.arguments[0] != at) fail(i, "starts at " + s.arguments[0] + " but the vehicle is at " + at);
+    if (s.schema == "survey") {
+      const Leg* leg = layout.leg_of(s.arguments[0]);
+      if (leg == nullptr || layout.leg_of(s.arguments[1]) != leg) fail(i, "no survey leg between these waypoints");
+      surveyed.emplace_back(leg, u);
+      u += layout.uncertainty_survey_m;
+      data += m.data_per_leg_bytes;
+    } else {
+      const std::vector<Move>& moves = s.schema == "transit"       ? layout.transits
+                                       : s.schema == "transit_gps" ? layout.gps_transits
+                                       : s.schema == "transit_revisit" ? layout.revisits
+                                                                       : layout.comms;
+      const Move* move = find_move(moves, s);
+      if (move == nullptr) fail(i, "the problem has no such move");
+      if (s.schema == "transit_gps" || s.schema == "transit_revisit") u = move->uncertainty_m;
+      else u += move->uncertainty_m;
+      if (s.schema == "transit_gps" || s.schema == "transit_comm") data = 0.0;
+    }
+    at = s.arguments[1];
+  }
+  for (const auto& [leg, u0] : surveyed) out.predicted_width_m += swath - u0;
+
+  // Re-spacing: surveyed legs in across order share the width in proportion to their credited width.
+  if (options.respace_legs && !surveyed.empty() && out.predicted_width_m > 0.0) {
+    std::vector<std::pair<double, std::pair<std::string, double>>> order;  // across, (leg a, credited width)
+    for (const auto& [leg, u0] : surveyed) order.push_back({leg->across_m, {leg->a, swath - u0}});
+    std::sort(order.begin(), order.end());
+    const double scale = layout.area_width_m / out.predicted_width_m;
+    double edge = 0.0;
+    for (const auto& [across, item] : order) {
+      const double strip = item.second * scale;
+      const double centre = edge + strip / 2.0;
+      edge += strip;
+      for (Leg& leg : layout.legs) {
+        if (leg.a != item.first) continue;
+        leg.across_m = centre;
+        for (Waypoint& w : layout.waypoints) {
+          if (w.name == leg.a) w.position = layout.leg_point(0.0, centre);
+          if (w.name == leg.b) w.position = layout.leg_point(layout.leg_length_m, centre);
+        }
+      }
+    }
+  }
+
+  // The pose where the leg starting at `from` (towards `to`) begins, extended backwards by `extension`.
+  const auto leg_start = [&](const std::string& from, double extension) {
+    Pose2 p = layout.arrival_pose(from, m.start);
+    return advance(p, 0, 1.0, -extension);
+  };
+  const auto extension = [&](std::size_t i) { return options.along_track_compensation ? out.uncertainty_before[i] : 0.0; };
+  // Where a transit-type step i must end: the start of the following survey, or the arrival pose.
+  const auto transit_goal = [&](std::size_t i) {
+    const std::string& to = plan[i].arguments[1];
+    if (i + 1 < plan.size() && plan[i + 1].schema == "survey") return leg_start(to, extension(i + 1));
+    return layout.arrival_pose(to, m.start);
+  };
+
+  // Pass 2: the segments.
+  const double rho = m.vehicle.min_turn_radius_m, depth = m.depth_m;
+  const double vt = m.vehicle.transit_speed_mps, vs = m.vehicle.survey_speed_mps;
+  Pose2 pose = m.start;
+  Path& path = out.path;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const PlanStep& s = plan[i];
+    const std::string action = "(" + s.schema + " " + s.arguments[0] + " " + s.arguments[1] +
+                               (s.arguments.size() > 2 ? " " + s.arguments[2] : "") + ")";
+    if (s.schema == "survey") {
+      const double e = extension(i);
+      const Pose2 begin = leg_start(s.arguments[0], e);
+      if (std::hypot(begin.x_m - pose.x_m, begin.y_m - pose.y_m) > 1e-6) {  // e.g. a plan starting with a survey
+        append(path, to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit, action));
+      }
+      path.segments.push_back(straight(begin, layout.leg_length_m + 2.0 * e, depth, vs, Activity::Survey, action));
+      pose = path.segments.back().end;
+      continue;
+    }
+    const Pose2 goal = transit_goal(i);
+    if (s.schema == "transit") {
+      append(path, to_segments(dubins_shortest(pose, goal, rho), depth, vt, Activity::Transit, action));
+    } else if (s.schema == "transit_gps") {
+      append(path, gps_segments(plan_gps_transit(pose, goal, m), m, action));
+    } else if (s.schema == "transit_revisit") {
+      const RevisitArea* area = nullptr;
+      for (const RevisitArea& r : layout.revisit_areas) {
+        if (r.name == s.arguments[2]) area = &r;
+      }
+      if (area == nullptr) fail(i, "unknown revisit area " + s.arguments[2]);
+      append(path, to_segments(dubins_shortest(pose, area->entry, rho), depth, vt, Activity::Transit, action));
+      path.segments.push_back(straight(area->entry, area->length_m, depth, vs, Activity::Revisit, action));
+      append(path, to_segments(dubins_shortest(area->exit, goal, rho), depth, vt, Activity::Transit, action));
+    } else {
+      const CommCentre* centre = nullptr;
+      for (const CommCentre& c : layout.comm_centres) {
+        if (c.name == s.arguments[2]) centre = &c;
+      }
+      if (centre == nullptr) fail(i, "unknown communication area " + s.arguments[2]);
+      const CommVia via = plan_comm_via(pose, goal, centre->centre, rho);
+      append(path, to_segments(via.in, depth, vt, Activity::Transit, action));
+      // Circle at the centre while the data goes out: total_data / bit_rate seconds, whole turns.
+      const double hold_s = data_before[i] / centre->bit_rate_bytes_per_s;
+      const int loops = static_cast<int>(std::ceil(hold_s * vt / (2.0 * std::numbers::pi * rho) - 1e-9));
+      for (int k = 0; k < loops; ++k) {
+        DubinsPath circle;
+        circle.start = via.out.start;
+        circle.radius_m = rho;
+        circle.word = DubinsWord::LSL;
+        circle.lengths_m = {2.0 * std::numbers::pi * rho, 0.0, 0.0};
+        append(path, to_segments(circle, depth, vt, Activity::Communicate, action));
+      }
+      append(path, to_segments(via.out, depth, vt, Activity::Transit, action));
+    }
+    pose = goal;
+  }
+  return out;
+}
+
+}  // namespace auvplan::generator
