@@ -88,7 +88,7 @@ TEST_CASE("malformed inputs exit 2 with file:line:col on stderr, never a crash")
       {"unknown object", nullptr, "(define (problem t) (:domain hops) (:objects x - place)\n (:init (at w)) "
                                   "(:goal (at x)))", ":2:"},
       {"section that belongs to the domain", nullptr, "(define (problem t) (:domain hops) (:types) (:objects x)\n "
-                                                      "(:init (at x)) (:goal (at x)))", ":1:34:"},
+                                                      "(:init (at x)) (:goal (at x)))", ":1:37:"},
       {"object of the wrong type", "(define (domain d) (:types a b) (:predicates (p ?x - a)))",
        "(define (problem t) (:domain d)\n (:objects x - a y - b) (:init (p y)) (:goal (p x)))", ":2:35:", true},
       {"wrong domain name", nullptr, "(define (problem t)\n (:domain other) (:objects x - place) (:init) "
@@ -100,7 +100,7 @@ TEST_CASE("malformed inputs exit 2 with file:line:col on stderr, never a crash")
   };
   int index = 0;
   for (const Malformed& m : cases) {
-    CAPTURE(m.kind);
+    CAPTURE(std::string(m.kind));
     const std::string d = temporary_file("d" + std::to_string(index) + ".pddl", m.domain ? m.domain : kDomain);
     const std::string p = temporary_file("p" + std::to_string(index) + ".pddl", m.problem ? m.problem : kProblem);
     ++index;
