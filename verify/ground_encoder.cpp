@@ -137,7 +137,12 @@ z3::expr GroundEncoder::none_applicable(int t) {
 z3::expr GroundEncoder::goal(int t) { return conjunction(task_.goal, t); }
 
 z3::expr GroundEncoder::metric(int t) {
-  if (!task_.metric) throw model::InputError("the problem has no metric");
+  if (!task_.metric) {
+    // No metric: the plan length (steps before the end-of-plan marker).
+    z3::expr_vector steps(ctx_);
+    for (int s = 0; s < t; ++s) steps.push_back(z3::ite(chooses(stutter_index(), s), ctx_.real_val(0), ctx_.real_val(1)));
+    return steps.empty() ? ctx_.real_val(0) : z3::sum(steps);
+  }
   const z3::expr m = expression(task_.metric->expression, t);
   return task_.metric->minimize ? m : -m;
 }

@@ -32,7 +32,8 @@ public:
   z3::expr applicable(int a, int t);   // action a's precondition in state t
   z3::expr none_applicable(int t);
   z3::expr goal(int t);
-  z3::expr metric(int t);              // the metric's expression in state t (negated when maximised)
+  // The metric's expression in state t (negated when maximised); without a metric, the plan length up to t.
+  z3::expr metric(int t);
   z3::expr conjunction(const model::GroundConjunction& c, int t);
   z3::expr expression(const model::GroundExpression& e, int t);
 

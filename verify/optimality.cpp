@@ -1,5 +1,6 @@
 #include "verify/optimality.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "verify/ground_encoder.hpp"
@@ -125,7 +126,10 @@ SmtPlanResult smt_cheapest_plan(const model::GroundTask& task, const CostOptions
   std::optional<Rational> lo;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const Rational& hi = *r.cost;
-    if (lo && hi - *lo <= options.tolerance) break;
+    // Bisect down to the tolerance, or (tolerance 0) to about 1/1024 of the cost: the strict queries below close it.
+    const Rational scale = (hi.sign() < 0 ? -hi : hi) + Rational(1);
+    const Rational gap = std::max(options.tolerance, scale / Rational(1024));
+    if (lo && hi - *lo <= gap) break;
     Rational mid;
     if (lo) {
       mid = (*lo + hi) / Rational(2);

@@ -4,7 +4,12 @@ auvplan_add_test_executable(verify_tests
   rational_test.cpp
   smt_deadlock_test.cpp
   smt_invariants_test.cpp
+  smt_optimality_test.cpp
+  ../planner/test_tasks.cpp
   validator_pddl_test.cpp
   validator_test.cpp
 )
-target_link_libraries(verify_tests PRIVATE verify)
+target_link_libraries(verify_tests PRIVATE verify planner)
+if(Z3_EXECUTABLE)
+  target_compile_definitions(verify_tests PRIVATE AUVPLAN_Z3_EXECUTABLE="${Z3_EXECUTABLE}")
+endif()
