@@ -8,9 +8,11 @@ add_library(generator
   comm_planner.cpp
   dubins.cpp
   geodesy.cpp
+  geojson.cpp
   geometry.cpp
   gps_path.cpp
   gps_planner.cpp
+  imc_plan.cpp
   json_reader.cpp
   lawnmower.cpp
   layout.cpp
@@ -21,6 +23,7 @@ add_library(generator
   revisit_planner.cpp
   sonar.cpp
   survey_planner.cpp
+  svg.cpp
   transit_planner.cpp
   via_pairs.cpp
 )

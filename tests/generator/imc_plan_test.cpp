@@ -1,0 +1,47 @@
+#include "generator/imc_plan.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <doctest/doctest.h>
+
+#include "generator/path_planner.hpp"
+#include "model/error.hpp"
+#include "test_missions.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+TEST_CASE("an IMC PlanSpecification with FollowPath per step and a PopUp for the GPS fix") {
+  nlohmann::json j = testing::box_mission();
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}};
+  j["gps"] = {{"allowed", true}, {"surface_distance_m", 20}, {"surface_time_s", 30}, {"fix_uncertainty_m", 1}};
+  const Mission m = parse_mission(j.dump());
+  const GeneratedProblem g = generate_problem(m);
+  const std::vector<PlanStep> plan{{"transit", {"start", "wp0"}},
+                                   {"survey", {"wp0", "wp1"}},
+                                   {"transit_gps", {"wp1", "wp3"}},
+                                   {"survey", {"wp3", "wp2"}}};
+  const PlannedPath p = plan_path(plan, g, m);
+  const auto doc = nlohmann::json::parse(to_imc_plan(m, p.path, "box"));
+  CHECK(doc["abbrev"] == "PlanSpecification");
+  const auto& man = doc["maneuvers"];
+  REQUIRE(man.size() == 5);  // transit, survey, popup, descent, survey
+  CHECK(man[0]["data"]["abbrev"] == "FollowPath");
+  CHECK(man[2]["data"]["abbrev"] == "PopUp");
+  CHECK(man[2]["data"]["flags"] == "FLG_WAIT_AT_SURFACE");
+  CHECK(man[2]["data"]["duration"].get<int>() >= 30 + 10);  // 30 s hold + 20 m at 2 m/s
+  CHECK(man[3]["data"]["abbrev"] == "FollowPath");
+  CHECK(doc["transitions"].size() == 4);
+  // The survey leg: points north of its reference, at constant depth, lat/lon in radians.
+  const auto& leg = man[1]["data"];
+  CHECK(leg["lat"].get<double>() == doctest::Approx(41.0 * 3.14159265 / 180.0).epsilon(1e-4));
+  CHECK(leg["points"].back()["x"].get<double>() > 350.0);
+  CHECK(leg["points"].back()["z"].get<double>() == 0.0);
+  CHECK(leg["speed"].get<double>() == doctest::Approx(1.0));
+  // Without an origin there is nothing to georeference.
+  const Mission local = parse_mission(testing::box_mission().dump());
+  CHECK_THROWS_AS(to_imc_plan(local, p.path, "box"), model::InputError);
+}
+
+}  // namespace
+}  // namespace auvplan::generator
