@@ -17,6 +17,8 @@ add_library(sim
   simulation.cpp
   swaths.cpp
   coverage.cpp
+  progress.cpp
+  monte_carlo.cpp
 )
 auvplan_target_defaults(sim)
 target_link_libraries(sim PUBLIC model Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)

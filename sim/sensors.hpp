@@ -19,7 +19,7 @@ struct SensorParams {
   double accel_bias_walk_mps2_rts = 1e-4;    // random-walk intensity, m/s^2 per sqrt(s)
   double heading_noise_rad = 0.002;          // per sample
   double heading_bias_initial_rad = 0.0;     // sigma of the heading error at the start (after alignment)
-  double heading_bias_walk_rad_rts = 2e-4;   // random-walk intensity, rad per sqrt(s)
+  double heading_bias_walk_rad_rts = 1.3e-3;  // random-walk intensity, rad per sqrt(s) (calibrated, simulation.md)
   double pitch_noise_rad = 0.002;
   double dvl_noise_mps = 0.01;               // per sample, per body axis
   double dvl_scale_sigma = 0.002;            // per-run scale-factor error (fraction)

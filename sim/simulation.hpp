@@ -14,7 +14,7 @@
 namespace auvplan::sim {
 
 struct SimulationParams {
-  double step_s = 0.1;
+  double step_s = 0.2;
   double record_interval_s = 1.0;        // trajectory samples (plus every sonar switch)
   double initial_position_sigma_m = 1.5;  // the run starts from a GPS fix
   double time_limit_factor = 3.0;         // give up after this times the planned duration plus 600 s

@@ -53,10 +53,20 @@ std::vector<Ring> swath_polygons(const Trajectory& trajectory, const SwathParams
     const std::size_t segment = samples[i].segment;
     std::vector<TrackPoint> track;
     std::size_t j = i;
+    // Each kept point carries the circular mean of the headings since the previous kept point: the sonar looks
+    // perpendicular to the hull (a crabbing vehicle images a sheared strip), and the mean smooths yaw jitter the way
+    // a mosaic does.
+    double sum_sin = 0.0;
+    double sum_cos = 0.0;
     for (; j < samples.size() && samples[j].sonar_on && samples[j].segment == segment; ++j) {
-      const TrackPoint p = point_of(samples[j], source);
+      TrackPoint p = point_of(samples[j], source);
+      sum_sin += std::sin(p.heading);
+      sum_cos += std::cos(p.heading);
       if (track.empty() || std::hypot(p.x - track.back().x, p.y - track.back().y) >= params.sample_spacing_m) {
+        p.heading = std::atan2(sum_sin, sum_cos);
         track.push_back(p);
+        sum_sin = 0.0;
+        sum_cos = 0.0;
       }
     }
     // The leg ends where the tracker switched the sonar off: the first sample after the leg (or its last one).

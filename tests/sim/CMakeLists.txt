@@ -4,5 +4,6 @@ auvplan_add_test_executable(sim_tests
   guidance_test.cpp
   coverage_test.cpp
   swaths_test.cpp
+  monte_carlo_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim)

@@ -1,0 +1,65 @@
+#pragma once
+// Monte Carlo over seeds: run i of every path uses seed base + i (so the paths meet the same sensor errors and
+// currents, a paired comparison), runs are spread over threads, and each result is stored at its run index, so the
+// numbers are the same bit for bit on any thread count. Summaries as in table 6-1 of the thesis.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "generator/path.hpp"
+#include "sim/coverage.hpp"
+#include "sim/simulation.hpp"
+#include "sim/swaths.hpp"
+
+namespace auvplan::sim {
+
+struct SurveyScenario {
+  Ring area;
+  SwathParams swath;
+  SimulationParams simulation;
+};
+
+struct RunResult {
+  std::uint64_t seed = 0;
+  double coverage = 0.0;            // fraction, from the true trajectory
+  double estimated_coverage = 0.0;  // fraction, from the estimated trajectory
+  double operation_time_s = 0.0;
+  bool completed = false;
+};
+
+struct MonteCarloSummary {
+  std::string name;
+  std::vector<RunResult> runs;
+  double coverage_mean = 0.0;  // fractions
+  double coverage_min = 0.0;
+  double coverage_p5 = 0.0;    // 5th percentile, nearest rank
+  double estimated_coverage_mean = 0.0;
+  double operation_time_mean_s = 0.0;
+  int runs_full = 0;        // coverage >= 99.5 %
+  int runs_below_96 = 0;    // coverage < 96 %
+  int runs_incomplete = 0;  // stopped by the time limit
+};
+
+struct MonteCarloCase {
+  std::string name;
+  generator::Path path;
+};
+
+struct MonteCarloConfig {
+  int runs = 100;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;  // 0: all hardware threads
+  bool progress = true;  // a bar on stderr when it is a terminal
+};
+
+// One run: simulate, then true and estimated coverage. `trajectory` receives the run if not null.
+RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenario, std::uint64_t seed,
+                       Trajectory* trajectory = nullptr);
+
+MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs);
+
+// All runs of all cases; throws model::InputError for runs < 1 (and whatever a run throws).
+std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases,
+                                               const SurveyScenario& scenario, const MonteCarloConfig& config);
+
+}  // namespace auvplan::sim

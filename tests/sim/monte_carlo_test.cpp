@@ -1,0 +1,80 @@
+// Monte Carlo: summaries as in table 6-1, and the same numbers bit for bit on any thread count.
+#include <doctest/doctest.h>
+
+#include <cstring>
+
+#include "model/error.hpp"
+#include "sim/monte_carlo.hpp"
+#include "tests/sim/test_paths.hpp"
+
+namespace {
+
+using namespace auvplan::sim;
+
+RunResult result(double coverage, double time) {
+  RunResult r;
+  r.coverage = coverage;
+  r.estimated_coverage = 1.0;
+  r.operation_time_s = time;
+  r.completed = true;
+  return r;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+SurveyScenario small_scenario() {
+  SurveyScenario s;
+  s.area = {{0, 0}, {200, 0}, {200, 150}, {0, 150}};
+  s.swath.range_m = 25.0;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("the summary counts full and poor runs, the minimum and the nearest-rank 5th percentile") {
+  std::vector<RunResult> runs;
+  for (int i = 0; i < 20; ++i) runs.push_back(result(0.90 + 0.005 * i, 100.0 + i));  // 0.900 ... 0.995
+  const MonteCarloSummary s = summarize("x", runs);
+  CHECK(s.coverage_min == doctest::Approx(0.90));
+  CHECK(s.coverage_p5 == doctest::Approx(0.90));  // rank ceil(0.05 * 20) = 1
+  CHECK(s.coverage_mean == doctest::Approx(0.9475));
+  CHECK(s.operation_time_mean_s == doctest::Approx(109.5));
+  CHECK(s.runs_full == 1);       // only 0.995
+  CHECK(s.runs_below_96 == 12);  // 0.900 ... 0.955
+  CHECK(s.runs_incomplete == 0);
+  runs.push_back(result(0.0, 1.0));
+  CHECK(summarize("y", runs).coverage_p5 == doctest::Approx(0.90));  // rank ceil(1.05) = 2
+}
+
+TEST_CASE("run i uses seed base + i, and the results are identical bit for bit on 1, 2 and 3 threads") {
+  const SurveyScenario scenario = small_scenario();
+  const std::vector<MonteCarloCase> cases{{"lawnmower", testing::lawnmower(200.0, 150.0, 25.0, 10.0, 1.5)},
+                                          {"dense", testing::lawnmower(200.0, 150.0, 20.0, 10.0, 1.5)}};
+  MonteCarloConfig config{6, 100, 1, false};
+  const auto one = run_monte_carlo(cases, scenario, config);
+  config.threads = 2;
+  const auto two = run_monte_carlo(cases, scenario, config);
+  config.threads = 3;
+  const auto three = run_monte_carlo(cases, scenario, config);
+  REQUIRE(one.size() == 2);
+  for (std::size_t c = 0; c < 2; ++c) {
+    REQUIRE(one[c].runs.size() == 6);
+    for (std::size_t i = 0; i < 6; ++i) {
+      CHECK(one[c].runs[i].seed == 100 + i);
+      CHECK(same_bits(one[c].runs[i].coverage, two[c].runs[i].coverage));
+      CHECK(same_bits(one[c].runs[i].coverage, three[c].runs[i].coverage));
+      CHECK(same_bits(one[c].runs[i].operation_time_s, three[c].runs[i].operation_time_s));
+      CHECK(same_bits(one[c].runs[i].estimated_coverage, three[c].runs[i].estimated_coverage));
+    }
+    CHECK(same_bits(one[c].coverage_mean, three[c].coverage_mean));
+    // The runs differ from each other (the seeds matter) and a run equals a lone evaluation of its seed.
+    CHECK(one[c].runs[0].coverage != one[c].runs[1].coverage);
+  }
+  CHECK(same_bits(evaluate_run(cases[0].path, scenario, 103).coverage, one[0].runs[3].coverage));
+  // Legs 40 m apart under a 25 m range overlap by 10 m: they absorb drift that gaps the 50 m spacing.
+  CHECK(one[1].coverage_mean > one[0].coverage_mean);
+}
+
+TEST_CASE("no runs is bad input") {
+  CHECK_THROWS_AS(run_monte_carlo({}, small_scenario(), MonteCarloConfig{0, 1, 1, false}), auvplan::model::InputError);
+}
