@@ -115,7 +115,13 @@ ObligationResult finish(Obligation o, z3::solver& solver, bool check, const Proo
   const detail::SolverAnswer a = detail::run_solver(solver, options.timeout_ms);
   r.time_s = a.time_s;
   r.reason = a.reason;
-  if (a.result == z3::unsat) r.verdict = Verdict::Proven;
+  if (a.result == z3::unsat) {
+    r.verdict = Verdict::Proven;
+    // Vacuity: are the hypotheses alone (without the negated claim, asserted last after a push) satisfiable?
+    solver.pop();
+    r.vacuous = detail::run_solver(solver, options.timeout_ms).result == z3::unsat;
+    return r;
+  }
   if (a.result == z3::sat) {
     r.verdict = Verdict::Refuted;
     r.counterexample = decoder(solver.get_model());
@@ -141,6 +147,7 @@ ObligationResult preservation(const model::Domain& domain, const NamedConditions
     order.push_back(p.name);
   }
   solver.add(enc.condition(action.precondition, pre, params));
+  solver.push();
   solver.add(!enc.condition(invariants.at(target).condition, post, params));
   const std::string& name = invariants[target].name;
   Obligation o{name + "/" + action.name, Obligation::Kind::Preservation, name, action.name, ""};
@@ -149,7 +156,52 @@ ObligationResult preservation(const model::Domain& domain, const NamedConditions
   });
 }
 
-// target < assumptions.size(): an assumption; else invariants[target - assumptions.size()].
+// The problem's values, with the fluents it leaves undefined free, can be completed to satisfy every assumption
+// (then the lifted proofs apply: an action reading an undefined fluent cannot run, so the problem behaves as a
+// subset of that completion). The script asserts the assumptions: sat = holds; unsat = the reason names the
+// assumptions that conflict with the problem (an unsat core).
+ObligationResult assumptions_hold(const model::Domain& domain, const model::Problem& problem,
+                                  const NamedConditions& invariants, const NamedConditions& assumptions, bool check,
+                                  const ProofOptions& options) {
+  z3::context ctx;
+  const LiftedEncoder enc(ctx, domain, conditions_of(invariants, assumptions), &problem);
+  const detail::InitialState init(enc, problem);
+  z3::solver solver(ctx);
+  for (const z3::expr& a : enc.axioms()) solver.add(a);
+  std::vector<z3::expr> claims;
+  for (const auto& a : assumptions) claims.push_back(enc.condition(a.condition, init, {}));
+  for (const auto& c : claims) solver.add(c);
+  Obligation o{"assumptions/init", Obligation::Kind::Initialisation, "assumptions", "", "", "sat"};
+  o.smt2 = "; auvplan obligation assumptions/init\n"
+           "; claim: the problem's values (undefined fluents free) satisfy every assumption\n"
+           "; the script asserts the assumptions: sat = proven, unsat = refuted\n" +
+           solver.to_smt2();
+  ObligationResult r;
+  r.obligation = std::move(o);
+  if (!check) return r;
+  const detail::SolverAnswer a = detail::run_solver(solver, options.timeout_ms);
+  r.time_s = a.time_s;
+  r.reason = a.reason;
+  if (a.result == z3::sat) r.verdict = Verdict::Proven;
+  if (a.result == z3::unsat) {
+    r.verdict = Verdict::Refuted;
+    z3::solver tracked(ctx);
+    for (const z3::expr& x : enc.axioms()) tracked.add(x);
+    z3::expr_vector literals(ctx);
+    for (std::size_t i = 0; i < claims.size(); ++i) {
+      const z3::expr p = ctx.bool_const(assumptions[i].name.c_str());
+      tracked.add(z3::implies(p, claims[i]));
+      literals.push_back(p);
+    }
+    if (detail::run_solver(tracked, options.timeout_ms, literals).result == z3::unsat) {
+      r.reason = "the problem contradicts:";
+      for (const z3::expr& c : tracked.unsat_core()) r.reason += " " + c.decl().name().str();
+    }
+  }
+  return r;
+}
+
+// Invariant `target` holds in the problem's initial state, for every completion satisfying the assumptions.
 ObligationResult initialisation(const model::Domain& domain, const model::Problem& problem,
                                 const NamedConditions& invariants, const NamedConditions& assumptions,
                                 std::size_t target, bool check, const ProofOptions& options) {
@@ -158,11 +210,9 @@ ObligationResult initialisation(const model::Domain& domain, const model::Proble
   const detail::InitialState init(enc, problem);
   z3::solver solver(ctx);
   for (const z3::expr& a : enc.axioms()) solver.add(a);
-  const bool is_assumption = target < assumptions.size();
-  const model::NamedCondition& claim =
-      is_assumption ? assumptions[target] : invariants.at(target - assumptions.size());
-  if (!is_assumption)
-    for (const auto& a : assumptions) solver.add(enc.condition(a.condition, init, {}));
+  const model::NamedCondition& claim = invariants.at(target);
+  for (const auto& a : assumptions) solver.add(enc.condition(a.condition, init, {}));
+  solver.push();
   solver.add(!enc.condition(claim.condition, init, {}));
   Obligation o{claim.name + "/init", Obligation::Kind::Initialisation, claim.name, "", ""};
   return finish(std::move(o), solver, check, options, [&](const z3::model& m) {
@@ -182,7 +232,8 @@ std::vector<ObligationResult> all_initialisation(const model::Domain& d, const m
                                                  const NamedConditions& inv, const NamedConditions& ass, bool check,
                                                  const ProofOptions& opt) {
   std::vector<ObligationResult> out;
-  for (std::size_t i = 0; i < ass.size() + inv.size(); ++i) out.push_back(initialisation(d, p, inv, ass, i, check, opt));
+  if (!ass.empty()) out.push_back(assumptions_hold(d, p, inv, ass, check, opt));
+  for (std::size_t i = 0; i < inv.size(); ++i) out.push_back(initialisation(d, p, inv, ass, i, check, opt));
   return out;
 }
 

@@ -2,9 +2,11 @@
 // Invariant proof obligations generated from a domain (Rodin-style, automatic):
 //   preservation (lifted, for every problem that satisfies the assumptions): for each invariant I and action a,
 //     axioms ∧ assumptions ∧ all invariants ∧ a's precondition ⇒ I after a's effect, for all parameter values;
-//   initialisation (for one problem, closed world over its objects): each assumption and invariant holds in the
-//     problem's initial state.
-// Each obligation asserts the negation of its claim: unsat = proven, sat = refuted (with a counterexample).
+//   initialisation (for one problem, closed world over its objects): "assumptions/init", the problem's values
+//     (the fluents it leaves undefined free) satisfy the assumptions; then per invariant, it holds in the initial
+//     state (for every such completion of the undefined values).
+// An obligation asserts the negation of its claim (unsat = proven, sat = refuted with a counterexample), except
+// "assumptions/init" (see Obligation::proven_answer).
 #include <string>
 #include <vector>
 
@@ -27,7 +29,7 @@ std::vector<Obligation> preservation_obligations(const model::Domain& domain, co
 std::vector<ObligationResult> prove_preservation(const model::Domain& domain, const NamedConditions& invariants,
                                                  const NamedConditions& assumptions, const ProofOptions& options = {});
 
-// One obligation per assumption, then per invariant: "NAME/init".
+// "assumptions/init" (when there are assumptions), then one per invariant: "NAME/init".
 std::vector<Obligation> initialisation_obligations(const model::Domain& domain, const model::Problem& problem,
                                                    const NamedConditions& invariants,
                                                    const NamedConditions& assumptions);

@@ -16,8 +16,11 @@ struct Obligation {
   Kind kind = Kind::Preservation;
   std::string invariant;  // the invariant (or assumption) this obligation is about
   std::string action;     // the action schema; empty for initialisation
-  // The obligation as an SMT-LIB2 script ending in (check-sat); `unsat` means the claim holds.
+  // The obligation as an SMT-LIB2 script ending in (check-sat).
   std::string smt2;
+  // Z3's answer on `smt2` when the claim holds: "unsat" (the script asserts the claim's negation), except for
+  // "assumptions/init", which asserts the assumptions themselves ("sat").
+  std::string proven_answer = "unsat";
   friend bool operator==(const Obligation&, const Obligation&) = default;
 };
 
@@ -53,6 +56,9 @@ struct ObligationResult {
   Verdict verdict = Verdict::Unknown;
   Counterexample counterexample;  // filled when verdict == Refuted
   std::string reason;             // Z3's reason_unknown when verdict == Unknown
+  // Proven, but only because the hypotheses (assumptions, invariants, precondition) contradict each other: the
+  // action can never run in a state satisfying them, so the proof says nothing about it.
+  bool vacuous = false;
   double time_s = 0.0;
 };
 

@@ -5,6 +5,7 @@
 
 #include "model/survey_domain.hpp"
 #include "model/survey_problem.hpp"
+#include "smt_problems.hpp"
 #include "verify/counterexample_problem.hpp"
 #include "verify/evaluator.hpp"
 #include "verify/invariants.hpp"
@@ -37,6 +38,7 @@ TEST_CASE("survey domain: every invariant is preserved by every action under the
     INFO(r.obligation.name << ": " << verify::to_string(r.verdict) << " " << r.reason << "\n"
                            << verify::describe(r.counterexample));
     CHECK(r.verdict == Verdict::Proven);
+    CHECK_FALSE(r.vacuous);
     total += r.time_s;
   }
   MESSAGE("lifted survey obligations: " << results.size() << " in " << total << " s");
@@ -78,4 +80,44 @@ TEST_CASE("decimal_of converts finite decimals exactly and rejects thirds") {
   CHECK(verify::decimal_of("-1/8")->canonical() == "-0.125");
   CHECK(verify::decimal_of("12")->canonical() == "12");
   CHECK_FALSE(verify::decimal_of("1/3"));
+}
+
+TEST_CASE("a proof whose hypotheses contradict each other is flagged vacuous") {
+  model::SurveyModel m = model::survey_model();
+  // survey needs sonar_range > total_uncertainty; with total_uncertainty >= 0 and sonar_range <= 0 it never runs.
+  m.assumptions = without(m.assumptions, "sonar_range_positive");
+  m.assumptions.push_back({"no_sonar", model::Condition::compare(
+                                           model::Comparison::LessEqual,
+                                           model::Expression::of(model::FluentTerm{"sonar_range", {}}),
+                                           model::Expression::number(model::Number::from_integer(0)))});
+  const auto results = verify::prove_preservation(m.domain, m.invariants, m.assumptions);
+  const auto& survey = find(results, "total_width_nonnegative/survey");
+  CHECK(survey.verdict == Verdict::Proven);
+  CHECK(survey.vacuous);
+  CHECK_FALSE(find(results, "total_width_nonnegative/transit").vacuous);
+}
+
+TEST_CASE("initialisation obligations on a problem: proven on appendix C, refuted when it breaks an invariant") {
+  const model::SurveyModel m = model::survey_model();
+  model::Problem problem = test::appendix_c_problem();
+  for (const auto& r : verify::prove_initialisation(m.domain, problem, m.invariants, m.assumptions)) {
+    INFO(r.obligation.name << "\n" << verify::describe(r.counterexample));
+    CHECK(r.verdict == Verdict::Proven);
+  }
+  // Two positions: "at exactly one waypoint" fails, with the two positions in the counterexample.
+  problem.initial_atoms.push_back({"auv_at", {model::Term{"wp3"}}});
+  const auto results = verify::prove_initialisation(m.domain, problem, m.invariants, m.assumptions);
+  const auto& r = find(results, "auv_at_one_waypoint/init");
+  REQUIRE(r.verdict == Verdict::Refuted);
+  CHECK(r.counterexample.find("auv_at", {"wp0"})->before == "true");
+  CHECK(r.counterexample.find("auv_at", {"wp3"})->before == "true");
+  CHECK(r.counterexample.find("auv_at", {"wp1"})->before == "false");
+  CHECK(find(results, "auv_at_some_waypoint/init").verdict == Verdict::Proven);
+  // A problem that contradicts an assumption: the unsat core names it.
+  for (auto& v : problem.initial_values)
+    if (v.fluent.function == "survey_speed") v.value = model::Number::from_integer(0);
+  const auto bad = verify::prove_initialisation(m.domain, problem, m.invariants, m.assumptions);
+  CHECK(bad.front().obligation.name == "assumptions/init");
+  CHECK(bad.front().verdict == Verdict::Refuted);
+  CHECK(bad.front().reason == "the problem contradicts: survey_speed_positive");
 }
