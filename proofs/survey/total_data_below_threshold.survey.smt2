@@ -47,37 +47,43 @@
  (> ?x54 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_transit var.w1 var.w2)))
+ (>= ?x63 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (time_gps var.w1 var.w2)))
+ (>= ?x66 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x71 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x74 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x74 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x69 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x69 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x79 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x79 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x83 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x86 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x86 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x93 (= var.w1 var.w2)))
- (let (($x59 (auv_at var.w2)))
- (let (($x95 (and (auv_at var.w1) $x59)))
- (=> $x95 $x93)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x93)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))

@@ -48,37 +48,43 @@
  (> ?x55 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x64 (time_transit var.w1 var.w2)))
+ (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x67 (time_gps var.w1 var.w2)))
+ (>= ?x67 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x72 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x72 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x75 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x70 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x70 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x80 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x80 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x84 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x84 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x87 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x87 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x94 (= var.w1 var.w2)))
- (let (($x60 (auv_at var.w2)))
- (let (($x96 (and (auv_at var.w1) $x60)))
- (=> $x96 $x94)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x94)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -99,6 +105,6 @@
 (assert
  (let ((?x11 (/ total_data (bit_rate arg.via))))
  (let ((?x8 (time_comm arg.from arg.to arg.via)))
- (let (($x120 (>= (+ total_time ?x8 ?x11) 0.0)))
- (not $x120)))))
+ (let (($x150 (>= (+ total_time ?x8 ?x11) 0.0)))
+ (not $x150)))))
 (check-sat)

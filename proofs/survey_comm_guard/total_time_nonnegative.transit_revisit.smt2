@@ -48,37 +48,43 @@
  (> ?x51 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_transit var.w1 var.w2)))
+ (>= ?x60 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_gps var.w1 var.w2)))
+ (>= ?x63 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x68 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x71 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x66 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x76 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x76 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x80 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x83 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
- (let (($x56 (auv_at var.w2)))
- (let (($x92 (and (auv_at var.w1) $x56)))
- (=> $x92 $x90)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -97,6 +103,6 @@
  (let (($x114 (auv_at arg.from)))
  (and $x114 can_transit $x115))))
 (assert
- (let (($x118 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
- (not $x118)))
+ (let (($x149 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
+ (not $x149)))
 (check-sat)

@@ -48,37 +48,43 @@
  (> ?x50 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_transit var.w1 var.w2)))
+ (>= ?x59 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (time_gps var.w1 var.w2)))
+ (>= ?x62 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x67 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x70 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x70 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x65 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x65 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x75 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x79 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x82 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x82 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (let (($x55 (auv_at var.w2)))
- (let (($x91 (and (auv_at var.w1) $x55)))
- (=> $x91 $x89)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -99,6 +105,6 @@
  (and $x113 can_transit $x114 $x115)))))
 (assert
  (let ((?x8 (uncertainty_gps arg.from arg.to)))
- (let (($x117 (>= ?x8 0.0)))
- (not $x117))))
+ (let (($x147 (>= ?x8 0.0)))
+ (not $x147))))
 (check-sat)

@@ -44,37 +44,43 @@
  (> ?x46 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x55 (time_transit var.w1 var.w2)))
+ (>= ?x55 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_gps var.w1 var.w2)))
+ (>= ?x58 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x63 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x63 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x66 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x61 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x71 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x71 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x75 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x78 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x85 (= var.w1 var.w2)))
- (let (($x51 (auv_at var.w2)))
- (let (($x87 (and (auv_at var.w1) $x51)))
- (=> $x87 $x85)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x85)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -93,6 +99,6 @@
  (let (($x109 (auv_at arg.from)))
  (and $x109 can_transit $x110))))
 (assert
- (let (($x113 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
- (not $x113)))
+ (let (($x144 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
+ (not $x144)))
 (check-sat)

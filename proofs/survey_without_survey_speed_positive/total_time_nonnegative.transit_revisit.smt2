@@ -45,37 +45,43 @@
  (> ?x47 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_transit var.w1 var.w2)))
+ (>= ?x56 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (time_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_gps var.w1 var.w2)))
+ (>= ?x59 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (time_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x67 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_transit var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x62 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(>= (uncertainty_gps var.w1 var.w2) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x72 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x72 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_revisit var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x76 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(>= (uncertainty_comm var.w1 var.w2 var.v) 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x79 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
  (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x86 (= var.w1 var.w2)))
- (let (($x52 (auv_at var.w2)))
- (let (($x88 (and (auv_at var.w1) $x52)))
- (=> $x88 $x86)))))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x86)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -94,6 +100,6 @@
  (let (($x110 (auv_at arg.from)))
  (and $x110 can_transit $x111))))
 (assert
- (let (($x114 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
- (not $x114)))
+ (let (($x145 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
+ (not $x145)))
 (check-sat)
