@@ -30,8 +30,12 @@ struct Entry {
   }
 };
 
-// Tolerance for "cheaper": the same plan cost reached by another order of additions must not count as better.
-double margin(double bound) { return 1e-9 * std::max(1.0, std::abs(bound)); }
+// "x is cheaper than bound", with a tolerance: the same plan cost reached by another order of additions must not
+// count as better.
+bool cheaper(double x, double bound) {
+  if (std::isinf(bound)) return x < bound;
+  return x < bound - 1e-9 * std::max(1.0, std::abs(bound));
+}
 
 }  // namespace
 
@@ -66,14 +70,14 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   };
   // Records a goal state reached with cost g; true if it improved the incumbent.
   auto record = [&](StateId id, double g) {
-    if (!(g < bound_g - margin(bound_g))) return false;
+    if (!cheaper(g, bound_g)) return false;
     Plan p;
     p.actions = trace(id);
     const auto cost = replay(task, p.actions);
     if (!cost) return false;  // cannot happen for a consistent task; never report an unreplayable plan
     p.cost = *cost;
     const double pg = g_of(p.cost);
-    if (!(pg < bound_g - margin(bound_g))) return false;
+    if (!cheaper(pg, bound_g)) return false;
     bound_g = pg;
     out.best = p;
     if (on_plan) on_plan(p);
@@ -119,7 +123,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     open.pop();
     Node& n = nodes[e.id];
     if (e.g > n.g || (n.closed && e.g >= n.g)) continue;  // stale entry
-    if (monotone && n.g + (prune_h ? n.h : 0.0) >= bound_g - margin(bound_g)) continue;
+    if (monotone && !cheaper(n.g + (prune_h ? n.h : 0.0), bound_g)) continue;
     const StateView s = registry.get(e.id);
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
@@ -133,13 +137,13 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       if (!task.apply(a, cur.bits, cur.values, succ_bits.data(), succ_values.data(), cost, scratch)) continue;
       ++budget.generated;
       const double ng = g + cost;
-      if (monotone && ng >= bound_g - margin(bound_g)) continue;
+      if (monotone && !cheaper(ng, bound_g)) continue;
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
         nodes.push_back({ng, 0.0, e.id, a, false});
       } else {
         Node& old = nodes[sid];
-        if (!monotone || std::isinf(old.h) || !(ng < old.g - margin(old.g))) continue;
+        if (!monotone || std::isinf(old.h) || !cheaper(ng, old.g)) continue;
         old.g = ng;
         old.parent = e.id;
         old.action = a;
@@ -156,7 +160,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
         if (std::isinf(nodes[sid].h)) continue;
       }
       const double h = nodes[sid].h;
-      if (prune_h && ng + h >= bound_g - margin(bound_g)) continue;
+      if (prune_h && !cheaper(ng + h, bound_g)) continue;
       open.push({options.g_weight * ng + options.h_weight * h, h, ng, sid});
     }
   }

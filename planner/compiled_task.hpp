@@ -65,7 +65,9 @@ struct ApplyScratch {
 
 class CompiledTask {
 public:
+  // Keeps a reference to the task (names, lifted conditions for the heuristics): it must outlive this object.
   explicit CompiledTask(const model::GroundTask& task);
+  explicit CompiledTask(model::GroundTask&&) = delete;
 
   const model::GroundTask& ground() const { return *ground_; }
   int proposition_count() const { return propositions_; }

@@ -29,7 +29,7 @@ std::uint64_t StateRegistry::hash(const Word* bits, const double* values) const 
 bool StateRegistry::equal(StateId id, const Word* bits, const double* values) const {
   const StateView s = get(id);
   return std::memcmp(s.bits, bits, sizeof(Word) * words_) == 0 &&
-         std::memcmp(s.values, values, sizeof(double) * slots_) == 0;
+         (slots_ == 0 || std::memcmp(s.values, values, sizeof(double) * slots_) == 0);
 }
 
 void StateRegistry::grow() {
@@ -57,7 +57,7 @@ std::pair<StateId, bool> StateRegistry::insert(const Word* bits, const double* v
   table_[i] = id;
   hashes_.push_back(h);
   bits_.insert(bits_.end(), bits, bits + words_);
-  values_.insert(values_.end(), values, values + slots_);
+  if (slots_ > 0) values_.insert(values_.end(), values, values + slots_);
   if (hashes_.size() * 10 > table_.size() * 7) grow();
   return {id, true};
 }

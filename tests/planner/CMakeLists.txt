@@ -1,0 +1,13 @@
+auvplan_add_test_executable(planner_tests
+  main.cpp
+  test_tasks.cpp
+  best_first_search_test.cpp
+  compiled_expression_test.cpp
+  compiled_task_test.cpp
+  cost_model_test.cpp
+  heuristic_test.cpp
+  planner_test.cpp
+  reachability_test.cpp
+  state_registry_test.cpp
+)
+target_link_libraries(planner_tests PRIVATE planner)

@@ -1,0 +1,110 @@
+#include "planner/best_first_search.hpp"
+
+#include <doctest/doctest.h>
+
+#include "test_tasks.hpp"
+
+using namespace auvplan::planner;
+using namespace auvplan::planner::test;
+
+namespace {
+BestFirstOutcome run(const CompiledTask& t, const std::string& h, double gw, double hw, bool prune, Budget& budget,
+                     std::vector<double>* reported = nullptr) {
+  auto heur = make_heuristic(h, t);
+  BestFirstOptions o;
+  o.g_weight = gw;
+  o.h_weight = hw;
+  o.prune_with_h = prune;
+  return best_first_search(t, *heur, o, budget, [&](const Plan& p) {
+    if (reported) reported->push_back(p.cost);
+  });
+}
+}  // namespace
+
+TEST_CASE("A* finds the exact optimum with every admissible heuristic") {
+  const std::vector<std::pair<auvplan::model::GroundTask, double>> tasks = {
+      {road_task(), 4.0}, {counter_task(), 4.0}, {mini_survey_task(), 23.0}, {grid_task(5), 8.0}};
+  for (const auto& [g, optimum] : tasks) {
+    const CompiledTask t(g);
+    for (const char* h : {"hmax", "blind"}) {
+      CAPTURE(h);
+      Budget budget(SearchLimits{});
+      const auto out = run(t, h, 1, 1, true, budget);
+      CHECK(out.end == BestFirstOutcome::End::Exhausted);
+      REQUIRE(out.best.has_value());
+      CHECK(out.best->cost == doctest::Approx(optimum));
+      CHECK(replay(t, out.best->actions) == out.best->cost);
+    }
+  }
+}
+
+TEST_CASE("exhaustive weighted A* and best-first with inadmissible heuristics also end at the optimum") {
+  // Without h-pruning (only g >= incumbent is pruned) an exhausted search has seen every cheaper path.
+  const auto t_ground = mini_survey_task();
+  const CompiledTask t(t_ground);
+  for (const char* h : {"hadd", "hmrp"}) {
+    for (double w : {1.0, 2.0, 5.0}) {
+      Budget budget(SearchLimits{});
+      std::vector<double> reported;
+      const auto out = run(t, h, 1, w, false, budget, &reported);
+      CHECK(out.end == BestFirstOutcome::End::Exhausted);
+      REQUIRE(out.best.has_value());
+      CHECK(out.best->cost == 23.0);
+      REQUIRE_FALSE(reported.empty());
+      CHECK(reported.back() == 23.0);
+      for (std::size_t i = 1; i < reported.size(); ++i) CHECK(reported[i] < reported[i - 1]);
+    }
+  }
+}
+
+TEST_CASE("greedy best-first stops at its first plan") {
+  const auto t_ground = grid_task(6);
+  const CompiledTask t(t_ground);
+  auto h = make_heuristic("hadd", t);
+  BestFirstOptions o;
+  o.g_weight = 0.0;
+  o.stop_at_first = true;
+  Budget budget(SearchLimits{});
+  const auto out = best_first_search(t, *h, o, budget, {});
+  CHECK(out.end == BestFirstOutcome::End::FirstPlan);
+  REQUIRE(out.best.has_value());
+  CHECK(out.best->cost == 10.0);  // hadd is perfect on a grid walk
+  CHECK(budget.expanded == 10);
+}
+
+TEST_CASE("an incumbent prunes: nothing better than the optimum exists") {
+  const auto t_ground = mini_survey_task();
+  const CompiledTask t(t_ground);
+  auto h = make_heuristic("hmax", t);
+  BestFirstOptions o;
+  o.incumbent = 23.0;
+  o.prune_with_h = true;
+  Budget budget(SearchLimits{});
+  const auto out = best_first_search(t, *h, o, budget, {});
+  CHECK(out.end == BestFirstOutcome::End::Exhausted);
+  CHECK_FALSE(out.best.has_value());
+}
+
+TEST_CASE("node budget is honoured exactly") {
+  const auto t_ground = grid_task(30);
+  const CompiledTask t(t_ground);
+  SearchLimits limits;
+  limits.max_expansions = 100;
+  Budget budget(limits);
+  const auto out = run(t, "blind", 1, 1, true, budget);
+  CHECK(out.end == BestFirstOutcome::End::NodeLimit);
+  CHECK(budget.expanded == 100);
+  CHECK_FALSE(out.best.has_value());
+}
+
+TEST_CASE("memory limit stops the search") {
+  const auto t_ground = grid_task(60);
+  const CompiledTask t(t_ground);
+  SearchLimits limits;
+  limits.memory_limit_bytes = 64 * 1024;
+  Budget budget(limits);
+  const auto out = run(t, "blind", 1, 1, true, budget);
+  CHECK(out.end == BestFirstOutcome::End::Memory);
+  CHECK(budget.peak_bytes > limits.memory_limit_bytes);
+  CHECK(budget.peak_bytes < 4 * limits.memory_limit_bytes);
+}

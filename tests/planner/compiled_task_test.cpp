@@ -1,0 +1,103 @@
+#include "planner/compiled_task.hpp"
+
+#include <cmath>
+#include <doctest/doctest.h>
+
+#include "test_tasks.hpp"
+
+using namespace auvplan::planner;
+using namespace auvplan::planner::test;
+using auvplan::model::Comparison;
+using auvplan::model::NumericOp;
+
+namespace {
+struct Applied {
+  bool ok;
+  std::vector<Word> bits;
+  std::vector<double> values;
+  double cost;
+};
+Applied apply_to_initial(const CompiledTask& t, int a) {
+  Applied r{false, std::vector<Word>(t.words()), std::vector<double>(t.slots()), 0.0};
+  ApplyScratch s;
+  REQUIRE(t.applicable(a, t.initial_bits().data(), t.initial_values().data()));
+  r.ok = t.apply(a, t.initial_bits().data(), t.initial_values().data(), r.bits.data(), r.values.data(), r.cost, s);
+  return r;
+}
+}  // namespace
+
+TEST_CASE("effects read the state before the action; add wins over delete; conditional effects") {
+  TaskBuilder b;
+  const int p = b.prop("p"), q = b.prop("q"), r = b.prop("r");
+  const int x = b.variable("x", 1.0), y = b.variable("y", 2.0);
+  auto& a = b.action("swap");
+  a.precondition.positive = {p};
+  a.effects.del = {p};
+  a.effects.add = {p};
+  a.effects.numeric = {eff(NumericOp::Assign, x, var(y)), eff(NumericOp::Assign, y, var(x))};
+  auto& ce = a.conditional_effects.emplace_back();
+  ce.condition.numeric = {cmp(Comparison::Greater, var(x), num(0))};  // x = 1 before the action
+  ce.effects.add = {q};
+  auto& ce2 = a.conditional_effects.emplace_back();
+  ce2.condition.numeric = {cmp(Comparison::Greater, var(x), num(1))};
+  ce2.effects.add = {r};
+  b.task.initial_true = {p};
+  const CompiledTask t(b.task);
+  const auto out = apply_to_initial(t, 0);
+  REQUIRE(out.ok);
+  CHECK(test_bit(out.bits.data(), p));
+  CHECK(test_bit(out.bits.data(), q));
+  CHECK_FALSE(test_bit(out.bits.data(), r));
+  CHECK(out.values[t.slot_of(x)] == 2.0);
+  CHECK(out.values[t.slot_of(y)] == 1.0);
+  CHECK(out.cost == 1.0);  // no metric: plan length
+  std::vector<int> app;
+  t.applicable_actions(t.initial_bits().data(), t.initial_values().data(), app);
+  CHECK(app == std::vector<int>{0});
+}
+
+TEST_CASE("reading an undefined variable or dividing by zero makes an action inapplicable") {
+  TaskBuilder b;
+  const int z = b.variable("z", std::nullopt), w = b.variable("w", 0.0);
+  auto& inc = b.action("inc-z");
+  inc.effects.numeric = {eff(NumericOp::Increase, z, num(1))};
+  auto& set = b.action("set-z");
+  set.effects.numeric = {eff(NumericOp::Assign, z, num(4))};
+  auto& guard = b.action("guard");
+  guard.precondition.numeric = {cmp(Comparison::GreaterEqual, var(z), num(0))};
+  auto& divide = b.action("divide");
+  divide.effects.numeric = {eff(NumericOp::Assign, w, div(num(1), var(w)))};
+  const CompiledTask t(b.task);
+  const double* v = t.initial_values().data();
+  CHECK(std::isnan(v[t.slot_of(z)]));
+  std::vector<int> app;
+  t.applicable_actions(t.initial_bits().data(), v, app);
+  CHECK(app == std::vector<int>{0, 1, 3});  // guard compares an undefined value
+  CHECK_FALSE(apply_to_initial(t, 0).ok);
+  const auto set_out = apply_to_initial(t, 1);
+  CHECK(set_out.ok);
+  CHECK(set_out.values[t.slot_of(z)] == 4.0);
+  CHECK_FALSE(apply_to_initial(t, 3).ok);
+  CHECK(t.applicable(2, set_out.bits.data(), set_out.values.data()));
+}
+
+TEST_CASE("goal test and successor index on the road map") {
+  const auto g = road_task();
+  const CompiledTask t(g);
+  CHECK(t.slots() == 0);  // total-cost is projected out of the state
+  CHECK_FALSE(t.is_goal(t.initial_bits().data(), t.initial_values().data()));
+  std::vector<int> app;
+  t.applicable_actions(t.initial_bits().data(), t.initial_values().data(), app);
+  std::vector<std::string> names;
+  for (int a : app) names.push_back(g.actions[a].to_string());
+  std::sort(names.begin(), names.end());
+  CHECK(names == std::vector<std::string>{"(move a b)", "(move a c)", "(move a d)"});
+  CHECK(t.goal_relaxed_reachable());
+}
+
+TEST_CASE("bad ids in a ground task are input errors") {
+  TaskBuilder b;
+  b.prop("p");
+  b.task.initial_true = {3};
+  CHECK_THROWS_AS(CompiledTask{b.task}, auvplan::model::InputError);
+}

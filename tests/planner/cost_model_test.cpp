@@ -1,0 +1,87 @@
+#include "planner/cost_model.hpp"
+
+#include <doctest/doctest.h>
+
+#include "planner/compiled_task.hpp"
+#include "test_tasks.hpp"
+
+using namespace auvplan::planner;
+using namespace auvplan::planner::test;
+using auvplan::model::NumericOp;
+
+TEST_CASE("total-cost is a projected cost variable with constant, monotone costs") {
+  const auto g = road_task();
+  const CompiledTask t(g);
+  CHECK(t.cost_model().has_metric);
+  CHECK(t.cost_model().projected == std::vector<bool>{true});
+  CHECK(t.monotone_cost());
+  CHECK(t.actions()[0].cost.evaluate(static_cast<const double*>(nullptr)) == 1.0);  // move a b
+  CHECK(t.actions()[0].cost_lower_bound == 1.0);
+  CHECK(t.metric_value(4.0) == 4.0);
+}
+
+TEST_CASE("state-dependent survey cost: projected time, lower bound over the relaxed bounds") {
+  const auto g = mini_survey_task();
+  const CompiledTask t(g);
+  CHECK(t.cost_model().projected == std::vector<bool>{true, false, false});
+  CHECK(t.slots() == 2);
+  CHECK(t.monotone_cost());  // u >= 0 in every reachable state, so 5 + 2u >= 5
+  CHECK(t.actions()[0].cost_lower_bound == 5.0);
+  CHECK(t.actions()[3].cost_lower_bound == 4.0);
+  double values[2] = {0, 0};
+  values[t.slot_of(1)] = 6.0;
+  CHECK(t.actions()[0].cost.evaluate(values) == 17.0);
+}
+
+TEST_CASE("a metric variable that is read stays in the state; its changes are the cost") {
+  TaskBuilder b;
+  const int fuel = b.variable("fuel", 10.0);
+  auto& a = b.action("burn");
+  a.precondition.numeric = {cmp(auvplan::model::Comparison::GreaterEqual, var(fuel), num(3))};
+  a.effects.numeric = {eff(NumericOp::Decrease, fuel, num(3))};
+  b.maximize(var(fuel));  // maximise the fuel left: every burn costs 3
+  const CompiledTask t(b.task);
+  CHECK(t.cost_model().projected == std::vector<bool>{false});
+  CHECK(t.monotone_cost());
+  const double v[1] = {10.0};
+  CHECK(t.actions()[0].cost.evaluate(v) == 3.0);
+  CHECK(t.metric_value(0.0) == 10.0);
+  CHECK(t.metric_value(3.0) == 7.0);
+}
+
+TEST_CASE("decreasing cost or maximised reward is not monotone") {
+  TaskBuilder b;
+  const int score = b.variable("score", 0.0);
+  auto& a = b.action("earn");
+  a.effects.numeric = {eff(NumericOp::Increase, score, num(1))};
+  b.maximize(var(score));
+  const CompiledTask t(b.task);
+  CHECK(t.cost_model().projected == std::vector<bool>{true});
+  CHECK_FALSE(t.monotone_cost());
+  CHECK(t.actions()[0].cost_lower_bound == -1.0);
+  CHECK(t.metric_value(-2.0) == 2.0);
+}
+
+TEST_CASE("without metric every action costs 1; a nonlinear metric has no static bound") {
+  const auto g = parity_task();
+  const CompiledTask t(g);
+  CHECK_FALSE(t.cost_model().has_metric);
+  CHECK(t.actions()[0].cost_lower_bound == 1.0);
+  CHECK(t.monotone_cost());
+
+  TaskBuilder b;
+  const int x = b.variable("x", 1.0), y = b.variable("y", 2.0);
+  auto& a = b.action("grow");
+  a.effects.numeric = {eff(NumericOp::Increase, x, num(1))};
+  b.minimize(mul(var(x), var(y)));
+  const CompiledTask n(b.task);
+  CHECK(n.cost_model().nonlinear);
+  CHECK_FALSE(n.monotone_cost());
+  ApplyScratch s;
+  Word bits[1];
+  double out[2];
+  double cost = 0;
+  REQUIRE(n.apply(0, n.initial_bits().data(), n.initial_values().data(), bits, out, cost, s));
+  CHECK(cost == 2.0);  // (2 * 2) - (1 * 2)
+  CHECK(n.metric_value(cost) == 4.0);
+}
