@@ -140,6 +140,11 @@ std::string Rational::to_string() const {
   return n.str() + "/" + d.str() + " (~" + place_point(rounded, kPlaces) + ")";
 }
 
+std::string Rational::exact_string() const {
+  if (is_finite_decimal()) return to_string();
+  return numerator() + "/" + denominator();
+}
+
 double Rational::to_double() const {
   return impl_->value.convert_to<double>();
 }

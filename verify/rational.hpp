@@ -56,6 +56,8 @@ class Rational {
   // Exact decimal when finite ("31.08", "-0.5", "12"), else the fraction and a rounded decimal:
   // "10/3 (~3.333333)".
   std::string to_string() const;
+  // Exact only: the decimal when finite, else "numerator/denominator" ("10/3"); what machine-read output carries.
+  std::string exact_string() const;
   // The nearest double (exact conversion, correctly rounded by Boost).
   double to_double() const;
 

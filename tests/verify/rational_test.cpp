@@ -35,6 +35,8 @@ TEST_CASE("arithmetic is exact where double is not") {
   CHECK((-dec("0.05")).to_string() == "-0.05");
   CHECK((Rational(-2) / Rational(3)).to_string() == "-2/3 (~-0.666667)");
   CHECK((Rational(1) / Rational(8)).to_string() == "0.125");
+  CHECK((Rational(1) / Rational(8)).exact_string() == "0.125");
+  CHECK((Rational(-2) / Rational(3)).exact_string() == "-2/3");
 }
 
 TEST_CASE("comparisons") {
