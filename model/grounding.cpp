@@ -18,24 +18,35 @@ namespace {
 struct Renumbering {
   std::vector<int> proposition, variable;
   std::vector<std::string> proposition_names, variable_names;
-
-  int keep_variable(int v, const std::vector<std::string>& names) {
-    auto& id = variable[static_cast<std::size_t>(v)];
-    if (id < 0) {
-      id = static_cast<int>(variable_names.size());
-      variable_names.push_back(names[static_cast<std::size_t>(v)]);
-    }
-    return id;
-  }
 };
+
+// Calls f(id) for every numeric variable an expression, conjunction or effect list mentions.
+template <typename F>
+void visit_variables(const GroundExpression& e, const F& f) {
+  if (e.kind == GroundExpression::Kind::Variable) f(e.variable);
+  for (const auto& operand : e.operands) visit_variables(operand, f);
+}
+template <typename F>
+void visit_variables(const GroundConjunction& c, const F& f) {
+  for (const auto& n : c.numeric) {
+    visit_variables(n.lhs, f);
+    visit_variables(n.rhs, f);
+  }
+}
+template <typename F>
+void visit_variables(const GroundEffects& e, const F& f) {
+  for (const auto& n : e.numeric) {
+    f(n.target);
+    visit_variables(n.value, f);
+  }
+}
 
 class Remapper {
  public:
-  Remapper(Renumbering& numbering, const std::vector<std::string>& variable_names)
-      : n_(numbering), names_(variable_names) {}
+  explicit Remapper(const Renumbering& numbering) : n_(numbering) {}
 
   void expression(GroundExpression& e) {
-    if (e.kind == GroundExpression::Kind::Variable) e.variable = n_.keep_variable(e.variable, names_);
+    if (e.kind == GroundExpression::Kind::Variable) e.variable = n_.variable[static_cast<std::size_t>(e.variable)];
     for (auto& operand : e.operands) expression(operand);
   }
 
@@ -54,7 +65,7 @@ class Remapper {
     propositions(e.add);
     propositions(e.del);
     for (auto& n : e.numeric) {
-      n.target = n_.keep_variable(n.target, names_);
+      n.target = n_.variable[static_cast<std::size_t>(n.target)];
       expression(n.value);
     }
   }
@@ -70,8 +81,7 @@ class Remapper {
     ids = std::move(kept);
   }
 
-  Renumbering& n_;
-  const std::vector<std::string>& names_;
+  const Renumbering& n_;
 };
 
 std::string goal_text(const GroundConjunction& c, const Workspace& ws) {
@@ -170,7 +180,27 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
       numbering.proposition[p] = static_cast<int>(numbering.proposition_names.size());
       numbering.proposition_names.push_back(ws.propositions.names()[p]);
     }
-  Remapper remap(numbering, ws.variables.names());
+  // Numeric variables: those the kept actions, the goal or the metric mention, in order of first appearance.
+  std::vector<bool> used(ws.variables.size(), false);
+  const auto mark = [&](int v) { used[static_cast<std::size_t>(v)] = true; };
+  for (std::size_t a = 0; a < ws.actions.size(); ++a) {
+    if (!reach.action_reachable[a]) continue;
+    visit_variables(ws.actions[a].precondition, mark);
+    visit_variables(ws.actions[a].effects, mark);
+    for (std::size_t k = 0; k < ws.actions[a].conditional_effects.size(); ++k)
+      if (reach.effect_reachable[a][k]) {
+        visit_variables(ws.actions[a].conditional_effects[k].condition, mark);
+        visit_variables(ws.actions[a].conditional_effects[k].effects, mark);
+      }
+  }
+  visit_variables(goal_conjunction, mark);
+  if (metric) visit_variables(metric->expression, mark);
+  for (std::size_t v = 0; v < used.size(); ++v)
+    if (used[v]) {
+      numbering.variable[v] = static_cast<int>(numbering.variable_names.size());
+      numbering.variable_names.push_back(ws.variables.names()[v]);
+    }
+  Remapper remap(numbering);
   for (std::size_t a = 0; a < ws.actions.size(); ++a) {
     if (!reach.action_reachable[a]) continue;
     GroundAction action = std::move(ws.actions[a]);

@@ -4,8 +4,9 @@ add_executable(auvplan
   output.cpp
   domain_command.cpp
   ground_command.cpp
+  plan_command.cpp
   validate_command.cpp
 )
 auvplan_target_defaults(auvplan)
-target_link_libraries(auvplan PRIVATE model verify CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(auvplan PRIVATE model verify system CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(auvplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   for (const CommandRegistrar registrar : {
            &register_domain_command,
            &register_ground_command,
+           &register_plan_command,
            &register_validate_command,
        }) {
     registrar(app, selected);

@@ -38,6 +38,14 @@ int main(int argc, char** argv) {
   std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
   double total = 0, slowest = 0;
   std::string slowest_name;
+  struct Summary {
+    std::string domain;
+    int grounded = 0, failed = 0;
+    std::size_t max_facts = 0, max_vars = 0, max_actions = 0, max_before = 0;
+    double max_time = 0;
+    std::string first_error;
+  };
+  std::vector<Summary> summaries;
   int grounded = 0, failed = 0;
   for (const auto& dir : domains) {
     std::vector<fs::path> instances;
@@ -46,6 +54,8 @@ int main(int argc, char** argv) {
     std::sort(instances.begin(), instances.end(),
               [](const fs::path& a, const fs::path& b) { return instance_number(a) < instance_number(b); });
     const std::string name = dir.filename().string();
+    Summary& sum = summaries.emplace_back();
+    sum.domain = name;
     for (const auto& instance : instances) {
       const std::string file = instance.filename().string();
       try {
@@ -59,13 +69,28 @@ int main(int argc, char** argv) {
         total += s.time_s;
         if (s.time_s > slowest) slowest = s.time_s, slowest_name = name + "/" + file;
         ++grounded;
+        ++sum.grounded;
+        sum.max_facts = std::max(sum.max_facts, s.facts);
+        sum.max_vars = std::max(sum.max_vars, s.numeric_variables);
+        sum.max_actions = std::max(sum.max_actions, s.actions);
+        sum.max_before = std::max(sum.max_before, s.actions_before_pruning);
+        sum.max_time = std::max(sum.max_time, s.time_s);
       } catch (const std::exception& e) {
         std::printf("| %s | %s | error: %s |\n", name.c_str(), file.c_str(), e.what());
         ++failed;
+        if (sum.failed++ == 0) sum.first_error = e.what();
       }
       std::fflush(stdout);
     }
   }
+  std::printf(
+      "\n| domain | grounded | failed | max facts | max vars | max actions | max before pruning | max time (s) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const auto& m : summaries)
+    std::printf("| %s | %d | %d | %zu | %zu | %zu | %zu | %.3f |\n", m.domain.c_str(), m.grounded, m.failed,
+                m.max_facts, m.max_vars, m.max_actions, m.max_before, m.max_time);
+  for (const auto& m : summaries)
+    if (m.failed > 0) std::printf("\n%s: first failure: %s\n", m.domain.c_str(), m.first_error.c_str());
   std::printf("\ngrounded %d, failed %d; total grounding time %.3f s; slowest %.3f s (%s)\n", grounded, failed, total,
               slowest, slowest_name.c_str());
   return 0;

@@ -9,6 +9,8 @@
 #include "model/error.hpp"
 #include "model/ground_printing.hpp"
 #include "model/pddl_reader.hpp"
+#include "model/survey_domain.hpp"
+#include "model/survey_problem.hpp"
 
 using namespace auvplan::model;
 
@@ -322,4 +324,54 @@ TEST_CASE("the ground-action bound is an InputError") {
   tiny.max_ground_actions = 5;
   CHECK_THROWS_WITH_AS(ground_text(kLogistics, kLogisticsProblem, tiny), doctest::Contains("grounding too large"),
                        InputError);
+}
+
+namespace {
+
+SurveyProblemData small_survey() {
+  SurveyProblemData d;
+  d.waypoints = {"start", "a1", "a2", "b1", "b2"};
+  d.areas = {"r0", "c0"};
+  d.area_width = Number::parse("310.79");
+  d.leg_length = Number::parse("356.27");
+  d.uncertainty_survey = Number::parse("6.31");
+  d.survey_data = Number::parse("31.08");
+  d.data_threshold = Number::from_integer(100);
+  d.legs = {{"a1", "a2"}, {"b1", "b2"}};
+  const Number t = Number::from_integer(60), u = Number::parse("1.5");
+  d.transits = {
+      {"start", "a1", t, u}, {"start", "b1", t, u}, {"a2", "b1", t, u}, {"b2", "a1", t, u}, {"a1", "b1", t, u}};
+  d.gps_transits = {{"a2", "b2", Number::from_integer(300), Number::from_integer(2)}};
+  d.revisits = {{"a2", "b1", "r0", Number::from_integer(200), Number::from_integer(3)}};
+  d.comms = {{"b2", "a1", "c0", Number::from_integer(250), Number::from_integer(4)}};
+  d.bit_rates = {{"c0", Number::from_integer(10)}};
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("the survey domain grounds to its legs and moves") {
+  const Domain domain = survey_domain();
+  const GroundTask task = ground(domain, survey_problem(small_survey()));
+  const auto& s = task.statistics;
+  CHECK(s.actions_before_pruning == 25 + 25 + 25 + 50 + 50);
+  // 4 leg directions, 5 transits, 1 GPS transit, 1 revisit, 1 communication.
+  CHECK(s.actions == 4 + 5 + 1 + 1 + 1);
+  CHECK(count_named(task, "(survey a1 a2)") == 1);
+  CHECK(count_named(task, "(survey a1 b1)") == 0);  // not a leg
+  CHECK(count_named(task, "(transit_revisit a2 b1 r0)") == 1);
+  CHECK(count_named(task, "(transit_comm b2 a1 c0)") == 1);
+  CHECK(s.facts == 5 + 4 + 2);  // auv_at, is_survey (deleted by survey), can_survey, can_transit
+  CHECK(s.static_facts == 5 + 1 + 1 + 1);
+  CHECK(task.numeric_variables ==
+        std::vector<std::string>{"(total_time)", "(total_uncertainty)", "(total_data)", "(total_width)"});
+  const GroundNames names(task);
+  const GroundAction& survey = action_named(task, "(survey a1 a2)");
+  REQUIRE(survey.precondition.numeric.size() == 2);
+  CHECK(to_string(survey.precondition.numeric[0], names) == "(> 100 (total_uncertainty))");
+  CHECK(to_string(survey.precondition.numeric[1], names) == "(< (+ (total_data) 31.08) 100)");
+  const GroundAction& comm = action_named(task, "(transit_comm b2 a1 c0)");
+  CHECK(to_string(comm.effects.numeric[0], names) == "(increase (total_time) (+ 250 (/ (total_data) 10)))");
+  CHECK(to_string(task.goal, names) == "(and (>= (total_width) 310.79) (<= (total_data) 0))");
+  CHECK(task.unsolvable.empty());
 }
