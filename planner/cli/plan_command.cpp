@@ -1,0 +1,95 @@
+// auvplan plan: the planning system end to end (section 3-2, Algorithm 3.1): a mission file in, a validated and
+// certified plan out, with its path, the dispatcher's actions and a report (docs/system.md).
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <unistd.h>
+
+#include "generator/mission.hpp"
+#include "model/pddl_writer.hpp"
+#include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
+#include "planner/system/outputs.hpp"
+#include "planner/system/planning_system.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct PlanOptions {
+  std::string mission;
+  std::string out_dir = "out";
+  double time_limit_s = 4.0;
+  bool json = false;
+  bool single_pass = false;
+};
+
+int run_plan(const PlanOptions& o) {
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  const auto start = std::chrono::steady_clock::now();
+  const auto progress = [&](const std::string& stage) {
+    if (!terminal) return;
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::fprintf(stderr, "\r\033[K[%6.2f s] %s", t, stage.c_str());
+    if (stage == "done") std::fputc('\n', stderr);
+    std::fflush(stderr);
+  };
+  const generator::Mission mission = generator::load_mission(o.mission);
+  system::SystemOptions so;
+  so.time_limit_s = o.time_limit_s;
+  so.iterate = !o.single_pass;
+  so.progress = progress;
+  const system::SystemResult result = system::plan_mission(mission, so);
+  if (result.status != system::SystemResult::Status::Planned) {
+    if (terminal) std::fputc('\n', stderr);
+    if (o.json) std::cout << system::summary_json(result).dump(2) << "\n";
+    std::cerr << "auvplan: no plan: " << result.explanation << "\n";
+    return kNo;
+  }
+  const system::Realisation& r = *result.final;
+  std::filesystem::create_directories(o.out_dir);
+  const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out_dir) / name).string(); };
+  std::vector<std::string> written;
+  const auto write = [&](const std::string& name, const std::string& text) {
+    write_text_output(path(name), text);
+    written.push_back(path(name));
+  };
+  write("domain.pddl", model::write_domain(r.domain));
+  write("problem.pddl", model::write_problem(r.problem, r.domain));
+  write("initial_problem.pddl", model::write_problem(result.initial.problem, r.domain));
+  write("plan.pddl", system::ipc_plan_text(r));
+
+  nlohmann::json summary = system::summary_json(result);
+  summary["outputs"] = written;
+  if (o.json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    std::cout << "plan: " << r.steps.size() << " steps, " << summary["legs"] << " legs; "
+              << (r.validation ? r.validation->summary() : "not validated") << "\n"
+              << "planning time: " << result.planning_time_s << " s\n"
+              << "outputs in " << o.out_dir << "/\n";
+  }
+  const bool valid = r.validation && r.validation->valid;
+  return valid ? kSuccess : kNo;
+}
+
+}  // namespace
+
+void register_plan_command(CLI::App& app, CommandAction& selected) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan a survey mission end to end: PDDL, plan, path, actions, report");
+  cmd->add_option("mission", options->mission, "Mission file (JSON, docs/mission-format.md)")->required();
+  cmd->add_option("-o,--output", options->out_dir, "Directory for the outputs (created if missing)");
+  cmd->add_option("--time-limit", options->time_limit_s, "Planning budget in seconds over all Task Planner calls")
+      ->check(CLI::PositiveNumber);
+  cmd->add_flag("--single-pass", options->single_pass, "Plan once, without Algorithm 3.1's iteration");
+  cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
+  cmd->callback([options, &selected] { selected = [options] { return run_plan(*options); }; });
+}
+
+}  // namespace auvplan::cli

@@ -1,0 +1,15 @@
+# system: the planning system of section 3-2 (Algorithm 3.1) on top of every module: the Problem Generator, the Task
+# Planner, the exact validator and the certificates, the path, the dispatcher's actions and the report.
+# The `planner` library itself stays AUV-free; this is the top layer. CGAL stays inside coverage_check.cpp.
+find_package(CGAL REQUIRED)
+
+add_library(system
+  full_model.cpp
+  mission_plan.cpp
+  outputs.cpp
+  planning_system.cpp
+  sub_problem.cpp
+  task_planning.cpp
+)
+auvplan_target_defaults(system)
+target_link_libraries(system PUBLIC model planner verify generator nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)

@@ -1,0 +1,379 @@
+#include "planner/system/full_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "generator/comm_planner.hpp"
+#include "generator/dubins.hpp"
+#include "generator/gps_path.hpp"
+#include "generator/problem_generator.hpp"
+#include "generator/revisit_planner.hpp"
+#include "generator/rounding.hpp"
+#include "generator/uncertainty.hpp"
+#include "model/error.hpp"
+#include "model/survey_domain.hpp"
+
+namespace auvplan::system {
+
+using generator::Activity;
+using generator::Mission;
+using generator::Move;
+using generator::PathSegment;
+using generator::Point2;
+using generator::Pose2;
+using generator::SurveyLayout;
+
+MissionAreas::MissionAreas(const Mission& m) {
+  const auto clusters = generator::cluster_contacts(m.contacts, m.parameters.cluster_max_length_m,
+                                                    m.parameters.cluster_max_angle_rad, 2.0 * m.sonar_range_per_side_m);
+  for (std::size_t c = 0; c < clusters.size(); ++c) {
+    revisit.push_back(generator::revisit_area(clusters[c], m, "r" + std::to_string(c)));
+  }
+  for (std::size_t i = 0; i < m.comm_areas.size(); ++i) comm.push_back(generator::comm_centre(m.comm_areas[i], i));
+}
+
+const generator::RevisitArea* MissionAreas::find_revisit(const std::string& name) const {
+  for (const auto& a : revisit) {
+    if (a.name == name) return &a;
+  }
+  return nullptr;
+}
+
+const generator::CommCentre* MissionAreas::find_comm(const std::string& name) const {
+  for (const auto& c : comm) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+namespace {
+
+PathSegment straight(const Pose2& a, const Pose2& b, double depth, double speed, Activity activity,
+                     const std::string& action) {
+  PathSegment s;
+  s.kind = PathSegment::Kind::Straight;
+  s.activity = activity;
+  s.start = a;
+  s.end = b;
+  s.start_depth_m = s.end_depth_m = depth;
+  s.length_m = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  s.speed_mps = speed;
+  s.duration_s = s.length_m / speed;
+  s.action = action;
+  return s;
+}
+
+void append(std::vector<PathSegment>& out, const std::vector<PathSegment>& more) {
+  out.insert(out.end(), more.begin(), more.end());
+}
+
+// One move flown between two poses: its numbers (unrounded) and its path.
+struct Flown {
+  Move move;
+  bool assigns = false;  // GPS and revisit assign the uncertainty; transit and communication add to it
+  std::vector<PathSegment> segments;
+};
+
+Flown fly(const Visit& v, const Pose2& from, const Pose2& to, const Mission& m, const MissionAreas& areas,
+          double data_bytes, const std::string& action) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  const double vt = m.vehicle.transit_speed_mps;
+  const double z = m.depth_m;
+  Flown f;
+  f.move.via = v.via;
+  switch (v.move) {
+    case MoveKind::Transit: {
+      const auto p = generator::dubins_shortest(from, to, rho);
+      f.move.length_m = p.length_m();
+      f.move.time_s = p.length_m() / vt;
+      f.move.uncertainty_m = generator::growth_m(m.navigation, p);
+      f.segments = generator::to_segments(p, z, vt, Activity::Transit, action);
+      break;
+    }
+    case MoveKind::Gps: {
+      if (!m.gps.allowed) throw model::InputError("the plan makes a GPS fix but the mission does not allow them");
+      const auto g = generator::plan_gps_transit(from, to, m);
+      f.assigns = true;
+      f.move.length_m = g.length_m;
+      f.move.time_s = g.time_s;
+      f.move.uncertainty_m = g.reset_uncertainty_m;
+      f.move.helix = g.helix();
+      f.segments = generator::gps_segments(g, m, action);
+      break;
+    }
+    case MoveKind::Revisit: {
+      const generator::RevisitArea* a = areas.find_revisit(v.via);
+      if (a == nullptr) throw model::InputError("the plan revisits an unknown area " + v.via);
+      const auto in = generator::dubins_shortest(from, a->entry, rho);
+      const auto out = generator::dubins_shortest(a->exit, to, rho);
+      f.assigns = true;
+      f.move.length_m = in.length_m() + a->length_m + out.length_m();
+      f.move.time_s = (in.length_m() + out.length_m()) / vt + a->length_m / m.vehicle.survey_speed_mps;
+      f.move.uncertainty_m = a->fix_uncertainty_m + generator::growth_m(m.navigation, a->length_m - a->fix_along_m, 0.0) +
+                             generator::growth_m(m.navigation, out);
+      f.segments = generator::to_segments(in, z, vt, Activity::Transit, action);
+      f.segments.push_back(straight(a->entry, a->exit, z, m.vehicle.survey_speed_mps, Activity::Revisit, action));
+      append(f.segments, generator::to_segments(out, z, vt, Activity::Transit, action));
+      break;
+    }
+    case MoveKind::Comm: {
+      const generator::CommCentre* c = areas.find_comm(v.via);
+      if (c == nullptr) throw model::InputError("the plan communicates in an unknown area " + v.via);
+      const auto via = generator::plan_comm_via(from, to, c->centre, c->radius_m);
+      f.move.length_m = via.length_m();
+      f.move.time_s = via.length_m() / vt;
+      f.move.uncertainty_m = generator::growth_m(m.navigation, via.in) + generator::growth_m(m.navigation, via.out);
+      f.segments = generator::to_segments(via.in, z, vt, Activity::Transit, action);
+      PathSegment hold;  // position keeping at the centre while the data is sent (eq. 4-3: d / r_b)
+      hold.kind = PathSegment::Kind::SurfaceHold;
+      hold.activity = Activity::Communicate;
+      hold.start = hold.end = via.in.end();
+      hold.start_depth_m = hold.end_depth_m = z;
+      hold.duration_s = c->bit_rate_bytes_per_s > 0.0 ? data_bytes / c->bit_rate_bytes_per_s : 0.0;
+      hold.action = action;
+      f.segments.push_back(hold);
+      append(f.segments, generator::to_segments(via.out, z, vt, Activity::Transit, action));
+      break;
+    }
+  }
+  return f;
+}
+
+struct LegState {
+  double across = 0.0;  // centre line
+  double run = 0.0;     // run-in / run-out used for the geometry
+};
+
+struct Pass {
+  std::vector<Flown> moves;
+  std::vector<double> leg_u;  // per visit: uncertainty at the leg's start (surveyed visits)
+  Pose2 end;
+  double end_u = 0.0, end_data = 0.0;
+};
+
+Pose2 leg_pose(const SurveyLayout& base, double along, double across, bool forward) {
+  const Point2 p = base.leg_point(along, across);
+  const double h = forward ? std::atan2(base.along.y_m, base.along.x_m) : std::atan2(-base.along.y_m, -base.along.x_m);
+  return Pose2{p.x_m, p.y_m, h};
+}
+
+}  // namespace
+
+Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAreas& areas, const MissionPlan& plan,
+                    const RealiseOptions& options) {
+  const int d = m.parameters.decimals;
+  const auto up = [d](double v) { return generator::round_up(v, d); };
+  const double r = generator::round_down(2.0 * m.sonar_range_per_side_m, d);
+  const double l = base.leg_length_m;
+  const double leg_growth = up(base.uncertainty_survey_m);
+  const double leg_data = up(m.data_per_leg_bytes);
+  const double g = m.navigation.growth_straight_per_m;
+  const std::size_t n_legs = plan.leg_across.size();
+
+  // Which visit flies each leg; the surveyed legs in across order.
+  std::vector<int> visit_of(n_legs, -1);
+  for (std::size_t i = 0; i < plan.visits.size(); ++i) {
+    const Visit& v = plan.visits[i];
+    if (v.leg < 0 || static_cast<std::size_t>(v.leg) >= n_legs || visit_of[static_cast<std::size_t>(v.leg)] != -1)
+      throw model::InputError("mission plan: visit " + std::to_string(i) + " names a bad or repeated leg");
+    visit_of[static_cast<std::size_t>(v.leg)] = static_cast<int>(i);
+  }
+  std::vector<int> order(n_legs);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return plan.leg_across[static_cast<std::size_t>(a)] < plan.leg_across[static_cast<std::size_t>(b)];
+  });
+
+  std::vector<LegState> state(n_legs);
+  for (std::size_t k = 0; k < n_legs; ++k) state[k].across = plan.leg_across[k];
+
+  const auto forward_pass = [&](const std::vector<LegState>& s) {
+    Pass p;
+    Pose2 pose = m.start;
+    double u = up(m.navigation.initial_uncertainty_m);
+    double data = 0.0;
+    double extra = 0.0;  // growth over the previous leg's run-in and run-out
+    for (const Visit& v : plan.visits) {
+      const LegState& ls = s[static_cast<std::size_t>(v.leg)];
+      const double along_in = v.forward ? -ls.run : l + ls.run;
+      const Pose2 to = leg_pose(base, along_in, ls.across, v.forward);
+      Flown f = fly(v, pose, to, m, areas, data, "");
+      if (f.assigns) {
+        u = up(f.move.uncertainty_m);
+      } else {
+        f.move.uncertainty_m += extra;
+        u += up(f.move.uncertainty_m);
+      }
+      if (v.move == MoveKind::Gps || v.move == MoveKind::Comm) data = 0.0;
+      p.moves.push_back(std::move(f));
+      p.leg_u.push_back(u);
+      if (v.surveyed) {
+        u += leg_growth;
+        data += leg_data;
+        extra = g * 2.0 * ls.run;
+        pose = leg_pose(base, v.forward ? l + ls.run : -ls.run, ls.across, v.forward);
+      } else {
+        extra = 0.0;
+        pose = to;
+      }
+    }
+    p.end = pose;
+    p.end_u = u + up(extra);
+    p.end_data = data;
+    return p;
+  };
+
+  const auto pack = [&](const Pass& p) {
+    std::vector<LegState> next(n_legs);
+    std::vector<int> surveyed;
+    double total = 0.0;
+    for (int k : order) {
+      const int vi = visit_of[static_cast<std::size_t>(k)];
+      next[static_cast<std::size_t>(k)].across = plan.leg_across[static_cast<std::size_t>(k)];
+      if (vi >= 0 && plan.visits[static_cast<std::size_t>(vi)].surveyed) {
+        surveyed.push_back(k);
+        const double u_k = p.leg_u[static_cast<std::size_t>(vi)];
+        next[static_cast<std::size_t>(k)].run = u_k;
+        total += r - u_k;
+      }
+    }
+    const double width = base.area_width_m;
+    const auto band = [&](int k) { return r - p.leg_u[static_cast<std::size_t>(visit_of[static_cast<std::size_t>(k)])]; };
+    if (options.pack == Realisation::Pack::Spread) {
+      if (surveyed.size() == 1) {
+        next[static_cast<std::size_t>(surveyed[0])].across = width / 2.0;
+      } else if (!surveyed.empty()) {
+        const double overlap = (total - width) / static_cast<double>(surveyed.size() - 1);
+        double start = 0.0;
+        for (int k : surveyed) {
+          next[static_cast<std::size_t>(k)].across = start + band(k) / 2.0;
+          start += band(k) - overlap;
+        }
+      }
+    } else if (options.from_first_side) {
+      double start = 0.0;
+      for (int k : surveyed) {
+        next[static_cast<std::size_t>(k)].across = start + band(k) / 2.0;
+        start += band(k);
+      }
+    } else {
+      double end = width;
+      for (auto it = surveyed.rbegin(); it != surveyed.rend(); ++it) {
+        next[static_cast<std::size_t>(*it)].across = end - band(*it) / 2.0;
+        end -= band(*it);
+      }
+    }
+    return next;
+  };
+
+  Realisation out;
+  Pass pass;
+  for (int iteration = 1; iteration <= 60; ++iteration) {
+    pass = forward_pass(state);
+    const std::vector<LegState> next = pack(pass);
+    double change = 0.0;
+    for (std::size_t k = 0; k < n_legs; ++k) {
+      change = std::max({change, std::abs(next[k].across - state[k].across), std::abs(next[k].run - state[k].run)});
+    }
+    out.fixed_point_iterations = iteration;
+    if (change < 1e-7) {
+      out.converged = true;
+      break;
+    }
+    state = next;
+  }
+
+  // The final layout: legs in across order, waypoints at the rectangle's edges.
+  out.area_width_m = base.area_width_m;
+  out.layout = base;
+  out.layout.waypoints.assign(1, generator::Waypoint{"start", {m.start.x_m, m.start.y_m}});
+  out.layout.legs.clear();
+  out.layout.transits.clear();
+  out.layout.gps_transits.clear();
+  out.layout.revisits.clear();
+  out.layout.comms.clear();
+  out.layout.revisit_areas = areas.revisit;
+  out.layout.comm_centres = areas.comm;
+  std::vector<std::string> name_a(n_legs), name_b(n_legs);
+  for (std::size_t j = 0; j < order.size(); ++j) {
+    const auto k = static_cast<std::size_t>(order[j]);
+    name_a[k] = "wp" + std::to_string(2 * j);
+    name_b[k] = "wp" + std::to_string(2 * j + 1);
+    out.layout.waypoints.push_back({name_a[k], base.leg_point(0.0, state[k].across)});
+    out.layout.waypoints.push_back({name_b[k], base.leg_point(l, state[k].across)});
+    out.layout.legs.push_back({name_a[k], name_b[k], state[k].across});
+    RealisedLeg leg;
+    leg.leg = order[j];
+    leg.a = name_a[k];
+    leg.b = name_b[k];
+    leg.across_m = state[k].across;
+    leg.visit = visit_of[k];
+    leg.surveyed = leg.visit >= 0 && plan.visits[static_cast<std::size_t>(leg.visit)].surveyed;
+    if (leg.visit >= 0) leg.uncertainty_m = pass.leg_u[static_cast<std::size_t>(leg.visit)];
+    leg.band_m = leg.surveyed ? r - leg.uncertainty_m : 0.0;
+    leg.run_m = state[k].run;
+    out.credited_width_m += leg.band_m;
+    out.legs.push_back(leg);
+  }
+
+  // Steps, moves and path in the final names.
+  const double z = m.depth_m;
+  std::string at = "start";
+  for (std::size_t i = 0; i < plan.visits.size(); ++i) {
+    const Visit& v = plan.visits[i];
+    const auto k = static_cast<std::size_t>(v.leg);
+    const std::string entry = v.forward ? name_a[k] : name_b[k];
+    const std::string exit = v.forward ? name_b[k] : name_a[k];
+    verify::PlanStep move;
+    move.action = to_string(v.move);
+    move.arguments = {at, entry};
+    if (!v.via.empty()) move.arguments.push_back(v.via);
+    move.line = static_cast<int>(out.steps.size()) + 1;
+    out.steps.push_back(move);
+    Flown& f = pass.moves[i];
+    f.move.from = at;
+    f.move.to = entry;
+    const std::string label = move.to_string();
+    for (PathSegment& s : f.segments) s.action = label;
+    append(out.path.segments, f.segments);
+    out.moves.push_back(f.move);
+    switch (v.move) {
+      case MoveKind::Transit: out.layout.transits.push_back(f.move); break;
+      case MoveKind::Gps: out.layout.gps_transits.push_back(f.move); break;
+      case MoveKind::Revisit: out.layout.revisits.push_back(f.move); break;
+      case MoveKind::Comm: out.layout.comms.push_back(f.move); break;
+    }
+    if (!v.surveyed) break;
+    verify::PlanStep survey;
+    survey.action = "survey";
+    survey.arguments = {entry, exit};
+    survey.line = static_cast<int>(out.steps.size()) + 1;
+    out.steps.push_back(survey);
+    const double run = state[k].run;
+    out.path.segments.push_back(straight(leg_pose(base, v.forward ? -run : l + run, state[k].across, v.forward),
+                                         leg_pose(base, v.forward ? l + run : -run, state[k].across, v.forward), z,
+                                         m.vehicle.survey_speed_mps, Activity::Survey, survey.to_string()));
+    at = exit;
+  }
+  out.end_pose = pass.end;
+  out.end_uncertainty_m = pass.end_u;
+  out.end_data_bytes = pass.end_data;
+
+  out.options.deadlock_free = m.parameters.deadlock_free;
+  out.options.comm_guard = m.parameters.comm_guard;
+  if (options.validate) {
+    out.data = generator::problem_data(out.layout, m);
+    out.domain = model::survey_domain(out.options);
+    out.problem = model::survey_problem(out.data, out.options);
+    out.validation = verify::validate(out.domain, out.problem, out.steps);
+  }
+  return out;
+}
+
+std::optional<double> operation_time_s(const Realisation& r) {
+  if (!r.validation || !r.validation->valid) return std::nullopt;
+  return r.validation->metric_value();
+}
+
+}  // namespace auvplan::system

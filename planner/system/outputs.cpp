@@ -1,0 +1,53 @@
+#include "planner/system/outputs.hpp"
+
+#include <cstdio>
+#include <map>
+
+namespace auvplan::system {
+
+double fluent_value(const verify::State& state, const std::string& name) {
+  const auto v = state.value(verify::GroundName{name, {}});
+  return v ? v->to_double() : 0.0;
+}
+
+std::string ipc_plan_text(const Realisation& r) {
+  std::string out = "; plan for problem " + r.problem.name + " (" +
+                    (r.validation ? r.validation->summary() : std::string("not validated")) + ")\n";
+  const auto time_at = [&](std::size_t i) {
+    if (!r.validation || i >= r.validation->trace.size()) return 0.0;
+    return fluent_value(r.validation->trace[i], "total_time");
+  };
+  char buffer[64];
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const double t0 = time_at(i), t1 = time_at(i + 1);
+    std::snprintf(buffer, sizeof buffer, "%.3f: ", t0);
+    out += buffer + r.steps[i].to_string();
+    std::snprintf(buffer, sizeof buffer, " [%.3f]\n", t1 - t0);
+    out += buffer;
+  }
+  return out;
+}
+
+nlohmann::json summary_json(const SystemResult& result) {
+  nlohmann::json j;
+  j["status"] = result.status == SystemResult::Status::Planned ? "planned" : "infeasible";
+  if (result.status != SystemResult::Status::Planned) {
+    j["explanation"] = result.explanation;
+    j["planning_time_s"] = result.planning_time_s;
+    return j;
+  }
+  const Realisation& r = *result.final;
+  const auto t = operation_time_s(r);
+  j["operation_time_s"] = t ? nlohmann::json(*t) : nlohmann::json(nullptr);
+  const PlanCounts c = count(result.plan);
+  j["legs"] = c.legs;
+  std::map<std::string, int> actions;
+  for (const verify::PlanStep& s : r.steps) ++actions[s.action];
+  j["actions"] = actions;
+  j["planning_time_s"] = result.planning_time_s;
+  j["iterations"] = result.iterations;
+  j["valid"] = r.validation && r.validation->valid;
+  return j;
+}
+
+}  // namespace auvplan::system

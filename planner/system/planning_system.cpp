@@ -1,0 +1,233 @@
+#include "planner/system/planning_system.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "model/error.hpp"
+#include "generator/rounding.hpp"
+#include "model/survey_domain.hpp"
+#include "planner/system/sub_problem.hpp"
+
+namespace auvplan::system {
+
+using generator::Mission;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Visits [0, count) of a plan, legs renumbered compactly.
+MissionPlan take(const MissionPlan& plan, std::size_t count) {
+  MissionPlan out;
+  std::vector<int> index(plan.leg_across.size(), -1);
+  for (std::size_t i = 0; i < count && i < plan.visits.size(); ++i) {
+    Visit v = plan.visits[i];
+    auto& slot = index[static_cast<std::size_t>(v.leg)];
+    if (slot < 0) {
+      slot = static_cast<int>(out.leg_across.size());
+      out.leg_across.push_back(plan.leg_across[static_cast<std::size_t>(v.leg)]);
+    }
+    v.leg = slot;
+    out.visits.push_back(v);
+  }
+  return out;
+}
+
+bool covers(const Realisation& r) { return r.credited_width_m >= r.area_width_m - 1e-9; }
+
+struct Candidate {
+  MissionPlan plan;
+  Realisation real;
+  double cost = 0.0;
+  std::size_t fix_visit = 0;  // where the forced action is
+};
+
+class System {
+public:
+  System(const Mission& m, const SystemOptions& o) : m_(m), o_(o), areas_(m), start_(Clock::now()) {}
+
+  SystemResult run() {
+    SystemResult result;
+    say("generating the initial problem");
+    try {
+      result.initial = generator::generate_problem(m_);
+    } catch (const model::InputError& e) {
+      // The mission itself was read and checked; the generator's refusal here means no plan can cover the area.
+      result.status = SystemResult::Status::Infeasible;
+      result.explanation = e.what();
+      result.planning_time_s = seconds_since(start_);
+      return result;
+    }
+    base_ = result.initial.layout;
+    const double initial_budget = o_.iterate ? 0.4 * o_.time_limit_s : o_.time_limit_s;
+
+    // Initial plan, with a width margin when the full model credits less than the linearised one promised.
+    double margin = 0.0;
+    std::optional<Candidate> best;
+    for (int attempt = 0; attempt < 3 && !best; ++attempt) {
+      model::Problem problem = result.initial.problem;
+      if (margin > 0.0) widen(problem, margin);
+      say(attempt == 0 ? "planning the initial problem" : "re-planning the initial problem with a width margin");
+      SubPlan sp;
+      sp.label = attempt == 0 ? "initial" : "initial, width margin " + std::to_string(margin) + " m";
+      sp.problem = problem;
+      sp.options = result.initial.options;
+      sp.result = plan_task(model::survey_domain(sp.options), problem, std::max(0.2, initial_budget / (attempt + 1)));
+      if (sp.result.status != TaskPlanResult::Status::Solved) {
+        result.sub_plans.push_back(sp);
+        result.status = SystemResult::Status::Infeasible;
+        result.explanation = sp.result.status == TaskPlanResult::Status::Unsolvable
+                                 ? "the Task Planner proved the initial problem unsolvable: " + sp.result.reason
+                                 : "the Task Planner found no plan for the initial problem within the time limit: " +
+                                       sp.result.reason;
+        result.planning_time_s = seconds_since(start_);
+        return result;
+      }
+      Candidate c;
+      c.plan = to_mission_plan(sp.result.steps, base_);
+      c.real = realise(m_, base_, areas_, c.plan);
+      const auto cost = operation_time_s(c.real);
+      sp.total_operation_time_s = cost;
+      result.sub_plans.push_back(sp);
+      if (cost && covers(c.real)) {
+        c.cost = *cost;
+        best = std::move(c);
+      } else {
+        margin += std::max(0.5, c.real.area_width_m - c.real.credited_width_m + 0.5);
+        if (attempt == 2) {
+          c.cost = cost.value_or(0.0);
+          best = std::move(c);  // reported as invalid below
+        }
+      }
+    }
+    result.sub_plans.back().chosen = true;
+
+    // Algorithm 3.1, lines 3-7.
+    std::size_t processed = 0;
+    if (o_.iterate && operation_time_s(best->real)) {
+      for (int iteration = 1; iteration <= o_.max_iterations; ++iteration) {
+        const auto& visits = best->plan.visits;
+        std::size_t j = processed;
+        while (j < visits.size() && !reduces_uncertainty(visits[j].move)) ++j;
+        if (j >= visits.size()) break;
+        if (seconds_since(start_) > 0.95 * o_.time_limit_s) {
+          say("time limit reached: the iteration stops before the action at visit " + std::to_string(j));
+          break;
+        }
+        result.iterations = iteration;
+        std::vector<std::pair<std::size_t, std::string>> variants = {{j, "as planned"}};
+        if (visits[j].move == MoveKind::Gps) {
+          if (j >= 1) variants.emplace_back(j - 1, "one transit earlier");
+          if (j + 1 < visits.size() && visits[j].surveyed) variants.emplace_back(j + 1, "one transit later");
+        }
+        std::optional<Candidate> chosen;
+        std::size_t chosen_sub = 0;
+        for (const auto& [f, name] : variants) {
+          const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(visits[j].move) +
+                                    " " + name + " (visit " + std::to_string(f + 1) + ")";
+          say("planning " + label);
+          auto c = variant(best->plan, j, f, label, result);
+          if (c && (!chosen || c->cost < chosen->cost)) {
+            chosen = std::move(c);
+            chosen_sub = result.sub_plans.size() - 1;
+          }
+        }
+        if (chosen && chosen->cost < best->cost - 1e-9) {
+          result.sub_plans[chosen_sub].chosen = true;
+          processed = chosen->fix_visit + 1;
+          best = std::move(chosen);
+        } else {
+          processed = j + 1;  // the plan as it is stays the cheapest
+        }
+      }
+    }
+
+    result.plan = best->plan;
+    result.final = std::move(best->real);
+    result.status = SystemResult::Status::Planned;
+    result.planning_time_s = seconds_since(start_);
+    say("done");
+    return result;
+  }
+
+private:
+  void say(const std::string& s) const {
+    if (o_.progress) o_.progress(s);
+  }
+
+  void widen(model::Problem& problem, double margin) const {
+    const int d = m_.parameters.decimals;
+    for (model::FluentValue& v : problem.initial_values) {
+      if (v.fluent.function == "area_width") v.value = generator::to_number(generator::round_up(v.value.value() + margin, d), d);
+    }
+  }
+
+  // The plan with the forced action at visit f (the action was planned at visit j), the rest re-planned.
+  std::optional<Candidate> variant(const MissionPlan& plan, std::size_t j, std::size_t f, const std::string& label,
+                                   SystemResult& result) {
+    MissionPlan prefix = take(plan, f);
+    for (std::size_t i = j; i < prefix.visits.size(); ++i) {
+      if (i == j) prefix.visits[i].move = MoveKind::Transit;  // the fix moves later: a plain transit here
+    }
+    for (const Visit& v : prefix.visits) {
+      if (!v.surveyed) return std::nullopt;
+    }
+    double mean = 0.0;
+    for (double a : prefix.leg_across) mean += a;
+    const bool first_side = prefix.leg_across.empty() || mean / static_cast<double>(prefix.leg_across.size()) <
+                                                             base_.area_width_m / 2.0;
+    RealiseOptions ro;
+    ro.pack = Realisation::Pack::Side;
+    ro.from_first_side = first_side;
+    ro.validate = false;
+    const Realisation pre = realise(m_, base_, areas_, prefix, ro);
+    const Visit& action = plan.visits[j];
+    double margin = 0.0;
+    for (int attempt = 0; attempt < 2; ++attempt) {
+      auto sub = make_sub_problem(m_, base_, pre, first_side, action.move, action.move == MoveKind::Revisit ? action.via : "",
+                                  margin, 1);
+      if (!sub) return std::nullopt;
+      SubPlan sp;
+      sp.label = label + (attempt > 0 ? ", width margin" : "");
+      sp.problem = sub->problem;
+      sp.options = sub->options;
+      const double left = o_.time_limit_s - seconds_since(start_);
+      sp.result = plan_task(model::survey_domain(sub->options), sub->problem,
+                            std::clamp(left / 4.0, 0.1, 0.25 * o_.time_limit_s));
+      if (sp.result.status != TaskPlanResult::Status::Solved) {
+        result.sub_plans.push_back(sp);
+        return std::nullopt;
+      }
+      Candidate c;
+      c.plan = concatenate(prefix, to_mission_plan(sp.result.steps, sub->layout));
+      c.fix_visit = f;
+      c.real = realise(m_, base_, areas_, c.plan);
+      const auto cost = operation_time_s(c.real);
+      sp.total_operation_time_s = cost;
+      result.sub_plans.push_back(sp);
+      if (cost && covers(c.real)) {
+        c.cost = *cost;
+        return c;
+      }
+      margin += std::max(0.5, c.real.area_width_m - c.real.credited_width_m + 0.5);
+    }
+    return std::nullopt;
+  }
+
+  const Mission& m_;
+  const SystemOptions& o_;
+  MissionAreas areas_;
+  Clock::time_point start_;
+  generator::SurveyLayout base_;
+};
+
+}  // namespace
+
+SystemResult plan_mission(const Mission& mission, const SystemOptions& options) {
+  return System(mission, options).run();
+}
+
+}  // namespace auvplan::system

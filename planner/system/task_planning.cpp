@@ -1,0 +1,61 @@
+#include "planner/system/task_planning.hpp"
+
+#include <chrono>
+
+#include "model/grounding.hpp"
+#include "planner/compiled_task.hpp"
+#include "planner/planner.hpp"
+
+namespace auvplan::system {
+
+std::string to_string(TaskPlanResult::Status status) {
+  switch (status) {
+    case TaskPlanResult::Status::Solved: return "solved";
+    case TaskPlanResult::Status::Unsolvable: return "unsolvable";
+    case TaskPlanResult::Status::Timeout: return "timeout";
+  }
+  return "?";
+}
+
+TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s) {
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  TaskPlanResult result;
+  const model::GroundTask ground = model::ground(domain, problem);
+  result.ground_actions = ground.actions.size();
+  if (!ground.unsolvable.empty()) {
+    result.reason = "grounding proved the goal unreachable: " + ground.unsolvable;
+    result.time_s = elapsed();
+    return result;
+  }
+  const planner::CompiledTask task(ground);
+  planner::PlannerOptions options;
+  options.limits.time_limit_s = std::max(0.05, time_limit_s - elapsed());
+  const planner::SearchResult r = planner::solve(task, options);
+  result.expanded = r.expanded;
+  result.time_s = elapsed();
+  if (r.plan) {
+    result.status = TaskPlanResult::Status::Solved;
+    result.cost = r.plan->cost;
+    result.optimal = r.optimal;
+    for (int id : r.plan->actions) {
+      const model::GroundAction& a = ground.actions[static_cast<std::size_t>(id)];
+      verify::PlanStep step;
+      step.action = a.schema;
+      step.arguments = a.arguments;
+      step.line = static_cast<int>(result.steps.size()) + 1;
+      result.steps.push_back(std::move(step));
+    }
+    return result;
+  }
+  if (r.status == planner::SearchStatus::Unsolvable) {
+    result.reason = "the search space was exhausted without reaching the goal";
+  } else {
+    result.status = TaskPlanResult::Status::Timeout;
+    result.reason = "no plan within the budget (" + std::string(planner::to_string(r.status)) + " after " +
+                    std::to_string(r.expanded) + " expansions)";
+  }
+  return result;
+}
+
+}  // namespace auvplan::system

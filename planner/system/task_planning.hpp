@@ -1,0 +1,31 @@
+#pragma once
+// The Task Planner of the planning system (section 3-2): grounds one survey problem, runs the anytime planner within a
+// time budget, and returns the best plan as IPC steps with the planner's optimality claim.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "model/domain.hpp"
+#include "model/problem.hpp"
+#include "verify/plan_file.hpp"
+
+namespace auvplan::system {
+
+struct TaskPlanResult {
+  enum class Status { Solved, Unsolvable, Timeout };
+  Status status = Status::Unsolvable;
+  std::vector<verify::PlanStep> steps;  // the best plan found (Solved)
+  double cost = 0.0;                    // its metric value as the planner computed it (double arithmetic)
+  bool optimal = false;                 // the planner exhausted the space under the plan's cost
+  std::string reason;                   // Unsolvable / Timeout: why
+  double time_s = 0.0;                  // grounding and search
+  std::uint64_t expanded = 0;
+  std::size_t ground_actions = 0;
+};
+
+std::string to_string(TaskPlanResult::Status status);
+
+// Throws model::InputError when the problem cannot be grounded.
+TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s);
+
+}  // namespace auvplan::system
