@@ -1,5 +1,6 @@
 # verify: SMT encodings (Z3), invariant obligations, deadlock BMC, optimality certificates, plan validator.
 add_library(verify
+  certificate.cpp
   counterexample_problem.cpp
   deadlock.cpp
   evaluator.cpp
@@ -10,6 +11,7 @@ add_library(verify
   optimality.cpp
   plan_file.cpp
   rational.cpp
+  sha256.cpp
   state.cpp
   validator.cpp
   z3_run.cpp
