@@ -53,7 +53,8 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
                               "' is not");
   }
-  if (!task.goal_relaxed_reachable()) return finish();  // unsolvable even in the relaxation
+  // Unsolvable even in the relaxation, or proven so by the grounder.
+  if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
 
   auto improve = [&](const Plan& p) {
     result.plan = p;

@@ -3,3 +3,8 @@ add_executable(ground_bench ground_bench.cpp)
 target_link_libraries(ground_bench PRIVATE model)
 auvplan_target_defaults(ground_bench)
 target_compile_definitions(ground_bench PRIVATE AUVPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(planner_bench planner_bench.cpp survey_bench_problems.cpp)
+target_link_libraries(planner_bench PRIVATE planner verify model)
+auvplan_target_defaults(planner_bench)
+target_compile_definitions(planner_bench PRIVATE AUVPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -1,0 +1,179 @@
+// Planner benchmark (not a test): survey problems in the thesis's shape and the shared IPC 2023 numeric instances.
+//   planner_bench survey [TIME_LIMIT_S] [LEGS,...]     (default 60 s; legs 5,8,16,30)
+//   planner_bench ipc [TIME_LIMIT_S] [BENCHMARK_DIR]   (default AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
+// Each row: problem, domain variant, ground actions, first plan (time, cost), best cost, proven optimal, total time,
+// nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/survey_domain.hpp"
+#include "planner/compiled_task.hpp"
+#include "planner/planner.hpp"
+#include "survey_bench_problems.hpp"
+#include "verify/validator.hpp"
+
+namespace fs = std::filesystem;
+using namespace auvplan;
+
+namespace {
+
+struct Row {
+  std::string status;
+  std::size_t actions = 0;
+  double first_time = -1, first_cost = -1, cost = -1;
+  bool optimal = false;
+  double time = 0;
+  std::uint64_t expanded = 0, generated = 0;
+  double peak_mb = 0;
+  std::string valid = "-";
+};
+
+Row run(const model::Domain& domain, const model::Problem& problem, double limit, const std::string& algorithm = "anytime") {
+  Row row;
+  const auto start = std::chrono::steady_clock::now();
+  const model::GroundTask ground = model::ground(domain, problem);
+  row.actions = ground.actions.size();
+  const planner::CompiledTask task(ground);
+  planner::PlannerOptions o;
+  if (algorithm == "greedy") o.algorithm = planner::Algorithm::Greedy;
+  const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  o.limits.time_limit_s = std::max(0.0, limit - spent);
+  o.on_plan = [&](const planner::Plan& p) {
+    if (row.first_time < 0) {
+      row.first_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      row.first_cost = p.cost;
+    }
+  };
+  const auto r = planner::solve(task, o);
+  row.time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  row.status = std::string(planner::to_string(r.status));
+  if (r.status == planner::SearchStatus::Solved && r.stopped != planner::SearchStatus::Solved)
+    row.status += "/" + std::string(planner::to_string(r.stopped));
+  row.optimal = r.optimal;
+  row.expanded = r.expanded;
+  row.generated = r.generated;
+  row.peak_mb = static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0);
+  if (r.plan) {
+    row.cost = r.plan->cost;
+    std::vector<verify::PlanStep> steps;
+    for (int a : r.plan->actions) {
+      verify::PlanStep s;
+      s.action = ground.actions[a].schema;
+      s.arguments = ground.actions[a].arguments;
+      steps.push_back(s);
+    }
+    const auto v = verify::validate(domain, problem, steps);
+    row.valid = v.valid ? "yes" : "NO: " + v.summary();
+  }
+  return row;
+}
+
+void print(const std::string& name, const std::string& variant, const Row& r) {
+  auto num = [](double v, const char* fmt) {
+    if (v < 0) return std::string("-");
+    char b[64];
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s |\n", name.c_str(),
+              variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
+              num(r.first_cost, "%.2f").c_str(), num(r.cost, "%.2f").c_str(), r.optimal ? "yes" : "no", r.time,
+              static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.generated), r.peak_mb,
+              r.valid.c_str());
+  std::fflush(stdout);
+}
+
+void header() {
+  std::printf("| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
+              "expanded | generated | peak MiB | valid |\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n");
+}
+
+int survey(double limit, const std::vector<int>& legs) {
+  header();
+  for (int n : legs) {
+    for (auto [g, r, c] : {std::tuple{false, false, false}, std::tuple{true, false, false},
+                           std::tuple{true, true, false}, std::tuple{true, false, true}, std::tuple{true, true, true}}) {
+      const bench::SurveyShape shape{n, g, r, c};
+      const auto data = bench::survey_bench_problem(shape);
+      for (bool deadlock_free : {false, true}) {
+        model::SurveyDomainOptions options;
+        options.deadlock_free = deadlock_free;
+        const model::Domain domain = model::survey_domain(options);
+        const model::Problem problem = model::survey_problem(data, options);
+        const std::string variant = deadlock_free ? "has_survey" : "original";
+        print(shape.name(), variant, run(domain, problem, limit));
+        if (n >= 16 && !deadlock_free) print(shape.name(), "original, greedy only", run(domain, problem, limit, "greedy"));
+      }
+    }
+  }
+  return 0;
+}
+
+int ipc(double limit, const fs::path& root) {
+  header();
+  std::vector<fs::path> domains;
+  for (const auto& e : fs::directory_iterator(root))
+    if (e.is_directory() && fs::exists(e.path() / "domain.pddl")) domains.push_back(e.path());
+  std::sort(domains.begin(), domains.end());
+  int solved = 0, optimal = 0, total = 0, valid = 0;
+  for (const auto& dir : domains) {
+    std::vector<fs::path> instances;
+    for (const auto& e : fs::directory_iterator(dir / "instances"))
+      if (e.path().extension() == ".pddl") instances.push_back(e.path());
+    std::sort(instances.begin(), instances.end(), [](const fs::path& a, const fs::path& b) {
+      auto num = [](const fs::path& p) {
+        const auto s = p.stem().string();
+        const auto d = s.find_first_of("0123456789");
+        return d == std::string::npos ? 0 : std::stoi(s.substr(d));
+      };
+      return num(a) < num(b);
+    });
+    for (const auto& inst : instances) {
+      ++total;
+      const std::string name = dir.filename().string() + "/" + inst.stem().string();
+      try {
+        const model::Domain domain = model::read_domain_file((dir / "domain.pddl").string());
+        const model::Problem problem = model::read_problem_file(inst.string(), domain);
+        const Row r = run(domain, problem, limit);
+        if (r.cost >= 0 || r.status.rfind("solved", 0) == 0) ++solved;
+        if (r.optimal) ++optimal;
+        if (r.valid == "yes") ++valid;
+        print(name, "-", r);
+      } catch (const std::exception& e) {
+        std::string what = e.what();
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        std::printf("| %s | - | error: %s | | | | | | | | | | |\n", name.c_str(), what.substr(0, 100).c_str());
+      }
+    }
+  }
+  std::printf("\nsolved %d of %d (%d proven optimal, %d plans accepted by the validator), %.0f s limit each\n", solved,
+              total, optimal, valid, limit);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "survey";
+  const double limit = argc > 2 ? std::stod(argv[2]) : 60.0;
+  if (mode == "survey") {
+    std::vector<int> legs = {5, 8, 16, 30};
+    if (argc > 3) {
+      legs.clear();
+      std::stringstream ss(argv[3]);
+      for (std::string t; std::getline(ss, t, ',');) legs.push_back(std::stoi(t));
+    }
+    return survey(limit, legs);
+  }
+  if (mode == "ipc")
+    return ipc(limit, argc > 3 ? fs::path(argv[3]) : fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric");
+  std::fprintf(stderr, "usage: planner_bench survey|ipc [TIME_LIMIT_S] [LEGS,...|DIR]\n");
+  return 2;
+}
