@@ -24,6 +24,18 @@ double heading_from_compass(double degrees) {
   return std::remainder(a, 2.0 * std::numbers::pi);
 }
 
+bool valid_area_name(const std::string& name) {
+  if (name.empty() || name.front() < 'a' || name.front() > 'z') return false;
+  for (char ch : name) {
+    if (!((ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9') || ch == '_' || ch == '-')) return false;
+  }
+  const bool revisit_like = name.size() > 1 && name.front() == 'r' &&
+                            name.find_first_not_of("0123456789", 1) == std::string::npos;
+  const bool waypoint_like = name == "start" || (name.size() > 2 && name.rfind("wp", 0) == 0 &&
+                                                 name.find_first_not_of("0123456789", 2) == std::string::npos);
+  return !revisit_like && !waypoint_like;
+}
+
 class MissionReader {
 public:
   explicit MissionReader(std::string source) : source_(std::move(source)) {}
@@ -210,6 +222,12 @@ private:
       JsonObject c(value.at(i), pointer + "/" + std::to_string(i), source_);
       CommArea area;
       area.name = c.string("name", "c" + std::to_string(i));
+      if (!valid_area_name(area.name)) {
+        c.fail("name", "a name of a lower-case letter then letters, digits, '_' or '-', not r<digits> (revisit areas)");
+      }
+      for (const CommArea& other : m.comm_areas) {
+        if (other.name == area.name) c.fail("name", "a name not used by another communication area");
+      }
       area.polygon = polygon(c.raw("polygon"), c.child_pointer("polygon"));
       area.bit_rate_bytes_per_s = c.positive("bit_rate_bytes_per_s");
       c.finish();

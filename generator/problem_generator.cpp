@@ -1,5 +1,7 @@
 #include "generator/problem_generator.hpp"
 
+#include <cctype>
+
 #include "generator/comm_planner.hpp"
 #include "generator/gps_planner.hpp"
 #include "generator/revisit_planner.hpp"
@@ -7,13 +9,27 @@
 #include "generator/transit_planner.hpp"
 
 namespace auvplan::generator {
+namespace {
+
+// The mission name as a PDDL name: lower case, [a-z0-9_-], starting with a letter.
+std::string pddl_name(const std::string& name) {
+  std::string out;
+  for (char c : name) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    out += (std::isalnum(static_cast<unsigned char>(l)) || l == '_' || l == '-') ? l : '_';
+  }
+  if (out.empty() || !std::isalpha(static_cast<unsigned char>(out.front()))) out = "m_" + out;
+  return out;
+}
+
+}  // namespace
 
 model::SurveyProblemData problem_data(const SurveyLayout& layout, const Mission& m) {
   const int d = m.parameters.decimals;
   const auto up = [d](double v) { return to_number(round_up(v, d), d); };
   const auto down = [d](double v) { return to_number(round_down(v, d), d); };
   model::SurveyProblemData p;
-  p.name = m.name;
+  p.name = pddl_name(m.name);
   for (const Waypoint& w : layout.waypoints) p.waypoints.push_back(w.name);
   for (const RevisitArea& a : layout.revisit_areas) p.areas.push_back(a.name);
   for (const CommCentre& c : layout.comm_centres) p.areas.push_back(c.name);

@@ -2,6 +2,7 @@ auvplan_add_test_executable(generator_tests
   main.cpp
   comm_planner_test.cpp
   dubins_test.cpp
+  examples_test.cpp
   geojson_test.cpp
   geometry_test.cpp
   gps_path_test.cpp

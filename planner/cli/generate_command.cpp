@@ -1,0 +1,132 @@
+// auvplan generate: a mission file through the Problem Generator (generator/) into problem.pddl, domain.pddl,
+// layout.geojson, layout.svg and a summary; with --plan, the Path Planner's outputs for that plan as well.
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "generator/geojson.hpp"
+#include "generator/imc_plan.hpp"
+#include "generator/lawnmower.hpp"
+#include "generator/path_planner.hpp"
+#include "generator/problem_generator.hpp"
+#include "generator/svg.hpp"
+#include "model/error.hpp"
+#include "model/pddl_writer.hpp"
+#include "model/survey_domain.hpp"
+#include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct GenerateOptions {
+  std::string mission;
+  std::string directory = ".";
+  std::string plan;
+  bool json = false;
+  bool lawnmower = false;
+};
+
+nlohmann::json summary(const generator::GeneratedProblem& g, const generator::Mission& m, double seconds) {
+  const auto& d = g.data;
+  return {{"mission", m.name},
+          {"legs", d.legs.size()},
+          {"waypoints", d.waypoints.size()},
+          {"assumed_gps_fixes_in_leg_count", g.leg_count.assumed_fixes},
+          {"leg_length_m", d.leg_length.canonical()},
+          {"area_width_m", d.area_width.canonical()},
+          {"leg_spacing_m", g.layout.spacing_m},
+          {"uncertainty_survey_m", d.uncertainty_survey.canonical()},
+          {"revisit_areas", g.layout.revisit_areas.size()},
+          {"communication_areas", g.layout.comm_centres.size()},
+          {"connections",
+           {{"survey", 2 * d.legs.size()},
+            {"transit", d.transits.size()},
+            {"transit_gps", d.gps_transits.size()},
+            {"transit_revisit", d.revisits.size()},
+            {"transit_comm", d.comms.size()}}},
+          {"helix_gps_fixes", std::count_if(g.layout.gps_transits.begin(), g.layout.gps_transits.end(),
+                                            [](const generator::Move& mv) { return mv.helix; })},
+          {"deadlock_free", g.options.deadlock_free},
+          {"comm_guard", g.options.comm_guard},
+          {"coordinates", m.origin ? "wgs84" : "local_m"},
+          {"generation_time_s", seconds}};
+}
+
+int run_generate(const GenerateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const generator::Mission mission = generator::load_mission(o.mission);
+  const generator::GeneratedProblem g = generator::generate_problem(mission);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const model::Domain domain = model::survey_domain(g.options);
+
+  std::error_code ec;
+  std::filesystem::create_directories(o.directory, ec);
+  if (ec) throw model::InputError(o.directory + ": cannot create the output directory: " + ec.message());
+  const auto out = [&](const std::string& name) { return (std::filesystem::path(o.directory) / name).string(); };
+  std::vector<std::string> written{out("problem.pddl"), out("domain.pddl"), out("layout.geojson"),
+                                   out("layout.svg"), out("summary.json")};
+  write_text_output(out("problem.pddl"), model::write_problem(g.problem, domain));
+  write_text_output(out("domain.pddl"), model::write_domain(domain));
+  write_text_output(out("layout.geojson"), generator::to_geojson(mission, g.layout));
+  write_text_output(out("layout.svg"), generator::to_svg(mission, g.layout));
+
+  nlohmann::json s = summary(g, mission, seconds);
+  const auto write_path = [&](const generator::Path& path, const generator::SurveyLayout& layout,
+                              const std::string& stem) {
+    write_text_output(out(stem + ".geojson"), generator::to_geojson(mission, layout, &path));
+    write_text_output(out(stem + ".svg"), generator::to_svg(mission, layout, &path));
+    written.push_back(out(stem + ".geojson"));
+    written.push_back(out(stem + ".svg"));
+    if (mission.origin) {
+      write_text_output(out(stem + ".imc.json"), generator::to_imc_plan(mission, path, mission.name + "_" + stem));
+      written.push_back(out(stem + ".imc.json"));
+    }
+    s[stem] = {{"length_m", path.length_m()}, {"duration_s", path.duration_s()}, {"segments", path.segments.size()}};
+  };
+  if (!o.plan.empty()) {
+    const auto steps = generator::parse_plan_text(read_text_file(o.plan));
+    const generator::PlannedPath p = generator::plan_path(steps, g, mission);
+    write_path(p.path, p.layout, "path");
+    s["path"]["predicted_width_m"] = p.predicted_width_m;
+  }
+  if (o.lawnmower) write_path(generator::lawnmower_path(mission), g.layout, "lawnmower");
+  s["files"] = written;
+  write_text_output(out("summary.json"), s.dump(2) + "\n");
+
+  if (o.json) {
+    std::cout << s.dump(2) << "\n";
+    return kSuccess;
+  }
+  const auto& c = s["connections"];
+  std::cout << "mission " << mission.name << ": " << g.data.legs.size() << " legs, " << g.data.waypoints.size()
+            << " waypoints (leg " << g.data.leg_length.canonical() << " m, width " << g.data.area_width.canonical()
+            << " m, spacing " << g.layout.spacing_m << " m)\n"
+            << "connections: transit " << c["transit"] << ", transit_gps " << c["transit_gps"] << " ("
+            << s["helix_gps_fixes"] << " helix), transit_revisit " << c["transit_revisit"] << ", transit_comm "
+            << c["transit_comm"] << "\n"
+            << "generated in " << seconds << " s; wrote";
+  for (const std::string& f : written) std::cout << " " << f;
+  std::cout << "\n";
+  return kSuccess;
+}
+
+}  // namespace
+
+void register_generate_command(CLI::App& app, CommandAction& selected) {
+  auto options = std::make_shared<GenerateOptions>();
+  CLI::App* cmd = app.add_subcommand("generate", "Generate the survey problem (PDDL) and layout from a mission file");
+  cmd->add_option("mission", options->mission, "Mission JSON (docs/mission-format.md)")->required();
+  cmd->add_option("-o,--output", options->directory, "Output directory (default: .)");
+  cmd->add_option("--plan", options->plan, "A plan (one ground action per line): also write its path outputs");
+  cmd->add_flag("--lawnmower", options->lawnmower, "Also write the baseline lawnmower path");
+  cmd->add_flag("--json", options->json, "Print the summary as JSON");
+  cmd->callback([options, &selected] { selected = [options] { return run_generate(*options); }; });
+}
+
+}  // namespace auvplan::cli
