@@ -69,7 +69,7 @@ struct GeneratorParameters {
   int nearest_connections = 4;              // k nearest waypoints per waypoint
   double distance_threshold_m = 1.0e9;      // no connection longer than this (straight-line distance)
   double cluster_max_length_m = 100.0;      // revisit clusters: along-heading extent
-  double cluster_max_angle_rad = 0.35;      // revisit clusters: spread of headings
+  double cluster_max_angle_rad = 0.3490658503988659;  // revisit clusters: spread of headings (20 degrees)
   int decimals = 2;                         // digits after the point in the problem's numbers
   bool deadlock_free = true;                // emit (has_survey ?wp) and use the domain's deadlock fix
   bool comm_guard = false;                  // the domain's communication-uncertainty guard
