@@ -21,8 +21,9 @@ struct Token {
   Position position;
 };
 
-// Deeper nesting is a ParseError "nesting deeper than 1000 levels"; real PDDL stays below 30.
-inline constexpr int kMaxNesting = 1000;
+// Deeper nesting is a ParseError "nesting deeper than 500 levels"; real PDDL stays below 30. The recursive passes
+// (reader, checks, writer, comparison) were measured to overflow an 8 MB stack under ASan only beyond 700 levels.
+inline constexpr int kMaxNesting = 500;
 
 // Splits `text` into tokens. Skips whitespace (CR, LF, CRLF line ends) and ';' comments (any bytes). Throws
 // ParseError for a malformed number, an unexpected character, or a bare ':' / '?'. "-object" lexes as "-" "object".

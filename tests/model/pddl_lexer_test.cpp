@@ -107,8 +107,8 @@ TEST_CASE("parentheses: unbalanced, unclosed, and nesting far too deep") {
   deep += std::string(100000, ')');
   e = lex_error(deep);
   CHECK(e.line() == 1);
-  CHECK(e.column() == 1001);
-  CHECK(e.message() == "nesting deeper than 1000 levels");
+  CHECK(e.column() == 501);
+  CHECK(e.message() == "nesting deeper than 500 levels");
 }
 
 TEST_CASE("lists group tokens and record where they end") {

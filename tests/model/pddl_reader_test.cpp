@@ -219,6 +219,13 @@ TEST_CASE("deep but legal nesting parses") {
   CHECK(depth == 400);
 }
 
+TEST_CASE("100,000 nested parentheses are a clean error for the reader") {
+  const std::string deep = "(define (domain d) (:predicates (p)) (:action a :precondition " + std::string(100000, '(') +
+                           std::string(100000, ')') + "))";
+  CHECK_THROWS_WITH_AS(read_domain(deep, "deep.pddl"), "deep.pddl:1:561: nesting deeper than 500 levels",
+                       ParseError);
+}
+
 TEST_CASE("a missing file is an InputError") {
   CHECK_THROWS_AS(read_domain_file(kData + "no_such_file.pddl"), InputError);
 }

@@ -182,6 +182,18 @@ TEST_CASE("deeply nested formulas are written and read back") {
   check_domain_round_trip(d);
 }
 
+TEST_CASE("formulas nested up to the reader's limit are read, checked, written and compared") {
+  // define, action, 497 nested (not ...), the atom: 500 levels, the most the reader accepts.
+  std::string condition = "(p)";
+  for (int i = 0; i < 497; ++i) condition = "(not " + condition + ")";
+  const Domain d = read_domain("(define (domain deep) (:predicates (p))\n (:action a :precondition " + condition +
+                               " :effect (p)))");
+  check_domain_round_trip(d);
+  CHECK_THROWS_WITH_AS(read_domain("(define (domain deep) (:predicates (p))\n (:action a :precondition (not " +
+                                   condition + ") :effect (p)))"),
+                       "<domain>:2:2517: nesting deeper than 500 levels", ParseError);
+}
+
 TEST_CASE("the writer refuses an invalid model") {
   Domain d;
   d.name = "bad";
