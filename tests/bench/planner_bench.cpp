@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -43,6 +44,12 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   const planner::CompiledTask task(ground);
   planner::PlannerOptions o;
   if (algorithm == "greedy") o.algorithm = planner::Algorithm::Greedy;
+  if (const char* w = std::getenv("PLANNER_BENCH_WEIGHTS")) {  // e.g. "" (no restarts) or "5,2"
+    o.anytime_weights.clear();
+    std::stringstream ss(w);
+    for (std::string t; std::getline(ss, t, ',');) o.anytime_weights.push_back(std::stod(t));
+  }
+  if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.limits.time_limit_s = std::max(0.0, limit - spent);
   o.on_plan = [&](const planner::Plan& p) {
