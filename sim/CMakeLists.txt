@@ -19,6 +19,7 @@ add_library(sim
   coverage.cpp
   progress.cpp
   monte_carlo.cpp
+  report.cpp
 )
 auvplan_target_defaults(sim)
-target_link_libraries(sim PUBLIC model Eigen3::Eigen PRIVATE CGAL::CGAL Threads::Threads)
+target_link_libraries(sim PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)

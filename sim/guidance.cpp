@@ -65,7 +65,8 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
 
   // The carrot: look-ahead distance further along the path, across segment ends, never past a surface hold.
   const PathSegment& seg = path_.segments[segment_];
-  double remaining = std::max(progress_m_, 0.0) + params_.look_ahead_m;
+  // On a helix's extra turn the progress is negative (one turn before the end): the carrot goes round with it.
+  double remaining = (extra_turn_ ? progress_m_ : std::max(progress_m_, 0.0)) + params_.look_ahead_m;
   std::size_t index = segment_;
   SegmentPoint carrot;
   while (true) {
@@ -74,7 +75,7 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
     const bool last = index + 1 >= path_.segments.size() ||
                       path_.segments[index + 1].kind == PathSegment::Kind::SurfaceHold;
     if (remaining <= length || last) {
-      carrot = segment_point(s, remaining);
+      carrot = segment_point(s, remaining, !(extra_turn_ && index == segment_));
       if (remaining > length) {  // beyond the end: continue along the end tangent
         carrot.x_m += (remaining - length) * std::cos(carrot.heading_rad);
         carrot.y_m += (remaining - length) * std::sin(carrot.heading_rad);

@@ -28,12 +28,13 @@ double segment_length(const PathSegment& seg) {
 
 double segment_curvature(const PathSegment& seg) { return is_circle(seg) ? 1.0 / seg.signed_radius_m : 0.0; }
 
-SegmentPoint segment_point(const PathSegment& seg, double s_m) {
+SegmentPoint segment_point(const PathSegment& seg, double s_m, bool clamp) {
   const double length = segment_length(seg);
-  const double s = std::clamp(s_m, 0.0, length);
+  double s = std::clamp(s_m, 0.0, length);
   SegmentPoint p;
   p.depth_m = depth_at(seg, s, length);
   if (is_circle(seg)) {
+    if (!clamp) s = s_m;
     const double radius = std::abs(seg.signed_radius_m);
     const double turn = seg.signed_radius_m > 0.0 ? 1.0 : -1.0;
     const double angle0 = std::atan2(seg.start.y_m - seg.centre_y_m, seg.start.x_m - seg.centre_x_m);

@@ -15,8 +15,9 @@ struct SegmentPoint {
 
 // Horizontal length from the geometry (straight: distance; circle: the segment's length_m).
 double segment_length(const generator::PathSegment& segment);
-// The point at distance s along the segment (s clamped to [0, length]).
-SegmentPoint segment_point(const generator::PathSegment& segment, double s_m);
+// The point at distance s along the segment (s clamped to [0, length]). With `clamp` false a circle's point is taken
+// at any s (going round again; the depth still clamps), as for a helix's extra turn.
+SegmentPoint segment_point(const generator::PathSegment& segment, double s_m, bool clamp = true);
 // Distance along the segment of the point closest to (x, y). On a circle, of the candidates one turn apart the one
 // closest to `hint_m` (the tracker's previous progress), so a helix is followed turn by turn; it may fall outside
 // [0, length] by less than one turn so that the caller sees the vehicle has passed an end.

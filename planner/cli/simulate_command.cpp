@@ -1,0 +1,133 @@
+// auvplan simulate: the planning system's path for a mission (and the baseline lawnmower of the same mission) flown
+// N times by the simulated vehicle (sim/), with coverage from the true trajectories: table 6-1 of the thesis.
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+#include "generator/lawnmower.hpp"
+#include "generator/mission.hpp"
+#include "model/error.hpp"
+#include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
+#include "planner/system/planning_system.hpp"
+#include "sim/monte_carlo.hpp"
+#include "sim/report.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct SimulateOptions {
+  std::string mission;
+  int runs = 100;
+  std::uint64_t seed = 1;
+  unsigned threads = 0;
+  std::string baseline = "lawnmower";
+  std::string directory;
+  bool json = false;
+  double noise_scale = 1.0;
+  double planning_time_s = 4.0;
+};
+
+// The vehicle flies what the mission says it can; the sensors use the calibrated defaults (docs/simulation.md),
+// scaled by --noise-scale for robustness checks.
+sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale) {
+  sim::SurveyScenario s;
+  for (const auto& p : m.area) s.area.push_back({p.x_m, p.y_m});
+  s.swath.range_m = m.sonar_range_per_side_m;
+  s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
+  s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;
+  s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
+  auto& n = s.simulation.sensors;
+  n.accel_noise_mps2 *= noise_scale;
+  n.accel_bias_initial_mps2 *= noise_scale;
+  n.accel_bias_walk_mps2_rts *= noise_scale;
+  n.heading_noise_rad *= noise_scale;
+  n.heading_bias_initial_rad *= noise_scale;
+  n.heading_bias_walk_rad_rts *= noise_scale;
+  n.pitch_noise_rad *= noise_scale;
+  n.dvl_noise_mps *= noise_scale;
+  n.dvl_scale_sigma *= noise_scale;
+  n.depth_noise_m *= noise_scale;
+  return s;
+}
+
+int run_simulate(const SimulateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (o.runs < 1) throw model::InputError("--runs must be at least 1");
+  if (o.baseline != "lawnmower" && o.baseline != "none") {
+    throw model::InputError("--baseline must be 'lawnmower' or 'none', not '" + o.baseline + "'");
+  }
+  if (!(o.noise_scale >= 0.0)) throw model::InputError("--noise-scale must be a non-negative number");
+  const generator::Mission mission = generator::load_mission(o.mission);
+  system::SystemOptions planning;
+  planning.time_limit_s = o.planning_time_s;
+  const system::SystemResult planned = system::plan_mission(mission, planning);
+  if (planned.status != system::SystemResult::Status::Planned || !planned.final) {
+    std::cerr << "auvplan: no plan: " << planned.explanation << "\n";
+    return kNo;
+  }
+  std::vector<sim::MonteCarloCase> cases{{"planned", planned.final->path}};
+  if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
+
+  const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
+  const auto summaries = sim::run_monte_carlo(cases, scenario, sim::MonteCarloConfig{o.runs, o.seed, o.threads, true});
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json out = {{"runs", o.runs},
+                        {"seed", o.seed},
+                        {"noise_scale", o.noise_scale},
+                        {"paths", sim::summaries_json(summaries, false)},
+                        {"wall_s", wall}};
+  if (!o.directory.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.directory, ec);
+    if (ec) throw model::InputError(o.directory + ": cannot create the output directory: " + ec.message());
+    const auto file = [&](const std::string& name) { return (std::filesystem::path(o.directory) / name).string(); };
+    nlohmann::json full = out;
+    full["paths"] = sim::summaries_json(summaries, true);
+    write_text_output(file("simulation.json"), full.dump(2) + "\n");
+    write_text_output(file("coverage_histogram.svg"), sim::histogram_svg(summaries));
+    for (const auto& c : cases) {  // the first run (seed S) of each path, as figure 6-6
+      sim::Trajectory t;
+      sim::evaluate_run(c.path, scenario, o.seed, &t);
+      sim::CoverageMap map;
+      const auto cover =
+          sim::compute_coverage(scenario.area, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
+      const std::string title = c.name + ", seed " + std::to_string(o.seed) + ": " +
+                                std::to_string(100.0 * cover.fraction()).substr(0, 5) + " % covered";
+      write_text_output(file("trajectory_" + c.name + ".svg"), sim::trajectory_svg(scenario.area, c.path, t, map, title));
+    }
+  }
+  if (o.json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << o.runs << " runs of "
+              << cases.size() << " path(s)\n";
+  }
+  return kSuccess;
+}
+
+}  // namespace
+
+void register_simulate_command(CLI::App& app, CommandAction& selected) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand("simulate", "Fly the planned path (and the baseline lawnmower) N times in simulation");
+  cmd->add_option("mission", options->mission, "Mission JSON (docs/mission-format.md)")->required();
+  cmd->add_option("--runs", options->runs, "Number of runs per path (default 100)");
+  cmd->add_option("--seed", options->seed, "Seed of run 0; run i uses seed + i (default 1)");
+  cmd->add_option("--threads", options->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--baseline", options->baseline, "Baseline path: lawnmower (default) or none");
+  cmd->add_option("--noise-scale", options->noise_scale, "Multiply every sensor noise by this (default 1)");
+  cmd->add_option("--planning-time", options->planning_time_s, "Planning budget in seconds (default 4)");
+  cmd->add_option("-o,--output", options->directory, "Write simulation.json and SVG plots to this directory");
+  cmd->add_flag("--json", options->json, "Print the summary as JSON");
+  cmd->callback([options, &selected] { selected = [options] { return run_simulate(*options); }; });
+}
+
+}  // namespace auvplan::cli
