@@ -7,6 +7,7 @@ auvplan_add_test_executable(verify_tests
   smt_invariants_test.cpp
   smt_optimality_test.cpp
   ../planner/test_tasks.cpp
+  validator_cross_test.cpp
   validator_pddl_test.cpp
   validator_test.cpp
 )

@@ -149,3 +149,24 @@ TEST_CASE("the thesis's partial appendix B problem: a missing value is an undefi
   const auto s = validate(domain, problem, plan_from_action_strings({"(transit start wp0)"}));
   CHECK(s.failure->message() == "step 1 (transit start wp0): (is_transit start wp0) is false");
 }
+
+TEST_CASE("IPC 2023 counters, pfile1: a hand-written plan without a metric, and one step short of the goal") {
+  const std::string folder = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/counters/";
+  const Domain domain = read_domain_file(folder + "domain.pddl");
+  const Problem problem = read_problem_file(folder + "instances/pfile1.pddl", domain);
+  // c0: 6 -> 0, c1: 4 -> 1, c2 stays 2, c3: 0 -> 3.
+  std::vector<std::string> plan(6, "(decrement c0)");
+  plan.insert(plan.end(), 3, "(decrement c1)");
+  plan.insert(plan.end(), 3, "(increment c3)");
+  const auto r = validate(domain, problem, plan_from_action_strings(plan));
+  CHECK(r.summary() == "valid");
+  CHECK_FALSE(r.metric);
+  CHECK(r.trace.size() == 13);
+  CHECK(r.trace.back().value(GroundName{"value", {"c3"}})->to_string() == "3");
+  plan.pop_back();
+  const auto s = validate(domain, problem, plan_from_action_strings(plan));
+  CHECK(s.failure->message() ==
+        "goal not satisfied: (<= (+ (value c2) 1) (value c3)) is false: 3 <= 2 where (value c2) = 2, (value c3) = 2");
+  const auto u = validate(domain, problem, plan_from_action_strings({"(decrement c3)"}));
+  CHECK(u.failure->message() == "step 1 (decrement c3): (>= (value c3) 1) is false: 0 >= 1");
+}
