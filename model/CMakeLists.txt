@@ -15,6 +15,7 @@ add_library(model
   grounding_instantiate.cpp
   grounding_reachability.cpp
   number.cpp
+  pddl_formula_reader.cpp
   pddl_lexer.cpp
   pddl_reader.cpp
   pddl_writer.cpp

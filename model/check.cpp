@@ -13,12 +13,16 @@ namespace rules {
 namespace {
 
 constexpr std::array<std::string_view, 24> kReserved = {
-    "and",      "or",       "not",      "imply",    "exists",     "forall",     "when",     "either",
-    "define",   "domain",   "problem",  "object",   "number",     "assign",     "increase", "decrease",
+    "and",      "or",         "not",      "imply",    "exists",     "forall",    "when",       "either",
+    "define",   "domain",     "problem",  "object",   "number",     "assign",    "increase",   "decrease",
     "scale-up", "scale-down", "minimize", "maximize", "total-time", "undefined", "preference", "is-violated"};
 
-bool is_lower_letter(char c) { return c >= 'a' && c <= 'z'; }
-bool is_name_char(char c) { return is_lower_letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-'; }
+bool is_lower_letter(char c) {
+  return c >= 'a' && c <= 'z';
+}
+bool is_name_char(char c) {
+  return is_lower_letter(c) || (c >= '0' && c <= '9') || c == '_' || c == '-';
+}
 
 bool fits(const Domain& domain, const std::vector<std::string>& argument_types,
           const std::vector<std::string>& parameter_types) {
@@ -63,7 +67,9 @@ void Scope::push(const std::vector<TypedName>& variables) {
   variables_.insert(variables_.end(), variables.begin(), variables.end());
 }
 
-void Scope::pop(std::size_t count) { variables_.resize(variables_.size() - std::min(count, variables_.size())); }
+void Scope::pop(std::size_t count) {
+  variables_.resize(variables_.size() - std::min(count, variables_.size()));
+}
 
 const TypedName* Scope::find_variable(std::string_view name) const {
   for (auto it = variables_.rbegin(); it != variables_.rend(); ++it) {
@@ -79,7 +85,8 @@ const TypedName* Scope::find_object(std::string_view name) const {
 
 std::optional<std::string> name_issue(std::string_view name, std::string_view what) {
   const std::string_view bare = (!name.empty() && name.front() == '?') ? name.substr(1) : name;
-  const bool valid = !bare.empty() && is_lower_letter(bare.front()) && std::all_of(bare.begin(), bare.end(), is_name_char);
+  const bool valid =
+      !bare.empty() && is_lower_letter(bare.front()) && std::all_of(bare.begin(), bare.end(), is_name_char);
   if (!valid) {
     return "invalid " + std::string(what) + " name '" + std::string(name) +
            "' (a lower-case letter, then letters, digits, '-' or '_')";
@@ -135,13 +142,15 @@ std::optional<std::string> arithmetic_issue(const Expression& e) {
   switch (e.op) {
     case ArithmeticOp::Add:
     case ArithmeticOp::Multiply:
-      if (n < 2) return std::string(e.op == ArithmeticOp::Add ? "'+'" : "'*'") + " needs at least 2 operands, got " +
-                        std::to_string(n);
+      if (n < 2)
+        return std::string(e.op == ArithmeticOp::Add ? "'+'" : "'*'") + " needs at least 2 operands, got " +
+               std::to_string(n);
       break;
     case ArithmeticOp::Subtract:
     case ArithmeticOp::Divide:
-      if (n != 2) return std::string(e.op == ArithmeticOp::Subtract ? "'-'" : "'/'") + " needs 2 operands, got " +
-                         std::to_string(n);
+      if (n != 2)
+        return std::string(e.op == ArithmeticOp::Subtract ? "'-'" : "'/'") + " needs 2 operands, got " +
+               std::to_string(n);
       break;
     case ArithmeticOp::Negate:
       if (n != 1) return "unary '-' needs 1 operand, got " + std::to_string(n);
@@ -169,7 +178,7 @@ using rules::Scope;
 
 // Walks a model and throws ModelError with a context such as "action 'survey': precondition".
 class Checker {
-public:
+ public:
   explicit Checker(const Domain& domain) : domain_(domain) {}
 
   void domain() {
@@ -216,7 +225,7 @@ public:
     if (p.metric) expression(scope, p.metric->expression, where + ": metric");
   }
 
-private:
+ private:
   [[noreturn]] static void fail(const std::string& where, const std::string& message) {
     throw ModelError(where + ": " + message);
   }
@@ -292,8 +301,11 @@ private:
 
   void expression(const Scope& scope, const Expression& e, const std::string& where) const {
     switch (e.kind) {
-      case Expression::Kind::Constant: return;
-      case Expression::Kind::Fluent: fluent(scope, e.fluent, where); return;
+      case Expression::Kind::Constant:
+        return;
+      case Expression::Kind::Fluent:
+        fluent(scope, e.fluent, where);
+        return;
       case Expression::Kind::Arithmetic:
         if (auto issue = rules::arithmetic_issue(e)) fail(where, *issue);
         for (const Expression& operand : e.operands) expression(scope, operand, where);
@@ -310,8 +322,11 @@ private:
   void condition(Scope& scope, const Condition& c, const std::string& where) const {
     using K = Condition::Kind;
     switch (c.kind) {
-      case K::True: return;
-      case K::Atom: atom(scope, c.atom, where); return;
+      case K::True:
+        return;
+      case K::Atom:
+        atom(scope, c.atom, where);
+        return;
       case K::TermEqual:
         term(scope, c.left, where);
         term(scope, c.right, where);
@@ -337,7 +352,8 @@ private:
         scope.pop(c.variables.size());
         return;
       case K::And:
-      case K::Or: break;
+      case K::Or:
+        break;
     }
     for (const Condition& child : c.children) condition(scope, child, where);
   }
@@ -345,7 +361,9 @@ private:
   void effect(Scope& scope, const Effect& e, const std::string& where) const {
     switch (e.kind) {
       case Effect::Kind::Add:
-      case Effect::Kind::Delete: atom(scope, e.atom, where); return;
+      case Effect::Kind::Delete:
+        atom(scope, e.atom, where);
+        return;
       case Effect::Kind::Numeric:
         fluent(scope, e.target, where);
         expression(scope, e.value, where);
@@ -367,8 +385,12 @@ private:
 
 }  // namespace
 
-void check_domain(const Domain& domain) { Checker(domain).domain(); }
+void check_domain(const Domain& domain) {
+  Checker(domain).domain();
+}
 
-void check_problem(const Domain& domain, const Problem& problem) { Checker(domain).problem(problem); }
+void check_problem(const Domain& domain, const Problem& problem) {
+  Checker(domain).problem(problem);
+}
 
 }  // namespace auvplan::model

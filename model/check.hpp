@@ -30,7 +30,7 @@ struct Issue {
 // The names a formula may use: the domain's constants, the problem's objects (if any), and the variables bound
 // around it (innermost last). Keeps pointers into `domain` and `objects`: they must outlive the scope unchanged.
 class Scope {
-public:
+ public:
   explicit Scope(const Domain& domain, const std::vector<TypedName>* objects = nullptr);
   const Domain& domain() const { return domain_; }
   void push(const std::vector<TypedName>& variables);
@@ -38,7 +38,7 @@ public:
   const TypedName* find_variable(std::string_view name) const;
   const TypedName* find_object(std::string_view name) const;  // constant or problem object
 
-private:
+ private:
   const Domain& domain_;
   std::unordered_map<std::string_view, const TypedName*> objects_;
   std::vector<TypedName> variables_;

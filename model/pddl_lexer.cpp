@@ -12,12 +12,17 @@ namespace auvplan::model::pddl {
 namespace {
 
 bool is_delimiter(char c) {
-  return c == '(' || c == ')' || c == ';' || c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' ||
-         c == '\v';
+  return c == '(' || c == ')' || c == ';' || c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
 }
-bool is_letter(char c) { return std::isalpha(static_cast<unsigned char>(c)) != 0 && static_cast<unsigned char>(c) < 128; }
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_name_char(char c) { return is_letter(c) || is_digit(c) || c == '_' || c == '-'; }
+bool is_letter(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) != 0 && static_cast<unsigned char>(c) < 128;
+}
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_name_char(char c) {
+  return is_letter(c) || is_digit(c) || c == '_' || c == '-';
+}
 
 std::string describe_byte(char c) {
   const auto byte = static_cast<unsigned char>(c);
@@ -33,11 +38,12 @@ bool is_operator(std::string_view word) {
 }
 
 class Lexer {
-public:
+ public:
   Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {}
 
   std::vector<Token> run() {
     std::vector<Token> tokens;
+    if (text_.starts_with("\xEF\xBB\xBF")) i_ = 3;  // a UTF-8 byte-order mark is not part of the text
     while (true) {
       skip_space_and_comments();
       if (i_ >= text_.size()) break;
@@ -54,7 +60,7 @@ public:
 
   Position here() const { return {line_, column_}; }
 
-private:
+ private:
   void advance() {
     const char c = text_[i_++];
     if (c == '\n' || (c == '\r' && (i_ >= text_.size() || text_[i_] != '\n'))) {
@@ -137,7 +143,9 @@ private:
 
 }  // namespace
 
-std::vector<Token> tokenize(std::string_view text, const std::string& file) { return Lexer(text, file).run(); }
+std::vector<Token> tokenize(std::string_view text, const std::string& file) {
+  return Lexer(text, file).run();
+}
 
 SExprFile parse_sexprs(std::string_view text, const std::string& file) {
   Lexer lexer(text, file);

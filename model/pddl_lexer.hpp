@@ -25,8 +25,9 @@ struct Token {
 // (reader, checks, writer, comparison) were measured to overflow an 8 MB stack under ASan only beyond 700 levels.
 inline constexpr int kMaxNesting = 500;
 
-// Splits `text` into tokens. Skips whitespace (CR, LF, CRLF line ends) and ';' comments (any bytes). Throws
-// ParseError for a malformed number, an unexpected character, or a bare ':' / '?'. "-object" lexes as "-" "object".
+// Splits `text` into tokens. Skips a UTF-8 byte-order mark, whitespace (CR, LF, CRLF line ends) and ';' comments (any
+// bytes). Throws ParseError for a malformed number, an unexpected character, or a bare ':' / '?'. "-object" lexes as
+// "-" "object".
 std::vector<Token> tokenize(std::string_view text, const std::string& file);
 
 // A single token, or a list: `token` is then its '(' and `end` the position of its ')'.

@@ -6,28 +6,59 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "model/check.hpp"
-#include "model/error.hpp"
-#include "model/pddl_lexer.hpp"
+#include "model/pddl_reader_internal.hpp"
 #include "model/requirements.hpp"
 
 namespace auvplan::model {
 
+namespace pddl_reading {
+
 namespace {
 
-using pddl::Position;
-using pddl::SExpr;
-using rules::Scope;
-
 const std::map<std::string_view, std::string_view> kUnsupportedRequirements = {
-    {":durative-actions", ""},          {":duration-inequalities", ""}, {":continuous-effects", ""},
-    {":derived-predicates", ""},        {":timed-initial-literals", ""}, {":timed-initial-fluents", ""},
-    {":preferences", ""},               {":constraints", ""},           {":object-fluents", ""},
-    {":time", " (PDDL+)"},              {":domain-axioms", ""},         {":safety-constraints", ""},
-    {":expression-evaluation", ""},     {":open-world", ""},            {":true-negation", ""},
-    {":ucpop", ""},                     {":foreach-expansions", ""},    {":dag-expansions", ""},
-    {":subgoals-through-axioms", ""},   {":multi-agent", ""},           {":non-deterministic", ""},
+    {":durative-actions", ""},
+    {":duration-inequalities", ""},
+    {":continuous-effects", ""},
+    {":derived-predicates", ""},
+    {":timed-initial-literals", ""},
+    {":timed-initial-fluents", ""},
+    {":preferences", ""},
+    {":constraints", ""},
+    {":object-fluents", ""},
+    {":time", " (PDDL+)"},
+    {":domain-axioms", ""},
+    {":safety-constraints", ""},
+    {":expression-evaluation", ""},
+    {":open-world", ""},
+    {":true-negation", ""},
+    {":ucpop", ""},
+    {":foreach-expansions", ""},
+    {":dag-expansions", ""},
+    {":subgoals-through-axioms", ""},
+    {":multi-agent", ""},
+    {":non-deterministic", ""},
 };
+
+std::string key_of(const FluentTerm& f) {
+  std::string s = "(" + f.function;
+  for (const Term& t : f.arguments) s += " " + t.name;
+  return s + ")";
+}
+
+// An initial value of a function the domain does not declare (nor has as a predicate) cannot affect any action,
+// goal or metric, all of which are checked: it is skipped (markettrader's IPC 2023 instances assign (fuel-used) and
+// (fuel), which its domain never declares).
+bool skippable_value(const SExpr& target, const Domain& domain) {
+  if (!target.is_list() || target.items.empty() || !is_plain_name(target.items.front())) return false;
+  const std::string& f = target.items.front().token.text;
+  return domain.find_function(f) == nullptr && domain.find_predicate(f) == nullptr && f != "total-time";
+}
+
+std::string at(Position p) {
+  return std::to_string(p.line) + ":" + std::to_string(p.column);
+}
+
+}  // namespace
 
 std::string describe(const SExpr& e) {
   if (e.is_list()) {
@@ -45,106 +76,14 @@ bool is_plain_name(const SExpr& e) {
   return c >= 'a' && c <= 'z';
 }
 
-std::string key_of(const FluentTerm& f) {
-  std::string s = "(" + f.function;
-  for (const Term& t : f.arguments) s += " " + t.name;
-  return s + ")";
+void Reader::requirement(const SExpr& e) const {
+  if (!e.is_symbol() || e.token.text.front() != ':') fail(e, "expected a requirement (:name), got " + describe(e));
+  const std::string& r = e.token.text;
+  if (is_supported_requirement(r)) return;
+  const auto it = kUnsupportedRequirements.find(r);
+  if (it != kUnsupportedRequirements.end()) fail(e, "unsupported feature " + r + std::string(it->second));
+  fail(e, "unknown requirement '" + r + "'");
 }
-
-// An initial value of a function the domain does not declare (nor has as a predicate) cannot affect any action,
-// goal or metric, all of which are checked: it is skipped (markettrader's IPC 2023 instances assign (fuel-used) and
-// (fuel), which its domain never declares).
-bool skippable_value(const SExpr& target, const Domain& domain) {
-  if (!target.is_list() || target.items.empty() || !is_plain_name(target.items.front())) return false;
-  const std::string& f = target.items.front().token.text;
-  return domain.find_function(f) == nullptr && domain.find_predicate(f) == nullptr && f != "total-time";
-}
-
-std::string at(Position p) { return std::to_string(p.line) + ":" + std::to_string(p.column); }
-
-class Reader {
-public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  Domain domain(std::string_view text);
-  Problem problem(std::string_view text, const Domain& domain);
-
-private:
-  // --- errors and small expectations -------------------------------------------------------------------------
-  [[noreturn]] void fail(Position p, const std::string& message) const {
-    throw ParseError(file_, p.line, p.column, message);
-  }
-  [[noreturn]] void fail(const SExpr& e, const std::string& message) const { fail(e.position(), message); }
-
-  const SExpr& item(const SExpr& list, std::size_t i, const std::string& what) const {
-    if (i >= list.items.size()) fail(list.end, "expected " + what + " before ')'");
-    return list.items[i];
-  }
-  void no_more(const SExpr& list, std::size_t count, const std::string& context) const {
-    if (list.items.size() > count) fail(list.items[count], "unexpected " + describe(list.items[count]) + " " + context);
-  }
-  const SExpr& list(const SExpr& e, const std::string& what) const {
-    if (!e.is_list()) fail(e, "expected " + what + ", got " + describe(e));
-    return e;
-  }
-  std::string name(const SExpr& e, const std::string& what) const {
-    if (!is_plain_name(e)) fail(e, "expected " + what + ", got " + describe(e));
-    return e.token.text;
-  }
-  std::string variable(const SExpr& e) const {
-    if (!e.is_symbol() || e.token.text.front() != '?') fail(e, "expected a variable (?name), got " + describe(e));
-    return e.token.text;
-  }
-  void check_name(const SExpr& e, std::string_view what) const {
-    if (auto issue = rules::name_issue(e.token.text, what)) fail(e, *issue);
-  }
-  void requirement(const SExpr& e) const {
-    if (!e.is_symbol() || e.token.text.front() != ':') fail(e, "expected a requirement (:name), got " + describe(e));
-    const std::string& r = e.token.text;
-    if (is_supported_requirement(r)) return;
-    const auto it = kUnsupportedRequirements.find(r);
-    if (it != kUnsupportedRequirements.end()) fail(e, "unsupported feature " + r + std::string(it->second));
-    fail(e, "unknown requirement '" + r + "'");
-  }
-
-  // The sections of a (define ...): "(define (HEADER NAME) (:section ...) ...)".
-  struct Definition {
-    std::string name;
-    const SExpr* root = nullptr;
-    std::map<std::string, const SExpr*> sections;
-    std::vector<const SExpr*> actions;
-  };
-  Definition definition(const pddl::SExprFile& file, std::string_view header) const;
-
-  // --- typed lists -----------------------------------------------------------------------------------------
-  struct Entry {
-    const SExpr* name;
-    std::vector<std::string> types{"object"};
-    const SExpr* type = nullptr;  // where the type was written
-  };
-  std::vector<Entry> entries(const SExpr& list, std::size_t start, bool variables, bool either) const;
-  std::vector<TypedName> typed_names(const SExpr& list, std::size_t start, bool variables, std::string_view what,
-                                     const Domain& domain) const;
-
-  // --- domain sections -------------------------------------------------------------------------------------
-  void types(const SExpr& section, Domain& d) const;
-  template <typename Decl>
-  void declarations(const SExpr& section, std::vector<Decl>& out, std::string_view what, const Domain& d) const;
-  Action action(const SExpr& e, const Domain& d) const;
-
-  // --- formulas --------------------------------------------------------------------------------------------
-  Term term(const SExpr& e) const;
-  std::vector<Term> terms(const SExpr& list) const;
-  Atom atom(const SExpr& e, const Scope& scope) const;
-  FluentTerm fluent(const SExpr& e, const Scope& scope) const;
-  Expression expression(const SExpr& e, const Scope& scope) const;
-  Condition condition(const SExpr& e, Scope& scope) const;
-  void effect(const SExpr& e, Scope& scope, std::vector<Effect>& out) const;
-  std::vector<TypedName> quantified(const SExpr& e, Scope& scope) const;
-  void unsupported_timing(const SExpr& e) const;
-
-  std::string file_;
-};
 
 Reader::Definition Reader::definition(const pddl::SExprFile& file, std::string_view header) const {
   const std::string expected = "(define (" + std::string(header) + " NAME) ...)";
@@ -264,8 +203,7 @@ void Reader::types(const SExpr& section, Domain& d) const {
 }
 
 template <typename Decl>
-void Reader::declarations(const SExpr& section, std::vector<Decl>& out, std::string_view what,
-                          const Domain& d) const {
+void Reader::declarations(const SExpr& section, std::vector<Decl>& out, std::string_view what, const Domain& d) const {
   const bool functions = what == "function";
   std::unordered_set<std::string> seen;
   for (std::size_t i = 1; i < section.items.size(); ++i) {
@@ -312,189 +250,13 @@ Action Reader::action(const SExpr& e, const Domain& d) const {
     if (*slot != nullptr) fail(k, "duplicate " + k.token.text + " in action '" + a.name + "'");
     *slot = &item(e, i + 1, "a value after " + k.token.text);
   }
-  if (parameters != nullptr) a.parameters = typed_names(list(*parameters, "a parameter list (?p - type ...)"), 0, true, "parameter", d);
+  if (parameters != nullptr)
+    a.parameters = typed_names(list(*parameters, "a parameter list (?p - type ...)"), 0, true, "parameter", d);
   Scope scope(d);
   scope.push(a.parameters);
   if (precondition != nullptr) a.precondition = condition(*precondition, scope);
   if (effect_list != nullptr) effect(*effect_list, scope, a.effects);
   return a;
-}
-
-Term Reader::term(const SExpr& e) const {
-  const std::string expected = "expected a term (object, constant or variable), got ";
-  if (e.is_number()) fail(e, expected + describe(e));
-  if (e.is_list()) fail(e, expected + describe(e) + " (nested terms and object fluents are not supported)");
-  const char c = e.token.text.front();
-  if (!(c == '?' || (c >= 'a' && c <= 'z'))) fail(e, expected + describe(e));
-  return Term{e.token.text};
-}
-
-std::vector<Term> Reader::terms(const SExpr& l) const {
-  std::vector<Term> out;
-  for (std::size_t i = 1; i < l.items.size(); ++i) out.push_back(term(l.items[i]));
-  return out;
-}
-
-Atom Reader::atom(const SExpr& e, const Scope& scope) const {
-  const SExpr& l = list(e, "an atom (predicate ...)");
-  const SExpr& head = item(l, 0, "a predicate name");
-  Atom a{name(head, "a predicate name or a connective"), terms(l)};
-  if (auto issue = rules::atom_issue(scope, a)) fail(issue->argument < 0 ? head : l.items[issue->argument + 1], issue->message);
-  return a;
-}
-
-FluentTerm Reader::fluent(const SExpr& e, const Scope& scope) const {
-  const SExpr& l = list(e, "a fluent (function ...)");
-  const SExpr& head = item(l, 0, "a function name");
-  FluentTerm f{name(head, "a function name"), terms(l)};
-  if (auto issue = rules::fluent_issue(scope, f)) fail(issue->argument < 0 ? head : l.items[issue->argument + 1], issue->message);
-  return f;
-}
-
-Expression Reader::expression(const SExpr& e, const Scope& scope) const {
-  const std::string expected = "expected a numeric expression (a number or '(fluent ...)'), got ";
-  if (e.is_number()) return Expression::number(Number::parse(e.token.text));
-  if (!e.is_list()) {
-    if (e.is_symbol("?duration")) fail(e, "unsupported feature :durative-actions (?duration)");
-    fail(e, expected + describe(e));
-  }
-  if (e.items.empty()) fail(e, expected + "'()'");
-  const SExpr& head = e.items.front();
-  if (!head.is_symbol()) fail(head, expected + describe(e));
-  const std::string& h = head.token.text;
-  if (h == "+" || h == "-" || h == "*" || h == "/") {
-    std::vector<Expression> operands;
-    for (std::size_t i = 1; i < e.items.size(); ++i) operands.push_back(expression(e.items[i], scope));
-    ArithmeticOp op = h == "+" ? ArithmeticOp::Add : h == "*" ? ArithmeticOp::Multiply : h == "/" ? ArithmeticOp::Divide
-                                                                                                 : ArithmeticOp::Subtract;
-    if (op == ArithmeticOp::Subtract && operands.size() == 1) op = ArithmeticOp::Negate;
-    Expression result = Expression::arithmetic(op, std::move(operands));
-    if (auto issue = rules::arithmetic_issue(result)) fail(head, *issue);
-    return result;
-  }
-  if (h == "is-violated") fail(head, "unsupported feature :preferences (is-violated)");
-  if (!is_plain_name(head)) fail(head, expected + describe(e));
-  return Expression::of(fluent(e, scope));
-}
-
-void Reader::unsupported_timing(const SExpr& e) const {
-  // (at start ...), (at end ...), (over all ...): the timed formulas of durative actions.
-  if (e.items.size() == 3 && (e.items[0].is_symbol("at") || e.items[0].is_symbol("over")) &&
-      (e.items[1].is_symbol("start") || e.items[1].is_symbol("end") || e.items[1].is_symbol("all"))) {
-    fail(e.items[0], "unsupported feature :durative-actions (" + e.items[0].token.text + " " + e.items[1].token.text + ")");
-  }
-}
-
-std::vector<TypedName> Reader::quantified(const SExpr& e, Scope& scope) const {
-  const SExpr& vars = list(item(e, 1, "a variable list (?v - type ...)"), "a variable list (?v - type ...)");
-  std::vector<TypedName> variables = typed_names(vars, 0, true, "variable", scope.domain());
-  if (variables.empty()) fail(vars, "expected at least one variable in " + e.items[0].token.text);
-  scope.push(variables);
-  return variables;
-}
-
-Condition Reader::condition(const SExpr& e, Scope& scope) const {
-  const SExpr& l = list(e, "a condition (...)");
-  if (l.items.empty()) return Condition::truth();
-  const SExpr& head = l.items.front();
-  if (!head.is_symbol()) fail(head, "expected a predicate or a connective (and, or, not, ...), got " + describe(head));
-  const std::string& h = head.token.text;
-  unsupported_timing(l);
-  if (h == "and" || h == "or") {
-    std::vector<Condition> children;
-    for (std::size_t i = 1; i < l.items.size(); ++i) children.push_back(condition(l.items[i], scope));
-    return h == "and" ? Condition::all(std::move(children)) : Condition::any(std::move(children));
-  }
-  if (h == "not") {
-    Condition inner = condition(item(l, 1, "a condition after 'not'"), scope);
-    no_more(l, 2, "('not' takes one condition)");
-    return Condition::negation(std::move(inner));
-  }
-  if (h == "imply") {
-    Condition antecedent = condition(item(l, 1, "the antecedent of 'imply'"), scope);
-    Condition consequent = condition(item(l, 2, "the consequent of 'imply'"), scope);
-    no_more(l, 3, "('imply' takes two conditions)");
-    return Condition::implies(std::move(antecedent), std::move(consequent));
-  }
-  if (h == "exists" || h == "forall") {
-    std::vector<TypedName> variables = quantified(l, scope);
-    Condition body = condition(item(l, 2, "the body of '" + h + "'"), scope);
-    no_more(l, 3, "('" + h + "' takes a variable list and one condition)");
-    scope.pop(variables.size());
-    return h == "exists" ? Condition::exists(std::move(variables), std::move(body))
-                         : Condition::forall(std::move(variables), std::move(body));
-  }
-  if (h == "=" || h == "<" || h == "<=" || h == ">" || h == ">=") {
-    const SExpr& a = item(l, 1, "two arguments of '" + h + "'");
-    const SExpr& b = item(l, 2, "two arguments of '" + h + "'");
-    no_more(l, 3, "('" + h + "' takes two arguments)");
-    if (h == "=" && (a.is_symbol() || b.is_symbol())) {
-      Condition c = Condition::equal(term(a), term(b));
-      if (auto issue = rules::term_issue(scope, c.left)) fail(a, *issue);
-      if (auto issue = rules::term_issue(scope, c.right)) fail(b, *issue);
-      return c;
-    }
-    const Comparison cmp = h == "=" ? Comparison::Equal : h == "<" ? Comparison::Less : h == "<=" ? Comparison::LessEqual
-                           : h == ">" ? Comparison::Greater : Comparison::GreaterEqual;
-    return Condition::compare(cmp, expression(a, scope), expression(b, scope));
-  }
-  if (h == "preference") fail(head, "unsupported feature :preferences");
-  if (h == "when") fail(head, "expected a condition, got 'when' (an effect)");
-  return Condition::of(atom(l, scope));
-}
-
-void Reader::effect(const SExpr& e, Scope& scope, std::vector<Effect>& out) const {
-  const SExpr& l = list(e, "an effect (...)");
-  if (l.items.empty()) return;
-  const SExpr& head = l.items.front();
-  if (!head.is_symbol()) fail(head, "expected a predicate or an effect (and, not, increase, ...), got " + describe(head));
-  const std::string& h = head.token.text;
-  unsupported_timing(l);
-  if (h == "and") {
-    for (std::size_t i = 1; i < l.items.size(); ++i) effect(l.items[i], scope, out);
-    return;
-  }
-  if (h == "not") {
-    Atom a = atom(item(l, 1, "an atom after 'not'"), scope);
-    no_more(l, 2, "('not' takes one atom)");
-    out.push_back(Effect::remove(std::move(a)));
-    return;
-  }
-  static const std::map<std::string_view, NumericOp> kOps = {{"assign", NumericOp::Assign},
-                                                             {"increase", NumericOp::Increase},
-                                                             {"decrease", NumericOp::Decrease},
-                                                             {"scale-up", NumericOp::ScaleUp},
-                                                             {"scale-down", NumericOp::ScaleDown}};
-  if (const auto op = kOps.find(h); op != kOps.end()) {
-    FluentTerm target = fluent(item(l, 1, "the fluent to " + h), scope);
-    const SExpr& value = item(l, 2, "the value to " + h + " by");
-    if (value.is_symbol("undefined")) fail(value, "unsupported feature: assigning 'undefined'");
-    Expression v = expression(value, scope);
-    no_more(l, 3, "('" + h + "' takes a fluent and an expression)");
-    out.push_back(Effect::numeric(op->second, std::move(target), std::move(v)));
-    return;
-  }
-  if (h == "when") {
-    Condition c = condition(item(l, 1, "the condition of 'when'"), scope);
-    std::vector<Effect> children;
-    effect(item(l, 2, "the effect of 'when'"), scope, children);
-    no_more(l, 3, "('when' takes a condition and an effect)");
-    out.push_back(Effect::when(std::move(c), std::move(children)));
-    return;
-  }
-  if (h == "forall") {
-    std::vector<TypedName> variables = quantified(l, scope);
-    std::vector<Effect> children;
-    effect(item(l, 2, "the effect of 'forall'"), scope, children);
-    no_more(l, 3, "('forall' takes a variable list and one effect)");
-    scope.pop(variables.size());
-    out.push_back(Effect::forall(std::move(variables), std::move(children)));
-    return;
-  }
-  if (h == "or" || h == "imply" || h == "exists" || h == "=" || h == "<" || h == "<=" || h == ">" || h == ">=") {
-    fail(head, "expected an effect, got '" + h + "' (a condition)");
-  }
-  out.push_back(Effect::add(atom(l, scope)));
 }
 
 Domain Reader::domain(std::string_view text) {
@@ -508,8 +270,10 @@ Domain Reader::domain(std::string_view text) {
   };
   for (const auto& [keyword, s] : def.sections) {
     static const std::map<std::string_view, std::string_view> kUnsupportedSections = {
-        {":durative-action", ":durative-actions"}, {":derived", ":derived-predicates"},
-        {":constraints", ":constraints"},          {":process", ":time (PDDL+ processes)"},
+        {":durative-action", ":durative-actions"},
+        {":derived", ":derived-predicates"},
+        {":constraints", ":constraints"},
+        {":process", ":time (PDDL+ processes)"},
         {":event", ":time (PDDL+ events)"}};
     if (const auto it = kUnsupportedSections.find(keyword); it != kUnsupportedSections.end()) {
       fail(s->items.front(), "unsupported feature " + std::string(it->second));
@@ -538,7 +302,8 @@ Domain Reader::domain(std::string_view text) {
   for (const SExpr* a : def.actions) {
     Action parsed = action(*a, d);
     const auto [it, fresh] = actions.emplace(parsed.name, a->items[1].position());
-    if (!fresh) fail(a->items[1], rules::duplicate_message("action", parsed.name) + " (first at " + at(it->second) + ")");
+    if (!fresh)
+      fail(a->items[1], rules::duplicate_message("action", parsed.name) + " (first at " + at(it->second) + ")");
     d.actions.push_back(std::move(parsed));
   }
   return d;
@@ -631,6 +396,10 @@ Problem Reader::problem(std::string_view text, const Domain& domain) {
   return p;
 }
 
+}  // namespace pddl_reading
+
+namespace {
+
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot read file '" + path + "'");
@@ -642,13 +411,17 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-Domain read_domain(std::string_view text, std::string file_name) { return Reader(std::move(file_name)).domain(text); }
-
-Problem read_problem(std::string_view text, const Domain& domain, std::string file_name) {
-  return Reader(std::move(file_name)).problem(text, domain);
+Domain read_domain(std::string_view text, std::string file_name) {
+  return pddl_reading::Reader(std::move(file_name)).domain(text);
 }
 
-Domain read_domain_file(const std::string& path) { return read_domain(read_file(path), path); }
+Problem read_problem(std::string_view text, const Domain& domain, std::string file_name) {
+  return pddl_reading::Reader(std::move(file_name)).problem(text, domain);
+}
+
+Domain read_domain_file(const std::string& path) {
+  return read_domain(read_file(path), path);
+}
 
 Problem read_problem_file(const std::string& path, const Domain& domain) {
   return read_problem(read_file(path), domain, path);

@@ -11,7 +11,9 @@ namespace {
 
 constexpr std::size_t kLineWidth = 100;
 
-std::string pad(int indent) { return std::string(static_cast<std::size_t>(indent), ' '); }
+std::string pad(int indent) {
+  return std::string(static_cast<std::size_t>(indent), ' ');
+}
 
 std::string types_text(const std::vector<std::string>& types) {
   if (types.size() == 1) return types.front();
@@ -45,46 +47,67 @@ std::string terms(const std::string& head, const std::vector<Term>& arguments) {
 
 const char* op_text(ArithmeticOp op) {
   switch (op) {
-    case ArithmeticOp::Add: return "+";
+    case ArithmeticOp::Add:
+      return "+";
     case ArithmeticOp::Subtract:
-    case ArithmeticOp::Negate: return "-";
-    case ArithmeticOp::Multiply: return "*";
-    case ArithmeticOp::Divide: return "/";
+    case ArithmeticOp::Negate:
+      return "-";
+    case ArithmeticOp::Multiply:
+      return "*";
+    case ArithmeticOp::Divide:
+      return "/";
   }
   return "?";
 }
 
 const char* comparison_text(Comparison c) {
   switch (c) {
-    case Comparison::Less: return "<";
-    case Comparison::LessEqual: return "<=";
-    case Comparison::Equal: return "=";
-    case Comparison::GreaterEqual: return ">=";
-    case Comparison::Greater: return ">";
+    case Comparison::Less:
+      return "<";
+    case Comparison::LessEqual:
+      return "<=";
+    case Comparison::Equal:
+      return "=";
+    case Comparison::GreaterEqual:
+      return ">=";
+    case Comparison::Greater:
+      return ">";
   }
   return "?";
 }
 
 const char* numeric_op_text(NumericOp op) {
   switch (op) {
-    case NumericOp::Assign: return "assign";
-    case NumericOp::Increase: return "increase";
-    case NumericOp::Decrease: return "decrease";
-    case NumericOp::ScaleUp: return "scale-up";
-    case NumericOp::ScaleDown: return "scale-down";
+    case NumericOp::Assign:
+      return "assign";
+    case NumericOp::Increase:
+      return "increase";
+    case NumericOp::Decrease:
+      return "decrease";
+    case NumericOp::ScaleUp:
+      return "scale-up";
+    case NumericOp::ScaleDown:
+      return "scale-down";
   }
   return "?";
 }
 
 const char* connective(Condition::Kind k) {
   switch (k) {
-    case Condition::Kind::And: return "and";
-    case Condition::Kind::Or: return "or";
-    case Condition::Kind::Not: return "not";
-    case Condition::Kind::Imply: return "imply";
-    case Condition::Kind::Exists: return "exists";
-    case Condition::Kind::Forall: return "forall";
-    default: return "";
+    case Condition::Kind::And:
+      return "and";
+    case Condition::Kind::Or:
+      return "or";
+    case Condition::Kind::Not:
+      return "not";
+    case Condition::Kind::Imply:
+      return "imply";
+    case Condition::Kind::Exists:
+      return "exists";
+    case Condition::Kind::Forall:
+      return "forall";
+    default:
+      return "";
   }
 }
 
@@ -146,8 +169,10 @@ void declarations(const char* keyword, const std::vector<Decl>& decls, bool typi
 
 std::string to_pddl(const Expression& e) {
   switch (e.kind) {
-    case Expression::Kind::Constant: return e.constant.canonical();
-    case Expression::Kind::Fluent: return terms(e.fluent.function, e.fluent.arguments);
+    case Expression::Kind::Constant:
+      return e.constant.canonical();
+    case Expression::Kind::Fluent:
+      return terms(e.fluent.function, e.fluent.arguments);
     case Expression::Kind::Arithmetic: {
       std::string s = std::string("(") + op_text(e.op);
       for (const Expression& operand : e.operands) s += " " + to_pddl(operand);
@@ -160,9 +185,12 @@ std::string to_pddl(const Expression& e) {
 std::string to_pddl(const Condition& c) {
   using K = Condition::Kind;
   switch (c.kind) {
-    case K::True: return "(and)";
-    case K::Atom: return terms(c.atom.predicate, c.atom.arguments);
-    case K::TermEqual: return "(= " + c.left.name + " " + c.right.name + ")";
+    case K::True:
+      return "(and)";
+    case K::Atom:
+      return terms(c.atom.predicate, c.atom.arguments);
+    case K::TermEqual:
+      return "(= " + c.left.name + " " + c.right.name + ")";
     case K::Compare:
       return std::string("(") + comparison_text(c.comparison) + " " + to_pddl(c.lhs) + " " + to_pddl(c.rhs) + ")";
     case K::Exists:
@@ -191,13 +219,17 @@ std::string to_pddl(const Effect& e) {
     return s + ")";
   };
   switch (e.kind) {
-    case Effect::Kind::Add: return terms(e.atom.predicate, e.atom.arguments);
-    case Effect::Kind::Delete: return "(not " + terms(e.atom.predicate, e.atom.arguments) + ")";
+    case Effect::Kind::Add:
+      return terms(e.atom.predicate, e.atom.arguments);
+    case Effect::Kind::Delete:
+      return "(not " + terms(e.atom.predicate, e.atom.arguments) + ")";
     case Effect::Kind::Numeric:
       return std::string("(") + numeric_op_text(e.op) + " " + terms(e.target.function, e.target.arguments) + " " +
              to_pddl(e.value) + ")";
-    case Effect::Kind::When: return "(when " + to_pddl(e.condition) + " " + list(e.children) + ")";
-    case Effect::Kind::Forall: return "(forall (" + typed_list(e.variables, true) + ") " + list(e.children) + ")";
+    case Effect::Kind::When:
+      return "(when " + to_pddl(e.condition) + " " + list(e.children) + ")";
+    case Effect::Kind::Forall:
+      return "(forall (" + typed_list(e.variables, true) + ") " + list(e.children) + ")";
   }
   return "";
 }

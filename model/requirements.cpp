@@ -7,10 +7,19 @@ namespace auvplan::model {
 
 namespace {
 
-constexpr std::array<std::string_view, 13> kSupported = {
-    ":strips",           ":typing",   ":negative-preconditions", ":disjunctive-preconditions", ":equality",
-    ":existential-preconditions",     ":universal-preconditions", ":quantified-preconditions", ":conditional-effects",
-    ":adl",              ":fluents",  ":numeric-fluents",       ":action-costs"};
+constexpr std::array<std::string_view, 13> kSupported = {":strips",
+                                                         ":typing",
+                                                         ":negative-preconditions",
+                                                         ":disjunctive-preconditions",
+                                                         ":equality",
+                                                         ":existential-preconditions",
+                                                         ":universal-preconditions",
+                                                         ":quantified-preconditions",
+                                                         ":conditional-effects",
+                                                         ":adl",
+                                                         ":fluents",
+                                                         ":numeric-fluents",
+                                                         ":action-costs"};
 
 // What a domain (and problem) uses; filled by walking every formula.
 struct Usage {
@@ -31,7 +40,9 @@ struct Usage {
   void condition(const Condition& c) {
     using K = Condition::Kind;
     switch (c.kind) {
-      case K::TermEqual: equality = true; break;
+      case K::TermEqual:
+        equality = true;
+        break;
       case K::Not:
         if (!c.children.empty() && c.children.front().kind == K::Atom) {
           negative = true;
@@ -42,10 +53,17 @@ struct Usage {
         }
         break;
       case K::Or:
-      case K::Imply: disjunctive = true; break;
-      case K::Exists: existential = true; break;
-      case K::Forall: universal = true; break;
-      default: break;
+      case K::Imply:
+        disjunctive = true;
+        break;
+      case K::Exists:
+        existential = true;
+        break;
+      case K::Forall:
+        universal = true;
+        break;
+      default:
+        break;
     }
     if (c.kind == K::Exists || c.kind == K::Forall) typed(c.variables);
     for (const Condition& child : c.children) condition(child);

@@ -48,7 +48,8 @@ Action& action(Domain& d, const std::string& name) {
 
 TEST_CASE("the appendix B model passes the checks") {
   CHECK_NOTHROW(check_domain(appendix_domain()));
-  CHECK_NOTHROW(check_problem(appendix_domain(), read_problem_file(kData + "appendix_b_problem.pddl", appendix_domain())));
+  CHECK_NOTHROW(
+      check_problem(appendix_domain(), read_problem_file(kData + "appendix_b_problem.pddl", appendix_domain())));
 }
 
 TEST_CASE("domain mistakes name the action and parameter, predicate or fluent at fault") {
@@ -62,8 +63,9 @@ TEST_CASE("domain mistakes name the action and parameter, predicate or fluent at
 
   d = appendix_domain();
   action(d, "transit_comm").effects[1].atom.arguments[0] = var("?via");
-  CHECK(domain_error(d) == "action 'transit_comm': effect: argument 1 of predicate 'auv_at' is '?via' of type "
-                           "'area', expected 'waypoint'");
+  CHECK(domain_error(d) ==
+        "action 'transit_comm': effect: argument 1 of predicate 'auv_at' is '?via' of type "
+        "'area', expected 'waypoint'");
 
   d = appendix_domain();
   action(d, "transit").effects[4].value.fluent.arguments.pop_back();
@@ -86,8 +88,7 @@ TEST_CASE("domain mistakes name the action and parameter, predicate or fluent at
   CHECK(domain_error(d) == "action 'survey': effect: '/' needs 2 operands, got 1");
 
   d = appendix_domain();
-  action(d, "survey").precondition.children.push_back(
-      Condition::negation(Condition::truth()));
+  action(d, "survey").precondition.children.push_back(Condition::negation(Condition::truth()));
   action(d, "survey").precondition.children.back().children.push_back(Condition::truth());
   CHECK(domain_error(d) == "action 'survey': precondition: 'not' needs 1 operand, got 2");
 }
@@ -146,8 +147,9 @@ TEST_CASE("problem mistakes name the object, atom or fluent at fault") {
 
   p = good;
   p.initial_atoms[2].arguments[1] = Term{"r0"};
-  CHECK(problem_error(p) == "problem 'survey_task': init: argument 2 of predicate 'is_survey' is 'r0' of type "
-                            "'area', expected 'waypoint'");
+  CHECK(problem_error(p) ==
+        "problem 'survey_task': init: argument 2 of predicate 'is_survey' is 'r0' of type "
+        "'area', expected 'waypoint'");
 
   p = good;
   p.initial_values.push_back(p.initial_values[4]);
@@ -159,7 +161,8 @@ TEST_CASE("problem mistakes name the object, atom or fluent at fault") {
 
   p = good;
   p.metric->expression.fluent.function = "total-time";
-  CHECK(problem_error(p) == "problem 'survey_task': metric: unsupported feature total-time (it needs durative actions)");
+  CHECK(problem_error(p) ==
+        "problem 'survey_task': metric: unsupported feature total-time (it needs durative actions)");
 }
 
 TEST_CASE("the item rules report which argument is at fault") {

@@ -46,13 +46,23 @@ TEST_CASE("tokens carry kind, lower-cased text and line:column") {
 }
 
 TEST_CASE("comments, CRLF line ends and non-ASCII bytes in comments are skipped") {
-  const auto tokens = tokenize("; Thi\xc3\xa9" "baux \xe2\x80\x94 comment\r\n(a ; x (\r\n b)\r\n", "t.pddl");
+  const auto tokens = tokenize(
+      "; Thi\xc3\xa9"
+      "baux \xe2\x80\x94 comment\r\n(a ; x (\r\n b)\r\n",
+      "t.pddl");
   REQUIRE(tokens.size() == 4);
   CHECK(tokens[1].text == "a");
   CHECK(tokens[1].position.line == 2);
   CHECK(tokens[2].text == "b");
   CHECK(tokens[2].position.line == 3);
   CHECK(tokens[2].position.column == 2);
+}
+
+TEST_CASE("a UTF-8 byte-order mark is skipped") {
+  const auto tokens = tokenize("\xEF\xBB\xBF(a)", "t.pddl");
+  REQUIRE(tokens.size() == 3);
+  CHECK(tokens[1].text == "a");
+  CHECK(tokens[1].position.column == 2);
 }
 
 TEST_CASE("'-' glued to a type name splits; operators are symbols") {

@@ -132,8 +132,9 @@ TEST_CASE("object-typed names before typed ones keep their type; untyped domains
   CHECK(text.find(":parameters (?x ?y - object ?z - a)") != std::string::npos);
   check_domain_round_trip(typed);
 
-  const Domain untyped = read_domain("(define (domain u) (:predicates (p ?x) (q ?x ?y))"
-                                     " (:action go :parameters (?x ?y) :precondition (p ?x) :effect (q ?x ?y)))");
+  const Domain untyped = read_domain(
+      "(define (domain u) (:predicates (p ?x) (q ?x ?y))"
+      " (:action go :parameters (?x ?y) :precondition (p ?x) :effect (q ?x ?y)))");
   const std::string plain = write_domain(untyped);
   CHECK(plain.find("(:requirements :strips)") != std::string::npos);
   CHECK(plain.find(" - ") == std::string::npos);
@@ -162,8 +163,9 @@ TEST_CASE("ADL constructs round-trip and declare what they use") {
 }
 
 TEST_CASE("numbers are written in canonical decimal form, never with an exponent") {
-  const Domain d = read_domain("(define (domain n) (:functions (f)) (:action a :effect (and"
-                               " (increase (f) 1.5E-3) (decrease (f) 2e4) (assign (f) -000.0100))))");
+  const Domain d = read_domain(
+      "(define (domain n) (:functions (f)) (:action a :effect (and"
+      " (increase (f) 1.5E-3) (decrease (f) 2e4) (assign (f) -000.0100))))");
   const std::string text = write_domain(d);
   CHECK(text.find("(increase (f) 0.0015)") != std::string::npos);
   CHECK(text.find("(decrease (f) 20000)") != std::string::npos);
@@ -177,8 +179,8 @@ TEST_CASE("numbers are written in canonical decimal form, never with an exponent
 TEST_CASE("deeply nested formulas are written and read back") {
   std::string expression = "1";
   for (int i = 0; i < 400; ++i) expression = "(* " + expression + " (f))";
-  const Domain d = read_domain("(define (domain deep) (:functions (f)) (:action a :effect (increase (f) " +
-                               expression + ")))");
+  const Domain d =
+      read_domain("(define (domain deep) (:functions (f)) (:action a :effect (increase (f) " + expression + ")))");
   check_domain_round_trip(d);
 }
 
@@ -186,8 +188,8 @@ TEST_CASE("formulas nested up to the reader's limit are read, checked, written a
   // define, action, 497 nested (not ...), the atom: 500 levels, the most the reader accepts.
   std::string condition = "(p)";
   for (int i = 0; i < 497; ++i) condition = "(not " + condition + ")";
-  const Domain d = read_domain("(define (domain deep) (:predicates (p))\n (:action a :precondition " + condition +
-                               " :effect (p)))");
+  const Domain d =
+      read_domain("(define (domain deep) (:predicates (p))\n (:action a :precondition " + condition + " :effect (p)))");
   check_domain_round_trip(d);
   CHECK_THROWS_WITH_AS(read_domain("(define (domain deep) (:predicates (p))\n (:action a :precondition (not " +
                                    condition + ") :effect (p)))"),
