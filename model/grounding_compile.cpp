@@ -290,7 +290,7 @@ Symbols make_symbols(const Domain& domain, const Problem& problem) {
     const auto [it, inserted] = s.object_ids.try_emplace(o.name, static_cast<int>(s.objects.size()));
     if (inserted) {
       s.objects.push_back(o.name);
-      s.object_types.push_back(o.types);
+      s.object_types.push_back(o.types.empty() ? std::vector<std::string>{"object"} : o.types);
     } else {  // declared both as a constant and as an object: it belongs to all the types named
       auto& types = s.object_types[static_cast<std::size_t>(it->second)];
       for (const auto& t : o.types)
