@@ -61,11 +61,12 @@ void check_well_formed(const GroundTask& t) {
   CHECK(t.initial_values.size() == t.numeric_variables.size());
   CHECK(prop_ok(t.initial_true));
   CHECK(conj_ok(t.goal));
-  for (const auto& a : t.actions) {
-    REQUIRE(conj_ok(a.precondition));
-    REQUIRE(effects_ok(a.effects));
-    for (const auto& ce : a.conditional_effects) REQUIRE((conj_ok(ce.condition) && effects_ok(ce.effects)));
-  }
+  const bool actions_ok = std::all_of(t.actions.begin(), t.actions.end(), [&](const GroundAction& a) {
+    return conj_ok(a.precondition) && effects_ok(a.effects) &&
+           std::all_of(a.conditional_effects.begin(), a.conditional_effects.end(),
+                       [&](const ConditionalEffect& ce) { return conj_ok(ce.condition) && effects_ok(ce.effects); });
+  });
+  CHECK(actions_ok);
 }
 
 // A naive count of the bindings that pass the static part of each precondition: every type-correct binding is
