@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -34,15 +35,16 @@ int main(int argc, char** argv) {
   std::sort(domains.begin(), domains.end());
 
   std::printf(
-      "| domain | instance | facts | vars | actions | before pruning | static facts | static fluents | time (s) |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|\n");
-  double total = 0, slowest = 0;
-  std::string slowest_name;
+      "| domain | instance | facts | vars | actions | before pruning | static facts | static fluents | time (s) | cpu "
+      "(s) |\n");
+  std::printf("|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  double total = 0, slowest = 0, total_cpu = 0, slowest_cpu = 0;
+  std::string slowest_name, slowest_cpu_name;
   struct Summary {
     std::string domain;
     int grounded = 0, failed = 0;
     std::size_t max_facts = 0, max_vars = 0, max_actions = 0, max_before = 0;
-    double max_time = 0;
+    double max_time = 0, max_cpu = 0;
     std::string first_error;
   };
   std::vector<Summary> summaries;
@@ -61,12 +63,16 @@ int main(int argc, char** argv) {
       try {
         const Domain domain = read_domain_file((dir / "domain.pddl").string());
         const Problem problem = read_problem_file(instance.string(), domain);
+        const std::clock_t cpu_start = std::clock();
         const GroundTask task = ground(domain, problem);
+        const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
         const auto& s = task.statistics;
-        std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.3f |%s\n", name.c_str(), file.c_str(), s.facts,
-                    s.numeric_variables, s.actions, s.actions_before_pruning, s.static_facts, s.static_fluents,
-                    s.time_s, task.unsolvable.empty() ? "" : (" unsolvable: " + task.unsolvable).c_str());
+        std::printf("| %s | %s | %zu | %zu | %zu | %zu | %zu | %zu | %.3f | %.3f |%s\n", name.c_str(), file.c_str(),
+                    s.facts, s.numeric_variables, s.actions, s.actions_before_pruning, s.static_facts, s.static_fluents,
+                    s.time_s, cpu, task.unsolvable.empty() ? "" : (" unsolvable: " + task.unsolvable).c_str());
         total += s.time_s;
+        total_cpu += cpu;
+        if (cpu > slowest_cpu) slowest_cpu = cpu, slowest_cpu_name = name + "/" + file;
         if (s.time_s > slowest) slowest = s.time_s, slowest_name = name + "/" + file;
         ++grounded;
         ++sum.grounded;
@@ -75,6 +81,7 @@ int main(int argc, char** argv) {
         sum.max_actions = std::max(sum.max_actions, s.actions);
         sum.max_before = std::max(sum.max_before, s.actions_before_pruning);
         sum.max_time = std::max(sum.max_time, s.time_s);
+        sum.max_cpu = std::max(sum.max_cpu, cpu);
       } catch (const std::exception& e) {
         std::printf("| %s | %s | error: %s |\n", name.c_str(), file.c_str(), e.what());
         ++failed;
@@ -84,14 +91,16 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "\n| domain | grounded | failed | max facts | max vars | max actions | max before pruning | max time (s) |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+      "\n| domain | grounded | failed | max facts | max vars | max actions | max before pruning | max time (s) "
+      "| max cpu (s) |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const auto& m : summaries)
-    std::printf("| %s | %d | %d | %zu | %zu | %zu | %zu | %.3f |\n", m.domain.c_str(), m.grounded, m.failed,
-                m.max_facts, m.max_vars, m.max_actions, m.max_before, m.max_time);
+    std::printf("| %s | %d | %d | %zu | %zu | %zu | %zu | %.3f | %.3f |\n", m.domain.c_str(), m.grounded, m.failed,
+                m.max_facts, m.max_vars, m.max_actions, m.max_before, m.max_time, m.max_cpu);
   for (const auto& m : summaries)
     if (m.failed > 0) std::printf("\n%s: first failure: %s\n", m.domain.c_str(), m.first_error.c_str());
-  std::printf("\ngrounded %d, failed %d; total grounding time %.3f s; slowest %.3f s (%s)\n", grounded, failed, total,
-              slowest, slowest_name.c_str());
+  std::printf(
+      "\ngrounded %d, failed %d; total grounding time %.3f s (cpu %.3f s); slowest %.3f s (%s), cpu %.3f s (%s)\n",
+      grounded, failed, total, total_cpu, slowest, slowest_name.c_str(), slowest_cpu, slowest_cpu_name.c_str());
   return 0;
 }
