@@ -10,9 +10,12 @@ namespace auvplan::model::grounding_detail {
 namespace {
 
 void collect_updated(const Effect& e, std::unordered_set<std::string>& predicates,
-                     std::unordered_set<std::string>& functions) {
+                     std::unordered_set<std::string>& functions, std::unordered_set<std::string>& added) {
   switch (e.kind) {
     case Effect::Kind::Add:
+      added.insert(e.atom.predicate);
+      predicates.insert(e.atom.predicate);
+      break;
     case Effect::Kind::Delete:
       predicates.insert(e.atom.predicate);
       break;
@@ -21,7 +24,7 @@ void collect_updated(const Effect& e, std::unordered_set<std::string>& predicate
       break;
     case Effect::Kind::When:
     case Effect::Kind::Forall:
-      for (const auto& child : e.children) collect_updated(child, predicates, functions);
+      for (const auto& child : e.children) collect_updated(child, predicates, functions, added);
       break;
   }
 }
@@ -300,15 +303,16 @@ Symbols make_symbols(const Domain& domain, const Problem& problem) {
   for (const auto& c : domain.constants) add_object(c);
   for (const auto& o : problem.objects) add_object(o);
 
-  std::unordered_set<std::string> updated_predicates, updated_functions;
+  std::unordered_set<std::string> updated_predicates, updated_functions, added_predicates;
   for (const auto& a : domain.actions)
-    for (const auto& e : a.effects) collect_updated(e, updated_predicates, updated_functions);
+    for (const auto& e : a.effects) collect_updated(e, updated_predicates, updated_functions, added_predicates);
   for (const auto& p : domain.predicates) {
     if (!s.predicate_ids.try_emplace(p.name, static_cast<int>(s.predicates.size())).second)
       throw ModelError("predicate '" + p.name + "' declared twice");
     s.predicates.push_back(p.name);
     s.predicate_arity.push_back(p.parameters.size());
     s.predicate_static.push_back(updated_predicates.count(p.name) == 0);
+    s.predicate_added.push_back(added_predicates.count(p.name) > 0);
   }
   for (const auto& f : domain.functions) {
     if (!s.function_ids.try_emplace(f.name, static_cast<int>(s.functions.size())).second)
@@ -372,6 +376,7 @@ InitialState read_initial_state(const Problem& problem, const Symbols& symbols, 
       const std::size_t before = propositions.size();
       const int id = propositions.intern(key, symbols.predicates, symbols.objects);
       if (propositions.size() > before) init.true_propositions.push_back(id);
+      if (!symbols.predicate_added[static_cast<std::size_t>(it->second)]) init.never_added_atoms.insert(key);
     }
   }
   for (const auto& value : problem.initial_values) {

@@ -322,17 +322,12 @@ StaticIndex index_static_atoms(const Workspace& ws) {
   index.at.resize(n_predicates);
   for (std::size_t p = 0; p < n_predicates; ++p)
     index.at[p].assign(ws.symbols.predicate_arity[p], std::vector<std::vector<int>>(n_objects));
-  for (const auto& key : ws.init.static_atoms) {
-    const auto p = static_cast<std::size_t>(key[0]);
-    const int id = static_cast<int>(index.tuples[p].size());
-    index.tuples[p].emplace_back(key.begin() + 1, key.end());
-    for (std::size_t i = 1; i < key.size(); ++i) index.at[p][i - 1][static_cast<std::size_t>(key[i])].push_back(id);
-  }
-  // Deterministic enumeration whatever the hash order: sort each predicate's tuples and rebuild the index.
+  for (const auto* atoms : {&ws.init.static_atoms, &ws.init.never_added_atoms})
+    for (const auto& key : *atoms)
+      index.tuples[static_cast<std::size_t>(key[0])].emplace_back(key.begin() + 1, key.end());
+  // Deterministic enumeration whatever the hash order: sort each predicate's tuples, then index them.
   for (std::size_t p = 0; p < n_predicates; ++p) {
     std::sort(index.tuples[p].begin(), index.tuples[p].end());
-    for (auto& position : index.at[p])
-      for (auto& ids : position) ids.clear();
     for (std::size_t t = 0; t < index.tuples[p].size(); ++t)
       for (std::size_t i = 0; i < index.tuples[p][t].size(); ++i)
         index.at[p][i][static_cast<std::size_t>(index.tuples[p][t][i])].push_back(static_cast<int>(t));
@@ -365,8 +360,13 @@ class Instantiator {
   void classify(const LCond& c) {
     const bool atom = c.kind == LCond::Kind::Atom || c.kind == LCond::Kind::NotAtom;
     const bool equality = c.kind == LCond::Kind::Equal || c.kind == LCond::Kind::NotEqual;
-    if (atom && !ws_.symbols.predicate_static[static_cast<std::size_t>(c.predicate)]) return;
     if (!atom && !equality) return;
+    if (atom) {
+      const auto p = static_cast<std::size_t>(c.predicate);
+      // A static atom, or a positive atom no action adds (it must hold initially, like survey's is_survey).
+      const bool never_added = c.kind == LCond::Kind::Atom && !ws_.symbols.predicate_added[p];
+      if (!ws_.symbols.predicate_static[p] && !never_added) return;
+    }
     literals_.push_back(&c);
   }
 
@@ -447,9 +447,12 @@ class Instantiator {
   bool holds(const LCond& c) {
     switch (c.kind) {
       case LCond::Kind::Atom:
-      case LCond::Kind::NotAtom:
-        return (ws_.init.static_atoms.count(make_key(c.predicate, c.arguments, env_)) > 0) ==
-               (c.kind == LCond::Kind::Atom);
+      case LCond::Kind::NotAtom: {
+        const auto& atoms = ws_.symbols.predicate_static[static_cast<std::size_t>(c.predicate)]
+                                ? ws_.init.static_atoms
+                                : ws_.init.never_added_atoms;
+        return (atoms.count(make_key(c.predicate, c.arguments, env_)) > 0) == (c.kind == LCond::Kind::Atom);
+      }
       case LCond::Kind::Equal:
         return value_of(c.arguments[0], env_) == value_of(c.arguments[1], env_);
       case LCond::Kind::NotEqual:

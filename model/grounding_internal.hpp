@@ -46,6 +46,7 @@ struct Symbols {
   std::vector<std::string> predicates;
   std::vector<std::size_t> predicate_arity;
   std::vector<bool> predicate_static;
+  std::vector<bool> predicate_added;  // some action adds it (a changing predicate that is only deleted is not)
   std::unordered_map<std::string, int> predicate_ids;
   std::vector<std::string> functions;
   std::vector<std::size_t> function_arity;
@@ -117,6 +118,8 @@ LExpr compile_metric(const Expression& expression, const Symbols& symbols);
 // The initial state, split into its static and its changing parts.
 struct InitialState {
   std::unordered_set<Key, KeyHash> static_atoms;
+  // Initial atoms of changing predicates no action adds: such an atom can only ever hold if it holds initially.
+  std::unordered_set<Key, KeyHash> never_added_atoms;
   std::unordered_map<Key, Number, KeyHash> static_values;
   std::vector<int> true_propositions;               // ids in the proposition table
   std::unordered_map<int, Number> variable_values;  // by id in the variable table

@@ -1,5 +1,7 @@
 // Grounds every instance of the shared IPC 2023 numeric benchmarks and prints one table row per instance:
 //   ground_bench [BENCHMARK_DIR]     (default: AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
+//   ground_bench --survey LEGS...    synthetic survey problems: LEGS legs, every ordered waypoint pair a transit,
+//                                    every 3rd a GPS transit, every 5th a revisit, every 7th a communication
 // Each row: domain, instance, facts, numeric variables, actions, actions before pruning, static facts, static
 // fluents, grounding time (s; parsing excluded), or the error that stopped parsing or grounding.
 #include <algorithm>
@@ -13,6 +15,8 @@
 
 #include "model/grounding.hpp"
 #include "model/pddl_reader.hpp"
+#include "model/survey_domain.hpp"
+#include "model/survey_problem.hpp"
 
 namespace fs = std::filesystem;
 using namespace auvplan::model;
@@ -25,9 +29,56 @@ int instance_number(const fs::path& p) {
   return digits == std::string::npos ? 0 : std::stoi(stem.substr(digits));
 }
 
+SurveyProblemData synthetic_survey(int legs) {
+  SurveyProblemData d;
+  d.waypoints.push_back("start");
+  for (int i = 0; i < legs; ++i) {
+    const std::string a = "a" + std::to_string(i), b = "b" + std::to_string(i);
+    d.waypoints.push_back(a);
+    d.waypoints.push_back(b);
+    d.legs.push_back({a, b});
+  }
+  d.areas = {"r0", "c0"};
+  d.area_width = Number::parse("310.79");
+  d.leg_length = Number::parse("356.27");
+  d.uncertainty_survey = Number::parse("6.31");
+  d.survey_data = Number::parse("31.08");
+  d.data_threshold = Number::from_integer(100);
+  d.bit_rates = {{"c0", Number::from_integer(10)}};
+  const Number t = Number::from_integer(60), u = Number::parse("1.5");
+  for (std::size_t i = 0; i < d.waypoints.size(); ++i)
+    for (std::size_t j = 1; j < d.waypoints.size(); ++j) {
+      if (i == j) continue;
+      d.transits.push_back({d.waypoints[i], d.waypoints[j], t, u});
+      if ((i + j) % 3 == 0) d.gps_transits.push_back({d.waypoints[i], d.waypoints[j], t, u});
+      if ((i + j) % 5 == 0) d.revisits.push_back({d.waypoints[i], d.waypoints[j], "r0", t, u});
+      if ((i + j) % 7 == 0) d.comms.push_back({d.waypoints[i], d.waypoints[j], "c0", t, u});
+    }
+  return d;
+}
+
+int survey_scaling(int argc, char** argv) {
+  const Domain domain = survey_domain();
+  std::printf("| legs | waypoints | facts | vars | actions | before pruning | time (s) | cpu (s) |\n");
+  std::printf("|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (int k = 2; k < argc; ++k) {
+    const int legs = std::stoi(argv[k]);
+    const Problem problem = survey_problem(synthetic_survey(legs));
+    const std::clock_t cpu_start = std::clock();
+    const GroundTask task = ground(domain, problem);
+    const double cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    const auto& s = task.statistics;
+    std::printf("| %d | %d | %zu | %zu | %zu | %zu | %.3f | %.3f |\n", legs, 2 * legs + 1, s.facts, s.numeric_variables,
+                s.actions, s.actions_before_pruning, s.time_s, cpu);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string(argv[1]) == "--survey") return survey_scaling(argc, argv);
   const fs::path root = argc > 1 ? fs::path(argv[1]) : fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric";
   std::vector<fs::path> domains;
   for (const auto& entry : fs::directory_iterator(root))

@@ -69,9 +69,9 @@ void check_well_formed(const GroundTask& t) {
   CHECK(actions_ok);
 }
 
-// A naive count of the bindings that pass the static part of each precondition: every type-correct binding is
-// enumerated and checked against the initial state by name. For conjunctive domains this must equal the
-// grounder's action count without reachability pruning.
+// A naive count of the bindings that pass the static part of each precondition (static literals, and positive
+// atoms no action adds): every type-correct binding is enumerated and checked against the initial state by name. For
+// conjunctive domains this must equal the grounder's action count without reachability pruning.
 class NaiveCount {
  public:
   NaiveCount(const Domain& d, const Problem& p) : d_(d) {
@@ -114,6 +114,7 @@ class NaiveCount {
  private:
   void updated(const Effect& e) {
     if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) fluent_predicates_.insert(e.atom.predicate);
+    if (e.kind == Effect::Kind::Add) added_predicates_.insert(e.atom.predicate);
     if (e.kind == Effect::Kind::Numeric) fluent_functions_.insert(e.target.function);
     for (const auto& c : e.children) updated(c);
   }
@@ -165,7 +166,9 @@ class NaiveCount {
   bool literal(const Condition& c, const std::map<std::string, std::string>& b, bool positive) const {
     switch (c.kind) {
       case Condition::Kind::Atom:
-        if (fluent_predicates_.count(c.atom.predicate)) return true;
+        // A changing atom is unknown, unless it is positive and never added: then it must hold initially.
+        if (fluent_predicates_.count(c.atom.predicate) && (!positive || added_predicates_.count(c.atom.predicate)))
+          return true;
         return atoms_.count(text(c.atom.predicate, c.atom.arguments, b)) == (positive ? 1u : 0u);
       case Condition::Kind::TermEqual: {
         auto v = [&](const Term& t) { return t.is_variable() ? b.at(t.name) : t.name; };
@@ -222,7 +225,7 @@ class NaiveCount {
 
   const Domain& d_;
   std::vector<TypedName> objects_;
-  std::set<std::string> fluent_predicates_, fluent_functions_, atoms_;
+  std::set<std::string> fluent_predicates_, added_predicates_, fluent_functions_, atoms_;
   std::map<std::string, double> values_;
 };
 
