@@ -10,10 +10,15 @@
 #include <iostream>
 #include <unistd.h>
 
+#include "generator/geojson.hpp"
+#include "generator/imc_plan.hpp"
 #include "generator/mission.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/system/certificate_report.hpp"
+#include "planner/system/coverage_check.hpp"
+#include "planner/system/dispatcher.hpp"
 #include "planner/system/outputs.hpp"
 #include "planner/system/planning_system.hpp"
 
@@ -63,8 +68,24 @@ int run_plan(const PlanOptions& o) {
   write("problem.pddl", model::write_problem(r.problem, r.domain));
   write("initial_problem.pddl", model::write_problem(result.initial.problem, r.domain));
   write("plan.pddl", system::ipc_plan_text(r));
+  progress("checking coverage");
+  const system::CoverageCheck coverage = system::check_coverage(mission.area, r);
+  write("actions.json", system::dispatcher_actions(mission, r.path).dump(1) + "\n");
+  write("path.geojson", generator::to_geojson(mission, r.layout, &r.path));
+  if (mission.origin) {
+    write("vehicle_plan.imc.json", generator::to_imc_plan(mission, r.path, mission.name));
+  } else if (terminal) {
+    std::fprintf(stderr, "\r\033[Kno vehicle plan: the mission has local coordinates (IMC plans need WGS84)\n");
+  }
+  progress("certifying");
+  const nlohmann::json certificate = system::certificate_json(result, coverage);
+  write("certificate.json", certificate.dump(2) + "\n");
+  write("report.svg", system::report_svg(mission, result, coverage, certificate));
+  progress("done");
 
   nlohmann::json summary = system::summary_json(result);
+  summary["certified"] = certificate["verdict"] == "certified";
+  summary["optimality"] = system::optimality_summary(certificate);
   summary["outputs"] = written;
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
@@ -74,8 +95,7 @@ int run_plan(const PlanOptions& o) {
               << "planning time: " << result.planning_time_s << " s\n"
               << "outputs in " << o.out_dir << "/\n";
   }
-  const bool valid = r.validation && r.validation->valid;
-  return valid ? kSuccess : kNo;
+  return summary["certified"].get<bool>() ? kSuccess : kNo;
 }
 
 }  // namespace

@@ -4,6 +4,9 @@
 find_package(CGAL REQUIRED)
 
 add_library(system
+  coverage_check.cpp
+  certificate_report.cpp
+  dispatcher.cpp
   full_model.cpp
   mission_plan.cpp
   outputs.cpp

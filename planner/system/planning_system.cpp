@@ -61,6 +61,9 @@ public:
       result.planning_time_s = seconds_since(start_);
       return result;
     }
+    if (m_.parameters.deadlock_free && result.initial.data.require_data_handover) {
+      result.initial = with_spare_leg(result.initial, m_);
+    }
     base_ = result.initial.layout;
     const double initial_budget = o_.iterate ? 0.4 * o_.time_limit_s : o_.time_limit_s;
 
@@ -149,7 +152,7 @@ public:
     result.final = std::move(best->real);
     result.status = SystemResult::Status::Planned;
     result.planning_time_s = seconds_since(start_);
-    say("done");
+    say("planned");
     return result;
   }
 

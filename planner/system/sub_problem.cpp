@@ -1,6 +1,7 @@
 #include "planner/system/sub_problem.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include "generator/comm_planner.hpp"
@@ -75,6 +76,29 @@ bool lawnmower_covers(const SurveyLayout& L, const generator::Mission& m, const 
 
 }  // namespace
 
+std::string problem_name(const std::string& mission_name, const std::string& suffix) {
+  std::string s;
+  for (char c : mission_name + suffix) {
+    const char l = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    s += (std::isalnum(static_cast<unsigned char>(l)) || l == '_' || l == '-') ? l : '_';
+  }
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s.front()))) s = "p_" + s;
+  return s;
+}
+
+generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& m) {
+  generator::GeneratedProblem g = generated;
+  lay(g.layout, 0.0, g.layout.area_width_m, static_cast<int>(generated.layout.legs.size()) + 1);
+  generator::plan_transits(g.layout, m);
+  generator::plan_gps(g.layout, m);
+  generator::plan_revisits(g.layout, m);
+  generator::plan_comms(g.layout, m);
+  g.data = generator::problem_data(g.layout, m);
+  g.data.name = problem_name(m.name, "");
+  g.problem = model::survey_problem(g.data, g.options);
+  return g;
+}
+
 std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const SurveyLayout& base,
                                            const Realisation& prefix, bool prefix_on_first_side, MoveKind forced,
                                            const std::string& via, double width_margin_m, int extra_legs) {
@@ -133,7 +157,7 @@ std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const Su
   if (!found) return std::nullopt;
   sp.layout = L;
   sp.data = generator::problem_data(L, sp.mission);
-  sp.data.name = m.name + "_sub";
+  sp.data.name = problem_name(m.name, "_sub");
   const int d = m.parameters.decimals;
   if (!m.data_threshold_bytes) {
     sp.data.data_threshold = generator::to_number(

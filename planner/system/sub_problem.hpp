@@ -16,6 +16,7 @@
 
 #include "generator/layout.hpp"
 #include "generator/mission.hpp"
+#include "generator/problem_generator.hpp"
 #include "model/problem.hpp"
 #include "model/survey_problem.hpp"
 #include "planner/system/full_model.hpp"
@@ -30,6 +31,15 @@ struct SubProblem {
   model::Problem problem;
   double strip_from_m = 0.0, strip_to_m = 0.0;
 };
+
+// The initial problem with one more (equidistant) leg than the survey planner laid. With the deadlock fix every move
+// must end at a leg still to be surveyed, so a plan that must end with a data hand-over (a communication or GPS
+// transit, the goal total_data <= 0) needs a leg it does not survey; the generator lays exactly the legs a lawnmower
+// needs, which can leave none.
+generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& mission);
+
+// A PDDL-safe problem name from a mission name.
+std::string problem_name(const std::string& mission_name, const std::string& suffix);
 
 // nullopt when the prefix already covers the whole width or no forced move exists.
 std::optional<SubProblem> make_sub_problem(const generator::Mission& mission, const generator::SurveyLayout& base,

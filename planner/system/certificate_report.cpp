@@ -1,0 +1,198 @@
+#include "planner/system/certificate_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "planner/system/outputs.hpp"
+#include "verify/certificate.hpp"
+
+namespace auvplan::system {
+
+using nlohmann::json;
+
+json certificate_json(const SystemResult& result, const CoverageCheck& coverage, const CertifyOptions& options) {
+  json j;
+  j["format"] = "auvplan-mission-certificate-1";
+  const Realisation& r = *result.final;
+  const bool valid = r.validation && r.validation->valid;
+  j["verdict"] = valid && coverage.covered ? "certified" : "not certified";
+  j["final_problem"] = {{"files", {"domain.pddl", "problem.pddl", "plan.pddl"}},
+                        {"validation", r.validation ? r.validation->summary() : "not validated"},
+                        {"valid", valid},
+                        {"metric_exact", r.validation && r.validation->metric ? json(r.validation->metric->exact_string())
+                                                                              : json(nullptr)},
+                        {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
+  j["coverage"] = {{"method", "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
+                              "uncertainty-shrunk swaths (band r - u across, length l along)"},
+                   {"area_m2", coverage.area_m2},
+                   {"uncovered_m2", coverage.uncovered_m2},
+                   {"covered", coverage.covered},
+                   {"credited_width_m", r.credited_width_m},
+                   {"area_width_m", r.area_width_m}};
+  json subs = json::array();
+  for (const SubPlan& sp : result.sub_plans) {
+    json s{{"label", sp.label},
+           {"chosen", sp.chosen},
+           {"status", to_string(sp.result.status)},
+           {"planner_cost", sp.result.cost},
+           {"planner_optimal", sp.result.optimal},
+           {"planner_time_s", sp.result.time_s},
+           {"ground_actions", sp.result.ground_actions},
+           {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
+    if (sp.chosen && sp.result.status == TaskPlanResult::Status::Solved && options.z3 &&
+        sp.result.ground_actions <= options.max_ground_actions) {
+      verify::CertificateOptions co;
+      co.bound = static_cast<int>(sp.result.steps.size());
+      co.timeout_ms = options.timeout_ms;
+      const verify::Certificate c =
+          verify::certify_plan(model::survey_domain(sp.options), sp.problem, sp.result.steps, co);
+      json cj = json::parse(verify::to_json(c));
+      cj["domain"].erase("pddl");
+      cj["problem"].erase("pddl");
+      if (cj["optimality"].is_object()) cj["optimality"].erase("smt2");
+      s["z3_certificate"] = cj;
+    }
+    subs.push_back(s);
+  }
+  j["task_plans"] = subs;
+  j["iterations"] = result.iterations;
+  j["does_not_cover"] = {
+      "The sub-plans were planned on the linearised PDDL model (constant leg length and survey growth, equidistant "
+      "legs); their optimality claims hold for those problems, not for the final layout.",
+      "Z3 certificates are bounded: no plan of at most 'bound' steps is cheaper; longer plans are not covered unless "
+      "'global' is true.",
+      "Optimality of the combination: Algorithm 3.1 keeps a prefix and re-plans the rest; the combined plan is not "
+      "claimed optimal for the mission.",
+      "The uncertainty model itself (3-sigma growth linear in distance, a GPS fix or revisit resets it) and the "
+      "thesis's credit of r - u per leg (eq. 4-1) and l + 2u along (eq. 4-2, start-of-leg uncertainty at both ends).",
+      "Currents, seafloor-dependent sonar range, the nadir gap, obstacles, battery (thesis chapter 7).",
+      "Rounding: the final problem's numbers are decimals rounded in the safe direction; the path's durations are "
+      "unrounded and may differ from the validated metric by these roundings."};
+  return j;
+}
+
+json optimality_summary(const json& certificate) {
+  for (const json& s : certificate["task_plans"]) {
+    if (!s["chosen"].get<bool>()) continue;
+    if (s.contains("z3_certificate") && s["z3_certificate"]["optimality"].is_object() &&
+        s["z3_certificate"]["optimality"]["result"] == "improved") {
+      return json{{"kind", "gap"}, {"detail", "Z3 found a cheaper plan for " + s["label"].get<std::string>()}};
+    }
+  }
+  bool all_proven = true, all_bounded = true;
+  for (const json& s : certificate["task_plans"]) {
+    if (!s["chosen"].get<bool>()) continue;
+    all_proven = all_proven && s["planner_optimal"].get<bool>();
+    const bool bounded = s.contains("z3_certificate") && s["z3_certificate"]["optimality"].is_object() &&
+                         s["z3_certificate"]["optimality"]["result"] == "proven";
+    all_bounded = all_bounded && (bounded || s["planner_optimal"].get<bool>());
+  }
+  if (all_proven) return json{{"kind", "proven"}, {"scope", "each chosen task plan, on its own (linearised) problem"}};
+  if (all_bounded) return json{{"kind", "bounded"}, {"scope", "each chosen task plan: proven by search or by Z3 within its step bound"}};
+  return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "the anytime planner stopped at the time limit before proving the "
+                                                            "best plan optimal; no lower bound is available"}};
+}
+
+namespace {
+
+struct Frame {
+  double xmin, ymax, scale, margin;
+  double x(double v) const { return margin + (v - xmin) * scale; }
+  double y(double v) const { return margin + (ymax - v) * scale; }
+};
+
+std::string fmt(const char* f, double a) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, a);
+  return b;
+}
+
+std::string points(const Frame& fr, const generator::Polygon2& p) {
+  std::string s;
+  for (const auto& v : p) s += fmt("%.2f", fr.x(v.x_m)) + "," + fmt("%.2f", fr.y(v.y_m)) + " ";
+  return s;
+}
+
+const char* colour(generator::Activity a) {
+  switch (a) {
+    case generator::Activity::Transit: return "#555555";
+    case generator::Activity::Survey: return "#1f5fbf";
+    case generator::Activity::Revisit: return "#1a9a3a";
+    case generator::Activity::GpsFix: return "#d62728";
+    case generator::Activity::Communicate: return "#8e44ad";
+  }
+  return "#000";
+}
+
+}  // namespace
+
+std::string report_svg(const generator::Mission& m, const SystemResult& result, const CoverageCheck& coverage,
+                       const json& certificate) {
+  const Realisation& r = *result.final;
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  const auto grow = [&](double x, double y) {
+    xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
+  };
+  for (const auto& p : m.area) grow(p.x_m, p.y_m);
+  for (const auto& s : r.path.segments) grow(s.start.x_m, s.start.y_m), grow(s.end.x_m, s.end.y_m);
+  for (const auto& a : r.layout.revisit_areas)
+    for (const auto& p : a.outline) grow(p.x_m, p.y_m);
+  for (const auto& c : m.comm_areas)
+    for (const auto& p : c.polygon) grow(p.x_m, p.y_m);
+  const double scale = 700.0 / std::max(xmax - xmin, ymax - ymin);
+  const Frame fr{xmin, ymax, scale, 30.0};
+  const double w = (xmax - xmin) * scale + 60.0, h = (ymax - ymin) * scale + 60.0;
+  const double table_h = 230.0;
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", std::max(w, 520.0)) +
+                  "\" height=\"" + fmt("%.0f", h + table_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (const auto& sw : coverage.swaths)
+    s += "<polygon points=\"" + points(fr, sw) + "\" fill=\"#9ecae1\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
+  s += "<polygon points=\"" + points(fr, m.area) + "\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>\n";
+  s += "<polygon points=\"" + points(fr, r.layout.rectangle) + "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+  for (const auto& a : r.layout.revisit_areas)
+    s += "<polygon points=\"" + points(fr, a.outline) + "\" fill=\"#1a9a3a\" fill-opacity=\"0.12\" stroke=\"#1a9a3a\"/>\n";
+  for (const auto& c : m.comm_areas)
+    s += "<polygon points=\"" + points(fr, c.polygon) + "\" fill=\"#8e44ad\" fill-opacity=\"0.12\" stroke=\"#8e44ad\"/>\n";
+  for (const auto& seg : r.path.segments) {
+    if (seg.kind == generator::PathSegment::Kind::SurfaceHold) continue;
+    const auto samples = generator::Path{{seg}}.sample(3.0);
+    std::string pts;
+    for (const auto& p : samples) pts += fmt("%.2f", fr.x(p.x_m)) + "," + fmt("%.2f", fr.y(p.y_m)) + " ";
+    s += std::string("<polyline points=\"") + pts + "\" fill=\"none\" stroke=\"" + colour(seg.activity) +
+         "\" stroke-width=\"" + (seg.sonar_on() ? "2.5" : "1.2") + "\"" +
+         (seg.activity == generator::Activity::GpsFix ? " stroke-dasharray=\"5 3\"" : "") + "/>\n";
+  }
+  for (const auto& seg : r.path.segments) {
+    const bool surface = seg.activity == generator::Activity::GpsFix && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0;
+    if (surface)
+      s += "<circle cx=\"" + fmt("%.2f", fr.x(seg.start.x_m)) + "\" cy=\"" + fmt("%.2f", fr.y(seg.start.y_m)) +
+           "\" r=\"4\" fill=\"#d62728\"/>\n";
+  }
+  // Legend and table.
+  double ty = h + 10.0;
+  const auto line = [&](const std::string& text) {
+    s += "<text x=\"30\" y=\"" + fmt("%.0f", ty) + "\">" + text + "</text>\n";
+    ty += 17.0;
+  };
+  const PlanCounts c = count(result.plan);
+  const auto t = operation_time_s(r);
+  line("<tspan fill=\"#1f5fbf\">survey</tspan> / <tspan fill=\"#555\">transit</tspan> / <tspan fill=\"#d62728\">GPS "
+       "fix</tspan> / <tspan fill=\"#1a9a3a\">revisit</tspan> / <tspan fill=\"#8e44ad\">communication</tspan>; shaded: "
+       "uncertainty-shrunk swaths");
+  line("operation time: " + (t ? fmt("%.1f s", *t) : std::string("n/a")));
+  line("legs: " + std::to_string(c.legs) + ", GPS fixes: " + std::to_string(c.gps_fixes) + ", revisits: " +
+       std::to_string(c.revisits) + ", communications: " + std::to_string(c.comms));
+  line("data per leg: " + fmt("%.1f bytes", m.data_per_leg_bytes) +
+       (m.data_threshold_bytes ? ", threshold " + fmt("%.1f bytes", *m.data_threshold_bytes) : std::string()));
+  line("planning time: " + fmt("%.2f s", result.planning_time_s) + ", iterations: " + std::to_string(result.iterations));
+  line("coverage: uncovered " + fmt("%.3f m2", coverage.uncovered_m2) + " of " + fmt("%.0f m2", coverage.area_m2));
+  line("validator: " + (r.validation ? r.validation->summary() : std::string("not run")));
+  line("certificate: " + certificate["verdict"].get<std::string>() + ", optimality: " +
+       optimality_summary(certificate)["kind"].get<std::string>());
+  s += "</svg>\n";
+  return s;
+}
+
+}  // namespace auvplan::system

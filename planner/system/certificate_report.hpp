@@ -1,0 +1,30 @@
+#pragma once
+// certificate.json of the plan command: the exact validator's verdict on the final problem, the geometric coverage
+// check, per Task Planner call the optimality claim (the planner's exhaustive-search flag, and where the ground task
+// is small enough Z3's bounded optimality certificate from verify/certificate.hpp), and what the certificate does not
+// cover. report.svg: the final layout, shrunk swaths, path by activity and a table of the numbers.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "planner/system/coverage_check.hpp"
+#include "planner/system/planning_system.hpp"
+
+namespace auvplan::system {
+
+struct CertifyOptions {
+  bool z3 = true;
+  unsigned timeout_ms = 1000;            // per Z3 query
+  std::size_t max_ground_actions = 120;  // larger sub-problems get the planner's claim only
+};
+
+nlohmann::json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
+                                const CertifyOptions& options = {});
+
+// "proven" / "bounded" / "gap" with the summary's optimality object, from a certificate_json document.
+nlohmann::json optimality_summary(const nlohmann::json& certificate);
+
+std::string report_svg(const generator::Mission& mission, const SystemResult& result, const CoverageCheck& coverage,
+                       const nlohmann::json& certificate);
+
+}  // namespace auvplan::system
