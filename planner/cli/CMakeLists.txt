@@ -5,6 +5,7 @@ add_executable(auvplan
   domain_command.cpp
   ground_command.cpp
   plan_command.cpp
+  solve_command.cpp
   validate_command.cpp
 )
 auvplan_target_defaults(auvplan)

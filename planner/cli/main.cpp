@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
            &register_domain_command,
            &register_ground_command,
            &register_plan_command,
+           &register_solve_command,
            &register_validate_command,
        }) {
     registrar(app, selected);

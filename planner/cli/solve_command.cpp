@@ -1,0 +1,195 @@
+// auvplan solve: ground a PDDL domain and problem and run the numeric heuristic planner (planner/planner.hpp).
+// Every improved plan is printed as it is found (IPC format with its cost), then the best plan, its cost, whether it
+// is proven optimal, nodes expanded / generated and the time. Every plan is first replayed by the exact lifted
+// validator (verify/validator.hpp): a plan it rejects, or whose metric disagrees with the planner's, is a bug and
+// ends the program with exit 3 (it is never printed).
+// Exit codes: 0 solved (a plan, optimal or not); 1 no plan: proven unsolvable, or the time / memory / node limit
+// was reached first (status "timeout" / "memory" / "node_limit"); 2 bad input (files, unknown or, with --optimal,
+// inadmissible heuristic); 3 internal error.
+#include <CLI/CLI.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+
+#include "model/error.hpp"
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
+#include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
+#include "planner/compiled_task.hpp"
+#include "planner/heuristic.hpp"
+#include "planner/planner.hpp"
+#include "verify/plan_file.hpp"
+#include "verify/validator.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+struct SolveOptions {
+  std::string domain;
+  std::string problem;
+  double time_limit_s = 60.0;
+  double memory_limit_mb = 2048.0;
+  bool optimal = false;
+  std::string heuristic;  // empty: the default of the mode
+  std::string plan_file;
+  bool json = false;
+};
+
+struct CheckedPlan {
+  std::vector<std::string> actions;
+  double cost = 0.0;         // the validator's metric (plan length without a metric)
+  std::string cost_exact;    // the exact rational, or the length
+  double time_s = 0.0;       // since the start of the command
+};
+
+std::string format_cost(double c) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.6g", c);
+  return b;
+}
+
+std::string ipc_text(const CheckedPlan& p) {
+  std::string text;
+  for (const auto& a : p.actions) text += a + "\n";
+  text += "; cost = " + format_cost(p.cost) + " (" + std::to_string(p.actions.size()) + " steps)\n";
+  return text;
+}
+
+// Replays the plan on the lifted task; throws std::logic_error (-> exit 3) unless it is valid with the planner's cost.
+CheckedPlan check(const model::Domain& domain, const model::Problem& problem, const model::GroundTask& ground,
+                  const planner::Plan& plan) {
+  CheckedPlan c;
+  for (int a : plan.actions) c.actions.push_back(ground.actions[a].to_string());
+  const verify::ValidationResult v = verify::validate(domain, problem, verify::plan_from_action_strings(c.actions));
+  if (!v.valid) throw std::logic_error("the planner produced an invalid plan (" + v.summary() + "); not output");
+  if (v.metric) {
+    c.cost = *v.metric_value();
+    c.cost_exact = v.metric->exact_string();
+    const double tol = 1e-6 * std::max(1.0, std::abs(c.cost));
+    if (!(std::abs(c.cost - plan.cost) <= tol))
+      throw std::logic_error("planner cost " + format_cost(plan.cost) + " differs from the validated metric " +
+                             format_cost(c.cost));
+  } else {
+    c.cost = static_cast<double>(c.actions.size());
+    c.cost_exact = std::to_string(c.actions.size());
+  }
+  return c;
+}
+
+int run_solve(const SolveOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  auto since_start = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  if (!(o.time_limit_s > 0.0)) throw model::InputError("--time-limit must be positive");
+  if (!(o.memory_limit_mb > 0.0)) throw model::InputError("--memory-limit must be positive");
+  const model::Domain domain = model::read_domain_file(o.domain);
+  const model::Problem problem = model::read_problem_file(o.problem, domain);
+  // Fail on a bad heuristic name before the (possibly long) grounding.
+  planner::PlannerOptions options;
+  if (o.optimal) {
+    options.algorithm = planner::Algorithm::AStar;
+    options.heuristic = o.heuristic.empty() ? options.admissible_heuristic : o.heuristic;
+  } else if (!o.heuristic.empty()) {
+    options.heuristic = o.heuristic;
+  }
+  const auto names = planner::heuristic_names();
+  if (std::find(names.begin(), names.end(), options.heuristic) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += " " + n;
+    throw model::InputError("unknown heuristic '" + options.heuristic + "' (known:" + known + ")");
+  }
+  const model::GroundTask ground = model::ground(domain, problem);
+  const planner::CompiledTask task(ground);
+  options.limits.time_limit_s = std::max(1e-3, o.time_limit_s - since_start());
+  options.limits.memory_limit_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024.0 * 1024.0);
+
+  std::vector<CheckedPlan> improvements;
+  options.on_plan = [&](const planner::Plan& p) {
+    improvements.push_back(check(domain, problem, ground, p));
+    improvements.back().time_s = since_start();
+    if (!o.json) {
+      const CheckedPlan& c = improvements.back();
+      std::cout << "; plan " << improvements.size() << " found after " << format_cost(c.time_s)
+                << " s, cost " << format_cost(c.cost) << "\n"
+                << ipc_text(c) << std::flush;
+    }
+  };
+  const planner::SearchResult r = planner::solve(task, options);
+  const double time_s = since_start();
+
+  std::optional<CheckedPlan> best;
+  if (r.plan) {
+    best = check(domain, problem, ground, *r.plan);
+    if (!o.plan_file.empty()) write_text_output(o.plan_file, ipc_text(*best));
+  }
+  const std::string status(planner::to_string(r.status));
+  if (o.json) {
+    nlohmann::json j{{"status", status},
+                     {"cost", nullptr},
+                     {"cost_exact", nullptr},
+                     {"optimal", r.optimal},
+                     {"plan", nullptr},
+                     {"expanded", r.expanded},
+                     {"generated", r.generated},
+                     {"peak_search_mib", static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0)},
+                     {"stopped_by", std::string(planner::to_string(r.stopped))},
+                     {"ground_actions", ground.actions.size()},
+                     {"time_s", time_s}};
+    nlohmann::json history = nlohmann::json::array();
+    for (const auto& c : improvements) history.push_back({{"cost", c.cost}, {"time_s", c.time_s}});
+    j["improvements"] = history;
+    if (best) {
+      j["cost"] = best->cost;
+      j["cost_exact"] = best->cost_exact;
+      j["plan"] = best->actions;
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (best) {
+      std::cout << "; best plan\n" << ipc_text(*best);
+      std::cout << "cost: " << format_cost(best->cost) << (r.optimal ? " (proven optimal)" : " (not proven optimal)")
+                << "\n";
+      if (r.stopped != planner::SearchStatus::Solved)
+        std::cout << "search stopped: " << planner::to_string(r.stopped) << "\n";
+    } else {
+      std::cout << "no plan: " << status << "\n";
+    }
+    std::cout << "expanded: " << r.expanded << ", generated: " << r.generated << "\n"
+              << "time: " << format_cost(time_s) << " s\n";
+  }
+  return best ? kSuccess : kNo;
+}
+
+}  // namespace
+
+void register_solve_command(CLI::App& app, CommandAction& selected) {
+  auto options = std::make_shared<SolveOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Plan for a PDDL domain and problem (anytime heuristic search; --optimal proves optimality)");
+  cmd->add_option("domain", options->domain, "PDDL domain file")->required();
+  cmd->add_option("problem", options->problem, "PDDL problem file")->required();
+  cmd->add_option("--time-limit", options->time_limit_s, "Wall-clock limit in seconds, grounding included")
+      ->capture_default_str();
+  cmd->add_option("--memory-limit", options->memory_limit_mb, "Search memory limit in MiB")->capture_default_str();
+  cmd->add_flag("--optimal", options->optimal, "A* with an admissible heuristic only: the plan is proven optimal");
+  std::string names;
+  for (const auto& n : planner::heuristic_names()) names += (names.empty() ? "" : ", ") + n;
+  const planner::PlannerOptions defaults;
+  cmd->add_option("--heuristic", options->heuristic,
+                  "Heuristic (" + names + "): guides the anytime search (default " + defaults.heuristic +
+                      "), or A*'s with --optimal (default " + defaults.admissible_heuristic + ")");
+  cmd->add_option("--plan", options->plan_file, "Write the best plan to this file (IPC format)");
+  cmd->add_flag("--json", options->json,
+                "Print one JSON object: status, cost, cost_exact, optimal, plan, expanded, generated, time_s, ...");
+  cmd->callback([options, &selected] { selected = [options] { return run_solve(*options); }; });
+}
+
+}  // namespace auvplan::cli

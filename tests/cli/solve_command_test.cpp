@@ -1,0 +1,159 @@
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+#include <sstream>
+
+#include "tests/cli/run_program.hpp"
+
+using auvplan::cli_test::run_auvplan;
+using auvplan::cli_test::temporary_file;
+
+namespace {
+
+// Roads a-b (1), b-d (5), a-c (2), c-d (2), a-d (10), one way each; the cheapest route a -> d is a-c-d, cost 4.
+const char* const kRoadDomain = R"((define (domain roads)
+  (:requirements :strips :typing :fluents)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place))
+  (:functions (length ?a ?b - place) (total-cost))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
+)";
+
+const char* const kRoadProblem = R"((define (problem to-d)
+  (:domain roads)
+  (:objects a b c d - place)
+  (:init (at a) (road a b) (road b d) (road a c) (road c d) (road a d)
+         (= (length a b) 1) (= (length b d) 5) (= (length a c) 2) (= (length c d) 2) (= (length a d) 10)
+         (= (total-cost) 0))
+  (:goal (at d))
+  (:metric minimize (total-cost)))
+)";
+
+// Fuel 6 with hops x-y (3) and y-z (4): z is reachable in the relaxation (fuel only decreases, 6 >= 4 at the start)
+// but not in fact, so only an exhausted search proves it unsolvable.
+const char* const kFuelDomain = R"((define (domain hops)
+  (:requirements :strips :typing :fluents)
+  (:types place)
+  (:predicates (at ?p - place) (link ?a ?b - place))
+  (:functions (fuel) (cost ?a ?b - place))
+  (:action hop
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (link ?a ?b) (>= (fuel) (cost ?a ?b)))
+    :effect (and (not (at ?a)) (at ?b) (decrease (fuel) (cost ?a ?b)))))
+)";
+
+const char* const kFuelProblem = R"((define (problem short)
+  (:domain hops)
+  (:objects x y z - place)
+  (:init (at x) (link x y) (link y x) (link y z) (= (fuel) 6) (= (cost x y) 3) (= (cost y x) 3) (= (cost y z) 4))
+  (:goal (at z)))
+)";
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("auvplan solve finds the cheapest route and proves it optimal") {
+  const std::string d = temporary_file("roads-domain.pddl", kRoadDomain);
+  const std::string p = temporary_file("roads-problem.pddl", kRoadProblem);
+  const auto text = run_auvplan({"solve", d, p});
+  CAPTURE(text.out);
+  CAPTURE(text.err);
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("; best plan\n(drive a c)\n(drive c d)\n; cost = 4 (2 steps)\n") != std::string::npos);
+  CHECK(text.out.find("cost: 4 (proven optimal)") != std::string::npos);
+  CHECK(text.out.find("; plan 1 found after ") != std::string::npos);
+
+  const auto r = run_auvplan({"solve", d, p, "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  CHECK(j["cost"] == 4.0);
+  CHECK(j["cost_exact"] == "4");
+  CHECK(j["optimal"] == true);
+  CHECK(j["plan"] == nlohmann::json::array({"(drive a c)", "(drive c d)"}));
+  CHECK(j["expanded"].get<int>() >= 1);
+  CHECK(j["generated"].get<int>() >= 2);
+  CHECK(j["time_s"].get<double>() >= 0.0);
+  // Every improvement is strictly cheaper than the one before, and the last is the best plan.
+  const auto& history = j["improvements"];
+  REQUIRE(!history.empty());
+  for (std::size_t i = 1; i < history.size(); ++i) CHECK(history[i]["cost"] < history[i - 1]["cost"]);
+  CHECK(history.back()["cost"] == 4.0);
+}
+
+TEST_CASE("auvplan solve --optimal runs A* with an admissible heuristic only") {
+  const std::string d = temporary_file("roads-domain.pddl", kRoadDomain);
+  const std::string p = temporary_file("roads-problem.pddl", kRoadProblem);
+  for (const char* h : {"hmax", "blind"}) {
+    CAPTURE(std::string(h));
+    const auto r = run_auvplan({"solve", d, p, "--optimal", "--heuristic", h, "--json"});
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["cost"] == 4.0);
+    CHECK(j["optimal"] == true);
+    CHECK(j["improvements"].back()["cost"] == 4.0);  // goals are recorded when generated, so maybe not the first
+  }
+  const auto bad = run_auvplan({"solve", d, p, "--optimal", "--heuristic", "hadd"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("admissible") != std::string::npos);
+}
+
+TEST_CASE("auvplan solve: unsolvable problems exit 1, bad input exits 2") {
+  const std::string d = temporary_file("hops-domain.pddl", kFuelDomain);
+  const std::string p = temporary_file("hops-problem.pddl", kFuelProblem);
+  const auto r = run_auvplan({"solve", d, p, "--json"});
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "unsolvable");
+  CHECK(j["plan"].is_null());
+  CHECK(j["cost"].is_null());
+  CHECK(j["optimal"] == false);
+  const auto text = run_auvplan({"solve", d, p});
+  CHECK(text.exit_code == 1);
+  CHECK(text.out.find("no plan: unsolvable") != std::string::npos);
+
+  const auto unknown = run_auvplan({"solve", d, p, "--heuristic", "nosuch"});
+  CHECK(unknown.exit_code == 2);
+  CHECK(unknown.err.find("unknown heuristic 'nosuch'") != std::string::npos);
+  CHECK(run_auvplan({"solve", d, p, "--time-limit", "0"}).exit_code == 2);
+  CHECK(run_auvplan({"solve", "/nonexistent/d.pddl", p}).exit_code == 2);
+}
+
+TEST_CASE("auvplan solve --plan writes a plan the validator accepts") {
+  const std::string d = temporary_file("roads-domain.pddl", kRoadDomain);
+  const std::string p = temporary_file("roads-problem.pddl", kRoadProblem);
+  const std::string plan = temporary_file("roads.plan", "");
+  const auto r = run_auvplan({"solve", d, p, "--plan", plan, "--json"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(slurp(plan) == "(drive a c)\n(drive c d)\n; cost = 4 (2 steps)\n");
+  const auto v = run_auvplan({"validate", d, p, plan, "--json"});
+  REQUIRE(v.exit_code == 0);
+  const auto j = nlohmann::json::parse(v.out);
+  CHECK(j["valid"] == true);
+  CHECK(j["cost"] == 4.0);
+}
+
+TEST_CASE("auvplan solve on a shared IPC 2023 instance: the plan is valid") {
+  const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/counters/";
+  const std::string plan = temporary_file("counters1.plan", "");
+  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "20",
+                              "--plan", plan, "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  const auto v = run_auvplan({"validate", root + "domain.pddl", root + "instances/pfile1.pddl", plan, "--json"});
+  CHECK(v.exit_code == 0);
+  CHECK(nlohmann::json::parse(v.out)["valid"] == true);
+  CHECK(j["cost"] == j["plan"].size());  // no metric: the cost is the plan length
+}
