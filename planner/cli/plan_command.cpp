@@ -12,6 +12,7 @@
 
 #include "generator/geojson.hpp"
 #include "generator/imc_plan.hpp"
+#include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
@@ -86,6 +87,8 @@ int run_plan(const PlanOptions& o) {
   nlohmann::json summary = system::summary_json(result);
   summary["certified"] = certificate["verdict"] == "certified";
   summary["optimality"] = system::optimality_summary(certificate);
+  // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
+  summary["lawnmower_operation_time_s"] = generator::lawnmower_path(mission).duration_s();
   summary["outputs"] = written;
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
