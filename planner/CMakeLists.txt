@@ -5,6 +5,7 @@ add_library(planner
   compiled_task.cpp
   cost_model.cpp
   heuristic.cpp
+  operator_counting.cpp
   plan.cpp
   planner.cpp
   reachability.cpp
@@ -13,3 +14,8 @@ add_library(planner
 )
 auvplan_target_defaults(planner)
 target_link_libraries(planner PUBLIC model)
+# GLPK (Debian libglpk-dev) solves the LPs of the operator-counting heuristic; its header stays in operator_counting.cpp.
+find_path(GLPK_INCLUDE_DIR glpk.h REQUIRED)
+find_library(GLPK_LIBRARY glpk REQUIRED)
+target_include_directories(planner SYSTEM PRIVATE ${GLPK_INCLUDE_DIR})
+target_link_libraries(planner PRIVATE ${GLPK_LIBRARY})

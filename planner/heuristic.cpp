@@ -1,6 +1,7 @@
 #include "planner/heuristic.hpp"
 
 #include "model/error.hpp"
+#include "planner/operator_counting.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
 namespace auvplan::planner {
@@ -10,11 +11,12 @@ std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledT
   if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Max);
   if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add);
   if (name == "hmrp") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan);
+  if (name == "oc") return std::make_unique<OperatorCountingHeuristic>(task);
   std::string known;
   for (const auto& n : heuristic_names()) known += " " + n;
   throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");
 }
 
-std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp"}; }
+std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp", "oc"}; }
 
 }  // namespace auvplan::planner

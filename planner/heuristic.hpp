@@ -21,8 +21,8 @@ public:
 };
 
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
-// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects). Throws model::InputError for an
-// unknown name.
+// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "oc" (admissible: the larger of
+// hmax and an operator-counting LP, see operator_counting.hpp). Throws model::InputError for an unknown name.
 std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task);
 std::vector<std::string> heuristic_names();
 

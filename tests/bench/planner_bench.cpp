@@ -50,6 +50,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     for (std::string t; std::getline(ss, t, ',');) o.anytime_weights.push_back(std::stod(t));
   }
   if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
+  if (const char* h = std::getenv("PLANNER_BENCH_ADMISSIBLE")) o.admissible_heuristic = h;
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.limits.time_limit_s = std::max(0.0, limit - spent);
   o.on_plan = [&](const planner::Plan& p) {

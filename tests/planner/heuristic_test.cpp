@@ -22,11 +22,12 @@ TEST_CASE("heuristics by name declare admissibility") {
   const CompiledTask t(g);
   CHECK(make_heuristic("blind", t)->admissible());
   CHECK(make_heuristic("hmax", t)->admissible());
+  CHECK(make_heuristic("oc", t)->admissible());
   CHECK_FALSE(make_heuristic("hadd", t)->admissible());
   CHECK_FALSE(make_heuristic("hmrp", t)->admissible());
   CHECK(make_heuristic("hmrp", t)->name() == "hmrp");
   CHECK_THROWS_AS(make_heuristic("ff", t), auvplan::model::InputError);
-  CHECK(heuristic_names().size() == 4);
+  CHECK(heuristic_names().size() == 5);
 }
 
 TEST_CASE("initial heuristic values worked out by hand") {
@@ -56,7 +57,7 @@ TEST_CASE("a goal unreachable in the relaxation is a dead end for every relaxati
   for (const char* name : {"hmax", "hadd", "hmrp"}) CHECK(std::isinf(h0(name, b.task)));
 }
 
-TEST_CASE("hmax never exceeds the exhaustive optimal cost-to-go") {
+TEST_CASE("hmax and oc never exceed the exhaustive optimal cost-to-go") {
   const std::vector<std::pair<const char*, auvplan::model::GroundTask>> tasks = {
       {"road", road_task()}, {"counter", counter_task()}, {"mini survey", mini_survey_task()},
       {"parity", parity_task()}, {"grid", grid_task(4)}};
@@ -65,7 +66,8 @@ TEST_CASE("hmax never exceeds the exhaustive optimal cost-to-go") {
     const CompiledTask t(g);
     const auto ex = solve_exhaustively(t);
     CHECK(ex.cost_to_go.size() > 3);
-    for (const char* name : {"hmax", "blind"}) {
+    for (const char* name : {"hmax", "oc", "blind"}) {
+      CAPTURE(std::string(name));
       auto h = make_heuristic(name, t);
       for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
         const double hv = h->evaluate({ex.bits[s].data(), ex.values[s].data()});

@@ -1,0 +1,41 @@
+#pragma once
+// "oc": an admissible operator-counting heuristic (numeric state equation, in the spirit of Piacentini et al. 2018),
+// combined with hmax by taking the larger value. One LP variable x_a >= 0 per reachable action counts how often a
+// is applied from the state s; the LP minimises sum(cost_lb(a) * x_a), cost_lb a sound lower bound of a's cost over
+// every reachable state (relaxed bounds, see CompiledTask). Its constraints hold for every plan from s:
+// - propositions: the value of p after the plan is s(p) + sum over actions of their change of p, each change known
+//   to lie in [lo_a, hi_a] from the action's precondition and effects (a requirer and deleter changes p by exactly
+//   -1, an adder by 0 or +1); the final value is in [0, 1] and equals 1 (0) for a positive (negative) goal;
+// - numeric variables: likewise with each action's change of v bounded over the relaxed bounds of the task (state-
+//   dependent effects soundly), and the final value within the relaxed bounds of v (an upper bound tightened by the
+//   preconditions of the actions that increase v, e.g. "data + d < threshold" before "data += d");
+// - linear numeric goals c + sum w v >= 0: L(s) + sum x_a * max change of L by a >= 0, plus the Chvatal-Gomory
+//   rounding of that row (action counts are integers): sum ceil(k_a / k_max) x_a >= ceil(gap / k_max).
+// An infeasible LP proves the state a dead end. GLPK stays inside operator_counting.cpp.
+#include <memory>
+
+#include "planner/heuristic.hpp"
+
+namespace auvplan::planner {
+
+class OperatorCountingHeuristic final : public Heuristic {
+public:
+  explicit OperatorCountingHeuristic(const CompiledTask& task);
+  ~OperatorCountingHeuristic() override;
+  OperatorCountingHeuristic(const OperatorCountingHeuristic&) = delete;
+  OperatorCountingHeuristic& operator=(const OperatorCountingHeuristic&) = delete;
+
+  std::string_view name() const override { return "oc"; }
+  bool admissible() const override { return true; }
+  double evaluate(StateView s) override;
+  // The LP bound alone (without the hmax part); +infinity when the LP is infeasible.
+  double lp_bound(StateView s);
+  int rows() const;
+  int columns() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace auvplan::planner

@@ -1,0 +1,119 @@
+#include "planner/operator_counting.hpp"
+
+#include <cmath>
+#include <doctest/doctest.h>
+
+#include "model/grounding.hpp"
+#include "model/survey_domain.hpp"
+#include "model/survey_problem.hpp"
+#include "planner/planner.hpp"
+#include "test_tasks.hpp"
+
+using namespace auvplan;
+using namespace auvplan::planner;
+using namespace auvplan::planner::test;
+
+namespace {
+
+double lp0(const model::GroundTask& g) {
+  const CompiledTask t(g);
+  OperatorCountingHeuristic h(t);
+  return h.lp_bound({t.initial_bits().data(), t.initial_values().data()});
+}
+
+double oc0(const model::GroundTask& g) {
+  const CompiledTask t(g);
+  OperatorCountingHeuristic h(t);
+  return h.evaluate({t.initial_bits().data(), t.initial_values().data()});
+}
+
+model::Number n(const char* text) { return model::Number::parse(text); }
+
+// Three legs 0-1, 2-3, 4-5, 30 m apart, from a start point; transits between neighbouring leg ends, GPS transits
+// (resetting the uncertainty) from every leg end, a communication transit (resetting the data) from every leg end back
+// to a leg start; at most two legs' data before a handover; the data must be handed over at the end.
+model::SurveyProblemData three_leg_survey() {
+  model::SurveyProblemData d;
+  d.name = "three";
+  d.waypoints = {"start", "w0", "w1", "w2", "w3", "w4", "w5"};
+  d.areas = {"c"};
+  d.area_width = n("150");
+  d.leg_length = n("60");
+  d.uncertainty_survey = n("20");
+  d.survey_data = n("40");
+  d.data_threshold = n("100");
+  d.legs = {{"w0", "w1"}, {"w2", "w3"}, {"w4", "w5"}};
+  d.transits = {{"start", "w0", n("10"), n("1")}, {"start", "w4", n("30"), n("3")}, {"w1", "w3", n("25"), n("2")},
+                {"w3", "w1", n("25"), n("2")},    {"w3", "w5", n("25"), n("2")},   {"w5", "w3", n("25"), n("2")},
+                {"w0", "w2", n("25"), n("2")},    {"w2", "w0", n("25"), n("2")},   {"w2", "w4", n("25"), n("2")},
+                {"w4", "w2", n("25"), n("2")}};
+  for (const char* from : {"w0", "w1", "w2", "w3", "w4", "w5"})
+    for (const char* to : {"w0", "w2", "w4"})
+      if (std::string(from) != to) {
+        d.gps_transits.push_back({from, to, n("150"), n("0.5")});
+        d.comms.push_back({from, to, "c", n("60"), n("4")});
+      }
+  d.bit_rates = {{"c", n("2")}};
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("operator-counting LP values worked out by hand") {
+  // Road map: the flow a -> c -> d (2 + 2) is the cheapest way to make (at d) true.
+  CHECK(lp0(road_task()) == doctest::Approx(4.0));
+  // Counter to 7: 2 x2 + 3 x3 >= 7 at cost x2 + 2 x3: x2 = 3.5 (the rounded row x2 + x3 >= 3 holds).
+  CHECK(lp0(counter_task()) == doctest::Approx(3.5));
+  // Mini survey: width gained per leg at most 10, so at least ceil(24 / 10) = 3 legs (rounded goal row), each at cost
+  // at least 5; hmax sees only 24 * 5 / 10 = 12.
+  CHECK(lp0(mini_survey_task()) == doctest::Approx(15.0));
+  CHECK(oc0(mini_survey_task()) == doctest::Approx(15.0));
+  // Parity (x = 5 by steps of 2): the rounded row needs 3 steps, the upper half of the equality at most 2.5.
+  CHECK(std::isinf(lp0(parity_task())));
+  CHECK(std::isinf(oc0(parity_task())));
+}
+
+TEST_CASE("oc: the LP's shape on the mini survey") {
+  const auto g = mini_survey_task();
+  const CompiledTask t(g);
+  const OperatorCountingHeuristic h(t);
+  CHECK(h.columns() == 4);  // three survey legs and the reset
+  CHECK(h.rows() >= 2);     // at least the width goal and its rounding
+}
+
+TEST_CASE("oc is admissible on a three-leg survey with GPS, communication and a data threshold (exhaustive)") {
+  for (bool deadlock_free : {false, true}) {
+    CAPTURE(deadlock_free);
+    model::SurveyDomainOptions options;
+    options.deadlock_free = deadlock_free;
+    const model::Domain domain = model::survey_domain(options);
+    const model::Problem problem = model::survey_problem(three_leg_survey(), options);
+    const model::GroundTask g = model::ground(domain, problem);
+    const CompiledTask t(g);
+    REQUIRE(t.monotone_cost());
+    const auto ex = solve_exhaustively(t);
+    REQUIRE(ex.cost_to_go.size() > 50);
+    REQUIRE(std::isfinite(ex.cost_to_go[0]));
+    auto oc = make_heuristic("oc", t);
+    auto hmax = make_heuristic("hmax", t);
+    int stronger = 0, dead_ends = 0;
+    for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
+      const StateView v{ex.bits[s].data(), ex.values[s].data()};
+      const double h = oc->evaluate(v);
+      CAPTURE(s);
+      CHECK(h <= ex.cost_to_go[s] + 1e-6);
+      if (std::isinf(h)) ++dead_ends;
+      if (h > hmax->evaluate(v) + 1e-6) ++stronger;
+    }
+    CHECK(stronger > 0);  // the LP adds information on this task
+    MESSAGE("states " << ex.cost_to_go.size() << ", oc > hmax on " << stronger << ", dead ends " << dead_ends);
+    // A* with oc proves the same optimum as the exhaustive search.
+    PlannerOptions o;
+    o.algorithm = Algorithm::AStar;
+    o.heuristic = "oc";
+    const auto r = solve(t, o);
+    REQUIRE(r.plan);
+    CHECK(r.optimal);
+    CHECK(r.plan->cost == doctest::Approx(t.metric_value(ex.cost_to_go[0])));
+  }
+}
