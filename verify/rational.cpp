@@ -2,6 +2,7 @@
 
 #include <boost/multiprecision/cpp_int.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <utility>
 
@@ -40,7 +41,22 @@ std::string place_point(const mp::cpp_int& scaled, unsigned places) {
 
 Rational::Rational() : impl_(std::make_unique<Impl>()) {}
 Rational::Rational(std::int64_t value) : impl_(std::make_unique<Impl>(Impl{mp::cpp_rational(value)})) {}
-Rational::Rational(const model::Number& number) : Rational(fraction(number.numerator(), number.denominator())) {}
+Rational::Rational(const model::Number& number) : impl_(std::make_unique<Impl>()) {
+  // Fast path: +-digits * 10^exponent with numerator and denominator within 18 decimal digits (int64).
+  const std::string& digits = number.digits();
+  const std::int64_t exponent = number.exponent();
+  const auto magnitude = static_cast<std::int64_t>(digits.size()) + std::max<std::int64_t>(exponent, 0);
+  if (magnitude <= 18 && exponent >= -18) {
+    std::int64_t n = 0;
+    for (const char c : digits) n = n * 10 + (c - '0');
+    std::int64_t d = 1;
+    for (std::int64_t i = 0; i < exponent; ++i) n *= 10;
+    for (std::int64_t i = 0; i < -exponent; ++i) d *= 10;
+    impl_->value = mp::cpp_rational(number.negative() ? -n : n, d);
+    return;
+  }
+  *this = fraction(number.numerator(), number.denominator());
+}
 
 Rational Rational::fraction(std::string_view numerator, std::string_view denominator) {
   mp::cpp_int n = parse_integer(numerator);

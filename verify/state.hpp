@@ -2,6 +2,7 @@
 // The validator's lifted state: the set of true ground atoms and the exact value of every ground fluent.
 #include <compare>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -20,16 +21,29 @@ struct GroundName {
   friend bool operator==(const GroundName&, const GroundName&) = default;
 };
 
-// A value type. A fluent absent from `fluents`, or mapped to nullopt, is undefined.
+// True atoms and fluent values.
+struct Facts {
+  std::set<GroundName> atoms;
+  std::map<GroundName, std::optional<Rational>> fluents;
+  friend bool operator==(const Facts&, const Facts&) = default;
+};
+
+// A value type. `atoms` and `fluents` hold what actions can change; `statics` (possibly null) what no action of the
+// domain changes, shared by all the states of one replay so that a trace does not copy it per step. A fluent found
+// in neither, or mapped to nullopt, is undefined. Read through holds() / value() / all().
 struct State {
   std::set<GroundName> atoms;
   std::map<GroundName, std::optional<Rational>> fluents;
+  std::shared_ptr<const Facts> statics;
 
-  bool holds(const GroundName& atom) const { return atoms.contains(atom); }
+  bool holds(const GroundName& atom) const;
   std::optional<Rational> value(const GroundName& fluent) const;
+  // Everything, static and not, in one Facts.
+  Facts all() const;
   // Atoms, then "(= (f a) v)" per defined fluent, one per line, sorted.
   std::string to_string() const;
-  friend bool operator==(const State&, const State&) = default;
+  // Equal contents, however they are split between the state and its statics.
+  friend bool operator==(const State& a, const State& b) { return a.all() == b.all(); }
 };
 
 }  // namespace auvplan::verify

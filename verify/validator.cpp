@@ -1,6 +1,8 @@
 #include "verify/validator.hpp"
 
 #include <map>
+#include <memory>
+#include <set>
 #include <utility>
 
 #include "verify/evaluator.hpp"
@@ -254,12 +256,43 @@ State initial_state(const model::Problem& problem) {
   return state;
 }
 
+namespace {
+// Predicates some effect adds or deletes, functions some effect updates.
+void collect_changed(const Effect& e, std::set<std::string>& predicates, std::set<std::string>& functions) {
+  if (e.kind == Effect::Kind::Add || e.kind == Effect::Kind::Delete) predicates.insert(e.atom.predicate);
+  if (e.kind == Effect::Kind::Numeric) functions.insert(e.target.function);
+  for (const auto& child : e.children) collect_changed(child, predicates, functions);
+}
+}  // namespace
+
+State initial_state(const model::Domain& domain, const model::Problem& problem) {
+  std::set<std::string> predicates, functions;
+  for (const auto& action : domain.actions) {
+    for (const auto& e : action.effects) collect_changed(e, predicates, functions);
+  }
+  State state;
+  auto statics = std::make_shared<Facts>();
+  for (const auto& atom : problem.initial_atoms) {
+    GroundName g{atom.predicate, {}};
+    for (const auto& t : atom.arguments) g.arguments.push_back(t.name);
+    (predicates.contains(g.name) ? state.atoms : statics->atoms).insert(std::move(g));
+  }
+  for (const auto& fv : problem.initial_values) {
+    GroundName g{fv.fluent.function, {}};
+    for (const auto& t : fv.fluent.arguments) g.arguments.push_back(t.name);
+    auto& target = functions.contains(g.name) ? state.fluents : statics->fluents;
+    target.insert_or_assign(std::move(g), Rational(fv.value));
+  }
+  state.statics = std::move(statics);
+  return state;
+}
+
 ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
                           const std::vector<PlanStep>& plan) {
   const Evaluator ev(domain, problem);
   ValidationResult result;
   result.minimize = !problem.metric || problem.metric->minimize;
-  result.trace.push_back(initial_state(problem));
+  result.trace.push_back(initial_state(domain, problem));
   auto fail = [&](Kind kind, std::size_t step, std::string detail) {
     ValidationFailure f{kind, step, "", 0, std::move(detail)};
     if (step > 0) {

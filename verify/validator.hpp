@@ -65,7 +65,9 @@ struct ValidationResult {
 ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
                           const std::vector<PlanStep>& plan);
 
-// The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined.
+// The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined. With the
+// domain, the atoms and fluents no action changes go to State::statics.
 State initial_state(const model::Problem& problem);
+State initial_state(const model::Domain& domain, const model::Problem& problem);
 
 }  // namespace auvplan::verify

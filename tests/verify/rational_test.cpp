@@ -23,6 +23,14 @@ TEST_CASE("a Number converts exactly") {
   CHECK(dec("2.5e-3").to_string() == "0.0025");
   CHECK(dec("0").to_string() == "0");
   CHECK(dec("1e30").to_string() == "1000000000000000000000000000000");
+  // Either side of the int64 fast path.
+  CHECK(dec("999999999999999999").to_string() == "999999999999999999");
+  CHECK(dec("9999999999999999999").to_string() == "9999999999999999999");
+  CHECK(dec("-0.000000000000000001").to_string() == "-0.000000000000000001");
+  CHECK(dec("0.0000000000000000001").to_string() == "0.0000000000000000001");
+  CHECK(dec("123456789.123456789").numerator() == "123456789123456789");
+  CHECK(dec("12e16").to_string() == "120000000000000000");
+  CHECK(dec("12e17").to_string() == "1200000000000000000");
 }
 
 TEST_CASE("arithmetic is exact where double is not") {

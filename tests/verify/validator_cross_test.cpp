@@ -145,14 +145,15 @@ std::optional<GroundState> apply(const GroundAction& a, const GroundState& s) {
 
 // Disagreements between the ground state and the validator's lifted state, as text ("" when they agree).
 std::string compare(const GroundTask& task, const GroundState& g, const State& lifted) {
+  const auto facts = lifted.all();
   std::set<std::string> atoms;
-  for (const auto& a : lifted.atoms) atoms.insert(a.to_string());
+  for (const auto& a : facts.atoms) atoms.insert(a.to_string());
   std::string diff;
   for (std::size_t p = 0; p < task.propositions.size(); ++p) {
     if (g.props[p] != atoms.contains(task.propositions[p])) diff += " " + task.propositions[p];
   }
   std::map<std::string, std::optional<Rational>> values;
-  for (const auto& [f, v] : lifted.fluents) values[f.to_string()] = v;
+  for (const auto& [f, v] : facts.fluents) values[f.to_string()] = v;
   for (std::size_t v = 0; v < task.numeric_variables.size(); ++v) {
     const auto it = values.find(task.numeric_variables[v]);
     const std::optional<Rational> lifted_value = it == values.end() ? std::nullopt : it->second;

@@ -158,6 +158,16 @@ TEST_CASE("a valid plan and its exact metric") {
   CHECK_FALSE(r.trace[4].holds(GroundName{"holding", {"r1", "box1"}}));
   CHECK(*r.trace[4].value(GroundName{"load", {"r1"}}) == Rational(0));
   CHECK(r.trace[4].holds(GroundName{"visited", {"b"}}));
+  // What no action changes (links, distances, weights, ...) is stored once and shared along the trace.
+  REQUIRE(r.trace[0].statics);
+  CHECK(r.trace[4].statics == r.trace[0].statics);
+  CHECK(r.trace[0].statics->atoms.contains(GroundName{"link", {"depot", "a"}}));
+  CHECK_FALSE(r.trace[0].atoms.contains(GroundName{"link", {"depot", "a"}}));
+  CHECK(r.trace[4].holds(GroundName{"link", {"depot", "a"}}));
+  CHECK(*r.trace[4].value(GroundName{"dist", {"a", "b"}}) == dec("2.5"));
+  CHECK(r.trace[0] == auvplan::verify::initial_state(t.problem));  // the same contents, split differently
+  CHECK_FALSE(r.trace[1] == r.trace[0]);
+  CHECK(r.trace[4].to_string().find("(= (dist a b) 2.5)\n") != std::string::npos);
 }
 
 TEST_CASE("a metric that is a finite decimal is printed exactly") {
