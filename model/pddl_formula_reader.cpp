@@ -91,50 +91,60 @@ Condition Reader::condition(const SExpr& e, Scope& scope) const {
   if (!head.is_symbol()) fail(head, "expected a predicate or a connective (and, or, not, ...), got " + describe(head));
   const std::string& h = head.token.text;
   unsupported_timing(l);
-  if (h == "and" || h == "or") {
-    std::vector<Condition> children;
-    for (std::size_t i = 1; i < l.items.size(); ++i) children.push_back(condition(l.items[i], scope));
-    return h == "and" ? Condition::all(std::move(children)) : Condition::any(std::move(children));
-  }
-  if (h == "not") {
+  if (h == "and" || h == "or") return junction(l, scope);
+  if (h == "not" || h == "imply") return connective(l, scope);
+  if (h == "exists" || h == "forall") return quantifier(l, scope);
+  if (h == "=" || h == "<" || h == "<=" || h == ">" || h == ">=") return comparison(l, scope);
+  if (h == "preference") fail(head, "unsupported feature :preferences");
+  if (h == "when") fail(head, "expected a condition, got 'when' (an effect)");
+  return Condition::of(atom(l, scope));
+}
+
+[[gnu::noinline]] Condition Reader::junction(const SExpr& l, Scope& scope) const {
+  std::vector<Condition> children;
+  for (std::size_t i = 1; i < l.items.size(); ++i) children.push_back(condition(l.items[i], scope));
+  return l.items[0].is_symbol("and") ? Condition::all(std::move(children)) : Condition::any(std::move(children));
+}
+
+[[gnu::noinline]] Condition Reader::connective(const SExpr& l, Scope& scope) const {
+  if (l.items[0].is_symbol("not")) {
     Condition inner = condition(item(l, 1, "a condition after 'not'"), scope);
     no_more(l, 2, "('not' takes one condition)");
     return Condition::negation(std::move(inner));
   }
-  if (h == "imply") {
-    Condition antecedent = condition(item(l, 1, "the antecedent of 'imply'"), scope);
-    Condition consequent = condition(item(l, 2, "the consequent of 'imply'"), scope);
-    no_more(l, 3, "('imply' takes two conditions)");
-    return Condition::implies(std::move(antecedent), std::move(consequent));
+  Condition antecedent = condition(item(l, 1, "the antecedent of 'imply'"), scope);
+  Condition consequent = condition(item(l, 2, "the consequent of 'imply'"), scope);
+  no_more(l, 3, "('imply' takes two conditions)");
+  return Condition::implies(std::move(antecedent), std::move(consequent));
+}
+
+[[gnu::noinline]] Condition Reader::quantifier(const SExpr& l, Scope& scope) const {
+  const bool exists = l.items[0].is_symbol("exists");
+  std::vector<TypedName> variables = quantified(l, scope);
+  Condition body = condition(item(l, 2, exists ? "the body of 'exists'" : "the body of 'forall'"), scope);
+  no_more(l, 3, "(a quantifier takes a variable list and one condition)");
+  scope.pop(variables.size());
+  return exists ? Condition::exists(std::move(variables), std::move(body))
+                : Condition::forall(std::move(variables), std::move(body));
+}
+
+[[gnu::noinline]] Condition Reader::comparison(const SExpr& l, Scope& scope) const {
+  const std::string& h = l.items[0].token.text;
+  const SExpr& a = item(l, 1, "two arguments");
+  const SExpr& b = item(l, 2, "two arguments");
+  no_more(l, 3, "(a comparison takes two arguments)");
+  if (h == "=" && (a.is_symbol() || b.is_symbol())) {
+    Condition c = Condition::equal(term(a), term(b));
+    if (auto issue = rules::term_issue(scope, c.left)) fail(a, *issue);
+    if (auto issue = rules::term_issue(scope, c.right)) fail(b, *issue);
+    return c;
   }
-  if (h == "exists" || h == "forall") {
-    std::vector<TypedName> variables = quantified(l, scope);
-    Condition body = condition(item(l, 2, "the body of '" + h + "'"), scope);
-    no_more(l, 3, "('" + h + "' takes a variable list and one condition)");
-    scope.pop(variables.size());
-    return h == "exists" ? Condition::exists(std::move(variables), std::move(body))
-                         : Condition::forall(std::move(variables), std::move(body));
-  }
-  if (h == "=" || h == "<" || h == "<=" || h == ">" || h == ">=") {
-    const SExpr& a = item(l, 1, "two arguments of '" + h + "'");
-    const SExpr& b = item(l, 2, "two arguments of '" + h + "'");
-    no_more(l, 3, "('" + h + "' takes two arguments)");
-    if (h == "=" && (a.is_symbol() || b.is_symbol())) {
-      Condition c = Condition::equal(term(a), term(b));
-      if (auto issue = rules::term_issue(scope, c.left)) fail(a, *issue);
-      if (auto issue = rules::term_issue(scope, c.right)) fail(b, *issue);
-      return c;
-    }
-    const Comparison cmp = h == "="    ? Comparison::Equal
-                           : h == "<"  ? Comparison::Less
-                           : h == "<=" ? Comparison::LessEqual
-                           : h == ">"  ? Comparison::Greater
-                                       : Comparison::GreaterEqual;
-    return Condition::compare(cmp, expression(a, scope), expression(b, scope));
-  }
-  if (h == "preference") fail(head, "unsupported feature :preferences");
-  if (h == "when") fail(head, "expected a condition, got 'when' (an effect)");
-  return Condition::of(atom(l, scope));
+  const Comparison cmp = h == "="    ? Comparison::Equal
+                         : h == "<"  ? Comparison::Less
+                         : h == "<=" ? Comparison::LessEqual
+                         : h == ">"  ? Comparison::Greater
+                                     : Comparison::GreaterEqual;
+  return Condition::compare(cmp, expression(a, scope), expression(b, scope));
 }
 
 void Reader::effect(const SExpr& e, Scope& scope, std::vector<Effect>& out) const {

@@ -21,8 +21,9 @@ struct Token {
   Position position;
 };
 
-// Deeper nesting is a ParseError "nesting deeper than 500 levels"; real PDDL stays below 30. The recursive passes
-// (reader, checks, writer, comparison) were measured to overflow an 8 MB stack under ASan only beyond 700 levels.
+// Deeper nesting is a ParseError "nesting deeper than 500 levels"; real PDDL stays below 30. At 500 levels the
+// recursive passes (reader, checks, writer, comparison) were measured to fit in a 4 MB stack under ASan (the default
+// is 8 MB).
 inline constexpr int kMaxNesting = 500;
 
 // Splits `text` into tokens. Skips a UTF-8 byte-order mark, whitespace (CR, LF, CRLF line ends) and ';' comments (any

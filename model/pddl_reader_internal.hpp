@@ -37,19 +37,23 @@ class Reader {
   }
   [[noreturn]] void fail(const SExpr& e, const std::string& message) const { fail(e.position(), message); }
 
-  const SExpr& item(const SExpr& list, std::size_t i, const std::string& what) const {
-    if (i >= list.items.size()) fail(list.end, "expected " + what + " before ')'");
+  // string_view parameters: the messages are built only on failure, which keeps the frames of the recursive
+  // formula readers small (they are the stack-depth bottleneck under ASan).
+  const SExpr& item(const SExpr& list, std::size_t i, std::string_view what) const {
+    if (i >= list.items.size()) fail(list.end, "expected " + std::string(what) + " before ')'");
     return list.items[i];
   }
-  void no_more(const SExpr& list, std::size_t count, const std::string& context) const {
-    if (list.items.size() > count) fail(list.items[count], "unexpected " + describe(list.items[count]) + " " + context);
+  void no_more(const SExpr& list, std::size_t count, std::string_view context) const {
+    if (list.items.size() > count) {
+      fail(list.items[count], "unexpected " + describe(list.items[count]) + " " + std::string(context));
+    }
   }
-  const SExpr& list(const SExpr& e, const std::string& what) const {
-    if (!e.is_list()) fail(e, "expected " + what + ", got " + describe(e));
+  const SExpr& list(const SExpr& e, std::string_view what) const {
+    if (!e.is_list()) fail(e, "expected " + std::string(what) + ", got " + describe(e));
     return e;
   }
-  std::string name(const SExpr& e, const std::string& what) const {
-    if (!is_plain_name(e)) fail(e, "expected " + what + ", got " + describe(e));
+  std::string name(const SExpr& e, std::string_view what) const {
+    if (!is_plain_name(e)) fail(e, "expected " + std::string(what) + ", got " + describe(e));
     return e.token.text;
   }
   std::string variable(const SExpr& e) const {
@@ -93,6 +97,11 @@ class Reader {
   FluentTerm fluent(const SExpr& e, const Scope& scope) const;
   Expression expression(const SExpr& e, const Scope& scope) const;
   Condition condition(const SExpr& e, Scope& scope) const;
+  // The branches of condition(), kept out of line so that each level of nesting costs only one branch's frame.
+  Condition junction(const SExpr& l, Scope& scope) const;
+  Condition connective(const SExpr& l, Scope& scope) const;
+  Condition quantifier(const SExpr& l, Scope& scope) const;
+  Condition comparison(const SExpr& l, Scope& scope) const;
   void effect(const SExpr& e, Scope& scope, std::vector<Effect>& out) const;
   std::vector<TypedName> quantified(const SExpr& e, Scope& scope) const;
   void unsupported_timing(const SExpr& e) const;
