@@ -3,11 +3,13 @@ add_executable(auvplan
   main.cpp
   output.cpp
   domain_command.cpp
+  generate_command.cpp
   ground_command.cpp
   plan_command.cpp
+  simulate_command.cpp
   solve_command.cpp
   validate_command.cpp
 )
 auvplan_target_defaults(auvplan)
-target_link_libraries(auvplan PRIVATE model verify system CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(auvplan PRIVATE model generator verify system sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(auvplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

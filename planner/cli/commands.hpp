@@ -5,8 +5,10 @@
 namespace auvplan::cli {
 
 void register_domain_command(CLI::App& app, CommandAction& selected);
+void register_generate_command(CLI::App& app, CommandAction& selected);
 void register_ground_command(CLI::App& app, CommandAction& selected);
 void register_plan_command(CLI::App& app, CommandAction& selected);
+void register_simulate_command(CLI::App& app, CommandAction& selected);
 void register_solve_command(CLI::App& app, CommandAction& selected);
 void register_validate_command(CLI::App& app, CommandAction& selected);
 

@@ -16,8 +16,10 @@ int main(int argc, char** argv) {
   CommandAction selected;
   for (const CommandRegistrar registrar : {
            &register_domain_command,
+           &register_generate_command,
            &register_ground_command,
            &register_plan_command,
+           &register_simulate_command,
            &register_solve_command,
            &register_validate_command,
        }) {
