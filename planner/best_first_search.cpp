@@ -90,7 +90,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   const auto [root, inserted] = registry.insert(task.initial_bits().data(), task.initial_values().data());
   (void)inserted;
   nodes.push_back({});
-  nodes[root].h = heuristic.evaluate(registry.get(root));
+  nodes[root].h = prune_h ? heuristic.evaluate(registry.get(root), bound_g) : heuristic.evaluate(registry.get(root));
   const auto root_view = registry.get(root);
   if (task.is_goal(root_view.bits, root_view.values)) {
     record(root, 0.0);
@@ -156,7 +156,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       }
       if (goal && monotone) continue;
       if (is_new) {
-        nodes[sid].h = heuristic.evaluate(registry.get(sid));
+        nodes[sid].h = prune_h ? heuristic.evaluate(registry.get(sid), bound_g - ng) : heuristic.evaluate(registry.get(sid));
         if (std::isinf(nodes[sid].h)) continue;
       }
       const double h = nodes[sid].h;

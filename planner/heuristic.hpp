@@ -18,6 +18,12 @@ public:
   virtual bool admissible() const = 0;
   // An estimate of the remaining metric cost; +infinity only when the goal is unreachable from s (proven dead end).
   virtual double evaluate(StateView s) = 0;
+  // The same, for a caller that only needs to know whether h(s) reaches `bound`: a heuristic may stop early and
+  // return any lower bound of h(s) that is >= bound (admissible ones stay admissible).
+  virtual double evaluate(StateView s, double bound) {
+    (void)bound;
+    return evaluate(s);
+  }
 };
 
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
@@ -30,6 +36,7 @@ class BlindHeuristic final : public Heuristic {
 public:
   std::string_view name() const override { return "blind"; }
   bool admissible() const override { return true; }
+  using Heuristic::evaluate;
   double evaluate(StateView) override { return 0.0; }
 };
 

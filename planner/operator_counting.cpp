@@ -3,8 +3,11 @@
 #include <glpk.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -113,7 +116,8 @@ struct OperatorCountingHeuristic::Impl {
     enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded };
     Kind kind = Kind::Goal;
     int index = 0;         // proposition, slot, or goal form
-    double bound = 0.0;    // target of the final value (Proposition*/Numeric*), or 1 / k_max (GoalRounded)
+    double bound = 0.0;    // target of the final value (Proposition*/Numeric*), or lambda (GoalRounded: the row is
+                           // sum ceil(lambda k_a) x_a >= ceil(lambda gap); lambda 0 disables it)
     std::vector<std::pair<int, double>> coefficients;  // (column, coefficient)
   };
   struct GoalForm {
@@ -129,6 +133,28 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<Row> rows;
   glp_prob* lp = nullptr;
   glp_smcp parm{};
+  // State-dependent tightening: a slot that no action decreases (increases) stays >= (<=) its value in s in every
+  // state reachable from s, so costs and goal-row coefficients that read it are re-bounded per state.
+  std::vector<Interval> bounds;       // tightened_bounds()
+  std::vector<int> rising, falling;   // slots never decreased / never increased
+  struct DynamicColumn {
+    int column;
+    int action;
+    double static_cost;
+  };
+  std::vector<DynamicColumn> dynamic_columns;
+  struct DynamicGoal {
+    int goal;
+    int row, rounded_row;  // LP rows (0-based); rounded_row -1 if none
+    std::vector<std::pair<int, int>> touching;  // (action, column)
+  };
+  std::vector<DynamicGoal> dynamic_goals;
+  std::vector<Interval> state_bounds;
+  std::vector<double> rhs, duals, reduced;
+  std::vector<double> cost_now;  // current objective coefficients
+  std::uint64_t lp_solves = 0, dual_prunes = 0;
+  std::vector<int> index_buffer;
+  std::vector<double> value_buffer;
 
   explicit Impl(const CompiledTask& t) : task(t), hmax(t, RelaxationHeuristic::Kind::Max) {
     enabled = task.monotone_cost();
@@ -220,6 +246,151 @@ struct OperatorCountingHeuristic::Impl {
     return b;
   }
 
+  bool is_monotone(int slot) const {
+    return std::binary_search(rising.begin(), rising.end(), slot) ||
+           std::binary_search(falling.begin(), falling.end(), slot);
+  }
+
+  // The largest change of the goal form by action a over the bounds b; false if a touches none of its slots.
+  bool goal_change(int a, const GoalForm& g, const std::vector<Interval>& b, double& hi) const {
+    Interval total = Interval::point(0.0);
+    bool touches = false;
+    for (const auto& [s, w] : g.terms)
+      if (const auto c = slot_change(task.actions()[a], s, b)) {
+        touches = true;
+        total = widen_nan(total + Interval::point(w) * *c);
+      }
+    hi = total.is_empty() ? 0.0 : total.hi;
+    return touches;
+  }
+
+  // Whether the change of the goal form by a depends on a monotone slot (its effect values read one, or the target
+  // itself is one and the effect is not a plain increase / decrease).
+  bool reads_monotone(int a, const GoalForm& g) const {
+    const auto& act = task.actions()[a];
+    auto scan = [&](const CompiledEffects& e) {
+      for (const auto& n : e.numeric) {
+        bool in_goal = false;
+        for (const auto& [s, w] : g.terms) in_goal = in_goal || s == n.slot;
+        if (!in_goal) continue;
+        for (int s : n.value.slots())
+          if (is_monotone(s)) return true;
+        if (n.op != model::NumericOp::Increase && n.op != model::NumericOp::Decrease && is_monotone(n.slot))
+          return true;
+      }
+      return false;
+    };
+    if (scan(act.effects)) return true;
+    for (const auto& ce : act.conditional)
+      if (scan(ce.effects)) return true;
+    return false;
+  }
+
+  // Copies the buffers (1-based, GLPK's layout) into the row's coefficient list.
+  void set_coefficients(int row) {
+    auto& c = rows[row].coefficients;
+    c.clear();
+    for (std::size_t k = 1; k < index_buffer.size(); ++k) c.emplace_back(index_buffer[k] - 1, value_buffer[k]);
+  }
+
+  // Re-bounds the dynamic columns' costs and goal rows for the state.
+  void tighten(const double* values) {
+    if (dynamic_columns.empty() && dynamic_goals.empty()) return;
+    state_bounds = bounds;
+    for (int s : rising)
+      if (!std::isnan(values[s])) state_bounds[s].lo = std::max(state_bounds[s].lo, values[s]);
+    for (int s : falling)
+      if (!std::isnan(values[s])) state_bounds[s].hi = std::min(state_bounds[s].hi, values[s]);
+    for (int s = 0; s < task.slots(); ++s)
+      if (state_bounds[s].is_empty()) state_bounds[s] = bounds[s];  // cannot happen for reachable states
+    const auto& actions = task.actions();
+    for (const auto& d : dynamic_columns) {
+      double lb = actions[d.action].cost.evaluate(state_bounds.data()).lo;
+      for (const auto& ce : actions[d.action].conditional) {
+        const double c = ce.cost.evaluate(state_bounds.data()).lo;
+        if (!(c >= 0.0)) lb += std::isnan(c) ? -kInf : std::min(0.0, c);
+      }
+      if (std::isnan(lb)) lb = -kInf;
+      cost_now[d.column] = std::max(d.static_cost, lb);
+      glp_set_obj_coef(lp, d.column + 1, cost_now[d.column]);
+    }
+    for (const auto& d : dynamic_goals) {
+      index_buffer.assign(1, 0);
+      value_buffer.assign(1, 0.0);
+      double kmax = 0.0;
+      std::vector<std::pair<int, double>> k;
+      for (const auto& [a, j] : d.touching) {
+        double hi = 0.0;
+        goal_change(a, goals[d.goal], state_bounds, hi);
+        if (!std::isfinite(hi)) hi = 0.0;  // cannot happen: finite over the looser global bounds
+        k.emplace_back(j, hi);
+        kmax = std::max(kmax, hi);
+      }
+      for (const auto& [j, c] : k) {
+        if (c == 0.0) continue;
+        index_buffer.push_back(j + 1);
+        value_buffer.push_back(c);
+      }
+      glp_set_mat_row(lp, d.row + 1, static_cast<int>(index_buffer.size()) - 1, index_buffer.data(),
+                      value_buffer.data());
+      set_coefficients(d.row);
+      if (d.rounded_row < 0) continue;
+      index_buffer.assign(1, 0);
+      value_buffer.assign(1, 0.0);
+      for (const auto& [j, c] : k) {
+        const double rounded = kmax > 0.0 ? std::ceil(c / kmax) : 0.0;
+        if (rounded == 0.0) continue;
+        index_buffer.push_back(j + 1);
+        value_buffer.push_back(rounded);
+      }
+      glp_set_mat_row(lp, d.rounded_row + 1, static_cast<int>(index_buffer.size()) - 1, index_buffer.data(),
+                      value_buffer.data());
+      set_coefficients(d.rounded_row);
+      rows[d.rounded_row].bound = kmax > 0.0 ? 1.0 / kmax : 0.0;
+    }
+  }
+
+  static double static_cost(const CompiledAction& a) {
+    return std::isfinite(a.cost_lower_bound) ? std::max(0.0, a.cost_lower_bound) : 0.0;
+  }
+
+  // Columns with the same coefficients in every row and static costs: only the cheapest matters to the LP optimum.
+  template <class DynamicCost>
+  void merge_dominated_columns(const DynamicCost& dynamic_cost) {
+    const int n = static_cast<int>(column_action.size());
+    std::vector<std::vector<std::pair<int, double>>> signature(n);
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i)
+      for (const auto& [j, c] : rows[i].coefficients) signature[j].emplace_back(i, c);
+    std::vector<bool> fixed(n, false);  // coefficients or cost vary per state
+    for (const auto& d : dynamic_goals)
+      for (const auto& [a, j] : d.touching) fixed[j] = true;
+    for (int j = 0; j < n; ++j) fixed[j] = fixed[j] || dynamic_cost(column_action[j]);
+    std::map<std::vector<std::pair<int, double>>, int> best;  // signature -> kept column
+    std::vector<int> keep_for(n, -1);
+    for (int j = 0; j < n; ++j) {
+      if (fixed[j]) continue;
+      auto [it, inserted] = best.emplace(signature[j], j);
+      if (!inserted && static_cost(task.actions()[column_action[j]]) <
+                           static_cost(task.actions()[column_action[it->second]]))
+        it->second = j;
+    }
+    std::vector<int> renumber(n, -1), kept;
+    for (int j = 0; j < n; ++j) {
+      if (!fixed[j] && best.at(signature[j]) != j) continue;
+      renumber[j] = static_cast<int>(kept.size());
+      kept.push_back(column_action[j]);
+    }
+    for (auto& r : rows) {
+      std::vector<std::pair<int, double>> c;
+      for (const auto& [j, v] : r.coefficients)
+        if (renumber[j] >= 0) c.emplace_back(renumber[j], v);
+      r.coefficients = std::move(c);
+    }
+    for (auto& d : dynamic_goals)
+      for (auto& [a, j] : d.touching) j = renumber[j];
+    column_action = std::move(kept);
+  }
+
   void build() {
     if (!enabled) return;
     const auto& actions = task.actions();
@@ -287,6 +458,14 @@ struct OperatorCountingHeuristic::Impl {
       for (int s : touched)
         if (const auto c = slot_change(actions[a], s, b)) slot_changes[s].emplace_back(a, *c);
     }
+    bounds = b;
+    for (int s = 0; s < task.slots(); ++s) {
+      if (b[s].is_empty()) continue;
+      const auto& ch = slot_changes[s];
+      if (ch.empty()) continue;
+      if (std::all_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.lo >= 0.0; })) rising.push_back(s);
+      if (std::all_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.hi <= 0.0; })) falling.push_back(s);
+    }
     for (int s = 0; s < task.slots(); ++s) {
       const auto& ch = slot_changes[s];
       if (ch.empty() || b[s].is_empty()) continue;
@@ -335,23 +514,26 @@ struct OperatorCountingHeuristic::Impl {
         if (!ok) continue;
         // Max change of L by each action.
         std::vector<std::pair<int, double>> k;
-        bool finite = true;
+        std::vector<int> touching;
+        bool finite = true, dynamic = false;
         for (int a = 0; a < static_cast<int>(actions.size()) && finite; ++a) {
           if (!actions[a].reachable) continue;
-          Interval total = Interval::point(0.0);
-          bool touches = false;
-          for (const auto& [s, w] : g.terms)
-            if (const auto c = slot_change(actions[a], s, b)) {
-              touches = true;
-              total = widen_nan(total + Interval::point(w) * *c);
-            }
-          if (!touches) continue;
-          if (!std::isfinite(total.hi)) finite = false;
-          if (total.hi != 0.0) k.emplace_back(a, total.hi);
+          double hi = 0.0;
+          if (!goal_change(a, g, b, hi)) continue;
+          touching.push_back(a);
+          if (!std::isfinite(hi)) finite = false;
+          if (hi != 0.0) k.emplace_back(a, hi);
+          dynamic = dynamic || reads_monotone(a, g);
         }
         if (!finite) continue;
         const int gi = static_cast<int>(goals.size());
         goals.push_back(g);
+        if (dynamic) {
+          DynamicGoal dg{gi, static_cast<int>(rows.size()), -1, {}};
+          for (int a : touching) dg.touching.emplace_back(a, column(a));
+          if (!k.empty()) dg.rounded_row = static_cast<int>(rows.size()) + 1;
+          dynamic_goals.push_back(std::move(dg));
+        }
         Row r{Row::Kind::Goal, gi, 0.0, {}};
         double kmax = 0.0;
         for (const auto& [a, c] : k) {
@@ -359,19 +541,53 @@ struct OperatorCountingHeuristic::Impl {
           kmax = std::max(kmax, c);
         }
         rows.push_back(r);
-        if (kmax > 0.0) {
-          Row cg{Row::Kind::GoalRounded, gi, 1.0 / kmax, {}};
-          for (const auto& [a, c] : k) {
-            const double rounded = std::ceil(c / kmax);  // rounding coefficients up keeps the row valid
-            if (rounded != 0.0) cg.coefficients.emplace_back(column(a), rounded);
-          }
+        if (!k.empty()) {  // with kmax <= 0 the row is a plain copy (lambda 0 is set per state when dynamic)
+          Row cg{Row::Kind::GoalRounded, gi, kmax > 0.0 ? 1.0 / kmax : 0.0, {}};
+          if (kmax > 0.0)
+            for (const auto& [a, c] : k) {
+              const double rounded = std::ceil(c / kmax);  // rounding coefficients up keeps the row valid
+              if (rounded != 0.0) cg.coefficients.emplace_back(column(a), rounded);
+            }
           rows.push_back(std::move(cg));
+        }
+        if (!dynamic) {
+          // More roundings of a static goal row, one per magnitude of its coefficients (lambda = 1 / |k|): e.g. with
+          // -31.08 s + 100 g >= 0, lambda = 1 / 31.08 gives -s + 4 g >= 0.
+          std::vector<double> magnitudes;
+          for (const auto& [a, c] : k)
+            if (std::abs(c) != kmax) magnitudes.push_back(std::abs(c));
+          std::sort(magnitudes.begin(), magnitudes.end());
+          magnitudes.erase(std::unique(magnitudes.begin(), magnitudes.end()), magnitudes.end());
+          if (magnitudes.size() > 4) magnitudes.resize(4);
+          for (double m : magnitudes) {
+            Row cg{Row::Kind::GoalRounded, gi, 1.0 / m, {}};
+            for (const auto& [a, c] : k) {
+              const double rounded = std::ceil(c / m);
+              if (rounded != 0.0) cg.coefficients.emplace_back(column(a), rounded);
+            }
+            rows.push_back(std::move(cg));
+          }
         }
       }
     }
+    auto dynamic_cost = [&](int a) {
+      bool reads = false;
+      auto check = [&](const CompiledExpression& e) {
+        for (int s : e.slots()) reads = reads || is_monotone(s);
+      };
+      check(actions[a].cost);
+      for (const auto& ce : actions[a].conditional) check(ce.cost);
+      const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
+      return reads && !nonlinear;
+    };
+    merge_dominated_columns(dynamic_cost);
     if (rows.empty() || column_action.empty()) {
       enabled = false;
       return;
+    }
+    for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
+      const int a = column_action[j];
+      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, std::max(0.0, actions[a].cost_lower_bound)});
     }
     glp_term_out(GLP_OFF);
     lp = glp_create_prob();
@@ -380,8 +596,8 @@ struct OperatorCountingHeuristic::Impl {
     glp_add_cols(lp, static_cast<int>(column_action.size()));
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       glp_set_col_bnds(lp, j + 1, GLP_LO, 0.0, 0.0);
-      const double lb = actions[column_action[j]].cost_lower_bound;
-      glp_set_obj_coef(lp, j + 1, std::isfinite(lb) ? std::max(0.0, lb) : 0.0);
+      cost_now.push_back(static_cost(actions[column_action[j]]));
+      glp_set_obj_coef(lp, j + 1, cost_now.back());
     }
     std::vector<int> ia{0}, ja{0};
     std::vector<double> ar{0.0};
@@ -408,51 +624,105 @@ struct OperatorCountingHeuristic::Impl {
   }
 
   // The LP optimum for the state; +inf when infeasible; 0 when disabled or on a solver failure.
-  double solve(StateView s) {
-    if (!enabled) return 0.0;
+  // Row bounds for the state: rhs[i] with the row's sense, -inf for a row disabled in this state.
+  void compute_rhs(StateView s) {
+    rhs.resize(rows.size());
     for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
       const Row& r = rows[i];
-      double rhs = 0.0;
-      int type = GLP_LO;
+      double v = 0.0;
       switch (r.kind) {
-        case Row::Kind::PropositionLower: rhs = r.bound - (test_bit(s.bits, r.index) ? 1.0 : 0.0); break;
-        case Row::Kind::PropositionUpper:
-          rhs = r.bound - (test_bit(s.bits, r.index) ? 1.0 : 0.0);
-          type = GLP_UP;
+        case Row::Kind::PropositionLower:
+        case Row::Kind::PropositionUpper: v = r.bound - (test_bit(s.bits, r.index) ? 1.0 : 0.0); break;
+        case Row::Kind::NumericLower:
+        case Row::Kind::NumericUpper: v = r.bound - s.values[r.index]; break;
+        case Row::Kind::Goal: v = -goal_value_in(goals[r.index], s.values); break;
+        case Row::Kind::GoalRounded:
+          v = r.bound > 0.0 ? std::ceil(-goal_value_in(goals[r.index], s.values) * r.bound - 1e-9) : -kInf;
           break;
-        case Row::Kind::NumericLower: rhs = r.bound - s.values[r.index]; break;
-        case Row::Kind::NumericUpper:
-          rhs = r.bound - s.values[r.index];
-          type = GLP_UP;
-          break;
-        case Row::Kind::Goal: rhs = -goal_value_in(goals[r.index], s.values); break;
-        case Row::Kind::GoalRounded: rhs = std::ceil(-goal_value_in(goals[r.index], s.values) * r.bound - 1e-9); break;
       }
-      if (std::isnan(rhs)) {
-        glp_set_row_bnds(lp, i + 1, GLP_FR, 0.0, 0.0);
-      } else if (type == GLP_LO) {
-        glp_set_row_bnds(lp, i + 1, GLP_LO, rhs, 0.0);
-      } else {
-        glp_set_row_bnds(lp, i + 1, GLP_UP, 0.0, rhs);
+      rhs[i] = std::isnan(v) ? -kInf : v;
+    }
+  }
+  static bool upper_row(const Row& r) {
+    return r.kind == Row::Kind::PropositionUpper || r.kind == Row::Kind::NumericUpper;
+  }
+
+  // Weak duality: the duals y of an earlier LP (same rows, possibly other bounds and costs) give the lower bound
+  // y . rhs whenever they stay dual feasible (c_j - y . A_j >= 0 for every column, y of the right sign per row).
+  double dual_bound() {
+    if (duals.empty()) return -kInf;
+    reduced.assign(cost_now.begin(), cost_now.end());
+    double lb = 0.0;
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+      const double y = duals[i];
+      if (y == 0.0) continue;
+      if (rhs[i] == -kInf || (upper_row(rows[i]) ? y > 0.0 : y < 0.0)) return -kInf;
+      lb += y * rhs[i];
+      for (const auto& [j, a] : rows[i].coefficients) reduced[j] -= y * a;
+    }
+    for (int j = 0; j < static_cast<int>(reduced.size()); ++j)
+      if (reduced[j] < -1e-9 * (1.0 + cost_now[j])) return -kInf;
+    return lb - 1e-7 * std::max(1.0, std::abs(lb));
+  }
+
+  void store_duals() {
+    duals.resize(rows.size());
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+      double y = glp_get_row_dual(lp, i + 1);
+      if (std::abs(y) < 1e-12) y = 0.0;
+      duals[i] = y;
+    }
+  }
+
+  // A lower bound of the LP optimum for the state, exact unless it reaches `bound`; +inf when the LP is infeasible;
+  // 0 when disabled or on a solver failure.
+  double solve(StateView s, double bound) {
+    if (!enabled) return 0.0;
+    tighten(s.values);
+    compute_rhs(s);
+    if (std::isfinite(bound)) {
+      const double lb = dual_bound();
+      if (lb >= bound) {
+        ++dual_prunes;
+        return lb;
       }
     }
+    ++lp_solves;
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+      if (rhs[i] == -kInf) {
+        glp_set_row_bnds(lp, i + 1, GLP_FR, 0.0, 0.0);
+      } else if (upper_row(rows[i])) {
+        glp_set_row_bnds(lp, i + 1, GLP_UP, 0.0, rhs[i]);
+      } else {
+        glp_set_row_bnds(lp, i + 1, GLP_LO, rhs[i], 0.0);
+      }
+    }
+    // The dual simplex's objective only grows and bounds the optimum from below: stop once it reaches `bound`.
+    parm.obj_ul = std::isfinite(bound) ? bound + 1e-7 * std::max(1.0, std::abs(bound)) : DBL_MAX;
     int rc = glp_simplex(lp, &parm);
-    if (rc != 0) {
+    if (rc != 0 && rc != GLP_EOBJUL) {
       glp_adv_basis(lp, 0);
       rc = glp_simplex(lp, &parm);
-      if (rc != 0) return 0.0;
     }
+    if (rc == GLP_EOBJUL) {
+      store_duals();
+      const double v = glp_get_obj_val(lp);
+      return std::max(0.0, v - 1e-7 * std::max(1.0, std::abs(v)));
+    }
+    if (rc != 0) return 0.0;
     int status = glp_get_status(lp);
     if (status == GLP_NOFEAS) {
       // Confirm from a fresh basis with the primal simplex before declaring a dead end.
       glp_smcp primal = parm;
       primal.meth = GLP_PRIMAL;
+      primal.obj_ul = DBL_MAX;
       glp_std_basis(lp);
       if (glp_simplex(lp, &primal) != 0) return 0.0;
       status = glp_get_status(lp);
       if (status == GLP_NOFEAS) return kInf;
     }
     if (status != GLP_OPT) return 0.0;
+    store_duals();
     const double v = glp_get_obj_val(lp);
     return std::max(0.0, v - 1e-7 * std::max(1.0, std::abs(v)));  // LP tolerances: never round above the optimum
   }
@@ -463,13 +733,15 @@ OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task)
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 
-double OperatorCountingHeuristic::evaluate(StateView s) {
+double OperatorCountingHeuristic::evaluate(StateView s) { return evaluate(s, kInf); }
+
+double OperatorCountingHeuristic::evaluate(StateView s, double bound) {
   const double h = impl_->hmax.evaluate(s);
-  if (std::isinf(h)) return h;
-  return std::max(h, impl_->solve(s));
+  if (std::isinf(h) || h >= bound) return h;
+  return std::max(h, impl_->solve(s, bound));
 }
 
-double OperatorCountingHeuristic::lp_bound(StateView s) { return impl_->solve(s); }
+double OperatorCountingHeuristic::lp_bound(StateView s, double bound) { return impl_->solve(s, bound); }
 
 int OperatorCountingHeuristic::rows() const { return static_cast<int>(impl_->rows.size()); }
 int OperatorCountingHeuristic::columns() const { return static_cast<int>(impl_->column_action.size()); }

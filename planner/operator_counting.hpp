@@ -12,6 +12,7 @@
 // - linear numeric goals c + sum w v >= 0: L(s) + sum x_a * max change of L by a >= 0, plus the Chvatal-Gomory
 //   rounding of that row (action counts are integers): sum ceil(k_a / k_max) x_a >= ceil(gap / k_max).
 // An infeasible LP proves the state a dead end. GLPK stays inside operator_counting.cpp.
+#include <limits>
 #include <memory>
 
 #include "planner/heuristic.hpp"
@@ -28,8 +29,11 @@ public:
   std::string_view name() const override { return "oc"; }
   bool admissible() const override { return true; }
   double evaluate(StateView s) override;
+  // Skips the LP when hmax already reaches `bound`, and stops the dual simplex once its objective (a lower bound of
+  // the LP optimum) reaches it.
+  double evaluate(StateView s, double bound) override;
   // The LP bound alone (without the hmax part); +infinity when the LP is infeasible.
-  double lp_bound(StateView s);
+  double lp_bound(StateView s, double bound = std::numeric_limits<double>::infinity());
   int rows() const;
   int columns() const;
 

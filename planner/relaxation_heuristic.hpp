@@ -22,6 +22,7 @@ public:
 
   std::string_view name() const override;
   bool admissible() const override { return kind_ == Kind::Max; }
+  using Heuristic::evaluate;
   double evaluate(StateView s) override;
 
 private:

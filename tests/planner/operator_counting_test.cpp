@@ -62,8 +62,9 @@ model::SurveyProblemData three_leg_survey() {
 TEST_CASE("operator-counting LP values worked out by hand") {
   // Road map: the flow a -> c -> d (2 + 2) is the cheapest way to make (at d) true.
   CHECK(lp0(road_task()) == doctest::Approx(4.0));
-  // Counter to 7: 2 x2 + 3 x3 >= 7 at cost x2 + 2 x3: x2 = 3.5 (the rounded row x2 + x3 >= 3 holds).
-  CHECK(lp0(counter_task()) == doctest::Approx(3.5));
+  // Counter to 7: 2 x2 + 3 x3 >= 7 at cost x2 + 2 x3 alone gives 3.5; its rounding with lambda = 1/2,
+  // x2 + 2 x3 >= ceil(3.5) = 4, lifts it to the optimum 4.
+  CHECK(lp0(counter_task()) == doctest::Approx(4.0));
   // Mini survey: width gained per leg at most 10, so at least ceil(24 / 10) = 3 legs (rounded goal row), each at cost
   // at least 5; hmax sees only 24 * 5 / 10 = 12.
   CHECK(lp0(mini_survey_task()) == doctest::Approx(15.0));
@@ -102,6 +103,9 @@ TEST_CASE("oc is admissible on a three-leg survey with GPS, communication and a 
       const double h = oc->evaluate(v);
       CAPTURE(s);
       CHECK(h <= ex.cost_to_go[s] + 1e-6);
+      // Bounded evaluations (early stops, dual bounds of earlier LPs) stay below the true cost-to-go too.
+      for (double f : {0.5, 0.9, 1.0})
+        if (std::isfinite(ex.cost_to_go[s])) CHECK(oc->evaluate(v, f * ex.cost_to_go[s]) <= ex.cost_to_go[s] + 1e-6);
       if (std::isinf(h)) ++dead_ends;
       if (h > hmax->evaluate(v) + 1e-6) ++stronger;
     }
