@@ -110,7 +110,8 @@ int check(const fs::path& dir, const std::string& z3) {
   int failures = 0;
   std::size_t checked = 0;
   auto fail = [&](const std::string& message) {
-    std::cerr << "FAIL " << message << "\n";
+    if (failures < 20) std::cerr << "FAIL " << message << "\n";
+    if (failures == 20) std::cerr << "(further failures not listed)\n";
     ++failures;
   };
   for (const auto& s : all_sets()) {

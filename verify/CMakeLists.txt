@@ -5,6 +5,7 @@ add_library(verify
   deadlock.cpp
   evaluator.cpp
   ground_encoder.cpp
+  invariant_file.cpp
   invariants.cpp
   lifted_encoder.cpp
   obligation.cpp

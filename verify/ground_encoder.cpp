@@ -124,8 +124,41 @@ z3::expr GroundEncoder::conjunction(const model::GroundConjunction& c, int t) {
   return z3::mk_and(parts);
 }
 
+namespace {
+void divisors(const model::GroundExpression& e, std::vector<const model::GroundExpression*>& out) {
+  if (e.kind != model::GroundExpression::Kind::Arithmetic) return;
+  if (e.op == model::ArithmeticOp::Divide && e.operands.size() == 2) out.push_back(&e.operands[1]);
+  for (const auto& o : e.operands) divisors(o, out);
+}
+void divisors(const model::GroundConjunction& c, std::vector<const model::GroundExpression*>& out) {
+  for (const auto& n : c.numeric) {
+    divisors(n.lhs, out);
+    divisors(n.rhs, out);
+  }
+}
+}  // namespace
+
 z3::expr GroundEncoder::applicable(int a, int t) {
-  return conjunction(task_.actions.at(static_cast<std::size_t>(a)).precondition, t);
+  // The precondition, and (as the validator) no division by zero in it or in an effect's value.
+  const model::GroundAction& ga = task_.actions.at(static_cast<std::size_t>(a));
+  std::vector<const model::GroundExpression*> ds;
+  divisors(ga.precondition, ds);
+  for (const auto& e : ga.effects.numeric) divisors(e.value, ds);
+  z3::expr_vector parts(ctx_);
+  parts.push_back(conjunction(ga.precondition, t));
+  for (const auto* d : ds) {
+    const z3::expr x = expression(*d, t);
+    if (!x.is_numeral()) parts.push_back(x != 0);
+    else if (x.simplify().is_numeral() && Z3_get_numeral_string(ctx_, x.simplify()) == std::string("0"))
+      parts.push_back(ctx_.bool_val(false));
+  }
+  for (const auto& c : ga.conditional_effects)
+    for (const auto& e : c.effects.numeric) {
+      std::vector<const model::GroundExpression*> cds;
+      divisors(e.value, cds);
+      for (const auto* d : cds) parts.push_back(z3::implies(conjunction(c.condition, t), expression(*d, t) != 0));
+    }
+  return parts.size() == 1 ? parts[0] : z3::mk_and(parts);
 }
 
 z3::expr GroundEncoder::none_applicable(int t) {
@@ -180,9 +213,12 @@ z3::expr GroundEncoder::transition(int t) {
     for (int a : deleters_[p]) deleted.push_back(act_is(a) && touches(a, id, false));
     parts.push_back(proposition(id, t + 1) == (z3::mk_or(added) || (!z3::mk_or(deleted) && proposition(id, t))));
   }
+  // Numeric variables: one implication per writing action (cheaper for the solver than a nested ite over all
+  // writers), and the frame when none of them is chosen.
   for (std::size_t v = 0; v < task_.numeric_variables.size(); ++v) {
     const int id = static_cast<int>(v);
-    z3::expr next = variable(id, t);
+    const z3::expr next = variable(id, t + 1);
+    z3::expr_vector writers(ctx_);
     for (int a : writers_[v]) {
       const model::GroundAction& ga = task_.actions[static_cast<std::size_t>(a)];
       z3::expr value = variable(id, t);
@@ -202,9 +238,11 @@ z3::expr GroundEncoder::transition(int t) {
       for (const auto& c : ga.conditional_effects)
         for (const auto& e : c.effects.numeric)
           if (e.target == id) value = z3::ite(conjunction(c.condition, t), apply(e, value), value);
-      next = z3::ite(act_is(a), value, next);
+      parts.push_back(z3::implies(act_is(a), next == value));
+      writers.push_back(act_is(a));
     }
-    parts.push_back(variable(id, t + 1) == next);
+    parts.push_back(writers.empty() ? next == variable(id, t)
+                                    : z3::implies(!z3::mk_or(writers), next == variable(id, t)));
   }
   return z3::mk_and(parts);
 }

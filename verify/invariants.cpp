@@ -136,7 +136,6 @@ ObligationResult preservation(const model::Domain& domain, const NamedConditions
   const LiftedEncoder enc(ctx, domain, conditions_of(invariants, assumptions));
   const detail::SymbolicState pre(enc);
   const Bindings params = enc.parameters(action);
-  const detail::SuccessorState post(enc, pre, action, params);
   z3::solver solver(ctx);
   for (const z3::expr& a : enc.axioms()) solver.add(a);
   for (const auto& a : assumptions) solver.add(enc.condition(a.condition, pre, {}));
@@ -146,7 +145,12 @@ ObligationResult preservation(const model::Domain& domain, const NamedConditions
     if (const z3::expr g = enc.member(params.at(p.name), p.types); !g.is_true()) solver.add(g);
     order.push_back(p.name);
   }
+  std::vector<z3::expr> divisors;
+  enc.collect_divisors(&divisors);
   solver.add(enc.condition(action.precondition, pre, params));
+  const detail::SuccessorState post(enc, pre, action, params);
+  enc.collect_divisors(nullptr);
+  for (const z3::expr& d : divisors) solver.add(d != 0);
   solver.push();
   solver.add(!enc.condition(invariants.at(target).condition, post, params));
   const std::string& name = invariants[target].name;

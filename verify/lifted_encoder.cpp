@@ -317,7 +317,9 @@ z3::expr LiftedEncoder::expression(const model::Expression& e, const StateView& 
         case model::ArithmeticOp::Subtract:
           if (xs.size() == 1) return -r;
           return r - xs.at(1);
-        case model::ArithmeticOp::Divide: return r / xs.at(1);
+        case model::ArithmeticOp::Divide:
+          if (divisors_) divisors_->push_back(xs.at(1));
+          return r / xs.at(1);
       }
       break;
     }

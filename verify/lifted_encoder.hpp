@@ -63,6 +63,10 @@ public:
   z3::expr term(const model::Term& t, const Bindings& b) const;
   z3::expr number(const model::Number& n) const;
 
+  // While a sink is set, every divisor the encoder builds is appended to it (PDDL: a division by zero makes the
+  // action inapplicable; SMT-LIB's division is total, so the proofs add "divisor != 0" themselves).
+  void collect_divisors(std::vector<z3::expr>* sink) const { divisors_ = sink; }
+
   // Objects (domain constants and, closed-world, problem objects) by name.
   const std::map<std::string, z3::expr>& objects() const { return objects_; }
 
@@ -81,6 +85,7 @@ private:
   std::vector<std::string> dynamic_predicates_, dynamic_functions_;
   std::map<std::string, z3::expr> objects_;
   std::vector<std::pair<std::string, std::string>> object_types_;  // (name, type) in declaration order
+  mutable std::vector<z3::expr>* divisors_ = nullptr;
 };
 
 // The state whose atoms and fluents are the encoder's functions themselves.

@@ -9,6 +9,7 @@ add_executable(auvplan
   simulate_command.cpp
   solve_command.cpp
   validate_command.cpp
+  verify_command.cpp
 )
 auvplan_target_defaults(auvplan)
 target_link_libraries(auvplan PRIVATE model generator verify system sim CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -11,5 +11,6 @@ void register_plan_command(CLI::App& app, CommandAction& selected);
 void register_simulate_command(CLI::App& app, CommandAction& selected);
 void register_solve_command(CLI::App& app, CommandAction& selected);
 void register_validate_command(CLI::App& app, CommandAction& selected);
+void register_verify_command(CLI::App& app, CommandAction& selected);
 
 }  // namespace auvplan::cli

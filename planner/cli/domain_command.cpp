@@ -9,6 +9,7 @@
 #include "model/survey_domain.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "verify/invariant_file.hpp"
 
 namespace auvplan::cli {
 
@@ -19,10 +20,14 @@ struct DomainOptions {
   bool comm_guard = false;
   bool json = false;
   std::string output;
+  std::string invariants_out;
 };
 
 int run_domain(const DomainOptions& o) {
-  const model::Domain domain = model::survey_domain({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard});
+  const model::SurveyModel survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard});
+  const model::Domain& domain = survey.domain;
+  if (!o.invariants_out.empty())
+    write_text_output(o.invariants_out, verify::write_invariants({survey.invariants, survey.assumptions}));
   const std::string pddl = model::write_domain(domain);
   if (o.json) {
     if (!o.output.empty()) write_text_output(o.output, pddl);
@@ -54,6 +59,8 @@ void register_domain_command(CLI::App& app, CommandAction& selected) {
   cmd->add_flag("--comm-guard", options->comm_guard, "Communicate only while the uncertainty is below comm_radius");
   cmd->add_option("-o,--output", options->output, "Write the PDDL to FILE instead of stdout");
   cmd->add_flag("--json", options->json, "Print a JSON summary (with the PDDL text unless -o is given)");
+  cmd->add_option("--invariants-out", options->invariants_out,
+                  "Also write the domain's invariants and assumptions ((:invariant NAME COND) lines) to FILE");
   cmd->callback([options, &selected] { selected = [options] { return run_domain(*options); }; });
 }
 

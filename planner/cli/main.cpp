@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
            &register_simulate_command,
            &register_solve_command,
            &register_validate_command,
+           &register_verify_command,
        }) {
     registrar(app, selected);
   }

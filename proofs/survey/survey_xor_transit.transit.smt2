@@ -43,47 +43,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x50 (bit_rate var.v)))
- (> ?x50 0.0)))
+ (forall ((var.v area) )(let ((?x48 (bit_rate var.v)))
+ (> ?x48 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_transit var.w1 var.w2)))
- (>= ?x59 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_transit var.w1 var.w2)))
+ (>= ?x57 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (time_gps var.w1 var.w2)))
- (>= ?x62 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_gps var.w1 var.w2)))
+ (>= ?x60 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x67 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x70 (time_comm var.w1 var.w2 var.v)))
- (>= ?x70 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x65 (uncertainty_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_revisit var.w1 var.w2 var.v)))
  (>= ?x65 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x75 (uncertainty_gps var.w1 var.w2)))
- (>= ?x75 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x68 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x79 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x63 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x82 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x82 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x73 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x73 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x77 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x80 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x87)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -98,9 +98,9 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x114 (is_transit arg.from arg.to)))
- (let (($x113 (auv_at arg.from)))
- (and $x113 can_transit $x114))))
+ (let (($x112 (is_transit arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112))))
 (assert
  (let (($x151 (or (and true (not false)) (and (not true) false))))
  (not $x151)))

@@ -43,47 +43,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x54 (bit_rate var.v)))
- (> ?x54 0.0)))
+ (forall ((var.v area) )(let ((?x48 (bit_rate var.v)))
+ (> ?x48 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_transit var.w1 var.w2)))
+ (>= ?x57 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_gps var.w1 var.w2)))
+ (>= ?x60 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x65 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x68 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (uncertainty_transit var.w1 var.w2)))
  (>= ?x63 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (time_gps var.w1 var.w2)))
- (>= ?x66 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x73 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x73 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x71 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x77 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x74 (time_comm var.w1 var.w2 var.v)))
- (>= ?x74 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x69 (uncertainty_transit var.w1 var.w2)))
- (>= ?x69 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x79 (uncertainty_gps var.w1 var.w2)))
- (>= ?x79 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x83 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x86 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x86 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x80 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x93 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x93)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x87)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -98,10 +98,12 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x117 (is_survey arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
+ (let (($x112 (is_survey arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_survey $x112 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
 (assert
- (let (($x160 (>= (+ total_width sonar_range (* (- 1.0) total_uncertainty)) 0.0)))
- (not $x160)))
+ (and (distinct survey_speed 0.0) true))
+(assert
+ (let (($x164 (>= (+ total_width sonar_range (* (- 1.0) total_uncertainty)) 0.0)))
+ (not $x164)))
 (check-sat)

@@ -45,47 +45,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x51 (bit_rate var.v)))
- (> ?x51 0.0)))
+ (forall ((var.v area) )(let ((?x49 (bit_rate var.v)))
+ (> ?x49 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_transit var.w1 var.w2)))
- (>= ?x60 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_transit var.w1 var.w2)))
+ (>= ?x58 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_gps var.w1 var.w2)))
- (>= ?x63 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (time_gps var.w1 var.w2)))
+ (>= ?x61 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x68 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_comm var.w1 var.w2 var.v)))
- (>= ?x71 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (uncertainty_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_revisit var.w1 var.w2 var.v)))
  (>= ?x66 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x76 (uncertainty_gps var.w1 var.w2)))
- (>= ?x76 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x69 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x69 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x80 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x64 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x83 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x74 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x74 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x78 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x81 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x81 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x88)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -100,11 +100,11 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x116 (has_survey arg.to)))
- (let (($x115 (is_revisit arg.from arg.to arg.via)))
- (let (($x114 (auv_at arg.from)))
- (and $x114 can_transit $x115 $x116)))))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x113 (is_revisit arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x114)))))
 (assert
- (let (($x104 (< total_data data_threshold)))
- (not $x104)))
+ (let (($x102 (< total_data data_threshold)))
+ (not $x102)))
 (check-sat)

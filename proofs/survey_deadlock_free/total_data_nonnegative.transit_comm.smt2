@@ -45,47 +45,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x55 (bit_rate var.v)))
- (> ?x55 0.0)))
+ (forall ((var.v area) )(let ((?x49 (bit_rate var.v)))
+ (> ?x49 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x64 (time_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_transit var.w1 var.w2)))
+ (>= ?x58 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (time_gps var.w1 var.w2)))
+ (>= ?x61 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x66 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x69 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x69 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x64 (uncertainty_transit var.w1 var.w2)))
  (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x67 (time_gps var.w1 var.w2)))
- (>= ?x67 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x74 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x74 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x72 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x72 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x78 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x75 (time_comm var.w1 var.w2 var.v)))
- (>= ?x75 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x70 (uncertainty_transit var.w1 var.w2)))
- (>= ?x70 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x80 (uncertainty_gps var.w1 var.w2)))
- (>= ?x80 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x84 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x84 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x87 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x87 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x81 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x81 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x94 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x94)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x88)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -100,11 +100,14 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x119 (has_survey arg.to)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x119)))))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x114)))))
 (assert
- (let (($x151 (>= 0.0 0.0)))
- (not $x151)))
+ (let ((?x117 (bit_rate arg.via)))
+ (and (distinct ?x117 0.0) true)))
+(assert
+ (let (($x161 (>= 0.0 0.0)))
+ (not $x161)))
 (check-sat)

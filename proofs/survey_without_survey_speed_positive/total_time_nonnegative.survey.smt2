@@ -41,47 +41,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x51 (bit_rate var.v)))
- (> ?x51 0.0)))
+ (forall ((var.v area) )(let ((?x44 (bit_rate var.v)))
+ (> ?x44 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_transit var.w1 var.w2)))
- (>= ?x60 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x53 (time_transit var.w1 var.w2)))
+ (>= ?x53 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_gps var.w1 var.w2)))
- (>= ?x63 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_gps var.w1 var.w2)))
+ (>= ?x56 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x68 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x61 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x61 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_comm var.w1 var.w2 var.v)))
- (>= ?x71 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (uncertainty_transit var.w1 var.w2)))
- (>= ?x66 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x59 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x76 (uncertainty_gps var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x69 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x69 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x73 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x73 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_comm var.w1 var.w2 var.v)))
  (>= ?x76 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x80 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x83 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x83 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x83)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -96,11 +96,13 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x114 (is_survey arg.from arg.to)))
- (let (($x113 (auv_at arg.from)))
- (and $x113 can_survey $x114 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
+ (let (($x108 (is_survey arg.from arg.to)))
+ (let (($x107 (auv_at arg.from)))
+ (and $x107 can_survey $x108 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
 (assert
- (let ((?x13 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
- (let (($x159 (>= (+ total_time ?x13) 0.0)))
- (not $x159))))
+ (and (distinct survey_speed 0.0) true))
+(assert
+ (let ((?x130 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
+ (let (($x162 (>= (+ total_time ?x130) 0.0)))
+ (not $x162))))
 (check-sat)

@@ -41,47 +41,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x51 (bit_rate var.v)))
- (> ?x51 0.0)))
+ (forall ((var.v area) )(let ((?x45 (bit_rate var.v)))
+ (> ?x45 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x54 (time_transit var.w1 var.w2)))
+ (>= ?x54 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_gps var.w1 var.w2)))
+ (>= ?x57 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x62 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x62 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x65 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (uncertainty_transit var.w1 var.w2)))
  (>= ?x60 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_gps var.w1 var.w2)))
- (>= ?x63 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x70 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x70 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x68 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x74 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x74 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_comm var.w1 var.w2 var.v)))
- (>= ?x71 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (uncertainty_transit var.w1 var.w2)))
- (>= ?x66 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x76 (uncertainty_gps var.w1 var.w2)))
- (>= ?x76 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x80 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x83 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x77 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x84 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x84)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -96,12 +96,16 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x114 (is_comm arg.from arg.to arg.via)))
- (let (($x113 (auv_at arg.from)))
- (and $x113 can_transit $x114))))
+ (let (($x109 (is_comm arg.from arg.to arg.via)))
+ (let (($x108 (auv_at arg.from)))
+ (and $x108 can_transit $x109))))
 (assert
- (let ((?x11 (/ total_data (bit_rate arg.via))))
- (let ((?x8 (time_comm arg.from arg.to arg.via)))
- (let (($x146 (>= (+ total_time ?x8 ?x11) 0.0)))
- (not $x146)))))
+ (let ((?x112 (bit_rate arg.via)))
+ (and (distinct ?x112 0.0) true)))
+(assert
+ (let ((?x112 (bit_rate arg.via)))
+ (let ((?x113 (/ total_data ?x112)))
+ (let ((?x111 (time_comm arg.from arg.to arg.via)))
+ (let (($x156 (>= (+ total_time ?x111 ?x113) 0.0)))
+ (not $x156))))))
 (check-sat)

@@ -40,47 +40,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x46 (bit_rate var.v)))
- (> ?x46 0.0)))
+ (forall ((var.v area) )(let ((?x44 (bit_rate var.v)))
+ (> ?x44 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x55 (time_transit var.w1 var.w2)))
- (>= ?x55 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x53 (time_transit var.w1 var.w2)))
+ (>= ?x53 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_gps var.w1 var.w2)))
- (>= ?x58 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_gps var.w1 var.w2)))
+ (>= ?x56 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x63 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x63 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_comm var.w1 var.w2 var.v)))
- (>= ?x66 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (uncertainty_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x61 (time_revisit var.w1 var.w2 var.v)))
  (>= ?x61 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x71 (uncertainty_gps var.w1 var.w2)))
- (>= ?x71 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x64 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x75 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x75 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x59 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x78 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x69 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x69 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x73 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x73 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x76 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x85 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x85)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x83 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x83)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -95,9 +95,9 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x110 (is_gps arg.from arg.to)))
- (let (($x109 (auv_at arg.from)))
- (and $x109 can_transit $x110))))
+ (let (($x108 (is_gps arg.from arg.to)))
+ (let (($x107 (auv_at arg.from)))
+ (and $x107 can_transit $x108))))
 (assert
  (let (($x144 (>= (+ total_time (time_gps arg.from arg.to)) 0.0)))
  (not $x144)))

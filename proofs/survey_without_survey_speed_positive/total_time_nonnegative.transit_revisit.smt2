@@ -41,47 +41,47 @@
 (assert
  (>= uncertainty_survey 0.0))
 (assert
- (forall ((var.v area) )(let ((?x47 (bit_rate var.v)))
- (> ?x47 0.0)))
+ (forall ((var.v area) )(let ((?x45 (bit_rate var.v)))
+ (> ?x45 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_transit var.w1 var.w2)))
- (>= ?x56 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x54 (time_transit var.w1 var.w2)))
+ (>= ?x54 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_gps var.w1 var.w2)))
- (>= ?x59 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_gps var.w1 var.w2)))
+ (>= ?x57 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_revisit var.w1 var.w2 var.v)))
- (>= ?x64 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_comm var.w1 var.w2 var.v)))
- (>= ?x67 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (uncertainty_transit var.w1 var.w2)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x62 (time_revisit var.w1 var.w2 var.v)))
  (>= ?x62 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x72 (uncertainty_gps var.w1 var.w2)))
- (>= ?x72 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x65 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x76 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (uncertainty_transit var.w1 var.w2)))
+ (>= ?x60 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x79 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x70 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x70 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x74 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x74 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x77 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x86 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x86)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x84 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x84)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -96,9 +96,9 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x111 (is_revisit arg.from arg.to arg.via)))
- (let (($x110 (auv_at arg.from)))
- (and $x110 can_transit $x111))))
+ (let (($x109 (is_revisit arg.from arg.to arg.via)))
+ (let (($x108 (auv_at arg.from)))
+ (and $x108 can_transit $x109))))
 (assert
  (let (($x145 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
  (not $x145)))

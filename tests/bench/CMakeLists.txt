@@ -8,3 +8,7 @@ add_executable(planner_bench planner_bench.cpp survey_bench_problems.cpp)
 target_link_libraries(planner_bench PRIVATE planner verify model)
 auvplan_target_defaults(planner_bench)
 target_compile_definitions(planner_bench PRIVATE AUVPLAN_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+add_executable(smt_bench smt_bench.cpp survey_bench_problems.cpp)
+target_link_libraries(smt_bench PRIVATE planner verify model)
+auvplan_target_defaults(smt_bench)
