@@ -8,6 +8,8 @@
 #include "smt_problems.hpp"
 #include "verify/counterexample_problem.hpp"
 #include "verify/evaluator.hpp"
+#include "model/error.hpp"
+#include "verify/invariant_file.hpp"
 #include "verify/invariants.hpp"
 #include "verify/validator.hpp"
 
@@ -120,4 +122,21 @@ TEST_CASE("initialisation obligations on a problem: proven on appendix C, refute
   CHECK(bad.front().obligation.name == "assumptions/init");
   CHECK(bad.front().verdict == Verdict::Refuted);
   CHECK(bad.front().reason == "the problem contradicts: survey_speed_positive");
+}
+
+TEST_CASE("invariant files: the survey domain's invariants written and read back are the same conditions") {
+  const model::SurveyModel m = model::survey_model();
+  const std::string text = verify::write_invariants({m.invariants, m.assumptions});
+  const verify::InvariantFile back = verify::read_invariants(text, m.domain, "survey.inv");
+  CHECK(back.invariants == m.invariants);
+  CHECK(back.assumptions == m.assumptions);
+  // A misspelt fluent is a parse error at its line and column.
+  try {
+    (void)verify::read_invariants("; comment\n(:invariant t\n   (>= (total_tim) 0))\n", m.domain, "bad.inv");
+    FAIL("no error");
+  } catch (const model::ParseError& e) {
+    CHECK(e.line() == 3);
+    CHECK(std::string(e.what()).find("total_tim") != std::string::npos);
+  }
+  CHECK_THROWS_AS(verify::read_invariants("(:lemma x (true))", m.domain), model::ParseError);
 }
