@@ -37,6 +37,7 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"status", to_string(sp.result.status)},
            {"planner_cost", sp.result.cost},
            {"planner_optimal", sp.result.optimal},
+           {"planner_lower_bound", sp.result.lower_bound ? json(*sp.result.lower_bound) : json(nullptr)},
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
@@ -73,25 +74,56 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
 }
 
 json optimality_summary(const json& certificate) {
+  // Per chosen task plan: proven (search exhausted), bounded (Z3: no cheaper plan within the step bound), or a gap
+  // (cost - lower bound) / cost with the admissible h-max bound at the initial state (task_planning.hpp).
+  bool all_proven = true, all_bounded = true, any = false;
+  double worst_gap = 0.0;
+  bool gap_known = true;
+  json per_task = json::array();
   for (const json& s : certificate["task_plans"]) {
     if (!s["chosen"].get<bool>()) continue;
+    any = true;
+    const std::string label = s["label"].get<std::string>();
     if (s.contains("z3_certificate") && s["z3_certificate"]["optimality"].is_object() &&
         s["z3_certificate"]["optimality"]["result"] == "improved") {
-      return json{{"kind", "gap"}, {"detail", "Z3 found a cheaper plan for " + s["label"].get<std::string>()}};
+      return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "Z3 found a cheaper plan for " + label}};
     }
-  }
-  bool all_proven = true, all_bounded = true;
-  for (const json& s : certificate["task_plans"]) {
-    if (!s["chosen"].get<bool>()) continue;
-    all_proven = all_proven && s["planner_optimal"].get<bool>();
+    const bool proven = s["planner_optimal"].get<bool>();
     const bool bounded = s.contains("z3_certificate") && s["z3_certificate"]["optimality"].is_object() &&
                          s["z3_certificate"]["optimality"]["result"] == "proven";
-    all_bounded = all_bounded && (bounded || s["planner_optimal"].get<bool>());
+    all_proven = all_proven && proven;
+    all_bounded = all_bounded && (bounded || proven);
+    const double cost = s["planner_cost"].get<double>();
+    json t{{"label", label}, {"cost", cost}, {"lower_bound", s["planner_lower_bound"]}};
+    if (proven) {
+      t["gap"] = 0.0;
+    } else if (s["planner_lower_bound"].is_number() && cost > 0.0) {
+      const double gap = std::max(0.0, (cost - s["planner_lower_bound"].get<double>()) / cost);
+      t["gap"] = gap;
+      worst_gap = std::max(worst_gap, gap);
+    } else {
+      t["gap"] = nullptr;
+      gap_known = false;
+    }
+    per_task.push_back(t);
   }
-  if (all_proven) return json{{"kind", "proven"}, {"scope", "each chosen task plan, on its own (linearised) problem"}};
-  if (all_bounded) return json{{"kind", "bounded"}, {"scope", "each chosen task plan: proven by search or by Z3 within its step bound"}};
-  return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "the anytime planner stopped at the time limit before proving the "
-                                                            "best plan optimal; no lower bound is available"}};
+  if (!any) return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "no task plan was chosen"}};
+  if (all_proven) {
+    return json{{"kind", "proven"}, {"gap", 0.0}, {"scope", "each chosen task plan, on its own (linearised) problem"},
+                {"task_plans", per_task}};
+  }
+  if (all_bounded) {
+    return json{{"kind", "bounded"},
+                {"gap", gap_known ? json(worst_gap) : json(nullptr)},
+                {"scope", "each chosen task plan: proven by search, or by Z3 within its step bound; 'gap' is the "
+                          "largest (cost - h-max bound) / cost over the plans not proven by search"},
+                {"task_plans", per_task}};
+  }
+  return json{{"kind", "gap"},
+              {"gap", gap_known ? json(worst_gap) : json(nullptr)},
+              {"detail", "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
+                         "(cost - lower bound) / cost, the bound being the admissible h-max value at the initial state"},
+              {"task_plans", per_task}};
 }
 
 namespace {
@@ -135,7 +167,7 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
     xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
   };
   for (const auto& p : m.area) grow(p.x_m, p.y_m);
-  for (const auto& s : r.path.segments) grow(s.start.x_m, s.start.y_m), grow(s.end.x_m, s.end.y_m);
+  for (const auto& p : r.path.sample(2.0)) grow(p.x_m, p.y_m);  // arcs and helices bulge beyond their ends
   for (const auto& a : r.layout.revisit_areas)
     for (const auto& p : a.outline) grow(p.x_m, p.y_m);
   for (const auto& c : m.comm_areas)
@@ -143,9 +175,10 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const double scale = 700.0 / std::max(xmax - xmin, ymax - ymin);
   const Frame fr{xmin, ymax, scale, 30.0};
   const double w = (xmax - xmin) * scale + 60.0, h = (ymax - ymin) * scale + 60.0;
-  const double table_h = 230.0;
-  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", std::max(w, 520.0)) +
-                  "\" height=\"" + fmt("%.0f", h + table_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  const double table_h = 230.0, legend_w = 220.0;
+  const double total_w = std::max(w + legend_w, 520.0);
+  std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", total_w) + "\" height=\"" +
+                  fmt("%.0f", h + table_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (const auto& sw : coverage.swaths)
     s += "<polygon points=\"" + points(fr, sw) + "\" fill=\"#9ecae1\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
@@ -166,21 +199,68 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   }
   for (const auto& seg : r.path.segments) {
     const bool surface = seg.activity == generator::Activity::GpsFix && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0;
-    if (surface)
+    const bool comm = seg.activity == generator::Activity::Communicate;
+    if (surface || comm)
       s += "<circle cx=\"" + fmt("%.2f", fr.x(seg.start.x_m)) + "\" cy=\"" + fmt("%.2f", fr.y(seg.start.y_m)) +
-           "\" r=\"4\" fill=\"#d62728\"/>\n";
+           "\" r=\"4\" fill=\"" + colour(seg.activity) + "\"/>\n";
   }
-  // Legend and table.
-  double ty = h + 10.0;
+  // Scale bar (a round length near a fifth of the drawing), north arrow (the local frame is east-north), legend box.
+  const double span = std::max(xmax - xmin, ymax - ymin);
+  const double magnitude = std::pow(10.0, std::floor(std::log10(span / 5.0)));
+  double bar = magnitude;
+  for (double k : {2.0, 5.0, 10.0}) {
+    if (k * magnitude <= span / 5.0) bar = k * magnitude;
+  }
+  const double by = h + 14.0;
+  s += "<line x1=\"30\" y1=\"" + fmt("%.1f", by) + "\" x2=\"" + fmt("%.1f", 30.0 + bar * scale) + "\" y2=\"" +
+       fmt("%.1f", by) + "\" stroke=\"#000\" stroke-width=\"3\"/>\n";
+  s += "<text x=\"30\" y=\"" + fmt("%.1f", by - 6.0) + "\">" + fmt("%.0f", bar) + " m</text>\n";
+  const double nx = w - 15.0;
+  s += "<defs><marker id=\"arrow\" markerWidth=\"8\" markerHeight=\"8\" refX=\"6\" refY=\"4\" orient=\"auto\">"
+       "<path d=\"M0,0 L8,4 L0,8 z\" fill=\"#000\"/></marker></defs>\n";
+  s += "<line x1=\"" + fmt("%.1f", nx) + "\" y1=\"60\" x2=\"" + fmt("%.1f", nx) +
+       "\" y2=\"22\" stroke=\"#000\" stroke-width=\"2\" marker-end=\"url(#arrow)\"/>\n";
+  s += "<text x=\"" + fmt("%.1f", nx - 4.0) + "\" y=\"74\" font-weight=\"bold\">N</text>\n";
+  const double lx = w + 5.0;
+  double ly = 46.0;
+  s += "<g id=\"legend\"><rect x=\"" + fmt("%.1f", lx - 8.0) + "\" y=\"10\" width=\"" + fmt("%.0f", legend_w - 12.0) +
+       "\" height=\"275\" fill=\"#fff\" stroke=\"#444\"/>\n";
+  s += "<text x=\"" + fmt("%.1f", lx) + "\" y=\"28\" font-weight=\"bold\">legend</text>\n";
+  const auto entry = [&](const std::string& swatch, const std::string& label) {
+    s += "<g transform=\"translate(" + fmt("%.1f", lx) + "," + fmt("%.1f", ly) + ")\">" + swatch +
+         "<text x=\"30\" y=\"4\">" + label + "</text></g>\n";
+    ly += 19.0;
+  };
+  const auto stroke = [](const char* c, const char* width, const char* dash) {
+    return std::string("<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"") + c + "\" stroke-width=\"" + width +
+           "\"" + (dash[0] != 0 ? std::string(" stroke-dasharray=\"") + dash + "\"" : std::string()) + "/>";
+  };
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>",
+        "survey area");
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>",
+        "bounding rectangle");
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#9ecae1\" fill-opacity=\"0.35\"/>",
+        "shrunk swath (r - u)");
+  entry(stroke(colour(generator::Activity::Survey), "2.5", ""), "survey leg, sonar on");
+  entry(stroke(colour(generator::Activity::Transit), "1.2", ""), "transit");
+  entry(stroke(colour(generator::Activity::GpsFix), "1.2", "5 3"), "GPS transit");
+  entry("<circle cx=\"11\" cy=\"0\" r=\"4\" fill=\"#d62728\"/>", "at the surface (fix)");
+  entry(stroke(colour(generator::Activity::Revisit), "2.5", ""), "revisit crossing, sonar on");
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#1a9a3a\" fill-opacity=\"0.12\" stroke=\"#1a9a3a\"/>",
+        "revisit area");
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#8e44ad\" fill-opacity=\"0.12\" stroke=\"#8e44ad\"/>",
+        "communication area");
+  entry("<circle cx=\"11\" cy=\"0\" r=\"4\" fill=\"#8e44ad\"/>", "holding, communicating");
+  s += "<text x=\"" + fmt("%.1f", lx) + "\" y=\"" + fmt("%.1f", ly + 4.0) + "\">" +
+       (m.origin ? "frame: east-north, WGS84 origin" : "frame: east-north metres") + "</text></g>\n";
+  // Table.
+  double ty = h + 40.0;
   const auto line = [&](const std::string& text) {
     s += "<text x=\"30\" y=\"" + fmt("%.0f", ty) + "\">" + text + "</text>\n";
     ty += 17.0;
   };
   const PlanCounts c = count(result.plan);
   const auto t = operation_time_s(r);
-  line("<tspan fill=\"#1f5fbf\">survey</tspan> / <tspan fill=\"#555\">transit</tspan> / <tspan fill=\"#d62728\">GPS "
-       "fix</tspan> / <tspan fill=\"#1a9a3a\">revisit</tspan> / <tspan fill=\"#8e44ad\">communication</tspan>; shaded: "
-       "uncertainty-shrunk swaths");
   line("operation time: " + (t ? fmt("%.1f s", *t) : std::string("n/a")));
   line("legs: " + std::to_string(c.legs) + ", GPS fixes: " + std::to_string(c.gps_fixes) + ", revisits: " +
        std::to_string(c.revisits) + ", communications: " + std::to_string(c.comms));
@@ -189,8 +269,10 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   line("planning time: " + fmt("%.2f s", result.planning_time_s) + ", iterations: " + std::to_string(result.iterations));
   line("coverage: uncovered " + fmt("%.3f m2", coverage.uncovered_m2) + " of " + fmt("%.0f m2", coverage.area_m2));
   line("validator: " + (r.validation ? r.validation->summary() : std::string("not run")));
+  const json optimality = optimality_summary(certificate);
   line("certificate: " + certificate["verdict"].get<std::string>() + ", optimality: " +
-       optimality_summary(certificate)["kind"].get<std::string>());
+       optimality["kind"].get<std::string>() +
+       (optimality["gap"].is_number() ? fmt(", gap %.2f %%", 100.0 * optimality["gap"].get<double>()) : std::string()));
   s += "</svg>\n";
   return s;
 }

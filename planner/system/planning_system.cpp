@@ -121,18 +121,33 @@ public:
           break;
         }
         result.iterations = iteration;
-        std::vector<std::pair<std::size_t, std::string>> variants = {{j, "as planned"}};
-        if (visits[j].move == MoveKind::Gps) {
-          if (j >= 1) variants.emplace_back(j - 1, "one transit earlier");
-          if (j + 1 < visits.size() && visits[j].surveyed) variants.emplace_back(j + 1, "one transit later");
+        // The variants of section 5-3 (the fix as planned, one transit earlier, one later), and the other
+        // uncertainty-reducing actions at the same place: the initial problem's layout is not the final one, so the
+        // linearised costs that chose a GPS fix or a revisit area may rank them differently in the full model.
+        struct Variant {
+          std::size_t at;
+          MoveKind kind;
+          std::string via, name;
+        };
+        const Visit& action = visits[j];
+        std::vector<Variant> variants = {{j, action.move, action.via, "as planned"}};
+        if (action.move == MoveKind::Gps) {
+          if (j >= 1) variants.push_back({j - 1, MoveKind::Gps, "", "one transit earlier"});
+          if (j + 1 < visits.size() && action.surveyed) variants.push_back({j + 1, MoveKind::Gps, "", "one transit later"});
+        } else if (m_.gps.allowed) {
+          variants.push_back({j, MoveKind::Gps, "", "a GPS fix instead"});
+        }
+        for (const generator::RevisitArea& a : areas_.revisit) {
+          if (action.move == MoveKind::Revisit && a.name == action.via) continue;
+          variants.push_back({j, MoveKind::Revisit, a.name, "revisit " + a.name + " instead"});
         }
         std::optional<Candidate> chosen;
         std::size_t chosen_sub = 0;
-        for (const auto& [f, name] : variants) {
-          const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(visits[j].move) +
-                                    " " + name + " (visit " + std::to_string(f + 1) + ")";
+        for (const Variant& v : variants) {
+          const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(action.move) + " " +
+                                    v.name + " (visit " + std::to_string(v.at + 1) + ")";
           say("planning " + label);
-          auto c = variant(best->plan, j, f, label, result);
+          auto c = variant(best->plan, j, v.at, v.kind, v.via, label, result);
           if (c && (!chosen || c->cost < chosen->cost)) {
             chosen = std::move(c);
             chosen_sub = result.sub_plans.size() - 1;
@@ -168,9 +183,10 @@ private:
     }
   }
 
-  // The plan with the forced action at visit f (the action was planned at visit j), the rest re-planned.
-  std::optional<Candidate> variant(const MissionPlan& plan, std::size_t j, std::size_t f, const std::string& label,
-                                   SystemResult& result) {
+  // The plan with a forced action of `kind` (through `via`) at visit f (the plan's action was at visit j), the
+  // rest re-planned.
+  std::optional<Candidate> variant(const MissionPlan& plan, std::size_t j, std::size_t f, MoveKind kind,
+                                   const std::string& via, const std::string& label, SystemResult& result) {
     MissionPlan prefix = take(plan, f);
     for (std::size_t i = j; i < prefix.visits.size(); ++i) {
       if (i == j) prefix.visits[i].move = MoveKind::Transit;  // the fix moves later: a plain transit here
@@ -187,11 +203,9 @@ private:
     ro.from_first_side = first_side;
     ro.validate = false;
     const Realisation pre = realise(m_, base_, areas_, prefix, ro);
-    const Visit& action = plan.visits[j];
     double margin = 0.0;
     for (int attempt = 0; attempt < 2; ++attempt) {
-      auto sub = make_sub_problem(m_, base_, pre, first_side, action.move, action.move == MoveKind::Revisit ? action.via : "",
-                                  margin, 1);
+      auto sub = make_sub_problem(m_, base_, pre, first_side, kind, kind == MoveKind::Revisit ? via : "", margin, 1);
       if (!sub) return std::nullopt;
       SubPlan sp;
       sp.label = label + (attempt > 0 ? ", width margin" : "");

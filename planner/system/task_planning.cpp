@@ -1,9 +1,11 @@
 #include "planner/system/task_planning.hpp"
 
 #include <chrono>
+#include <cmath>
 
 #include "model/grounding.hpp"
 #include "planner/compiled_task.hpp"
+#include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
 
 namespace auvplan::system {
@@ -29,6 +31,12 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     return result;
   }
   const planner::CompiledTask task(ground);
+  if (task.monotone_cost() && (!task.cost_model().has_metric || task.cost_model().minimize)) {
+    // h-max is admissible for monotone costs: h(s0) <= the cost of every plan, so metric_value(h(s0)) bounds it.
+    const auto hmax = planner::make_heuristic("hmax", task);
+    const double h = hmax->evaluate(planner::StateView{task.initial_bits().data(), task.initial_values().data()});
+    if (std::isfinite(h)) result.lower_bound = task.metric_value(h);
+  }
   planner::PlannerOptions options;
   options.limits.time_limit_s = std::max(0.05, time_limit_s - elapsed());
   const planner::SearchResult r = planner::solve(task, options);
@@ -38,6 +46,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     result.status = TaskPlanResult::Status::Solved;
     result.cost = r.plan->cost;
     result.optimal = r.optimal;
+    if (r.optimal) result.lower_bound = result.cost;
     for (int id : r.plan->actions) {
       const model::GroundAction& a = ground.actions[static_cast<std::size_t>(id)];
       verify::PlanStep step;

@@ -2,6 +2,7 @@
 // The Task Planner of the planning system (section 3-2): grounds one survey problem, runs the anytime planner within a
 // time budget, and returns the best plan as IPC steps with the planner's optimality claim.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,9 @@ struct TaskPlanResult {
   std::vector<verify::PlanStep> steps;  // the best plan found (Solved)
   double cost = 0.0;                    // its metric value as the planner computed it (double arithmetic)
   bool optimal = false;                 // the planner exhausted the space under the plan's cost
+  // A lower bound on the metric of every plan: the admissible h-max at the initial state (planner/heuristic.hpp),
+  // or the cost itself when optimal; nullopt when the costs are not monotone (h-max then bounds nothing).
+  std::optional<double> lower_bound;
   std::string reason;                   // Unsolvable / Timeout: why
   double time_s = 0.0;                  // grounding and search
   std::uint64_t expanded = 0;
