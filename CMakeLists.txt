@@ -28,6 +28,16 @@ if(AUVPLAN_SANITIZE)
   target_link_options(auvplan_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
 endif()
 
+# libFuzzer targets (tests/fuzz, docs/reliability.md): clang only; every target gets coverage instrumentation.
+option(AUVPLAN_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
+if(AUVPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AUVPLAN_FUZZ=ON needs clang (CXX=clang++)")
+  endif()
+  target_compile_options(auvplan_sanitizers INTERFACE -fsanitize=fuzzer-no-link)
+  target_link_options(auvplan_sanitizers INTERFACE -fsanitize=fuzzer-no-link)
+endif()
+
 # Project-wide defaults for every auvplan target: the source root on the include path, warnings, sanitizers.
 function(auvplan_target_defaults target)
   target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
