@@ -44,11 +44,15 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   };
   const bool monotone = task.monotone_cost();
   auto guide = make_heuristic(options.heuristic, task);
-  std::unique_ptr<Heuristic> proving;
+  std::unique_ptr<Heuristic> proving, restarting;
   if (options.algorithm == Algorithm::AStar && !guide->admissible())
     throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
   if (options.algorithm == Algorithm::Anytime) {
     proving = make_heuristic(options.admissible_heuristic, task);
+    if (!options.restart_heuristic.empty() && !options.anytime_weights.empty())
+      restarting = options.restart_heuristic == options.admissible_heuristic
+                       ? nullptr
+                       : make_heuristic(options.restart_heuristic, task);
     if (!proving->admissible())
       throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
                               "' is not");
@@ -87,7 +91,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
         bool stop = false;
         for (double w : options.anytime_weights) {
-          const End end = phase(*guide, 1.0, w, true, false);
+          Heuristic& h = options.restart_heuristic.empty()                        ? *guide
+                         : options.restart_heuristic == options.admissible_heuristic ? *proving
+                                                                                     : *restarting;
+          const End end = phase(h, 1.0, w, true, false);
           if (end != End::FirstPlan) {
             stop = true;  // out of budget, or exhausted (then optimal)
             break;

@@ -17,7 +17,8 @@ enum class Algorithm { Greedy, WeightedAStar, AStar, Anytime };
 struct PlannerOptions {
   Algorithm algorithm = Algorithm::Anytime;
   std::string heuristic = "hadd";             // guides greedy and weighted A*; A* when algorithm == AStar
-  std::string admissible_heuristic = "hmax";  // the final, proving phase of Anytime
+  std::string admissible_heuristic = "oc";    // the final, proving phase of Anytime
+  std::string restart_heuristic;              // Anytime's restarting weighted A* phases ("" = heuristic)
   double weight = 2.0;                        // WeightedAStar
   std::vector<double> anytime_weights = {3.0, 1.5};
   SearchLimits limits;

@@ -51,6 +51,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   }
   if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_ADMISSIBLE")) o.admissible_heuristic = h;
+  if (const char* h = std::getenv("PLANNER_BENCH_RESTART")) o.restart_heuristic = h;
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.limits.time_limit_s = std::max(0.0, limit - spent);
   o.on_plan = [&](const planner::Plan& p) {
@@ -109,6 +110,7 @@ int survey(double limit, const std::vector<int>& legs) {
     for (auto [g, r, c] : {std::tuple{false, false, false}, std::tuple{true, false, false},
                            std::tuple{true, true, false}, std::tuple{true, false, true}, std::tuple{true, true, true}}) {
       const bench::SurveyShape shape{n, g, r, c};
+      if (const char* only = std::getenv("PLANNER_BENCH_ONLY"); only && shape.name() != only) continue;
       const auto data = bench::survey_bench_problem(shape);
       for (bool deadlock_free : {false, true}) {
         model::SurveyDomainOptions options;
@@ -118,6 +120,7 @@ int survey(double limit, const std::vector<int>& legs) {
         const std::string variant = deadlock_free ? "has_survey" : "original";
         print(shape.name(), variant, run(domain, problem, limit));
         if (n >= 16 && !deadlock_free) print(shape.name(), "original, greedy only", run(domain, problem, limit, "greedy"));
+        if (std::getenv("PLANNER_BENCH_ORIGINAL_ONLY")) break;
       }
     }
   }

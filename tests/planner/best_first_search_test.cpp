@@ -26,7 +26,7 @@ TEST_CASE("A* finds the exact optimum with every admissible heuristic") {
       {road_task(), 4.0}, {counter_task(), 4.0}, {mini_survey_task(), 23.0}, {grid_task(5), 8.0}};
   for (const auto& [g, optimum] : tasks) {
     const CompiledTask t(g);
-    for (const char* h : {"hmax", "blind"}) {
+    for (const char* h : {"hmax", "oc", "blind"}) {
       CAPTURE(h);
       Budget budget(SearchLimits{});
       const auto out = run(t, h, 1, 1, true, budget);

@@ -29,7 +29,7 @@ TEST_CASE("every algorithm solves the small tasks; A* and anytime prove the exac
   for (const auto& [g, optimum] : tasks) {
     const CompiledTask t(g);
     for (auto alg : {Algorithm::Greedy, Algorithm::WeightedAStar, Algorithm::AStar, Algorithm::Anytime}) {
-      for (const char* h : {"hmax", "hadd", "hmrp", "blind"}) {
+      for (const char* h : {"hmax", "hadd", "hmrp", "blind", "oc"}) {
         PlannerOptions o;
         o.algorithm = alg;
         o.heuristic = h;
