@@ -101,13 +101,13 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   }
   if (std::isfinite(nodes[root].h)) open.push({options.h_weight * nodes[root].h, nodes[root].h, 0.0, root});
 
-  std::uint64_t ticks = 0;
+  std::uint64_t ticks = 0, expanded_here = 0;
   while (!open.empty()) {
     if (budget.out_of_time()) {
       out.end = BestFirstOutcome::End::Timeout;
       break;
     }
-    if (budget.out_of_expansions()) {
+    if (budget.out_of_expansions() || expanded_here >= options.max_expansions) {
       out.end = BestFirstOutcome::End::NodeLimit;
       break;
     }
@@ -128,6 +128,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
     ++budget.expanded;
+    ++expanded_here;
     const double g = n.g;
     task.applicable_actions(s.bits, s.values, applicable);
     for (int a : applicable) {

@@ -4,6 +4,8 @@
 // and reopens it (when costs are monotone). Goal states are recognised when generated; every plan cheaper than the
 // incumbent is reported through the callback. With monotone costs, paths with g (+ h when the heuristic is
 // admissible) >= the incumbent cost are pruned, so an exhausted search proves the incumbent optimal.
+#include <cstdint>
+#include <limits>
 #include <optional>
 
 #include "planner/heuristic.hpp"
@@ -15,6 +17,7 @@ struct BestFirstOptions {
   double g_weight = 1.0;
   double h_weight = 1.0;
   bool stop_at_first = false;
+  std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();  // this search's own cap (NodeLimit)
   std::optional<double> incumbent;  // metric value of the best known plan: only better plans are wanted
   bool prune_with_h = false;  // also prune g + h >= bound (only sound for an admissible heuristic)
 };

@@ -68,8 +68,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   // One search phase, pruned by the incumbent. When it exhausts its space with a plan in hand, every path cheaper
   // than the incumbent was considered (monotone costs: pruning by g, or by g + h with an admissible h), so the
   // incumbent is optimal; without a plan the task is unsolvable.
-  auto phase = [&](Heuristic& h, double gw, double hw, bool first_only, bool admissible_pruning) {
+  auto phase = [&](Heuristic& h, double gw, double hw, bool first_only, bool admissible_pruning,
+                   std::uint64_t cap = std::numeric_limits<std::uint64_t>::max()) {
     BestFirstOptions o;
+    o.max_expansions = cap;
     o.g_weight = gw;
     o.h_weight = hw;
     o.stop_at_first = first_only;
@@ -94,7 +96,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
           Heuristic& h = options.restart_heuristic.empty()                        ? *guide
                          : options.restart_heuristic == options.admissible_heuristic ? *proving
                                                                                      : *restarting;
-          const End end = phase(h, 1.0, w, true, false);
+          const End end = phase(h, 1.0, w, true, false, options.restart_max_expansions);
+          if (end == End::NodeLimit && !budget.out_of_expansions()) {
+            result.stopped = SearchStatus::Solved;  // only this restart's cap: go on to the proving phase
+            break;
+          }
           if (end != End::FirstPlan) {
             stop = true;  // out of budget, or exhausted (then optimal)
             break;

@@ -21,6 +21,9 @@ struct PlannerOptions {
   std::string restart_heuristic;              // Anytime's restarting weighted A* phases ("" = heuristic)
   double weight = 2.0;                        // WeightedAStar
   std::vector<double> anytime_weights = {3.0, 1.5};
+  // Each restart gives up after this many expansions (the proving phase follows): on small tasks a restart that
+  // cannot find a better plan would otherwise exhaust the space with the cheap but weak guide.
+  std::uint64_t restart_max_expansions = 5000;
   SearchLimits limits;
   PlanCallback on_plan;
 };
