@@ -290,6 +290,8 @@ Mission parse_mission(const std::string& text, const std::string& source) {
     root = json::parse(text);
   } catch (const json::parse_error& e) {
     throw model::InputError(source + ": not valid JSON: " + e.what());
+  } catch (const json::out_of_range& e) {  // a number beyond a double, such as 1e400 (found by the mission tests)
+    throw model::InputError(source + ": not valid JSON: " + e.what());
   }
   return MissionReader(source).read(root);
 }

@@ -114,7 +114,9 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     if ((++ticks & 255U) == 0) {
       const std::size_t b = bytes();
       budget.peak_bytes = std::max(budget.peak_bytes, b);
-      if (budget.out_of_memory(b)) {
+      // The containers grow by doubling, at most once each before the next check: stop while that growth would
+      // still fit, so the search never holds more than the limit (it uses between half of it and all of it).
+      if (budget.out_of_memory(2 * b)) {
         out.end = BestFirstOutcome::End::Memory;
         break;
       }

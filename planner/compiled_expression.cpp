@@ -2,11 +2,19 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 
 #include "model/error.hpp"
 
 namespace auvplan::planner {
+
+double planner_value(const model::Number& n) {
+  if (!std::isfinite(n.value()))
+    throw model::InputError("number " + n.text() + " is beyond the planner's double range (|x| < 1.8e308); " +
+                            "auvplan validate checks plans for it exactly");
+  return n.value();
+}
 
 using model::ArithmeticOp;
 using model::GroundExpression;
@@ -38,7 +46,7 @@ void add_into(Linear& a, const Linear& b, double sign) {
 
 std::optional<Linear> linear(const GroundExpression& e) {
   switch (e.kind) {
-    case GroundExpression::Kind::Constant: return Linear{e.constant.value(), {}};
+    case GroundExpression::Kind::Constant: return Linear{planner_value(e.constant), {}};
     case GroundExpression::Kind::Variable: return Linear{0.0, {{e.variable, 1.0}}};
     case GroundExpression::Kind::Arithmetic: break;
   }
@@ -89,7 +97,7 @@ void emit(const GroundExpression& e, std::span<const int> slot_of, std::vector<C
   max_depth = std::max(max_depth, depth + 1);
   if (max_depth > CompiledExpression::kMaxDepth) throw model::InputError("numeric expression nested too deeply");
   switch (e.kind) {
-    case GroundExpression::Kind::Constant: out.push_back({Op::Constant, -1, e.constant.value()}); return;
+    case GroundExpression::Kind::Constant: out.push_back({Op::Constant, -1, planner_value(e.constant)}); return;
     case GroundExpression::Kind::Variable: {
       if (e.variable < 0 || static_cast<std::size_t>(e.variable) >= slot_of.size() || slot_of[e.variable] < 0)
         throw model::InputError("numeric expression reads variable " + std::to_string(e.variable) +

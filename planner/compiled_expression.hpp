@@ -12,6 +12,10 @@
 
 namespace auvplan::planner {
 
+// The double the planner computes with for a PDDL number; throws model::InputError when it is beyond the range of a
+// double (such as 1e400, which the exact validator handles but the search would silently treat as inapplicable).
+double planner_value(const model::Number& n);
+
 // sum(coefficient * variable) + constant over model variable ids.
 struct LinearForm {
   double constant = 0.0;

@@ -52,7 +52,7 @@ CompiledTask::CompiledTask(const model::GroundTask& task) : ground_(&task), cost
   initial_values_.resize(slots_);
   for (int s = 0; s < slots_; ++s) {
     const auto& v = task.initial_values[variable_of_[s]];
-    initial_values_[s] = v ? v->value() : std::numeric_limits<double>::quiet_NaN();
+    initial_values_[s] = v ? planner_value(*v) : std::numeric_limits<double>::quiet_NaN();
   }
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
     const auto& ga = task.actions[a];
@@ -75,7 +75,7 @@ CompiledTask::CompiledTask(const model::GroundTask& task) : ground_(&task), cost
   std::vector<double> all_initial(nvars);
   for (int v = 0; v < nvars; ++v) {
     identity[v] = v;
-    all_initial[v] = task.initial_values[v] ? task.initial_values[v]->value() : std::numeric_limits<double>::quiet_NaN();
+    all_initial[v] = task.initial_values[v] ? planner_value(*task.initial_values[v]) : std::numeric_limits<double>::quiet_NaN();
   }
   initial_metric_ = CompiledExpression::compile(cost_model_.min_form, identity).evaluate(all_initial.data());
   if (cost_model_.nonlinear) nonlinear_metric_ = CompiledExpression::compile(cost_model_.min_form, slot_of_);

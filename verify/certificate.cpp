@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <stdexcept>
+
 #include "model/grounding.hpp"
 #include "model/pddl_writer.hpp"
 #include "verify/deadlock.hpp"
@@ -38,6 +40,14 @@ Certificate certify_plan(const model::Domain& domain, const model::Problem& prob
   const Rational claimed = c.validation.minimize ? *c.validation.metric : -*c.validation.metric;
   c.optimality = certify_cost(task, claimed, cost);
   c.optimality_checked = true;
+  if (c.optimality->status == OptimalityResult::Status::Improved) {
+    // Every plan auvplan outputs has passed the exact validator (docs/reliability.md), Z3's cheaper plan included.
+    const ValidationResult better = validate(domain, problem, plan_from_action_strings(c.optimality->better_plan));
+    if (!better.valid || !better.metric ||
+        !((c.validation.minimize ? *better.metric : -*better.metric) < claimed - options.tolerance)) {
+      throw std::logic_error("Z3's cheaper plan fails the exact validator (" + better.summary() + "); not output");
+    }
+  }
   return c;
 }
 

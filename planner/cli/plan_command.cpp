@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <unistd.h>
 
 #include "generator/geojson.hpp"
@@ -58,6 +59,12 @@ int run_plan(const PlanOptions& o) {
     return kNo;
   }
   const system::Realisation& r = *result.final;
+  // Every plan auvplan outputs has passed the exact validator (docs/reliability.md): never write an unchecked one.
+  if (!r.validation || !r.validation->valid) {
+    throw std::logic_error("the final plan " + (r.validation ? "fails the exact validator (" + r.validation->summary() + ")"
+                                                             : std::string("was not validated")) +
+                           "; not output");
+  }
   std::filesystem::create_directories(o.out_dir);
   const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out_dir) / name).string(); };
   std::vector<std::string> written;

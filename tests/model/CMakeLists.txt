@@ -6,6 +6,7 @@ auvplan_add_test_executable(model_tests
   grounding_test.cpp
   grounding_ipc_test.cpp
   number_test.cpp
+  pddl_adversarial_test.cpp
   pddl_lexer_test.cpp
   pddl_reader_test.cpp
   pddl_writer_test.cpp

@@ -5,10 +5,13 @@ auvplan_add_test_executable(verify_tests
   smt_certificate_test.cpp
   smt_deadlock_test.cpp
   smt_invariants_test.cpp
+  smt_loss_test.cpp
   smt_optimality_test.cpp
   ../planner/test_tasks.cpp
   validator_cross_test.cpp
   validator_pddl_test.cpp
+  validator_adversarial_test.cpp
+  validator_mutation_test.cpp
   validator_test.cpp
 )
 target_link_libraries(verify_tests PRIVATE verify planner)
