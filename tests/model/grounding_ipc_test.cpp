@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/error.hpp"
+#include "model/ground_printing.hpp"
 #include "model/grounding.hpp"
 #include "model/pddl_reader.hpp"
 
@@ -280,6 +281,95 @@ TEST_CASE("IPC 2023 numeric: the static join equals a naive enumeration") {
           std::count_if(t.actions.begin(), t.actions.end(), [&](const GroundAction& g) { return g.schema == a.name; }));
       CHECK(grounded == naive.count(a));
     }
+  }
+}
+
+// Regression: an ASan build once reported sample_soil 2 / 8 and sample_rock 6 / 8 on rover 3 here. The grounder was
+// right; the test object was stale (compiled from the naive count before it learnt that a positive atom no action adds
+// must hold initially, which ninja kept because the source changed mid-build). at_soil_sample / at_rock_sample are
+// only deleted, so a sampling action needs a sample initially: the count is (samples) x (equipped rovers with a
+// store), computed here from the problem itself and pinned from the instance files.
+TEST_CASE("IPC 2023 numeric: sampling actions join on the only-deleted sample atoms (rover 3 and 8)") {
+  struct Pinned {
+    int instance;
+    std::size_t soil, rock;
+  };
+  // rover 3: 1 soil sample, 3 rock samples, rovers 0 and 1 equipped for both, one store each.
+  // rover 8: 3 soil samples x 2 soil rovers; 4 rock samples x 4 rock rovers.
+  for (const Pinned& pinned : {Pinned{3, 2, 6}, Pinned{8, 6, 16}}) {
+    CAPTURE(pinned.instance);
+    const Loaded l = load("rover", pinned.instance);
+    auto count_atoms = [&](const std::string& predicate) {
+      return static_cast<std::size_t>(std::count_if(l.problem.initial_atoms.begin(), l.problem.initial_atoms.end(),
+                                                    [&](const Atom& a) { return a.predicate == predicate; }));
+    };
+    auto equipped_with_store = [&](const std::string& equipment) {
+      std::size_t n = 0;
+      for (const Atom& store : l.problem.initial_atoms) {
+        if (store.predicate != "store_of") continue;
+        const Atom equipped{equipment, {store.arguments[1]}};
+        n += static_cast<std::size_t>(
+            std::count(l.problem.initial_atoms.begin(), l.problem.initial_atoms.end(), equipped));
+      }
+      return n;
+    };
+    const std::size_t soil = count_atoms("at_soil_sample") * equipped_with_store("equipped_for_soil_analysis");
+    const std::size_t rock = count_atoms("at_rock_sample") * equipped_with_store("equipped_for_rock_analysis");
+    CHECK(soil == pinned.soil);
+    CHECK(rock == pinned.rock);
+    GroundingOptions no_reachability;
+    no_reachability.relaxed_reachability = false;
+    const GroundTask t = ground(l.domain, l.problem, no_reachability);
+    auto grounded = [&](const std::string& schema) {
+      return static_cast<std::size_t>(
+          std::count_if(t.actions.begin(), t.actions.end(), [&](const GroundAction& g) { return g.schema == schema; }));
+    };
+    CHECK(grounded("sample_soil") == soil);
+    CHECK(grounded("sample_rock") == rock);
+    NaiveCount naive(l.domain, l.problem);
+    CHECK(naive.count(*l.domain.find_action("sample_soil")) == soil);
+    CHECK(naive.count(*l.domain.find_action("sample_rock")) == rock);
+  }
+}
+
+// The join must not depend on hash order or on the order of the input: reversing the objects, initial atoms and
+// initial values gives the same ground actions (compared by their printed text, since ids follow the input order).
+TEST_CASE("IPC 2023 numeric: grounding is independent of the order of objects and initial facts") {
+  const std::pair<const char*, int> cases[] = {{"rover", 8}, {"sugar", 2}, {"expedition", 5}, {"markettrader", 6}};
+  for (const auto& [domain, instance] : cases) {
+    const std::string name = domain;
+    CAPTURE(name);
+    CAPTURE(instance);
+    const Loaded l = load(domain, instance);
+    Problem reversed = l.problem;
+    std::reverse(reversed.objects.begin(), reversed.objects.end());
+    std::reverse(reversed.initial_atoms.begin(), reversed.initial_atoms.end());
+    std::reverse(reversed.initial_values.begin(), reversed.initial_values.end());
+    // Ids follow the input order, so literals are sorted by name before comparing.
+    auto texts = [&](const Problem& p) {
+      const GroundTask t = ground(l.domain, p);
+      const GroundNames names(t);
+      auto sorted = [&](const std::vector<PropositionId>& ids) {
+        std::set<std::string> out;
+        for (const PropositionId id : ids) out.insert(t.propositions[static_cast<std::size_t>(id)]);
+        std::string s;
+        for (const auto& n : out) s += " " + n;
+        return s;
+      };
+      std::multiset<std::string> out;
+      for (const auto& a : t.actions) {
+        std::string s = a.to_string() + " pre" + sorted(a.precondition.positive) + " not" +
+                        sorted(a.precondition.negative) + " add" + sorted(a.effects.add) + " del" +
+                        sorted(a.effects.del);
+        for (const auto& n : a.precondition.numeric) s += " " + to_string(n, names);
+        for (const auto& n : a.effects.numeric) s += " " + to_string(n, names);
+        out.insert(s);
+      }
+      return out;
+    };
+    const auto forward = texts(l.problem), backward = texts(reversed);
+    CHECK(!forward.empty());
+    CHECK(forward == backward);
   }
 }
 
