@@ -4,6 +4,7 @@ auvplan_add_test_executable(cli_tests
   run_program.cpp
   domain_command_test.cpp
   ground_command_test.cpp
+  resource_limits_test.cpp
   solve_command_test.cpp
   validate_command_test.cpp
 )
