@@ -224,6 +224,8 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     return p;
   };
 
+  // Bands are packed `slack` narrower than the pass credits them (see the cycle below).
+  double slack = 0.0;
   const auto pack = [&](const Pass& p) {
     std::vector<LegState> next(n_legs);
     std::vector<int> surveyed;
@@ -235,11 +237,13 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
         surveyed.push_back(k);
         const double u_k = p.leg_u[static_cast<std::size_t>(vi)];
         next[static_cast<std::size_t>(k)].run = u_k;
-        total += r - u_k;
+        total += r - u_k - slack;
       }
     }
     const double width = base.area_width_m;
-    const auto band = [&](int k) { return r - p.leg_u[static_cast<std::size_t>(visit_of[static_cast<std::size_t>(k)])]; };
+    const auto band = [&](int k) {
+      return r - p.leg_u[static_cast<std::size_t>(visit_of[static_cast<std::size_t>(k)])] - slack;
+    };
     if (options.pack == Realisation::Pack::Spread) {
       if (surveyed.size() == 1) {
         next[static_cast<std::size_t>(surveyed[0])].across = width / 2.0;
@@ -269,6 +273,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
 
   Realisation out;
   Pass pass;
+  int cycle_from = 0;
   for (int iteration = 1; iteration <= 60; ++iteration) {
     pass = forward_pass(state);
     const std::vector<LegState> next = pack(pass);
@@ -280,6 +285,23 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     if (change < 1e-7) {
       out.converged = true;
       break;
+    }
+    // Rounding the uncertainties up to 10^-d can leave a cycle of one rounding unit (a leg moves by 0.01 m, a growth
+    // crosses a rounding step, a band changes by 0.01 m, ...). Then the bands are packed one unit narrower than
+    // credited, so that the bands of any state of the cycle still cover what the positions assumed, and the loop
+    // stops with the pass of the current state: moves, path and final problem come from the same positions.
+    const double unit = std::pow(10.0, -d);
+    if (iteration >= 3 && change <= unit + 1e-9) {
+      if (slack > 0.0 && iteration >= cycle_from + 2) {
+        out.converged = true;
+        break;
+      }
+      if (slack == 0.0) {
+        slack = unit;
+        cycle_from = iteration;
+        state = pack(pass);
+        continue;
+      }
     }
     state = next;
   }

@@ -64,7 +64,7 @@ struct Realisation {
   double area_width_m = 0.0;
   double credited_width_m = 0.0;  // sum of the bands
   int fixed_point_iterations = 0;
-  bool converged = false;
+  bool converged = false;  // change below 1e-7 m, or a cycle of one rounding unit (10^-decimals m)
   // After the last visit: the pose (end of the last run-out), the uncertainty, the data held.
   generator::Pose2 end_pose;
   double end_uncertainty_m = 0.0;

@@ -35,7 +35,10 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     // h-max is admissible for monotone costs: h(s0) <= the cost of every plan, so metric_value(h(s0)) bounds it.
     const auto hmax = planner::make_heuristic("hmax", task);
     const double h = hmax->evaluate(planner::StateView{task.initial_bits().data(), task.initial_values().data()});
-    if (std::isfinite(h)) result.lower_bound = task.metric_value(h);
+    if (std::isfinite(h)) {
+      result.hmax_bound = task.metric_value(h);
+      result.lower_bound = result.hmax_bound;
+    }
   }
   planner::PlannerOptions options;
   options.limits.time_limit_s = std::max(0.05, time_limit_s - elapsed());

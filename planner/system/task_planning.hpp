@@ -21,6 +21,7 @@ struct TaskPlanResult {
   // A lower bound on the metric of every plan: the admissible h-max at the initial state (planner/heuristic.hpp),
   // or the cost itself when optimal; nullopt when the costs are not monotone (h-max then bounds nothing).
   std::optional<double> lower_bound;
+  std::optional<double> hmax_bound;  // the h-max part alone (what lower_bound is when the plan is not proven optimal)
   std::string reason;                   // Unsolvable / Timeout: why
   double time_s = 0.0;                  // grounding and search
   std::uint64_t expanded = 0;

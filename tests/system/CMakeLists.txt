@@ -1,5 +1,8 @@
 auvplan_add_test_executable(system_tests
   main.cpp
+  certificate_report_test.cpp
+  outputs_test.cpp
   planning_system_test.cpp
+  task_planning_test.cpp
 )
 target_link_libraries(system_tests PRIVATE system generator)

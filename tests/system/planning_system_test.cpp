@@ -5,6 +5,7 @@
 
 #include "generator/mission.hpp"
 #include "planner/system/coverage_check.hpp"
+#include "planner/system/dispatcher.hpp"
 #include "planner/system/sub_problem.hpp"
 
 using namespace auvplan;
@@ -27,6 +28,19 @@ int first_visit_of(const MissionPlan& p, MoveKind kind) {
     if (p.visits[i].move == kind) return static_cast<int>(i);
   }
   return -1;
+}
+
+// Mean provisional across-offset of the legs surveyed before / after visit j.
+std::pair<double, double> across_before_after(const MissionPlan& p, std::size_t j) {
+  double before = 0.0, after = 0.0;
+  int nb = 0, na = 0;
+  for (std::size_t i = 0; i < p.visits.size(); ++i) {
+    if (!p.visits[i].surveyed) continue;
+    const double a = p.leg_across[static_cast<std::size_t>(p.visits[i].leg)];
+    if (i < j) before += a, ++nb;
+    else after += a, ++na;
+  }
+  return {before / nb, after / na};
 }
 
 void check_certified(const generator::Mission& m, const SystemResult& r) {
@@ -81,6 +95,132 @@ TEST_CASE("(d) GPS fixes cost less near the surface: at 12.5 m the same decision
   check_certified(m12, r12);
   CHECK(count(r12.plan).gps_fixes >= 1);
   CHECK(*operation_time_s(*r12.final) < *operation_time_s(*r40.final));
+}
+
+// (c) Revisit area r0 south of the area (contacts at y = -66..-78, x = 60..160), crossed along the contacts' heading;
+// drift 0.03 m/m as in (a), so without a fix 5 legs are needed and one reset halfway saves one (4 x 100 m minus the
+// uncertainty of the legs after a reset covers 310 m, without it the fourth leg starts with ~48 m). The start is at
+// the south-west corner, so the plain order sweeps west to east.
+TEST_CASE("(c) a revisit area south of the area crossed west to east: used halfway in the plain order, a leg saved") {
+  const auto none = plan(mission("thesis_nofix.json"));
+  const auto m = mission("revisit_south_we_far.json");
+  const SystemResult r = plan(m);
+  check_certified(m, r);
+  const PlanCounts c = count(r.plan);
+  CHECK(c.revisits == 1);
+  CHECK(c.legs == count(none.plan).legs - 1);
+  CHECK(c.legs == 4);
+  const int j = first_visit_of(r.plan, MoveKind::Revisit);
+  CHECK(j == 2);
+  CHECK(r.plan.visits[static_cast<std::size_t>(j)].via == "r0");
+  // W->E: the legs before the crossing lie west (smaller across offsets) of those after it.
+  const auto [before, after] = across_before_after(r.plan, static_cast<std::size_t>(j));
+  CHECK(before < after);
+  CHECK(*operation_time_s(*r.final) < *operation_time_s(*none.final));
+  // The small far area r1 (600 m north-west) was planned as an alternative at the same place and lost on cost.
+  bool far_tried = false;
+  for (const SubPlan& sp : r.sub_plans) {
+    if (sp.label.find("revisit r1 instead") == std::string::npos) continue;
+    far_tried = true;
+    CHECK(!sp.chosen);
+    if (sp.total_operation_time_s) CHECK(*sp.total_operation_time_s > *operation_time_s(*r.final) + 500.0);
+  }
+  CHECK(far_tried);
+}
+
+TEST_CASE("(c) the same area crossed east to west: the leg order flips (east half first) to use it, a leg saved") {
+  const auto none = plan(mission("thesis_nofix.json"));
+  const auto m = mission("revisit_south_ew.json");
+  const SystemResult r = plan(m);
+  check_certified(m, r);
+  const PlanCounts c = count(r.plan);
+  CHECK(c.revisits == 1);
+  CHECK(c.legs == count(none.plan).legs - 1);
+  const int j = first_visit_of(r.plan, MoveKind::Revisit);
+  CHECK(j == 2);
+  const auto [before, after] = across_before_after(r.plan, static_cast<std::size_t>(j));
+  CHECK(before > after);
+  CHECK(*operation_time_s(*r.final) < *operation_time_s(*none.final));
+}
+
+// (d) The same GPS fix and a small revisit area just south of the middle legs (two contacts at y = -30). The GPS
+// transit's cost grows with depth (eq. 5-1: 2 z / tan(20 deg) + 20 m of track, 240 m at 40 m, with a helix where the
+// legs are closer; 89 m at 12.5 m), the revisit's does not.
+TEST_CASE("(d) at 40 m a nearby revisit is preferred over a GPS fix, at 12.5 m the GPS fix") {
+  const auto m40 = mission("revisit_near_gps40.json");
+  const auto m12 = mission("revisit_near_gps12.json");
+  const SystemResult r40 = plan(m40), r12 = plan(m12);
+  check_certified(m40, r40);
+  check_certified(m12, r12);
+  CHECK(count(r40.plan).revisits == 1);
+  CHECK(count(r40.plan).gps_fixes == 0);
+  CHECK(count(r12.plan).gps_fixes == 1);
+  CHECK(count(r12.plan).revisits == 0);
+  // Each decision was made against the other in the full model: both alternatives were planned and realised.
+  const auto alternative = [](const SystemResult& r, const std::string& label) -> std::optional<double> {
+    for (const SubPlan& sp : r.sub_plans) {
+      if (sp.label.find(label) != std::string::npos) return sp.total_operation_time_s;
+    }
+    return std::nullopt;
+  };
+  const auto gps40 = alternative(r40, "a GPS fix instead");
+  REQUIRE(gps40.has_value());
+  CHECK(*operation_time_s(*r40.final) < *gps40);
+  // The alternatives on their own: without the revisit area (GPS only) at 40 m, without GPS (revisit only) at 12.5 m.
+  auto gps_only = m40;
+  gps_only.contacts.clear();
+  auto revisit_only = m12;
+  revisit_only.gps.allowed = false;
+  const SystemResult g40 = plan(gps_only), v12 = plan(revisit_only);
+  REQUIRE(g40.final.has_value());
+  REQUIRE(v12.final.has_value());
+  CHECK(count(g40.plan).gps_fixes == 1);
+  CHECK(count(v12.plan).revisits == 1);
+  CHECK(*operation_time_s(*r40.final) < *operation_time_s(*g40.final));
+  CHECK(*operation_time_s(*r12.final) < *operation_time_s(*v12.final));
+}
+
+// (e) Figure 6-3's communication area east of the survey area, 31.08 bytes per leg at 10 bytes/s; the thesis's drift
+// (0.0177 m/m): 4 legs. All data must be handed over by the end (goal total_data <= 0); with a 100-byte threshold at
+// most 3 legs' data (93.24 bytes) can be held, so a hand-over is needed before the fourth leg and one at the end.
+TEST_CASE("(e) with a communication area the plan ends with a hand-over; with a data threshold a second one") {
+  const auto m = mission("comm_area.json");
+  const SystemResult r = plan(m);
+  check_certified(m, r);
+  REQUIRE(!r.plan.visits.empty());
+  const Visit& last = r.plan.visits.back();
+  CHECK((last.move == MoveKind::Comm || last.move == MoveKind::Gps));
+  CHECK(count(r.plan).comms == 1);
+  CHECK(r.final->end_data_bytes == 0.0);
+  // The dispatcher holds position for the whole hand-over: 4 legs x 31.08 bytes at 10 bytes/s.
+  const auto actions = dispatcher_actions(m, r.final->path);
+  double held = 0.0;
+  for (const auto& a : actions["actions"]) {
+    if (a["type"] == "communicate") held += a["t_end_s"].get<double>() - a["t_start_s"].get<double>();
+  }
+  CHECK(held == doctest::Approx(4 * 31.08 / 10.0).epsilon(1e-9));
+
+  const auto mt = mission("comm_threshold.json");
+  const SystemResult rt = plan(mt);
+  check_certified(mt, rt);
+  CHECK(count(rt.plan).legs == 4);
+  CHECK(count(rt.plan).comms == 2);
+  CHECK(rt.plan.visits.back().move == MoveKind::Comm);
+  // The first hand-over comes after three legs (93.24 bytes <= 100 < 124.32).
+  CHECK(first_visit_of(rt.plan, MoveKind::Comm) == 3);
+}
+
+// A mission written from docs/mission-format.md alone: a skewed quadrilateral, 25 m, another vehicle and sonar, a
+// georeferencing origin, GPS, a communication area and data per leg.
+TEST_CASE("a new mission written from the docs plans, validates and covers") {
+  const auto m = mission("from_docs.json");
+  const SystemResult r = plan(m);
+  check_certified(m, r);
+  CHECK(m.origin.has_value());
+  CHECK(count(r.plan).legs >= 3);
+  // Its data must be handed over: the last move is a communication or a GPS fix.
+  CHECK((r.plan.visits.back().move == MoveKind::Comm || r.plan.visits.back().move == MoveKind::Gps));
+  CHECK(r.final->end_data_bytes == 0.0);
 }
 
 TEST_CASE("single pass: the initial plan realised in the full model is valid too") {

@@ -1,0 +1,75 @@
+// certificate.json's optimality summary (proven / bounded / gap with a number) and report.svg's parts.
+#include "planner/system/certificate_report.hpp"
+
+#include <doctest/doctest.h>
+
+#include "generator/mission.hpp"
+
+using namespace auvplan;
+using namespace auvplan::system;
+using nlohmann::json;
+
+namespace {
+
+json task(const std::string& label, bool chosen, bool optimal, double cost, json bound) {
+  return json{{"label", label}, {"chosen", chosen}, {"planner_optimal", optimal}, {"planner_cost", cost},
+              {"planner_lower_bound", std::move(bound)}};
+}
+
+}  // namespace
+
+TEST_CASE("optimality: proven when every chosen task plan was proven by search; unchosen ones do not count") {
+  const json c{{"task_plans", {task("initial", true, true, 100.0, 100.0), task("other", false, false, 90.0, 10.0)}}};
+  const json o = optimality_summary(c);
+  CHECK(o["kind"] == "proven");
+  CHECK(o["gap"] == 0.0);
+}
+
+TEST_CASE("optimality: a numeric gap (cost - h-max bound) / cost, the largest over the chosen task plans") {
+  const json c{{"task_plans",
+                {task("initial", true, false, 200.0, 150.0), task("iteration 1", true, false, 100.0, 80.0),
+                 task("iteration 2", true, true, 50.0, 50.0)}}};
+  const json o = optimality_summary(c);
+  CHECK(o["kind"] == "gap");
+  CHECK(o["gap"].get<double>() == doctest::Approx(0.25));
+  REQUIRE(o["task_plans"].size() == 3);
+  CHECK(o["task_plans"][1]["gap"].get<double>() == doctest::Approx(0.2));
+  CHECK(o["task_plans"][2]["gap"] == 0.0);
+}
+
+TEST_CASE("optimality: no bound, no number; a Z3 proof within the step bound makes it bounded") {
+  const json none{{"task_plans", {task("initial", true, false, 200.0, nullptr)}}};
+  CHECK(optimality_summary(none)["kind"] == "gap");
+  CHECK(optimality_summary(none)["gap"].is_null());
+  json z3 = task("initial", true, false, 200.0, 120.0);
+  z3["z3_certificate"] = {{"optimality", {{"result", "proven"}}}};
+  const json o = optimality_summary(json{{"task_plans", {z3}}});
+  CHECK(o["kind"] == "bounded");
+  CHECK(o["gap"].get<double>() == doctest::Approx(0.4));
+}
+
+TEST_CASE("the certificate and report of a planned mission: lower bounds, verdict, scale bar, north arrow, legend") {
+  const auto m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
+  SystemOptions o;
+  o.time_limit_s = 1.0;
+  const SystemResult r = plan_mission(m, o);
+  REQUIRE(r.final.has_value());
+  const CoverageCheck coverage = check_coverage(m.area, *r.final);
+  CertifyOptions co;
+  co.z3 = false;  // the Z3 certificate has its own tests (tests/verify)
+  const json c = certificate_json(r, coverage, co);
+  CHECK(c["verdict"] == "certified");
+  for (const json& t : c["task_plans"]) {
+    if (t["status"] != "solved") continue;
+    REQUIRE(t["planner_lower_bound"].is_number());
+    CHECK(t["planner_lower_bound"].get<double>() <= t["planner_cost"].get<double>() + 1e-9);
+    CHECK(t["planner_lower_bound"].get<double>() > 0.0);
+  }
+  const std::string svg = report_svg(m, r, coverage, c);
+  CHECK(svg.find("id=\"legend\"") != std::string::npos);
+  CHECK(svg.find(">N</text>") != std::string::npos);
+  CHECK(svg.find(">50 m</text>") != std::string::npos);  // a fifth of the ~400 m drawing, rounded down to 1, 2, 5 x 10^k
+  CHECK(svg.find("operation time: ") != std::string::npos);
+  CHECK(svg.find("GPS fixes: 1") != std::string::npos);
+  CHECK(svg.find("certificate: certified") != std::string::npos);
+}
