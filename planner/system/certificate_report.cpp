@@ -38,6 +38,7 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"planner_cost", sp.result.cost},
            {"planner_optimal", sp.result.optimal},
            {"planner_lower_bound", sp.result.lower_bound ? json(*sp.result.lower_bound) : json(nullptr)},
+           {"planner_hmax_bound", sp.result.hmax_bound ? json(*sp.result.hmax_bound) : json(nullptr)},
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
