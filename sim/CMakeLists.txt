@@ -20,6 +20,7 @@ add_library(sim
   progress.cpp
   monte_carlo.cpp
   report.cpp
+  leg_diagnostics.cpp
 )
 auvplan_target_defaults(sim)
 target_link_libraries(sim PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)

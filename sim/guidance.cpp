@@ -63,28 +63,15 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   }
   if (finished()) return ActuatorCommand{0.0, 0.0, 0.0};
 
-  // The carrot: look-ahead distance further along the path, across segment ends, never past a surface hold.
+  // The carrot: the look-ahead distance ahead of the projected point along the current segment's tangent there
+  // (beyond a straight's end on its extended line). On a straight this is the classic carrot on the path; on an arc it
+  // is line-of-sight guidance, which with the curvature feed-forward settles on the arc itself rather than inside it
+  // as a carrot on the circle does (sqrt(R^2 - L^2)). The carrot never jumps to the next segment, so a leg is flown
+  // straight over its whole length and a turn starts where it is planned to.
   const PathSegment& seg = path_.segments[segment_];
-  // On a helix's extra turn the progress is negative (one turn before the end): the carrot goes round with it.
-  double remaining = (extra_turn_ ? progress_m_ : std::max(progress_m_, 0.0)) + params_.look_ahead_m;
-  std::size_t index = segment_;
-  SegmentPoint carrot;
-  while (true) {
-    const PathSegment& s = path_.segments[index];
-    const double length = segment_length(s);
-    const bool last = index + 1 >= path_.segments.size() ||
-                      path_.segments[index + 1].kind == PathSegment::Kind::SurfaceHold;
-    if (remaining <= length || last) {
-      carrot = segment_point(s, remaining, !(extra_turn_ && index == segment_));
-      if (remaining > length) {  // beyond the end: continue along the end tangent
-        carrot.x_m += (remaining - length) * std::cos(carrot.heading_rad);
-        carrot.y_m += (remaining - length) * std::sin(carrot.heading_rad);
-      }
-      break;
-    }
-    remaining -= length;
-    ++index;
-  }
+  SegmentPoint carrot = segment_point(seg, progress_m_, !extra_turn_);
+  carrot.x_m += params_.look_ahead_m * std::cos(carrot.heading_rad);
+  carrot.y_m += params_.look_ahead_m * std::sin(carrot.heading_rad);
 
   const double desired_heading = std::atan2(carrot.y_m - y, carrot.x_m - x);
   const double heading_error = std::remainder(desired_heading - est.heading_rad, 2.0 * M_PI);

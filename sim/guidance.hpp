@@ -1,11 +1,13 @@
 #pragma once
 // Guidance and control on the ESTIMATED pose (figure 2-3 of the thesis): the estimated position is projected on the
-// current segment, the carrot is the point a look-ahead distance further along the path (into the next segments if
-// need be), and a cascaded controller steers: heading to the carrot -> yaw-rate demand (PID plus the path's
-// curvature as feed-forward), along-path speed -> speed demand (PI on the DVL speed), depth on the path -> pitch demand
-// (PID plus the path's slope as feed-forward). Segments run in order: a straight, arc or helix ends when the
-// projection passes its end (a helix that has not reached its end depth goes round once more: ascents take the time
-// they take); a surface hold first climbs to the surface and then waits there for its duration, engine stopped.
+// current segment, the carrot is the point a look-ahead distance ahead of the projection along the segment's tangent
+// (on a straight: on the path, extended beyond its end, so legs are flown straight over their whole length and turns
+// start where planned; on an arc: line-of-sight guidance, which settles on the arc), and a cascaded controller
+// steers: heading to the carrot -> yaw-rate demand (PID plus the path's curvature as feed-forward), along-path speed
+// -> speed demand (PI on the DVL speed), depth on the path -> pitch demand (PID plus the path's slope as
+// feed-forward). Segments run in order: a straight, arc or helix ends when the projection passes its end (a helix
+// that has not reached its end depth goes round once more: ascents take the time they take); a surface hold first
+// climbs to the surface and then waits there for its duration, engine stopped.
 #include <cstddef>
 
 #include "generator/path.hpp"

@@ -39,6 +39,9 @@ TrajectorySample sample_of(const VehicleState& truth, const NavigationEstimate& 
   s.est_heading_rad = est.heading_rad;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eigen(est.position_covariance, Eigen::EigenvaluesOnly);
   s.sigma_m = std::sqrt(std::max(eigen.eigenvalues()[1], 0.0));
+  s.cov_xx_m2 = est.position_covariance(0, 0);
+  s.cov_xy_m2 = est.position_covariance(0, 1);
+  s.cov_yy_m2 = est.position_covariance(1, 1);
   s.segment = tracker.segment();
   s.sonar_on = tracker.sonar_on();
   return s;

@@ -29,6 +29,7 @@ struct TrajectorySample {
   double true_x_m = 0.0, true_y_m = 0.0, true_depth_m = 0.0, true_heading_rad = 0.0;
   double est_x_m = 0.0, est_y_m = 0.0, est_depth_m = 0.0, est_heading_rad = 0.0;
   double sigma_m = 0.0;  // square root of the largest eigenvalue of the estimated horizontal position covariance
+  double cov_xx_m2 = 0.0, cov_xy_m2 = 0.0, cov_yy_m2 = 0.0;  // the filter's horizontal position covariance
   std::size_t segment = 0;
   bool sonar_on = false;
 };

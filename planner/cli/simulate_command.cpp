@@ -15,6 +15,7 @@
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/system/planning_system.hpp"
+#include "sim/leg_diagnostics.hpp"
 #include "sim/monte_carlo.hpp"
 #include "sim/report.hpp"
 
@@ -32,6 +33,7 @@ struct SimulateOptions {
   bool json = false;
   double noise_scale = 1.0;
   double planning_time_s = 4.0;
+  int diagnose = 0;
 };
 
 // The vehicle flies what the mission says it can; the sensors use the calibrated defaults (docs/simulation.md),
@@ -43,6 +45,7 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
   s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;
   s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
+  s.simulation.initial_position_sigma_m *= noise_scale;
   auto& n = s.simulation.sensors;
   n.accel_noise_mps2 *= noise_scale;
   n.accel_bias_initial_mps2 *= noise_scale;
@@ -55,6 +58,41 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   n.dvl_scale_sigma *= noise_scale;
   n.depth_noise_m *= noise_scale;
   return s;
+}
+
+// --diagnose K: where the first K runs of each path lost coverage (stderr): per leg the true across-track offset
+// against the plan's 3-sigma model and the filter's 3-sigma, the uncovered area by place, and the navigation error's
+// 3-sigma against the distance since the start or the last fix over those runs.
+void print_diagnostics(const generator::Mission& m, const std::vector<sim::MonteCarloCase>& cases,
+                       const sim::SurveyScenario& scenario, const SimulateOptions& o) {
+  const sim::PlannedUncertaintyModel model{m.navigation.initial_uncertainty_m, m.navigation.growth_straight_per_m,
+                                           m.navigation.growth_turning_per_m, m.gps.fix_uncertainty_m};
+  for (const auto& c : cases) {
+    sim::NavigationErrorProfile profile;
+    sim::LossBreakdown loss;
+    int outside_plan = 0, outside_filter = 0, legs = 0;
+    for (int i = 0; i < o.diagnose; ++i) {
+      sim::Trajectory t;
+      const sim::RunResult r = sim::evaluate_run(c.path, scenario, o.seed + static_cast<std::uint64_t>(i), &t);
+      sim::CoverageMap map;
+      sim::compute_coverage(scenario.area, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
+      const sim::RunDiagnostics d = sim::diagnose_run(c.path, t, map, model);
+      std::cerr << c.name << " seed " << r.seed << ": coverage " << 100.0 * r.coverage << " %, "
+                << sim::format_diagnostics(d);
+      profile.add(c.path, t);
+      loss.between_legs_m2 += d.loss.between_legs_m2 / o.diagnose;
+      loss.outer_edges_m2 += d.loss.outer_edges_m2 / o.diagnose;
+      loss.leg_ends_m2 += d.loss.leg_ends_m2 / o.diagnose;
+      outside_plan += d.legs_outside_plan;
+      outside_filter += d.legs_outside_filter;
+      legs += static_cast<int>(d.legs.size());
+    }
+    std::cerr << c.name << ", " << o.diagnose << " runs: mean uncovered " << loss.total_m2() << " m2 (between legs "
+              << loss.between_legs_m2 << ", outer edges " << loss.outer_edges_m2 << ", leg ends " << loss.leg_ends_m2
+              << "); legs outside the plan's 3-sigma " << outside_plan << " of " << legs
+              << ", outside the filter's 3-sigma at the end " << outside_filter << "\n"
+              << profile.format();
+  }
 }
 
 int run_simulate(const SimulateOptions& o) {
@@ -104,6 +142,7 @@ int run_simulate(const SimulateOptions& o) {
       write_text_output(file("trajectory_" + c.name + ".svg"), sim::trajectory_svg(scenario.area, c.path, t, map, title));
     }
   }
+  if (o.diagnose > 0) print_diagnostics(mission, cases, scenario, o);
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
@@ -123,9 +162,11 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--seed", options->seed, "Seed of run 0; run i uses seed + i (default 1)");
   cmd->add_option("--threads", options->threads, "Worker threads (default: all cores)");
   cmd->add_option("--baseline", options->baseline, "Baseline path: lawnmower (default) or none");
-  cmd->add_option("--noise-scale", options->noise_scale, "Multiply every sensor noise by this (default 1)");
+  cmd->add_option("--noise-scale", options->noise_scale, "Multiply every sensor noise and the start position error by this (default 1)");
   cmd->add_option("--planning-time", options->planning_time_s, "Planning budget in seconds (default 4)");
   cmd->add_option("-o,--output", options->directory, "Write simulation.json and SVG plots to this directory");
+  cmd->add_option("--diagnose", options->diagnose,
+                  "Print where the first K runs of each path lost coverage, per leg, to stderr (default 0)");
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
   cmd->callback([options, &selected] { selected = [options] { return run_simulate(*options); }; });
 }

@@ -5,5 +5,6 @@ auvplan_add_test_executable(sim_tests
   coverage_test.cpp
   swaths_test.cpp
   monte_carlo_test.cpp
+  leg_diagnostics_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim)

@@ -41,10 +41,10 @@ TEST_CASE("the tracker follows a straight line within 10 cm without noise") {
   CHECK(t.operation_time_s == doctest::Approx(421.6).epsilon(0.005));
 }
 
-// Follow-the-carrot aims along the chord to a carrot on the circle, so on an arc of radius R with look-ahead L it
-// settles on the inner circle of radius sqrt(R^2 - L^2) (1.09 m inside for R = 30 m, L = 8 m; 0.64 m for the
-// lawnmower's 50 m turns). The sonar is off on arcs, so this bias does not touch coverage.
-TEST_CASE("the tracker follows a 30 m arc within 1.1 m without noise, at the carrot's geometric offset") {
+// The carrot sits on the arc's tangent at the projected point (line-of-sight guidance) and the curvature feeds the
+// yaw rate forward, so the vehicle settles on the arc itself (a carrot ON the circle would settle on the inner circle
+// of radius sqrt(R^2 - L^2), 28.91 m here).
+TEST_CASE("the tracker follows a 30 m arc within 10 cm without noise") {
   Path path;
   path.segments.push_back(straight(-60.0, -30.0, 0.0, -30.0, 10.0, 10.0, 1.5, Activity::Transit));
   path.segments.push_back(circle(PathSegment::Kind::Arc, 0.0, 0.0, 30.0, -M_PI / 2, M_PI, 10.0, 10.0, 1.5));
@@ -60,15 +60,36 @@ TEST_CASE("the tracker follows a 30 m arc within 1.1 m without noise, at the car
   }
   MESSAGE("largest radial error on the arc: " << worst << " m over " << on_arc << " samples");
   CHECK(on_arc > 100);
-  CHECK(worst < 1.1);
+  CHECK(worst < 0.1);
   double settled = 0.0;  // radius half way round
   for (const auto& s : t.samples) {
     if (s.segment == 1 && s.true_x_m > 0.0 && std::abs(s.true_y_m) < 1.5) settled = std::hypot(s.true_x_m, s.true_y_m);
   }
-  CHECK(settled == doctest::Approx(std::sqrt(30.0 * 30.0 - 8.0 * 8.0)).epsilon(0.003));
+  CHECK(settled == doctest::Approx(30.0).epsilon(0.001));
   // Back on the straight after the arc, the cross-track error settles under 5 cm.
   const auto& last = t.samples.back();
   CHECK(std::abs(last.true_y_m - 30.0) < 0.05);
+}
+
+// A survey leg is flown straight to its very end: the carrot does not move into the turn that follows, so the
+// vehicle is still on the leg's line, heading along it, when the projection passes the end.
+TEST_CASE("a survey leg is flown straight to its end; the turn after it starts there") {
+  Path path;
+  path.segments.push_back(straight(0.0, 0.0, 200.0, 0.0, 10.0, 10.0, 1.2));
+  path.segments.push_back(circle(PathSegment::Kind::Arc, 200.0, 10.0, 10.0, -M_PI / 2, M_PI, 10.0, 10.0, 1.2));
+  path.segments.push_back(straight(200.0, 20.0, 0.0, 20.0, 10.0, 10.0, 1.2));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  double worst_on_leg = 0.0;
+  double last_x = 0.0;
+  for (const auto& s : t.samples) {
+    if (s.segment != 0) continue;
+    if (s.true_x_m > 20.0) worst_on_leg = std::max(worst_on_leg, std::abs(s.true_y_m));
+    last_x = s.true_x_m;
+  }
+  MESSAGE("largest offset on the first leg after 20 m: " << worst_on_leg << " m; leg left at x = " << last_x);
+  CHECK(worst_on_leg < 0.02);
+  CHECK(last_x > 199.0);
 }
 
 TEST_CASE("a helix ascent to the surface, a hold and a fix: the hold waits for its duration at the surface") {
