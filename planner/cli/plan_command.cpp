@@ -80,10 +80,13 @@ int run_plan(const PlanOptions& o) {
   const system::CoverageCheck coverage = system::check_coverage(mission.area, r);
   write("actions.json", system::dispatcher_actions(mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(mission, r.layout, &r.path));
+  std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   if (mission.origin) {
     write("vehicle_plan.imc.json", generator::to_imc_plan(mission, r.path, mission.name));
+    vehicle_plan = path("vehicle_plan.imc.json");
   } else if (terminal) {
-    std::fprintf(stderr, "\r\033[Kno vehicle plan: the mission has local coordinates (IMC plans need WGS84)\n");
+    std::fprintf(stderr, "\r\033[Kno vehicle plan: the mission has local coordinates without an origin (IMC plans "
+                         "need WGS84; add /origin)\n");
   }
   progress("certifying");
   const nlohmann::json certificate = system::certificate_json(result, coverage);
@@ -97,6 +100,7 @@ int run_plan(const PlanOptions& o) {
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
   summary["lawnmower_operation_time_s"] = generator::lawnmower_path(mission).duration_s();
   summary["outputs"] = written;
+  summary["vehicle_plan"] = vehicle_plan;
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {

@@ -33,6 +33,18 @@ json dispatcher_actions(const generator::Mission& m, const generator::Path& path
   std::vector<double> seg_start(path.segments.size() + 1, 0.0);
   for (std::size_t i = 0; i < path.segments.size(); ++i) seg_start[i + 1] = seg_start[i] + path.segments[i].duration_s;
 
+  // A GPS fix's time at the surface, from reaching it to leaving it, is one surface_gps_fix: the maximal run of
+  // GPS segments at depth 0 (moving at the surface for d_gps, and the hold for the surface time).
+  const auto at_surface = [&](std::size_t k) {
+    const PathSegment& q = path.segments[k];
+    return q.activity == Activity::GpsFix &&
+           (q.kind == PathSegment::Kind::SurfaceHold || (q.start_depth_m == 0.0 && q.end_depth_m == 0.0));
+  };
+  const auto run_starts = [&](std::size_t k) { return at_surface(k) && (k == 0 || !at_surface(k - 1)); };
+  const auto run_end = [&](std::size_t k) {
+    while (k + 1 < path.segments.size() && at_surface(k + 1)) ++k;
+    return k;
+  };
   bool sonar = false;
   std::size_t i = 0;
   while (i < path.segments.size()) {
@@ -42,8 +54,10 @@ json dispatcher_actions(const generator::Mission& m, const generator::Path& path
       if (s.activity == Activity::Communicate) {
         add("hold_position", t0, t0 + s.duration_s, s.action, json{{"at", point_of(s, false)}});
         add("communicate", t0, t0 + s.duration_s, s.action, json{{"at", point_of(s, false)}});
-      } else {
-        add("surface_gps_fix", t0, t0 + s.duration_s, s.action, json{{"at", point_of(s, false)}});
+      } else if (run_starts(i)) {
+        const std::size_t e = run_end(i);
+        add("surface_gps_fix", t0, seg_start[e + 1], s.action,
+            json{{"from", point_of(s, false)}, {"to", point_of(path.segments[e], true)}});
       }
       ++i;
       continue;
@@ -67,14 +81,10 @@ json dispatcher_actions(const generator::Mission& m, const generator::Path& path
              {"points", points}, {"points_format", "[x_m, y_m, depth_m, t_s]"}});
     // The surface part of a GPS transit without a hold: the segments at depth 0.
     for (std::size_t k = i; k < j; ++k) {
-      const PathSegment& q = path.segments[k];
-      if (q.activity == Activity::GpsFix && q.start_depth_m == 0.0 && q.end_depth_m == 0.0 &&
-          (k == i || path.segments[k - 1].end_depth_m != 0.0)) {
-        std::size_t e = k;
-        while (e + 1 < j && path.segments[e + 1].start_depth_m == 0.0 && path.segments[e + 1].end_depth_m == 0.0) ++e;
-        add("surface_gps_fix", seg_start[k], seg_start[e + 1], q.action,
-            json{{"from", point_of(q, false)}, {"to", point_of(path.segments[e], true)}});
-      }
+      if (!run_starts(k)) continue;
+      const std::size_t e = run_end(k);
+      add("surface_gps_fix", seg_start[k], seg_start[e + 1], path.segments[k].action,
+          json{{"from", point_of(path.segments[k], false)}, {"to", point_of(path.segments[e], true)}});
     }
     i = j;
   }
