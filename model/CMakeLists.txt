@@ -18,6 +18,7 @@ add_library(model
   pddl_formula_reader.cpp
   pddl_lexer.cpp
   pddl_reader.cpp
+  pddl_symbols.cpp
   pddl_writer.cpp
   requirements.cpp
   survey_domain.cpp

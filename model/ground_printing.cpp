@@ -1,5 +1,7 @@
 #include "model/ground_printing.hpp"
 
+#include "model/pddl_symbols.hpp"
+
 namespace auvplan::model {
 
 namespace {
@@ -7,22 +9,6 @@ namespace {
 std::string name_of(const std::vector<std::string>& table, int id, const char* what) {
   if (id >= 0 && static_cast<std::size_t>(id) < table.size()) return table[static_cast<std::size_t>(id)];
   return std::string("(?") + what + " " + std::to_string(id) + ")";
-}
-
-const char* symbol(ArithmeticOp op) {
-  switch (op) {
-    case ArithmeticOp::Add:
-      return "+";
-    case ArithmeticOp::Subtract:
-      return "-";
-    case ArithmeticOp::Multiply:
-      return "*";
-    case ArithmeticOp::Divide:
-      return "/";
-    case ArithmeticOp::Negate:
-      return "-";
-  }
-  return "?";
 }
 
 // The literals of a conjunction, each as its own string.
@@ -52,35 +38,11 @@ std::vector<std::string> effect_parts(const GroundEffects& e, const GroundNames&
 }  // namespace
 
 std::string to_string(Comparison comparison) {
-  switch (comparison) {
-    case Comparison::Less:
-      return "<";
-    case Comparison::LessEqual:
-      return "<=";
-    case Comparison::Equal:
-      return "=";
-    case Comparison::GreaterEqual:
-      return ">=";
-    case Comparison::Greater:
-      return ">";
-  }
-  return "?";
+  return pddl_symbol(comparison);
 }
 
 std::string to_string(NumericOp op) {
-  switch (op) {
-    case NumericOp::Assign:
-      return "assign";
-    case NumericOp::Increase:
-      return "increase";
-    case NumericOp::Decrease:
-      return "decrease";
-    case NumericOp::ScaleUp:
-      return "scale-up";
-    case NumericOp::ScaleDown:
-      return "scale-down";
-  }
-  return "?";
+  return pddl_symbol(op);
 }
 
 std::string to_string(const GroundExpression& e, const GroundNames& names) {
@@ -92,7 +54,7 @@ std::string to_string(const GroundExpression& e, const GroundNames& names) {
     case GroundExpression::Kind::Arithmetic:
       break;
   }
-  std::string s = std::string("(") + symbol(e.op);
+  std::string s = std::string("(") + pddl_symbol(e.op);
   for (const auto& operand : e.operands) s += " " + to_string(operand, names);
   return s + ")";
 }

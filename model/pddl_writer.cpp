@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/check.hpp"
+#include "model/pddl_symbols.hpp"
 #include "model/requirements.hpp"
 
 namespace auvplan::model {
@@ -45,72 +46,6 @@ std::string terms(const std::string& head, const std::vector<Term>& arguments) {
   return s + ")";
 }
 
-const char* op_text(ArithmeticOp op) {
-  switch (op) {
-    case ArithmeticOp::Add:
-      return "+";
-    case ArithmeticOp::Subtract:
-    case ArithmeticOp::Negate:
-      return "-";
-    case ArithmeticOp::Multiply:
-      return "*";
-    case ArithmeticOp::Divide:
-      return "/";
-  }
-  return "?";
-}
-
-const char* comparison_text(Comparison c) {
-  switch (c) {
-    case Comparison::Less:
-      return "<";
-    case Comparison::LessEqual:
-      return "<=";
-    case Comparison::Equal:
-      return "=";
-    case Comparison::GreaterEqual:
-      return ">=";
-    case Comparison::Greater:
-      return ">";
-  }
-  return "?";
-}
-
-const char* numeric_op_text(NumericOp op) {
-  switch (op) {
-    case NumericOp::Assign:
-      return "assign";
-    case NumericOp::Increase:
-      return "increase";
-    case NumericOp::Decrease:
-      return "decrease";
-    case NumericOp::ScaleUp:
-      return "scale-up";
-    case NumericOp::ScaleDown:
-      return "scale-down";
-  }
-  return "?";
-}
-
-const char* connective(Condition::Kind k) {
-  switch (k) {
-    case Condition::Kind::And:
-      return "and";
-    case Condition::Kind::Or:
-      return "or";
-    case Condition::Kind::Not:
-      return "not";
-    case Condition::Kind::Imply:
-      return "imply";
-    case Condition::Kind::Exists:
-      return "exists";
-    case Condition::Kind::Forall:
-      return "forall";
-    default:
-      return "";
-  }
-}
-
 // A condition, broken over lines (children indented by 2) when it is an and/or that does not fit on one line.
 std::string condition_block(const Condition& c, int indent, bool break_and) {
   const std::string flat = to_pddl(c);
@@ -119,7 +54,7 @@ std::string condition_block(const Condition& c, int indent, bool break_and) {
       (!(break_and && c.children.size() > 1) && flat.size() + static_cast<std::size_t>(indent) <= kLineWidth)) {
     return flat;
   }
-  std::string s = std::string("(") + connective(c.kind) + "\n";
+  std::string s = std::string("(") + pddl_symbol(c.kind) + "\n";
   for (const Condition& child : c.children) s += pad(indent + 2) + condition_block(child, indent + 2, false) + "\n";
   return s + pad(indent) + ")";
 }
@@ -174,7 +109,7 @@ std::string to_pddl(const Expression& e) {
     case Expression::Kind::Fluent:
       return terms(e.fluent.function, e.fluent.arguments);
     case Expression::Kind::Arithmetic: {
-      std::string s = std::string("(") + op_text(e.op);
+      std::string s = std::string("(") + pddl_symbol(e.op);
       for (const Expression& operand : e.operands) s += " " + to_pddl(operand);
       return s + ")";
     }
@@ -192,10 +127,10 @@ std::string to_pddl(const Condition& c) {
     case K::TermEqual:
       return "(= " + c.left.name + " " + c.right.name + ")";
     case K::Compare:
-      return std::string("(") + comparison_text(c.comparison) + " " + to_pddl(c.lhs) + " " + to_pddl(c.rhs) + ")";
+      return std::string("(") + pddl_symbol(c.comparison) + " " + to_pddl(c.lhs) + " " + to_pddl(c.rhs) + ")";
     case K::Exists:
     case K::Forall: {
-      std::string s = std::string("(") + connective(c.kind) + " (" + typed_list(c.variables, true) + ")";
+      std::string s = std::string("(") + pddl_symbol(c.kind) + " (" + typed_list(c.variables, true) + ")";
       for (const Condition& child : c.children) s += " " + to_pddl(child);
       return s + ")";
     }
@@ -203,7 +138,7 @@ std::string to_pddl(const Condition& c) {
     case K::Or:
     case K::Not:
     case K::Imply: {
-      std::string s = std::string("(") + connective(c.kind);
+      std::string s = std::string("(") + pddl_symbol(c.kind);
       for (const Condition& child : c.children) s += " " + to_pddl(child);
       return s + ")";
     }
@@ -224,7 +159,7 @@ std::string to_pddl(const Effect& e) {
     case Effect::Kind::Delete:
       return "(not " + terms(e.atom.predicate, e.atom.arguments) + ")";
     case Effect::Kind::Numeric:
-      return std::string("(") + numeric_op_text(e.op) + " " + terms(e.target.function, e.target.arguments) + " " +
+      return std::string("(") + pddl_symbol(e.op) + " " + terms(e.target.function, e.target.arguments) + " " +
              to_pddl(e.value) + ")";
     case Effect::Kind::When:
       return "(when " + to_pddl(e.condition) + " " + list(e.children) + ")";

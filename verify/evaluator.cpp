@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/error.hpp"
+#include "model/pddl_symbols.hpp"
 
 namespace auvplan::verify {
 
@@ -12,22 +13,6 @@ using model::Condition;
 using model::Expression;
 
 namespace {
-
-const char* op_text(ArithmeticOp op) {
-  switch (op) {
-    case ArithmeticOp::Add:
-      return "+";
-    case ArithmeticOp::Subtract:
-      return "-";
-    case ArithmeticOp::Multiply:
-      return "*";
-    case ArithmeticOp::Divide:
-      return "/";
-    case ArithmeticOp::Negate:
-      return "-";
-  }
-  return "?";
-}
 
 bool compare(Comparison c, const Rational& a, const Rational& b) {
   switch (c) {
@@ -85,22 +70,6 @@ void collect_fluents(const Expression& e, std::vector<const model::FluentTerm*>&
 std::string type_text(const std::vector<std::string>& types) {
   if (types.size() == 1) return types.front();
   return "(either " + join(types, " ") + ")";
-}
-
-const char* comparison_text(Comparison c) {
-  switch (c) {
-    case Comparison::Less:
-      return "<";
-    case Comparison::LessEqual:
-      return "<=";
-    case Comparison::Equal:
-      return "=";
-    case Comparison::GreaterEqual:
-      return ">=";
-    case Comparison::Greater:
-      return ">";
-  }
-  return "?";
 }
 
 Evaluator::Evaluator(const model::Domain& domain, const model::Problem& problem) : domain_(domain), problem_(problem) {
@@ -230,7 +199,7 @@ bool Evaluator::holds(const Condition& c, const Binding& binding, const State& s
 }
 
 std::string Evaluator::compare_values(const Condition& c, const Binding& binding, const State& state) const {
-  std::string s = value(c.lhs, binding, state).to_string() + " " + comparison_text(c.comparison) + " " +
+  std::string s = value(c.lhs, binding, state).to_string() + " " + model::pddl_symbol(c.comparison) + " " +
                   value(c.rhs, binding, state).to_string();
   if (c.lhs.kind == Expression::Kind::Arithmetic || c.rhs.kind == Expression::Kind::Arithmetic) {
     std::vector<const model::FluentTerm*> fluents;
@@ -350,7 +319,7 @@ std::string Evaluator::text(const Expression& e, const Binding& binding) const {
     case Expression::Kind::Arithmetic:
       break;
   }
-  std::string s = std::string("(") + op_text(e.op);
+  std::string s = std::string("(") + model::pddl_symbol(e.op);
   for (const auto& operand : e.operands) s += " " + text(operand, binding);
   return s + ")";
 }
@@ -373,21 +342,18 @@ std::string Evaluator::text(const Condition& c, const Binding& binding) const {
     case Condition::Kind::TermEqual:
       return "(= " + term(c.left) + " " + term(c.right) + ")";
     case Condition::Kind::Compare:
-      return std::string("(") + comparison_text(c.comparison) + " " + text(c.lhs, binding) + " " +
+      return std::string("(") + model::pddl_symbol(c.comparison) + " " + text(c.lhs, binding) + " " +
              text(c.rhs, binding) + ")";
     case Condition::Kind::And:
-      return children("and", binding);
     case Condition::Kind::Or:
-      return children("or", binding);
     case Condition::Kind::Not:
-      return children("not", binding);
     case Condition::Kind::Imply:
-      return children("imply", binding);
+      return children(model::pddl_symbol(c.kind), binding);
     case Condition::Kind::Exists:
     case Condition::Kind::Forall: {
       const Binding inner = shadowed(binding, c.variables);
-      return std::string("(") + (c.kind == Condition::Kind::Exists ? "exists " : "forall ") +
-             variables_text(c.variables) + " " + text(c.children.at(0), inner) + ")";
+      return std::string("(") + model::pddl_symbol(c.kind) + " " + variables_text(c.variables) + " " +
+             text(c.children.at(0), inner) + ")";
     }
   }
   return "?";

@@ -91,7 +91,5 @@ class Evaluator {
 
 // "(either a b)" or "a".
 std::string type_text(const std::vector<std::string>& types);
-// "<", "<=", "=", ">=", ">".
-const char* comparison_text(model::Comparison c);
 
 }  // namespace auvplan::verify

@@ -5,6 +5,7 @@
 #include <set>
 #include <utility>
 
+#include "model/pddl_symbols.hpp"
 #include "verify/evaluator.hpp"
 
 namespace auvplan::verify {
@@ -21,22 +22,6 @@ struct Failure {
   Kind kind;
   std::string detail;
 };
-
-const char* numeric_op_text(NumericOp op) {
-  switch (op) {
-    case NumericOp::Assign:
-      return "assign";
-    case NumericOp::Increase:
-      return "increase";
-    case NumericOp::Decrease:
-      return "decrease";
-    case NumericOp::ScaleUp:
-      return "scale-up";
-    case NumericOp::ScaleDown:
-      return "scale-down";
-  }
-  return "?";
-}
 
 Kind kind_of(const EvaluationError& e) {
   return e.kind() == EvaluationError::Kind::UndefinedFluent ? Kind::UndefinedFluent : Kind::DivisionByZero;
@@ -68,7 +53,7 @@ class StepReplay {
         out.deletes.push_back(ev_.ground(e.atom, b));
         return;
       case Effect::Kind::Numeric: {
-        const std::string text = std::string("(") + numeric_op_text(e.op) + " " +
+        const std::string text = std::string("(") + model::pddl_symbol(e.op) + " " +
                                  ev_.text(model::Expression::of(e.target), b) + " " + ev_.text(e.value, b) + ")";
         try {
           out.updates[ev_.ground(e.target, b)].push_back(Update{e.op, ev_.value(e.value, b, before_), text});
