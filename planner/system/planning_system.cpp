@@ -144,6 +144,10 @@ public:
         std::optional<Candidate> chosen;
         std::size_t chosen_sub = 0;
         for (const Variant& v : variants) {
+          if (&v != &variants.front() && seconds_since(start_) > 0.95 * o_.time_limit_s) {
+            say("time limit reached: the remaining variants at visit " + std::to_string(j + 1) + " are not planned");
+            break;
+          }
           const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(action.move) + " " +
                                     v.name + " (visit " + std::to_string(v.at + 1) + ")";
           say("planning " + label);
