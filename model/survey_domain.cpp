@@ -20,7 +20,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Predicate is_gps = d.predicate("is_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Predicate is_revisit = d.predicate("is_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Predicate is_comm = d.predicate("is_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
-  const Predicate has_survey = options.deadlock_free ? d.predicate("has_survey", {{"?wp", waypoint}}) : Predicate{};
+  const Predicate has_survey = options.has_survey() ? d.predicate("has_survey", {{"?wp", waypoint}}) : Predicate{};
 
   // Planning variables.
   const Function total_time = d.function("total_time");                // operation time, the metric [s]
@@ -61,10 +61,19 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
                  increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
                  increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
                  increase(total_width(), sonar_range() - total_uncertainty())});
-  if (options.deadlock_free) survey.effect({!has_survey(from), !has_survey(to)});
+  if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
 
-  // The four transit types; each alternates with surveys through can_transit / can_survey.
-  const auto guarded = [&](Cond pre, const Var& target) {
+  // The four transit types; each alternates with surveys through can_transit / can_survey. `uncertainty_after`
+  // and `data_after` are the transit's values of total_uncertainty and total_data (data_after null: zero).
+  const auto guarded = [&](Cond pre, const Var& target, const Expr& uncertainty_after, const Expr* data_after) {
+    if (options.deadlock_free_repaired) {
+      const Cond next_survey_possible =
+          has_survey(target) && uncertainty_after < sonar_range() &&
+          (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
+      const Cond mission_end = data_after ? total_width() >= area_width() && *data_after <= 0
+                                          : (total_width() >= area_width());
+      return pre && (next_survey_possible || mission_end);
+    }
     return options.deadlock_free ? pre && has_survey(target) : pre;
   };
   const auto move = [&](const Var& a, const Var& b) -> std::vector<Eff> {
@@ -79,7 +88,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   {
     const Var a = transit.parameter("?from", waypoint);
     const Var b = transit.parameter("?to", waypoint);
-    transit.precondition(guarded(auv_at(a) && can_transit() && is_transit(a, b), b));
+    const Expr data = total_data();
+    transit.precondition(guarded(auv_at(a) && can_transit() && is_transit(a, b), b,
+                                 total_uncertainty() + uncertainty_transit(a, b), &data));
     transit.effect(with(move(a, b), {increase(total_time(), time_transit(a, b)),
                                      increase(total_uncertainty(), uncertainty_transit(a, b))}));
   }
@@ -87,7 +98,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   {
     const Var a = transit_gps.parameter("?from", waypoint);
     const Var b = transit_gps.parameter("?to", waypoint);
-    transit_gps.precondition(guarded(auv_at(a) && can_transit() && is_gps(a, b), b));
+    transit_gps.precondition(guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr));
     transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
                                          assign(total_uncertainty(), uncertainty_gps(a, b)),
                                          assign(total_data(), 0)}));
@@ -97,7 +108,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var a = transit_revisit.parameter("?from", waypoint);
     const Var b = transit_revisit.parameter("?to", waypoint);
     const Var via = transit_revisit.parameter("?via", area);
-    transit_revisit.precondition(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b));
+    const Expr data = total_data();
+    transit_revisit.precondition(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b,
+                                         uncertainty_revisit(a, b, via), &data));
     transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
                                              assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
   }
@@ -108,7 +121,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var via = transit_comm.parameter("?via", area);
     Cond pre = auv_at(a) && can_transit() && is_comm(a, b, via);
     if (options.comm_guard) pre = pre && total_uncertainty() < comm_radius(via);
-    transit_comm.precondition(guarded(pre, b));
+    transit_comm.precondition(guarded(pre, b, total_uncertainty() + uncertainty_comm(a, b, via), nullptr));
     transit_comm.effect(with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
                                           increase(total_uncertainty(), uncertainty_comm(a, b, via)),
                                           assign(total_data(), 0)}));

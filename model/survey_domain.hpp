@@ -14,6 +14,14 @@ struct SurveyDomainOptions {
   // Section 6-1: communicate only while the location uncertainty is below (comm_radius ?via), the distance from the
   // communication area's centre to its border, so the vehicle cannot miss the area.
   bool comm_guard = false;
+  // The repair of deadlock_free (issue 8, item 8): with has_survey alone, the transit that hands the last data over
+  // is forbidden (its target's legs are all surveyed), so a goal (<= (total_data) 0) can be lost (table 6-2,
+  // problem 4). Here a transit goes either to a waypoint with a leg left whose survey it leaves possible
+  // (uncertainty below the sonar range and room for one more leg of data after the transit), or, once the width is
+  // covered, anywhere it leaves no data on board: the end of the mission. Adds has_survey as deadlock_free does.
+  bool deadlock_free_repaired = false;
+
+  bool has_survey() const { return deadlock_free || deadlock_free_repaired; }
 };
 
 // The domain with its named invariants (to prove) and assumptions (what every well-formed survey problem satisfies:

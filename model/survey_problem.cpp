@@ -36,7 +36,7 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
     leg_ends.insert(leg.a);
     leg_ends.insert(leg.b);
   }
-  if (options.deadlock_free) {
+  if (options.has_survey()) {
     for (const std::string& w : data.waypoints) {
       if (leg_ends.count(w) != 0) p.init(atom("has_survey", {w}));
     }

@@ -52,7 +52,7 @@ struct SurveyProblemData {
 };
 
 // The problem in the domain's vocabulary: init facts, numeric values, goal (>= total_width area_width) and
-// (<= total_data 0), metric minimize total_time. With options.deadlock_free every leg end gets (has_survey ?wp).
+// (<= total_data 0), metric minimize total_time. With options.has_survey() every leg end gets (has_survey ?wp).
 Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions& options = {});
 
 }  // namespace auvplan::model

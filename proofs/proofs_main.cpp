@@ -59,6 +59,8 @@ std::vector<ProofSet> all_sets() {
   sets.push_back(make_set("survey", original, original.assumptions));
   const model::SurveyModel fixed = model::survey_model({.deadlock_free = true});
   sets.push_back(make_set("survey_deadlock_free", fixed, fixed.assumptions));
+  const model::SurveyModel repaired = model::survey_model({.deadlock_free_repaired = true});
+  sets.push_back(make_set("survey_deadlock_free_repaired", repaired, repaired.assumptions));
   const model::SurveyModel guarded = model::survey_model({.comm_guard = true});
   sets.push_back(make_set("survey_comm_guard", guarded, guarded.assumptions));
   // The thesis's one failed proof (section 6-2): total_time >= 0 without survey_speed > 0.

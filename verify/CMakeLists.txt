@@ -8,6 +8,7 @@ add_library(verify
   invariant_file.cpp
   invariants.cpp
   lifted_encoder.cpp
+  loss.cpp
   obligation.cpp
   optimality.cpp
   plan_file.cpp

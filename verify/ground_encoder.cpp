@@ -1,6 +1,8 @@
 #include "verify/ground_encoder.hpp"
 
 #include <algorithm>
+#include <map>
+#include <utility>
 
 #include "model/error.hpp"
 
@@ -18,8 +20,8 @@ z3::expr number(z3::context& ctx, const model::Number& n) {
 }
 }  // namespace
 
-GroundEncoder::GroundEncoder(z3::context& ctx, const model::GroundTask& task, bool stutter)
-    : ctx_(ctx), task_(task), stutter_(stutter) {
+GroundEncoder::GroundEncoder(z3::context& ctx, const model::GroundTask& task, bool stutter, std::string prefix)
+    : ctx_(ctx), task_(task), stutter_(stutter), prefix_(std::move(prefix)) {
   index_effects();
 }
 
@@ -42,8 +44,8 @@ void GroundEncoder::ensure_step(int t) {
   while (static_cast<int>(props_.size()) <= t) {
     const auto step = std::to_string(props_.size());
     std::vector<z3::expr> ps, vs;
-    for (const auto& p : task_.propositions) ps.push_back(ctx_.bool_const((p + "@" + step).c_str()));
-    for (const auto& v : task_.numeric_variables) vs.push_back(ctx_.real_const((v + "@" + step).c_str()));
+    for (const auto& p : task_.propositions) ps.push_back(ctx_.bool_const((prefix_ + p + "@" + step).c_str()));
+    for (const auto& v : task_.numeric_variables) vs.push_back(ctx_.real_const((prefix_ + v + "@" + step).c_str()));
     props_.push_back(std::move(ps));
     vars_.push_back(std::move(vs));
   }
@@ -63,8 +65,16 @@ z3::expr GroundEncoder::chooses(int a, int t) {
   while (static_cast<int>(choices_.size()) <= t) {
     const auto step = "@" + std::to_string(choices_.size());
     std::vector<z3::expr> row;
-    for (const auto& ga : task_.actions) row.push_back(ctx_.bool_const((ga.to_string() + step).c_str()));
-    row.push_back(ctx_.bool_const(("(end-of-plan)" + step).c_str()));
+    // A disjunctive precondition grounds to one action per alternative, all of the same name: the second and
+    // later get "#k" so that each has its own choice variable.
+    std::map<std::string, int> seen;
+    for (const auto& ga : task_.actions) {
+      std::string name = ga.to_string();
+      const int k = seen[name]++;
+      if (k > 0) name += "#" + std::to_string(k);
+      row.push_back(ctx_.bool_const((prefix_ + name + step).c_str()));
+    }
+    row.push_back(ctx_.bool_const((prefix_ + "(end-of-plan)" + step).c_str()));
     choices_.push_back(std::move(row));
   }
   return choices_[static_cast<std::size_t>(t)].at(static_cast<std::size_t>(a));
@@ -180,6 +190,61 @@ z3::expr GroundEncoder::metric(int t) {
   return task_.metric->minimize ? m : -m;
 }
 
+z3::expr GroundEncoder::touches(int a, int p, bool add, int t) {
+  // Does action a add (delete) proposition p, under its effect conditions read at t?
+  const model::GroundAction& ga = task_.actions[static_cast<std::size_t>(a)];
+  z3::expr_vector when(ctx_);
+  const auto& direct = add ? ga.effects.add : ga.effects.del;
+  if (std::find(direct.begin(), direct.end(), p) != direct.end()) return ctx_.bool_val(true);
+  for (const auto& c : ga.conditional_effects) {
+    const auto& list = add ? c.effects.add : c.effects.del;
+    if (std::find(list.begin(), list.end(), p) != list.end()) when.push_back(conjunction(c.condition, t));
+  }
+  return z3::mk_or(when);
+}
+
+z3::expr GroundEncoder::written(int a, int v, int t) {
+  // The value of variable v after action a, read at t.
+  const model::GroundAction& ga = task_.actions[static_cast<std::size_t>(a)];
+  z3::expr value = variable(v, t);
+  auto apply_one = [&](const model::NumericEffect& e, const z3::expr& current) {
+    const z3::expr x = expression(e.value, t);
+    switch (e.op) {
+      case model::NumericOp::Assign: return x;
+      case model::NumericOp::Increase: return current + x;
+      case model::NumericOp::Decrease: return current - x;
+      case model::NumericOp::ScaleUp: return current * x;
+      case model::NumericOp::ScaleDown: return current / x;
+    }
+    return current;
+  };
+  for (const auto& e : ga.effects.numeric)
+    if (e.target == v) value = apply_one(e, value);
+  for (const auto& c : ga.conditional_effects)
+    for (const auto& e : c.effects.numeric)
+      if (e.target == v) value = z3::ite(conjunction(c.condition, t), apply_one(e, value), value);
+  return value;
+}
+
+z3::expr GroundEncoder::apply(int a, int t) {
+  z3::expr_vector parts(ctx_);
+  for (std::size_t p = 0; p < task_.propositions.size(); ++p) {
+    const int id = static_cast<int>(p);
+    const bool adds = std::find(adders_[p].begin(), adders_[p].end(), a) != adders_[p].end();
+    const bool dels = std::find(deleters_[p].begin(), deleters_[p].end(), a) != deleters_[p].end();
+    z3::expr next = proposition(id, t);
+    if (dels) next = !touches(a, id, false, t) && next;
+    if (adds) next = touches(a, id, true, t) || next;
+    parts.push_back(proposition(id, t + 1) == next);
+  }
+  for (std::size_t v = 0; v < task_.numeric_variables.size(); ++v) {
+    const int id = static_cast<int>(v);
+    const bool writes = std::find(writers_[v].begin(), writers_[v].end(), a) != writers_[v].end();
+    parts.push_back(variable(id, t + 1) == (writes ? written(a, id, t) : variable(id, t)));
+  }
+  return z3::mk_and(parts);
+}
+
 z3::expr GroundEncoder::transition(int t) {
   const int n = static_cast<int>(task_.actions.size());
   z3::expr_vector parts(ctx_);
@@ -193,24 +258,11 @@ z3::expr GroundEncoder::transition(int t) {
   if (stutter_ && t > 0) parts.push_back(z3::implies(chooses(n, t - 1), chooses(n, t)));
   for (int a = 0; a < n; ++a) parts.push_back(z3::implies(chooses(a, t), applicable(a, t)));
   auto act_is = [&](int a) { return chooses(a, t); };
-
-  // Does action a touch proposition p in this list of effects (under the effect condition, read at t)?
-  auto touches = [&](int a, int p, bool add) {
-    const model::GroundAction& ga = task_.actions[static_cast<std::size_t>(a)];
-    z3::expr_vector when(ctx_);
-    const auto& direct = add ? ga.effects.add : ga.effects.del;
-    if (std::find(direct.begin(), direct.end(), p) != direct.end()) return ctx_.bool_val(true);
-    for (const auto& c : ga.conditional_effects) {
-      const auto& list = add ? c.effects.add : c.effects.del;
-      if (std::find(list.begin(), list.end(), p) != list.end()) when.push_back(conjunction(c.condition, t));
-    }
-    return z3::mk_or(when);
-  };
   for (std::size_t p = 0; p < task_.propositions.size(); ++p) {
     const int id = static_cast<int>(p);
     z3::expr_vector added(ctx_), deleted(ctx_);
-    for (int a : adders_[p]) added.push_back(act_is(a) && touches(a, id, true));
-    for (int a : deleters_[p]) deleted.push_back(act_is(a) && touches(a, id, false));
+    for (int a : adders_[p]) added.push_back(act_is(a) && touches(a, id, true, t));
+    for (int a : deleters_[p]) deleted.push_back(act_is(a) && touches(a, id, false, t));
     parts.push_back(proposition(id, t + 1) == (z3::mk_or(added) || (!z3::mk_or(deleted) && proposition(id, t))));
   }
   // Numeric variables: one implication per writing action (cheaper for the solver than a nested ite over all
@@ -220,25 +272,7 @@ z3::expr GroundEncoder::transition(int t) {
     const z3::expr next = variable(id, t + 1);
     z3::expr_vector writers(ctx_);
     for (int a : writers_[v]) {
-      const model::GroundAction& ga = task_.actions[static_cast<std::size_t>(a)];
-      z3::expr value = variable(id, t);
-      auto apply = [&](const model::NumericEffect& e, const z3::expr& current) {
-        const z3::expr x = expression(e.value, t);
-        switch (e.op) {
-          case model::NumericOp::Assign: return x;
-          case model::NumericOp::Increase: return current + x;
-          case model::NumericOp::Decrease: return current - x;
-          case model::NumericOp::ScaleUp: return current * x;
-          case model::NumericOp::ScaleDown: return current / x;
-        }
-        return current;
-      };
-      for (const auto& e : ga.effects.numeric)
-        if (e.target == id) value = apply(e, value);
-      for (const auto& c : ga.conditional_effects)
-        for (const auto& e : c.effects.numeric)
-          if (e.target == id) value = z3::ite(conjunction(c.condition, t), apply(e, value), value);
-      parts.push_back(z3::implies(act_is(a), next == value));
+      parts.push_back(z3::implies(act_is(a), next == written(a, id, t)));
       writers.push_back(act_is(a));
     }
     parts.push_back(writers.empty() ? next == variable(id, t)

@@ -16,7 +16,8 @@ namespace auvplan::verify::detail {
 
 class GroundEncoder {
 public:
-  GroundEncoder(z3::context& ctx, const model::GroundTask& task, bool stutter);
+  // `prefix` starts every symbol name, so several encodings (of one task or two) can share a context.
+  GroundEncoder(z3::context& ctx, const model::GroundTask& task, bool stutter, std::string prefix = "");
 
   z3::context& ctx() const { return ctx_; }
   const model::GroundTask& task() const { return task_; }
@@ -31,6 +32,9 @@ public:
   z3::expr transition(int t);          // step t: state t -> state t + 1
   z3::expr applicable(int a, int t);   // action a's precondition in state t
   z3::expr none_applicable(int t);
+  // State t + 1 is state t changed by action a (its effects and the frame, no precondition): a definition that
+  // is satisfiable for every state t, to ask whether a fixed action sequence works from a symbolic state.
+  z3::expr apply(int a, int t);
   z3::expr goal(int t);
   // The metric's expression in state t (negated when maximised); without a metric, the plan length up to t.
   z3::expr metric(int t);
@@ -43,10 +47,13 @@ public:
 private:
   void index_effects();
   void ensure_step(int t);
+  z3::expr touches(int a, int p, bool add, int t);
+  z3::expr written(int a, int v, int t);
 
   z3::context& ctx_;
   const model::GroundTask& task_;
   bool stutter_;
+  std::string prefix_;
   std::vector<std::vector<z3::expr>> props_, vars_;  // [t][id]
   std::vector<std::vector<z3::expr>> choices_;  // [t][action]
   // Per proposition / variable: the actions whose (conditional) effects touch it.

@@ -85,4 +85,35 @@ inline model::Problem thesis_size_problem(const model::SurveyDomainOptions& opti
   return model::survey_problem(d, options);
 }
 
+// Two legs (wp0-wp1, wp2-wp3) from a start waypoint, plain transits from the start and between the legs'
+// ends, communication transits (via c0) between the legs' ends; 10 bytes per leg, and the goal needs them handed
+// over: the smallest problem with table 6-2's problem-4 shape (the last transit dumps the data).
+inline model::Problem handover_problem(const model::SurveyDomainOptions& options = {}) {
+  using N = model::Number;
+  model::SurveyProblemData d;
+  d.name = "handover";
+  d.start = "start";
+  d.waypoints = {"start", "wp0", "wp1", "wp2", "wp3"};
+  d.areas = {"c0"};
+  d.sonar_range = N::from_integer(10);
+  d.survey_speed = N::from_integer(1);
+  d.area_width = N::from_integer(15);
+  d.leg_length = N::from_integer(20);
+  d.uncertainty_survey = N::from_integer(1);
+  d.survey_data = N::from_integer(10);
+  d.data_threshold = N::from_integer(100);
+  d.bit_rates = {{"c0", N::from_integer(5)}};
+  d.legs = {{"wp0", "wp1"}, {"wp2", "wp3"}};
+  d.transits = {{"start", "wp0", N::from_integer(3), N::from_integer(0)},
+                {"start", "wp2", N::from_integer(4), N::from_integer(0)}};
+  for (const char* a : {"wp0", "wp1"})
+    for (const char* b : {"wp2", "wp3"})
+      for (const auto& [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
+        const int t = (from[2] - '0') % 2 == (to[2] - '0') % 2 ? 6 : 5;  // wp1-wp2 and wp0-wp3 are closer
+        d.transits.push_back({from, to, N::from_integer(t), N::from_integer(0)});
+        d.comms.push_back({from, to, "c0", N::from_integer(t + 2), N::from_integer(1)});
+      }
+  return model::survey_problem(d, options);
+}
+
 }  // namespace auvplan::test
