@@ -122,11 +122,13 @@ std::optional<Issue> atom_issue(const Scope& scope, const Atom& atom) {
   return arguments_issue(scope, "predicate", atom.predicate, decl->parameters, atom.arguments);
 }
 
-std::optional<Issue> fluent_issue(const Scope& scope, const FluentTerm& fluent) {
+std::optional<Issue> fluent_issue(const Scope& scope, const FluentTerm& fluent, bool in_metric) {
   const FunctionDecl* decl = scope.domain().find_function(fluent.function);
   if (decl == nullptr) {
     if (fluent.function == "total-time") {
-      return Issue{"unsupported feature total-time (it needs durative actions)", -1};
+      if (!in_metric) return Issue{"unsupported feature total-time (it needs durative actions)", -1};
+      if (fluent.arguments.empty()) return std::nullopt;
+      return Issue{"total-time takes no arguments, got " + std::to_string(fluent.arguments.size()), 0};
     }
     if (scope.domain().find_predicate(fluent.function) != nullptr) {
       return Issue{"'" + fluent.function + "' is a predicate, not a function", -1};
@@ -222,7 +224,7 @@ class Checker {
       }
     }
     condition(scope, p.goal, where + ": goal");
-    if (p.metric) expression(scope, p.metric->expression, where + ": metric");
+    if (p.metric) expression(scope, p.metric->expression, where + ": metric", true);
   }
 
  private:
@@ -291,24 +293,24 @@ class Checker {
     if (auto issue = rules::atom_issue(scope, a)) fail(where, issue->message);
   }
 
-  void fluent(const Scope& scope, const FluentTerm& f, const std::string& where) const {
-    if (auto issue = rules::fluent_issue(scope, f)) fail(where, issue->message);
+  void fluent(const Scope& scope, const FluentTerm& f, const std::string& where, bool in_metric = false) const {
+    if (auto issue = rules::fluent_issue(scope, f, in_metric)) fail(where, issue->message);
   }
 
   void term(const Scope& scope, const Term& t, const std::string& where) const {
     if (auto issue = rules::term_issue(scope, t)) fail(where, *issue);
   }
 
-  void expression(const Scope& scope, const Expression& e, const std::string& where) const {
+  void expression(const Scope& scope, const Expression& e, const std::string& where, bool in_metric = false) const {
     switch (e.kind) {
       case Expression::Kind::Constant:
         return;
       case Expression::Kind::Fluent:
-        fluent(scope, e.fluent, where);
+        fluent(scope, e.fluent, where, in_metric);
         return;
       case Expression::Kind::Arithmetic:
         if (auto issue = rules::arithmetic_issue(e)) fail(where, *issue);
-        for (const Expression& operand : e.operands) expression(scope, operand, where);
+        for (const Expression& operand : e.operands) expression(scope, operand, where, in_metric);
         return;
     }
   }

@@ -52,8 +52,9 @@ std::optional<std::string> type_issue(const Domain& domain, std::string_view typ
 std::optional<std::string> term_issue(const Scope& scope, const Term& term);
 // Undeclared predicate, wrong arity, a bad argument term or an argument of the wrong type.
 std::optional<Issue> atom_issue(const Scope& scope, const Atom& atom);
-// The same for a fluent term; also "unsupported feature total-time".
-std::optional<Issue> fluent_issue(const Scope& scope, const FluentTerm& fluent);
+// The same for a fluent term; also "unsupported feature total-time". In a metric (`in_metric`), an undeclared
+// nullary `(total-time)` is accepted: it is the plan length (docs/pddl.md, "total-time").
+std::optional<Issue> fluent_issue(const Scope& scope, const FluentTerm& fluent, bool in_metric = false);
 // Operand counts of + - * / (the operands themselves are not inspected).
 std::optional<std::string> arithmetic_issue(const Expression& expression);
 // Human-readable types: "waypoint" or "(either a b)".

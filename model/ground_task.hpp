@@ -69,6 +69,9 @@ struct GroundAction {
   GroundConjunction precondition;
   GroundEffects effects;
   std::vector<ConditionalEffect> conditional_effects;
+  // A goal action of the grounder (model/grounding.hpp: one per alternative of a goal disjunction, "(#goal 2 1)"):
+  // no step of the PDDL plan, so plan output drops it and it costs nothing.
+  bool auxiliary = false;
   // "(survey wp0 wp1)", the IPC plan-file form.
   std::string to_string() const;
   friend bool operator==(const GroundAction&, const GroundAction&) = default;
@@ -87,6 +90,7 @@ struct GroundingStatistics {
   std::size_t actions_before_pruning = 0;  // type-correct instantiations of the schemas
   std::size_t static_facts = 0;            // atoms folded as static
   std::size_t static_fluents = 0;          // fluents folded as constants
+  std::size_t goal_actions = 0;            // auxiliary goal actions among `actions` (GroundAction::auxiliary)
   double time_s = 0.0;
 };
 

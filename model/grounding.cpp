@@ -2,7 +2,9 @@
 // prunes by relaxed reachability and renumbers into the final GroundTask.
 #include "model/grounding.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <set>
 
 #include "model/error.hpp"
 #include "model/ground_printing.hpp"
@@ -84,8 +86,54 @@ class Remapper {
   const Renumbering& n_;
 };
 
-std::string goal_text(const GroundConjunction& c, const Workspace& ws) {
-  return to_string(c, GroundNames(ws.propositions.names(), ws.variables.names()));
+// Compiles each goal disjunction i into a proposition "(#goal i)" and one auxiliary action "(#goal i k)" per
+// alternative k that adds it. An ordinary action that changes an atom or a variable the disjunction reads deletes
+// the proposition, so it holds at the end only if the disjunction does.
+void add_goal_actions(const std::vector<Dnf>& disjunctions, Workspace& ws, GroundConjunction& goal) {
+  const std::size_t ordinary = ws.actions.size();
+  std::vector<std::vector<PropositionId>> by_proposition(ws.propositions.size()), by_variable(ws.variables.size());
+  std::vector<PropositionId> goal_propositions;
+  for (std::size_t i = 0; i < disjunctions.size(); ++i) {
+    const std::string number = std::to_string(i + 1);
+    const PropositionId g = ws.propositions.intern_named(Key{-1, static_cast<int>(i)}, "(#goal " + number + ")");
+    goal_propositions.push_back(g);
+    std::set<PropositionId> read_propositions;
+    std::set<VariableId> read_variables;
+    for (std::size_t k = 0; k < disjunctions[i].size(); ++k) {
+      const GroundConjunction& alternative = disjunctions[i][k];
+      read_propositions.insert(alternative.positive.begin(), alternative.positive.end());
+      read_propositions.insert(alternative.negative.begin(), alternative.negative.end());
+      visit_variables(alternative, [&](VariableId v) { read_variables.insert(v); });
+      GroundAction a;
+      a.schema = "#goal";
+      a.arguments = {number, std::to_string(k + 1)};
+      a.precondition = alternative;
+      a.effects.add = {g};
+      a.auxiliary = true;
+      ws.actions.push_back(std::move(a));
+      ++ws.actions_before_pruning;
+    }
+    for (const PropositionId p : read_propositions) by_proposition[static_cast<std::size_t>(p)].push_back(g);
+    for (const VariableId v : read_variables) by_variable[static_cast<std::size_t>(v)].push_back(g);
+  }
+  auto touched = [&](const GroundEffects& e, std::vector<PropositionId>& out) {
+    auto add = [&](const std::vector<PropositionId>& gs) { out.insert(out.end(), gs.begin(), gs.end()); };
+    for (const PropositionId p : e.add) add(by_proposition[static_cast<std::size_t>(p)]);
+    for (const PropositionId p : e.del) add(by_proposition[static_cast<std::size_t>(p)]);
+    for (const auto& n : e.numeric) add(by_variable[static_cast<std::size_t>(n.target)]);
+  };
+  for (std::size_t a = 0; a < ordinary; ++a) {
+    GroundAction& action = ws.actions[a];
+    std::vector<PropositionId> deletes;
+    touched(action.effects, deletes);
+    for (const auto& ce : action.conditional_effects) touched(ce.effects, deletes);
+    if (deletes.empty()) continue;
+    auto& del = action.effects.del;
+    del.insert(del.end(), deletes.begin(), deletes.end());
+    std::sort(del.begin(), del.end());
+    del.erase(std::unique(del.begin(), del.end()), del.end());
+  }
+  goal.positive.insert(goal.positive.end(), goal_propositions.begin(), goal_propositions.end());
 }
 
 }  // namespace
@@ -105,30 +153,39 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
   task.domain_name = domain.name;
   task.problem_name = problem.name;
 
-  // The goal: one conjunction.
+  // total-time in the metric of a domain without durative actions: a variable, 0 initially, that every step
+  // increases by 1 (so it is the plan length; docs/pddl.md).
+  if (symbols.total_time >= 0) {
+    const int v = ws.variables.intern(Key{symbols.total_time}, symbols.functions, symbols.objects);
+    ws.init.variable_values.try_emplace(v, Number::from_integer(0));
+    NumericEffect step;
+    step.op = NumericOp::Increase;
+    step.target = v;
+    step.value.constant = Number::from_integer(1);
+    for (auto& a : ws.actions) a.effects.numeric.push_back(step);
+  }
+
+  // The goal: a conjunction, plus one goal proposition per top-level disjunction, achieved by goal actions.
   int goal_slots = 0;
   const LCond goal = compile_goal(problem.goal, symbols, goal_slots);
   std::vector<int> env(static_cast<std::size_t>(std::max(goal_slots, 1)), -1);
-  Dnf goal_dnf;
+  GoalClauses clauses;
   try {
-    goal_dnf = ground_condition(goal, env, ws, options.max_disjuncts, [] { return std::string("goal"); });
+    clauses = ground_goal(goal, env, ws, options.max_disjuncts);
   } catch (const InputError&) {
-    throw InputError("unsupported feature: disjunctive goal: its disjunctive normal form has more than " +
-                     std::to_string(options.max_disjuncts) + " alternatives; the goal must be one conjunction");
+    throw InputError("unsupported feature: disjunctive goal: a part of it has more than " +
+                     std::to_string(options.max_disjuncts) +
+                     " alternatives in disjunctive normal form (GroundingOptions::max_disjuncts)");
   }
-  if (goal_dnf.size() > 1)
-    throw InputError("unsupported feature: disjunctive goal: it has " + std::to_string(goal_dnf.size()) +
-                     " alternatives, e.g. " + goal_text(goal_dnf[0], ws) + " or " + goal_text(goal_dnf[1], ws) +
-                     "; the goal must be one conjunction");
   GroundConjunction goal_conjunction;
-  if (goal_dnf.empty()) {
+  if (!clauses.possible) {
     task.unsolvable =
         "the goal is statically false: it needs a static atom that is false initially, a static fluent the problem "
         "leaves undefined, or a comparison of constants that is false";
   } else {
-    goal_conjunction = std::move(goal_dnf.front());
+    goal_conjunction = std::move(clauses.conjunction);
+    add_goal_actions(clauses.disjunctions, ws, goal_conjunction);
   }
-
   std::optional<GroundMetric> metric;
   if (problem.metric) {
     GroundMetric m;
@@ -152,8 +209,11 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
   if (task.unsolvable.empty() && options.relaxed_reachability) {
     for (const PropositionId p : goal_conjunction.positive)
       if (!reach.proposition_reached[static_cast<std::size_t>(p)]) {
-        task.unsolvable = "the goal atom " + ws.propositions.names()[static_cast<std::size_t>(p)] +
-                          " is not reachable, even ignoring deletes and numeric limits";
+        const std::string& name = ws.propositions.names()[static_cast<std::size_t>(p)];
+        task.unsolvable = name.starts_with("(#goal ")
+                              ? "no alternative of the goal disjunction " + name + " is reachable"
+                              : "the goal atom " + name + " is not reachable";
+        task.unsolvable += ", even ignoring deletes and numeric limits";
         break;
       }
   }
@@ -240,6 +300,8 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
   s.actions_before_pruning = ws.actions_before_pruning;
   s.static_facts = ws.init.static_atoms.size();
   s.static_fluents = ws.init.static_values.size();
+  s.goal_actions = static_cast<std::size_t>(
+      std::count_if(task.actions.begin(), task.actions.end(), [](const GroundAction& a) { return a.auxiliary; }));
   s.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return task;
 }

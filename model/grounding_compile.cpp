@@ -29,6 +29,11 @@ void collect_updated(const Effect& e, std::unordered_set<std::string>& predicate
   }
 }
 
+bool reads_total_time(const Expression& e) {
+  if (e.kind == Expression::Kind::Fluent) return e.fluent.function == "total-time" && e.fluent.arguments.empty();
+  return std::any_of(e.operands.begin(), e.operands.end(), reads_total_time);
+}
+
 std::string join(const std::vector<std::string>& items) {
   std::string s;
   for (const auto& i : items) s += (s.empty() ? "" : " ") + i;
@@ -261,6 +266,12 @@ int KeyTable::find(const Key& key) const {
   return it == ids_.end() ? -1 : it->second;
 }
 
+int KeyTable::intern_named(const Key& key, std::string name) {
+  const auto [it, inserted] = ids_.try_emplace(key, static_cast<int>(names_.size()));
+  if (inserted) names_.push_back(std::move(name));
+  return it->second;
+}
+
 int KeyTable::intern(const Key& key, const std::vector<std::string>& symbols, const std::vector<std::string>& objects) {
   const auto [it, inserted] = ids_.try_emplace(key, static_cast<int>(names_.size()));
   if (inserted) {
@@ -320,6 +331,13 @@ Symbols make_symbols(const Domain& domain, const Problem& problem) {
     s.functions.push_back(f.name);
     s.function_arity.push_back(f.parameters.size());
     s.function_static.push_back(updated_functions.count(f.name) == 0);
+  }
+  if (problem.metric && s.function_ids.count("total-time") == 0 && reads_total_time(problem.metric->expression)) {
+    s.total_time = static_cast<int>(s.functions.size());
+    s.function_ids.emplace("total-time", s.total_time);
+    s.functions.emplace_back("total-time");
+    s.function_arity.push_back(0);
+    s.function_static.push_back(false);
   }
   return s;
 }

@@ -611,6 +611,39 @@ Dnf ground_condition(const LCond& condition, std::vector<int>& env, Workspace& w
   return dnf;
 }
 
+GoalClauses ground_goal(const LCond& goal, std::vector<int>& env, Workspace& ws, std::size_t limit) {
+  const std::function<std::string()> describe = [] { return std::string("goal"); };
+  ConditionGrounder grounder(ws, env, limit, describe);
+  GoalClauses out;
+  std::function<void(const LCond&)> split = [&](const LCond& c) {
+    if (!out.possible) return;
+    if (c.kind == LCond::Kind::And) {
+      for (const auto& child : c.children) split(child);
+      return;
+    }
+    if (c.kind == LCond::Kind::Forall) {
+      grounder.for_each_binding(c, 0, [&] { split(c.children.front()); });
+      return;
+    }
+    Dnf dnf = grounder.dnf(c);
+    simplify(dnf);
+    if (dnf.empty()) {
+      out.possible = false;
+    } else if (dnf.size() == 1) {
+      append(out.conjunction, dnf.front());
+    } else {
+      out.disjunctions.push_back(std::move(dnf));
+    }
+  };
+  split(goal);
+  if (out.possible && !normalize(out.conjunction)) out.possible = false;
+  // A disjunction with an alternative the conjunction already contains holds whenever the goal does.
+  std::erase_if(out.disjunctions, [&](const Dnf& d) {
+    return std::any_of(d.begin(), d.end(), [&](const GroundConjunction& a) { return subsumes(a, out.conjunction); });
+  });
+  return out;
+}
+
 void instantiate_actions(const std::vector<LAction>& actions, Workspace& ws) {
   const StaticIndex index = index_static_atoms(ws);
   for (const auto& action : actions) {

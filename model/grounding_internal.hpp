@@ -30,6 +30,8 @@ class KeyTable {
  public:
   int find(const Key& key) const;  // -1 when absent
   int intern(const Key& key, const std::vector<std::string>& symbols, const std::vector<std::string>& objects);
+  // A key that names no predicate or function (the grounder's own goal propositions), with its name.
+  int intern_named(const Key& key, std::string name);
   std::size_t size() const { return names_.size(); }
   const std::vector<std::string>& names() const { return names_; }
 
@@ -52,6 +54,9 @@ struct Symbols {
   std::vector<std::size_t> function_arity;
   std::vector<bool> function_static;
   std::unordered_map<std::string, int> function_ids;
+  // The function id of `total-time` when the metric reads it and the domain does not declare it (the last function,
+  // nullary, changing): the plan length, one unit per step (docs/pddl.md); -1 otherwise.
+  int total_time = -1;
   // The objects of a parameter's type list (union for `either`), cached by the list.
   mutable std::unordered_map<std::string, std::vector<int>> domain_cache;
   const Domain* domain = nullptr;
@@ -145,6 +150,16 @@ using Dnf = std::vector<GroundConjunction>;
 // Ground one condition under `env`; throws InputError("<describe()>: ...") beyond `limit` alternatives.
 Dnf ground_condition(const LCond& condition, std::vector<int>& env, Workspace& ws, std::size_t limit,
                      const std::function<std::string()>& describe);
+
+// The goal split at its top-level conjunctions (and, forall): the parts with one alternative are conjoined, the parts
+// with several (each simplified, at most `limit`) are returned as disjunctions. `possible` is false when some part is
+// statically false.
+struct GoalClauses {
+  bool possible = true;
+  GroundConjunction conjunction;
+  std::vector<Dnf> disjunctions;
+};
+GoalClauses ground_goal(const LCond& goal, std::vector<int>& env, Workspace& ws, std::size_t limit);
 
 // Instantiates every schema into ws.actions (static pruning, splitting).
 void instantiate_actions(const std::vector<LAction>& actions, Workspace& ws);

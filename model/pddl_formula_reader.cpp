@@ -30,16 +30,16 @@ Atom Reader::atom(const SExpr& e, const Scope& scope) const {
   return a;
 }
 
-FluentTerm Reader::fluent(const SExpr& e, const Scope& scope) const {
+FluentTerm Reader::fluent(const SExpr& e, const Scope& scope, bool in_metric) const {
   const SExpr& l = list(e, "a fluent (function ...)");
   const SExpr& head = item(l, 0, "a function name");
   FluentTerm f{name(head, "a function name"), terms(l)};
-  if (auto issue = rules::fluent_issue(scope, f))
+  if (auto issue = rules::fluent_issue(scope, f, in_metric))
     fail(issue->argument < 0 ? head : l.items[issue->argument + 1], issue->message);
   return f;
 }
 
-Expression Reader::expression(const SExpr& e, const Scope& scope) const {
+Expression Reader::expression(const SExpr& e, const Scope& scope, bool in_metric) const {
   const std::string expected = "expected a numeric expression (a number or '(fluent ...)'), got ";
   if (e.is_number()) return Expression::number(Number::parse(e.token.text));
   if (!e.is_list()) {
@@ -52,7 +52,7 @@ Expression Reader::expression(const SExpr& e, const Scope& scope) const {
   const std::string& h = head.token.text;
   if (h == "+" || h == "-" || h == "*" || h == "/") {
     std::vector<Expression> operands;
-    for (std::size_t i = 1; i < e.items.size(); ++i) operands.push_back(expression(e.items[i], scope));
+    for (std::size_t i = 1; i < e.items.size(); ++i) operands.push_back(expression(e.items[i], scope, in_metric));
     ArithmeticOp op = h == "+"   ? ArithmeticOp::Add
                       : h == "*" ? ArithmeticOp::Multiply
                       : h == "/" ? ArithmeticOp::Divide
@@ -64,7 +64,7 @@ Expression Reader::expression(const SExpr& e, const Scope& scope) const {
   }
   if (h == "is-violated") fail(head, "unsupported feature :preferences (is-violated)");
   if (!is_plain_name(head)) fail(head, expected + describe(e));
-  return Expression::of(fluent(e, scope));
+  return Expression::of(fluent(e, scope, in_metric));
 }
 
 void Reader::unsupported_timing(const SExpr& e) const {

@@ -390,7 +390,7 @@ Problem Reader::problem(std::string_view text, const Domain& domain) {
       fail(direction, "expected 'minimize' or 'maximize', got " + describe(direction));
     }
     const SExpr& value = item(*s, 2, "the metric expression");
-    p.metric = Metric{direction.is_symbol("minimize"), expression(value, scope)};
+    p.metric = Metric{direction.is_symbol("minimize"), expression(value, scope, true)};
     no_more(*s, 3, "after the metric expression");
   }
   return p;

@@ -94,8 +94,9 @@ class Reader {
   Term term(const SExpr& e) const;
   std::vector<Term> terms(const SExpr& list) const;
   Atom atom(const SExpr& e, const Scope& scope) const;
-  FluentTerm fluent(const SExpr& e, const Scope& scope) const;
-  Expression expression(const SExpr& e, const Scope& scope) const;
+  // `in_metric`: inside a problem's metric, where `(total-time)` (the plan length) is allowed.
+  FluentTerm fluent(const SExpr& e, const Scope& scope, bool in_metric = false) const;
+  Expression expression(const SExpr& e, const Scope& scope, bool in_metric = false) const;
   Condition condition(const SExpr& e, Scope& scope) const;
   // The branches of condition(), kept out of line so that each level of nesting costs only one branch's frame.
   Condition junction(const SExpr& l, Scope& scope) const;

@@ -102,9 +102,11 @@ CostModel analyse_metric(const model::GroundTask& task) {
   m.conditional_cost.resize(nact);
   if (!task.metric) {
     m.min_form = constant(0.0);
-    m.action_cost.assign(nact, number(model::Number::from_integer(1)));
-    for (std::size_t a = 0; a < nact; ++a)
+    // Plan length: the grounder's auxiliary goal actions are no plan steps and cost nothing.
+    for (std::size_t a = 0; a < nact; ++a) {
+      m.action_cost.push_back(number(model::Number::from_integer(task.actions[a].auxiliary ? 0 : 1)));
       m.conditional_cost[a].assign(task.actions[a].conditional_effects.size(), constant(0.0));
+    }
     return m;
   }
   m.has_metric = true;

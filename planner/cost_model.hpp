@@ -1,7 +1,8 @@
 #pragma once
 // How the plan metric becomes search costs. The metric is turned into "minimise M" (M = -expr for maximize; without
-// a metric M is the plan length). Variables that occur in M only linearly with a non-zero coefficient, are changed
-// only by increase/decrease effects and are read nowhere else ("cost variables", e.g. total_time or total-cost) are
+// a metric M is the plan length, in which the grounder's auxiliary goal actions do not count). Variables that occur
+// in M only linearly with a non-zero coefficient, are changed only by increase/decrease effects and are read nowhere
+// else ("cost variables", e.g. total_time, total-cost, or the (total-time) plan-length counter of the grounder) are
 // projected out of the search state: each action then carries the cost expression sum(coef * +-value), evaluated on
 // the state before the action, so g(s) = M(s) - M(s0) and states that differ only in accumulated cost coincide.
 // The rest of M (its residual over state variables) contributes its change per action.

@@ -68,7 +68,8 @@ std::string ipc_text(const CheckedPlan& p) {
 CheckedPlan check(const model::Domain& domain, const model::Problem& problem, const model::GroundTask& ground,
                   const planner::Plan& plan) {
   CheckedPlan c;
-  for (int a : plan.actions) c.actions.push_back(ground.actions[a].to_string());
+  for (int a : plan.actions)  // the grounder's goal actions are no steps of the PDDL plan
+    if (!ground.actions[a].auxiliary) c.actions.push_back(ground.actions[a].to_string());
   const verify::ValidationResult v = verify::validate(domain, problem, verify::plan_from_action_strings(c.actions));
   if (!v.valid) throw std::logic_error("the planner produced an invalid plan (" + v.summary() + "); not output");
   if (v.metric) {

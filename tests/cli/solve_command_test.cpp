@@ -157,3 +157,34 @@ TEST_CASE("auvplan solve on a shared IPC 2023 instance: the plan is valid") {
   CHECK(nlohmann::json::parse(v.out)["valid"] == true);
   CHECK(j["cost"] == j["plan"].size());  // no metric: the cost is the plan length
 }
+
+TEST_CASE("auvplan solve on IPC 2023 zenotravel pfile2: its (total-time) metric is the plan length, as the validator's") {
+  const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/zenotravel/";
+  const std::string plan = temporary_file("zenotravel2.plan", "");
+  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile2.pddl", "--time-limit", "20",
+                              "--plan", plan, "--json"});
+  REQUIRE(r.exit_code == 0);  // exit 3 if the lifted validator disagreed with the planner's cost
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  CHECK(j["optimal"] == true);
+  CHECK(j["cost"] == 6786.0);  // (+ (* 4 (total-time)) (* 5 (total-fuel-used))) over 6 steps
+  CHECK(j["plan"].size() == 6);
+  const auto v = run_auvplan({"validate", root + "domain.pddl", root + "instances/pfile2.pddl", plan, "--json"});
+  CHECK(v.exit_code == 0);
+  CHECK(nlohmann::json::parse(v.out)["cost"] == 6786.0);
+}
+
+TEST_CASE("auvplan solve on IPC 2023 block-grouping pfile1: a disjunctive goal, no goal action in the plan") {
+  const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/";
+  const std::string plan = temporary_file("block_grouping1.plan", "");
+  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "2",
+                              "--plan", plan, "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  CHECK(j["cost"] == j["plan"].size());  // no metric: the plan length, without the goal actions
+  for (const auto& step : j["plan"]) CHECK(step.get<std::string>().find("#goal") == std::string::npos);
+  const auto v = run_auvplan({"validate", root + "domain.pddl", root + "instances/pfile1.pddl", plan, "--json"});
+  CHECK(v.exit_code == 0);
+  CHECK(nlohmann::json::parse(v.out)["valid"] == true);
+}

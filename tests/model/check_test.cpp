@@ -159,10 +159,15 @@ TEST_CASE("problem mistakes name the object, atom or fluent at fault") {
   p.goal.children[0].rhs.fluent.function = "area_height";
   CHECK(problem_error(p) == "problem 'survey_task': goal: undeclared function 'area_height'");
 
+  // (total-time) is the plan length in a metric (docs/pddl.md), with no arguments, and nowhere else.
   p = good;
   p.metric->expression.fluent.function = "total-time";
-  CHECK(problem_error(p) ==
-        "problem 'survey_task': metric: unsupported feature total-time (it needs durative actions)");
+  CHECK(problem_error(p) == "(no error)");
+  p.metric->expression.fluent.arguments = {Term{"wp0"}};
+  CHECK(problem_error(p) == "problem 'survey_task': metric: total-time takes no arguments, got 1");
+  p = good;
+  p.goal.children[0].rhs.fluent = FluentTerm{"total-time", {}};
+  CHECK(problem_error(p) == "problem 'survey_task': goal: unsupported feature total-time (it needs durative actions)");
 }
 
 TEST_CASE("the item rules report which argument is at fault") {

@@ -373,38 +373,60 @@ TEST_CASE("IPC 2023 numeric: grounding is independent of the order of objects an
   }
 }
 
-TEST_CASE("IPC 2023 numeric: every instance grounds or fails for a stated reason") {
-  std::size_t grounded = 0, disjunctive_goal = 0, total_time = 0;
+TEST_CASE("IPC 2023 numeric: every instance grounds") {
+  std::size_t grounded = 0, with_goal_actions = 0, with_total_time = 0;
   for (const auto& dir : fs::directory_iterator(kIpc)) {
     if (!dir.is_directory()) continue;
     const std::string domain = dir.path().filename().string();
     for (int i = 1; i <= 20; ++i) {
       CAPTURE(domain);
       CAPTURE(i);
-      std::optional<Loaded> l;
-      try {
-        l = load(domain, i);
-      } catch (const ParseError& e) {
-        // The reader rejects total-time (durative PDDL) in zenotravel's metrics.
-        CHECK(std::string(e.what()).find("total-time") != std::string::npos);
-        ++total_time;
-        continue;
+      const Loaded l = load(domain, i);
+      const GroundTask t = ground(l.domain, l.problem);
+      check_well_formed(t);
+      CHECK(t.unsolvable.empty());
+      CHECK(t.statistics.actions > t.statistics.goal_actions);
+      const auto auxiliary = static_cast<std::size_t>(
+          std::count_if(t.actions.begin(), t.actions.end(), [](const GroundAction& a) { return a.auxiliary; }));
+      CHECK(auxiliary == t.statistics.goal_actions);
+      // block-grouping's goals are conjunctions of disjunctions of negated numeric equalities: goal actions.
+      CHECK((t.statistics.goal_actions > 0) == (domain == "block-grouping"));
+      with_goal_actions += t.statistics.goal_actions > 0 ? 1 : 0;
+      // zenotravel's metrics (but pfile1 and pfile8) weigh (total-time): a plan-length counter every step increases.
+      const auto tt = std::find(t.numeric_variables.begin(), t.numeric_variables.end(), "(total-time)");
+      if (tt != t.numeric_variables.end()) {
+        CHECK(domain == "zenotravel");
+        const NumericEffect step{NumericOp::Increase, static_cast<VariableId>(tt - t.numeric_variables.begin()),
+                                 GroundExpression{GroundExpression::Kind::Constant, Number::from_integer(1), -1,
+                                                  ArithmeticOp::Add, {}}};
+        const bool every = std::all_of(t.actions.begin(), t.actions.end(), [&](const GroundAction& a) {
+          return std::count(a.effects.numeric.begin(), a.effects.numeric.end(), step) == (a.auxiliary ? 0 : 1);
+        });
+        CHECK(every);
+        CHECK(t.initial_values[static_cast<std::size_t>(tt - t.numeric_variables.begin())] == Number::from_integer(0));
+        ++with_total_time;
       }
-      try {
-        const GroundTask t = ground(l->domain, l->problem);
-        check_well_formed(t);
-        CHECK(t.unsolvable.empty());
-        CHECK(t.statistics.actions > 0);
-        ++grounded;
-      } catch (const InputError& e) {
-        // block-grouping's goals are conjunctions of disjunctions of negated numeric equalities.
-        CHECK(domain == "block-grouping");
-        CHECK(std::string(e.what()).find("unsupported feature: disjunctive goal") != std::string::npos);
-        ++disjunctive_goal;
-      }
+      ++grounded;
     }
   }
-  CHECK(grounded == 162);
-  CHECK(disjunctive_goal == 20);
-  CHECK(total_time == 18);
+  CHECK(grounded == 200);
+  CHECK(with_goal_actions == 20);
+  CHECK(with_total_time == 18);
+}
+
+// block-grouping pfile1: 4 goal clauses (or (not (= (x a) (x b))) (not (= (y a) (y b)))), each 4 alternatives
+// (< and > for each coordinate); a move of a block deletes the goal propositions of the clauses that read it.
+TEST_CASE("IPC 2023 numeric: block-grouping pfile1 grounds its disjunctive goal into 16 goal actions") {
+  const Loaded l = load("block-grouping", 1);
+  const GroundTask t = ground(l.domain, l.problem);
+  const GroundNames names(t);
+  CHECK(t.statistics.goal_actions == 16);
+  CHECK(t.goal.positive.size() == 4);
+  for (const auto& a : t.actions) {
+    if (!a.auxiliary) continue;
+    CHECK(a.schema == "#goal");
+    REQUIRE(a.precondition.numeric.size() == 1);
+    CHECK(a.precondition.positive.empty());
+    CHECK(a.effects.add.size() == 1);
+  }
 }

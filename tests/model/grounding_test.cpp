@@ -215,8 +215,39 @@ TEST_CASE("numeric goals: relaxed-unreachable, statically false, statically true
   CHECK(to_string(folded.goal, GroundNames(folded)) == "(<= (level t3) 0)");
   const GroundTask negated = ground_text(kTanks, tanks_problem("(not (< (level t1) 3))"));
   CHECK(to_string(negated.goal, GroundNames(negated)) == "(>= (level t1) 3)");
-  CHECK_THROWS_WITH_AS(ground_text(kTanks, tanks_problem("(not (= (level t1) 3))")),
-                       doctest::Contains("unsupported feature: disjunctive goal"), InputError);
+}
+
+TEST_CASE("a disjunctive goal becomes a goal proposition achieved by one auxiliary action per alternative") {
+  // (not (= (level t1) 3)) is (or (< (level t1) 3) (> (level t1) 3)).
+  const GroundTask task = ground_text(kTanks, tanks_problem("(and (not (= (level t1) 3)) (<= (level t3) 1))"));
+  const GroundNames names(task);
+  CHECK(task.unsolvable.empty());
+  CHECK(to_string(task.goal, names) == "(and (#goal 1) (<= (level t3) 1))");
+  CHECK(task.statistics.goal_actions == 2);
+  const GroundAction& below = action_named(task, "(#goal 1 1)");
+  const GroundAction& above = action_named(task, "(#goal 1 2)");
+  CHECK(below.auxiliary);
+  CHECK(above.auxiliary);
+  CHECK(to_string(below.precondition, names) == "(< (level t1) 3)");
+  CHECK(to_string(above.precondition, names) == "(> (level t1) 3)");
+  CHECK(to_string(below.effects, names) == "(#goal 1)");
+  // Whatever changes (level t1) deletes the goal proposition, so it holds at the end only if the disjunction does.
+  CHECK(to_string(action_named(task, "(drain t1)").effects, names) == "(and (not (#goal 1)) (decrease (level t1) 1))");
+  CHECK(to_string(action_named(task, "(fill t1)").effects, names) == "(and (not (#goal 1)) (assign (level t1) 10))");
+  CHECK(to_string(action_named(task, "(drain t3)").effects, names) == "(decrease (level t3) 1)");
+  CHECK_FALSE(action_named(task, "(drain t1)").auxiliary);
+  // Counted among the actions, and before pruning too.
+  CHECK(task.statistics.actions == 4 + 2);  // drain t1, fill t1, drain t3, calibrate, and the two goal actions
+  CHECK(task.statistics.actions_before_pruning == 3 * 3 + 3 + 2);
+
+  // A disjunction whose alternatives are all unreachable makes the task unsolvable, naming it.
+  const GroundTask never = ground_text(kTanks, tanks_problem("(or (> (level t3) 5) (> (level t2) 0))"));
+  CHECK(never.unsolvable == "no alternative of the goal disjunction (#goal 1) is reachable, even ignoring deletes and "
+                            "numeric limits");
+  // A disjunction implied by the rest of the goal needs no goal action.
+  const GroundTask implied = ground_text(kTanks, tanks_problem("(and (<= (level t1) 0) (or (<= (level t1) 0) (> (level t3) 5)))"));
+  CHECK(to_string(implied.goal, GroundNames(implied)) == "(<= (level t1) 0)");
+  CHECK(implied.statistics.goal_actions == 0);
 }
 
 TEST_CASE("a negated numeric equality in a precondition splits into < and >") {
@@ -313,10 +344,32 @@ TEST_CASE("unsupported disjunctions are clear InputErrors") {
                        doctest::Contains("(drop r1 b1): disjunctive condition too large"), InputError);
   CHECK_NOTHROW(ground_text(forall_or, kRobotsProblem));  // 2^3 = 8 alternatives: within the default 64
 
+  // A goal disjunction is compiled into goal actions (one per alternative), each part within the limit; a part
+  // beyond it is still refused.
   std::string goal_or = kRobotsProblem;
   goal_or.replace(goal_or.find("(and (painted b1) (wet b3))"), 27, "(or (painted b1) (wet b3))");
-  CHECK_THROWS_WITH_AS(ground_text(kRobots, goal_or), doctest::Contains("unsupported feature: disjunctive goal"),
+  const GroundTask either = ground_text(kRobots, goal_or);
+  const GroundNames names(either);
+  CHECK(to_string(either.goal, names) == "(#goal 1)");
+  CHECK(either.statistics.goal_actions == 2);
+  CHECK(to_string(action_named(either, "(#goal 1 1)").precondition, names) == "(painted b1)");
+  CHECK(to_string(action_named(either, "(#goal 1 2)").precondition, names) == "(wet b3)");
+  // paint adds (painted b1) and, conditionally, (wet b3): it deletes the goal proposition.
+  const auto& paint = action_named(either, "(paint r1)").effects.del;
+  CHECK(std::count(paint.begin(), paint.end(), proposition(either, "(#goal 1)")) == 1);
+  std::string wide = kRobotsProblem;
+  wide.replace(wide.find("(and (painted b1) (wet b3))"), 27,
+               "(or (painted b1) (wet b1) (painted b2) (wet b2) (painted b3) (wet b3))");
+  CHECK_THROWS_WITH_AS(ground_text(kRobots, wide, small),
+                       "unsupported feature: disjunctive goal: a part of it has more than 4 alternatives in "
+                       "disjunctive normal form (GroundingOptions::max_disjuncts)",
                        InputError);
+  // forall splits the goal into parts: (painted b1) for the clean block; the others' parts are statically true.
+  std::string all = kRobotsProblem;
+  all.replace(all.find("(and (painted b1) (wet b3))"), 27, "(forall (?b - block) (or (painted ?b) (not (clean ?b))))");
+  const GroundTask each = ground_text(kRobots, all);
+  CHECK(to_string(each.goal, GroundNames(each)) == "(painted b1)");
+  CHECK(each.statistics.goal_actions == 0);
 }
 
 TEST_CASE("the ground-action bound is an InputError") {

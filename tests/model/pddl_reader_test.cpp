@@ -6,6 +6,7 @@
 #include <string>
 
 #include "model/error.hpp"
+#include "model/pddl_writer.hpp"
 
 using namespace auvplan::model;
 
@@ -58,7 +59,8 @@ const MalformedCase kProblemCases[] = {
     {"unknown object", "(define (problem p) (:domain d)\n  (:objects a - wp) (:init (at b)) (:goal (and)))\n", 2, 32, "unknown object or constant 'b'"},
     {"object of an unknown type", "(define (problem p) (:domain d)\n  (:objects a - place) (:init) (:goal (and)))\n", 2, 17, "unknown type 'place'"},
     {"wrong :domain name", "(define (problem p) (:domain e)\n  (:init) (:goal (and)))\n", 1, 30, "problem is for domain 'e' but the domain read is 'd'"},
-    {"total-time in the metric", "(define (problem p) (:domain d)\n  (:init) (:goal (and)) (:metric minimize (+ (* 2 (total-time)) (cost))))\n", 2, 52, "unsupported feature total-time (it needs durative actions)"},
+    {"total-time with an argument in the metric", "(define (problem p) (:domain d)\n  (:objects a - wp) (:init) (:goal (and)) (:metric minimize (total-time a)))\n", 2, 73, "total-time takes no arguments, got 1"},
+    {"total-time in the goal", "(define (problem p) (:domain d)\n  (:init) (:goal (< (total-time) 5)))\n", 2, 22, "unsupported feature total-time (it needs durative actions)"},
     {"initial value given twice", "(define (problem p) (:domain d)\n  (:init (= (cost) 0)\n   (= (cost) 1)) (:goal (and)))\n", 3, 4, "fluent (cost) is given an initial value twice (first at 2:10)"},
     {"initial value not a number", "(define (problem p) (:domain d)\n  (:init (= (cost) (cost))) (:goal (and)))\n", 2, 20, "expected a number as the initial value of (cost), got '(cost ...)'"},
     {"missing goal", "(define (problem p) (:domain d)\n  (:init)\n)\n", 3, 1, "expected (:goal ...) in the problem before ')'"},
@@ -230,7 +232,7 @@ TEST_CASE("a missing file is an InputError") {
   CHECK_THROWS_AS(read_domain_file(kData + "no_such_file.pddl"), InputError);
 }
 
-TEST_CASE("every shared IPC 2023 numeric domain and instance parses, except total-time metrics") {
+TEST_CASE("every shared IPC 2023 numeric domain and instance parses, total-time metrics included") {
   const std::filesystem::path root = std::filesystem::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric";
   int domains = 0, parsed = 0, total_time = 0;
   for (const auto& dir : std::filesystem::directory_iterator(root)) {
@@ -239,18 +241,29 @@ TEST_CASE("every shared IPC 2023 numeric domain and instance parses, except tota
     const Domain d = read_domain_file((dir.path() / "domain.pddl").string());
     ++domains;
     for (const auto& f : std::filesystem::directory_iterator(dir.path() / "instances")) {
-      try {
-        (void)read_problem_file(f.path().string(), d);
-        ++parsed;
-      } catch (const ParseError& e) {
-        // zenotravel's metrics weigh (total-time), which a domain without durative actions does not have.
+      const Problem p = read_problem_file(f.path().string(), d);
+      ++parsed;
+      // zenotravel's metrics weigh (total-time), the plan length in a domain without durative actions.
+      if (p.metric && to_pddl(p.metric->expression).find("(total-time)") != std::string::npos) {
         CHECK(dir.path().filename() == "zenotravel");
-        CHECK(e.message() == "unsupported feature total-time (it needs durative actions)");
         ++total_time;
       }
     }
   }
   CHECK(domains == 10);
-  CHECK(parsed == 182);
+  CHECK(parsed == 200);
   CHECK(total_time == 18);
+}
+
+TEST_CASE("total-time in a metric reads as a nullary fluent the domain does not declare") {
+  const Domain d = read_domain(kProblemDomain, "d.pddl");
+  const Problem p = read_problem(
+      "(define (problem p) (:domain d) (:init (= (cost) 0)) (:goal (and))\n"
+      "  (:metric minimize (+ (* 4 (TOTAL-TIME)) (cost))))",
+      d, "p.pddl");
+  REQUIRE(p.metric);
+  const Expression& e = p.metric->expression;
+  REQUIRE(e.operands.size() == 2);
+  CHECK(e.operands[0].operands[1] == Expression::of(FluentTerm{"total-time", {}}));
+  CHECK(d.find_function("total-time") == nullptr);
 }

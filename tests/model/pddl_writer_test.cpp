@@ -206,6 +206,26 @@ TEST_CASE("the writer refuses an invalid model") {
   CHECK_THROWS_WITH_AS(write_domain(d), "predicate 'and': reserved name 'and' used as a predicate name", ModelError);
 }
 
+TEST_CASE("a total-time metric is written back as (total-time)") {
+  const Domain d = read_domain(
+      "(define (domain d) (:requirements :strips :fluents) (:functions (fuel))\n"
+      "  (:action burn :effect (increase (fuel) 2)))",
+      "d.pddl");
+  const Problem p = read_problem(
+      "(define (problem p) (:domain d) (:init (= (fuel) 0)) (:goal (>= (fuel) 4))\n"
+      "  (:metric minimize (+ (* 4 (total-time)) (fuel))))",
+      d, "p.pddl");
+  const std::string text = write_problem(p, d);
+  CHECK(text.find("(:metric minimize (+ (* 4 (total-time)) (fuel)))") != std::string::npos);
+  check_problem_round_trip(p, d);
+  // The DSL's model, too: a fluent term "total-time" without arguments is accepted only in the metric.
+  Problem in_goal = p;
+  in_goal.goal = Condition::compare(Comparison::Less, Expression::of(FluentTerm{"total-time", {}}),
+                                    Expression::number("5"));
+  CHECK_THROWS_WITH_AS(write_problem(in_goal, d),
+                       "problem 'p': goal: unsupported feature total-time (it needs durative actions)", ModelError);
+}
+
 TEST_CASE("every parseable IPC 2023 domain and instance round-trips") {
   const std::filesystem::path root = std::filesystem::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric";
   int domains = 0, problems = 0;
@@ -216,16 +236,11 @@ TEST_CASE("every parseable IPC 2023 domain and instance round-trips") {
     check_domain_round_trip(d);
     ++domains;
     for (const auto& f : std::filesystem::directory_iterator(dir.path() / "instances")) {
-      Problem p;
-      try {
-        p = read_problem_file(f.path().string(), d);
-      } catch (const ParseError&) {
-        continue;  // zenotravel's total-time metrics (see pddl_reader_test.cpp)
-      }
+      const Problem p = read_problem_file(f.path().string(), d);  // zenotravel's total-time metrics included
       check_problem_round_trip(p, d);
       ++problems;
     }
   }
   CHECK(domains == 10);
-  CHECK(problems == 182);
+  CHECK(problems == 200);
 }

@@ -2,7 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
 #include "planner/compiled_task.hpp"
+#include "planner/planner.hpp"
 #include "test_tasks.hpp"
 
 using namespace auvplan::planner;
@@ -84,4 +87,50 @@ TEST_CASE("without metric every action costs 1; a nonlinear metric has no static
   REQUIRE(n.apply(0, n.initial_bits().data(), n.initial_values().data(), bits, out, cost, s));
   CHECK(cost == 2.0);  // (2 * 2) - (1 * 2)
   CHECK(n.metric_value(cost) == 4.0);
+}
+
+// The grounder's two compilations (docs/grounding.md): (total-time) in the metric is a counter every step increases
+// by 1, so each step costs the coefficient of total-time; a goal disjunction becomes goal actions, which cost nothing.
+TEST_CASE("grounded total-time costs its coefficient per step; auxiliary goal actions cost nothing") {
+  using namespace auvplan::model;
+  const Domain d = read_domain(
+      "(define (domain line) (:requirements :fluents) (:functions (x) (fuel))\n"
+      "  (:action up :effect (and (increase (x) 1) (increase (fuel) 2)))\n"
+      "  (:action down :effect (and (decrease (x) 1) (increase (fuel) 1))))",
+      "line.pddl");
+  auto task_for = [&](const std::string& metric) {
+    const Problem p = read_problem("(define (problem p) (:domain line) (:init (= (x) 0) (= (fuel) 0))\n"
+                                   "  (:goal (not (= (x) 0))) " + metric + ")",
+                                   d, "p.pddl");
+    return ground(d, p);
+  };
+  const GroundTask timed = task_for("(:metric minimize (+ (* 5 (total-time)) (fuel)))");
+  REQUIRE(timed.actions.size() == 4);  // up, down, and the goal actions for x < 0 and x > 0
+  const CompiledTask t(timed);
+  CHECK(t.cost_model().has_metric);
+  CHECK(t.cost_model().projected == std::vector<bool>{false, true, true});  // x is read; fuel, total-time are not
+  CHECK(t.monotone_cost());
+  const double none[1] = {0.0};
+  CHECK(t.actions()[0].cost.evaluate(none) == 7.0);  // up: 5 * 1 + 2
+  CHECK(t.actions()[1].cost.evaluate(none) == 6.0);  // down: 5 * 1 + 1
+  CHECK(t.actions()[2].cost.evaluate(none) == 0.0);
+  CHECK(t.actions()[3].cost.evaluate(none) == 0.0);
+  PlannerOptions o;
+  o.algorithm = Algorithm::AStar;
+  o.heuristic = "hmax";
+  const auto r = solve(t, o);
+  REQUIRE(r.plan);
+  CHECK(r.optimal);
+  CHECK(r.plan->cost == 6.0);  // down, then the goal action for x < 0
+  CHECK(r.plan->actions == std::vector<int>{1, 2});
+
+  const GroundTask untimed = task_for("");
+  const CompiledTask u(untimed);
+  CHECK_FALSE(u.cost_model().has_metric);
+  CHECK(u.actions()[0].cost_lower_bound == 1.0);
+  CHECK(u.actions()[2].cost_lower_bound == 0.0);
+  const auto ru = solve(u, o);
+  REQUIRE(ru.plan);
+  CHECK(ru.plan->cost == 1.0);  // one step; the goal action is not counted
+  CHECK(ru.plan->actions.size() == 2);
 }

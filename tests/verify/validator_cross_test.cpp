@@ -155,6 +155,8 @@ std::string compare(const GroundTask& task, const GroundState& g, const State& l
   std::map<std::string, std::optional<Rational>> values;
   for (const auto& [f, v] : facts.fluents) values[f.to_string()] = v;
   for (std::size_t v = 0; v < task.numeric_variables.size(); ++v) {
+    // The grounder's (total-time) counts the steps; the validator derives it from the plan length for the metric.
+    if (task.numeric_variables[v] == "(total-time)") continue;
     const auto it = values.find(task.numeric_variables[v]);
     const std::optional<Rational> lifted_value = it == values.end() ? std::nullopt : it->second;
     if (g.values[v] != lifted_value) diff += " " + task.numeric_variables[v];
@@ -183,6 +185,7 @@ WalkResult walk(const Domain& domain, const Problem& problem, const GroundTask& 
   for (std::size_t step = 0; step < max_steps; ++step) {
     std::vector<std::size_t> applicable;
     for (std::size_t i = 0; i < task.actions.size(); ++i) {
+      if (task.actions[i].auxiliary) continue;  // the grounder's goal actions are no PDDL actions
       if (holds(task.actions[i].precondition, g) && apply(task.actions[i], g)) applicable.push_back(i);
     }
     if (applicable.empty()) break;
