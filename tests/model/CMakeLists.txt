@@ -9,6 +9,7 @@ auvplan_add_test_executable(model_tests
   pddl_adversarial_test.cpp
   pddl_lexer_test.cpp
   pddl_reader_test.cpp
+  pddl_symbols_test.cpp
   pddl_writer_test.cpp
   requirements_test.cpp
   survey_domain_test.cpp
