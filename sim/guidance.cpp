@@ -68,10 +68,20 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   // is line-of-sight guidance, which with the curvature feed-forward settles on the arc itself rather than inside it
   // as a carrot on the circle does (sqrt(R^2 - L^2)). The carrot never jumps to the next segment, so a leg is flown
   // straight over its whole length and a turn starts where it is planned to.
+  // Before a segment's start (e.g. after a GPS fix moved the estimate) the segment is extended backwards: a straight
+  // along its line, a circle round itself, so the carrot moves with the vehicle and the vehicle joins the path
+  // instead of circling a carrot that lies inside its turning circle.
   const PathSegment& seg = path_.segments[segment_];
-  SegmentPoint carrot = segment_point(seg, progress_m_, !extra_turn_);
-  carrot.x_m += params_.look_ahead_m * std::cos(carrot.heading_rad);
-  carrot.y_m += params_.look_ahead_m * std::sin(carrot.heading_rad);
+  SegmentPoint carrot;
+  if (seg.kind == PathSegment::Kind::Straight) {
+    carrot = segment_point(seg, 0.0);
+    carrot.x_m += (progress_m_ + params_.look_ahead_m) * std::cos(carrot.heading_rad);
+    carrot.y_m += (progress_m_ + params_.look_ahead_m) * std::sin(carrot.heading_rad);
+  } else {
+    carrot = segment_point(seg, progress_m_, false);
+    carrot.x_m += params_.look_ahead_m * std::cos(carrot.heading_rad);
+    carrot.y_m += params_.look_ahead_m * std::sin(carrot.heading_rad);
+  }
 
   const double desired_heading = std::atan2(carrot.y_m - y, carrot.x_m - x);
   const double heading_error = std::remainder(desired_heading - est.heading_rad, 2.0 * M_PI);

@@ -45,6 +45,9 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
   s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;
   s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
+  // The run starts where the mission says, with the mission's start uncertainty (3 sigma) as the navigation error;
+  // none given: the GPS fix's 1.5 m per axis.
+  if (m.navigation.initial_uncertainty_m > 0.0) s.simulation.initial_position_sigma_m = m.navigation.initial_uncertainty_m / 3.0;
   s.simulation.initial_position_sigma_m *= noise_scale;
   auto& n = s.simulation.sensors;
   n.accel_noise_mps2 *= noise_scale;
