@@ -230,6 +230,25 @@ TEST_CASE("path.geojson of a georeferenced local mission is RFC 7946: [lon, lat]
   }
 }
 
+TEST_CASE("path.geojson of a local mission without origin: the same structure, metres flagged as not WGS84") {
+  const generator::Mission m = mission("revisit_near_gps40.json");
+  REQUIRE_FALSE(m.origin.has_value());
+  SystemOptions o;
+  o.time_limit_s = 1.0;
+  const SystemResult r = plan_mission(m, o);
+  REQUIRE(r.final.has_value());
+  const json d = json::parse(generator::to_geojson(m, r.final->layout, &r.final->path));
+  GeoCheck check;
+  check.lonlat = false;
+  check.collection(d);
+  CHECK(check.errors.empty());
+  for (const auto& e : check.errors) MESSAGE(e);
+  CHECK(d.contains("auvplan:coordinates"));
+  CHECK(check.kinds["revisit_area"] == 1);
+  CHECK(check.kinds["contact"] == 2);
+  CHECK(check.polygons == 3);  // area, bounding rectangle, revisit area
+}
+
 TEST_CASE("the structure check rejects what RFC 7946 forbids") {
   GeoCheck check;
   check.collection(json::parse(R"({"type": "FeatureCollection", "crs": {}, "features": [
