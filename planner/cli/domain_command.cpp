@@ -18,13 +18,15 @@ namespace {
 struct DomainOptions {
   bool deadlock_free = false;
   bool comm_guard = false;
+  bool deadlock_free_repaired = false;
   bool json = false;
   std::string output;
   std::string invariants_out;
 };
 
 int run_domain(const DomainOptions& o) {
-  const model::SurveyModel survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard});
+  const model::SurveyModel survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard,
+                                                        .deadlock_free_repaired = o.deadlock_free_repaired});
   const model::Domain& domain = survey.domain;
   if (!o.invariants_out.empty())
     write_text_output(o.invariants_out, verify::write_invariants({survey.invariants, survey.assumptions}));
@@ -37,7 +39,8 @@ int run_domain(const DomainOptions& o) {
                      {"functions", domain.functions.size()},
                      {"actions", domain.actions.size()},
                      {"deadlock_free", o.deadlock_free},
-                     {"comm_guard", o.comm_guard}};
+                     {"comm_guard", o.comm_guard},
+                     {"deadlock_free_repaired", o.deadlock_free_repaired}};
     if (o.output.empty()) {
       j["pddl"] = pddl;
     } else {
@@ -56,6 +59,9 @@ void register_domain_command(CLI::App& app, CommandAction& selected) {
   auto options = std::make_shared<DomainOptions>();
   CLI::App* cmd = app.add_subcommand("domain", "Print the survey domain (defined once in the DSL) as PDDL");
   cmd->add_flag("--deadlock-free", options->deadlock_free, "Add has_survey: no transit to a fully surveyed waypoint");
+  cmd->add_flag("--deadlock-free-repaired", options->deadlock_free_repaired,
+                "has_survey, and a transit must leave the next survey possible or end the mission (width covered, "
+                "no data on board): deadlock_free without its lost plans");
   cmd->add_flag("--comm-guard", options->comm_guard, "Communicate only while the uncertainty is below comm_radius");
   cmd->add_option("-o,--output", options->output, "Write the PDDL to FILE instead of stdout");
   cmd->add_flag("--json", options->json, "Print a JSON summary (with the PDDL text unless -o is given)");

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <optional>
 
@@ -19,6 +20,7 @@
 #include "verify/deadlock.hpp"
 #include "verify/invariant_file.hpp"
 #include "verify/invariants.hpp"
+#include "verify/loss.hpp"
 #include "verify/optimality.hpp"
 #include "verify/plan_file.hpp"
 
@@ -39,6 +41,8 @@ struct VerifyOptions {
   unsigned timeout_s = 600;
   bool deadlock_free = false;
   bool comm_guard = false;
+  bool deadlock_free_repaired = false;
+  std::vector<std::string> loss_check;  // ORIGINAL_DOMAIN [ORIGINAL_PROBLEM]
   bool json = false;
 };
 
@@ -60,21 +64,44 @@ int run_verify(const VerifyOptions& o) {
   model::SurveyModel survey;
   model::Domain domain;
   if (builtin) {
-    survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard});
+    survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard,
+                                  .deadlock_free_repaired = o.deadlock_free_repaired});
     domain = survey.domain;
   } else {
-    if (o.deadlock_free || o.comm_guard)
-      throw model::InputError("--deadlock-free and --comm-guard apply to the built-in 'survey' domain only");
+    if (o.deadlock_free || o.comm_guard || o.deadlock_free_repaired)
+      throw model::InputError(
+          "--deadlock-free, --deadlock-free-repaired and --comm-guard apply to the built-in 'survey' domain only");
     domain = model::read_domain_file(o.domain);
   }
   std::optional<model::Problem> problem;
   if (!o.problem.empty()) problem = model::read_problem_file(o.problem, domain);
-  if ((o.deadlock || !o.optimality_plan.empty()) && !problem)
-    throw model::InputError("--deadlock and --optimality need a PROBLEM");
+  const bool loss = !o.loss_check.empty();
+  if ((o.deadlock || !o.optimality_plan.empty() || loss) && !problem)
+    throw model::InputError("--deadlock, --optimality and --loss-check need a PROBLEM");
+  if (o.loss_check.size() > 2) throw model::InputError("--loss-check takes ORIGINAL_DOMAIN [ORIGINAL_PROBLEM]");
   if (!o.certificate.empty() && o.optimality_plan.empty())
     throw model::InputError("--certificate needs --optimality PLAN");
-  if (!o.invariants && !o.deadlock && o.optimality_plan.empty())
-    throw model::InputError("nothing to verify: give --invariants, --deadlock or --optimality PLAN");
+  if (!o.invariants && !o.deadlock && o.optimality_plan.empty() && !loss)
+    throw model::InputError("nothing to verify: give --invariants, --deadlock, --optimality PLAN or --loss-check");
+  // The original domain of --loss-check ('survey': the built-in one without the deadlock options) and its
+  // problem (default: PROBLEM without the facts of predicates the original does not declare, e.g. has_survey).
+  std::optional<model::Domain> original_domain;
+  std::optional<model::Problem> original_problem;
+  if (loss) {
+    if (o.loss_check[0] == "survey")
+      original_domain = model::survey_domain({.comm_guard = o.comm_guard});
+    else
+      original_domain = model::read_domain_file(o.loss_check[0]);
+    if (o.loss_check.size() == 2) {
+      original_problem = model::read_problem_file(o.loss_check[1], *original_domain);
+    } else {
+      original_problem = *problem;
+      std::erase_if(original_problem->initial_atoms, [&](const auto& a) {
+        return std::none_of(original_domain->predicates.begin(), original_domain->predicates.end(),
+                            [&](const auto& p) { return p.name == a.predicate; });
+      });
+    }
+  }
 
   bool holds = true;
   nlohmann::json out;
@@ -163,6 +190,50 @@ int run_verify(const VerifyOptions& o) {
     }
     if (!o.certificate.empty()) write_text_output(o.certificate, verify::to_json(c) + "\n");
   }
+  if (loss) {
+    const model::GroundTask original = model::ground(*original_domain, *original_problem);
+    const model::GroundTask with_option = task ? *task : model::ground(domain, *problem);
+    verify::LossOptions lo;
+    if (o.bound > 0) lo.prefix_bound = lo.suffix_bound = o.bound;
+    lo.timeout_ms = o.timeout_s * 1000;
+    const verify::LossResult r = verify::check_loss(original, with_option, lo);
+    holds = holds && r.status == verify::LossResult::Status::LossFree;
+    nlohmann::json j{{"result", to_string(r.status)}, {"prefix_bound", r.prefix_bound},
+                     {"suffix_bound", r.suffix_bound}, {"global", r.global}, {"iterations", r.iterations},
+                     {"time_s", r.time_s}};
+    if (!r.reason.empty()) j["reason"] = r.reason;
+    if (r.status == verify::LossResult::Status::Lost) {
+      nlohmann::json values = nlohmann::json::object();
+      for (const auto& [name, value] : r.state_values) values[name] = value.exact_string();
+      j["counterexample"] = {{"option_prefix", r.option_prefix}, {"state", r.state_true}, {"values", values},
+                             {"original_suffix", r.original_suffix},
+                             {"original_cost", r.original_cost.exact_string()},
+                             {"option_cost", r.option_cost ? nlohmann::json(r.option_cost->exact_string()) : nullptr},
+                             {"option_plan", r.option_plan}};
+    }
+    out["loss"] = j;
+    if (!o.json) {
+      std::cout << "loss check: " << to_string(r.status) << " (states within " << r.prefix_bound
+                << " option steps, original suffixes of at most " << r.suffix_bound << " steps"
+                << (r.global ? ", the execution-length bounds: every state and suffix" : "") << ", " << r.iterations
+                << " candidates, " << r.time_s << " s)" << (r.reason.empty() ? "" : "  " + r.reason) << "\n";
+      if (r.status == verify::LossResult::Status::Lost) {
+        std::cout << "  the option reaches the state by:\n";
+        for (const auto& step : r.option_prefix) std::cout << "    " << step << "\n";
+        std::cout << "  state:";
+        for (const auto& p : r.state_true) std::cout << " " << p;
+        for (const auto& [name, value] : r.state_values) std::cout << " " << name << "=" << value.to_string();
+        std::cout << "\n  the original domain continues with (cost " << r.original_cost.to_string() << "):\n";
+        for (const auto& step : r.original_suffix) std::cout << "    " << step << "\n";
+        if (r.option_cost) {
+          std::cout << "  the option's best from there costs " << r.option_cost->to_string() << ":\n";
+          for (const auto& step : r.option_plan) std::cout << "    " << step << "\n";
+        } else {
+          std::cout << "  the option cannot reach the goal from there within " << r.suffix_bound << " steps\n";
+        }
+      }
+    }
+  }
   if (o.json) std::cout << out.dump(2) << "\n";
   return holds ? kSuccess : kNo;
 }
@@ -188,7 +259,14 @@ void register_verify_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--certificate", options->certificate, "Write the plan certificate (JSON) to FILE");
   cmd->add_option("--timeout", options->timeout_s, "Z3 timeout per query in seconds (default 600)");
   cmd->add_flag("--deadlock-free", options->deadlock_free, "Built-in survey domain with has_survey");
+  cmd->add_flag("--deadlock-free-repaired", options->deadlock_free_repaired,
+                "Built-in survey domain with the repaired deadlock fix (auvplan domain --help)");
   cmd->add_flag("--comm-guard", options->comm_guard, "Built-in survey domain with the communication guard");
+  cmd->add_option("--loss-check", options->loss_check,
+                  "Does DOMAIN lose plans of ORIGINAL_DOMAIN ('survey': the built-in one without the deadlock "
+                  "options)? From every state DOMAIN reaches, the original's plans of the same cost must remain "
+                  "(ORIGINAL_PROBLEM default: PROBLEM without facts of predicates ORIGINAL_DOMAIN lacks)")
+      ->expected(1, 2);
   cmd->add_flag("--json", options->json, "Print one JSON object: obligations, deadlock, optimality");
   cmd->callback([options, invariants, &selected] {
     options->invariants = invariants->count() > 0;

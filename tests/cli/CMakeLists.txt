@@ -7,6 +7,7 @@ auvplan_add_test_executable(cli_tests
   resource_limits_test.cpp
   solve_command_test.cpp
   validate_command_test.cpp
+  verify_command_test.cpp
 )
 target_link_libraries(cli_tests PRIVATE model nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>")

@@ -42,3 +42,14 @@ TEST_CASE("unknown options and subcommands are bad input") {
   CHECK(run_auvplan({}).exit_code == 2);
   CHECK(run_auvplan({"--help"}).exit_code == 0);
 }
+
+TEST_CASE("auvplan domain --deadlock-free-repaired prints the repaired option (disjunctive transit guards)") {
+  const auto r = run_auvplan({"domain", "--deadlock-free-repaired", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["deadlock_free_repaired"] == true);
+  CHECK(j["predicates"] == 9);  // has_survey, as with --deadlock-free
+  const Domain read = read_domain(j["pddl"].get<std::string>(), "auvplan-domain-output");
+  CHECK(read == survey_domain({.deadlock_free_repaired = true}));
+  CHECK(j["pddl"].get<std::string>().find(":disjunctive-preconditions") != std::string::npos);
+}
