@@ -93,12 +93,13 @@ TEST_CASE("the time limit is honoured within 5 %") {
   const CompiledTask t(g);
   PlannerOptions o;
   o.heuristic = "blind";
-  o.limits.time_limit_s = 0.3;
+  // One second: 5 % is then 50 ms, well above the clock-check granularity even under the sanitizers.
+  o.limits.time_limit_s = 1.0;
   o.limits.memory_limit_bytes = std::size_t{1} << 40;
   const auto r = solve(t, o);
   CHECK(r.status == SearchStatus::Timeout);
-  CHECK(r.time_s >= 0.3);
-  CHECK(r.time_s <= 0.315);
+  CHECK(r.time_s >= 1.0);
+  CHECK(r.time_s <= 1.05);
 }
 
 TEST_CASE("node and memory limits give their status") {
