@@ -261,3 +261,68 @@ TEST_CASE("validator and grounder agree on random walks through every shared IPC
   CHECK(walked >= 16);
   CHECK(steps >= walked * 3);
 }
+
+// The grounder compiles goal disjunctions into goal propositions and auxiliary goal actions (docs/grounding.md step 6).
+// Exhaustively over the reachable ground states of a small task: whenever the compiled goal holds, the validator,
+// which reads the original goal, accepts the plan without its goal actions (sound); whenever the validator accepts
+// it, firing the applicable goal actions reaches the compiled goal (complete).
+TEST_CASE("goal actions: the compiled goal holds exactly when the original goal does (every reachable state)") {
+  const Domain domain = auvplan::model::read_domain(
+      "(define (domain grid) (:requirements :fluents :negative-preconditions :disjunctive-preconditions)\n"
+      "  (:predicates (lit)) (:functions (x) (y))\n"
+      "  (:action right :precondition (< (x) 2) :effect (increase (x) 1))\n"
+      "  (:action left :precondition (> (x) -2) :effect (decrease (x) 1))\n"
+      "  (:action up :precondition (< (y) 2) :effect (increase (y) 1))\n"
+      "  (:action light :precondition (not (lit)) :effect (lit))\n"
+      "  (:action dark :precondition (lit) :effect (not (lit))))",
+      "grid.pddl");
+  const Problem problem = auvplan::model::read_problem(
+      "(define (problem p) (:domain grid) (:init (= (x) 0) (= (y) 0))\n"
+      "  (:goal (and (not (= (x) (y))) (or (lit) (>= (x) 2)) (or (not (lit)) (= (y) 1)))))",
+      domain, "p.pddl");
+  const GroundTask task = ground(domain, problem);
+  CHECK(task.statistics.goal_actions == 2 + 2 + 2);
+  GroundState start;
+  start.props.assign(task.propositions.size(), false);
+  for (const PropositionId p : task.initial_true) start.props[static_cast<std::size_t>(p)] = true;
+  for (const auto& v : task.initial_values) start.values.push_back(v ? std::optional<Rational>(Rational(*v)) : std::nullopt);
+  auto key = [](const GroundState& s) {
+    std::string k;
+    for (const bool b : s.props) k += b ? '1' : '0';
+    for (const auto& v : s.values) k += " " + (v ? v->to_string() : std::string("?"));
+    return k;
+  };
+  std::vector<std::pair<GroundState, std::vector<std::string>>> frontier{{start, {}}};
+  std::set<std::string> seen{key(start)};
+  std::size_t states = 0, compiled_goal = 0, original_goal = 0;
+  while (!frontier.empty()) {
+    const auto [g, plan] = frontier.back();
+    frontier.pop_back();
+    ++states;
+    const bool valid = validate(domain, problem, plan_from_action_strings(plan)).valid;
+    INFO("plan of " << plan.size() << " steps");
+    if (holds(task.goal, g)) {
+      ++compiled_goal;
+      CHECK(valid);
+    }
+    if (valid) {
+      ++original_goal;
+      GroundState finished = g;
+      for (const auto& a : task.actions)
+        if (a.auxiliary && holds(a.precondition, finished)) finished = *apply(a, finished);
+      CHECK(holds(task.goal, finished));
+    }
+    for (const auto& a : task.actions) {
+      if (!holds(a.precondition, g)) continue;
+      const std::optional<GroundState> next = apply(a, g);
+      if (!next || !seen.insert(key(*next)).second) continue;
+      std::vector<std::string> longer = plan;
+      if (!a.auxiliary) longer.push_back(a.to_string());
+      frontier.emplace_back(*next, std::move(longer));
+    }
+  }
+  MESSAGE(states << " ground states, compiled goal in " << compiled_goal << ", original goal in " << original_goal);
+  CHECK(states > 100);
+  CHECK(compiled_goal > 0);
+  CHECK(original_goal > compiled_goal);  // states where the goal holds but the goal actions have not fired yet
+}
