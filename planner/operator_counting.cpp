@@ -19,21 +19,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// The change of an effect's target over the bounds b.
-Interval change(const CompiledNumericEffect& e, const std::vector<Interval>& b) {
-  const Interval v = e.value.evaluate(b.data());
-  const Interval& x = b[e.slot];
-  const Interval one = Interval::point(1.0);
-  switch (e.op) {
-    case model::NumericOp::Increase: return v;
-    case model::NumericOp::Decrease: return -v;
-    case model::NumericOp::Assign: return v - x;
-    case model::NumericOp::ScaleUp: return x * (v - one);
-    case model::NumericOp::ScaleDown: return x * (one / v - one);
-  }
-  return Interval::all();
-}
-
 // NaN ends (undefined arithmetic) become the whole line.
 Interval widen_nan(Interval i) {
   if (i.is_empty()) return i;
@@ -51,7 +36,7 @@ std::optional<Interval> slot_change(const CompiledAction& a, int slot, const std
     for (const auto& n : e.numeric) {
       if (n.slot != slot) continue;
       (n.op == model::NumericOp::Assign ? assigns : others) += 1;
-      const Interval c = widen_nan(change(n, b));
+      const Interval c = widen_nan(effect_change(n, b));
       total = total ? *total + c : c;
     }
     if (assigns > 1 || (assigns == 1 && others > 0)) total = Interval::all();  // order-dependent: anything

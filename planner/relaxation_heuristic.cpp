@@ -12,21 +12,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 using Key = std::tuple<std::vector<std::pair<int, double>>, double, bool>;
 
-// The change of the effect's target, as an interval over the bounds or as a value in a state.
-Interval change(const CompiledNumericEffect& e, const std::vector<Interval>& b) {
-  const Interval v = e.value.evaluate(b.data());
-  const Interval& x = b[e.slot];
-  const Interval one = Interval::point(1.0);
-  switch (e.op) {
-    case model::NumericOp::Increase: return v;
-    case model::NumericOp::Decrease: return -v;
-    case model::NumericOp::Assign: return v - x;
-    case model::NumericOp::ScaleUp: return x * (v - one);
-    case model::NumericOp::ScaleDown: return x * (one / v - one);
-  }
-  return Interval::all();
-}
-
+// The change of the effect's target as a value in a state (effect_change, below, gives it over bounds).
 double change(const CompiledNumericEffect& e, const double* s) {
   const double v = e.value.evaluate(s);
   const double x = s[e.slot];
@@ -40,6 +26,20 @@ double change(const CompiledNumericEffect& e, const double* s) {
   return 0.0;
 }
 }  // namespace
+
+Interval effect_change(const CompiledNumericEffect& e, const std::vector<Interval>& b) {
+  const Interval v = e.value.evaluate(b.data());
+  const Interval& x = b[e.slot];
+  const Interval one = Interval::point(1.0);
+  switch (e.op) {
+    case model::NumericOp::Increase: return v;
+    case model::NumericOp::Decrease: return -v;
+    case model::NumericOp::Assign: return v - x;
+    case model::NumericOp::ScaleUp: return x * (v - one);
+    case model::NumericOp::ScaleDown: return x * (one / v - one);
+  }
+  return Interval::all();
+}
 
 RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind) : task_(task), kind_(kind) {
   facts_ = task.proposition_count();
@@ -134,7 +134,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind) : 
           for (const auto& [slot, w] : f.terms) {
             if (slot != e.slot) continue;
             c.effects.emplace_back(&e, w);
-            total = total + Interval::point(w) * change(e, bounds);
+            total = total + Interval::point(w) * effect_change(e, bounds);
           }
         }
         if (c.effects.empty()) continue;

@@ -15,6 +15,9 @@
 
 namespace auvplan::planner {
 
+// The change of a numeric effect's target over the variable bounds b (shared by the relaxation and LP heuristics).
+Interval effect_change(const CompiledNumericEffect& e, const std::vector<Interval>& b);
+
 class RelaxationHeuristic final : public Heuristic {
 public:
   enum class Kind { Max, Add, RelaxedPlan };

@@ -115,7 +115,9 @@ TEST_CASE("node and memory limits give their status") {
   o.limits.memory_limit_bytes = 1 << 20;
   r = solve(t, o);
   CHECK(r.status == SearchStatus::Memory);
-  CHECK(r.peak_bytes > o.limits.memory_limit_bytes);
+  // The search stops before a container doubling would cross the limit, so it used between half and all of it.
+  CHECK(r.peak_bytes <= o.limits.memory_limit_bytes);
+  CHECK(r.peak_bytes >= o.limits.memory_limit_bytes / 2);
 }
 
 TEST_CASE("a limit hit after a plan was found keeps the plan, unproven") {
