@@ -257,6 +257,17 @@ z3::expr GroundEncoder::transition(int t) {
   if (options.size() > 1) parts.push_back(z3::atmost(options, 1));
   if (stutter_ && t > 0) parts.push_back(z3::implies(chooses(n, t - 1), chooses(n, t)));
   for (int a = 0; a < n; ++a) parts.push_back(z3::implies(chooses(a, t), applicable(a, t)));
+  update(t, parts);
+  return z3::mk_and(parts);
+}
+
+z3::expr GroundEncoder::update(int t) {
+  z3::expr_vector parts(ctx_);
+  update(t, parts);
+  return z3::mk_and(parts);
+}
+
+void GroundEncoder::update(int t, z3::expr_vector& parts) {
   auto act_is = [&](int a) { return chooses(a, t); };
   for (std::size_t p = 0; p < task_.propositions.size(); ++p) {
     const int id = static_cast<int>(p);
@@ -278,7 +289,6 @@ z3::expr GroundEncoder::transition(int t) {
     parts.push_back(writers.empty() ? next == variable(id, t)
                                     : z3::implies(!z3::mk_or(writers), next == variable(id, t)));
   }
-  return z3::mk_and(parts);
 }
 
 std::vector<int> GroundEncoder::plan(const z3::model& m, int length) {

@@ -30,6 +30,9 @@ public:
 
   z3::expr initial();                  // state 0 is the initial state
   z3::expr transition(int t);          // step t: state t -> state t + 1
+  // Only the effects and frame axioms of transition(t), for whichever action is chosen (no "exactly one", no
+  // precondition): with the choices tied to another encoding's, a replay of its plan in this task.
+  z3::expr update(int t);
   z3::expr applicable(int a, int t);   // action a's precondition in state t
   z3::expr none_applicable(int t);
   // State t + 1 is state t changed by action a (its effects and the frame, no precondition): a definition that
@@ -49,6 +52,7 @@ private:
   void ensure_step(int t);
   z3::expr touches(int a, int p, bool add, int t);
   z3::expr written(int a, int v, int t);
+  void update(int t, z3::expr_vector& parts);
 
   z3::context& ctx_;
   const model::GroundTask& task_;

@@ -127,6 +127,49 @@ LossResult check_loss(const model::GroundTask& original, const model::GroundTask
   const z3::expr claimed = suf.metric(K);
   const z3::expr claimed_from = suf.metric(0);
 
+  // The suffix itself, replayed by name under the option from s, is the first option plan to try: a candidate
+  // needs a suffix the option does not allow as it is (or that costs more under it). For an option that only
+  // strengthens preconditions this leaves the suffixes through a forbidden step, and the refinement below has
+  // little left to do.
+  {
+    detail::GroundEncoder mirror(ctx, option, true, "mirror.");
+    std::map<std::string, std::vector<int>> by_name;  // option actions of one name (one per precondition alternative)
+    for (std::size_t b = 0; b < option.actions.size(); ++b)
+      by_name[option.actions[b].to_string()].push_back(static_cast<int>(b));
+    for (std::size_t p = 0; p < option.propositions.size(); ++p)
+      candidates.add(mirror.proposition(static_cast<int>(p), 0) == pre.proposition(static_cast<int>(p), J));
+    for (std::size_t v = 0; v < option.numeric_variables.size(); ++v)
+      candidates.add(mirror.variable(static_cast<int>(v), 0) == pre.variable(static_cast<int>(v), J));
+    z3::expr_vector works(ctx);
+    const int original_end = static_cast<int>(original.actions.size());
+    const int option_end = static_cast<int>(option.actions.size());
+    for (int t = 0; t < K; ++t) {
+      // The mirror chooses the first option action of the suffix step's name (effects are the same for all).
+      std::vector<z3::expr_vector> ties;  // (copies of one expr_vector would share its contents)
+      for (std::size_t b = 0; b < option.actions.size(); ++b) ties.emplace_back(ctx);
+      z3::expr_vector unmatched(ctx);
+      for (int a = 0; a < original_end; ++a) {
+        const auto it = by_name.find(original.actions[static_cast<std::size_t>(a)].to_string());
+        if (it == by_name.end()) {
+          unmatched.push_back(suf.chooses(a, t));
+          continue;
+        }
+        ties[static_cast<std::size_t>(it->second.front())].push_back(suf.chooses(a, t));
+        z3::expr_vector alternatives(ctx);
+        for (int b : it->second) alternatives.push_back(mirror.applicable(b, t));
+        works.push_back(z3::implies(suf.chooses(a, t), z3::mk_or(alternatives)));
+      }
+      for (int b = 0; b < option_end; ++b)
+        candidates.add(mirror.chooses(b, t) == z3::mk_or(ties[static_cast<std::size_t>(b)]));
+      candidates.add(mirror.chooses(option_end, t) == (suf.chooses(original_end, t) || z3::mk_or(unmatched)));
+      works.push_back(!z3::mk_or(unmatched));
+      candidates.add(mirror.update(t));
+    }
+    works.push_back(mirror.goal(K));
+    works.push_back(mirror.metric(K) <= claimed);
+    candidates.add(!z3::mk_and(works));
+  }
+
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     r.iterations = iteration;
     const detail::SolverAnswer a = detail::run_solver(candidates, options.timeout_ms);
