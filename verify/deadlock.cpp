@@ -34,45 +34,63 @@ DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOption
     r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return r;
   };
-  const int last = options.for_all_bounds ? std::max(options.bound, options.max_depth) : options.bound;
-  for (int depth = 0; depth <= last; ++depth) {
-    // Is there a dead state after exactly `depth` steps?
-    if (depth <= options.bound || options.for_all_bounds) {
-      solver.push();
-      solver.add(!enc.goal(depth));
-      solver.add(enc.none_applicable(depth));
-      const detail::SolverAnswer a = detail::run_solver(solver, options.timeout_ms);
-      if (a.result == z3::sat) {
-        const z3::model m = solver.get_model();
-        r.status = DeadlockResult::Status::Found;
-        r.bound = depth;
-        r.actions = enc.plan(m, depth);
-        for (int id : r.actions) r.trace.push_back(task.actions[static_cast<std::size_t>(id)].to_string());
-        r.smt2 = script(solver, "deadlock query at depth " + std::to_string(depth) + " (sat = deadlock)");
-        solver.pop();
-        return finish();
-      }
-      if (a.result == z3::unknown) {
-        r.status = DeadlockResult::Status::Unknown;
-        r.reason = a.reason;
-        r.bound = depth - 1;
-        solver.pop();
-        return finish();
-      }
-      solver.pop();
+  // Is there a dead state after exactly `depth` steps? The solver holds the transitions of steps 0..depth-1.
+  // Answers: true = found (r filled in), false = none at this depth, nullopt = Z3 gave up.
+  int transitions = 0;
+  auto dead_at = [&](int depth) -> std::optional<bool> {
+    for (; transitions < depth; ++transitions) solver.add(enc.transition(transitions));
+    solver.push();
+    solver.add(!enc.goal(depth));
+    solver.add(enc.none_applicable(depth));
+    const detail::SolverAnswer a = detail::run_solver(solver, options.timeout_ms);
+    std::optional<bool> answer;
+    if (a.result == z3::sat) {
+      const z3::model m = solver.get_model();
+      r.status = DeadlockResult::Status::Found;
+      r.bound = depth;
+      r.actions = enc.plan(m, depth);
+      for (int id : r.actions) r.trace.push_back(task.actions[static_cast<std::size_t>(id)].to_string());
+      r.smt2 = script(solver, "deadlock query at depth " + std::to_string(depth) + " (sat = deadlock)");
+      answer = true;
+    } else if (a.result == z3::unknown) {
+      r.status = DeadlockResult::Status::Unknown;
+      r.reason = a.reason;
+      r.bound = depth - 1;
+    } else {
+      answer = false;
       r.bound = depth;
     }
-    // Does any execution have depth + 1 steps? If not, every reachable state was checked.
-    solver.add(enc.transition(depth));
-    const detail::SolverAnswer a = detail::run_solver(solver, options.timeout_ms);
-    if (a.result == z3::unsat) {
-      r.status = DeadlockResult::Status::ProvenFree;
-      r.longest_execution = depth;
-      r.smt2 = script(solver, "no execution of " + std::to_string(depth + 1) + " steps (unsat = length bound)");
-      return finish();
+    solver.pop();
+    return answer;
+  };
+  // Deadlocks first, depth by depth (the shortest trace). Depths past the end of every execution are unsat at
+  // once, so the execution-length bound is not needed to find a deadlock: asking for it only when none is found
+  // saves one query per depth (a third of the time on the five-leg bench problem).
+  for (int depth = 0; depth <= options.bound; ++depth) {
+    const std::optional<bool> found = dead_at(depth);
+    if (!found) return finish();
+    if (*found) return finish();
+  }
+  // None within the bound. Every execution ends within L steps? Then every reachable state was checked when
+  // L <= bound; otherwise (for all bounds) keep looking for deadlocks up to L.
+  const int last = options.for_all_bounds ? std::max(options.bound, options.max_depth) : options.bound;
+  const std::optional<int> length = execution_length_bound(task, last, options.timeout_ms);
+  if (length && *length > options.bound) {
+    for (int depth = options.bound + 1; depth <= *length; ++depth) {
+      const std::optional<bool> found = dead_at(depth);
+      if (!found || *found) return finish();
     }
-    if (a.result == z3::unknown && depth >= options.bound) break;
-    if (!options.for_all_bounds && depth >= options.bound) break;
+  }
+  if (length) {
+    r.status = DeadlockResult::Status::ProvenFree;
+    r.longest_execution = *length;
+    r.bound = std::max(r.bound, *length);
+    // The proof of the length bound: no execution of L + 1 steps.
+    z3::solver exec(ctx);
+    exec.add(enc.initial());
+    for (int t = 0; t <= *length; ++t) exec.add(enc.transition(t));
+    r.smt2 = script(exec, "no execution of " + std::to_string(*length + 1) + " steps (unsat = length bound)");
+    return finish();
   }
   r.status = DeadlockResult::Status::NoneWithinBound;
   return finish();
