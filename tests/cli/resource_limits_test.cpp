@@ -25,10 +25,11 @@ const char* const kWalkDomain = R"((define (domain walk) (:requirements :fluents
   (:action zp :precondition (< (z) 1000) :effect (and (increase (z) 1) (increase (total-cost) 1)))
   (:action zm :precondition (> (z) -1000) :effect (and (decrease (z) 1) (increase (total-cost) 1)))))";
 
-// Greedy search finds a plan at once; proving it optimal means enumerating millions of states.
+// Greedy search finds a plan at once; proving it optimal means enumerating the 6.4e7 states of the box [0, 400]^3
+// (an idle CI machine proved the goal (60, 60, 60) optimal in 1.3 s, so the box must be far larger than 2 s of search).
 const char* const kFarProblem = R"((define (problem far) (:domain walk)
   (:init (= (x) 0) (= (y) 0) (= (z) 0) (= (total-cost) 0))
-  (:goal (and (= (x) 60) (= (y) 60) (= (z) 60)))
+  (:goal (and (= (x) 400) (= (y) 400) (= (z) 400)))
   (:metric minimize (total-cost))))";
 
 // x = y = 1 and x + y = 3 never hold together, but the relaxation cannot tell: the search runs until a limit.
@@ -58,14 +59,14 @@ TEST_CASE("solve --time-limit: the best plan so far, validated, stopped within 5
   CHECK(j["status"] == "solved");
   CHECK(j["stopped_by"] == "timeout");
   CHECK(j["optimal"] == false);
-  CHECK(j["cost"] == 180.0);  // 60 steps on each axis: greedy is optimal here, it just cannot prove it in time
+  CHECK(j["cost"] == 1200.0);  // 400 steps on each axis: greedy is optimal here, it just cannot prove it in time
   const double t = j["time_s"].get<double>();
   CHECK(t >= 0.95 * kLimit);
   CHECK(t <= 1.05 * kLimit);
   CHECK(wall < kLimit + 2.0);  // process start-up and exit on a busy machine
   const auto v = run_auvplan({"validate", d, p, plan, "--json"});
   CHECK(v.exit_code == 0);
-  CHECK(nlohmann::json::parse(v.out)["cost_exact"] == "180");
+  CHECK(nlohmann::json::parse(v.out)["cost_exact"] == "1200");
 }
 
 TEST_CASE("solve --time-limit without any plan: status timeout, exit 1, within 5 %") {
