@@ -7,6 +7,7 @@ add_library(planner
   heuristic.cpp
   operator_counting.cpp
   plan.cpp
+  plan_improvement.cpp
   planner.cpp
   reachability.cpp
   relaxation_heuristic.cpp

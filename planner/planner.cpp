@@ -4,6 +4,7 @@
 
 #include "model/error.hpp"
 #include "planner/best_first_search.hpp"
+#include "planner/plan_improvement.hpp"
 
 namespace auvplan::planner {
 
@@ -83,12 +84,19 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return out.end;
   };
 
+  auto polish = [&] {
+    if (!options.improve_plans || !result.plan) return;
+    const Plan start = *result.plan;  // `improve` replaces result.plan
+    improve_plan(task, start, budget, improve);
+  };
+
   switch (options.algorithm) {
     case Algorithm::Greedy: phase(*guide, 0.0, 1.0, true, false); break;
     case Algorithm::WeightedAStar: phase(*guide, 1.0, options.weight, false, false); break;
     case Algorithm::AStar: phase(*guide, 1.0, 1.0, false, true); break;
     case Algorithm::Anytime: {
       if (phase(*guide, 0.0, 1.0, true, false) != End::FirstPlan) break;
+      polish();
       if (monotone) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
         bool stop = false;
@@ -105,6 +113,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
             stop = true;  // out of budget, or exhausted (then optimal)
             break;
           }
+          polish();
         }
         if (stop) break;
       }

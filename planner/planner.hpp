@@ -1,7 +1,7 @@
 #pragma once
 // The planner entry point: runs one algorithm, or the anytime schedule
 //   greedy best-first (first plan) -> restarting weighted A* with decreasing weights, pruned by the incumbent ->
-//   A* with an admissible heuristic pruned by the incumbent,
+//   A* with an admissible heuristic pruned by the incumbent (each plan of the first two improved by local search),
 // and reports every improved plan through the callback. A plan is flagged optimal only when a search with monotone
 // costs exhausted the space under the incumbent's cost with admissible pruning (or, for non-monotone costs over a
 // metric held entirely in the state, when every reachable state was enumerated).
@@ -24,6 +24,9 @@ struct PlannerOptions {
   // Each restart gives up after this many expansions (the proving phase follows): on small tasks a restart that
   // cannot find a better plan would otherwise exhaust the space with the cheap but weak guide.
   std::uint64_t restart_max_expansions = 5000;
+  // Anytime: every plan a greedy or restart phase finds is first improved by plan-space local search
+  // (plan_improvement.hpp) before the next phase is pruned by it.
+  bool improve_plans = true;
   SearchLimits limits;
   PlanCallback on_plan;
 };

@@ -49,12 +49,18 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     std::stringstream ss(w);
     for (std::string t; std::getline(ss, t, ',');) o.anytime_weights.push_back(std::stod(t));
   }
+  if (std::getenv("PLANNER_BENCH_NO_IMPROVE")) o.improve_plans = false;
   if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_ADMISSIBLE")) o.admissible_heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_RESTART")) o.restart_heuristic = h;
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.limits.time_limit_s = std::max(0.0, limit - spent);
+  const bool trace = std::getenv("PLANNER_BENCH_TRACE") != nullptr;  // every improvement on stderr
   o.on_plan = [&](const planner::Plan& p) {
+    if (trace)
+      std::fprintf(stderr, "  %s: %.3f s cost %.2f (%zu steps)\n", problem.name.c_str(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), p.cost,
+                   p.actions.size());
     if (row.first_time < 0) {
       row.first_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       row.first_cost = p.cost;
@@ -79,6 +85,8 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
       steps.push_back(s);
     }
     const auto v = verify::validate(domain, problem, steps);
+    if (trace)
+      for (int a : r.plan->actions) std::fprintf(stderr, "    %s\n", ground.actions[a].to_string().c_str());
     row.valid = v.valid ? "yes" : "NO: " + v.summary();
   }
   return row;
