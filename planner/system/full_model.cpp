@@ -229,7 +229,6 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
   const auto pack = [&](const Pass& p) {
     std::vector<LegState> next(n_legs);
     std::vector<int> surveyed;
-    double total = 0.0;
     for (int k : order) {
       const int vi = visit_of[static_cast<std::size_t>(k)];
       next[static_cast<std::size_t>(k)].across = plan.leg_across[static_cast<std::size_t>(k)];
@@ -237,7 +236,6 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
         surveyed.push_back(k);
         const double u_k = p.leg_u[static_cast<std::size_t>(vi)];
         next[static_cast<std::size_t>(k)].run = u_k;
-        total += r - u_k - slack;
       }
     }
     const double width = base.area_width_m;
@@ -248,11 +246,50 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
       if (surveyed.size() == 1) {
         next[static_cast<std::size_t>(surveyed[0])].across = width / 2.0;
       } else if (!surveyed.empty()) {
-        const double overlap = (total - width) / static_cast<double>(surveyed.size() - 1);
-        double start = 0.0;
-        for (int k : surveyed) {
-          next[static_cast<std::size_t>(k)].across = start + band(k) / 2.0;
-          start += band(k) - overlap;
+        // The places where coverage can be lost: the two outer edges and the n - 1 lanes between neighbours. Eq. 4-1
+        // gives each its minimum (the bands touch: an edge keeps u/2 of swath beyond it, a lane (u_i + u_j)/2 of
+        // overlap). The width the bands credit beyond the area goes to the places in proportion to what the plan's
+        // own model needs there beyond that minimum: the 3-sigma where it is largest along the leg (an edge: the
+        // outer leg's, at the end it is flown towards; a lane: the sum of both legs' at the end where that sum is
+        // largest), since a leg flown with start uncertainty u ends it with u + growth x (l + 2u).
+        const std::size_t n = surveyed.size();
+        std::vector<double> u0(n), u_at0(n), u_atl(n);
+        for (std::size_t i = 0; i < n; ++i) {
+          const int vi = visit_of[static_cast<std::size_t>(surveyed[i])];
+          u0[i] = p.leg_u[static_cast<std::size_t>(vi)] + slack;
+          const bool fwd = plan.visits[static_cast<std::size_t>(vi)].forward;
+          const double near = u0[i] + g * u0[i], far = u0[i] + g * (l + u0[i]);
+          u_at0[i] = fwd ? near : far;
+          u_atl[i] = fwd ? far : near;
+        }
+        std::vector<double> minimum(n + 1), need(n + 1);  // place 0: first edge, i: lane i-1|i, n: last edge
+        minimum[0] = u0[0] / 2.0;
+        need[0] = std::max(u_at0[0], u_atl[0]);
+        minimum[n] = u0[n - 1] / 2.0;
+        need[n] = std::max(u_at0[n - 1], u_atl[n - 1]);
+        for (std::size_t i = 1; i < n; ++i) {
+          minimum[i] = (u0[i - 1] + u0[i]) / 2.0;
+          need[i] = std::max(u_at0[i - 1] + u_at0[i], u_atl[i - 1] + u_atl[i]);
+        }
+        // Swath beyond the area: n r - width = sum of the places' margins.
+        double extra = static_cast<double>(n) * r - width;
+        double weight = 0.0;
+        for (std::size_t i = 0; i <= n; ++i) {
+          extra -= minimum[i];
+          weight += std::max(0.0, need[i] - minimum[i]);
+        }
+        std::vector<double> margin(n + 1);
+        for (std::size_t i = 0; i <= n; ++i) {
+          // A deficit (extra < 0: the bands do not cover) is shared by the lanes only, as equal overlap did.
+          const double share = extra >= 0.0 ? (weight > 0.0 ? std::max(0.0, need[i] - minimum[i]) / weight
+                                                             : 1.0 / static_cast<double>(n + 1))
+                                             : (i == 0 || i == n ? 0.0 : 1.0 / static_cast<double>(n - 1));
+          margin[i] = minimum[i] + extra * share;
+        }
+        double centre = r / 2.0 - margin[0];
+        for (std::size_t i = 0; i < n; ++i) {
+          next[static_cast<std::size_t>(surveyed[i])].across = centre;
+          if (i + 1 < n) centre += r - margin[i + 1];
         }
       }
     } else if (options.from_first_side) {

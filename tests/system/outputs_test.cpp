@@ -324,7 +324,8 @@ TEST_CASE("IPC plan text: one line per step, times from the validator's trace, d
     REQUIRE(open != std::string::npos);
     t = std::stod(line.substr(0, line.find(':')));
     dur = std::stod(line.substr(open + 1));
-    CHECK(t == doctest::Approx(last_end).epsilon(1e-6));
+    // Start and duration are each printed to 3 decimals: the next start is the sum within three half-units.
+    CHECK(std::abs(t - last_end) <= 0.0015 + 1e-9);
     last_end = t + dur;
     ++lines;
     at = eol + 1;

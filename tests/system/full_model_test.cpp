@@ -1,0 +1,83 @@
+// The final layout of a plan (full_model.hpp): where the legs go across the rectangle.
+#include "planner/system/full_model.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+
+#include "generator/mission.hpp"
+#include "generator/problem_generator.hpp"
+#include "planner/system/coverage_check.hpp"
+
+using namespace auvplan;
+using namespace auvplan::system;
+
+namespace {
+
+// The 600 x 350 m example, 4 legs of 600 m, range 50 m per side, growth 0.05 per m: a transit to the first leg and
+// a GPS fix before each of the others (the plan the system finds for it).
+struct FourLegs {
+  generator::Mission m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json");
+  generator::GeneratedProblem g = generator::generate_problem(m);
+  MissionPlan plan;
+  FourLegs() {
+    plan.leg_across = {43.75, 131.25, 218.75, 306.25};
+    plan.visits = {{MoveKind::Transit, "", 0, true, true},
+                   {MoveKind::Gps, "", 1, false, true},
+                   {MoveKind::Gps, "", 2, true, true},
+                   {MoveKind::Gps, "", 3, false, true}};
+  }
+};
+
+}  // namespace
+
+TEST_CASE("spread packing: edges and lanes share the swath beyond the area by the plan's 3-sigma need there") {
+  const FourLegs f;
+  const Realisation r = realise(f.m, f.g.layout, MissionAreas(f.m), f.plan);
+  REQUIRE(r.converged);
+  REQUIRE(r.legs.size() == 4);
+  REQUIRE(operation_time_s(r).has_value());
+  const double range = 50.0, l = 600.0, g = 0.05, width = 350.0;
+  // Margins: swath beyond the first edge, overlaps of neighbouring swaths, swath beyond the last edge.
+  std::vector<double> margin{range - r.legs[0].across_m};
+  for (std::size_t i = 0; i + 1 < r.legs.size(); ++i) margin.push_back(2.0 * range - (r.legs[i + 1].across_m - r.legs[i].across_m));
+  margin.push_back(r.legs[3].across_m + range - width);
+  double sum = 0.0;
+  for (double x : margin) sum += x;
+  CHECK(sum == doctest::Approx(4 * 2.0 * range - width).epsilon(1e-9));  // 50 m in all
+
+  // The plan's model at each end of the rectangle: u at the leg's start, + growth over run-in (u) and the leg.
+  std::vector<double> u, at0, atl;
+  for (const RealisedLeg& leg : r.legs) {
+    const bool forward = f.plan.visits[static_cast<std::size_t>(leg.visit)].forward;
+    const double near = leg.uncertainty_m * (1.0 + g), far = leg.uncertainty_m + g * (l + leg.uncertainty_m);
+    u.push_back(leg.uncertainty_m);
+    at0.push_back(forward ? near : far);
+    atl.push_back(forward ? far : near);
+  }
+  std::vector<double> minimum{u[0] / 2.0}, need{std::max(at0[0], atl[0])};
+  for (std::size_t i = 1; i < 4; ++i) {
+    minimum.push_back((u[i - 1] + u[i]) / 2.0);
+    need.push_back(std::max(at0[i - 1] + at0[i], atl[i - 1] + atl[i]));
+  }
+  minimum.push_back(u[3] / 2.0);
+  need.push_back(std::max(at0[3], atl[3]));
+  // Every place keeps eq. 4-1's minimum (the bands still cover: the geometric check agrees), and the rest is shared
+  // in proportion to need - minimum.
+  const double ratio = (margin[0] - minimum[0]) / (need[0] - minimum[0]);
+  CHECK(ratio > 0.1);
+  for (std::size_t i = 0; i < margin.size(); ++i) {
+    CHECK(margin[i] >= minimum[i]);
+    CHECK((margin[i] - minimum[i]) / (need[i] - minimum[i]) == doctest::Approx(ratio).epsilon(2e-3));  // rounding units
+  }
+  CHECK(check_coverage(f.m.area, r).covered);
+  // The numbers: the first leg starts with 8.56 m (the start's 4.5 m + the transit), the others with 3.75 m after
+  // their fixes. Equal overlap between neighbours gave the edges u/2 (4.28 m and 1.88 m) and each lane 14.6 m.
+  CHECK(u[0] == doctest::Approx(8.56).epsilon(1e-9));
+  CHECK(u[3] == doctest::Approx(3.75).epsilon(1e-9));
+  CHECK(margin[0] == doctest::Approx(10.38).epsilon(1e-3));
+  CHECK(margin[1] == doctest::Approx(12.62).epsilon(1e-3));
+  CHECK(margin[2] == doctest::Approx(9.75).epsilon(1e-3));
+  CHECK(margin[3] == doctest::Approx(9.75).epsilon(1e-3));
+  CHECK(margin[4] == doctest::Approx(7.51).epsilon(1e-3));
+}
