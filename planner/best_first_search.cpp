@@ -65,6 +65,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       plan.push_back(nodes[id].action);
       id = nodes[id].parent;
     }
+    plan.insert(plan.end(), options.prefix.rbegin(), options.prefix.rend());
     std::reverse(plan.begin(), plan.end());
     return plan;
   };
@@ -87,19 +88,35 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     return registry.bytes() + nodes.capacity() * sizeof(Node) + open.size() * sizeof(Entry) * 2;
   };
 
-  const auto [root, inserted] = registry.insert(task.initial_bits().data(), task.initial_values().data());
+  std::vector<Word> root_bits = task.initial_bits();
+  std::vector<double> root_values = task.initial_values();
+  double root_g = 0.0;
+  for (int a : options.prefix) {
+    double c = 0.0;
+    if (!task.applicable(a, root_bits.data(), root_values.data()) ||
+        !task.apply(a, root_bits.data(), root_values.data(), succ_bits.data(), succ_values.data(), c, scratch))
+      return out;  // not a prefix of any plan: nothing below it
+    root_g += c;
+    root_bits.swap(succ_bits);
+    root_values.swap(succ_values);
+  }
+  const auto [root, inserted] = registry.insert(root_bits.data(), root_values.data());
   (void)inserted;
   nodes.push_back({});
-  nodes[root].h = prune_h ? heuristic.evaluate(registry.get(root), bound_g) : heuristic.evaluate(registry.get(root));
+  nodes[root].g = root_g;
+  nodes[root].h = prune_h ? heuristic.evaluate(registry.get(root), bound_g - root_g)
+                          : heuristic.evaluate(registry.get(root));
   const auto root_view = registry.get(root);
   if (task.is_goal(root_view.bits, root_view.values)) {
-    record(root, 0.0);
+    record(root, root_g);
     if (options.stop_at_first && out.best) {
       out.end = BestFirstOutcome::End::FirstPlan;
       return out;
     }
   }
-  if (std::isfinite(nodes[root].h)) open.push({options.h_weight * nodes[root].h, nodes[root].h, 0.0, root});
+  if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) return out;
+  if (std::isfinite(nodes[root].h))
+    open.push({options.g_weight * root_g + options.h_weight * nodes[root].h, nodes[root].h, root_g, root});
 
   std::uint64_t ticks = 0, expanded_here = 0;
   while (!open.empty()) {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "planner/heuristic.hpp"
 #include "planner/plan.hpp"
@@ -20,6 +21,9 @@ struct BestFirstOptions {
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();  // this search's own cap (NodeLimit)
   std::optional<double> incumbent;  // metric value of the best known plan: only better plans are wanted
   bool prune_with_h = false;  // also prune g + h >= bound (only sound for an admissible heuristic)
+  // Search from the state these steps reach from the initial state (their cost counted in g); every plan found
+  // starts with them. Exhausting such a search proves nothing about the task, only about plans with this prefix.
+  std::vector<int> prefix;
 };
 
 struct BestFirstOutcome {

@@ -45,7 +45,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   };
   const bool monotone = task.monotone_cost();
   auto guide = make_heuristic(options.heuristic, task);
-  std::unique_ptr<Heuristic> proving, restarting;
+  std::unique_ptr<Heuristic> proving, restarting, neighbourhood;
   if (options.algorithm == Algorithm::AStar && !guide->admissible())
     throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
   if (options.algorithm == Algorithm::Anytime) {
@@ -54,6 +54,8 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       restarting = options.restart_heuristic == options.admissible_heuristic
                        ? nullptr
                        : make_heuristic(options.restart_heuristic, task);
+    if (!options.neighbourhood_heuristic.empty() && options.neighbourhood_heuristic != options.admissible_heuristic)
+      neighbourhood = make_heuristic(options.neighbourhood_heuristic, task);
     if (!proving->admissible())
       throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
                               "' is not");
@@ -97,6 +99,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     case Algorithm::Anytime: {
       if (phase(*guide, 0.0, 1.0, true, false) != End::FirstPlan) break;
       polish();
+      if (monotone && options.early_proof_max_expansions > 0) {
+        const End end = phase(*proving, 1.0, 1.0, false, true, options.early_proof_max_expansions);
+        if (end != End::NodeLimit || budget.out_of_expansions()) break;  // proven optimal, or out of budget
+        result.stopped = SearchStatus::Solved;
+      }
       if (monotone) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
         bool stop = false;
@@ -116,6 +123,38 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
           polish();
         }
         if (stop) break;
+      }
+      if (monotone && options.neighbourhood_max_expansions > 0 && result.plan) {
+        Heuristic& h = options.neighbourhood_heuristic.empty()                       ? *guide
+                       : options.neighbourhood_heuristic == options.admissible_heuristic ? *proving
+                                                                                         : *neighbourhood;
+        bool stop = false, proven = false;
+        for (std::size_t k = result.plan->actions.size(); k > 0 && !stop;) {
+          --k;
+          BestFirstOptions o;
+          o.max_expansions = options.neighbourhood_max_expansions;
+          o.g_weight = 1.0;
+          o.h_weight = options.neighbourhood_weight;
+          o.incumbent = result.plan->cost;
+          o.prune_with_h = h.admissible() && options.neighbourhood_weight == 1.0;
+          o.prefix.assign(result.plan->actions.begin(), result.plan->actions.begin() + static_cast<std::ptrdiff_t>(k));
+          const auto out = best_first_search(task, h, o, budget, improve);
+          if (out.end == End::Timeout || out.end == End::Memory ||
+              (out.end == End::NodeLimit && budget.out_of_expansions())) {
+            result.stopped = status_of(out.end);
+            stop = true;
+          } else if (k == 0 && out.end == End::Exhausted) {
+            proven = true;  // every plan cheaper than the incumbent was looked for (g pruning at least)
+          } else if (out.best) {
+            polish();
+            k = result.plan->actions.size();
+          }
+        }
+        if (stop) break;
+        if (proven) {
+          result.optimal = true;
+          break;
+        }
       }
       phase(*proving, 1.0, 1.0, false, true);
       break;

@@ -1,7 +1,9 @@
 #pragma once
 // The planner entry point: runs one algorithm, or the anytime schedule
-//   greedy best-first (first plan) -> restarting weighted A* with decreasing weights, pruned by the incumbent ->
-//   A* with an admissible heuristic pruned by the incumbent (each plan of the first two improved by local search),
+//   greedy best-first (first plan) -> a capped attempt of the final A* -> restarting weighted A* with decreasing
+//   weights, pruned by the incumbent ->
+//   large-neighbourhood search (capped searches below prefixes of the incumbent) ->
+//   A* with an admissible heuristic pruned by the incumbent (each plan of the first three improved by local search),
 // and reports every improved plan through the callback. A plan is flagged optimal only when a search with monotone
 // costs exhausted the space under the incumbent's cost with admissible pruning (or, for non-monotone costs over a
 // metric held entirely in the state, when every reachable state was enumerated).
@@ -27,6 +29,16 @@ struct PlannerOptions {
   // Anytime: every plan a greedy or restart phase finds is first improved by plan-space local search
   // (plan_improvement.hpp) before the next phase is pruned by it.
   bool improve_plans = true;
+  // Anytime: right after the first (polished) plan, the proving A* is tried with this many expansions; most small
+  // tasks are proven optimal here, before the restarts spend their caps under an already optimal incumbent.
+  std::uint64_t early_proof_max_expansions = 1000;
+  // Anytime, after the restarts: large-neighbourhood search around the incumbent. For k = n-1 down to 0, a search
+  // from the state after the incumbent's first k steps (f = g + neighbourhood_weight * h, pruned by the incumbent,
+  // capped at this many expansions; 0 = no such phase); a better plan is polished and the sweep restarts from its
+  // end. Its k = 0 search exhausted proves the incumbent optimal.
+  std::uint64_t neighbourhood_max_expansions = 1000;
+  std::string neighbourhood_heuristic;  // "" = heuristic
+  double neighbourhood_weight = 1.0;
   SearchLimits limits;
   PlanCallback on_plan;
 };

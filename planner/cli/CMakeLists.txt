@@ -6,6 +6,7 @@ add_executable(auvplan
   generate_command.cpp
   ground_command.cpp
   plan_command.cpp
+  resource_limits.cpp
   simulate_command.cpp
   solve_command.cpp
   validate_command.cpp

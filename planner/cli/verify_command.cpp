@@ -16,6 +16,7 @@
 #include "model/survey_domain.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/cli/resource_limits.hpp"
 #include "verify/certificate.hpp"
 #include "verify/deadlock.hpp"
 #include "verify/invariant_file.hpp"
@@ -44,6 +45,7 @@ struct VerifyOptions {
   bool deadlock_free_repaired = false;
   std::vector<std::string> loss_check;  // ORIGINAL_DOMAIN [ORIGINAL_PROBLEM]
   bool json = false;
+  LimitOptions limits{.time_limit_s = 3600.0};
 };
 
 nlohmann::json counterexample_json(const verify::Counterexample& c) {
@@ -60,6 +62,13 @@ nlohmann::json counterexample_json(const verify::Counterexample& c) {
 }
 
 int run_verify(const VerifyOptions& o) {
+  const ResourceLimits limits(o.limits);
+  limits.bound_solver();  // every Z3 query: the time and memory left (verify/solver_limits.hpp)
+  Stop stopped = Stop::None;
+  const auto note = [&](const std::string& reason) {  // an unknown because of our limits
+    if (reason.starts_with("time limit") && stopped == Stop::None) stopped = Stop::Timeout;
+    if (reason.starts_with("memory limit") && stopped == Stop::None) stopped = Stop::Memory;
+  };
   const bool builtin = o.domain == "survey";
   model::SurveyModel survey;
   model::Domain domain;
@@ -126,6 +135,7 @@ int run_verify(const VerifyOptions& o) {
       if (r.verdict == verify::Verdict::Refuted && r.obligation.name != "assumptions/init")
         j["counterexample"] = counterexample_json(r.counterexample);
       if (!r.reason.empty()) j["reason"] = r.reason;
+      note(r.reason);
       out["obligations"].push_back(j);
       if (!o.json) {
         std::cout << to_string(r.verdict) << "  " << r.obligation.name << (r.vacuous ? "  (vacuous)" : "") << "  ("
@@ -146,6 +156,7 @@ int run_verify(const VerifyOptions& o) {
                        {"time_s", r.time_s}};
     if (r.longest_execution) out["deadlock"]["longest_execution"] = *r.longest_execution;
     if (!r.reason.empty()) out["deadlock"]["reason"] = r.reason;
+    note(r.reason);
     if (!o.json) {
       std::cout << "deadlock: " << to_string(r.status) << " (bound " << r.bound;
       if (r.longest_execution) std::cout << ", no execution longer than " << *r.longest_execution << " steps";
@@ -175,6 +186,7 @@ int run_verify(const VerifyOptions& o) {
         j["better_plan"] = r.better_plan;
       }
       if (!r.reason.empty()) j["reason"] = r.reason;
+      note(r.reason);
       holds = holds && r.status == verify::OptimalityResult::Status::Proven;
     } else {
       holds = false;
@@ -202,6 +214,7 @@ int run_verify(const VerifyOptions& o) {
                      {"suffix_bound", r.suffix_bound}, {"global", r.global}, {"iterations", r.iterations},
                      {"time_s", r.time_s}};
     if (!r.reason.empty()) j["reason"] = r.reason;
+    note(r.reason);
     if (r.status == verify::LossResult::Status::Lost) {
       nlohmann::json values = nlohmann::json::object();
       for (const auto& [name, value] : r.state_values) values[name] = value.exact_string();
@@ -234,7 +247,10 @@ int run_verify(const VerifyOptions& o) {
       }
     }
   }
+  out.update(limits.report(stopped));
   if (o.json) std::cout << out.dump(2) << "\n";
+  else if (stopped != Stop::None) std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
+                                            << " limit after " << limits.elapsed_s() << " s\n";
   return holds ? kSuccess : kNo;
 }
 
@@ -258,6 +274,10 @@ void register_verify_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--tolerance", options->tolerance, "Cheaper means cheaper by more than this (default 0)");
   cmd->add_option("--certificate", options->certificate, "Write the plan certificate (JSON) to FILE");
   cmd->add_option("--timeout", options->timeout_s, "Z3 timeout per query in seconds (default 600)");
+  add_limit_options(*cmd, options->limits,
+                    "Wall-clock limit in seconds for the whole verification; queries not reached are unknown "
+                    "(\"time limit\")",
+                    "Memory limit of the process in MiB: each Z3 query gets what is left (Z3's max_memory)");
   cmd->add_flag("--deadlock-free", options->deadlock_free, "Built-in survey domain with has_survey");
   cmd->add_flag("--deadlock-free-repaired", options->deadlock_free_repaired,
                 "Built-in survey domain with the repaired deadlock fix (auvplan domain --help)");

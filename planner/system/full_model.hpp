@@ -8,9 +8,11 @@
 // r - u across (eq. 4-1). Moves are planned between the actual poses (Dubins transits, GPS transits with helices,
 // revisit crossings, communication vias) at the actual positions, and their uncertainty growth includes the growth
 // over the previous leg's run-in and run-out (the domain's uncertainty_survey only counts l). The positions depend on
-// the uncertainties and the uncertainties on the positions: both are iterated to a fixed point. Packing: the bands
-// are spread so that each pair of neighbours overlaps equally and the first starts at the rectangle's first side and
-// the last ends at the other side (Pack::Spread); a plan prefix is packed without overlap from one side (Pack::Side).
+// the uncertainties and the uncertainties on the positions: both are iterated to a fixed point. Packing
+// (Pack::Spread): every outer edge and every lane between neighbours keeps eq. 4-1's minimum (the bands touch), and
+// the swath beyond the area is shared among them in proportion to the plan's 3-sigma need there beyond that minimum
+// (an edge: the outer leg's largest u along the leg, u + growth x (l + 2u) at the end flown towards; a lane: the
+// larger end sum of both legs' u); a plan prefix is packed without overlap from one side (Pack::Side).
 //
 // The final problem is a survey problem over this layout whose moves are exactly the plan's, with the times and
 // growths computed above (rounded safely, generator/rounding.hpp); the plan is then checked on it by the exact

@@ -50,6 +50,10 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     for (std::string t; std::getline(ss, t, ',');) o.anytime_weights.push_back(std::stod(t));
   }
   if (std::getenv("PLANNER_BENCH_NO_IMPROVE")) o.improve_plans = false;
+  if (const char* n = std::getenv("PLANNER_BENCH_EARLY_PROOF")) o.early_proof_max_expansions = std::stoull(n);
+  if (const char* n = std::getenv("PLANNER_BENCH_LNS_CAP")) o.neighbourhood_max_expansions = std::stoull(n);
+  if (const char* h = std::getenv("PLANNER_BENCH_LNS_HEURISTIC")) o.neighbourhood_heuristic = h;
+  if (const char* w = std::getenv("PLANNER_BENCH_LNS_WEIGHT")) o.neighbourhood_weight = std::stod(w);
   if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_ADMISSIBLE")) o.admissible_heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_RESTART")) o.restart_heuristic = h;
