@@ -21,6 +21,17 @@ namespace {
 std::string script(z3::solver& s, const std::string& what) {
   return "; auvplan " + what + "\n" + s.to_smt2();
 }
+
+// The BMC queries are mostly Boolean search over action choices with a little linear arithmetic; Z3 4.8.12's
+// older arithmetic solver (smt.arith.solver=2) answers them in about 15 % less time than the default (measured on
+// the five-leg bench problem, docs/verification.md). Both are complete for linear real arithmetic.
+z3::solver bmc_solver(z3::context& ctx) {
+  z3::solver s(ctx);
+  z3::params p(ctx);
+  p.set("arith.solver", 2u);
+  s.set(p);
+  return s;
+}
 }  // namespace
 
 DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOptions& options) {
@@ -28,7 +39,7 @@ DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOption
   DeadlockResult r;
   z3::context ctx;
   detail::GroundEncoder enc(ctx, task, false);
-  z3::solver solver(ctx);
+  z3::solver solver = bmc_solver(ctx);
   solver.add(enc.initial());
   auto finish = [&]() {
     r.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -99,7 +110,7 @@ DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOption
 std::optional<int> execution_length_bound(const model::GroundTask& task, int max_depth, unsigned timeout_ms) {
   z3::context ctx;
   detail::GroundEncoder enc(ctx, task, false);
-  z3::solver solver(ctx);
+  z3::solver solver = bmc_solver(ctx);
   solver.add(enc.initial());
   for (int depth = 0; depth <= max_depth; ++depth) {
     solver.add(enc.transition(depth));
