@@ -1,13 +1,11 @@
 #include <doctest/doctest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "model/pddl_writer.hpp"
 #include "smt_problems.hpp"
+#include "z3_binary.hpp"
 #include "verify/certificate.hpp"
 #include "verify/sha256.hpp"
 
@@ -52,15 +50,7 @@ TEST_CASE("a certified plan: digests, validator verdict, global optimality, and 
   CHECK(j["optimality"]["global"] == true);
   CHECK(j["optimality"]["z3_version"] == "4.8.12");
 #ifdef AUVPLAN_Z3_EXECUTABLE
-  const auto path = std::filesystem::temp_directory_path() / "auvplan_smt_certificate_test.smt2";
-  std::ofstream(path) << j["optimality"]["smt2"].get<std::string>();
-  FILE* z3 = popen((std::string(AUVPLAN_Z3_EXECUTABLE) + " " + path.string()).c_str(), "r");
-  REQUIRE(z3 != nullptr);
-  char buffer[64] = {};
-  const bool read = std::fgets(buffer, sizeof buffer, z3) != nullptr;
-  pclose(z3);
-  REQUIRE(read);
-  CHECK(std::string(buffer) == "unsat\n");
+  CHECK(test::z3_first_line(j["optimality"]["smt2"].get<std::string>()) == "unsat\n");
 #endif
 }
 

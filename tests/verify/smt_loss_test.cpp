@@ -1,12 +1,10 @@
 #include <doctest/doctest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <map>
 
 #include "model/grounding.hpp"
 #include "smt_problems.hpp"
+#include "z3_binary.hpp"
 #include "verify/deadlock.hpp"
 #include "verify/loss.hpp"
 #include "verify/optimality.hpp"
@@ -53,15 +51,7 @@ std::vector<verify::PlanStep> steps(const std::vector<std::string>& names) {
 
 std::string z3_answer(const std::string& smt2) {
 #ifdef AUVPLAN_Z3_EXECUTABLE
-  const auto path = std::filesystem::temp_directory_path() / "auvplan_smt_loss_test.smt2";
-  std::ofstream(path) << smt2;
-  FILE* z3 = popen((std::string(AUVPLAN_Z3_EXECUTABLE) + " " + path.string()).c_str(), "r");
-  REQUIRE(z3 != nullptr);
-  char buffer[64] = {};
-  const bool read = std::fgets(buffer, sizeof buffer, z3) != nullptr;
-  pclose(z3);
-  REQUIRE(read);
-  return buffer;
+  return test::z3_first_line(smt2);
 #else
   (void)smt2;
   return "unsat\n";

@@ -1,13 +1,11 @@
 #include <doctest/doctest.h>
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "../planner/test_tasks.hpp"
 #include "model/grounding.hpp"
 #include "planner/planner.hpp"
 #include "smt_problems.hpp"
+#include "z3_binary.hpp"
 #include "verify/deadlock.hpp"
 #include "verify/optimality.hpp"
 #include "verify/validator.hpp"
@@ -101,14 +99,6 @@ TEST_CASE("certify_cost: proves the optimum, improves a worse claim, and z3 re-c
   REQUIRE(v.valid);
   CHECK(*v.metric == *improved.better_cost);
 #ifdef AUVPLAN_Z3_EXECUTABLE
-  const std::string path = (std::filesystem::temp_directory_path() / "auvplan_smt_optimality_test.smt2").string();
-  std::ofstream(path) << proven.smt2;
-  FILE* z3 = popen((std::string(AUVPLAN_Z3_EXECUTABLE) + " " + path).c_str(), "r");
-  REQUIRE(z3 != nullptr);
-  char buffer[64] = {};
-  const bool read = std::fgets(buffer, sizeof buffer, z3) != nullptr;
-  pclose(z3);
-  REQUIRE(read);
-  CHECK(std::string(buffer) == "unsat\n");
+  CHECK(test::z3_first_line(proven.smt2) == "unsat\n");
 #endif
 }
