@@ -8,6 +8,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <stdexcept>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -83,6 +86,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     row.cost = r.plan->cost;
     std::vector<verify::PlanStep> steps;
     for (int a : r.plan->actions) {
+      if (ground.actions[a].auxiliary) continue;  // a goal action of the grounder: no step of the PDDL plan
       verify::PlanStep s;
       s.action = ground.actions[a].schema;
       s.arguments = ground.actions[a].arguments;
@@ -90,7 +94,8 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     }
     const auto v = verify::validate(domain, problem, steps);
     if (trace)
-      for (int a : r.plan->actions) std::fprintf(stderr, "    %s\n", ground.actions[a].to_string().c_str());
+      for (int a : r.plan->actions)
+        if (!ground.actions[a].auxiliary) std::fprintf(stderr, "    %s\n", ground.actions[a].to_string().c_str());
     row.valid = v.valid ? "yes" : "NO: " + v.summary();
   }
   return row;
@@ -139,7 +144,32 @@ int survey(double limit, const std::vector<int>& legs) {
   return 0;
 }
 
+// Instances with a best cost in an earlier `planner_bench ipc` output (its table rows).
+std::set<std::string> solved_in(const std::string& file) {
+  std::set<std::string> solved;
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error("cannot read " + file);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, '|');) {
+      const auto b = c.find_first_not_of(' '), e = c.find_last_not_of(' ');
+      cells.push_back(b == std::string::npos ? "" : c.substr(b, e - b + 1));
+    }
+    // "", problem, variant, status, actions, first time, first cost, best cost, ...
+    if (cells.size() > 7 && !cells[7].empty() && cells[7] != "-" && cells[7] != "best cost" &&
+        cells[7].find_first_not_of("0123456789.-e") == std::string::npos)
+      solved.insert(cells[1]);
+  }
+  return solved;
+}
+
 int ipc(double limit, const fs::path& root) {
+  // PLANNER_BENCH_SKIP_SOLVED=FILE: instances solved in that earlier run are not run again (counted apart).
+  std::set<std::string> skip;
+  const char* skip_file = std::getenv("PLANNER_BENCH_SKIP_SOLVED");
+  if (skip_file) skip = solved_in(skip_file);
+  int skipped = 0;
   header();
   std::vector<fs::path> domains;
   for (const auto& e : fs::directory_iterator(root))
@@ -161,10 +191,16 @@ int ipc(double limit, const fs::path& root) {
     for (const auto& inst : instances) {
       ++total;
       const std::string name = dir.filename().string() + "/" + inst.stem().string();
+      if (skip.count(name)) {
+        ++skipped;
+        std::printf("| %s | - | skipped (solved in %s) | | | | | | | | | | |\n", name.c_str(), skip_file);
+        continue;
+      }
       try {
         const model::Domain domain = model::read_domain_file((dir / "domain.pddl").string());
         const model::Problem problem = model::read_problem_file(inst.string(), domain);
-        const Row r = run(domain, problem, limit);
+        const char* algorithm = std::getenv("PLANNER_BENCH_ALGORITHM");  // "greedy": stop at the first plan
+        const Row r = run(domain, problem, limit, algorithm ? algorithm : "anytime");
         if (r.cost >= 0 || r.status.rfind("solved", 0) == 0) ++solved;
         if (r.optimal) ++optimal;
         if (r.valid == "yes") ++valid;
@@ -176,8 +212,10 @@ int ipc(double limit, const fs::path& root) {
       }
     }
   }
-  std::printf("\nsolved %d of %d (%d proven optimal, %d plans accepted by the validator), %.0f s limit each\n", solved,
-              total, optimal, valid, limit);
+  std::printf("\nsolved %d of %d run (%d proven optimal, %d plans accepted by the validator), %.0f s limit each", solved,
+              total - skipped, optimal, valid, limit);
+  if (skip_file) std::printf("; %d more skipped as solved in %s", skipped, skip_file);
+  std::printf("\n");
   return 0;
 }
 
