@@ -29,6 +29,7 @@ void GroundEncoder::index_effects() {
   adders_.assign(task_.propositions.size(), {});
   deleters_.assign(task_.propositions.size(), {});
   writers_.assign(task_.numeric_variables.size(), {});
+  goal_adders_.assign(task_.propositions.size(), {});
   auto note = [&](int a, const model::GroundEffects& e) {
     for (int p : e.add) add_unique(adders_.at(static_cast<std::size_t>(p)), a);
     for (int p : e.del) add_unique(deleters_.at(static_cast<std::size_t>(p)), a);
@@ -36,6 +37,8 @@ void GroundEncoder::index_effects() {
   };
   for (std::size_t a = 0; a < task_.actions.size(); ++a) {
     note(static_cast<int>(a), task_.actions[a].effects);
+    if (task_.actions[a].auxiliary)
+      for (int p : task_.actions[a].effects.add) add_unique(goal_adders_.at(static_cast<std::size_t>(p)), static_cast<int>(a));
     for (const auto& c : task_.actions[a].conditional_effects) note(static_cast<int>(a), c.effects);
   }
 }
@@ -173,11 +176,25 @@ z3::expr GroundEncoder::applicable(int a, int t) {
 
 z3::expr GroundEncoder::none_applicable(int t) {
   z3::expr_vector parts(ctx_);
-  for (std::size_t a = 0; a < task_.actions.size(); ++a) parts.push_back(!applicable(static_cast<int>(a), t));
+  for (std::size_t a = 0; a < task_.actions.size(); ++a)
+    if (!auxiliary(static_cast<int>(a))) parts.push_back(!applicable(static_cast<int>(a), t));
   return z3::mk_and(parts);
 }
 
-z3::expr GroundEncoder::goal(int t) { return conjunction(task_.goal, t); }
+z3::expr GroundEncoder::goal(int t) {
+  model::GroundConjunction rest = task_.goal;
+  z3::expr_vector parts(ctx_);
+  std::erase_if(rest.positive, [&](int p) {
+    const auto& adders = goal_adders_.at(static_cast<std::size_t>(p));
+    if (adders.empty()) return false;
+    z3::expr_vector alternatives(ctx_);
+    for (int a : adders) alternatives.push_back(applicable(a, t));
+    parts.push_back(z3::mk_or(alternatives));
+    return true;
+  });
+  parts.push_back(conjunction(rest, t));
+  return parts.size() == 1 ? parts[0] : z3::mk_and(parts);
+}
 
 z3::expr GroundEncoder::metric(int t) {
   if (!task_.metric) {
@@ -250,13 +267,17 @@ z3::expr GroundEncoder::transition(int t) {
   z3::expr_vector parts(ctx_);
   // Exactly one action (or, with stutter, the end-of-plan marker, which then repeats).
   z3::expr_vector options(ctx_);
-  for (int a = 0; a < n; ++a) options.push_back(chooses(a, t));
+  for (int a = 0; a < n; ++a) {
+    if (auxiliary(a)) parts.push_back(!chooses(a, t));  // no plan step (goal() reads the disjunctions)
+    else options.push_back(chooses(a, t));
+  }
   if (stutter_) options.push_back(chooses(n, t));
   else parts.push_back(!chooses(n, t));
   parts.push_back(z3::mk_or(options));
   if (options.size() > 1) parts.push_back(z3::atmost(options, 1));
   if (stutter_ && t > 0) parts.push_back(z3::implies(chooses(n, t - 1), chooses(n, t)));
-  for (int a = 0; a < n; ++a) parts.push_back(z3::implies(chooses(a, t), applicable(a, t)));
+  for (int a = 0; a < n; ++a)
+    if (!auxiliary(a)) parts.push_back(z3::implies(chooses(a, t), applicable(a, t)));
   update(t, parts);
   return z3::mk_and(parts);
 }
@@ -298,7 +319,7 @@ std::vector<int> GroundEncoder::plan(const z3::model& m, int length) {
     for (int a = 0; a <= stutter_index() && chosen < 0; ++a)
       if (m.eval(chooses(a, t), true).is_true()) chosen = a;
     if (chosen < 0 || chosen == stutter_index()) break;
-    out.push_back(chosen);
+    if (!auxiliary(chosen)) out.push_back(chosen);
   }
   return out;
 }

@@ -5,6 +5,11 @@
 // (with stutter, "(end-of-plan)@t" may be chosen instead, and then repeats: plans of fewer steps). Sequential semantics: values are
 // read at t, written at t + 1, adds win over deletes, and every proposition and variable an action does not touch
 // keeps its value (explanatory frame axioms). Constants are exact rationals.
+// The grounder's auxiliary goal actions ("(#goal i k)", model::GroundAction::auxiliary: one per alternative of a
+// goal disjunction i, adding "(#goal i)") are never chosen: they are no plan steps. goal(t) reads each goal
+// proposition "(#goal i)" as its disjunction instead (some goal action of i applicable at t), which is what a
+// plan ending in state t followed by the goal actions reaches. So plan lengths, step bounds, execution lengths,
+// dead states ("no action applicable": a real action) and traces count and show real actions only.
 #include <string>
 #include <vector>
 
@@ -34,11 +39,12 @@ public:
   // precondition): with the choices tied to another encoding's, a replay of its plan in this task.
   z3::expr update(int t);
   z3::expr applicable(int a, int t);   // action a's precondition in state t
-  z3::expr none_applicable(int t);
+  z3::expr none_applicable(int t);     // no real (non-auxiliary) action applicable in state t
+  bool auxiliary(int a) const { return task_.actions.at(static_cast<std::size_t>(a)).auxiliary; }
   // State t + 1 is state t changed by action a (its effects and the frame, no precondition): a definition that
   // is satisfiable for every state t, to ask whether a fixed action sequence works from a symbolic state.
   z3::expr apply(int a, int t);
-  z3::expr goal(int t);
+  z3::expr goal(int t);                // the task's goal, goal propositions read as their disjunctions
   // The metric's expression in state t (negated when maximised); without a metric, the plan length up to t.
   z3::expr metric(int t);
   z3::expr conjunction(const model::GroundConjunction& c, int t);
@@ -62,6 +68,8 @@ private:
   std::vector<std::vector<z3::expr>> choices_;  // [t][action]
   // Per proposition / variable: the actions whose (conditional) effects touch it.
   std::vector<std::vector<int>> adders_, deleters_, writers_;
+  // Per proposition: the auxiliary goal actions adding it (non-empty exactly for the goal propositions).
+  std::vector<std::vector<int>> goal_adders_;
 };
 
 }  // namespace auvplan::verify::detail

@@ -111,3 +111,19 @@ TEST_CASE("thesis-size problem: has_survey forbids the final hand-over transit (
   CHECK(r.bound == 10);
   CHECK(r.trace.back().rfind("(survey ", 0) == 0);
 }
+
+TEST_CASE("goal actions of a disjunctive goal are no steps: the dead end is found, bounds count real actions") {
+  const model::Domain domain = model::read_domain(test::kCorridorDomain);
+  const model::Problem problem = model::read_problem(test::kCorridorProblem, domain);
+  const model::GroundTask task = model::ground(domain, problem);
+  REQUIRE(task.statistics.goal_actions == 2);
+  // At p3 no real action applies and the goal is false, although the goal action (#goal 1 2) is applicable: a
+  // dead end (counting the goal action as "some action applies" would hide it, and it could repeat forever).
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 6});
+  REQUIRE(r.status == Status::Found);
+  CHECK(r.bound == 2);
+  CHECK(r.trace == std::vector<std::string>{"(move p0 p1)", "(move p1 p3)"});
+  confirm_deadlock(domain, problem, task, r);
+  // The longest execution has 3 real steps; with goal actions as steps there would be no bound at all.
+  CHECK(verify::execution_length_bound(task, 10) == 3);
+}

@@ -102,3 +102,27 @@ TEST_CASE("certify_cost: proves the optimum, improves a worse claim, and z3 re-c
   CHECK(test::z3_first_line(proven.smt2) == "unsat\n");
 #endif
 }
+
+TEST_CASE("disjunctive goal: plan length and step bound count real actions, goal actions never appear") {
+  const model::Domain domain = model::read_domain(test::kCorridorDomain);
+  const model::Problem problem = model::read_problem(test::kCorridorProblem, domain);
+  const model::GroundTask task = model::ground(domain, problem);
+  REQUIRE(task.statistics.goal_actions == 2);
+  REQUIRE_FALSE(task.metric);  // the cost is the plan length
+  // Three real steps within a bound of 3 (with the goal action as a step the plan would need 4 and cost 4).
+  const SmtPlanResult r = verify::smt_cheapest_plan(task, {.bound = 3});
+  REQUIRE(r.status == SmtPlanResult::Status::Optimal);
+  CHECK(*r.cost == Rational(3));
+  CHECK(r.plan == std::vector<std::string>{"(move p0 p1)", "(move p1 p2)", "(finish p2)"});
+  CHECK(r.cost->to_double() == doctest::Approx(heuristic_optimum(task)));
+  CHECK(verify::smt_cheapest_plan(task, {.bound = 2}).status == SmtPlanResult::Status::NoPlanWithinBound);
+  const verify::ValidationResult v = verify::validate(domain, problem, steps(task, r.actions));
+  INFO(v.summary());
+  CHECK(v.valid);
+  // Nothing cheaper than 3 (certificate), and a claim of 4 is improved to 3.
+  CHECK(verify::certify_cost(task, Rational(3), {.bound = 3}).status == OptimalityResult::Status::Proven);
+  const OptimalityResult improved = verify::certify_cost(task, Rational(4), {.bound = 3});
+  REQUIRE(improved.status == OptimalityResult::Status::Improved);
+  CHECK(*improved.better_cost == Rational(3));
+  CHECK(improved.better_plan.size() == 3);
+}

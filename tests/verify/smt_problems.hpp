@@ -3,6 +3,7 @@
 // thesis-size problem (5 legs, every action type).
 #include <string>
 
+#include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
 #include "model/survey_problem.hpp"
 
@@ -115,5 +116,27 @@ inline model::Problem handover_problem(const model::SurveyDomainOptions& options
       }
   return model::survey_problem(d, options);
 }
+
+}  // namespace auvplan::test
+
+namespace auvplan::test {
+
+// A corridor with a disjunctive goal, (and (or (at p2) (at p3)) (done)): the grounder compiles the disjunction
+// into "(#goal 1)" and the auxiliary goal actions "(#goal 1 1)" (at p2) and "(#goal 1 2)" (at p3). Only p2 is an
+// exit where `finish` can run, so p3 is a dead end whose goal action is still applicable. The longest execution
+// is (move p0 p1) (move p1 p2) (finish p2): 3 real steps (goal actions could repeat forever).
+inline const char* const kCorridorDomain = R"((define (domain corridor)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions)
+  (:types place)
+  (:predicates (at ?p - place) (link ?a ?b - place) (exit ?p - place) (done))
+  (:action move :parameters (?a ?b - place)
+    :precondition (and (at ?a) (link ?a ?b)) :effect (and (at ?b) (not (at ?a))))
+  (:action finish :parameters (?p - place)
+    :precondition (and (at ?p) (exit ?p) (not (done))) :effect (done))))";
+
+inline const char* const kCorridorProblem = R"((define (problem corridor-1) (:domain corridor)
+  (:objects p0 p1 p2 p3 - place)
+  (:init (at p0) (link p0 p1) (link p1 p2) (link p1 p3) (exit p2))
+  (:goal (and (or (at p2) (at p3)) (done)))))";
 
 }  // namespace auvplan::test
