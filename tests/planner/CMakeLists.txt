@@ -7,6 +7,7 @@ auvplan_add_test_executable(planner_tests
   cost_model_test.cpp
   heuristic_test.cpp
   operator_counting_test.cpp
+  plan_improvement_test.cpp
   planner_test.cpp
   reachability_test.cpp
   state_registry_test.cpp
