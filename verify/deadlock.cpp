@@ -1,5 +1,6 @@
 #include "verify/deadlock.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "verify/ground_encoder.hpp"
@@ -83,9 +84,30 @@ DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOption
     if (*found) return finish();
   }
   // None within the bound. Every execution ends within L steps? Then every reachable state was checked when
-  // L <= bound; otherwise (for all bounds) keep looking for deadlocks up to L.
-  const int last = options.for_all_bounds ? std::max(options.bound, options.max_depth) : options.bound;
-  const std::optional<int> length = execution_length_bound(task, last, options.timeout_ms);
+  // L <= bound. Otherwise, for all bounds: k-induction (k <= bound + 1, so the base case is the BMC above), then
+  // deeper execution-length bounds, looking for deadlocks up to L.
+  std::optional<int> length = execution_length_bound(task, options.bound, options.timeout_ms);
+  std::string why;
+  if (!length && options.for_all_bounds) {
+    const int deepest = std::min(options.induction_depth, options.bound + 1);
+    for (int k = 1; k <= deepest; ++k) {
+      std::string smt2, reason;
+      const std::optional<bool> step = induction_step_holds(task, k, options.timeout_ms, &smt2, &reason);
+      if (step && *step) {
+        r.status = DeadlockResult::Status::ProvenFree;
+        r.induction_depth = k;
+        r.smt2 = std::move(smt2);
+        return finish();
+      }
+      if (!step) {
+        why = "k-induction step for k = " + std::to_string(k) + ": " + reason;
+        break;
+      }
+      if (k == deepest) why = "k-induction step fails for k <= " + std::to_string(deepest);
+    }
+    if (deepest < 1) why = "k-induction not tried";
+    if (options.max_depth > options.bound) length = execution_length_bound(task, options.max_depth, options.timeout_ms);
+  }
   if (length && *length > options.bound) {
     for (int depth = options.bound + 1; depth <= *length; ++depth) {
       const std::optional<bool> found = dead_at(depth);
@@ -104,7 +126,43 @@ DeadlockResult find_deadlock(const model::GroundTask& task, const DeadlockOption
     return finish();
   }
   r.status = DeadlockResult::Status::NoneWithinBound;
+  if (options.for_all_bounds)
+    r.reason = "for every bound: unknown (no execution-length bound within " +
+               std::to_string(std::max(options.bound, options.max_depth)) + " steps; " + why + ")";
   return finish();
+}
+
+std::optional<bool> induction_step_holds(const model::GroundTask& task, int k, unsigned timeout_ms, std::string* smt2,
+                                         std::string* reason) {
+  z3::context ctx;
+  detail::GroundEncoder enc(ctx, task, false);
+  z3::solver solver = bmc_solver(ctx);
+  for (int t = 0; t < k; ++t) {
+    solver.add(enc.transition(t));
+    solver.add(enc.goal(t) || !enc.none_applicable(t));
+  }
+  solver.add(!enc.goal(k));
+  solver.add(enc.none_applicable(k));
+  // Simple path: pairwise different states (a reachable dead state has a shortest path to it, and that is simple).
+  for (int i = 0; i < k; ++i)
+    for (int j = i + 1; j <= k; ++j) {
+      z3::expr_vector differ(ctx);
+      for (std::size_t p = 0; p < task.propositions.size(); ++p)
+        differ.push_back(enc.proposition(static_cast<int>(p), i) != enc.proposition(static_cast<int>(p), j));
+      for (std::size_t v = 0; v < task.numeric_variables.size(); ++v)
+        differ.push_back(enc.variable(static_cast<int>(v), i) != enc.variable(static_cast<int>(v), j));
+      solver.add(z3::mk_or(differ));
+    }
+  const detail::SolverAnswer a = detail::run_solver(solver, timeout_ms);
+  if (a.result == z3::unknown) {
+    if (reason) *reason = a.reason;
+    return std::nullopt;
+  }
+  if (a.result == z3::unsat && smt2)
+    *smt2 = script(solver, std::to_string(k) + "-induction step: " + std::to_string(k) +
+                               " non-dead pairwise different states followed by a dead one (unsat = deadlock-free "
+                               "for every bound, with no deadlock within " + std::to_string(k - 1) + " steps)");
+  return a.result == z3::unsat;
 }
 
 std::optional<int> execution_length_bound(const model::GroundTask& task, int max_depth, unsigned timeout_ms) {

@@ -2,6 +2,7 @@
 
 #include "model/grounding.hpp"
 #include "smt_problems.hpp"
+#include "z3_binary.hpp"
 #include "verify/deadlock.hpp"
 #include "verify/evaluator.hpp"
 #include "verify/validator.hpp"
@@ -126,4 +127,42 @@ TEST_CASE("goal actions of a disjunctive goal are no steps: the dead end is foun
   confirm_deadlock(domain, problem, task, r);
   // The longest execution has 3 real steps; with goal actions as steps there would be no bound at all.
   CHECK(verify::execution_length_bound(task, 10) == 3);
+}
+
+TEST_CASE("k-induction proves deadlock-freedom for every bound where executions never end (ring)") {
+  const model::Domain domain = model::read_domain(test::kRingDomain);
+  const model::GroundTask task = model::ground(domain, model::read_problem(test::kRingProblem, domain));
+  REQUIRE(task.actions.size() == 3);
+  CHECK_FALSE(verify::execution_length_bound(task, 20));  // the token moves forever
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 3, .max_depth = 20});
+  CHECK(r.status == Status::ProvenFree);
+  REQUIRE(r.induction_depth);
+  CHECK(*r.induction_depth == 1);
+  CHECK_FALSE(r.longest_execution);
+  CHECK(r.bound == 3);
+  CHECK(r.trace.empty());
+  // The step query alone: k = 1 holds (k = 0 would claim no state at all is dead: false, the empty ring).
+  CHECK(verify::induction_step_holds(task, 1) == true);
+  CHECK(verify::induction_step_holds(task, 0) == false);
+#ifdef AUVPLAN_Z3_EXECUTABLE
+  CHECK(test::z3_first_line(r.smt2) == "unsat\n");
+#endif
+  // Without the search for every bound: only the bound is claimed.
+  const verify::DeadlockResult bounded = verify::find_deadlock(task, {.bound = 3, .for_all_bounds = false});
+  CHECK(bounded.status == Status::NoneWithinBound);
+  CHECK_FALSE(bounded.induction_depth);
+}
+
+TEST_CASE("where k-induction cannot prove freedom (a counter that is deadlock-free over the integers only), unknown") {
+  const model::Domain domain = model::read_domain(test::kCounterDomain);
+  const model::GroundTask task = model::ground(domain, model::read_problem(test::kCounterProblem, domain));
+  // No dead state within 14 steps (counting to 10, resetting, counting on), and none really: but no proof.
+  const verify::DeadlockResult r = verify::find_deadlock(task, {.bound = 14, .max_depth = 24, .induction_depth = 6});
+  CHECK(r.status == Status::NoneWithinBound);
+  CHECK(r.bound == 14);
+  CHECK_FALSE(r.induction_depth);
+  CHECK_FALSE(r.longest_execution);
+  CHECK(r.reason == "for every bound: unknown (no execution-length bound within 24 steps; k-induction step fails "
+                    "for k <= 6)");
+  for (int k = 1; k <= 6; ++k) CHECK(verify::induction_step_holds(task, k) == false);
 }

@@ -140,3 +140,36 @@ inline const char* const kCorridorProblem = R"((define (problem corridor-1) (:do
   (:goal (and (or (at p2) (at p3)) (done)))))";
 
 }  // namespace auvplan::test
+
+namespace auvplan::test {
+
+// A token on a ring p0 -> p1 -> p2 -> p0: executions never end (no execution-length bound), and no reachable state
+// is dead, but unreachable ones are (no token anywhere). 1-induction proves it: after any move the token is
+// somewhere, so a move applies.
+inline const char* const kRingDomain = R"((define (domain ring)
+  (:requirements :strips :typing)
+  (:types place)
+  (:predicates (at ?p - place) (link ?a ?b - place) (visited ?p - place))
+  (:action move :parameters (?a ?b - place)
+    :precondition (and (at ?a) (link ?a ?b)) :effect (and (at ?b) (not (at ?a)) (visited ?b)))))";
+
+inline const char* const kRingProblem = R"((define (problem ring-1) (:domain ring)
+  (:objects p0 p1 p2 - place)
+  (:init (at p0) (link p0 p1) (link p1 p2) (link p2 p0))
+  (:goal (and (visited p2) (at p1)))))";
+
+// A counter that counts to 10 and resets exactly at 10: reachable values 0, 1, ..., 10, always one action
+// applicable, so deadlock-free, and executions never end. But x = 9.5 -> 10.5 is a path from a non-dead to a dead
+// state, and 9.5 - j, ..., 9.5 such paths of any length: the proof needs "x is an integer in [0, 10]", which no
+// k-induction step over the reals finds. The honest answer for every bound is unknown.
+inline const char* const kCounterDomain = R"((define (domain counter)
+  (:requirements :strips :numeric-fluents)
+  (:functions (x))
+  (:action up :parameters () :precondition (< (x) 10) :effect (increase (x) 1))
+  (:action reset :parameters () :precondition (= (x) 10) :effect (assign (x) 0))))";
+
+inline const char* const kCounterProblem = R"((define (problem counter-1) (:domain counter)
+  (:init (= (x) 0))
+  (:goal (= (x) 7))))";
+
+}  // namespace auvplan::test
