@@ -1,6 +1,7 @@
 auvplan_add_test_executable(verify_tests
   main.cpp
   plan_file_test.cpp
+  planner_property_test.cpp
   rational_test.cpp
   smt_certificate_test.cpp
   smt_deadlock_test.cpp
