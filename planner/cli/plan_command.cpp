@@ -1,9 +1,15 @@
 // auvplan plan: the planning system end to end (section 3-2, Algorithm 3.1): a mission file in, a validated and
 // certified plan out, with its path, the dispatcher's actions and a report (docs/system.md).
+// --time-limit is the wall clock of the whole command: the planning system gets 90 % of what is left after reading
+// the mission, the certificate's Z3 queries end at the limit; --memory-limit bounds each Task Planner search by the
+// memory left after reading the mission, and the certificate's Z3 queries (docs/reliability.md).
+// Exit codes: 0 certified; 1 no plan (infeasible, or status "timeout" / "memory": the limit stopped the planner
+// before a first plan), or a plan that is not certified; 2 bad input; 3 internal error.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +24,7 @@
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/cli/resource_limits.hpp"
 #include "planner/system/certificate_report.hpp"
 #include "planner/system/coverage_check.hpp"
 #include "planner/system/dispatcher.hpp"
@@ -31,12 +38,13 @@ namespace {
 struct PlanOptions {
   std::string mission;
   std::string out_dir = "out";
-  double time_limit_s = 4.0;
+  LimitOptions limits{.time_limit_s = 4.0};
   bool json = false;
   bool single_pass = false;
 };
 
 int run_plan(const PlanOptions& o) {
+  const ResourceLimits limits(o.limits);
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   const auto progress = [&](const std::string& stage) {
@@ -48,13 +56,22 @@ int run_plan(const PlanOptions& o) {
   };
   const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions so;
-  so.time_limit_s = o.time_limit_s;
+  so.time_limit_s = std::max(0.05, 0.9 * limits.left_s());  // the rest: coverage check, certificate, outputs
+  so.search_memory_bytes = limits.memory_left_bytes();
+  limits.bound_solver();
   so.iterate = !o.single_pass;
   so.progress = progress;
   const system::SystemResult result = system::plan_mission(mission, so);
   if (result.status != system::SystemResult::Status::Planned) {
     if (terminal) std::fputc('\n', stderr);
-    if (o.json) std::cout << system::summary_json(result).dump(2) << "\n";
+    nlohmann::json summary = system::summary_json(result);
+    // A Task Planner stopped by a limit before its first plan: status "timeout" / "memory", as solve's.
+    Stop stopped = Stop::None;
+    if (!result.sub_plans.empty() && result.sub_plans.back().result.status == system::TaskPlanResult::Status::Timeout)
+      stopped = result.sub_plans.back().result.memory_limited ? Stop::Memory : Stop::Timeout;
+    if (stopped != Stop::None) summary["status"] = to_string(stopped);
+    summary.update(limits.report(stopped));
+    if (o.json) std::cout << summary.dump(2) << "\n";
     std::cerr << "auvplan: no plan: " << result.explanation << "\n";
     return kNo;
   }
@@ -101,6 +118,13 @@ int run_plan(const PlanOptions& o) {
   summary["lawnmower_operation_time_s"] = generator::lawnmower_path(mission).duration_s();
   summary["outputs"] = written;
   summary["vehicle_plan"] = vehicle_plan;
+  // Did a limit cut the work short? The plan written is the best validated one so far.
+  const bool certificate_timed_out = certificate.dump().find("\"time limit") != std::string::npos;
+  const bool certificate_memory = certificate.dump().find("\"memory limit") != std::string::npos;
+  const Stop stopped = result.stopped_by_memory || certificate_memory                  ? Stop::Memory
+                       : result.stopped_by_time || certificate_timed_out || limits.left_s() < 0.0 ? Stop::Timeout
+                                                                                        : Stop::None;
+  summary.update(limits.report(stopped));
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
@@ -108,6 +132,9 @@ int run_plan(const PlanOptions& o) {
               << (r.validation ? r.validation->summary() : "not validated") << "\n"
               << "planning time: " << result.planning_time_s << " s\n"
               << "outputs in " << o.out_dir << "/\n";
+    if (stopped != Stop::None)
+      std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
+                << " limit: the best validated plan so far\n";
   }
   return summary["certified"].get<bool>() ? kSuccess : kNo;
 }
@@ -119,8 +146,11 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
   CLI::App* cmd = app.add_subcommand("plan", "Plan a survey mission end to end: PDDL, plan, path, actions, report");
   cmd->add_option("mission", options->mission, "Mission file (JSON, docs/mission-format.md)")->required();
   cmd->add_option("-o,--output", options->out_dir, "Directory for the outputs (created if missing)");
-  cmd->add_option("--time-limit", options->time_limit_s, "Planning budget in seconds over all Task Planner calls")
-      ->check(CLI::PositiveNumber);
+  add_limit_options(*cmd, options->limits,
+                    "Wall-clock limit in seconds for the whole command (planning gets 90 % of it); the best "
+                    "validated plan so far is written",
+                    "Memory limit in MiB: each Task Planner search gets what is left after reading the mission, and "
+                    "the certificate's Z3 queries are bounded by it");
   cmd->add_flag("--single-pass", options->single_pass, "Plan once, without Algorithm 3.1's iteration");
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
   cmd->callback([options, &selected] { selected = [options] { return run_plan(*options); }; });

@@ -78,7 +78,12 @@ public:
       sp.label = attempt == 0 ? "initial" : "initial, width margin " + std::to_string(margin) + " m";
       sp.problem = problem;
       sp.options = result.initial.options;
-      sp.result = plan_task(model::survey_domain(sp.options), problem, std::max(0.2, initial_budget / (attempt + 1)));
+      // Within what is left of the limit: the problem generation before it counts.
+      const double left = o_.time_limit_s - seconds_since(start_);
+      sp.result = plan_task(model::survey_domain(sp.options), problem,
+                            std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),
+                            o_.search_memory_bytes);
+      result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);
         result.status = SystemResult::Status::Infeasible;
@@ -110,13 +115,15 @@ public:
 
     // Algorithm 3.1, lines 3-7.
     std::size_t processed = 0;
+    double last_variant_s = 0.0;  // the time the previous variant took: the next one is started only if it fits
     if (o_.iterate && operation_time_s(best->real)) {
       for (int iteration = 1; iteration <= o_.max_iterations; ++iteration) {
         const auto& visits = best->plan.visits;
         std::size_t j = processed;
         while (j < visits.size() && !reduces_uncertainty(visits[j].move)) ++j;
         if (j >= visits.size()) break;
-        if (seconds_since(start_) > 0.95 * o_.time_limit_s) {
+        if (seconds_since(start_) + last_variant_s > 0.95 * o_.time_limit_s) {
+          result.stopped_by_time = true;
           say("time limit reached: the iteration stops before the action at visit " + std::to_string(j));
           break;
         }
@@ -144,14 +151,17 @@ public:
         std::optional<Candidate> chosen;
         std::size_t chosen_sub = 0;
         for (const Variant& v : variants) {
-          if (&v != &variants.front() && seconds_since(start_) > 0.95 * o_.time_limit_s) {
+          if (&v != &variants.front() && seconds_since(start_) + last_variant_s > 0.95 * o_.time_limit_s) {
+            result.stopped_by_time = true;
             say("time limit reached: the remaining variants at visit " + std::to_string(j + 1) + " are not planned");
             break;
           }
           const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(action.move) + " " +
                                     v.name + " (visit " + std::to_string(v.at + 1) + ")";
           say("planning " + label);
+          const auto variant_start = Clock::now();
           auto c = variant(best->plan, j, v.at, v.kind, v.via, label, result);
+          last_variant_s = seconds_since(variant_start);
           if (c && (!chosen || c->cost < chosen->cost)) {
             chosen = std::move(c);
             chosen_sub = result.sub_plans.size() - 1;
@@ -217,7 +227,8 @@ private:
       sp.options = sub->options;
       const double left = o_.time_limit_s - seconds_since(start_);
       sp.result = plan_task(model::survey_domain(sub->options), sub->problem,
-                            std::clamp(left / 4.0, 0.1, 0.25 * o_.time_limit_s));
+                            std::clamp(left / 4.0, 0.1, 0.25 * o_.time_limit_s), o_.search_memory_bytes);
+      result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);
         return std::nullopt;

@@ -19,6 +19,7 @@ struct SystemOptions {
   double time_limit_s = 4.0;  // planning budget over all Task Planner calls
   bool iterate = true;        // Algorithm 3.1's loop (false: one pass, the initial plan realised)
   int max_iterations = 8;
+  std::size_t search_memory_bytes = std::size_t{2} << 30;  // per Task Planner call: its closed and open lists
   // Stage messages ("generating the problem", "planning sub-problem 2 (fix one transit later)", ...).
   std::function<void(const std::string&)> progress;
 };
@@ -44,6 +45,8 @@ struct SystemResult {
   std::vector<SubPlan> sub_plans;
   int iterations = 0;
   double planning_time_s = 0.0;  // wall time of the whole run
+  bool stopped_by_time = false;    // the time limit cut Algorithm 3.1's iteration short
+  bool stopped_by_memory = false;  // a Task Planner search stopped at its memory limit
 };
 
 // Throws model::InputError for a mission the generator rejects as malformed.

@@ -19,7 +19,8 @@ std::string to_string(TaskPlanResult::Status status) {
   return "?";
 }
 
-TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s) {
+TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
+                         std::size_t memory_limit_bytes) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TaskPlanResult result;
@@ -42,8 +43,10 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   }
   planner::PlannerOptions options;
   options.limits.time_limit_s = std::max(0.05, time_limit_s - elapsed());
+  options.limits.memory_limit_bytes = memory_limit_bytes;
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
+  result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
   result.time_s = elapsed();
   if (r.plan) {
     result.status = TaskPlanResult::Status::Solved;

@@ -26,11 +26,14 @@ struct TaskPlanResult {
   double time_s = 0.0;                  // grounding and search
   std::uint64_t expanded = 0;
   std::size_t ground_actions = 0;
+  bool memory_limited = false;  // the search stopped at its memory limit (with or without a plan)
 };
 
 std::string to_string(TaskPlanResult::Status status);
 
-// Throws model::InputError when the problem cannot be grounded.
-TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s);
+// Throws model::InputError when the problem cannot be grounded. memory_limit_bytes bounds the search's closed and open
+// lists (planner::SearchLimits).
+TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
+                         std::size_t memory_limit_bytes = std::size_t{2} << 30);
 
 }  // namespace auvplan::system
