@@ -188,3 +188,62 @@ TEST_CASE("auvplan solve on IPC 2023 block-grouping pfile1: a disjunctive goal, 
   CHECK(v.exit_code == 0);
   CHECK(nlohmann::json::parse(v.out)["valid"] == true);
 }
+
+TEST_CASE("auvplan solve with a disjunctive goal: no printed plan has a goal action, each one validates") {
+  // Goal (or (at d) (and (at e) (visited e))): the grounder compiles it into a goal proposition reached by one
+  // auxiliary action "(#goal 0 k)" per alternative. The anytime planner first finds a-e (7), then a-c-d (4).
+  const std::string d = temporary_file("roads-or-domain.pddl", R"((define (domain roads)
+  (:requirements :strips :typing :fluents :disjunctive-preconditions)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place) (visited ?p - place))
+  (:functions (length ?a ?b - place) (total-cost))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (visited ?b) (increase (total-cost) (length ?a ?b)))))
+)");
+  const std::string p = temporary_file("roads-or-problem.pddl", R"((define (problem to-d-or-e)
+  (:domain roads)
+  (:objects a b c d e - place)
+  (:init (at a) (road a b) (road b d) (road a c) (road c d) (road a d) (road a e)
+         (= (length a b) 1) (= (length b d) 5) (= (length a c) 2) (= (length c d) 2) (= (length a d) 10)
+         (= (length a e) 7) (= (total-cost) 0))
+  (:goal (or (at d) (and (at e) (visited e))))
+  (:metric minimize (total-cost)))
+)");
+  const auto ground = run_auvplan({"ground", d, p, "--json"});
+  REQUIRE(ground.exit_code == 0);
+  CHECK(nlohmann::json::parse(ground.out)["actions"] == 8);  // 6 drives and 2 goal actions, one per alternative
+
+  const std::string plan = temporary_file("roads-or.plan", "");
+  const auto r = run_auvplan({"solve", d, p, "--plan", plan});
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out.find("#goal") == std::string::npos);
+  // Every plan printed (each improvement and the best) is one block of steps closed by "; cost = C (N steps)".
+  std::vector<std::pair<std::string, std::string>> printed;  // (steps, cost line)
+  std::istringstream lines(r.out);
+  std::string line, steps;
+  while (std::getline(lines, line)) {
+    if (line.starts_with("(")) steps += line + "\n";
+    if (line.starts_with("; cost = ")) {
+      printed.emplace_back(steps, line);
+      steps.clear();
+    }
+  }
+  REQUIRE(printed.size() == 3);
+  CHECK(printed[0] == std::pair<std::string, std::string>{"(drive a e)\n", "; cost = 7 (1 steps)"});
+  CHECK(printed[1] == std::pair<std::string, std::string>{"(drive a c)\n(drive c d)\n", "; cost = 4 (2 steps)"});
+  CHECK(printed[2] == printed[1]);  // the best plan
+  CHECK(r.out.find("cost: 4 (proven optimal)") != std::string::npos);
+  const std::vector<double> costs{7.0, 4.0, 4.0};
+  for (std::size_t i = 0; i < printed.size(); ++i) {
+    const std::string file = temporary_file("roads-or-" + std::to_string(i) + ".plan", printed[i].first);
+    const auto v = run_auvplan({"validate", d, p, file, "--json"});
+    CHECK(v.exit_code == 0);
+    CHECK(nlohmann::json::parse(v.out)["cost"] == costs[i]);
+  }
+  CHECK(slurp(plan) == "(drive a c)\n(drive c d)\n; cost = 4 (2 steps)\n");
+  const auto v = run_auvplan({"validate", d, p, plan, "--json"});
+  CHECK(v.exit_code == 0);
+  CHECK(nlohmann::json::parse(v.out)["valid"] == true);
+}
