@@ -55,6 +55,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     if (r.optimal) result.lower_bound = result.cost;
     for (int id : r.plan->actions) {
       const model::GroundAction& a = ground.actions[static_cast<std::size_t>(id)];
+      if (a.auxiliary) continue;  // the grounder's goal actions (disjunctive goals) are no steps of the PDDL plan
       verify::PlanStep step;
       step.action = a.schema;
       step.arguments = a.arguments;

@@ -5,7 +5,9 @@
 
 #include "generator/mission.hpp"
 #include "generator/problem_generator.hpp"
+#include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
+#include "verify/validator.hpp"
 
 using namespace auvplan;
 using namespace auvplan::system;
@@ -24,4 +26,33 @@ TEST_CASE("plan_task: an optimal plan's lower bound is its cost; h-max alone bou
   REQUIRE(r.hmax_bound.has_value());
   CHECK(*r.hmax_bound > 0.0);
   CHECK(*r.hmax_bound < r.cost);
+}
+
+TEST_CASE("plan_task: a disjunctive goal's auxiliary goal actions are no plan steps; the steps validate") {
+  const model::Domain domain = model::read_domain(R"((define (domain roads)
+  (:requirements :strips :typing :fluents :disjunctive-preconditions)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place))
+  (:functions (length ?a ?b - place) (total-cost))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b))))))");
+  const model::Problem problem = model::read_problem(R"((define (problem to-d-or-e)
+  (:domain roads)
+  (:objects a c d e - place)
+  (:init (at a) (road a c) (road c d) (road a d) (road a e)
+         (= (length a c) 2) (= (length c d) 2) (= (length a d) 10) (= (length a e) 7) (= (total-cost) 0))
+  (:goal (or (at d) (at e)))
+  (:metric minimize (total-cost))))",
+                                                     domain);
+  const TaskPlanResult r = plan_task(domain, problem, 5.0);
+  REQUIRE(r.status == TaskPlanResult::Status::Solved);
+  CHECK(r.optimal);
+  CHECK(r.cost == 4.0);
+  REQUIRE(r.steps.size() == 2);  // (drive a c) (drive c d), without the goal action that closes the search's plan
+  CHECK(r.steps[0].to_string() == "(drive a c)");
+  CHECK(r.steps[1].to_string() == "(drive c d)");
+  const verify::ValidationResult v = verify::validate(domain, problem, r.steps);
+  CHECK(v.summary() == "valid, metric = 4");
 }
