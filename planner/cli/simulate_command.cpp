@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
@@ -113,7 +114,15 @@ int run_simulate(const SimulateOptions& o) {
     std::cerr << "auvplan: no plan: " << planned.explanation << "\n";
     return kNo;
   }
-  std::vector<sim::MonteCarloCase> cases{{"planned", planned.final->path}};
+  // Only the path of a plan the exact validator accepted is flown (docs/reliability.md), as `plan` writes only such.
+  const system::Realisation& final = *planned.final;
+  if (!final.validation || !final.validation->valid) {
+    throw std::logic_error("the final plan " + (final.validation ? "fails the exact validator (" +
+                                                                       final.validation->summary() + ")"
+                                                                 : std::string("was not validated")) +
+                           "; not simulated");
+  }
+  std::vector<sim::MonteCarloCase> cases{{"planned", final.path}};
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
 
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
