@@ -2,7 +2,9 @@
 // Monte Carlo over seeds: run i of every path uses seed base + i (so the paths meet the same sensor errors and
 // currents, a paired comparison), runs are spread over threads, and each result is stored at its run index, so the
 // numbers are the same bit for bit on any thread count. Summaries as in table 6-1 of the thesis.
+#include <chrono>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +27,8 @@ struct RunResult {
   double estimated_coverage = 0.0;  // fraction, from the estimated trajectory
   double operation_time_s = 0.0;
   bool completed = false;
+  bool aborted = false;          // stopped by a resource limit (not counted, see BoundedMonteCarlo)
+  std::size_t trace_bytes = 0;   // the trace's capacity
 };
 
 struct MonteCarloSummary {
@@ -50,16 +54,37 @@ struct MonteCarloConfig {
   std::uint64_t seed = 1;
   unsigned threads = 0;  // 0: all hardware threads
   bool progress = true;  // a bar on stderr when it is a terminal
+  // Resource bounds (issue 7). No run starts after the deadline, and a run in flight there is stopped and dropped.
+  // memory_limit_bytes (0: none) bounds what the runs hold: the results array and the traces in flight (each
+  // counted with its capacity, checked every 500 steps; a run is started only if the largest trace so far, or the
+  // first one's estimate from the path's duration, still fits).
+  std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
+  std::size_t memory_limit_bytes = 0;
 };
 
-// One run: simulate, then true and estimated coverage. `trajectory` receives the run if not null.
+struct BoundedMonteCarlo {
+  enum class Stop { None, Timeout, Memory };
+  Stop stopped = Stop::None;
+  // Runs 0 .. runs_completed-1 of every path completed: the summaries hold exactly those (paired seeds).
+  int runs_completed = 0;
+  std::size_t peak_accounted_bytes = 0;  // results plus traces in flight, at most memory_limit_bytes
+  std::vector<MonteCarloSummary> summaries;
+};
+
+// One run: simulate, then true and estimated coverage. `trajectory` receives the run if not null. With `abort`
+// (simulation.hpp), a stopped run returns at once with `aborted` set.
 RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenario, std::uint64_t seed,
-                       Trajectory* trajectory = nullptr);
+                       Trajectory* trajectory = nullptr, const AbortCheck& abort = {});
 
 MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs);
 
 // All runs of all cases; throws model::InputError for runs < 1 (and whatever a run throws).
 std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases,
                                                const SurveyScenario& scenario, const MonteCarloConfig& config);
+
+// The same within config.deadline and config.memory_limit_bytes: the runs completed when a limit stopped it. Runs
+// are started in the order run 0 of every case, run 1 of every case, ...
+BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cases, const SurveyScenario& scenario,
+                                          const MonteCarloConfig& config);
 
 }  // namespace auvplan::sim

@@ -49,7 +49,8 @@ TrajectorySample sample_of(const VehicleState& truth, const NavigationEstimate& 
 
 }  // namespace
 
-Trajectory simulate(const generator::Path& path, const SimulationParams& params, std::uint64_t seed) {
+Trajectory simulate(const generator::Path& path, const SimulationParams& params, std::uint64_t seed,
+                    const AbortCheck& abort) {
   if (path.segments.empty()) throw model::InputError("simulate: the path has no segments");
   if (!(params.step_s > 0.0) || !std::isfinite(params.step_s)) {
     throw model::InputError("simulate: the step must be a positive number of seconds");
@@ -94,6 +95,10 @@ Trajectory simulate(const generator::Path& path, const SimulationParams& params,
       break;
     }
     if (time > limit) break;
+    if (abort && step % 500 == 0 && abort(out.samples.capacity() * sizeof(TrajectorySample))) {
+      out.aborted = true;
+      break;
+    }
     const Eigen::Vector2d water = current.step(dt, rng);
     vehicle.step(command, water, dt);
     navigation.step(sensors.read(vehicle.state(), dt, rng), dt);

@@ -3,6 +3,7 @@
 // step, recording the true and the estimated trajectory. Deterministic given the seed.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "generator/path.hpp"
@@ -38,9 +39,14 @@ struct Trajectory {
   std::vector<TrajectorySample> samples;
   double operation_time_s = 0.0;
   bool completed = false;  // false if the time limit stopped the run
+  bool aborted = false;    // the caller's `abort` stopped it (a resource limit, not the mission's time limit)
 };
 
+// Asked every 500 steps with the bytes the trace holds so far: true stops the run (Trajectory::aborted).
+using AbortCheck = std::function<bool(std::size_t trace_bytes)>;
+
 // Runs the path once with the random stream `seed`. Throws model::InputError for an empty path or a bad step.
-Trajectory simulate(const generator::Path& path, const SimulationParams& params, std::uint64_t seed);
+Trajectory simulate(const generator::Path& path, const SimulationParams& params, std::uint64_t seed,
+                    const AbortCheck& abort = {});
 
 }  // namespace auvplan::sim

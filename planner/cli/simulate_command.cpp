@@ -1,9 +1,13 @@
 // auvplan simulate: the planning system's path for a mission (and the baseline lawnmower of the same mission) flown
 // N times by the simulated vehicle (sim/), with coverage from the true trajectories: table 6-1 of the thesis.
+// --time-limit bounds the whole command (planning gets at most half of it), --memory-limit the results and the
+// traces in flight (sim::MonteCarloConfig); a limit that stops the runs reports the runs completed so far
+// (runs_completed, stopped_by "timeout" / "memory") and exits 1 (docs/reliability.md).
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -15,6 +19,7 @@
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/cli/resource_limits.hpp"
 #include "planner/system/planning_system.hpp"
 #include "sim/leg_diagnostics.hpp"
 #include "sim/monte_carlo.hpp"
@@ -35,6 +40,7 @@ struct SimulateOptions {
   double noise_scale = 1.0;
   double planning_time_s = 4.0;
   int diagnose = 0;
+  LimitOptions limits{.time_limit_s = 3600.0};
 };
 
 // The vehicle flies what the mission says it can; the sensors use the calibrated defaults (docs/simulation.md),
@@ -100,6 +106,7 @@ void print_diagnostics(const generator::Mission& m, const std::vector<sim::Monte
 }
 
 int run_simulate(const SimulateOptions& o) {
+  const ResourceLimits limits(o.limits);
   const auto t0 = std::chrono::steady_clock::now();
   if (o.runs < 1) throw model::InputError("--runs must be at least 1");
   if (o.baseline != "lawnmower" && o.baseline != "none") {
@@ -108,7 +115,8 @@ int run_simulate(const SimulateOptions& o) {
   if (!(o.noise_scale >= 0.0)) throw model::InputError("--noise-scale must be a non-negative number");
   const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions planning;
-  planning.time_limit_s = o.planning_time_s;
+  planning.time_limit_s = std::min(o.planning_time_s, 0.5 * limits.left_s());
+  planning.search_memory_bytes = limits.memory_left_bytes();
   const system::SystemResult planned = system::plan_mission(mission, planning);
   if (planned.status != system::SystemResult::Status::Planned || !planned.final) {
     std::cerr << "auvplan: no plan: " << planned.explanation << "\n";
@@ -126,10 +134,20 @@ int run_simulate(const SimulateOptions& o) {
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
 
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
-  const auto summaries = sim::run_monte_carlo(cases, scenario, sim::MonteCarloConfig{o.runs, o.seed, o.threads, true});
+  sim::MonteCarloConfig config{o.runs, o.seed, o.threads, true};
+  config.deadline = limits.deadline() - std::chrono::milliseconds(static_cast<long>(10.0 * o.limits.time_limit_s));
+  config.memory_limit_bytes = limits.memory_left_bytes();
+  if (config.memory_limit_bytes == 0) config.memory_limit_bytes = 1;  // none left: no run fits
+  const sim::BoundedMonteCarlo bounded = sim::run_monte_carlo_bounded(cases, scenario, config);
+  const auto& summaries = bounded.summaries;
+  const Stop stopped = bounded.stopped == sim::BoundedMonteCarlo::Stop::Timeout  ? Stop::Timeout
+                       : bounded.stopped == sim::BoundedMonteCarlo::Stop::Memory ? Stop::Memory
+                                                                                 : Stop::None;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json out = {{"runs", o.runs},
+                        {"runs_completed", bounded.runs_completed},
+                        {"accounted_mib", static_cast<double>(bounded.peak_accounted_bytes) / (1024.0 * 1024.0)},
                         {"seed", o.seed},
                         {"noise_scale", o.noise_scale},
                         {"paths", sim::summaries_json(summaries, false)},
@@ -143,7 +161,8 @@ int run_simulate(const SimulateOptions& o) {
     full["paths"] = sim::summaries_json(summaries, true);
     write_text_output(file("simulation.json"), full.dump(2) + "\n");
     write_text_output(file("coverage_histogram.svg"), sim::histogram_svg(summaries));
-    for (const auto& c : cases) {  // the first run (seed S) of each path, as figure 6-6
+    for (const auto& c : cases) {  // the first run (seed S) of each path, as figure 6-6 (not after a limit)
+      if (stopped != Stop::None) break;
       sim::Trajectory t;
       sim::evaluate_run(c.path, scenario, o.seed, &t);
       sim::CoverageMap map;
@@ -154,14 +173,18 @@ int run_simulate(const SimulateOptions& o) {
       write_text_output(file("trajectory_" + c.name + ".svg"), sim::trajectory_svg(scenario.area, c.path, t, map, title));
     }
   }
-  if (o.diagnose > 0) print_diagnostics(mission, cases, scenario, o);
+  if (o.diagnose > 0 && stopped == Stop::None) print_diagnostics(mission, cases, scenario, o);
+  out.update(limits.report(stopped));
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << o.runs << " runs of "
-              << cases.size() << " path(s)\n";
+    std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
+              << " runs of " << cases.size() << " path(s)\n";
+    if (stopped != Stop::None)
+      std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory") << " limit after "
+                << bounded.runs_completed << " of " << o.runs << " runs\n";
   }
-  return kSuccess;
+  return stopped == Stop::None ? kSuccess : kNo;
 }
 
 }  // namespace
@@ -176,6 +199,11 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--baseline", options->baseline, "Baseline path: lawnmower (default) or none");
   cmd->add_option("--noise-scale", options->noise_scale, "Multiply every sensor noise and the start position error by this (default 1)");
   cmd->add_option("--planning-time", options->planning_time_s, "Planning budget in seconds (default 4)");
+  add_limit_options(*cmd, options->limits,
+                    "Wall-clock limit in seconds for the whole command (planning gets at most half); the runs "
+                    "completed so far are reported",
+                    "Memory limit in MiB: the Task Planner's search and the runs' results and traces in flight get "
+                    "what is left after reading the mission");
   cmd->add_option("-o,--output", options->directory, "Write simulation.json and SVG plots to this directory");
   cmd->add_option("--diagnose", options->diagnose,
                   "Print where the first K runs of each path lost coverage, per leg, to stderr (default 0)");
