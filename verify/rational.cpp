@@ -118,6 +118,11 @@ std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
 bool Rational::is_zero() const {
   return impl_->value.is_zero();
 }
+std::size_t Rational::bits() const {
+  if (impl_->value.is_zero()) return 0;
+  const mp::cpp_int n = mp::abs(mp::numerator(impl_->value)), d = mp::denominator(impl_->value);
+  return static_cast<std::size_t>(mp::msb(n > d ? n : d)) + 1;
+}
 int Rational::sign() const {
   return impl_->value.sign();
 }

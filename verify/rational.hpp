@@ -1,6 +1,7 @@
 #pragma once
 // Exact rational numbers for the plan validator. Boost.Multiprecision stays inside rational.cpp.
 #include <compare>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
@@ -49,6 +50,8 @@ class Rational {
 
   bool is_zero() const;
   int sign() const;                 // -1, 0, 1
+  // The bit length of the larger of |numerator| and denominator (0 for zero): the number's size in memory.
+  std::size_t bits() const;
   std::string numerator() const;    // carries the sign
   std::string denominator() const;  // > 0
   // True when the value has a finite decimal expansion (the reduced denominator has no prime factors but 2, 5).

@@ -84,8 +84,22 @@ class StepReplay {
     }
   }
 
-  // The fluent's value after all of its updates.
+  // The fluent's value after all of its updates, within the size bound of exact numbers.
   Rational resolve(const GroundName& fluent, const std::vector<Update>& updates) const {
+    Rational value = unbounded(fluent, updates);
+    if (value.bits() > kMaxNumberBits) {
+      std::string effects;
+      for (const auto& u : updates) effects += (effects.empty() ? "" : ", ") + u.text;
+      throw Failure{Kind::NumberTooLarge,
+                    fluent.to_string() + " would get a value of " + std::to_string(value.bits()) + " bits (about " +
+                        std::to_string(static_cast<std::size_t>(static_cast<double>(value.bits()) * 0.30103)) +
+                        " decimal digits), beyond the validator's limit of " + std::to_string(kMaxNumberDigits) +
+                        " decimal digits, in the effect " + effects};
+    }
+    return value;
+  }
+
+  Rational unbounded(const GroundName& fluent, const std::vector<Update>& updates) const {
     const Update& first = updates.front();
     const bool additive = first.op == NumericOp::Increase || first.op == NumericOp::Decrease;
     const bool scaling = first.op == NumericOp::ScaleUp || first.op == NumericOp::ScaleDown;

@@ -35,6 +35,7 @@ struct ValidationFailure {
     ConflictingEffects,
     GoalFalse,
     MetricUndefined,
+    NumberTooLarge,  // a fluent's new value beyond kMaxNumberBits
   };
   Kind kind = Kind::PreconditionFalse;
   std::size_t step = 0;  // 1-based; 0 for the goal and the metric
@@ -61,6 +62,12 @@ struct ValidationResult {
   // "valid, metric = 1504.25" / "valid" (no metric) / the failure's message().
   std::string summary() const;
 };
+
+// The size bound of exact numbers (issue 7): a step that would give a fluent a value whose numerator or denominator
+// has more than this many bits (2^33,220 is about 10^10,000: 10,000 decimal digits) fails with NumberTooLarge, naming
+// the step, the fluent and the effect; repeated squaring would otherwise grow without bound.
+inline constexpr std::size_t kMaxNumberBits = 33220;
+inline constexpr std::size_t kMaxNumberDigits = 10000;
 
 ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
                           const std::vector<PlanStep>& plan);
