@@ -177,6 +177,14 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       if (goal && monotone) continue;
       if (is_new) {
         nodes[sid].h = prune_h ? heuristic.evaluate(registry.get(sid), bound_g - ng) : heuristic.evaluate(registry.get(sid));
+        // One expansion may evaluate hundreds of successors with a costly heuristic (block-grouping: ~0.1 s each):
+        // the time limit is checked after every evaluation, not only per expansion.
+        if (budget.out_of_time()) {
+          nodes[sid].closed = true;  // not queued: the search ends here
+          out.end = BestFirstOutcome::End::Timeout;
+          budget.peak_bytes = std::max(budget.peak_bytes, bytes());
+          return out;
+        }
         if (std::isinf(nodes[sid].h)) continue;
       }
       const double h = nodes[sid].h;

@@ -1,5 +1,8 @@
 #include "planner/best_first_search.hpp"
 
+#include <chrono>
+#include <string>
+
 #include <doctest/doctest.h>
 
 #include "test_tasks.hpp"
@@ -107,4 +110,51 @@ TEST_CASE("memory limit stops the search") {
   CHECK(out.end == BestFirstOutcome::End::Memory);
   CHECK(budget.peak_bytes > limits.memory_limit_bytes);
   CHECK(budget.peak_bytes < 4 * limits.memory_limit_bytes);
+}
+
+namespace {
+// Admissible (0) but slow: busy for `seconds` per evaluation, like a costly heuristic on a large task.
+class SlowHeuristic final : public Heuristic {
+public:
+  explicit SlowHeuristic(double seconds) : seconds_(seconds) {}
+  std::string_view name() const override { return "slow"; }
+  bool admissible() const override { return true; }
+  using Heuristic::evaluate;
+  double evaluate(StateView) override {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds_);
+    while (std::chrono::steady_clock::now() < until) {
+    }
+    ++evaluations;
+    return 0.0;
+  }
+  int evaluations = 0;
+
+private:
+  double seconds_;
+};
+}  // namespace
+
+TEST_CASE("the time limit is kept within one heuristic evaluation, not one expansion") {
+  // 20 counters, each action adds 1 to one; goal x0 = 0.5 (relaxed reachable, never reached): every expansion has 20
+  // new successors, 1 s of evaluations at 50 ms each.
+  TaskBuilder b;
+  std::vector<int> xs;
+  for (int i = 0; i < 20; ++i) xs.push_back(b.variable("x" + std::to_string(i), 0.0));
+  for (int i = 0; i < 20; ++i) {
+    auto& a = b.action("inc", {std::to_string(i)});
+    a.precondition.numeric = {cmp(auvplan::model::Comparison::LessEqual, var(xs[i]), num(100))};
+    a.effects.numeric = {eff(auvplan::model::NumericOp::Increase, xs[i], num(1))};
+  }
+  b.task.goal.numeric = {cmp(auvplan::model::Comparison::Equal, var(xs[0]), num(0.5))};
+  const CompiledTask t(b.task);
+  SlowHeuristic h(0.05);
+  SearchLimits limits;
+  limits.time_limit_s = 0.3;
+  Budget budget(limits);
+  const auto out = best_first_search(t, h, BestFirstOptions{}, budget, nullptr);
+  CHECK(out.end == BestFirstOutcome::End::Timeout);
+  CHECK(budget.elapsed_s() >= 0.3);
+  CHECK(budget.elapsed_s() < 0.3 + 0.15);  // one evaluation (0.05 s) and slack; the rest of an expansion is 1 s
+  CHECK(h.evaluations >= 6);
+  CHECK(h.evaluations <= 9);
 }
