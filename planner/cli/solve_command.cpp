@@ -23,6 +23,7 @@
 #include "model/pddl_reader.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/cli/resource_limits.hpp"
 #include "planner/compiled_task.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
@@ -36,8 +37,7 @@ namespace {
 struct SolveOptions {
   std::string domain;
   std::string problem;
-  double time_limit_s = 60.0;
-  double memory_limit_mb = 2048.0;
+  LimitOptions limits{.time_limit_s = 60.0, .memory_limit_mib = 2048.0};
   bool optimal = false;
   std::string heuristic;  // empty: the default of the mode
   std::string plan_file;
@@ -87,10 +87,8 @@ CheckedPlan check(const model::Domain& domain, const model::Problem& problem, co
 }
 
 int run_solve(const SolveOptions& o) {
-  const auto start = std::chrono::steady_clock::now();
-  auto since_start = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
-  if (!(o.time_limit_s > 0.0)) throw model::InputError("--time-limit must be positive");
-  if (!(o.memory_limit_mb > 0.0)) throw model::InputError("--memory-limit must be positive");
+  const ResourceLimits limits(o.limits);
+  auto since_start = [&] { return limits.elapsed_s(); };
   const model::Domain domain = model::read_domain_file(o.domain);
   const model::Problem problem = model::read_problem_file(o.problem, domain);
   // Fail on a bad heuristic name before the (possibly long) grounding.
@@ -109,8 +107,8 @@ int run_solve(const SolveOptions& o) {
   }
   const model::GroundTask ground = model::ground(domain, problem);
   const planner::CompiledTask task(ground);
-  options.limits.time_limit_s = std::max(1e-3, o.time_limit_s - since_start());
-  options.limits.memory_limit_bytes = static_cast<std::size_t>(o.memory_limit_mb * 1024.0 * 1024.0);
+  options.limits.time_limit_s = std::max(1e-3, limits.left_s());
+  options.limits.memory_limit_bytes = limits.memory_limit_bytes();  // the search's closed and open lists
 
   std::vector<CheckedPlan> improvements;
   options.on_plan = [&](const planner::Plan& p) {
@@ -177,9 +175,8 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
       "solve", "Plan for a PDDL domain and problem (anytime heuristic search; --optimal proves optimality)");
   cmd->add_option("domain", options->domain, "PDDL domain file")->required();
   cmd->add_option("problem", options->problem, "PDDL problem file")->required();
-  cmd->add_option("--time-limit", options->time_limit_s, "Wall-clock limit in seconds, grounding included")
-      ->capture_default_str();
-  cmd->add_option("--memory-limit", options->memory_limit_mb, "Search memory limit in MiB")->capture_default_str();
+  add_limit_options(*cmd, options->limits, "Wall-clock limit in seconds, grounding included",
+                    "Search memory limit in MiB (closed and open lists)");
   cmd->add_flag("--optimal", options->optimal, "A* with an admissible heuristic only: the plan is proven optimal");
   std::string names;
   for (const auto& n : planner::heuristic_names()) names += (names.empty() ? "" : ", ") + n;
