@@ -5,6 +5,7 @@
 // nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -37,11 +38,14 @@ struct Row {
   std::uint64_t expanded = 0, generated = 0;
   double peak_mb = 0;
   std::string valid = "-";
+  double cpu = 0;  // process CPU time of this run (grounding, search, validation): the budget actually used on a
+                   // loaded machine, where the wall-clock limit buys less
 };
 
 Row run(const model::Domain& domain, const model::Problem& problem, double limit, const std::string& algorithm = "anytime") {
   Row row;
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   const model::GroundTask ground = model::ground(domain, problem);
   row.actions = ground.actions.size();
   const planner::CompiledTask task(ground);
@@ -98,6 +102,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
         if (!ground.actions[a].auxiliary) std::fprintf(stderr, "    %s\n", ground.actions[a].to_string().c_str());
     row.valid = v.valid ? "yes" : "NO: " + v.summary();
   }
+  row.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return row;
 }
 
@@ -108,17 +113,17 @@ void print(const std::string& name, const std::string& variant, const Row& r) {
     std::snprintf(b, sizeof b, fmt, v);
     return std::string(b);
   };
-  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s |\n", name.c_str(),
+  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s | %.2f |\n", name.c_str(),
               variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
               num(r.first_cost, "%.2f").c_str(), num(r.cost, "%.2f").c_str(), r.optimal ? "yes" : "no", r.time,
               static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.generated), r.peak_mb,
-              r.valid.c_str());
+              r.valid.c_str(), r.cpu);
   std::fflush(stdout);
 }
 
 void header() {
   std::printf("| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
-              "expanded | generated | peak MiB | valid |\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|\n");
+              "expanded | generated | peak MiB | valid | cpu (s) |\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
 }
 
 int survey(double limit, const std::vector<int>& legs) {
@@ -176,6 +181,7 @@ int ipc(double limit, const fs::path& root) {
     if (e.is_directory() && fs::exists(e.path() / "domain.pddl")) domains.push_back(e.path());
   std::sort(domains.begin(), domains.end());
   int solved = 0, optimal = 0, total = 0, valid = 0;
+  double cpu = 0;
   for (const auto& dir : domains) {
     std::vector<fs::path> instances;
     for (const auto& e : fs::directory_iterator(dir / "instances"))
@@ -204,6 +210,7 @@ int ipc(double limit, const fs::path& root) {
         if (r.cost >= 0 || r.status.rfind("solved", 0) == 0) ++solved;
         if (r.optimal) ++optimal;
         if (r.valid == "yes") ++valid;
+        cpu += r.cpu;
         print(name, "-", r);
       } catch (const std::exception& e) {
         std::string what = e.what();
@@ -214,6 +221,7 @@ int ipc(double limit, const fs::path& root) {
   }
   std::printf("\nsolved %d of %d run (%d proven optimal, %d plans accepted by the validator), %.0f s limit each", solved,
               total - skipped, optimal, valid, limit);
+  std::printf("; %.1f s CPU in all", cpu);
   if (skip_file) std::printf("; %d more skipped as solved in %s", skipped, skip_file);
   std::printf("\n");
   return 0;
