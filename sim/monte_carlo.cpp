@@ -86,7 +86,10 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   // The first trace's estimate: one sample per record interval of the path's duration, twice for vector growth.
   std::size_t largest_trace = 0;
   for (const auto& c : cases) {
-    const double samples = c.path.duration_s() / std::max(1e-3, scenario.simulation.record_interval_s) + 16.0;
+    double duration = 0.0;
+    for (const auto& seg : c.path.segments) duration += seg.duration_s;
+    const double samples =
+        duration / std::max(1e-3, scenario.simulation.record_interval_s) + 2.0 * static_cast<double>(c.path.segments.size()) + 16.0;
     largest_trace = std::max(largest_trace, static_cast<std::size_t>(2.0 * samples) * sizeof(TrajectorySample));
   }
   std::size_t in_flight = 0;  // bytes reserved or held by the runs in flight

@@ -1,6 +1,8 @@
 // Monte Carlo: summaries as in table 6-1, and the same numbers bit for bit on any thread count.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
 
 #include "model/error.hpp"
@@ -77,4 +79,59 @@ TEST_CASE("run i uses seed base + i, and the results are identical bit for bit o
 
 TEST_CASE("no runs is bad input") {
   CHECK_THROWS_AS(run_monte_carlo({}, small_scenario(), MonteCarloConfig{0, 1, 1, false}), auvplan::model::InputError);
+}
+
+TEST_CASE("bounded Monte Carlo: no limits gives the unbounded numbers; the runs completed before a limit, paired") {
+  const SurveyScenario scenario = small_scenario();
+  const std::vector<MonteCarloCase> cases{{"lawnmower", testing::lawnmower(200.0, 150.0, 25.0, 10.0, 1.5)},
+                                          {"dense", testing::lawnmower(200.0, 150.0, 20.0, 10.0, 1.5)}};
+  MonteCarloConfig config{4, 100, 2, false};
+  const BoundedMonteCarlo all = run_monte_carlo_bounded(cases, scenario, config);
+  CHECK(all.stopped == BoundedMonteCarlo::Stop::None);
+  CHECK(all.runs_completed == 4);
+  REQUIRE(all.summaries.size() == 2);
+  for (std::size_t c = 0; c < 2; ++c) {
+    REQUIRE(all.summaries[c].runs.size() == 4);
+    for (std::size_t i = 0; i < 4; ++i) {  // run i of case c is seed 100 + i, whatever the order they ran in
+      const RunResult alone = evaluate_run(cases[c].path, scenario, 100 + i);
+      CHECK(same_bits(all.summaries[c].runs[i].coverage, alone.coverage));
+      CHECK(all.summaries[c].runs[i].seed == 100 + i);
+    }
+  }
+
+  SUBCASE("a deadline already passed: no run, status timeout") {
+    config.deadline = std::chrono::steady_clock::now();
+    const BoundedMonteCarlo r = run_monte_carlo_bounded(cases, scenario, config);
+    CHECK(r.stopped == BoundedMonteCarlo::Stop::Timeout);
+    CHECK(r.runs_completed == 0);
+    CHECK(r.summaries[0].runs.empty());
+    CHECK(r.summaries[1].runs.empty());
+  }
+  SUBCASE("the results array beyond the memory limit: no run, status memory") {
+    config.memory_limit_bytes = 8 * sizeof(RunResult) - 1;  // 2 cases x 4 runs do not fit
+    const BoundedMonteCarlo r = run_monte_carlo_bounded(cases, scenario, config);
+    CHECK(r.stopped == BoundedMonteCarlo::Stop::Memory);
+    CHECK(r.runs_completed == 0);
+  }
+  SUBCASE("room for the results but not for a trace in flight: status memory, accounted memory within the limit") {
+    const std::size_t trace = all.summaries[0].runs[0].trace_bytes;
+    REQUIRE(trace > 10000);  // hundreds of samples of ~112 bytes
+    config.memory_limit_bytes = 8 * sizeof(RunResult) + trace / 2;
+    const BoundedMonteCarlo r = run_monte_carlo_bounded(cases, scenario, config);
+    CHECK(r.stopped == BoundedMonteCarlo::Stop::Memory);
+    CHECK(r.runs_completed == 0);
+    CHECK(r.peak_accounted_bytes <= config.memory_limit_bytes);
+  }
+  SUBCASE("room for one trace at a time: every run completes, one after another, within the limit") {
+    std::size_t largest = 0;
+    for (const auto& s : all.summaries)
+      for (const auto& run : s.runs) largest = std::max(largest, run.trace_bytes);
+    config.threads = 1;
+    config.memory_limit_bytes = 8 * sizeof(RunResult) + 4 * largest;  // the first estimate is twice the duration's
+    const BoundedMonteCarlo r = run_monte_carlo_bounded(cases, scenario, config);
+    CHECK(r.stopped == BoundedMonteCarlo::Stop::None);
+    CHECK(r.runs_completed == 4);
+    CHECK(r.peak_accounted_bytes <= config.memory_limit_bytes);
+    CHECK(same_bits(r.summaries[1].coverage_mean, all.summaries[1].coverage_mean));
+  }
 }
