@@ -3,7 +3,9 @@
 // validator with the planner's cost; every optimality claim equals the optimum of an exhaustive uniform-cost search
 // over the compiled task's state space (written here, independent of the planner's search code); every
 // "unsolvable" claim is confirmed by the same search exhausting the space; no plan is missed (a solvable problem is
-// never called unsolvable). The counts are exact for the fixed seed.
+// never called unsolvable). On the survey problems of up to 2 legs, a second exhaustive search on the lifted problem
+// (every schema instance, each prefix judged by the exact validator: no grounding) confirms the verdicts and optima.
+// The counts are exact for the fixed seed (docs/reliability.md).
 #include <doctest/doctest.h>
 
 #include <algorithm>
