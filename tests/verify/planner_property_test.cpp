@@ -313,6 +313,7 @@ TEST_CASE("random small survey problems: every plan validates, every optimal or 
   int solvable = 0, unsolvable = 0, legs_total = 0;
   std::size_t states_max = 0, validations = 0;
   int lifted_checked = 0, lifted_solvable = 0;
+  int solvable_by_option[3] = {0, 0, 0};  // none, deadlock_free, deadlock_free_repaired: each problem under each
   constexpr int kProblems = 150;
   for (int i = 0; i < kProblems; ++i) {
     const model::SurveyProblemData data = random_survey(rng, i);
@@ -329,6 +330,28 @@ TEST_CASE("random small survey problems: every plan validates, every optimal or 
     states_max = std::max(states_max, all.states);
     legs_total += static_cast<int>(data.legs.size());
     (all.optimum_g ? solvable : unsolvable) += 1;
+    // The same problem under each option (exhaustive search only): deadlock_free may lose plans (table 6-2), its
+    // repair loses none and keeps the optimum (it forbids only transits no plan can continue after, issue 8).
+    std::optional<double> optimum_by_option[3];
+    for (int k = 0; k < 3; ++k) {
+      model::SurveyDomainOptions ok;
+      ok.deadlock_free = k == 1;
+      ok.deadlock_free_repaired = k == 2;
+      const model::GroundTask gk = model::ground(model::survey_domain(ok), model::survey_problem(data, ok));
+      const planner::CompiledTask tk(gk);
+      const Exhaustive ek = uniform_cost(tk, 1'000'000);
+      REQUIRE(ek.complete);
+      if (ek.optimum_g) {
+        optimum_by_option[k] = tk.metric_value(*ek.optimum_g);
+        ++solvable_by_option[k];
+      }
+    }
+    REQUIRE(optimum_by_option[2].has_value() == optimum_by_option[0].has_value());
+    if (optimum_by_option[0]) CHECK(*optimum_by_option[2] == doctest::Approx(*optimum_by_option[0]).epsilon(1e-12));
+    if (optimum_by_option[1]) {
+      REQUIRE(optimum_by_option[0].has_value());
+      CHECK(*optimum_by_option[1] >= *optimum_by_option[0] - 1e-9 * std::max(1.0, *optimum_by_option[0]));
+    }
     // The two exhaustive searches (compiled doubles; lifted, exact) agree on solvability and on the optimum. The
     // lifted one only up to 2 legs: with 3 it needs 1,400 validator calls per problem on average (0.2 s).
     if (data.legs.size() <= 2) {
@@ -353,11 +376,17 @@ TEST_CASE("random small survey problems: every plan validates, every optimal or 
                     << anytime.optimal << " proven optimal, " << anytime.plans_validated << " plans validated), "
                     << anytime.unsolvable << " unsolvable; A* hmax: " << hmax.solved << " (" << hmax.optimal
                     << " optimal); A* oc: " << oc.solved << " (" << oc.optimal << " optimal)");
+  MESSAGE("each problem under each option: solvable without option " << solvable_by_option[0] << ", deadlock_free "
+                                                                     << solvable_by_option[1] << ", deadlock_free_repaired "
+                                                                     << solvable_by_option[2]);
   // Both kinds occur, so neither branch is vacuous (exact for the seed).
   CHECK(solvable == 122);
   CHECK(unsolvable == 28);
   CHECK(lifted_checked == 99);
   CHECK(lifted_solvable == 74);
+  CHECK(solvable_by_option[0] == 126);
+  CHECK(solvable_by_option[1] == 104);  // has_survey alone loses the final hand-over (and more) on 22 problems
+  CHECK(solvable_by_option[2] == 126);
   // Every planner configuration is complete on these finite spaces and agrees with the exhaustive searches.
   CHECK(anytime.solved == solvable);
   CHECK(anytime.unsolvable == unsolvable);
