@@ -78,8 +78,8 @@ private:
     return task_.is_goal(bits(n), values(n));
   }
 
-  // Replays steps [0, i), `head`, steps [j, n) from the state (b, v) after [0, i) and `head`... see evaluate; this
-  // one ignores cost and goal: true when every step is applicable.
+  // Like evaluate (from the state (b, v), `head` then steps [j, n)), ignoring cost and goal: true when every step
+  // is applicable.
   bool executable(const Word* b, const double* v, const int* head, int head_len, std::size_t j) {
     if ((++stats_.evaluated & 255U) == 0 && budget_.out_of_time()) timed_out_ = true;
     std::copy(b, b + words_, cur_bits_.begin());
