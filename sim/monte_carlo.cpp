@@ -18,15 +18,17 @@ RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenar
   RunResult r;
   r.seed = seed;
   r.trace_bytes = t.samples.capacity() * sizeof(TrajectorySample);
-  if (t.aborted) {
+  if (t.aborted || (abort && abort(r.trace_bytes))) {  // no coverage computed past a limit either
     r.aborted = true;
     return r;
   }
   r.operation_time_s = t.operation_time_s;
   r.completed = t.completed;
+  const auto coverage_start = std::chrono::steady_clock::now();
   r.coverage = compute_coverage(scenario.area, swath_polygons(t, scenario.swath, TrackSource::True)).fraction();
   r.estimated_coverage =
       compute_coverage(scenario.area, swath_polygons(t, scenario.swath, TrackSource::Estimated)).fraction();
+  r.coverage_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - coverage_start).count();
   if (trajectory) *trajectory = std::move(t);
   return r;
 }
@@ -95,13 +97,15 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   std::size_t in_flight = 0;  // bytes reserved or held by the runs in flight
   std::size_t peak = results_bytes;
   bool out_of_time = false, out_of_memory = false;
+  // A run must end by the deadline: its coverage (not interruptible) takes up to the longest seen so far.
+  Clock::duration coverage_reserve{0};
   std::mutex memory_mutex;
 
   ProgressBar progress(jobs, config.progress);
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
-  const auto past_deadline = [&] { return config.deadline && Clock::now() >= *config.deadline; };
+  const auto past_deadline = [&] { return config.deadline && Clock::now() + coverage_reserve >= *config.deadline; };
   auto worker = [&] {
     for (std::size_t job = next++; job < jobs; job = next++) {
       // Run i of every case before run i + 1 (paired seeds complete together); stored at case * runs + i.
@@ -150,6 +154,8 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
         const std::lock_guard<std::mutex> lock(memory_mutex);
         in_flight -= reserved;
         largest_trace = std::max(largest_trace, results[slot].trace_bytes);
+        coverage_reserve = std::max(coverage_reserve, std::chrono::duration_cast<Clock::duration>(
+                                                          std::chrono::duration<double>(results[slot].coverage_s)));
       }
       progress.tick();
     }

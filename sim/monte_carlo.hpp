@@ -29,6 +29,7 @@ struct RunResult {
   bool completed = false;
   bool aborted = false;          // stopped by a resource limit (not counted, see BoundedMonteCarlo)
   std::size_t trace_bytes = 0;   // the trace's capacity
+  double coverage_s = 0.0;       // wall time of the two coverage computations (not interruptible)
 };
 
 struct MonteCarloSummary {

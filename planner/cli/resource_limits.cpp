@@ -77,11 +77,13 @@ std::size_t ResourceLimits::memory_left_bytes() const {
   return used < limit ? limit - used : 0;
 }
 
-void ResourceLimits::bound_solver() const {
-  // Z3's queries end 3 % before the limit: freeing a large Z3 context and writing the answer take the rest.
-  const auto margin = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-      std::chrono::duration<double>(0.03 * options_.time_limit_s));
-  verify::set_solver_limits({.deadline = deadline_ - margin, .memory_limit_bytes = memory_limit_bytes(),
+std::chrono::steady_clock::time_point ResourceLimits::deadline_before(double reserve) const {
+  return deadline_ - std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                         std::chrono::duration<double>(reserve * options_.time_limit_s));
+}
+
+void ResourceLimits::bound_solver(double reserve) const {
+  verify::set_solver_limits({.deadline = deadline_before(reserve), .memory_limit_bytes = memory_limit_bytes(),
                              .memory_in_use = [] { return resident_bytes(); }});
 }
 

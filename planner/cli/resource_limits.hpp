@@ -42,9 +42,11 @@ public:
   std::size_t memory_limit_bytes() const;
   // The memory limit minus the process's resident memory now (0 when none is left).
   std::size_t memory_left_bytes() const;
-  // Bounds every Z3 query of verify/ from now on by the deadline (less 3 % for freeing and output) and the memory
-  // limit (verify/solver_limits.hpp).
-  void bound_solver() const;
+  // Bounds every Z3 query of verify/ from now on by the deadline less `reserve` of the limit (for freeing Z3's
+  // memory and writing the outputs) and by the memory limit (verify/solver_limits.hpp).
+  void bound_solver(double reserve = 0.03) const;
+  // The deadline less `reserve` of the limit.
+  std::chrono::steady_clock::time_point deadline_before(double reserve) const;
   // {"stopped_by", "time_limit_s", "memory_limit_mib", "time_s", "peak_rss_mib"}: merged into a command's JSON.
   nlohmann::json report(Stop stopped) const;
 

@@ -135,7 +135,7 @@ int run_simulate(const SimulateOptions& o) {
 
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
   sim::MonteCarloConfig config{o.runs, o.seed, o.threads, true};
-  config.deadline = limits.deadline() - std::chrono::milliseconds(static_cast<long>(10.0 * o.limits.time_limit_s));
+  config.deadline = limits.deadline_before(0.03);  // a run ending there still computes its coverage
   config.memory_limit_bytes = limits.memory_left_bytes();
   if (config.memory_limit_bytes == 0) config.memory_limit_bytes = 1;  // none left: no run fits
   const sim::BoundedMonteCarlo bounded = sim::run_monte_carlo_bounded(cases, scenario, config);

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <fstream>
 #include <string>
 
 #include "tests/cli/run_program.hpp"
@@ -37,6 +38,33 @@ const char* const kImpossibleProblem = R"((define (problem odd) (:domain walk)
   (:init (= (x) 0) (= (y) 0) (= (z) 0) (= (total-cost) 0))
   (:goal (and (= (x) 1) (= (y) 1) (= (z) 1) (= (+ (x) (y)) 3)))
   (:metric minimize (total-cost))))";
+
+// A dense tour: 1,600 ground actions, so each BMC step adds megabytes of Z3 terms.
+std::string tour_problem(int n) {
+  std::string objects, goal;
+  for (int i = 0; i < n; ++i) {
+    objects += " l" + std::to_string(i);
+    goal += " (visited l" + std::to_string(i) + ")";
+  }
+  return "(define (problem tour) (:domain tour) (:objects" + objects + " - loc)\n  (:init (at l0) (= (fuel) 1000000))\n"
+         "  (:goal (and" + goal + ")))";
+}
+const char* const kTourDomain = R"((define (domain tour) (:requirements :typing :fluents)
+  (:types loc) (:predicates (at ?l - loc) (visited ?l - loc)) (:functions (fuel))
+  (:action go :parameters (?a ?b - loc) :precondition (and (at ?a) (> (fuel) 0))
+    :effect (and (not (at ?a)) (at ?b) (visited ?b) (decrease (fuel) 1)))))";
+
+// The example mission of docs/examples stretched to `factor` x 350 m across with legs along the short edge: 224 legs
+// at factor 64, far more than the planner can order in seconds (its generation alone takes about 1 s here).
+std::string wide_mission(int factor) {
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json");
+  nlohmann::json m = nlohmann::json::parse(in);
+  m["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 350 * factor}, {0, 350 * factor}};
+  m["generator"]["legs_along"] = "shortest_edge";
+  return temporary_file("wide-" + std::to_string(factor) + ".json", m.dump());
+}
+
+std::string example(const std::string& name) { return std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/" + name; }
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -116,4 +144,123 @@ TEST_CASE("solve: a number beyond a double's range is a clean error, not a wrong
   const auto v = run_auvplan({"validate", d, p, plan, "--json"});
   CHECK(v.exit_code == 0);
   CHECK(nlohmann::json::parse(v.out)["cost_exact"] == "1" + std::string(400, '0'));
+}
+
+TEST_CASE("verify --time-limit: a BMC to a million steps stops within 5 % of the limit, unknown with 'time limit'") {
+  const std::string d = temporary_file("walk-domain.pddl", kWalkDomain);
+  const std::string p = temporary_file("walk-far.pddl", kFarProblem);
+  for (const char* limit : {"1", "2"}) {
+    CAPTURE(std::string(limit));
+    const auto r = run_auvplan({"verify", d, p, "--deadlock", "--bound", "1000000", "--time-limit", limit, "--json"});
+    CAPTURE(r.out);
+    REQUIRE(r.exit_code == 1);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["stopped_by"] == "timeout");
+    CHECK(j["deadlock"]["result"] == "unknown");
+    CHECK(j["deadlock"]["reason"].get<std::string>().starts_with("time limit"));
+    CHECK(j["deadlock"]["bound"].get<int>() < 1000000);
+    const double t = j["time_s"].get<double>(), l = std::stod(limit);
+    CHECK(t >= 0.95 * l);
+    CHECK(t <= 1.05 * l);
+  }
+}
+
+TEST_CASE("verify --time-limit: obligations not reached are unknown with the reason 'time limit'") {
+  const auto r = run_auvplan({"verify", "survey", "--invariants", "--time-limit", "0.001", "--json"});
+  CAPTURE(r.out);
+  REQUIRE(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stopped_by"] == "timeout");
+  REQUIRE(j["obligations"].size() >= 10);
+  for (const auto& o : j["obligations"]) {
+    CHECK(o["result"] == "unknown");
+    CHECK(o["reason"] == "time limit");
+  }
+}
+
+TEST_CASE("verify --memory-limit: Z3 is stopped before the process passes the limit, status memory") {
+  const std::string d = temporary_file("tour-domain.pddl", kTourDomain);
+  const std::string p = temporary_file("tour-40.pddl", tour_problem(40));
+  // The process's own memory (parsing, grounding, no query): the limit is 64 MiB above it.
+  const auto base = run_auvplan({"verify", d, p, "--deadlock", "--time-limit", "0.001", "--json"});
+  REQUIRE(base.exit_code == 1);
+  const double limit = nlohmann::json::parse(base.out)["peak_rss_mib"].get<double>() + 64.0;
+  const auto r = run_auvplan({"verify", d, p, "--deadlock", "--bound", "1000000", "--time-limit", "120",
+                              "--memory-limit", std::to_string(limit), "--json"});
+  CAPTURE(r.out);
+  REQUIRE(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stopped_by"] == "memory");
+  CHECK(j["deadlock"]["result"] == "unknown");
+  CHECK(j["deadlock"]["reason"].get<std::string>().starts_with("memory limit"));
+  CHECK(j["peak_rss_mib"].get<double>() <= 1.05 * limit);
+  CHECK(j["peak_rss_mib"].get<double>() >= limit - 64.0 + 16.0);  // Z3 did get to use a good part of it
+}
+
+TEST_CASE("plan --time-limit: 224 legs, far beyond the planner in seconds: the limit is kept, exit 1 without a plan") {
+  const std::string mission = wide_mission(64);
+  constexpr double kLimit = 3.0;  // the generation of 224 legs alone takes 1-2 s here and cannot be interrupted
+  const auto r = run_auvplan({"plan", mission, "-o", temporary_file("wide-out", "") + "-dir", "--time-limit", "3",
+                              "--single-pass", "--json"});
+  CAPTURE(r.out);
+  CAPTURE(r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["time_s"].get<double>() <= 1.05 * kLimit);
+  CHECK(j["stopped_by"] == "timeout");
+  if (j["status"] == "timeout") {  // here: no first plan within the budget
+    CHECK(r.exit_code == 1);
+    CHECK(j["explanation"].get<std::string>().find("within the time limit") != std::string::npos);
+  } else {  // a machine fast enough for a first plan: it is validated, and the rest of the work was cut short
+    CHECK(j["status"] == "planned");
+    CHECK(j["valid"] == true);
+  }
+}
+
+TEST_CASE("plan --time-limit on a mission that is planned in time: the certified plan, within the limit") {
+  const auto r = run_auvplan({"plan", example("thesis-40m-gps.json"), "-o", temporary_file("gps-out", "") + "-dir",
+                              "--time-limit", "1", "--json"});
+  CAPTURE(r.out);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "planned");
+  CHECK(j["certified"] == true);
+  CHECK(j["time_s"].get<double>() <= 1.05);
+}
+
+TEST_CASE("plan --memory-limit below what the process holds: the search gets nothing, status memory, exit 1") {
+  const auto r = run_auvplan({"plan", wide_mission(64), "-o", temporary_file("mem-out", "") + "-dir",
+                              "--memory-limit", "1", "--time-limit", "60", "--single-pass", "--json"});
+  CAPTURE(r.out);
+  REQUIRE(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "memory");
+  CHECK(j["stopped_by"] == "memory");
+}
+
+TEST_CASE("simulate --time-limit: a million runs, the runs completed so far, within 5 % of the limit") {
+  for (const char* limit : {"1", "2"}) {
+    CAPTURE(std::string(limit));
+    const auto r = run_auvplan({"simulate", example("coverage-600x350.json"), "--runs", "1000000", "--time-limit",
+                                limit, "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 1);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["stopped_by"] == "timeout");
+    const int done = j["runs_completed"].get<int>();
+    CHECK(done < 1000000);
+    CHECK(j["runs"] == 1000000);
+    const double t = j["time_s"].get<double>(), l = std::stod(limit);
+    CHECK(t <= 1.05 * l);
+    CHECK(t >= 0.8 * l);  // a run is not started, or stopped, when its coverage computation would pass the limit
+  }
+}
+
+TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 MiB: status memory, nothing run") {
+  const auto r = run_auvplan({"simulate", example("coverage-600x350.json"), "--runs", "10000000", "--memory-limit",
+                              "256", "--json"});
+  REQUIRE(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stopped_by"] == "memory");
+  CHECK(j["runs_completed"] == 0);
+  CHECK(j["peak_rss_mib"].get<double>() <= 256.0);
 }
