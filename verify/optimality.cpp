@@ -45,6 +45,11 @@ struct PlanQuery {
 
   PlanQuery(const model::GroundTask& task, int k)
       : enc(ctx, task, true), solver(ctx), cost(ctx.real_val(0)), bound(k) {
+    // Z3 4.8.12's older arithmetic solver: 4.7 s instead of 18.3 s CPU on the four-leg bench certificate, 35 s
+    // instead of more than 200 s on five legs (docs/verification.md). The script says so for `z3 FILE` re-checks.
+    z3::params p(ctx);
+    p.set("arith.solver", 2u);
+    solver.set(p);
     solver.add(enc.initial());
     for (int t = 0; t < k; ++t) solver.add(enc.transition(t));
     solver.add(enc.goal(k));
@@ -75,7 +80,8 @@ OptimalityResult cheaper_than(PlanQuery& q, const model::GroundTask& task, const
   q.solver.push();
   q.solver.add(q.cost < real(q.ctx, claimed - options.tolerance));
   r.smt2 = "; auvplan optimality: no plan of at most " + std::to_string(q.bound) + " steps with cost < " +
-           claimed.to_string() + " - " + options.tolerance.to_string() + " (unsat = proven)\n" + q.solver.to_smt2();
+           claimed.to_string() + " - " + options.tolerance.to_string() + " (unsat = proven)\n" +
+           "(set-option :smt.arith.solver 2)\n" + q.solver.to_smt2();
   const detail::SolverAnswer a = detail::run_solver(q.solver, options.timeout_ms);
   if (a.result == z3::unsat) r.status = OptimalityResult::Status::Proven;
   if (a.result == z3::unknown) r.reason = a.reason;
