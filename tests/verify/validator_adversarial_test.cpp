@@ -120,3 +120,44 @@ TEST_CASE("a 200,000-step plan is validated in bounded time") {
   CHECK(r.summary() == "valid, metric = 200002");
   CHECK(seconds < 120.0);
 }
+
+TEST_CASE("exact numbers have a size bound: repeated squaring fails at the step that passes 10,000 digits") {
+  const model::Domain d = model::read_domain(R"((define (domain sq) (:requirements :fluents)
+  (:functions (f) (g))
+  (:action square :effect (scale-up (f) (f)))
+  (:action square-assign :effect (assign (g) (* (g) (g))))
+  (:action halve :effect (scale-down (f) 2))))");
+  const model::Problem p = model::read_problem(
+      "(define (problem sq1) (:domain sq) (:init (= (f) 10) (= (g) 3)) (:goal (> (f) 0)))", d);
+  std::string plan;
+  for (int i = 0; i < 40; ++i) plan += "(square)\n";
+  // 10^(2^13) has 8,193 digits: accepted; step 14 would give 10^16384.
+  const auto r = verify::validate(d, p, verify::parse_plan(plan, "sq.plan"));
+  REQUIRE_FALSE(r.valid);
+  CHECK(r.failure->kind == ValidationFailure::Kind::NumberTooLarge);
+  CHECK(r.failure->step == 14);
+  CHECK(r.failure->line == 14);
+  CHECK(r.failure->message() ==
+        "step 14 (square): (f) would get a value of 54427 bits (about 16384 decimal digits), beyond the validator's "
+        "limit of 10000 decimal digits, in the effect (scale-up (f) (f))");
+  CHECK(r.trace.size() == 14);  // the initial state and the 13 accepted steps
+  CHECK(r.trace.back().value(verify::GroundName{"f", {}})->bits() == 27214);  // 10^8192
+
+  std::string thirteen;
+  for (int i = 0; i < 13; ++i) thirteen += "(square)\n";
+  CHECK(verify::validate(d, p, verify::parse_plan(thirteen, "sq13.plan")).valid);
+
+  // The same through an assign, and a denominator that grows: 3^(2^14) has 7,818 digits, 3^(2^15) 15,635.
+  std::string assigns;
+  for (int i = 0; i < 16; ++i) assigns += "(square-assign)\n";
+  const auto a = verify::validate(d, p, verify::parse_plan(assigns, "sqa.plan"));
+  REQUIRE_FALSE(a.valid);
+  CHECK(a.failure->kind == ValidationFailure::Kind::NumberTooLarge);
+  CHECK(a.failure->step == 15);
+  std::string halves;
+  for (int i = 0; i < 33300; ++i) halves += "(halve)\n";
+  const auto h = verify::validate(d, p, verify::parse_plan(halves, "half.plan"));
+  REQUIRE_FALSE(h.valid);
+  CHECK(h.failure->kind == ValidationFailure::Kind::NumberTooLarge);
+  CHECK(h.failure->step == 33221);  // 10 / 2^k = 5 / 2^(k-1): a denominator of k bits, over 33,220 at k = 33,221
+}
