@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 
 #include "model/error.hpp"
 #include "model/grounding.hpp"
@@ -24,6 +25,7 @@
 #include "verify/loss.hpp"
 #include "verify/optimality.hpp"
 #include "verify/plan_file.hpp"
+#include "verify/validator.hpp"
 
 namespace auvplan::cli {
 
@@ -210,6 +212,20 @@ int run_verify(const VerifyOptions& o) {
     lo.timeout_ms = o.timeout_s * 1000;
     const verify::LossResult r = verify::check_loss(original, with_option, lo);
     holds = holds && r.status == verify::LossResult::Status::LossFree;
+    if (r.status == verify::LossResult::Status::Lost) {
+      // The counterexample's plans are printed: each passes the exact validator first (docs/reliability.md). The
+      // option's prefix with the original suffix is a plan of the original problem; with the option's own plan from
+      // the state, one of the option's problem.
+      const auto check = [](const model::Domain& d, const model::Problem& p, std::vector<std::string> plan,
+                            const std::vector<std::string>& suffix, const std::string& what) {
+        plan.insert(plan.end(), suffix.begin(), suffix.end());
+        const verify::ValidationResult v = verify::validate(d, p, verify::plan_from_action_strings(plan));
+        if (!v.valid) throw std::logic_error(what + " fails the exact validator (" + v.summary() + "); not output");
+      };
+      check(*original_domain, *original_problem, r.option_prefix, r.original_suffix,
+            "the loss counterexample's original plan");
+      if (r.option_cost) check(domain, *problem, r.option_prefix, r.option_plan, "the option's plan");
+    }
     nlohmann::json j{{"result", to_string(r.status)}, {"prefix_bound", r.prefix_bound},
                      {"suffix_bound", r.suffix_bound}, {"global", r.global}, {"iterations", r.iterations},
                      {"time_s", r.time_s}};
