@@ -103,6 +103,7 @@ int main(int argc, char** argv) {
     char text[64];
     std::snprintf(text, sizeof text, "%.6f", plan.plan->cost);
     const verify::Rational claimed(model::Number::parse(text));
+    const std::clock_t certificate_cpu = std::clock();
     const verify::OptimalityResult r = verify::certify_cost(
         task, claimed,
         {.bound = bound ? *bound : 2 * legs + 1, .tolerance = verify::Rational(model::Number::parse("0.001")),
@@ -111,7 +112,8 @@ int main(int argc, char** argv) {
     std::cout << shape.name() << " (" << task.actions.size() << " actions): planner cost " << text
               << (plan.optimal ? " (optimal)" : "") << " in " << plan_s << " s; length bound "
               << (bound ? std::to_string(*bound) : "?") << " in " << bound_s << " s; certificate "
-              << verify::to_string(r.status) << " in " << r.time_s << " s"
+              << verify::to_string(r.status) << " in " << r.time_s << " s wall, "
+              << double(std::clock() - certificate_cpu) / CLOCKS_PER_SEC << " s CPU"
               << (r.better_cost ? " better " + r.better_cost->to_string() : "")
               << (r.reason.empty() ? "" : " (" + r.reason + ")") << "\n";
     if (r.status == verify::OptimalityResult::Status::Unknown) break;
