@@ -1,5 +1,6 @@
 #include "planner/plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace auvplan::planner {
@@ -41,6 +42,16 @@ Budget::Budget(const SearchLimits& limits) : limits_(limits), start_(std::chrono
   } else {
     deadline_ = std::chrono::steady_clock::time_point::max();
   }
+}
+
+Budget::TimePoint Budget::begin_phase(double share_of_time_left) {
+  const TimePoint enclosing = phase_deadline_, end = std::min(deadline_, phase_deadline_);
+  if (end == TimePoint::max()) return enclosing;
+  const TimePoint now = std::chrono::steady_clock::now();
+  const double left = std::max(0.0, std::chrono::duration<double>(end - now).count());
+  phase_deadline_ = now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double>(std::clamp(share_of_time_left, 0.0, 1.0) * left));
+  return enclosing;
 }
 
 double Budget::elapsed_s() const {

@@ -51,7 +51,15 @@ class Budget {
 public:
   explicit Budget(const SearchLimits& limits);
   double elapsed_s() const;
-  bool out_of_time() const { return std::chrono::steady_clock::now() >= deadline_; }
+  // An improvement phase of the anytime planner runs under a share of the time left (of the enclosing phase, if
+  // any), so that the proving search keeps the rest: out_of_time() is true at the end of the phase (or of the run),
+  // out_of_total_time() only at the end of the run. Without a time limit a phase is bounded only by its own work.
+  // begin_phase returns the enclosing phase's deadline, which end_phase restores.
+  using TimePoint = std::chrono::steady_clock::time_point;
+  TimePoint begin_phase(double share_of_time_left);
+  void end_phase(TimePoint enclosing) { phase_deadline_ = enclosing; }
+  bool out_of_time() const { return std::chrono::steady_clock::now() >= std::min(deadline_, phase_deadline_); }
+  bool out_of_total_time() const { return std::chrono::steady_clock::now() >= deadline_; }
   bool out_of_expansions() const { return expanded >= limits_.max_expansions; }
   bool out_of_memory(std::size_t bytes) const { return bytes > limits_.memory_limit_bytes; }
   std::uint64_t expanded = 0, generated = 0;
@@ -60,6 +68,21 @@ public:
 private:
   SearchLimits limits_;
   std::chrono::steady_clock::time_point start_, deadline_;
+  std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
+};
+
+// Scope of one improvement phase (Budget::begin_phase / end_phase).
+class BudgetPhase {
+public:
+  BudgetPhase(Budget& budget, double share_of_time_left)
+      : budget_(budget), enclosing_(budget.begin_phase(share_of_time_left)) {}
+  ~BudgetPhase() { budget_.end_phase(enclosing_); }
+  BudgetPhase(const BudgetPhase&) = delete;
+  BudgetPhase& operator=(const BudgetPhase&) = delete;
+
+private:
+  Budget& budget_;
+  Budget::TimePoint enclosing_;
 };
 
 }  // namespace auvplan::planner

@@ -86,9 +86,14 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return out.end;
   };
 
+  // The improvement phases (plan-space local search and the neighbourhood search) get shares of the time left, so
+  // that on long plans they cannot starve the proving search (farmland pfile1's 341-step plan: local search alone
+  // used a whole 5 s limit that the proving A* needs 0.03 s of).
+  constexpr double kPolishShare = 0.1, kNeighbourhoodShare = 0.5;
   auto polish = [&] {
     if (!options.improve_plans || !result.plan) return;
     const Plan start = *result.plan;  // `improve` replaces result.plan
+    const BudgetPhase share(budget, kPolishShare);
     improve_plan(task, start, budget, improve);
   };
 
@@ -128,8 +133,9 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         Heuristic& h = options.neighbourhood_heuristic.empty()                       ? *guide
                        : options.neighbourhood_heuristic == options.admissible_heuristic ? *proving
                                                                                          : *neighbourhood;
-        bool stop = false, proven = false;
-        for (std::size_t k = result.plan->actions.size(); k > 0 && !stop;) {
+        bool stop = false, proven = false, share_used = false;
+        const BudgetPhase share(budget, kNeighbourhoodShare);
+        for (std::size_t k = result.plan->actions.size(); k > 0 && !stop && !share_used;) {
           --k;
           BestFirstOptions o;
           o.max_expansions = options.neighbourhood_max_expansions;
@@ -139,13 +145,16 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
           o.prune_with_h = h.admissible() && options.neighbourhood_weight == 1.0;
           o.prefix.assign(result.plan->actions.begin(), result.plan->actions.begin() + static_cast<std::ptrdiff_t>(k));
           const auto out = best_first_search(task, h, o, budget, improve);
-          if (out.end == End::Timeout || out.end == End::Memory ||
+          if (out.end == End::Timeout && !budget.out_of_total_time()) {
+            share_used = true;  // the phase's share of the time is used up: on to the proving search
+          } else if (out.end == End::Timeout || out.end == End::Memory ||
               (out.end == End::NodeLimit && budget.out_of_expansions())) {
             result.stopped = status_of(out.end);
             stop = true;
           } else if (k == 0 && out.end == End::Exhausted) {
             proven = true;  // every plan cheaper than the incumbent was looked for (g pruning at least)
           } else if (out.best) {
+            if (budget.out_of_time()) break;  // found as the share ran out
             polish();
             k = result.plan->actions.size();
           }

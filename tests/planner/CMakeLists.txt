@@ -8,6 +8,7 @@ auvplan_add_test_executable(planner_tests
   heuristic_test.cpp
   operator_counting_test.cpp
   plan_improvement_test.cpp
+  plan_test.cpp
   planner_test.cpp
   reachability_test.cpp
   state_registry_test.cpp

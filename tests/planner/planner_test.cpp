@@ -4,6 +4,8 @@
 
 #include <doctest/doctest.h>
 
+#include "model/grounding.hpp"
+#include "model/pddl_reader.hpp"
 #include "test_tasks.hpp"
 
 using namespace auvplan::planner;
@@ -134,4 +136,20 @@ TEST_CASE("a limit hit after a plan was found keeps the plan, unproven") {
   CHECK_FALSE(r.optimal);
   CHECK(r.plan->cost == 78.0);
   CHECK(r.expanded == 200);
+}
+
+TEST_CASE("the improvement phases leave the proving search its time (IPC 2023 farmland pfile1)") {
+  // The greedy plan has 341 steps and is optimal; plan-space local search on it once used the whole limit, so the
+  // proving A*, which needs a few hundred expansions, never ran and the plan was reported unproven.
+  const std::string dir = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/farmland/";
+  const auto domain = auvplan::model::read_domain_file(dir + "domain.pddl");
+  const auto ground = auvplan::model::ground(domain, auvplan::model::read_problem_file(dir + "instances/pfile1.pddl", domain));
+  const CompiledTask t(ground);
+  PlannerOptions o;
+  o.limits.time_limit_s = 4.0;
+  const auto r = solve(t, o);
+  REQUIRE(r.status == SearchStatus::Solved);
+  CHECK(r.plan->cost == 341.0);
+  CHECK(r.optimal);
+  CHECK(r.time_s < 4.0);
 }
