@@ -157,11 +157,13 @@ int run_verify(const VerifyOptions& o) {
     out["deadlock"] = {{"result", to_string(r.status)}, {"bound", r.bound}, {"trace", r.trace},
                        {"time_s", r.time_s}};
     if (r.longest_execution) out["deadlock"]["longest_execution"] = *r.longest_execution;
+    if (r.induction_depth) out["deadlock"]["induction_depth"] = *r.induction_depth;
     if (!r.reason.empty()) out["deadlock"]["reason"] = r.reason;
     note(r.reason);
     if (!o.json) {
       std::cout << "deadlock: " << to_string(r.status) << " (bound " << r.bound;
       if (r.longest_execution) std::cout << ", no execution longer than " << *r.longest_execution << " steps";
+      if (r.induction_depth) std::cout << ", by " << *r.induction_depth << "-induction";
       std::cout << ", " << r.time_s << " s)" << (r.reason.empty() ? "" : "  " + r.reason) << "\n";
       for (const auto& step : r.trace) std::cout << "  " << step << "\n";
     }

@@ -62,3 +62,24 @@ TEST_CASE("auvplan verify --loss-check: bad input exits 2") {
             .exit_code == 2);
   CHECK(run_auvplan({"verify", "survey", problem, "--deadlock-free", "--loss-check"}).exit_code == 2);
 }
+
+TEST_CASE("auvplan verify --deadlock: a domain whose executions never end is proven free by k-induction") {
+  // A token on a ring of three places: no execution-length bound exists, so only the induction step can prove
+  // freedom for every bound; the JSON and the text say which proof it was.
+  const std::string d = temporary_file("ring-domain.pddl", R"((define (domain ring) (:requirements :typing)
+  (:types place) (:predicates (at ?p - place) (next ?a ?b - place))
+  (:action move :parameters (?a ?b - place) :precondition (and (at ?a) (next ?a ?b))
+    :effect (and (not (at ?a)) (at ?b)))))");
+  const std::string p = temporary_file("ring-problem.pddl", R"((define (problem three) (:domain ring)
+  (:objects p0 p1 p2 - place) (:init (at p0) (next p0 p1) (next p1 p2) (next p2 p0)) (:goal (at p2))))");
+  const auto r = run_auvplan({"verify", d, p, "--deadlock", "--bound", "4", "--json"});
+  CAPTURE(r.out);
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["deadlock"]["result"] == "proven_free");
+  CHECK(j["deadlock"]["induction_depth"] == 1);
+  CHECK_FALSE(j["deadlock"].contains("longest_execution"));
+  const auto text = run_auvplan({"verify", d, p, "--deadlock", "--bound", "4"});
+  CHECK(text.out.find("by 1-induction") != std::string::npos);
+}
