@@ -44,6 +44,23 @@ function(auvplan_target_defaults target)
   target_link_libraries(${target} PUBLIC auvplan_warnings auvplan_sanitizers)
 endfunction()
 
+# The few translation units that instantiate CGAL (call from the directory that adds them to a target). CGAL's headers
+# trip two false positives that are the library's, not ours: GCC 12 at -O2 with -fsanitize=address reports
+# -Wmaybe-uninitialized inside Epic_converter, and UBSan's vptr check reports the Arrangement_2 iterators' downcast of
+# Arr_face to its derived face (CGAL issues 5241 and 9140). Those files alone drop the two; every other check stays.
+function(auvplan_cgal_sources)
+  set(options "")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    list(APPEND options -Wno-maybe-uninitialized)
+  endif()
+  if(AUVPLAN_SANITIZE)
+    list(APPEND options -fno-sanitize=vptr)
+  endif()
+  if(options)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${options}")
+  endif()
+endfunction()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -24,8 +24,4 @@ add_library(sim
 )
 auvplan_target_defaults(sim)
 target_link_libraries(sim PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)
-if(AUVPLAN_SANITIZE)
-  # CGAL's Arrangement_2 iterators static_cast a face base to the derived face type, which UBSan's vptr check reports
-  # as a bad downcast (a false positive of the library, not of our code); every other check stays on for this file.
-  set_source_files_properties(coverage.cpp PROPERTIES COMPILE_OPTIONS "-fno-sanitize=vptr")
-endif()
+auvplan_cgal_sources(coverage.cpp)
