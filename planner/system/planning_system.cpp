@@ -65,6 +65,10 @@ public:
       result.initial = with_spare_leg(result.initial, m_);
     }
     base_ = result.initial.layout;
+    // The realisation and coverage check after a search, and the caller's outputs after planning, are passes over
+    // the legs like the generation and cannot be interrupted: a search leaves them twice the generation's time (224
+    // legs: generation 0.34 s, planning's realisation and the outputs 0.2-0.6 s, which a 3 s limit overran).
+    const double uninterruptible_s = 2.0 * seconds_since(start_);
     const double initial_budget = o_.iterate ? 0.4 * o_.time_limit_s : o_.time_limit_s;
 
     // Initial plan, with a width margin when the full model credits less than the linearised one promised.
@@ -79,11 +83,13 @@ public:
       sp.problem = problem;
       sp.options = result.initial.options;
       // Within what is left of the limit: the problem generation before it counts.
-      const double left = o_.time_limit_s - seconds_since(start_);
+      const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
       sp.result = plan_task(model::survey_domain(sp.options), problem,
                             std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),
                             o_.search_memory_bytes);
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
+      // Planning once, the initial search has the whole limit: its end by time is the limit's.
+      result.stopped_by_time = result.stopped_by_time || (!o_.iterate && sp.result.time_limited);
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);
         result.status = SystemResult::Status::Infeasible;
@@ -96,11 +102,14 @@ public:
       }
       Candidate c;
       c.plan = to_mission_plan(sp.result.steps, base_);
+      const auto realise_start = Clock::now();
       c.real = realise(m_, base_, areas_, c.plan);
       const auto cost = operation_time_s(c.real);
       sp.total_operation_time_s = cost;
       result.sub_plans.push_back(sp);
-      if (cost && covers(c.real)) {
+      const bool covered = cost && covers(c.real);
+      realise_s_ = std::max(realise_s_, seconds_since(realise_start));
+      if (covered) {
         c.cost = *cost;
         best = std::move(c);
       } else {
@@ -115,7 +124,10 @@ public:
 
     // Algorithm 3.1, lines 3-7.
     std::size_t processed = 0;
-    double last_variant_s = 0.0;  // the time the previous variant took: the next one is started only if it fits
+    // The time the previous variant took: the next one is started only if it fits. Before the first variant, its
+    // least possible time: the shortest search slot plus the uninterruptible realisation and coverage check (a
+    // 59-leg mission at a 1 s limit overran by 18 % when the first variant was started unestimated).
+    double last_variant_s = kShortestSearchSlotS + realise_s_;
     if (o_.iterate && operation_time_s(best->real)) {
       for (int iteration = 1; iteration <= o_.max_iterations; ++iteration) {
         const auto& visits = best->plan.visits;
@@ -226,8 +238,10 @@ private:
       sp.problem = sub->problem;
       sp.options = sub->options;
       const double left = o_.time_limit_s - seconds_since(start_);
-      sp.result = plan_task(model::survey_domain(sub->options), sub->problem,
-                            std::clamp(left / 4.0, 0.1, 0.25 * o_.time_limit_s), o_.search_memory_bytes);
+      // A quarter of what is left, but never past the point where the realisation after it would pass the limit.
+      const double slot = std::min(std::clamp(left / 4.0, kShortestSearchSlotS, 0.25 * o_.time_limit_s),
+                                   std::max(0.02, 0.95 * left - realise_s_));
+      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, o_.search_memory_bytes);
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);
@@ -236,11 +250,14 @@ private:
       Candidate c;
       c.plan = concatenate(prefix, to_mission_plan(sp.result.steps, sub->layout));
       c.fix_visit = f;
+      const auto realise_start = Clock::now();
       c.real = realise(m_, base_, areas_, c.plan);
       const auto cost = operation_time_s(c.real);
       sp.total_operation_time_s = cost;
       result.sub_plans.push_back(sp);
-      if (cost && covers(c.real)) {
+      const bool covered = cost && covers(c.real);
+      realise_s_ = std::max(realise_s_, seconds_since(realise_start));
+      if (covered) {
         c.cost = *cost;
         return c;
       }
@@ -249,8 +266,11 @@ private:
     return std::nullopt;
   }
 
+  // A variant's Task Planner gets at least this much time, unless the limit is nearer.
+  static constexpr double kShortestSearchSlotS = 0.1;
   const Mission& m_;
   const SystemOptions& o_;
+  double realise_s_ = 0.0;  // the longest realisation + coverage check so far: uninterruptible work after a search
   MissionAreas areas_;
   Clock::time_point start_;
   generator::SurveyLayout base_;

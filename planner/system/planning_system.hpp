@@ -45,7 +45,7 @@ struct SystemResult {
   std::vector<SubPlan> sub_plans;
   int iterations = 0;
   double planning_time_s = 0.0;  // wall time of the whole run
-  bool stopped_by_time = false;    // the time limit cut Algorithm 3.1's iteration short
+  bool stopped_by_time = false;    // the time limit cut Algorithm 3.1's iteration (or a single pass's search) short
   bool stopped_by_memory = false;  // a Task Planner search stopped at its memory limit
 };
 

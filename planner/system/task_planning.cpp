@@ -47,6 +47,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
+  result.time_limited = r.status == planner::SearchStatus::Timeout || r.stopped == planner::SearchStatus::Timeout;
   result.time_s = elapsed();
   if (r.plan) {
     result.status = TaskPlanResult::Status::Solved;

@@ -27,6 +27,7 @@ struct TaskPlanResult {
   std::uint64_t expanded = 0;
   std::size_t ground_actions = 0;
   bool memory_limited = false;  // the search stopped at its memory limit (with or without a plan)
+  bool time_limited = false;    // the search stopped at its time limit (with or without a plan)
 };
 
 std::string to_string(TaskPlanResult::Status status);
