@@ -58,6 +58,7 @@ int run_plan(const PlanOptions& o) {
   system::SystemOptions so;
   so.time_limit_s = std::max(0.05, 0.9 * limits.left_s());  // the rest: coverage check, certificate, outputs
   so.search_memory_bytes = limits.memory_left_bytes();
+  so.search_memory_left = [&limits] { return limits.memory_left_bytes(); };
   limits.bound_solver(0.1);  // the certificate's queries: the last 10 % are for the report and the outputs
   so.iterate = !o.single_pass;
   so.progress = progress;

@@ -117,6 +117,7 @@ int run_simulate(const SimulateOptions& o) {
   system::SystemOptions planning;
   planning.time_limit_s = std::min(o.planning_time_s, 0.5 * limits.left_s());
   planning.search_memory_bytes = limits.memory_left_bytes();
+  planning.search_memory_left = [&limits] { return limits.memory_left_bytes(); };
   const system::SystemResult planned = system::plan_mission(mission, planning);
   if (planned.status != system::SystemResult::Status::Planned || !planned.final) {
     std::cerr << "auvplan: no plan: " << planned.explanation << "\n";

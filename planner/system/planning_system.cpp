@@ -86,7 +86,7 @@ public:
       const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
       sp.result = plan_task(model::survey_domain(sp.options), problem,
                             std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),
-                            o_.search_memory_bytes);
+                            search_memory());
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       // Planning once, the initial search has the whole limit: its end by time is the limit's.
       result.stopped_by_time = result.stopped_by_time || (!o_.iterate && sp.result.time_limited);
@@ -202,6 +202,10 @@ private:
     if (o_.progress) o_.progress(s);
   }
 
+  std::size_t search_memory() const {
+    return o_.search_memory_left ? std::min(o_.search_memory_bytes, o_.search_memory_left()) : o_.search_memory_bytes;
+  }
+
   void widen(model::Problem& problem, double margin) const {
     const int d = m_.parameters.decimals;
     for (model::FluentValue& v : problem.initial_values) {
@@ -241,7 +245,7 @@ private:
       // A quarter of what is left, but never past the point where the realisation after it would pass the limit.
       const double slot = std::min(std::clamp(left / 4.0, kShortestSearchSlotS, 0.25 * o_.time_limit_s),
                                    std::max(0.02, 0.95 * left - realise_s_));
-      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, o_.search_memory_bytes);
+      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, search_memory());
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);

@@ -20,6 +20,9 @@ struct SystemOptions {
   bool iterate = true;        // Algorithm 3.1's loop (false: one pass, the initial plan realised)
   int max_iterations = 8;
   std::size_t search_memory_bytes = std::size_t{2} << 30;  // per Task Planner call: its closed and open lists
+  // When set, each Task Planner call gets at most what this returns at its start (the caller's memory limit minus
+  // what the process holds then: the generation and earlier searches count).
+  std::function<std::size_t()> search_memory_left;
   // Stage messages ("generating the problem", "planning sub-problem 2 (fix one transit later)", ...).
   std::function<void(const std::string&)> progress;
 };
