@@ -102,13 +102,9 @@ public:
       }
       Candidate c;
       c.plan = to_mission_plan(sp.result.steps, base_);
-      const auto realise_start = Clock::now();
-      c.real = realise(m_, base_, areas_, c.plan);
-      const auto cost = operation_time_s(c.real);
+      const auto [cost, covered] = realise_timed(c);
       sp.total_operation_time_s = cost;
       result.sub_plans.push_back(sp);
-      const bool covered = cost && covers(c.real);
-      realise_s_ = std::max(realise_s_, seconds_since(realise_start));
       if (covered) {
         c.cost = *cost;
         best = std::move(c);
@@ -202,6 +198,21 @@ private:
     if (o_.progress) o_.progress(s);
   }
 
+  struct Realised {
+    std::optional<double> operation_time_s;
+    bool covered = false;  // it has an operation time and its shrunk swaths cover the area
+  };
+  // Realises c.plan in the full model and checks its coverage; that time is uninterruptible work which later searches
+  // leave room for (realise_s_).
+  Realised realise_timed(Candidate& c) {
+    const auto begin = Clock::now();
+    c.real = realise(m_, base_, areas_, c.plan);
+    Realised r{operation_time_s(c.real)};
+    r.covered = r.operation_time_s && covers(c.real);
+    realise_s_ = std::max(realise_s_, seconds_since(begin));
+    return r;
+  }
+
   std::size_t search_memory() const {
     return o_.search_memory_left ? std::min(o_.search_memory_bytes, o_.search_memory_left()) : o_.search_memory_bytes;
   }
@@ -254,13 +265,9 @@ private:
       Candidate c;
       c.plan = concatenate(prefix, to_mission_plan(sp.result.steps, sub->layout));
       c.fix_visit = f;
-      const auto realise_start = Clock::now();
-      c.real = realise(m_, base_, areas_, c.plan);
-      const auto cost = operation_time_s(c.real);
+      const auto [cost, covered] = realise_timed(c);
       sp.total_operation_time_s = cost;
       result.sub_plans.push_back(sp);
-      const bool covered = cost && covers(c.real);
-      realise_s_ = std::max(realise_s_, seconds_since(realise_start));
       if (covered) {
         c.cost = *cost;
         return c;
