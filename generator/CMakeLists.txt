@@ -16,6 +16,7 @@ add_library(generator
   json_reader.cpp
   lawnmower.cpp
   layout.cpp
+  mid_leg_fixes.cpp
   mission.cpp
   path.cpp
   path_planner.cpp

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "generator/lawnmower.hpp"
+#include "generator/mid_leg_fixes.hpp"
 #include "generator/mission.hpp"
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
@@ -40,6 +41,7 @@ struct SimulateOptions {
   double noise_scale = 1.0;
   double planning_time_s = 4.0;
   int diagnose = 0;
+  bool mid_leg_fixes = false;
   LimitOptions limits{.time_limit_s = 3600.0};
 };
 
@@ -133,6 +135,8 @@ int run_simulate(const SimulateOptions& o) {
   }
   std::vector<sim::MonteCarloCase> cases{{"planned", final.path}};
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
+  // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
+  if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
 
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
   sim::MonteCarloConfig config{o.runs, o.seed, o.threads, true};
@@ -208,6 +212,9 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("-o,--output", options->directory, "Write simulation.json and SVG plots to this directory");
   cmd->add_option("--diagnose", options->diagnose,
                   "Print where the first K runs of each path lost coverage, per leg, to stderr (default 0)");
+  cmd->add_flag("--mid-leg-fixes", options->mid_leg_fixes,
+                "Also fly the mid-leg-fix pattern (GPS fixes in the middle of the legs, equal overlap; not a plan "
+                "of the planning system) as path mid_leg_fixes");
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
   cmd->callback([options, &selected] { selected = [options] { return run_simulate(*options); }; });
 }

@@ -8,6 +8,7 @@ auvplan_add_test_executable(generator_tests
   gps_path_test.cpp
   imc_plan_test.cpp
   lawnmower_test.cpp
+  mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp
   mission_test.cpp
   path_planner_test.cpp

@@ -1,0 +1,99 @@
+#include "generator/mid_leg_fixes.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <string>
+
+#include "generator/dubins.hpp"
+#include "generator/gps_path.hpp"
+#include "generator/survey_planner.hpp"
+#include "model/error.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+PathSegment survey_straight(const Pose2& from, double length, const Mission& m, const std::string& action) {
+  PathSegment s;
+  s.kind = PathSegment::Kind::Straight;
+  s.activity = Activity::Survey;
+  s.start = from;
+  s.end = advance(from, 0, 1.0, length);
+  s.start_depth_m = s.end_depth_m = m.depth_m;
+  s.length_m = length;
+  s.speed_mps = m.vehicle.survey_speed_mps;
+  s.duration_s = length / s.speed_mps;
+  s.action = action;
+  return s;
+}
+
+// The loop from `at` back onto its own line, `back` metres behind it.
+GpsTransit loop(const Pose2& at, double back, const Mission& m) {
+  return plan_gps_transit(at, advance(at, 0, 1.0, -back), m);
+}
+
+}  // namespace
+
+MidLegFixPattern mid_leg_fix_pattern(const Mission& m) {
+  if (!m.gps.allowed) throw model::InputError("mid-leg fixes: the mission does not allow GPS fixes");
+  const double g = m.navigation.growth_straight_per_m;
+  if (!(g >= 0.0 && g < 1.0)) throw model::InputError("mid-leg fixes: the straight growth must be in [0, 1)");
+  Mission flat = m;
+  flat.navigation.growth_straight_per_m = 0.0;  // only the rectangle and axes are wanted
+  flat.navigation.growth_turning_per_m = 0.0;
+  const SurveyLayout layout = plan_survey(flat);
+  const double swath = 2.0 * m.sonar_range_per_side_m;
+  const double width = layout.area_width_m, length = layout.leg_length_m;
+  const double rho = m.vehicle.min_turn_radius_m;
+
+  MidLegFixPattern out;
+  out.legs = static_cast<int>(std::floor(width / swath + 1e-9)) + 1;
+  out.overlap_m = (out.legs * swath - width) / (out.legs + 1);
+
+  // The loop's geometry does not depend on where it is flown: choose the restart distance b at a reference pose.
+  // plan_gps_transit adds whole turns until eq. 5-1 holds; a loop back b behind is about (k + 1) 2 pi rho + b long,
+  // so the candidates are the smallest b that make k extra turns enough, never below the reset uncertainty.
+  const Pose2 reference{0.0, 0.0, 0.0};
+  out.fix_uncertainty_m = loop(reference, 0.0, m).reset_uncertainty_m;
+  const double need = 2.0 * m.depth_m / std::tan(m.vehicle.max_pitch_rad) + m.gps.surface_distance_m;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 4; ++k) {
+    const double b = std::max(out.fix_uncertainty_m, need - (k + 1) * 2.0 * std::numbers::pi * rho + 0.01);
+    const GpsTransit t = loop(reference, b, m);
+    const double cost = t.time_s + b / m.vehicle.survey_speed_mps;  // the loop and the stretch imaged twice
+    if (cost < best - 1e-9) {
+      best = cost;
+      out.restart_back_m = b;
+      out.loop_time_s = t.time_s;
+    }
+  }
+  out.run_m = (out.fix_uncertainty_m + g * length / 2.0) / (1.0 - g);
+
+  const double depth = m.depth_m, vt = m.vehicle.transit_speed_mps;
+  Pose2 pose = m.start;
+  for (int i = 0; i < out.legs; ++i) {
+    const double across = m.sonar_range_per_side_m - out.overlap_m + i * (swath - out.overlap_m);
+    const bool forward = i % 2 == 0;
+    const Point2 a = layout.leg_point(forward ? -out.run_m : length + out.run_m, across);
+    const Point2 b = layout.leg_point(forward ? length + out.run_m : -out.run_m, across);
+    const Pose2 begin{a.x_m, a.y_m, std::atan2(b.y_m - a.y_m, b.x_m - a.x_m)};
+    const std::string leg = "(survey leg" + std::to_string(i) + ")";
+    for (PathSegment& s : to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit,
+                                      "(transit leg" + std::to_string(i) + ")")) {
+      out.path.segments.push_back(s);
+    }
+    const double half = length / 2.0 + out.run_m;
+    out.path.segments.push_back(survey_straight(begin, half, m, leg));
+    const Pose2 split = out.path.segments.back().end;
+    const GpsTransit fix = loop(split, out.restart_back_m, m);
+    for (PathSegment& s : gps_segments(fix, m, "(gps_fix leg" + std::to_string(i) + ")")) {
+      out.path.segments.push_back(s);
+    }
+    const Pose2 restart = advance(split, 0, 1.0, -out.restart_back_m);
+    out.path.segments.push_back(survey_straight(restart, half + out.restart_back_m, m, leg));
+    pose = out.path.segments.back().end;
+  }
+  return out;
+}
+
+}  // namespace auvplan::generator
