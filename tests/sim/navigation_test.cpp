@@ -8,6 +8,7 @@
 #include "sim/navigation.hpp"
 #include "sim/random.hpp"
 #include "sim/sensors.hpp"
+#include "sim/simulation.hpp"
 #include "sim/vehicle.hpp"
 #include "tests/sim/test_paths.hpp"
 
@@ -120,4 +121,40 @@ TEST_CASE("GPS fixes at the surface collapse the horizontal covariance") {
   CHECK(std::sqrt(P(1, 1)) < 1.0);
   // The heading bias becomes observable from the fixes while moving: its sigma shrinks below the prior's.
   CHECK(std::sqrt(nav.horizontal().covariance()(2, 2)) < 0.5 * bias_sigma_before);
+}
+
+TEST_CASE("the heading-bias error is continuous through a turn: neighbouring legs stay together at the joined end") {
+  // Why GPS fixes belong in the middle of the legs (docs/simulation.md, "Where to take the fixes"): two 600 m legs
+  // 100 m apart joined by a half circle, calibrated noise, no fix. The across-track navigation errors of the two
+  // legs differ little where the turn joins them and much at the far end, where the lane opens.
+  using namespace auvplan::sim::testing;
+  auvplan::generator::Path path;
+  path.segments.push_back(straight(0.0, 0.0, 600.0, 0.0, 20.0, 20.0, 1.2));
+  path.segments.push_back(circle(PathSegment::Kind::Arc, 600.0, 50.0, 50.0, -M_PI / 2, M_PI, 20.0, 20.0, 1.2));
+  path.segments.push_back(straight(600.0, 100.0, 0.0, 100.0, 20.0, 20.0, 1.2));
+  SimulationParams params;  // the calibrated defaults: heading-bias walk 1.3e-3 rad/sqrt(s)
+  double joined2 = 0.0, far2 = 0.0, end2 = 0.0;
+  const int runs = 30;
+  for (int seed = 1; seed <= runs; ++seed) {
+    const Trajectory t = simulate(path, params, static_cast<std::uint64_t>(seed));
+    REQUIRE(t.completed);
+    const TrajectorySample *a0 = nullptr, *a1 = nullptr, *b0 = nullptr, *b1 = nullptr;
+    for (const TrajectorySample& s : t.samples) {
+      if (s.segment == 0 && a0 == nullptr) a0 = &s;
+      if (s.segment == 0) a1 = &s;
+      if (s.segment == 2 && b0 == nullptr) b0 = &s;
+      if (s.segment == 2) b1 = &s;
+    }
+    REQUIRE(b1 != nullptr);
+    const auto across = [](const TrajectorySample* s) { return s->true_y_m - s->est_y_m; };
+    joined2 += std::pow(across(a1) - across(b0), 2) / runs;  // both legs at x = 600
+    far2 += std::pow(across(a0) - across(b1), 2) / runs;     // both legs at x = 0
+    end2 += std::pow(across(b1), 2) / runs;
+  }
+  MESSAGE("RMS difference of the legs' across-track errors: joined end " << std::sqrt(joined2) << " m, far end "
+                                                                          << std::sqrt(far2) << " m");
+  CHECK(std::sqrt(far2) > 10.0);                      // 1 sigma of the lane's opening after 1,160 m without a fix
+  CHECK(std::sqrt(joined2) < 2.0);                    // measured 0.56 m against 18.4 m: the turn keeps them together
+  CHECK(std::sqrt(joined2) < 0.1 * std::sqrt(far2));
+  CHECK(std::sqrt(far2) == doctest::Approx(std::sqrt(end2)).epsilon(0.2));  // the far end: the second leg's error
 }
