@@ -5,6 +5,7 @@ add_library(planner
   compiled_task.cpp
   cost_model.cpp
   heuristic.cpp
+  lazy_search.cpp
   operator_counting.cpp
   plan.cpp
   plan_improvement.cpp

@@ -11,12 +11,14 @@ std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledT
   if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Max);
   if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add);
   if (name == "hmrp") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan);
+  if (name == "hadd1") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add, 1.0);
+  if (name == "hmrp1") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan, 1.0);
   if (name == "oc") return std::make_unique<OperatorCountingHeuristic>(task);
   std::string known;
   for (const auto& n : heuristic_names()) known += " " + n;
   throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");
 }
 
-std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp", "oc"}; }
+std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp", "hadd1", "hmrp1", "oc"}; }
 
 }  // namespace auvplan::planner

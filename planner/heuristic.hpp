@@ -24,10 +24,18 @@ public:
     (void)bound;
     return evaluate(s);
   }
+  // Right after evaluate(s) returned a finite value: appends to `out` the ground actions of the relaxed plan behind
+  // that value (helpful actions, preferred operators; the caller keeps those applicable in s), and returns true.
+  // False, `out` untouched, for a heuristic without a relaxed plan.
+  virtual bool relaxed_plan_actions(std::vector<int>& out) {
+    (void)out;
+    return false;
+  }
 };
 
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
-// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "oc" (admissible: the larger of
+// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "hadd1" / "hmrp1" (the same with every action's cost
+// + 1, for first plans), "oc" (admissible: the larger of
 // hmax and an operator-counting LP, see operator_counting.hpp). Throws model::InputError for an unknown name.
 std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task);
 std::vector<std::string> heuristic_names();

@@ -4,6 +4,7 @@
 
 #include "model/error.hpp"
 #include "planner/best_first_search.hpp"
+#include "planner/lazy_search.hpp"
 #include "planner/plan_improvement.hpp"
 
 namespace auvplan::planner {
@@ -86,6 +87,23 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return out.end;
   };
 
+  // The first plan: greedy best-first, lazy (with preferred operators) or eager.
+  std::unique_ptr<Heuristic> lazy_guide;
+  if (options.first_plan != PlannerOptions::FirstPlan::Eager && options.lazy_plus_one &&
+      (options.heuristic == "hadd" || options.heuristic == "hmrp"))
+    lazy_guide = make_heuristic(options.heuristic + "1", task);
+  auto first_plan = [&] {
+    if (options.first_plan == PlannerOptions::FirstPlan::Eager) return phase(*guide, 0.0, 1.0, true, false);
+    GreedyOptions o;
+    o.preferred_operators = options.preferred_operators;
+    Heuristic& lazy = lazy_guide ? *lazy_guide : *guide;
+    const auto out = options.first_plan == PlannerOptions::FirstPlan::Lazy
+                         ? lazy_greedy_search(task, lazy, o, budget, improve)
+                         : greedy_portfolio(task, *guide, lazy, o, budget, improve);
+    result.stopped = status_of(out.end);
+    return out.end;
+  };
+
   // The improvement phases (plan-space local search and the neighbourhood search) get shares of the time left, so
   // that on long plans they cannot starve the proving search (farmland pfile1's 341-step plan: local search alone
   // used a whole 5 s limit that the proving A* needs 0.03 s of).
@@ -98,11 +116,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   };
 
   switch (options.algorithm) {
-    case Algorithm::Greedy: phase(*guide, 0.0, 1.0, true, false); break;
+    case Algorithm::Greedy: first_plan(); break;
     case Algorithm::WeightedAStar: phase(*guide, 1.0, options.weight, false, false); break;
     case Algorithm::AStar: phase(*guide, 1.0, 1.0, false, true); break;
     case Algorithm::Anytime: {
-      if (phase(*guide, 0.0, 1.0, true, false) != End::FirstPlan) break;
+      if (first_plan() != End::FirstPlan) break;
       polish();
       if (monotone && options.early_proof_max_expansions > 0) {
         const End end = phase(*proving, 1.0, 1.0, false, true, options.early_proof_max_expansions);

@@ -39,6 +39,13 @@ struct PlannerOptions {
   std::uint64_t neighbourhood_max_expansions = 1000;
   std::string neighbourhood_heuristic;  // "" = heuristic
   double neighbourhood_weight = 1.0;
+  // Greedy, and Anytime's first phase (lazy_search.hpp): the eager greedy best-first search with `heuristic`, the
+  // lazy one with preferred operators, or both sharing the time (the first plan of either). The lazy search uses
+  // the "+1" variant of `heuristic` (hadd -> hadd1, hmrp -> hmrp1) when lazy_plus_one is set, else `heuristic`.
+  enum class FirstPlan { Eager, Lazy, Portfolio };
+  FirstPlan first_plan = FirstPlan::Portfolio;
+  bool lazy_plus_one = true;
+  bool preferred_operators = true;
   SearchLimits limits;
   PlanCallback on_plan;
 };

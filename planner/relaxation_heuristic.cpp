@@ -41,7 +41,8 @@ Interval effect_change(const CompiledNumericEffect& e, const std::vector<Interva
   return Interval::all();
 }
 
-RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind) : task_(task), kind_(kind) {
+RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset)
+    : task_(task), kind_(kind), cost_offset_(kind == Kind::Max ? 0.0 : cost_offset) {
   facts_ = task.proposition_count();
   const auto& ground = task.ground();
   std::map<Key, int> linear_index;
@@ -177,8 +178,8 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind) : 
 std::string_view RelaxationHeuristic::name() const {
   switch (kind_) {
     case Kind::Max: return "hmax";
-    case Kind::Add: return "hadd";
-    case Kind::RelaxedPlan: return "hmrp";
+    case Kind::Add: return cost_offset_ > 0.0 ? "hadd1" : "hadd";
+    case Kind::RelaxedPlan: return cost_offset_ > 0.0 ? "hmrp1" : "hmrp";
   }
   return "?";
 }
@@ -189,7 +190,7 @@ double RelaxationHeuristic::state_cost(const RelaxedAction& r, const double* val
   double c = act.cost.evaluate(values);
   if (r.group > 0) c += act.conditional[r.group - 1].cost.evaluate(values);
   if (task_.cost_model().nonlinear && task_.cost_model().touches_nonlinear_metric[r.action]) c = 0.0;
-  return std::isnan(c) ? r.cost_lower_bound : std::max(c, r.cost_lower_bound);
+  return (std::isnan(c) ? r.cost_lower_bound : std::max(c, r.cost_lower_bound)) + cost_offset_;
 }
 
 double RelaxationHeuristic::gap(int node, const double* values) const {
@@ -208,6 +209,7 @@ double RelaxationHeuristic::contribution(const Contribution& c, const double* va
 }
 
 double RelaxationHeuristic::evaluate(StateView s) {
+  plan_marked_ = false;
   const double* values = s.values;
   const int nodes = static_cast<int>(cost_.size());
   heap_.clear();
@@ -268,32 +270,50 @@ double RelaxationHeuristic::evaluate(StateView s) {
     if (std::isinf(cost_[g])) return kInf;
     h = kind_ == Kind::Max ? std::max(h, cost_[g]) : h + cost_[g];
   }
-  if (kind_ == Kind::RelaxedPlan) return extract_relaxed_plan(values);
+  if (kind_ == Kind::RelaxedPlan) {
+    mark_relaxed_plan();
+    h = 0.0;
+    for (int ri : plan_) h += plan_reps_[ri] * state_cost(actions_[ri], values);
+  }
   return h;
 }
 
-double RelaxationHeuristic::extract_relaxed_plan(const double* values) {
-  std::fill(seen_.begin(), seen_.end(), false);
-  std::fill(plan_reps_.begin(), plan_reps_.end(), 0.0);
+void RelaxationHeuristic::mark_relaxed_plan() {
+  if (plan_marked_) return;
+  plan_marked_ = true;
+  for (int n : seen_list_) seen_[n] = false;
+  seen_list_.clear();
+  for (int ri : plan_) plan_reps_[ri] = 0.0;
+  plan_.clear();
   stack_.assign(goal_.begin(), goal_.end());
-  for (int g : goal_) seen_[g] = true;
+  for (int g : goal_) {
+    seen_[g] = true;
+    seen_list_.push_back(g);
+  }
   while (!stack_.empty()) {
     const int node = stack_.back();
     stack_.pop_back();
     const int ri = supporter_[node];
     if (ri < 0) continue;
-    if (plan_reps_[ri] == 0.0)
+    if (plan_reps_[ri] == 0.0) {
+      plan_.push_back(ri);
       for (int p : actions_[ri].pre)
         if (!seen_[p]) {
           seen_[p] = true;
+          seen_list_.push_back(p);
           stack_.push_back(p);
         }
+    }
     plan_reps_[ri] = std::max(plan_reps_[ri], support_reps_[node]);
   }
-  double h = 0.0;
-  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
-    if (plan_reps_[ri] > 0.0) h += plan_reps_[ri] * state_cost(actions_[ri], values);
-  return h;
+  std::sort(plan_.begin(), plan_.end());  // hmrp sums in action order
+}
+
+bool RelaxationHeuristic::relaxed_plan_actions(std::vector<int>& out) {
+  if (kind_ == Kind::Max) return false;
+  mark_relaxed_plan();
+  for (int ri : plan_) out.push_back(actions_[ri].action);
+  return true;
 }
 
 }  // namespace auvplan::planner

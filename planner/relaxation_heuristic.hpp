@@ -7,6 +7,7 @@
 // - hadd: costs evaluated in the current state; an achiever is repeated ceil(d / contribution) times (h-add with
 //   repeated numeric effects, in the spirit of ENHSP's h-add / h-mrp).
 // - hmrp: the relaxed plan of the hadd best supporters, each action counted once with its largest repetition.
+// - hadd1, hmrp1: the same with every action's cost + 1 (for first-plan searches, see cost_offset).
 #include <limits>
 #include <string>
 #include <vector>
@@ -21,12 +22,17 @@ Interval effect_change(const CompiledNumericEffect& e, const std::vector<Interva
 class RelaxationHeuristic final : public Heuristic {
 public:
   enum class Kind { Max, Add, RelaxedPlan };
-  RelaxationHeuristic(const CompiledTask& task, Kind kind);
+  // cost_offset > 0 (hadd and hmrp only): every action costs its cost + cost_offset in the relaxation, as LAMA's
+  // "plus one" costs: zero-cost actions (compiled goal disjunctions, free moves) then still count, so that the
+  // estimate guides a first-plan search across them.
+  RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset = 0.0);
 
   std::string_view name() const override;
   bool admissible() const override { return kind_ == Kind::Max; }
   using Heuristic::evaluate;
   double evaluate(StateView s) override;
+  // hadd and hmrp: the actions of the relaxed plan of the best supporters (hmax has none).
+  bool relaxed_plan_actions(std::vector<int>& out) override;
 
 private:
   struct NumericFact {
@@ -52,10 +58,13 @@ private:
   double state_cost(const RelaxedAction& r, const double* values) const;
   double gap(int node, const double* values) const;
   double contribution(const Contribution& c, const double* values) const;
-  double extract_relaxed_plan(const double* values);
+  // Marks the relaxed plan of the best supporters of the last evaluation: plan_reps_ > 0 on the relaxed actions in
+  // plan_, each with its largest repetition.
+  void mark_relaxed_plan();
 
   const CompiledTask& task_;
   Kind kind_;
+  double cost_offset_ = 0.0;
   int facts_ = 0;
   std::vector<NumericFact> numeric_;
   std::vector<Contribution> contributions_;
@@ -72,6 +81,9 @@ private:
   std::vector<double> plan_reps_;
   std::vector<int> stack_;
   std::vector<bool> seen_;
+  std::vector<int> plan_;        // relaxed actions marked by mark_relaxed_plan
+  std::vector<int> seen_list_;   // nodes marked seen_ by it (reset lazily)
+  bool plan_marked_ = false;     // plan_ belongs to the last evaluation
 };
 
 }  // namespace auvplan::planner

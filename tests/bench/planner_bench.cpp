@@ -64,6 +64,14 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   if (const char* h = std::getenv("PLANNER_BENCH_HEURISTIC")) o.heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_ADMISSIBLE")) o.admissible_heuristic = h;
   if (const char* h = std::getenv("PLANNER_BENCH_RESTART")) o.restart_heuristic = h;
+  if (const char* v = std::getenv("PLANNER_BENCH_FIRST")) {  // eager, lazy or portfolio (the default)
+    const std::string f = v;
+    o.first_plan = f == "eager"  ? planner::PlannerOptions::FirstPlan::Eager
+                   : f == "lazy" ? planner::PlannerOptions::FirstPlan::Lazy
+                                 : planner::PlannerOptions::FirstPlan::Portfolio;
+  }
+  if (const char* v = std::getenv("PLANNER_BENCH_LAZY_PLUS_ONE")) o.lazy_plus_one = std::string(v) != "0";
+  if (const char* v = std::getenv("PLANNER_BENCH_PREFERRED")) o.preferred_operators = std::string(v) != "0";
   const double spent = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   o.limits.time_limit_s = std::max(0.0, limit - spent);
   const bool trace = std::getenv("PLANNER_BENCH_TRACE") != nullptr;  // every improvement on stderr

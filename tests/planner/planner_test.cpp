@@ -80,7 +80,14 @@ TEST_CASE("unsolvable tasks are reported as such") {
     const auto r = solve(parity, o);
     CHECK(r.status == SearchStatus::Unsolvable);
     CHECK_FALSE(r.plan.has_value());
-    CHECK(r.expanded == 3);  // x = 0, 2, 4; x = 6 is a recognised dead end (nothing decreases x)
+    // x = 0, 2, 4; x = 6 is a recognised dead end (nothing decreases x). The first plan's portfolio (greedy,
+    // anytime) runs two searches in turns by time: the one that ends has expanded 3, the other up to 3.
+    if (alg == Algorithm::AStar) {
+      CHECK(r.expanded == 3);
+    } else {
+      CHECK(r.expanded >= 3);
+      CHECK(r.expanded <= 6);
+    }
   }
   TaskBuilder b;
   b.task.goal.positive = {b.prop("never")};

@@ -1,0 +1,264 @@
+#include "planner/lazy_search.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <queue>
+
+#include "planner/state_registry.hpp"
+
+namespace auvplan::planner {
+
+namespace {
+
+struct Node {
+  StateId parent = 0;
+  int action = -1;  // -1: the root
+};
+
+// Lazy: the successor by `action` of `parent`, not generated yet, queued with the parent's h. Eager: the generated
+// state `parent` (action -1), queued with its own h.
+struct Entry {
+  double key;
+  std::uint64_t seq;  // decreasing: newest first among equal keys
+  StateId parent;
+  int action;
+  bool operator>(const Entry& o) const {
+    if (key != o.key) return key > o.key;
+    return seq > o.seq;
+  }
+};
+
+using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+
+// One greedy best-first search, advanced one expansion at a time (see the header for the two modes).
+class GreedyEngine {
+public:
+  enum class Step { Continue, Plan, Exhausted, Timeout };
+
+  GreedyEngine(const CompiledTask& task, Heuristic& heuristic, bool lazy, const GreedyOptions& options)
+      : task_(task), heuristic_(heuristic), lazy_(lazy), options_(options), registry_(task.words(), task.slots()),
+        preferred_(task.actions().size(), 0), succ_bits_(task.words()), succ_values_(task.slots()) {}
+
+  Step step(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
+    if (!started_) {
+      started_ = true;
+      registry_.insert(task_.initial_bits().data(), task_.initial_values().data());
+      nodes_.push_back({});
+      if (goal(0, out, on_plan)) return Step::Plan;
+      const double h = heuristic_.evaluate(registry_.get(0));
+      if (std::isinf(h)) return Step::Exhausted;
+      if (lazy_) {
+        expand_lazy(0, h, budget);
+      } else {
+        open_[0].push({h, next_seq(), 0, -1});
+      }
+      return Step::Continue;
+    }
+    return lazy_ ? step_lazy(budget, out, on_plan) : step_eager(budget, out, on_plan);
+  }
+
+  std::size_t bytes() const {
+    return registry_.bytes() + nodes_.capacity() * sizeof(Node) + (open_[0].size() + open_[1].size()) * sizeof(Entry) * 2 +
+           preferred_.size();
+  }
+
+  double seconds = 0.0;  // time spent in step(), kept by the portfolio
+
+private:
+  std::uint64_t next_seq() { return ~seq_++; }
+
+  std::vector<int> trace(StateId id) const {
+    std::vector<int> plan;
+    while (nodes_[id].action >= 0) {
+      plan.push_back(nodes_[id].action);
+      id = nodes_[id].parent;
+    }
+    std::reverse(plan.begin(), plan.end());
+    return plan;
+  }
+
+  // Records the plan to `id` if it is a goal state.
+  bool goal(StateId id, BestFirstOutcome& out, const PlanCallback& on_plan) const {
+    const StateView s = registry_.get(id);
+    if (!task_.is_goal(s.bits, s.values)) return false;
+    Plan p;
+    p.actions = trace(id);
+    const auto cost = replay(task_, p.actions);
+    if (!cost) return false;  // cannot happen for a consistent task; never report an unreplayable plan
+    p.cost = *cost;
+    out.best = p;
+    if (on_plan) on_plan(p);
+    return true;
+  }
+
+  // Generates the successor of `parent` by `action`; the new state's id, or nothing for an inapplicable action or a
+  // state generated before.
+  std::optional<StateId> generate(StateId parent, int action) {
+    const StateView s = registry_.get(parent);
+    double cost = 0.0;
+    if (!task_.apply(action, s.bits, s.values, succ_bits_.data(), succ_values_.data(), cost, scratch_)) return {};
+    const auto [id, is_new] = registry_.insert(succ_bits_.data(), succ_values_.data());
+    if (!is_new) return {};
+    nodes_.push_back({parent, action});
+    return id;
+  }
+
+  // Queues the successors of the evaluated state `id` with its h, preferred ones (first) in both lists.
+  void expand_lazy(StateId id, double h, Budget& budget) {
+    ++budget.expanded;
+    if (h < best_h_) {
+      best_h_ = h;
+      priority_[1] -= options_.boost;  // progress: the preferred list gets extra turns
+    }
+    relaxed_plan_.clear();
+    const bool use_preferred = options_.preferred_operators && heuristic_.relaxed_plan_actions(relaxed_plan_);
+    for (int a : relaxed_plan_) preferred_[a] = 1;
+    const StateView s = registry_.get(id);
+    task_.applicable_actions(s.bits, s.values, applicable_);
+    // Pushed in reverse so that, newest first, the first applicable action comes out first.
+    for (auto it = applicable_.rbegin(); it != applicable_.rend(); ++it)
+      if (!preferred_[*it]) open_[0].push({h, next_seq(), id, *it});
+    if (use_preferred) {
+      for (auto it = applicable_.rbegin(); it != applicable_.rend(); ++it)
+        if (preferred_[*it]) {
+          const std::uint64_t seq = next_seq();
+          open_[1].push({h, seq, id, *it});
+          open_[0].push({h, seq, id, *it});
+        }
+    }
+    budget.generated += applicable_.size();
+    for (int a : relaxed_plan_) preferred_[a] = 0;
+  }
+
+  Step step_lazy(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
+    if (open_[0].empty() && open_[1].empty()) return Step::Exhausted;
+    const int q = open_[0].empty() || (!open_[1].empty() && priority_[1] < priority_[0]) ? 1 : 0;
+    ++priority_[q];
+    const Entry e = open_[q].top();
+    open_[q].pop();
+    const auto id = generate(e.parent, e.action);
+    if (!id) return Step::Continue;
+    if (goal(*id, out, on_plan)) return Step::Plan;
+    const double h = heuristic_.evaluate(registry_.get(*id));
+    if (!std::isinf(h)) expand_lazy(*id, h, budget);  // else a dead end
+    return Step::Continue;
+  }
+
+  Step step_eager(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
+    if (open_[0].empty()) return Step::Exhausted;
+    const Entry e = open_[0].top();
+    open_[0].pop();
+    ++budget.expanded;
+    {
+      const StateView s = registry_.get(e.parent);
+      task_.applicable_actions(s.bits, s.values, applicable_);
+    }
+    budget.generated += applicable_.size();
+    for (std::size_t i = 0; i < applicable_.size(); ++i) {
+      const auto id = generate(e.parent, applicable_[i]);
+      if (!id) continue;
+      if (goal(*id, out, on_plan)) return Step::Plan;
+      const double h = heuristic_.evaluate(registry_.get(*id));
+      if (!std::isinf(h)) open_[0].push({h, next_seq(), *id, -1});
+      // One expansion may evaluate hundreds of successors with a costly heuristic: the time limit is checked after
+      // every evaluation. The rest of this expansion is lost, but the search ends here anyway.
+      if (budget.out_of_time()) return Step::Timeout;
+    }
+    return Step::Continue;
+  }
+
+  const CompiledTask& task_;
+  Heuristic& heuristic_;
+  bool lazy_;
+  GreedyOptions options_;
+  StateRegistry registry_;
+  std::vector<Node> nodes_;
+  Queue open_[2];  // lazy: 0 every successor, 1 successors by a preferred operator; eager: 0 only
+  int priority_[2] = {0, 0};
+  std::vector<int> applicable_, relaxed_plan_;
+  std::vector<char> preferred_;
+  std::vector<Word> succ_bits_;
+  std::vector<double> succ_values_;
+  ApplyScratch scratch_;
+  std::uint64_t seq_ = 0;
+  double best_h_ = std::numeric_limits<double>::infinity();
+  bool started_ = false;
+};
+
+BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const GreedyOptions& options,
+                     Budget& budget, const PlanCallback& on_plan) {
+  BestFirstOutcome out;
+  using End = BestFirstOutcome::End;
+  const std::uint64_t start_expanded = budget.expanded;
+  auto bytes = [&] {
+    std::size_t b = 0;
+    for (const auto& e : engines) b += e->bytes();
+    return b;
+  };
+  const bool timed = engines.size() > 1;
+  for (std::uint64_t ticks = 0;; ++ticks) {
+    if (budget.out_of_time()) {
+      out.end = End::Timeout;
+      break;
+    }
+    if (budget.out_of_expansions() || budget.expanded - start_expanded >= options.max_expansions) {
+      out.end = End::NodeLimit;
+      break;
+    }
+    if ((ticks & 255U) == 0) {
+      const std::size_t b = bytes();
+      budget.peak_bytes = std::max(budget.peak_bytes, b);
+      if (budget.out_of_memory(2 * b)) {  // the containers may still double once before the next check
+        out.end = End::Memory;
+        break;
+      }
+    }
+    GreedyEngine& engine = **std::min_element(engines.begin(), engines.end(),
+                                              [](const auto& a, const auto& b) { return a->seconds < b->seconds; });
+    const auto t0 = timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
+    const auto step = engine.step(budget, out, on_plan);
+    if (timed) engine.seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (step == GreedyEngine::Step::Plan) {
+      out.end = End::FirstPlan;
+      break;
+    }
+    if (step == GreedyEngine::Step::Exhausted) {
+      out.end = End::Exhausted;  // a complete search: the task is unsolvable
+      break;
+    }
+    if (step == GreedyEngine::Step::Timeout) {
+      out.end = End::Timeout;
+      break;
+    }
+  }
+  budget.peak_bytes = std::max(budget.peak_bytes, bytes());
+  return out;
+}
+
+}  // namespace
+
+BestFirstOutcome lazy_greedy_search(const CompiledTask& task, Heuristic& heuristic, const GreedyOptions& options,
+                                    Budget& budget, const PlanCallback& on_plan) {
+  std::vector<std::unique_ptr<GreedyEngine>> engines;
+  engines.push_back(std::make_unique<GreedyEngine>(task, heuristic, true, options));
+  return run(engines, options, budget, on_plan);
+}
+
+BestFirstOutcome eager_greedy_search(const CompiledTask& task, Heuristic& heuristic, const GreedyOptions& options,
+                                     Budget& budget, const PlanCallback& on_plan) {
+  std::vector<std::unique_ptr<GreedyEngine>> engines;
+  engines.push_back(std::make_unique<GreedyEngine>(task, heuristic, false, options));
+  return run(engines, options, budget, on_plan);
+}
+
+BestFirstOutcome greedy_portfolio(const CompiledTask& task, Heuristic& eager, Heuristic& lazy,
+                                  const GreedyOptions& options, Budget& budget, const PlanCallback& on_plan) {
+  std::vector<std::unique_ptr<GreedyEngine>> engines;
+  engines.push_back(std::make_unique<GreedyEngine>(task, eager, false, options));
+  engines.push_back(std::make_unique<GreedyEngine>(task, lazy, true, options));
+  return run(engines, options, budget, on_plan);
+}
+
+}  // namespace auvplan::planner
