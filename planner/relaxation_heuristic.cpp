@@ -1,6 +1,7 @@
 #include "planner/relaxation_heuristic.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <tuple>
@@ -166,7 +167,31 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
   consumers_.assign(nodes, {});
   for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
     for (int p : actions_[ri].pre) consumers_[p].push_back(ri);
+  is_goal_.assign(nodes, 0);
+  for (int g : goal_) is_goal_[g] = 1;
+  for (auto& c : contributions_) {
+    c.constant = !c.effects.empty();
+    c.value = 0.0;
+    for (const auto& [e, w] : c.effects) {
+      if ((e->op != model::NumericOp::Increase && e->op != model::NumericOp::Decrease) || !e->value.is_constant()) {
+        c.constant = false;
+        break;
+      }
+      const double v = e->value.constant_value();
+      c.value += w * (e->op == model::NumericOp::Increase ? v : -v);
+    }
+  }
+  for (auto& r : actions_) {
+    const auto& act = task.actions()[r.action];
+    r.constant_cost = act.cost.is_constant() && (r.group == 0 || act.conditional[r.group - 1].cost.is_constant());
+    if (r.constant_cost) {
+      r.constant_cost = false;  // state_cost reads it
+      r.cost = state_cost(r, nullptr);
+      r.constant_cost = true;
+    }
+  }
   cost_.resize(nodes);
+  gap_.resize(numeric_.size());
   supporter_.resize(nodes);
   support_reps_.resize(nodes);
   seen_.resize(nodes);
@@ -186,9 +211,11 @@ std::string_view RelaxationHeuristic::name() const {
 
 double RelaxationHeuristic::state_cost(const RelaxedAction& r, const double* values) const {
   if (kind_ == Kind::Max) return r.cost_lower_bound;
+  if (r.constant_cost) return r.cost;
   const auto& act = task_.actions()[r.action];
-  double c = act.cost.evaluate(values);
-  if (r.group > 0) c += act.conditional[r.group - 1].cost.evaluate(values);
+  auto eval = [values](const CompiledExpression& e) { return e.is_constant() ? e.constant_value() : e.evaluate(values); };
+  double c = eval(act.cost);
+  if (r.group > 0) c += eval(act.conditional[r.group - 1].cost);
   if (task_.cost_model().nonlinear && task_.cost_model().touches_nonlinear_metric[r.action]) c = 0.0;
   return (std::isnan(c) ? r.cost_lower_bound : std::max(c, r.cost_lower_bound)) + cost_offset_;
 }
@@ -202,6 +229,7 @@ double RelaxationHeuristic::gap(int node, const double* values) const {
 }
 
 double RelaxationHeuristic::contribution(const Contribution& c, const double* values) const {
+  if (c.constant) return c.value;
   if (c.effects.empty()) return kInf;
   double total = 0.0;
   for (const auto& [e, w] : c.effects) total += w * change(*e, values);
@@ -226,10 +254,26 @@ double RelaxationHeuristic::evaluate(StateView s) {
     cost_[n] = kInf;
     supporter_[n] = -1;
   }
-  for (int p = 0; p < facts_; ++p)
-    if (test_bit(s.bits, p)) push(p, 0.0, -1, 0.0);
-  for (int n = facts_; n < nodes; ++n)
-    if (numeric_[n - facts_].test.holds(values)) push(n, 0.0, -1, 0.0);
+  // The nodes true in s cost 0: queued unordered, then made a heap once.
+  for (int w = 0; w < task_.words(); ++w) {
+    Word word = s.bits[w];
+    while (word) {
+      const int p = w * 64 + std::countr_zero(word);
+      word &= word - 1;
+      if (p >= facts_) break;
+      cost_[p] = 0.0;
+      heap_.emplace_back(0.0, p);
+    }
+  }
+  for (int n = facts_; n < nodes; ++n) {
+    if (numeric_[n - facts_].test.holds(values)) {
+      cost_[n] = 0.0;
+      heap_.emplace_back(0.0, n);
+    } else {
+      gap_[n - facts_] = gap(n, values);
+    }
+  }
+  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   auto fire = [&](int ri) {
     const auto& r = actions_[ri];
     const double base = accumulated_[ri];
@@ -237,7 +281,7 @@ double RelaxationHeuristic::evaluate(StateView s) {
     for (int p : r.add) push(p, base + c, ri, 1.0);
     for (const auto& [node, ci] : r.numeric) {
       if (cost_[node] == 0.0) continue;
-      const double d = gap(node, values);
+      const double d = gap_[node - facts_];
       if (kind_ == Kind::Max) {
         push(node, std::max(base + c, d * numeric_[node - facts_].ratio), ri, 1.0);
       } else {
@@ -259,7 +303,7 @@ double RelaxationHeuristic::evaluate(StateView s) {
     const auto [c, node] = heap_.back();
     heap_.pop_back();
     if (c > cost_[node]) continue;
-    if (std::binary_search(goal_.begin(), goal_.end(), node)) --goal_left;
+    if (is_goal_[node]) --goal_left;
     for (int ri : consumers_[node]) {
       accumulated_[ri] = kind_ == Kind::Max ? std::max(accumulated_[ri], c) : accumulated_[ri] + c;
       if (--unsatisfied_[ri] == 0) fire(ri);

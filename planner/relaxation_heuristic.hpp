@@ -45,6 +45,8 @@ private:
   struct Contribution {
     std::vector<std::pair<const CompiledNumericEffect*, double>> effects;  // effect on a slot of L, weight of slot
     double upper = std::numeric_limits<double>::infinity();
+    bool constant = false;  // every effect increases or decreases by a constant: the change is `value` everywhere
+    double value = 0.0;
   };
   struct RelaxedAction {
     int action = -1;
@@ -53,6 +55,8 @@ private:
     std::vector<int> add;
     std::vector<std::pair<int, int>> numeric;  // (numeric fact node, contribution index)
     double cost_lower_bound = 0.0;
+    bool constant_cost = false;  // state_cost is `cost` in every state (hadd, hmrp)
+    double cost = 0.0;
   };
 
   double state_cost(const RelaxedAction& r, const double* values) const;
@@ -71,8 +75,10 @@ private:
   std::vector<RelaxedAction> actions_;
   std::vector<std::vector<int>> consumers_;  // node -> relaxed actions with it in pre
   std::vector<int> goal_;
+  std::vector<char> is_goal_;  // node -> in goal_
   // Per-evaluation buffers.
   std::vector<double> cost_;
+  std::vector<double> gap_;  // numeric node - facts_ -> its gap in the evaluated state (unsatisfied linear ones)
   std::vector<int> unsatisfied_;
   std::vector<double> accumulated_;
   std::vector<int> supporter_;
