@@ -191,6 +191,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
     }
   }
   cost_.resize(nodes);
+  pos_.assign(nodes, -1);
   gap_.resize(numeric_.size());
   supporter_.resize(nodes);
   support_reps_.resize(nodes);
@@ -236,25 +237,58 @@ double RelaxationHeuristic::contribution(const Contribution& c, const double* va
   return total;
 }
 
+void RelaxationHeuristic::sift_up(int i) {
+  const int node = heap_[i];
+  while (i > 0) {
+    const int parent = (i - 1) / 2;
+    if (!heap_less(node, heap_[parent])) break;
+    heap_[i] = heap_[parent];
+    pos_[heap_[i]] = i;
+    i = parent;
+  }
+  heap_[i] = node;
+  pos_[node] = i;
+}
+
+void RelaxationHeuristic::sift_down(int i) {
+  const int n = static_cast<int>(heap_.size());
+  const int node = heap_[i];
+  for (;;) {
+    int child = 2 * i + 1;
+    if (child >= n) break;
+    if (child + 1 < n && heap_less(heap_[child + 1], heap_[child])) ++child;
+    if (!heap_less(heap_[child], node)) break;
+    heap_[i] = heap_[child];
+    pos_[heap_[i]] = i;
+    i = child;
+  }
+  heap_[i] = node;
+  pos_[node] = i;
+}
+
 double RelaxationHeuristic::evaluate(StateView s) {
   plan_marked_ = false;
   const double* values = s.values;
   const int nodes = static_cast<int>(cost_.size());
+  for (int n : heap_) pos_[n] = -1;  // left over by the previous evaluation
   heap_.clear();
   auto push = [&](int node, double c, int supporter, double reps) {
     if (c < cost_[node]) {
       cost_[node] = c;
       supporter_[node] = supporter;
       support_reps_[node] = reps;
-      heap_.emplace_back(c, node);
-      std::push_heap(heap_.begin(), heap_.end(), std::greater<>());
+      if (pos_[node] < 0) {
+        heap_.push_back(node);
+        pos_[node] = static_cast<int>(heap_.size()) - 1;
+      }
+      sift_up(pos_[node]);
     }
   };
   for (int n = 0; n < nodes; ++n) {
     cost_[n] = kInf;
     supporter_[n] = -1;
   }
-  // The nodes true in s cost 0: queued unordered, then made a heap once.
+  // The nodes true in s cost 0: queued in increasing order, which is a valid heap.
   for (int w = 0; w < task_.words(); ++w) {
     Word word = s.bits[w];
     while (word) {
@@ -262,18 +296,19 @@ double RelaxationHeuristic::evaluate(StateView s) {
       word &= word - 1;
       if (p >= facts_) break;
       cost_[p] = 0.0;
-      heap_.emplace_back(0.0, p);
+      pos_[p] = static_cast<int>(heap_.size());
+      heap_.push_back(p);
     }
   }
   for (int n = facts_; n < nodes; ++n) {
     if (numeric_[n - facts_].test.holds(values)) {
       cost_[n] = 0.0;
-      heap_.emplace_back(0.0, n);
+      pos_[n] = static_cast<int>(heap_.size());
+      heap_.push_back(n);
     } else {
       gap_[n - facts_] = gap(n, values);
     }
   }
-  std::make_heap(heap_.begin(), heap_.end(), std::greater<>());
   auto fire = [&](int ri) {
     const auto& r = actions_[ri];
     const double base = accumulated_[ri];
@@ -299,10 +334,12 @@ double RelaxationHeuristic::evaluate(StateView s) {
     if (unsatisfied_[ri] == 0) fire(ri);
   int goal_left = static_cast<int>(goal_.size());
   while (goal_left > 0 && !heap_.empty()) {
-    std::pop_heap(heap_.begin(), heap_.end(), std::greater<>());
-    const auto [c, node] = heap_.back();
+    const int node = heap_.front();
+    const double c = cost_[node];
+    pos_[node] = -1;
+    heap_.front() = heap_.back();
     heap_.pop_back();
-    if (c > cost_[node]) continue;
+    if (!heap_.empty()) sift_down(0);
     if (is_goal_[node]) --goal_left;
     for (int ri : consumers_[node]) {
       accumulated_[ri] = kind_ == Kind::Max ? std::max(accumulated_[ri], c) : accumulated_[ri] + c;

@@ -83,7 +83,14 @@ private:
   std::vector<double> accumulated_;
   std::vector<int> supporter_;
   std::vector<double> support_reps_;
-  std::vector<std::pair<double, int>> heap_;
+  // Dijkstra's queue: an indexed binary min-heap of nodes by (cost_, node), each node at most once (decrease-key);
+  // pos_[node] is its index, -1 when not queued. The same pop order as a heap of (cost, node) pairs with stale
+  // entries, with fewer and smaller entries.
+  std::vector<int> heap_;
+  std::vector<int> pos_;
+  bool heap_less(int a, int b) const { return cost_[a] < cost_[b] || (cost_[a] == cost_[b] && a < b); }
+  void sift_up(int i);
+  void sift_down(int i);
   std::vector<double> plan_reps_;
   std::vector<int> stack_;
   std::vector<bool> seen_;

@@ -17,8 +17,9 @@ namespace {
 StateView initial(const CompiledTask& t) { return {t.initial_bits().data(), t.initial_values().data()}; }
 
 enum class Mode { Lazy, Eager, Portfolio };
+// The portfolio's lazy search uses `lazy_h`.
 BestFirstOutcome greedy(const CompiledTask& t, const std::string& h, Mode mode, Budget& budget,
-                        bool preferred = true) {
+                        bool preferred = true, const std::string& lazy_h = "hadd1") {
   auto heur = make_heuristic(h, t);
   GreedyOptions o;
   o.preferred_operators = preferred;
@@ -27,7 +28,7 @@ BestFirstOutcome greedy(const CompiledTask& t, const std::string& h, Mode mode, 
     case Mode::Eager: return eager_greedy_search(t, *heur, o, budget, {});
     case Mode::Portfolio: break;
   }
-  auto second = make_heuristic("hadd1", t);
+  auto second = make_heuristic(lazy_h, t);
   return greedy_portfolio(t, *heur, *second, o, budget, {});
 }
 }  // namespace
@@ -130,7 +131,7 @@ TEST_CASE("greedy searches exhaust an unsolvable task and stop at their limits")
   for (Mode mode : {Mode::Lazy, Mode::Eager, Mode::Portfolio}) {
     CAPTURE(static_cast<int>(mode));
     Budget budget(SearchLimits{});
-    const auto out = greedy(t, "blind", mode, budget);
+    const auto out = greedy(t, "blind", mode, budget, true, "blind");
     CHECK(out.end == BestFirstOutcome::End::Exhausted);
     CHECK_FALSE(out.best.has_value());
     // The five reachable states; the portfolio's turns go by time, so its other search has done up to 4 too.
