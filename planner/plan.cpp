@@ -54,6 +54,13 @@ Budget::TimePoint Budget::begin_phase(double share_of_time_left) {
   return enclosing;
 }
 
+bool Budget::out_of_memory(std::size_t projected_bytes) const {
+  if (projected_bytes > limits_.memory_limit_bytes) return true;
+  if (!limits_.resident_bytes) return false;
+  const std::size_t resident = limits_.resident_bytes(), growth = projected_bytes / 2;
+  return resident >= limits_.process_memory_limit_bytes || growth > limits_.process_memory_limit_bytes - resident;
+}
+
 double Budget::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }

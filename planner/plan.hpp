@@ -30,6 +30,11 @@ struct SearchLimits {
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
   std::size_t memory_limit_bytes = std::size_t{2} << 30;  // closed + open lists, approximately
+  // Optional bound on the whole process (the caller's --memory-limit): `resident_bytes` reports the memory it holds
+  // (RSS); a search stops while that plus its own next growth still fits under process_memory_limit_bytes. Without it
+  // only the search's own lists are bounded, and the grounding, the heuristics and the caller's data are not counted.
+  std::function<std::size_t()> resident_bytes;
+  std::size_t process_memory_limit_bytes = std::numeric_limits<std::size_t>::max();
 };
 
 enum class SearchStatus { Solved, Unsolvable, Timeout, Memory, NodeLimit };
@@ -61,7 +66,9 @@ public:
   bool out_of_time() const { return std::chrono::steady_clock::now() >= std::min(deadline_, phase_deadline_); }
   bool out_of_total_time() const { return std::chrono::steady_clock::now() >= deadline_; }
   bool out_of_expansions() const { return expanded >= limits_.max_expansions; }
-  bool out_of_memory(std::size_t bytes) const { return bytes > limits_.memory_limit_bytes; }
+  // `projected_bytes`: what the search would hold after its containers' next growth by doubling (twice what it
+  // holds). Against the process bound, that growth (half of it) is added to the memory the process holds now.
+  bool out_of_memory(std::size_t projected_bytes) const;
   std::uint64_t expanded = 0, generated = 0;
   std::size_t peak_bytes = 0;
 

@@ -12,15 +12,15 @@
 
 namespace auvplan::verify {
 
-Certificate certify_plan(const model::Domain& domain, const model::Problem& problem,
-                         const std::vector<PlanStep>& plan, const CertificateOptions& options) {
+Certificate certify_plan(const model::Domain& domain, const model::Problem& problem, const std::vector<PlanStep>& plan,
+                         const CertificateOptions& options) {
   Certificate c;
   c.domain_pddl = model::write_domain(domain);
   c.problem_pddl = model::write_problem(problem, domain);
   c.domain_sha256 = sha256_hex(c.domain_pddl);
   c.problem_sha256 = sha256_hex(c.problem_pddl);
   for (const auto& s : plan) c.plan.push_back(s.to_string());
-  c.validation = validate(domain, problem, plan);
+  c.validation = validate(domain, problem, plan, {.keep_trace = false, .on_state = {}});
   c.z3_version = z3_version();
   if (!c.validation.valid || !c.validation.metric) return c;
   const model::GroundTask task = model::ground(domain, problem);
@@ -59,7 +59,9 @@ std::string to_json(const Certificate& c) {
   j["domain"] = {{"sha256", c.domain_sha256}, {"pddl", c.domain_pddl}};
   j["problem"] = {{"sha256", c.problem_sha256}, {"pddl", c.problem_pddl}};
   j["plan"] = c.plan;
-  json v{{"valid", c.validation.valid}, {"summary", c.validation.summary()}, {"metric", nullptr},
+  json v{{"valid", c.validation.valid},
+         {"summary", c.validation.summary()},
+         {"metric", nullptr},
          {"metric_exact", nullptr}};
   if (c.validation.metric) {
     v["metric"] = c.validation.metric->to_double();

@@ -286,12 +286,13 @@ State initial_state(const model::Domain& domain, const model::Problem& problem) 
   return state;
 }
 
-ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
-                          const std::vector<PlanStep>& plan) {
+ValidationResult validate(const model::Domain& domain, const model::Problem& problem, const std::vector<PlanStep>& plan,
+                          const ValidationOptions& options) {
   const Evaluator ev(domain, problem);
   ValidationResult result;
   result.minimize = !problem.metric || problem.metric->minimize;
   result.trace.push_back(initial_state(domain, problem));
+  if (options.on_state) options.on_state(0, result.trace.back());
   auto fail = [&](Kind kind, std::size_t step, std::string detail) {
     ValidationFailure f{kind, step, "", 0, std::move(detail)};
     if (step > 0) {
@@ -312,7 +313,12 @@ ValidationResult validate(const model::Domain& domain, const model::Problem& pro
       if (action == nullptr) throw Failure{Kind::UnknownAction, "unknown action '" + step.action + "'"};
       const Binding binding = bind(ev, *action, step);
       const std::string where = "step " + std::to_string(i + 1) + " " + step.to_string();
-      result.trace.push_back(apply(ev, *action, binding, result.trace.back(), where, result.notes));
+      State next = apply(ev, *action, binding, result.trace.back(), where, result.notes);
+      if (options.keep_trace || result.trace.size() == 1)
+        result.trace.push_back(std::move(next));
+      else
+        result.trace.back() = std::move(next);
+      if (options.on_state) options.on_state(i + 1, result.trace.back());
     } catch (const Failure& f) {
       return fail(f.kind, i + 1, f.detail);
     }

@@ -11,6 +11,7 @@
 // failure, as is a division by zero. The metric's `total-time`, when the domain declares no such fluent, is the
 // number of steps (each step takes one time unit, as VAL counts untimed plans).
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,7 @@ struct ValidationResult {
   std::optional<Rational> metric;
   bool minimize = true;
   // trace[0] is the initial state, trace[i] the state after step i; on a failure at step k it ends at k - 1.
+  // Without ValidationOptions::keep_trace: the initial state and the last state reached (one if the plan is empty).
   std::vector<State> trace;
   // Things worth knowing that are not failures, e.g. "step 3 (a x): (p x) is both deleted and added; delete
   // then add: it stays true".
@@ -69,8 +71,16 @@ struct ValidationResult {
 inline constexpr std::size_t kMaxNumberBits = 33220;
 inline constexpr std::size_t kMaxNumberDigits = 10000;
 
+struct ValidationOptions {
+  // Keep every intermediate state in ValidationResult::trace. Its memory grows with steps x state size (a 466-step
+  // plan of a 224-leg survey: about 30 MiB); without it the validator holds two states at a time.
+  bool keep_trace = true;
+  // Called with each state as it is reached: (0, the initial state), then (i, the state after step i).
+  std::function<void(std::size_t, const State&)> on_state;
+};
+
 ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
-                          const std::vector<PlanStep>& plan);
+                          const std::vector<PlanStep>& plan, const ValidationOptions& options = {});
 
 // The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined. With the
 // domain, the atoms and fluents no action changes go to State::statics.

@@ -1,8 +1,9 @@
 // auvplan plan: the planning system end to end (section 3-2, Algorithm 3.1): a mission file in, a validated and
 // certified plan out, with its path, the dispatcher's actions and a report (docs/system.md).
 // --time-limit is the wall clock of the whole command: the planning system gets 90 % of what is left after reading
-// the mission, the certificate's Z3 queries end at the limit; --memory-limit bounds each Task Planner search by the
-// memory left after reading the mission, and the certificate's Z3 queries (docs/reliability.md).
+// the mission, the certificate's Z3 queries end at the limit; --memory-limit bounds the process: the Task Planner's
+// searches stop before its resident memory passes 90 % of it, and the certificate's Z3 queries get what is left
+// (docs/reliability.md).
 // Exit codes: 0 certified; 1 no plan (infeasible, or status "timeout" / "memory": the limit stopped the planner
 // before a first plan), or a plan that is not certified; 2 bad input; 3 internal error.
 #include <CLI/CLI.hpp>
@@ -35,6 +36,10 @@ namespace auvplan::cli {
 
 namespace {
 
+// The share of --memory-limit kept from the Task Planner's searches for the work after them (the final realisation
+// and its validation, the coverage check, the certificate, the outputs), which cannot be interrupted.
+constexpr double kAfterSearchReserve = 0.1;
+
 struct PlanOptions {
   std::string mission;
   std::string out_dir = "out";
@@ -57,8 +62,9 @@ int run_plan(const PlanOptions& o) {
   const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions so;
   so.time_limit_s = std::max(0.05, 0.9 * limits.left_s());  // the rest: coverage check, certificate, outputs
-  so.search_memory_bytes = limits.memory_left_bytes();
-  so.search_memory_left = [&limits] { return limits.memory_left_bytes(); };
+  so.search_memory_bytes = limits.memory_limit_bytes();
+  so.resident_bytes = resident_bytes;  // the process's RSS: the generation, grounding and realisations count
+  so.process_memory_limit_bytes = limits.memory_before(kAfterSearchReserve);
   limits.bound_solver(0.1);  // the certificate's queries: the last 10 % are for the report and the outputs
   so.iterate = !o.single_pass;
   so.progress = progress;

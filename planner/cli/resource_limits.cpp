@@ -72,6 +72,10 @@ std::size_t ResourceLimits::memory_limit_bytes() const {
   return static_cast<std::size_t>(options_.memory_limit_mib * kMiB);
 }
 
+std::size_t ResourceLimits::memory_before(double reserve) const {
+  return static_cast<std::size_t>((1.0 - reserve) * options_.memory_limit_mib * kMiB);
+}
+
 std::size_t ResourceLimits::memory_left_bytes() const {
   const std::size_t used = resident_bytes(), limit = memory_limit_bytes();
   return used < limit ? limit - used : 0;

@@ -45,6 +45,8 @@ public:
   // Bounds every Z3 query of verify/ from now on by the deadline less `reserve` of the limit (for freeing Z3's
   // memory and writing the outputs) and by the memory limit (verify/solver_limits.hpp).
   void bound_solver(double reserve = 0.03) const;
+  // The memory limit less `reserve` of it.
+  std::size_t memory_before(double reserve) const;
   // The deadline less `reserve` of the limit.
   std::chrono::steady_clock::time_point deadline_before(double reserve) const;
   // {"stopped_by", "time_limit_s", "memory_limit_mib", "time_s", "peak_rss_mib"}: merged into a command's JSON.

@@ -1,7 +1,7 @@
 // auvplan simulate: the planning system's path for a mission (and the baseline lawnmower of the same mission) flown
 // N times by the simulated vehicle (sim/), with coverage from the true trajectories: table 6-1 of the thesis.
-// --time-limit bounds the whole command (planning gets at most half of it), --memory-limit the results and the
-// traces in flight (sim::MonteCarloConfig); a limit that stops the runs reports the runs completed so far
+// --time-limit bounds the whole command (planning gets at most half of it), --memory-limit the planning's searches
+// (as plan's) and the results and the traces in flight (sim::MonteCarloConfig); a limit that stops the runs reports the runs completed so far
 // (runs_completed, stopped_by "timeout" / "memory") and exits 1 (docs/reliability.md).
 #include <CLI/CLI.hpp>
 
@@ -29,6 +29,10 @@
 namespace auvplan::cli {
 
 namespace {
+
+// The share of --memory-limit kept from the Task Planner's searches for the work after them (the final realisation
+// and its validation, the coverage check, the certificate, the outputs), which cannot be interrupted.
+constexpr double kAfterSearchReserve = 0.1;
 
 struct SimulateOptions {
   std::string mission;
@@ -118,8 +122,9 @@ int run_simulate(const SimulateOptions& o) {
   const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions planning;
   planning.time_limit_s = std::min(o.planning_time_s, 0.5 * limits.left_s());
-  planning.search_memory_bytes = limits.memory_left_bytes();
-  planning.search_memory_left = [&limits] { return limits.memory_left_bytes(); };
+  planning.search_memory_bytes = limits.memory_limit_bytes();
+  planning.resident_bytes = resident_bytes;  // the process's RSS: the generation, grounding and realisations count
+  planning.process_memory_limit_bytes = limits.memory_before(kAfterSearchReserve);
   const system::SystemResult planned = system::plan_mission(mission, planning);
   if (planned.status != system::SystemResult::Status::Planned || !planned.final) {
     std::cerr << "auvplan: no plan: " << planned.explanation << "\n";

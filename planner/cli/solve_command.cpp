@@ -46,9 +46,9 @@ struct SolveOptions {
 
 struct CheckedPlan {
   std::vector<std::string> actions;
-  double cost = 0.0;         // the validator's metric (plan length without a metric)
-  std::string cost_exact;    // the exact rational, or the length
-  double time_s = 0.0;       // since the start of the command
+  double cost = 0.0;       // the validator's metric (plan length without a metric)
+  std::string cost_exact;  // the exact rational, or the length
+  double time_s = 0.0;     // since the start of the command
 };
 
 std::string format_cost(double c) {
@@ -70,7 +70,8 @@ CheckedPlan check(const model::Domain& domain, const model::Problem& problem, co
   CheckedPlan c;
   for (int a : plan.actions)  // the grounder's goal actions are no steps of the PDDL plan
     if (!ground.actions[a].auxiliary) c.actions.push_back(ground.actions[a].to_string());
-  const verify::ValidationResult v = verify::validate(domain, problem, verify::plan_from_action_strings(c.actions));
+  const verify::ValidationResult v = verify::validate(domain, problem, verify::plan_from_action_strings(c.actions),
+                                                      {.keep_trace = false, .on_state = {}});
   if (!v.valid) throw std::logic_error("the planner produced an invalid plan (" + v.summary() + "); not output");
   if (v.metric) {
     c.cost = *v.metric_value();
@@ -108,7 +109,11 @@ int run_solve(const SolveOptions& o) {
   const model::GroundTask ground = model::ground(domain, problem);
   const planner::CompiledTask task(ground);
   options.limits.time_limit_s = std::max(1e-3, limits.left_s());
-  options.limits.memory_limit_bytes = limits.memory_limit_bytes();  // the search's closed and open lists
+  // The whole process: the search stops while its next growth still fits beside what the process holds (the
+  // reading, the grounding, the heuristics' tables), with what it found so far.
+  options.limits.memory_limit_bytes = limits.memory_limit_bytes();
+  options.limits.resident_bytes = resident_bytes;
+  options.limits.process_memory_limit_bytes = limits.memory_limit_bytes();
 
   std::vector<CheckedPlan> improvements;
   options.on_plan = [&](const planner::Plan& p) {
@@ -116,8 +121,8 @@ int run_solve(const SolveOptions& o) {
     improvements.back().time_s = since_start();
     if (!o.json) {
       const CheckedPlan& c = improvements.back();
-      std::cout << "; plan " << improvements.size() << " found after " << format_cost(c.time_s)
-                << " s, cost " << format_cost(c.cost) << "\n"
+      std::cout << "; plan " << improvements.size() << " found after " << format_cost(c.time_s) << " s, cost "
+                << format_cost(c.cost) << "\n"
                 << ipc_text(c) << std::flush;
     }
   };
@@ -139,6 +144,7 @@ int run_solve(const SolveOptions& o) {
                      {"expanded", r.expanded},
                      {"generated", r.generated},
                      {"peak_search_mib", static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0)},
+                     {"peak_rss_mib", static_cast<double>(peak_resident_bytes()) / (1024.0 * 1024.0)},
                      {"stopped_by", std::string(planner::to_string(r.stopped))},
                      {"ground_actions", ground.actions.size()},
                      {"time_s", time_s}};
@@ -176,7 +182,7 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("domain", options->domain, "PDDL domain file")->required();
   cmd->add_option("problem", options->problem, "PDDL problem file")->required();
   add_limit_options(*cmd, options->limits, "Wall-clock limit in seconds, grounding included",
-                    "Search memory limit in MiB (closed and open lists)");
+                    "Memory limit of the process in MiB: the search stops before its resident memory would pass it");
   cmd->add_flag("--optimal", options->optimal, "A* with an admissible heuristic only: the plan is proven optimal");
   std::string names;
   for (const auto& n : planner::heuristic_names()) names += (names.empty() ? "" : ", ") + n;

@@ -26,7 +26,7 @@ int run_validate(const ValidateOptions& o) {
   const model::Domain domain = model::read_domain_file(o.domain);
   const model::Problem problem = model::read_problem_file(o.problem, domain);
   const std::vector<verify::PlanStep> plan = verify::read_plan_file(o.plan);
-  const verify::ValidationResult r = verify::validate(domain, problem, plan);
+  const verify::ValidationResult r = verify::validate(domain, problem, plan, {.keep_trace = false, .on_state = {}});
   if (o.json) {
     nlohmann::json j{{"valid", r.valid},   {"cost", nullptr},      {"cost_exact", nullptr},
                      {"failure", nullptr}, {"steps", plan.size()}, {"notes", r.notes}};

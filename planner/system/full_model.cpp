@@ -425,7 +425,13 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     out.data = generator::problem_data(out.layout, m);
     out.domain = model::survey_domain(out.options);
     out.problem = model::survey_problem(out.data, out.options);
-    out.validation = verify::validate(out.domain, out.problem, out.steps);
+    verify::ValidationOptions vo;
+    vo.keep_trace = false;  // every state of a long plan would hold memory quadratic in the mission's size
+    vo.on_state = [&out](std::size_t, const verify::State& state) {
+      const auto t = state.value(verify::GroundName{"total_time", {}});
+      out.step_end_times_s.push_back(t ? t->to_double() : 0.0);
+    };
+    out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
   }
   return out;
 }

@@ -71,8 +71,10 @@ struct Realisation {
   generator::Pose2 end_pose;
   double end_uncertainty_m = 0.0;
   double end_data_bytes = 0.0;
-  // Only when validated.
+  // Only when validated (its trace holds the initial and the final state only).
   std::optional<verify::ValidationResult> validation;
+  // The validator's total_time after each step, from 0 (the initial state) to steps.size() (when valid).
+  std::vector<double> step_end_times_s;
 };
 
 struct RealiseOptions {

@@ -13,10 +13,7 @@ double fluent_value(const verify::State& state, const std::string& name) {
 std::string ipc_plan_text(const Realisation& r) {
   std::string out = "; plan for problem " + r.problem.name + " (" +
                     (r.validation ? r.validation->summary() : std::string("not validated")) + ")\n";
-  const auto time_at = [&](std::size_t i) {
-    if (!r.validation || i >= r.validation->trace.size()) return 0.0;
-    return fluent_value(r.validation->trace[i], "total_time");
-  };
+  const auto time_at = [&](std::size_t i) { return i < r.step_end_times_s.size() ? r.step_end_times_s[i] : 0.0; };
   char buffer[64];
   for (std::size_t i = 0; i < r.steps.size(); ++i) {
     const double t0 = time_at(i), t1 = time_at(i + 1);

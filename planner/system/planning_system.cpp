@@ -213,8 +213,8 @@ private:
     return r;
   }
 
-  std::size_t search_memory() const {
-    return o_.search_memory_left ? std::min(o_.search_memory_bytes, o_.search_memory_left()) : o_.search_memory_bytes;
+  MemoryBudget search_memory() const {
+    return {o_.search_memory_bytes, o_.process_memory_limit_bytes, o_.resident_bytes};
   }
 
   void widen(model::Problem& problem, double margin) const {

@@ -3,6 +3,7 @@
 // the iteration that re-lays the waypoints after each new uncertainty-reducing action, then the final layout with
 // the full uncertainty model, checked by the exact validator and by geometry.
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,9 +21,11 @@ struct SystemOptions {
   bool iterate = true;        // Algorithm 3.1's loop (false: one pass, the initial plan realised)
   int max_iterations = 8;
   std::size_t search_memory_bytes = std::size_t{2} << 30;  // per Task Planner call: its closed and open lists
-  // When set, each Task Planner call gets at most what this returns at its start (the caller's memory limit minus
-  // what the process holds then: the generation and earlier searches count).
-  std::function<std::size_t()> search_memory_left;
+  // When set, the process's resident memory (as this reports it) is bounded too: no Task Planner search starts, and
+  // one stops, before it would pass process_memory_limit_bytes (the generation, the grounding, the heuristics and
+  // the realisations all count; TaskPlanResult::memory_limited says so).
+  std::function<std::size_t()> resident_bytes;
+  std::size_t process_memory_limit_bytes = std::numeric_limits<std::size_t>::max();
   // Stage messages ("generating the problem", "planning sub-problem 2 (fix one transit later)", ...).
   std::function<void(const std::string&)> progress;
 };

@@ -20,7 +20,7 @@ std::string to_string(TaskPlanResult::Status status) {
 }
 
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         std::size_t memory_limit_bytes) {
+                         const MemoryBudget& memory) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TaskPlanResult result;
@@ -41,9 +41,19 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
       result.lower_bound = result.hmax_bound;
     }
   }
+  if (memory.resident && memory.resident() >= memory.process_limit_bytes) {
+    // The grounding already holds all the memory there is: no search (it would check only after 256 expansions).
+    result.memory_limited = true;
+    result.status = TaskPlanResult::Status::Timeout;
+    result.reason = "the memory limit was reached before the search started";
+    result.time_s = elapsed();
+    return result;
+  }
   planner::PlannerOptions options;
   options.limits.time_limit_s = std::max(0.05, time_limit_s - elapsed());
-  options.limits.memory_limit_bytes = memory_limit_bytes;
+  options.limits.memory_limit_bytes = memory.search_bytes;
+  options.limits.resident_bytes = memory.resident;
+  options.limits.process_memory_limit_bytes = memory.process_limit_bytes;
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;

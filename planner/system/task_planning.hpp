@@ -2,6 +2,8 @@
 // The Task Planner of the planning system (section 3-2): grounds one survey problem, runs the anytime planner within a
 // time budget, and returns the best plan as IPC steps with the planner's optimality claim.
 #include <cstdint>
+#include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,9 +34,17 @@ struct TaskPlanResult {
 
 std::string to_string(TaskPlanResult::Status status);
 
-// Throws model::InputError when the problem cannot be grounded. memory_limit_bytes bounds the search's closed and open
-// lists (planner::SearchLimits).
+// The memory one Task Planner call may use: its search's closed and open lists, and, when `resident` is set, the
+// whole process's resident memory as `resident` reports it (planner::SearchLimits): no search starts, and a search
+// stops, before the process would pass process_limit_bytes.
+struct MemoryBudget {
+  std::size_t search_bytes = std::size_t{2} << 30;
+  std::size_t process_limit_bytes = std::numeric_limits<std::size_t>::max();
+  std::function<std::size_t()> resident;
+};
+
+// Throws model::InputError when the problem cannot be grounded.
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         std::size_t memory_limit_bytes = std::size_t{2} << 30);
+                         const MemoryBudget& memory = {});
 
 }  // namespace auvplan::system

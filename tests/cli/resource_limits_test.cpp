@@ -46,8 +46,10 @@ std::string tour_problem(int n) {
     objects += " l" + std::to_string(i);
     goal += " (visited l" + std::to_string(i) + ")";
   }
-  return "(define (problem tour) (:domain tour) (:objects" + objects + " - loc)\n  (:init (at l0) (= (fuel) 1000000))\n"
-         "  (:goal (and" + goal + ")))";
+  return "(define (problem tour) (:domain tour) (:objects" + objects +
+         " - loc)\n  (:init (at l0) (= (fuel) 1000000))\n"
+         "  (:goal (and" +
+         goal + ")))";
 }
 const char* const kTourDomain = R"((define (domain tour) (:requirements :typing :fluents)
   (:types loc) (:predicates (at ?l - loc) (visited ?l - loc)) (:functions (fuel))
@@ -64,7 +66,9 @@ std::string wide_mission(int factor) {
   return temporary_file("wide-" + std::to_string(factor) + ".json", m.dump());
 }
 
-std::string example(const std::string& name) { return std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/" + name; }
+std::string example(const std::string& name) {
+  return std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/" + name;
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
@@ -113,19 +117,26 @@ TEST_CASE("solve --time-limit without any plan: status timeout, exit 1, within 5
   }
 }
 
-TEST_CASE("solve --memory-limit: status memory, search memory within 5 % of the limit") {
+TEST_CASE("solve --memory-limit: status memory, the process's peak resident memory within 5 % of the limit") {
   const std::string d = temporary_file("walk-domain.pddl", kWalkDomain);
   const std::string p = temporary_file("walk-odd.pddl", kImpossibleProblem);
-  for (const char* limit : {"8", "24"}) {
-    CAPTURE(std::string(limit));
-    const auto r = run_auvplan({"solve", d, p, "--memory-limit", limit, "--time-limit", "300", "--json"});
+  // The process's own memory (reading, grounding; a sanitizer build holds far more): the limits are above it.
+  const auto base = run_auvplan({"solve", d, p, "--memory-limit", "1", "--json"});
+  REQUIRE(base.exit_code == 1);
+  const double own = nlohmann::json::parse(base.out)["peak_rss_mib"].get<double>();
+  for (const double above : {24.0, 96.0}) {
+    const double limit = own + above;
+    CAPTURE(limit);
+    const auto r =
+        run_auvplan({"solve", d, p, "--memory-limit", std::to_string(limit), "--time-limit", "300", "--json"});
     CAPTURE(r.out);
     REQUIRE(r.exit_code == 1);
     const auto j = nlohmann::json::parse(r.out);
     CHECK(j["status"] == "memory");
-    const double peak = j["peak_search_mib"].get<double>(), l = std::stod(limit);
-    CHECK(peak <= 1.05 * l);
-    CHECK(peak >= 0.5 * l);  // it did use the memory it was given (containers grow by doubling)
+    const double peak = j["peak_rss_mib"].get<double>();
+    CHECK(peak <= 1.05 * limit);
+    CHECK(peak >= own + above / 3.0);  // it did use the memory it was given (containers grow by doubling)
+    CHECK(j["peak_search_mib"].get<double>() < peak);  // the search's lists are part of the process
   }
 }
 
@@ -200,8 +211,8 @@ TEST_CASE("verify --memory-limit: Z3 is stopped before the process passes the li
 TEST_CASE("plan --time-limit: 224 legs, far beyond the planner in seconds: the limit is kept, exit 1 without a plan") {
   const std::string mission = wide_mission(64);
   constexpr double kLimit = 3.0;  // the generation of 224 legs alone takes 1-2 s here and cannot be interrupted
-  const auto r = run_auvplan({"plan", mission, "-o", temporary_file("wide-out", "") + "-dir", "--time-limit", "3",
-                              "--single-pass", "--json"});
+  const auto r = run_auvplan(
+      {"plan", mission, "-o", temporary_file("wide-out", "") + "-dir", "--time-limit", "3", "--single-pass", "--json"});
   CAPTURE(r.out);
   CAPTURE(r.err);
   const auto j = nlohmann::json::parse(r.out);
@@ -228,8 +239,8 @@ TEST_CASE("plan --time-limit on a mission that is planned in time: the certified
 }
 
 TEST_CASE("plan --memory-limit below what the process holds: the search gets nothing, status memory, exit 1") {
-  const auto r = run_auvplan({"plan", wide_mission(64), "-o", temporary_file("mem-out", "") + "-dir",
-                              "--memory-limit", "1", "--time-limit", "60", "--single-pass", "--json"});
+  const auto r = run_auvplan({"plan", wide_mission(64), "-o", temporary_file("mem-out", "") + "-dir", "--memory-limit",
+                              "1", "--time-limit", "60", "--single-pass", "--json"});
   CAPTURE(r.out);
   REQUIRE(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
@@ -237,11 +248,37 @@ TEST_CASE("plan --memory-limit below what the process holds: the search gets not
   CHECK(j["stopped_by"] == "memory");
 }
 
+TEST_CASE("plan --memory-limit: 224 legs whose search outgrows the limit: the process stays within 5 % of it") {
+  // Reading and grounding 224 legs (35 MiB in a release build, more with sanitizers): a run whose search stops at
+  // once. The search alone would add more than 10 MiB within 5 s.
+  const std::string mission = wide_mission(64);
+  const auto base = run_auvplan({"plan", mission, "-o", temporary_file("mem-base-out", "") + "-dir", "--memory-limit",
+                                 "1", "--time-limit", "60", "--single-pass", "--json"});
+  REQUIRE(base.exit_code == 1);
+  const double own = nlohmann::json::parse(base.out)["peak_rss_mib"].get<double>();
+  const double limit = (own + 9.0) / 0.9;  // the searches stop at 90 % of the limit; the rest is for the outputs
+  CAPTURE(limit);
+  const auto r = run_auvplan({"plan", mission, "-o", temporary_file("mem-wide-out", "") + "-dir", "--memory-limit",
+                              std::to_string(limit), "--time-limit", "60", "--single-pass", "--json"});
+  CAPTURE(r.out);
+  CAPTURE(r.err);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["stopped_by"] == "memory");
+  CHECK(j["peak_rss_mib"].get<double>() <= 1.05 * limit);
+  CHECK(j["peak_rss_mib"].get<double>() >= own + 3.0);  // the search did get memory beyond the grounding
+  if (j["status"] == "memory") {                        // no first plan before the limit
+    CHECK(r.exit_code == 1);
+  } else {  // a plan found first: it was realised and validated within the limit
+    CHECK(j["status"] == "planned");
+    CHECK(j["valid"] == true);
+  }
+}
+
 TEST_CASE("simulate --time-limit: a million runs, the runs completed so far, within 5 % of the limit") {
   for (const char* limit : {"1", "2"}) {
     CAPTURE(std::string(limit));
-    const auto r = run_auvplan({"simulate", example("coverage-600x350.json"), "--runs", "1000000", "--time-limit",
-                                limit, "--json"});
+    const auto r = run_auvplan(
+        {"simulate", example("coverage-600x350.json"), "--runs", "1000000", "--time-limit", limit, "--json"});
     CAPTURE(r.err);
     REQUIRE(r.exit_code == 1);
     const auto j = nlohmann::json::parse(r.out);
@@ -256,8 +293,8 @@ TEST_CASE("simulate --time-limit: a million runs, the runs completed so far, wit
 }
 
 TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 MiB: status memory, nothing run") {
-  const auto r = run_auvplan({"simulate", example("coverage-600x350.json"), "--runs", "10000000", "--memory-limit",
-                              "256", "--json"});
+  const auto r = run_auvplan(
+      {"simulate", example("coverage-600x350.json"), "--runs", "10000000", "--memory-limit", "256", "--json"});
   REQUIRE(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["stopped_by"] == "memory");

@@ -1,5 +1,6 @@
-// The shared budget's improvement phases (planner/plan.hpp): a phase ends at its share of the time left, nested
-// phases take shares of the enclosing one, and ending a phase restores the enclosing deadline.
+// The shared budget (planner/plan.hpp): a phase ends at its share of the time left, nested phases take shares of the
+// enclosing one, and ending a phase restores the enclosing deadline; the memory bound of the search's own lists and of
+// the whole process.
 #include "planner/plan.hpp"
 
 #include <doctest/doctest.h>
@@ -9,7 +10,9 @@
 using namespace auvplan::planner;
 
 namespace {
-void sleep_ms(int ms) { std::this_thread::sleep_for(std::chrono::milliseconds(ms)); }
+void sleep_ms(int ms) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(ms));
+}
 }  // namespace
 
 TEST_CASE("a phase ends at its share of the time left, the run at its limit") {
@@ -54,4 +57,28 @@ TEST_CASE("without a time limit a phase does not end by time") {
   const BudgetPhase none(budget, 0.0);
   CHECK_FALSE(budget.out_of_time());
   CHECK_FALSE(budget.out_of_total_time());
+}
+
+TEST_CASE(
+    "memory: the search's own lists after their next doubling, and the process's resident memory plus that growth") {
+  SearchLimits limits;
+  limits.memory_limit_bytes = 1000;
+  {
+    const Budget own(limits);
+    CHECK_FALSE(own.out_of_memory(1000));  // projected: twice what the search holds
+    CHECK(own.out_of_memory(1001));
+  }
+  std::size_t resident = 600;
+  limits.resident_bytes = [&resident] { return resident; };
+  limits.process_memory_limit_bytes = 800;
+  const Budget process(limits);
+  CHECK_FALSE(process.out_of_memory(400));  // 600 held + 200 growth = 800: fits
+  CHECK(process.out_of_memory(402));        // 600 + 201
+  resident = 800;
+  CHECK(process.out_of_memory(0));  // the process already holds all of it
+  resident = 5000;
+  CHECK(process.out_of_memory(0));  // and no unsigned wrap-around past it
+  resident = 0;
+  CHECK_FALSE(process.out_of_memory(1000));
+  CHECK(process.out_of_memory(1002));  // the own bound still applies
 }

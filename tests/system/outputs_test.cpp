@@ -309,7 +309,7 @@ TEST_CASE("a local mission without an origin has no vehicle plan: the IMC writer
   CHECK_THROWS(generator::to_imc_plan(m, generator::Path{}, "p"));
 }
 
-TEST_CASE("IPC plan text: one line per step, times from the validator's trace, durations summing to the metric") {
+TEST_CASE("IPC plan text: one line per step, times from the validator's states, durations summing to the metric") {
   const SystemResult& r = planned_from_docs();
   REQUIRE(r.final.has_value());
   const std::string text = ipc_plan_text(*r.final);
@@ -332,6 +332,10 @@ TEST_CASE("IPC plan text: one line per step, times from the validator's trace, d
   }
   CHECK(lines == static_cast<int>(r.final->steps.size()));
   CHECK(last_end == doctest::Approx(*operation_time_s(*r.final)).epsilon(1e-5));
+  // The times come from the validator's states as it replayed them; it kept only the first and the last.
+  CHECK(r.final->step_end_times_s.size() == r.final->steps.size() + 1);
+  CHECK(r.final->step_end_times_s.front() == 0.0);
+  CHECK(r.final->validation->trace.size() == 2);
 }
 
 TEST_CASE("summary: counts per action name, legs, validity") {

@@ -15,6 +15,7 @@ using auvplan::verify::parse_plan;
 using auvplan::verify::Rational;
 using auvplan::verify::validate;
 using auvplan::verify::ValidationFailure;
+using auvplan::verify::ValidationOptions;
 using auvplan::verify::ValidationResult;
 
 namespace {
@@ -168,6 +169,41 @@ TEST_CASE("a valid plan and its exact metric") {
   CHECK(r.trace[0] == auvplan::verify::initial_state(t.problem));  // the same contents, split differently
   CHECK_FALSE(r.trace[1] == r.trace[0]);
   CHECK(r.trace[4].to_string().find("(= (dist a b) 2.5)\n") != std::string::npos);
+}
+
+TEST_CASE("without keep_trace the validator holds two states; on_state sees every one, the verdict is the same") {
+  const Delivery t;
+  const auto plan = parse_plan("(move r1 depot a)\n(pick r1 box1 a)\n(move r1 a b)\n(drop r1 box1 b)\n");
+  std::vector<std::size_t> steps;
+  std::vector<Rational> battery;
+  ValidationOptions options;
+  options.keep_trace = false;
+  options.on_state = [&](std::size_t i, const auvplan::verify::State& s) {
+    steps.push_back(i);
+    battery.push_back(*s.value(GroundName{"battery", {"r1"}}));
+  };
+  const ValidationResult r = validate(t.domain, t.problem, plan, options);
+  const ValidationResult full = t.run("(move r1 depot a)\n(pick r1 box1 a)\n(move r1 a b)\n(drop r1 box1 b)\n");
+  REQUIRE(r.valid);
+  CHECK(*r.metric == Rational::fraction("143", "12"));
+  REQUIRE(r.trace.size() == 2);  // the initial and the final state
+  CHECK(r.trace[0] == full.trace[0]);
+  CHECK(r.trace[1] == full.trace[4]);
+  CHECK(steps == std::vector<std::size_t>{0, 1, 2, 3, 4});
+  REQUIRE(battery.size() == 5);
+  for (std::size_t i = 0; i < 5; ++i) CHECK(battery[i] == *full.trace[i].value(GroundName{"battery", {"r1"}}));
+  // A failure at step 3: the states before it, the trace ending at step 2 (the initial and that one).
+  steps.clear();
+  battery.clear();
+  const ValidationResult bad = validate(t.domain, t.problem,
+                                        parse_plan("(move r1 depot a)\n(pick r1 box1 a)\n"
+                                                   "(drop r1 box1 b)\n"),
+                                        options);
+  REQUIRE_FALSE(bad.valid);
+  CHECK(bad.failure->step == 3);
+  CHECK(steps == std::vector<std::size_t>{0, 1, 2});
+  REQUIRE(bad.trace.size() == 2);
+  CHECK(bad.trace[1] == full.trace[2]);
 }
 
 TEST_CASE("a metric that is a finite decimal is printed exactly") {
