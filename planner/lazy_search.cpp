@@ -17,16 +17,17 @@ struct Node {
   int action = -1;  // -1: the root
 };
 
-// Lazy: the successor by `action` of `parent`, not generated yet, queued with the parent's h. Eager: the generated
-// state `parent` (action -1), queued with its own h.
+// Lazy: the successor by `action` of `parent`, not evaluated yet, queued with the parent's h. Eager: the evaluated
+// state `parent` (action -1), queued with its own h. Among equal keys the newest state comes first (ids grow), and
+// a state's successors in the order of their actions. 16 bytes: the lazy lists hold one per applicable action.
 struct Entry {
   double key;
-  std::uint64_t seq;  // decreasing: newest first among equal keys
   StateId parent;
   int action;
   bool operator>(const Entry& o) const {
     if (key != o.key) return key > o.key;
-    return seq > o.seq;
+    if (parent != o.parent) return parent < o.parent;
+    return action > o.action;
   }
 };
 
@@ -52,7 +53,7 @@ public:
       if (lazy_) {
         expand_lazy(0, h, budget);
       } else {
-        open_[0].push({h, next_seq(), 0, -1});
+        open_[0].push({h, 0, -1});
       }
       return Step::Continue;
     }
@@ -67,8 +68,6 @@ public:
   double seconds = 0.0;  // time spent in step(), kept by the portfolio
 
 private:
-  std::uint64_t next_seq() { return ~seq_++; }
-
   std::vector<int> trace(StateId id) const {
     std::vector<int> plan;
     while (nodes_[id].action >= 0) {
@@ -105,7 +104,8 @@ private:
     return id;
   }
 
-  // Queues the successors of the evaluated state `id` with its h, preferred ones (first) in both lists.
+  // Queues the successors of the evaluated state `id` with its h, preferred ones in both lists; successors already
+  // visited (in the registry) are not queued.
   void expand_lazy(StateId id, double h, Budget& budget) {
     ++budget.expanded;
     if (h < best_h_) {
@@ -117,18 +117,15 @@ private:
     for (int a : relaxed_plan_) preferred_[a] = 1;
     const StateView s = registry_.get(id);
     task_.applicable_actions(s.bits, s.values, applicable_);
-    // Pushed in reverse so that, newest first, the first applicable action comes out first.
-    for (auto it = applicable_.rbegin(); it != applicable_.rend(); ++it)
-      if (!preferred_[*it]) open_[0].push({h, next_seq(), id, *it});
-    if (use_preferred) {
-      for (auto it = applicable_.rbegin(); it != applicable_.rend(); ++it)
-        if (preferred_[*it]) {
-          const std::uint64_t seq = next_seq();
-          open_[1].push({h, seq, id, *it});
-          open_[0].push({h, seq, id, *it});
-        }
+    for (int a : applicable_) {
+      double cost = 0.0;
+      if (!task_.apply(a, s.bits, s.values, succ_bits_.data(), succ_values_.data(), cost, scratch_) ||
+          registry_.contains(succ_bits_.data(), succ_values_.data()))
+        continue;
+      ++budget.generated;
+      open_[0].push({h, id, a});
+      if (use_preferred && preferred_[a]) open_[1].push({h, id, a});
     }
-    budget.generated += applicable_.size();
     for (int a : relaxed_plan_) preferred_[a] = 0;
   }
 
@@ -161,7 +158,7 @@ private:
       if (!id) continue;
       if (goal(*id, out, on_plan)) return Step::Plan;
       const double h = heuristic_.evaluate(registry_.get(*id));
-      if (!std::isinf(h)) open_[0].push({h, next_seq(), *id, -1});
+      if (!std::isinf(h)) open_[0].push({h, *id, -1});
       // One expansion may evaluate hundreds of successors with a costly heuristic: the time limit is checked after
       // every evaluation. The rest of this expansion is lost, but the search ends here anyway.
       if (budget.out_of_time()) return Step::Timeout;
@@ -182,7 +179,6 @@ private:
   std::vector<Word> succ_bits_;
   std::vector<double> succ_values_;
   ApplyScratch scratch_;
-  std::uint64_t seq_ = 0;
   double best_h_ = std::numeric_limits<double>::infinity();
   bool started_ = false;
 };

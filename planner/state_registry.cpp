@@ -62,6 +62,16 @@ std::pair<StateId, bool> StateRegistry::insert(const Word* bits, const double* v
   return {id, true};
 }
 
+bool StateRegistry::contains(const Word* bits, const double* values) const {
+  const std::uint64_t h = hash(bits, values);
+  const std::size_t mask = table_.size() - 1;
+  for (std::size_t i = h & mask; table_[i] != kEmpty; i = (i + 1) & mask) {
+    const StateId id = table_[i];
+    if (hashes_[id] == h && equal(id, bits, values)) return true;
+  }
+  return false;
+}
+
 std::size_t StateRegistry::bytes() const {
   return bits_.capacity() * sizeof(Word) + values_.capacity() * sizeof(double) +
          hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(StateId);

@@ -22,6 +22,8 @@ public:
 
   // The id of the state, inserting it if new; second is true when inserted.
   std::pair<StateId, bool> insert(const Word* bits, const double* values);
+  // Whether the state is stored (nothing inserted).
+  bool contains(const Word* bits, const double* values) const;
   StateView get(StateId id) const {
     return {bits_.data() + static_cast<std::size_t>(id) * words_, values_.data() + static_cast<std::size_t>(id) * slots_};
   }

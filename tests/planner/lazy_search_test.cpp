@@ -134,10 +134,11 @@ TEST_CASE("greedy searches exhaust an unsolvable task and stop at their limits")
     const auto out = greedy(t, "blind", mode, budget, true, "blind");
     CHECK(out.end == BestFirstOutcome::End::Exhausted);
     CHECK_FALSE(out.best.has_value());
-    // The five reachable states; the portfolio's turns go by time, so its other search has done up to 4 too.
+    // The five reachable states; the portfolio's turns go by time, so its other search has expanded up to 5 too
+    // (a search notices that it is exhausted one turn after its last expansion).
     if (mode == Mode::Portfolio) {
       CHECK(budget.expanded >= 5);
-      CHECK(budget.expanded <= 9);
+      CHECK(budget.expanded <= 10);
     } else {
       CHECK(budget.expanded == 5);
     }
