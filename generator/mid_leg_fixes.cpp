@@ -34,7 +34,7 @@ GpsTransit loop(const Pose2& at, double back, const Mission& m) {
 
 }  // namespace
 
-MidLegFixPattern mid_leg_fix_pattern(const Mission& m) {
+MidLegFixPattern mid_leg_fix_pattern(const Mission& m, const MidLegFixOptions& options) {
   if (!m.gps.allowed) throw model::InputError("mid-leg fixes: the mission does not allow GPS fixes");
   const double g = m.navigation.growth_straight_per_m;
   if (!(g >= 0.0 && g < 1.0)) throw model::InputError("mid-leg fixes: the straight growth must be in [0, 1)");
@@ -57,8 +57,13 @@ MidLegFixPattern mid_leg_fix_pattern(const Mission& m) {
   out.fix_uncertainty_m = loop(reference, 0.0, m).reset_uncertainty_m;
   const double need = 2.0 * m.depth_m / std::tan(m.vehicle.max_pitch_rad) + m.gps.surface_distance_m;
   double best = std::numeric_limits<double>::infinity();
+  // The restart must overlap the along-track 3-sigma on both sides of the fix (eq. 4-2 at the split): after it u_f,
+  // before it what the last turn added along the legs, a heading error times the turn's motion across them (the
+  // straights add across-track error only): the mission's growth over the spacing of neighbouring legs.
+  const double spacing = swath - out.overlap_m;
+  const double least = out.fix_uncertainty_m + g * spacing;
   for (int k = 0; k < 4; ++k) {
-    const double b = std::max(out.fix_uncertainty_m, need - (k + 1) * 2.0 * std::numbers::pi * rho + 0.01);
+    const double b = std::max(least, need - (k + 1) * 2.0 * std::numbers::pi * rho + 0.01);
     const GpsTransit t = loop(reference, b, m);
     const double cost = t.time_s + b / m.vehicle.survey_speed_mps;  // the loop and the stretch imaged twice
     if (cost < best - 1e-9) {
@@ -66,6 +71,10 @@ MidLegFixPattern mid_leg_fix_pattern(const Mission& m) {
       out.restart_back_m = b;
       out.loop_time_s = t.time_s;
     }
+  }
+  if (options.restart_back_m > 0.0) {
+    out.restart_back_m = options.restart_back_m;
+    out.loop_time_s = loop(reference, out.restart_back_m, m).time_s;
   }
   out.run_m = (out.fix_uncertainty_m + g * length / 2.0) / (1.0 - g);
 

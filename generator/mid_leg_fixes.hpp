@@ -13,7 +13,9 @@
 //   e = (u_f + g L / 2) / (1 - g);
 // - in the middle of every leg a GPS transit that returns to the same line (generator/gps_path.hpp: a loop, with
 //   helix turns when eq. 5-1 asks for them) to a restart point b behind the split (the imaging resumes there), b at
-//   least u_f (eq. 4-2 after the fix) and chosen to make loop plus re-imaged stretch shortest;
+//   least the along-track 3-sigma on both sides of the fix, u_f + g (swath - o) (after the fix u_f; before it what
+//   the last turn's motion across the legs added along them, which a heading error makes along-track error), and
+//   chosen to make loop plus re-imaged stretch shortest;
 // - plain Dubins transits between the legs (no fixes in the turns).
 // It is a fixed pattern, not a plan of the planning system: the planning domain (thesis ch. 4) can only fix
 // between legs, and its uncertainty model (the 3-sigma at a leg's start) does not see the turn continuity.
@@ -32,7 +34,11 @@ struct MidLegFixPattern {
   double loop_time_s = 0.0;       // duration of one mid-leg GPS loop
 };
 
+struct MidLegFixOptions {
+  double restart_back_m = 0.0;  // > 0: use this restart distance instead of the rule above (experiments)
+};
+
 // Throws model::InputError when the mission does not allow GPS fixes or its straight growth is not below 1.
-MidLegFixPattern mid_leg_fix_pattern(const Mission& mission);
+MidLegFixPattern mid_leg_fix_pattern(const Mission& mission, const MidLegFixOptions& options = {});
 
 }  // namespace auvplan::generator

@@ -21,10 +21,11 @@ TEST_CASE("mid-leg fixes on the 600 x 350 m example: 4 legs, equal overlap, a GP
   // The loop's reset: the 1.0 m fix plus 0.05 per metre over the 54.9 m descent (z / tan 20 deg).
   CHECK(p.fix_uncertainty_m == doctest::Approx(1.0 + 0.05 * 20.0 / std::tan(20.0 * M_PI / 180.0)));
   CHECK(p.run_m == doctest::Approx((p.fix_uncertainty_m + 0.05 * 300.0) / 0.95));  // eq. 4-2 at the leg's end
-  // Eq. 5-1 needs 2 x 54.9 + 20 m: one full turn and a 4.2 m step back (a loop is about 2 pi 10 + b long).
-  CHECK(p.restart_back_m == doctest::Approx(2.0 * 20.0 / std::tan(20.0 * M_PI / 180.0) + 20.0 - 4.0 * M_PI * 10.0 +
-                                            0.01));
-  CHECK(p.restart_back_m >= p.fix_uncertainty_m);
+  // The restart overlaps the along-track 3-sigma on both sides of the fix: u_f + 0.05 x the 90 m leg spacing. Eq.
+  // 5-1 needs 2 x 54.9 + 20 m: one inserted full turn with it (a loop back b behind is about 2 pi 10 + b long; the
+  // 4.2 m that one turn would need is less).
+  CHECK(p.restart_back_m == doctest::Approx(p.fix_uncertainty_m + 0.05 * 90.0));
+  CHECK(p.restart_back_m > 2.0 * 20.0 / std::tan(20.0 * M_PI / 180.0) + 20.0 - 4.0 * M_PI * 10.0);
 
   std::vector<const PathSegment*> survey;
   int holds = 0;
@@ -65,7 +66,20 @@ TEST_CASE("mid-leg fixes on the 600 x 350 m example: 4 legs, equal overlap, a GP
   const double loop_m = 4.0 * M_PI * 10.0 + p.restart_back_m;
   CHECK(p.loop_time_s == doctest::Approx(2.0 * climb / (1.2 * std::cos(20.0 * M_PI / 180.0)) +
                                          (loop_m - 2.0 * climb) / 1.2 + 10.0));
-  CHECK(duration == doctest::Approx(2964.4427).epsilon(1e-6));
+  CHECK(duration == doctest::Approx(2991.1233).epsilon(1e-6));
+}
+
+TEST_CASE("mid-leg fixes: a given restart distance replaces the rule, the legs keep their place") {
+  const Mission m = coverage_example();
+  const MidLegFixPattern rule = mid_leg_fix_pattern(m);
+  const MidLegFixPattern given = mid_leg_fix_pattern(m, MidLegFixOptions{.restart_back_m = 15.0});
+  CHECK(given.restart_back_m == 15.0);
+  CHECK(given.run_m == rule.run_m);
+  CHECK(given.loop_time_s == doctest::Approx(rule.loop_time_s + (15.0 - rule.restart_back_m) / 1.2));
+  double survey_rule = 0.0, survey_given = 0.0;
+  for (const PathSegment& s : rule.path.segments) survey_rule += s.activity == Activity::Survey ? s.length_m : 0.0;
+  for (const PathSegment& s : given.path.segments) survey_given += s.activity == Activity::Survey ? s.length_m : 0.0;
+  CHECK(survey_given - survey_rule == doctest::Approx(4.0 * (15.0 - rule.restart_back_m)));  // re-imaged per leg
 }
 
 TEST_CASE("mid-leg fixes need a mission that allows GPS fixes and a growth below 1") {
