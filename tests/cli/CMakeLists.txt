@@ -5,6 +5,7 @@ auvplan_add_test_executable(cli_tests
   domain_command_test.cpp
   ground_command_test.cpp
   resource_limits_test.cpp
+  simulate_command_test.cpp
   solve_command_test.cpp
   validate_command_test.cpp
   verify_command_test.cpp

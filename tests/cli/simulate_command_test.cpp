@@ -1,0 +1,47 @@
+// auvplan simulate: the planned path, the baseline lawnmower and, on request, the mid-leg-fix pattern.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+#include "tests/cli/run_program.hpp"
+
+namespace {
+
+using auvplan::cli_test::run_auvplan;
+
+const std::string kCoverage = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json";
+
+TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3") {
+  const auto r = run_auvplan({"simulate", kCoverage, "--runs", "3", "--seed", "1", "--threads", "1", "--planning-time",
+                              "1", "--mid-leg-fixes", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const auto& paths = j["paths"];
+  REQUIRE(paths.size() == 3);
+  const auto& mid = paths["mid_leg_fixes"];
+  CHECK(mid["runs_incomplete"] == 0);
+  CHECK(mid["runs_full"] == 3);  // 99.89-99.99 % each
+  CHECK(mid["coverage_min"].get<double>() > 99.8);
+  CHECK(paths["lawnmower"]["runs_below_96"] == 3);
+  CHECK(mid["coverage_mean"].get<double>() > paths["planned"]["coverage_mean"].get<double>());
+  // 2991.1 s of segments; the helices that go round again and the tracker's settling add about 66 s.
+  const double time = mid["operation_time_mean_s"].get<double>();
+  CHECK(time > 3000.0);
+  CHECK(time < 3120.0);
+  CHECK(time / paths["lawnmower"]["operation_time_mean_s"].get<double>() < 1.3);
+}
+
+TEST_CASE("simulate without --mid-leg-fixes: the planned path and the lawnmower only") {
+  const auto r = run_auvplan(
+      {"simulate", kCoverage, "--runs", "1", "--threads", "1", "--planning-time", "1", "--json"});
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["paths"].size() == 2);
+  CHECK(j["paths"].contains("planned"));
+  CHECK(j["paths"].contains("lawnmower"));
+}
+
+}  // namespace
