@@ -270,8 +270,9 @@ TEST_CASE("IPC 2023 numeric: the static join equals a naive enumeration") {
   no_reachability.relaxed_reachability = false;
   for (const auto& [domain, instance] : cases) {
     const std::string name = domain;
+    const int number = instance;  // CAPTURE's lambda cannot name a structured binding in clang 14
     CAPTURE(name);
-    CAPTURE(instance);
+    CAPTURE(number);
     const Loaded l = load(domain, instance);
     NaiveCount naive(l.domain, l.problem);
     const GroundTask t = ground(l.domain, l.problem, no_reachability);
@@ -338,8 +339,9 @@ TEST_CASE("IPC 2023 numeric: grounding is independent of the order of objects an
   const std::pair<const char*, int> cases[] = {{"rover", 8}, {"sugar", 2}, {"expedition", 5}, {"markettrader", 6}};
   for (const auto& [domain, instance] : cases) {
     const std::string name = domain;
+    const int number = instance;  // CAPTURE's lambda cannot name a structured binding in clang 14
     CAPTURE(name);
-    CAPTURE(instance);
+    CAPTURE(number);
     const Loaded l = load(domain, instance);
     Problem reversed = l.problem;
     std::reverse(reversed.objects.begin(), reversed.objects.end());

@@ -62,7 +62,8 @@ TEST_CASE("hmax and oc never exceed the exhaustive optimal cost-to-go") {
       {"road", road_task()}, {"counter", counter_task()}, {"mini survey", mini_survey_task()},
       {"parity", parity_task()}, {"grid", grid_task(4)}};
   for (const auto& [label, g] : tasks) {
-    CAPTURE(label);
+    const std::string name = label;  // CAPTURE's lambda cannot name a structured binding in clang 14
+    CAPTURE(name);
     const CompiledTask t(g);
     const auto ex = solve_exhaustively(t);
     CHECK(ex.cost_to_go.size() > 3);
