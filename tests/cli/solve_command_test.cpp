@@ -230,12 +230,19 @@ TEST_CASE("auvplan solve with a disjunctive goal: no printed plan has a goal act
       steps.clear();
     }
   }
-  REQUIRE(printed.size() == 3);
-  CHECK(printed[0] == std::pair<std::string, std::string>{"(drive a e)\n", "; cost = 7 (1 steps)"});
-  CHECK(printed[1] == std::pair<std::string, std::string>{"(drive a c)\n(drive c d)\n", "; cost = 4 (2 steps)"});
-  CHECK(printed[2] == printed[1]);  // the best plan
+  // The first plan comes from two greedy searches sharing the time (planner/lazy_search.hpp): the eager one's
+  // (drive a e), improved to the optimum, or the lazy one's optimum directly.
+  REQUIRE(printed.size() >= 2);
+  REQUIRE(printed.size() <= 3);
+  const std::pair<std::string, std::string> best{"(drive a c)\n(drive c d)\n", "; cost = 4 (2 steps)"};
+  std::vector<double> costs{4.0, 4.0};
+  if (printed.size() == 3) {
+    CHECK(printed[0] == std::pair<std::string, std::string>{"(drive a e)\n", "; cost = 7 (1 steps)"});
+    costs.insert(costs.begin(), 7.0);
+  }
+  CHECK(printed[printed.size() - 2] == best);
+  CHECK(printed.back() == best);  // the best plan
   CHECK(r.out.find("cost: 4 (proven optimal)") != std::string::npos);
-  const std::vector<double> costs{7.0, 4.0, 4.0};
   for (std::size_t i = 0; i < printed.size(); ++i) {
     const std::string file = temporary_file("roads-or-" + std::to_string(i) + ".plan", printed[i].first);
     const auto v = run_auvplan({"validate", d, p, file, "--json"});
