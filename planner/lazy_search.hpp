@@ -5,7 +5,8 @@
 //   queue, so an expansion costs one heuristic evaluation however many actions apply. Successors reached by a
 //   preferred operator (an action of the heuristic's relaxed plan applicable in the parent,
 //   Heuristic::relaxed_plan_actions) are also queued in a second list; the lists alternate, and the preferred one
-//   gets `boost` extra turns whenever a better h is reached. Equal keys are taken newest first.
+//   gets `boost` extra turns whenever a better h is reached. Among equal keys the successors of the newest state
+//   come first (in the order of their action ids); successors already visited are not queued.
 // - Eager: every successor is evaluated when generated and queued with its own h (newest first among equals); the
 //   same order as best_first_search with weights (0, 1).
 // Both skip duplicate states (no reopening), recognise a goal when its state is generated and stop at the first plan;
