@@ -300,7 +300,8 @@ TEST_CASE("goal actions: the compiled goal holds exactly when the original goal 
     frontier.pop_back();
     ++states;
     const bool valid = validate(domain, problem, plan_from_action_strings(plan)).valid;
-    INFO("plan of " << plan.size() << " steps");
+    const std::size_t steps = plan.size();  // INFO's lambda cannot name a structured binding in clang 14
+    INFO("plan of " << steps << " steps");
     if (holds(task.goal, g)) {
       ++compiled_goal;
       CHECK(valid);
