@@ -12,6 +12,7 @@ if(AUVPLAN_CCACHE)
 endif()
 
 option(AUVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(AUVPLAN_BENCHMARKS "Build the benchmark programs of tests/bench (measured in Release builds)" ON)
 
 # Shared warnings: every target links this, so warnings are errors everywhere.
 add_library(auvplan_warnings INTERFACE)

@@ -1,6 +1,5 @@
 # End-to-end tests of the auvplan program: exit codes, stdout/stderr, JSON.
 auvplan_add_test_executable(cli_tests
-  main.cpp
   run_program.cpp
   domain_command_test.cpp
   ground_command_test.cpp

@@ -6,7 +6,7 @@ target_link_libraries(auvplan_fuzz_targets PUBLIC model verify generator)
 target_compile_definitions(auvplan_fuzz_targets PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Replays every input of tests/fuzz/regressions/<target>/ through its target: no crash, a clean error at most.
-auvplan_add_test_executable(fuzz_tests main.cpp regression_test.cpp)
+auvplan_add_test_executable(fuzz_tests regression_test.cpp)
 target_link_libraries(fuzz_tests PRIVATE auvplan_fuzz_targets)
 
 if(AUVPLAN_FUZZ)

@@ -1,5 +1,4 @@
 auvplan_add_test_executable(generator_tests
-  main.cpp
   comm_planner_test.cpp
   dubins_test.cpp
   examples_test.cpp

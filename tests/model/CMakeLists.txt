@@ -1,5 +1,4 @@
 auvplan_add_test_executable(model_tests
-  main.cpp
   check_test.cpp
   dsl_test.cpp
   ground_printing_test.cpp

@@ -1,5 +1,4 @@
 auvplan_add_test_executable(planner_tests
-  main.cpp
   test_tasks.cpp
   best_first_search_test.cpp
   compiled_expression_test.cpp

@@ -1,5 +1,4 @@
 auvplan_add_test_executable(sim_tests
-  main.cpp
   navigation_test.cpp
   guidance_test.cpp
   coverage_test.cpp

@@ -1,5 +1,4 @@
 auvplan_add_test_executable(system_tests
-  main.cpp
   certificate_report_test.cpp
   dispatcher_test.cpp
   full_model_test.cpp

@@ -1,5 +1,4 @@
 auvplan_add_test_executable(verify_tests
-  main.cpp
   plan_file_test.cpp
   planner_property_test.cpp
   rational_test.cpp
