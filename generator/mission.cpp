@@ -14,6 +14,8 @@
 namespace auvplan::generator {
 namespace {
 
+constexpr double kMaxLocalCoordinateM = 1e8;
+
 using nlohmann::json;
 
 constexpr double kDegree = std::numbers::pi / 180.0;
@@ -142,6 +144,11 @@ private:
     if (!std::isfinite(p.x_m) || !std::isfinite(p.y_m)) throw_input_error(source_, pointer, "expected finite numbers");
     if (geographic_ && (std::abs(p.x_m) > 180.0 || std::abs(p.y_m) > 89.0)) {
       throw_input_error(source_, pointer, "expected a longitude in [-180, 180] and a latitude in [-89, 89]");
+    }
+    // No place on Earth is farther than this from a local origin (UTM northings reach 10^7 m); beyond it the
+    // geometry's products overflow a double (1e308 * 350 is infinite) before any check could name the point.
+    if (!geographic_ && (std::abs(p.x_m) > kMaxLocalCoordinateM || std::abs(p.y_m) > kMaxLocalCoordinateM)) {
+      throw_input_error(source_, pointer, "expected local coordinates within 1e8 m of the origin");
     }
     return p;
   }

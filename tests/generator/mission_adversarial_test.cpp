@@ -106,7 +106,10 @@ TEST_CASE("coordinates far from the origin (UTM-sized) give the same survey as n
 TEST_CASE("non-finite, huge and non-numeric coordinates are errors naming the point") {
   json m = with_polygon(kBox);
   m["area"]["polygon"][1] = {1e308, 0};
-  CHECK_THROWS_AS(parse(m), InputError);
+  CHECK_THROWS_WITH_AS(parse(m), doctest::Contains("m.json: /area/polygon/1: expected local coordinates within 1e8 m"),
+                       InputError);
+  m["area"]["polygon"][1] = {300.0, -2e8};
+  CHECK_THROWS_WITH_AS(parse(m), doctest::Contains("/area/polygon/1"), InputError);
   // JSON has no NaN or infinity, and 1e400 overflows a double.
   const std::string text = with_polygon(kBox).dump();
   std::string inf = text;
