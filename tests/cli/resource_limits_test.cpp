@@ -248,7 +248,9 @@ TEST_CASE("plan --memory-limit below what the process holds: the search gets not
   CHECK(j["stopped_by"] == "memory");
 }
 
-TEST_CASE("plan --memory-limit: 224 legs whose search outgrows the limit: the process stays within 5 % of it") {
+// In the release build only (the asan test preset leaves out names with "release build only"): ASan's redzones and
+// its quarantine of freed blocks inflate what the planner's set-up for 224 legs allocates between two checks.
+TEST_CASE("plan --memory-limit: 224 legs, the process stays within 5 % of the limit (release build only)") {
   // Reading and grounding 224 legs (35 MiB in a release build, more with sanitizers): a run whose search stops at
   // once. The search alone would add more than 10 MiB within 5 s.
   const std::string mission = wide_mission(64);
