@@ -5,11 +5,6 @@
 
 namespace auvplan::system {
 
-double fluent_value(const verify::State& state, const std::string& name) {
-  const auto v = state.value(verify::GroundName{name, {}});
-  return v ? v->to_double() : 0.0;
-}
-
 std::string ipc_plan_text(const Realisation& r) {
   std::string out = "; plan for problem " + r.problem.name + " (" +
                     (r.validation ? r.validation->summary() : std::string("not validated")) + ")\n";

@@ -9,10 +9,8 @@
 
 namespace auvplan::system {
 
-// A 0-ary fluent's value in a validator state (0 when undefined).
-double fluent_value(const verify::State& state, const std::string& name);
-
-// The plan in IPC format: "0.000: (transit start wp0) [47.220]" per step, times from the validator's trace.
+// The plan in IPC format: "0.000: (transit start wp0) [47.220]" per step, times from the validator's states
+// (Realisation::step_end_times_s).
 std::string ipc_plan_text(const Realisation& r);
 
 // The command's --json summary (issue 5 item 5), without "outputs".
