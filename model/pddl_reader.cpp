@@ -115,7 +115,13 @@ Reader::Definition Reader::definition(const pddl::SExprFile& file, std::string_v
       continue;
     }
     const auto [it, fresh] = def.sections.emplace(keyword, &section);
-    if (!fresh) fail(section, "duplicate section " + keyword + " (first at " + at(it->second->position()) + ")");
+    // Durative actions, axioms, processes and events may repeat like :action; the caller reports the first one as
+    // an unsupported feature, so a second one is not a "duplicate section".
+    const bool repeatable =
+        keyword == ":durative-action" || keyword == ":derived" || keyword == ":process" || keyword == ":event";
+    if (!fresh && !repeatable) {
+      fail(section, "duplicate section " + keyword + " (first at " + at(it->second->position()) + ")");
+    }
   }
   return def;
 }

@@ -267,3 +267,18 @@ TEST_CASE("total-time in a metric reads as a nullary fluent the domain does not 
   CHECK(e.operands[0].operands[1] == Expression::of(FluentTerm{"total-time", {}}));
   CHECK(d.find_function("total-time") == nullptr);
 }
+
+TEST_CASE("repeated :derived and :durative-action sections are unsupported features, not duplicate sections") {
+  // Axiom and temporal domains declare many of each; the first one is reported, at its keyword.
+  const MalformedCase cases[] = {
+      {"two axioms", "(define (domain d)\n  (:predicates (p ?x) (q ?x))\n  (:derived (p ?x) (q ?x))\n  (:derived (p ?x) (not (q ?x))))\n", 3, 4, "unsupported feature :derived-predicates"},
+      {"two durative actions", "(define (domain d)\n  (:predicates (p))\n  (:durative-action a :parameters () :duration (= ?duration 1))\n  (:durative-action b :parameters () :duration (= ?duration 2)))\n", 3, 4, "unsupported feature :durative-actions"},
+      {"two processes", "(define (domain d)\n  (:predicates (p))\n  (:process f :parameters ())\n  (:process g :parameters ()))\n", 3, 4, "unsupported feature :time (PDDL+ processes)"},
+  };
+  for (const MalformedCase& c : cases) {
+    check_error(c, [](const char* text) { (void)read_domain(text, "bad.pddl"); });
+  }
+  // Other sections still may appear once.
+  const MalformedCase twice{"two :predicates", "(define (domain d)\n  (:predicates (p))\n  (:predicates (q)))\n", 3, 3, "duplicate section :predicates (first at 2:3)"};
+  check_error(twice, [](const char* text) { (void)read_domain(text, "bad.pddl"); });
+}
