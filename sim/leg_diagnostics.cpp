@@ -206,6 +206,75 @@ std::string NavigationErrorProfile::format() const {
   return out;
 }
 
+namespace {
+
+// A survey line as flown: the frame of its first imaged leg and the true offsets where it starts and ends.
+struct FlownLine {
+  LegFrame frame;
+  double offset_start_m, offset_end_m;
+};
+
+std::vector<FlownLine> flown_lines(const generator::Path& path, const RunDiagnostics& run) {
+  std::vector<FlownLine> lines;
+  for (const LegDiagnostic& leg : run.legs) {
+    if (!leg.imaged || leg.segment >= path.segments.size()) continue;
+    const LegFrame f = frame_of(path.segments[leg.segment]);
+    if (!lines.empty()) {
+      const LegFrame& last = lines.back().frame;
+      const bool same_line = f.dx * last.dx + f.dy * last.dy > 0.999 && std::abs(last.across(f.ax, f.ay)) < 1.0;
+      if (same_line) {
+        lines.back().offset_end_m = leg.true_offset_end_m;
+        continue;
+      }
+    }
+    lines.push_back({f, leg.true_offset_start_m, leg.true_offset_end_m});
+  }
+  return lines;
+}
+
+}  // namespace
+
+void LaneOpeningProfile::add(const generator::Path& path, const RunDiagnostics& run) {
+  const std::vector<FlownLine> lines = flown_lines(path, run);
+  for (std::size_t k = 0; k + 1 < lines.size(); ++k) {
+    const LegFrame& a = lines[k].frame;
+    const LegFrame& b = lines[k + 1].frame;
+    if (a.dx * b.dx + a.dy * b.dy > -0.999) continue;  // not anti-parallel: not a lane of a lawnmower pattern
+    const double side = a.across(b.ax, b.ay);         // where line k+1 lies, left of line k positive
+    bool between = false;
+    for (std::size_t j = 0; j < lines.size(); ++j) {
+      const double c = a.across(lines[j].frame.ax, lines[j].frame.ay);
+      between = between || (j != k && j != k + 1 && c * side > 0.0 && std::abs(c) < std::abs(side) - 0.5);
+    }
+    if (between) continue;
+    // Line k+1 is flown the other way, so its left offset is a displacement along -n_k: the distance between the
+    // tracks changes by -(offset_k + offset_k+1), measured towards line k+1.
+    const double towards = side >= 0.0 ? 1.0 : -1.0;
+    const double joined = -towards * (lines[k].offset_end_m + lines[k + 1].offset_start_m);
+    const double far = -towards * (lines[k].offset_start_m + lines[k + 1].offset_end_m);
+    ++lanes_;
+    sum_joined2_ += joined * joined;
+    sum_far2_ += far * far;
+  }
+}
+
+double LaneOpeningProfile::joined_3sigma_m() const {
+  return lanes_ > 0 ? 3.0 * std::sqrt(sum_joined2_ / static_cast<double>(lanes_)) : 0.0;
+}
+
+double LaneOpeningProfile::far_3sigma_m() const {
+  return lanes_ > 0 ? 3.0 * std::sqrt(sum_far2_ / static_cast<double>(lanes_)) : 0.0;
+}
+
+std::string LaneOpeningProfile::format() const {
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "  lanes between neighbouring lines flown one after the other: %ld; 3-sigma of their opening: joined "
+                "end %.2f m, far end %.2f m\n",
+                lanes_, joined_3sigma_m(), far_3sigma_m());
+  return line;
+}
+
 std::string format_diagnostics(const RunDiagnostics& d) {
   std::string out;
   char line[256];

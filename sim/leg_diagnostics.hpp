@@ -86,6 +86,24 @@ class NavigationErrorProfile {
   std::vector<long> count_;
 };
 
+// The relative error that opens or closes the lane between two neighbouring survey lines flown one after the
+// other: the change of the distance between their true tracks (positive: apart), at the end where the turn joins
+// them and at the far end; 3 x its RMS over all runs added. Consecutive imaged legs on one line (a leg split by a
+// mid-leg GPS fix) count as one line; a pair counts when the lines are anti-parallel and no other line of the run
+// lies between them. This is what a lane's overlap must absorb, as opposed to each leg's own 3-sigma.
+class LaneOpeningProfile {
+ public:
+  void add(const generator::Path& path, const RunDiagnostics& run);
+  long lanes() const { return lanes_; }
+  double joined_3sigma_m() const;
+  double far_3sigma_m() const;
+  std::string format() const;
+
+ private:
+  long lanes_ = 0;
+  double sum_joined2_ = 0.0, sum_far2_ = 0.0;
+};
+
 // A few lines per run: the loss breakdown and one line per leg.
 std::string format_diagnostics(const RunDiagnostics& d);
 

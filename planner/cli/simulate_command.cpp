@@ -78,13 +78,15 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
 
 // --diagnose K: where the first K runs of each path lost coverage (stderr): per leg the true across-track offset
 // against the plan's 3-sigma model and the filter's 3-sigma, the uncovered area by place, and the navigation error's
-// 3-sigma against the distance since the start or the last fix over those runs.
+// 3-sigma against the distance since the start or the last fix over those runs, and the 3-sigma of the lanes' opening
+// at their two ends (sim::LaneOpeningProfile).
 void print_diagnostics(const generator::Mission& m, const std::vector<sim::MonteCarloCase>& cases,
                        const sim::SurveyScenario& scenario, const SimulateOptions& o) {
   const sim::PlannedUncertaintyModel model{m.navigation.initial_uncertainty_m, m.navigation.growth_straight_per_m,
                                            m.navigation.growth_turning_per_m, m.gps.fix_uncertainty_m};
   for (const auto& c : cases) {
     sim::NavigationErrorProfile profile;
+    sim::LaneOpeningProfile lanes;
     sim::LossBreakdown loss;
     int outside_plan = 0, outside_filter = 0, legs = 0;
     for (int i = 0; i < o.diagnose; ++i) {
@@ -96,6 +98,7 @@ void print_diagnostics(const generator::Mission& m, const std::vector<sim::Monte
       std::cerr << c.name << " seed " << r.seed << ": coverage " << 100.0 * r.coverage << " %, "
                 << sim::format_diagnostics(d);
       profile.add(c.path, t);
+      lanes.add(c.path, d);
       loss.between_legs_m2 += d.loss.between_legs_m2 / o.diagnose;
       loss.outer_edges_m2 += d.loss.outer_edges_m2 / o.diagnose;
       loss.leg_ends_m2 += d.loss.leg_ends_m2 / o.diagnose;
@@ -107,7 +110,7 @@ void print_diagnostics(const generator::Mission& m, const std::vector<sim::Monte
               << loss.between_legs_m2 << ", outer edges " << loss.outer_edges_m2 << ", leg ends " << loss.leg_ends_m2
               << "); legs outside the plan's 3-sigma " << outside_plan << " of " << legs
               << ", outside the filter's 3-sigma at the end " << outside_filter << "\n"
-              << profile.format();
+              << profile.format() << lanes.format();
   }
 }
 

@@ -126,3 +126,69 @@ TEST_CASE("without noise a lawnmower with minimum-radius turns covers its area t
     CHECK(leg.imaged_to_m > 299.5);
   }
 }
+
+namespace {
+
+LegDiagnostic imaged_leg(std::size_t segment, double offset_start, double offset_end) {
+  LegDiagnostic l;
+  l.segment = segment;
+  l.imaged = true;
+  l.true_offset_start_m = offset_start;
+  l.true_offset_end_m = offset_end;
+  return l;
+}
+
+}  // namespace
+
+TEST_CASE("a lane's opening at the joined and the far end, from the true offsets of the two lines") {
+  // Line 0 east along y = 0, a turn, line 2 west along y = 100 (its left is south).
+  Path path;
+  path.segments.push_back(straight(0, 0, 600, 0, 10, 10, 1.0));
+  path.segments.push_back(circle(PathSegment::Kind::Arc, 600, 50, 50, -M_PI / 2, M_PI, 10, 10, 1.0));
+  path.segments.push_back(straight(600, 100, 0, 100, 10, 10, 1.0));
+  RunDiagnostics run;
+  // Line 0 ends 2 m north of its line; line 2 starts 3 m north of its own (offset -3): 1 m apart more at x = 600.
+  // At x = 0: line 0 1 m north, line 2 0.5 m south: 1.5 m closer.
+  run.legs = {imaged_leg(0, 1.0, 2.0), imaged_leg(2, -3.0, 0.5)};
+  LaneOpeningProfile lanes;
+  lanes.add(path, run);
+  CHECK(lanes.lanes() == 1);
+  CHECK(lanes.joined_3sigma_m() == doctest::Approx(3.0));
+  CHECK(lanes.far_3sigma_m() == doctest::Approx(4.5));
+  // A second run: 3 m more apart at the joined end, the far end unchanged: 3 x RMS over both.
+  run.legs = {imaged_leg(0, 0.0, 4.0), imaged_leg(2, -7.0, 0.0)};
+  lanes.add(path, run);
+  CHECK(lanes.lanes() == 2);
+  CHECK(lanes.joined_3sigma_m() == doctest::Approx(3.0 * std::sqrt((1.0 + 9.0) / 2.0)));
+  CHECK(lanes.far_3sigma_m() == doctest::Approx(3.0 * std::sqrt(1.5 * 1.5 / 2.0)));
+}
+
+TEST_CASE("a line split by a mid-leg fix counts once; a pair with a line between them is not a lane") {
+  SUBCASE("split line") {
+    Path path;
+    path.segments.push_back(straight(0, 0, 300, 0, 10, 10, 1.0));
+    path.segments.push_back(straight(290, 0, 600, 0, 10, 10, 1.0));  // restarted 10 m behind the split
+    path.segments.push_back(straight(600, 100, 0, 100, 10, 10, 1.0));
+    RunDiagnostics run;
+    run.legs = {imaged_leg(0, 1.0, 9.0), imaged_leg(1, 0.5, 2.0), imaged_leg(2, -3.0, 0.5)};
+    LaneOpeningProfile lanes;
+    lanes.add(path, run);
+    CHECK(lanes.lanes() == 1);
+    CHECK(lanes.joined_3sigma_m() == doctest::Approx(3.0));  // the second half's end against line 2's start
+    CHECK(lanes.far_3sigma_m() == doctest::Approx(4.5));     // the first half's start against line 2's end
+  }
+  SUBCASE("a line between") {
+    Path path;
+    path.segments.push_back(straight(0, 0, 600, 0, 10, 10, 1.0));
+    path.segments.push_back(straight(600, 200, 0, 200, 10, 10, 1.0));
+    path.segments.push_back(straight(0, 100, 600, 100, 10, 10, 1.0));
+    RunDiagnostics run;
+    run.legs = {imaged_leg(0, 0.0, 0.0), imaged_leg(1, 0.0, 2.0), imaged_leg(2, 0.0, 0.0)};
+    LaneOpeningProfile lanes;
+    lanes.add(path, run);
+    CHECK(lanes.lanes() == 1);  // only lines 1 and 2 are neighbours
+    // Line 1 (west at y = 200, left is south) ends 2 m south at x = 0, towards line 2: the lane closes by 2 m there.
+    CHECK(lanes.joined_3sigma_m() == doctest::Approx(6.0));
+    CHECK(lanes.far_3sigma_m() == doctest::Approx(0.0));
+  }
+}
