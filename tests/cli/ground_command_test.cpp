@@ -3,22 +3,13 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/run_program.hpp"
+#include "tests/cli/small_domains.hpp"
 
+using auvplan::cli_test::kHopDomain;
 using auvplan::cli_test::run_auvplan;
 using auvplan::cli_test::temporary_file;
 
 namespace {
-
-const char* const kDomain = R"((define (domain hops)
-  (:requirements :strips :typing :fluents)
-  (:types place)
-  (:predicates (at ?p - place) (link ?a ?b - place))
-  (:functions (fuel) (cost ?a ?b - place))
-  (:action hop
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (link ?a ?b) (>= (fuel) (cost ?a ?b)))
-    :effect (and (not (at ?a)) (at ?b) (decrease (fuel) (cost ?a ?b)))))
-)";
 
 const char* const kProblem = R"((define (problem three)
   (:domain hops)
@@ -40,7 +31,7 @@ struct Malformed {
 }  // namespace
 
 TEST_CASE("auvplan ground reports the task's size, as text and as JSON") {
-  const std::string d = temporary_file("hops-domain.pddl", kDomain);
+  const std::string d = temporary_file("hops-domain.pddl", kHopDomain);
   const std::string p = temporary_file("hops-problem.pddl", kProblem);
   const auto text = run_auvplan({"ground", d, p});
   CHECK(text.exit_code == 0);
@@ -101,7 +92,7 @@ TEST_CASE("malformed inputs exit 2 with file:line:col on stderr, never a crash")
   int index = 0;
   for (const Malformed& m : cases) {
     CAPTURE(std::string(m.kind));
-    const std::string d = temporary_file("d" + std::to_string(index) + ".pddl", m.domain ? m.domain : kDomain);
+    const std::string d = temporary_file("d" + std::to_string(index) + ".pddl", m.domain ? m.domain : kHopDomain);
     const std::string p = temporary_file("p" + std::to_string(index) + ".pddl", m.problem ? m.problem : kProblem);
     ++index;
     const auto r = run_auvplan({"ground", d, p});

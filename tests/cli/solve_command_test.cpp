@@ -6,24 +6,16 @@
 #include <sstream>
 
 #include "tests/cli/run_program.hpp"
+#include "tests/cli/small_domains.hpp"
 
+using auvplan::cli_test::kHopDomain;
+using auvplan::cli_test::kRoadDomain;
 using auvplan::cli_test::run_auvplan;
 using auvplan::cli_test::temporary_file;
 
 namespace {
 
 // Roads a-b (1), b-d (5), a-c (2), c-d (2), a-d (10), one way each; the cheapest route a -> d is a-c-d, cost 4.
-const char* const kRoadDomain = R"((define (domain roads)
-  (:requirements :strips :typing :fluents)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place))
-  (:functions (length ?a ?b - place) (total-cost))
-  (:action drive
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (road ?a ?b))
-    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
-)";
-
 const char* const kRoadProblem = R"((define (problem to-d)
   (:domain roads)
   (:objects a b c d - place)
@@ -36,17 +28,6 @@ const char* const kRoadProblem = R"((define (problem to-d)
 
 // Fuel 6 with hops x-y (3) and y-z (4): z is reachable in the relaxation (fuel only decreases, 6 >= 4 at the start)
 // but not in fact, so only an exhausted search proves it unsolvable.
-const char* const kFuelDomain = R"((define (domain hops)
-  (:requirements :strips :typing :fluents)
-  (:types place)
-  (:predicates (at ?p - place) (link ?a ?b - place))
-  (:functions (fuel) (cost ?a ?b - place))
-  (:action hop
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (link ?a ?b) (>= (fuel) (cost ?a ?b)))
-    :effect (and (not (at ?a)) (at ?b) (decrease (fuel) (cost ?a ?b)))))
-)";
-
 const char* const kFuelProblem = R"((define (problem short)
   (:domain hops)
   (:objects x y z - place)
@@ -110,7 +91,7 @@ TEST_CASE("auvplan solve --optimal runs A* with an admissible heuristic only") {
 }
 
 TEST_CASE("auvplan solve: unsolvable problems exit 1, bad input exits 2") {
-  const std::string d = temporary_file("hops-domain.pddl", kFuelDomain);
+  const std::string d = temporary_file("hops-domain.pddl", kHopDomain);
   const std::string p = temporary_file("hops-problem.pddl", kFuelProblem);
   const auto r = run_auvplan({"solve", d, p, "--json"});
   CHECK(r.exit_code == 1);

@@ -5,22 +5,13 @@
 #include <string>
 
 #include "tests/cli/run_program.hpp"
+#include "tests/cli/small_domains.hpp"
 
+using auvplan::cli_test::kRoadDomain;
 using auvplan::cli_test::run_auvplan;
 using auvplan::cli_test::temporary_file;
 
 namespace {
-
-const char* const kDomain = R"((define (domain roads)
-  (:requirements :strips :typing :fluents)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place))
-  (:functions (length ?a ?b - place) (total-cost))
-  (:action drive
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (road ?a ?b))
-    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
-)";
 
 const char* const kProblem = R"((define (problem to-d)
   (:domain roads)
@@ -32,7 +23,7 @@ const char* const kProblem = R"((define (problem to-d)
 )";
 
 struct Files {
-  std::string domain = temporary_file("roads.pddl", kDomain);
+  std::string domain = temporary_file("roads.pddl", kRoadDomain);
   std::string problem = temporary_file("to-d.pddl", kProblem);
 };
 
