@@ -279,16 +279,32 @@ class EffectGrounder {
     Dnf dnf = grounder.dnf(e.condition);
     simplify(dnf);
     if (dnf.empty()) return true;  // never fires
-    if (dnf.size() > 1)
+    // A disjunctive condition becomes one conditional effect per alternative: when several alternatives hold, the
+    // same atoms are added or deleted more than once, which changes nothing. A numeric effect would be applied once
+    // per alternative that holds, so it stays unsupported.
+    if (dnf.size() > 1 && has_numeric(e.children))
       throw InputError(describe_() + ": unsupported feature: a disjunctive 'when' condition (" +
-                       std::to_string(dnf.size()) + " alternatives); write one conditional effect per alternative");
-    GroundConjunction combined = std::move(dnf.front());
+                       std::to_string(dnf.size()) +
+                       " alternatives) over numeric effects; write one conditional effect per alternative");
+    for (GroundConjunction& alternative : dnf)
+      if (!when(alternative, e.children, condition, target)) return false;
+    return true;
+  }
+
+  static bool has_numeric(const std::vector<LEffect>& effects) {
+    return std::any_of(effects.begin(), effects.end(), [](const LEffect& e) {
+      return e.kind == Effect::Kind::Numeric || has_numeric(e.children);
+    });
+  }
+
+  bool when(GroundConjunction& combined, const std::vector<LEffect>& children, const GroundConjunction* condition,
+            GroundEffects& target) {
     if (condition != nullptr) append(combined, *condition);
     if (!normalize(combined)) return true;
     if (combined.positive.empty() && combined.negative.empty() && combined.numeric.empty())
-      return ground(e.children, condition, target);
+      return ground(children, condition, target);
     GroundEffects local;
-    if (!ground(e.children, &combined, local)) return false;
+    if (!ground(children, &combined, local)) return false;
     normalize(local);
     if (!local.add.empty() || !local.del.empty() || !local.numeric.empty())
       conditionals.push_back(ConditionalEffect{std::move(combined), std::move(local)});

@@ -328,11 +328,31 @@ TEST_CASE("quantifiers, imply, disjunctive preconditions and conditional effects
   CHECK(to_string(task.goal, names) == "(and (painted b1) (wet b3))");
 }
 
-TEST_CASE("unsupported disjunctions are clear InputErrors") {
+TEST_CASE("a disjunctive 'when' over atoms becomes one conditional effect per alternative") {
   std::string when_or = kRobots;
-  when_or.replace(when_or.find("(when (holding ?r ?b) (wet ?b))"), 31, "(when (or (holding ?r ?b) (wet ?b)) (wet ?b))");
-  CHECK_THROWS_WITH_AS(ground_text(when_or, kRobotsProblem),
-                       doctest::Contains("(paint r1): unsupported feature: a disjunctive 'when' condition"),
+  when_or.replace(when_or.find("(when (holding ?r ?b) (wet ?b))"), 31,
+                  "(when (or (holding ?r ?b) (painted ?b)) (wet ?b))");
+  const GroundTask task = ground_text(when_or, kRobotsProblem);
+  const GroundNames names(task);
+  // b1: both alternatives; b2, b3: (painted b2), (painted b3) are never added, so only (holding r1 b).
+  const GroundAction& paint = action_named(task, "(paint r1)", 2);
+  REQUIRE(paint.conditional_effects.size() == 4);
+  CHECK(to_string(paint.conditional_effects[0].condition, names) == "(holding r1 b1)");
+  CHECK(to_string(paint.conditional_effects[1].condition, names) == "(painted b1)");
+  CHECK(to_string(paint.conditional_effects[1].effects, names) == "(wet b1)");
+  CHECK(to_string(paint.conditional_effects[3].condition, names) == "(holding r1 b3)");
+}
+
+TEST_CASE("unsupported disjunctions are clear InputErrors") {
+  // Split, a numeric effect would be applied once per alternative that holds.
+  const char* const counter = R"((define (domain counter) (:requirements :adl :fluents)
+  (:predicates (a) (b)) (:functions (n))
+  (:action set :parameters () :effect (and (a) (b)))
+  (:action tick :parameters () :effect (when (or (a) (b)) (increase (n) 1)))))";
+  const char* const counter_problem = "(define (problem c) (:domain counter) (:init (= (n) 0)) (:goal (> (n) 0)))";
+  CHECK_THROWS_WITH_AS(ground_text(counter, counter_problem),
+                       doctest::Contains("(tick): unsupported feature: a disjunctive 'when' condition (2 alternatives) "
+                                         "over numeric effects"),
                        InputError);
 
   GroundingOptions small;
