@@ -224,6 +224,13 @@ void Reader::declarations(const SExpr& section, std::vector<Decl>& out, std::str
     }
     const SExpr& decl = list(e, "(" + std::string(what) + " ?parameter ...)");
     const SExpr& head = item(decl, 0, "a " + std::string(what) + " name");
+    // Some published domains (normalised IPC sokoban) declare the built-in equality, (= ?x - object ?y - object):
+    // the parameters are checked, the declaration adds nothing.
+    if (!functions && head.is_symbol("=")) {
+      if (typed_names(decl, 1, true, "parameter", d).size() != 2)
+        fail(head, "the built-in equality '=' takes 2 arguments");
+      continue;
+    }
     const std::string n = name(head, "a " + std::string(what) + " name");
     check_name(head, what);
     if (!seen.insert(n).second) fail(head, rules::duplicate_message(what, n));

@@ -282,3 +282,17 @@ TEST_CASE("repeated :derived and :durative-action sections are unsupported featu
   const MalformedCase twice{"two :predicates", "(define (domain d)\n  (:predicates (p))\n  (:predicates (q)))\n", 3, 3, "duplicate section :predicates (first at 2:3)"};
   check_error(twice, [](const char* text) { (void)read_domain(text, "bad.pddl"); });
 }
+
+TEST_CASE("a declaration of the built-in equality among the predicates is accepted and adds nothing") {
+  const Domain d = read_domain(
+      "(define (domain d) (:requirements :typing :equality)\n  (:types place)\n"
+      "  (:predicates (at ?p - place) (= ?x - object ?y - object))\n"
+      "  (:action go :parameters (?a ?b - place) :precondition (and (at ?a) (not (= ?a ?b)))\n"
+      "    :effect (and (at ?b) (not (at ?a)))))\n",
+      "eq.pddl");
+  REQUIRE(d.predicates.size() == 1);
+  CHECK(d.predicates[0].name == "at");
+  REQUIRE(d.actions.size() == 1);
+  const MalformedCase one_argument{"equality with one argument", "(define (domain d)\n  (:predicates (p) (= ?x)))\n", 2, 21, "the built-in equality '=' takes 2 arguments"};
+  check_error(one_argument, [](const char* text) { (void)read_domain(text, "bad.pddl"); });
+}
