@@ -18,6 +18,7 @@ add_library(sim
   swaths.cpp
   coverage.cpp
   progress.cpp
+  confidence.cpp
   monte_carlo.cpp
   report.cpp
   leg_diagnostics.cpp

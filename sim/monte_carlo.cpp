@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "model/error.hpp"
+#include "sim/confidence.hpp"
 #include "sim/progress.hpp"
 
 namespace auvplan::sim {
@@ -53,6 +54,12 @@ MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs) {
   s.coverage_mean = sum / n;
   s.estimated_coverage_mean = est_sum / n;
   s.operation_time_mean_s = time_sum / n;
+  double squares = 0.0;
+  for (const auto& r : s.runs) squares += (r.coverage - s.coverage_mean) * (r.coverage - s.coverage_mean);
+  s.coverage_mean_stderr = s.runs.size() > 1 ? std::sqrt(squares / (n - 1.0) / n) : 0.0;
+  const auto interval = clopper_pearson_95(s.runs_full, static_cast<int>(s.runs.size()));
+  s.full_probability_low = interval.first;
+  s.full_probability_high = interval.second;
   std::sort(coverage.begin(), coverage.end());
   s.coverage_min = coverage.front();
   const auto rank = static_cast<std::size_t>(std::ceil(0.05 * n));

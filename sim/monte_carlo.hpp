@@ -43,6 +43,11 @@ struct MonteCarloSummary {
   int runs_full = 0;        // coverage >= 99.5 %
   int runs_below_96 = 0;    // coverage < 96 %
   int runs_incomplete = 0;  // stopped by the time limit
+  // How far the sample pins the path down: the standard error of coverage_mean (fraction; 0 for one run), and the
+  // exact (Clopper-Pearson) two-sided 95 % interval of the probability that a run is full, from runs_full of n.
+  double coverage_mean_stderr = 0.0;
+  double full_probability_low = 0.0;
+  double full_probability_high = 1.0;
 };
 
 struct MonteCarloCase {

@@ -54,6 +54,13 @@ std::string format_table(const std::vector<MonteCarloSummary>& summaries) {
                   s.runs.size(), 100.0 * s.coverage_mean, 100.0 * s.coverage_min, 100.0 * s.coverage_p5,
                   100.0 * s.estimated_coverage_mean, s.operation_time_mean_s, s.runs_full, s.runs_below_96);
     out << line;
+    if (!s.runs.empty()) {
+      std::snprintf(line, sizeof line,
+                    "             mean %.3f %% +- %.3f (standard error); full runs: 95 %% interval %.1f-%.1f %% of runs\n",
+                    100.0 * s.coverage_mean, 100.0 * s.coverage_mean_stderr, 100.0 * s.full_probability_low,
+                    100.0 * s.full_probability_high);
+      out << line;
+    }
     if (s.runs_incomplete > 0) out << "  (" << s.runs_incomplete << " runs stopped by the time limit)\n";
   }
   return out.str();
@@ -69,7 +76,9 @@ nlohmann::json summaries_json(const std::vector<MonteCarloSummary>& summaries, b
                         {"runs_full", s.runs_full},
                         {"runs_below_96", s.runs_below_96},
                         {"runs_incomplete", s.runs_incomplete},
-                        {"operation_time_mean_s", s.operation_time_mean_s}};
+                        {"operation_time_mean_s", s.operation_time_mean_s},
+                        {"coverage_mean_stderr", 100.0 * s.coverage_mean_stderr},
+                        {"runs_full_ci95", {100.0 * s.full_probability_low, 100.0 * s.full_probability_high}}};
     if (with_runs) {
       nlohmann::json runs = nlohmann::json::array();
       for (const auto& r : s.runs) {

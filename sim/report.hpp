@@ -16,7 +16,8 @@ namespace auvplan::sim {
 std::string format_table(const std::vector<MonteCarloSummary>& summaries);
 
 // {"name": {coverage_mean, coverage_min, coverage_p5 (percent), estimated_coverage_mean, runs_full, runs_below_96,
-//  runs_incomplete, operation_time_mean_s, runs: [{seed, coverage, estimated_coverage, operation_time_s}]}}
+//  runs_incomplete, operation_time_mean_s, coverage_mean_stderr (percent points), runs_full_ci95 ([low, high] percent
+//  of runs, Clopper-Pearson), runs: [{seed, coverage, estimated_coverage, operation_time_s}]}}
 nlohmann::json summaries_json(const std::vector<MonteCarloSummary>& summaries, bool with_runs);
 
 std::string trajectory_svg(const Ring& area, const generator::Path& planned, const Trajectory& run,

@@ -3,6 +3,7 @@ auvplan_add_test_executable(sim_tests
   guidance_test.cpp
   coverage_test.cpp
   swaths_test.cpp
+  confidence_test.cpp
   monte_carlo_test.cpp
   leg_diagnostics_test.cpp
 )

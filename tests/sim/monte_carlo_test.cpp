@@ -44,6 +44,10 @@ TEST_CASE("the summary counts full and poor runs, the minimum and the nearest-ra
   CHECK(s.runs_full == 1);       // only 0.995
   CHECK(s.runs_below_96 == 12);  // 0.900 ... 0.955
   CHECK(s.runs_incomplete == 0);
+  // Sample standard deviation of 0.900, 0.905, ... 0.995: 0.005 x sqrt(20 x 21 / 12) = 0.0295804; over sqrt(20).
+  CHECK(s.coverage_mean_stderr == doctest::Approx(0.005 * std::sqrt(35.0) / std::sqrt(20.0)));
+  CHECK(s.full_probability_low == doctest::Approx(0.00126509).epsilon(1e-4));  // 1 of 20, Clopper-Pearson
+  CHECK(s.full_probability_high == doctest::Approx(0.248733).epsilon(1e-4));
   runs.push_back(result(0.0, 1.0));
   CHECK(summarize("y", runs).coverage_p5 == doctest::Approx(0.90));  // rank ceil(1.05) = 2
 }
