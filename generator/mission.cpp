@@ -45,6 +45,7 @@ public:
   Mission read(const json& root) {
     JsonObject top(root, "", source_);
     Mission m;
+    m.source = source_;
     m.name = top.string("name", "survey_task");
     const std::string coordinates = top.string("coordinates", "local_m");
     if (coordinates != "local_m" && coordinates != "wgs84") top.fail("coordinates", "\"local_m\" or \"wgs84\"");

@@ -77,6 +77,7 @@ struct GeneratorParameters {
 };
 
 struct Mission {
+  std::string source = "mission";   // the file it was read from: errors found after reading (survey planner) name it
   std::string name = "survey_task";
   std::optional<GeoOrigin> origin;  // set when the file was in WGS84
   Polygon2 area;                    // local metres

@@ -118,7 +118,7 @@ SurveyLayout plan_survey(const Mission& m, LegCount* count) {
     }
   }
   throw model::InputError(
-      "mission: /navigation: the area cannot be covered: without uncertainty-reducing actions the uncertainty reaches "
+      m.source + ": /navigation: the area cannot be covered: without uncertainty-reducing actions the uncertainty reaches "
       "the sonar swath before the legs cover the area width" +
       std::string(m.gps.allowed ? ", and GPS fixes on every turn do not help either" : "; allow GPS fixes (/gps)"));
 }

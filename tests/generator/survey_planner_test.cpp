@@ -57,5 +57,22 @@ TEST_CASE("a mission the uncertainty makes uncoverable without fixes counts legs
   CHECK(count.legs >= 4);
 }
 
+TEST_CASE("an uncoverable mission is rejected with the file and the pointer it was read from (random missions)") {
+  // Found by tests/bench/random_missions.py: the message said "mission: /navigation: ..." whatever the file.
+  nlohmann::json j = testing::box_mission();
+  j["navigation"]["growth_straight_per_m"] = 0.1;
+  j["navigation"]["growth_turning_per_m"] = 0.1;
+  const Mission m = parse_mission(j.dump(), "surveys/box.json");
+  CHECK(m.source == "surveys/box.json");
+  std::string message;
+  try {
+    plan_survey(m);
+  } catch (const model::InputError& e) {
+    message = e.what();
+  }
+  CHECK(message.rfind("surveys/box.json: /navigation: the area cannot be covered", 0) == 0);
+  CHECK(message.find("allow GPS fixes (/gps)") != std::string::npos);
+}
+
 }  // namespace
 }  // namespace auvplan::generator
