@@ -172,12 +172,18 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
   const std::size_t n_legs = plan.leg_across.size();
 
   // Which visit flies each leg; the surveyed legs in across order.
+  // A last move that is not followed by a survey (a final data hand-over) may end at a leg an earlier visit flew:
+  // without the domain's deadlock fix (generator.deadlock_free false) nothing keeps it from a surveyed leg's end.
+  // Such a leg keeps the visit that surveyed it; the last move only ends at its entry pose.
   std::vector<int> visit_of(n_legs, -1);
   for (std::size_t i = 0; i < plan.visits.size(); ++i) {
     const Visit& v = plan.visits[i];
-    if (v.leg < 0 || static_cast<std::size_t>(v.leg) >= n_legs || visit_of[static_cast<std::size_t>(v.leg)] != -1)
+    const bool bad = v.leg < 0 || static_cast<std::size_t>(v.leg) >= n_legs;
+    const bool last_to_flown_leg = !bad && i + 1 == plan.visits.size() && !v.surveyed &&
+                                   visit_of[static_cast<std::size_t>(v.leg)] != -1;
+    if (bad || (visit_of[static_cast<std::size_t>(v.leg)] != -1 && !last_to_flown_leg))
       throw model::InputError("mission plan: visit " + std::to_string(i) + " names a bad or repeated leg");
-    visit_of[static_cast<std::size_t>(v.leg)] = static_cast<int>(i);
+    if (!last_to_flown_leg) visit_of[static_cast<std::size_t>(v.leg)] = static_cast<int>(i);
   }
   std::vector<int> order(n_legs);
   std::iota(order.begin(), order.end(), 0);

@@ -7,6 +7,7 @@
 
 #include "generator/mission.hpp"
 #include "generator/problem_generator.hpp"
+#include "model/error.hpp"
 #include "planner/system/coverage_check.hpp"
 
 using namespace auvplan;
@@ -80,4 +81,32 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
   CHECK(margin[2] == doctest::Approx(9.75).epsilon(1e-3));
   CHECK(margin[3] == doctest::Approx(9.75).epsilon(1e-3));
   CHECK(margin[4] == doctest::Approx(7.51).epsilon(1e-3));
+}
+
+TEST_CASE("a last hand-over move may end at a leg already flown when the deadlock fix is off (random missions)") {
+  // Found by tests/bench/random_missions.py: with generator.deadlock_free false and data to hand over, the Task
+  // Planner ends with (transit_gps wp21 wp9), back to a flown leg's end; realise rejected it as "names a bad or
+  // repeated leg" and `plan` exited 2 on a mission `generate` had accepted.
+  FourLegs f;
+  f.m.parameters.deadlock_free = false;
+  f.m.data_per_leg_bytes = 1.0;
+  f.g = generator::generate_problem(f.m);
+  const Realisation without = realise(f.m, f.g.layout, MissionAreas(f.m), f.plan);
+  MissionPlan plan = f.plan;
+  plan.visits.push_back({MoveKind::Gps, "", 1, false, false});  // back to leg 1's entry, no survey
+  const Realisation r = realise(f.m, f.g.layout, MissionAreas(f.m), plan);
+  REQUIRE(r.validation.has_value());
+  CHECK(r.validation->valid);
+  REQUIRE(r.steps.size() == 9);
+  CHECK(r.steps[8].action == "transit_gps");
+  CHECK(r.steps[8].arguments[0] == r.steps[7].arguments[1]);
+  CHECK(r.steps[8].arguments[1] == r.steps[2].arguments[1]);  // leg 1's entry (the survey's first waypoint)
+  CHECK(r.steps[3].arguments[0] == r.steps[8].arguments[1]);
+  REQUIRE(r.legs.size() == 4);
+  CHECK(r.credited_width_m == doctest::Approx(without.credited_width_m));
+  CHECK(r.end_data_bytes == 0.0);
+  for (std::size_t i = 0; i < 4; ++i) CHECK(r.legs[i].across_m == doctest::Approx(without.legs[i].across_m));
+  // Any other repetition is still an error.
+  plan.visits.back().surveyed = true;
+  CHECK_THROWS_AS(realise(f.m, f.g.layout, MissionAreas(f.m), plan), model::InputError);
 }
