@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "model/error.hpp"
 #include "generator/rounding.hpp"
@@ -73,6 +74,7 @@ public:
 
     // Initial plan, with a width margin when the full model credits less than the linearised one promised.
     double margin = 0.0;
+    double short_credit_m = 0.0, base_width_m = 0.0;  // of the last attempt whose plan the full model did not cover
     std::optional<Candidate> best;
     for (int attempt = 0; attempt < 3 && !best; ++attempt) {
       model::Problem problem = result.initial.problem;
@@ -93,9 +95,22 @@ public:
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         result.sub_plans.push_back(sp);
         result.status = SystemResult::Status::Infeasible;
+        // After the first attempt the problem is the initial one widened: say why, or the message would claim the
+        // mission's own initial problem unsolvable although it was solved (found by tests/bench/random_missions.py).
+        const auto metres = [](double v) {
+          char text[32];
+          std::snprintf(text, sizeof text, "%.2f", v);
+          return std::string(text);
+        };
+        const std::string what =
+            attempt == 0 ? "the initial problem"
+                         : "the initial problem with a width margin of " + metres(margin) +
+                               " m (its plan covers only " + metres(short_credit_m) + " of " + metres(base_width_m) +
+                               " m in the full model: run-in and run-out of 2u per leg and the growth on the real "
+                               "moves; the linearised problem is optimistic)";
         result.explanation = sp.result.status == TaskPlanResult::Status::Unsolvable
-                                 ? "the Task Planner proved the initial problem unsolvable: " + sp.result.reason
-                                 : "the Task Planner found no plan for the initial problem within the time limit: " +
+                                 ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason
+                                 : "the Task Planner found no plan for " + what + " within the time limit: " +
                                        sp.result.reason;
         result.planning_time_s = seconds_since(start_);
         return result;
@@ -110,6 +125,8 @@ public:
         best = std::move(c);
       } else {
         margin += std::max(0.5, c.real.area_width_m - c.real.credited_width_m + 0.5);
+        short_credit_m = c.real.credited_width_m;
+        base_width_m = c.real.area_width_m;
         if (attempt == 2) {
           c.cost = cost.value_or(0.0);
           best = std::move(c);  // reported as invalid below

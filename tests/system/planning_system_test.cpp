@@ -242,6 +242,27 @@ TEST_CASE("an infeasible mission: sonar swath exhausted after two legs, no GPS f
   CHECK(r.explanation.find("cannot be covered") != std::string::npos);
 }
 
+TEST_CASE("an initial plan the full model does not cover: the explanation names the widened re-plan (random missions)") {
+  // Found by tests/bench/random_missions.py: 10.5 % growth per metre, the start 2.5 km away. The linearised initial
+  // problem is solved (3 of 4 legs), but with run-in and run-out of 2u the full model credits less than the area's
+  // width, and the problem widened by the deficit has no plan. The explanation used to say "the Task Planner proved
+  // the initial problem unsolvable", which `auvplan solve` on generate's problem.pddl contradicts.
+  const generator::Mission m = generator::parse_mission(R"({
+    "area": {"polygon": [[453, -838], [-228, -1311], [-444, -999], [-660, -688], [-433, -530], [-207, -373],
+                         [20, -216]], "depth_m": 5},
+    "start": {"position": [-1214, -3008], "uncertainty_m": 0.59},
+    "vehicle": {"survey_speed_mps": 1.87, "min_turn_radius_m": 5, "max_pitch_deg": 20},
+    "sonar": {"range_per_side_m": 291.65}, "navigation": {"growth_straight_per_m": 0.105}})");
+  const SystemResult r = plan(m);
+  CHECK(r.status == SystemResult::Status::Infeasible);
+  REQUIRE(r.sub_plans.size() >= 2);
+  CHECK(r.sub_plans[0].result.status == TaskPlanResult::Status::Solved);
+  CHECK(r.sub_plans[0].result.steps.size() == 6);  // 3 legs in the linearised model
+  CHECK(r.sub_plans.back().result.status == TaskPlanResult::Status::Unsolvable);
+  CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 142.42 m (its plan "
+                            "covers only 616.50 of 758.42 m in the full model", 0) == 0);
+}
+
 TEST_CASE("problem names are made PDDL-safe") {
   CHECK(problem_name("Thesis 12.5m", "_sub") == "thesis_12_5m_sub");
   CHECK(problem_name("12", "") == "p_12");
