@@ -97,12 +97,18 @@ std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, con
     held = true;
   };
   for (const Piece& piece : pieces(g)) {
-    double done = 0.0;
-    while (done < piece.length_m - 1e-9) {
-      double next = s + (piece.length_m - done);
-      for (double c : cuts) {
-        if (c > s + 1e-9 && c < next - 1e-9) next = c;
-      }
+    if (!(piece.length_m >= 1e-9)) continue;
+    // The piece's sub-intervals between the cut points inside it: at most three, whatever the magnitudes (an
+    // accumulated "done < length" loop never ended where s + (length - done) == s, at lengths of 1e300 m).
+    const double piece_end = s + piece.length_m;
+    double stops[3];
+    int n_stops = 0;
+    for (double c : cuts) {
+      if (c > s + 1e-9 && c < piece_end - 1e-9 && (n_stops == 0 || c > stops[n_stops - 1])) stops[n_stops++] = c;
+    }
+    stops[n_stops++] = piece_end;
+    for (int k = 0; k < n_stops; ++k) {
+      const double next = stops[k];
       const double len = next - s;
       const Pose2 end = advance(pose, piece.turn, rho, len);
       PathSegment seg;
@@ -128,7 +134,6 @@ std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, con
       out.push_back(seg);
       if (!held && std::abs(next - a) < 1e-9 && a > 0.0 && std::abs(total - 2.0 * a) < 1e-9) hold(end);
       pose = end;
-      done += len;
       s = next;
     }
   }

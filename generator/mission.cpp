@@ -8,6 +8,7 @@
 #include "generator/geodesy.hpp"
 #include "generator/geometry.hpp"
 #include "generator/json_reader.hpp"
+#include "generator/rounding.hpp"
 #include "generator/sonar.hpp"
 #include "model/error.hpp"
 
@@ -125,6 +126,7 @@ public:
     if (auto generator = top.optional_object("generator")) read_parameters(*generator, m.parameters);
     top.finish();
     check_geometry(m);
+    check_magnitudes(m);
     return m;
   }
 
@@ -282,6 +284,60 @@ private:
                         "expected a sonar swath (" + std::to_string(swath) +
                             " m) larger than the uncertainty after one leg (" +
                             std::to_string(leg_growth + m.navigation.initial_uncertainty_m) + " m)");
+    }
+  }
+
+  // Checks of values that are each in range but break the problem's numbers (found by
+  // tests/bench/random_missions.py): lengths beyond the 1e8 m of the coordinates (a turning radius of 1e300 m made
+  // the GPS path's segments loop until memory ran out), a GPS fix that needs an absurd number of helix turns (their
+  // count overflowed an int), and the quantities rounded down to generator.decimals digits (speeds, the swath, bit
+  // rates, the data threshold) that round to 0 or below the leg's data: a survey speed of 1e-300 m/s became 0 in the
+  // problem, every survey divided by zero and `plan` reported the problem "proved unsolvable".
+  void check_magnitudes(const Mission& m) {
+    constexpr double kMaxLength = 1e8;  // as the coordinates
+    const auto at_most = [&](const std::string& pointer, double value) {
+      if (value > kMaxLength) {
+        throw_input_error(source_, pointer, "expected at most 1e8 m (the bound of the coordinates), got " +
+                                                std::to_string(value));
+      }
+    };
+    at_most("/area/depth_m", m.depth_m);
+    at_most("/vehicle/min_turn_radius_m", m.vehicle.min_turn_radius_m);
+    at_most("/gps/surface_distance_m", m.gps.surface_distance_m);
+    const int d = m.parameters.decimals;
+    const std::string digits = "generator.decimals = " + std::to_string(d) + " digits";
+    const auto stays_positive = [&](const std::string& pointer, double value, const std::string& what) {
+      if (!(round_down(value, d) > 0.0)) {
+        throw_input_error(source_, pointer,
+                          "expected " + what + " of at least " + std::to_string(std::pow(10.0, -d)) + " (" + digits +
+                              "; it is rounded down in the problem and would be 0), got " + std::to_string(value));
+      }
+    };
+    stays_positive("/vehicle/survey_speed_mps", m.vehicle.survey_speed_mps, "a speed");
+    stays_positive("/vehicle/transit_speed_mps", m.vehicle.transit_speed_mps, "a speed");
+    stays_positive("/sonar", 2.0 * m.sonar_range_per_side_m, "a swath");
+    for (std::size_t i = 0; i < m.comm_areas.size(); ++i) {
+      stays_positive("/communication_areas/" + std::to_string(i) + "/bit_rate_bytes_per_s",
+                     m.comm_areas[i].bit_rate_bytes_per_s, "a bit rate");
+    }
+    if (m.data_threshold_bytes &&
+        !(round_down(*m.data_threshold_bytes, d) > round_up(m.data_per_leg_bytes, d))) {
+      throw_input_error(source_, "/data/threshold_bytes",
+                        "expected a threshold above per_leg_bytes at " + digits + " (the threshold is rounded down, "
+                        "the leg's data up, and a survey needs data + per_leg < threshold), got " +
+                            std::to_string(*m.data_threshold_bytes) + " against " +
+                            std::to_string(m.data_per_leg_bytes));
+    }
+    if (m.gps.allowed) {
+      constexpr double kMaxHelixTurns = 1e5;
+      const double track = 2.0 * m.depth_m / std::tan(m.vehicle.max_pitch_rad) + m.gps.surface_distance_m;
+      const double turns = track / (2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m);
+      if (!(turns <= kMaxHelixTurns)) {
+        throw_input_error(source_, "/gps",
+                          "expected GPS fixes a vehicle can fly: at /area/depth_m and /vehicle/max_pitch_deg a fix "
+                          "needs " + std::to_string(track) + " m of track, more than 1e5 helix turns of "
+                          "/vehicle/min_turn_radius_m (set /gps/allowed false)");
+      }
     }
   }
 

@@ -30,6 +30,20 @@ TEST_CASE("eq. 5-1: helix exactly when d_total < 2 z / tan(theta) + d_gps") {
   CHECK(helix.length_m == doctest::Approx(boundary - 0.01 + 2.0 * std::numbers::pi * 10.0));
 }
 
+TEST_CASE("the GPS path's segments end at any magnitude (a 1e300 m radius looped until bad_alloc)") {
+  // Found by tests/bench/random_missions.py: the per-piece loop advanced by s + (length - done) - s, which is 0 when
+  // s is huge, so it never reached the piece's end. The reader now bounds the radius; the path is finite anyway.
+  Mission m = gps_mission();
+  m.vehicle.min_turn_radius_m = 1e300;
+  GpsTransit g = plan_gps_transit({0, 0, 0}, {0, 100, 0}, m);  // a U-turn of radius 1e300: L, R arcs
+  const auto segs = gps_segments(g, m, "(transit_gps a b)");
+  CHECK(segs.size() <= 12);
+  CHECK(segs.size() >= 3);
+  double length = 0.0;
+  for (const auto& s : segs) length += s.length_m;
+  CHECK(length == doctest::Approx(g.length_m));
+}
+
 TEST_CASE("simple fix: time at pitch, surface hold, reset = fix + growth while descending") {
   const Mission m = gps_mission();
   const GpsTransit g = plan_gps_transit({0, 0, 0}, {100, 0, 0}, m);

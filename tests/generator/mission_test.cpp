@@ -118,6 +118,51 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
     j["data"] = {{"per_leg_bytes", 30}};
     CHECK(error_of(j).find("m.json: /data/per_leg_bytes: data must be handed over") == 0);
   }
+  // Values each in range that break the problem's numbers (tests/bench/random_missions.py).
+  SUBCASE("a turning radius beyond the coordinates' 1e8 m") {
+    json j = testing::box_mission();
+    j["vehicle"]["min_turn_radius_m"] = 1e300;  // made gps_segments loop until std::bad_alloc (exit 3)
+    CHECK(error_of(j).find("m.json: /vehicle/min_turn_radius_m: expected at most 1e8 m") == 0);
+    j["vehicle"]["min_turn_radius_m"] = 10;
+    j["area"]["depth_m"] = 1.5e8;
+    CHECK(error_of(j).find("m.json: /area/depth_m: expected at most 1e8 m") == 0);
+  }
+  SUBCASE("a speed, a swath or a bit rate that rounds down to 0 at generator.decimals") {
+    json j = testing::box_mission();
+    j["vehicle"]["survey_speed_mps"] = 1e-300;  // was 0 in the problem: "proved unsolvable"
+    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a speed of at least 0.010000 (generator.decimals "
+                         "= 2 digits; it is rounded down in the problem and would be 0), got 0.000000");
+    j["vehicle"]["survey_speed_mps"] = 0.4;
+    j["generator"]["decimals"] = 0;
+    CHECK(error_of(j).find("m.json: /vehicle/survey_speed_mps: expected a speed of at least 1.000000") == 0);
+    j["generator"]["decimals"] = 2;
+    j["vehicle"]["transit_speed_mps"] = 0.004;
+    CHECK(error_of(j).find("m.json: /vehicle/transit_speed_mps: expected a speed of at least 0.010000") == 0);
+    j["vehicle"]["transit_speed_mps"] = 2.0;
+    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0.001}}});
+    CHECK(error_of(j).find("m.json: /communication_areas/0/bit_rate_bytes_per_s: expected a bit rate of at least "
+                           "0.010000") == 0);
+    j["communication_areas"][0]["bit_rate_bytes_per_s"] = 0.01;  // the least that stays
+    CHECK(parse_mission(j.dump(), "m.json").comm_areas[0].bit_rate_bytes_per_s == 0.01);
+  }
+  SUBCASE("a data threshold that rounds to the leg's data") {
+    json j = testing::box_mission();
+    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 10}}});
+    j["data"] = {{"per_leg_bytes", 0.5}, {"threshold_bytes", 0.505}};
+    j["generator"]["decimals"] = 0;  // 0.5 up to 1, 0.505 down to 0
+    CHECK(error_of(j).find("m.json: /data/threshold_bytes: expected a threshold above per_leg_bytes at "
+                           "generator.decimals = 0 digits") == 0);
+    j["generator"]["decimals"] = 3;  // 0.5 < 0.505
+    CHECK(*parse_mission(j.dump(), "m.json").data_threshold_bytes == 0.505);
+  }
+  SUBCASE("GPS fixes that need more than 1e5 helix turns") {
+    json j = testing::box_mission();
+    j["gps"] = {{"allowed", true}};
+    j["vehicle"]["max_pitch_deg"] = 1e-6;  // 2 x 10 / tan(1e-6 deg) = 1.15e9 m of track, radius 10 m
+    CHECK(error_of(j).find("m.json: /gps: expected GPS fixes a vehicle can fly") == 0);
+    j["gps"]["allowed"] = false;  // no fix, no helix
+    CHECK(parse_mission(j.dump(), "m.json").vehicle.max_pitch_rad > 0.0);
+  }
   SUBCASE("not JSON at all") {
     try {
       parse_mission("{\"name\": ", "m.json");
