@@ -195,6 +195,7 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
     metric = std::move(m);
   }
 
+  if (options.interrupt && options.interrupt()) throw GroundingInterrupted("grounding interrupted before reachability");
   // Relaxed reachability.
   Reachability reach;
   if (options.relaxed_reachability) {

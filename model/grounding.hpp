@@ -17,11 +17,14 @@
 //     variables: increases, decreases and scalings widen to infinity, assignments of constants join exactly)
 //     removes the actions and propositions that can never be reached.
 //
-// Unsupported input raises InputError with a clear message: a disjunctive goal, a disjunctive `when` condition,
+// Unsupported input raises InputError with a clear message: a goal part beyond max_disjuncts alternatives, a
+// disjunctive `when` condition over numeric effects (over atoms it becomes one conditional effect per alternative),
 // a disjunctive precondition that expands beyond the bound, or a grounding beyond max_ground_actions.
 // A goal proved unsatisfiable (a false static atom, an undefined static fluent, a false constant comparison, or a
 // part that is not relaxed-reachable) is not an error: the task is returned with GroundTask::unsolvable set.
 #include <cstddef>
+#include <functional>
+#include <stdexcept>
 
 #include "model/domain.hpp"
 #include "model/ground_task.hpp"
@@ -37,6 +40,14 @@ struct GroundingOptions {
   std::size_t max_ground_actions = 2'000'000;
   // Relaxed reachability pruning; when off, every action that survives the static folding is kept.
   bool relaxed_reachability = true;
+  // Polled while the schemas are instantiated (every 1024 candidate bindings) and before reachability; when it
+  // returns true, grounding stops with GroundingInterrupted. solve uses it for --time-limit and --memory-limit.
+  std::function<bool()> interrupt;
+};
+
+// Grounding stopped because GroundingOptions::interrupt returned true: not a fault of the input.
+struct GroundingInterrupted : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // Throws InputError (ModelError for an undeclared predicate, function, object or variable, or an arity error).

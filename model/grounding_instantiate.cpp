@@ -486,6 +486,8 @@ class Instantiator {
     Depth& step = depth_[d];
     const auto slot = static_cast<std::size_t>(step.parameter);
     auto try_value = [&](int o) {
+      if ((++polls_ & 1023U) == 0 && ws_.options.interrupt && ws_.options.interrupt())
+        throw GroundingInterrupted("grounding interrupted while instantiating " + action_.name);
       env_[slot] = o;
       for (const std::size_t l : step.checks)
         if (!holds(*literals_[l])) return;
@@ -577,6 +579,7 @@ class Instantiator {
   std::vector<std::size_t> checks_before_;
   std::vector<Depth> depth_;
   std::vector<int> env_;
+  unsigned polls_ = 0;
 };
 
 std::size_t saturating_product(const std::vector<std::vector<int>>& domains) {

@@ -106,7 +106,36 @@ int run_solve(const SolveOptions& o) {
     for (const auto& n : names) known += " " + n;
     throw model::InputError("unknown heuristic '" + options.heuristic + "' (known:" + known + ")");
   }
-  const model::GroundTask ground = model::ground(domain, problem);
+  // --time-limit and --memory-limit hold during grounding too (a schema with many parameters can take minutes and
+  // gigabytes before GroundingOptions::max_ground_actions stops it): checked every 1024 candidate bindings.
+  model::GroundingOptions grounding;
+  Stop grounding_stop = Stop::None;
+  unsigned polls = 0;
+  grounding.interrupt = [&] {
+    if (limits.left_s() <= 0.0) grounding_stop = Stop::Timeout;
+    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) grounding_stop = Stop::Memory;
+    return grounding_stop != Stop::None;
+  };
+  std::optional<model::GroundTask> grounded;
+  try {
+    grounded.emplace(model::ground(domain, problem, grounding));
+  } catch (const model::GroundingInterrupted&) {
+    const std::string status = to_string(grounding_stop);
+    if (o.json) {
+      nlohmann::json j{{"status", status},      {"cost", nullptr},    {"cost_exact", nullptr},
+                       {"optimal", false},      {"plan", nullptr},    {"expanded", 0},
+                       {"generated", 0},        {"ground_actions", nullptr},
+                       {"stopped_in", "grounding"}};
+      j.update(limits.report(grounding_stop));
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << "no plan: " << status << " (grounding stopped by the " << (grounding_stop == Stop::Timeout ? "time" : "memory")
+                << " limit)\n"
+                << "time: " << format_cost(since_start()) << " s\n";
+    }
+    return kNo;
+  }
+  const model::GroundTask& ground = *grounded;
   const planner::CompiledTask task(ground);
   options.limits.time_limit_s = std::max(1e-3, limits.left_s());
   // The whole process: the search stops while its next growth still fits beside what the process holds (the

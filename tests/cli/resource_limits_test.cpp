@@ -303,3 +303,32 @@ TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 
   CHECK(j["runs_completed"] == 0);
   CHECK(j["peak_rss_mib"].get<double>() <= 256.0);
 }
+
+TEST_CASE("solve --time-limit during grounding: a 6-parameter schema over 40 objects is stopped, status timeout") {
+  // 40^6 candidate bindings; before the limit held in grounding, this ran 13 s and took 1.2 GB until
+  // GroundingOptions::max_ground_actions stopped it, whatever --time-limit said.
+  const char* const domain = R"((define (domain wide) (:predicates (p ?a ?b ?c) (q ?a) (g))
+  (:action act :parameters (?a ?b ?c ?d ?e ?f) :precondition (and (q ?a) (q ?b) (q ?c) (q ?d) (q ?e) (q ?f))
+    :effect (and (p ?a ?b ?c) (not (q ?d))))
+  (:action fin :parameters (?a) :precondition (p ?a ?a ?a) :effect (g))))";
+  std::string problem = "(define (problem w) (:domain wide) (:objects", init;
+  for (int i = 0; i < 40; ++i) {
+    problem += " o" + std::to_string(i);
+    init += " (q o" + std::to_string(i) + ")";
+  }
+  problem += ") (:init" + init + ") (:goal (g)))";
+  const std::string d = temporary_file("wide-domain.pddl", domain);
+  const std::string p = temporary_file("wide-problem.pddl", problem);
+  const auto r = run_auvplan({"solve", d, p, "--time-limit", "1", "--json"});
+  CAPTURE(r.out);
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "timeout");
+  CHECK(j["stopped_by"] == "timeout");
+  CHECK(j["stopped_in"] == "grounding");
+  CHECK(j["plan"].is_null());
+  const double t = j["time_s"].get<double>();
+  CHECK(t >= 0.95);
+  CHECK(t <= 1.2);  // the poll every 1024 bindings, then freeing the partial grounding (about 0.1 s here)
+}

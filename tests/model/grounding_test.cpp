@@ -448,3 +448,28 @@ TEST_CASE("the survey domain grounds to its legs and moves") {
   CHECK(to_string(task.goal, names) == "(and (>= (total_width) 310.79) (<= (total_data) 0))");
   CHECK(task.unsolvable.empty());
 }
+
+TEST_CASE("GroundingOptions::interrupt stops a long instantiation with GroundingInterrupted") {
+  // One schema of 4 untyped parameters over 12 objects: 20 736 ground actions.
+  const char* const domain = R"((define (domain wide) (:predicates (q ?a) (p ?a ?b))
+  (:action act :parameters (?a ?b ?c ?d) :precondition (and (q ?a) (q ?b) (q ?c) (q ?d)) :effect (p ?a ?d))))";
+  std::string problem = "(define (problem w) (:domain wide) (:objects";
+  std::string init;
+  for (int i = 0; i < 12; ++i) {
+    problem += " o" + std::to_string(i);
+    init += " (q o" + std::to_string(i) + ")";
+  }
+  problem += ") (:init" + init + ") (:goal (p o0 o11)))";
+  GroundingOptions options;
+  int calls = 0;
+  options.interrupt = [&] { return ++calls == 3; };
+  CHECK_THROWS_AS(ground_text(domain, problem, options), GroundingInterrupted);
+  CHECK(calls == 3);
+  // Never interrupting: 12 + 12^2 + 12^3 + 12^4 = 22 620 candidate bindings, one poll per 1024 (22), and one
+  // before reachability.
+  calls = 0;
+  options.interrupt = [&] { return ++calls < 0; };
+  const GroundTask task = ground_text(domain, problem, options);
+  CHECK(task.actions.size() == 20736);
+  CHECK(calls == 22 + 1);
+}
