@@ -1,12 +1,16 @@
 #include "generator/problem_generator.hpp"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <limits>
 
 #include "generator/comm_planner.hpp"
 #include "generator/gps_planner.hpp"
 #include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
 #include "generator/transit_planner.hpp"
+#include "model/error.hpp"
 
 namespace auvplan::generator {
 namespace {
@@ -65,6 +69,21 @@ GeneratedProblem generate_problem(const Mission& m) {
   plan_gps(g.layout, m);
   plan_revisits(g.layout, m);
   plan_comms(g.layout, m);
+  // No move at all from the start (every leg end beyond distance_threshold_m): no plan exists. Said here, naming the
+  // parameter; the Task Planner's "goal unreachable" did not say why (found by tests/bench/random_missions.py).
+  bool from_start = false;
+  for (const auto* moves : {&g.layout.transits, &g.layout.gps_transits, &g.layout.revisits, &g.layout.comms}) {
+    for (const Move& x : *moves) from_start = from_start || x.from == "start";
+  }
+  if (!from_start) {
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Waypoint& w : g.layout.waypoints) {
+      if (w.name != "start") nearest = std::min(nearest, std::hypot(w.position.x_m - m.start.x_m, w.position.y_m - m.start.y_m));
+    }
+    throw model::InputError(m.source + ": /generator/distance_threshold_m: no move from the start: the nearest leg end is " +
+                            std::to_string(nearest) + " m away, beyond the threshold of " +
+                            std::to_string(m.parameters.distance_threshold_m) + " m");
+  }
   g.data = problem_data(g.layout, m);
   g.options.deadlock_free = m.parameters.deadlock_free;
   g.options.comm_guard = m.parameters.comm_guard;

@@ -6,6 +6,7 @@
 
 #include <doctest/doctest.h>
 
+#include "model/error.hpp"
 #include "model/grounding.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/pddl_writer.hpp"
@@ -48,6 +49,25 @@ TEST_CASE("the box mission gives a problem whose no-fix lawnmower plan reaches t
   CHECK(g.data.gps_transits.empty());
   CHECK(lawnmower_width(g.data) == doctest::Approx(321.4));
   CHECK(lawnmower_width(g.data) >= g.data.area_width.value());
+}
+
+TEST_CASE("a start farther from every leg end than distance_threshold_m is an error naming the parameter") {
+  // Found by tests/bench/random_missions.py: `plan` said only "grounding proved the goal unreachable".
+  nlohmann::json j = testing::box_mission();
+  j["generator"]["distance_threshold_m"] = 40;  // the start (30, -50) is 50 m from wp0 (30, 0)
+  const Mission m = parse_mission(j.dump(), "box.json");
+  std::string message;
+  try {
+    generate_problem(m);
+  } catch (const model::InputError& e) {
+    message = e.what();
+  }
+  CHECK(message == "box.json: /generator/distance_threshold_m: no move from the start: the nearest leg end is "
+                   "50.000000 m away, beyond the threshold of 40.000000 m");
+  j["generator"]["distance_threshold_m"] = 50;  // just reached: transits from the start exist
+  const GeneratedProblem g = generate_problem(parse_mission(j.dump(), "box.json"));
+  CHECK(std::count_if(g.layout.transits.begin(), g.layout.transits.end(),
+                      [](const Move& x) { return x.from == "start"; }) == 1);
 }
 
 TEST_CASE("numbers are rounded in the safe direction") {
