@@ -7,6 +7,7 @@ add_executable(auvplan
   ground_command.cpp
   plan_command.cpp
   resource_limits.cpp
+  sim_scenario.cpp
   simulate_command.cpp
   solve_command.cpp
   validate_command.cpp

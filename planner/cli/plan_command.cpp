@@ -26,11 +26,14 @@
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
+#include "planner/cli/sim_scenario.hpp"
 #include "planner/system/certificate_report.hpp"
 #include "planner/system/coverage_check.hpp"
 #include "planner/system/dispatcher.hpp"
 #include "planner/system/outputs.hpp"
 #include "planner/system/planning_system.hpp"
+#include "sim/monte_carlo.hpp"
+#include "sim/report.hpp"
 
 namespace auvplan::cli {
 
@@ -46,7 +49,29 @@ struct PlanOptions {
   LimitOptions limits{.time_limit_s = 4.0};
   bool json = false;
   bool single_pass = false;
+  int simulate_runs = 0;  // --simulate N: fly the plan and the lawnmower N times (0: not)
 };
+
+// --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
+// `auvplan simulate`), within what is left of --time-limit and --memory-limit. A limit that stops the runs leaves
+// the plan as it is (its certificate does not depend on them); the result says how many runs completed.
+nlohmann::json simulated_coverage(const generator::Mission& mission, const system::Realisation& r, int runs,
+                                  const ResourceLimits& limits) {
+  const std::vector<sim::MonteCarloCase> cases{{"planned", r.path}, {"lawnmower", generator::lawnmower_path(mission)}};
+  sim::MonteCarloConfig config{runs, 1, 0, isatty(STDERR_FILENO) != 0};
+  config.deadline = limits.deadline_before(0.02);
+  config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
+  const sim::BoundedMonteCarlo mc = sim::run_monte_carlo_bounded(cases, scenario_of(mission), config);
+  const char* stopped = mc.stopped == sim::BoundedMonteCarlo::Stop::Timeout  ? "timeout"
+                        : mc.stopped == sim::BoundedMonteCarlo::Stop::Memory ? "memory"
+                                                                             : "none";
+  return {{"runs", runs},
+          {"runs_completed", mc.runs_completed},
+          {"seed", 1},
+          {"stopped_by", stopped},
+          {"paths", sim::summaries_json(mc.summaries, false)},
+          {"table", sim::format_table(mc.summaries)}};
+}
 
 int run_plan(const PlanOptions& o) {
   const ResourceLimits limits(o.limits);
@@ -114,7 +139,14 @@ int run_plan(const PlanOptions& o) {
   }
   progress("certifying");
   const nlohmann::json certificate = system::certificate_json(result, coverage);
-  write("certificate.json", certificate.dump(2) + "\n");
+  nlohmann::json simulated;
+  nlohmann::json certificate_file = certificate;
+  if (o.simulate_runs > 0) {
+    progress("simulating");
+    simulated = simulated_coverage(mission, r, o.simulate_runs, limits);
+    certificate_file["simulated_coverage"] = simulated;  // evidence beside the certificate, not part of its verdict
+  }
+  write("certificate.json", certificate_file.dump(2) + "\n");
   write("report.svg", system::report_svg(mission, result, coverage, certificate));
   progress("done");
 
@@ -124,6 +156,7 @@ int run_plan(const PlanOptions& o) {
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
   summary["lawnmower_operation_time_s"] = generator::lawnmower_path(mission).duration_s();
   summary["outputs"] = written;
+  if (!simulated.is_null()) summary["simulated_coverage"] = simulated;
   summary["vehicle_plan"] = vehicle_plan;
   // Did a limit cut the work short? The plan written is the best validated one so far.
   const bool certificate_timed_out = certificate.dump().find("\"time limit") != std::string::npos;
@@ -139,6 +172,10 @@ int run_plan(const PlanOptions& o) {
               << (r.validation ? r.validation->summary() : "not validated") << "\n"
               << "planning time: " << result.planning_time_s << " s\n"
               << "outputs in " << o.out_dir << "/\n";
+    if (!simulated.is_null()) {
+      std::cout << "simulated, " << simulated["runs_completed"] << " of " << o.simulate_runs << " runs (seeds 1..):\n"
+                << simulated["table"].get<std::string>();
+    }
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
                 << " limit: the best validated plan so far\n";
@@ -159,6 +196,10 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
                     "Memory limit in MiB: each Task Planner search gets what is left after reading the mission, and "
                     "the certificate's Z3 queries are bounded by it");
   cmd->add_flag("--single-pass", options->single_pass, "Plan once, without Algorithm 3.1's iteration");
+  cmd->add_option("--simulate", options->simulate_runs,
+                  "Fly the certified path and the lawnmower N times in simulation (seeds 1..N, as `auvplan "
+                  "simulate`) and add the coverage statistics to the certificate and the summary")
+      ->check(CLI::Range(0, 100000));
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
   cmd->callback([options, &selected] { selected = [options] { return run_plan(*options); }; });
 }
