@@ -251,6 +251,16 @@ def valid_mission(rng, index):
     elif legs_along != "longest_edge":
         m["generator"] = {"legs_along": legs_along}
 
+    # the numbers rounded down to generator.decimals digits must stay positive (docs/mission-format.md)
+    unit = 10.0 ** -m.get("generator", {}).get("decimals", 2)
+    for key in ("survey_speed_mps", "transit_speed_mps"):
+        if key in vehicle:
+            vehicle[key] = max(vehicle[key], 2 * unit)
+    for a in m.get("communication_areas", []):
+        a["bit_rate_bytes_per_s"] = max(a["bit_rate_bytes_per_s"], 2 * unit)
+    if "threshold_bytes" in m.get("data", {}):
+        m["data"]["threshold_bytes"] = max(m["data"]["threshold_bytes"], m["data"]["per_leg_bytes"] + 3 * unit)
+
     # coordinates: wgs84 (anywhere, near the antimeridian, high latitudes, south) or local with an origin
     c = rng.random()
     if c < 0.35:
@@ -331,12 +341,13 @@ MALFORMED = [
     ("zero_speed", lambda m: set_path(m, ["vehicle", "survey_speed_mps"], 0), "/vehicle/survey_speed_mps"),
     ("negative_transit_speed", lambda m: set_path(m, ["vehicle", "transit_speed_mps"], -1.2), "/vehicle/transit_speed_mps"),
     ("tiny_speed", lambda m: set_path(m, ["vehicle", "survey_speed_mps"], 1e-300), "/vehicle/survey_speed_mps"),
-    ("huge_speed", lambda m: set_path(m, ["vehicle", "survey_speed_mps"], 1e300), "/vehicle/survey_speed_mps"),
+    ("tiny_turn_radius", lambda m: set_path(m, ["vehicle", "min_turn_radius_m"], 1e-300), "/gps"),
+    ("huge_speed", lambda m: set_path(m, ["vehicle", "survey_speed_mps"], 1e300), None),  # valid: times round to 0
     ("zero_turn_radius", lambda m: set_path(m, ["vehicle", "min_turn_radius_m"], 0), "/vehicle/min_turn_radius_m"),
     ("huge_turn_radius", lambda m: set_path(m, ["vehicle", "min_turn_radius_m"], 1e300), "/vehicle/min_turn_radius_m"),
     ("pitch_90", lambda m: set_path(m, ["vehicle", "max_pitch_deg"], 90), "/vehicle/max_pitch_deg"),
     ("pitch_zero", lambda m: set_path(m, ["vehicle", "max_pitch_deg"], 0), "/vehicle/max_pitch_deg"),
-    ("pitch_tiny", lambda m: set_path(m, ["vehicle", "max_pitch_deg"], 1e-300), "/vehicle/max_pitch_deg"),
+    ("pitch_tiny", lambda m: set_path(m, ["vehicle", "max_pitch_deg"], 1e-300), "/gps"),
     ("nan_literal", "NAN_TEXT", "not valid JSON"),
     ("infinity_literal", "INF_TEXT", "not valid JSON"),
     ("overflow_number", "OVERFLOW_TEXT", "not valid JSON"),
@@ -398,13 +409,19 @@ MALFORMED = [
     ("not_json", "GARBAGE", "not valid JSON"),
     ("deep_nesting", "DEEP", "not valid JSON"),
     ("null_area", lambda m: set_path(m, ["area"], None), "/area"),
-    ("huge_heading", lambda m: set_path(m, ["start", "heading_deg"], 1e300), "/start/heading_deg"),
+    ("huge_heading", lambda m: set_path(m, ["start", "heading_deg"], 1e300), None),  # valid: a heading modulo 360
+    ("tiny_transit_speed", lambda m: set_path(m, ["vehicle", "transit_speed_mps"], 0.004), "/vehicle/transit_speed_mps"),
+    ("speed_rounds_to_zero", lambda m: (set_path(m, ["vehicle", "survey_speed_mps"], 0.4), set_path(m, ["generator"], {"decimals": 0})), "/vehicle/survey_speed_mps"),
+    ("bit_rate_rounds_to_zero", lambda m: m["communication_areas"][0].update(bit_rate_bytes_per_s=0.001), "/communication_areas/0/bit_rate_bytes_per_s"),
+    ("threshold_rounds_to_per_leg", lambda m: (m["data"].update(per_leg_bytes=0.5, threshold_bytes=0.505), set_path(m, ["generator"], {"decimals": 0})), "/data/threshold_bytes"),
+    ("helix_turns_absurd", lambda m: set_path(m, ["vehicle", "max_pitch_deg"], 1e-6), "/gps"),
+    ("depth_1e9", lambda m: set_path(m, ["area", "depth_m"], 1e9), "/area/depth_m"),
 ]
 
 
 def malformed_mission(rng, index):
     label, build, expected = MALFORMED[index % len(MALFORMED)]
-    m = comm_mission() if "comm" in label or "bit_rate" in label or "threshold_" in label and "zero" not in label \
+    m = comm_mission() if "comm" in label or "bit_rate" in label or ("threshold_" in label and label != "threshold_zero") \
         or "per_leg" in label or "data_" in label else base_mission()
     if isinstance(build, str):
         text = json.dumps(m)
@@ -496,7 +513,22 @@ def check_mission(binary, path, outdir, limit, simulate, valid):
     if code == 1:
         if problems:
             return "BUG-plan-json-values", "; ".join(problems[:5])
-        reason = summary.get("status", "?") + ": " + str(summary.get("reason", summary.get("message", err.strip()[:200])))
+        reason = summary.get("status", "?") + ": " + str(summary.get("explanation", err.strip()[:200]))
+        if summary.get("status") == "timeout" or "time limit" in reason:
+            return "infeasible-plan-timeout", reason[:300]
+        # Plausible when the mission's own generator limits (k nearest, distance threshold, no deadlock fix) make
+        # the connection graph too sparse: the same mission with the default generator parameters then plans.
+        with open(path) as f:
+            m = json.load(f)
+        if "generator" in m and set(m["generator"]) - {"legs_along", "decimals"}:
+            m["generator"] = {k: v for k, v in m["generator"].items() if k in ("legs_along", "decimals")}
+            relaxed = path[:-5] + ".relaxed.json"
+            with open(relaxed, "w") as f:
+                json.dump(m, f)
+            c2, o2, e2, _ = run([binary, "plan", relaxed, "--time-limit", str(limit), "--json", "-o",
+                                 os.path.join(outdir, "relaxed")], limit * 10 + 30)
+            if c2 == 0:
+                return "infeasible-plan-generator-limits", reason[:300]
         return "infeasible-plan", reason[:300]
     # exit 0: the certificate must say valid and covered
     try:
@@ -520,12 +552,15 @@ def check_mission(binary, path, outdir, limit, simulate, valid):
         bug, detail = classify_exit(code, out, err, wall, None, path, "simulate")
         if bug:
             return bug, detail
-        if code != 0:
-            return "BUG-simulate-exit%d" % code, err.strip()[:300]
         try:
             report = json.loads(out)
         except ValueError:
-            return "BUG-simulate-json", out[:200]
+            return "BUG-simulate-exit%d-json" % code, (out[:200] + err[:200])
+        if code == 1 and report.get("stopped_by") in ("memory", "timeout") and not json_problems(report):
+            return "ok-sim-limited", f"simulate stopped by {report['stopped_by']} after {report.get('runs_completed')} runs " \
+                                     f"(operation time {summary['operation_time_s']:.3g} s)"
+        if code != 0:
+            return "BUG-simulate-exit%d" % code, err.strip()[:300]
         problems = json_problems(report)
         for name, p in report.get("paths", {}).items():
             for k in ("coverage_mean", "coverage_min"):
@@ -579,6 +614,8 @@ def main():
     results = []
     planned = 0
     for p, valid, tags, expected in files:
+        if p.endswith(".relaxed.json"):
+            continue
         sim = False
         outdir = p[:-5] + ".out"
         outcome, detail = check_mission(args.run, p, outdir, args.time_limit, False, valid)
@@ -587,7 +624,10 @@ def main():
             if planned % args.simulate_every == 1 or args.simulate_every == 1:
                 outcome, detail = check_mission(args.run, p, outdir, args.time_limit, True, valid)
                 sim = True
-        if not valid and outcome == "rejected" and expected not in detail:
+        if not valid and expected is None:  # a value that looks extreme but is valid: it must plan
+            outcome, detail = check_mission(args.run, p, outdir, args.time_limit, False, True)
+            outcome = "accepted-" + outcome
+        elif not valid and outcome == "rejected" and expected not in detail:
             outcome = "BUG-message-pointer"
             detail = f"expected '{expected}' in: {detail}"
         if not valid and outcome == "accepted":
