@@ -30,6 +30,29 @@ std::vector<std::pair<std::string, std::string>> transit_pairs(const SurveyLayou
       if (wps[i].name != "start") pairs.insert({j, i});
     }
   }
+  // The no-fix lawnmower's own moves, whatever k: start -> leg 0's a end, and between neighbouring legs' ends on the
+  // same side, both ways (within the threshold). The survey planner counts the legs by simulating that lawnmower, so
+  // its plan must exist in the problem; with k = 1 the nearest waypoint of a leg end could be one already behind it
+  // and `plan` found the problem unsolvable (found by tests/bench/random_missions.py).
+  const auto index_of = [&](const std::string& name) {
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+      if (wps[i].name == name) return i;
+    }
+    return wps.size();
+  };
+  const auto add = [&](const std::string& from, const std::string& to, bool both_ways) {
+    const std::size_t i = index_of(from), j = index_of(to);
+    if (i == wps.size() || j == wps.size()) return;
+    const double d = std::hypot(wps[j].position.x_m - wps[i].position.x_m, wps[j].position.y_m - wps[i].position.y_m);
+    if (d > parameters.distance_threshold_m) return;
+    pairs.insert({i, j});
+    if (both_ways) pairs.insert({j, i});
+  };
+  if (!layout.legs.empty()) add("start", layout.legs.front().a, false);
+  for (std::size_t l = 0; l + 1 < layout.legs.size(); ++l) {
+    add(layout.legs[l].a, layout.legs[l + 1].a, true);
+    add(layout.legs[l].b, layout.legs[l + 1].b, true);
+  }
   std::vector<std::pair<std::string, std::string>> out;
   for (const auto& [i, j] : pairs) out.emplace_back(wps[i].name, wps[j].name);
   return out;

@@ -34,6 +34,26 @@ TEST_CASE("k nearest connections within the threshold, both ways, never along a 
   CHECK(!has(pairs, "wp1", "wp5"));  // 120 m
 }
 
+TEST_CASE("the lawnmower's own moves are connections whatever k (random missions: k = 1 was unsolvable)") {
+  const Mission m = parse_mission(testing::box_mission().dump());
+  const SurveyLayout layout = plan_survey(m);  // 5 legs 60 m apart
+  GeneratorParameters p = m.parameters;
+  p.nearest_connections = 1;
+  const auto pairs = transit_pairs(layout, p);
+  CHECK(has(pairs, "start", "wp0"));
+  for (std::size_t l = 0; l + 1 < layout.legs.size(); ++l) {
+    for (const auto& [x, y] : {std::pair{layout.legs[l].a, layout.legs[l + 1].a}, std::pair{layout.legs[l].b, layout.legs[l + 1].b}}) {
+      CHECK(has(pairs, x, y));
+      CHECK(has(pairs, y, x));
+    }
+  }
+  // 1 from the start, 8 per side between neighbours (4 lanes, both ways): nothing else at k = 1 here.
+  CHECK(pairs.size() == 17);
+  // A start beyond the threshold gets no lawnmower move either: the threshold is a hard limit.
+  p.distance_threshold_m = 45.0;  // lanes 60 m, start 50 m from wp0
+  CHECK(transit_pairs(layout, p).empty());
+}
+
 TEST_CASE("transit values come from the Dubins U-turn between the legs") {
   const Mission m = parse_mission(testing::box_mission().dump());
   SurveyLayout layout = plan_survey(m);
