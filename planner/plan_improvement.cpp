@@ -26,6 +26,14 @@ public:
     bool improved = true;
     while (improved && !timed_out_) {
       improved = false;
+      // One sweep of eliminations, reported once (a long plan may lose hundreds of detours one by one).
+      for (std::size_t i = 0; i < plan_.size() && !timed_out_;) {
+        if (eliminate_at(i))
+          improved = true;
+        else
+          ++i;
+      }
+      if (improved) report(best, on_plan);
       for (std::size_t i = 0; i < plan_.size() && !timed_out_;) {
         if (improve_at(i, false)) {
           improved = true;
@@ -76,6 +84,32 @@ private:
       g_[k + 1] = g_[k] + c;
     }
     return task_.is_goal(bits(n), values(n));
+  }
+
+  // Greedy action elimination (Nakhost & Mueller 2010): without step i, the rest is replayed skipping every step
+  // that is no longer applicable (a truck's drive back after its drive there was removed); taken when the goal
+  // still holds and the plan is cheaper. It removes detours whose steps are far apart, which the moves on one or
+  // two consecutive steps cannot.
+  bool eliminate_at(std::size_t i) {
+    if ((++stats_.evaluated & 255U) == 0 && budget_.out_of_time()) timed_out_ = true;
+    std::copy(bits(i), bits(i) + words_, cur_bits_.begin());
+    std::copy(values(i), values(i) + slots_, cur_values_.begin());
+    double g = g_[i];
+    kept_.assign(plan_.begin(), plan_.begin() + static_cast<std::ptrdiff_t>(i));
+    for (std::size_t k = i + 1; k < plan_.size(); ++k) {
+      double c = 0.0;
+      if (!task_.applicable(plan_[k], cur_bits_.data(), cur_values_.data())) continue;
+      if (!task_.apply(plan_[k], cur_bits_.data(), cur_values_.data(), next_bits_.data(), next_values_.data(), c,
+                       scratch_))
+        continue;
+      g += c;
+      cur_bits_.swap(next_bits_);
+      cur_values_.swap(next_values_);
+      kept_.push_back(plan_[k]);
+    }
+    if (!task_.is_goal(cur_bits_.data(), cur_values_.data()) || !cheaper(g, total())) return false;
+    plan_.swap(kept_);
+    return rebuild(i);
   }
 
   // Like evaluate (from the state (b, v), `head` then steps [j, n)), ignoring cost and goal: true when every step
@@ -229,6 +263,7 @@ private:
   bool monotone_;
   bool timed_out_ = false;
   std::vector<int> plan_;
+  std::vector<int> kept_;  // eliminate_at's replayed steps
   std::vector<Word> states_bits_;
   std::vector<double> states_values_;
   std::vector<double> g_;

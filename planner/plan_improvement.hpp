@@ -1,6 +1,7 @@
 #pragma once
 // Plan-space local search on a complete plan (generic: it knows only actions, states and costs). Moves, each
 // evaluated by replaying the changed plan from the state where the change starts:
+//   - greedy action elimination: delete one step and every later step that is then no longer applicable;
 //   - delete one step, or two consecutive steps;
 //   - replace one step by another action applicable in the state before it;
 //   - replace two consecutive steps by two other actions (the first applicable before, the second after it);

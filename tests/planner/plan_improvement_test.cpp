@@ -209,3 +209,41 @@ TEST_CASE("with only the neighbourhood search after the first plan, its exhauste
   CHECK(r.plan->cost == 23.0);
   CHECK(r.stopped == SearchStatus::Solved);
 }
+
+TEST_CASE("greedy action elimination removes a detour whose steps are apart") {
+  // u drives out and back (cost 1 each) around v's drive, which the goal needs; work needs u at home.
+  TaskBuilder b;
+  const int cost = b.variable("total-cost", 0.0);
+  const int u_home = b.prop("u-home"), u_away = b.prop("u-away"), v_home = b.prop("v-home"),
+            v_away = b.prop("v-away"), done = b.prop("done");
+  auto drive = [&](const std::string& name, int from, int to) {
+    auto& a = b.action(name);
+    a.precondition.positive = {from};
+    a.effects.del = {from};
+    a.effects.add = {to};
+    a.effects.numeric = {eff(NumericOp::Increase, cost, num(1))};
+  };
+  drive("u-out", u_home, u_away);
+  drive("u-back", u_away, u_home);
+  drive("v-out", v_home, v_away);
+  drive("v-back", v_away, v_home);
+  auto& work = b.action("work");
+  work.precondition.positive = {u_home};
+  work.effects.add = {done};
+  work.effects.numeric = {eff(NumericOp::Increase, cost, num(1))};
+  b.task.initial_true = {u_home, v_home};
+  b.task.goal.positive = {done, v_away};
+  b.minimize(var(cost));
+  const auto g = b.task;
+  const CompiledTask t(g);
+  // Deleting (u-out) alone or with (v-out) breaks (u-back) or the goal, and no replacement of one or two steps
+  // keeps the plan executable and cheaper; the elimination deletes (u-out) and skips (u-back).
+  const Plan start = plan_of(t, g, {"(u-out)", "(v-out)", "(u-back)", "(work)"});
+  CHECK(start.cost == 4.0);
+  const Budget budget(SearchLimits{});
+  PlanImprovementStats stats;
+  const Plan p = improve_plan(t, start, budget, nullptr, &stats);
+  CHECK(p.cost == 2.0);
+  CHECK(p.actions == plan_of(t, g, {"(v-out)", "(work)"}).actions);
+  CHECK(stats.improvements == 1);
+}
