@@ -9,6 +9,7 @@
 #include "generator/rounding.hpp"
 #include "model/survey_domain.hpp"
 #include "planner/system/sub_problem.hpp"
+#include "verify/validator.hpp"
 
 namespace auvplan::system {
 
@@ -38,6 +39,12 @@ MissionPlan take(const MissionPlan& plan, std::size_t count) {
 }
 
 bool covers(const Realisation& r) { return r.credited_width_m >= r.area_width_m - 1e-9; }
+
+std::string metres(double v) {  // for the explanations
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f", v);
+  return text;
+}
 
 struct Candidate {
   MissionPlan plan;
@@ -97,11 +104,6 @@ public:
         result.status = SystemResult::Status::Infeasible;
         // After the first attempt the problem is the initial one widened: say why, or the message would claim the
         // mission's own initial problem unsolvable although it was solved (found by tests/bench/random_missions.py).
-        const auto metres = [](double v) {
-          char text[32];
-          std::snprintf(text, sizeof text, "%.2f", v);
-          return std::string(text);
-        };
         const std::string what =
             attempt == 0 ? "the initial problem"
                          : "the initial problem with a width margin of " + metres(margin) +
@@ -124,7 +126,25 @@ public:
         c.cost = *cost;
         best = std::move(c);
       } else {
-        margin += std::max(0.5, c.real.area_width_m - c.real.credited_width_m + 0.5);
+        // The next problem must ask for more than this plan credited in the linearised model (its total_width),
+        // by the full model's deficit: adding only the deficit to the margin let a plan whose linearised credit
+        // exceeded the widened width by more than that come back unchanged three times (found by
+        // tests/bench/random_missions.py: 0.67 m short of 3857.93 m after margins of 3.5 m, with a swath of 482 m).
+        const double deficit = c.real.area_width_m - c.real.credited_width_m;
+        double linear_excess = 0.0;  // the plan's linearised credit beyond the width asked for
+        const verify::ValidationResult replay = verify::validate(model::survey_domain(sp.options), problem, sp.result.steps);
+        if (replay.valid && !replay.trace.empty()) {
+          const auto credit = replay.trace.back().value(verify::GroundName{"total_width", {}});
+          const auto asked = replay.trace.back().value(verify::GroundName{"area_width", {}});
+          if (credit && asked) linear_excess = std::max(0.0, credit->to_double() - asked->to_double());
+        }
+        margin += std::max(0.5, linear_excess + deficit + 0.5);
+        // A plan that flew every leg cannot credit more with the same legs: the re-plan gets one more equidistant
+        // leg (the widened problem was otherwise unsolvable although one more leg covers it).
+        if (count(c.plan).legs >= static_cast<int>(base_.legs.size())) {
+          result.initial = with_spare_leg(result.initial, m_);
+          base_ = result.initial.layout;
+        }
         short_credit_m = c.real.credited_width_m;
         base_width_m = c.real.area_width_m;
         if (attempt == 2) {
@@ -134,6 +154,23 @@ public:
       }
     }
     result.sub_plans.back().chosen = true;
+    if (!best->real.validation || !best->real.validation->valid || !covers(best->real)) {
+      // Three attempts and the full model still credits less than the area's width: no plan to output. Returned as
+      // Planned, this reached plan's "every output passed the validator" check and exited 3 as an internal error
+      // (found by tests/bench/random_missions.py).
+      result.status = SystemResult::Status::Infeasible;
+      result.explanation =
+          !covers(best->real)
+              ? "no plan covers the area in the full model: after re-planning the initial problem with width margins "
+                "up to " + metres(margin) + " m, the plan covers " + metres(best->real.credited_width_m) + " of " +
+                    metres(best->real.area_width_m) +
+                    " m (run-in and run-out of 2u per leg and the growth on the real moves; the linearised problem is "
+                    "optimistic)"
+              : "the plan of the initial problem, realised in the full model, fails the exact validator: " +
+                    (best->real.validation ? best->real.validation->summary() : std::string("not validated"));
+      result.planning_time_s = seconds_since(start_);
+      return result;
+    }
 
     // Algorithm 3.1, lines 3-7.
     std::size_t processed = 0;

@@ -259,8 +259,32 @@ TEST_CASE("an initial plan the full model does not cover: the explanation names 
   CHECK(r.sub_plans[0].result.status == TaskPlanResult::Status::Solved);
   CHECK(r.sub_plans[0].result.steps.size() == 6);  // 3 legs in the linearised model
   CHECK(r.sub_plans.back().result.status == TaskPlanResult::Status::Unsolvable);
-  CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 142.42 m (its plan "
+  CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 153.25 m (its plan "
                             "covers only 616.50 of 758.42 m in the full model", 0) == 0);
+}
+
+TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew them all (random missions)") {
+  // Found by tests/bench/random_missions.py: 9 legs of a 482 m swath over 3857.93 m, the full model 0.67 m short.
+  // The margin grew by the deficit only and the legs stayed 9, so the three attempts returned the same plan and the
+  // uncovered realisation reached `plan` as "Planned": exit 3, "the final plan fails the exact validator".
+  const generator::Mission m = generator::parse_mission(R"({
+    "area": {"polygon": [[3610.36, 342.717], [3849.024, -968.917], [1365.055, -1420.9], [1578.373, -2593.234],
+                         [4062.342, -2141.252], [4301.006, -3452.886], [505.403, -4143.533], [-185.244, -347.93]],
+             "depth_m": 33.542},
+    "start": {"position": [13564.631, -3318.301], "heading_deg": 596.761, "uncertainty_m": 24.112},
+    "vehicle": {"survey_speed_mps": 2.185, "min_turn_radius_m": 0.506, "max_pitch_deg": 20, "transit_speed_mps": 3.778},
+    "sonar": {"range_per_side_m": 241.12}, "navigation": {"growth_straight_per_m": 0.0011, "growth_turning_per_m": 0.001949}})");
+  const SystemResult r = plan(m);
+  REQUIRE(r.status == SystemResult::Status::Planned);
+  REQUIRE(r.final.has_value());
+  CHECK(r.final->validation->valid);
+  CHECK(r.final->credited_width_m >= r.final->area_width_m);
+  REQUIRE(r.sub_plans.size() == 3);  // initial (9 of 9 legs), margin 3.88 m (10 legs laid), margin 5.76 m
+  CHECK(r.sub_plans[1].label == "initial, width margin 3.876310 m");
+  CHECK(r.sub_plans[2].chosen);
+  CHECK(r.initial.layout.legs.size() == 10);
+  CHECK(count(r.plan).legs == 10);
+  CHECK(*operation_time_s(*r.final) == doctest::Approx(21584.11733944954));
 }
 
 TEST_CASE("problem names are made PDDL-safe") {
