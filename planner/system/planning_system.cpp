@@ -112,6 +112,8 @@ public:
                                "moves; the linearised problem is optimistic)";
         result.explanation = sp.result.status == TaskPlanResult::Status::Unsolvable
                                  ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason
+                             : sp.result.status == TaskPlanResult::Status::Invalid
+                                 ? "no valid plan for " + what + ": " + sp.result.reason
                                  : "the Task Planner found no plan for " + what + " within the time limit: " +
                                        sp.result.reason;
         result.planning_time_s = seconds_since(start_);

@@ -7,6 +7,7 @@
 #include "planner/compiled_task.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
+#include "verify/validator.hpp"
 
 namespace auvplan::system {
 
@@ -15,6 +16,7 @@ std::string to_string(TaskPlanResult::Status status) {
     case TaskPlanResult::Status::Solved: return "solved";
     case TaskPlanResult::Status::Unsolvable: return "unsolvable";
     case TaskPlanResult::Status::Timeout: return "timeout";
+    case TaskPlanResult::Status::Invalid: return "invalid";
   }
   return "?";
 }
@@ -72,6 +74,20 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
       step.arguments = a.arguments;
       step.line = static_cast<int>(result.steps.size()) + 1;
       result.steps.push_back(std::move(step));
+    }
+    // The search compares in doubles: at a boundary, 279.72 + 31.08 < 310.8 holds in floating point and not in exact
+    // arithmetic, and a plan the domain forbids came back as solved (found by tests/bench/random_missions.py). The
+    // exact validator decides; such a plan is no plan, said as such.
+    verify::ValidationOptions vo;
+    vo.keep_trace = false;
+    const verify::ValidationResult check = verify::validate(domain, problem, result.steps, vo);
+    if (!check.valid) {
+      result.status = TaskPlanResult::Status::Invalid;
+      result.optimal = false;
+      result.lower_bound = result.hmax_bound;
+      result.reason = "the Task Planner's plan (its search compares in floating point) fails the exact validator: " +
+                      check.summary();
+      result.steps.clear();
     }
     return result;
   }

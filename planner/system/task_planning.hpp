@@ -15,7 +15,7 @@
 namespace auvplan::system {
 
 struct TaskPlanResult {
-  enum class Status { Solved, Unsolvable, Timeout };
+  enum class Status { Solved, Unsolvable, Timeout, Invalid };  // Invalid: the search's plan failed the exact validator
   Status status = Status::Unsolvable;
   std::vector<verify::PlanStep> steps;  // the best plan found (Solved)
   double cost = 0.0;                    // its metric value as the planner computed it (double arithmetic)

@@ -56,3 +56,37 @@ TEST_CASE("plan_task: a disjunctive goal's auxiliary goal actions are no plan st
   const verify::ValidationResult v = verify::validate(domain, problem, r.steps);
   CHECK(v.summary() == "valid, metric = 4");
 }
+
+TEST_CASE("plan_task: a plan that holds only in floating point is Invalid, not Solved (random missions)") {
+  // Found by tests/bench/random_missions.py: ten legs of 31.08 bytes against a threshold of 310.8. Summed in doubles,
+  // nine legs are 279.7199999999999 and 279.7199999999999 + 31.08 < 310.8 holds; exactly, 310.8 < 310.8 does not.
+  const model::Domain domain = model::read_domain(R"((define (domain data)
+  (:requirements :strips :fluents)
+  (:predicates (done))
+  (:functions (data) (per_leg) (threshold) (legs))
+  (:action leg
+    :parameters ()
+    :precondition (< (+ (data) (per_leg)) (threshold))
+    :effect (and (increase (data) (per_leg)) (increase (legs) 1)))
+  (:action finish
+    :parameters ()
+    :precondition (>= (legs) 10)
+    :effect (done))))");
+  const model::Problem problem = model::read_problem(R"((define (problem ten) (:domain data)
+  (:init (= (data) 0) (= (per_leg) 31.08) (= (threshold) 310.9) (= (legs) 0))
+  (:goal (done))))", domain);
+  // 310.9: ten legs fit exactly (310.8 < 310.9), the plan is valid.
+  const TaskPlanResult ok = plan_task(domain, problem, 2.0);
+  REQUIRE(ok.status == TaskPlanResult::Status::Solved);
+  CHECK(ok.steps.size() == 11);
+  model::Problem tight = problem;
+  for (model::FluentValue& v : tight.initial_values) {
+    if (v.fluent.function == "threshold") v.value = model::Number::parse("310.8");
+  }
+  const TaskPlanResult r = plan_task(domain, tight, 2.0);
+  CHECK(r.status == TaskPlanResult::Status::Invalid);
+  CHECK(r.steps.empty());
+  CHECK(to_string(r.status) == "invalid");
+  CHECK(r.reason.find("fails the exact validator: step 10 (leg): (< (+ (data) (per_leg)) (threshold)) is false: "
+                      "310.8 < 310.8") != std::string::npos);
+}
