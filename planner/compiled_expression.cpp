@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "model/error.hpp"
@@ -156,6 +157,14 @@ CompiledExpression CompiledExpression::compile(const GroundExpression& e, std::s
 }
 
 namespace {
+// PDDL: a division by zero is undefined, as an undefined fluent: NaN, which compares false and makes an effect
+// inapplicable (x / 0 in IEEE arithmetic would be an infinity that satisfies (>= (/ x 0) 1)).
+double divide(double a, double b) { return b == 0.0 ? std::numeric_limits<double>::quiet_NaN() : a / b; }
+template <class T>
+T divide(const T& a, const T& b) {
+  return a / b;
+}
+
 template <class T, class Load>
 T run(const std::vector<CompiledExpression::Instruction>& program, Load load) {
   using Op = CompiledExpression::Op;
@@ -168,7 +177,7 @@ T run(const std::vector<CompiledExpression::Instruction>& program, Load load) {
       case Op::Add: stack[top - 1] = stack[top - 1] + stack[top]; --top; break;
       case Op::Subtract: stack[top - 1] = stack[top - 1] - stack[top]; --top; break;
       case Op::Multiply: stack[top - 1] = stack[top - 1] * stack[top]; --top; break;
-      case Op::Divide: stack[top - 1] = stack[top - 1] / stack[top]; --top; break;
+      case Op::Divide: stack[top - 1] = divide(stack[top - 1], stack[top]); --top; break;
       case Op::Negate: stack[top] = -stack[top]; break;
     }
   }

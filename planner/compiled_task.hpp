@@ -2,7 +2,8 @@
 // The GroundTask compiled for search: propositions as a packed bitset, numeric state variables (all but the
 // projected cost variables, see cost_model.hpp) as doubles, NaN for "undefined". Conditions and effects are
 // compiled expressions; effects read the state before the action. An action whose effect or cost reads an
-// undefined value (or divides by zero) is inapplicable.
+// undefined value (or divides by zero) is inapplicable; a comparison with an undefined side (a division by zero
+// included: NaN, not an infinity) is false.
 #include <cstdint>
 #include <vector>
 

@@ -63,3 +63,14 @@ TEST_CASE("linear forms") {
   CHECK(k->constant == 3.0);
   CHECK(k->coefficient(0) == 3.0);
 }
+
+TEST_CASE("a division by zero is undefined (NaN), not an infinity") {
+  const std::vector<int> slot_of = {0};
+  const auto c = CompiledExpression::compile(div(var(0), num(0)), slot_of);
+  const double two[1] = {2.0}, zero[1] = {0.0};
+  CHECK(std::isnan(c.evaluate(two)));  // IEEE: +inf, which would satisfy (>= (/ x 0) 1)
+  CHECK(std::isnan(c.evaluate(zero)));
+  const auto by_variable = CompiledExpression::compile(div(num(1), var(0)), slot_of);
+  CHECK(std::isnan(by_variable.evaluate(zero)));
+  CHECK(by_variable.evaluate(two) == 0.5);
+}

@@ -81,6 +81,20 @@ TEST_CASE("reading an undefined variable or dividing by zero makes an action ina
   CHECK(t.applicable(2, set_out.bits.data(), set_out.values.data()));
 }
 
+TEST_CASE("a precondition that divides by zero does not hold") {
+  // (>= (/ 2 w) 1) at w = 0: undefined, as the exact validator says; an infinity would make it hold.
+  TaskBuilder b;
+  const int w = b.variable("w", 0.0);
+  auto& guard = b.action("guard");
+  guard.precondition.numeric = {cmp(Comparison::GreaterEqual, div(num(2), var(w)), num(1))};
+  auto& negative = b.action("negative");
+  negative.precondition.numeric = {cmp(Comparison::Less, div(num(-2), var(w)), num(1))};
+  const CompiledTask t(b.task);
+  std::vector<int> app;
+  t.applicable_actions(t.initial_bits().data(), t.initial_values().data(), app);
+  CHECK(app.empty());
+}
+
 TEST_CASE("goal test and successor index on the road map") {
   const auto g = road_task();
   const CompiledTask t(g);
