@@ -12,20 +12,12 @@ namespace auvplan::planner {
 
 bool CompiledCondition::holds(const double* values) const {
   const double l = lhs.evaluate(values), r = rhs.evaluate(values);
-  if (std::isnan(l) || std::isnan(r)) return false;  // undefined
-  // Sides within a relative 1e-9 (the search's cost tolerance) are taken as equal: floating-point rounding of values
-  // that are equal in exact arithmetic (0.1 added three times is 0.30000000000000004) must not make a strict
-  // comparison hold that the exact validator finds false, nor fail an (= ...) or (<= ...) that it finds true.
-  const double tolerance = std::isfinite(l) && std::isfinite(r)
-                               ? 1e-9 * std::max({1.0, std::abs(l), std::abs(r)})
-                               : 0.0;
-  const bool equal = std::abs(l - r) <= tolerance || l == r;
-  switch (comparison) {
-    case model::Comparison::Less: return l < r && !equal;
-    case model::Comparison::LessEqual: return l < r || equal;
-    case model::Comparison::Equal: return equal;
-    case model::Comparison::GreaterEqual: return l > r || equal;
-    case model::Comparison::Greater: return l > r && !equal;
+  switch (comparison) {  // NaN (undefined) compares false everywhere
+    case model::Comparison::Less: return l < r;
+    case model::Comparison::LessEqual: return l <= r;
+    case model::Comparison::Equal: return l == r;
+    case model::Comparison::GreaterEqual: return l >= r;
+    case model::Comparison::Greater: return l > r;
   }
   return false;
 }

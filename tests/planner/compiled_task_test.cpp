@@ -115,31 +115,3 @@ TEST_CASE("bad ids in a ground task are input errors") {
   b.task.initial_true = {3};
   CHECK_THROWS_AS(CompiledTask{b.task}, auvplan::model::InputError);
 }
-
-TEST_CASE("comparisons take sides within a relative 1e-9 as equal: 0.1 added three times compares as 0.3") {
-  // The state holds 0.30000000000000004 (three additions of 0.1); in exact arithmetic it is 0.3, which the exact
-  // validator compares (a plan using (> x 0.3) here was rejected by it: exit 3).
-  TaskBuilder b;
-  const int x = b.variable("x", 0.0);
-  auto& inc = b.action("inc");
-  inc.effects.numeric = {eff(NumericOp::Increase, x, num(0.1))};
-  const Comparison kinds[] = {Comparison::Less, Comparison::LessEqual, Comparison::Equal, Comparison::GreaterEqual,
-                              Comparison::Greater};
-  for (const Comparison c : kinds) b.action("test").precondition.numeric = {cmp(c, var(x), num(0.3))};
-  b.action("above").precondition.numeric = {cmp(Comparison::Greater, var(x), num(0.2999999))};
-  const CompiledTask t(b.task);
-  std::vector<Word> bits(t.initial_bits().begin(), t.initial_bits().end()), next(bits.size());
-  std::vector<double> values(t.initial_values().begin(), t.initial_values().end()), after(values.size());
-  ApplyScratch scratch;
-  for (int k = 0; k < 3; ++k) {
-    double cost = 0.0;
-    REQUIRE(t.apply(0, bits.data(), values.data(), next.data(), after.data(), cost, scratch));
-    bits.swap(next);
-    values.swap(after);
-  }
-  REQUIRE(values[t.slot_of(x)] != 0.3);  // 0.30000000000000004
-  std::vector<int> app;
-  t.applicable_actions(bits.data(), values.data(), app);
-  // inc, <= , =, >=, above; not < nor >.
-  CHECK(app == std::vector<int>{0, 2, 3, 4, 6});
-}
