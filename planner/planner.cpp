@@ -61,6 +61,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
                               "' is not");
   }
+  // Building the heuristics' tables is not interruptible; on a task of millions of actions it can take seconds.
+  if (budget.out_of_time()) {
+    result.stopped = SearchStatus::Timeout;
+    return finish();
+  }
   // Unsolvable even in the relaxation, or proven so by the grounder.
   if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
 
@@ -92,6 +97,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   if (options.first_plan != PlannerOptions::FirstPlan::Eager && options.lazy_plus_one &&
       (options.heuristic == "hadd" || options.heuristic == "hmrp"))
     lazy_guide = make_heuristic(options.heuristic + "1", task);
+  if (budget.out_of_time()) {
+    result.stopped = SearchStatus::Timeout;
+    return finish();
+  }
   auto first_plan = [&] {
     if (options.first_plan == PlannerOptions::FirstPlan::Eager) return phase(*guide, 0.0, 1.0, true, false);
     GreedyOptions o;

@@ -116,27 +116,34 @@ int run_solve(const SolveOptions& o) {
     else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) grounding_stop = Stop::Memory;
     return grounding_stop != Stop::None;
   };
-  std::optional<model::GroundTask> grounded;
-  try {
-    grounded.emplace(model::ground(domain, problem, grounding));
-  } catch (const model::GroundingInterrupted&) {
-    const std::string status = to_string(grounding_stop);
+  // Stopped before the search: the same report as a search without a plan, with the stage that was stopped.
+  auto stopped_early = [&](Stop stop, const char* stage) {
+    const std::string status = to_string(stop);
     if (o.json) {
       nlohmann::json j{{"status", status},      {"cost", nullptr},    {"cost_exact", nullptr},
                        {"optimal", false},      {"plan", nullptr},    {"expanded", 0},
                        {"generated", 0},        {"ground_actions", nullptr},
-                       {"stopped_in", "grounding"}};
-      j.update(limits.report(grounding_stop));
+                       {"stopped_in", stage}};
+      j.update(limits.report(stop));
       std::cout << j.dump(2) << "\n";
     } else {
-      std::cout << "no plan: " << status << " (grounding stopped by the " << (grounding_stop == Stop::Timeout ? "time" : "memory")
-                << " limit)\n"
+      std::cout << "no plan: " << status << " (" << stage << " stopped by the "
+                << (stop == Stop::Timeout ? "time" : "memory") << " limit)\n"
                 << "time: " << format_cost(since_start()) << " s\n";
     }
     return kNo;
+  };
+  std::optional<model::GroundTask> grounded;
+  try {
+    grounded.emplace(model::ground(domain, problem, grounding));
+  } catch (const model::GroundingInterrupted&) {
+    return stopped_early(grounding_stop, "grounding");
   }
+  // Reachability and the renumbering after the last poll, and compiling the task, are not interruptible.
+  if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "grounding");
   const model::GroundTask& ground = *grounded;
   const planner::CompiledTask task(ground);
+  if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "compilation");
   options.limits.time_limit_s = std::max(1e-3, limits.left_s());
   // The whole process: the search stops while its next growth still fits beside what the process holds (the
   // reading, the grounding, the heuristics' tables), with what it found so far.
