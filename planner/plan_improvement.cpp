@@ -91,7 +91,13 @@ private:
   // still holds and the plan is cheaper. It removes detours whose steps are far apart, which the moves on one or
   // two consecutive steps cannot.
   bool eliminate_at(std::size_t i) {
-    if ((++stats_.evaluated & 255U) == 0 && budget_.out_of_time()) timed_out_ = true;
+    // Each call replays the whole rest of the plan: the clock is read every time (a 50 000-step plan would
+    // otherwise replay 12.8 million steps between two reads).
+    ++stats_.evaluated;
+    if (budget_.out_of_time()) {
+      timed_out_ = true;
+      return false;
+    }
     std::copy(bits(i), bits(i) + words_, cur_bits_.begin());
     std::copy(values(i), values(i) + slots_, cur_values_.begin());
     double g = g_[i];
