@@ -12,6 +12,11 @@ namespace auvplan::planner {
 
 bool CompiledCondition::holds(const double* values) const {
   const double l = lhs.evaluate(values), r = rhs.evaluate(values);
+  if (tolerance > 0.0 && std::isfinite(l) && std::isfinite(r) &&
+      std::abs(l - r) <= tolerance * std::max({1.0, std::abs(l), std::abs(r)})) {
+    return comparison == model::Comparison::LessEqual || comparison == model::Comparison::Equal ||
+           comparison == model::Comparison::GreaterEqual;  // equal within the tolerance
+  }
   switch (comparison) {  // NaN (undefined) compares false everywhere
     case model::Comparison::Less: return l < r;
     case model::Comparison::LessEqual: return l <= r;
@@ -32,7 +37,8 @@ bool CompiledConjunction::holds(const Word* bits, const double* values) const {
   return true;
 }
 
-CompiledTask::CompiledTask(const model::GroundTask& task) : ground_(&task), cost_model_(analyse_metric(task)) {
+CompiledTask::CompiledTask(const model::GroundTask& task, const CompileOptions& options)
+    : ground_(&task), cost_model_(analyse_metric(task)), tolerance_(options.comparison_tolerance) {
   propositions_ = static_cast<int>(task.propositions.size());
   words_ = std::max(1, (propositions_ + 63) / 64);
   const int nvars = static_cast<int>(task.numeric_variables.size());
@@ -95,7 +101,7 @@ CompiledConjunction CompiledTask::compile(const model::GroundConjunction& c) con
   }
   for (const auto& n : c.numeric)
     r.numeric.push_back({n.comparison, CompiledExpression::compile(n.lhs, slot_of_),
-                         CompiledExpression::compile(n.rhs, slot_of_)});
+                         CompiledExpression::compile(n.rhs, slot_of_), tolerance_});
   return r;
 }
 

@@ -23,7 +23,16 @@ inline void clear_bit(Word* bits, int p) { bits[p >> 6] &= ~(Word{1} << (p & 63)
 struct CompiledCondition {
   model::Comparison comparison = model::Comparison::GreaterEqual;
   CompiledExpression lhs, rhs;
+  double tolerance = 0.0;  // relative: sides within it compare as equal (CompileOptions::comparison_tolerance)
   bool holds(const double* values) const;  // false when a side is undefined
+};
+
+struct CompileOptions {
+  // Numeric comparisons take sides within this relative distance as equal, so that doubles that differ from the
+  // exact values only by rounding (0.1 added three times is 0.30000000000000004) compare as the exact validator
+  // does. 0: plain double comparisons. auvplan solve uses 1e-9 (its plans are checked by the exact validator, and
+  // a plan that holds only by rounding would be rejected there: exit 3 without a plan).
+  double comparison_tolerance = 0.0;
 };
 
 struct CompiledConjunction {
@@ -67,8 +76,8 @@ struct ApplyScratch {
 class CompiledTask {
 public:
   // Keeps a reference to the task (names, lifted conditions for the heuristics): it must outlive this object.
-  explicit CompiledTask(const model::GroundTask& task);
-  explicit CompiledTask(model::GroundTask&&) = delete;
+  explicit CompiledTask(const model::GroundTask& task, const CompileOptions& options = {});
+  explicit CompiledTask(model::GroundTask&&, const CompileOptions& = {}) = delete;
 
   const model::GroundTask& ground() const { return *ground_; }
   int proposition_count() const { return propositions_; }
@@ -112,6 +121,7 @@ private:
 
   const model::GroundTask* ground_;
   CostModel cost_model_;
+  double tolerance_ = 0.0;  // CompileOptions::comparison_tolerance
   int propositions_ = 0, words_ = 0, slots_ = 0;
   std::vector<int> slot_of_, variable_of_;
   std::vector<Word> initial_bits_;

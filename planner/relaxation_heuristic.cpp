@@ -66,7 +66,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
     }
     for (const auto& [cmp, sign] : parts) {
       NumericFact f;
-      f.test = {cmp, cn.lhs, cn.rhs};
+      f.test = {cmp, cn.lhs, cn.rhs, cn.tolerance};
       if (lin) {
         f.linear = true;
         f.constant = sign * lin->constant;

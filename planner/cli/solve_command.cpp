@@ -142,7 +142,9 @@ int run_solve(const SolveOptions& o) {
   // Reachability and the renumbering after the last poll, and compiling the task, are not interruptible.
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "grounding");
   const model::GroundTask& ground = *grounded;
-  const planner::CompiledTask task(ground);
+  // Comparisons within a relative 1e-9 compare as equal: a plan that holds only by rounding would be rejected by the
+  // exact validator below (planner/compiled_task.hpp, CompileOptions).
+  const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "compilation");
   options.limits.time_limit_s = std::max(1e-3, limits.left_s());
   // The whole process: the search stops while its next growth still fits beside what the process holds (the

@@ -235,3 +235,21 @@ TEST_CASE("auvplan solve with a disjunctive goal: no printed plan has a goal act
   CHECK(v.exit_code == 0);
   CHECK(nlohmann::json::parse(v.out)["valid"] == true);
 }
+
+TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0.1 added three times is 0.3)") {
+  // Before the comparison tolerance the search took (> x 0.3) as true after three increments (0.30000000000000004),
+  // the exact validator rejected that plan and solve exited 3 without a plan.
+  const std::string d = temporary_file("rounding-domain.pddl", R"((define (domain rounding) (:requirements :fluents)
+  (:predicates (done)) (:functions (x))
+  (:action inc :precondition (< (x) 1) :effect (increase (x) 0.1))
+  (:action fin :precondition (> (x) 0.3) :effect (done))))");
+  const std::string p = temporary_file("rounding-problem.pddl",
+                                       "(define (problem r) (:domain rounding) (:init (= (x) 0)) (:goal (done)))");
+  const auto r = run_auvplan({"solve", d, p, "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "solved");
+  CHECK(j["plan"] == nlohmann::json::array({"(inc)", "(inc)", "(inc)", "(inc)", "(fin)"}));
+  CHECK(j["optimal"] == true);
+}

@@ -115,3 +115,34 @@ TEST_CASE("bad ids in a ground task are input errors") {
   b.task.initial_true = {3};
   CHECK_THROWS_AS(CompiledTask{b.task}, auvplan::model::InputError);
 }
+
+TEST_CASE("with a comparison tolerance, 0.1 added three times compares as 0.3; without, as 0.30000000000000004") {
+  // In exact arithmetic the state holds 0.3; the exact validator rejected a plan that used (> x 0.3) here.
+  TaskBuilder b;
+  const int x = b.variable("x", 0.0);
+  auto& inc = b.action("inc");
+  inc.effects.numeric = {eff(NumericOp::Increase, x, num(0.1))};
+  const Comparison kinds[] = {Comparison::Less, Comparison::LessEqual, Comparison::Equal, Comparison::GreaterEqual,
+                              Comparison::Greater};
+  for (const Comparison c : kinds) b.action("test").precondition.numeric = {cmp(c, var(x), num(0.3))};
+  b.action("above").precondition.numeric = {cmp(Comparison::Greater, var(x), num(0.2999999))};
+  auto applicable_after_three = [&](const CompileOptions& options) {
+    const CompiledTask t(b.task, options);
+    std::vector<Word> bits(t.initial_bits().begin(), t.initial_bits().end()), next(bits.size());
+    std::vector<double> values(t.initial_values().begin(), t.initial_values().end()), after(values.size());
+    ApplyScratch scratch;
+    for (int k = 0; k < 3; ++k) {
+      double cost = 0.0;
+      REQUIRE(t.apply(0, bits.data(), values.data(), next.data(), after.data(), cost, scratch));
+      bits.swap(next);
+      values.swap(after);
+    }
+    CHECK(values[t.slot_of(x)] != 0.3);  // 0.30000000000000004
+    std::vector<int> app;
+    t.applicable_actions(bits.data(), values.data(), app);
+    return app;
+  };
+  // inc, then <, <=, =, >=, >, above
+  CHECK(applicable_after_three(CompileOptions{.comparison_tolerance = 1e-9}) == std::vector<int>{0, 2, 3, 4, 6});
+  CHECK(applicable_after_three(CompileOptions{}) == std::vector<int>{0, 4, 5, 6});
+}
