@@ -1,6 +1,7 @@
 #include "generator/mission.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -333,9 +334,11 @@ private:
       const double track = 2.0 * m.depth_m / std::tan(m.vehicle.max_pitch_rad) + m.gps.surface_distance_m;
       const double turns = track / (2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m);
       if (!(turns <= kMaxHelixTurns)) {
+        char text[32];
+        std::snprintf(text, sizeof text, "%.6g", track);
         throw_input_error(source_, "/gps",
                           "expected GPS fixes a vehicle can fly: at /area/depth_m and /vehicle/max_pitch_deg a fix "
-                          "needs " + std::to_string(track) + " m of track, more than 1e5 helix turns of "
+                          "needs " + std::string(text) + " m of track, more than 1e5 helix turns of "
                           "/vehicle/min_turn_radius_m (set /gps/allowed false)");
       }
     }

@@ -159,7 +159,9 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
     json j = testing::box_mission();
     j["gps"] = {{"allowed", true}};
     j["vehicle"]["max_pitch_deg"] = 1e-6;  // 2 x 10 / tan(1e-6 deg) = 1.15e9 m of track, radius 10 m
-    CHECK(error_of(j).find("m.json: /gps: expected GPS fixes a vehicle can fly") == 0);
+    CHECK(error_of(j) == "m.json: /gps: expected GPS fixes a vehicle can fly: at /area/depth_m and "
+                         "/vehicle/max_pitch_deg a fix needs 1.14592e+09 m of track, more than 1e5 helix turns of "
+                         "/vehicle/min_turn_radius_m (set /gps/allowed false)");
     j["gps"]["allowed"] = false;  // no fix, no helix
     CHECK(parse_mission(j.dump(), "m.json").vehicle.max_pitch_rad > 0.0);
   }
