@@ -30,8 +30,9 @@ struct CompiledCondition {
 struct CompileOptions {
   // Numeric comparisons take sides within this relative distance as equal, so that doubles that differ from the
   // exact values only by rounding (0.1 added three times is 0.30000000000000004) compare as the exact validator
-  // does. 0: plain double comparisons. auvplan solve uses 1e-9 (its plans are checked by the exact validator, and
-  // a plan that holds only by rounding would be rejected there: exit 3 without a plan).
+  // does. 0: plain double comparisons. auvplan solve and the planning system's Task Planner use 1e-9 (their plans are
+  // checked by the exact validator, and a plan that holds only by rounding would be rejected there). Sides closer
+  // than that which really differ can still decide otherwise than exactly: the validator has the last word.
   double comparison_tolerance = 0.0;
 };
 

@@ -33,7 +33,9 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     result.time_s = elapsed();
     return result;
   }
-  const planner::CompiledTask task(ground);
+  // As in `auvplan solve`: comparisons within a relative 1e-9 compare as equal, so that sums of decimals that differ
+  // from the exact ones only by rounding decide as the exact validator does (310.79999999999995 < 310.8 is false).
+  const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
   if (task.monotone_cost() && (!task.cost_model().has_metric || task.cost_model().minimize)) {
     // h-max is admissible for monotone costs: h(s0) <= the cost of every plan, so metric_value(h(s0)) bounds it.
     const auto hmax = planner::make_heuristic("hmax", task);

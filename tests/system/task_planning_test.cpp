@@ -57,36 +57,44 @@ TEST_CASE("plan_task: a disjunctive goal's auxiliary goal actions are no plan st
   CHECK(v.summary() == "valid, metric = 4");
 }
 
-TEST_CASE("plan_task: a plan that holds only in floating point is Invalid, not Solved (random missions)") {
+TEST_CASE("plan_task: sums of decimals decide as exactly; a plan the exact validator rejects is Invalid (random missions)") {
   // Found by tests/bench/random_missions.py: ten legs of 31.08 bytes against a threshold of 310.8. Summed in doubles,
   // nine legs are 279.7199999999999 and 279.7199999999999 + 31.08 < 310.8 holds; exactly, 310.8 < 310.8 does not.
-  const model::Domain domain = model::read_domain(R"((define (domain data)
+  const auto data_domain = [](const char* comparison) {
+    return model::read_domain(std::string(R"((define (domain data)
   (:requirements :strips :fluents)
   (:predicates (done))
   (:functions (data) (per_leg) (threshold) (legs))
   (:action leg
     :parameters ()
-    :precondition (< (+ (data) (per_leg)) (threshold))
+    :precondition ()") + comparison + R"( (+ (data) (per_leg)) (threshold))
     :effect (and (increase (data) (per_leg)) (increase (legs) 1)))
   (:action finish
     :parameters ()
     :precondition (>= (legs) 10)
     :effect (done))))");
-  const model::Problem problem = model::read_problem(R"((define (problem ten) (:domain data)
-  (:init (= (data) 0) (= (per_leg) 31.08) (= (threshold) 310.9) (= (legs) 0))
+  };
+  const auto problem_with = [](const model::Domain& domain, const char* threshold) {
+    return model::read_problem(std::string(R"((define (problem ten) (:domain data)
+  (:init (= (data) 0) (= (per_leg) 31.08) (= (threshold) )") + threshold + R"() (= (legs) 0))
   (:goal (done))))", domain);
+  };
+  const model::Domain strict = data_domain("<");
   // 310.9: ten legs fit exactly (310.8 < 310.9), the plan is valid.
-  const TaskPlanResult ok = plan_task(domain, problem, 2.0);
+  const TaskPlanResult ok = plan_task(strict, problem_with(strict, "310.9"), 2.0);
   REQUIRE(ok.status == TaskPlanResult::Status::Solved);
   CHECK(ok.steps.size() == 11);
-  model::Problem tight = problem;
-  for (model::FluentValue& v : tight.initial_values) {
-    if (v.fluent.function == "threshold") v.value = model::Number::parse("310.8");
-  }
-  const TaskPlanResult r = plan_task(domain, tight, 2.0);
+  // 310.8: the tenth leg does not fit exactly, and the search (sides within 1e-9 equal) agrees: no plan.
+  const TaskPlanResult tight = plan_task(strict, problem_with(strict, "310.8"), 2.0);
+  CHECK(tight.status == TaskPlanResult::Status::Unsolvable);
+  CHECK(tight.steps.empty());
+  // 310.7999999999 with <=: 1e-10 below the sum, inside the search's tolerance, so the search takes the tenth leg;
+  // the exact validator does not, and the result says so instead of a plan.
+  const model::Domain loose = data_domain("<=");
+  const TaskPlanResult r = plan_task(loose, problem_with(loose, "310.7999999999"), 2.0);
   CHECK(r.status == TaskPlanResult::Status::Invalid);
   CHECK(r.steps.empty());
   CHECK(to_string(r.status) == "invalid");
-  CHECK(r.reason.find("fails the exact validator: step 10 (leg): (< (+ (data) (per_leg)) (threshold)) is false: "
-                      "310.8 < 310.8") != std::string::npos);
+  CHECK(r.reason.find("fails the exact validator: step 10 (leg): (<= (+ (data) (per_leg)) (threshold)) is false: "
+                      "310.8 <= 310.7999999999") != std::string::npos);
 }
