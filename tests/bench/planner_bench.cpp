@@ -48,7 +48,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   const std::clock_t cpu_start = std::clock();
   const model::GroundTask ground = model::ground(domain, problem);
   row.actions = ground.actions.size();
-  const planner::CompiledTask task(ground);
+  const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});  // as solve does
   planner::PlannerOptions o;
   if (algorithm == "greedy") o.algorithm = planner::Algorithm::Greedy;
   if (const char* w = std::getenv("PLANNER_BENCH_WEIGHTS")) {  // e.g. "" (no restarts) or "5,2"
