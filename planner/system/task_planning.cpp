@@ -77,8 +77,9 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
       step.line = static_cast<int>(result.steps.size()) + 1;
       result.steps.push_back(std::move(step));
     }
-    // The search compares in doubles: at a boundary, 279.72 + 31.08 < 310.8 holds in floating point and not in exact
-    // arithmetic, and a plan the domain forbids came back as solved (found by tests/bench/random_missions.py). The
+    // The search compares in doubles, sides within its tolerance as equal: sides closer than that which really
+    // differ (310.8 <= 310.7999999999) can decide otherwise than exact arithmetic, and a plan the domain forbids would
+    // come back as solved (without the tolerance, 279.72 + 31.08 < 310.8 did: tests/bench/random_missions.py). The
     // exact validator decides; such a plan is no plan, said as such.
     verify::ValidationOptions vo;
     vo.keep_trace = false;
