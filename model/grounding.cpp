@@ -244,7 +244,13 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
   // Numeric variables: those the kept actions, the goal or the metric mention, in order of first appearance.
   std::vector<bool> used(ws.variables.size(), false);
   const auto mark = [&](int v) { used[static_cast<std::size_t>(v)] = true; };
+  // Polled every 4096 actions while the kept actions are renumbered (seconds for millions of actions).
+  const auto poll = [&](std::size_t a) {
+    if ((a & 4095U) == 4095U && options.interrupt && options.interrupt())
+      throw GroundingInterrupted("grounding interrupted while renumbering");
+  };
   for (std::size_t a = 0; a < ws.actions.size(); ++a) {
+    poll(a);
     if (!reach.action_reachable[a]) continue;
     visit_variables(ws.actions[a].precondition, mark);
     visit_variables(ws.actions[a].effects, mark);
@@ -263,6 +269,7 @@ GroundTask ground(const Domain& domain, const Problem& problem, const GroundingO
     }
   Remapper remap(numbering);
   for (std::size_t a = 0; a < ws.actions.size(); ++a) {
+    poll(a);
     if (!reach.action_reachable[a]) continue;
     GroundAction action = std::move(ws.actions[a]);
     remap.conjunction(action.precondition);

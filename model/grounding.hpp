@@ -40,8 +40,9 @@ struct GroundingOptions {
   std::size_t max_ground_actions = 2'000'000;
   // Relaxed reachability pruning; when off, every action that survives the static folding is kept.
   bool relaxed_reachability = true;
-  // Polled while the schemas are instantiated (every 1024 candidate bindings) and before reachability; when it
-  // returns true, grounding stops with GroundingInterrupted. solve uses it for --time-limit and --memory-limit.
+  // Polled while the schemas are instantiated (every 1024 candidate bindings), before reachability, and during
+  // reachability and the renumbering (every 4096 actions); when it returns true, grounding stops with
+  // GroundingInterrupted. solve uses it for --time-limit and --memory-limit.
   std::function<bool()> interrupt;
 };
 

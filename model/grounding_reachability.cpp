@@ -201,9 +201,12 @@ Reachability explore(const Workspace& ws) {
     r.effect_reachable[a].assign(ws.actions[a].conditional_effects.size(), false);
 
   Explorer explorer(r);
+  const auto& interrupt = ws.options.interrupt;
   for (bool changed = true; changed;) {
     changed = false;
     for (std::size_t a = 0; a < ws.actions.size(); ++a) {
+      if ((a & 4095U) == 4095U && interrupt && interrupt())
+        throw GroundingInterrupted("grounding interrupted in the reachability analysis");
       const GroundAction& action = ws.actions[a];
       if (!r.action_reachable[a]) {
         if (!explorer.possible(action.precondition)) continue;

@@ -38,7 +38,18 @@ bool CompiledConjunction::holds(const Word* bits, const double* values) const {
 }
 
 CompiledTask::CompiledTask(const model::GroundTask& task, const CompileOptions& options)
-    : ground_(&task), cost_model_(analyse_metric(task)), tolerance_(options.comparison_tolerance) {
+    : ground_(&task), cost_model_(analyse_metric(task, options.interrupt)), tolerance_(options.comparison_tolerance) {
+  try {
+    build(task, options);
+  } catch (Interrupted& stopped) {
+    stopped.keep(std::move(actions_));
+    stopped.keep(std::move(cost_model_));
+    throw;
+  }
+}
+
+void CompiledTask::build(const model::GroundTask& task, const CompileOptions& options) {
+  InterruptPoll poll(options.interrupt, "compiling the task");
   propositions_ = static_cast<int>(task.propositions.size());
   words_ = std::max(1, (propositions_ + 63) / 64);
   const int nvars = static_cast<int>(task.numeric_variables.size());
@@ -60,7 +71,9 @@ CompiledTask::CompiledTask(const model::GroundTask& task, const CompileOptions& 
     const auto& v = task.initial_values[variable_of_[s]];
     initial_values_[s] = v ? planner_value(*v) : std::numeric_limits<double>::quiet_NaN();
   }
+  actions_.reserve(task.actions.size());
   for (std::size_t a = 0; a < task.actions.size(); ++a) {
+    poll.tick();
     const auto& ga = task.actions[a];
     CompiledAction ca;
     ca.precondition = compile(ga.precondition);
@@ -85,8 +98,8 @@ CompiledTask::CompiledTask(const model::GroundTask& task, const CompileOptions& 
   }
   initial_metric_ = CompiledExpression::compile(cost_model_.min_form, identity).evaluate(all_initial.data());
   if (cost_model_.nonlinear) nonlinear_metric_ = CompiledExpression::compile(cost_model_.min_form, slot_of_);
-  analyse();
-  build_successor_index();
+  analyse(options.interrupt);
+  build_successor_index(options.interrupt);
 }
 
 CompiledConjunction CompiledTask::compile(const model::GroundConjunction& c) const {
@@ -124,12 +137,14 @@ CompiledEffects CompiledTask::compile(const model::GroundEffects& e) const {
   return r;
 }
 
-void CompiledTask::analyse() {
-  const RelaxedReachability r = relaxed_reachability(*this);
+void CompiledTask::analyse(const Interrupt& interrupt) {
+  const RelaxedReachability r = relaxed_reachability(*this, interrupt);
+  InterruptPoll poll(interrupt, "bounding the action costs");
   bounds_ = r.bounds;
   goal_relaxed_reachable_ = r.goal;
   monotone_ = true;
   for (std::size_t a = 0; a < actions_.size(); ++a) {
+    poll.tick();
     auto& act = actions_[a];
     act.reachable = r.actions[a];
     double lb = act.cost.evaluate(bounds_.data()).lo;
@@ -148,12 +163,14 @@ void CompiledTask::analyse() {
   }
 }
 
-void CompiledTask::build_successor_index() {
+void CompiledTask::build_successor_index(const Interrupt& interrupt) {
+  InterruptPoll poll(interrupt, "indexing the successors");
   std::vector<int> frequency(propositions_, 0);
   for (const auto& a : actions_)
     for (int p : a.precondition.positive) ++frequency[p];
   actions_by_fact_.assign(propositions_, {});
   for (int a = 0; a < static_cast<int>(actions_.size()); ++a) {
+    poll.tick();
     if (!actions_[a].reachable) continue;
     const auto& pos = actions_[a].precondition.positive;
     if (pos.empty()) {

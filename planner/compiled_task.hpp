@@ -10,6 +10,7 @@
 #include "model/ground_task.hpp"
 #include "planner/compiled_expression.hpp"
 #include "planner/cost_model.hpp"
+#include "planner/interrupt.hpp"
 #include "planner/interval.hpp"
 
 namespace auvplan::planner {
@@ -34,6 +35,10 @@ struct CompileOptions {
   // checked by the exact validator, and a plan that holds only by rounding would be rejected there). Sides closer
   // than that which really differ can still decide otherwise than exactly: the validator has the last word.
   double comparison_tolerance = 0.0;
+  // Polled while the actions are compiled, during the relaxed reachability analysis and while the successor index
+  // is built (every few thousand actions, interrupt.hpp): when it returns true the constructor throws Interrupted.
+  // auvplan solve passes its --time-limit / --memory-limit check. Empty: never interrupted.
+  Interrupt interrupt = {};
 };
 
 struct CompiledConjunction {
@@ -77,6 +82,7 @@ struct ApplyScratch {
 class CompiledTask {
 public:
   // Keeps a reference to the task (names, lifted conditions for the heuristics): it must outlive this object.
+  // Throws Interrupted when options.interrupt fires.
   explicit CompiledTask(const model::GroundTask& task, const CompileOptions& options = {});
   explicit CompiledTask(model::GroundTask&&, const CompileOptions& = {}) = delete;
 
@@ -115,10 +121,11 @@ public:
   double nonlinear_metric(const double* values) const { return nonlinear_metric_.evaluate(values); }
 
 private:
+  void build(const model::GroundTask& task, const CompileOptions& options);
   CompiledConjunction compile(const model::GroundConjunction& c) const;
   CompiledEffects compile(const model::GroundEffects& e) const;
-  void build_successor_index();
-  void analyse();
+  void build_successor_index(const Interrupt& interrupt);
+  void analyse(const Interrupt& interrupt);
 
   const model::GroundTask* ground_;
   CostModel cost_model_;

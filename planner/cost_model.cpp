@@ -93,8 +93,25 @@ GroundExpression effects_cost(const model::GroundEffects& e, const std::optional
 
 }  // namespace
 
-CostModel analyse_metric(const model::GroundTask& task) {
+namespace {
+void analyse(const model::GroundTask& task, InterruptPoll& poll, CostModel& m);
+}  // namespace
+
+CostModel analyse_metric(const model::GroundTask& task, const Interrupt& interrupt) {
+  InterruptPoll poll(interrupt, "analysing the metric");
   CostModel m;
+  try {
+    analyse(task, poll, m);
+  } catch (Interrupted& stopped) {
+    stopped.keep(std::move(m));  // not freed on the way out (interrupt.hpp)
+    throw;
+  }
+  return m;
+}
+
+namespace {
+// Fills m (analyse_metric's, so that an interrupted analysis hands it over).
+void analyse(const model::GroundTask& task, InterruptPoll& poll, CostModel& m) {
   const std::size_t nvars = task.numeric_variables.size();
   const std::size_t nact = task.actions.size();
   m.projected.assign(nvars, false);
@@ -104,10 +121,11 @@ CostModel analyse_metric(const model::GroundTask& task) {
     m.min_form = constant(0.0);
     // Plan length: the grounder's auxiliary goal actions are no plan steps and cost nothing.
     for (std::size_t a = 0; a < nact; ++a) {
+      poll.tick();
       m.action_cost.push_back(number(model::Number::from_integer(task.actions[a].auxiliary ? 0 : 1)));
       m.conditional_cost[a].assign(task.actions[a].conditional_effects.size(), constant(0.0));
     }
-    return m;
+    return;
   }
   m.has_metric = true;
   m.minimize = task.metric->minimize;
@@ -118,6 +136,7 @@ CostModel analyse_metric(const model::GroundTask& task) {
     std::set<int> metric_vars;
     collect_reads(m.min_form, metric_vars);
     for (std::size_t a = 0; a < nact; ++a) {
+      poll.tick();
       const auto& act = task.actions[a];
       auto touches = [&](const model::GroundEffects& e) {
         for (const auto& n : e.numeric)
@@ -130,12 +149,13 @@ CostModel analyse_metric(const model::GroundTask& task) {
       m.action_cost.push_back(constant(0.0));
       m.conditional_cost[a].assign(act.conditional_effects.size(), constant(0.0));
     }
-    return m;
+    return;
   }
   // Cost variables: in M, defined initially, read nowhere, changed only by increase / decrease.
   std::set<int> read;
   collect_reads(task.goal, read);
   for (const auto& act : task.actions) {
+    poll.tick();
     collect_reads(act.precondition, read);
     collect_reads(act.effects, read);
     for (const auto& ce : act.conditional_effects) {
@@ -154,15 +174,17 @@ CostModel analyse_metric(const model::GroundTask& task) {
         m.projected[n.target] = false;
   };
   for (const auto& act : task.actions) {
+    poll.tick();
     only_increase(act.effects);
     for (const auto& ce : act.conditional_effects) only_increase(ce.effects);
   }
   for (std::size_t a = 0; a < nact; ++a) {
+    poll.tick();
     const auto& act = task.actions[a];
     m.action_cost.push_back(effects_cost(act.effects, lin));
     for (const auto& ce : act.conditional_effects) m.conditional_cost[a].push_back(effects_cost(ce.effects, lin));
   }
-  return m;
 }
+}  // namespace
 
 }  // namespace auvplan::planner

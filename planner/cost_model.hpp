@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/ground_task.hpp"
+#include "planner/interrupt.hpp"
 
 namespace auvplan::planner {
 
@@ -28,6 +29,7 @@ struct CostModel {
   std::vector<bool> touches_nonlinear_metric;
 };
 
-CostModel analyse_metric(const model::GroundTask& task);
+// Polls `interrupt` every few thousand actions (interrupt.hpp); throws Interrupted when it fires.
+CostModel analyse_metric(const model::GroundTask& task, const Interrupt& interrupt = {});
 
 }  // namespace auvplan::planner

@@ -6,14 +6,19 @@
 
 namespace auvplan::planner {
 
-std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task) {
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task,
+                                          const Interrupt& interrupt) {
+  using Kind = RelaxationHeuristic::Kind;
+  auto relaxation = [&](Kind kind, double offset) {
+    return std::make_unique<RelaxationHeuristic>(task, kind, offset, interrupt);
+  };
   if (name == "blind") return std::make_unique<BlindHeuristic>();
-  if (name == "hmax") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Max);
-  if (name == "hadd") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add);
-  if (name == "hmrp") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan);
-  if (name == "hadd1") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::Add, 1.0);
-  if (name == "hmrp1") return std::make_unique<RelaxationHeuristic>(task, RelaxationHeuristic::Kind::RelaxedPlan, 1.0);
-  if (name == "oc") return std::make_unique<OperatorCountingHeuristic>(task);
+  if (name == "hmax") return relaxation(Kind::Max, 0.0);
+  if (name == "hadd") return relaxation(Kind::Add, 0.0);
+  if (name == "hmrp") return relaxation(Kind::RelaxedPlan, 0.0);
+  if (name == "hadd1") return relaxation(Kind::Add, 1.0);
+  if (name == "hmrp1") return relaxation(Kind::RelaxedPlan, 1.0);
+  if (name == "oc") return std::make_unique<OperatorCountingHeuristic>(task, interrupt);
   std::string known;
   for (const auto& n : heuristic_names()) known += " " + n;
   throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");

@@ -36,8 +36,11 @@ public:
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
 // repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "hadd1" / "hmrp1" (the same with every action's cost
 // + 1, for first plans), "oc" (admissible: the larger of
-// hmax and an operator-counting LP, see operator_counting.hpp). Throws model::InputError for an unknown name.
-std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task);
+// hmax and an operator-counting LP, see operator_counting.hpp). Throws model::InputError for an unknown name, and
+// Interrupted when `interrupt` fires while the heuristic's tables are built (polled every few thousand items,
+// interrupt.hpp; seconds on a task of millions of actions).
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task,
+                                          const Interrupt& interrupt = {});
 std::vector<std::string> heuristic_names();
 
 class BlindHeuristic final : public Heuristic {

@@ -141,9 +141,11 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<int> index_buffer;
   std::vector<double> value_buffer;
 
-  explicit Impl(const CompiledTask& t) : task(t), hmax(t, RelaxationHeuristic::Kind::Max) {
+  Impl(const CompiledTask& t, const Interrupt& interrupt)
+      : task(t), hmax(t, RelaxationHeuristic::Kind::Max, 0.0, interrupt) {
     enabled = task.monotone_cost();
-    build();
+    InterruptPoll poll(interrupt, "building the operator-counting LP");
+    build(poll);
   }
   ~Impl() {
     if (lp) glp_delete_prob(lp);
@@ -151,7 +153,7 @@ struct OperatorCountingHeuristic::Impl {
 
   // Bounds of every slot in every reachable state: the relaxed bounds, tightened by the preconditions of the actions
   // that change the slot (the value after such an action is within what its precondition allows plus its change).
-  std::vector<Interval> tightened_bounds() const {
+  std::vector<Interval> tightened_bounds(InterruptPoll& poll) const {
     std::vector<Interval> b = task.bounds();
     const auto& ground = task.ground();
     for (int slot = 0; slot < task.slots(); ++slot) {
@@ -159,6 +161,7 @@ struct OperatorCountingHeuristic::Impl {
       const double init = task.initial_values()[slot];
       double hi = std::isnan(init) ? -kInf : init, lo = std::isnan(init) ? kInf : init;
       for (std::size_t ai = 0; ai < task.actions().size(); ++ai) {
+        poll.tick();
         const auto& a = task.actions()[ai];
         if (!a.reachable) continue;
         const auto c = slot_change(a, slot, b);
@@ -341,11 +344,13 @@ struct OperatorCountingHeuristic::Impl {
 
   // Columns with the same coefficients in every row and static costs: only the cheapest matters to the LP optimum.
   template <class DynamicCost>
-  void merge_dominated_columns(const DynamicCost& dynamic_cost) {
+  void merge_dominated_columns(const DynamicCost& dynamic_cost, InterruptPoll& poll) {
     const int n = static_cast<int>(column_action.size());
     std::vector<std::vector<std::pair<int, double>>> signature(n);
-    for (int i = 0; i < static_cast<int>(rows.size()); ++i)
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i) {
+      poll.tick(rows[i].coefficients.size() + 1);
       for (const auto& [j, c] : rows[i].coefficients) signature[j].emplace_back(i, c);
+    }
     std::vector<bool> fixed(n, false);  // coefficients or cost vary per state
     for (const auto& d : dynamic_goals)
       for (const auto& [a, j] : d.touching) fixed[j] = true;
@@ -353,6 +358,7 @@ struct OperatorCountingHeuristic::Impl {
     std::map<std::vector<std::pair<int, double>>, int> best;  // signature -> kept column
     std::vector<int> keep_for(n, -1);
     for (int j = 0; j < n; ++j) {
+      poll.tick();
       if (fixed[j]) continue;
       auto [it, inserted] = best.emplace(signature[j], j);
       if (!inserted && static_cost(task.actions()[column_action[j]]) <
@@ -366,6 +372,7 @@ struct OperatorCountingHeuristic::Impl {
       kept.push_back(column_action[j]);
     }
     for (auto& r : rows) {
+      poll.tick(r.coefficients.size() + 1);
       std::vector<std::pair<int, double>> c;
       for (const auto& [j, v] : r.coefficients)
         if (renumber[j] >= 0) c.emplace_back(renumber[j], v);
@@ -376,7 +383,8 @@ struct OperatorCountingHeuristic::Impl {
     column_action = std::move(kept);
   }
 
-  void build() {
+  // Polls before the GLPK problem is created (so that nothing is left to free when it throws), not after.
+  void build(InterruptPoll& poll) {
     if (!enabled) return;
     const auto& actions = task.actions();
     const auto& ground = task.ground();
@@ -394,6 +402,7 @@ struct OperatorCountingHeuristic::Impl {
     for (int p : task.goal().negative) goal_value[p] = 0;
     std::vector<std::vector<std::pair<int, std::pair<int, int>>>> prop_changes(task.proposition_count());
     for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
+      poll.tick();
       if (!actions[a].reachable) continue;
       std::vector<int> touched = actions[a].effects.add;
       touched.insert(touched.end(), actions[a].effects.del.begin(), actions[a].effects.del.end());
@@ -407,6 +416,7 @@ struct OperatorCountingHeuristic::Impl {
         if (const auto c = proposition_change(actions[a], p)) prop_changes[p].emplace_back(a, *c);
     }
     for (int p = 0; p < task.proposition_count(); ++p) {
+      poll.tick(prop_changes[p].size() + 1);
       const auto& ch = prop_changes[p];
       // Final value >= target: s(p) + sum hi x >= target (0, or 1 for a goal).
       const int target_lo = goal_value[p] == 1 ? 1 : 0;
@@ -430,9 +440,10 @@ struct OperatorCountingHeuristic::Impl {
       }
     }
     // Numeric variables.
-    const std::vector<Interval> b = tightened_bounds();
+    const std::vector<Interval> b = tightened_bounds(poll);
     std::vector<std::vector<std::pair<int, Interval>>> slot_changes(task.slots());
     for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
+      poll.tick();
       if (!actions[a].reachable) continue;
       std::vector<int> touched;
       for (const auto& n : actions[a].effects.numeric) touched.push_back(n.slot);
@@ -452,6 +463,7 @@ struct OperatorCountingHeuristic::Impl {
       if (std::all_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.hi <= 0.0; })) falling.push_back(s);
     }
     for (int s = 0; s < task.slots(); ++s) {
+      poll.tick(slot_changes[s].size() + 1);
       const auto& ch = slot_changes[s];
       if (ch.empty() || b[s].is_empty()) continue;
       const bool some_negative = std::any_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.hi < 0.0; });
@@ -502,6 +514,7 @@ struct OperatorCountingHeuristic::Impl {
         std::vector<int> touching;
         bool finite = true, dynamic = false;
         for (int a = 0; a < static_cast<int>(actions.size()) && finite; ++a) {
+          poll.tick();
           if (!actions[a].reachable) continue;
           double hi = 0.0;
           if (!goal_change(a, g, b, hi)) continue;
@@ -565,15 +578,17 @@ struct OperatorCountingHeuristic::Impl {
       const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
       return reads && !nonlinear;
     };
-    merge_dominated_columns(dynamic_cost);
+    merge_dominated_columns(dynamic_cost, poll);
     if (rows.empty() || column_action.empty()) {
       enabled = false;
       return;
     }
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
+      poll.tick();
       const int a = column_action[j];
       if (dynamic_cost(a)) dynamic_columns.push_back({j, a, std::max(0.0, actions[a].cost_lower_bound)});
     }
+    poll.check();
     glp_term_out(GLP_OFF);
     lp = glp_create_prob();
     glp_set_obj_dir(lp, GLP_MIN);
@@ -713,8 +728,8 @@ struct OperatorCountingHeuristic::Impl {
   }
 };
 
-OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task)
-    : impl_(std::make_unique<Impl>(task)) {}
+OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt)
+    : impl_(std::make_unique<Impl>(task, interrupt)) {}
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 

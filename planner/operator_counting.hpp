@@ -21,7 +21,9 @@ namespace auvplan::planner {
 
 class OperatorCountingHeuristic final : public Heuristic {
 public:
-  explicit OperatorCountingHeuristic(const CompiledTask& task);
+  // Building the LP (and its hmax) polls `interrupt` every few thousand items (interrupt.hpp) and throws Interrupted
+  // when it fires.
+  explicit OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt = {});
   ~OperatorCountingHeuristic() override;
   OperatorCountingHeuristic(const OperatorCountingHeuristic&) = delete;
   OperatorCountingHeuristic& operator=(const OperatorCountingHeuristic&) = delete;

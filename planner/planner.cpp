@@ -45,23 +45,39 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return result;
   };
   const bool monotone = task.monotone_cost();
-  auto guide = make_heuristic(options.heuristic, task);
-  std::unique_ptr<Heuristic> proving, restarting, neighbourhood;
-  if (options.algorithm == Algorithm::AStar && !guide->admissible())
-    throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
-  if (options.algorithm == Algorithm::Anytime) {
-    proving = make_heuristic(options.admissible_heuristic, task);
-    if (!options.restart_heuristic.empty() && !options.anytime_weights.empty())
-      restarting = options.restart_heuristic == options.admissible_heuristic
-                       ? nullptr
-                       : make_heuristic(options.restart_heuristic, task);
-    if (!options.neighbourhood_heuristic.empty() && options.neighbourhood_heuristic != options.admissible_heuristic)
-      neighbourhood = make_heuristic(options.neighbourhood_heuristic, task);
-    if (!proving->admissible())
-      throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
-                              "' is not");
+  // Building the heuristics' tables takes seconds on a task of millions of actions: it stops at the time limit, or
+  // when the process holds more than its memory bound (read every 16th poll), as the search would.
+  SearchStatus interrupted_by = SearchStatus::Solved;
+  unsigned polls = 0;
+  const Interrupt interrupt = [&] {
+    if (budget.out_of_total_time()) {
+      interrupted_by = SearchStatus::Timeout;
+    } else if ((++polls & 15U) == 0 && budget.out_of_memory(0)) {
+      interrupted_by = SearchStatus::Memory;
+    }
+    return interrupted_by != SearchStatus::Solved;
+  };
+  auto build = [&](const std::string& name) { return make_heuristic(name, task, interrupt); };
+  std::unique_ptr<Heuristic> guide, proving, restarting, neighbourhood, lazy_guide;
+  try {
+    guide = build(options.heuristic);
+    if (options.algorithm == Algorithm::AStar && !guide->admissible())
+      throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
+    if (options.algorithm == Algorithm::Anytime) {
+      proving = build(options.admissible_heuristic);
+      if (!options.restart_heuristic.empty() && !options.anytime_weights.empty() &&
+          options.restart_heuristic != options.admissible_heuristic)
+        restarting = build(options.restart_heuristic);
+      if (!options.neighbourhood_heuristic.empty() && options.neighbourhood_heuristic != options.admissible_heuristic)
+        neighbourhood = build(options.neighbourhood_heuristic);
+      if (!proving->admissible())
+        throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
+                                "' is not");
+    }
+  } catch (const Interrupted&) {
+    result.stopped = interrupted_by;
+    return finish();
   }
-  // Building the heuristics' tables is not interruptible; on a task of millions of actions it can take seconds.
   if (budget.out_of_time()) {
     result.stopped = SearchStatus::Timeout;
     return finish();
@@ -92,11 +108,16 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return out.end;
   };
 
-  // The first plan: greedy best-first, lazy (with preferred operators) or eager.
-  std::unique_ptr<Heuristic> lazy_guide;
+  // The first plan: greedy best-first, lazy (with preferred operators; the "+1" variant of the guide) or eager.
   if (options.first_plan != PlannerOptions::FirstPlan::Eager && options.lazy_plus_one &&
-      (options.heuristic == "hadd" || options.heuristic == "hmrp"))
-    lazy_guide = make_heuristic(options.heuristic + "1", task);
+      (options.heuristic == "hadd" || options.heuristic == "hmrp")) {
+    try {
+      lazy_guide = build(options.heuristic + "1");
+    } catch (const Interrupted&) {
+      result.stopped = interrupted_by;
+      return finish();
+    }
+  }
   if (budget.out_of_time()) {
     result.stopped = SearchStatus::Timeout;
     return finish();

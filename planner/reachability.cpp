@@ -49,7 +49,8 @@ bool possibly_holds(const CompiledConjunction& c, const std::vector<bool>& facts
   return true;
 }
 
-RelaxedReachability relaxed_reachability(const CompiledTask& task) {
+RelaxedReachability relaxed_reachability(const CompiledTask& task, const Interrupt& interrupt) {
+  InterruptPoll poll(interrupt, "relaxed reachability");
   RelaxedReachability r;
   r.facts.assign(task.proposition_count(), false);
   for (int p = 0; p < task.proposition_count(); ++p) r.facts[p] = test_bit(task.initial_bits().data(), p);
@@ -81,6 +82,7 @@ RelaxedReachability relaxed_reachability(const CompiledTask& task) {
       }
     };
     for (std::size_t a = 0; a < task.actions().size(); ++a) {
+      poll.tick();
       const auto& act = task.actions()[a];
       if (!possibly_holds(act.precondition, r.facts, r.bounds)) continue;
       if (!r.actions[a]) r.actions[a] = changed = true;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/interval.hpp"
+#include "planner/interrupt.hpp"
 
 namespace auvplan::planner {
 
@@ -19,7 +20,8 @@ struct RelaxedReachability {
   bool goal = false;
 };
 
-RelaxedReachability relaxed_reachability(const CompiledTask& task);
+// Polls `interrupt` (interrupt.hpp) every few thousand actions of every round; throws Interrupted when it fires.
+RelaxedReachability relaxed_reachability(const CompiledTask& task, const Interrupt& interrupt = {});
 
 // Whether the conjunction can hold for some values within the bounds (negative literals ignored).
 bool possibly_holds(const CompiledConjunction& c, const std::vector<bool>& facts, const std::vector<Interval>& bounds);

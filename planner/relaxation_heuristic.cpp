@@ -42,8 +42,10 @@ Interval effect_change(const CompiledNumericEffect& e, const std::vector<Interva
   return Interval::all();
 }
 
-RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset)
+RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset,
+                                         const Interrupt& interrupt)
     : task_(task), kind_(kind), cost_offset_(kind == Kind::Max ? 0.0 : cost_offset) {
+  InterruptPoll poll(interrupt, "building the relaxation heuristic");
   facts_ = task.proposition_count();
   const auto& ground = task.ground();
   std::map<Key, int> linear_index;
@@ -95,6 +97,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
   goal_ = conjunction_nodes(ground.goal, task.goal());
   const auto& bounds = task.bounds();
   for (std::size_t a = 0; a < task.actions().size(); ++a) {
+    poll.tick();
     const auto& act = task.actions()[a];
     if (!act.reachable) continue;
     const auto& ga = ground.actions[a];
@@ -123,10 +126,12 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
   }
   // Achievers of the numeric pseudo-facts.
   for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri) {
+    poll.tick();
     auto& r = actions_[ri];
     const auto& act = task.actions()[r.action];
     const CompiledEffects& eff = r.group == 0 ? act.effects : act.conditional[r.group - 1].effects;
     if (eff.numeric.empty()) continue;
+    poll.tick(numeric_.size());  // the loop below visits every numeric pseudo-fact
     for (int n = 0; n < static_cast<int>(numeric_.size()); ++n) {
       const auto& f = numeric_[n];
       Contribution c;
@@ -155,21 +160,26 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
     }
   }
   for (auto& f : numeric_) f.ratio = kInf;
-  for (const auto& r : actions_)
+  for (const auto& r : actions_) {
+    poll.tick();
     for (const auto& [node, ci] : r.numeric) {
       auto& f = numeric_[node - facts_];
       const double up = contributions_[ci].upper;
       f.ratio = std::min(f.ratio, std::isinf(up) ? 0.0 : r.cost_lower_bound / up);
     }
+  }
   for (auto& f : numeric_)
     if (std::isinf(f.ratio) || !f.linear) f.ratio = 0.0;
   const std::size_t nodes = static_cast<std::size_t>(facts_) + numeric_.size();
   consumers_.assign(nodes, {});
-  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri)
+  for (int ri = 0; ri < static_cast<int>(actions_.size()); ++ri) {
+    poll.tick();
     for (int p : actions_[ri].pre) consumers_[p].push_back(ri);
+  }
   is_goal_.assign(nodes, 0);
   for (int g : goal_) is_goal_[g] = 1;
   for (auto& c : contributions_) {
+    poll.tick();
     c.constant = !c.effects.empty();
     c.value = 0.0;
     for (const auto& [e, w] : c.effects) {
@@ -182,6 +192,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
     }
   }
   for (auto& r : actions_) {
+    poll.tick();
     const auto& act = task.actions()[r.action];
     r.constant_cost = act.cost.is_constant() && (r.group == 0 || act.conditional[r.group - 1].cost.is_constant());
     if (r.constant_cost) {

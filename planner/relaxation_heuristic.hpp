@@ -24,8 +24,9 @@ public:
   enum class Kind { Max, Add, RelaxedPlan };
   // cost_offset > 0 (hadd and hmrp only): every action costs its cost + cost_offset in the relaxation, as LAMA's
   // "plus one" costs: zero-cost actions (compiled goal disjunctions, free moves) then still count, so that the
-  // estimate guides a first-plan search across them.
-  RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset = 0.0);
+  // estimate guides a first-plan search across them. Building the tables polls `interrupt` every few thousand items
+  // (interrupt.hpp) and throws Interrupted when it fires.
+  RelaxationHeuristic(const CompiledTask& task, Kind kind, double cost_offset = 0.0, const Interrupt& interrupt = {});
 
   std::string_view name() const override;
   bool admissible() const override { return kind_ == Kind::Max; }

@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -87,6 +88,18 @@ CheckedPlan check(const model::Domain& domain, const model::Problem& problem, co
   return c;
 }
 
+// Ends the process with `code` once the report is out, without freeing the task: on millions of ground actions that
+// takes seconds (the ground task, its compiled form, the heuristics' tables, what an interrupted phase had built),
+// which --time-limit would count. Sanitizer builds return normally, so that LeakSanitizer still sees everything freed.
+int end_without_teardown(int code) {
+#if !defined(__SANITIZE_ADDRESS__)
+  std::cout.flush();
+  std::fflush(nullptr);
+  std::_Exit(code);
+#endif
+  return code;
+}
+
 int run_solve(const SolveOptions& o) {
   const ResourceLimits limits(o.limits);
   auto since_start = [&] { return limits.elapsed_s(); };
@@ -107,15 +120,18 @@ int run_solve(const SolveOptions& o) {
     throw model::InputError("unknown heuristic '" + options.heuristic + "' (known:" + known + ")");
   }
   // --time-limit and --memory-limit hold during grounding too (a schema with many parameters can take minutes and
-  // gigabytes before GroundingOptions::max_ground_actions stops it): checked every 1024 candidate bindings.
-  model::GroundingOptions grounding;
-  Stop grounding_stop = Stop::None;
+  // gigabytes before GroundingOptions::max_ground_actions stops it): checked every 1024 candidate bindings and every
+  // 4096 actions of the reachability analysis and the renumbering; and while the task is compiled (the same check,
+  // CompileOptions::interrupt). The search's own limits then stop the heuristics' tables (planner::solve).
+  Stop stop = Stop::None;
   unsigned polls = 0;
-  grounding.interrupt = [&] {
-    if (limits.left_s() <= 0.0) grounding_stop = Stop::Timeout;
-    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) grounding_stop = Stop::Memory;
-    return grounding_stop != Stop::None;
+  auto interrupt = [&] {
+    if (limits.left_s() <= 0.0) stop = Stop::Timeout;
+    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) stop = Stop::Memory;
+    return stop != Stop::None;
   };
+  model::GroundingOptions grounding;
+  grounding.interrupt = interrupt;
   // Stopped before the search: the same report as a search without a plan, with the stage that was stopped.
   auto stopped_early = [&](Stop stop, const char* stage) {
     const std::string status = to_string(stop);
@@ -131,21 +147,26 @@ int run_solve(const SolveOptions& o) {
                 << (stop == Stop::Timeout ? "time" : "memory") << " limit)\n"
                 << "time: " << format_cost(since_start()) << " s\n";
     }
-    return kNo;
+    return end_without_teardown(kNo);
   };
   std::optional<model::GroundTask> grounded;
   try {
     grounded.emplace(model::ground(domain, problem, grounding));
   } catch (const model::GroundingInterrupted&) {
-    return stopped_early(grounding_stop, "grounding");
+    return stopped_early(stop, "grounding");
   }
-  // Reachability and the renumbering after the last poll, and compiling the task, are not interruptible.
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "grounding");
   const model::GroundTask& ground = *grounded;
   // Comparisons within a relative 1e-9 compare as equal: a plan that holds only by rounding would be rejected by the
   // exact validator below (planner/compiled_task.hpp, CompileOptions).
-  const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
+  std::optional<planner::CompiledTask> compiled;
+  try {
+    compiled.emplace(ground, planner::CompileOptions{.comparison_tolerance = 1e-9, .interrupt = interrupt});
+  } catch (const planner::Interrupted&) {
+    return stopped_early(stop, "compilation");
+  }
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "compilation");
+  const planner::CompiledTask& task = *compiled;
   options.limits.time_limit_s = std::max(1e-3, limits.left_s());
   // The whole process: the search stops while its next growth still fits beside what the process holds (the
   // reading, the grounding, the heuristics' tables), with what it found so far.
@@ -208,7 +229,7 @@ int run_solve(const SolveOptions& o) {
     std::cout << "expanded: " << r.expanded << ", generated: " << r.generated << "\n"
               << "time: " << format_cost(time_s) << " s\n";
   }
-  return best ? kSuccess : kNo;
+  return end_without_teardown(best ? kSuccess : kNo);
 }
 
 }  // namespace

@@ -465,11 +465,20 @@ TEST_CASE("GroundingOptions::interrupt stops a long instantiation with Grounding
   options.interrupt = [&] { return ++calls == 3; };
   CHECK_THROWS_AS(ground_text(domain, problem, options), GroundingInterrupted);
   CHECK(calls == 3);
-  // Never interrupting: 12 + 12^2 + 12^3 + 12^4 = 22 620 candidate bindings, one poll per 1024 (22), and one
-  // before reachability.
+  // Never interrupting: 12 + 12^2 + 12^3 + 12^4 = 22 620 candidate bindings, one poll per 1024 (22), one before
+  // reachability, then one per 4096 of the 20 736 actions (5) in each of the 2 rounds of reachability and in each of
+  // the 2 passes of the renumbering.
   calls = 0;
   options.interrupt = [&] { return ++calls < 0; };
   const GroundTask task = ground_text(domain, problem, options);
   CHECK(task.actions.size() == 20736);
-  CHECK(calls == 22 + 1);
+  CHECK(calls == 22 + 1 + 2 * 5 + 2 * 5);
+  // Firing in the reachability analysis and in the renumbering stops those too.
+  for (int fire_at : {22 + 1 + 1, 22 + 1 + 10, 22 + 1 + 10 + 1, 43}) {
+    CAPTURE(fire_at);
+    calls = 0;
+    options.interrupt = [&] { return ++calls == fire_at; };
+    CHECK_THROWS_AS(ground_text(domain, problem, options), GroundingInterrupted);
+    CHECK(calls == fire_at);
+  }
 }

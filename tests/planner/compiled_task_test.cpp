@@ -1,5 +1,6 @@
 #include "planner/compiled_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <doctest/doctest.h>
 
@@ -145,4 +146,46 @@ TEST_CASE("with a comparison tolerance, 0.1 added three times compares as 0.3; w
   // inc, then <, <=, =, >=, >, above
   CHECK(applicable_after_three(CompileOptions{.comparison_tolerance = 1e-9}) == std::vector<int>{0, 2, 3, 4, 6});
   CHECK(applicable_after_three(CompileOptions{}) == std::vector<int>{0, 4, 5, 6});
+}
+
+TEST_CASE("CompileOptions::interrupt stops the compilation at any of its polls; one that never fires changes nothing") {
+  const auto g = counters_task(3000);  // 3000 actions with numeric effects, 6000 numeric conditions
+  const CompiledTask plain(g);
+  CallCounter never;
+  const CompiledTask polled(g, CompileOptions{.interrupt = never.callback()});
+  // Polls: one as each phase starts (metric, compilation, reachability, cost bounds, successor index), then one per
+  // 4096 actions of their loops.
+  REQUIRE(never.calls > 5);
+  CHECK(polled.actions().size() == 3000);
+  CHECK(polled.slots() == plain.slots());
+  CHECK(polled.monotone_cost() == plain.monotone_cost());
+  CHECK(polled.goal_relaxed_reachable());
+  for (int s = 0; s < plain.slots(); ++s) {
+    CHECK(polled.bounds()[s].lo == plain.bounds()[s].lo);
+    CHECK(polled.bounds()[s].hi == plain.bounds()[s].hi);
+  }
+  std::vector<int> a, b;
+  plain.applicable_actions(plain.initial_bits().data(), plain.initial_values().data(), a);
+  polled.applicable_actions(polled.initial_bits().data(), polled.initial_values().data(), b);
+  CHECK(a.size() == 3000);
+  CHECK(a == b);
+  // What was built is handed over with the exception: nothing at the first poll, the cost model from within the
+  // metric analysis, then the cost model and the compiled actions.
+  std::vector<std::size_t> remains;
+  for (int fire_at = 1; fire_at <= never.calls; ++fire_at) {
+    CAPTURE(fire_at);
+    CallCounter fires{fire_at};
+    try {
+      const CompiledTask stopped(g, CompileOptions{.interrupt = fires.callback()});
+      FAIL("not interrupted");
+    } catch (const Interrupted& e) {
+      CHECK(fires.calls == fire_at);
+      remains.push_back(e.remains.size());
+    }
+  }
+  REQUIRE(remains.size() == static_cast<std::size_t>(never.calls));
+  CHECK(remains.front() == 0);
+  CHECK(std::count(remains.begin(), remains.end(), 1U) == 2);  // 9000 actions visited by the metric analysis
+  CHECK(remains.back() == 2);
+  CHECK(std::is_sorted(remains.begin(), remains.end()));
 }

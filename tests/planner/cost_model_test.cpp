@@ -134,3 +134,22 @@ TEST_CASE("grounded total-time costs its coefficient per step; auxiliary goal ac
   CHECK(ru.plan->cost == 1.0);  // one step; the goal action is not counted
   CHECK(ru.plan->actions.size() == 2);
 }
+
+TEST_CASE("analyse_metric: an interrupt stops it at any of its polls; one that never fires changes nothing") {
+  const auto g = counters_task(3000);
+  const CostModel plain = analyse_metric(g);
+  CallCounter never;
+  const CostModel polled = analyse_metric(g, never.callback());
+  // One poll as it starts, then one per 4096 of the 3 x 3000 action visits (reads, increases, costs).
+  CHECK(never.calls == 3);
+  CHECK(polled.projected == plain.projected);
+  CHECK(plain.projected[0]);  // total-cost
+  REQUIRE(polled.action_cost.size() == 3000);
+  CHECK(polled.action_cost == plain.action_cost);
+  for (int fire_at : {1, 2, 3}) {
+    CAPTURE(fire_at);
+    CallCounter fires{fire_at};
+    CHECK_THROWS_AS(analyse_metric(g, fires.callback()), Interrupted);
+    CHECK(fires.calls == fire_at);
+  }
+}

@@ -99,3 +99,35 @@ TEST_CASE("exhaustive solver reference values") {
   const CompiledTask parity(parity_ground);
   CHECK(std::isinf(solve_exhaustively(parity).cost_to_go[0]));
 }
+
+TEST_CASE("an interrupt stops building any heuristic's tables; one that never fires changes nothing") {
+  constexpr int n = 300;  // 300 actions, 600 numeric pseudo-facts: 180 000 achiever checks
+  const auto g = counters_task(n);
+  const CompiledTask t(g);
+  const StateView s0{t.initial_bits().data(), t.initial_values().data()};
+  const std::vector<std::pair<std::string, double>> expected = {
+      {"hmax", n}, {"hadd", n * (n + 1) / 2}, {"hmrp", n * (n + 1) / 2}, {"hadd1", n * (n + 1)},
+      {"hmrp1", n * (n + 1)}, {"oc", n * (n + 1) / 2}};
+  for (const auto& [name, h0] : expected) {
+    CAPTURE(name);
+    const double h = make_heuristic(name, t)->evaluate(s0);
+    if (name == "oc") {  // the LP's optimum less its safety margin, a relative 1e-7 (operator_counting.cpp)
+      CHECK(h <= h0);
+      CHECK(h >= h0 * (1.0 - 2e-7));
+    } else {
+      CHECK(h == h0);
+    }
+    CallCounter never;
+    CHECK(make_heuristic(name, t, never.callback())->evaluate(s0) == h);
+    REQUIRE(never.calls >= 40);  // one per 4096 achiever checks at least
+    for (int fire_at : {1, never.calls / 2, never.calls}) {
+      CAPTURE(fire_at);
+      CallCounter fires{fire_at};
+      CHECK_THROWS_AS(make_heuristic(name, t, fires.callback()), Interrupted);
+      CHECK(fires.calls == fire_at);
+    }
+  }
+  CallCounter blind;  // nothing to build
+  CHECK(make_heuristic("blind", t, blind.callback())->evaluate(s0) == 0.0);
+  CHECK(blind.calls == 0);
+}

@@ -7,6 +7,7 @@
 #include "model/survey_domain.hpp"
 #include "model/survey_problem.hpp"
 #include "planner/planner.hpp"
+#include "planner/relaxation_heuristic.hpp"
 #include "test_tasks.hpp"
 
 using namespace auvplan;
@@ -119,5 +120,30 @@ TEST_CASE("oc is admissible on a three-leg survey with GPS, communication and a 
     REQUIRE(r.plan);
     CHECK(r.optimal);
     CHECK(r.plan->cost == doctest::Approx(t.metric_value(ex.cost_to_go[0])));
+  }
+}
+
+TEST_CASE("oc: an interrupt stops building the LP (and its hmax); one that never fires gives the same LP") {
+  const auto g = counters_task(200);
+  const CompiledTask t(g);
+  const StateView s0{t.initial_bits().data(), t.initial_values().data()};
+  OperatorCountingHeuristic plain(t);
+  CallCounter never;
+  OperatorCountingHeuristic polled(t, never.callback());
+  CHECK(polled.rows() == plain.rows());
+  CHECK(polled.columns() == plain.columns());
+  CHECK(plain.columns() == 200);
+  CHECK(plain.lp_bound(s0) <= 20100.0);  // the optimum 200 * 201 / 2 less the LP's relative safety margin of 1e-7
+  CHECK(plain.lp_bound(s0) >= 20100.0 * (1.0 - 2e-7));
+  CHECK(polled.lp_bound(s0) == plain.lp_bound(s0));
+  // The hmax part polls first, then the LP's own loops (one as it starts).
+  CallCounter hmax;
+  RelaxationHeuristic alone(t, RelaxationHeuristic::Kind::Max, 0.0, hmax.callback());
+  REQUIRE(never.calls > hmax.calls + 1);
+  for (int fire_at : {1, hmax.calls, hmax.calls + 1, never.calls}) {
+    CAPTURE(fire_at);
+    CallCounter fires{fire_at};
+    CHECK_THROWS_AS(OperatorCountingHeuristic(t, fires.callback()), Interrupted);
+    CHECK(fires.calls == fire_at);
   }
 }

@@ -160,3 +160,36 @@ TEST_CASE("the improvement phases leave the proving search its time (IPC 2023 fa
   CHECK(r.optimal);
   CHECK(r.time_s < 4.0);
 }
+
+TEST_CASE("the process memory bound stops building the heuristics' tables, before any search") {
+  const auto g = counters_task(300);  // hadd alone polls its interrupt more than 40 times
+  const CompiledTask t(g);
+  PlannerOptions o;
+  int reads = 0;
+  o.limits.resident_bytes = [&] {
+    ++reads;
+    return std::size_t{1} << 40;  // always over the bound
+  };
+  o.limits.process_memory_limit_bytes = std::size_t{1} << 30;
+  const auto r = solve(t, o);
+  CHECK(r.status == SearchStatus::Memory);
+  CHECK(r.stopped == SearchStatus::Memory);
+  CHECK_FALSE(r.plan);
+  CHECK(r.expanded == 0);
+  CHECK(r.generated == 0);
+  CHECK(reads == 1);  // read on every 16th poll of the guide's construction: the first read stops it
+  // Under the bound: the same task is solved (greedy, first plan), the memory read while the tables are built.
+  reads = 0;
+  o.limits.resident_bytes = [&] {
+    ++reads;
+    return std::size_t{1} << 20;
+  };
+  o.algorithm = Algorithm::Greedy;
+  const auto g2 = counters_task(20);
+  const CompiledTask t2(g2);
+  const auto solved = solve(t2, o);
+  CHECK(solved.status == SearchStatus::Solved);
+  REQUIRE(solved.plan);
+  CHECK(solved.plan->cost == 210.0);
+  CHECK(solved.plan->actions.size() == 210);
+}

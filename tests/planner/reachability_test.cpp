@@ -1,5 +1,6 @@
 #include "planner/reachability.hpp"
 
+#include <algorithm>
 #include <doctest/doctest.h>
 
 #include "planner/compiled_task.hpp"
@@ -45,4 +46,26 @@ TEST_CASE("unreachable facts, actions and goal") {
   CHECK(r.bounds[t.slot_of(x)] == Interval{1.0, 5.0});
   CHECK_FALSE(r.goal);
   CHECK_FALSE(t.goal_relaxed_reachable());
+}
+
+TEST_CASE("an interrupt stops the relaxed reachability; one that never fires changes nothing") {
+  const auto g = grid_task(40);  // 6240 actions: at least one poll within every round
+  const CompiledTask t(g);
+  const RelaxedReachability plain = relaxed_reachability(t);
+  CallCounter never;
+  const RelaxedReachability polled = relaxed_reachability(t, never.callback());
+  CHECK(polled.facts == plain.facts);
+  CHECK(polled.actions == plain.actions);
+  CHECK(polled.goal == plain.goal);
+  CHECK(plain.goal);
+  CHECK(std::count(plain.facts.begin(), plain.facts.end(), true) == 1600);
+  // One poll when it starts, then one per 4096 actions visited over all rounds.
+  REQUIRE(never.calls >= 2);
+  CHECK(never.calls < 1 + 40 * 6240 / 4096);
+  for (int fire_at : {1, 2, never.calls}) {
+    CAPTURE(fire_at);
+    CallCounter fires{fire_at};
+    CHECK_THROWS_AS(relaxed_reachability(t, fires.callback()), Interrupted);
+    CHECK(fires.calls == fire_at);  // stopped at the poll that fired
+  }
 }

@@ -102,6 +102,20 @@ model::GroundTask grid_task(int n) {
   return b.task;
 }
 
+model::GroundTask counters_task(int n) {
+  TaskBuilder b;
+  const int cost = b.variable("total-cost", 0.0);
+  for (int i = 0; i < n; ++i) {
+    const int x = b.variable("x" + std::to_string(i), 0.0);
+    auto& a = b.action("inc", {"c" + std::to_string(i)});
+    a.precondition.numeric = {cmp(Comparison::LessEqual, var(x), num(n))};
+    a.effects.numeric = {eff(NumericOp::Increase, x, num(1)), eff(NumericOp::Increase, cost, num(1))};
+    b.task.goal.numeric.push_back(cmp(Comparison::GreaterEqual, var(x), num(i + 1)));
+  }
+  b.minimize(var(cost));
+  return b.task;
+}
+
 ExhaustiveResult solve_exhaustively(const CompiledTask& task) {
   StateRegistry reg(task.words(), task.slots());
   std::vector<std::vector<std::pair<StateId, double>>> reverse;  // predecessor edges

@@ -82,6 +82,17 @@ model::GroundTask mini_survey_task();
 model::GroundTask parity_task();
 // A grid walk n x n with unit costs (no metric): from corner to corner, optimal 2(n-1); large for limit tests.
 model::GroundTask grid_task(int n);
+// n counters x_i from 0, inc_i (x_i <= n): x_i += 1, total-cost += 1; goal x_i >= i + 1 for every i. Optimal cost
+// n(n+1)/2 (= hadd = the LP of oc), hmax n; 2n numeric conditions: large for interrupt tests of the heuristics.
+model::GroundTask counters_task(int n);
+// Calls of an interrupt callback: never fires when fire_at is 0, else returns true on call number fire_at.
+struct CallCounter {
+  int fire_at = 0;
+  int calls = 0;
+  Interrupt callback() {
+    return [this] { return ++calls == fire_at; };
+  }
+};
 
 // Exhaustive optimal cost-to-go (g-space, i.e. excluding M(s0)) of every reachable state, by explicit enumeration
 // and Dijkstra on the reversed graph; infinity for dead ends. Also returns the states themselves.
