@@ -125,6 +125,9 @@ public:
     }
 
     if (auto generator = top.optional_object("generator")) read_parameters(*generator, m.parameters);
+    if (auto requirement = top.optional_object("coverage_requirement")) {
+      m.coverage_requirement = read_coverage_requirement(*requirement);
+    }
     top.finish();
     check_geometry(m);
     check_magnitudes(m);
@@ -244,6 +247,25 @@ private:
       c.finish();
       m.comm_areas.push_back(area);
     }
+  }
+
+  CoverageRequirement read_coverage_requirement(JsonObject c) {
+    CoverageRequirement r;
+    const auto percent = [&](const std::string& key, std::optional<double> fallback) {
+      const double value = c.number(key, fallback);
+      if (!(value >= 0.0 && value <= 100.0)) c.fail(key, "a percentage in [0, 100]");
+      return value;
+    };
+    r.mean_percent = percent("mean_percent", std::nullopt);
+    r.full_runs_percent = percent("full_runs_percent", 0.0);
+    r.full_threshold_percent = percent("full_threshold_percent", r.full_threshold_percent);
+    r.runs = c.integer("runs", 1, r.runs);
+    if (r.runs > 100000) c.fail("runs", "an integer in [1, 100000]");
+    const double seed = c.number("seed", static_cast<double>(r.seed));
+    if (!(seed >= 0.0 && seed <= 9.0e15) || seed != std::floor(seed)) c.fail("seed", "an integer in [0, 9e15]");
+    r.seed = static_cast<std::uint64_t>(seed);
+    c.finish();
+    return r;
   }
 
   void read_parameters(JsonObject g, GeneratorParameters& p) {

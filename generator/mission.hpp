@@ -2,6 +2,7 @@
 // A survey mission, as the user describes it in a mission file (docs/mission-format.md), converted to the local
 // east-north frame in metres. Angles here are radians, headings counter-clockwise from east (generator/path.hpp);
 // the file uses compass degrees. Uncertainties are 3-sigma radii in metres.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -76,6 +77,18 @@ struct GeneratorParameters {
   friend bool operator==(const GeneratorParameters&, const GeneratorParameters&) = default;
 };
 
+// What the operator asks of the coverage the vehicle will achieve (docs/mission-format.md): a statistical
+// requirement, checked by flying the candidate paths in simulation (planner/cli/coverage_selection.hpp), since the
+// thesis's 3-sigma model (eq. 4-1) cannot certify it (docs/simulation.md, "What a lane must absorb").
+struct CoverageRequirement {
+  double mean_percent = 0.0;              // mean coverage over the runs, at least
+  double full_runs_percent = 0.0;         // share of runs at >= full_threshold_percent, at least
+  double full_threshold_percent = 99.5;   // a run "is full" at or above this coverage (table 6-1)
+  int runs = 100;                         // runs of each candidate
+  std::uint64_t seed = 1000001;           // run i uses seed + i: disjoint from `simulate`'s default seeds 1..
+  friend bool operator==(const CoverageRequirement&, const CoverageRequirement&) = default;
+};
+
 struct Mission {
   std::string source = "mission";   // the file it was read from: errors found after reading (survey planner) name it
   std::string name = "survey_task";
@@ -92,6 +105,7 @@ struct Mission {
   double data_per_leg_bytes = 0.0;
   std::optional<double> data_threshold_bytes;
   GeneratorParameters parameters;
+  std::optional<CoverageRequirement> coverage_requirement;
   friend bool operator==(const Mission&, const Mission&) = default;
 };
 

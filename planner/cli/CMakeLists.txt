@@ -1,4 +1,13 @@
 # The `auvplan` program: one executable, one source file per subcommand. Sits on top of every module.
+# What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission and the
+# statistical check of its coverage requirement.
+add_library(cli_support STATIC
+  sim_scenario.cpp
+  coverage_selection.cpp
+)
+auvplan_target_defaults(cli_support)
+target_link_libraries(cli_support PUBLIC generator sim nlohmann_json::nlohmann_json)
+
 add_executable(auvplan
   main.cpp
   output.cpp
@@ -7,12 +16,11 @@ add_executable(auvplan
   ground_command.cpp
   plan_command.cpp
   resource_limits.cpp
-  sim_scenario.cpp
   simulate_command.cpp
   solve_command.cpp
   validate_command.cpp
   verify_command.cpp
 )
 auvplan_target_defaults(auvplan)
-target_link_libraries(auvplan PRIVATE model generator verify system sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(auvplan PRIVATE cli_support model generator verify system sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(auvplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -4,7 +4,10 @@
 // the mission, the certificate's Z3 queries end at the limit; --memory-limit bounds the process: the Task Planner's
 // searches stop before its resident memory passes 90 % of it, and the certificate's Z3 queries get what is left
 // (docs/reliability.md).
-// Exit codes: 0 certified; 1 no plan (infeasible, or status "timeout" / "memory": the limit stopped the planner
+// A mission with a coverage_requirement: the certified plan and the other candidates are flown in simulation on the
+// requirement's seeds and the cheapest that meets it is selected (planner/cli/coverage_selection.hpp); a selected
+// path other than the certified plan's is written as selected_*.
+// Exit codes: 0 certified (and, with a coverage requirement, met); 1 no plan (infeasible, or status "timeout" / "memory": the limit stopped the planner
 // before a first plan), or a plan that is not certified; 2 bad input; 3 internal error.
 #include <CLI/CLI.hpp>
 
@@ -15,6 +18,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -24,6 +29,7 @@
 #include "generator/mission.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/coverage_selection.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
@@ -42,6 +48,8 @@ namespace {
 // The share of --memory-limit kept from the Task Planner's searches for the work after them (the final realisation
 // and its validation, the coverage check, the certificate, the outputs), which cannot be interrupted.
 constexpr double kAfterSearchReserve = 0.1;
+// The whole command's wall clock for a mission with a coverage requirement when --time-limit is not given.
+constexpr double kRequirementDefaultLimitS = 60.0;
 
 struct PlanOptions {
   std::string mission;
@@ -49,15 +57,16 @@ struct PlanOptions {
   LimitOptions limits{.time_limit_s = 4.0};
   bool json = false;
   bool single_pass = false;
+  bool time_limit_given = false;
   int simulate_runs = 0;  // --simulate N: fly the plan and the lawnmower N times (0: not)
 };
 
 // --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
 // `auvplan simulate`), within what is left of --time-limit and --memory-limit. A limit that stops the runs leaves
 // the plan as it is (its certificate does not depend on them); the result says how many runs completed.
-nlohmann::json simulated_coverage(const generator::Mission& mission, const system::Realisation& r, int runs,
-                                  const ResourceLimits& limits) {
-  const std::vector<sim::MonteCarloCase> cases{{"planned", r.path}, {"lawnmower", generator::lawnmower_path(mission)}};
+nlohmann::json simulated_coverage(const generator::Mission& mission, const generator::Path& planned,
+                                  const generator::Path& lawnmower, int runs, const ResourceLimits& limits) {
+  const std::vector<sim::MonteCarloCase> cases{{"planned", planned}, {"lawnmower", lawnmower}};
   sim::MonteCarloConfig config{runs, 1, 0, isatty(STDERR_FILENO) != 0};
   config.deadline = limits.deadline_before(0.02);
   config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
@@ -73,8 +82,33 @@ nlohmann::json simulated_coverage(const generator::Mission& mission, const syste
           {"table", sim::format_table(mc.summaries)}};
 }
 
+// One line per candidate flown, then the verdict: what the operator reads before the certificate.
+std::string requirement_text(const CoverageSelection& s) {
+  std::ostringstream out;
+  const auto& q = s.requirement;
+  out << "coverage requirement: mean >= " << q.mean_percent << " %, >= " << q.full_runs_percent << " % of runs at >= "
+      << q.full_threshold_percent << " % (" << q.runs << " runs, seeds " << q.seed << "..)\n";
+  for (const auto& v : s.evaluated) {
+    out << "  " << v.name << ": planned " << v.planned_operation_time_s << " s, mean " << 100.0 * v.summary.coverage_mean
+        << " %, " << v.runs_full << " of " << v.summary.runs.size() << " full: "
+        << (v.meets ? "meets it" : v.shortfall) << "\n";
+  }
+  for (const auto& n : s.not_applicable) out << "  " << n.name << ": not applicable (" << n.reason << ")\n";
+  const CandidateVerdict* chosen = s.selected();
+  out << "  verdict: "
+      << (chosen ? "met by " + chosen->name : s.stopped_by_limit ? std::string("stopped by a limit") : "not met")
+      << "\n";
+  return out.str();
+}
+
 int run_plan(const PlanOptions& o) {
-  const ResourceLimits limits(o.limits);
+  const generator::Mission mission = generator::load_mission(o.mission);
+  // A coverage requirement's runs take seconds: without --time-limit the command gets a minute, the planning
+  // system still the 4 s (90 %) it gets by default; with one, the planning system gets half of it.
+  LimitOptions limit_options = o.limits;
+  const bool requirement = mission.coverage_requirement.has_value();
+  if (requirement && !o.time_limit_given) limit_options.time_limit_s = kRequirementDefaultLimitS;
+  const ResourceLimits limits(limit_options);
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
   const auto progress = [&](const std::string& stage) {
@@ -84,9 +118,9 @@ int run_plan(const PlanOptions& o) {
     if (stage == "done") std::fputc('\n', stderr);
     std::fflush(stderr);
   };
-  const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions so;
   so.time_limit_s = std::max(0.05, 0.9 * limits.left_s());  // the rest: coverage check, certificate, outputs
+  if (requirement) so.time_limit_s = std::max(0.05, o.time_limit_given ? 0.5 * limits.left_s() : 0.9 * o.limits.time_limit_s);
   so.search_memory_bytes = limits.memory_limit_bytes();
   so.resident_bytes = resident_bytes;  // the process's RSS: the generation, grounding and realisations count
   so.process_memory_limit_bytes = limits.memory_before(kAfterSearchReserve);
@@ -125,14 +159,42 @@ int run_plan(const PlanOptions& o) {
   write("problem.pddl", model::write_problem(r.problem, r.domain));
   write("initial_problem.pddl", model::write_problem(result.initial.problem, r.domain));
   write("plan.pddl", system::ipc_plan_text(r));
+  // The coverage requirement, checked before the outputs of the path to fly are written.
+  std::optional<CoverageSelection> selection;
+  if (mission.coverage_requirement) {
+    progress("checking the coverage requirement");
+    std::vector<CandidateNotApplicable> not_applicable;
+    std::vector<CoverageCandidate> candidates = coverage_candidates(mission, r.path, not_applicable);
+    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, 0, terminal};
+    config.deadline = limits.deadline_before(0.05);
+    config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
+    selection = select_for_coverage(std::move(candidates), std::move(not_applicable), *mission.coverage_requirement,
+                                    scenario_of(mission), config);
+  }
+  const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
+  const bool fly_other = selected && selected->name != "certified_plan";
+  const generator::Path& flown = fly_other ? selected->path : r.path;
   progress("checking coverage");
   const system::CoverageCheck coverage = system::check_coverage(mission.area, r);
   write("actions.json", system::dispatcher_actions(mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(mission, r.layout, &r.path));
+  if (fly_other) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
+    generator::SurveyLayout frame;
+    frame.rectangle = r.layout.rectangle;
+    frame.origin = r.layout.origin;
+    frame.along = r.layout.along;
+    frame.across = r.layout.across;
+    write("selected_actions.json", system::dispatcher_actions(mission, flown).dump(1) + "\n");
+    write("selected_path.geojson", generator::to_geojson(mission, frame, &flown));
+  }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   if (mission.origin) {
     write("vehicle_plan.imc.json", generator::to_imc_plan(mission, r.path, mission.name));
     vehicle_plan = path("vehicle_plan.imc.json");
+    if (fly_other) {
+      write("selected_vehicle_plan.imc.json", generator::to_imc_plan(mission, flown, mission.name));
+      vehicle_plan = path("selected_vehicle_plan.imc.json");
+    }
   } else if (terminal) {
     std::fprintf(stderr, "\r\033[Kno vehicle plan: the mission has local coordinates without an origin (IMC plans "
                          "need WGS84; add /origin)\n");
@@ -141,9 +203,18 @@ int run_plan(const PlanOptions& o) {
   const nlohmann::json certificate = system::certificate_json(result, coverage);
   nlohmann::json simulated;
   nlohmann::json certificate_file = certificate;
+  const generator::Path lawnmower = generator::lawnmower_path(mission);
+  if (selection) {
+    nlohmann::json requirement = selection_json(*selection);
+    requirement["flown_path"] = fly_other ? selected->name : "certified_plan";
+    requirement["flown_outputs"] = fly_other ? nlohmann::json::array({"selected_path.geojson", "selected_actions.json"})
+                                             : nlohmann::json::array({"path.geojson", "actions.json"});
+    certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
+  }
   if (o.simulate_runs > 0) {
     progress("simulating");
-    simulated = simulated_coverage(mission, r, o.simulate_runs, limits);
+    simulated = simulated_coverage(mission, flown, lawnmower, o.simulate_runs, limits);
+    simulated["planned_path"] = fly_other ? selected->name : "certified_plan";
     certificate_file["simulated_coverage"] = simulated;  // evidence beside the certificate, not part of its verdict
   }
   write("certificate.json", certificate_file.dump(2) + "\n");
@@ -154,7 +225,12 @@ int run_plan(const PlanOptions& o) {
   summary["certified"] = certificate["verdict"] == "certified";
   summary["optimality"] = system::optimality_summary(certificate);
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
-  summary["lawnmower_operation_time_s"] = generator::lawnmower_path(mission).duration_s();
+  summary["lawnmower_operation_time_s"] = lawnmower.duration_s();
+  if (selection) {
+    summary["coverage_requirement"] = {{"verdict", certificate_file["coverage_requirement"]["verdict"]},
+                                       {"selected", certificate_file["coverage_requirement"]["selected"]},
+                                       {"flown_path", certificate_file["coverage_requirement"]["flown_path"]}};
+  }
   summary["outputs"] = written;
   if (!simulated.is_null()) summary["simulated_coverage"] = simulated;
   summary["vehicle_plan"] = vehicle_plan;
@@ -176,9 +252,16 @@ int run_plan(const PlanOptions& o) {
       std::cout << "simulated, " << simulated["runs_completed"] << " of " << o.simulate_runs << " runs (seeds 1..):\n"
                 << simulated["table"].get<std::string>();
     }
+    if (selection) std::cout << requirement_text(*selection);
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
                 << " limit: the best validated plan so far\n";
+  }
+  if (selection && !selected) {
+    std::cerr << "auvplan: the coverage requirement is "
+              << (selection->stopped_by_limit ? "unchecked: a limit stopped the runs" : "not met by any candidate")
+              << "; the certified plan's outputs are written (certificate.json, coverage_requirement)\n";
+    return kNo;
   }
   return summary["certified"].get<bool>() ? kSuccess : kNo;
 }
@@ -191,8 +274,9 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("mission", options->mission, "Mission file (JSON, docs/mission-format.md)")->required();
   cmd->add_option("-o,--output", options->out_dir, "Directory for the outputs (created if missing)");
   add_limit_options(*cmd, options->limits,
-                    "Wall-clock limit in seconds for the whole command (planning gets 90 % of it); the best "
-                    "validated plan so far is written",
+                    "Wall-clock limit in seconds for the whole command (planning gets 90 % of it; half of it for a "
+                    "mission with a coverage_requirement, whose default is 60); the best validated plan so far is "
+                    "written",
                     "Memory limit in MiB: each Task Planner search gets what is left after reading the mission, and "
                     "the certificate's Z3 queries are bounded by it");
   cmd->add_flag("--single-pass", options->single_pass, "Plan once, without Algorithm 3.1's iteration");
@@ -201,7 +285,10 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
                   "simulate`) and add the coverage statistics to the certificate and the summary")
       ->check(CLI::Range(0, 100000));
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
-  cmd->callback([options, &selected] { selected = [options] { return run_plan(*options); }; });
+  cmd->callback([options, cmd, &selected] {
+    options->time_limit_given = cmd->get_option("--time-limit")->count() > 0;
+    selected = [options] { return run_plan(*options); };
+  });
 }
 
 }  // namespace auvplan::cli

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "generator/lawnmower.hpp"
@@ -19,6 +20,7 @@
 #include "generator/mission.hpp"
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/coverage_selection.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
@@ -115,12 +117,25 @@ int run_simulate(const SimulateOptions& o) {
                                                                  : std::string("was not validated")) +
                            "; not simulated");
   }
-  std::vector<sim::MonteCarloCase> cases{{"planned", final.path}};
+  const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
+  // A mission with a coverage requirement flies the path `plan` selects for it (the same runs on the
+  // requirement's seeds, under the calibrated noise): the path an operator would fly.
+  std::optional<CoverageSelection> selection;
+  if (mission.coverage_requirement) {
+    std::vector<CandidateNotApplicable> not_applicable;
+    sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads, true};
+    check.deadline = limits.deadline_before(0.03);
+    check.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
+    selection = select_for_coverage(coverage_candidates(mission, final.path, not_applicable), std::move(not_applicable),
+                                    *mission.coverage_requirement, scenario_of(mission), check);
+  }
+  const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
+  const std::string planned_name = selected ? selected->name : "certified_plan";
+  std::vector<sim::MonteCarloCase> cases{{"planned", selected ? selected->path : final.path}};
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
   // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
   if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
 
-  const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
   sim::MonteCarloConfig config{o.runs, o.seed, o.threads, true};
   config.deadline = limits.deadline_before(0.03);  // a run ending there still computes its coverage
   config.memory_limit_bytes = limits.memory_left_bytes();
@@ -138,7 +153,9 @@ int run_simulate(const SimulateOptions& o) {
                         {"seed", o.seed},
                         {"noise_scale", o.noise_scale},
                         {"paths", sim::summaries_json(summaries, false)},
+                        {"planned_path", planned_name},
                         {"wall_s", wall}};
+  if (selection) out["coverage_requirement"] = selection_json(*selection);
   if (!o.directory.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.directory, ec);
@@ -165,6 +182,13 @@ int run_simulate(const SimulateOptions& o) {
   if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
+    if (selection) {
+      std::cout << "planned = " << planned_name << " ("
+                << (selected ? "the cheapest candidate meeting the mission's coverage requirement on seeds " +
+                                   std::to_string(selection->requirement.seed) + ".."
+                             : std::string("no candidate met the mission's coverage requirement"))
+                << ")\n";
+    }
     std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
               << " runs of " << cases.size() << " path(s)\n";
     if (stopped != Stop::None)

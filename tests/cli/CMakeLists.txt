@@ -1,6 +1,7 @@
 # End-to-end tests of the auvplan program: exit codes, stdout/stderr, JSON.
 auvplan_add_test_executable(cli_tests
   run_program.cpp
+  coverage_selection_test.cpp
   domain_command_test.cpp
   plan_command_test.cpp
   ground_command_test.cpp
@@ -10,6 +11,6 @@ auvplan_add_test_executable(cli_tests
   validate_command_test.cpp
   verify_command_test.cpp
 )
-target_link_libraries(cli_tests PRIVATE model nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE cli_support model nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>")
 add_dependencies(cli_tests auvplan)

@@ -62,3 +62,83 @@ TEST_CASE("plan without --simulate flies nothing; a negative count is bad input"
   CHECK(bad.exit_code == 2);
   CHECK(bad.err.find("--simulate") != std::string::npos);
 }
+
+namespace {
+
+// 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
+// it. The certified plan (fixes in the turns) covers 99.998 % on average, 4 runs in full; the mid-leg pattern all 6.
+std::string requirement_mission(bool data) {
+  nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
+    "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
+    "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
+    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20},
+    "sonar": {"range_per_side_m": 50},
+    "navigation": {"growth_straight_per_m": 0.05},
+    "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
+    "coverage_requirement": {"mean_percent": 100, "full_threshold_percent": 100, "full_runs_percent": 100,
+                             "runs": 6, "seed": 5}})");
+  if (data) j["data"] = {{"per_leg_bytes", 1000}};  // the pattern cannot hand data over: only the certified plan
+  return auvplan::cli_test::temporary_file(data ? "requirement-data.json" : "requirement.json", j.dump());
+}
+
+nlohmann::json read_json(const std::string& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in);
+}
+
+}  // namespace
+
+TEST_CASE("plan with a coverage requirement selects the cheapest candidate that meets it and writes its path") {
+  const std::string dir = output_dir("requirement");
+  const auto r = run_auvplan({"plan", requirement_mission(false), "-o", dir, "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["coverage_requirement"]["verdict"] == "met");
+  CHECK(summary["coverage_requirement"]["selected"] == "mid_leg_fixes");
+  const auto requirement = read_json(dir + "/certificate.json")["coverage_requirement"];
+  CHECK(requirement["flown_path"] == "mid_leg_fixes");
+  REQUIRE(requirement["candidates"].size() == 2);
+  const auto& certified = requirement["candidates"][0];
+  CHECK(certified["name"] == "certified_plan");
+  CHECK(certified["runs_full"] == 4);
+  CHECK(certified["meets"] == false);
+  const auto& pattern = requirement["candidates"][1];
+  CHECK(pattern["runs_full"] == 6);
+  CHECK(pattern["coverage_mean"].get<double>() == doctest::Approx(100.0));
+  CHECK(pattern["planned_operation_time_s"].get<double>() > certified["planned_operation_time_s"].get<double>());
+  // The path to fly is written beside the certified plan's, which stays as it is.
+  const auto selected = read_json(dir + "/selected_path.geojson");
+  CHECK(selected["type"] == "FeatureCollection");
+  CHECK(std::filesystem::exists(dir + "/selected_actions.json"));
+  CHECK(std::filesystem::exists(dir + "/path.geojson"));
+  CHECK(std::filesystem::exists(dir + "/plan.pddl"));
+
+  // simulate flies the same selection as its planned path.
+  const auto s = run_auvplan({"simulate", requirement_mission(false), "--runs", "2", "--baseline", "none", "--json"});
+  REQUIRE(s.exit_code == 0);
+  const auto simulated = nlohmann::json::parse(s.out);
+  CHECK(simulated["planned_path"] == "mid_leg_fixes");
+  CHECK(simulated["coverage_requirement"]["candidates"] == requirement["candidates"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("plan with a coverage requirement no candidate meets: exit 1, the reason, the certified plan's outputs") {
+  const std::string dir = output_dir("requirement-unmet");
+  const auto r = run_auvplan({"plan", requirement_mission(true), "-o", dir, "--json"});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("the coverage requirement is not met by any candidate") != std::string::npos);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["coverage_requirement"]["verdict"] == "not met");
+  CHECK(summary["coverage_requirement"]["selected"].is_null());
+  const auto requirement = read_json(dir + "/certificate.json")["coverage_requirement"];
+  CHECK(requirement["candidates"].size() == 1);
+  REQUIRE(requirement["not_applicable"].size() == 1);
+  CHECK(requirement["not_applicable"][0]["name"] == "mid_leg_fixes");
+  CHECK(requirement["flown_path"] == "certified_plan");
+  CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
+  CHECK(std::filesystem::exists(dir + "/path.geojson"));
+  std::filesystem::remove_all(dir);
+}

@@ -63,6 +63,37 @@ TEST_CASE("a POD curve and threshold give the sonar range (eq. 3-1)") {
   CHECK(m.sonar_range_per_side_m == doctest::Approx(50.0));  // 0.9 -> 0.5 over 40 m crosses 0.8 at 40 + 10
 }
 
+TEST_CASE("a coverage requirement is read with its defaults, and bad ones are rejected naming the field") {
+  json j = testing::box_mission();
+  CHECK(!parse_mission(j.dump(), "m.json").coverage_requirement);
+  j["coverage_requirement"] = {{"mean_percent", 99.9}, {"full_runs_percent", 97}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  REQUIRE(m.coverage_requirement);
+  CHECK(m.coverage_requirement->mean_percent == 99.9);
+  CHECK(m.coverage_requirement->full_runs_percent == 97.0);
+  CHECK(m.coverage_requirement->full_threshold_percent == 99.5);
+  CHECK(m.coverage_requirement->runs == 100);
+  CHECK(m.coverage_requirement->seed == 1000001);
+
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"runs", 20}, {"seed", 7}, {"full_threshold_percent", 98}};
+  const Mission n = parse_mission(j.dump(), "m.json");
+  CHECK(n.coverage_requirement->runs == 20);
+  CHECK(n.coverage_requirement->seed == 7);
+  CHECK(n.coverage_requirement->full_runs_percent == 0.0);
+  CHECK(n.coverage_requirement->full_threshold_percent == 98.0);
+
+  j["coverage_requirement"] = {{"mean_percent", 120}};
+  CHECK(error_of(j) == "m.json: /coverage_requirement/mean_percent: expected a percentage in [0, 100], got number 120");
+  j["coverage_requirement"] = {{"full_runs_percent", 90}};
+  CHECK(error_of(j) == "m.json: /coverage_requirement/mean_percent: required key is missing (expected a number)");
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"runs", 0}};
+  CHECK(error_of(j).find("m.json: /coverage_requirement/runs: expected an integer >= 1") == 0);
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"seed", 1.5}};
+  CHECK(error_of(j) == "m.json: /coverage_requirement/seed: expected an integer in [0, 9e15], got number 1.5");
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"confidence", 0.95}};
+  CHECK(error_of(j).find("m.json: /coverage_requirement/confidence: unknown key") == 0);
+}
+
 TEST_CASE("bad missions are rejected with the JSON pointer and what was expected") {
   SUBCASE("self-intersecting polygon") {
     json j = testing::box_mission();

@@ -1,0 +1,170 @@
+#include "planner/cli/coverage_selection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <tuple>
+
+#include <nlohmann/json.hpp>
+
+#include "generator/mid_leg_fixes.hpp"
+#include "model/error.hpp"
+#include "sim/confidence.hpp"
+
+namespace auvplan::cli {
+
+namespace {
+
+// Percentages given in decimal (99.9) meet fractions computed in binary (0.999...) within this.
+constexpr double kPercentTolerance = 1e-9;
+
+int full_runs(const std::vector<sim::RunResult>& runs, double threshold_percent) {
+  const double threshold = threshold_percent / 100.0;
+  return static_cast<int>(std::count_if(runs.begin(), runs.end(), [&](const sim::RunResult& r) {
+    return r.coverage >= threshold - kPercentTolerance / 100.0;
+  }));
+}
+
+// The least number of full runs of n that is at least `percent` of n.
+int required_full_runs(double percent, int n) {
+  return static_cast<int>(std::ceil(percent / 100.0 * n - kPercentTolerance));
+}
+
+std::string format_percent(double value) {
+  std::ostringstream s;
+  s.precision(3);
+  s << std::fixed << value;
+  return s.str();
+}
+
+}  // namespace
+
+std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
+                                                   const generator::Path& certified_path,
+                                                   std::vector<CandidateNotApplicable>& not_applicable) {
+  std::vector<CoverageCandidate> candidates{
+      {"certified_plan", "the planning system's plan: validated and certified under the thesis's model (certificate)",
+       certified_path}};
+  const std::string pattern = "mid_leg_fixes";
+  if (!mission.gps.allowed) {
+    not_applicable.push_back({pattern, "the mission does not allow GPS fixes"});
+  } else if (mission.data_per_leg_bytes > 0.0) {
+    not_applicable.push_back({pattern, "the mission has data to hand over and the pattern has no communication stops"});
+  } else {
+    try {
+      candidates.push_back({pattern,
+                            "a fixed pattern (generator/mid_leg_fixes.hpp), not a plan of the PDDL domain: GPS fixes "
+                            "in the middle of the legs, which the thesis's actions cannot express",
+                            generator::mid_leg_fix_pattern(mission).path});
+    } catch (const model::InputError& e) {
+      not_applicable.push_back({pattern, e.what()});
+    }
+  }
+  return candidates;
+}
+
+bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator::CoverageRequirement& requirement,
+                       std::string* shortfall) {
+  if (runs.empty()) {
+    if (shortfall) *shortfall = "no runs";
+    return false;
+  }
+  double sum = 0.0;
+  for (const auto& r : runs) sum += r.coverage;
+  const double mean_percent = 100.0 * sum / static_cast<double>(runs.size());
+  const int n = static_cast<int>(runs.size());
+  const int full = full_runs(runs, requirement.full_threshold_percent);
+  const int needed = required_full_runs(requirement.full_runs_percent, n);
+  std::vector<std::string> reasons;
+  if (mean_percent < requirement.mean_percent - kPercentTolerance) {
+    reasons.push_back("mean " + format_percent(mean_percent) + " % < " + format_percent(requirement.mean_percent) +
+                      " %");
+  }
+  if (full < needed) {
+    reasons.push_back(std::to_string(full) + " of " + std::to_string(n) +
+                      " runs at >= " + format_percent(requirement.full_threshold_percent) + " % < the " +
+                      std::to_string(needed) + " required (" + format_percent(requirement.full_runs_percent) + " %)");
+  }
+  if (shortfall) {
+    shortfall->clear();
+    for (std::size_t i = 0; i < reasons.size(); ++i) *shortfall += (i ? "; " : "") + reasons[i];
+  }
+  return reasons.empty();
+}
+
+CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
+                                      std::vector<CandidateNotApplicable> not_applicable,
+                                      const generator::CoverageRequirement& requirement,
+                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config) {
+  CoverageSelection selection;
+  selection.requirement = requirement;
+  selection.not_applicable = std::move(not_applicable);
+  // Cheapest planned operation time first; equal times keep the given order (the certified plan first).
+  std::stable_sort(candidates.begin(), candidates.end(), [](const CoverageCandidate& a, const CoverageCandidate& b) {
+    return a.path.duration_s() < b.path.duration_s();
+  });
+  config.runs = requirement.runs;
+  config.seed = requirement.seed;
+  for (auto& candidate : candidates) {
+    const sim::BoundedMonteCarlo mc =
+        sim::run_monte_carlo_bounded({{candidate.name, candidate.path}}, scenario, config);
+    if (mc.stopped != sim::BoundedMonteCarlo::Stop::None) {
+      selection.stopped_by_limit = true;  // a partial sample proves nothing about the requirement
+      break;
+    }
+    CandidateVerdict v;
+    v.name = candidate.name;
+    v.basis = candidate.basis;
+    v.planned_operation_time_s = candidate.path.duration_s();
+    v.path = std::move(candidate.path);
+    v.summary = mc.summaries.front();
+    v.runs_full = full_runs(v.summary.runs, requirement.full_threshold_percent);
+    std::tie(v.full_low, v.full_high) = sim::clopper_pearson_95(v.runs_full, static_cast<int>(v.summary.runs.size()));
+    v.meets = meets_requirement(v.summary.runs, requirement, &v.shortfall);
+    selection.evaluated.push_back(std::move(v));
+    if (selection.evaluated.back().meets) {
+      selection.chosen = selection.evaluated.size() - 1;
+      break;
+    }
+  }
+  return selection;
+}
+
+nlohmann::json selection_json(const CoverageSelection& s) {
+  const auto& q = s.requirement;
+  nlohmann::json candidates = nlohmann::json::array();
+  for (const auto& v : s.evaluated) {
+    candidates.push_back({{"name", v.name},
+                          {"basis", v.basis},
+                          {"planned_operation_time_s", v.planned_operation_time_s},
+                          {"operation_time_mean_s", v.summary.operation_time_mean_s},
+                          {"coverage_mean", 100.0 * v.summary.coverage_mean},
+                          {"coverage_mean_stderr", 100.0 * v.summary.coverage_mean_stderr},
+                          {"coverage_min", 100.0 * v.summary.coverage_min},
+                          {"runs", v.summary.runs.size()},
+                          {"runs_full", v.runs_full},
+                          {"runs_full_ci95", {100.0 * v.full_low, 100.0 * v.full_high}},
+                          {"meets", v.meets},
+                          {"shortfall", v.shortfall}});
+  }
+  nlohmann::json skipped = nlohmann::json::array();
+  for (const auto& n : s.not_applicable) skipped.push_back({{"name", n.name}, {"reason", n.reason}});
+  const CandidateVerdict* chosen = s.selected();
+  return {{"requirement",
+           {{"mean_percent", q.mean_percent},
+            {"full_runs_percent", q.full_runs_percent},
+            {"full_threshold_percent", q.full_threshold_percent},
+            {"runs", q.runs},
+            {"seed", q.seed}}},
+          {"method",
+           "Monte Carlo in the simulated vehicle (docs/simulation.md), seeds seed .. seed + runs - 1, "
+           "cheapest planned operation time first"},
+          {"verdict", chosen               ? "met"
+                      : s.stopped_by_limit ? "stopped"
+                                           : "not met"},
+          {"selected", chosen ? nlohmann::json(chosen->name) : nlohmann::json(nullptr)},
+          {"candidates", candidates},
+          {"not_applicable", skipped}};
+}
+
+}  // namespace auvplan::cli

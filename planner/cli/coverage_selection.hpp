@@ -1,0 +1,78 @@
+#pragma once
+// A mission's coverage requirement (generator::CoverageRequirement) checked statistically (docs/system.md,
+// "Coverage requirement"): the candidate paths are flown `runs` times each in the simulated vehicle, on the
+// requirement's seeds (disjoint from `simulate`'s defaults, so the check and a later evaluation do not share runs),
+// cheapest planned operation time first, and the first that meets the requirement is selected: the cheapest that
+// does. The thesis's model (eq. 4-1) cannot certify such a requirement (docs/simulation.md, "What a lane must
+// absorb"); this is the evidence that can, with its sampling error stated (Clopper-Pearson interval).
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "generator/mission.hpp"
+#include "generator/path.hpp"
+#include "sim/monte_carlo.hpp"
+
+namespace auvplan::cli {
+
+struct CoverageCandidate {
+  std::string name;   // "certified_plan", "mid_leg_fixes"
+  std::string basis;  // what vouches for the path besides the simulation
+  generator::Path path;
+};
+
+struct CandidateNotApplicable {
+  std::string name;
+  std::string reason;
+};
+
+struct CandidateVerdict {
+  std::string name;
+  std::string basis;
+  generator::Path path;
+  double planned_operation_time_s = 0.0;
+  sim::MonteCarloSummary summary;  // the requirement's runs and seeds
+  int runs_full = 0;               // runs at >= the requirement's full_threshold_percent
+  double full_low = 0.0;           // exact 95 % interval of the probability that a run is full
+  double full_high = 1.0;
+  bool meets = false;
+  std::string shortfall;  // why not, e.g. "mean 99.124 % < 99.9 %"; empty when it meets
+};
+
+struct CoverageSelection {
+  generator::CoverageRequirement requirement;
+  std::vector<CandidateVerdict> evaluated;  // in the order flown (cheapest planned operation time first)
+  std::vector<CandidateNotApplicable> not_applicable;
+  std::optional<std::size_t> chosen;  // into `evaluated`: the cheapest that meets the requirement
+  bool stopped_by_limit = false;      // a time or memory limit cut the runs short: nothing more is claimed
+
+  const CandidateVerdict* selected() const { return chosen ? &evaluated[*chosen] : nullptr; }
+};
+
+// The candidates for a mission: the certified plan's path, and the mid-leg-fix pattern (generator/mid_leg_fixes.hpp)
+// when the mission allows it: GPS fixes allowed and no data to hand over (the pattern has no communication stops).
+// The ones left out are added to `not_applicable` with the reason.
+std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
+                                                   const generator::Path& certified_path,
+                                                   std::vector<CandidateNotApplicable>& not_applicable);
+
+// Whether a sample meets the requirement; `shortfall` receives the reasons when not.
+bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator::CoverageRequirement& requirement,
+                       std::string* shortfall = nullptr);
+
+// Flies the candidates, cheapest planned operation time first, until one meets the requirement. `config` gives the
+// threads, progress, deadline and memory bound; its runs and seed are the requirement's.
+CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
+                                      std::vector<CandidateNotApplicable> not_applicable,
+                                      const generator::CoverageRequirement& requirement,
+                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config);
+
+// {"requirement": {...}, "verdict": "met" | "not met" | "stopped", "selected": name | null,
+//  "candidates": [{name, basis, planned_operation_time_s, coverage_mean, coverage_mean_stderr, coverage_min,
+//  runs, runs_full, runs_full_ci95, meets, shortfall}], "not_applicable": [{name, reason}]}
+nlohmann::json selection_json(const CoverageSelection& selection);
+
+}  // namespace auvplan::cli

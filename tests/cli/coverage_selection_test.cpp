@@ -1,0 +1,170 @@
+// The statistical check of a mission's coverage requirement (planner/cli/coverage_selection.cpp): the arithmetic of
+// the verdict on hand-set runs, which candidates a mission admits, and the selection flown in the simulator (the
+// cheapest that meets it, in order, reproducible, honest when a limit stops it).
+#include "planner/cli/coverage_selection.hpp"
+
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "generator/lawnmower.hpp"
+#include "generator/mission.hpp"
+#include "planner/cli/sim_scenario.hpp"
+
+namespace auvplan::cli {
+namespace {
+
+// 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs, a mid-leg pattern of 4.
+generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0) {
+  nlohmann::json j = nlohmann::json::parse(R"({
+    "name": "small",
+    "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
+    "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
+    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20},
+    "sonar": {"range_per_side_m": 50},
+    "navigation": {"growth_straight_per_m": 0.05},
+    "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0}
+  })");
+  j["gps"]["allowed"] = gps;
+  if (data_per_leg > 0.0) j["data"] = {{"per_leg_bytes", data_per_leg}};
+  return generator::parse_mission(j.dump(), "small.json");
+}
+
+std::vector<sim::RunResult> runs_of(const std::vector<double>& coverages) {
+  std::vector<sim::RunResult> runs;
+  for (double c : coverages) runs.push_back({.coverage = c});
+  return runs;
+}
+
+generator::CoverageRequirement requirement(double mean, double full, int runs = 8) {
+  generator::CoverageRequirement q;
+  q.mean_percent = mean;
+  q.full_runs_percent = full;
+  q.runs = runs;
+  q.seed = 11;
+  return q;
+}
+
+TEST_CASE("the verdict: the mean and the share of full runs, each at least what is required") {
+  std::vector<double> c(97, 0.996);
+  c.insert(c.end(), 3, 0.99);  // mean 99.582 %, 97 of 100 at >= 99.5 %
+  const auto runs = runs_of(c);
+  std::string why;
+  CHECK(meets_requirement(runs, requirement(99.5, 97.0), &why));
+  CHECK(why.empty());
+  CHECK_FALSE(meets_requirement(runs, requirement(99.5, 98.0), &why));
+  CHECK(why == "97 of 100 runs at >= 99.500 % < the 98 required (98.000 %)");
+  CHECK_FALSE(meets_requirement(runs, requirement(99.6, 97.0), &why));
+  CHECK(why == "mean 99.582 % < 99.600 %");
+  CHECK_FALSE(meets_requirement(runs, requirement(99.6, 98.0), &why));
+  CHECK(why == "mean 99.582 % < 99.600 %; 97 of 100 runs at >= 99.500 % < the 98 required (98.000 %)");
+  // Decimal requirements meet binary fractions that print as the same number.
+  CHECK(meets_requirement(runs_of(std::vector<double>(10, 0.999)), requirement(99.9, 0.0)));
+  generator::CoverageRequirement at_99 = requirement(0.0, 100.0);
+  at_99.full_threshold_percent = 99.0;
+  CHECK(meets_requirement(runs, at_99));  // 0.99 is full at 99 %
+  CHECK_FALSE(meets_requirement(runs_of({0.98, 1.0}), at_99, &why));
+  CHECK(why == "1 of 2 runs at >= 99.000 % < the 2 required (100.000 %)");
+  CHECK_FALSE(meets_requirement({}, requirement(0.0, 0.0), &why));
+  CHECK(why == "no runs");
+}
+
+TEST_CASE("the candidates: the certified plan always, the mid-leg pattern when the mission allows it") {
+  const generator::Mission m = small_mission();
+  const generator::Path certified = generator::lawnmower_path(m);  // any path stands for the plan's here
+  std::vector<CandidateNotApplicable> skipped;
+  const auto all = coverage_candidates(m, certified, skipped);
+  REQUIRE(all.size() == 2);
+  CHECK(all[0].name == "certified_plan");
+  CHECK(all[0].path.duration_s() == certified.duration_s());
+  CHECK(all[1].name == "mid_leg_fixes");
+  CHECK(skipped.empty());
+
+  const auto no_gps = coverage_candidates(small_mission(false), certified, skipped);
+  CHECK(no_gps.size() == 1);
+  REQUIRE(skipped.size() == 1);
+  CHECK(skipped[0].reason == "the mission does not allow GPS fixes");
+  skipped.clear();
+  CHECK(coverage_candidates(small_mission(true, 1000.0), certified, skipped).size() == 1);
+  REQUIRE(skipped.size() == 1);
+  CHECK(skipped[0].reason == "the mission has data to hand over and the pattern has no communication stops");
+}
+
+TEST_CASE("selection flies the cheapest first and stops at the first that meets the requirement") {
+  const generator::Mission m = small_mission();
+  const sim::SurveyScenario scenario = scenario_of(m);
+  sim::MonteCarloConfig config{0, 0, 2, false};
+  const generator::Path lawnmower = generator::lawnmower_path(m);
+  const auto select = [&](const generator::CoverageRequirement& q, unsigned threads = 2) {
+    std::vector<CandidateNotApplicable> skipped;
+    sim::MonteCarloConfig c = config;
+    c.threads = threads;
+    return select_for_coverage(coverage_candidates(m, lawnmower, skipped), skipped, q, scenario, c);
+  };
+
+  const CoverageSelection easy = select(requirement(0.0, 0.0));
+  REQUIRE(easy.selected());
+  CHECK(easy.selected()->name == "certified_plan");  // the lawnmower is the cheaper path here
+  CHECK(easy.evaluated.size() == 1);
+  CHECK(easy.evaluated[0].summary.runs.size() == 8);
+  CHECK(easy.evaluated[0].summary.runs.front().seed == 11);
+  CHECK(selection_json(easy)["verdict"] == "met");
+  CHECK(selection_json(easy)["selected"] == "certified_plan");
+
+  // More than any path can reach (a mission file cannot say it; the check does not care).
+  const generator::CoverageRequirement impossible = requirement(100.001, 0.0);
+  const CoverageSelection none = select(impossible);
+  CHECK_FALSE(none.selected());
+  REQUIRE(none.evaluated.size() == 2);
+  CHECK(none.evaluated[0].planned_operation_time_s < none.evaluated[1].planned_operation_time_s);
+  CHECK(none.evaluated[1].name == "mid_leg_fixes");
+  for (const auto& v : none.evaluated) {
+    CHECK_FALSE(v.meets);
+    CHECK(v.runs_full <= 8);
+    CHECK(v.shortfall.find("mean ") == 0);
+    CHECK(v.full_low <= v.full_high);
+  }
+  const nlohmann::json j = selection_json(none);
+  CHECK(j["verdict"] == "not met");
+  CHECK(j["selected"].is_null());
+  CHECK(j["candidates"].size() == 2);
+  CHECK(j["requirement"]["seed"] == 11);
+
+  // The requirement the pattern meets and the lawnmower does not (its mean over these 8 runs is below the pattern's):
+  // a mean between the two.
+  const double lawnmower_mean = 100.0 * none.evaluated[0].summary.coverage_mean;
+  const double pattern_mean = 100.0 * none.evaluated[1].summary.coverage_mean;
+  REQUIRE(lawnmower_mean < pattern_mean);
+  const CoverageSelection between = select(requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0));
+  REQUIRE(between.selected());
+  CHECK(between.selected()->name == "mid_leg_fixes");
+  CHECK(between.evaluated.size() == 2);
+  CHECK_FALSE(between.evaluated[0].meets);
+
+  // The same seeds give the same numbers on any thread count.
+  const CoverageSelection one_thread = select(requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0), 1);
+  REQUIRE(one_thread.evaluated.size() == 2);
+  for (std::size_t i = 0; i < 2; ++i) {
+    CHECK(one_thread.evaluated[i].summary.coverage_mean == between.evaluated[i].summary.coverage_mean);
+  }
+}
+
+TEST_CASE("a limit that stops the runs claims nothing about the requirement") {
+  const generator::Mission m = small_mission();
+  sim::MonteCarloConfig config{0, 0, 1, false};
+  config.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  std::vector<CandidateNotApplicable> skipped;
+  const CoverageSelection s = select_for_coverage(coverage_candidates(m, generator::lawnmower_path(m), skipped),
+                                                  skipped, requirement(0.0, 0.0), scenario_of(m), config);
+  CHECK(s.stopped_by_limit);
+  CHECK_FALSE(s.selected());
+  CHECK(s.evaluated.empty());
+  CHECK(selection_json(s)["verdict"] == "stopped");
+}
+
+}  // namespace
+}  // namespace auvplan::cli
