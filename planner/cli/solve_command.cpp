@@ -123,12 +123,12 @@ int run_solve(const SolveOptions& o) {
   // gigabytes before GroundingOptions::max_ground_actions stops it): checked every 1024 candidate bindings and every
   // 4096 actions of the reachability analysis and the renumbering; and while the task is compiled (the same check,
   // CompileOptions::interrupt). The search's own limits then stop the heuristics' tables (planner::solve).
-  Stop stop = Stop::None;
+  Stop limit_hit = Stop::None;
   unsigned polls = 0;
   auto interrupt = [&] {
-    if (limits.left_s() <= 0.0) stop = Stop::Timeout;
-    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) stop = Stop::Memory;
-    return stop != Stop::None;
+    if (limits.left_s() <= 0.0) limit_hit = Stop::Timeout;
+    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) limit_hit = Stop::Memory;
+    return limit_hit != Stop::None;
   };
   model::GroundingOptions grounding;
   grounding.interrupt = interrupt;
@@ -153,7 +153,7 @@ int run_solve(const SolveOptions& o) {
   try {
     grounded.emplace(model::ground(domain, problem, grounding));
   } catch (const model::GroundingInterrupted&) {
-    return stopped_early(stop, "grounding");
+    return stopped_early(limit_hit, "grounding");
   }
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "grounding");
   const model::GroundTask& ground = *grounded;
@@ -163,7 +163,7 @@ int run_solve(const SolveOptions& o) {
   try {
     compiled.emplace(ground, planner::CompileOptions{.comparison_tolerance = 1e-9, .interrupt = interrupt});
   } catch (const planner::Interrupted&) {
-    return stopped_early(stop, "compilation");
+    return stopped_early(limit_hit, "compilation");
   }
   if (limits.left_s() <= 0.0) return stopped_early(Stop::Timeout, "compilation");
   const planner::CompiledTask& task = *compiled;

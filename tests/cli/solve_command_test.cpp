@@ -253,3 +253,33 @@ TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0
   CHECK(j["plan"] == nlohmann::json::array({"(inc)", "(inc)", "(inc)", "(inc)", "(fin)"}));
   CHECK(j["optimal"] == true);
 }
+
+TEST_CASE("auvplan solve --time-limit 1 holds while the heuristics' tables of a large task are built") {
+  // IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
+  // hadd's achiever tables alone takes about 2 s (release) after a 0.15 s grounding. It used to end at 2.4 s.
+  const std::string domain =
+      std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/domain.pddl";
+  std::string text = "(define (problem blocks150) (:domain mt-block-grouping) (:objects";
+  for (int i = 1; i <= 150; ++i) text += " b" + std::to_string(i);
+  text += " - block) (:init (= (max_x) 40) (= (min_x) 1) (= (max_y) 40) (= (min_y) 1)";
+  for (int i = 1; i <= 150; ++i)
+    text += " (= (x b" + std::to_string(i) + ") " + std::to_string(7 * i % 40 + 1) + ") (= (y b" +
+            std::to_string(i) + ") " + std::to_string(13 * i % 40 + 1) + ")";
+  text += ") (:goal (and";
+  for (int i = 1; i <= 150; ++i)
+    for (int k = i + 1; k <= 150; ++k) {
+      const std::string a = "b" + std::to_string(i), b = "b" + std::to_string(k);
+      text += " (or (not (= (x " + a + ") (x " + b + "))) (not (= (y " + a + ") (y " + b + "))))";
+    }
+  text += ")))";
+  const std::string problem = temporary_file("blocks150.pddl", text);
+  const auto r = run_auvplan({"solve", domain, problem, "--time-limit", "1", "--json"});
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "timeout");
+  CHECK(j["expanded"] == 0);
+  CHECK(j["plan"].is_null());
+  // Reported within 0.3 s of the limit (in the heuristics' construction, or under the sanitizers in the grounding).
+  CHECK(j["time_s"].get<double>() >= 1.0);
+  CHECK(j["time_s"].get<double>() <= 1.3);
+}
