@@ -181,13 +181,17 @@ int run_simulate(const SimulateOptions& o) {
   out.update(limits.report(stopped));
   if (o.json) {
     std::cout << out.dump(2) << "\n";
+    // The exit status 1 of a stopped run says why on stderr too (JSON readers may not look at "stopped_by").
+    if (stopped != Stop::None)
+      std::cerr << "auvplan: simulate: stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
+                << " limit after " << bounded.runs_completed << " of " << o.runs << " runs\n";
   } else {
     if (selection) {
-      std::cout << "planned = " << planned_name << " ("
-                << (selected ? "the cheapest candidate meeting the mission's coverage requirement on seeds " +
-                                   std::to_string(selection->requirement.seed) + ".."
-                             : std::string("no candidate met the mission's coverage requirement"))
-                << ")\n";
+      const std::string why = selected ? "the cheapest candidate meeting the mission's coverage requirement on seeds " +
+                                             std::to_string(selection->requirement.seed) + ".."
+                              : selection->stopped_by_limit ? "a limit stopped the check of the coverage requirement"
+                                                            : "no candidate met the mission's coverage requirement";
+      std::cout << "planned = " << planned_name << " (" << why << ")\n";
     }
     std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
               << " runs of " << cases.size() << " path(s)\n";

@@ -302,6 +302,7 @@ TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 
   CHECK(j["stopped_by"] == "memory");
   CHECK(j["runs_completed"] == 0);
   CHECK(j["peak_rss_mib"].get<double>() <= 256.0);
+  CHECK(r.err.find("auvplan: simulate: stopped by the memory limit after 0 of 10000000 runs") != std::string::npos);
 }
 
 TEST_CASE("solve --time-limit during grounding: a 6-parameter schema over 40 objects is stopped, status timeout") {
