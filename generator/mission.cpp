@@ -269,6 +269,7 @@ private:
   }
 
   void read_parameters(JsonObject g, GeneratorParameters& p) {
+    p.legs_along_given = g.has("legs_along");
     const std::string along = g.string("legs_along", "longest_edge");
     if (along == "longest_edge") p.legs_along = GeneratorParameters::LegsAlong::LongestEdge;
     else if (along == "shortest_edge") p.legs_along = GeneratorParameters::LegsAlong::ShortestEdge;

@@ -67,6 +67,7 @@ struct CommArea {
 struct GeneratorParameters {
   enum class LegsAlong { LongestEdge, ShortestEdge };
   LegsAlong legs_along = LegsAlong::LongestEdge;
+  bool legs_along_given = false;            // the mission file says which (a coverage requirement keeps to it)
   int nearest_connections = 4;              // k nearest waypoints per waypoint
   double distance_threshold_m = 1.0e9;      // no connection longer than this (straight-line distance)
   double cluster_max_length_m = 100.0;      // revisit clusters: along-heading extent

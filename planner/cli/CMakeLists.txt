@@ -6,7 +6,7 @@ add_library(cli_support STATIC
   coverage_selection.cpp
 )
 auvplan_target_defaults(cli_support)
-target_link_libraries(cli_support PUBLIC generator sim nlohmann_json::nlohmann_json)
+target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlohmann_json)
 
 add_executable(auvplan
   main.cpp

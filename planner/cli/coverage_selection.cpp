@@ -30,36 +30,81 @@ int required_full_runs(double percent, int n) {
   return static_cast<int>(std::ceil(percent / 100.0 * n - kPercentTolerance));
 }
 
-std::string format_percent(double value) {
+std::string format_percent(double value, int digits = 3) {
   std::ostringstream s;
-  s.precision(3);
+  s.precision(digits);
   s << std::fixed << value;
   return s.str();
 }
 
+// "value % < required %" with as many digits as it takes to tell the two apart.
+std::string below(double value, double required) {
+  int digits = 3;
+  while (digits < 9 && format_percent(value, digits) == format_percent(required, digits)) ++digits;
+  return format_percent(value, digits) + " % < " + format_percent(required, digits) + " %";
+}
+
 }  // namespace
 
-std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
-                                                   const generator::Path& certified_path,
-                                                   std::vector<CandidateNotApplicable>& not_applicable) {
-  std::vector<CoverageCandidate> candidates{
-      {"certified_plan", "the planning system's plan: validated and certified under the thesis's model (certificate)",
-       certified_path}};
-  const std::string pattern = "mid_leg_fixes";
-  if (!mission.gps.allowed) {
-    not_applicable.push_back({pattern, "the mission does not allow GPS fixes"});
-  } else if (mission.data_per_leg_bytes > 0.0) {
-    not_applicable.push_back({pattern, "the mission has data to hand over and the pattern has no communication stops"});
-  } else {
-    try {
-      candidates.push_back({pattern,
-                            "a fixed pattern (generator/mid_leg_fixes.hpp), not a plan of the PDDL domain: GPS fixes "
-                            "in the middle of the legs, which the thesis's actions cannot express",
-                            generator::mid_leg_fix_pattern(mission).path});
-    } catch (const model::InputError& e) {
-      not_applicable.push_back({pattern, e.what()});
+generator::Mission with_other_orientation(const generator::Mission& mission) {
+  generator::Mission other = mission;
+  using Along = generator::GeneratorParameters::LegsAlong;
+  other.parameters.legs_along =
+      mission.parameters.legs_along == Along::LongestEdge ? Along::ShortestEdge : Along::LongestEdge;
+  other.parameters.legs_along_given = true;
+  return other;
+}
+
+OtherEdgePlan plan_other_edge(const generator::Mission& mission, const system::SystemOptions& options,
+                              std::vector<CertifiedPath>& certified,
+                              std::vector<CandidateNotApplicable>& not_applicable) {
+  const std::string name = "certified_plan_other_edge";
+  OtherEdgePlan out{with_other_orientation(mission), std::nullopt};
+  if (mission.parameters.legs_along_given) return out;
+  try {
+    out.result = system::plan_mission(out.mission, options);
+    const auto& r = *out.result;
+    if (r.status == system::SystemResult::Status::Planned && r.final && r.final->validation &&
+        r.final->validation->valid) {
+      certified.push_back({name, r.final->path});
+    } else {
+      not_applicable.push_back({name, r.explanation.empty() ? "no validated plan" : r.explanation});
+      out.result.reset();
     }
+  } catch (const model::InputError& e) {
+    not_applicable.push_back({name, e.what()});
+    out.result.reset();
   }
+  return out;
+}
+
+std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
+                                                   const std::vector<CertifiedPath>& certified,
+                                                   std::vector<CandidateNotApplicable>& not_applicable) {
+  std::vector<CoverageCandidate> candidates;
+  for (const auto& c : certified) {
+    candidates.push_back(
+        {c.name, "a plan of the planning system: validated and certified under the thesis's model (certificate)",
+         c.path});
+  }
+  const auto add_pattern = [&](const generator::Mission& m, const std::string& name) {
+    if (!m.gps.allowed) {
+      not_applicable.push_back({name, "the mission does not allow GPS fixes"});
+    } else if (m.data_per_leg_bytes > 0.0) {
+      not_applicable.push_back({name, "the mission has data to hand over and the pattern has no communication stops"});
+    } else {
+      try {
+        candidates.push_back({name,
+                              "a fixed pattern (generator/mid_leg_fixes.hpp), not a plan of the PDDL domain: GPS "
+                              "fixes in the middle of the legs, which the thesis's actions cannot express",
+                              generator::mid_leg_fix_pattern(m).path});
+      } catch (const model::InputError& e) {
+        not_applicable.push_back({name, e.what()});
+      }
+    }
+  };
+  add_pattern(mission, "mid_leg_fixes");
+  if (!mission.parameters.legs_along_given) add_pattern(with_other_orientation(mission), "mid_leg_fixes_other_edge");
   return candidates;
 }
 
@@ -77,8 +122,7 @@ bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator:
   const int needed = required_full_runs(requirement.full_runs_percent, n);
   std::vector<std::string> reasons;
   if (mean_percent < requirement.mean_percent - kPercentTolerance) {
-    reasons.push_back("mean " + format_percent(mean_percent) + " % < " + format_percent(requirement.mean_percent) +
-                      " %");
+    reasons.push_back("mean " + below(mean_percent, requirement.mean_percent));
   }
   if (full < needed) {
     reasons.push_back(std::to_string(full) + " of " + std::to_string(n) +

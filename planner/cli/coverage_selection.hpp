@@ -14,12 +14,13 @@
 
 #include "generator/mission.hpp"
 #include "generator/path.hpp"
+#include "planner/system/planning_system.hpp"
 #include "sim/monte_carlo.hpp"
 
 namespace auvplan::cli {
 
 struct CoverageCandidate {
-  std::string name;   // "certified_plan", "mid_leg_fixes"
+  std::string name;   // "certified_plan", "mid_leg_fixes", ... "_other_edge"
   std::string basis;  // what vouches for the path besides the simulation
   generator::Path path;
 };
@@ -52,11 +53,33 @@ struct CoverageSelection {
   const CandidateVerdict* selected() const { return chosen ? &evaluated[*chosen] : nullptr; }
 };
 
-// The candidates for a mission: the certified plan's path, and the mid-leg-fix pattern (generator/mid_leg_fixes.hpp)
-// when the mission allows it: GPS fixes allowed and no data to hand over (the pattern has no communication stops).
-// The ones left out are added to `not_applicable` with the reason.
+struct CertifiedPath {
+  std::string name;  // "certified_plan" (the mission's leg direction), "certified_plan_other_edge"
+  generator::Path path;
+};
+
+// The mission with its legs along the other edge of the bounding rectangle (a candidate when the mission file does
+// not say which edge). Planning it may fail where the mission's own direction does not (an area no wider than a
+// swath across the new legs): the caller lists that candidate as not applicable.
+generator::Mission with_other_orientation(const generator::Mission& mission);
+
+// The mission planned with its legs along the other edge, when the mission file does not fix the edge: a validated
+// plan is added to `certified` as "certified_plan_other_edge" and kept in `result`; a failure (no plan, an
+// impossible layout) is added to `not_applicable` with the reason.
+struct OtherEdgePlan {
+  generator::Mission mission;
+  std::optional<system::SystemResult> result;
+};
+OtherEdgePlan plan_other_edge(const generator::Mission& mission, const system::SystemOptions& options,
+                              std::vector<CertifiedPath>& certified,
+                              std::vector<CandidateNotApplicable>& not_applicable);
+
+// The candidates for a mission: the certified plans' paths, and the mid-leg-fix pattern (generator/mid_leg_fixes.hpp)
+// when the mission allows it: GPS fixes allowed and no data to hand over (the pattern has no communication stops),
+// along the mission's edge and, when the mission does not fix it, along the other one too. The ones left out are
+// added to `not_applicable` with the reason.
 std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
-                                                   const generator::Path& certified_path,
+                                                   const std::vector<CertifiedPath>& certified,
                                                    std::vector<CandidateNotApplicable>& not_applicable);
 
 // Whether a sample meets the requirement; `shortfall` receives the reasons when not.

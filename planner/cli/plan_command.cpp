@@ -7,12 +7,14 @@
 // A mission with a coverage_requirement: the certified plan and the other candidates are flown in simulation on the
 // requirement's seeds and the cheapest that meets it is selected (planner/cli/coverage_selection.hpp); a selected
 // path other than the certified plan's is written as selected_*.
-// Exit codes: 0 certified (and, with a coverage requirement, met); 1 no plan (infeasible, or status "timeout" / "memory": the limit stopped the planner
-// before a first plan), or a plan that is not certified; 2 bad input; 3 internal error.
+// Exit codes: 0 certified (and, with a coverage requirement, met); 1 no plan (infeasible, or status "timeout" /
+// "memory": the limit stopped the planner before a first plan), or a plan that is not certified; 2 bad input; 3
+// internal error.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -21,12 +23,12 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "generator/geojson.hpp"
 #include "generator/imc_plan.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
+#include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
@@ -86,17 +88,19 @@ nlohmann::json simulated_coverage(const generator::Mission& mission, const gener
 std::string requirement_text(const CoverageSelection& s) {
   std::ostringstream out;
   const auto& q = s.requirement;
-  out << "coverage requirement: mean >= " << q.mean_percent << " %, >= " << q.full_runs_percent << " % of runs at >= "
-      << q.full_threshold_percent << " % (" << q.runs << " runs, seeds " << q.seed << "..)\n";
+  out << "coverage requirement: mean >= " << q.mean_percent << " %, >= " << q.full_runs_percent
+      << " % of runs at >= " << q.full_threshold_percent << " % (" << q.runs << " runs, seeds " << q.seed << "..)\n";
   for (const auto& v : s.evaluated) {
-    out << "  " << v.name << ": planned " << v.planned_operation_time_s << " s, mean " << 100.0 * v.summary.coverage_mean
-        << " %, " << v.runs_full << " of " << v.summary.runs.size() << " full: "
-        << (v.meets ? "meets it" : v.shortfall) << "\n";
+    out << "  " << v.name << ": planned " << v.planned_operation_time_s << " s, mean "
+        << 100.0 * v.summary.coverage_mean << " %, " << v.runs_full << " of " << v.summary.runs.size()
+        << " full: " << (v.meets ? "meets it" : v.shortfall) << "\n";
   }
   for (const auto& n : s.not_applicable) out << "  " << n.name << ": not applicable (" << n.reason << ")\n";
   const CandidateVerdict* chosen = s.selected();
   out << "  verdict: "
-      << (chosen ? "met by " + chosen->name : s.stopped_by_limit ? std::string("stopped by a limit") : "not met")
+      << (chosen               ? "met by " + chosen->name
+          : s.stopped_by_limit ? std::string("stopped by a limit")
+                               : "not met")
       << "\n";
   return out.str();
 }
@@ -120,7 +124,11 @@ int run_plan(const PlanOptions& o) {
   };
   system::SystemOptions so;
   so.time_limit_s = std::max(0.05, 0.9 * limits.left_s());  // the rest: coverage check, certificate, outputs
-  if (requirement) so.time_limit_s = std::max(0.05, o.time_limit_given ? 0.5 * limits.left_s() : 0.9 * o.limits.time_limit_s);
+  if (requirement) {  // the planning may run twice, with the legs along each edge of the rectangle
+    so.time_limit_s = o.time_limit_given ? 0.5 * limits.left_s() : 0.9 * o.limits.time_limit_s;
+    if (o.time_limit_given && !mission.parameters.legs_along_given) so.time_limit_s /= 2.0;
+    so.time_limit_s = std::max(0.05, so.time_limit_s);
+  }
   so.search_memory_bytes = limits.memory_limit_bytes();
   so.resident_bytes = resident_bytes;  // the process's RSS: the generation, grounding and realisations count
   so.process_memory_limit_bytes = limits.memory_before(kAfterSearchReserve);
@@ -141,13 +149,39 @@ int run_plan(const PlanOptions& o) {
     std::cerr << "auvplan: no plan: " << result.explanation << "\n";
     return kNo;
   }
-  const system::Realisation& r = *result.final;
   // Every plan auvplan outputs has passed the exact validator (docs/reliability.md): never write an unchecked one.
-  if (!r.validation || !r.validation->valid) {
-    throw std::logic_error("the final plan " + (r.validation ? "fails the exact validator (" + r.validation->summary() + ")"
-                                                             : std::string("was not validated")) +
+  const auto validated = [](const system::Realisation& plan) { return plan.validation && plan.validation->valid; };
+  if (!validated(*result.final)) {
+    const auto& v = result.final->validation;
+    throw std::logic_error("the final plan " +
+                           (v ? "fails the exact validator (" + v->summary() + ")" : std::string("was not validated")) +
                            "; not output");
   }
+  // The coverage requirement decides which plan is output: its candidates are flown before anything is written.
+  std::optional<OtherEdgePlan> other;  // the plan with the legs along the other edge
+  std::optional<CoverageSelection> selection;
+  if (requirement) {
+    std::vector<CertifiedPath> certified{{"certified_plan", result.final->path}};
+    std::vector<CandidateNotApplicable> not_applicable;
+    if (!mission.parameters.legs_along_given) progress("planning with the legs along the other edge");
+    other = plan_other_edge(mission, so, certified, not_applicable);
+    progress("checking the coverage requirement");
+    std::vector<CoverageCandidate> candidates = coverage_candidates(mission, certified, not_applicable);
+    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, 0, terminal};
+    config.deadline = limits.deadline_before(0.05);
+    config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
+    selection = select_for_coverage(std::move(candidates), std::move(not_applicable), *mission.coverage_requirement,
+                                    scenario_of(mission), config);
+  }
+  const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
+  const bool other_selected = selected && selected->name == "certified_plan_other_edge" && other && other->result;
+  const system::SystemResult& chosen = other_selected ? *other->result : result;  // the certified plan written
+  const generator::Mission& chosen_mission = other_selected ? other->mission : mission;
+  const system::Realisation& r = *chosen.final;
+  const bool fly_other = selected && selected->name.rfind("mid_leg_fixes", 0) == 0;  // a pattern, not a plan
+  const generator::Path& flown = fly_other ? selected->path : r.path;
+  const std::string flown_name = selected ? selected->name : "certified_plan";
+
   std::filesystem::create_directories(o.out_dir);
   const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out_dir) / name).string(); };
   std::vector<std::string> written;
@@ -157,27 +191,12 @@ int run_plan(const PlanOptions& o) {
   };
   write("domain.pddl", model::write_domain(r.domain));
   write("problem.pddl", model::write_problem(r.problem, r.domain));
-  write("initial_problem.pddl", model::write_problem(result.initial.problem, r.domain));
+  write("initial_problem.pddl", model::write_problem(chosen.initial.problem, r.domain));
   write("plan.pddl", system::ipc_plan_text(r));
-  // The coverage requirement, checked before the outputs of the path to fly are written.
-  std::optional<CoverageSelection> selection;
-  if (mission.coverage_requirement) {
-    progress("checking the coverage requirement");
-    std::vector<CandidateNotApplicable> not_applicable;
-    std::vector<CoverageCandidate> candidates = coverage_candidates(mission, r.path, not_applicable);
-    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, 0, terminal};
-    config.deadline = limits.deadline_before(0.05);
-    config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
-    selection = select_for_coverage(std::move(candidates), std::move(not_applicable), *mission.coverage_requirement,
-                                    scenario_of(mission), config);
-  }
-  const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
-  const bool fly_other = selected && selected->name != "certified_plan";
-  const generator::Path& flown = fly_other ? selected->path : r.path;
   progress("checking coverage");
-  const system::CoverageCheck coverage = system::check_coverage(mission.area, r);
-  write("actions.json", system::dispatcher_actions(mission, r.path).dump(1) + "\n");
-  write("path.geojson", generator::to_geojson(mission, r.layout, &r.path));
+  const system::CoverageCheck coverage = system::check_coverage(chosen_mission.area, r);
+  write("actions.json", system::dispatcher_actions(chosen_mission, r.path).dump(1) + "\n");
+  write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
   if (fly_other) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
     generator::SurveyLayout frame;
     frame.rectangle = r.layout.rectangle;
@@ -189,24 +208,25 @@ int run_plan(const PlanOptions& o) {
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   if (mission.origin) {
-    write("vehicle_plan.imc.json", generator::to_imc_plan(mission, r.path, mission.name));
+    write("vehicle_plan.imc.json", generator::to_imc_plan(chosen_mission, r.path, mission.name));
     vehicle_plan = path("vehicle_plan.imc.json");
     if (fly_other) {
       write("selected_vehicle_plan.imc.json", generator::to_imc_plan(mission, flown, mission.name));
       vehicle_plan = path("selected_vehicle_plan.imc.json");
     }
   } else if (terminal) {
-    std::fprintf(stderr, "\r\033[Kno vehicle plan: the mission has local coordinates without an origin (IMC plans "
-                         "need WGS84; add /origin)\n");
+    std::fprintf(stderr,
+                 "\r\033[Kno vehicle plan: the mission has local coordinates without an origin (IMC plans "
+                 "need WGS84; add /origin)\n");
   }
   progress("certifying");
-  const nlohmann::json certificate = system::certificate_json(result, coverage);
+  const nlohmann::json certificate = system::certificate_json(chosen, coverage);
   nlohmann::json simulated;
   nlohmann::json certificate_file = certificate;
   const generator::Path lawnmower = generator::lawnmower_path(mission);
   if (selection) {
     nlohmann::json requirement = selection_json(*selection);
-    requirement["flown_path"] = fly_other ? selected->name : "certified_plan";
+    requirement["flown_path"] = flown_name;
     requirement["flown_outputs"] = fly_other ? nlohmann::json::array({"selected_path.geojson", "selected_actions.json"})
                                              : nlohmann::json::array({"path.geojson", "actions.json"});
     certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
@@ -214,14 +234,14 @@ int run_plan(const PlanOptions& o) {
   if (o.simulate_runs > 0) {
     progress("simulating");
     simulated = simulated_coverage(mission, flown, lawnmower, o.simulate_runs, limits);
-    simulated["planned_path"] = fly_other ? selected->name : "certified_plan";
+    simulated["planned_path"] = flown_name;
     certificate_file["simulated_coverage"] = simulated;  // evidence beside the certificate, not part of its verdict
   }
   write("certificate.json", certificate_file.dump(2) + "\n");
-  write("report.svg", system::report_svg(mission, result, coverage, certificate));
+  write("report.svg", system::report_svg(chosen_mission, chosen, coverage, certificate));
   progress("done");
 
-  nlohmann::json summary = system::summary_json(result);
+  nlohmann::json summary = system::summary_json(chosen);
   summary["certified"] = certificate["verdict"] == "certified";
   summary["optimality"] = system::optimality_summary(certificate);
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
@@ -237,16 +257,16 @@ int run_plan(const PlanOptions& o) {
   // Did a limit cut the work short? The plan written is the best validated one so far.
   const bool certificate_timed_out = certificate.dump().find("\"time limit") != std::string::npos;
   const bool certificate_memory = certificate.dump().find("\"memory limit") != std::string::npos;
-  const Stop stopped = result.stopped_by_memory || certificate_memory                  ? Stop::Memory
-                       : result.stopped_by_time || certificate_timed_out || limits.left_s() < 0.0 ? Stop::Timeout
-                                                                                        : Stop::None;
+  const Stop stopped = chosen.stopped_by_memory || certificate_memory                             ? Stop::Memory
+                       : chosen.stopped_by_time || certificate_timed_out || limits.left_s() < 0.0 ? Stop::Timeout
+                                                                                                  : Stop::None;
   summary.update(limits.report(stopped));
   if (o.json) {
     std::cout << summary.dump(2) << "\n";
   } else {
     std::cout << "plan: " << r.steps.size() << " steps, " << summary["legs"] << " legs; "
               << (r.validation ? r.validation->summary() : "not validated") << "\n"
-              << "planning time: " << result.planning_time_s << " s\n"
+              << "planning time: " << chosen.planning_time_s << " s\n"
               << "outputs in " << o.out_dir << "/\n";
     if (!simulated.is_null()) {
       std::cout << "simulated, " << simulated["runs_completed"] << " of " << o.simulate_runs << " runs (seeds 1..):\n"

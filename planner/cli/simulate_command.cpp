@@ -1,8 +1,8 @@
 // auvplan simulate: the planning system's path for a mission (and the baseline lawnmower of the same mission) flown
 // N times by the simulated vehicle (sim/), with coverage from the true trajectories: table 6-1 of the thesis.
 // --time-limit bounds the whole command (planning gets at most half of it), --memory-limit the planning's searches
-// (as plan's) and the results and the traces in flight (sim::MonteCarloConfig); a limit that stops the runs reports the runs completed so far
-// (runs_completed, stopped_by "timeout" / "memory") and exits 1 (docs/reliability.md).
+// (as plan's) and the results and the traces in flight (sim::MonteCarloConfig); a limit that stops the runs reports the
+// runs completed so far (runs_completed, stopped_by "timeout" / "memory") and exits 1 (docs/reliability.md).
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
@@ -112,9 +112,9 @@ int run_simulate(const SimulateOptions& o) {
   // Only the path of a plan the exact validator accepted is flown (docs/reliability.md), as `plan` writes only such.
   const system::Realisation& final = *planned.final;
   if (!final.validation || !final.validation->valid) {
-    throw std::logic_error("the final plan " + (final.validation ? "fails the exact validator (" +
-                                                                       final.validation->summary() + ")"
-                                                                 : std::string("was not validated")) +
+    throw std::logic_error("the final plan " +
+                           (final.validation ? "fails the exact validator (" + final.validation->summary() + ")"
+                                             : std::string("was not validated")) +
                            "; not simulated");
   }
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
@@ -123,10 +123,13 @@ int run_simulate(const SimulateOptions& o) {
   std::optional<CoverageSelection> selection;
   if (mission.coverage_requirement) {
     std::vector<CandidateNotApplicable> not_applicable;
-    sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads, true};
+    std::vector<CertifiedPath> certified{{"certified_plan", final.path}};
+    plan_other_edge(mission, planning, certified, not_applicable);
+    sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads,
+                                true};
     check.deadline = limits.deadline_before(0.03);
     check.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
-    selection = select_for_coverage(coverage_candidates(mission, final.path, not_applicable), std::move(not_applicable),
+    selection = select_for_coverage(coverage_candidates(mission, certified, not_applicable), std::move(not_applicable),
                                     *mission.coverage_requirement, scenario_of(mission), check);
   }
   const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
@@ -174,7 +177,8 @@ int run_simulate(const SimulateOptions& o) {
           sim::compute_coverage(scenario.area, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
       const std::string title = c.name + ", seed " + std::to_string(o.seed) + ": " +
                                 std::to_string(100.0 * cover.fraction()).substr(0, 5) + " % covered";
-      write_text_output(file("trajectory_" + c.name + ".svg"), sim::trajectory_svg(scenario.area, c.path, t, map, title));
+      write_text_output(file("trajectory_" + c.name + ".svg"),
+                        sim::trajectory_svg(scenario.area, c.path, t, map, title));
     }
   }
   if (o.diagnose > 0 && stopped == Stop::None) print_diagnostics(mission, cases, scenario, o);
@@ -206,13 +210,15 @@ int run_simulate(const SimulateOptions& o) {
 
 void register_simulate_command(CLI::App& app, CommandAction& selected) {
   auto options = std::make_shared<SimulateOptions>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Fly the planned path (and the baseline lawnmower) N times in simulation");
+  CLI::App* cmd =
+      app.add_subcommand("simulate", "Fly the planned path (and the baseline lawnmower) N times in simulation");
   cmd->add_option("mission", options->mission, "Mission JSON (docs/mission-format.md)")->required();
   cmd->add_option("--runs", options->runs, "Number of runs per path (default 100)");
   cmd->add_option("--seed", options->seed, "Seed of run 0; run i uses seed + i (default 1)");
   cmd->add_option("--threads", options->threads, "Worker threads (default: all cores)");
   cmd->add_option("--baseline", options->baseline, "Baseline path: lawnmower (default) or none");
-  cmd->add_option("--noise-scale", options->noise_scale, "Multiply every sensor noise and the start position error by this (default 1)");
+  cmd->add_option("--noise-scale", options->noise_scale,
+                  "Multiply every sensor noise and the start position error by this (default 1)");
   cmd->add_option("--planning-time", options->planning_time_s, "Planning budget in seconds (default 4)");
   add_limit_options(*cmd, options->limits,
                     "Wall-clock limit in seconds for the whole command (planning gets at most half); the runs "

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,9 @@
 namespace auvplan::cli {
 namespace {
 
-// 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs, a mid-leg pattern of 4.
-generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0) {
+// 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs, a mid-leg pattern of 4
+// (of 4 along the other edge too: 350 / 100 + 1).
+generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0, bool fix_edge = true) {
   nlohmann::json j = nlohmann::json::parse(R"({
     "name": "small",
     "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
@@ -31,6 +33,7 @@ generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0) {
   })");
   j["gps"]["allowed"] = gps;
   if (data_per_leg > 0.0) j["data"] = {{"per_leg_bytes", data_per_leg}};
+  if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's pattern is a candidate too
   return generator::parse_mission(j.dump(), "small.json");
 }
 
@@ -69,6 +72,9 @@ TEST_CASE("the verdict: the mean and the share of full runs, each at least what 
   CHECK(meets_requirement(runs, at_99));  // 0.99 is full at 99 %
   CHECK_FALSE(meets_requirement(runs_of({0.98, 1.0}), at_99, &why));
   CHECK(why == "1 of 2 runs at >= 99.000 % < the 2 required (100.000 %)");
+  // A shortfall that rounds away at 3 digits is printed with as many as tell the two apart.
+  CHECK_FALSE(meets_requirement(runs_of({0.999997}), requirement(100.0, 0.0), &why));
+  CHECK(why == "mean 99.9997 % < 100.0000 %");
   CHECK_FALSE(meets_requirement({}, requirement(0.0, 0.0), &why));
   CHECK(why == "no runs");
 }
@@ -77,21 +83,39 @@ TEST_CASE("the candidates: the certified plan always, the mid-leg pattern when t
   const generator::Mission m = small_mission();
   const generator::Path certified = generator::lawnmower_path(m);  // any path stands for the plan's here
   std::vector<CandidateNotApplicable> skipped;
-  const auto all = coverage_candidates(m, certified, skipped);
+  const std::vector<CertifiedPath> plans{{"certified_plan", certified}};
+  const auto all = coverage_candidates(m, plans, skipped);
   REQUIRE(all.size() == 2);
   CHECK(all[0].name == "certified_plan");
   CHECK(all[0].path.duration_s() == certified.duration_s());
   CHECK(all[1].name == "mid_leg_fixes");
   CHECK(skipped.empty());
 
-  const auto no_gps = coverage_candidates(small_mission(false), certified, skipped);
+  const auto no_gps = coverage_candidates(small_mission(false), plans, skipped);
   CHECK(no_gps.size() == 1);
   REQUIRE(skipped.size() == 1);
   CHECK(skipped[0].reason == "the mission does not allow GPS fixes");
   skipped.clear();
-  CHECK(coverage_candidates(small_mission(true, 1000.0), certified, skipped).size() == 1);
+  CHECK(coverage_candidates(small_mission(true, 1000.0), plans, skipped).size() == 1);
   REQUIRE(skipped.size() == 1);
   CHECK(skipped[0].reason == "the mission has data to hand over and the pattern has no communication stops");
+
+  // A mission that does not say along which edge: the pattern along the other one as well, turned by 90 degrees.
+  skipped.clear();
+  const generator::Mission free_edge = small_mission(true, 0.0, false);
+  const auto both = coverage_candidates(free_edge, plans, skipped);
+  REQUIRE(both.size() == 3);
+  CHECK(both[2].name == "mid_leg_fixes_other_edge");
+  CHECK(skipped.empty());
+  const auto first_leg = [](const generator::Path& p) {
+    for (const auto& s : p.segments)
+      if (s.activity == generator::Activity::Survey) return s;
+    return p.segments.front();
+  };
+  const auto a = first_leg(both[1].path), b = first_leg(both[2].path);
+  CHECK(std::abs(std::cos(a.start.heading_rad - b.start.heading_rad)) < 1e-9);
+  CHECK(with_other_orientation(free_edge).parameters.legs_along ==
+        generator::GeneratorParameters::LegsAlong::ShortestEdge);
 }
 
 TEST_CASE("selection flies the cheapest first and stops at the first that meets the requirement") {
@@ -103,7 +127,8 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
     std::vector<CandidateNotApplicable> skipped;
     sim::MonteCarloConfig c = config;
     c.threads = threads;
-    return select_for_coverage(coverage_candidates(m, lawnmower, skipped), skipped, q, scenario, c);
+    return select_for_coverage(coverage_candidates(m, {{"certified_plan", lawnmower}}, skipped), skipped, q, scenario,
+                               c);
   };
 
   const CoverageSelection easy = select(requirement(0.0, 0.0));
@@ -158,8 +183,9 @@ TEST_CASE("a limit that stops the runs claims nothing about the requirement") {
   sim::MonteCarloConfig config{0, 0, 1, false};
   config.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   std::vector<CandidateNotApplicable> skipped;
-  const CoverageSelection s = select_for_coverage(coverage_candidates(m, generator::lawnmower_path(m), skipped),
-                                                  skipped, requirement(0.0, 0.0), scenario_of(m), config);
+  const CoverageSelection s =
+      select_for_coverage(coverage_candidates(m, {{"certified_plan", generator::lawnmower_path(m)}}, skipped), skipped,
+                          requirement(0.0, 0.0), scenario_of(m), config);
   CHECK(s.stopped_by_limit);
   CHECK_FALSE(s.selected());
   CHECK(s.evaluated.empty());

@@ -67,7 +67,9 @@ namespace {
 
 // 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
 // it. The certified plan (fixes in the turns) covers 99.998 % on average, 4 runs in full; the mid-leg pattern all 6.
-std::string requirement_mission(bool data) {
+// With the edge left free, the certified plan along the other edge (300 m legs) is the cheapest candidate: 1380.08 s
+// planned, 99.968 %.
+std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0) {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
     "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
     "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
@@ -78,7 +80,14 @@ std::string requirement_mission(bool data) {
     "coverage_requirement": {"mean_percent": 100, "full_threshold_percent": 100, "full_runs_percent": 100,
                              "runs": 6, "seed": 5}})");
   if (data) j["data"] = {{"per_leg_bytes", 1000}};  // the pattern cannot hand data over: only the certified plan
-  return auvplan::cli_test::temporary_file(data ? "requirement-data.json" : "requirement.json", j.dump());
+  if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
+  if (mean_percent < 100.0) {
+    j["coverage_requirement"]["mean_percent"] = mean_percent;
+    j["coverage_requirement"]["full_runs_percent"] = 0;
+  }
+  const std::string name = std::string("requirement") + (data ? "-data" : "") + (fix_edge ? "" : "-free-edge") +
+                           (mean_percent < 100.0 ? "-mean" : "") + ".json";
+  return auvplan::cli_test::temporary_file(name, j.dump());
 }
 
 nlohmann::json read_json(const std::string& file) {
@@ -140,5 +149,26 @@ TEST_CASE("plan with a coverage requirement no candidate meets: exit 1, the reas
   CHECK(requirement["flown_path"] == "certified_plan");
   CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
   CHECK(std::filesystem::exists(dir + "/path.geojson"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("plan with a coverage requirement and a free leg direction: the other edge's certified plan is output") {
+  const std::string dir = output_dir("requirement-free-edge");
+  const auto r = run_auvplan({"plan", requirement_mission(false, false, 99.9), "-o", dir, "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["coverage_requirement"]["selected"] == "certified_plan_other_edge");
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["verdict"] == "certified");
+  const auto& candidates = certificate["coverage_requirement"]["candidates"];
+  REQUIRE(candidates.size() == 1);  // the cheapest meets it: nothing else is flown
+  CHECK(candidates[0]["planned_operation_time_s"].get<double>() == doctest::Approx(1380.08).epsilon(1e-4));
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1380.08).epsilon(1e-4));
+  CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
+  // The files written are the selected plan's, and they validate together.
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CAPTURE(v.out);
+  CHECK(v.exit_code == 0);
   std::filesystem::remove_all(dir);
 }
