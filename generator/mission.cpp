@@ -264,6 +264,7 @@ private:
     const double seed = c.number("seed", static_cast<double>(r.seed));
     if (!(seed >= 0.0 && seed <= 9.0e15) || seed != std::floor(seed)) c.fail("seed", "an integer in [0, 9e15]");
     r.seed = static_cast<std::uint64_t>(seed);
+    if (c.has("max_operation_time_s")) r.max_operation_time_s = c.positive("max_operation_time_s");
     c.finish();
     return r;
   }

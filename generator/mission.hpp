@@ -87,6 +87,7 @@ struct CoverageRequirement {
   double full_threshold_percent = 99.5;   // a run "is full" at or above this coverage (table 6-1)
   int runs = 100;                         // runs of each candidate
   std::uint64_t seed = 1000001;           // run i uses seed + i: disjoint from `simulate`'s default seeds 1..
+  std::optional<double> max_operation_time_s;  // candidates planned to take longer are not flown
   friend bool operator==(const CoverageRequirement&, const CoverageRequirement&) = default;
 };
 

@@ -150,6 +150,12 @@ CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
   config.runs = requirement.runs;
   config.seed = requirement.seed;
   for (auto& candidate : candidates) {
+    if (requirement.max_operation_time_s && candidate.path.duration_s() > *requirement.max_operation_time_s) {
+      selection.not_applicable.push_back(
+          {candidate.name, "planned " + format_percent(candidate.path.duration_s(), 1) + " s > max_operation_time_s " +
+                               format_percent(*requirement.max_operation_time_s, 1) + " s"});
+      continue;  // the later ones are longer still, but each is listed with its time
+    }
     const sim::BoundedMonteCarlo mc =
         sim::run_monte_carlo_bounded({{candidate.name, candidate.path}}, scenario, config);
     if (mc.stopped != sim::BoundedMonteCarlo::Stop::None) {
@@ -199,7 +205,9 @@ nlohmann::json selection_json(const CoverageSelection& s) {
             {"full_runs_percent", q.full_runs_percent},
             {"full_threshold_percent", q.full_threshold_percent},
             {"runs", q.runs},
-            {"seed", q.seed}}},
+            {"seed", q.seed},
+            {"max_operation_time_s",
+             q.max_operation_time_s ? nlohmann::json(*q.max_operation_time_s) : nlohmann::json(nullptr)}}},
           {"method",
            "Monte Carlo in the simulated vehicle (docs/simulation.md), seeds seed .. seed + runs - 1, "
            "cheapest planned operation time first"},

@@ -170,6 +170,18 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
   CHECK(between.evaluated.size() == 2);
   CHECK_FALSE(between.evaluated[0].meets);
 
+  // A time bound below the pattern's planned time: the pattern is not flown, and says why.
+  generator::CoverageRequirement bounded = requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0);
+  bounded.max_operation_time_s =
+      0.5 * (none.evaluated[0].planned_operation_time_s + none.evaluated[1].planned_operation_time_s);
+  const CoverageSelection capped = select(bounded);
+  CHECK_FALSE(capped.selected());
+  CHECK(capped.evaluated.size() == 1);
+  REQUIRE(capped.not_applicable.size() == 1);
+  CHECK(capped.not_applicable[0].name == "mid_leg_fixes");
+  CHECK(capped.not_applicable[0].reason.find(" s > max_operation_time_s ") != std::string::npos);
+  CHECK(selection_json(capped)["requirement"]["max_operation_time_s"] == *bounded.max_operation_time_s);
+
   // The same seeds give the same numbers on any thread count.
   const CoverageSelection one_thread = select(requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0), 1);
   REQUIRE(one_thread.evaluated.size() == 2);

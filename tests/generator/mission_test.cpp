@@ -74,6 +74,7 @@ TEST_CASE("a coverage requirement is read with its defaults, and bad ones are re
   CHECK(m.coverage_requirement->full_threshold_percent == 99.5);
   CHECK(m.coverage_requirement->runs == 100);
   CHECK(m.coverage_requirement->seed == 1000001);
+  CHECK(!m.coverage_requirement->max_operation_time_s);
 
   j["coverage_requirement"] = {{"mean_percent", 99}, {"runs", 20}, {"seed", 7}, {"full_threshold_percent", 98}};
   const Mission n = parse_mission(j.dump(), "m.json");
@@ -90,6 +91,10 @@ TEST_CASE("a coverage requirement is read with its defaults, and bad ones are re
   CHECK(error_of(j).find("m.json: /coverage_requirement/runs: expected an integer >= 1") == 0);
   j["coverage_requirement"] = {{"mean_percent", 99}, {"seed", 1.5}};
   CHECK(error_of(j) == "m.json: /coverage_requirement/seed: expected an integer in [0, 9e15], got number 1.5");
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"max_operation_time_s", 3067}};
+  CHECK(*parse_mission(j.dump(), "m.json").coverage_requirement->max_operation_time_s == 3067.0);
+  j["coverage_requirement"] = {{"mean_percent", 99}, {"max_operation_time_s", 0}};
+  CHECK(error_of(j) == "m.json: /coverage_requirement/max_operation_time_s: expected a number > 0, got number 0");
   j["coverage_requirement"] = {{"mean_percent", 99}, {"confidence", 0.95}};
   CHECK(error_of(j).find("m.json: /coverage_requirement/confidence: unknown key") == 0);
 }
