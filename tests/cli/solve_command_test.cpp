@@ -254,7 +254,7 @@ TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0
   CHECK(j["optimal"] == true);
 }
 
-TEST_CASE("auvplan solve --time-limit 1 holds while the heuristics' tables of a large task are built") {
+TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a large task are built") {
   // IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
   // hadd's achiever tables alone takes about 2 s (release) after a 0.15 s grounding. It used to end at 2.4 s.
   const std::string domain =
@@ -273,13 +273,20 @@ TEST_CASE("auvplan solve --time-limit 1 holds while the heuristics' tables of a 
     }
   text += ")))";
   const std::string problem = temporary_file("blocks150.pddl", text);
-  const auto r = run_auvplan({"solve", domain, problem, "--time-limit", "1", "--json"});
+#if defined(__SANITIZE_ADDRESS__)
+  const double limit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
+#else
+  const double limit = 1.0;
+#endif
+  const auto r = run_auvplan({"solve", domain, problem, "--time-limit", std::to_string(limit), "--json"});
   CHECK(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "timeout");
+  CHECK(j["stopped_by"] == "timeout");
+  CHECK_FALSE(j.contains("stopped_in"));  // not in the grounding or the compilation: while the tables are built
   CHECK(j["expanded"] == 0);
   CHECK(j["plan"].is_null());
-  // Reported within 0.3 s of the limit (in the heuristics' construction, or under the sanitizers in the grounding).
-  CHECK(j["time_s"].get<double>() >= 1.0);
-  CHECK(j["time_s"].get<double>() <= 1.3);
+  // Reported within 0.3 s of the limit.
+  CHECK(j["time_s"].get<double>() >= limit);
+  CHECK(j["time_s"].get<double>() <= limit + 0.3);
 }
