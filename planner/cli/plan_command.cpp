@@ -28,7 +28,6 @@
 #include "generator/imc_plan.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
-#include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
@@ -178,8 +177,8 @@ int run_plan(const PlanOptions& o) {
   const system::SystemResult& chosen = other_selected ? *other->result : result;  // the certified plan written
   const generator::Mission& chosen_mission = other_selected ? other->mission : mission;
   const system::Realisation& r = *chosen.final;
-  const bool fly_other = selected && selected->name.rfind("mid_leg_fixes", 0) == 0;  // a pattern, not a plan
-  const generator::Path& flown = fly_other ? selected->path : r.path;
+  const bool fly_pattern = selected && selected->name.rfind("mid_leg_fixes", 0) == 0;  // a pattern, not a plan
+  const generator::Path& flown = fly_pattern ? selected->path : r.path;
   const std::string flown_name = selected ? selected->name : "certified_plan";
 
   std::filesystem::create_directories(o.out_dir);
@@ -197,7 +196,7 @@ int run_plan(const PlanOptions& o) {
   const system::CoverageCheck coverage = system::check_coverage(chosen_mission.area, r);
   write("actions.json", system::dispatcher_actions(chosen_mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
-  if (fly_other) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
+  if (fly_pattern) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
     generator::SurveyLayout frame;
     frame.rectangle = r.layout.rectangle;
     frame.origin = r.layout.origin;
@@ -210,7 +209,7 @@ int run_plan(const PlanOptions& o) {
   if (mission.origin) {
     write("vehicle_plan.imc.json", generator::to_imc_plan(chosen_mission, r.path, mission.name));
     vehicle_plan = path("vehicle_plan.imc.json");
-    if (fly_other) {
+    if (fly_pattern) {
       write("selected_vehicle_plan.imc.json", generator::to_imc_plan(mission, flown, mission.name));
       vehicle_plan = path("selected_vehicle_plan.imc.json");
     }
@@ -227,8 +226,9 @@ int run_plan(const PlanOptions& o) {
   if (selection) {
     nlohmann::json requirement = selection_json(*selection);
     requirement["flown_path"] = flown_name;
-    requirement["flown_outputs"] = fly_other ? nlohmann::json::array({"selected_path.geojson", "selected_actions.json"})
-                                             : nlohmann::json::array({"path.geojson", "actions.json"});
+    requirement["flown_outputs"] = fly_pattern
+                                       ? nlohmann::json::array({"selected_path.geojson", "selected_actions.json"})
+                                       : nlohmann::json::array({"path.geojson", "actions.json"});
     certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
   }
   if (o.simulate_runs > 0) {
