@@ -1,9 +1,11 @@
 #include "generator/mid_leg_fixes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "generator/dubins.hpp"
 #include "generator/gps_path.hpp"
@@ -76,22 +78,51 @@ MidLegFixPattern mid_leg_fix_pattern(const Mission& m, const MidLegFixOptions& o
     out.restart_back_m = options.restart_back_m;
     out.loop_time_s = loop(reference, out.restart_back_m, m).time_s;
   }
-  out.run_m = (out.fix_uncertainty_m + g * length / 2.0) / (1.0 - g);
+  // The run-in and run-out hold the along-track 3-sigma at a leg's end, by the restart's argument: the fix's, plus
+  // what the turn's motion across the legs added along them.
+  out.run_m = out.fix_uncertainty_m + g * spacing;
+  // Each lane's overlap split between its two ends in proportion to the mission's 3-sigma of the lane's opening
+  // there: at the end a turn joins, the errors of the two legs are the same error continued through the turn, and
+  // the opening is what the turn adds (its growth over about pi * max(spacing / 2, rho)); at the far end the two
+  // passes are a leg, two run-outs and a run-in and the turn apart.
+  const double turn_growth = m.navigation.growth_turning_per_m * std::numbers::pi * std::max(spacing / 2.0, rho);
+  const double far_growth = g * (length + 3.0 * out.run_m) + turn_growth;
+  out.joined_overlap_m = out.far_overlap_m = out.overlap_m;
+  if (turn_growth + far_growth > 0.0) {
+    out.joined_overlap_m = 2.0 * out.overlap_m * turn_growth / (turn_growth + far_growth);
+    out.far_overlap_m = 2.0 * out.overlap_m - out.joined_overlap_m;
+  }
+  // Lane k (between legs k and k + 1) is joined at along = length when k is even (leg k flown forward). At each
+  // end the swath left over by the lanes is shared by the two outer edges, so the legs are not quite parallel.
+  const auto across_at = [&](int leg, bool at_length) {
+    std::vector<double> overlap;
+    double lanes = 0.0;
+    for (int k = 0; k + 1 < out.legs; ++k) {
+      overlap.push_back((k % 2 == 0) == at_length ? out.joined_overlap_m : out.far_overlap_m);
+      lanes += overlap.back();
+    }
+    double y = m.sonar_range_per_side_m - (out.legs * swath - width - lanes) / 2.0;
+    for (int k = 0; k < leg; ++k) y += swath - overlap[static_cast<std::size_t>(k)];
+    return y;
+  };
 
   const double depth = m.depth_m, vt = m.vehicle.transit_speed_mps;
   Pose2 pose = m.start;
   for (int i = 0; i < out.legs; ++i) {
-    const double across = m.sonar_range_per_side_m - out.overlap_m + i * (swath - out.overlap_m);
+    const double at_0 = across_at(i, false), at_length = across_at(i, true);
+    const double slope = (at_length - at_0) / length;  // across per metre along
     const bool forward = i % 2 == 0;
-    const Point2 a = layout.leg_point(forward ? -out.run_m : length + out.run_m, across);
-    const Point2 b = layout.leg_point(forward ? length + out.run_m : -out.run_m, across);
+    const Point2 a = forward ? layout.leg_point(-out.run_m, at_0 - slope * out.run_m)
+                             : layout.leg_point(length + out.run_m, at_length + slope * out.run_m);
+    const Point2 b = forward ? layout.leg_point(length + out.run_m, at_length + slope * out.run_m)
+                             : layout.leg_point(-out.run_m, at_0 - slope * out.run_m);
     const Pose2 begin{a.x_m, a.y_m, std::atan2(b.y_m - a.y_m, b.x_m - a.x_m)};
     const std::string leg = "(survey leg" + std::to_string(i) + ")";
     for (PathSegment& s : to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit,
                                       "(transit leg" + std::to_string(i) + ")")) {
       out.path.segments.push_back(s);
     }
-    const double half = length / 2.0 + out.run_m;
+    const double half = 0.5 * std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);  // (length + 2 e) / cos(tilt) / 2
     out.path.segments.push_back(survey_straight(begin, half, m, leg));
     const Pose2 split = out.path.segments.back().end;
     const GpsTransit fix = loop(split, out.restart_back_m, m);

@@ -113,7 +113,8 @@ TEST_CASE("the candidates: the certified plan always, the mid-leg pattern when t
     return p.segments.front();
   };
   const auto a = first_leg(both[1].path), b = first_leg(both[2].path);
-  CHECK(std::abs(std::cos(a.start.heading_rad - b.start.heading_rad)) < 1e-9);
+  // Turned by 90 degrees, give or take the tilt of the tapered lanes (3 degrees here).
+  CHECK(std::abs(std::cos(a.start.heading_rad - b.start.heading_rad)) < 0.1);
   CHECK(with_other_orientation(free_edge).parameters.legs_along ==
         generator::GeneratorParameters::LegsAlong::ShortestEdge);
 }

@@ -23,14 +23,14 @@ TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3
   REQUIRE(paths.size() == 3);
   const auto& mid = paths["mid_leg_fixes"];
   CHECK(mid["runs_incomplete"] == 0);
-  CHECK(mid["runs_full"] == 3);  // 99.89-99.99 % each
-  CHECK(mid["coverage_min"].get<double>() > 99.8);
+  CHECK(mid["runs_full"] == 3);  // 99.62-99.99 % each
+  CHECK(mid["coverage_min"].get<double>() > 99.6);
   CHECK(paths["lawnmower"]["runs_below_96"] == 3);
   CHECK(mid["coverage_mean"].get<double>() > paths["planned"]["coverage_mean"].get<double>());
-  // 2991.1 s of segments; the helices that go round again and the tracker's settling add about 66 s.
+  // 2935.2 s of segments; the helices that go round again and the tracker's settling add about 64 s.
   const double time = mid["operation_time_mean_s"].get<double>();
-  CHECK(time > 3000.0);
-  CHECK(time < 3120.0);
+  CHECK(time > 2950.0);
+  CHECK(time < 3060.0);
   CHECK(time / paths["lawnmower"]["operation_time_mean_s"].get<double>() < 1.3);
 }
 

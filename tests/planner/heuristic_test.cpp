@@ -108,7 +108,9 @@ TEST_CASE("an interrupt stops building any heuristic's tables; one that never fi
   const std::vector<std::pair<std::string, double>> expected = {
       {"hmax", n}, {"hadd", n * (n + 1) / 2}, {"hmrp", n * (n + 1) / 2}, {"hadd1", n * (n + 1)},
       {"hmrp1", n * (n + 1)}, {"oc", n * (n + 1) / 2}};
-  for (const auto& [name, h0] : expected) {
+  for (const auto& entry : expected) {
+    const std::string name = entry.first;  // not a structured binding: clang 14 rejects one in CAPTURE's lambda
+    const double h0 = entry.second;
     CAPTURE(name);
     const double h = make_heuristic(name, t)->evaluate(s0);
     if (name == "oc") {  // the LP's optimum less its safety margin, a relative 1e-7 (operator_counting.cpp)
