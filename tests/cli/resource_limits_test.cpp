@@ -136,7 +136,9 @@ TEST_CASE("solve --memory-limit: status memory, the process's peak resident memo
     const double peak = j["peak_rss_mib"].get<double>();
     CHECK(peak <= 1.05 * limit);
     CHECK(peak >= own + above / 3.0);  // it did use the memory it was given (containers grow by doubling)
-    CHECK(j["peak_search_mib"].get<double>() < peak);  // the search's lists are part of the process
+    // The search's lists are part of the process, counted by capacity: a container's last doubling may not be
+    // resident yet (runs measured 55.5-59.4 MiB resident for 56.5 MiB counted), so within the limit's 5 %.
+    CHECK(j["peak_search_mib"].get<double>() < peak + 0.05 * limit);
   }
 }
 
