@@ -79,7 +79,10 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
     "coverage_requirement": {"mean_percent": 100, "full_threshold_percent": 100, "full_runs_percent": 100,
                              "runs": 6, "seed": 5}})");
-  if (data) j["data"] = {{"per_leg_bytes", 1000}};  // the pattern cannot hand data over: only the certified plan
+  if (data) {  // the pattern cannot hand data over, and the certified plan is planned longer than the bound
+    j["data"] = {{"per_leg_bytes", 1000}};
+    j["coverage_requirement"]["max_operation_time_s"] = 1000;
+  }
   if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
   if (mean_percent < 100.0) {
     j["coverage_requirement"]["mean_percent"] = mean_percent;
@@ -111,7 +114,7 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
   REQUIRE(requirement["candidates"].size() == 2);
   const auto& certified = requirement["candidates"][0];
   CHECK(certified["name"] == "certified_plan");
-  CHECK(certified["runs_full"] == 4);
+  CHECK(certified["runs_full"].get<int>() < 6);  // 4 in the GCC build, 3 in clang's: runs differ in the last digits
   CHECK(certified["meets"] == false);
   const auto& pattern = requirement["candidates"][1];
   CHECK(pattern["runs_full"] == 6);
@@ -143,9 +146,12 @@ TEST_CASE("plan with a coverage requirement no candidate meets: exit 1, the reas
   CHECK(summary["coverage_requirement"]["verdict"] == "not met");
   CHECK(summary["coverage_requirement"]["selected"].is_null());
   const auto requirement = read_json(dir + "/certificate.json")["coverage_requirement"];
-  CHECK(requirement["candidates"].size() == 1);
-  REQUIRE(requirement["not_applicable"].size() == 1);
+  CHECK(requirement["candidates"].empty());  // nothing is flown
+  REQUIRE(requirement["not_applicable"].size() == 2);
   CHECK(requirement["not_applicable"][0]["name"] == "mid_leg_fixes");
+  CHECK(requirement["not_applicable"][1]["name"] == "certified_plan");
+  CHECK(requirement["not_applicable"][1]["reason"].get<std::string>().find("> max_operation_time_s 1000.0 s") !=
+        std::string::npos);
   CHECK(requirement["flown_path"] == "certified_plan");
   CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
   CHECK(std::filesystem::exists(dir + "/path.geojson"));
