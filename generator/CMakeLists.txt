@@ -18,6 +18,8 @@ add_library(generator
   layout.cpp
   mid_leg_fixes.cpp
   mission.cpp
+  navigation_error.cpp
+  navigation_model.cpp
   path.cpp
   path_planner.cpp
   problem_generator.cpp
@@ -26,8 +28,9 @@ add_library(generator
   survey_planner.cpp
   svg.cpp
   transit_planner.cpp
+  vehicle_model.cpp
   via_pairs.cpp
 )
 auvplan_target_defaults(generator)
-target_link_libraries(generator PUBLIC model nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
+target_link_libraries(generator PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
 target_include_directories(generator SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})

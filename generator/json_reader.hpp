@@ -18,6 +18,8 @@ public:
   const std::string& pointer() const { return pointer_; }
   std::string child_pointer(const std::string& key) const;
   bool has(const std::string& key) const;
+  // Lists `key` among the allowed ones (for optional keys read only when present).
+  void allow(const std::string& key) const { known_.insert(key); }
   const nlohmann::json& raw(const std::string& key);  // marks the key as known; throws when absent
 
   double number(const std::string& key, std::optional<double> fallback = std::nullopt);

@@ -9,6 +9,7 @@
 #include "generator/geodesy.hpp"
 #include "generator/geometry.hpp"
 #include "generator/json_reader.hpp"
+#include "generator/navigation_model.hpp"
 #include "generator/rounding.hpp"
 #include "generator/sonar.hpp"
 #include "model/error.hpp"
@@ -76,13 +77,46 @@ public:
     const double pitch = vehicle.positive("max_pitch_deg");
     if (pitch >= 90.0) vehicle.fail("max_pitch_deg", "a pitch in (0, 90) degrees");
     m.vehicle.max_pitch_rad = pitch * kDegree;
+    read_limits(vehicle, m.vehicle);
+    const bool sensors_named = vehicle.has("navigation_grade") || vehicle.has("sensors");
+    if (sensors_named) read_sensors(vehicle, m.navigation);
     vehicle.finish();
 
-    JsonObject navigation = top.object("navigation");
-    m.navigation.growth_straight_per_m = navigation.non_negative("growth_straight_per_m");
-    m.navigation.growth_turning_per_m =
-        navigation.non_negative("growth_turning_per_m", m.navigation.growth_straight_per_m);
-    navigation.finish();
+    const bool growth_given = top.has("navigation") && top.raw("navigation").is_object() &&
+                              top.raw("navigation").contains("growth_straight_per_m");
+    if (!sensors_named || top.has("navigation")) {
+      JsonObject navigation = top.object("navigation");
+      if (sensors_named && !growth_given && navigation.has("growth_turning_per_m")) {
+        navigation.fail("growth_turning_per_m", "growth_straight_per_m as well (or neither, to propagate them)");
+      }
+      if (!sensors_named || growth_given) {
+        m.navigation.growth_straight_per_m = navigation.non_negative("growth_straight_per_m");
+        m.navigation.growth_turning_per_m =
+            navigation.non_negative("growth_turning_per_m", m.navigation.growth_straight_per_m);
+      }
+      if (navigation.has("horizon_m")) {
+        if (!sensors_named || growth_given) {
+          navigation.fail("horizon_m", "no horizon_m with growth_* numbers (it is the whole lawnmower's length then)");
+        }
+        m.navigation.horizon_m = navigation.positive("horizon_m");
+        if (m.navigation.horizon_m > 1e8) navigation.fail("horizon_m", "a horizon of at most 1e8 m");
+      }
+      navigation.finish();
+    }
+    m.navigation.source = !sensors_named ? NavigationSource::GrowthOnly
+                          : growth_given ? NavigationSource::GrowthOverride
+                                         : NavigationSource::Propagated;
+
+    if (auto current = top.optional_object("current")) {
+      m.current.east_mps = current->number("east_mps", 0.0);
+      m.current.north_mps = current->number("north_mps", 0.0);
+      m.current.variation_sigma_mps = current->non_negative("variation_sigma_mps", 0.0);
+      m.current.variation_time_constant_s = current->positive("variation_time_constant_s", 600.0);
+      if (std::hypot(m.current.east_mps, m.current.north_mps) >= std::min(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps)) {
+        current->fail("east_mps", "a current slower than the vehicle's survey and transit speeds");
+      }
+      current->finish();
+    }
 
     JsonObject start = top.object("start");
     const Point2 p = point(start.raw("position"), start.child_pointer("position"));
@@ -129,8 +163,14 @@ public:
       m.coverage_requirement = read_coverage_requirement(*requirement);
     }
     top.finish();
-    check_geometry(m);
     check_magnitudes(m);
+    check_limits(m);
+    check_width(m);
+    // The one-leg check needs the growth: the mission's own numbers now, propagated ones after the derivation.
+    const bool propagated = m.navigation.source == NavigationSource::Propagated;
+    if (!propagated) check_geometry(m);
+    derive_navigation(m);
+    if (propagated) check_geometry(m);
     return m;
   }
 
@@ -288,8 +328,92 @@ private:
     g.finish();
   }
 
-  // Checks that need the whole mission: the area must be wider than one swath, and one leg must not use up the
-  // sonar's margin by itself.
+  // The performance limits the mission states (PerformanceLimits). Not given: nothing is capped.
+  void read_limits(JsonObject& vehicle, Vehicle& v) {
+    for (const char* key : {"max_speed_mps", "max_climb_rate_mps", "max_dive_rate_mps", "navigation_grade", "sensors"}) {
+      vehicle.allow(key);
+    }
+    if (vehicle.has("max_speed_mps")) v.limits.max_speed_mps = vehicle.positive("max_speed_mps");
+    if (vehicle.has("max_climb_rate_mps")) v.limits.max_climb_rate_mps = vehicle.positive("max_climb_rate_mps");
+    if (vehicle.has("max_dive_rate_mps")) v.limits.max_dive_rate_mps = vehicle.positive("max_dive_rate_mps");
+  }
+
+  // The named grade (default: the calibrated one) with the mission's overrides of single sensor figures.
+  void read_sensors(JsonObject& vehicle, Navigation& n) {
+    const std::string grade = vehicle.string("navigation_grade", default_navigation_grade().name);
+    const auto found = find_navigation_grade(grade);
+    if (!found) vehicle.fail("navigation_grade", "one of " + navigation_grade_names());
+    n.grade = found->name;
+    n.sensors = found->sensors;
+    if (auto s = vehicle.optional_object("sensors")) {
+      NavigationSensors& x = n.sensors;
+      const auto field = [&](const char* key, double& value) { value = s->non_negative(key, value); };
+      field("accel_noise_mps2", x.accel_noise_mps2);
+      field("accel_bias_initial_mps2", x.accel_bias_initial_mps2);
+      field("accel_bias_walk_mps2_rts", x.accel_bias_walk_mps2_rts);
+      field("heading_noise_rad", x.heading_noise_rad);
+      field("heading_bias_initial_rad", x.heading_bias_initial_rad);
+      field("heading_bias_walk_rad_rts", x.heading_bias_walk_rad_rts);
+      field("pitch_noise_rad", x.pitch_noise_rad);
+      x.velocity_over_ground = s->boolean("dvl", x.velocity_over_ground);
+      field("velocity_noise_mps", x.velocity_noise_mps);
+      field("velocity_scale_sigma", x.velocity_scale_sigma);
+      field("depth_noise_m", x.depth_noise_m);
+      field("gps_noise_m", x.gps_noise_m);
+      field("gps_time_to_fix_s", x.gps_time_to_fix_s);
+      x.gps_period_s = s->positive("gps_period_s", x.gps_period_s);
+      if (x.velocity_scale_sigma >= 0.5) s->fail("velocity_scale_sigma", "a scale-factor error below 0.5");
+      if (x.heading_bias_walk_rad_rts > 1.0) s->fail("heading_bias_walk_rad_rts", "a walk of at most 1 rad/sqrt(s)");
+      if (x.gps_time_to_fix_s > 1e5) s->fail("gps_time_to_fix_s", "a time to a fix of at most 1e5 s");
+      s->finish();
+    }
+  }
+
+  // What the mission asks of the vehicle against what it states the vehicle can do: an input error, never a cap.
+  void check_limits(const Mission& m) {
+    const PerformanceLimits& l = m.vehicle.limits;
+    char text[400];
+    if (l.max_speed_mps) {
+      for (const char* key : {"survey_speed_mps", "transit_speed_mps"}) {
+        const double v = std::string(key) == "survey_speed_mps" ? m.vehicle.survey_speed_mps : m.vehicle.transit_speed_mps;
+        if (v > *l.max_speed_mps) {
+          std::snprintf(text, sizeof text, "expected a speed the vehicle can fly, at most /vehicle/max_speed_mps = %g m/s, got %g",
+                        *l.max_speed_mps, v);
+          throw_input_error(source_, std::string("/vehicle/") + key, text);
+        }
+      }
+    }
+    // A GPS fix climbs and descends at the maximum pitch and the transit speed (gps_path.hpp).
+    const double vertical = m.vehicle.transit_speed_mps * std::sin(m.vehicle.max_pitch_rad);
+    const auto check_rate = [&](const std::optional<double>& limit, const char* what, const char* key) {
+      if (m.gps.allowed && m.depth_m > 0.0 && limit && vertical > *limit) {
+        std::snprintf(text, sizeof text,
+                      "expected a %s the vehicle can fly: at /vehicle/max_pitch_deg and /vehicle/transit_speed_mps a "
+                      "GPS fix %ss at %g m/s, above /vehicle/%s = %g m/s",
+                      what, what, vertical, key, *limit);
+        throw_input_error(source_, "/vehicle/max_pitch_deg", text);
+      }
+    };
+    check_rate(l.max_climb_rate_mps, "climb", "max_climb_rate_mps");
+    check_rate(l.max_dive_rate_mps, "dive", "max_dive_rate_mps");
+  }
+
+  // The area must be wider than one swath (before the navigation model lays lawnmowers over it).
+  void check_width(const Mission& m) {
+    const Polygon2 r = min_area_rectangle(m.area);
+    const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);
+    const double b = std::hypot(r[2].x_m - r[1].x_m, r[2].y_m - r[1].y_m);
+    const bool longest = m.parameters.legs_along == GeneratorParameters::LegsAlong::LongestEdge;
+    const double width = longest ? std::min(a, b) : std::max(a, b);
+    const double swath = 2.0 * m.sonar_range_per_side_m;
+    if (width <= swath) {
+      throw_input_error(source_, "/area/polygon",
+                        "expected an area wider than one sonar swath (" + std::to_string(swath) +
+                            " m across the legs), but it is " + std::to_string(width) + " m wide");
+    }
+  }
+
+  // Checks that need the whole mission: one leg must not use up the sonar's margin by itself.
   void check_geometry(const Mission& m) {
     const Polygon2 r = min_area_rectangle(m.area);
     const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);

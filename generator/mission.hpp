@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generator/path.hpp"
+#include "generator/vehicle_model.hpp"
 
 namespace auvplan::generator {
 
@@ -31,13 +32,32 @@ struct Vehicle {
   double transit_speed_mps = 1.2;
   double min_turn_radius_m = 10.0;
   double max_pitch_rad = 0.26;
+  PerformanceLimits limits;  // what the mission states; nothing caps what it does not state
   friend bool operator==(const Vehicle&, const Vehicle&) = default;
+};
+
+// Where the planner's linear uncertainty numbers come from (docs/mission-format.md, "Navigation model").
+enum class NavigationSource {
+  Propagated,      // from the vehicle's sensors by error propagation (generator/navigation_model.hpp)
+  GrowthOnly,      // the mission's growth_* numbers; the simulated sensors are scaled to match them at the horizon
+  GrowthOverride,  // the mission names its sensors and also gives growth_* numbers, which the planner uses as given
 };
 
 struct Navigation {
   double initial_uncertainty_m = 0.0;
   double growth_straight_per_m = 0.0;  // 3-sigma growth per metre flown straight
   double growth_turning_per_m = 0.0;   // 3-sigma growth per metre flown on a turn
+  // The vehicle's navigation (issue 14): the grade it names (empty: none named, the calibrated default flies), the
+  // sensors the simulated vehicle flies with (the grade with the mission's overrides; for GrowthOnly scaled by
+  // simulated_noise_scale), and the horizon: the linear numbers bound the propagated 3-sigma up to horizon_m flown
+  // since a fix, which the domain enforces as total_uncertainty <= max_uncertainty_m.
+  NavigationSource source = NavigationSource::GrowthOnly;
+  std::string grade;
+  NavigationSensors sensors;
+  double simulated_noise_scale = 1.0;
+  double horizon_m = 0.0;
+  double max_uncertainty_m = 0.0;
+  double propagated_fix_uncertainty_m = 0.0;  // 3-sigma after a GPS fix, from the sensors (0 without GPS)
   friend bool operator==(const Navigation&, const Navigation&) = default;
 };
 
@@ -101,6 +121,7 @@ struct Mission {
   Vehicle vehicle;
   double sonar_range_per_side_m = 50.0;
   Navigation navigation;
+  CurrentDescription current;
   Gps gps;
   std::vector<Contact> contacts;
   std::vector<CommArea> comm_areas;

@@ -49,6 +49,7 @@ model::SurveyProblemData problem_data(const SurveyLayout& layout, const Mission&
                                : round_up(m.data_per_leg_bytes, d) * static_cast<double>(layout.legs.size() + 1) + 1.0;
   p.data_threshold = to_number(threshold, d);
   p.initial_uncertainty = up(m.navigation.initial_uncertainty_m);
+  if (m.navigation.max_uncertainty_m > 0.0) p.max_uncertainty = down(m.navigation.max_uncertainty_m);
   for (const Leg& l : layout.legs) p.legs.push_back({l.a, l.b});
   for (const Move& t : layout.transits) p.transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});
   for (const Move& t : layout.gps_transits) p.gps_transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});

@@ -1,6 +1,7 @@
 #include "generator/survey_planner.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
@@ -43,6 +44,9 @@ Coverage simulate(const SurveyLayout& layout, const Mission& m, bool allow_fixes
   const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
   const double leg_growth = round_up(layout.uncertainty_survey_m, d);
   const double rho = m.vehicle.min_turn_radius_m;
+  // The horizon's cap (navigation_model.hpp): a leg that would end above it needs a fix first.
+  const double cap = m.navigation.max_uncertainty_m > 0.0 ? round_down(m.navigation.max_uncertainty_m, d)
+                                                          : std::numeric_limits<double>::infinity();
   Coverage c;
   double u = round_up(m.navigation.initial_uncertainty_m, d);
   double width = 0.0;
@@ -54,12 +58,12 @@ Coverage simulate(const SurveyLayout& layout, const Mission& m, bool allow_fixes
     const Pose2 arrive = layout.arrival_pose(entry, m.start);
     const double turn_growth = round_up(growth_m(m.navigation, dubins_shortest(pose, arrive, rho)), d);
     double next = u + turn_growth;
-    if (allow_fixes && swath - next < 0.5 * swath) {
+    if (allow_fixes && (swath - next < 0.5 * swath || next + leg_growth > cap)) {
       next = round_up(plan_gps_transit(pose, arrive, m).reset_uncertainty_m, d);
       ++c.fixes;
     }
     u = next;
-    if (!(swath > u)) {
+    if (!(swath > u) || u + leg_growth > cap) {
       c.guard_failed = true;
       return c;
     }

@@ -49,14 +49,20 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function uncertainty_comm =
       d.function("uncertainty_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Function comm_radius = options.comm_guard ? d.function("comm_radius", {{"?a", area}}) : Function{};
+  // The largest uncertainty the linear growth above holds for (navigation_model.hpp): the horizon since a fix.
+  const Function max_uncertainty = options.uncertainty_horizon ? d.function("max_uncertainty") : Function{};
+  const auto within_horizon = [&](Cond pre, const Expr& uncertainty_after) {
+    return options.uncertainty_horizon ? pre && uncertainty_after <= max_uncertainty() : pre;
+  };
 
   // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2).
   ActionBuilder survey = d.action("survey");
   const Var from = survey.parameter("?from", waypoint);
   const Var to = survey.parameter("?to", waypoint);
-  survey.precondition(auv_at(from) && can_survey() && is_survey(from, to) &&
-                      sonar_range() > total_uncertainty() &&  // the uncertainty must not exceed the sonar range
-                      total_data() + survey_data() < data_threshold());
+  survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
+                                          sonar_range() > total_uncertainty() &&  // not beyond the sonar range
+                                          total_data() + survey_data() < data_threshold(),
+                                      total_uncertainty() + uncertainty_survey()));
   survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
                  increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
                  increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
@@ -89,8 +95,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var a = transit.parameter("?from", waypoint);
     const Var b = transit.parameter("?to", waypoint);
     const Expr data = total_data();
-    transit.precondition(guarded(auv_at(a) && can_transit() && is_transit(a, b), b,
-                                 total_uncertainty() + uncertainty_transit(a, b), &data));
+    const Expr after = total_uncertainty() + uncertainty_transit(a, b);
+    transit.precondition(within_horizon(guarded(auv_at(a) && can_transit() && is_transit(a, b), b, after, &data), after));
     transit.effect(with(move(a, b), {increase(total_time(), time_transit(a, b)),
                                      increase(total_uncertainty(), uncertainty_transit(a, b))}));
   }
@@ -98,7 +104,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   {
     const Var a = transit_gps.parameter("?from", waypoint);
     const Var b = transit_gps.parameter("?to", waypoint);
-    transit_gps.precondition(guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr));
+    transit_gps.precondition(within_horizon(
+        guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr), uncertainty_gps(a, b)));
     transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
                                          assign(total_uncertainty(), uncertainty_gps(a, b)),
                                          assign(total_data(), 0)}));
@@ -109,8 +116,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var b = transit_revisit.parameter("?to", waypoint);
     const Var via = transit_revisit.parameter("?via", area);
     const Expr data = total_data();
-    transit_revisit.precondition(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b,
-                                         uncertainty_revisit(a, b, via), &data));
+    transit_revisit.precondition(
+        within_horizon(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b, uncertainty_revisit(a, b, via), &data),
+                       uncertainty_revisit(a, b, via)));
     transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
                                              assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
   }
@@ -121,7 +129,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var via = transit_comm.parameter("?via", area);
     Cond pre = auv_at(a) && can_transit() && is_comm(a, b, via);
     if (options.comm_guard) pre = pre && total_uncertainty() < comm_radius(via);
-    transit_comm.precondition(guarded(pre, b, total_uncertainty() + uncertainty_comm(a, b, via), nullptr));
+    const Expr after = total_uncertainty() + uncertainty_comm(a, b, via);
+    transit_comm.precondition(within_horizon(guarded(pre, b, after, nullptr), after));
     transit_comm.effect(with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
                                           increase(total_uncertainty(), uncertainty_comm(a, b, via)),
                                           assign(total_data(), 0)}));
@@ -145,6 +154,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
       {"total_data_below_threshold", (total_data() < data_threshold()).c},
       {"total_width_nonnegative", (total_width() >= 0).c},
   };
+  if (options.uncertainty_horizon) {
+    model.invariants.push_back({"total_uncertainty_within_horizon", (total_uncertainty() <= max_uncertainty()).c});
+  }
 
   // Assumptions every generated survey problem satisfies; proofs over all problems may use them.
   model.assumptions = {

@@ -20,6 +20,10 @@ struct SurveyDomainOptions {
   // (uncertainty below the sonar range and room for one more leg of data after the transit), or, once the width is
   // covered, anywhere it leaves no data on board: the end of the mission. Adds has_survey as deadlock_free does.
   bool deadlock_free_repaired = false;
+  // Issue 14: the navigation model's linear growth holds only up to a horizon flown since a fix; the Problem
+  // Generator states it as (max_uncertainty), and every move keeps total_uncertainty at or below it. Off: the
+  // thesis's appendix B, whose linear growth is taken to hold for ever.
+  bool uncertainty_horizon = true;
 
   bool has_survey() const { return deadlock_free || deadlock_free_repaired; }
 };

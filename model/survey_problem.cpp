@@ -56,6 +56,7 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
   p.init(fluent("leg_length"), data.leg_length);
   p.init(fluent("survey_data"), data.survey_data);
   p.init(fluent("data_threshold"), data.data_threshold);
+  if (options.uncertainty_horizon) p.init(fluent("max_uncertainty"), data.max_uncertainty);
   p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
   for (const auto& b : data.bit_rates) p.init(fluent("bit_rate", {b.area}), b.value);
   if (options.comm_guard) {

@@ -25,6 +25,7 @@ struct SurveyProblemData {
   Number survey_data = Number::from_integer(0);
   Number data_threshold = Number::from_integer(1000000);
   Number initial_uncertainty = Number::from_integer(0);
+  Number max_uncertainty = Number::from_integer(1000000);  // the horizon's cap (survey_domain.hpp); default: none
 
   struct Leg {  // a survey leg, flyable in both directions
     std::string a, b;

@@ -1,5 +1,5 @@
 # sim: the simulated vehicle, navigation, guidance, coverage and Monte Carlo (docs/simulation.md).
-# Depends on the path type of generator/ (header generator/path.hpp) and on model/ (errors).
+# Depends on generator/ (the path type, and the vehicle description and its error model) and on model/ (errors).
 find_package(CGAL REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -24,5 +24,5 @@ add_library(sim
   leg_diagnostics.cpp
 )
 auvplan_target_defaults(sim)
-target_link_libraries(sim PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)
+target_link_libraries(sim PUBLIC model generator Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)
 auvplan_cgal_sources(coverage.cpp)

@@ -9,7 +9,7 @@ namespace {
 DvlFilter::Matrix4 initial_covariance(double position_sigma_m, const SensorParams& s) {
   DvlFilter::Vector4 diagonal(position_sigma_m * position_sigma_m, position_sigma_m * position_sigma_m,
                               s.heading_bias_initial_rad * s.heading_bias_initial_rad,
-                              s.dvl_scale_sigma * s.dvl_scale_sigma);
+                              s.velocity_scale_sigma * s.velocity_scale_sigma);
   return diagonal.asDiagonal();
 }
 
@@ -19,7 +19,7 @@ Navigation::Navigation(const Eigen::Vector3d& position, double position_sigma_m,
                        double vertical_acceleration_noise)
     : sensors_(sensors),
       horizontal_(position.head<2>(), initial_covariance(position_sigma_m, sensors),
-                  DvlFilterNoise{sensors.heading_noise_rad, sensors.heading_bias_walk_rad_rts, sensors.dvl_noise_mps}),
+                  DvlFilterNoise{sensors.heading_noise_rad, sensors.heading_bias_walk_rad_rts, sensors.velocity_noise_mps}),
       vertical_(Eigen::Vector3d(position.z(), 0.0, 0.0),
                 Eigen::Vector3d(sensors.depth_noise_m * sensors.depth_noise_m, 0.01, 0.01).asDiagonal(),
                 vertical_acceleration_noise) {}
@@ -36,7 +36,7 @@ void Navigation::step(const SensorReadings& r, double dt_s) {
   vertical_.predict(dt_s);
   vertical_.update(AxisFilter::kAcceleration, depth_acceleration,
                    sensors_.accel_noise_mps2 * sensors_.accel_noise_mps2);
-  vertical_.update(AxisFilter::kVelocity, depth_rate, sensors_.dvl_noise_mps * sensors_.dvl_noise_mps);
+  vertical_.update(AxisFilter::kVelocity, depth_rate, sensors_.velocity_noise_mps * sensors_.velocity_noise_mps);
   vertical_.update(AxisFilter::kPosition, r.depth_m, sensors_.depth_noise_m * sensors_.depth_noise_m);
 }
 

@@ -7,16 +7,21 @@ namespace auvplan::sim {
 SensorSuite::SensorSuite(const SensorParams& params, Rng& rng) : params_(params) {
   for (int i = 0; i < 3; ++i) errors_.accel_bias[i] = rng.normal(0.0, params_.accel_bias_initial_mps2);
   errors_.heading_bias_rad = rng.normal(0.0, params_.heading_bias_initial_rad);
-  errors_.dvl_scale = rng.normal(0.0, params_.dvl_scale_sigma);
+  errors_.dvl_scale = rng.normal(0.0, params_.velocity_scale_sigma);
 }
 
-SensorReadings SensorSuite::read(const VehicleState& truth, double dt_s, Rng& rng) {
+SensorReadings SensorSuite::read(const VehicleState& truth, const Eigen::Vector2d& water_current_mps, double dt_s,
+                                 Rng& rng) {
   SensorReadings out;
   const Eigen::Matrix3d to_world = body_to_world(truth.heading_rad, truth.pitch_rad);
   // The vehicle state keeps depth rates (down); the body frame is up-positive.
   const Eigen::Vector3d accel_up(truth.ground_acceleration.x(), truth.ground_acceleration.y(),
                                  -truth.ground_acceleration.z());
-  const Eigen::Vector3d velocity_up(truth.ground_velocity.x(), truth.ground_velocity.y(), -truth.ground_velocity.z());
+  // A DVL measures the velocity over the ground; without one, the speed estimate is through the water.
+  const Eigen::Vector2d horizontal = params_.velocity_over_ground
+                                         ? Eigen::Vector2d(truth.ground_velocity.head<2>())
+                                         : Eigen::Vector2d(truth.ground_velocity.head<2>() - water_current_mps);
+  const Eigen::Vector3d velocity_up(horizontal.x(), horizontal.y(), -truth.ground_velocity.z());
 
   const double walk = std::sqrt(dt_s);
   for (int i = 0; i < 3; ++i) errors_.accel_bias[i] += rng.normal(0.0, params_.accel_bias_walk_mps2_rts * walk);
@@ -31,14 +36,14 @@ SensorReadings SensorSuite::read(const VehicleState& truth, double dt_s, Rng& rn
       truth.heading_rad + errors_.heading_bias_rad + rng.normal(0.0, params_.heading_noise_rad), 2.0 * M_PI);
   out.pitch_rad = truth.pitch_rad + rng.normal(0.0, params_.pitch_noise_rad);
   for (int i = 0; i < 3; ++i) {
-    out.dvl_body[i] = (1.0 + errors_.dvl_scale) * velocity_body[i] + rng.normal(0.0, params_.dvl_noise_mps);
+    out.dvl_body[i] = (1.0 + errors_.dvl_scale) * velocity_body[i] + rng.normal(0.0, params_.velocity_noise_mps);
   }
   out.depth_m = truth.position.z() + rng.normal(0.0, params_.depth_noise_m);
 
-  if (truth.position.z() <= params_.surface_depth_m) {
+  if (truth.position.z() <= params_.gps_antenna_depth_m) {
     if (surface_since_s_ < 0.0) {
       surface_since_s_ = truth.time_s;
-      next_gps_s_ = truth.time_s + params_.gps_surface_time_s;
+      next_gps_s_ = truth.time_s + params_.gps_time_to_fix_s;
     }
     if (truth.time_s + 1e-9 >= next_gps_s_) {
       const double ex = rng.normal(0.0, params_.gps_noise_m);

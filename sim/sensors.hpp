@@ -3,32 +3,20 @@
 // white noise and a random-walk bias; heading and pitch from the attitude solution, the heading with white noise and
 // a random-walk bias), DVL (body-frame velocity over the ground, with white noise and a per-run scale-factor error),
 // pressure depth (white noise) and GPS (white noise), the GPS only after the vehicle has been at the surface for a
-// configurable time. Default values and their sources: docs/simulation.md.
+// configurable time. Default values and their sources: docs/simulation.md and docs/mission-format.md.
 #include <optional>
 
 #include <Eigen/Core>
 
+#include "generator/vehicle_model.hpp"
 #include "sim/random.hpp"
 #include "sim/vehicle.hpp"
 
 namespace auvplan::sim {
 
-struct SensorParams {
-  double accel_noise_mps2 = 0.01;            // per sample
-  double accel_bias_initial_mps2 = 0.005;    // sigma of the turn-on bias
-  double accel_bias_walk_mps2_rts = 1e-4;    // random-walk intensity, m/s^2 per sqrt(s)
-  double heading_noise_rad = 0.002;          // per sample
-  double heading_bias_initial_rad = 0.0;     // sigma of the heading error at the start (after alignment)
-  double heading_bias_walk_rad_rts = 1.3e-3;  // random-walk intensity, rad per sqrt(s) (calibrated, simulation.md)
-  double pitch_noise_rad = 0.002;
-  double dvl_noise_mps = 0.01;               // per sample, per body axis
-  double dvl_scale_sigma = 0.002;            // per-run scale-factor error (fraction)
-  double depth_noise_m = 0.05;
-  double gps_noise_m = 1.5;                  // per horizontal axis
-  double gps_surface_time_s = 7.5;           // time at the surface before the first fix (thesis: 5 to 10 s)
-  double gps_period_s = 1.0;
-  double surface_depth_m = 0.3;              // the antenna is out of the water above this depth
-};
+// The sensors' error model is the vehicle's, described once (generator/vehicle_model.hpp): the planner's uncertainty
+// numbers are propagated from the same values.
+using SensorParams = generator::NavigationSensors;
 
 struct SensorReadings {
   Eigen::Vector3d accel_body;  // forward, port, up [m/s^2]
@@ -50,7 +38,11 @@ class SensorSuite {
  public:
   // Draws the run's turn-on errors from `rng`.
   SensorSuite(const SensorParams& params, Rng& rng);
-  SensorReadings read(const VehicleState& truth, double dt_s, Rng& rng);
+  // `water_current_mps` (world frame, horizontal) matters only to a velocity sensor that measures through the water.
+  SensorReadings read(const VehicleState& truth, const Eigen::Vector2d& water_current_mps, double dt_s, Rng& rng);
+  SensorReadings read(const VehicleState& truth, double dt_s, Rng& rng) {
+    return read(truth, Eigen::Vector2d::Zero(), dt_s, rng);
+  }
   const SensorErrors& errors() const { return errors_; }
   const SensorParams& params() const { return params_; }
 

@@ -101,7 +101,7 @@ Trajectory simulate(const generator::Path& path, const SimulationParams& params,
     }
     const Eigen::Vector2d water = current.step(dt, rng);
     vehicle.step(command, water, dt);
-    navigation.step(sensors.read(vehicle.state(), dt, rng), dt);
+    navigation.step(sensors.read(vehicle.state(), water, dt, rng), dt);
     estimate = navigation.estimate();
   }
   out.operation_time_s = vehicle.state().time_s;

@@ -3,6 +3,7 @@
 # statistical check of its coverage requirement.
 add_library(cli_support STATIC
   sim_scenario.cpp
+  navigation_summary.cpp
   coverage_selection.cpp
 )
 auvplan_target_defaults(cli_support)

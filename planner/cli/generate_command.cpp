@@ -18,6 +18,7 @@
 #include "model/pddl_writer.hpp"
 #include "model/survey_domain.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
 
 namespace auvplan::cli {
@@ -54,6 +55,7 @@ nlohmann::json summary(const generator::GeneratedProblem& g, const generator::Mi
                                             [](const generator::Move& mv) { return mv.helix; })},
           {"deadlock_free", g.options.deadlock_free},
           {"comm_guard", g.options.comm_guard},
+          {"navigation", navigation_summary(m)},
           {"coordinates", m.origin ? "wgs84" : "local_m"},
           {"generation_time_s", seconds}};
 }

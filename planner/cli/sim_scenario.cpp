@@ -1,31 +1,27 @@
 #include "planner/cli/sim_scenario.hpp"
 
+#include <algorithm>
+
 namespace auvplan::cli {
 
-// The vehicle flies what the mission says it can; the sensors use the calibrated defaults (docs/simulation.md),
-// scaled by noise_scale for robustness checks.
+// The simulated vehicle is the mission's (issue 14): its sensors (the named grade with the mission's overrides, or
+// for a growth-only mission the calibrated grade scaled to its numbers, generator/navigation_model.hpp), its limits
+// (a maximum speed only where the mission states one: no hidden cap on what it asks), its current, and its start
+// error. `noise_scale` multiplies every sensor noise and the start error (not the GPS) for robustness runs.
 sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale) {
   sim::SurveyScenario s;
   for (const auto& p : m.area) s.area.push_back({p.x_m, p.y_m});
   s.swath.range_m = m.sonar_range_per_side_m;
   s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
   s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;
+  s.simulation.vehicle.max_speed_mps =
+      m.vehicle.limits.max_speed_mps.value_or(std::max(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps));
   s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
-  // The run starts where the mission says, with the mission's start uncertainty (3 sigma) as the navigation error;
-  // none given: the GPS fix's 1.5 m per axis.
-  if (m.navigation.initial_uncertainty_m > 0.0) s.simulation.initial_position_sigma_m = m.navigation.initial_uncertainty_m / 3.0;
-  s.simulation.initial_position_sigma_m *= noise_scale;
-  auto& n = s.simulation.sensors;
-  n.accel_noise_mps2 *= noise_scale;
-  n.accel_bias_initial_mps2 *= noise_scale;
-  n.accel_bias_walk_mps2_rts *= noise_scale;
-  n.heading_noise_rad *= noise_scale;
-  n.heading_bias_initial_rad *= noise_scale;
-  n.heading_bias_walk_rad_rts *= noise_scale;
-  n.pitch_noise_rad *= noise_scale;
-  n.dvl_noise_mps *= noise_scale;
-  n.dvl_scale_sigma *= noise_scale;
-  n.depth_noise_m *= noise_scale;
+  s.simulation.initial_position_sigma_m = noise_scale * m.navigation.initial_uncertainty_m / 3.0;
+  s.simulation.sensors = generator::scaled(m.navigation.sensors, noise_scale, false);
+  s.simulation.current.mean_mps = Eigen::Vector2d(m.current.east_mps, m.current.north_mps);
+  s.simulation.current.variation_sigma_mps = m.current.variation_sigma_mps;
+  s.simulation.current.variation_time_constant_s = m.current.variation_time_constant_s;
   return s;
 }
 

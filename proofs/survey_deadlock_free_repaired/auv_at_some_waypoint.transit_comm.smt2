@@ -27,10 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun area_width () Real)
+(declare-fun max_uncertainty () Real)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
@@ -101,17 +102,20 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x117 (< (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) sonar_range)))
- (let (($x114 (has_survey arg.to)))
- (let (($x122 (or (and $x114 $x117 (< survey_data data_threshold)) (>= total_width area_width))))
- (let (($x113 (is_comm arg.from arg.to arg.via)))
- (let (($x112 (auv_at arg.from)))
- (and $x112 can_transit $x113 $x122)))))))
+ (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x143 (bit_rate arg.via)))
- (and (distinct ?x143 0.0) true)))
+ (let ((?x120 (uncertainty_comm arg.from arg.to arg.via)))
+ (let ((?x121 (+ total_uncertainty ?x120)))
+ (let (($x119 (has_survey arg.to)))
+ (let (($x127 (or (and $x119 (< ?x121 sonar_range) (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x118 (is_comm arg.from arg.to arg.via)))
+ (let (($x117 (auv_at arg.from)))
+ (and $x117 can_transit $x118 $x127 (<= ?x121 max_uncertainty)))))))))
 (assert
- (let (($x195 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
+ (let ((?x151 (bit_rate arg.via)))
+ (and (distinct ?x151 0.0) true)))
+(assert
+ (let (($x206 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
  ))
- (not $x195)))
+ (not $x206)))
 (check-sat)

@@ -27,9 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun area_width () Real)
+(declare-fun max_uncertainty () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_gps (waypoint waypoint) Bool)
 (assert
@@ -100,12 +101,14 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x113 (has_survey arg.to)))
- (let (($x117 (and $x113 (< (uncertainty_gps arg.from arg.to) sonar_range) (< survey_data data_threshold))))
- (let (($x112 (is_gps arg.from arg.to)))
- (let (($x111 (auv_at arg.from)))
- (and $x111 can_transit $x112 (or $x117 (>= total_width area_width))))))))
+ (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x167 (< 0.0 data_threshold)))
- (not $x167)))
+ (let (($x118 (has_survey arg.to)))
+ (let (($x122 (and $x118 (< (uncertainty_gps arg.from arg.to) sonar_range) (< survey_data data_threshold))))
+ (let (($x117 (is_gps arg.from arg.to)))
+ (let (($x116 (auv_at arg.from)))
+ (and $x116 can_transit $x117 (or $x122 (>= total_width area_width)) (<= (uncertainty_gps arg.from arg.to) max_uncertainty)))))))
+(assert
+ (let (($x178 (< 0.0 data_threshold)))
+ (not $x178)))
 (check-sat)

@@ -26,6 +26,7 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
+(declare-fun max_uncertainty () Real)
 (declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
@@ -96,13 +97,15 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x108 (is_survey arg.from arg.to)))
- (let (($x107 (auv_at arg.from)))
- (and $x107 can_survey $x108 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
+ (<= total_uncertainty max_uncertainty))
+(assert
+ (let (($x113 (is_survey arg.from arg.to)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_survey $x113 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x130 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
- (let (($x162 (>= (+ total_time ?x130) 0.0)))
- (not $x162))))
+ (let ((?x139 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
+ (let (($x171 (>= (+ total_time ?x139) 0.0)))
+ (not $x171))))
 (check-sat)

@@ -26,10 +26,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun is_revisit (waypoint waypoint area) Bool)
+(declare-fun max_uncertainty () Real)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
  (> sonar_range 0.0))
 (assert
@@ -96,10 +97,12 @@
 (assert
  (>= total_width 0.0))
 (assert
- (let (($x109 (is_revisit arg.from arg.to arg.via)))
- (let (($x108 (auv_at arg.from)))
- (and $x108 can_transit $x109))))
+ (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x145 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
- (not $x145)))
+ (let (($x114 (is_revisit arg.from arg.to arg.via)))
+ (let (($x113 (auv_at arg.from)))
+ (and $x113 can_transit $x114 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty)))))
+(assert
+ (let (($x157 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
+ (not $x157)))
 (check-sat)

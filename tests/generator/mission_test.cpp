@@ -130,9 +130,10 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
   }
   SUBCASE("unknown key") {
     json j = testing::box_mission();
-    j["vehicle"]["max_speed_mps"] = 2;
-    CHECK(error_of(j).find("m.json: /vehicle/max_speed_mps: unknown key (expected one of: max_pitch_deg, "
-                           "min_turn_radius_m, survey_speed_mps, transit_speed_mps)") == 0);
+    j["vehicle"]["top_speed_mps"] = 2;
+    CHECK(error_of(j).find("m.json: /vehicle/top_speed_mps: unknown key (expected one of: max_climb_rate_mps, "
+                           "max_dive_rate_mps, max_pitch_deg, max_speed_mps, min_turn_radius_m, navigation_grade, "
+                           "sensors, survey_speed_mps, transit_speed_mps)") == 0);
   }
   SUBCASE("wrong type") {
     json j = testing::box_mission();

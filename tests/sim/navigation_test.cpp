@@ -20,7 +20,7 @@ SensorParams drifting_sensors() {
   SensorParams s;
   s.heading_bias_initial_rad = 0.01;
   s.heading_bias_walk_rad_rts = 5e-4;
-  s.dvl_scale_sigma = 0.005;
+  s.velocity_scale_sigma = 0.005;
   return s;
 }
 
@@ -86,7 +86,7 @@ TEST_CASE("GPS fixes at the surface collapse the horizontal covariance") {
   auvplan::generator::Path path;
   path.segments.push_back(straight(0.0, 0.0, 1200.0, 0.0, 0.0, 0.0, 1.5, Activity::Transit));  // at the surface
   SensorParams sensors = drifting_sensors();
-  sensors.gps_surface_time_s = 1e9;  // no fix during the run
+  sensors.gps_time_to_fix_s = 1e9;  // no fix during the run
   // First the drift builds up without fixes ...
   Rng rng(7);
   Navigation nav(Eigen::Vector3d::Zero(), 1.5, sensors);
@@ -104,7 +104,7 @@ TEST_CASE("GPS fixes at the surface collapse the horizontal covariance") {
   CHECK(drifted > 5.0);  // across-track sigma grows with the heading-bias walk
   // ... then the same vehicle receives a fix per second once it has been at the surface for 7.5 s.
   SensorParams with_fix = sensors;
-  with_fix.gps_surface_time_s = 7.5;
+  with_fix.gps_time_to_fix_s = 7.5;
   SensorSuite gps(with_fix, rng);
   int fixes = 0;
   for (int i = 0; i < 300; ++i) {  // 30 s

@@ -1,0 +1,41 @@
+#include "generator/navigation_error.hpp"
+
+#include <Eigen/LU>
+
+#include <algorithm>
+
+namespace auvplan::generator {
+
+void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocity_mps, double dt_s,
+                              const ErrorStepNoise& noise) {
+  const double vx = velocity_mps.x();
+  const double vy = velocity_mps.y();
+  ErrorCovariance Phi = ErrorCovariance::Identity();
+  Phi(0, 2) = vy * dt_s;
+  Phi(1, 2) = -vx * dt_s;
+  Phi(0, 3) = -vx * dt_s;
+  Phi(1, 3) = -vy * dt_s;
+  ErrorCovariance Q = ErrorCovariance::Zero();
+  const double h = noise.heading_white_rad;
+  Q(0, 0) = h * h * vy * vy;
+  Q(0, 1) = Q(1, 0) = -h * h * vx * vy;
+  Q(1, 1) = h * h * vx * vx;
+  const double d = noise.position_white_m;
+  Q(0, 0) += d * d;
+  Q(1, 1) += d * d;
+  Q(2, 2) = noise.bias_walk_variance_rad2;
+  P = Phi * P * Phi.transpose() + Q;
+}
+
+Eigen::Matrix<double, 4, 2> position_fix_update(ErrorCovariance& P, double variance_in) {
+  const double variance_m2 = std::max(variance_in, 1e-12);  // a perfect fix on an exact prior would give 0/0
+  const Eigen::Matrix2d S = P.topLeftCorner<2, 2>() + variance_m2 * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix<double, 4, 2> K = P.leftCols<2>() * S.inverse();
+  Eigen::Matrix<double, 2, 4> H = Eigen::Matrix<double, 2, 4>::Zero();
+  H(0, 0) = H(1, 1) = 1.0;
+  const ErrorCovariance IKH = ErrorCovariance::Identity() - K * H;
+  P = IKH * P * IKH.transpose() + variance_m2 * K * K.transpose();
+  return K;
+}
+
+}  // namespace auvplan::generator

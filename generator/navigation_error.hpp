@@ -1,0 +1,29 @@
+#pragma once
+// The horizontal navigation error model, shared by the simulated vehicle's filter (sim/dvl_filter.hpp) and the
+// planner's error propagation (navigation_model.hpp), so the covariance the plan credits and the one the vehicle
+// carries are the same equations. Error state e = [dx, dy, d(heading bias), d(velocity scale)], true minus estimated:
+//   de_p/dt = -J v (d_bias + n_heading) - v d_scale - n_velocity,   d_bias' = w_bias,   d_scale' = 0
+// with J the 90-degree rotation and v the horizontal velocity. A GPS fix observes the position error.
+#include <Eigen/Core>
+
+namespace auvplan::generator {
+
+using ErrorVector = Eigen::Matrix<double, 4, 1>;
+using ErrorCovariance = Eigen::Matrix<double, 4, 4>;
+
+// The noise of one step: the heading's white error over the step [rad], the position's white error over the step
+// per axis [m], and the heading-bias walk's variance over the step [rad^2].
+struct ErrorStepNoise {
+  double heading_white_rad = 0.0;
+  double position_white_m = 0.0;
+  double bias_walk_variance_rad2 = 0.0;
+};
+
+// P <- Phi P Phi^T + Q for one step of dt_s at the horizontal velocity `velocity_mps`.
+void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocity_mps, double dt_s,
+                              const ErrorStepNoise& noise);
+
+// The Kalman update of a position fix with `variance_m2` per axis (Joseph form); returns the gain.
+Eigen::Matrix<double, 4, 2> position_fix_update(ErrorCovariance& P, double variance_m2);
+
+}  // namespace auvplan::generator

@@ -1,0 +1,334 @@
+#include "generator/navigation_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "generator/gps_path.hpp"
+#include "generator/json_reader.hpp"
+#include "generator/survey_planner.hpp"
+#include "model/error.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+constexpr double kStepS = 1.0;       // propagation step: the error model is smooth at this scale (tests)
+constexpr double kMaxSteps = 4000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
+
+ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
+  // The white noises are per sample: over dt their variance is sigma^2 * sample_period * dt.
+  const double white = std::sqrt(s.sample_period_s * dt_s);
+  return {.heading_white_rad = s.heading_noise_rad * white,
+          .position_white_m = s.velocity_noise_mps * white,
+          .bias_walk_variance_rad2 = s.heading_bias_walk_rad_rts * s.heading_bias_walk_rad_rts * dt_s};
+}
+
+// Variance per axis of the integral over t of a first-order Gauss-Markov current (sigma, tau).
+double integrated_current_variance(const CurrentDescription& c, double t) {
+  const double tau = c.variation_time_constant_s;
+  if (!(c.variation_sigma_mps > 0.0) || !(tau > 0.0)) return 0.0;
+  return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
+}
+
+// P propagated over `distance_m` flown straight (east) at `speed_mps`.
+void advance(const NavigationSensors& s, ErrorCovariance& P, double speed_mps, double distance_m) {
+  const double total_s = distance_m / speed_mps;
+  const double step_s = std::max(kStepS, total_s / kMaxSteps);
+  const Eigen::Vector2d v(speed_mps, 0.0);
+  for (double t = 0.0; t < total_s - 1e-9;) {
+    const double dt = std::min(step_s, total_s - t);
+    predict_error_covariance(P, v, dt, step_noise(s, dt));
+    t += dt;
+  }
+}
+
+double slowest_speed(const Mission& m) { return std::min(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps); }
+
+// The surface phase of a GPS transit as the generator plans it (gps_path.hpp): surface_distance_m at the transit
+// speed, then the hold.
+// The generator's GPS transits join the end of one leg to the start of the next (gps_path.hpp): the climb, the
+// surface stretch and the descent lie on the U-turn between them (or on its helix loops, of the minimum turning
+// radius), so the fixes are taken while turning, which makes the heading bias observable.
+ErrorCovariance fix_of(const Mission& m, const NavigationSensors& s, const ErrorCovariance& before) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  const double turn_radius = std::max(m.sonar_range_per_side_m * 0.9, rho);  // a spacing of about one swath
+  const double climb = m.depth_m / std::tan(m.vehicle.max_pitch_rad);
+  const double turn = std::numbers::pi * turn_radius;
+  const bool helix = turn < 2.0 * climb + m.gps.surface_distance_m;
+  const double surface = helix ? m.gps.surface_distance_m : std::max(m.gps.surface_distance_m, turn - 2.0 * climb);
+  return covariance_after_surface_fix(s, before, m.vehicle.transit_speed_mps, surface, m.gps.surface_time_s,
+                                      helix ? rho : turn_radius);
+}
+
+double three_sigma_radial(const ErrorCovariance& P) {
+  return 3.0 * std::sqrt(std::max(0.0, P(0, 0) + P(1, 1)));
+}
+
+struct Candidate {
+  LinearNavigationModel model;
+  double estimated_time_s = std::numeric_limits<double>::infinity();
+};
+
+// The mission with the linear model's numbers, as the Problem Generator will see it.
+Mission with_model(const Mission& m, const LinearNavigationModel& lm) {
+  Mission c = m;
+  c.navigation.growth_straight_per_m = lm.growth_per_m;
+  c.navigation.growth_turning_per_m = lm.growth_per_m;
+  c.navigation.horizon_m = lm.horizon_m;
+  c.navigation.max_uncertainty_m = lm.max_uncertainty_m;
+  if (m.gps.allowed) c.gps.fix_uncertainty_m = std::max(m.gps.fix_uncertainty_m, lm.fix_uncertainty_m);
+  return c;
+}
+
+// The operation time of the lawnmower the survey planner lays out for these numbers: legs, U-turns, and the fixes
+// its count needed (each priced as a GPS transit instead of the U-turn).
+Candidate evaluate(const Mission& m, const LinearNavigationModel& lm) {
+  Candidate c;
+  c.model = lm;
+  const Mission mm = with_model(m, lm);
+  LegCount count;
+  SurveyLayout layout;
+  try {
+    layout = plan_survey(mm, &count);
+  } catch (const model::InputError&) {
+    return c;  // no lawnmower under this horizon
+  }
+  const double s = layout.spacing_m;
+  const double rho = m.vehicle.min_turn_radius_m;
+  const double turn_m = std::numbers::pi * std::max(s / 2.0, rho) + std::max(0.0, s - 2.0 * rho);
+  const double turn_s = turn_m / m.vehicle.transit_speed_mps;
+  double fix_extra_s = 0.0;
+  if (count.assumed_fixes > 0) {
+    const GpsTransit g = plan_gps_transit(Pose2{layout.leg_length_m, 0.0, 0.0}, Pose2{layout.leg_length_m, s, std::numbers::pi}, mm);
+    fix_extra_s = std::max(0.0, g.time_s - turn_s);
+  }
+  const int n = count.legs;
+  const double leg_s = (layout.leg_length_m + 2.0 * lm.max_uncertainty_m / 2.0) / m.vehicle.survey_speed_mps;
+  c.estimated_time_s = n * leg_s + (n - 1) * turn_s + count.assumed_fixes * fix_extra_s;
+  return c;
+}
+
+}  // namespace
+
+ErrorCovariance start_covariance(const NavigationSensors& s, double start_three_sigma_m) {
+  ErrorVector d;
+  const double p = start_three_sigma_m / 3.0;
+  d << p * p, p * p, s.heading_bias_initial_rad * s.heading_bias_initial_rad,
+      s.velocity_scale_sigma * s.velocity_scale_sigma;
+  return d.asDiagonal();
+}
+
+ErrorCovariance covariance_after_surface_fix(const NavigationSensors& s, ErrorCovariance P, double speed_mps,
+                                             double surface_run_m, double hold_s, double turn_radius_m) {
+  const double run_s = speed_mps > 0.0 ? surface_run_m / speed_mps : 0.0;
+  // At least one fix: the generator's surface phase lasts the sensors' time to a fix (gps_path.hpp).
+  const double total_s = std::max(run_s + hold_s, s.gps_time_to_fix_s);
+  const double variance = s.gps_noise_m * s.gps_noise_m;
+  const double period = std::max(s.gps_period_s, 1e-3);
+  // Beyond a few hundred fixes the covariance has converged; a surface hold of 1e8 s must not take 1e8 updates.
+  const double last_fix_s = std::min(total_s, s.gps_time_to_fix_s + 300.0 * period);
+  const auto heading_at = [&](double t) {
+    return turn_radius_m > 0.0 ? speed_mps * std::min(t, run_s) / turn_radius_m : 0.0;
+  };
+  const auto velocity_at = [&](double t) {
+    const double v = t < run_s ? speed_mps : 0.0;
+    return Eigen::Vector2d(v * std::cos(heading_at(t)), v * std::sin(heading_at(t)));
+  };
+  double t = 0.0;
+  for (double fix_at = s.gps_time_to_fix_s; fix_at <= last_fix_s + 1e-9; fix_at += period) {
+    // Move (or hold) up to the fix, then update.
+    while (t < fix_at - 1e-12) {
+      const double dt = std::min(kStepS, fix_at - t);
+      predict_error_covariance(P, velocity_at(t + dt / 2.0), dt, step_noise(s, dt));
+      t += dt;
+    }
+    position_fix_update(P, variance);
+  }
+  // Into the frame of the final heading, so the straight that follows can be flown east.
+  const double end_heading = heading_at(run_s);
+  ErrorCovariance T = ErrorCovariance::Identity();
+  T(0, 0) = T(1, 1) = std::cos(end_heading);
+  T(0, 1) = std::sin(end_heading);
+  T(1, 0) = -std::sin(end_heading);
+  return T * P * T.transpose();
+}
+
+std::vector<PropagatedError> propagate_straight(const NavigationSensors& s, const CurrentDescription& current,
+                                                const ErrorCovariance& initial, double speed_mps,
+                                                const std::vector<double>& distances_m) {
+  std::vector<PropagatedError> out;
+  ErrorCovariance P = initial;
+  const double mean_current = std::hypot(current.east_mps, current.north_mps);
+  double d = 0.0;
+  for (double target : distances_m) {
+    if (target > d) advance(s, P, speed_mps, target - d);
+    d = std::max(d, target);
+    const double t = d / speed_mps;
+    // Without a DVL the current is not seen: its variation is an error per axis, its mean a drift.
+    const double current_variance = s.velocity_over_ground ? 0.0 : integrated_current_variance(current, t);
+    const double drift = s.velocity_over_ground ? 0.0 : mean_current * t;
+    PropagatedError e;
+    e.distance_m = d;
+    e.across_track_sigma_m = std::sqrt(std::max(0.0, P(1, 1) + current_variance));
+    e.radial_three_sigma_m = 3.0 * std::sqrt(std::max(0.0, P(0, 0) + P(1, 1) + 2.0 * current_variance)) + drift;
+    out.push_back(e);
+  }
+  return out;
+}
+
+LinearNavigationModel linear_model(const Mission& m, const NavigationSensors& s, double horizon_m) {
+  LinearNavigationModel lm;
+  lm.horizon_m = horizon_m;
+  const double v = slowest_speed(m);
+  std::vector<double> grid;
+  const int points = 200;
+  for (int i = 1; i <= points; ++i) grid.push_back(horizon_m * i / points);
+  const auto slope_of = [&](const ErrorCovariance& P0, double* r0) {
+    *r0 = three_sigma_radial(P0);
+    double slope = 0.0;
+    for (const PropagatedError& e : propagate_straight(s, m.current, P0, v, grid)) {
+      slope = std::max(slope, (e.radial_three_sigma_m - *r0) / e.distance_m);
+    }
+    return slope;
+  };
+  const ErrorCovariance start = start_covariance(s, m.navigation.initial_uncertainty_m);
+  double r_start = 0.0;
+  lm.growth_per_m = slope_of(start, &r_start);
+  lm.start_uncertainty_m = m.navigation.initial_uncertainty_m;
+  double u_min = lm.start_uncertainty_m;
+  if (m.gps.allowed) {
+    // The fix a vehicle reaches when it fixes every H metres: iterate to the periodic state.
+    ErrorCovariance P = fix_of(m, s, start);
+    for (int i = 0; i < 6; ++i) {
+      ErrorCovariance before = P;
+      advance(s, before, v, horizon_m);
+      P = fix_of(m, s, before);
+    }
+    double r_fix = 0.0;
+    lm.growth_per_m = std::max(lm.growth_per_m, slope_of(P, &r_fix));
+    lm.fix_uncertainty_m = std::max(r_fix, m.gps.fix_uncertainty_m);
+    u_min = std::min(u_min, lm.fix_uncertainty_m);
+  }
+  lm.max_uncertainty_m = u_min + lm.growth_per_m * horizon_m;
+  return lm;
+}
+
+namespace {
+
+// The length of the lawnmower the survey planner lays for `m` without fixes: the start's approach, the legs and
+// the U-turns (an upper bound on any stretch between fixes of the plans the generated problem allows).
+double lawnmower_length_m(const Mission& m) {
+  Mission flat = m;
+  LegCount count;
+  const SurveyLayout layout = plan_survey(flat, &count);
+  const double s = layout.spacing_m;
+  const double rho = m.vehicle.min_turn_radius_m;
+  const double turn_m = std::numbers::pi * std::max(s / 2.0, rho) + std::max(0.0, s - 2.0 * rho);
+  const Point2 entry = layout.legs.empty() ? Point2{m.start.x_m, m.start.y_m}
+                                           : layout.find_waypoint(layout.legs.front().a)->position;
+  const double approach_m = std::hypot(entry.x_m - m.start.x_m, entry.y_m - m.start.y_m) + 2.0 * std::numbers::pi * rho;
+  const double n = static_cast<double>(layout.legs.size());
+  return approach_m + n * layout.leg_length_m + std::max(0.0, n - 1.0) * turn_m;
+}
+
+// The noise scale k at which the default grade's propagated 3-sigma at the horizon meets the mission's own linear
+// numbers there: the growth-only mission's vehicle (docs/mission-format.md, "Navigation model").
+double matching_noise_scale(const Mission& m, double horizon_m) {
+  const double target = m.navigation.growth_straight_per_m * horizon_m;
+  const NavigationSensors base = default_navigation_grade().sensors;
+  const auto drift = [&](double k) {
+    const NavigationSensors s = scaled(base, k, false);
+    const ErrorCovariance P0 = start_covariance(s, 0.0);
+    return propagate_straight(s, m.current, P0, slowest_speed(m), {horizon_m}).back().radial_three_sigma_m;
+  };
+  if (!(target > 0.0)) return 0.0;
+  double lo = 0.0, hi = 1.0;
+  while (drift(hi) < target && hi < 1e6) hi *= 2.0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (drift(mid) < target ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+void apply(Mission& m, const LinearNavigationModel& lm) { m = with_model(m, lm); }
+
+}  // namespace
+
+void derive_navigation(Mission& m) {
+  Navigation& n = m.navigation;
+  if (n.source == NavigationSource::GrowthOnly || n.source == NavigationSource::GrowthOverride) {
+    // The mission's own linear numbers hold over the whole no-fix lawnmower, the longest stretch any plan flies.
+    LinearNavigationModel lm;
+    lm.growth_per_m = n.growth_straight_per_m;
+    try {
+      lm.horizon_m = lawnmower_length_m(m);
+    } catch (const model::InputError&) {
+      // No lawnmower at all: the Problem Generator says why (naming /navigation); nothing to cap or to match.
+      n.sensors = default_navigation_grade().sensors;
+      return;
+    }
+    lm.fix_uncertainty_m = m.gps.fix_uncertainty_m;
+    const double u_min = m.gps.allowed ? std::min(n.initial_uncertainty_m, m.gps.fix_uncertainty_m)
+                                       : n.initial_uncertainty_m;
+    const double g = std::max(n.growth_straight_per_m, n.growth_turning_per_m);
+    lm.max_uncertainty_m = u_min + g * lm.horizon_m;
+    n.horizon_m = lm.horizon_m;
+    n.max_uncertainty_m = lm.max_uncertainty_m;
+    if (n.source == NavigationSource::GrowthOnly) {
+      n.simulated_noise_scale = matching_noise_scale(m, lm.horizon_m);
+      n.sensors = scaled(default_navigation_grade().sensors, n.simulated_noise_scale, false);
+    }
+    return;
+  }
+  // Propagated: the horizon whose lawnmower is estimated quickest. Without GPS only the whole mission will do; it
+  // is found by iterating the lawnmower's length (more legs, longer horizon, faster growth) to a fixed point.
+  Candidate best;
+  const auto consider = [&](double h) {
+    const Candidate c = evaluate(m, linear_model(m, n.sensors, h));
+    if (c.estimated_time_s < best.estimated_time_s) best = c;
+  };
+  double h = 0.0;
+  {
+    // Start from the lawnmower the grade's one-leg growth gives.
+    Mission probe = m;
+    probe.navigation.growth_straight_per_m = probe.navigation.growth_turning_per_m = 0.0;
+    h = lawnmower_length_m(probe);
+  }
+  for (int i = 0; i < 30; ++i) {
+    Mission trial = with_model(m, linear_model(m, n.sensors, h));
+    double next = 0.0;
+    try {
+      next = lawnmower_length_m(trial);
+    } catch (const model::InputError&) {
+      break;
+    }
+    if (next <= h * (1.0 + 1e-9)) {
+      consider(h);
+      break;
+    }
+    h = next;
+  }
+  if (m.gps.allowed) {
+    // Horizons of k legs after a fix: the descent, k legs with their run-ins, k - 1 U-turns.
+    Mission probe = m;
+    probe.navigation.growth_straight_per_m = probe.navigation.growth_turning_per_m = 0.0;
+    LegCount count;
+    const SurveyLayout layout = plan_survey(probe, &count);
+    const double descent_m = m.depth_m / std::tan(m.vehicle.max_pitch_rad) + 2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m;
+    const double turn_m = std::numbers::pi * std::max(m.sonar_range_per_side_m, m.vehicle.min_turn_radius_m);
+    for (int k = 1; k <= 16; ++k) consider(descent_m + k * layout.leg_length_m + (k - 1) * turn_m);
+  }
+  if (!std::isfinite(best.estimated_time_s)) {
+    throw_input_error(m.source, "/navigation",
+                      "the area cannot be covered: with the vehicle's navigation (" +
+                          (n.grade.empty() ? std::string("its sensors") : "grade \"" + n.grade + "\"") +
+                          ") the propagated uncertainty reaches the sonar swath before the legs cover the area width" +
+                          (m.gps.allowed ? ", with GPS fixes at any horizon too" : "; allow GPS fixes (/gps)"));
+  }
+  n.propagated_fix_uncertainty_m = best.model.fix_uncertainty_m;
+  apply(m, best.model);
+}
+
+}  // namespace auvplan::generator
