@@ -103,8 +103,8 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     if (s.schema == "survey") {
       const Leg* leg = layout.leg_of(s.arguments[0]);
       if (leg == nullptr || layout.leg_of(s.arguments[1]) != leg) fail(i, "no survey leg between these waypoints");
-      surveyed.emplace_back(leg, u);
       u += layout.uncertainty_survey_m;
+      surveyed.emplace_back(leg, u);  // credited with the uncertainty it ends with (survey_domain.hpp)
       data += m.data_per_leg_bytes;
     } else {
       const std::vector<Move>& moves = s.schema == "transit"       ? layout.transits

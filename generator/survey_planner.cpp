@@ -58,16 +58,17 @@ Coverage simulate(const SurveyLayout& layout, const Mission& m, bool allow_fixes
     const Pose2 arrive = layout.arrival_pose(entry, m.start);
     const double turn_growth = round_up(growth_m(m.navigation, dubins_shortest(pose, arrive, rho)), d);
     double next = u + turn_growth;
-    if (allow_fixes && (swath - next < 0.5 * swath || next + leg_growth > cap)) {
+    if (allow_fixes && (swath - (next + leg_growth) < 0.5 * swath || next + leg_growth > cap)) {
       next = round_up(plan_gps_transit(pose, arrive, m).reset_uncertainty_m, d);
       ++c.fixes;
     }
     u = next;
-    if (!(swath > u) || u + leg_growth > cap) {
+    // The domain credits a leg with the uncertainty it ends with (survey_domain.hpp, credit_leg_end).
+    if (!(swath > u + leg_growth) || u + leg_growth > cap) {
       c.guard_failed = true;
       return c;
     }
-    width += swath - u;
+    width += swath - (u + leg_growth);
     u += leg_growth;
     pose = layout.departure_pose(exit, m.start);
   }

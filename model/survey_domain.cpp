@@ -55,18 +55,20 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     return options.uncertainty_horizon ? pre && uncertainty_after <= max_uncertainty() : pre;
   };
 
-  // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2).
+  // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2). With
+  // credit_leg_end, u in the guard and the width is the uncertainty at the leg's end.
   ActionBuilder survey = d.action("survey");
   const Var from = survey.parameter("?from", waypoint);
   const Var to = survey.parameter("?to", waypoint);
+  const Expr credited = options.credit_leg_end ? total_uncertainty() + uncertainty_survey() : total_uncertainty();
   survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
-                                          sonar_range() > total_uncertainty() &&  // not beyond the sonar range
+                                          sonar_range() > credited &&  // not beyond the sonar range
                                           total_data() + survey_data() < data_threshold(),
                                       total_uncertainty() + uncertainty_survey()));
   survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
                  increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
                  increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
-                 increase(total_width(), sonar_range() - total_uncertainty())});
+                 increase(total_width(), sonar_range() - credited)});
   if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
 
   // The four transit types; each alternates with surveys through can_transit / can_survey. `uncertainty_after`
@@ -74,7 +76,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const auto guarded = [&](Cond pre, const Var& target, const Expr& uncertainty_after, const Expr* data_after) {
     if (options.deadlock_free_repaired) {
       const Cond next_survey_possible =
-          has_survey(target) && uncertainty_after < sonar_range() &&
+          has_survey(target) &&
+          (options.credit_leg_end ? uncertainty_after + uncertainty_survey() : uncertainty_after) < sonar_range() &&
           (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
       const Cond mission_end = data_after ? total_width() >= area_width() && *data_after <= 0
                                           : (total_width() >= area_width());

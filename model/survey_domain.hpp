@@ -24,6 +24,10 @@ struct SurveyDomainOptions {
   // Generator states it as (max_uncertainty), and every move keeps total_uncertainty at or below it. Off: the
   // thesis's appendix B, whose linear growth is taken to hold for ever.
   bool uncertainty_horizon = true;
+  // Issue 14: a leg is credited with the uncertainty it ends with, its largest along the leg (u + uncertainty_survey),
+  // in its guard and its width (eq. 4-1); the thesis credits the uncertainty it starts with, which the vehicle only
+  // has at the leg's first metre.
+  bool credit_leg_end = true;
 
   bool has_survey() const { return deadlock_free || deadlock_free_repaired; }
 };

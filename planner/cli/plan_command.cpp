@@ -31,6 +31,7 @@
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
@@ -251,6 +252,7 @@ int run_plan(const PlanOptions& o) {
                                        {"selected", certificate_file["coverage_requirement"]["selected"]},
                                        {"flown_path", certificate_file["coverage_requirement"]["flown_path"]}};
   }
+  summary["navigation"] = navigation_summary(chosen_mission);
   summary["outputs"] = written;
   if (!simulated.is_null()) summary["simulated_coverage"] = simulated;
   summary["vehicle_plan"] = vehicle_plan;
@@ -266,6 +268,7 @@ int run_plan(const PlanOptions& o) {
   } else {
     std::cout << "plan: " << r.steps.size() << " steps, " << summary["legs"] << " legs; "
               << (r.validation ? r.validation->summary() : "not validated") << "\n"
+              << navigation_line(chosen_mission) << "\n"
               << "planning time: " << chosen.planning_time_s << " s\n"
               << "outputs in " << o.out_dir << "/\n";
     if (!simulated.is_null()) {

@@ -21,6 +21,7 @@
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
@@ -159,6 +160,7 @@ int run_simulate(const SimulateOptions& o) {
                         {"planned_path", planned_name},
                         {"wall_s", wall}};
   if (selection) out["coverage_requirement"] = selection_json(*selection);
+  out["navigation"] = navigation_summary(mission);
   if (!o.directory.empty()) {
     std::error_code ec;
     std::filesystem::create_directories(o.directory, ec);
@@ -197,7 +199,7 @@ int run_simulate(const SimulateOptions& o) {
                                                             : "no candidate met the mission's coverage requirement";
       std::cout << "planned = " << planned_name << " (" << why << ")\n";
     }
-    std::cout << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
+    std::cout << navigation_line(mission) << "\n" << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
               << " runs of " << cases.size() << " path(s)\n";
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory") << " limit after "

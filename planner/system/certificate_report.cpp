@@ -24,7 +24,7 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
                                                                               : json(nullptr)},
                         {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
   j["coverage"] = {{"method", "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
-                              "uncertainty-shrunk swaths (band r - u across, length l along)"},
+                              "uncertainty-shrunk swaths (band r - u across, u the 3-sigma at the leg's end; length l along)"},
                    {"area_m2", coverage.area_m2},
                    {"uncovered_m2", coverage.uncovered_m2},
                    {"covered", coverage.covered},
@@ -66,8 +66,9 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
       "'global' is true.",
       "Optimality of the combination: Algorithm 3.1 keeps a prefix and re-plans the rest; the combined plan is not "
       "claimed optimal for the mission.",
-      "The uncertainty model itself (3-sigma growth linear in distance, a GPS fix or revisit resets it) and the "
-      "thesis's credit of r - u per leg (eq. 4-1) and l + 2u along (eq. 4-2, start-of-leg uncertainty at both ends).",
+      "The uncertainty model itself (3-sigma growth linear in distance up to the horizon the domain enforces, a GPS "
+      "fix or revisit resets it) and the credit of r - u per leg with u at the leg's end (eq. 4-1) and l + 2u along "
+      "(eq. 4-2, start-of-leg uncertainty at both ends).",
       "Currents, seafloor-dependent sonar range, the nadir gap, obstacles, battery (thesis chapter 7).",
       "Rounding: the final problem's numbers are decimals rounded in the safe direction; the path's durations are "
       "unrounded and may differ from the validated metric by these roundings."};

@@ -245,8 +245,9 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
       }
     }
     const double width = base.area_width_m;
+    // The domain credits a leg with the uncertainty it ends with (credit_leg_end): u at its start + leg_growth.
     const auto band = [&](int k) {
-      return r - p.leg_u[static_cast<std::size_t>(visit_of[static_cast<std::size_t>(k)])] - slack;
+      return r - p.leg_u[static_cast<std::size_t>(visit_of[static_cast<std::size_t>(k)])] - leg_growth - slack;
     };
     if (options.pack == Realisation::Pack::Spread) {
       if (surveyed.size() == 1) {
@@ -259,22 +260,23 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
         // outer leg's, at the end it is flown towards; a lane: the sum of both legs' at the end where that sum is
         // largest), since a leg flown with start uncertainty u ends it with u + growth x (l + 2u).
         const std::size_t n = surveyed.size();
-        std::vector<double> u0(n), u_at0(n), u_atl(n);
+        std::vector<double> u0(n), credited(n), u_at0(n), u_atl(n);
         for (std::size_t i = 0; i < n; ++i) {
           const int vi = visit_of[static_cast<std::size_t>(surveyed[i])];
           u0[i] = p.leg_u[static_cast<std::size_t>(vi)] + slack;
+          credited[i] = u0[i] + leg_growth;
           const bool fwd = plan.visits[static_cast<std::size_t>(vi)].forward;
           const double near = u0[i] + g * u0[i], far = u0[i] + g * (l + u0[i]);
           u_at0[i] = fwd ? near : far;
           u_atl[i] = fwd ? far : near;
         }
         std::vector<double> minimum(n + 1), need(n + 1);  // place 0: first edge, i: lane i-1|i, n: last edge
-        minimum[0] = u0[0] / 2.0;
+        minimum[0] = credited[0] / 2.0;
         need[0] = std::max(u_at0[0], u_atl[0]);
-        minimum[n] = u0[n - 1] / 2.0;
+        minimum[n] = credited[n - 1] / 2.0;
         need[n] = std::max(u_at0[n - 1], u_atl[n - 1]);
         for (std::size_t i = 1; i < n; ++i) {
-          minimum[i] = (u0[i - 1] + u0[i]) / 2.0;
+          minimum[i] = (credited[i - 1] + credited[i]) / 2.0;
           need[i] = std::max(u_at0[i - 1] + u_at0[i], u_atl[i - 1] + u_atl[i]);
         }
         // Swath beyond the area: n r - width = sum of the places' margins.
@@ -376,7 +378,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     leg.visit = visit_of[k];
     leg.surveyed = leg.visit >= 0 && plan.visits[static_cast<std::size_t>(leg.visit)].surveyed;
     if (leg.visit >= 0) leg.uncertainty_m = pass.leg_u[static_cast<std::size_t>(leg.visit)];
-    leg.band_m = leg.surveyed ? r - leg.uncertainty_m : 0.0;
+    leg.band_m = leg.surveyed ? r - leg.uncertainty_m - leg_growth : 0.0;  // credited at the leg's end
     leg.run_m = state[k].run;
     out.credited_width_m += leg.band_m;
     out.legs.push_back(leg);

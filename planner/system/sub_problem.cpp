@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 
 #include "generator/comm_planner.hpp"
 #include "generator/gps_planner.hpp"
@@ -62,13 +63,17 @@ bool lawnmower_covers(const SurveyLayout& L, const generator::Mission& m, const 
       u += t != nullptr ? up(t->uncertainty_m) : up(2.0 * L.spacing_m * m.navigation.growth_turning_per_m);
       enter_a = !enter_a;
     }
-    if (!(r > u) || (m.gps.allowed && r - u < 0.5 * r)) {
+    // Credited with the uncertainty each leg ends with (survey_domain.hpp, credit_leg_end), within the cap.
+    const double g = up(L.uncertainty_survey_m);
+    const double cap = m.navigation.max_uncertainty_m > 0.0 ? generator::round_down(m.navigation.max_uncertainty_m, d)
+                                                            : std::numeric_limits<double>::infinity();
+    if (!(r > u + g) || u + g > cap || (m.gps.allowed && r - u - g < 0.5 * r)) {
       if (!m.gps.allowed) return false;
       u = gps_reset;
     }
-    if (!(r > u)) return false;
-    covered += r - u;
-    u += up(L.uncertainty_survey_m);
+    if (!(r > u + g) || u + g > cap) return false;
+    covered += r - u - g;
+    u += g;
     if (covered >= up(width)) return true;
   }
   return false;

@@ -103,10 +103,10 @@
 (assert
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let (($x178 (or (and false (not true)) (and (not false) true))))
- (not $x178)))
+ (let (($x179 (or (and false (not true)) (and (not false) true))))
+ (not $x179)))
 (check-sat)

@@ -101,13 +101,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x120 (< (+ total_data survey_data) data_threshold)))
+ (let (($x121 (< (+ total_data survey_data) data_threshold)))
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) $x120 (<= (+ total_uncertainty uncertainty_survey) max_uncertainty))))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) $x121 (<= (+ total_uncertainty uncertainty_survey) max_uncertainty))))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let (($x120 (< (+ total_data survey_data) data_threshold)))
- (not $x120)))
+ (let (($x121 (< (+ total_data survey_data) data_threshold)))
+ (not $x121)))
 (check-sat)

@@ -103,11 +103,11 @@
 (assert
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x142 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
- (let (($x175 (>= (+ total_time ?x142) 0.0)))
- (not $x175))))
+ (let ((?x144 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
+ (let (($x176 (>= (+ total_time ?x144) 0.0)))
+ (not $x176))))
 (check-sat)

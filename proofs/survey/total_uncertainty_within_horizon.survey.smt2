@@ -101,13 +101,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x122 (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))
+ (let ((?x118 (+ total_uncertainty uncertainty_survey)))
+ (let (($x122 (<= ?x118 max_uncertainty)))
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) $x122)))))
+ (and $x116 can_survey $x117 (> sonar_range ?x118) (< (+ total_data survey_data) data_threshold) $x122))))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let (($x122 (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))
- (not $x122)))
+ (let ((?x118 (+ total_uncertainty uncertainty_survey)))
+ (let (($x122 (<= ?x118 max_uncertainty)))
+ (not $x122))))
 (check-sat)

@@ -103,10 +103,12 @@
 (assert
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let (($x173 (>= (+ total_width sonar_range (* (- 1.0) total_uncertainty)) 0.0)))
- (not $x173)))
+ (let ((?x127 (* (- 1.0) uncertainty_survey)))
+ (let ((?x128 (* (- 1.0) total_uncertainty)))
+ (let (($x174 (>= (+ total_width sonar_range ?x128 ?x127) 0.0)))
+ (not $x174)))))
 (check-sat)

@@ -103,11 +103,11 @@
 (assert
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x119 (+ total_data survey_data)))
- (let (($x173 (>= ?x119 0.0)))
- (not $x173))))
+ (let ((?x120 (+ total_data survey_data)))
+ (let (($x174 (>= ?x120 0.0)))
+ (not $x174))))
 (check-sat)

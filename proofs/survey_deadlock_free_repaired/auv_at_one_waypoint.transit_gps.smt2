@@ -103,15 +103,16 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
+ (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
  (let (($x118 (has_survey arg.to)))
- (let (($x122 (and $x118 (< (uncertainty_gps arg.from arg.to) sonar_range) (< survey_data data_threshold))))
+ (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
  (let (($x117 (is_gps arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 (or $x122 (>= total_width area_width)) (<= (uncertainty_gps arg.from arg.to) max_uncertainty)))))))
+ (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
 (assert
- (let (($x208 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (let (($x206 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x206 $x87))))
+ (let (($x210 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (let (($x208 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x208 $x87))))
  ))
- (not $x208)))
+ (not $x210)))
 (check-sat)

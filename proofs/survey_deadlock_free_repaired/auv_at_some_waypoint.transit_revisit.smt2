@@ -104,14 +104,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
+ (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
  (let (($x119 (has_survey arg.to)))
- (let (($x124 (and $x119 (< (uncertainty_revisit arg.from arg.to arg.via) sonar_range) (< (+ total_data survey_data) data_threshold))))
- (let (($x129 (or $x124 (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x125 (and $x119 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
  (let (($x118 (is_revisit arg.from arg.to arg.via)))
  (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x129 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty))))))))
+ (and $x117 can_transit $x118 $x130 (<= ?x120 max_uncertainty)))))))))
 (assert
- (let (($x198 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
+ (let (($x200 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
  ))
- (not $x198)))
+ (not $x200)))
 (check-sat)

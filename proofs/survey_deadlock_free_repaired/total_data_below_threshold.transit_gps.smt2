@@ -103,12 +103,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
+ (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
  (let (($x118 (has_survey arg.to)))
- (let (($x122 (and $x118 (< (uncertainty_gps arg.from arg.to) sonar_range) (< survey_data data_threshold))))
+ (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
  (let (($x117 (is_gps arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 (or $x122 (>= total_width area_width)) (<= (uncertainty_gps arg.from arg.to) max_uncertainty)))))))
+ (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
 (assert
- (let (($x178 (< 0.0 data_threshold)))
- (not $x178)))
+ (let (($x180 (< 0.0 data_threshold)))
+ (not $x180)))
 (check-sat)

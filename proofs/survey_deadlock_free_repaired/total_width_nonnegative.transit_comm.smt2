@@ -107,13 +107,13 @@
  (let ((?x120 (uncertainty_comm arg.from arg.to arg.via)))
  (let ((?x121 (+ total_uncertainty ?x120)))
  (let (($x119 (has_survey arg.to)))
- (let (($x127 (or (and $x119 (< ?x121 sonar_range) (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x125 (and $x119 (< (+ ?x121 uncertainty_survey) sonar_range) (< survey_data data_threshold))))
  (let (($x118 (is_comm arg.from arg.to arg.via)))
  (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x127 (<= ?x121 max_uncertainty)))))))))
+ (and $x117 can_transit $x118 (or $x125 (>= total_width area_width)) (<= ?x121 max_uncertainty)))))))))
 (assert
- (let ((?x151 (bit_rate arg.via)))
- (and (distinct ?x151 0.0) true)))
+ (let ((?x154 (bit_rate arg.via)))
+ (and (distinct ?x154 0.0) true)))
 (assert
  (let (($x111 (>= total_width 0.0)))
  (not $x111)))

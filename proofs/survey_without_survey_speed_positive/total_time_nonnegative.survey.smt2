@@ -101,11 +101,11 @@
 (assert
  (let (($x113 (is_survey arg.from arg.to)))
  (let (($x112 (auv_at arg.from)))
- (and $x112 can_survey $x113 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (and $x112 can_survey $x113 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x139 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
- (let (($x171 (>= (+ total_time ?x139) 0.0)))
- (not $x171))))
+ (let ((?x141 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
+ (let (($x172 (>= (+ total_time ?x141) 0.0)))
+ (not $x172))))
 (check-sat)
