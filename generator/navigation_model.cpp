@@ -259,25 +259,20 @@ void apply(Mission& m, const LinearNavigationModel& lm) { m = with_model(m, lm);
 void derive_navigation(Mission& m) {
   Navigation& n = m.navigation;
   if (n.source == NavigationSource::GrowthOnly || n.source == NavigationSource::GrowthOverride) {
-    // The mission's own linear numbers hold over the whole no-fix lawnmower, the longest stretch any plan flies.
-    LinearNavigationModel lm;
-    lm.growth_per_m = n.growth_straight_per_m;
+    // The mission's own linear numbers are its statement about the vehicle and are taken to hold at any distance:
+    // no cap (old missions keep their plans). A growth-only mission's simulated vehicle is the calibrated grade
+    // scaled so that its propagated 3-sigma meets those numbers at the length of the no-fix lawnmower, the stretch a
+    // plan of the mission flies at most between fixes apart from detours; the model check of `plan` tells whether it
+    // held.
     try {
-      lm.horizon_m = lawnmower_length_m(m);
+      n.horizon_m = lawnmower_length_m(m);
     } catch (const model::InputError&) {
-      // No lawnmower at all: the Problem Generator says why (naming /navigation); nothing to cap or to match.
-      n.sensors = default_navigation_grade().sensors;
+      // No lawnmower at all: the Problem Generator says why (naming /navigation); nothing to match.
+      if (n.source == NavigationSource::GrowthOnly) n.sensors = default_navigation_grade().sensors;
       return;
     }
-    lm.fix_uncertainty_m = m.gps.fix_uncertainty_m;
-    const double u_min = m.gps.allowed ? std::min(n.initial_uncertainty_m, m.gps.fix_uncertainty_m)
-                                       : n.initial_uncertainty_m;
-    const double g = std::max(n.growth_straight_per_m, n.growth_turning_per_m);
-    lm.max_uncertainty_m = u_min + g * lm.horizon_m;
-    n.horizon_m = lm.horizon_m;
-    n.max_uncertainty_m = lm.max_uncertainty_m;
     if (n.source == NavigationSource::GrowthOnly) {
-      n.simulated_noise_scale = matching_noise_scale(m, lm.horizon_m);
+      n.simulated_noise_scale = matching_noise_scale(m, n.horizon_m);
       n.sensors = scaled(default_navigation_grade().sensors, n.simulated_noise_scale, false);
     }
     return;

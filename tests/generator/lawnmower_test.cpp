@@ -16,10 +16,10 @@ TEST_CASE("the baseline lawnmower: one swath apart, no compensation, no fixes") 
     CHECK(s.start_depth_m == 10.0);
     CHECK(s.activity != Activity::GpsFix);
   }
-  REQUIRE(legs.size() == 3);  // ceil(300 / 100)
-  CHECK(legs[0]->start.x_m == doctest::Approx(50.0));
-  CHECK(legs[1]->start.x_m == doctest::Approx(150.0));
-  CHECK(legs[2]->start.x_m == doctest::Approx(250.0));
+  REQUIRE(legs.size() == 3);  // ceil(300 / 112)
+  CHECK(legs[0]->start.x_m == doctest::Approx(56.0));
+  CHECK(legs[1]->start.x_m == doctest::Approx(168.0));
+  CHECK(legs[2]->start.x_m == doctest::Approx(280.0));
   CHECK(legs[0]->length_m == doctest::Approx(350.0));
   CHECK(legs[1]->start.y_m == doctest::Approx(350.0));  // flown back south
 }

@@ -31,7 +31,7 @@ TEST_CASE("a valid local mission is read with its units converted") {
   CHECK(m.depth_m == 10.0);
   CHECK(m.start.heading_rad == doctest::Approx(std::numbers::pi / 2));  // compass 0 = north
   CHECK(m.vehicle.max_pitch_rad == doctest::Approx(std::numbers::pi / 6));
-  CHECK(m.sonar_range_per_side_m == 50.0);
+  CHECK(m.sonar_range_per_side_m == 56.0);
   CHECK(!m.origin);
   CHECK(!m.gps.allowed);
 }
@@ -109,7 +109,7 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
   SUBCASE("area smaller than one swath") {
     json j = testing::box_mission();
     j["area"]["polygon"] = {{0, 0}, {80, 0}, {80, 350}, {0, 350}};
-    CHECK(error_of(j).find("m.json: /area/polygon: expected an area wider than one sonar swath (100.000000 m") == 0);
+    CHECK(error_of(j).find("m.json: /area/polygon: expected an area wider than one sonar swath (112.000000 m") == 0);
   }
   SUBCASE("zero bit rate") {
     json j = testing::box_mission();
@@ -124,9 +124,9 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
   }
   SUBCASE("sonar range below one leg's growth") {
     json j = testing::box_mission();
-    j["navigation"]["growth_straight_per_m"] = 0.3;  // 105 m over a 350 m leg, swath 100 m
-    CHECK(error_of(j).find("m.json: /sonar: expected a sonar swath (100.000000 m) larger than the uncertainty after "
-                           "one leg (105.000000 m)") == 0);
+    j["navigation"]["growth_straight_per_m"] = 0.35;  // 122.5 m over a 350 m leg, swath 112 m
+    CHECK(error_of(j).find("m.json: /sonar: expected a sonar swath (112.000000 m) larger than the uncertainty after "
+                           "one leg (122.500000 m)") == 0);
   }
   SUBCASE("unknown key") {
     json j = testing::box_mission();

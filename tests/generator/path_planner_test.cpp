@@ -68,10 +68,11 @@ TEST_CASE("the lawnmower plan of the box: straight compensated legs, Dubins turn
   REQUIRE(first != nullptr);
   CHECK(first->length_m == doctest::Approx(354.0));
   CHECK(first->start.y_m == doctest::Approx(-2.0));
-  // Re-spacing: strips proportional to 100 - u_i over 300 m; leg 0's strip is 98 * 300 / 321.43.
-  const double predicted = 500.0 - (2.0 + 18.857 + 35.714 + 52.571 + 69.428);
+  // Re-spacing: strips proportional to 112 - u_i over 300 m, u_i the uncertainty at leg i's end (the domain's
+  // credit); leg 0's strip is 96 * 300 / 311.43.
+  const double predicted = 560.0 - (16.0 + 32.857 + 49.714 + 66.571 + 83.428);
   CHECK(p.predicted_width_m == doctest::Approx(predicted).epsilon(1e-3));
-  CHECK(first->start.x_m == doctest::Approx(98.0 * 300.0 / predicted / 2.0).epsilon(1e-3));
+  CHECK(first->start.x_m == doctest::Approx(96.0 * 300.0 / predicted / 2.0).epsilon(1e-3));
   // Time: the legs take (l + 2u) / v as the survey action says.
   double survey_time = 0.0;
   for (const PathSegment& s : p.path.segments) survey_time += s.sonar_on() ? s.duration_s : 0.0;

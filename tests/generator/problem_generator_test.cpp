@@ -30,9 +30,9 @@ double lawnmower_width(const model::SurveyProblemData& d) {
     const auto t = transits.find({at, entry});
     REQUIRE_MESSAGE(t != transits.end(), "no transit " << at << " -> " << entry);
     u += t->second->uncertainty_m.value();
-    REQUIRE(r > u);  // the survey guard
-    width += r - u;
     u += d.uncertainty_survey.value();
+    REQUIRE(r > u);  // the survey guard, at the leg's end
+    width += r - u;
     at = exit;
   }
   return width;
@@ -42,12 +42,12 @@ TEST_CASE("the box mission gives a problem whose no-fix lawnmower plan reaches t
   const GeneratedProblem g = generate_problem(parse_mission(testing::box_mission().dump()));
   CHECK(g.data.waypoints.size() == 11);
   CHECK(g.data.legs.size() == 5);
-  CHECK(g.data.sonar_range.canonical() == "100");
+  CHECK(g.data.sonar_range.canonical() == "112");
   CHECK(g.data.leg_length.canonical() == "350");
   CHECK(g.data.area_width.canonical() == "300");
   CHECK(g.data.uncertainty_survey.canonical() == "14");
   CHECK(g.data.gps_transits.empty());
-  CHECK(lawnmower_width(g.data) == doctest::Approx(321.4));
+  CHECK(lawnmower_width(g.data) == doctest::Approx(311.4));
   CHECK(lawnmower_width(g.data) >= g.data.area_width.value());
 }
 
@@ -72,10 +72,10 @@ TEST_CASE("a start farther from every leg end than distance_threshold_m is an er
 
 TEST_CASE("numbers are rounded in the safe direction") {
   nlohmann::json j = testing::box_mission();
-  j["sonar"]["range_per_side_m"] = 50.0049;  // swath 100.0098 -> 100
+  j["sonar"]["range_per_side_m"] = 56.0049;  // swath 112.0098 -> 112
   j["navigation"]["growth_straight_per_m"] = 0.040001;
   const GeneratedProblem g = generate_problem(parse_mission(j.dump()));
-  CHECK(g.data.sonar_range.canonical() == "100");
+  CHECK(g.data.sonar_range.canonical() == "112");
   CHECK(g.data.uncertainty_survey.canonical() == "14.01");  // 14.00035 up
 }
 

@@ -9,9 +9,10 @@ namespace auvplan::generator {
 namespace {
 
 TEST_CASE("leg count and spacing for a 300 x 350 m box with 4 %/m growth (hand-checked)") {
-  // Swath 100 m, leg growth 0.04 * 350 = 14 m. With n = 4 legs even u_0 = 0 gives 400 - (0 + 17.46 + 34.92 + 52.38)
-  // = 295.24 < 300 (U-turn 75 m apart: 2 quarter arcs + 55 m = 86.42 m -> 3.46 m). With n = 5 (60 m apart, U-turn
-  // 71.42 m -> 2.86 m; start 50 m straight -> 2 m): u = 2, 18.86, 35.72, 52.58, 69.44, width 500 - 178.6 = 321.4.
+  // Swath 112 m, leg growth 0.04 * 350 = 14 m; a leg is credited 112 - u_end, u_end its uncertainty at its end. With
+  // n = 4 legs (75 m apart, U-turn 2 quarter arcs + 55 m = 86.42 m -> 3.46 m; start 50 m straight -> 2 m):
+  // u_end = 16, 33.46, 50.92, 68.38, width 448 - 168.76 = 279.24 < 300. With n = 5 (60 m apart, U-turn 71.42 m ->
+  // 2.86 m): u_end = 16, 32.86, 49.72, 66.58, 83.44, width 560 - 248.6 = 311.4.
   const Mission m = parse_mission(testing::box_mission().dump());
   LegCount count;
   const SurveyLayout layout = plan_survey(m, &count);

@@ -6,7 +6,7 @@
 
 namespace auvplan::generator::testing {
 
-// 300 m (x) by 350 m (y), swath 100 m, growth 0.04 m/m everywhere, turning radius 10 m, start 50 m south of the
+// 300 m (x) by 350 m (y), swath 112 m, growth 0.04 m/m everywhere, turning radius 10 m, start 50 m south of the
 // first leg heading north. Hand-checked in survey_planner_test.cpp: 5 legs, 60 m apart.
 inline nlohmann::json box_mission() {
   return nlohmann::json::parse(R"({
@@ -14,7 +14,7 @@ inline nlohmann::json box_mission() {
     "area": {"polygon": [[0, 0], [300, 0], [300, 350], [0, 350]], "depth_m": 10},
     "start": {"position": [30, -50], "heading_deg": 0, "uncertainty_m": 0},
     "vehicle": {"survey_speed_mps": 1.0, "transit_speed_mps": 2.0, "min_turn_radius_m": 10, "max_pitch_deg": 30},
-    "sonar": {"range_per_side_m": 50},
+    "sonar": {"range_per_side_m": 56},
     "navigation": {"growth_straight_per_m": 0.04, "growth_turning_per_m": 0.04},
     "generator": {"nearest_connections": 4}
   })");

@@ -15,10 +15,18 @@ using namespace auvplan::system;
 
 namespace {
 
-// The 600 x 350 m example, 4 legs of 600 m, range 50 m per side, growth 0.05 per m: a transit to the first leg and
-// a GPS fix before each of the others (the plan the system finds for it).
+// The 600 x 350 m example with a 62 m range per side (4 legs of 600 m cover it when each is credited with the
+// uncertainty it ends with: 4 x 124 - (38.56 + 3 x 33.75) = 356.2 m), growth 0.05 per m: a transit to the first
+// leg and a GPS fix before each of the others.
+generator::Mission four_leg_mission() {
+  generator::Mission m =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json");
+  m.sonar_range_per_side_m = 62.0;
+  return m;
+}
+
 struct FourLegs {
-  generator::Mission m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json");
+  generator::Mission m = four_leg_mission();
   generator::GeneratedProblem g = generator::generate_problem(m);
   MissionPlan plan;
   FourLegs() {
@@ -38,14 +46,14 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
   REQUIRE(r.converged);
   REQUIRE(r.legs.size() == 4);
   REQUIRE(operation_time_s(r).has_value());
-  const double range = 50.0, l = 600.0, g = 0.05, width = 350.0;
+  const double range = 62.0, l = 600.0, g = 0.05, width = 350.0, leg_growth = g * l;
   // Margins: swath beyond the first edge, overlaps of neighbouring swaths, swath beyond the last edge.
   std::vector<double> margin{range - r.legs[0].across_m};
   for (std::size_t i = 0; i + 1 < r.legs.size(); ++i) margin.push_back(2.0 * range - (r.legs[i + 1].across_m - r.legs[i].across_m));
   margin.push_back(r.legs[3].across_m + range - width);
   double sum = 0.0;
   for (double x : margin) sum += x;
-  CHECK(sum == doctest::Approx(4 * 2.0 * range - width).epsilon(1e-9));  // 50 m in all
+  CHECK(sum == doctest::Approx(4 * 2.0 * range - width).epsilon(1e-9));  // 146 m in all
 
   // The plan's model at each end of the rectangle: u at the leg's start, + growth over run-in (u) and the leg.
   std::vector<double> u, at0, atl;
@@ -56,12 +64,13 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
     at0.push_back(forward ? near : far);
     atl.push_back(forward ? far : near);
   }
-  std::vector<double> minimum{u[0] / 2.0}, need{std::max(at0[0], atl[0])};
+  // Eq. 4-1's minimum with the credit at the leg's end: half the credited uncertainty u + leg growth per neighbour.
+  std::vector<double> minimum{(u[0] + leg_growth) / 2.0}, need{std::max(at0[0], atl[0])};
   for (std::size_t i = 1; i < 4; ++i) {
-    minimum.push_back((u[i - 1] + u[i]) / 2.0);
+    minimum.push_back((u[i - 1] + u[i]) / 2.0 + leg_growth);
     need.push_back(std::max(at0[i - 1] + at0[i], atl[i - 1] + atl[i]));
   }
-  minimum.push_back(u[3] / 2.0);
+  minimum.push_back((u[3] + leg_growth) / 2.0);
   need.push_back(std::max(at0[3], atl[3]));
   // Every place keeps eq. 4-1's minimum (the bands still cover: the geometric check agrees), and the rest is shared
   // in proportion to need - minimum.
@@ -72,15 +81,15 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
     CHECK((margin[i] - minimum[i]) / (need[i] - minimum[i]) == doctest::Approx(ratio).epsilon(2e-3));  // rounding units
   }
   CHECK(check_coverage(f.m.area, r).covered);
-  // The numbers: the first leg starts with 8.56 m (the start's 4.5 m + the transit), the others with 3.75 m after
-  // their fixes. Equal overlap between neighbours gave the edges u/2 (4.28 m and 1.88 m) and each lane 14.6 m.
-  CHECK(u[0] == doctest::Approx(8.56).epsilon(1e-9));
+  // The numbers (regression values of the rule above): the first leg starts with 8.59 m (the start's 4.5 m + the
+  // transit), the others with 3.75 m after their fixes; each ends 30 m higher.
+  CHECK(u[0] == doctest::Approx(8.59).epsilon(1e-9));
   CHECK(u[3] == doctest::Approx(3.75).epsilon(1e-9));
-  CHECK(margin[0] == doctest::Approx(10.38).epsilon(1e-3));
-  CHECK(margin[1] == doctest::Approx(12.62).epsilon(1e-3));
-  CHECK(margin[2] == doctest::Approx(9.75).epsilon(1e-3));
-  CHECK(margin[3] == doctest::Approx(9.75).epsilon(1e-3));
-  CHECK(margin[4] == doctest::Approx(7.51).epsilon(1e-3));
+  CHECK(margin[0] == doctest::Approx(21.64).epsilon(1e-3));
+  CHECK(margin[1] == doctest::Approx(36.98).epsilon(1e-3));
+  CHECK(margin[2] == doctest::Approx(34.24).epsilon(1e-3));
+  CHECK(margin[3] == doctest::Approx(34.24).epsilon(1e-3));
+  CHECK(margin[4] == doctest::Approx(18.90).epsilon(1e-3));
 }
 
 TEST_CASE("a last hand-over move may end at a leg already flown when the deadlock fix is off (random missions)") {

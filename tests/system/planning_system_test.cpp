@@ -243,7 +243,8 @@ TEST_CASE("an infeasible mission: sonar swath exhausted after two legs, no GPS f
 }
 
 TEST_CASE("an initial plan the full model does not cover: the explanation names the widened re-plan (random missions)") {
-  // Found by tests/bench/random_missions.py: 10.5 % growth per metre, the start 2.5 km away. The linearised initial
+  // Found by tests/bench/random_missions.py: 10.5 % growth per metre (8.5 % since legs are credited with the
+  // uncertainty they end with), the start 2.5 km away. The linearised initial
   // problem is solved (3 of 4 legs), but with run-in and run-out of 2u the full model credits less than the area's
   // width, and the problem widened by the deficit has no plan. The explanation used to say "the Task Planner proved
   // the initial problem unsolvable", which `auvplan solve` on generate's problem.pddl contradicts.
@@ -252,19 +253,20 @@ TEST_CASE("an initial plan the full model does not cover: the explanation names 
                          [20, -216]], "depth_m": 5},
     "start": {"position": [-1214, -3008], "uncertainty_m": 0.59},
     "vehicle": {"survey_speed_mps": 1.87, "min_turn_radius_m": 5, "max_pitch_deg": 20},
-    "sonar": {"range_per_side_m": 291.65}, "navigation": {"growth_straight_per_m": 0.105}})");
+    "sonar": {"range_per_side_m": 291.65}, "navigation": {"growth_straight_per_m": 0.085}})");
   const SystemResult r = plan(m);
   CHECK(r.status == SystemResult::Status::Infeasible);
   REQUIRE(r.sub_plans.size() >= 2);
   CHECK(r.sub_plans[0].result.status == TaskPlanResult::Status::Solved);
   CHECK(r.sub_plans[0].result.steps.size() == 6);  // 3 legs in the linearised model
   CHECK(r.sub_plans.back().result.status == TaskPlanResult::Status::Unsolvable);
-  CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 153.25 m (its plan "
-                            "covers only 616.50 of 758.42 m in the full model", 0) == 0);
+  CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 114.35 m (its plan "
+                            "covers only 650.30 of 758.42 m in the full model", 0) == 0);
 }
 
 TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew them all (random missions)") {
-  // Found by tests/bench/random_missions.py: 9 legs of a 482 m swath over 3857.93 m, the full model 0.67 m short.
+  // Found by tests/bench/random_missions.py: 9 legs of a 482 m swath over 3857.93 m, the full model 0.67 m short
+  // (the range per side 241.12 m then; 243.25 m since legs are credited with the uncertainty they end with).
   // The margin grew by the deficit only and the legs stayed 9, so the three attempts returned the same plan and the
   // uncovered realisation reached `plan` as "Planned": exit 3, "the final plan fails the exact validator".
   const generator::Mission m = generator::parse_mission(R"({
@@ -273,7 +275,7 @@ TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew th
              "depth_m": 33.542},
     "start": {"position": [13564.631, -3318.301], "heading_deg": 596.761, "uncertainty_m": 24.112},
     "vehicle": {"survey_speed_mps": 2.185, "min_turn_radius_m": 0.506, "max_pitch_deg": 20, "transit_speed_mps": 3.778},
-    "sonar": {"range_per_side_m": 241.12}, "navigation": {"growth_straight_per_m": 0.0011, "growth_turning_per_m": 0.001949}})");
+    "sonar": {"range_per_side_m": 243.25}, "navigation": {"growth_straight_per_m": 0.0011, "growth_turning_per_m": 0.001949}})");
   const SystemResult r = plan(m);
   REQUIRE(r.status == SystemResult::Status::Planned);
   REQUIRE(r.final.has_value());
@@ -284,7 +286,7 @@ TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew th
   CHECK(r.sub_plans[2].chosen);
   CHECK(r.initial.layout.legs.size() == 10);
   CHECK(count(r.plan).legs == 10);
-  CHECK(*operation_time_s(*r.final) == doctest::Approx(21584.11733944954));
+  CHECK(*operation_time_s(*r.final) == doctest::Approx(21584.3).epsilon(1e-5));
 }
 
 TEST_CASE("problem names are made PDDL-safe") {
