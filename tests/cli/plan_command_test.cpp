@@ -66,14 +66,15 @@ TEST_CASE("plan without --simulate flies nothing; a negative count is bad input"
 namespace {
 
 // 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
-// it. The certified plan (fixes in the turns) covers 99.998 % on average, 4 runs in full; the mid-leg pattern all 6.
-// With the edge left free, the certified plan along the other edge (300 m legs) is the cheapest candidate: 1380.08 s
-// planned, 99.968 %.
+// it. The certified plan (fixes in the turns) covers 99.9986 % on average, 3 runs in full; the mid-leg pattern all 6.
+// With the edge left free (and the area 330 m wide), the certified plan along the other edge (5 legs of 330 m) is the
+// cheapest candidate: 1793.92 s planned against 1867.95 s for 5 legs of 350 m.
 std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0) {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
     "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
     "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
-    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20},
+    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20,
+                "navigation_grade": "mems_ahrs_dvl"},
     "sonar": {"range_per_side_m": 50},
     "navigation": {"growth_straight_per_m": 0.05},
     "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
@@ -84,6 +85,7 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     j["coverage_requirement"]["max_operation_time_s"] = 1000;
   }
   if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
+  else j["area"]["polygon"] = {{0, 0}, {350, 0}, {350, 330}, {0, 330}};  // where the other edge's 5 legs are cheaper
   if (mean_percent < 100.0) {
     j["coverage_requirement"]["mean_percent"] = mean_percent;
     j["coverage_requirement"]["full_runs_percent"] = 0;
@@ -169,8 +171,8 @@ TEST_CASE("plan with a coverage requirement and a free leg direction: the other 
   CHECK(certificate["verdict"] == "certified");
   const auto& candidates = certificate["coverage_requirement"]["candidates"];
   REQUIRE(candidates.size() == 1);  // the cheapest meets it: nothing else is flown
-  CHECK(candidates[0]["planned_operation_time_s"].get<double>() == doctest::Approx(1380.08).epsilon(1e-4));
-  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1380.08).epsilon(1e-4));
+  CHECK(candidates[0]["planned_operation_time_s"].get<double>() == doctest::Approx(1793.92).epsilon(1e-4));
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1793.92).epsilon(1e-4));
   CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
   // The files written are the selected plan's, and they validate together.
   const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
