@@ -62,7 +62,11 @@ GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& m
   g.length_m = d_total + g.loops * kTwoPi * rho;
   const double v = m.vehicle.transit_speed_mps;
   const double sloped = 2.0 * g.climb_m;
-  g.time_s = sloped / (v * std::cos(m.vehicle.max_pitch_rad)) + (g.length_m - sloped) / v + m.gps.surface_time_s;
+  // The vehicle stays at the surface (the hold, then the surface run) at least its sensors' time to a first fix, so
+  // the fix the plan credits happens in the vehicle: the hold is the mission's surface time or what the run lacks.
+  const double run_s = std::max(0.0, g.length_m - sloped) / v;
+  g.hold_s = std::max(m.gps.surface_time_s, m.navigation.sensors.gps_time_to_fix_s - run_s);
+  g.time_s = sloped / (v * std::cos(m.vehicle.max_pitch_rad)) + (g.length_m - sloped) / v + g.hold_s;
   const auto [straight, turning] = lengths_within(pieces(g), g.length_m - g.climb_m, g.length_m);
   g.reset_uncertainty_m = m.gps.fix_uncertainty_m + growth_m(m.navigation, straight, turning);
   return g;
@@ -85,13 +89,13 @@ std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, con
   std::vector<PathSegment> out;
   Pose2 pose = g.dubins.start;
   double s = 0.0;
-  bool held = m.gps.surface_time_s <= 0.0;
+  bool held = false;  // always one hold, if only of 0 s: where the vehicle reaches the surface (its fix)
   const auto hold = [&](const Pose2& p) {
     PathSegment seg;
     seg.kind = PathSegment::Kind::SurfaceHold;
     seg.activity = Activity::GpsFix;
     seg.start = seg.end = p;
-    seg.duration_s = m.gps.surface_time_s;
+    seg.duration_s = g.hold_s;
     seg.action = action;
     out.push_back(seg);
     held = true;

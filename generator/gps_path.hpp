@@ -3,7 +3,9 @@
 // the two poses; the vehicle climbs at its maximum pitch from the start, stays at the surface, and descends at the
 // maximum pitch to arrive at depth. The climb and descent each need z / tan(theta) metres horizontally and the fix
 // needs d_gps at the surface, so when the Dubins length d_total < 2 z / tan(theta) + d_gps (eq. 5-1) full turns at
-// the minimum radius are inserted at the start, on the circle of the path's first turn: a helix up and over.
+// the minimum radius are inserted at the start, on the circle of the path's first turn: a helix up and over. The
+// vehicle holds at the surface where it reaches it, for the mission's surface time or longer, so that the hold and
+// the surface run together last at least the sensors' time to a first fix (gps_time_to_fix_s).
 #include <string>
 #include <vector>
 
@@ -14,11 +16,13 @@ namespace auvplan::generator {
 
 struct GpsTransit {
   DubinsPath dubins;
-  int loops = 0;              // full turns inserted before the Dubins path (0 for a simple fix)
-  int loop_turn = 1;          // +1 left, -1 right
-  double climb_m = 0.0;       // horizontal distance of the climb (and of the descent): z / tan(theta)
-  double length_m = 0.0;      // horizontal length: Dubins + loops
-  double time_s = 0.0;        // including the surface hold
+  int loops = 0;          // full turns inserted before the Dubins path (0 for a simple fix)
+  int loop_turn = 1;      // +1 left, -1 right
+  double climb_m = 0.0;   // horizontal distance of the climb (and of the descent): z / tan(theta)
+  double length_m = 0.0;  // horizontal length: Dubins + loops
+  double hold_s = 0.0;    // the surface hold: gps.surface_time_s, longer where the surface run alone is shorter
+                          // than the sensors' time to a fix
+  double time_s = 0.0;    // including the surface hold
   double reset_uncertainty_m = 0.0;  // GPS fix + growth over the descent
   bool helix() const { return loops > 0; }
 };

@@ -17,6 +17,25 @@ double Tracker::segment_speed(std::size_t index) const {
   return v > 0.0 ? v : params_.default_speed_mps;
 }
 
+// A helix goes round again only where the vehicle has fallen behind its depth by more than its pitch response
+// leaves behind a slope flown at the pitch limit (depth_lag_s times the helix's vertical rate): at the last piece
+// of a depth change. A piece that the next one continues (the same direction) or a surface hold that follows (it
+// goes to its depth itself) takes the rest of the change with it.
+bool Tracker::helix_short(double depth) const {
+  const PathSegment& seg = path_.segments[segment_];
+  if (seg.kind != PathSegment::Kind::Helix || seg.signed_radius_m == 0.0) return false;
+  const double change = seg.end_depth_m - seg.start_depth_m;
+  if (segment_ + 1 < path_.segments.size()) {
+    const PathSegment& next = path_.segments[segment_ + 1];
+    if (next.kind == PathSegment::Kind::SurfaceHold) return false;
+    if ((next.end_depth_m - next.start_depth_m) * change > 0.0) return false;
+  }
+  const double length = segment_length(seg);
+  const double vertical_rate = length > 0.0 ? segment_speed(segment_) * std::abs(change) / length : 0.0;
+  const double tolerance = std::max(params_.helix_depth_tolerance_m, params_.depth_lag_s * vertical_rate);
+  return std::abs(depth - seg.end_depth_m) > tolerance;
+}
+
 void Tracker::advance(double /*time_s*/) {
   ++segment_;
   progress_m_ = 0.0;
@@ -32,10 +51,15 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   while (!finished()) {
     const PathSegment& seg = path_.segments[segment_];
     if (seg.kind == PathSegment::Kind::SurfaceHold) {
-      if (depth > params_.surface_depth_m) {
+      // A hold is kept at its own depth: the surface for a GPS fix (its clock starts with the antenna out of the
+      // water), the path's depth for a communication stop. Getting there is flown at the transit speed.
+      const double target = seg.start_depth_m;
+      const bool away =
+          target <= 0.0 ? depth > params_.surface_depth_m : std::abs(depth - target) > params_.helix_depth_tolerance_m;
+      if (away) {
         hold_started_s_ = -1.0;
-        const double pitch = depth_pid_.update(depth, dt_s);  // reference depth 0: climb
-        return ActuatorCommand{params_.ascent_speed_mps, 0.0, pitch};
+        const double pitch = depth_pid_.update(depth - target, dt_s);
+        return ActuatorCommand{params_.default_speed_mps, 0.0, pitch};
       }
       if (hold_started_s_ < 0.0) hold_started_s_ = time_s;
       if (time_s - hold_started_s_ + 1e-9 >= seg.duration_s) {
@@ -47,10 +71,7 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
     const double length = segment_length(seg);
     const double s = segment_project(seg, x, y, progress_m_);
     if (s >= length) {
-      const bool helix_short = seg.kind == PathSegment::Kind::Helix &&
-                               std::abs(depth - seg.end_depth_m) > params_.helix_depth_tolerance_m &&
-                               seg.signed_radius_m != 0.0;
-      if (helix_short) {
+      if (helix_short(depth)) {
         progress_m_ = s - 2.0 * M_PI * std::abs(seg.signed_radius_m);  // once more round the same circle
         extra_turn_ = true;
         break;
@@ -88,11 +109,12 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   const double yaw_feed_forward = segment_curvature(seg) * std::max(est.speed_mps, 0.0);
   const double yaw_rate = heading_pid_.update(heading_error, dt_s, yaw_feed_forward);
 
-  const double speed_reference = segment_speed(segment_);
-  const double speed = speed_reference + speed_pid_.update(speed_reference - est.speed_mps, dt_s);
-
+  // A segment's speed is horizontal: on a slope the plan's v cos(theta) is the vehicle's v through the water at pitch
+  // theta, so the speed measured along the body (the DVL's) is held at the horizontal speed / cos(slope angle).
   const double length = segment_length(seg);
   const double slope = length > 0.0 ? (seg.end_depth_m - seg.start_depth_m) / length : 0.0;
+  const double speed_reference = segment_speed(segment_) * std::sqrt(1.0 + slope * slope);
+  const double speed = speed_reference + speed_pid_.update(speed_reference - est.speed_mps, dt_s);
   const double depth_reference = extra_turn_ ? seg.end_depth_m : segment_point(seg, progress_m_).depth_m;
   const double pitch = depth_pid_.update(depth - depth_reference, dt_s, extra_turn_ ? 0.0 : -std::atan(slope));
   return ActuatorCommand{speed, yaw_rate, pitch};

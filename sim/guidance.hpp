@@ -5,9 +5,12 @@
 // start where planned; on an arc: line-of-sight guidance, which settles on the arc), and a cascaded controller
 // steers: heading to the carrot -> yaw-rate demand (PID plus the path's curvature as feed-forward), along-path speed
 // -> speed demand (PI on the DVL speed), depth on the path -> pitch demand (PID plus the path's slope as
-// feed-forward). Segments run in order: a straight, arc or helix ends when the projection passes its end (a helix
-// that has not reached its end depth goes round once more: ascents take the time they take); a surface hold first
-// climbs to the surface and then waits there for its duration, engine stopped.
+// feed-forward). A segment's speed is horizontal: on a slope the vehicle is held at the through-the-water speed
+// whose horizontal part it is. Segments run in order: a straight, arc or helix ends when the projection passes its
+// end (the last helix of a climb or dive that has not come within the vehicle's lag of its end depth goes round once
+// more: a path steeper than the vehicle can fly takes the time it takes); a hold first goes to its depth (a GPS fix
+// the surface, a communication stop the path's depth) at the default (the mission's transit) speed and then waits
+// there for its duration, engine stopped.
 #include <cstddef>
 
 #include "generator/path.hpp"
@@ -19,13 +22,13 @@ namespace auvplan::sim {
 
 struct GuidanceParams {
   double look_ahead_m = 8.0;
-  double default_speed_mps = 1.5;        // for segments that give no speed
-  double helix_depth_tolerance_m = 1.0;  // a helix ends only within this of its end depth
-  double surface_depth_m = 0.3;          // a surface hold starts its clock above this (estimated) depth
-  double ascent_speed_mps = 1.0;         // to reach the surface for a hold that starts submerged
-  PidGains heading{1.0, 0.0, 0.3, -1.0, 1.0};       // rad error -> rad/s
-  PidGains speed{0.8, 0.1, 0.0, -1.0, 1.0};         // m/s error -> m/s added to the reference
-  PidGains depth{0.08, 0.002, 0.2, -0.6, 0.6};      // m error (down positive) -> rad pitch (nose up positive)
+  double default_speed_mps = 1.5;               // for segments that give no speed, and to reach a hold's depth
+  double helix_depth_tolerance_m = 1.0;         // a helix ends only within this of its end depth (or the lag below)
+  double depth_lag_s = 4.0;                     // how far (in time) the depth lags a slope flown at the pitch limit
+  double surface_depth_m = 0.3;                 // a surface hold starts its clock above this (estimated) depth
+  PidGains heading{1.0, 0.0, 0.3, -1.0, 1.0};   // rad error -> rad/s
+  PidGains speed{0.8, 0.1, 0.0, -1.0, 1.0};     // m/s error -> m/s added to the reference
+  PidGains depth{0.08, 0.002, 0.2, -0.6, 0.6};  // m error (down positive) -> rad pitch (nose up positive)
 };
 
 class Tracker {
@@ -41,6 +44,7 @@ class Tracker {
  private:
   void advance(double time_s);
   double segment_speed(std::size_t index) const;
+  bool helix_short(double depth) const;
 
   const generator::Path& path_;
   GuidanceParams params_;

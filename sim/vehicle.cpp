@@ -15,7 +15,9 @@ double first_order(double value, double target, double tau_s, double dt_s) {
   return target + (value - target) * std::exp(-dt_s / tau_s);
 }
 
-double wrap_angle(double a) { return std::remainder(a, 2.0 * M_PI); }
+double wrap_angle(double a) {
+  return std::remainder(a, 2.0 * M_PI);
+}
 
 }  // namespace
 
@@ -32,10 +34,14 @@ void Vehicle::step(const ActuatorCommand& command, const Eigen::Vector2d& curren
   const double speed_demand = std::clamp(command.speed_mps, 0.0, params_.max_speed_mps);
   const double surge = first_order(state_.surge_mps, speed_demand, params_.speed_time_constant_s, dt_s);
   const double max_rate = surge / params_.min_turn_radius_m;
-  const double yaw_rate =
-      std::clamp(first_order(state_.yaw_rate_rps, command.yaw_rate_rps, params_.yaw_time_constant_s, dt_s),
-                 -max_rate, max_rate);
-  const double pitch_demand = std::clamp(command.pitch_rad, -params_.max_pitch_rad, params_.max_pitch_rad);
+  const double yaw_rate = std::clamp(
+      first_order(state_.yaw_rate_rps, command.yaw_rate_rps, params_.yaw_time_constant_s, dt_s), -max_rate, max_rate);
+  // The pitch at which the surge flies the vertical rate limits, where they bind before the pitch limit.
+  const auto rate_pitch = [&](double rate) {
+    return surge > rate ? std::min(params_.max_pitch_rad, std::asin(rate / surge)) : params_.max_pitch_rad;
+  };
+  const double pitch_demand =
+      std::clamp(command.pitch_rad, -rate_pitch(params_.max_dive_rate_mps), rate_pitch(params_.max_climb_rate_mps));
   double pitch = first_order(state_.pitch_rad, pitch_demand, params_.pitch_time_constant_s, dt_s);
 
   // Midpoint rule for the kinematics: average speed, heading and pitch over the step.

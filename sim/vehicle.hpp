@@ -4,6 +4,8 @@
 // turning radius at the current speed) and how steeply to climb or dive (pitch, bounded by the maximum pitch). It
 // cannot move sideways by itself; an ocean current moves it over the ground (it crabs). Fixed-step integration.
 // Frame: x east, y north, depth positive down, heading counter-clockwise from east (as generator/path.hpp).
+#include <limits>
+
 #include <Eigen/Core>
 
 namespace auvplan::sim {
@@ -15,6 +17,9 @@ struct VehicleParams {
   double yaw_time_constant_s = 1.0;    // first-order yaw-rate response (rudder and hull)
   double max_pitch_rad = 0.35;         // about 20 degrees
   double pitch_time_constant_s = 2.0;  // first-order pitch response (elevators)
+  // Vertical rates through the water the vehicle can fly (infinite: only the pitch limit bounds them).
+  double max_climb_rate_mps = std::numeric_limits<double>::infinity();
+  double max_dive_rate_mps = std::numeric_limits<double>::infinity();
 };
 
 // Demands from the controller; the vehicle clamps them to its limits.
@@ -26,10 +31,10 @@ struct ActuatorCommand {
 
 struct VehicleState {
   double time_s = 0.0;
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();         // x east, y north, depth down [m]
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // x east, y north, depth down [m]
   double heading_rad = 0.0;
   double pitch_rad = 0.0;
-  double surge_mps = 0.0;                                      // speed through the water along the body axis
+  double surge_mps = 0.0;  // speed through the water along the body axis
   double yaw_rate_rps = 0.0;
   Eigen::Vector3d ground_velocity = Eigen::Vector3d::Zero();  // world frame, depth rate in z [m/s]
   Eigen::Vector3d ground_acceleration = Eigen::Vector3d::Zero();
