@@ -67,8 +67,8 @@ MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs) {
   return s;
 }
 
-std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases,
-                                               const SurveyScenario& scenario, const MonteCarloConfig& config) {
+std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases, const SurveyScenario& scenario,
+                                               const MonteCarloConfig& config) {
   return run_monte_carlo_bounded(cases, scenario, config).summaries;
 }
 
@@ -97,8 +97,8 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   for (const auto& c : cases) {
     double duration = 0.0;
     for (const auto& seg : c.path.segments) duration += seg.duration_s;
-    const double samples =
-        duration / std::max(1e-3, scenario.simulation.record_interval_s) + 2.0 * static_cast<double>(c.path.segments.size()) + 16.0;
+    const double samples = duration / std::max(1e-3, scenario.simulation.record_interval_s) +
+                           2.0 * static_cast<double>(c.path.segments.size()) + 16.0;
     largest_trace = std::max(largest_trace, static_cast<std::size_t>(2.0 * samples) * sizeof(TrajectorySample));
   }
   std::size_t in_flight = 0;  // bytes reserved or held by the runs in flight
@@ -125,8 +125,10 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
         if (past_deadline()) out_of_time = true;
         if (budget > 0 && !out_of_time) {
           reserved = largest_trace;
-          if (results_bytes + in_flight + reserved > budget) out_of_memory = true;
-          else in_flight += reserved;
+          if (results_bytes + in_flight + reserved > budget)
+            out_of_memory = true;
+          else
+            in_flight += reserved;
         }
         if (out_of_time || out_of_memory) {
           next = jobs;
@@ -149,9 +151,13 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
         return false;
       };
       try {
-        results[slot] = evaluate_run(cases[c].path, scenario, config.seed + i, nullptr,
+        Trajectory trajectory;
+        results[slot] = evaluate_run(cases[c].path, scenario, config.seed + i, config.inspect ? &trajectory : nullptr,
                                      config.deadline || budget > 0 ? abort : AbortCheck{});
-        if (!results[slot].aborted) done[slot] = 1;
+        if (!results[slot].aborted) {
+          if (config.inspect) config.inspect(c, i, trajectory);
+          done[slot] = 1;
+        }
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
@@ -175,19 +181,19 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
 
   // The completed prefix of runs: run i counts when every case's run i completed.
   std::size_t completed = 0;
-  while (completed < runs &&
-         std::all_of(cases.begin(), cases.end(), [&](const MonteCarloCase& k) {
+  while (completed < runs && std::all_of(cases.begin(), cases.end(), [&](const MonteCarloCase& k) {
            return done[static_cast<std::size_t>(&k - cases.data()) * runs + completed] != 0;
          }))
     ++completed;
   out.runs_completed = static_cast<int>(completed);
   out.stopped = completed == runs ? BoundedMonteCarlo::Stop::None
-                : out_of_memory  ? BoundedMonteCarlo::Stop::Memory
-                                 : BoundedMonteCarlo::Stop::Timeout;
+                : out_of_memory   ? BoundedMonteCarlo::Stop::Memory
+                                  : BoundedMonteCarlo::Stop::Timeout;
   out.peak_accounted_bytes = peak;
   for (std::size_t c = 0; c < cases.size(); ++c) {
     const auto first = results.begin() + static_cast<long>(c * runs);
-    out.summaries.push_back(summarize(cases[c].name, std::vector<RunResult>(first, first + static_cast<long>(completed))));
+    out.summaries.push_back(
+        summarize(cases[c].name, std::vector<RunResult>(first, first + static_cast<long>(completed))));
   }
   return out;
 }

@@ -4,6 +4,7 @@
 // numbers are the same bit for bit on any thread count. Summaries as in table 6-1 of the thesis.
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,9 +28,9 @@ struct RunResult {
   double estimated_coverage = 0.0;  // fraction, from the estimated trajectory
   double operation_time_s = 0.0;
   bool completed = false;
-  bool aborted = false;          // stopped by a resource limit (not counted, see BoundedMonteCarlo)
-  std::size_t trace_bytes = 0;   // the trace's capacity
-  double coverage_s = 0.0;       // wall time of the two coverage computations (not interruptible)
+  bool aborted = false;         // stopped by a resource limit (not counted, see BoundedMonteCarlo)
+  std::size_t trace_bytes = 0;  // the trace's capacity
+  double coverage_s = 0.0;      // wall time of the two coverage computations (not interruptible)
 };
 
 struct MonteCarloSummary {
@@ -37,7 +38,7 @@ struct MonteCarloSummary {
   std::vector<RunResult> runs;
   double coverage_mean = 0.0;  // fractions
   double coverage_min = 0.0;
-  double coverage_p5 = 0.0;    // 5th percentile, nearest rank
+  double coverage_p5 = 0.0;  // 5th percentile, nearest rank
   double estimated_coverage_mean = 0.0;
   double operation_time_mean_s = 0.0;
   int runs_full = 0;        // coverage >= 99.5 %
@@ -55,6 +56,10 @@ struct MonteCarloCase {
   generator::Path path;
 };
 
+// Called with every run that completes (not one a limit stopped): the case's index, the run's index and its
+// trajectory. Called from the worker threads at once: it must write only what belongs to that run.
+using RunInspector = std::function<void(std::size_t case_index, std::size_t run, const Trajectory& trajectory)>;
+
 struct MonteCarloConfig {
   int runs = 100;
   std::uint64_t seed = 1;
@@ -66,6 +71,7 @@ struct MonteCarloConfig {
   // first one's estimate from the path's duration, still fits).
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   std::size_t memory_limit_bytes = 0;
+  RunInspector inspect = nullptr;  // e.g. per-leg diagnostics (leg_diagnostics.hpp), which need the trajectory
 };
 
 struct BoundedMonteCarlo {
@@ -85,8 +91,8 @@ RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenar
 MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs);
 
 // All runs of all cases; throws model::InputError for runs < 1 (and whatever a run throws).
-std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases,
-                                               const SurveyScenario& scenario, const MonteCarloConfig& config);
+std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases, const SurveyScenario& scenario,
+                                               const MonteCarloConfig& config);
 
 // The same within config.deadline and config.memory_limit_bytes: the runs completed when a limit stopped it. Runs
 // are started in the order run 0 of every case, run 1 of every case, ...

@@ -4,6 +4,7 @@
 add_library(cli_support STATIC
   sim_scenario.cpp
   navigation_summary.cpp
+  model_check.cpp
   coverage_selection.cpp
 )
 auvplan_target_defaults(cli_support)

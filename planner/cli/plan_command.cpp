@@ -7,6 +7,8 @@
 // A mission with a coverage_requirement: the certified plan and the other candidates are flown in simulation on the
 // requirement's seeds and the cheapest that meets it is selected (planner/cli/coverage_selection.hpp); a selected
 // path other than the certified plan's is written as selected_*.
+// The certified plan is flown --model-check N times against the model its certificate rests on
+// (planner/cli/model_check.hpp); where the model does not hold, the plan is not certified.
 // Exit codes: 0 certified (and, with a coverage requirement, met); 1 no plan (infeasible, or status "timeout" /
 // "memory": the limit stopped the planner before a first plan), or a plan that is not certified; 2 bad input; 3
 // internal error.
@@ -31,6 +33,7 @@
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/model_check.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
@@ -59,7 +62,8 @@ struct PlanOptions {
   bool json = false;
   bool single_pass = false;
   bool time_limit_given = false;
-  int simulate_runs = 0;  // --simulate N: fly the plan and the lawnmower N times (0: not)
+  int simulate_runs = 0;      // --simulate N: fly the plan and the lawnmower N times (0: not)
+  int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
 };
 
 // --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
@@ -219,7 +223,15 @@ int run_plan(const PlanOptions& o) {
                  "need WGS84; add /origin)\n");
   }
   progress("certifying");
-  const nlohmann::json certificate = system::certificate_json(chosen, coverage);
+  nlohmann::json certificate = system::certificate_json(chosen, coverage);
+  // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
+  if (o.model_check_runs > 0) progress("checking the model");
+  sim::MonteCarloConfig check_config{o.model_check_runs, 1, 0, terminal};
+  check_config.deadline = limits.deadline_before(0.05);
+  check_config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
+  const ModelCheck model_check =
+      check_model(chosen_mission, r.path, system::operation_time_s(r).value_or(0.0), o.model_check_runs, check_config);
+  system::record_model_check(certificate, model_check_json(model_check));
   nlohmann::json simulated;
   nlohmann::json certificate_file = certificate;
   const generator::Path lawnmower = generator::lawnmower_path(mission);
@@ -243,6 +255,12 @@ int run_plan(const PlanOptions& o) {
 
   nlohmann::json summary = system::summary_json(chosen);
   summary["certified"] = certificate["verdict"] == "certified";
+  summary["model_check"] = {{"verdict", certificate["model_check"]["verdict"]},
+                            {"reasons", certificate["model_check"]["reasons"]}};
+  for (const char* key : {"legs_within_percent", "coverage_mean_percent", "coverage_min_percent",
+                          "planned_operation_time_s", "flown_operation_time_mean_s", "time_error_percent"}) {
+    if (certificate["model_check"].contains(key)) summary["model_check"][key] = certificate["model_check"][key];
+  }
   summary["optimality"] = system::optimality_summary(certificate);
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
   summary["lawnmower_operation_time_s"] = lawnmower.duration_s();
@@ -273,9 +291,15 @@ int run_plan(const PlanOptions& o) {
                 << simulated["table"].get<std::string>();
     }
     if (selection) std::cout << requirement_text(*selection);
+    std::cout << model_check_text(model_check);
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
                 << " limit: the best validated plan so far\n";
+  }
+  if (model_check.verdict == ModelCheck::Verdict::DoesNotHold) {
+    std::cerr << "auvplan: not certified for coverage: the plan's model does not hold in the simulated vehicle";
+    for (const auto& reason : model_check.reasons) std::cerr << "; " << reason;
+    std::cerr << " (certificate.json, model_check)\n";
   }
   if (selection && !selected) {
     std::cerr << "auvplan: the coverage requirement is "
@@ -303,6 +327,11 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--simulate", options->simulate_runs,
                   "Fly the certified path and the lawnmower N times in simulation (seeds 1..N, as `auvplan "
                   "simulate`) and add the coverage statistics to the certificate and the summary")
+      ->check(CLI::Range(0, 100000));
+  cmd->add_option("--model-check", options->model_check_runs,
+                  "Fly the certified plan N times (seeds 1..N) against its model: the share of legs within the "
+                  "planned 3-sigma (>= 99 %) and the flown operation time (within 2 %); a plan whose model does not "
+                  "hold is not certified (default 20, 0 to skip)")
       ->check(CLI::Range(0, 100000));
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
   cmd->callback([options, cmd, &selected] {

@@ -17,14 +17,16 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
   const Realisation& r = *result.final;
   const bool valid = r.validation && r.validation->valid;
   j["verdict"] = valid && coverage.covered ? "certified" : "not certified";
-  j["final_problem"] = {{"files", {"domain.pddl", "problem.pddl", "plan.pddl"}},
-                        {"validation", r.validation ? r.validation->summary() : "not validated"},
-                        {"valid", valid},
-                        {"metric_exact", r.validation && r.validation->metric ? json(r.validation->metric->exact_string())
-                                                                              : json(nullptr)},
-                        {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
-  j["coverage"] = {{"method", "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
-                              "uncertainty-shrunk swaths (band r - u across, length l along)"},
+  j["final_problem"] = {
+      {"files", {"domain.pddl", "problem.pddl", "plan.pddl"}},
+      {"validation", r.validation ? r.validation->summary() : "not validated"},
+      {"valid", valid},
+      {"metric_exact",
+       r.validation && r.validation->metric ? json(r.validation->metric->exact_string()) : json(nullptr)},
+      {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
+  j["coverage"] = {{"method",
+                    "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
+                    "uncertainty-shrunk swaths (band r - u across, length l along)"},
                    {"area_m2", coverage.area_m2},
                    {"uncovered_m2", coverage.uncovered_m2},
                    {"covered", coverage.covered},
@@ -74,6 +76,15 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
   return j;
 }
 
+void record_model_check(json& certificate, const json& model_check) {
+  certificate["model_check"] = model_check;
+  if (model_check.value("verdict", "") != "does not hold") return;
+  certificate["verdict"] = "not certified";
+  json because = certificate.value("not_certified_because", json::array());
+  for (const auto& reason : model_check["reasons"]) because.push_back("model check: " + reason.get<std::string>());
+  certificate["not_certified_because"] = because;
+}
+
 json optimality_summary(const json& certificate) {
   // Per chosen task plan: proven (search exhausted), bounded (Z3: no cheaper plan within the step bound), or a gap
   // (cost - lower bound) / cost with the admissible h-max bound at the initial state (task_planning.hpp).
@@ -110,20 +121,24 @@ json optimality_summary(const json& certificate) {
   }
   if (!any) return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "no task plan was chosen"}};
   if (all_proven) {
-    return json{{"kind", "proven"}, {"gap", 0.0}, {"scope", "each chosen task plan, on its own (linearised) problem"},
+    return json{{"kind", "proven"},
+                {"gap", 0.0},
+                {"scope", "each chosen task plan, on its own (linearised) problem"},
                 {"task_plans", per_task}};
   }
   if (all_bounded) {
     return json{{"kind", "bounded"},
                 {"gap", gap_known ? json(worst_gap) : json(nullptr)},
-                {"scope", "each chosen task plan: proven by search, or by Z3 within its step bound; 'gap' is the "
-                          "largest (cost - h-max bound) / cost over the plans not proven by search"},
+                {"scope",
+                 "each chosen task plan: proven by search, or by Z3 within its step bound; 'gap' is the "
+                 "largest (cost - h-max bound) / cost over the plans not proven by search"},
                 {"task_plans", per_task}};
   }
   return json{{"kind", "gap"},
               {"gap", gap_known ? json(worst_gap) : json(nullptr)},
-              {"detail", "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
-                         "(cost - lower bound) / cost, the bound being the admissible h-max value at the initial state"},
+              {"detail",
+               "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
+               "(cost - lower bound) / cost, the bound being the admissible h-max value at the initial state"},
               {"task_plans", per_task}};
 }
 
@@ -149,11 +164,16 @@ std::string points(const Frame& fr, const generator::Polygon2& p) {
 
 const char* colour(generator::Activity a) {
   switch (a) {
-    case generator::Activity::Transit: return "#555555";
-    case generator::Activity::Survey: return "#1f5fbf";
-    case generator::Activity::Revisit: return "#1a9a3a";
-    case generator::Activity::GpsFix: return "#d62728";
-    case generator::Activity::Communicate: return "#8e44ad";
+    case generator::Activity::Transit:
+      return "#555555";
+    case generator::Activity::Survey:
+      return "#1f5fbf";
+    case generator::Activity::Revisit:
+      return "#1a9a3a";
+    case generator::Activity::GpsFix:
+      return "#d62728";
+    case generator::Activity::Communicate:
+      return "#8e44ad";
   }
   return "#000";
 }
@@ -176,7 +196,9 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const double scale = 700.0 / std::max(xmax - xmin, ymax - ymin);
   const Frame fr{xmin, ymax, scale, 30.0};
   const double w = (xmax - xmin) * scale + 60.0, h = (ymax - ymin) * scale + 60.0;
-  const double table_h = 230.0, legend_w = 220.0;
+  const bool checked = certificate.contains("model_check") && certificate["model_check"].contains("legs");
+  const double table_h = 230.0 + (certificate.contains("model_check") ? (checked ? 51.0 : 17.0) : 0.0),
+               legend_w = 220.0;
   const double total_w = std::max(w + legend_w, 520.0);
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", total_w) + "\" height=\"" +
                   fmt("%.0f", h + table_h) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
@@ -184,11 +206,14 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   for (const auto& sw : coverage.swaths)
     s += "<polygon points=\"" + points(fr, sw) + "\" fill=\"#9ecae1\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
   s += "<polygon points=\"" + points(fr, m.area) + "\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>\n";
-  s += "<polygon points=\"" + points(fr, r.layout.rectangle) + "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
+  s += "<polygon points=\"" + points(fr, r.layout.rectangle) +
+       "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
   for (const auto& a : r.layout.revisit_areas)
-    s += "<polygon points=\"" + points(fr, a.outline) + "\" fill=\"#1a9a3a\" fill-opacity=\"0.12\" stroke=\"#1a9a3a\"/>\n";
+    s += "<polygon points=\"" + points(fr, a.outline) +
+         "\" fill=\"#1a9a3a\" fill-opacity=\"0.12\" stroke=\"#1a9a3a\"/>\n";
   for (const auto& c : m.comm_areas)
-    s += "<polygon points=\"" + points(fr, c.polygon) + "\" fill=\"#8e44ad\" fill-opacity=\"0.12\" stroke=\"#8e44ad\"/>\n";
+    s += "<polygon points=\"" + points(fr, c.polygon) +
+         "\" fill=\"#8e44ad\" fill-opacity=\"0.12\" stroke=\"#8e44ad\"/>\n";
   for (const auto& seg : r.path.segments) {
     if (seg.kind == generator::PathSegment::Kind::SurfaceHold) continue;
     const auto samples = generator::Path{{seg}}.sample(3.0);
@@ -199,7 +224,8 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
          (seg.activity == generator::Activity::GpsFix ? " stroke-dasharray=\"5 3\"" : "") + "/>\n";
   }
   for (const auto& seg : r.path.segments) {
-    const bool surface = seg.activity == generator::Activity::GpsFix && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0;
+    const bool surface =
+        seg.activity == generator::Activity::GpsFix && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0;
     const bool comm = seg.activity == generator::Activity::Communicate;
     if (surface || comm)
       s += "<circle cx=\"" + fmt("%.2f", fr.x(seg.start.x_m)) + "\" cy=\"" + fmt("%.2f", fr.y(seg.start.y_m)) +
@@ -263,17 +289,33 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const PlanCounts c = count(result.plan);
   const auto t = operation_time_s(r);
   line("operation time: " + (t ? fmt("%.1f s", *t) : std::string("n/a")));
-  line("legs: " + std::to_string(c.legs) + ", GPS fixes: " + std::to_string(c.gps_fixes) + ", revisits: " +
-       std::to_string(c.revisits) + ", communications: " + std::to_string(c.comms));
+  line("legs: " + std::to_string(c.legs) + ", GPS fixes: " + std::to_string(c.gps_fixes) +
+       ", revisits: " + std::to_string(c.revisits) + ", communications: " + std::to_string(c.comms));
   line("data per leg: " + fmt("%.1f bytes", m.data_per_leg_bytes) +
        (m.data_threshold_bytes ? ", threshold " + fmt("%.1f bytes", *m.data_threshold_bytes) : std::string()));
-  line("planning time: " + fmt("%.2f s", result.planning_time_s) + ", iterations: " + std::to_string(result.iterations));
+  line("planning time: " + fmt("%.2f s", result.planning_time_s) +
+       ", iterations: " + std::to_string(result.iterations));
   line("coverage: uncovered " + fmt("%.3f m2", coverage.uncovered_m2) + " of " + fmt("%.0f m2", coverage.area_m2));
   line("validator: " + (r.validation ? r.validation->summary() : std::string("not run")));
   const json optimality = optimality_summary(certificate);
-  line("certificate: " + certificate["verdict"].get<std::string>() + ", optimality: " +
-       optimality["kind"].get<std::string>() +
+  line("certificate: " + certificate["verdict"].get<std::string>() +
+       ", optimality: " + optimality["kind"].get<std::string>() +
        (optimality["gap"].is_number() ? fmt(", gap %.2f %%", 100.0 * optimality["gap"].get<double>()) : std::string()));
+  // The model check: the plan flown in the simulated vehicle against the model the certificate rests on.
+  if (certificate.contains("model_check")) {
+    const json& mc = certificate["model_check"];
+    line("model check: " + mc["verdict"].get<std::string>() + " (" + std::to_string(mc["runs_completed"].get<int>()) +
+         " of " + std::to_string(mc["runs"].get<int>()) + " runs)");
+    if (checked) {
+      line("legs within the planned 3-sigma: " + std::to_string(mc["legs_within_3sigma"].get<int>()) + " of " +
+           std::to_string(mc["legs"].get<int>()) + fmt(" (%.1f %%)", mc["legs_within_percent"].get<double>()) +
+           fmt(", coverage mean %.2f %%", mc["coverage_mean_percent"].get<double>()) +
+           fmt(", worst %.2f %%", mc["coverage_min_percent"].get<double>()));
+      line(fmt("operation time flown %.1f s", mc["flown_operation_time_mean_s"].get<double>()) +
+           fmt(" against planned %.1f s", mc["planned_operation_time_s"].get<double>()) +
+           fmt(" (%+.2f %%)", mc["time_error_percent"].get<double>()));
+    }
+  }
   s += "</svg>\n";
   return s;
 }

@@ -21,6 +21,11 @@ struct CertifyOptions {
 nlohmann::json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
                                 const CertifyOptions& options = {});
 
+// The model check's findings (planner/cli/model_check.hpp flies the plan; this only records them) as the
+// certificate's "model_check"; when the model does not hold, the verdict becomes "not certified" with its reasons in
+// "not_certified_because" (the validator's and the geometry's verdicts stay in final_problem and coverage).
+void record_model_check(nlohmann::json& certificate, const nlohmann::json& model_check);
+
 // "proven" / "bounded" / "gap" with the summary's optimality object, from a certificate_json document.
 nlohmann::json optimality_summary(const nlohmann::json& certificate);
 
