@@ -2,6 +2,7 @@
 auvplan_add_test_executable(cli_tests
   run_program.cpp
   coverage_selection_test.cpp
+  model_check_test.cpp
   domain_command_test.cpp
   plan_command_test.cpp
   ground_command_test.cpp

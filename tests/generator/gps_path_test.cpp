@@ -44,6 +44,46 @@ TEST_CASE("the GPS path's segments end at any magnitude (a 1e300 m radius looped
   CHECK(length == doctest::Approx(g.length_m));
 }
 
+// The time the vehicle spends at the surface in a GPS transit: the hold plus the level segments at depth 0.
+double surface_time_s(const std::vector<PathSegment>& segs) {
+  double t = 0.0;
+  for (const auto& s : segs) {
+    if (s.kind == PathSegment::Kind::SurfaceHold || (s.start_depth_m == 0.0 && s.end_depth_m == 0.0)) t += s.duration_s;
+  }
+  return t;
+}
+
+TEST_CASE("a GPS transit stays at the surface at least the sensors' time to a fix, with one hold where it surfaces") {
+  // Issue 14: the fix the plan credits must happen in the vehicle, whose first fix comes gps_time_to_fix_s after
+  // surfacing. Without a surface time of its own and with a short surface run the hold makes up the difference.
+  Mission m = gps_mission();
+  m.gps.surface_time_s = 0.0;
+  m.gps.surface_distance_m = 4.0;  // 2 s at 2 m/s
+  m.navigation.sensors.gps_time_to_fix_s = 12.0;
+  for (const double distance : {100.0, 40.0, 10.0}) {  // a simple fix and helices
+    CAPTURE(distance);
+    const GpsTransit g = plan_gps_transit({0, 0, 0}, {distance, 0, 0}, m);
+    const auto segs = gps_segments(g, m, "(transit_gps a b)");
+    CHECK(surface_time_s(segs) >= 12.0 - 1e-9);
+    double total = 0.0;
+    int holds = 0;
+    for (const auto& s : segs) {
+      total += s.duration_s;
+      holds += s.kind == PathSegment::Kind::SurfaceHold ? 1 : 0;
+    }
+    CHECK(holds == 1);
+    CHECK(total == doctest::Approx(g.time_s));  // the problem's time is the path's
+  }
+  // A long surface run needs no hold beyond the mission's surface time (0 here): the hold is still there, of 0 s.
+  m.gps.surface_distance_m = 60.0;  // 30 s at 2 m/s
+  const GpsTransit g = plan_gps_transit({0, 0, 0}, {200, 0, 0}, m);
+  CHECK(g.hold_s == 0.0);
+  CHECK(surface_time_s(gps_segments(g, m, "(transit_gps a b)")) >= 60.0 / 2.0);
+  // The mission's surface time stands where it is longer than the time to a fix.
+  m.gps.surface_time_s = 20.0;
+  CHECK(plan_gps_transit({0, 0, 0}, {200, 0, 0}, m).hold_s == 20.0);
+}
+
 TEST_CASE("simple fix: time at pitch, surface hold, reset = fix + growth while descending") {
   const Mission m = gps_mission();
   const GpsTransit g = plan_gps_transit({0, 0, 0}, {100, 0, 0}, m);
