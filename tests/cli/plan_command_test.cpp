@@ -66,10 +66,12 @@ TEST_CASE("plan without --simulate flies nothing; a negative count is bad input"
 namespace {
 
 // 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
-// it. The certified plan (fixes in the turns) covers 99.998 % on average, 4 runs in full; the mid-leg pattern all 6.
-// With the edge left free, the certified plan along the other edge (300 m legs) is the cheapest candidate: 1380.08 s
-// planned, 99.968 %.
-std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0) {
+// it. With the plan's time the flown time (issue 14) the certified plan (fixes in the turns) covers all of it in 6
+// of 6 runs; `optimistic` names the calibrated grade and credits it a third of its growth (0.02 per m), a model
+// the requirement's runs catch: the certified plan then covers 99.995 % on average, 2 runs in full, the mid-leg
+// pattern all 6. With the edge left free, the certified plan along the other edge (300 m legs) is the cheapest
+// candidate.
+std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0, bool optimistic = false) {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
     "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
     "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
@@ -84,12 +86,16 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     j["coverage_requirement"]["max_operation_time_s"] = 1000;
   }
   if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
+  if (optimistic) {
+    j["vehicle"]["navigation_grade"] = "mems_ahrs_dvl";
+    j["navigation"]["growth_straight_per_m"] = 0.02;
+  }
   if (mean_percent < 100.0) {
     j["coverage_requirement"]["mean_percent"] = mean_percent;
     j["coverage_requirement"]["full_runs_percent"] = 0;
   }
   const std::string name = std::string("requirement") + (data ? "-data" : "") + (fix_edge ? "" : "-free-edge") +
-                           (mean_percent < 100.0 ? "-mean" : "") + ".json";
+                           (mean_percent < 100.0 ? "-mean" : "") + (optimistic ? "-optimistic" : "") + ".json";
   return auvplan::cli_test::temporary_file(name, j.dump());
 }
 
@@ -102,7 +108,9 @@ nlohmann::json read_json(const std::string& file) {
 
 TEST_CASE("plan with a coverage requirement selects the cheapest candidate that meets it and writes its path") {
   const std::string dir = output_dir("requirement");
-  const auto r = run_auvplan({"plan", requirement_mission(false), "-o", dir, "--json"});
+  // The model check would (rightly) refuse to certify the optimistic model; here the requirement's runs decide.
+  const std::string mission = requirement_mission(false, true, 100.0, true);
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--model-check", "0", "--json"});
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
@@ -114,7 +122,7 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
   REQUIRE(requirement["candidates"].size() == 2);
   const auto& certified = requirement["candidates"][0];
   CHECK(certified["name"] == "certified_plan");
-  CHECK(certified["runs_full"].get<int>() < 6);  // 4 in the GCC build, 3 in clang's: runs differ in the last digits
+  CHECK(certified["runs_full"].get<int>() < 6);  // 2 in the GCC build: runs differ in the last digits in clang's
   CHECK(certified["meets"] == false);
   const auto& pattern = requirement["candidates"][1];
   CHECK(pattern["runs_full"] == 6);
@@ -128,7 +136,7 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
   CHECK(std::filesystem::exists(dir + "/plan.pddl"));
 
   // simulate flies the same selection as its planned path.
-  const auto s = run_auvplan({"simulate", requirement_mission(false), "--runs", "2", "--baseline", "none", "--json"});
+  const auto s = run_auvplan({"simulate", mission, "--runs", "2", "--baseline", "none", "--json"});
   REQUIRE(s.exit_code == 0);
   const auto simulated = nlohmann::json::parse(s.out);
   CHECK(simulated["planned_path"] == "mid_leg_fixes");

@@ -28,7 +28,8 @@ TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3
   CHECK(mid["coverage_min"].get<double>() > 99.0);
   CHECK(paths["lawnmower"]["runs_below_96"] == 3);
   CHECK(mid["coverage_mean"].get<double>() > paths["planned"]["coverage_mean"].get<double>());
-  // 2935.2 s of segments; the helices that go round again and the tracker's settling add about 64 s.
+  // 2935.2 s of segments; the tracker's settling after the holds and turns adds about 34 s (64 s while helices went
+  // round again past the pitch response's lag, before issue 14).
   const double time = mid["operation_time_mean_s"].get<double>();
   CHECK(time > 2950.0);
   CHECK(time < 3060.0);
@@ -36,8 +37,8 @@ TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3
 }
 
 TEST_CASE("simulate without --mid-leg-fixes: the planned path and the lawnmower only") {
-  const auto r = run_auvplan(
-      {"simulate", kCoverage, "--runs", "1", "--threads", "1", "--planning-time", "1", "--json"});
+  const auto r =
+      run_auvplan({"simulate", kCoverage, "--runs", "1", "--threads", "1", "--planning-time", "1", "--json"});
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["paths"].size() == 2);
