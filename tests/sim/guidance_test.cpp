@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "sim/guidance.hpp"
 #include "sim/simulation.hpp"
@@ -96,8 +97,8 @@ TEST_CASE("a helix ascent to the surface, a hold and a fix: the hold waits for i
   Path path;
   path.segments.push_back(straight(0.0, -20.0, 50.0, -20.0, 30.0, 30.0, 1.5, Activity::Transit));
   // Two turns of radius 20 m (251 m) climbing 30 m: a slope of 0.12, inside the 20-degree pitch limit.
-  path.segments.push_back(circle(PathSegment::Kind::Helix, 50.0, 0.0, 20.0, -M_PI / 2, 4 * M_PI, 30.0, 0.0, 1.5,
-                                 Activity::GpsFix));
+  path.segments.push_back(
+      circle(PathSegment::Kind::Helix, 50.0, 0.0, 20.0, -M_PI / 2, 4 * M_PI, 30.0, 0.0, 1.5, Activity::GpsFix));
   path.segments.push_back(surface_hold(50.0, -20.0, 20.0));
   path.segments.push_back(straight(50.0, -20.0, 150.0, -20.0, 0.0, 0.0, 1.5, Activity::Transit));
   const Trajectory t = simulate(path, noise_free(), 1);
@@ -129,4 +130,61 @@ TEST_CASE("a helix steeper than the pitch limit allows takes extra turns") {
   MESSAGE("helix took " << helix_end << " s, planned " << planned << " s");
   CHECK(helix_end > planned + 30.0);  // at least half a turn more
   CHECK(t.samples.back().true_depth_m < 1.0);
+}
+
+TEST_CASE("a climb planned at the pitch limit takes its planned time: no extra turn where the next piece continues") {
+  // As the generator plans a GPS climb (gps_path.hpp): through the water at v and the pitch limit, horizontally
+  // v cos(theta). The vehicle lags such a slope by about its pitch response (1.5-2.6 m at 2.5 m/s); before issue 14
+  // each helix piece then went round once more (38 s here).
+  SimulationParams p = noise_free();
+  p.vehicle.max_speed_mps = 3.0;
+  p.guidance.default_speed_mps = 2.5;
+  const double theta = p.vehicle.max_pitch_rad, v = 2.5, h = v * std::cos(theta), r = 15.0;
+  const double first_end = 40.0 - 2 * M_PI * r * std::tan(theta);  // one turn up to 5.7 m
+  const double second_sweep = first_end / std::tan(theta) / r;     // the rest of the climb
+  Path path;
+  path.segments.push_back(straight(0.0, -r, 50.0, -r, 40.0, 40.0, v, Activity::Transit));
+  path.segments.push_back(
+      circle(PathSegment::Kind::Helix, 50.0, 0.0, r, -M_PI / 2, 2 * M_PI, 40.0, first_end, h, Activity::GpsFix));
+  path.segments.push_back(
+      circle(PathSegment::Kind::Helix, 50.0, 0.0, r, -M_PI / 2, second_sweep, first_end, 0.0, h, Activity::GpsFix));
+  const auto& top = path.segments.back().end;
+  path.segments.push_back(surface_hold(top.x_m, top.y_m, 10.0));
+  path.segments.push_back(straight(top.x_m, top.y_m, top.x_m + 60.0 * std::cos(top.heading_rad),
+                                   top.y_m + 60.0 * std::sin(top.heading_rad), 0.0, 0.0, v, Activity::Transit));
+  const Trajectory t = simulate(path, p, 1);
+  REQUIRE(t.completed);
+  std::vector<double> enter(path.segments.size() + 1, -1.0);
+  for (const auto& s : t.samples) {
+    if (enter[s.segment] < 0.0) enter[s.segment] = s.time_s;
+  }
+  enter.back() = t.operation_time_s;
+  for (std::size_t k = 1; k <= 2; ++k) {
+    CAPTURE(k);
+    CHECK(enter[k + 1] - enter[k] < path.segments[k].duration_s + 5.0);  // a turn more would be 38 s
+  }
+  MESSAGE("flown " << t.operation_time_s << " s, planned " << path.duration_s() << " s");
+  CHECK(t.operation_time_s < 1.03 * path.duration_s());
+  CHECK(t.operation_time_s > 0.97 * path.duration_s());
+}
+
+TEST_CASE("a communication stop holds at the path's depth; the vehicle does not surface for it") {
+  Path path;
+  path.segments.push_back(straight(0.0, 0.0, 100.0, 0.0, 20.0, 20.0, 1.5, Activity::Transit));
+  PathSegment hold = surface_hold(100.0, 0.0, 30.0);
+  hold.activity = Activity::Communicate;
+  hold.start_depth_m = hold.end_depth_m = 20.0;
+  path.segments.push_back(hold);
+  path.segments.push_back(straight(100.0, 0.0, 200.0, 0.0, 20.0, 20.0, 1.5, Activity::Transit));
+  const Trajectory t = simulate(path, noise_free(), 1);
+  REQUIRE(t.completed);
+  double shallowest = 1e9, hold_start = -1.0, hold_end = -1.0;
+  for (const auto& s : t.samples) {
+    shallowest = std::min(shallowest, s.true_depth_m);
+    if (s.segment == 1 && hold_start < 0.0) hold_start = s.time_s;
+    if (s.segment == 2 && hold_end < 0.0) hold_end = s.time_s;
+  }
+  CHECK(shallowest > 19.0);
+  CHECK(hold_end - hold_start == doctest::Approx(30.0).epsilon(0.02));
+  CHECK(t.operation_time_s < 1.03 * path.duration_s());
 }

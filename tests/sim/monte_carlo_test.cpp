@@ -22,7 +22,9 @@ RunResult result(double coverage, double time) {
   return r;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
+}
 
 SurveyScenario small_scenario() {
   SurveyScenario s;
@@ -137,5 +139,18 @@ TEST_CASE("bounded Monte Carlo: no limits gives the unbounded numbers; the runs 
     CHECK(r.runs_completed == 4);
     CHECK(r.peak_accounted_bytes <= config.memory_limit_bytes);
     CHECK(same_bits(r.summaries[1].coverage_mean, all.summaries[1].coverage_mean));
+  }
+}
+
+TEST_CASE("the run inspector sees every completed run's trajectory once, at its case and run index") {
+  const SurveyScenario scenario = small_scenario();
+  const std::vector<MonteCarloCase> cases{{"a", testing::lawnmower(200, 150, 25, 5, 1.5)},
+                                          {"b", testing::lawnmower(200, 150, 25, 5, 2.0)}};
+  MonteCarloConfig config{3, 7, 2, false};
+  std::vector<double> seen(6, -1.0);  // the trajectory's operation time, per case and run
+  config.inspect = [&](std::size_t c, std::size_t run, const Trajectory& t) { seen[c * 3 + run] = t.operation_time_s; };
+  const auto summaries = run_monte_carlo(cases, scenario, config);
+  for (std::size_t c = 0; c < 2; ++c) {
+    for (std::size_t i = 0; i < 3; ++i) CHECK(seen[c * 3 + i] == summaries[c].runs[i].operation_time_s);
   }
 }
