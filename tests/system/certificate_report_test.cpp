@@ -12,7 +12,10 @@ using nlohmann::json;
 namespace {
 
 json task(const std::string& label, bool chosen, bool optimal, double cost, json bound) {
-  return json{{"label", label}, {"chosen", chosen}, {"planner_optimal", optimal}, {"planner_cost", cost},
+  return json{{"label", label},
+              {"chosen", chosen},
+              {"planner_optimal", optimal},
+              {"planner_cost", cost},
               {"planner_lower_bound", std::move(bound)}};
 }
 
@@ -68,8 +71,56 @@ TEST_CASE("the certificate and report of a planned mission: lower bounds, verdic
   const std::string svg = report_svg(m, r, coverage, c);
   CHECK(svg.find("id=\"legend\"") != std::string::npos);
   CHECK(svg.find(">N</text>") != std::string::npos);
-  CHECK(svg.find(">50 m</text>") != std::string::npos);  // a fifth of the ~400 m drawing, rounded down to 1, 2, 5 x 10^k
+  CHECK(svg.find(">50 m</text>") !=
+        std::string::npos);  // a fifth of the ~400 m drawing, rounded down to 1, 2, 5 x 10^k
   CHECK(svg.find("operation time: ") != std::string::npos);
   CHECK(svg.find("GPS fixes: 1") != std::string::npos);
   CHECK(svg.find("certificate: certified") != std::string::npos);
+}
+
+TEST_CASE("a model check that does not hold makes the certificate not certified, with its reasons and in the report") {
+  const auto m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
+  SystemOptions o;
+  o.time_limit_s = 1.0;
+  const SystemResult r = plan_mission(m, o);
+  REQUIRE(r.final.has_value());
+  const CoverageCheck coverage = check_coverage(m.area, *r.final);
+  CertifyOptions co;
+  co.z3 = false;
+  json holds = certificate_json(r, coverage, co);
+  // What planner/cli/model_check.cpp writes (its own tests fly the plan); here only how it is recorded.
+  const json figures{{"verdict", "holds"},
+                     {"runs", 20},
+                     {"runs_completed", 20},
+                     {"reasons", json::array()},
+                     {"legs", 80},
+                     {"legs_within_3sigma", 80},
+                     {"legs_within_percent", 100.0},
+                     {"coverage_mean_percent", 99.9},
+                     {"coverage_min_percent", 99.1},
+                     {"planned_operation_time_s", 1720.7},
+                     {"flown_operation_time_mean_s", 1730.0},
+                     {"time_error_percent", 0.54}};
+  record_model_check(holds, figures);
+  CHECK(holds["verdict"] == "certified");
+  CHECK_FALSE(holds.contains("not_certified_because"));
+  const std::string svg = report_svg(m, r, coverage, holds);
+  CHECK(svg.find("model check: holds (20 of 20 runs)") != std::string::npos);
+  CHECK(svg.find("legs within the planned 3-sigma: 80 of 80 (100.0 %)") != std::string::npos);
+  CHECK(svg.find("against planned 1720.7 s (+0.54 %)") != std::string::npos);
+
+  json fails = certificate_json(r, coverage, co);
+  json bad = figures;
+  bad["verdict"] = "does not hold";
+  bad["reasons"] = {"3.8 % of the legs kept their true across-track offset within the planned 3-sigma"};
+  record_model_check(fails, bad);
+  CHECK(fails["verdict"] == "not certified");
+  CHECK(fails["final_problem"]["valid"] == true);
+  REQUIRE(fails["not_certified_because"].size() == 1);
+  CHECK(fails["not_certified_because"][0].get<std::string>().rfind("model check: 3.8 %", 0) == 0);
+
+  json stopped = certificate_json(r, coverage, co);  // a check a limit cut claims nothing: the verdict stands
+  record_model_check(stopped, json{{"verdict", "stopped"}, {"runs", 20}, {"runs_completed", 3}, {"reasons", {"x"}}});
+  CHECK(stopped["verdict"] == "certified");
+  CHECK(report_svg(m, r, coverage, stopped).find("model check: stopped (3 of 20 runs)") != std::string::npos);
 }
