@@ -120,7 +120,8 @@ TEST_CASE("plan: a plan whose model check fails is not certified, with the reaso
   std::filesystem::create_directories(dir);
   const std::string mission = dir + "/override.json";
   std::ofstream(mission) << graded_mission(0.002).dump();
-  const auto r = cli_test::run_auvplan({"plan", mission, "-o", dir + "/out", "--model-check", "6", "--json"});
+  const auto r = cli_test::run_auvplan(
+      {"plan", mission, "-o", dir + "/out", "--model-check", "6", "--time-limit", "60", "--json"});  // ASan is slow
   CAPTURE(r.err);
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("not certified for coverage") != std::string::npos);
