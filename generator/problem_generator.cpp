@@ -88,6 +88,7 @@ GeneratedProblem generate_problem(const Mission& m) {
   g.data = problem_data(g.layout, m);
   g.options.deadlock_free = m.parameters.deadlock_free;
   g.options.comm_guard = m.parameters.comm_guard;
+  g.options = g.options.with_navigation_model();
   g.problem = model::survey_problem(g.data, g.options);
   return g;
 }

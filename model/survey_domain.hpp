@@ -20,14 +20,20 @@ struct SurveyDomainOptions {
   // (uncertainty below the sonar range and room for one more leg of data after the transit), or, once the width is
   // covered, anywhere it leaves no data on board: the end of the mission. Adds has_survey as deadlock_free does.
   bool deadlock_free_repaired = false;
-  // Issue 14: the navigation model's linear growth holds only up to a horizon flown since a fix; the Problem
-  // Generator states it as (max_uncertainty), and every move keeps total_uncertainty at or below it. Off: the
-  // thesis's appendix B, whose linear growth is taken to hold for ever.
-  bool uncertainty_horizon = true;
-  // Issue 14: a leg is credited with the uncertainty it ends with, its largest along the leg (u + uncertainty_survey),
-  // in its guard and its width (eq. 4-1); the thesis credits the uncertainty it starts with, which the vehicle only
-  // has at the leg's first metre.
-  bool credit_leg_end = true;
+  // The navigation model of issue 14, on in every problem the Problem Generator writes (both off: the thesis's
+  // appendix B). uncertainty_horizon: the linear growth holds only up to a horizon flown since a fix; the generator
+  // states it as (max_uncertainty), and every move keeps total_uncertainty at or below it. credit_leg_end: a leg is
+  // credited with the uncertainty it ends with, its largest along the leg (u + uncertainty_survey), in its guard and
+  // its width (eq. 4-1); the thesis credits the uncertainty it starts with, which the vehicle has only at its start.
+  bool uncertainty_horizon = false;
+  bool credit_leg_end = false;
+
+  // The options with the navigation model on, as the Problem Generator writes them.
+  SurveyDomainOptions with_navigation_model() const {
+    SurveyDomainOptions o = *this;
+    o.uncertainty_horizon = o.credit_leg_end = true;
+    return o;
+  }
 
   bool has_survey() const { return deadlock_free || deadlock_free_repaired; }
 };

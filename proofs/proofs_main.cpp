@@ -63,6 +63,11 @@ std::vector<ProofSet> all_sets() {
   sets.push_back(make_set("survey_deadlock_free_repaired", repaired, repaired.assumptions));
   const model::SurveyModel guarded = model::survey_model({.comm_guard = true});
   sets.push_back(make_set("survey_comm_guard", guarded, guarded.assumptions));
+  // The domain the Problem Generator writes: the repaired fix with the navigation model of issue 14 (the horizon's
+  // cap, with its invariant total_uncertainty_within_horizon, and legs credited at their end).
+  const model::SurveyModel generated =
+      model::survey_model(model::SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model());
+  sets.push_back(make_set("survey_navigation_model", generated, generated.assumptions));
   // The thesis's one failed proof (section 6-2): total_time >= 0 without survey_speed > 0.
   std::vector<model::NamedCondition> weaker = original.assumptions;
   std::erase_if(weaker, [](const auto& a) { return a.name == "survey_speed_positive"; });

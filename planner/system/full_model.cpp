@@ -429,6 +429,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
 
   out.options.deadlock_free = m.parameters.deadlock_free;
   out.options.comm_guard = m.parameters.comm_guard;
+  out.options = out.options.with_navigation_model();
   if (options.validate) {
     out.data = generator::problem_data(out.layout, m);
     out.domain = model::survey_domain(out.options);

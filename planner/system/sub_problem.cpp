@@ -170,6 +170,7 @@ std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const Su
   }
   sp.options.deadlock_free = m.parameters.deadlock_free;
   sp.options.comm_guard = m.parameters.comm_guard;
+  sp.options = sp.options.with_navigation_model();
   sp.problem = model::survey_problem(sp.data, sp.options);
   for (model::FluentValue& v : sp.problem.initial_values) {
     if (v.fluent.function == "total_data") v.value = generator::to_number(generator::round_up(prefix.end_data_bytes, d), d);

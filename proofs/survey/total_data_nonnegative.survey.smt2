@@ -27,7 +27,6 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
 (declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
@@ -99,15 +98,13 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let (($x117 (is_survey arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (let (($x112 (is_survey arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_survey $x112 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x120 (+ total_data survey_data)))
- (let (($x174 (>= ?x120 0.0)))
- (not $x174))))
+ (let ((?x114 (+ total_data survey_data)))
+ (let (($x164 (>= ?x114 0.0)))
+ (not $x164))))
 (check-sat)

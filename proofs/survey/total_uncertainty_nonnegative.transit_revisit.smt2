@@ -27,11 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_revisit (waypoint waypoint area) Bool)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -100,13 +99,11 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (is_revisit arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113))))
 (assert
- (let (($x118 (is_revisit arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty)))))
-(assert
- (let ((?x119 (uncertainty_revisit arg.from arg.to arg.via)))
- (let (($x134 (>= ?x119 0.0)))
- (not $x134))))
+ (let ((?x116 (uncertainty_revisit arg.from arg.to arg.via)))
+ (let (($x147 (>= ?x116 0.0)))
+ (not $x147))))
 (check-sat)

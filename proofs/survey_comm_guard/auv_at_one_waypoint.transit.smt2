@@ -27,10 +27,9 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_transit (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_transit (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -99,16 +98,13 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x112 (is_transit arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112))))
 (assert
- (let (($x120 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (let (($x117 (is_transit arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x120)))))
-(assert
- (let (($x188 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (let (($x186 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x186 $x87))))
+ (let (($x176 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (let (($x174 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x174 $x87))))
  ))
- (not $x188)))
+ (not $x176)))
 (check-sat)

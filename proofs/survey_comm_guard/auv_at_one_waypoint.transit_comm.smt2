@@ -27,12 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun comm_radius (area) Real)
 (declare-fun arg.via () area)
+(declare-fun is_comm (waypoint waypoint area) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun comm_radius (area) Real)
-(declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,19 +100,16 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 (< total_uncertainty (comm_radius arg.via))))))
 (assert
- (let (($x123 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 (< total_uncertainty (comm_radius arg.via)) $x123)))))
+ (let ((?x124 (bit_rate arg.via)))
+ (and (distinct ?x124 0.0) true)))
 (assert
- (let ((?x134 (bit_rate arg.via)))
- (and (distinct ?x134 0.0) true)))
-(assert
- (let (($x207 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
- (let (($x205 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x205 $x88))))
+ (let (($x195 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (let (($x193 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x193 $x88))))
  ))
- (not $x207)))
+ (not $x195)))
 (check-sat)

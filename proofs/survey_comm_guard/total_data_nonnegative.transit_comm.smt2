@@ -27,12 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun comm_radius (area) Real)
 (declare-fun arg.via () area)
+(declare-fun is_comm (waypoint waypoint area) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun comm_radius (area) Real)
-(declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,16 +100,13 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 (< total_uncertainty (comm_radius arg.via))))))
 (assert
- (let (($x123 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 (< total_uncertainty (comm_radius arg.via)) $x123)))))
+ (let ((?x124 (bit_rate arg.via)))
+ (and (distinct ?x124 0.0) true)))
 (assert
- (let ((?x134 (bit_rate arg.via)))
- (and (distinct ?x134 0.0) true)))
-(assert
- (let (($x178 (>= 0.0 0.0)))
- (not $x178)))
+ (let (($x166 (>= 0.0 0.0)))
+ (not $x166)))
 (check-sat)

@@ -27,10 +27,9 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_gps (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_gps (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -99,13 +98,11 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x112 (is_gps arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112))))
 (assert
- (let (($x117 (is_gps arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 (<= (uncertainty_gps arg.from arg.to) max_uncertainty)))))
-(assert
- (let ((?x118 (uncertainty_gps arg.from arg.to)))
- (let (($x133 (>= ?x118 0.0)))
- (not $x133))))
+ (let ((?x115 (uncertainty_gps arg.from arg.to)))
+ (let (($x146 (>= ?x115 0.0)))
+ (not $x146))))
 (check-sat)

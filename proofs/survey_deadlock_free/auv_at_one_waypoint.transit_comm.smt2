@@ -27,12 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
-(declare-fun arg.via () area)
-(declare-fun arg.to () waypoint)
-(declare-fun arg.from () waypoint)
 (declare-fun has_survey (waypoint) Bool)
+(declare-fun arg.to () waypoint)
 (declare-fun is_comm (waypoint waypoint area) Bool)
+(declare-fun arg.via () area)
+(declare-fun arg.from () waypoint)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,20 +100,17 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x114)))))
 (assert
- (let (($x122 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x119 (has_survey arg.to)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x119 $x122))))))
+ (let ((?x117 (bit_rate arg.via)))
+ (and (distinct ?x117 0.0) true)))
 (assert
- (let ((?x127 (bit_rate arg.via)))
- (and (distinct ?x127 0.0) true)))
-(assert
- (let (($x202 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
- (let (($x200 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x200 $x88))))
+ (let (($x190 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (let (($x188 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x188 $x88))))
  ))
- (not $x202)))
+ (not $x190)))
 (check-sat)

@@ -27,11 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
-(declare-fun arg.to () waypoint)
-(declare-fun arg.from () waypoint)
 (declare-fun has_survey (waypoint) Bool)
+(declare-fun arg.to () waypoint)
 (declare-fun is_gps (waypoint waypoint) Bool)
+(declare-fun arg.from () waypoint)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -100,16 +99,14 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (has_survey arg.to)))
+ (let (($x112 (is_gps arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112 $x113)))))
 (assert
- (let (($x118 (has_survey arg.to)))
- (let (($x117 (is_gps arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x118 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))
-(assert
- (let (($x189 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (let (($x187 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x187 $x87))))
+ (let (($x177 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (let (($x175 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x175 $x87))))
  ))
- (not $x189)))
+ (not $x177)))
 (check-sat)

@@ -27,12 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
-(declare-fun arg.via () area)
-(declare-fun arg.to () waypoint)
-(declare-fun arg.from () waypoint)
 (declare-fun has_survey (waypoint) Bool)
+(declare-fun arg.to () waypoint)
 (declare-fun is_comm (waypoint waypoint area) Bool)
+(declare-fun arg.via () area)
+(declare-fun arg.from () waypoint)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,17 +100,14 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x114)))))
 (assert
- (let (($x122 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x119 (has_survey arg.to)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x119 $x122))))))
+ (let ((?x117 (bit_rate arg.via)))
+ (and (distinct ?x117 0.0) true)))
 (assert
- (let ((?x127 (bit_rate arg.via)))
- (and (distinct ?x127 0.0) true)))
-(assert
- (let (($x173 (>= 0.0 0.0)))
- (not $x173)))
+ (let (($x161 (>= 0.0 0.0)))
+ (not $x161)))
 (check-sat)

@@ -27,11 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
-(declare-fun arg.to () waypoint)
-(declare-fun arg.from () waypoint)
 (declare-fun has_survey (waypoint) Bool)
+(declare-fun arg.to () waypoint)
 (declare-fun is_transit (waypoint waypoint) Bool)
+(declare-fun arg.from () waypoint)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -100,14 +99,11 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (has_survey arg.to)))
+ (let (($x112 (is_transit arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112 $x113)))))
 (assert
- (let (($x121 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (let (($x118 (has_survey arg.to)))
- (let (($x117 (is_transit arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x118 $x121))))))
-(assert
- (let (($x161 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
- (not $x161)))
+ (let (($x149 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
+ (not $x149)))
 (check-sat)

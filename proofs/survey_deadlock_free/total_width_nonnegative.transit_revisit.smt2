@@ -27,12 +27,11 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
-(declare-fun arg.via () area)
-(declare-fun arg.to () waypoint)
-(declare-fun arg.from () waypoint)
 (declare-fun has_survey (waypoint) Bool)
+(declare-fun arg.to () waypoint)
 (declare-fun is_revisit (waypoint waypoint area) Bool)
+(declare-fun arg.via () area)
+(declare-fun arg.from () waypoint)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,12 +100,10 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let (($x119 (has_survey arg.to)))
- (let (($x118 (is_revisit arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x119 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty))))))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x113 (is_revisit arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x114)))))
 (assert
  (let (($x111 (>= total_width 0.0)))
  (not $x111)))

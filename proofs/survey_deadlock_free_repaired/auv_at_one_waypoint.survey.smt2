@@ -27,7 +27,6 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
 (declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
@@ -99,17 +98,15 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let (($x117 (is_survey arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (let (($x112 (is_survey arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_survey $x112 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let (($x204 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (let (($x202 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x202 $x87))))
+ (let (($x194 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
+ (let (($x192 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x192 $x87))))
  ))
- (not $x204)))
+ (not $x194)))
 (check-sat)

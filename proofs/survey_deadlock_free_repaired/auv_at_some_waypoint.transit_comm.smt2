@@ -27,11 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun area_width () Real)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
@@ -102,20 +101,17 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x117 (< (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) sonar_range)))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x122 (or (and $x114 $x117 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x113 (is_comm arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x122)))))))
 (assert
- (let ((?x120 (uncertainty_comm arg.from arg.to arg.via)))
- (let ((?x121 (+ total_uncertainty ?x120)))
- (let (($x119 (has_survey arg.to)))
- (let (($x125 (and $x119 (< (+ ?x121 uncertainty_survey) sonar_range) (< survey_data data_threshold))))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 (or $x125 (>= total_width area_width)) (<= ?x121 max_uncertainty)))))))))
+ (let ((?x143 (bit_rate arg.via)))
+ (and (distinct ?x143 0.0) true)))
 (assert
- (let ((?x154 (bit_rate arg.via)))
- (and (distinct ?x154 0.0) true)))
-(assert
- (let (($x208 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
+ (let (($x195 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
  ))
- (not $x208)))
+ (not $x195)))
 (check-sat)

@@ -27,10 +27,9 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun area_width () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_gps (waypoint waypoint) Bool)
 (assert
@@ -101,15 +100,12 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x113 (has_survey arg.to)))
+ (let (($x117 (and $x113 (< (uncertainty_gps arg.from arg.to) sonar_range) (< survey_data data_threshold))))
+ (let (($x112 (is_gps arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112 (or $x117 (>= total_width area_width))))))))
 (assert
- (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
- (let (($x118 (has_survey arg.to)))
- (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
- (let (($x117 (is_gps arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
-(assert
- (let (($x185 (or (and true (not false)) (and (not true) false))))
- (not $x185)))
+ (let (($x172 (or (and true (not false)) (and (not true) false))))
+ (not $x172)))
 (check-sat)

@@ -27,10 +27,9 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun area_width () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_transit (waypoint waypoint) Bool)
 (assert
@@ -101,16 +100,12 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let ((?x119 (uncertainty_transit arg.from arg.to)))
- (let ((?x120 (+ total_uncertainty ?x119)))
- (let (($x118 (has_survey arg.to)))
- (let (($x125 (and $x118 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
- (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
- (let (($x117 (is_transit arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x130 (<= ?x120 max_uncertainty))))))))))
+ (let (($x116 (< (+ total_uncertainty (uncertainty_transit arg.from arg.to)) sonar_range)))
+ (let (($x113 (has_survey arg.to)))
+ (let (($x124 (or (and $x113 $x116 (< (+ total_data survey_data) data_threshold)) (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x112 (is_transit arg.from arg.to)))
+ (let (($x111 (auv_at arg.from)))
+ (and $x111 can_transit $x112 $x124)))))))
 (assert
  (let (($x101 (< total_data data_threshold)))
  (not $x101)))

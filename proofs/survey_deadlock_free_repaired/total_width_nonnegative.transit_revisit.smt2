@@ -27,11 +27,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun area_width () Real)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
@@ -102,15 +101,12 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
- (let (($x119 (has_survey arg.to)))
- (let (($x125 (and $x119 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
- (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
- (let (($x118 (is_revisit arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x130 (<= ?x120 max_uncertainty)))))))))
+ (let (($x114 (has_survey arg.to)))
+ (let (($x119 (and $x114 (< (uncertainty_revisit arg.from arg.to arg.via) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x124 (or $x119 (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x113 (is_revisit arg.from arg.to arg.via)))
+ (let (($x112 (auv_at arg.from)))
+ (and $x112 can_transit $x113 $x124)))))))
 (assert
  (let (($x111 (>= total_width 0.0)))
  (not $x111)))

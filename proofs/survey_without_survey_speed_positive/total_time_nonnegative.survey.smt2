@@ -26,7 +26,6 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
 (declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
@@ -97,15 +96,13 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
-(assert
- (let (($x113 (is_survey arg.from arg.to)))
- (let (($x112 (auv_at arg.from)))
- (and $x112 can_survey $x113 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
+ (let (($x108 (is_survey arg.from arg.to)))
+ (let (($x107 (auv_at arg.from)))
+ (and $x107 can_survey $x108 (> sonar_range total_uncertainty) (< (+ total_data survey_data) data_threshold)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x141 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
- (let (($x172 (>= (+ total_time ?x141) 0.0)))
- (not $x172))))
+ (let ((?x130 (/ (+ leg_length (* 2.0 total_uncertainty)) survey_speed)))
+ (let (($x162 (>= (+ total_time ?x130) 0.0)))
+ (not $x162))))
 (check-sat)

@@ -26,10 +26,9 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_transit (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_transit (waypoint waypoint) Bool)
 (assert
  (> sonar_range 0.0))
 (assert
@@ -96,13 +95,10 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x108 (is_transit arg.from arg.to)))
+ (let (($x107 (auv_at arg.from)))
+ (and $x107 can_transit $x108))))
 (assert
- (let (($x116 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (let (($x113 (is_transit arg.from arg.to)))
- (let (($x112 (auv_at arg.from)))
- (and $x112 can_transit $x113 $x116)))))
-(assert
- (let (($x156 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
- (not $x156)))
+ (let (($x144 (>= (+ total_time (time_transit arg.from arg.to)) 0.0)))
+ (not $x144)))
 (check-sat)

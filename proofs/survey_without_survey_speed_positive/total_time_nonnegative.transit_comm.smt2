@@ -26,11 +26,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_comm (waypoint waypoint area) Bool)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
  (> sonar_range 0.0))
 (assert
@@ -97,19 +96,16 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x109 (is_comm arg.from arg.to arg.via)))
+ (let (($x108 (auv_at arg.from)))
+ (and $x108 can_transit $x109))))
 (assert
- (let (($x117 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x114 (is_comm arg.from arg.to arg.via)))
- (let (($x113 (auv_at arg.from)))
- (and $x113 can_transit $x114 $x117)))))
+ (let ((?x112 (bit_rate arg.via)))
+ (and (distinct ?x112 0.0) true)))
 (assert
- (let ((?x122 (bit_rate arg.via)))
- (and (distinct ?x122 0.0) true)))
-(assert
- (let ((?x122 (bit_rate arg.via)))
- (let ((?x123 (/ total_data ?x122)))
- (let ((?x121 (time_comm arg.from arg.to arg.via)))
- (let (($x168 (>= (+ total_time ?x121 ?x123) 0.0)))
- (not $x168))))))
+ (let ((?x112 (bit_rate arg.via)))
+ (let ((?x113 (/ total_data ?x112)))
+ (let ((?x111 (time_comm arg.from arg.to arg.via)))
+ (let (($x156 (>= (+ total_time ?x111 ?x113) 0.0)))
+ (not $x156))))))
 (check-sat)

@@ -26,11 +26,10 @@
 (declare-fun total_uncertainty () Real)
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
-(declare-fun max_uncertainty () Real)
+(declare-fun is_revisit (waypoint waypoint area) Bool)
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
  (> sonar_range 0.0))
 (assert
@@ -97,12 +96,10 @@
 (assert
  (>= total_width 0.0))
 (assert
- (<= total_uncertainty max_uncertainty))
+ (let (($x109 (is_revisit arg.from arg.to arg.via)))
+ (let (($x108 (auv_at arg.from)))
+ (and $x108 can_transit $x109))))
 (assert
- (let (($x114 (is_revisit arg.from arg.to arg.via)))
- (let (($x113 (auv_at arg.from)))
- (and $x113 can_transit $x114 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty)))))
-(assert
- (let (($x157 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
- (not $x157)))
+ (let (($x145 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
+ (not $x145)))
 (check-sat)

@@ -27,7 +27,10 @@ TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3
   CHECK(mid["runs_full"].get<int>() >= 2);
   CHECK(mid["coverage_min"].get<double>() > 99.0);
   CHECK(paths["lawnmower"]["runs_below_96"] == 3);
-  CHECK(mid["coverage_mean"].get<double>() > paths["planned"]["coverage_mean"].get<double>());
+  // The certified plan credits each leg with the uncertainty it ends with (issue 14): 6 legs, as much coverage as the
+  // pattern's 4 legs with their mid-leg fixes, at a higher price in time.
+  CHECK(paths["planned"]["coverage_mean"].get<double>() > 99.5);
+  CHECK(mid["operation_time_mean_s"].get<double>() < paths["planned"]["operation_time_mean_s"].get<double>());
   // 2935.2 s of segments; the tracker's settling after the holds and turns adds about 34 s (64 s while helices went
   // round again past the pitch response's lag, before issue 14).
   const double time = mid["operation_time_mean_s"].get<double>();

@@ -440,10 +440,16 @@ TEST_CASE("the survey domain grounds to its legs and moves") {
         std::vector<std::string>{"(total_time)", "(total_uncertainty)", "(total_data)", "(total_width)"});
   const GroundNames names(task);
   const GroundAction& survey = action_named(task, "(survey a1 a2)");
-  REQUIRE(survey.precondition.numeric.size() == 3);
+  REQUIRE(survey.precondition.numeric.size() == 2);
   CHECK(to_string(survey.precondition.numeric[0], names) == "(> 100 (total_uncertainty))");
   CHECK(to_string(survey.precondition.numeric[1], names) == "(< (+ (total_data) 31.08) 100)");
-  CHECK(to_string(survey.precondition.numeric[2], names) == "(<= (+ (total_uncertainty) 6.31) 1000000)");
+  // With the navigation model (issue 14): the guard and the credit at the leg's end, and the horizon's cap.
+  const GroundTask with = ground(survey_domain(SurveyDomainOptions{}.with_navigation_model()),
+                                 survey_problem(small_survey(), SurveyDomainOptions{}.with_navigation_model()));
+  const GroundAction& leg = action_named(with, "(survey a1 a2)");
+  REQUIRE(leg.precondition.numeric.size() == 3);
+  CHECK(to_string(leg.precondition.numeric[0], names) == "(> 100 (+ (total_uncertainty) 6.31))");
+  CHECK(to_string(leg.precondition.numeric[2], names) == "(<= (+ (total_uncertainty) 6.31) 1000000)");
   const GroundAction& comm = action_named(task, "(transit_comm b2 a1 c0)");
   CHECK(to_string(comm.effects.numeric[0], names) == "(increase (total_time) (+ 250 (/ (total_data) 10)))");
   CHECK(to_string(task.goal, names) == "(and (>= (total_width) 310.79) (<= (total_data) 0))");

@@ -17,7 +17,7 @@ std::size_t conjunct_count(const Action& a) {
 }  // namespace
 
 TEST_CASE("the survey domain has appendix B's shape with its options off") {
-  const Domain d = survey_domain({.uncertainty_horizon = false});
+  const Domain d = survey_domain();
   CHECK(d.name == "auv_survey");
   CHECK(d.types.size() == 2);
   CHECK(d.predicates.size() == 8);
@@ -33,7 +33,7 @@ TEST_CASE("the survey domain has appendix B's shape with its options off") {
 }
 
 TEST_CASE("the deadlock-free option guards every transit with has_survey of its target") {
-  const Domain d = survey_domain({.deadlock_free = true, .comm_guard = false, .uncertainty_horizon = false});
+  const Domain d = survey_domain({.deadlock_free = true, .comm_guard = false});
   REQUIRE(d.find_predicate("has_survey") != nullptr);
   const Action* survey = d.find_action("survey");
   REQUIRE(survey != nullptr);
@@ -49,7 +49,7 @@ TEST_CASE("the deadlock-free option guards every transit with has_survey of its 
 }
 
 TEST_CASE("the communication guard compares the uncertainty with the area's radius") {
-  const Domain d = survey_domain({.deadlock_free = false, .comm_guard = true, .uncertainty_horizon = false});
+  const Domain d = survey_domain({.deadlock_free = false, .comm_guard = true});
   REQUIRE(d.find_function("comm_radius") != nullptr);
   const Action* comm = d.find_action("transit_comm");
   REQUIRE(comm != nullptr);
@@ -60,8 +60,9 @@ TEST_CASE("the communication guard compares the uncertainty with the area's radi
   CHECK(conjunct_count(*d.find_action("transit")) == 3);  // other transits unchanged
 }
 
-TEST_CASE("the horizon caps the uncertainty every move leaves (issue 14)") {
-  const Domain d = survey_domain();
+TEST_CASE("the navigation model caps the uncertainty every move leaves and credits a leg at its end (issue 14)") {
+  const SurveyDomainOptions options = SurveyDomainOptions{}.with_navigation_model();
+  const Domain d = survey_domain(options);
   REQUIRE(d.find_function("max_uncertainty") != nullptr);
   for (const Action& a : d.actions) {
     const auto& cap = a.precondition.children.back();
@@ -70,12 +71,17 @@ TEST_CASE("the horizon caps the uncertainty every move leaves (issue 14)") {
     CHECK(cap.rhs.fluent.function == "max_uncertainty");
   }
   CHECK(conjunct_count(*d.find_action("survey")) == 6);
-  const SurveyModel m = survey_model();
+  const Action& survey = *d.find_action("survey");
+  const auto& guard = survey.precondition.children[3];
+  CHECK(guard.comparison == Comparison::Greater);
+  CHECK(guard.rhs.kind == Expression::Kind::Arithmetic);  // sonar_range > total_uncertainty + uncertainty_survey
+  CHECK(guard.rhs.op == ArithmeticOp::Add);
+  const SurveyModel m = survey_model(options);
   CHECK(m.invariants.back().name == "total_uncertainty_within_horizon");
 }
 
 TEST_CASE("invariants and assumptions are named") {
-  const SurveyModel m = survey_model({.uncertainty_horizon = false});
+  const SurveyModel m = survey_model();
   CHECK(m.invariants.size() == 8);
   CHECK(m.invariants[3].name == "total_time_nonnegative");
   CHECK(std::any_of(m.assumptions.begin(), m.assumptions.end(),
@@ -87,7 +93,7 @@ TEST_CASE("invariants and assumptions are named") {
 TEST_CASE("the appendix B domain of the thesis is structurally identical to the DSL's (options off)") {
   const Domain from_thesis =
       read_domain_file(std::string(AUVPLAN_SOURCE_DIR) + "/tests/model/data/appendix_b_domain.pddl");
-  Domain from_dsl = survey_domain({.uncertainty_horizon = false});
+  Domain from_dsl = survey_domain();
   CHECK(from_thesis.name == from_dsl.name);
   CHECK(from_thesis.types == from_dsl.types);
   CHECK(from_thesis.predicates == from_dsl.predicates);

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit_gps
-; claim: action 'transit_gps' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_uncertainty_nonnegative/survey
+; claim: action 'survey' preserves invariant 'total_uncertainty_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -28,9 +28,9 @@
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
 (declare-fun max_uncertainty () Real)
+(declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun is_gps (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,13 +101,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x118 (uncertainty_gps arg.from arg.to)))
- (let (($x119 (<= ?x118 max_uncertainty)))
- (let (($x117 (is_gps arg.from arg.to)))
+ (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x119))))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
- (let ((?x118 (uncertainty_gps arg.from arg.to)))
- (let (($x119 (<= ?x118 max_uncertainty)))
- (not $x119))))
+ (and (distinct survey_speed 0.0) true))
+(assert
+ (let ((?x118 (+ total_uncertainty uncertainty_survey)))
+ (let (($x174 (>= ?x118 0.0)))
+ (not $x174))))
 (check-sat)

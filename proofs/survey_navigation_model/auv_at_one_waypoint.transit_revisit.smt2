@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit_comm
-; claim: action 'transit_comm' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation auv_at_one_waypoint/transit_revisit
+; claim: action 'transit_revisit' preserves invariant 'auv_at_one_waypoint' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -31,8 +31,9 @@
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
-(declare-fun comm_radius (area) Real)
-(declare-fun is_comm (waypoint waypoint area) Bool)
+(declare-fun area_width () Real)
+(declare-fun has_survey (waypoint) Bool)
+(declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -103,14 +104,17 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x123 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x118 (is_comm arg.from arg.to arg.via)))
+ (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
+ (let (($x119 (has_survey arg.to)))
+ (let (($x125 (and $x119 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x118 (is_revisit arg.from arg.to arg.via)))
  (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 (< total_uncertainty (comm_radius arg.via)) $x123)))))
+ (and $x117 can_transit $x118 $x130 (<= ?x120 max_uncertainty)))))))))
 (assert
- (let ((?x134 (bit_rate arg.via)))
- (and (distinct ?x134 0.0) true)))
-(assert
- (let (($x123 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (not $x123)))
+ (let (($x217 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (let (($x215 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x215 $x88))))
+ ))
+ (not $x217)))
 (check-sat)

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit_revisit
-; claim: action 'transit_revisit' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_width_nonnegative/transit_comm
+; claim: action 'transit_comm' preserves invariant 'total_width_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -31,8 +31,9 @@
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
-(declare-fun is_revisit (waypoint waypoint area) Bool)
+(declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -103,14 +104,17 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
- (let (($x121 (<= ?x120 max_uncertainty)))
+ (let ((?x120 (uncertainty_comm arg.from arg.to arg.via)))
+ (let ((?x121 (+ total_uncertainty ?x120)))
  (let (($x119 (has_survey arg.to)))
- (let (($x118 (is_revisit arg.from arg.to arg.via)))
+ (let (($x125 (and $x119 (< (+ ?x121 uncertainty_survey) sonar_range) (< survey_data data_threshold))))
+ (let (($x118 (is_comm arg.from arg.to arg.via)))
  (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x119 $x121)))))))
+ (and $x117 can_transit $x118 (or $x125 (>= total_width area_width)) (<= ?x121 max_uncertainty)))))))))
 (assert
- (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
- (let (($x121 (<= ?x120 max_uncertainty)))
- (not $x121))))
+ (let ((?x154 (bit_rate arg.via)))
+ (and (distinct ?x154 0.0) true)))
+(assert
+ (let (($x111 (>= total_width 0.0)))
+ (not $x111)))
 (check-sat)

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/survey
-; claim: action 'survey' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_time_nonnegative/transit_gps
+; claim: action 'transit_gps' preserves invariant 'total_time_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -28,9 +28,11 @@
 (declare-fun total_data () Real)
 (declare-fun total_width () Real)
 (declare-fun max_uncertainty () Real)
-(declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
+(declare-fun has_survey (waypoint) Bool)
+(declare-fun is_gps (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -101,15 +103,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x118 (+ total_uncertainty uncertainty_survey)))
- (let (($x122 (<= ?x118 max_uncertainty)))
- (let (($x117 (is_survey arg.from arg.to)))
+ (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
+ (let (($x118 (has_survey arg.to)))
+ (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x117 (is_gps arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range ?x118) (< (+ total_data survey_data) data_threshold) $x122))))))
+ (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
 (assert
- (and (distinct survey_speed 0.0) true))
-(assert
- (let ((?x118 (+ total_uncertainty uncertainty_survey)))
- (let (($x122 (<= ?x118 max_uncertainty)))
- (not $x122))))
+ (let (($x182 (>= (+ total_time (time_gps arg.from arg.to)) 0.0)))
+ (not $x182)))
 (check-sat)

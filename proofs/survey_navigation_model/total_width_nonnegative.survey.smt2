@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/survey
-; claim: action 'survey' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_width_nonnegative/survey
+; claim: action 'survey' preserves invariant 'total_width_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -101,15 +101,14 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x118 (+ total_uncertainty uncertainty_survey)))
- (let (($x122 (<= ?x118 max_uncertainty)))
  (let (($x117 (is_survey arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_survey $x117 (> sonar_range ?x118) (< (+ total_data survey_data) data_threshold) $x122))))))
+ (and $x116 can_survey $x117 (> sonar_range (+ total_uncertainty uncertainty_survey)) (< (+ total_data survey_data) data_threshold) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))
 (assert
  (and (distinct survey_speed 0.0) true))
 (assert
- (let ((?x118 (+ total_uncertainty uncertainty_survey)))
- (let (($x122 (<= ?x118 max_uncertainty)))
- (not $x122))))
+ (let ((?x127 (* (- 1.0) uncertainty_survey)))
+ (let ((?x128 (* (- 1.0) total_uncertainty)))
+ (let (($x174 (>= (+ total_width sonar_range ?x128 ?x127) 0.0)))
+ (not $x174)))))
 (check-sat)

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit
-; claim: action 'transit' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_uncertainty_nonnegative/transit_gps
+; claim: action 'transit_gps' preserves invariant 'total_uncertainty_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -30,8 +30,9 @@
 (declare-fun max_uncertainty () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
-(declare-fun is_transit (waypoint waypoint) Bool)
+(declare-fun is_gps (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
@@ -102,12 +103,14 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x121 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
+ (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
  (let (($x118 (has_survey arg.to)))
- (let (($x117 (is_transit arg.from arg.to)))
+ (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x117 (is_gps arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x118 $x121))))))
+ (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
 (assert
- (let (($x121 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (not $x121)))
+ (let ((?x119 (uncertainty_gps arg.from arg.to)))
+ (let (($x131 (>= ?x119 0.0)))
+ (not $x131))))
 (check-sat)

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit
-; claim: action 'transit' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_data_nonnegative/transit
+; claim: action 'transit' preserves invariant 'total_data_nonnegative' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -30,6 +30,8 @@
 (declare-fun max_uncertainty () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
+(declare-fun has_survey (waypoint) Bool)
 (declare-fun is_transit (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
@@ -101,11 +103,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x120 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
+ (let ((?x119 (uncertainty_transit arg.from arg.to)))
+ (let ((?x120 (+ total_uncertainty ?x119)))
+ (let (($x118 (has_survey arg.to)))
+ (let (($x125 (and $x118 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
  (let (($x117 (is_transit arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x120)))))
+ (and $x116 can_transit $x117 $x130 (<= ?x120 max_uncertainty))))))))))
 (assert
- (let (($x120 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (not $x120)))
+ (let (($x100 (>= total_data 0.0)))
+ (not $x100)))
 (check-sat)

@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit_comm
-; claim: action 'transit_comm' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation auv_at_one_waypoint/transit_comm
+; claim: action 'transit_comm' preserves invariant 'auv_at_one_waypoint' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -31,6 +31,8 @@
 (declare-fun arg.via () area)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
+(declare-fun has_survey (waypoint) Bool)
 (declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
  (> survey_speed 0.0))
@@ -102,14 +104,20 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x121 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
+ (let ((?x120 (uncertainty_comm arg.from arg.to arg.via)))
+ (let ((?x121 (+ total_uncertainty ?x120)))
+ (let (($x119 (has_survey arg.to)))
+ (let (($x125 (and $x119 (< (+ ?x121 uncertainty_survey) sonar_range) (< survey_data data_threshold))))
  (let (($x118 (is_comm arg.from arg.to arg.via)))
  (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x121)))))
+ (and $x117 can_transit $x118 (or $x125 (>= total_width area_width)) (<= ?x121 max_uncertainty)))))))))
 (assert
- (let ((?x126 (bit_rate arg.via)))
- (and (distinct ?x126 0.0) true)))
+ (let ((?x154 (bit_rate arg.via)))
+ (and (distinct ?x154 0.0) true)))
 (assert
- (let (($x121 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (not $x121)))
+ (let (($x225 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
+ (let (($x223 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x223 $x88))))
+ ))
+ (not $x225)))
 (check-sat)

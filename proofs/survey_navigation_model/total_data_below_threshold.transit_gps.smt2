@@ -1,5 +1,5 @@
-; auvplan obligation total_uncertainty_within_horizon/transit_gps
-; claim: action 'transit_gps' preserves invariant 'total_uncertainty_within_horizon' (under the assumptions and all invariants)
+; auvplan obligation total_data_below_threshold/transit_gps
+; claim: action 'transit_gps' preserves invariant 'total_data_below_threshold' (under the assumptions and all invariants)
 ; the script asserts the negation: unsat = proven, sat = refuted
 ; 
 (set-info :status unknown)
@@ -30,6 +30,7 @@
 (declare-fun max_uncertainty () Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun area_width () Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_gps (waypoint waypoint) Bool)
 (assert
@@ -102,14 +103,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x119 (uncertainty_gps arg.from arg.to)))
- (let (($x120 (<= ?x119 max_uncertainty)))
+ (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
  (let (($x118 (has_survey arg.to)))
+ (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
  (let (($x117 (is_gps arg.from arg.to)))
  (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x118 $x120)))))))
+ (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
 (assert
- (let ((?x119 (uncertainty_gps arg.from arg.to)))
- (let (($x120 (<= ?x119 max_uncertainty)))
- (not $x120))))
+ (let (($x180 (< 0.0 data_threshold)))
+ (not $x180)))
 (check-sat)
