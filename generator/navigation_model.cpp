@@ -252,6 +252,37 @@ double matching_noise_scale(const Mission& m, double horizon_m) {
   return hi;
 }
 
+// The candidate horizons, each handed to `consider`: the whole no-fix lawnmower (its length iterated to a fixed point:
+// more legs, a longer horizon, faster growth) and, with GPS, k legs after a fix for k = 1..16 (the descent, k legs,
+// k - 1 U-turns).
+template <typename Consider>
+void choose_horizon(const Mission& m, const Consider& consider) {
+  const NavigationSensors& sensors = m.navigation.sensors;
+  Mission probe = m;
+  probe.navigation.growth_straight_per_m = probe.navigation.growth_turning_per_m = 0.0;
+  double h = lawnmower_length_m(probe);
+  for (int i = 0; i < 30; ++i) {
+    double next = 0.0;
+    try {
+      next = lawnmower_length_m(with_model(m, linear_model(m, sensors, h)));
+    } catch (const model::InputError&) {
+      break;
+    }
+    if (next <= h * (1.0 + 1e-9)) {
+      consider(h);
+      break;
+    }
+    h = next;
+  }
+  if (!m.gps.allowed) return;
+  LegCount count;
+  const SurveyLayout layout = plan_survey(probe, &count);
+  const double descent_m =
+      m.depth_m / std::tan(m.vehicle.max_pitch_rad) + 2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m;
+  const double turn_m = std::numbers::pi * std::max(m.sonar_range_per_side_m, m.vehicle.min_turn_radius_m);
+  for (int k = 1; k <= 16; ++k) consider(descent_m + k * layout.leg_length_m + (k - 1) * turn_m);
+}
+
 void apply(Mission& m, const LinearNavigationModel& lm) { m = with_model(m, lm); }
 
 }  // namespace
@@ -284,36 +315,10 @@ void derive_navigation(Mission& m) {
     const Candidate c = evaluate(m, linear_model(m, n.sensors, h));
     if (c.estimated_time_s < best.estimated_time_s) best = c;
   };
-  double h = 0.0;
-  {
-    // Start from the lawnmower the grade's one-leg growth gives.
-    Mission probe = m;
-    probe.navigation.growth_straight_per_m = probe.navigation.growth_turning_per_m = 0.0;
-    h = lawnmower_length_m(probe);
-  }
-  for (int i = 0; i < 30; ++i) {
-    Mission trial = with_model(m, linear_model(m, n.sensors, h));
-    double next = 0.0;
-    try {
-      next = lawnmower_length_m(trial);
-    } catch (const model::InputError&) {
-      break;
-    }
-    if (next <= h * (1.0 + 1e-9)) {
-      consider(h);
-      break;
-    }
-    h = next;
-  }
-  if (m.gps.allowed) {
-    // Horizons of k legs after a fix: the descent, k legs with their run-ins, k - 1 U-turns.
-    Mission probe = m;
-    probe.navigation.growth_straight_per_m = probe.navigation.growth_turning_per_m = 0.0;
-    LegCount count;
-    const SurveyLayout layout = plan_survey(probe, &count);
-    const double descent_m = m.depth_m / std::tan(m.vehicle.max_pitch_rad) + 2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m;
-    const double turn_m = std::numbers::pi * std::max(m.sonar_range_per_side_m, m.vehicle.min_turn_radius_m);
-    for (int k = 1; k <= 16; ++k) consider(descent_m + k * layout.leg_length_m + (k - 1) * turn_m);
+  if (n.horizon_m > 0.0) {  // the mission fixes it (navigation.horizon_m)
+    consider(n.horizon_m);
+  } else {
+    choose_horizon(m, consider);
   }
   if (!std::isfinite(best.estimated_time_s)) {
     throw_input_error(m.source, "/navigation",

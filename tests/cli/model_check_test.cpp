@@ -90,6 +90,20 @@ TEST_CASE("model check holds on a mission whose numbers are propagated from its 
   CHECK(c.reasons.empty());
 }
 
+TEST_CASE("an old growth-only mission is flown by a vehicle matched to its numbers: the model holds") {
+  // docs/examples/thesis-12.5m-gps.json gives only growth numbers (0.0177 / 0.025 per m, the thesis's): the
+  // simulated vehicle is the calibrated grade scaled to meet them at the no-fix lawnmower's length.
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/thesis-12.5m-gps.json");
+  const Planned p = planned(nlohmann::json::parse(in));
+  REQUIRE(p.mission.navigation.source == generator::NavigationSource::GrowthOnly);
+  CHECK(p.mission.navigation.simulated_noise_scale < 0.5);  // the thesis's drift is a fraction of the calibrated
+  const ModelCheck c = check_model(p.mission, p.path, p.time_s, 6, two_threads());
+  CAPTURE(model_check_text(c));
+  CHECK(c.verdict == ModelCheck::Verdict::Holds);
+  CHECK(c.legs_within_percent() >= 99.0);
+  CHECK(std::abs(c.time_error_percent()) < 2.0);
+}
+
 TEST_CASE("model check: the flown operation time off the planned is a reason of its own; 0 runs skip it") {
   const Planned p = planned(graded_mission(-1.0));
   // The same runs against a planned time 5 % short of the plan's: the time no longer holds, the legs still do.

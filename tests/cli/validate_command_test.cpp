@@ -79,3 +79,31 @@ TEST_CASE("validate: unreadable input exits 2 with the position") {
   const auto d = run_auvplan({"validate", f.problem, f.problem, plan});
   CHECK(d.exit_code == 2);
 }
+
+TEST_CASE("the horizon rule: a plan that flies past the navigation model's horizon without a fix is invalid") {
+  // Issue 14: the mission names its grade; the generator propagates its growth (0.0596 per m) and the horizon it
+  // holds for (690 m after a fix), which the domain enforces as total_uncertainty <= max_uncertainty (42.23 m). Two
+  // 600 m legs without a fix fly past it: the validator rejects the U-turn that would start the second.
+  const std::string mission = temporary_file("horizon.json", R"({"name": "horizon",
+    "area": {"polygon": [[0, 0], [350, 0], [350, 600], [0, 600]], "depth_m": 10},
+    "start": {"position": [30, -40], "heading_deg": 0, "uncertainty_m": 3},
+    "vehicle": {"survey_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20,
+                "navigation_grade": "mems_ahrs_dvl"},
+    "sonar": {"range_per_side_m": 50}, "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 5}})");
+  const std::string dir = mission + ".out";
+  const auto g = run_auvplan({"generate", mission, "-o", dir, "--json"});
+  CAPTURE(g.err);
+  REQUIRE(g.exit_code == 0);
+  const auto navigation = nlohmann::json::parse(g.out)["navigation"];
+  CHECK(navigation["source"] == "propagated");
+  CHECK(navigation["horizon_m"].get<double>() == doctest::Approx(690.3).epsilon(0.01));
+  const std::string plan = temporary_file("horizon.plan", "(transit start wp0)\n(survey wp0 wp1)\n(transit wp1 wp3)\n");
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", plan});
+  CHECK(v.exit_code == 1);
+  CHECK(v.out.find("invalid: step 3 (transit wp1 wp3): (<= (+ (total_uncertainty) (uncertainty_transit wp1 wp3)) "
+                   "(max_uncertainty)) is false") != std::string::npos);
+  // The first leg alone stays within it.
+  const std::string one_leg = temporary_file("horizon-one.plan", "(transit start wp0)\n(survey wp0 wp1)\n");
+  const auto w = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", one_leg});
+  CHECK(w.out.find("max_uncertainty") == std::string::npos);
+}

@@ -10,6 +10,7 @@ auvplan_add_test_executable(generator_tests
   mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp
   mission_test.cpp
+  navigation_model_test.cpp
   path_planner_test.cpp
   problem_generator_test.cpp
   revisit_planner_test.cpp

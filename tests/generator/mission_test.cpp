@@ -214,3 +214,78 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
 
 }  // namespace
 }  // namespace auvplan::generator
+
+namespace auvplan::generator {
+namespace {
+
+TEST_CASE("the vehicle described once: grade, sensor overrides, limits and current are read (issue 14)") {
+  json j = testing::box_mission();
+  j.erase("navigation");
+  j["vehicle"]["navigation_grade"] = "fog_ins_dvl";
+  j["vehicle"]["sensors"] = {{"gps_noise_m", 2.5}, {"dvl", true}, {"velocity_scale_sigma", 0.001}};
+  j["vehicle"]["max_speed_mps"] = 2.0;
+  j["vehicle"]["max_climb_rate_mps"] = 1.2;
+  j["current"] = {{"east_mps", 0.2}, {"variation_sigma_mps", 0.05}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  CHECK(m.navigation.source == NavigationSource::Propagated);
+  CHECK(m.navigation.grade == "fog_ins_dvl");
+  CHECK(m.navigation.sensors.gps_noise_m == 2.5);
+  CHECK(m.navigation.sensors.velocity_scale_sigma == 0.001);
+  CHECK(m.navigation.sensors.heading_bias_walk_rad_rts == find_navigation_grade("fog_ins_dvl")->sensors.heading_bias_walk_rad_rts);
+  CHECK(m.vehicle.limits.max_speed_mps == 2.0);
+  CHECK(m.vehicle.limits.max_climb_rate_mps == 1.2);
+  CHECK(!m.vehicle.limits.max_dive_rate_mps);
+  CHECK(m.current.east_mps == 0.2);
+  CHECK(m.current.variation_time_constant_s == 600.0);
+  CHECK(m.navigation.growth_straight_per_m > 0.0);  // propagated
+}
+
+TEST_CASE("a speed or manoeuvre beyond the vehicle's stated limits is an input error, never a silent cap") {
+  SUBCASE("survey speed above the maximum speed") {
+    json j = testing::box_mission();
+    j["vehicle"]["survey_speed_mps"] = 2.5;
+    j["vehicle"]["transit_speed_mps"] = 1.5;
+    j["vehicle"]["max_speed_mps"] = 2.0;
+    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a speed the vehicle can fly, at most "
+                         "/vehicle/max_speed_mps = 2 m/s, got 2.5");
+  }
+  SUBCASE("transit speed above the maximum speed") {
+    json j = testing::box_mission();
+    j["vehicle"]["max_speed_mps"] = 1.8;  // survey 1.0, transit 2.0
+    CHECK(error_of(j) == "m.json: /vehicle/transit_speed_mps: expected a speed the vehicle can fly, at most "
+                         "/vehicle/max_speed_mps = 1.8 m/s, got 2");
+  }
+  SUBCASE("a GPS fix climbs faster than the stated climb rate") {
+    json j = testing::box_mission();
+    j["gps"] = {{"allowed", true}};
+    j["vehicle"]["max_climb_rate_mps"] = 0.5;  // 2 m/s at 30 degrees: 1 m/s
+    CHECK(error_of(j).find("m.json: /vehicle/max_pitch_deg: expected a climb the vehicle can fly: at "
+                           "/vehicle/max_pitch_deg and /vehicle/transit_speed_mps a GPS fix climbs at 1 m/s, above "
+                           "/vehicle/max_climb_rate_mps = 0.5 m/s") == 0);
+  }
+  SUBCASE("no limit stated: nothing caps what the mission asks") {
+    json j = testing::box_mission();
+    j["vehicle"]["survey_speed_mps"] = 2.5;
+    j["vehicle"]["transit_speed_mps"] = 3.0;
+    CHECK(error_of(j) == "");
+  }
+  SUBCASE("an unknown grade names the ones there are") {
+    json j = testing::box_mission();
+    j["vehicle"]["navigation_grade"] = "ring_laser";
+    CHECK(error_of(j) == "m.json: /vehicle/navigation_grade: expected one of \"mems_ahrs_dvl\", \"fog_ins_dvl\", "
+                         "\"mems_ahrs_no_dvl\", got string \"ring_laser\"");
+  }
+  SUBCASE("neither growth numbers nor a grade") {
+    json j = testing::box_mission();
+    j.erase("navigation");
+    CHECK(error_of(j).find("m.json: /navigation: required key is missing") == 0);
+  }
+  SUBCASE("a current as fast as the vehicle") {
+    json j = testing::box_mission();
+    j["current"] = {{"east_mps", 1.0}};
+    CHECK(error_of(j).find("m.json: /current/east_mps: expected a current slower than the vehicle's") == 0);
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::generator

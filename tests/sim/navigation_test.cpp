@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "generator/navigation_model.hpp"
 #include "sim/current.hpp"
 #include "sim/guidance.hpp"
 #include "sim/navigation.hpp"
@@ -157,4 +158,64 @@ TEST_CASE("the heading-bias error is continuous through a turn: neighbouring leg
   CHECK(std::sqrt(joined2) < 2.0);                    // measured 0.56 m against 18.4 m: the turn keeps them together
   CHECK(std::sqrt(joined2) < 0.1 * std::sqrt(far2));
   CHECK(std::sqrt(far2) == doctest::Approx(std::sqrt(end2)).epsilon(0.2));  // the far end: the second leg's error
+}
+
+namespace {
+
+// 3 x the RMS of the true-minus-estimated across-track error at each distance of a straight flown at 1.2 m/s (no
+// current, no GPS), over `runs` runs of the simulated vehicle's sensors and filter.
+std::vector<double> monte_carlo_across_3sigma(const SensorParams& sensors, double start_sigma_m,
+                                              const std::vector<double>& distances_m, int runs) {
+  const double dt = 0.2, v = 1.2;
+  std::vector<double> sum2(distances_m.size(), 0.0);
+  for (int run = 0; run < runs; ++run) {
+    Rng rng(7000 + static_cast<std::uint64_t>(run));
+    VehicleState initial;
+    initial.position = Eigen::Vector3d(0.0, 0.0, 10.0);  // submerged: no GPS
+    initial.surge_mps = v;
+    initial.ground_velocity = Eigen::Vector3d(v, 0.0, 0.0);
+    Vehicle vehicle(VehicleParams{}, initial);
+    SensorSuite suite(sensors, rng);
+    Navigation nav(Eigen::Vector3d(rng.normal(0.0, start_sigma_m), rng.normal(0.0, start_sigma_m), 10.0),
+                   start_sigma_m, sensors);
+    std::size_t next = 0;
+    while (next < distances_m.size()) {
+      // Hold the true heading east (the truth flies the line; only the navigation errs).
+      vehicle.step(ActuatorCommand{v, 0.0, 0.0}, Eigen::Vector2d::Zero(), dt);
+      nav.step(suite.read(vehicle.state(), dt, rng), dt);
+      if (vehicle.state().position.x() >= distances_m[next]) {
+        const double e = vehicle.state().position.y() - nav.horizontal().position().y();
+        sum2[next++] += e * e;
+      }
+    }
+  }
+  std::vector<double> out;
+  for (double s : sum2) out.push_back(3.0 * std::sqrt(s / runs));
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the planner's error propagation matches Monte Carlo of the simulator's own error model within 10 %") {
+  // Issue 14: the 3-sigma the plan credits comes from generator/navigation_model.hpp; here its across-track figure
+  // against 300 runs of the sensors and filter the simulated vehicle flies, for the calibrated grade and the
+  // fibre-optic INS (whose turn-on heading bias makes the error grow linearly).
+  const std::vector<double> distances{150.0, 300.0, 600.0};
+  for (const std::string name : {"mems_ahrs_dvl", "fog_ins_dvl"}) {
+    CAPTURE(name);
+    const auto grade = auvplan::generator::find_navigation_grade(name);
+    REQUIRE(grade);
+    const double start_sigma = 1.5;
+    const auto model = auvplan::generator::propagate_straight(
+        grade->sensors, {}, auvplan::generator::start_covariance(grade->sensors, 3.0 * start_sigma), 1.2, distances);
+    const std::vector<double> mc = monte_carlo_across_3sigma(grade->sensors, start_sigma, distances, 300);
+    for (std::size_t i = 0; i < distances.size(); ++i) {
+      CAPTURE(distances[i]);
+      MESSAGE(name << " at " << distances[i] << " m: propagated 3-sigma " << 3.0 * model[i].across_track_sigma_m
+                   << " m, Monte Carlo " << mc[i] << " m");
+      CHECK(3.0 * model[i].across_track_sigma_m == doctest::Approx(mc[i]).epsilon(0.10));
+      // The radial bound the planner uses is at least the across-track figure.
+      CHECK(model[i].radial_three_sigma_m >= 3.0 * model[i].across_track_sigma_m);
+    }
+  }
 }
