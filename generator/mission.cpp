@@ -283,7 +283,15 @@ private:
     p.cluster_max_angle_rad = angle * kDegree;
     p.decimals = g.integer("decimals", 0, p.decimals);
     if (p.decimals > 6) g.fail("decimals", "an integer in [0, 6]");
-    p.deadlock_free = g.boolean("deadlock_free", p.deadlock_free);
+    if (g.has("domain") && g.has("deadlock_free"))
+      g.fail("deadlock_free", "either /generator/domain or this older key for it, not both");
+    if (g.has("deadlock_free")) {  // files written before generator.domain: the two fixes they could choose
+      p.domain = g.boolean("deadlock_free") ? model::SurveyDomainVariant::HasSurvey : model::SurveyDomainVariant::Original;
+    }
+    const std::string domain(model::name(p.domain));
+    const auto variant = model::survey_domain_variant(g.string("domain", domain));
+    if (!variant) g.fail("domain", model::survey_domain_variant_names());
+    p.domain = *variant;
     p.comm_guard = g.boolean("comm_guard", p.comm_guard);
     g.finish();
   }

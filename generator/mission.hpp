@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "generator/path.hpp"
+#include "model/survey_domain_variant.hpp"
 
 namespace auvplan::generator {
 
@@ -73,7 +74,9 @@ struct GeneratorParameters {
   double cluster_max_length_m = 100.0;      // revisit clusters: along-heading extent
   double cluster_max_angle_rad = 0.3490658503988659;  // revisit clusters: spread of headings (20 degrees)
   int decimals = 2;                         // digits after the point in the problem's numbers
-  bool deadlock_free = true;                // emit (has_survey ?wp) and use the domain's deadlock fix
+  // The domain's deadlock fix (generator.domain; the older generator.deadlock_free: true = has_survey, false =
+  // original). Default: the repaired fix, the one the verifier found deadlock- and loss-free.
+  model::SurveyDomainVariant domain = model::kDefaultSurveyDomainVariant;
   bool comm_guard = false;                  // the domain's communication-uncertainty guard
   friend bool operator==(const GeneratorParameters&, const GeneratorParameters&) = default;
 };

@@ -11,6 +11,7 @@
 #include "generator/rounding.hpp"
 #include "generator/transit_planner.hpp"
 #include "model/error.hpp"
+#include "model/survey_domain_variant.hpp"
 
 namespace auvplan::generator {
 namespace {
@@ -85,8 +86,7 @@ GeneratedProblem generate_problem(const Mission& m) {
                             std::to_string(m.parameters.distance_threshold_m) + " m");
   }
   g.data = problem_data(g.layout, m);
-  g.options.deadlock_free = m.parameters.deadlock_free;
-  g.options.comm_guard = m.parameters.comm_guard;
+  g.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard);
   g.problem = model::survey_problem(g.data, g.options);
   return g;
 }

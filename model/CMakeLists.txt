@@ -22,6 +22,7 @@ add_library(model
   pddl_writer.cpp
   requirements.cpp
   survey_domain.cpp
+  survey_domain_variant.cpp
   survey_problem.cpp
 )
 auvplan_target_defaults(model)

@@ -1,12 +1,15 @@
 // auvplan domain: the survey domain, defined once in the DSL, printed as PDDL (and its invariants on request).
+// Without an option it prints the default variant, the one `generate` writes for a mission without generator.domain.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <iostream>
 
+#include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
 #include "verify/invariant_file.hpp"
@@ -16,6 +19,7 @@ namespace auvplan::cli {
 namespace {
 
 struct DomainOptions {
+  std::string variant;  // --domain NAME; "" = the flags below, or the default
   bool deadlock_free = false;
   bool comm_guard = false;
   bool deadlock_free_repaired = false;
@@ -24,9 +28,28 @@ struct DomainOptions {
   std::string invariants_out;
 };
 
+model::SurveyDomainVariant chosen_variant(const DomainOptions& o) {
+  if (!o.variant.empty()) {
+    if (o.deadlock_free || o.deadlock_free_repaired)
+      throw model::InputError(
+          "--domain and --deadlock-free / --deadlock-free-repaired choose the same thing: give one");
+    const auto v = model::survey_domain_variant(o.variant);
+    if (!v)
+      throw model::InputError("--domain: expected " + model::survey_domain_variant_names() + ", got '" + o.variant +
+                              "'");
+    return *v;
+  }
+  if (o.deadlock_free && o.deadlock_free_repaired)
+    throw model::InputError("--deadlock-free and --deadlock-free-repaired are two variants: give one");
+  if (o.deadlock_free) return model::SurveyDomainVariant::HasSurvey;
+  if (o.deadlock_free_repaired) return model::SurveyDomainVariant::Repaired;
+  return model::kDefaultSurveyDomainVariant;
+}
+
 int run_domain(const DomainOptions& o) {
-  const model::SurveyModel survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard,
-                                                        .deadlock_free_repaired = o.deadlock_free_repaired});
+  const model::SurveyDomainVariant variant = chosen_variant(o);
+  const model::SurveyDomainOptions options = model::domain_options(variant, o.comm_guard);
+  const model::SurveyModel survey = model::survey_model(options);
   const model::Domain& domain = survey.domain;
   if (!o.invariants_out.empty())
     write_text_output(o.invariants_out, verify::write_invariants({survey.invariants, survey.assumptions}));
@@ -38,9 +61,11 @@ int run_domain(const DomainOptions& o) {
                      {"predicates", domain.predicates.size()},
                      {"functions", domain.functions.size()},
                      {"actions", domain.actions.size()},
-                     {"deadlock_free", o.deadlock_free},
-                     {"comm_guard", o.comm_guard},
-                     {"deadlock_free_repaired", o.deadlock_free_repaired}};
+                     {"variant", model::name(variant)},
+                     {"default", variant == model::kDefaultSurveyDomainVariant},
+                     {"deadlock_free", options.deadlock_free},
+                     {"comm_guard", options.comm_guard},
+                     {"deadlock_free_repaired", options.deadlock_free_repaired}};
     if (o.output.empty()) {
       j["pddl"] = pddl;
     } else {
@@ -57,11 +82,16 @@ int run_domain(const DomainOptions& o) {
 
 void register_domain_command(CLI::App& app, CommandAction& selected) {
   auto options = std::make_shared<DomainOptions>();
-  CLI::App* cmd = app.add_subcommand("domain", "Print the survey domain (defined once in the DSL) as PDDL");
-  cmd->add_flag("--deadlock-free", options->deadlock_free, "Add has_survey: no transit to a fully surveyed waypoint");
-  cmd->add_flag("--deadlock-free-repaired", options->deadlock_free_repaired,
-                "has_survey, and a transit must leave the next survey possible or end the mission (width covered, "
-                "no data on board): deadlock_free without its lost plans");
+  CLI::App* cmd = app.add_subcommand(
+      "domain",
+      "Print the survey domain (defined once in the DSL) as PDDL; by default the repaired variant, the one "
+      "`generate` writes for a mission without generator.domain");
+  cmd->add_option("--domain", options->variant,
+                  "Variant: repaired (default; has_survey, and a transit must leave the next survey possible or end "
+                  "the mission: width covered, no data on board), has_survey (the thesis's fix, section 6-2; loses "
+                  "every plan that ends with a data hand-over) or original (appendix B, no fix)");
+  cmd->add_flag("--deadlock-free", options->deadlock_free, "The same as --domain has_survey");
+  cmd->add_flag("--deadlock-free-repaired", options->deadlock_free_repaired, "The same as --domain repaired");
   cmd->add_flag("--comm-guard", options->comm_guard, "Communicate only while the uncertainty is below comm_radius");
   cmd->add_option("-o,--output", options->output, "Write the PDDL to FILE instead of stdout");
   cmd->add_flag("--json", options->json, "Print a JSON summary (with the PDDL text unless -o is given)");

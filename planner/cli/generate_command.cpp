@@ -1,5 +1,6 @@
 // auvplan generate: a mission file through the Problem Generator (generator/) into problem.pddl, domain.pddl,
-// layout.geojson, layout.svg and a summary; with --plan, the Path Planner's outputs for that plan as well.
+// layout.geojson, layout.svg and a summary; with --plan, the Path Planner's outputs for that plan as well. The
+// problem written is then tried with the Task Planner (--check-limit): proven unsolvable is exit 1.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
@@ -17,8 +18,10 @@
 #include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/output.hpp"
+#include "planner/system/solvability_check.hpp"
 
 namespace auvplan::cli {
 
@@ -30,7 +33,20 @@ struct GenerateOptions {
   std::string plan;
   bool json = false;
   bool lawnmower = false;
+  double check_limit_s = 2.0;  // the Task Planner's try of the problem written; 0 skips it
 };
+
+nlohmann::json to_json(const system::SolvabilityCheck& c) {
+  nlohmann::json j{{"result", system::to_string(c.result)}, {"limit_s", c.limit_s}, {"time_s", c.time_s}};
+  if (c.result == system::SolvabilityCheck::Result::Solvable) {
+    j["cost"] = c.cost;
+    j["optimal"] = c.optimal;
+    j["plan_steps"] = c.steps;
+    j["validated"] = true;  // plan_task returns only plans the exact validator accepted
+  }
+  if (!c.reason.empty()) j["reason"] = c.reason;
+  return j;
+}
 
 nlohmann::json summary(const generator::GeneratedProblem& g, const generator::Mission& m, double seconds) {
   const auto& d = g.data;
@@ -52,7 +68,7 @@ nlohmann::json summary(const generator::GeneratedProblem& g, const generator::Mi
             {"transit_comm", d.comms.size()}}},
           {"helix_gps_fixes", std::count_if(g.layout.gps_transits.begin(), g.layout.gps_transits.end(),
                                             [](const generator::Move& mv) { return mv.helix; })},
-          {"deadlock_free", g.options.deadlock_free},
+          {"domain", model::name(model::variant_of(g.options))},
           {"comm_guard", g.options.comm_guard},
           {"coordinates", m.origin ? "wgs84" : "local_m"},
           {"generation_time_s", seconds}};
@@ -69,8 +85,8 @@ int run_generate(const GenerateOptions& o) {
   std::filesystem::create_directories(o.directory, ec);
   if (ec) throw model::InputError(o.directory + ": cannot create the output directory: " + ec.message());
   const auto out = [&](const std::string& name) { return (std::filesystem::path(o.directory) / name).string(); };
-  std::vector<std::string> written{out("problem.pddl"), out("domain.pddl"), out("layout.geojson"),
-                                   out("layout.svg"), out("summary.json")};
+  std::vector<std::string> written{out("problem.pddl"), out("domain.pddl"), out("layout.geojson"), out("layout.svg"),
+                                   out("summary.json")};
   write_text_output(out("problem.pddl"), model::write_problem(g.problem, domain));
   write_text_output(out("domain.pddl"), model::write_domain(domain));
   write_text_output(out("layout.geojson"), generator::to_geojson(mission, g.layout));
@@ -97,11 +113,22 @@ int run_generate(const GenerateOptions& o) {
   }
   if (o.lawnmower) write_path(generator::lawnmower_path(mission), g.layout, "lawnmower");
   s["files"] = written;
+  // After the files are written: a problem found unsolvable is still there to inspect.
+  const system::SolvabilityCheck check = system::check_solvable(g, o.check_limit_s);
+  s["check"] = to_json(check);
   write_text_output(out("summary.json"), s.dump(2) + "\n");
+  const int code = check.result == system::SolvabilityCheck::Result::Unsolvable ? kNo : kSuccess;
+  if (check.result == system::SolvabilityCheck::Result::Unsolvable) {
+    std::cerr << o.mission << ": the generated problem " << out("problem.pddl") << " is unsolvable (the Task Planner "
+              << "proved it in " << check.time_s << " s): " << check.reason << "\n";
+  } else if (check.result == system::SolvabilityCheck::Result::Undecided) {
+    std::cerr << "warning: " << o.mission << ": the generated problem was neither solved nor proven unsolvable "
+              << "within --check-limit " << o.check_limit_s << " s: " << check.reason << "\n";
+  }
 
   if (o.json) {
     std::cout << s.dump(2) << "\n";
-    return kSuccess;
+    return code;
   }
   const auto& c = s["connections"];
   std::cout << "mission " << mission.name << ": " << g.data.legs.size() << " legs, " << g.data.waypoints.size()
@@ -113,7 +140,11 @@ int run_generate(const GenerateOptions& o) {
             << "generated in " << seconds << " s; wrote";
   for (const std::string& f : written) std::cout << " " << f;
   std::cout << "\n";
-  return kSuccess;
+  if (check.result == system::SolvabilityCheck::Result::Solvable) {
+    std::cout << "check: solvable, a validated plan of " << check.steps << " steps, cost " << check.cost
+              << (check.optimal ? " (optimal)" : "") << ", in " << check.time_s << " s\n";
+  }
+  return code;
 }
 
 }  // namespace
@@ -125,6 +156,10 @@ void register_generate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("-o,--output", options->directory, "Output directory (default: .)");
   cmd->add_option("--plan", options->plan, "A plan (one ground action per line): also write its path outputs");
   cmd->add_flag("--lawnmower", options->lawnmower, "Also write the baseline lawnmower path");
+  cmd->add_option("--check-limit", options->check_limit_s,
+                  "Seconds for the Task Planner to try the problem written (default 2; 0: no check). Proven "
+                  "unsolvable: exit 1; undecided: a warning")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
   cmd->callback([options, &selected] { selected = [options] { return run_generate(*options); }; });
 }

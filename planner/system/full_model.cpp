@@ -13,6 +13,7 @@
 #include "generator/uncertainty.hpp"
 #include "model/error.hpp"
 #include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
 
 namespace auvplan::system {
 
@@ -173,7 +174,8 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
 
   // Which visit flies each leg; the surveyed legs in across order.
   // A last move that is not followed by a survey (a final data hand-over) may end at a leg an earlier visit flew:
-  // without the domain's deadlock fix (generator.deadlock_free false) nothing keeps it from a surveyed leg's end.
+  // only has_survey keeps it from a surveyed leg's end (the original domain does not, the repaired one lets it
+  // end the mission anywhere once the width is covered and no data is on board).
   // Such a leg keeps the visit that surveyed it; the last move only ends at its entry pose.
   std::vector<int> visit_of(n_legs, -1);
   for (std::size_t i = 0; i < plan.visits.size(); ++i) {
@@ -425,8 +427,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
   out.end_uncertainty_m = pass.end_u;
   out.end_data_bytes = pass.end_data;
 
-  out.options.deadlock_free = m.parameters.deadlock_free;
-  out.options.comm_guard = m.parameters.comm_guard;
+  out.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard);
   if (options.validate) {
     out.data = generator::problem_data(out.layout, m);
     out.domain = model::survey_domain(out.options);

@@ -8,6 +8,7 @@
 #include "model/error.hpp"
 #include "generator/rounding.hpp"
 #include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
 #include "planner/system/sub_problem.hpp"
 #include "verify/validator.hpp"
 
@@ -37,6 +38,8 @@ MissionPlan take(const MissionPlan& plan, std::size_t count) {
   }
   return out;
 }
+
+std::string hint(const std::string& why) { return why.empty() ? "" : " (" + why + ")"; }
 
 bool covers(const Realisation& r) { return r.credited_width_m >= r.area_width_m - 1e-9; }
 
@@ -69,9 +72,9 @@ public:
       result.planning_time_s = seconds_since(start_);
       return result;
     }
-    if (m_.parameters.deadlock_free && result.initial.data.require_data_handover) {
-      result.initial = with_spare_leg(result.initial, m_);
-    }
+    // The problem `generate` writes, unchanged: one code path for both commands (issue 21). The spare leg that once
+    // kept has_survey's final hand-over possible here is gone; the repaired domain (the default) needs none, and
+    // has_survey is the thesis's fix as it was, with its lost plans (docs/verification.md).
     base_ = result.initial.layout;
     // The realisation and coverage check after a search, and the caller's outputs after planning, are passes over
     // the legs like the generation and cannot be interrupted: a search leaves them twice the generation's time (224
@@ -111,7 +114,9 @@ public:
                                " m in the full model: run-in and run-out of 2u per leg and the growth on the real "
                                "moves; the linearised problem is optimistic)";
         result.explanation = sp.result.status == TaskPlanResult::Status::Unsolvable
-                                 ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason
+                                 ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason +
+                                       hint(model::known_loss(model::variant_of(sp.options),
+                                                              result.initial.data.require_data_handover))
                              : sp.result.status == TaskPlanResult::Status::Invalid
                                  ? "no valid plan for " + what + ": " + sp.result.reason
                                  : "the Task Planner found no plan for " + what + " within the time limit: " +

@@ -11,6 +11,7 @@
 #include "generator/rounding.hpp"
 #include "generator/transit_planner.hpp"
 #include "model/survey_problem.hpp"
+#include "model/survey_domain_variant.hpp"
 
 namespace auvplan::system {
 
@@ -163,8 +164,7 @@ std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const Su
     sp.data.data_threshold = generator::to_number(
         generator::round_up(prefix.end_data_bytes + m.data_per_leg_bytes * static_cast<double>(L.legs.size() + 1) + 1.0, d), d);
   }
-  sp.options.deadlock_free = m.parameters.deadlock_free;
-  sp.options.comm_guard = m.parameters.comm_guard;
+  sp.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard);
   sp.problem = model::survey_problem(sp.data, sp.options);
   for (model::FluentValue& v : sp.problem.initial_values) {
     if (v.fluent.function == "total_data") v.value = generator::to_number(generator::round_up(prefix.end_data_bytes, d), d);
