@@ -3,6 +3,7 @@ auvplan_add_test_executable(cli_tests
   run_program.cpp
   coverage_selection_test.cpp
   domain_command_test.cpp
+  generate_command_test.cpp
   plan_command_test.cpp
   ground_command_test.cpp
   resource_limits_test.cpp

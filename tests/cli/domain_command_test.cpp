@@ -13,8 +13,7 @@ using namespace auvplan::model;
 TEST_CASE("auvplan domain prints PDDL that reads back as the DSL's domain, for every option") {
   for (const bool deadlock_free : {false, true}) {
     for (const bool comm_guard : {false, true}) {
-      std::vector<std::string> args{"domain"};
-      if (deadlock_free) args.push_back("--deadlock-free");
+      std::vector<std::string> args{"domain", "--domain", deadlock_free ? "has_survey" : "original"};
       if (comm_guard) args.push_back("--comm-guard");
       const auto r = run_auvplan(args);
       CAPTURE(r.err);
@@ -25,6 +24,27 @@ TEST_CASE("auvplan domain prints PDDL that reads back as the DSL's domain, for e
   }
 }
 
+TEST_CASE("auvplan domain without an option prints the default, repaired, the variant generate writes") {
+  const auto r = run_auvplan({"domain"});
+  REQUIRE(r.exit_code == 0);
+  CHECK(read_domain(r.out, "auvplan-domain-output") == survey_domain({.deadlock_free_repaired = true}));
+  CHECK(run_auvplan({"domain", "--domain", "repaired"}).out == r.out);
+  CHECK(run_auvplan({"domain", "--deadlock-free-repaired"}).out == r.out);
+  CHECK(run_auvplan({"domain", "--deadlock-free"}).out == run_auvplan({"domain", "--domain", "has_survey"}).out);
+  const auto j = nlohmann::json::parse(run_auvplan({"domain", "--json"}).out);
+  CHECK(j["variant"] == "repaired");
+  CHECK(j["default"] == true);
+  const auto o = nlohmann::json::parse(run_auvplan({"domain", "--domain", "original", "--json"}).out);
+  CHECK(o["variant"] == "original");
+  CHECK(o["default"] == false);
+  const auto bad = run_auvplan({"domain", "--domain", "fixed"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--domain: expected \"repaired\", \"has_survey\" or \"original\", got 'fixed'") !=
+        std::string::npos);
+  CHECK(run_auvplan({"domain", "--domain", "original", "--deadlock-free"}).exit_code == 2);
+  CHECK(run_auvplan({"domain", "--deadlock-free", "--deadlock-free-repaired"}).exit_code == 2);
+}
+
 TEST_CASE("auvplan domain -o writes the file; --json summarises") {
   const std::string out = temporary_file("domain.pddl", "");
   const auto r = run_auvplan({"domain", "--deadlock-free", "-o", out, "--json"});
@@ -33,6 +53,7 @@ TEST_CASE("auvplan domain -o writes the file; --json summarises") {
   CHECK(j["actions"] == 5);
   CHECK(j["predicates"] == 9);
   CHECK(j["deadlock_free"] == true);
+  CHECK(j["variant"] == "has_survey");
   CHECK(j["output"] == out);
 }
 

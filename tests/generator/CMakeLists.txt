@@ -9,6 +9,7 @@ auvplan_add_test_executable(generator_tests
   lawnmower_test.cpp
   mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp
+  mission_domain_test.cpp
   mission_test.cpp
   path_planner_test.cpp
   problem_generator_test.cpp

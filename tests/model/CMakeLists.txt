@@ -12,5 +12,6 @@ auvplan_add_test_executable(model_tests
   pddl_writer_test.cpp
   requirements_test.cpp
   survey_domain_test.cpp
+  survey_domain_variant_test.cpp
 )
 target_link_libraries(model_tests PRIVATE model)

@@ -84,11 +84,11 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
 }
 
 TEST_CASE("a last hand-over move may end at a leg already flown when the deadlock fix is off (random missions)") {
-  // Found by tests/bench/random_missions.py: with generator.deadlock_free false and data to hand over, the Task
-  // Planner ends with (transit_gps wp21 wp9), back to a flown leg's end; realise rejected it as "names a bad or
-  // repeated leg" and `plan` exited 2 on a mission `generate` had accepted.
+  // Found by tests/bench/random_missions.py: with the original domain (generator.deadlock_free false) and data to
+  // hand over, the Task Planner ends with (transit_gps wp21 wp9), back to a flown leg's end; realise rejected it as
+  // "names a bad or repeated leg" and `plan` exited 2 on a mission `generate` had accepted.
   FourLegs f;
-  f.m.parameters.deadlock_free = false;
+  f.m.parameters.domain = model::SurveyDomainVariant::Original;
   f.m.data_per_leg_bytes = 1.0;
   f.g = generator::generate_problem(f.m);
   const Realisation without = realise(f.m, f.g.layout, MissionAreas(f.m), f.plan);
