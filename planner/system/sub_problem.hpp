@@ -32,10 +32,9 @@ struct SubProblem {
   double strip_from_m = 0.0, strip_to_m = 0.0;
 };
 
-// The initial problem with one more (equidistant) leg than the survey planner laid. With the deadlock fix every move
-// must end at a leg still to be surveyed, so a plan that must end with a data hand-over (a communication or GPS
-// transit, the goal total_data <= 0) needs a leg it does not survey; the generator lays exactly the legs a lawnmower
-// needs, which can leave none.
+// The initial problem with one more (equidistant) leg than the survey planner laid: the re-plan of a plan that flew
+// every leg and still credited too little in the full model (planning_system.cpp). Not the initial problem itself,
+// which is generate's unchanged (docs/system.md).
 generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& mission);
 
 // A PDDL-safe problem name from a mission name.

@@ -160,3 +160,16 @@ TEST_CASE("a check that ends undecided within --check-limit is a warning, not an
   CHECK(run_auvplan({"generate", mission, "-o", dir, "--check-limit", "-1"}).exit_code == 2);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("plan's initial problem and domain are generate's, byte for byte (one code path)") {
+  const std::string mission = kExamples + "/combined-fig-6-4.json";  // a hand-over: plan added a spare leg before
+  const std::string gen = output_dir("same-generate"), plan = output_dir("same-plan");
+  REQUIRE(run_auvplan({"generate", mission, "-o", gen}).exit_code == 0);
+  const auto p = run_auvplan({"plan", mission, "-o", plan, "--time-limit", "4", "--json"});
+  CAPTURE(p.err);
+  REQUIRE(p.exit_code == 0);
+  CHECK(slurp(plan + "/initial_problem.pddl") == slurp(gen + "/problem.pddl"));
+  CHECK(slurp(plan + "/domain.pddl") == slurp(gen + "/domain.pddl"));
+  std::filesystem::remove_all(gen);
+  std::filesystem::remove_all(plan);
+}
