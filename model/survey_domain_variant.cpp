@@ -1,6 +1,5 @@
 #include "model/survey_domain_variant.hpp"
 
-#include <array>
 #include <utility>
 
 namespace auvplan::model {

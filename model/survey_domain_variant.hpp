@@ -1,6 +1,7 @@
 #pragma once
 // The survey domain's deadlock fix by name: the choice a mission makes (generator.domain) and `auvplan domain
 // --domain NAME` prints. One table, so the names, the default and the options never disagree.
+#include <array>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,6 +15,9 @@ enum class SurveyDomainVariant {
   HasSurvey,  // deadlock_free: the thesis's fix (section 6-2); forbids the final hand-over transit (table 6-2, 4)
   Original,   // appendix B without a fix: the thesis's deadlock (figure 6-10) remains
 };
+
+inline constexpr std::array<SurveyDomainVariant, 3> kSurveyDomainVariants{
+    SurveyDomainVariant::Repaired, SurveyDomainVariant::HasSurvey, SurveyDomainVariant::Original};
 
 // The default of missions and of `auvplan domain`: the only fix the verifier found both deadlock-free and loss-free
 // (the hand-over problem and appendix C); has_survey loses every plan that ends with a data hand-over.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
 #include "verify/invariants.hpp"
 #include "verify/z3_version.hpp"
 
@@ -53,14 +54,27 @@ ProofSet make_set(const std::string& name, const model::SurveyModel& m,
   return set;
 }
 
+std::string set_name(model::SurveyDomainVariant v) {
+  switch (v) {
+    case model::SurveyDomainVariant::Original:
+      return "survey";
+    case model::SurveyDomainVariant::HasSurvey:
+      return "survey_deadlock_free";
+    case model::SurveyDomainVariant::Repaired:
+      return "survey_deadlock_free_repaired";
+  }
+  return "survey_" + std::string(model::name(v));
+}
+
 std::vector<ProofSet> all_sets() {
   std::vector<ProofSet> sets;
+  // One set per domain variant, the default (generator.domain, auvplan domain) included: a new variant cannot ship
+  // without its proofs. The directories keep the names of the options they were first written for.
+  for (const model::SurveyDomainVariant v : model::kSurveyDomainVariants) {
+    const model::SurveyModel m = model::survey_model(model::domain_options(v));
+    sets.push_back(make_set(set_name(v), m, m.assumptions));
+  }
   const model::SurveyModel original = model::survey_model();
-  sets.push_back(make_set("survey", original, original.assumptions));
-  const model::SurveyModel fixed = model::survey_model({.deadlock_free = true});
-  sets.push_back(make_set("survey_deadlock_free", fixed, fixed.assumptions));
-  const model::SurveyModel repaired = model::survey_model({.deadlock_free_repaired = true});
-  sets.push_back(make_set("survey_deadlock_free_repaired", repaired, repaired.assumptions));
   const model::SurveyModel guarded = model::survey_model({.comm_guard = true});
   sets.push_back(make_set("survey_comm_guard", guarded, guarded.assumptions));
   // The thesis's one failed proof (section 6-2): total_time >= 0 without survey_speed > 0.

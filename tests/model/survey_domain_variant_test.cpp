@@ -7,8 +7,8 @@ namespace auvplan::model {
 namespace {
 
 TEST_CASE("every variant's name reads back, its options say which fix, and repaired is the default") {
-  for (const SurveyDomainVariant v :
-       {SurveyDomainVariant::Repaired, SurveyDomainVariant::HasSurvey, SurveyDomainVariant::Original}) {
+  CHECK(kSurveyDomainVariants.size() == 3);
+  for (const SurveyDomainVariant v : kSurveyDomainVariants) {
     CAPTURE(std::string(name(v)));
     REQUIRE(survey_domain_variant(name(v)).has_value());
     CHECK(*survey_domain_variant(name(v)) == v);
