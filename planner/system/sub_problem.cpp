@@ -10,8 +10,8 @@
 #include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
 #include "generator/transit_planner.hpp"
-#include "model/survey_problem.hpp"
 #include "model/survey_domain_variant.hpp"
+#include "model/survey_problem.hpp"
 
 namespace auvplan::system {
 

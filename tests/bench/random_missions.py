@@ -494,8 +494,14 @@ def check_mission(binary, path, outdir, limit, simulate, valid):
         return bug, detail
     if code == 2:
         return ("infeasible-generate" if valid else "rejected"), err.strip().splitlines()[-1][:300]
+    if code == 1:
+        # generate's own check proved the problem unsolvable (issue 21; e.g. generator.deadlock_free true, i.e.
+        # has_survey, with data to hand over): a "no" with the reason, which must name the mission file.
+        if path not in err:
+            return "BUG-message", f"generate: exit 1 without the file name: {err[:300]}"
+        return "unsolvable-generate", err.strip().splitlines()[-1][:300]
     if code != 0:
-        return "BUG-generate-exit1", err[:300]
+        return "BUG-generate-exit%d" % code, err[:300]
     if not valid:
         return "accepted", "generate accepted it"
     code, out, err, wall = run([binary, "plan", path, "--time-limit", str(limit), "--json", "-o",
