@@ -89,7 +89,8 @@ TEST_CASE("the three hand-over examples' optimal costs, as generated") {
         std::pair{"combined-fig-6-4.json", 1908.436667}}) {
     CAPTURE(name);
     const std::string dir = output_dir(std::string("cost-") + name);
-    const auto g = run_auvplan({"generate", kExamples + "/" + name, "-o", dir, "--json"});
+    // A longer limit than the default 2 s: the optimality proof must not depend on the build or the load.
+    const auto g = run_auvplan({"generate", kExamples + "/" + name, "-o", dir, "--json", "--check-limit", "30"});
     REQUIRE(g.exit_code == 0);
     const json check = json::parse(g.out)["check"];
     REQUIRE(check["result"] == "solvable");
@@ -104,7 +105,10 @@ TEST_CASE("generate on a mission whose problem is unsolvable (has_survey with a 
   m["generator"]["domain"] = "has_survey";
   const std::string mission = temporary_file("has-survey-combined.json", m.dump());
   const std::string dir = output_dir("has-survey");
-  const auto g = run_auvplan({"generate", mission, "-o", dir, "--json"});
+  // Exhausting the space takes 0.17 s in the release build; the limit keeps the proof out of reach of the load and
+  // of the sanitizer build's slowdown.
+  const std::string limit = "30";
+  const auto g = run_auvplan({"generate", mission, "-o", dir, "--json", "--check-limit", limit});
   CAPTURE(g.err);
   CHECK(g.exit_code == 1);
   CHECK(g.err.find(mission + ": the generated problem") == 0);
@@ -118,7 +122,7 @@ TEST_CASE("generate on a mission whose problem is unsolvable (has_survey with a 
   CHECK(std::filesystem::exists(dir + "/problem.pddl"));
   CHECK(json::parse(slurp(dir + "/summary.json"))["check"]["result"] == "unsolvable");
   // Without --json the message is the same and the exit code too.
-  const auto text = run_auvplan({"generate", mission, "-o", dir});
+  const auto text = run_auvplan({"generate", mission, "-o", dir, "--check-limit", limit});
   CHECK(text.exit_code == 1);
   CHECK(text.err.find(mission + ": the generated problem") == 0);
   CHECK(text.err.find("is unsolvable") != std::string::npos);
@@ -126,7 +130,7 @@ TEST_CASE("generate on a mission whose problem is unsolvable (has_survey with a 
   m["generator"].erase("domain");
   m["generator"]["deadlock_free"] = true;
   const std::string old = temporary_file("deadlock-free-combined.json", m.dump());
-  const auto o = run_auvplan({"generate", old, "-o", dir, "--json"});
+  const auto o = run_auvplan({"generate", old, "-o", dir, "--json", "--check-limit", limit});
   CHECK(o.exit_code == 1);
   CHECK(json::parse(o.out)["domain"] == "has_survey");
   const auto skipped = run_auvplan({"generate", old, "-o", dir, "--json", "--check-limit", "0"});
@@ -136,7 +140,7 @@ TEST_CASE("generate on a mission whose problem is unsolvable (has_survey with a 
   // The original domain (appendix B) solves it, at the repaired domain's cost.
   m["generator"]["deadlock_free"] = false;
   const std::string original = temporary_file("original-combined.json", m.dump());
-  const auto s = run_auvplan({"generate", original, "-o", dir, "--json"});
+  const auto s = run_auvplan({"generate", original, "-o", dir, "--json", "--check-limit", limit});
   CHECK(s.exit_code == 0);
   CHECK(json::parse(s.out)["domain"] == "original");
   CHECK(json::parse(s.out)["check"]["cost"].get<double>() == doctest::Approx(1908.436667).epsilon(1e-6));
