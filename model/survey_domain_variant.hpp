@@ -11,7 +11,7 @@
 namespace auvplan::model {
 
 enum class SurveyDomainVariant {
-  Repaired,   // deadlock_free_repaired: proven deadlock-free and loss-free where checked (docs/verification.md)
+  Repaired,   // deadlock_free_repaired: loss-free wherever the loss check decided (docs/verification.md)
   HasSurvey,  // deadlock_free: the thesis's fix (section 6-2); forbids the final hand-over transit (table 6-2, 4)
   Original,   // appendix B without a fix: the thesis's deadlock (figure 6-10) remains
 };
