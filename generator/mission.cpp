@@ -286,7 +286,8 @@ private:
     if (g.has("domain") && g.has("deadlock_free"))
       g.fail("deadlock_free", "either /generator/domain or this older key for it, not both");
     if (g.has("deadlock_free")) {  // files written before generator.domain: the two fixes they could choose
-      p.domain = g.boolean("deadlock_free") ? model::SurveyDomainVariant::HasSurvey : model::SurveyDomainVariant::Original;
+      p.domain =
+          g.boolean("deadlock_free") ? model::SurveyDomainVariant::HasSurvey : model::SurveyDomainVariant::Original;
     }
     const std::string domain(model::name(p.domain));
     const auto variant = model::survey_domain_variant(g.string("domain", domain));

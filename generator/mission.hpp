@@ -75,7 +75,7 @@ struct GeneratorParameters {
   double cluster_max_angle_rad = 0.3490658503988659;  // revisit clusters: spread of headings (20 degrees)
   int decimals = 2;                         // digits after the point in the problem's numbers
   // The domain's deadlock fix (generator.domain; the older generator.deadlock_free: true = has_survey, false =
-  // original). Default: the repaired fix, the one the verifier found deadlock- and loss-free.
+  // original). Default: the repaired fix, loss-free wherever the loss check decided (docs/verification.md).
   model::SurveyDomainVariant domain = model::kDefaultSurveyDomainVariant;
   bool comm_guard = false;                  // the domain's communication-uncertainty guard
   friend bool operator==(const GeneratorParameters&, const GeneratorParameters&) = default;
