@@ -4,6 +4,7 @@ auvplan_add_test_executable(cli_tests
   coverage_selection_test.cpp
   model_check_test.cpp
   domain_command_test.cpp
+  generate_command_test.cpp
   plan_command_test.cpp
   ground_command_test.cpp
   resource_limits_test.cpp
