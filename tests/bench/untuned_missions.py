@@ -131,15 +131,25 @@ def number(d, *keys):
     return d
 
 
-def run(binary, path, outdir, time_limit, simulate):
+def run(binary, path, outdir, time_limit, simulate, reuse):
     cmd = [binary, "plan", path, "-o", outdir, "--time-limit", str(time_limit), "--simulate", str(simulate), "--json"]
-    t0 = time.time()
-    try:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=WALL_LIMIT)
-        code, out, err = p.returncode, p.stdout, p.stderr
-    except subprocess.TimeoutExpired:
-        return {"exit": "hang", "wall_s": time.time() - t0, "reason": f"no answer after {WALL_LIMIT} s"}
-    wall = time.time() - t0
+    raw = path[:-5] + ".run.json"  # the command's exit code, stdout and stderr, for --reuse
+    if reuse:
+        with open(raw) as fh:
+            saved = json.load(fh)
+        code, out, err, wall = saved["exit"], saved["stdout"], saved["stderr"], saved["wall_s"]
+    else:
+        t0 = time.time()
+        try:
+            p = subprocess.run(cmd, capture_output=True, text=True, timeout=WALL_LIMIT)
+            code, out, err = p.returncode, p.stdout, p.stderr
+        except subprocess.TimeoutExpired:
+            code, out, err = "hang", "", f"no answer after {WALL_LIMIT} s"
+        wall = time.time() - t0
+        with open(raw, "w") as fh:
+            json.dump({"command": cmd, "exit": code, "stdout": out, "stderr": err, "wall_s": wall}, fh, indent=1)
+    if code == "hang":
+        return {"exit": "hang", "wall_s": wall, "reason": err, "outcome": "BUG hang"}
     row = {"exit": code, "wall_s": wall}
     summary = None
     try:
@@ -286,6 +296,7 @@ def main():
     ap.add_argument("--run", metavar="BINARY", help="plan the missions with this auvplan binary")
     ap.add_argument("--time-limit", type=float, default=20)
     ap.add_argument("--simulate", type=int, default=20)
+    ap.add_argument("--reuse", action="store_true", help="re-read the saved runs (NNN.run.json) instead of planning")
     ap.add_argument("--only", type=str, default=None, help="comma-separated mission indices to run (development)")
     args = ap.parse_args()
     rng = random.Random(args.seed)
@@ -315,7 +326,7 @@ def main():
                "size_m": f"{(sides[0] + sides[2]) / 2:.0f}x{(sides[1] + sides[3]) / 2:.0f}",
                "depth_m": m["area"]["depth_m"], "speed_mps": m["vehicle"]["survey_speed_mps"],
                "range_m": m["sonar"]["range_per_side_m"]}
-        row.update(run(args.run, p, p[:-5] + ".out", args.time_limit, args.simulate))
+        row.update(run(args.run, p, p[:-5] + ".out", args.time_limit, args.simulate, args.reuse))
         if row.get("planned_s") and row.get("lawnmower_planned_s"):
             row["plan_x_lawn"] = row["planned_s"] / row["lawnmower_planned_s"]
         if row.get("mc_flown_s") and row.get("lawn_flown_s"):
@@ -327,7 +338,7 @@ def main():
               f"lawn {f(row.get('lawn_cov_mean'), '{:.2f}')} legs-in {f(row.get('mc_legs_within_pct'))} "
               f"off {f(row.get('mc_time_error_pct'), '{:+.2f}')} {row.get('mc_verdict')} wall {row['wall_s']:.1f} s "
               f"{'' if row['outcome'] == 'certified' else row.get('reason', '')[:160]}", flush=True)
-    wall = time.time() - t_all
+    wall = sum(r["wall_s"] for r in rows)  # the commands' wall time (also with --reuse)
     with open(os.path.join(args.out, "results.csv"), "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=COLUMNS, extrasaction="ignore")
         w.writeheader()
