@@ -218,10 +218,11 @@ COLUMNS = ["id", "grade", "gps", "extras", "shape", "size_m", "depth_m", "speed_
            "legs", "actions", "growth_per_m", "horizon_m", "cap_m", "planned_s", "lawnmower_planned_s", "plan_x_lawn",
            "mc_flown_s", "mc_time_error_pct", "lawn_flown_s", "flown_x_lawn_flown", "mc_legs", "mc_legs_within",
            "mc_legs_within_pct", "mc_verdict", "plan_cov_mean", "plan_cov_min", "plan_full", "lawn_cov_mean",
-           "lawn_cov_min", "lawn_full", "planning_s", "wall_s", "reason"]
+           "lawn_cov_min", "lawn_full", "sim_runs", "mc_runs", "planning_s", "wall_s", "reason"]
 
 
 def markdown(rows, args, commit):
+    runs = args.simulate
     out = []
     out.append("| # | grade | GPS | extras | area [m] | z [m] | v [m/s] | r [m] | outcome | legs | growth [/m] | "
                "horizon [m] | planned [s] | x lawn | flown [s] | off [%] | lawn flown [s] | x lawn flown | "
@@ -237,7 +238,8 @@ def markdown(rows, args, commit):
             f(r.get("mc_time_error_pct"), "{:+.2f}"), f(r.get("lawn_flown_s")), f(r.get("flown_x_lawn_flown"), "{:.3f}"),
             f(r.get("mc_legs_within_pct")), r.get("mc_verdict") or "",
             (f(r.get("plan_cov_mean"), "{:.2f}") + " / " + f(r.get("plan_cov_min"), "{:.2f}")) if r.get("plan_cov_mean") is not None else "",
-            f(r.get("plan_full"), "{}"), f(r.get("lawn_cov_mean"), "{:.2f}"), f(r.get("lawn_full"), "{}"),
+            (f(r.get("plan_full"), "{}") + ("" if r.get("sim_runs") in (None, runs) else f" of {r.get('sim_runs')}")),
+            f(r.get("lawn_cov_mean"), "{:.2f}"), f(r.get("lawn_full"), "{}"),
             f(r.get("planning_s"), "{:.2f}")]) + " |")
     return "\n".join(out)
 
@@ -248,6 +250,13 @@ def aggregates(rows, runs):
     cert = [r for r in rows if r["outcome"] == "certified"]
     lines.append(f"- missions: {len(rows)}; certified {len(cert)}; " + ", ".join(
         f"{o} {sum(1 for r in rows if r['outcome'] == o)}" for o in sorted(set(r["outcome"] for r in rows)) if o != "certified"))
+    for g in GRADES:
+        for gps in ("yes", "no"):
+            sel = [r for r in rows if r["grade"] == g and r["gps"] == gps]
+            if sel:
+                lines.append(f"  - {g}, GPS {gps}: {len(sel)} missions, planned {sum(1 for r in sel if r.get('legs'))}, "
+                             f"rejected {sum(1 for r in sel if r['outcome'] == 'rejected')}, "
+                             f"no plan {sum(1 for r in sel if r['outcome'] == 'infeasible')}")
     if planned:
         low = [r for r in planned if r["plan_cov_mean"] < FULL]
         avg = sum(r["plan_cov_mean"] for r in planned) / len(planned)
@@ -256,14 +265,20 @@ def aggregates(rows, runs):
                      + f"; averaged over all: {avg:.3f} % (target >= 99.8 %)")
         need = math.ceil(0.9 * runs)
         short = [r for r in planned if (r.get("plan_full") or 0) < need]
+        # a mission whose --simulate stopped early has fewer runs: it cannot show 18 of 20
         lines.append(f"- >= 90 % of runs full (>= {need} of {runs}) on every mission: {len(planned) - len(short)} of {len(planned)}"
-                     + (" (short: " + ", ".join(f"#{r['id']} {r['plan_full']}" for r in short) + ")" if short else ""))
+                     + (" (short: " + ", ".join(f"#{r['id']} {r['plan_full']} of {r.get('sim_runs')} flown" for r in short) + ")" if short else ""))
         tot = sum(r.get("mc_legs") or 0 for r in planned)
         within = sum(r.get("mc_legs_within") or 0 for r in planned)
         if tot:
             lines.append(f"- planned 3-sigma holds over all runs: {within} of {tot} legs ({100.0 * within / tot:.2f} %, target >= 99 %); "
                          f"missions below 99 %: " + (", ".join(f"#{r['id']} {r['mc_legs_within_pct']:.1f}" for r in planned
-                                                              if (r.get('mc_legs_within_pct') or 0) < 99) or "none"))
+                                                              if r.get("mc_legs_within_pct") is not None and r["mc_legs_within_pct"] < 99) or "none"))
+        stopped = [r for r in planned if r.get("mc_verdict") not in ("holds", "does not hold")]
+        if stopped:
+            lines.append(f"- model check stopped by --time-limit (claims nothing; its runs completed): " + ", ".join(
+                f"#{r['id']} {r.get('mc_runs')} of {runs}" for r in stopped) + f"; simulated runs completed: " + ", ".join(
+                f"#{r['id']} {r.get('sim_runs')}" for r in stopped))
         off = [r for r in planned if r.get("mc_time_error_pct") is not None and abs(r["mc_time_error_pct"]) > 2]
         errs = [r["mc_time_error_pct"] for r in planned if r.get("mc_time_error_pct") is not None]
         if errs:
