@@ -229,7 +229,7 @@ def markdown(rows, args, commit):
                "legs within [%] | verdict | plan cov mean / min [%] | full | lawn cov mean [%] | lawn full | "
                "planning [s] |")
     out.append("|" + "---|" * 25)
-    for r in rows:
+    for r in [r for r in rows if r.get("legs")]:
         out.append("| " + " | ".join([
             str(r["id"]), r["grade"], r["gps"], r["extras"] or "-", r["size_m"] + ("" if r["shape"] == "rectangle" else " q"),
             f(r["depth_m"]), f(r["speed_mps"], "{:.2f}"), f(r["range_m"]), r["outcome"] + ("" if r["outcome"] in ("certified",) else f" (exit {r['exit']})"),
@@ -241,6 +241,24 @@ def markdown(rows, args, commit):
             (f(r.get("plan_full"), "{}") + ("" if r.get("sim_runs") in (None, runs) else f" of {r.get('sim_runs')}")),
             f(r.get("lawn_cov_mean"), "{:.2f}"), f(r.get("lawn_full"), "{}"),
             f(r.get("planning_s"), "{:.2f}")]) + " |")
+    rest = [r for r in rows if not r.get("legs")]
+    if rest:
+        out.append("")
+        out.append("Without a plan:")
+        out.append("")
+        out.append("| # | grade | GPS | extras | area [m] | z [m] | v [m/s] | r [m] | outcome | why (stderr) |")
+        out.append("|" + "---|" * 10)
+        for r in rest:
+            why = r.get("reason", "").replace("|", "/")
+            for cut in ("/navigation: ", "no plan: "):
+                if cut in why:
+                    why = why.split(cut, 1)[1]
+            if "cannot be covered" in why:
+                why = "cannot be covered: " + ("allow GPS fixes" if "allow GPS" in why else "with GPS fixes at any horizon too")
+            out.append("| " + " | ".join([
+                str(r["id"]), r["grade"], r["gps"], r["extras"] or "-",
+                r["size_m"] + ("" if r["shape"] == "rectangle" else " q"), f(r["depth_m"]), f(r["speed_mps"], "{:.2f}"),
+                f(r["range_m"]), f"{r['outcome']} (exit {r['exit']})", why[:140]]) + " |")
     return "\n".join(out)
 
 
@@ -303,6 +321,34 @@ def aggregates(rows, runs):
     return "\n".join(lines)
 
 
+def probe(binary, missions, out):
+    """What the leg direction and GPS change (diagnosis, not the benchmark): `generate --json` of each mission as it
+    is, with generator.legs_along "shortest_edge", and without GPS with GPS allowed (surface_distance_m 20)."""
+    def gen(m):
+        path = os.path.join(out, "probe.json")
+        with open(path, "w") as fh:
+            json.dump(m, fh)
+        p = subprocess.run([binary, "generate", path, "-o", os.path.join(out, "probe.out"), "--json"],
+                           capture_output=True, text=True, timeout=WALL_LIMIT)
+        if p.returncode != 0:
+            return "rejected" if p.returncode == 2 else f"exit {p.returncode}"
+        s = json.loads(p.stdout)
+        return f"{s['legs']} legs of {float(s['leg_length_m']):.0f} m, {s['leg_spacing_m']:.1f} m apart, growth {s['navigation']['growth_straight_per_m']:.4f}"
+    lines = ["| # | grade | GPS | as written | legs along the shortest edge | with GPS allowed |", "|---|---|---|---|---|---|"]
+    for i, _, m, _ in missions:
+        short = json.loads(json.dumps(m))
+        short["generator"] = {"legs_along": "shortest_edge"}
+        gps = ""
+        if "gps" not in m:
+            g = json.loads(json.dumps(m))
+            g["gps"] = {"allowed": True, "surface_distance_m": 20}
+            gps = gen(g)
+        lines.append(f"| {i} | {m['vehicle']['navigation_grade']} | {'yes' if 'gps' in m else 'no'} | {gen(m)} | {gen(short)} | {gps} |")
+    with open(os.path.join(out, "probe.md"), "w") as fh:
+        fh.write("\n".join(lines) + "\n")
+    print("\n".join(lines))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seed", type=int, default=14)
@@ -311,6 +357,8 @@ def main():
     ap.add_argument("--run", metavar="BINARY", help="plan the missions with this auvplan binary")
     ap.add_argument("--time-limit", type=float, default=20)
     ap.add_argument("--simulate", type=int, default=20)
+    ap.add_argument("--probe", action="store_true", help="with --run: only `generate` each mission as written, with "
+                    "its legs along the shortest edge and (without GPS) with GPS allowed; writes probe.md")
     ap.add_argument("--reuse", action="store_true", help="re-read the saved runs (NNN.run.json) instead of planning")
     ap.add_argument("--only", type=str, default=None, help="comma-separated mission indices to run (development)")
     args = ap.parse_args()
@@ -325,6 +373,9 @@ def main():
         missions.append((i, p, m, tags))
     print(f"wrote {len(missions)} missions to {args.out}", file=sys.stderr)
     if not args.run:
+        return 0
+    if args.probe:
+        probe(args.run, missions, args.out)
         return 0
     only = None if args.only is None else {int(x) for x in args.only.split(",")}
     commit = subprocess.run(["git", "-C", os.path.dirname(os.path.abspath(__file__)), "rev-parse", "--short", "HEAD"],
