@@ -264,7 +264,11 @@ def markdown(rows, args, commit):
 
 def aggregates(rows, runs):
     lines = []
-    planned = [r for r in rows if r.get("plan_cov_mean") is not None]
+    allp = [r for r in rows if r.get("legs")]
+    # the coverage targets are judged on the missions whose --simulate flew all its runs within --time-limit; a run
+    # count of 0 reports a coverage of 0, which is no measurement
+    planned = [r for r in allp if r.get("sim_runs") == runs]
+    partial = [r for r in allp if r.get("sim_runs") != runs]
     cert = [r for r in rows if r["outcome"] == "certified"]
     lines.append(f"- missions: {len(rows)}; certified {len(cert)}; " + ", ".join(
         f"{o} {sum(1 for r in rows if r['outcome'] == o)}" for o in sorted(set(r["outcome"] for r in rows)) if o != "certified"))
@@ -275,6 +279,9 @@ def aggregates(rows, runs):
                 lines.append(f"  - {g}, GPS {gps}: {len(sel)} missions, planned {sum(1 for r in sel if r.get('legs'))}, "
                              f"rejected {sum(1 for r in sel if r['outcome'] == 'rejected')}, "
                              f"no plan {sum(1 for r in sel if r['outcome'] == 'infeasible')}")
+    lines.append(f"- planned: {len(allp)}; simulated {runs} runs within --time-limit: {len(planned)}"
+                 + ("; fewer: " + ", ".join(f"#{r['id']} {r.get('sim_runs')}" + (f" (mean {r['plan_cov_mean']:.2f} %, {r['plan_full']} full)" if r.get("sim_runs") else "")
+                                           for r in partial) if partial else ""))
     if planned:
         low = [r for r in planned if r["plan_cov_mean"] < FULL]
         avg = sum(r["plan_cov_mean"] for r in planned) / len(planned)
@@ -286,19 +293,20 @@ def aggregates(rows, runs):
         # a mission whose --simulate stopped early has fewer runs: it cannot show 18 of 20
         lines.append(f"- >= 90 % of runs full (>= {need} of {runs}) on every mission: {len(planned) - len(short)} of {len(planned)}"
                      + (" (short: " + ", ".join(f"#{r['id']} {r['plan_full']} of {r.get('sim_runs')} flown" for r in short) + ")" if short else ""))
-        tot = sum(r.get("mc_legs") or 0 for r in planned)
-        within = sum(r.get("mc_legs_within") or 0 for r in planned)
+    if allp:
+        tot = sum(r.get("mc_legs") or 0 for r in allp)
+        within = sum(r.get("mc_legs_within") or 0 for r in allp)
         if tot:
             lines.append(f"- planned 3-sigma holds over all runs: {within} of {tot} legs ({100.0 * within / tot:.2f} %, target >= 99 %); "
-                         f"missions below 99 %: " + (", ".join(f"#{r['id']} {r['mc_legs_within_pct']:.1f}" for r in planned
+                         f"missions below 99 %: " + (", ".join(f"#{r['id']} {r['mc_legs_within_pct']:.1f}" for r in allp
                                                               if r.get("mc_legs_within_pct") is not None and r["mc_legs_within_pct"] < 99) or "none"))
-        stopped = [r for r in planned if r.get("mc_verdict") not in ("holds", "does not hold")]
+        stopped = [r for r in allp if r.get("mc_verdict") not in ("holds", "does not hold")]
         if stopped:
             lines.append(f"- model check stopped by --time-limit (claims nothing; its runs completed): " + ", ".join(
                 f"#{r['id']} {r.get('mc_runs')} of {runs}" for r in stopped) + f"; simulated runs completed: " + ", ".join(
                 f"#{r['id']} {r.get('sim_runs')}" for r in stopped))
-        off = [r for r in planned if r.get("mc_time_error_pct") is not None and abs(r["mc_time_error_pct"]) > 2]
-        errs = [r["mc_time_error_pct"] for r in planned if r.get("mc_time_error_pct") is not None]
+        off = [r for r in allp if r.get("mc_time_error_pct") is not None and abs(r["mc_time_error_pct"]) > 2]
+        errs = [r["mc_time_error_pct"] for r in allp if r.get("mc_time_error_pct") is not None]
         if errs:
             lines.append(f"- flown time within 2 % of the planned on every mission: {len(errs) - len(off)} of {len(errs)} "
                          f"(range {min(errs):+.2f} .. {max(errs):+.2f} %)"
@@ -311,7 +319,7 @@ def aggregates(rows, runs):
         lines.append("- the price of being right, operation time against the lawnmower's (planned / lawnmower planned; "
                      "flown / lawnmower flown), mean / min / max:")
         for g in GRADES + ["all"]:
-            sel = [r for r in planned if g in ("all", r["grade"]) and r.get("plan_x_lawn")]
+            sel = [r for r in allp if g in ("all", r["grade"]) and r.get("plan_x_lawn")]
             if not sel:
                 continue
             a = [r["plan_x_lawn"] for r in sel]
