@@ -22,7 +22,7 @@ planned as
 (the model check flies the certified plan 20 times by default) and the per-mission figures go to results.csv and
 results.md in --out, with the aggregates against issue 14's targets at the end of results.md.
 
-  python3 tests/bench/untuned_missions.py --seed 14 --count 36 --out /tmp/untuned --run build/release/auvplan
+  python3 tests/bench/untuned_missions.py --seed 14 --count 60 --out /tmp/untuned --run build/release/auvplan
 """
 import argparse
 import csv
@@ -360,7 +360,7 @@ def probe(binary, missions, out):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seed", type=int, default=14)
-    ap.add_argument("--count", type=int, default=36)
+    ap.add_argument("--count", type=int, default=60)
     ap.add_argument("--out", default="/tmp/untuned_missions")
     ap.add_argument("--run", metavar="BINARY", help="plan the missions with this auvplan binary")
     ap.add_argument("--time-limit", type=float, default=20)
