@@ -220,6 +220,7 @@ namespace {
 // the U-turns (an upper bound on any stretch between fixes of the plans the generated problem allows).
 double lawnmower_length_m(const Mission& m) {
   Mission flat = m;
+  flat.navigation.max_uncertainty_m = 0.0;  // the length the growth implies, not what a trial cap would allow
   LegCount count;
   const SurveyLayout layout = plan_survey(flat, &count);
   const double s = layout.spacing_m;
@@ -229,7 +230,16 @@ double lawnmower_length_m(const Mission& m) {
                                            : layout.find_waypoint(layout.legs.front().a)->position;
   const double approach_m = std::hypot(entry.x_m - m.start.x_m, entry.y_m - m.start.y_m) + 2.0 * std::numbers::pi * rho;
   const double n = static_cast<double>(layout.legs.size());
-  return approach_m + n * layout.leg_length_m + std::max(0.0, n - 1.0) * turn_m;
+  // Detours a plan may add between fixes: out to each communication area and contact and back.
+  const Point2 c{(layout.rectangle[0].x_m + layout.rectangle[2].x_m) / 2.0,
+                 (layout.rectangle[0].y_m + layout.rectangle[2].y_m) / 2.0};
+  double detours_m = 0.0;
+  for (const CommArea& a : m.comm_areas) {
+    const Point2 p = a.polygon.front();
+    detours_m += 2.0 * std::hypot(p.x_m - c.x_m, p.y_m - c.y_m);
+  }
+  for (const Contact& k : m.contacts) detours_m += 2.0 * std::hypot(k.position.x_m - c.x_m, k.position.y_m - c.y_m);
+  return approach_m + n * layout.leg_length_m + std::max(0.0, n - 1.0) * turn_m + detours_m;
 }
 
 // The noise scale k at which the default grade's propagated 3-sigma at the horizon meets the mission's own linear
@@ -269,7 +279,7 @@ void choose_horizon(const Mission& m, const Consider& consider) {
       break;
     }
     if (next <= h * (1.0 + 1e-9)) {
-      consider(h);
+      consider(h * 1.02);  // 2 %: the problem's growths are rounded up move by move
       break;
     }
     h = next;
@@ -309,17 +319,39 @@ void derive_navigation(Mission& m) {
     return;
   }
   // Propagated: the horizon whose lawnmower is estimated quickest. Without GPS only the whole mission will do; it
-  // is found by iterating the lawnmower's length (more legs, longer horizon, faster growth) to a fixed point.
+  // is found by iterating the lawnmower's length (more legs, longer horizon, faster growth) to a fixed point. A
+  // mission that leaves the leg direction free gets the edge whose best horizon is quicker: with a growth that
+  // makes long legs end near the swath, legs along the short edge can be several times faster.
   Candidate best;
-  const auto consider = [&](double h) {
-    const Candidate c = evaluate(m, linear_model(m, n.sensors, h));
-    if (c.estimated_time_s < best.estimated_time_s) best = c;
-  };
-  if (n.horizon_m > 0.0) {  // the mission fixes it (navigation.horizon_m)
-    consider(n.horizon_m);
-  } else {
-    choose_horizon(m, consider);
+  GeneratorParameters::LegsAlong best_edge = m.parameters.legs_along;
+  using Along = GeneratorParameters::LegsAlong;
+  const std::vector<Along> edges = m.parameters.legs_along_given
+                                       ? std::vector<Along>{m.parameters.legs_along}
+                                       : std::vector<Along>{m.parameters.legs_along,
+                                                            m.parameters.legs_along == Along::LongestEdge
+                                                                ? Along::ShortestEdge
+                                                                : Along::LongestEdge};
+  for (const Along edge : edges) {
+    Mission along = m;
+    along.parameters.legs_along = edge;
+    const auto consider = [&](double h) {
+      const Candidate c = evaluate(along, linear_model(along, n.sensors, h));
+      if (c.estimated_time_s < best.estimated_time_s) {
+        best = c;
+        best_edge = edge;
+      }
+    };
+    try {
+      if (n.horizon_m > 0.0) {  // the mission fixes it (navigation.horizon_m)
+        consider(n.horizon_m);
+      } else {
+        choose_horizon(along, consider);
+      }
+    } catch (const model::InputError&) {
+      // this edge lays no lawnmower at all; the other may
+    }
   }
+  m.parameters.legs_along = best_edge;
   if (!std::isfinite(best.estimated_time_s)) {
     throw_input_error(m.source, "/navigation",
                       "the area cannot be covered: with the vehicle's navigation (" +
