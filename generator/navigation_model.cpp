@@ -1,5 +1,7 @@
 #include "generator/navigation_model.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -61,8 +63,10 @@ ErrorCovariance fix_of(const Mission& m, const NavigationSensors& s, const Error
                                       helix ? rho : turn_radius);
 }
 
+// 3 sigma of the position error in its worst direction.
 double three_sigma_radial(const ErrorCovariance& P) {
-  return 3.0 * std::sqrt(std::max(0.0, P(0, 0) + P(1, 1)));
+  const Eigen::Matrix2d position = P.topLeftCorner<2, 2>();
+  return 3.0 * std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position).eigenvalues().maxCoeff()));
 }
 
 struct Candidate {
@@ -159,6 +163,10 @@ std::vector<PropagatedError> propagate_straight(const NavigationSensors& s, cons
                                                 const std::vector<double>& distances_m) {
   std::vector<PropagatedError> out;
   ErrorCovariance P = initial;
+  const double initial_trace = initial(0, 0) + initial(1, 1);
+  const double initial_worst = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(initial.topLeftCorner<2, 2>())
+                                   .eigenvalues()
+                                   .maxCoeff();
   const double mean_current = std::hypot(current.east_mps, current.north_mps);
   double d = 0.0;
   for (double target : distances_m) {
@@ -171,7 +179,10 @@ std::vector<PropagatedError> propagate_straight(const NavigationSensors& s, cons
     PropagatedError e;
     e.distance_m = d;
     e.across_track_sigma_m = std::sqrt(std::max(0.0, P(1, 1) + current_variance));
-    e.radial_three_sigma_m = 3.0 * std::sqrt(std::max(0.0, P(0, 0) + P(1, 1) + 2.0 * current_variance)) + drift;
+    // Along any path: the initial error in its worst direction plus what the straight added across and along
+    // track (a turn can rotate either into the direction that matters), plus the current's without a DVL.
+    const double grown = P(0, 0) + P(1, 1) - initial_trace;
+    e.radial_three_sigma_m = 3.0 * std::sqrt(std::max(0.0, initial_worst + grown + 2.0 * current_variance)) + drift;
     out.push_back(e);
   }
   return out;

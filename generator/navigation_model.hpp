@@ -28,7 +28,9 @@ ErrorCovariance covariance_after_surface_fix(const NavigationSensors& sensors, E
 struct PropagatedError {
   double distance_m = 0.0;
   double across_track_sigma_m = 0.0;  // 1-sigma across a straight track
-  double radial_three_sigma_m = 0.0;  // the bound the planner uses: 3 sqrt(trace of the position covariance) + drift
+  // The bound the planner uses: 3 sqrt(the initial error's largest eigenvalue + the growth of the covariance's
+  // trace), + the mean current's drift without a DVL.
+  double radial_three_sigma_m = 0.0;
 };
 
 // The error after each of `distances_m` (increasing) flown straight at `speed_mps` from `initial`. With a velocity

@@ -19,7 +19,14 @@ TEST_CASE("auvplan domain prints PDDL that reads back as the DSL's domain, for e
       CAPTURE(r.err);
       REQUIRE(r.exit_code == 0);
       const Domain read = read_domain(r.out, "auvplan-domain-output");
-      CHECK(read == survey_domain({.deadlock_free = deadlock_free, .comm_guard = comm_guard}));
+      CHECK(read == survey_domain(
+                        SurveyDomainOptions{.deadlock_free = deadlock_free, .comm_guard = comm_guard}.with_navigation_model()));
+      // --thesis-navigation: appendix B's navigation model (no cap, legs credited at their start).
+      args.push_back("--thesis-navigation");
+      const auto t = run_auvplan(args);
+      REQUIRE(t.exit_code == 0);
+      CHECK(read_domain(t.out, "auvplan-domain-output") ==
+            survey_domain({.deadlock_free = deadlock_free, .comm_guard = comm_guard}));
     }
   }
 }
@@ -27,7 +34,8 @@ TEST_CASE("auvplan domain prints PDDL that reads back as the DSL's domain, for e
 TEST_CASE("auvplan domain without an option prints the default, repaired, the variant generate writes") {
   const auto r = run_auvplan({"domain"});
   REQUIRE(r.exit_code == 0);
-  CHECK(read_domain(r.out, "auvplan-domain-output") == survey_domain({.deadlock_free_repaired = true}));
+  CHECK(read_domain(r.out, "auvplan-domain-output") ==
+        survey_domain(SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model()));
   CHECK(run_auvplan({"domain", "--domain", "repaired"}).out == r.out);
   CHECK(run_auvplan({"domain", "--deadlock-free-repaired"}).out == r.out);
   CHECK(run_auvplan({"domain", "--deadlock-free"}).out == run_auvplan({"domain", "--domain", "has_survey"}).out);
@@ -71,6 +79,7 @@ TEST_CASE("auvplan domain --deadlock-free-repaired prints the repaired option (d
   CHECK(j["deadlock_free_repaired"] == true);
   CHECK(j["predicates"] == 9);  // has_survey, as with --deadlock-free
   const Domain read = read_domain(j["pddl"].get<std::string>(), "auvplan-domain-output");
-  CHECK(read == survey_domain({.deadlock_free_repaired = true}));
+  CHECK(read == survey_domain(SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model()));
+  CHECK(j["navigation_model"] == true);
   CHECK(j["pddl"].get<std::string>().find(":disjunctive-preconditions") != std::string::npos);
 }

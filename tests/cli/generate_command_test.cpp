@@ -60,7 +60,8 @@ TEST_CASE("every example's generated problem is solved by auvplan solve and its 
     CHECK(json::parse(slurp(dir + "/summary.json"))["check"] == check);
     // The domain written is the default variant's.
     const auto domain = auvplan::model::read_domain(slurp(dir + "/domain.pddl"), "domain.pddl");
-    CHECK(domain == auvplan::model::survey_domain({.deadlock_free_repaired = true}));
+    CHECK(domain == auvplan::model::survey_domain(
+                        auvplan::model::SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model()));
 
     // Independently of generate's own check: the planner of `solve` and the validator of `validate`.
     const std::string plan = dir + "/plan.pddl";
@@ -78,7 +79,7 @@ TEST_CASE("every example's generated problem is solved by auvplan solve and its 
       CHECK(check["cost"].get<double>() == doctest::Approx(solved["cost"].get<double>()).epsilon(1e-9));
     std::filesystem::remove_all(dir);
   }
-  CHECK(examples == 13);
+  CHECK(examples == 16);
 }
 
 TEST_CASE("the three hand-over examples' optimal costs, as generated") {

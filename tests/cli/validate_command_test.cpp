@@ -89,7 +89,8 @@ TEST_CASE("the horizon rule: a plan that flies past the navigation model's horiz
     "start": {"position": [30, -40], "heading_deg": 0, "uncertainty_m": 3},
     "vehicle": {"survey_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20,
                 "navigation_grade": "mems_ahrs_dvl"},
-    "sonar": {"range_per_side_m": 50}, "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 5}})");
+    "sonar": {"range_per_side_m": 50}, "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 5},
+    "generator": {"legs_along": "longest_edge"}})");
   const std::string dir = mission + ".out";
   const auto g = run_auvplan({"generate", mission, "-o", dir, "--json"});
   CAPTURE(g.err);
