@@ -229,7 +229,7 @@ namespace {
 
 // The length of the lawnmower the survey planner lays for `m` without fixes: the start's approach, the legs and
 // the U-turns (an upper bound on any stretch between fixes of the plans the generated problem allows).
-double lawnmower_length_m(const Mission& m) {
+double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0) {
   Mission flat = m;
   flat.navigation.max_uncertainty_m = 0.0;  // the length the growth implies, not what a trial cap would allow
   LegCount count;
@@ -245,12 +245,17 @@ double lawnmower_length_m(const Mission& m) {
   const Point2 c{(layout.rectangle[0].x_m + layout.rectangle[2].x_m) / 2.0,
                  (layout.rectangle[0].y_m + layout.rectangle[2].y_m) / 2.0};
   double detours_m = 0.0;
+  // A hand-over may leave from one leg end and return to another: out to the area's farthest vertex and back, and
+  // across the rectangle.
+  const double diagonal = std::hypot(layout.rectangle[2].x_m - layout.rectangle[0].x_m,
+                                     layout.rectangle[2].y_m - layout.rectangle[0].y_m);
   for (const CommArea& a : m.comm_areas) {
-    const Point2 p = a.polygon.front();
-    detours_m += 2.0 * std::hypot(p.x_m - c.x_m, p.y_m - c.y_m);
+    double farthest = 0.0;
+    for (const Point2& p : a.polygon) farthest = std::max(farthest, std::hypot(p.x_m - c.x_m, p.y_m - c.y_m));
+    detours_m += 2.0 * farthest + diagonal;
   }
   for (const Contact& k : m.contacts) detours_m += 2.0 * std::hypot(k.position.x_m - c.x_m, k.position.y_m - c.y_m);
-  return approach_m + n * layout.leg_length_m + std::max(0.0, n - 1.0) * turn_m + detours_m;
+  return approach_m + n * (layout.leg_length_m + run_in_out_per_leg_m) + std::max(0.0, n - 1.0) * turn_m + detours_m;
 }
 
 // The noise scale k at which the default grade's propagated 3-sigma at the horizon meets the mission's own linear
@@ -285,7 +290,10 @@ void choose_horizon(const Mission& m, const Consider& consider) {
   for (int i = 0; i < 30; ++i) {
     double next = 0.0;
     try {
-      next = lawnmower_length_m(with_model(m, linear_model(m, sensors, h)));
+      // The final layout flies each leg l + 2u (eq. 4-2), u below the trial's cap and the swath (the guard).
+      const LinearNavigationModel trial = linear_model(m, sensors, h);
+      const double run_in_out = 2.0 * std::min(2.0 * m.sonar_range_per_side_m, trial.max_uncertainty_m);
+      next = lawnmower_length_m(with_model(m, trial), run_in_out);
     } catch (const model::InputError&) {
       break;
     }
