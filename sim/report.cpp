@@ -50,6 +50,11 @@ std::string format_table(const std::vector<MonteCarloSummary>& summaries) {
   out << "path          runs  coverage mean [%]  min [%]  p5 [%]  est. [%]  operation time [s]  >= 99.5 %  < 96 %\n";
   for (const auto& s : summaries) {
     char line[256];
+    if (s.runs.empty()) {
+      std::snprintf(line, sizeof line, "%-12s %5zu  (no run completed: no figures)\n", s.name.c_str(), s.runs.size());
+      out << line;
+      continue;
+    }
     std::snprintf(line, sizeof line, "%-12s %5zu  %17.2f  %7.2f  %6.2f  %8.2f  %18.2f  %9d  %6d\n", s.name.c_str(),
                   s.runs.size(), 100.0 * s.coverage_mean, 100.0 * s.coverage_min, 100.0 * s.coverage_p5,
                   100.0 * s.estimated_coverage_mean, s.operation_time_mean_s, s.runs_full, s.runs_below_96);
@@ -79,6 +84,13 @@ nlohmann::json summaries_json(const std::vector<MonteCarloSummary>& summaries, b
                         {"operation_time_mean_s", s.operation_time_mean_s},
                         {"coverage_mean_stderr", 100.0 * s.coverage_mean_stderr},
                         {"runs_full_ci95", {100.0 * s.full_probability_low, 100.0 * s.full_probability_high}}};
+    if (s.runs.empty()) {
+      // No run completed (a limit came first): no statistic exists, and a 0 would read as a measured 0 %.
+      for (const char* key : {"coverage_mean", "coverage_min", "coverage_p5", "estimated_coverage_mean",
+                              "operation_time_mean_s", "coverage_mean_stderr", "runs_full_ci95"}) {
+        j[key] = nullptr;
+      }
+    }
     if (with_runs) {
       nlohmann::json runs = nlohmann::json::array();
       for (const auto& r : s.runs) {

@@ -6,5 +6,6 @@ auvplan_add_test_executable(sim_tests
   confidence_test.cpp
   monte_carlo_test.cpp
   leg_diagnostics_test.cpp
+  report_test.cpp
 )
 target_link_libraries(sim_tests PRIVATE sim)
