@@ -407,13 +407,18 @@ private:
     check_rate(l.max_dive_rate_mps, "dive", "max_dive_rate_mps");
   }
 
-  // The area must be wider than one swath (before the navigation model lays lawnmowers over it).
-  void check_width(const Mission& m) {
+  // The leg length and the width across the legs of the minimum-area rectangle, for the mission's leg direction.
+  static std::pair<double, double> length_and_width(const Mission& m) {
     const Polygon2 r = min_area_rectangle(m.area);
     const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);
     const double b = std::hypot(r[2].x_m - r[1].x_m, r[2].y_m - r[1].y_m);
     const bool longest = m.parameters.legs_along == GeneratorParameters::LegsAlong::LongestEdge;
-    const double width = longest ? std::min(a, b) : std::max(a, b);
+    return longest ? std::pair{std::max(a, b), std::min(a, b)} : std::pair{std::min(a, b), std::max(a, b)};
+  }
+
+  // The area must be wider than one swath (before the navigation model lays lawnmowers over it).
+  void check_width(const Mission& m) {
+    const double width = length_and_width(m).second;
     const double swath = 2.0 * m.sonar_range_per_side_m;
     if (width <= swath) {
       throw_input_error(source_, "/area/polygon",
@@ -422,20 +427,10 @@ private:
     }
   }
 
-  // Checks that need the whole mission: one leg must not use up the sonar's margin by itself.
+  // Checks that need the growth: one leg must not use up the sonar's margin by itself.
   void check_geometry(const Mission& m) {
-    const Polygon2 r = min_area_rectangle(m.area);
-    const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);
-    const double b = std::hypot(r[2].x_m - r[1].x_m, r[2].y_m - r[1].y_m);
-    const bool longest = m.parameters.legs_along == GeneratorParameters::LegsAlong::LongestEdge;
-    const double length = longest ? std::max(a, b) : std::min(a, b);
-    const double width = longest ? std::min(a, b) : std::max(a, b);
+    const double length = length_and_width(m).first;
     const double swath = 2.0 * m.sonar_range_per_side_m;
-    if (width <= swath) {
-      throw_input_error(source_, "/area/polygon",
-                        "expected an area wider than one sonar swath (" + std::to_string(swath) +
-                            " m across the legs), but it is " + std::to_string(width) + " m wide");
-    }
     const double leg_growth = m.navigation.growth_straight_per_m * length;
     if (swath <= leg_growth + m.navigation.initial_uncertainty_m) {
       throw_input_error(source_, "/sonar",

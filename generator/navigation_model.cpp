@@ -229,9 +229,10 @@ namespace {
 
 // The length of the lawnmower the survey planner lays for `m` without fixes: the start's approach, the legs and
 // the U-turns (an upper bound on any stretch between fixes of the plans the generated problem allows).
-double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0) {
+double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0, bool allow_fixes = true) {
   Mission flat = m;
   flat.navigation.max_uncertainty_m = 0.0;  // the length the growth implies, not what a trial cap would allow
+  flat.gps.allowed = flat.gps.allowed && allow_fixes;
   LegCount count;
   const SurveyLayout layout = plan_survey(flat, &count);
   const double s = layout.spacing_m;
@@ -293,12 +294,12 @@ void choose_horizon(const Mission& m, const Consider& consider) {
       // The final layout flies each leg l + 2u (eq. 4-2), u below the trial's cap and the swath (the guard).
       const LinearNavigationModel trial = linear_model(m, sensors, h);
       const double run_in_out = 2.0 * std::min(2.0 * m.sonar_range_per_side_m, trial.max_uncertainty_m);
-      next = lawnmower_length_m(with_model(m, trial), run_in_out);
+      next = lawnmower_length_m(with_model(m, trial), run_in_out, false);  // the no-fix candidate
     } catch (const model::InputError&) {
       break;
     }
     if (next <= h * (1.0 + 1e-9)) {
-      consider(h * 1.02);  // 2 %: the problem's growths are rounded up move by move
+      (void)consider(h * 1.02);  // 2 %: the problem's growths are rounded up move by move
       break;
     }
     h = next;
@@ -309,7 +310,17 @@ void choose_horizon(const Mission& m, const Consider& consider) {
   const double descent_m =
       m.depth_m / std::tan(m.vehicle.max_pitch_rad) + 2.0 * std::numbers::pi * m.vehicle.min_turn_radius_m;
   const double turn_m = std::numbers::pi * std::max(m.sonar_range_per_side_m, m.vehicle.min_turn_radius_m);
-  for (int k = 1; k <= 16; ++k) consider(descent_m + k * layout.leg_length_m + (k - 1) * turn_m);
+  // The estimated time falls and then rises with k (fewer fixes, faster growth): stop 3 candidates past the best.
+  double best_s = std::numeric_limits<double>::infinity();
+  for (int k = 1, since_best = 0; k <= 16 && since_best < 3; ++k) {
+    const double t = consider(descent_m + k * layout.leg_length_m + (k - 1) * turn_m);
+    if (t < best_s) {
+      best_s = t;
+      since_best = 0;
+    } else {
+      ++since_best;
+    }
+  }
 }
 
 void apply(Mission& m, const LinearNavigationModel& lm) { m = with_model(m, lm); }
@@ -359,10 +370,11 @@ void derive_navigation(Mission& m) {
         best = c;
         best_edge = edge;
       }
+      return c.estimated_time_s;
     };
     try {
       if (n.horizon_m > 0.0) {  // the mission fixes it (navigation.horizon_m)
-        consider(n.horizon_m);
+        (void)consider(n.horizon_m);
       } else {
         choose_horizon(along, consider);
       }
