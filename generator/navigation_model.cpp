@@ -15,7 +15,7 @@
 namespace auvplan::generator {
 namespace {
 
-constexpr double kStepS = 1.0;       // propagation step: the error model is smooth at this scale (tests)
+constexpr double kStepS = 1.0;        // propagation step: the error model is smooth at this scale (tests)
 constexpr double kMaxSteps = 4000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
 
 ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
@@ -45,7 +45,9 @@ void advance(const NavigationSensors& s, ErrorCovariance& P, double speed_mps, d
   }
 }
 
-double slowest_speed(const Mission& m) { return std::min(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps); }
+double slowest_speed(const Mission& m) {
+  return std::min(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps);
+}
 
 // The surface phase of a GPS transit as the generator plans it (gps_path.hpp): surface_distance_m at the transit
 // speed, then the hold.
@@ -66,7 +68,8 @@ ErrorCovariance fix_of(const Mission& m, const NavigationSensors& s, const Error
 // 3 sigma of the position error in its worst direction.
 double three_sigma_radial(const ErrorCovariance& P) {
   const Eigen::Matrix2d position = P.topLeftCorner<2, 2>();
-  return 3.0 * std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position).eigenvalues().maxCoeff()));
+  return 3.0 *
+         std::sqrt(std::max(0.0, Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position).eigenvalues().maxCoeff()));
 }
 
 struct Candidate {
@@ -104,7 +107,8 @@ Candidate evaluate(const Mission& m, const LinearNavigationModel& lm) {
   const double turn_s = turn_m / m.vehicle.transit_speed_mps;
   double fix_extra_s = 0.0;
   if (count.assumed_fixes > 0) {
-    const GpsTransit g = plan_gps_transit(Pose2{layout.leg_length_m, 0.0, 0.0}, Pose2{layout.leg_length_m, s, std::numbers::pi}, mm);
+    const GpsTransit g =
+        plan_gps_transit(Pose2{layout.leg_length_m, 0.0, 0.0}, Pose2{layout.leg_length_m, s, std::numbers::pi}, mm);
     fix_extra_s = std::max(0.0, g.time_s - turn_s);
   }
   const int n = count.legs;
@@ -164,9 +168,8 @@ std::vector<PropagatedError> propagate_straight(const NavigationSensors& s, cons
   std::vector<PropagatedError> out;
   ErrorCovariance P = initial;
   const double initial_trace = initial(0, 0) + initial(1, 1);
-  const double initial_worst = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(initial.topLeftCorner<2, 2>())
-                                   .eigenvalues()
-                                   .maxCoeff();
+  const double initial_worst =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(initial.topLeftCorner<2, 2>()).eigenvalues().maxCoeff();
   const double mean_current = std::hypot(current.east_mps, current.north_mps);
   double d = 0.0;
   for (double target : distances_m) {
@@ -238,8 +241,8 @@ double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0, b
   const double s = layout.spacing_m;
   const double rho = m.vehicle.min_turn_radius_m;
   const double turn_m = std::numbers::pi * std::max(s / 2.0, rho) + std::max(0.0, s - 2.0 * rho);
-  const Point2 entry = layout.legs.empty() ? Point2{m.start.x_m, m.start.y_m}
-                                           : layout.find_waypoint(layout.legs.front().a)->position;
+  const Point2 entry =
+      layout.legs.empty() ? Point2{m.start.x_m, m.start.y_m} : layout.find_waypoint(layout.legs.front().a)->position;
   const double approach_m = std::hypot(entry.x_m - m.start.x_m, entry.y_m - m.start.y_m) + 2.0 * std::numbers::pi * rho;
   const double n = static_cast<double>(layout.legs.size());
   // Detours a plan may add between fixes: out to each communication area and contact and back.
@@ -248,8 +251,8 @@ double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0, b
   double detours_m = 0.0;
   // A hand-over may leave from one leg end and return to another: out to the area's farthest vertex and back, and
   // across the rectangle.
-  const double diagonal = std::hypot(layout.rectangle[2].x_m - layout.rectangle[0].x_m,
-                                     layout.rectangle[2].y_m - layout.rectangle[0].y_m);
+  const double diagonal =
+      std::hypot(layout.rectangle[2].x_m - layout.rectangle[0].x_m, layout.rectangle[2].y_m - layout.rectangle[0].y_m);
   for (const CommArea& a : m.comm_areas) {
     double farthest = 0.0;
     for (const Point2& p : a.polygon) farthest = std::max(farthest, std::hypot(p.x_m - c.x_m, p.y_m - c.y_m));
@@ -323,7 +326,9 @@ void choose_horizon(const Mission& m, const Consider& consider) {
   }
 }
 
-void apply(Mission& m, const LinearNavigationModel& lm) { m = with_model(m, lm); }
+void apply(Mission& m, const LinearNavigationModel& lm) {
+  m = with_model(m, lm);
+}
 
 }  // namespace
 
@@ -355,12 +360,12 @@ void derive_navigation(Mission& m) {
   Candidate best;
   GeneratorParameters::LegsAlong best_edge = m.parameters.legs_along;
   using Along = GeneratorParameters::LegsAlong;
-  const std::vector<Along> edges = m.parameters.legs_along_given
-                                       ? std::vector<Along>{m.parameters.legs_along}
-                                       : std::vector<Along>{m.parameters.legs_along,
-                                                            m.parameters.legs_along == Along::LongestEdge
-                                                                ? Along::ShortestEdge
-                                                                : Along::LongestEdge};
+  const std::vector<Along> edges =
+      m.parameters.legs_along_given
+          ? std::vector<Along>{m.parameters.legs_along}
+          : std::vector<Along>{m.parameters.legs_along, m.parameters.legs_along == Along::LongestEdge
+                                                            ? Along::ShortestEdge
+                                                            : Along::LongestEdge};
   for (const Along edge : edges) {
     Mission along = m;
     along.parameters.legs_along = edge;

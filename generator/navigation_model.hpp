@@ -21,9 +21,8 @@ ErrorCovariance start_covariance(const NavigationSensors& sensors, double start_
 // The error covariance after a GPS fix at the surface: `surface_run_m` flown at `speed_mps` on an arc of
 // `turn_radius_m` (0: straight) turning left from east, then `hold_s` held, with a fix every gps_period_s from
 // gps_time_to_fix_s after reaching the surface. Returned in the frame of the heading the surface run ends with.
-ErrorCovariance covariance_after_surface_fix(const NavigationSensors& sensors, ErrorCovariance before,
-                                             double speed_mps, double surface_run_m, double hold_s,
-                                             double turn_radius_m = 0.0);
+ErrorCovariance covariance_after_surface_fix(const NavigationSensors& sensors, ErrorCovariance before, double speed_mps,
+                                             double surface_run_m, double hold_s, double turn_radius_m = 0.0);
 
 struct PropagatedError {
   double distance_m = 0.0;

@@ -6,7 +6,9 @@ namespace {
 // Today's calibrated suite (docs/simulation.md, "Noise parameters"): a MEMS AHRS of the MicroStrain 3DM-GX class
 // with a 600 kHz-1.2 MHz bottom-track DVL (Teledyne RDI Workhorse Navigator, Nortek DVL1000: +-0.2 % long-term,
 // about 1 cm/s single ping). The heading-bias walk is the value calibrated against the thesis's table 6-1.
-NavigationSensors mems_ahrs_dvl() { return NavigationSensors{}; }
+NavigationSensors mems_ahrs_dvl() {
+  return NavigationSensors{};
+}
 
 // A fibre-optic-gyro INS (iXblue/Exail PHINS C3 class, KVH DSP-1760 gyros): heading 0.01 deg secant latitude after
 // gyrocompassing, bias instability < 0.05 deg/h, angle random walk about 0.012 deg/sqrt(h); accelerometers of 20
@@ -17,8 +19,8 @@ NavigationSensors fog_ins_dvl() {
   s.accel_bias_initial_mps2 = 0.0005;
   s.accel_bias_walk_mps2_rts = 1e-5;
   s.heading_noise_rad = 0.0002;
-  s.heading_bias_initial_rad = 1.75e-4;   // 0.01 deg
-  s.heading_bias_walk_rad_rts = 6.0e-6;   // 0.02 deg after an hour
+  s.heading_bias_initial_rad = 1.75e-4;  // 0.01 deg
+  s.heading_bias_walk_rad_rts = 6.0e-6;  // 0.02 deg after an hour
   s.pitch_noise_rad = 0.0002;
   return s;
 }
@@ -57,7 +59,9 @@ std::string navigation_grade_names() {
   return out;
 }
 
-const NavigationGrade& default_navigation_grade() { return navigation_grades().front(); }
+const NavigationGrade& default_navigation_grade() {
+  return navigation_grades().front();
+}
 
 NavigationSensors scaled(const NavigationSensors& s, double k, bool scale_gps) {
   NavigationSensors out = s;

@@ -27,8 +27,8 @@ struct NavigationSensors {
   double velocity_noise_mps = 0.01;
   double velocity_scale_sigma = 0.002;
   double depth_noise_m = 0.05;
-  double gps_noise_m = 1.5;          // per horizontal axis
-  double gps_time_to_fix_s = 7.5;    // time at the surface before the first fix
+  double gps_noise_m = 1.5;        // per horizontal axis
+  double gps_time_to_fix_s = 7.5;  // time at the surface before the first fix
   double gps_period_s = 1.0;
   double gps_antenna_depth_m = 0.3;  // the antenna is out of the water above this depth
   double sample_period_s = 0.2;      // the white noises above are per sample at this period (5 Hz AHRS / DVL)

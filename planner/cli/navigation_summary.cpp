@@ -8,9 +8,12 @@ namespace {
 
 const char* source_name(generator::NavigationSource s) {
   switch (s) {
-    case generator::NavigationSource::Propagated: return "propagated";
-    case generator::NavigationSource::GrowthOnly: return "growth_only";
-    case generator::NavigationSource::GrowthOverride: return "growth_override";
+    case generator::NavigationSource::Propagated:
+      return "propagated";
+    case generator::NavigationSource::GrowthOnly:
+      return "growth_only";
+    case generator::NavigationSource::GrowthOverride:
+      return "growth_override";
   }
   return "unknown";
 }

@@ -89,8 +89,8 @@ TEST_CASE("a growth-only mission flies the calibrated grade scaled to match its 
   CHECK(m.navigation.sensors.gps_noise_m == default_navigation_grade().sensors.gps_noise_m);
   // The scaled vehicle's 3-sigma at the horizon is the mission's 0.04 per m there (the slowest speed: 1 m/s).
   const double h = m.navigation.horizon_m;
-  const auto e = propagate_straight(m.navigation.sensors, m.current, start_covariance(m.navigation.sensors, 0.0), 1.0,
-                                    {h});
+  const auto e =
+      propagate_straight(m.navigation.sensors, m.current, start_covariance(m.navigation.sensors, 0.0), 1.0, {h});
   CHECK(e[0].radial_three_sigma_m == doctest::Approx(0.04 * h).epsilon(1e-3));
 }
 
@@ -120,7 +120,8 @@ TEST_CASE("a grade whose error reaches the swath before the area is covered, wit
     FAIL("expected an InputError");
   } catch (const model::InputError& e) {
     CHECK(std::string(e.what()).rfind("m.json: /navigation: the area cannot be covered: with the vehicle's navigation "
-                                      "(grade \"mems_ahrs_no_dvl\")", 0) == 0);
+                                      "(grade \"mems_ahrs_no_dvl\")",
+                                      0) == 0);
   }
 }
 
