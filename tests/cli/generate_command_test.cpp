@@ -85,9 +85,12 @@ TEST_CASE("every example's generated problem is solved by auvplan solve and its 
 TEST_CASE("the three hand-over examples' optimal costs, as generated") {
   // Issue 21's missions: unsolvable before, under has_survey. The costs are the planner's proven optima of the
   // repaired domain, equal to the original domain's (the loss check's "same optimal cost").
-  for (const auto& [name, cost] :
+  for (const auto& example :
        {std::pair{"comm-area.json", 2031.702}, std::pair{"comm-area-threshold.json", 2440.365333},
         std::pair{"combined-fig-6-4.json", 1908.436667}}) {
+    // Not a structured binding: clang 14 (the sanitizer build) rejects one in CAPTURE's lambda.
+    const std::string name = example.first;
+    const double cost = example.second;
     CAPTURE(name);
     const std::string dir = output_dir(std::string("cost-") + name);
     // A longer limit than the default 2 s: the optimality proof must not depend on the build or the load.
