@@ -16,7 +16,7 @@ namespace auvplan::generator {
 namespace {
 
 constexpr double kStepS = 1.0;        // propagation step: the error model is smooth at this scale (tests)
-constexpr double kMaxSteps = 4000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
+constexpr double kMaxSteps = 1000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
 
 ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
   // The white noises are per sample: over dt their variance is sigma^2 * sample_period * dt.
@@ -196,7 +196,7 @@ LinearNavigationModel linear_model(const Mission& m, const NavigationSensors& s,
   lm.horizon_m = horizon_m;
   const double v = slowest_speed(m);
   std::vector<double> grid;
-  const int points = 200;
+  const int points = 50;
   for (int i = 1; i <= points; ++i) grid.push_back(horizon_m * i / points);
   const auto slope_of = [&](const ErrorCovariance& P0, double* r0) {
     *r0 = three_sigma_radial(P0);
@@ -214,10 +214,12 @@ LinearNavigationModel linear_model(const Mission& m, const NavigationSensors& s,
   if (m.gps.allowed) {
     // The fix a vehicle reaches when it fixes every H metres: iterate to the periodic state.
     ErrorCovariance P = fix_of(m, s, start);
-    for (int i = 0; i < 6; ++i) {
+    for (int i = 0; i < 6; ++i) {  // converges in 2-4 (the bias variance after the fix to 0.1 %)
       ErrorCovariance before = P;
       advance(s, before, v, horizon_m);
+      const double bias_before = P(2, 2);
       P = fix_of(m, s, before);
+      if (std::abs(P(2, 2) - bias_before) <= 1e-3 * std::max(bias_before, 1e-18)) break;
     }
     double r_fix = 0.0;
     lm.growth_per_m = std::max(lm.growth_per_m, slope_of(P, &r_fix));

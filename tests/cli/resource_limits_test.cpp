@@ -297,13 +297,19 @@ TEST_CASE("simulate --time-limit: a million runs, the runs completed so far, wit
 }
 
 TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 MiB: status memory, nothing run") {
-  const auto r = run_auvplan(
-      {"simulate", example("coverage-600x350.json"), "--runs", "10000000", "--memory-limit", "256", "--json"});
+#if defined(__SANITIZE_ADDRESS__)
+  // The sanitizers' shadow and quarantine: planning the 6-leg example alone peaks near 300 MiB resident there.
+  const double limit = 512.0;  // ten million results (~560 MB) still do not fit
+#else
+  const double limit = 256.0;
+#endif
+  const auto r = run_auvplan({"simulate", example("coverage-600x350.json"), "--runs", "10000000", "--memory-limit",
+                              std::to_string(static_cast<int>(limit)), "--json"});
   REQUIRE(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["stopped_by"] == "memory");
   CHECK(j["runs_completed"] == 0);
-  CHECK(j["peak_rss_mib"].get<double>() <= 256.0);
+  CHECK(j["peak_rss_mib"].get<double>() <= limit);
   CHECK(r.err.find("auvplan: simulate: stopped by the memory limit after 0 of 10000000 runs") != std::string::npos);
 }
 
