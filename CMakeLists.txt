@@ -27,6 +27,8 @@ if(AUVPLAN_SANITIZE)
   target_compile_options(auvplan_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all
                                                       -fno-omit-frame-pointer)
   target_link_options(auvplan_sanitizers INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all)
+  # Tests that bound times or memory allow for the sanitizers' overhead (clang defines no __SANITIZE_ADDRESS__).
+  target_compile_definitions(auvplan_sanitizers INTERFACE AUVPLAN_SANITIZED=1)
 endif()
 
 # libFuzzer targets (tests/fuzz, docs/reliability.md): clang only; every target gets coverage instrumentation.

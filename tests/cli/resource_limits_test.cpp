@@ -297,7 +297,7 @@ TEST_CASE("simulate --time-limit: a million runs, the runs completed so far, wit
 }
 
 TEST_CASE("simulate --memory-limit: ten million runs' results do not fit in 256 MiB: status memory, nothing run") {
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(AUVPLAN_SANITIZED)
   // The sanitizers' shadow and quarantine: planning the 6-leg example alone peaks near 300 MiB resident there.
   const double limit = 512.0;  // ten million results (~560 MB) still do not fit
 #else

@@ -273,7 +273,7 @@ TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a la
     }
   text += ")))";
   const std::string problem = temporary_file("blocks150.pddl", text);
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(AUVPLAN_SANITIZED)
   const double limit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
 #else
   const double limit = 1.0;

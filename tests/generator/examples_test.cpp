@@ -23,7 +23,7 @@ TEST_CASE("every example mission generates a problem that reads back and grounds
     const Mission m = load_mission(entry.path().string());
     const GeneratedProblem g = generate_problem(m);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(AUVPLAN_SANITIZED)
     CHECK(seconds < 5.0);  // the sanitizers slow the navigation model's propagation about 50-fold
 #else
     CHECK(seconds < 1.0);
