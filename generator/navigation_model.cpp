@@ -268,20 +268,14 @@ double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0, b
 // numbers there: the growth-only mission's vehicle (docs/mission-format.md, "Navigation model").
 double matching_noise_scale(const Mission& m, double horizon_m) {
   const double target = m.navigation.growth_straight_per_m * horizon_m;
-  const NavigationSensors base = default_navigation_grade().sensors;
-  const auto drift = [&](double k) {
-    const NavigationSensors s = scaled(base, k, false);
-    const ErrorCovariance P0 = start_covariance(s, 0.0);
-    return propagate_straight(s, m.current, P0, slowest_speed(m), {horizon_m}).back().radial_three_sigma_m;
-  };
   if (!(target > 0.0)) return 0.0;
-  double lo = 0.0, hi = 1.0;
-  while (drift(hi) < target && hi < 1e6) hi *= 2.0;
-  for (int i = 0; i < 60; ++i) {
-    const double mid = 0.5 * (lo + hi);
-    (drift(mid) < target ? lo : hi) = mid;
-  }
-  return hi;
+  // Every noise and the start's bias and scale scale by k, so the covariance (from a perfect start) scales by k^2
+  // and its 3-sigma by k: one propagation gives k. (The calibrated grade has a DVL: no current enters.)
+  const NavigationSensors& base = default_navigation_grade().sensors;
+  const double unit = propagate_straight(base, m.current, start_covariance(base, 0.0), slowest_speed(m), {horizon_m})
+                          .back()
+                          .radial_three_sigma_m;
+  return unit > 0.0 ? target / unit : 0.0;
 }
 
 // The candidate horizons, each handed to `consider`: the whole no-fix lawnmower (its length iterated to a fixed point:
