@@ -383,8 +383,8 @@ private:
     const PerformanceLimits& l = m.vehicle.limits;
     char text[400];
     if (l.max_speed_mps) {
-      for (const char* key : {"survey_speed_mps", "transit_speed_mps"}) {
-        const double v = std::string(key) == "survey_speed_mps" ? m.vehicle.survey_speed_mps : m.vehicle.transit_speed_mps;
+      for (const auto& [key, v] : {std::pair{"survey_speed_mps", m.vehicle.survey_speed_mps},
+                                   std::pair{"transit_speed_mps", m.vehicle.transit_speed_mps}}) {
         if (v > *l.max_speed_mps) {
           std::snprintf(text, sizeof text, "expected a speed the vehicle can fly, at most /vehicle/max_speed_mps = %g m/s, got %g",
                         *l.max_speed_mps, v);

@@ -58,7 +58,6 @@ struct Navigation {
   double simulated_noise_scale = 1.0;
   double horizon_m = 0.0;
   double max_uncertainty_m = 0.0;
-  double propagated_fix_uncertainty_m = 0.0;  // 3-sigma after a GPS fix, from the sensors (0 without GPS)
   friend bool operator==(const Navigation&, const Navigation&) = default;
 };
 

@@ -45,12 +45,15 @@ void advance(const NavigationSensors& s, ErrorCovariance& P, double speed_mps, d
   }
 }
 
+// A lawnmower's U-turn between legs `spacing_m` apart: two quarter arcs (or a half circle) and the straight between.
+double u_turn_m(double spacing_m, double rho_m) {
+  return std::numbers::pi * std::max(spacing_m / 2.0, rho_m) + std::max(0.0, spacing_m - 2.0 * rho_m);
+}
+
 double slowest_speed(const Mission& m) {
   return std::min(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps);
 }
 
-// The surface phase of a GPS transit as the generator plans it (gps_path.hpp): surface_distance_m at the transit
-// speed, then the hold.
 // The generator's GPS transits join the end of one leg to the start of the next (gps_path.hpp): the climb, the
 // surface stretch and the descent lie on the U-turn between them (or on its helix loops, of the minimum turning
 // radius), so the fixes are taken while turning, which makes the heading bias observable.
@@ -102,9 +105,7 @@ Candidate evaluate(const Mission& m, const LinearNavigationModel& lm) {
     return c;  // no lawnmower under this horizon
   }
   const double s = layout.spacing_m;
-  const double rho = m.vehicle.min_turn_radius_m;
-  const double turn_m = std::numbers::pi * std::max(s / 2.0, rho) + std::max(0.0, s - 2.0 * rho);
-  const double turn_s = turn_m / m.vehicle.transit_speed_mps;
+  const double turn_s = u_turn_m(s, m.vehicle.min_turn_radius_m) / m.vehicle.transit_speed_mps;
   double fix_extra_s = 0.0;
   if (count.assumed_fixes > 0) {
     const GpsTransit g =
@@ -112,7 +113,8 @@ Candidate evaluate(const Mission& m, const LinearNavigationModel& lm) {
     fix_extra_s = std::max(0.0, g.time_s - turn_s);
   }
   const int n = count.legs;
-  const double leg_s = (layout.leg_length_m + 2.0 * lm.max_uncertainty_m / 2.0) / m.vehicle.survey_speed_mps;
+  // Each leg flown l + 2u (eq. 4-2), u taken as half the cap.
+  const double leg_s = (layout.leg_length_m + lm.max_uncertainty_m) / m.vehicle.survey_speed_mps;
   c.estimated_time_s = n * leg_s + (n - 1) * turn_s + count.assumed_fixes * fix_extra_s;
   return c;
 }
@@ -207,10 +209,9 @@ LinearNavigationModel linear_model(const Mission& m, const NavigationSensors& s,
     return slope;
   };
   const ErrorCovariance start = start_covariance(s, m.navigation.initial_uncertainty_m);
-  double r_start = 0.0;
+  double r_start = 0.0;  // the start's 3-sigma: the mission's own, by construction
   lm.growth_per_m = slope_of(start, &r_start);
-  lm.start_uncertainty_m = m.navigation.initial_uncertainty_m;
-  double u_min = lm.start_uncertainty_m;
+  double u_min = m.navigation.initial_uncertainty_m;
   if (m.gps.allowed) {
     // The fix a vehicle reaches when it fixes every H metres: iterate to the periodic state.
     ErrorCovariance P = fix_of(m, s, start);
@@ -240,9 +241,8 @@ double lawnmower_length_m(const Mission& m, double run_in_out_per_leg_m = 0.0, b
   flat.gps.allowed = flat.gps.allowed && allow_fixes;
   LegCount count;
   const SurveyLayout layout = plan_survey(flat, &count);
-  const double s = layout.spacing_m;
   const double rho = m.vehicle.min_turn_radius_m;
-  const double turn_m = std::numbers::pi * std::max(s / 2.0, rho) + std::max(0.0, s - 2.0 * rho);
+  const double turn_m = u_turn_m(layout.spacing_m, rho);
   const Point2 entry =
       layout.legs.empty() ? Point2{m.start.x_m, m.start.y_m} : layout.find_waypoint(layout.legs.front().a)->position;
   const double approach_m = std::hypot(entry.x_m - m.start.x_m, entry.y_m - m.start.y_m) + 2.0 * std::numbers::pi * rho;
@@ -322,10 +322,6 @@ void choose_horizon(const Mission& m, const Consider& consider) {
   }
 }
 
-void apply(Mission& m, const LinearNavigationModel& lm) {
-  m = with_model(m, lm);
-}
-
 }  // namespace
 
 void derive_navigation(Mission& m) {
@@ -391,8 +387,7 @@ void derive_navigation(Mission& m) {
                           ") the propagated uncertainty reaches the sonar swath before the legs cover the area width" +
                           (m.gps.allowed ? ", with GPS fixes at any horizon too" : "; allow GPS fixes (/gps)"));
   }
-  n.propagated_fix_uncertainty_m = best.model.fix_uncertainty_m;
-  apply(m, best.model);
+  m = with_model(m, best.model);
 }
 
 }  // namespace auvplan::generator

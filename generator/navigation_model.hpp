@@ -43,7 +43,6 @@ struct LinearNavigationModel {
   double horizon_m = 0.0;
   double growth_per_m = 0.0;       // the largest secant slope on (0, horizon]
   double fix_uncertainty_m = 0.0;  // r(0) after a fix (0 without GPS)
-  double start_uncertainty_m = 0.0;
   double max_uncertainty_m = 0.0;  // u_min + growth * horizon
 };
 
