@@ -1,7 +1,6 @@
 #include "generator/survey_planner.hpp"
 
 #include <cmath>
-#include <limits>
 
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
@@ -45,8 +44,7 @@ Coverage simulate(const SurveyLayout& layout, const Mission& m, bool allow_fixes
   const double leg_growth = round_up(layout.uncertainty_survey_m, d);
   const double rho = m.vehicle.min_turn_radius_m;
   // The horizon's cap (navigation_model.hpp): a leg that would end above it needs a fix first.
-  const double cap = m.navigation.max_uncertainty_m > 0.0 ? round_down(m.navigation.max_uncertainty_m, d)
-                                                          : std::numeric_limits<double>::infinity();
+  const double cap = uncertainty_cap(m.navigation, d);
   Coverage c;
   double u = round_up(m.navigation.initial_uncertainty_m, d);
   double width = 0.0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <limits>
 
 #include "generator/comm_planner.hpp"
 #include "generator/gps_planner.hpp"
@@ -11,6 +10,7 @@
 #include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
 #include "generator/transit_planner.hpp"
+#include "generator/uncertainty.hpp"
 #include "model/survey_domain_variant.hpp"
 #include "model/survey_problem.hpp"
 
@@ -51,6 +51,9 @@ bool lawnmower_covers(const SurveyLayout& L, const generator::Mission& m, const 
   for (const Move& f : forced) u = std::max(u, up(f.uncertainty_m));
   double gps_reset = 0.0;
   for (const Move& g : L.gps_transits) gps_reset = std::max(gps_reset, up(g.uncertainty_m));
+  // Each leg is credited with the uncertainty it ends with (survey_domain.hpp, credit_leg_end), within the cap.
+  const double g = up(L.uncertainty_survey_m);
+  const double cap = generator::uncertainty_cap(m.navigation, d);
   const std::size_t n = L.legs.size();
   double covered = 0.0;
   bool enter_a = true;
@@ -64,10 +67,6 @@ bool lawnmower_covers(const SurveyLayout& L, const generator::Mission& m, const 
       u += t != nullptr ? up(t->uncertainty_m) : up(2.0 * L.spacing_m * m.navigation.growth_turning_per_m);
       enter_a = !enter_a;
     }
-    // Credited with the uncertainty each leg ends with (survey_domain.hpp, credit_leg_end), within the cap.
-    const double g = up(L.uncertainty_survey_m);
-    const double cap = m.navigation.max_uncertainty_m > 0.0 ? generator::round_down(m.navigation.max_uncertainty_m, d)
-                                                            : std::numeric_limits<double>::infinity();
     if (!(r > u + g) || u + g > cap || (m.gps.allowed && r - u - g < 0.5 * r)) {
       if (!m.gps.allowed) return false;
       u = gps_reset;
