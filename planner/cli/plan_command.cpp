@@ -65,15 +65,17 @@ struct PlanOptions {
   bool time_limit_given = false;
   int simulate_runs = 0;      // --simulate N: fly the plan and the lawnmower N times (0: not)
   int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
+  unsigned threads = 0;       // --threads: the Task Planner calls of an iteration and the simulated runs (0: all cores)
 };
 
 // --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
 // `auvplan simulate`), within what is left of --time-limit and --memory-limit. A limit that stops the runs leaves
 // the plan as it is (its certificate does not depend on them); the result says how many runs completed.
 nlohmann::json simulated_coverage(const generator::Mission& mission, const generator::Path& planned,
-                                  const generator::Path& lawnmower, int runs, const ResourceLimits& limits) {
+                                  const generator::Path& lawnmower, int runs, unsigned threads,
+                                  const ResourceLimits& limits) {
   const std::vector<sim::MonteCarloCase> cases{{"planned", planned}, {"lawnmower", lawnmower}};
-  sim::MonteCarloConfig config{runs, 1, 0, isatty(STDERR_FILENO) != 0};
+  sim::MonteCarloConfig config{runs, 1, threads, isatty(STDERR_FILENO) != 0};
   config.deadline = limits.deadline_before(0.02);
   config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
   const sim::BoundedMonteCarlo mc = sim::run_monte_carlo_bounded(cases, scenario_of(mission), config);
@@ -138,6 +140,7 @@ int run_plan(const PlanOptions& o) {
   so.process_memory_limit_bytes = limits.memory_before(kAfterSearchReserve);
   limits.bound_solver(0.1);  // the certificate's queries: the last 10 % are for the report and the outputs
   so.iterate = !o.single_pass;
+  so.workers = o.threads;
   so.progress = progress;
   const system::SystemResult result = system::plan_mission(mission, so);
   if (result.status != system::SystemResult::Status::Planned) {
@@ -171,7 +174,8 @@ int run_plan(const PlanOptions& o) {
     other = plan_other_edge(mission, so, certified, not_applicable);
     progress("checking the coverage requirement");
     std::vector<CoverageCandidate> candidates = coverage_candidates(mission, certified, not_applicable);
-    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, 0, terminal};
+    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads,
+                                 terminal};
     config.deadline = limits.deadline_before(0.05);
     config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
     selection = select_for_coverage(std::move(candidates), std::move(not_applicable), *mission.coverage_requirement,
@@ -227,7 +231,7 @@ int run_plan(const PlanOptions& o) {
   nlohmann::json certificate = system::certificate_json(chosen, coverage);
   // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
   if (o.model_check_runs > 0) progress("checking the model");
-  sim::MonteCarloConfig check_config{o.model_check_runs, 1, 0, terminal};
+  sim::MonteCarloConfig check_config{o.model_check_runs, 1, o.threads, terminal};
   check_config.deadline = limits.deadline_before(0.05);
   check_config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
   const ModelCheck model_check =
@@ -246,7 +250,7 @@ int run_plan(const PlanOptions& o) {
   }
   if (o.simulate_runs > 0) {
     progress("simulating");
-    simulated = simulated_coverage(mission, flown, lawnmower, o.simulate_runs, limits);
+    simulated = simulated_coverage(mission, flown, lawnmower, o.simulate_runs, o.threads, limits);
     simulated["planned_path"] = flown_name;
     certificate_file["simulated_coverage"] = simulated;  // evidence beside the certificate, not part of its verdict
   }
@@ -336,6 +340,9 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
                   "planned 3-sigma (>= 99 %) and the flown operation time (within 2 %); a plan whose model does not "
                   "hold is not certified (default 20, 0 to skip)")
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--threads", options->threads,
+                  "Worker threads for the Task Planner calls of each iteration and for the simulated runs (default: "
+                  "all cores); the plan does not depend on it unless the time limit cuts the planning short");
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
   cmd->callback([options, cmd, &selected] {
     options->time_limit_given = cmd->get_option("--time-limit")->count() > 0;

@@ -16,5 +16,6 @@ add_library(system
   task_planning.cpp
 )
 auvplan_target_defaults(system)
-target_link_libraries(system PUBLIC model planner verify generator nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL)
+find_package(Threads REQUIRED)
+target_link_libraries(system PUBLIC model planner verify generator nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)
 auvplan_cgal_sources(coverage_check.cpp)

@@ -1,12 +1,16 @@
 #include "planner/system/planning_system.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
+#include <mutex>
+#include <thread>
 
-#include "model/error.hpp"
 #include "generator/rounding.hpp"
+#include "model/error.hpp"
 #include "model/survey_domain.hpp"
 #include "model/survey_domain_variant.hpp"
 #include "planner/system/sub_problem.hpp"
@@ -20,7 +24,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Visits [0, count) of a plan, legs renumbered compactly.
 MissionPlan take(const MissionPlan& plan, std::size_t count) {
@@ -39,9 +45,13 @@ MissionPlan take(const MissionPlan& plan, std::size_t count) {
   return out;
 }
 
-std::string hint(const std::string& why) { return why.empty() ? "" : " (" + why + ")"; }
+std::string hint(const std::string& why) {
+  return why.empty() ? "" : " (" + why + ")";
+}
 
-bool covers(const Realisation& r) { return r.credited_width_m >= r.area_width_m - 1e-9; }
+bool covers(const Realisation& r) {
+  return r.credited_width_m >= r.area_width_m - 1e-9;
+}
 
 std::string metres(double v) {  // for the explanations
   char text[32];
@@ -57,7 +67,7 @@ struct Candidate {
 };
 
 class System {
-public:
+ public:
   System(const Mission& m, const SystemOptions& o) : m_(m), o_(o), areas_(m), start_(Clock::now()) {}
 
   SystemResult run() {
@@ -96,9 +106,9 @@ public:
       sp.options = result.initial.options;
       // Within what is left of the limit: the problem generation before it counts.
       const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
-      sp.result = plan_task(model::survey_domain(sp.options), problem,
-                            std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),
-                            search_memory());
+      sp.result =
+          plan_task(model::survey_domain(sp.options), problem,
+                    std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)), search_memory());
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       // Planning once, the initial search has the whole limit: its end by time is the limit's.
       result.stopped_by_time = result.stopped_by_time || (!o_.iterate && sp.result.time_limited);
@@ -113,14 +123,13 @@ public:
                                " m (its plan covers only " + metres(short_credit_m) + " of " + metres(base_width_m) +
                                " m in the full model: run-in and run-out of 2u per leg and the growth on the real "
                                "moves; the linearised problem is optimistic)";
-        result.explanation = sp.result.status == TaskPlanResult::Status::Unsolvable
-                                 ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason +
-                                       hint(model::known_loss(model::variant_of(sp.options),
-                                                              result.initial.data.require_data_handover))
-                             : sp.result.status == TaskPlanResult::Status::Invalid
-                                 ? "no valid plan for " + what + ": " + sp.result.reason
-                                 : "the Task Planner found no plan for " + what + " within the time limit: " +
-                                       sp.result.reason;
+        result.explanation =
+            sp.result.status == TaskPlanResult::Status::Unsolvable
+                ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason +
+                      hint(model::known_loss(model::variant_of(sp.options), result.initial.data.require_data_handover))
+            : sp.result.status == TaskPlanResult::Status::Invalid
+                ? "no valid plan for " + what + ": " + sp.result.reason
+                : "the Task Planner found no plan for " + what + " within the time limit: " + sp.result.reason;
         result.planning_time_s = seconds_since(start_);
         return result;
       }
@@ -139,7 +148,8 @@ public:
         // tests/bench/random_missions.py: 0.67 m short of 3857.93 m after margins of 3.5 m, with a swath of 482 m).
         const double deficit = c.real.area_width_m - c.real.credited_width_m;
         double linear_excess = 0.0;  // the plan's linearised credit beyond the width asked for
-        const verify::ValidationResult replay = verify::validate(model::survey_domain(sp.options), problem, sp.result.steps);
+        const verify::ValidationResult replay =
+            verify::validate(model::survey_domain(sp.options), problem, sp.result.steps);
         if (replay.valid && !replay.trace.empty()) {
           const auto credit = replay.trace.back().value(verify::GroundName{"total_width", {}});
           const auto asked = replay.trace.back().value(verify::GroundName{"area_width", {}});
@@ -169,7 +179,8 @@ public:
       result.explanation =
           !covers(best->real)
               ? "no plan covers the area in the full model: after re-planning the initial problem with width margins "
-                "up to " + metres(margin) + " m, the plan covers " + metres(best->real.credited_width_m) + " of " +
+                "up to " +
+                    metres(margin) + " m, the plan covers " + metres(best->real.credited_width_m) + " of " +
                     metres(best->real.area_width_m) +
                     " m (run-in and run-out of 2u per leg and the growth on the real moves; the linearised problem is "
                     "optimistic)"
@@ -185,6 +196,8 @@ public:
     // least possible time: the shortest search slot plus the uninterruptible realisation and coverage check (a
     // 59-leg mission at a 1 s limit overran by 18 % when the first variant was started unestimated).
     double last_variant_s = kShortestSearchSlotS + realise_s_;
+    const std::size_t workers =
+        o_.workers > 0 ? o_.workers : std::max<std::size_t>(1, std::thread::hardware_concurrency());
     if (o_.iterate && operation_time_s(best->real)) {
       for (int iteration = 1; iteration <= o_.max_iterations; ++iteration) {
         const auto& visits = best->plan.visits;
@@ -209,7 +222,8 @@ public:
         std::vector<Variant> variants = {{j, action.move, action.via, "as planned"}};
         if (action.move == MoveKind::Gps) {
           if (j >= 1) variants.push_back({j - 1, MoveKind::Gps, "", "one transit earlier"});
-          if (j + 1 < visits.size() && action.surveyed) variants.push_back({j + 1, MoveKind::Gps, "", "one transit later"});
+          if (j + 1 < visits.size() && action.surveyed)
+            variants.push_back({j + 1, MoveKind::Gps, "", "one transit later"});
         } else if (m_.gps.allowed) {
           variants.push_back({j, MoveKind::Gps, "", "a GPS fix instead"});
         }
@@ -217,22 +231,54 @@ public:
           if (action.move == MoveKind::Revisit && a.name == action.via) continue;
           variants.push_back({j, MoveKind::Revisit, a.name, "revisit " + a.name + " instead"});
         }
+        // The variants are independent Task Planner calls: they run on the workers at once and are merged in their
+        // order, so the choice (the cheapest, the first of equals) and the certificate's order do not depend on how
+        // many ran together. A variant starts only while the time left fits the longest one so far.
+        std::vector<VariantOutcome> outcomes(variants.size());
+        std::mutex guard;  // last_variant_s and the progress messages
+        std::atomic<std::size_t> next{0};
+        std::exception_ptr failure;  // the first exception of a worker, rethrown here after the join
+        const auto work = [&] {
+          for (std::size_t i = next++; i < variants.size(); i = next++) try {
+              const Variant& v = variants[i];
+              const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(action.move) + " " +
+                                        v.name + " (visit " + std::to_string(v.at + 1) + ")";
+              {
+                const std::lock_guard<std::mutex> lock(guard);
+                if (i > 0 && seconds_since(start_) + last_variant_s > 0.95 * o_.time_limit_s) continue;
+                say("planning " + label);
+              }
+              const auto variant_start = Clock::now();
+              outcomes[i] = variant(best->plan, j, v.at, v.kind, v.via, label, workers);
+              outcomes[i].ran = true;
+              const std::lock_guard<std::mutex> lock(guard);
+              last_variant_s = seconds_since(variant_start);
+            } catch (...) {
+              const std::lock_guard<std::mutex> lock(guard);
+              if (!failure) failure = std::current_exception();
+              next = variants.size();
+            }
+        };
+        std::vector<std::thread> threads;
+        for (std::size_t w = 1; w < std::min(workers, variants.size()); ++w) threads.emplace_back(work);
+        work();
+        for (std::thread& t : threads) t.join();
+        if (failure) std::rethrow_exception(failure);
         std::optional<Candidate> chosen;
         std::size_t chosen_sub = 0;
-        for (const Variant& v : variants) {
-          if (&v != &variants.front() && seconds_since(start_) + last_variant_s > 0.95 * o_.time_limit_s) {
+        for (VariantOutcome& outcome : outcomes) {
+          if (!outcome.ran) {
             result.stopped_by_time = true;
             say("time limit reached: the remaining variants at visit " + std::to_string(j + 1) + " are not planned");
             break;
           }
-          const std::string label = "iteration " + std::to_string(iteration) + ": " + to_string(action.move) + " " +
-                                    v.name + " (visit " + std::to_string(v.at + 1) + ")";
-          say("planning " + label);
-          const auto variant_start = Clock::now();
-          auto c = variant(best->plan, j, v.at, v.kind, v.via, label, result);
-          last_variant_s = seconds_since(variant_start);
-          if (c && (!chosen || c->cost < chosen->cost)) {
-            chosen = std::move(c);
+          realise_s_ = std::max(realise_s_, outcome.realise_s);
+          for (SubPlan& sp : outcome.sub_plans) {
+            result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
+            result.sub_plans.push_back(std::move(sp));
+          }
+          if (outcome.candidate && (!chosen || outcome.candidate->cost < chosen->cost)) {
+            chosen = std::move(outcome.candidate);
             chosen_sub = result.sub_plans.size() - 1;
           }
         }
@@ -254,7 +300,7 @@ public:
     return result;
   }
 
-private:
+ private:
   void say(const std::string& s) const {
     if (o_.progress) o_.progress(s);
   }
@@ -281,34 +327,47 @@ private:
   void widen(model::Problem& problem, double margin) const {
     const int d = m_.parameters.decimals;
     for (model::FluentValue& v : problem.initial_values) {
-      if (v.fluent.function == "area_width") v.value = generator::to_number(generator::round_up(v.value.value() + margin, d), d);
+      if (v.fluent.function == "area_width")
+        v.value = generator::to_number(generator::round_up(v.value.value() + margin, d), d);
     }
   }
 
+  // What one variant's Task Planner calls produced, merged by run() in the variants' order.
+  struct VariantOutcome {
+    bool ran = false;
+    std::optional<Candidate> candidate;
+    std::vector<SubPlan> sub_plans;
+    double realise_s = 0.0;  // its longest realisation + coverage check
+  };
+
   // The plan with a forced action of `kind` (through `via`) at visit f (the plan's action was at visit j), the
-  // rest re-planned.
-  std::optional<Candidate> variant(const MissionPlan& plan, std::size_t j, std::size_t f, MoveKind kind,
-                                   const std::string& via, const std::string& label, SystemResult& result) {
+  // rest re-planned. Runs beside the other variants of its iteration (`sharing` at once): it reads the system's
+  // state and writes only its outcome; each search gets its share of the memory.
+  VariantOutcome variant(const MissionPlan& plan, std::size_t j, std::size_t f, MoveKind kind, const std::string& via,
+                         const std::string& label, std::size_t sharing) const {
+    VariantOutcome out;
     MissionPlan prefix = take(plan, f);
     for (std::size_t i = j; i < prefix.visits.size(); ++i) {
       if (i == j) prefix.visits[i].move = MoveKind::Transit;  // the fix moves later: a plain transit here
     }
     for (const Visit& v : prefix.visits) {
-      if (!v.surveyed) return std::nullopt;
+      if (!v.surveyed) return out;
     }
     double mean = 0.0;
     for (double a : prefix.leg_across) mean += a;
-    const bool first_side = prefix.leg_across.empty() || mean / static_cast<double>(prefix.leg_across.size()) <
-                                                             base_.area_width_m / 2.0;
+    const bool first_side =
+        prefix.leg_across.empty() || mean / static_cast<double>(prefix.leg_across.size()) < base_.area_width_m / 2.0;
     RealiseOptions ro;
     ro.pack = Realisation::Pack::Side;
     ro.from_first_side = first_side;
     ro.validate = false;
     const Realisation pre = realise(m_, base_, areas_, prefix, ro);
+    MemoryBudget memory = search_memory();
+    memory.search_bytes /= std::max<std::size_t>(1, sharing);
     double margin = 0.0;
     for (int attempt = 0; attempt < 2; ++attempt) {
       auto sub = make_sub_problem(m_, base_, pre, first_side, kind, kind == MoveKind::Revisit ? via : "", margin, 1);
-      if (!sub) return std::nullopt;
+      if (!sub) return out;
       SubPlan sp;
       sp.label = label + (attempt > 0 ? ", width margin" : "");
       sp.problem = sub->problem;
@@ -317,25 +376,28 @@ private:
       // A quarter of what is left, but never past the point where the realisation after it would pass the limit.
       const double slot = std::min(std::clamp(left / 4.0, kShortestSearchSlotS, 0.25 * o_.time_limit_s),
                                    std::max(0.02, 0.95 * left - realise_s_));
-      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, search_memory());
-      result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
+      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, memory);
       if (sp.result.status != TaskPlanResult::Status::Solved) {
-        result.sub_plans.push_back(sp);
-        return std::nullopt;
+        out.sub_plans.push_back(sp);
+        return out;
       }
       Candidate c;
       c.plan = concatenate(prefix, to_mission_plan(sp.result.steps, sub->layout));
       c.fix_visit = f;
-      const auto [cost, covered] = realise_timed(c);
+      const auto begin = Clock::now();
+      c.real = realise(m_, base_, areas_, c.plan);
+      const std::optional<double> cost = operation_time_s(c.real);
+      out.realise_s = std::max(out.realise_s, seconds_since(begin));
       sp.total_operation_time_s = cost;
-      result.sub_plans.push_back(sp);
-      if (covered) {
+      out.sub_plans.push_back(sp);
+      if (cost && covers(c.real)) {
         c.cost = *cost;
-        return c;
+        out.candidate = std::move(c);
+        return out;
       }
       margin += std::max(0.5, c.real.area_width_m - c.real.credited_width_m + 0.5);
     }
-    return std::nullopt;
+    return out;
   }
 
   // A variant's Task Planner gets at least this much time, unless the limit is nearer.

@@ -14,15 +14,6 @@ namespace {
 using model::SurveyDomainVariant;
 using nlohmann::json;
 
-std::string error_of(const json& mission) {
-  try {
-    parse_mission(mission.dump(), "m.json");
-  } catch (const model::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 SurveyDomainVariant variant_of(const json& mission) {
   return parse_mission(mission.dump(), "m.json").parameters.domain;
 }
@@ -60,18 +51,18 @@ TEST_CASE("generator.deadlock_free of older files: true is has_survey, false the
 TEST_CASE("a bad generator.domain, or both keys, is an error naming the JSON pointer") {
   json j = testing::box_mission();
   j["generator"]["domain"] = "fixed";
-  CHECK(error_of(j) ==
+  CHECK(testing::mission_error(j) ==
         "m.json: /generator/domain: expected \"repaired\", \"has_survey\" or \"original\", got string \"fixed\"");
   j["generator"]["domain"] = true;
-  CHECK(error_of(j).find("m.json: /generator/domain: expected a string") == 0);
+  CHECK(testing::mission_error(j).find("m.json: /generator/domain: expected a string") == 0);
   j["generator"]["domain"] = "repaired";
   j["generator"]["deadlock_free"] = true;
-  CHECK(error_of(j) ==
+  CHECK(testing::mission_error(j) ==
         "m.json: /generator/deadlock_free: expected either /generator/domain or this older key for it, not both, got "
         "boolean true");
   j["generator"].erase("domain");
   j["generator"]["deadlock_free"] = "yes";
-  CHECK(error_of(j).find("m.json: /generator/deadlock_free: expected true or false") == 0);
+  CHECK(testing::mission_error(j).find("m.json: /generator/deadlock_free: expected true or false") == 0);
 }
 
 }  // namespace

@@ -15,15 +15,6 @@ namespace {
 using nlohmann::json;
 
 // The InputError message of parsing `mission`, or "" when it parses.
-std::string error_of(const json& mission) {
-  try {
-    parse_mission(mission.dump(), "m.json");
-  } catch (const model::InputError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST_CASE("a valid local mission is read with its units converted") {
   const Mission m = parse_mission(testing::box_mission().dump(), "m.json");
   CHECK(m.name == "box");
@@ -54,10 +45,11 @@ TEST_CASE("a WGS84 mission is converted to local metres around its origin") {
 
 TEST_CASE("a POD curve and threshold give the sonar range (eq. 3-1)") {
   json j = testing::box_mission();
-  j["sonar"] = {{"pod_curve", {{{"range_m", 0}, {"probability", 0.2}},
-                               {{"range_m", 10}, {"probability", 0.95}},
-                               {{"range_m", 40}, {"probability", 0.9}},
-                               {{"range_m", 80}, {"probability", 0.5}}}},
+  j["sonar"] = {{"pod_curve",
+                 {{{"range_m", 0}, {"probability", 0.2}},
+                  {{"range_m", 10}, {"probability", 0.95}},
+                  {{"range_m", 40}, {"probability", 0.9}},
+                  {{"range_m", 80}, {"probability", 0.5}}}},
                 {"pod_threshold", 0.8}};
   const Mission m = parse_mission(j.dump(), "m.json");
   CHECK(m.sonar_range_per_side_m == doctest::Approx(50.0));  // 0.9 -> 0.5 over 40 m crosses 0.8 at 40 + 10
@@ -84,111 +76,126 @@ TEST_CASE("a coverage requirement is read with its defaults, and bad ones are re
   CHECK(n.coverage_requirement->full_threshold_percent == 98.0);
 
   j["coverage_requirement"] = {{"mean_percent", 120}};
-  CHECK(error_of(j) == "m.json: /coverage_requirement/mean_percent: expected a percentage in [0, 100], got number 120");
+  CHECK(testing::mission_error(j) ==
+        "m.json: /coverage_requirement/mean_percent: expected a percentage in [0, 100], got number 120");
   j["coverage_requirement"] = {{"full_runs_percent", 90}};
-  CHECK(error_of(j) == "m.json: /coverage_requirement/mean_percent: required key is missing (expected a number)");
+  CHECK(testing::mission_error(j) ==
+        "m.json: /coverage_requirement/mean_percent: required key is missing (expected a number)");
   j["coverage_requirement"] = {{"mean_percent", 99}, {"runs", 0}};
-  CHECK(error_of(j).find("m.json: /coverage_requirement/runs: expected an integer >= 1") == 0);
+  CHECK(testing::mission_error(j).find("m.json: /coverage_requirement/runs: expected an integer >= 1") == 0);
   j["coverage_requirement"] = {{"mean_percent", 99}, {"seed", 1.5}};
-  CHECK(error_of(j) == "m.json: /coverage_requirement/seed: expected an integer in [0, 9e15], got number 1.5");
+  CHECK(testing::mission_error(j) ==
+        "m.json: /coverage_requirement/seed: expected an integer in [0, 9e15], got number 1.5");
   j["coverage_requirement"] = {{"mean_percent", 99}, {"max_operation_time_s", 3067}};
   CHECK(*parse_mission(j.dump(), "m.json").coverage_requirement->max_operation_time_s == 3067.0);
   j["coverage_requirement"] = {{"mean_percent", 99}, {"max_operation_time_s", 0}};
-  CHECK(error_of(j) == "m.json: /coverage_requirement/max_operation_time_s: expected a number > 0, got number 0");
+  CHECK(testing::mission_error(j) ==
+        "m.json: /coverage_requirement/max_operation_time_s: expected a number > 0, got number 0");
   j["coverage_requirement"] = {{"mean_percent", 99}, {"confidence", 0.95}};
-  CHECK(error_of(j).find("m.json: /coverage_requirement/confidence: unknown key") == 0);
+  CHECK(testing::mission_error(j).find("m.json: /coverage_requirement/confidence: unknown key") == 0);
 }
 
 TEST_CASE("bad missions are rejected with the JSON pointer and what was expected") {
   SUBCASE("self-intersecting polygon") {
     json j = testing::box_mission();
     j["area"]["polygon"] = {{0, 0}, {300, 350}, {300, 0}, {0, 350}};
-    const std::string e = error_of(j);
+    const std::string e = testing::mission_error(j);
     CHECK(e.find("m.json: /area/polygon: expected a simple polygon, but edges 0 and 2 intersect") == 0);
   }
   SUBCASE("area smaller than one swath") {
     json j = testing::box_mission();
     j["area"]["polygon"] = {{0, 0}, {80, 0}, {80, 350}, {0, 350}};
-    CHECK(error_of(j).find("m.json: /area/polygon: expected an area wider than one sonar swath (112.000000 m") == 0);
+    CHECK(testing::mission_error(j).find(
+              "m.json: /area/polygon: expected an area wider than one sonar swath (112.000000 m") == 0);
   }
   SUBCASE("zero bit rate") {
     json j = testing::box_mission();
-    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0}}});
-    CHECK(error_of(j) ==
+    j["communication_areas"] =
+        json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0}}});
+    CHECK(testing::mission_error(j) ==
           "m.json: /communication_areas/0/bit_rate_bytes_per_s: expected a number > 0, got number 0");
   }
   SUBCASE("speed <= 0") {
     json j = testing::box_mission();
     j["vehicle"]["survey_speed_mps"] = -1.5;
-    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a number > 0, got number -1.5");
+    CHECK(testing::mission_error(j) == "m.json: /vehicle/survey_speed_mps: expected a number > 0, got number -1.5");
   }
   SUBCASE("sonar range below one leg's growth") {
     json j = testing::box_mission();
     j["navigation"]["growth_straight_per_m"] = 0.35;  // 122.5 m over a 350 m leg, swath 112 m
-    CHECK(error_of(j).find("m.json: /sonar: expected a sonar swath (112.000000 m) larger than the uncertainty after "
-                           "one leg (122.500000 m)") == 0);
+    CHECK(testing::mission_error(j).find(
+              "m.json: /sonar: expected a sonar swath (112.000000 m) larger than the uncertainty after "
+              "one leg (122.500000 m)") == 0);
   }
   SUBCASE("unknown key") {
     json j = testing::box_mission();
     j["vehicle"]["top_speed_mps"] = 2;
-    CHECK(error_of(j).find("m.json: /vehicle/top_speed_mps: unknown key (expected one of: max_climb_rate_mps, "
-                           "max_dive_rate_mps, max_pitch_deg, max_speed_mps, min_turn_radius_m, navigation_grade, "
-                           "sensors, survey_speed_mps, transit_speed_mps)") == 0);
+    CHECK(testing::mission_error(j).find(
+              "m.json: /vehicle/top_speed_mps: unknown key (expected one of: max_climb_rate_mps, "
+              "max_dive_rate_mps, max_pitch_deg, max_speed_mps, min_turn_radius_m, navigation_grade, "
+              "sensors, survey_speed_mps, transit_speed_mps)") == 0);
   }
   SUBCASE("wrong type") {
     json j = testing::box_mission();
     j["area"]["depth_m"] = "deep";
-    CHECK(error_of(j) == "m.json: /area/depth_m: expected a number, got string \"deep\"");
+    CHECK(testing::mission_error(j) == "m.json: /area/depth_m: expected a number, got string \"deep\"");
   }
   SUBCASE("missing required key") {
     json j = testing::box_mission();
     j["vehicle"].erase("min_turn_radius_m");
-    CHECK(error_of(j) == "m.json: /vehicle/min_turn_radius_m: required key is missing (expected a number)");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/min_turn_radius_m: required key is missing (expected a number)");
   }
   SUBCASE("bad point") {
     json j = testing::box_mission();
     j["start"]["position"] = {1, 2, 3};
-    CHECK(error_of(j) == "m.json: /start/position: expected a point [x_m, y_m], got an array");
+    CHECK(testing::mission_error(j) == "m.json: /start/position: expected a point [x_m, y_m], got an array");
   }
   SUBCASE("data with nowhere to hand it over") {
     json j = testing::box_mission();
     j["data"] = {{"per_leg_bytes", 30}};
-    CHECK(error_of(j).find("m.json: /data/per_leg_bytes: data must be handed over") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /data/per_leg_bytes: data must be handed over") == 0);
   }
   // Values each in range that break the problem's numbers (tests/bench/random_missions.py).
   SUBCASE("a turning radius beyond the coordinates' 1e8 m") {
     json j = testing::box_mission();
     j["vehicle"]["min_turn_radius_m"] = 1e300;  // made gps_segments loop until std::bad_alloc (exit 3)
-    CHECK(error_of(j).find("m.json: /vehicle/min_turn_radius_m: expected at most 1e8 m") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /vehicle/min_turn_radius_m: expected at most 1e8 m") == 0);
     j["vehicle"]["min_turn_radius_m"] = 10;
     j["area"]["depth_m"] = 1.5e8;
-    CHECK(error_of(j).find("m.json: /area/depth_m: expected at most 1e8 m") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /area/depth_m: expected at most 1e8 m") == 0);
   }
   SUBCASE("a speed, a swath or a bit rate that rounds down to 0 at generator.decimals") {
     json j = testing::box_mission();
     j["vehicle"]["survey_speed_mps"] = 1e-300;  // was 0 in the problem: "proved unsolvable"
-    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a speed of at least 0.010000 (generator.decimals "
-                         "= 2 digits; it is rounded down in the problem and would be 0), got 0.000000");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/survey_speed_mps: expected a speed of at least 0.010000 (generator.decimals "
+          "= 2 digits; it is rounded down in the problem and would be 0), got 0.000000");
     j["vehicle"]["survey_speed_mps"] = 0.4;
     j["generator"]["decimals"] = 0;
-    CHECK(error_of(j).find("m.json: /vehicle/survey_speed_mps: expected a speed of at least 1.000000") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /vehicle/survey_speed_mps: expected a speed of at least 1.000000") ==
+          0);
     j["generator"]["decimals"] = 2;
     j["vehicle"]["transit_speed_mps"] = 0.004;
-    CHECK(error_of(j).find("m.json: /vehicle/transit_speed_mps: expected a speed of at least 0.010000") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /vehicle/transit_speed_mps: expected a speed of at least 0.010000") ==
+          0);
     j["vehicle"]["transit_speed_mps"] = 2.0;
-    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0.001}}});
-    CHECK(error_of(j).find("m.json: /communication_areas/0/bit_rate_bytes_per_s: expected a bit rate of at least "
-                           "0.010000") == 0);
+    j["communication_areas"] =
+        json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 0.001}}});
+    CHECK(testing::mission_error(j).find(
+              "m.json: /communication_areas/0/bit_rate_bytes_per_s: expected a bit rate of at least "
+              "0.010000") == 0);
     j["communication_areas"][0]["bit_rate_bytes_per_s"] = 0.01;  // the least that stays
     CHECK(parse_mission(j.dump(), "m.json").comm_areas[0].bit_rate_bytes_per_s == 0.01);
   }
   SUBCASE("a data threshold that rounds to the leg's data") {
     json j = testing::box_mission();
-    j["communication_areas"] = json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 10}}});
+    j["communication_areas"] =
+        json::array({{{"polygon", {{0, 400}, {50, 400}, {50, 450}}}, {"bit_rate_bytes_per_s", 10}}});
     j["data"] = {{"per_leg_bytes", 0.5}, {"threshold_bytes", 0.505}};
     j["generator"]["decimals"] = 0;  // 0.5 up to 1, 0.505 down to 0
-    CHECK(error_of(j).find("m.json: /data/threshold_bytes: expected a threshold above per_leg_bytes at "
-                           "generator.decimals = 0 digits") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /data/threshold_bytes: expected a threshold above per_leg_bytes at "
+                                         "generator.decimals = 0 digits") == 0);
     j["generator"]["decimals"] = 3;  // 0.5 < 0.505
     CHECK(*parse_mission(j.dump(), "m.json").data_threshold_bytes == 0.505);
   }
@@ -196,9 +203,10 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
     json j = testing::box_mission();
     j["gps"] = {{"allowed", true}};
     j["vehicle"]["max_pitch_deg"] = 1e-6;  // 2 x 10 / tan(1e-6 deg) = 1.15e9 m of track, radius 10 m
-    CHECK(error_of(j) == "m.json: /gps: expected GPS fixes a vehicle can fly: at /area/depth_m and "
-                         "/vehicle/max_pitch_deg a fix needs 1.14592e+09 m of track, more than 1e5 helix turns of "
-                         "/vehicle/min_turn_radius_m (set /gps/allowed false)");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /gps: expected GPS fixes a vehicle can fly: at /area/depth_m and "
+          "/vehicle/max_pitch_deg a fix needs 1.14592e+09 m of track, more than 1e5 helix turns of "
+          "/vehicle/min_turn_radius_m (set /gps/allowed false)");
     j["gps"]["allowed"] = false;  // no fix, no helix
     CHECK(parse_mission(j.dump(), "m.json").vehicle.max_pitch_rad > 0.0);
   }
@@ -231,7 +239,8 @@ TEST_CASE("the vehicle described once: grade, sensor overrides, limits and curre
   CHECK(m.navigation.grade == "fog_ins_dvl");
   CHECK(m.navigation.sensors.gps_noise_m == 2.5);
   CHECK(m.navigation.sensors.velocity_scale_sigma == 0.001);
-  CHECK(m.navigation.sensors.heading_bias_walk_rad_rts == find_navigation_grade("fog_ins_dvl")->sensors.heading_bias_walk_rad_rts);
+  CHECK(m.navigation.sensors.heading_bias_walk_rad_rts ==
+        find_navigation_grade("fog_ins_dvl")->sensors.heading_bias_walk_rad_rts);
   CHECK(m.vehicle.limits.max_speed_mps == 2.0);
   CHECK(m.vehicle.limits.max_climb_rate_mps == 1.2);
   CHECK(!m.vehicle.limits.max_dive_rate_mps);
@@ -246,44 +255,49 @@ TEST_CASE("a speed or manoeuvre beyond the vehicle's stated limits is an input e
     j["vehicle"]["survey_speed_mps"] = 2.5;
     j["vehicle"]["transit_speed_mps"] = 1.5;
     j["vehicle"]["max_speed_mps"] = 2.0;
-    CHECK(error_of(j) == "m.json: /vehicle/survey_speed_mps: expected a speed the vehicle can fly, at most "
-                         "/vehicle/max_speed_mps = 2 m/s, got 2.5");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/survey_speed_mps: expected a speed the vehicle can fly, at most "
+          "/vehicle/max_speed_mps = 2 m/s, got 2.5");
   }
   SUBCASE("transit speed above the maximum speed") {
     json j = testing::box_mission();
     j["vehicle"]["max_speed_mps"] = 1.8;  // survey 1.0, transit 2.0
-    CHECK(error_of(j) == "m.json: /vehicle/transit_speed_mps: expected a speed the vehicle can fly, at most "
-                         "/vehicle/max_speed_mps = 1.8 m/s, got 2");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/transit_speed_mps: expected a speed the vehicle can fly, at most "
+          "/vehicle/max_speed_mps = 1.8 m/s, got 2");
   }
   SUBCASE("a GPS fix climbs faster than the stated climb rate") {
     json j = testing::box_mission();
     j["gps"] = {{"allowed", true}};
     j["vehicle"]["max_climb_rate_mps"] = 0.5;  // 2 m/s at 30 degrees: 1 m/s
-    CHECK(error_of(j).find("m.json: /vehicle/max_pitch_deg: expected a climb the vehicle can fly: at "
-                           "/vehicle/max_pitch_deg and /vehicle/transit_speed_mps a GPS fix climbs at 1 m/s, above "
-                           "/vehicle/max_climb_rate_mps = 0.5 m/s") == 0);
+    CHECK(testing::mission_error(j).find(
+              "m.json: /vehicle/max_pitch_deg: expected a climb the vehicle can fly: at "
+              "/vehicle/max_pitch_deg and /vehicle/transit_speed_mps a GPS fix climbs at 1 m/s, above "
+              "/vehicle/max_climb_rate_mps = 0.5 m/s") == 0);
   }
   SUBCASE("no limit stated: nothing caps what the mission asks") {
     json j = testing::box_mission();
     j["vehicle"]["survey_speed_mps"] = 2.5;
     j["vehicle"]["transit_speed_mps"] = 3.0;
-    CHECK(error_of(j) == "");
+    CHECK(testing::mission_error(j) == "");
   }
   SUBCASE("an unknown grade names the ones there are") {
     json j = testing::box_mission();
     j["vehicle"]["navigation_grade"] = "ring_laser";
-    CHECK(error_of(j) == "m.json: /vehicle/navigation_grade: expected one of \"mems_ahrs_dvl\", \"fog_ins_dvl\", "
-                         "\"mems_ahrs_no_dvl\", got string \"ring_laser\"");
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/navigation_grade: expected one of \"mems_ahrs_dvl\", \"fog_ins_dvl\", "
+          "\"mems_ahrs_no_dvl\", got string \"ring_laser\"");
   }
   SUBCASE("neither growth numbers nor a grade") {
     json j = testing::box_mission();
     j.erase("navigation");
-    CHECK(error_of(j).find("m.json: /navigation: required key is missing") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /navigation: required key is missing") == 0);
   }
   SUBCASE("a current as fast as the vehicle") {
     json j = testing::box_mission();
     j["current"] = {{"east_mps", 1.0}};
-    CHECK(error_of(j).find("m.json: /current/east_mps: expected a current slower than the vehicle's") == 0);
+    CHECK(testing::mission_error(j).find("m.json: /current/east_mps: expected a current slower than the vehicle's") ==
+          0);
   }
 }
 

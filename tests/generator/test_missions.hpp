@@ -4,6 +4,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "generator/mission.hpp"
+#include "model/error.hpp"
+
 namespace auvplan::generator::testing {
 
 // 300 m (x) by 350 m (y), swath 112 m, growth 0.04 m/m everywhere, turning radius 10 m, start 50 m south of the
@@ -18,6 +21,16 @@ inline nlohmann::json box_mission() {
     "navigation": {"growth_straight_per_m": 0.04, "growth_turning_per_m": 0.04},
     "generator": {"nearest_connections": 4}
   })");
+}
+
+// The message with which the mission reader rejects `mission` (read as "m.json"); empty when it is accepted.
+inline std::string mission_error(const nlohmann::json& mission) {
+  try {
+    parse_mission(mission.dump(), "m.json");
+  } catch (const model::InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 }  // namespace auvplan::generator::testing

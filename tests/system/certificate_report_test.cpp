@@ -19,6 +19,21 @@ json task(const std::string& label, bool chosen, bool optimal, double cost, json
               {"planner_lower_bound", std::move(bound)}};
 }
 
+SystemOptions one_second() {
+  SystemOptions o;
+  o.time_limit_s = 1.0;
+  return o;
+}
+
+// thesis_gps40 planned (one GPS fix), its coverage checked, and the certificate without Z3 (tests/verify has those).
+struct PlannedThesisGps40 {
+  generator::Mission mission =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
+  SystemResult result = plan_mission(mission, one_second());
+  CoverageCheck coverage = check_coverage(mission.area, result.final.value());
+  json certificate() const { return certificate_json(result, coverage, CertifyOptions{.z3 = false}); }
+};
+
 }  // namespace
 
 TEST_CASE("optimality: proven when every chosen task plan was proven by search; unchosen ones do not count") {
@@ -52,15 +67,9 @@ TEST_CASE("optimality: no bound, no number; a Z3 proof within the step bound mak
 }
 
 TEST_CASE("the certificate and report of a planned mission: lower bounds, verdict, scale bar, north arrow, legend") {
-  const auto m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
-  SystemOptions o;
-  o.time_limit_s = 1.0;
-  const SystemResult r = plan_mission(m, o);
-  REQUIRE(r.final.has_value());
-  const CoverageCheck coverage = check_coverage(m.area, *r.final);
-  CertifyOptions co;
-  co.z3 = false;  // the Z3 certificate has its own tests (tests/verify)
-  const json c = certificate_json(r, coverage, co);
+  const PlannedThesisGps40 planned;
+  const auto& [m, r, coverage] = planned;
+  const json c = planned.certificate();
   CHECK(c["verdict"] == "certified");
   for (const json& t : c["task_plans"]) {
     if (t["status"] != "solved") continue;
@@ -79,15 +88,9 @@ TEST_CASE("the certificate and report of a planned mission: lower bounds, verdic
 }
 
 TEST_CASE("a model check that does not hold makes the certificate not certified, with its reasons and in the report") {
-  const auto m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
-  SystemOptions o;
-  o.time_limit_s = 1.0;
-  const SystemResult r = plan_mission(m, o);
-  REQUIRE(r.final.has_value());
-  const CoverageCheck coverage = check_coverage(m.area, *r.final);
-  CertifyOptions co;
-  co.z3 = false;
-  json holds = certificate_json(r, coverage, co);
+  const PlannedThesisGps40 planned;
+  const auto& [m, r, coverage] = planned;
+  json holds = planned.certificate();
   // What planner/cli/model_check.cpp writes (its own tests fly the plan); here only how it is recorded.
   const json figures{{"verdict", "holds"},
                      {"runs", 20},
@@ -109,7 +112,7 @@ TEST_CASE("a model check that does not hold makes the certificate not certified,
   CHECK(svg.find("legs within the planned 3-sigma: 80 of 80 (100.0 %)") != std::string::npos);
   CHECK(svg.find("against planned 1720.7 s (+0.54 %)") != std::string::npos);
 
-  json fails = certificate_json(r, coverage, co);
+  json fails = planned.certificate();
   json bad = figures;
   bad["verdict"] = "does not hold";
   bad["reasons"] = {"3.8 % of the legs kept their true across-track offset within the planned 3-sigma"};
@@ -119,7 +122,7 @@ TEST_CASE("a model check that does not hold makes the certificate not certified,
   REQUIRE(fails["not_certified_because"].size() == 1);
   CHECK(fails["not_certified_because"][0].get<std::string>().rfind("model check: 3.8 %", 0) == 0);
 
-  json stopped = certificate_json(r, coverage, co);  // a check a limit cut claims nothing: the verdict stands
+  json stopped = planned.certificate();  // a check a limit cut claims nothing: the verdict stands
   record_model_check(stopped, json{{"verdict", "stopped"}, {"runs", 20}, {"runs_completed", 3}, {"reasons", {"x"}}});
   CHECK(stopped["verdict"] == "certified");
   CHECK(report_svg(m, r, coverage, stopped).find("model check: stopped (3 of 20 runs)") != std::string::npos);

@@ -37,8 +37,10 @@ std::pair<double, double> across_before_after(const MissionPlan& p, std::size_t 
   for (std::size_t i = 0; i < p.visits.size(); ++i) {
     if (!p.visits[i].surveyed) continue;
     const double a = p.leg_across[static_cast<std::size_t>(p.visits[i].leg)];
-    if (i < j) before += a, ++nb;
-    else after += a, ++na;
+    if (i < j)
+      before += a, ++nb;
+    else
+      after += a, ++na;
   }
   return {before / nb, after / na};
 }
@@ -242,7 +244,8 @@ TEST_CASE("an infeasible mission: sonar swath exhausted after two legs, no GPS f
   CHECK(r.explanation.find("cannot be covered") != std::string::npos);
 }
 
-TEST_CASE("an initial plan the full model does not cover: the explanation names the widened re-plan (random missions)") {
+TEST_CASE(
+    "an initial plan the full model does not cover: the explanation names the widened re-plan (random missions)") {
   // Found by tests/bench/random_missions.py: 10.5 % growth per metre (8.5 % since legs are credited with the
   // uncertainty they end with), the start 2.5 km away. The linearised initial
   // problem is solved (3 of 4 legs), but with run-in and run-out of 2u the full model credits less than the area's
@@ -261,7 +264,8 @@ TEST_CASE("an initial plan the full model does not cover: the explanation names 
   CHECK(r.sub_plans[0].result.steps.size() == 6);  // 3 legs in the linearised model
   CHECK(r.sub_plans.back().result.status == TaskPlanResult::Status::Unsolvable);
   CHECK(r.explanation.rfind("the Task Planner proved the initial problem with a width margin of 114.35 m (its plan "
-                            "covers only 650.30 of 758.42 m in the full model", 0) == 0);
+                            "covers only 650.30 of 758.42 m in the full model",
+                            0) == 0);
 }
 
 TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew them all (random missions)") {
@@ -292,4 +296,31 @@ TEST_CASE("a re-plan with a width margin gets one more leg when the plan flew th
 TEST_CASE("problem names are made PDDL-safe") {
   CHECK(problem_name("Thesis 12.5m", "_sub") == "thesis_12_5m_sub");
   CHECK(problem_name("12", "") == "p_12");
+}
+
+TEST_CASE("the variants of an iteration planned on two workers give the plan and the certificate of one worker") {
+  // thesis_gps40: the fix as planned, one transit earlier and one later, three Task Planner calls at once (test b).
+  const auto m = mission("thesis_gps40.json");
+  SystemOptions o;
+  o.time_limit_s = 30.0;  // far from the limit: no variant is cut, so the counts cannot change the choice
+  o.workers = 1;
+  const SystemResult one = plan_mission(m, o);
+  o.workers = 2;
+  const SystemResult two = plan_mission(m, o);
+  check_certified(m, two);
+  CHECK_FALSE(one.stopped_by_time);
+  CHECK_FALSE(two.stopped_by_time);
+  CHECK(two.iterations == one.iterations);
+  CHECK(two.iterations >= 1);
+  REQUIRE(two.sub_plans.size() == one.sub_plans.size());
+  CHECK(two.sub_plans.size() >= 4);
+  for (std::size_t i = 0; i < one.sub_plans.size(); ++i) {
+    CAPTURE(one.sub_plans[i].label);
+    CHECK(two.sub_plans[i].label == one.sub_plans[i].label);
+    CHECK(two.sub_plans[i].chosen == one.sub_plans[i].chosen);
+    CHECK(two.sub_plans[i].result.cost == one.sub_plans[i].result.cost);
+  }
+  CHECK(*operation_time_s(*two.final) == *operation_time_s(*one.final));
+  REQUIRE(two.plan.visits.size() == one.plan.visits.size());
+  for (std::size_t i = 0; i < one.plan.visits.size(); ++i) CHECK(two.plan.visits[i].move == one.plan.visits[i].move);
 }
