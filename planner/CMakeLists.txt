@@ -11,6 +11,7 @@ add_library(planner
   plan_improvement.cpp
   planner.cpp
   reachability.cpp
+  numeric_dominance.cpp
   relaxation_heuristic.cpp
   state_registry.cpp
 )

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <unordered_map>
 
 #include "planner/state_registry.hpp"
 
@@ -84,8 +85,42 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     if (on_plan) on_plan(p);
     return true;
   };
+  // Dominance: the states by key (propositions and unordered slots), latest last.
+  const NumericDominance* dominance =
+      options.dominance && options.dominance->enabled() && monotone ? options.dominance : nullptr;
+  std::unordered_map<std::uint64_t, std::vector<StateId>> same_key;
+  std::size_t same_key_entries = 0;
+  auto dominated = [&](const Word* bits, const double* values, double g) {
+    const auto it = same_key.find(dominance->key(bits, values));
+    if (it == same_key.end()) return false;
+    const std::vector<StateId>& ids = it->second;
+    const std::size_t first = ids.size() > options.dominance_window ? ids.size() - options.dominance_window : 0;
+    for (std::size_t k = ids.size(); k-- > first;) {
+      const StateView t = registry.get(ids[k]);
+      if (!cheaper(g, nodes[ids[k]].g) && dominance->dominates(t.bits, t.values, bits, values)) return true;
+    }
+    return false;
+  };
+  // Files a new state under its key and closes the open states it dominates at no smaller g.
+  auto file = [&](StateId id) {
+    const StateView s = registry.get(id);
+    std::vector<StateId>& ids = same_key[dominance->key(s.bits, s.values)];
+    const std::size_t first = ids.size() > options.dominance_window ? ids.size() - options.dominance_window : 0;
+    for (std::size_t k = first; k < ids.size(); ++k) {
+      Node& other = nodes[ids[k]];
+      if (other.closed || cheaper(other.g, nodes[id].g)) continue;
+      const StateView o = registry.get(ids[k]);
+      if (dominance->dominates(s.bits, s.values, o.bits, o.values)) {
+        other.closed = true;  // its queue entries are stale now; a cheaper path to it reopens it
+        ++budget.dominance_pruned;
+      }
+    }
+    ids.push_back(id);
+    ++same_key_entries;
+  };
   auto bytes = [&] {
-    return registry.bytes() + nodes.capacity() * sizeof(Node) + open.size() * sizeof(Entry) * 2;
+    return registry.bytes() + nodes.capacity() * sizeof(Node) + open.size() * sizeof(Entry) * 2 +
+           same_key_entries * sizeof(StateId) + same_key.size() * 64;
   };
 
   std::vector<Word> root_bits = task.initial_bits();
@@ -104,8 +139,9 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   (void)inserted;
   nodes.push_back({});
   nodes[root].g = root_g;
-  nodes[root].h = prune_h ? heuristic.evaluate(registry.get(root), bound_g - root_g)
-                          : heuristic.evaluate(registry.get(root));
+  if (dominance) file(root);
+  nodes[root].h =
+      prune_h ? heuristic.evaluate(registry.get(root), bound_g - root_g) : heuristic.evaluate(registry.get(root));
   const auto root_view = registry.get(root);
   if (task.is_goal(root_view.bits, root_view.values)) {
     record(root, root_g);
@@ -158,9 +194,15 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       ++budget.generated;
       const double ng = g + cost;
       if (monotone && !cheaper(ng, bound_g)) continue;
+      if (dominance && !registry.contains(succ_bits.data(), succ_values.data()) &&
+          dominated(succ_bits.data(), succ_values.data(), ng)) {
+        ++budget.dominance_pruned;
+        continue;
+      }
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
         nodes.push_back({ng, 0.0, e.id, a, false});
+        if (dominance) file(sid);
       } else {
         Node& old = nodes[sid];
         if (!monotone || std::isinf(old.h) || !cheaper(ng, old.g)) continue;
@@ -176,7 +218,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       }
       if (goal && monotone) continue;
       if (is_new) {
-        nodes[sid].h = prune_h ? heuristic.evaluate(registry.get(sid), bound_g - ng) : heuristic.evaluate(registry.get(sid));
+        nodes[sid].h =
+            prune_h ? heuristic.evaluate(registry.get(sid), bound_g - ng) : heuristic.evaluate(registry.get(sid));
         // One expansion may evaluate hundreds of successors with a costly heuristic (block-grouping: ~0.1 s each):
         // the time limit is checked after every evaluation, not only per expansion.
         if (budget.out_of_time()) {

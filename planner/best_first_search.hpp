@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "planner/heuristic.hpp"
+#include "planner/numeric_dominance.hpp"
 #include "planner/plan.hpp"
 
 namespace auvplan::planner {
@@ -20,10 +21,16 @@ struct BestFirstOptions {
   bool stop_at_first = false;
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();  // this search's own cap (NodeLimit)
   std::optional<double> incumbent;  // metric value of the best known plan: only better plans are wanted
-  bool prune_with_h = false;  // also prune g + h >= bound (only sound for an admissible heuristic)
+  bool prune_with_h = false;        // also prune g + h >= bound (only sound for an admissible heuristic)
   // Search from the state these steps reach from the initial state (their cost counted in g); every plan found
   // starts with them. Exhausting such a search proves nothing about the task, only about plans with this prefix.
   std::vector<int> prefix;
+  // When set (and enabled), a new state dominated by a known one with no greater g is not kept, and a new state
+  // closes the open states it dominates (numeric_dominance.hpp): sound for the optimality proof.
+  const NumericDominance* dominance = nullptr;
+  // How many of the latest states with the same key a new state is compared with (the check is optional: fewer
+  // comparisons only prune less).
+  std::size_t dominance_window = 64;
 };
 
 struct BestFirstOutcome {

@@ -47,13 +47,14 @@ struct SearchResult {
   // Why the search stopped (Solved when it ended normally: exhausted, or first plan wanted).
   SearchStatus stopped = SearchStatus::Solved;
   std::uint64_t expanded = 0, generated = 0;
+  std::uint64_t dominance_pruned = 0;  // states dropped or closed as dominated (numeric_dominance.hpp)
   std::size_t peak_bytes = 0;
   double time_s = 0.0;
 };
 
 // The shared resource budget of one planner run (possibly several search phases).
 class Budget {
-public:
+ public:
   explicit Budget(const SearchLimits& limits);
   double elapsed_s() const;
   // An improvement phase of the anytime planner runs under a share of the time left (of the enclosing phase, if
@@ -69,10 +70,10 @@ public:
   // `projected_bytes`: what the search would hold after its containers' next growth by doubling (twice what it
   // holds). Against the process bound, that growth (half of it) is added to the memory the process holds now.
   bool out_of_memory(std::size_t projected_bytes) const;
-  std::uint64_t expanded = 0, generated = 0;
+  std::uint64_t expanded = 0, generated = 0, dominance_pruned = 0;
   std::size_t peak_bytes = 0;
 
-private:
+ private:
   SearchLimits limits_;
   std::chrono::steady_clock::time_point start_, deadline_;
   std::chrono::steady_clock::time_point phase_deadline_ = std::chrono::steady_clock::time_point::max();
@@ -80,14 +81,14 @@ private:
 
 // Scope of one improvement phase (Budget::begin_phase / end_phase).
 class BudgetPhase {
-public:
+ public:
   BudgetPhase(Budget& budget, double share_of_time_left)
       : budget_(budget), enclosing_(budget.begin_phase(share_of_time_left)) {}
   ~BudgetPhase() { budget_.end_phase(enclosing_); }
   BudgetPhase(const BudgetPhase&) = delete;
   BudgetPhase& operator=(const BudgetPhase&) = delete;
 
-private:
+ private:
   Budget& budget_;
   Budget::TimePoint enclosing_;
 };

@@ -1,10 +1,12 @@
 #include "planner/planner.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "model/error.hpp"
 #include "planner/best_first_search.hpp"
 #include "planner/lazy_search.hpp"
+#include "planner/numeric_dominance.hpp"
 #include "planner/plan_improvement.hpp"
 
 namespace auvplan::planner {
@@ -13,11 +15,15 @@ namespace {
 
 SearchStatus status_of(BestFirstOutcome::End end) {
   switch (end) {
-    case BestFirstOutcome::End::Timeout: return SearchStatus::Timeout;
-    case BestFirstOutcome::End::Memory: return SearchStatus::Memory;
-    case BestFirstOutcome::End::NodeLimit: return SearchStatus::NodeLimit;
+    case BestFirstOutcome::End::Timeout:
+      return SearchStatus::Timeout;
+    case BestFirstOutcome::End::Memory:
+      return SearchStatus::Memory;
+    case BestFirstOutcome::End::NodeLimit:
+      return SearchStatus::NodeLimit;
     case BestFirstOutcome::End::Exhausted:
-    case BestFirstOutcome::End::FirstPlan: break;
+    case BestFirstOutcome::End::FirstPlan:
+      break;
   }
   return SearchStatus::Solved;
 }
@@ -35,6 +41,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   auto finish = [&] {
     result.expanded = budget.expanded;
     result.generated = budget.generated;
+    result.dominance_pruned = budget.dominance_pruned;
     result.peak_bytes = budget.peak_bytes;
     result.time_s = budget.elapsed_s();
     if (result.plan) {
@@ -58,7 +65,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return interrupted_by != SearchStatus::Solved;
   };
   auto build = [&](const std::string& name) { return make_heuristic(name, task, interrupt); };
-  std::unique_ptr<Heuristic> guide, proving, restarting, neighbourhood, lazy_guide;
+  std::unique_ptr<Heuristic> guide, proving, restarting, neighbourhood, lazy_guide, blind;
   try {
     guide = build(options.heuristic);
     if (options.algorithm == Algorithm::AStar && !guide->admissible())
@@ -70,6 +77,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         restarting = build(options.restart_heuristic);
       if (!options.neighbourhood_heuristic.empty() && options.neighbourhood_heuristic != options.admissible_heuristic)
         neighbourhood = build(options.neighbourhood_heuristic);
+      if (options.blind_proof_max_expansions > 0) blind = build("blind");
       if (!proving->admissible())
         throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
                                 "' is not");
@@ -84,6 +92,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   }
   // Unsolvable even in the relaxation, or proven so by the grounder.
   if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
+
+  // Numeric dominance (numeric_dominance.hpp) for the best-first phases: one analysis of the compiled programs.
+  std::optional<NumericDominance> dominance;
+  if (options.dominance_pruning) dominance.emplace(task);
+  const NumericDominance* dominance_used = dominance && dominance->enabled() ? &*dominance : nullptr;
 
   auto improve = [&](const Plan& p) {
     result.plan = p;
@@ -102,6 +115,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     o.stop_at_first = first_only;
     if (result.plan) o.incumbent = result.plan->cost;
     o.prune_with_h = admissible_pruning;
+    o.dominance = dominance_used;
     const auto out = best_first_search(task, h, o, budget, improve);
     result.stopped = status_of(out.end);
     if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
@@ -137,7 +151,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   // The improvement phases (plan-space local search and the neighbourhood search) get shares of the time left, so
   // that on long plans they cannot starve the proving search (farmland pfile1's 341-step plan: local search alone
   // used a whole 5 s limit that the proving A* needs 0.03 s of).
-  constexpr double kPolishShare = 0.1, kNeighbourhoodShare = 0.5;
+  constexpr double kPolishShare = 0.1, kNeighbourhoodShare = 0.5, kBlindProofShare = 0.1;
   auto polish = [&] {
     if (!options.improve_plans || !result.plan) return;
     const Plan start = *result.plan;  // `improve` replaces result.plan
@@ -146,9 +160,15 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   };
 
   switch (options.algorithm) {
-    case Algorithm::Greedy: first_plan(); break;
-    case Algorithm::WeightedAStar: phase(*guide, 1.0, options.weight, false, false); break;
-    case Algorithm::AStar: phase(*guide, 1.0, 1.0, false, true); break;
+    case Algorithm::Greedy:
+      first_plan();
+      break;
+    case Algorithm::WeightedAStar:
+      phase(*guide, 1.0, options.weight, false, false);
+      break;
+    case Algorithm::AStar:
+      phase(*guide, 1.0, 1.0, false, true);
+      break;
     case Algorithm::Anytime: {
       if (first_plan() != End::FirstPlan) break;
       polish();
@@ -157,11 +177,21 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         if (end != End::NodeLimit || budget.out_of_expansions()) break;  // proven optimal, or out of budget
         result.stopped = SearchStatus::Solved;
       }
+      if (monotone && options.blind_proof_max_expansions > 0) {
+        End end = End::NodeLimit;
+        {
+          const BudgetPhase share(budget, kBlindProofShare);
+          end = phase(*blind, 1.0, 1.0, false, true, options.blind_proof_max_expansions);
+        }
+        if (end == End::Exhausted || end == End::Memory || budget.out_of_total_time() || budget.out_of_expansions())
+          break;                                // proven optimal, or out of budget
+        result.stopped = SearchStatus::Solved;  // only its cap or its share of the time: on to the restarts
+      }
       if (monotone) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
         bool stop = false;
         for (double w : options.anytime_weights) {
-          Heuristic& h = options.restart_heuristic.empty()                        ? *guide
+          Heuristic& h = options.restart_heuristic.empty()                           ? *guide
                          : options.restart_heuristic == options.admissible_heuristic ? *proving
                                                                                      : *restarting;
           const End end = phase(h, 1.0, w, true, false, options.restart_max_expansions);
@@ -178,7 +208,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         if (stop) break;
       }
       if (monotone && options.neighbourhood_max_expansions > 0 && result.plan) {
-        Heuristic& h = options.neighbourhood_heuristic.empty()                       ? *guide
+        Heuristic& h = options.neighbourhood_heuristic.empty()                           ? *guide
                        : options.neighbourhood_heuristic == options.admissible_heuristic ? *proving
                                                                                          : *neighbourhood;
         bool stop = false, proven = false, share_used = false;
@@ -192,11 +222,12 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
           o.incumbent = result.plan->cost;
           o.prune_with_h = h.admissible() && options.neighbourhood_weight == 1.0;
           o.prefix.assign(result.plan->actions.begin(), result.plan->actions.begin() + static_cast<std::ptrdiff_t>(k));
+          o.dominance = dominance_used;
           const auto out = best_first_search(task, h, o, budget, improve);
           if (out.end == End::Timeout && !budget.out_of_total_time()) {
             share_used = true;  // the phase's share of the time is used up: on to the proving search
           } else if (out.end == End::Timeout || out.end == End::Memory ||
-              (out.end == End::NodeLimit && budget.out_of_expansions())) {
+                     (out.end == End::NodeLimit && budget.out_of_expansions())) {
             result.stopped = status_of(out.end);
             stop = true;
           } else if (k == 0 && out.end == End::Exhausted) {

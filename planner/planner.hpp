@@ -18,10 +18,10 @@ enum class Algorithm { Greedy, WeightedAStar, AStar, Anytime };
 
 struct PlannerOptions {
   Algorithm algorithm = Algorithm::Anytime;
-  std::string heuristic = "hadd";             // guides greedy and weighted A*; A* when algorithm == AStar
-  std::string admissible_heuristic = "oc";    // the final, proving phase of Anytime
-  std::string restart_heuristic;              // Anytime's restarting weighted A* phases ("" = heuristic)
-  double weight = 2.0;                        // WeightedAStar
+  std::string heuristic = "hadd";           // guides greedy and weighted A*; A* when algorithm == AStar
+  std::string admissible_heuristic = "oc";  // the final, proving phase of Anytime
+  std::string restart_heuristic;            // Anytime's restarting weighted A* phases ("" = heuristic)
+  double weight = 2.0;                      // WeightedAStar
   std::vector<double> anytime_weights = {3.0, 1.5};
   // Each restart gives up after this many expansions (the proving phase follows): on small tasks a restart that
   // cannot find a better plan would otherwise exhaust the space with the cheap but weak guide.
@@ -32,6 +32,11 @@ struct PlannerOptions {
   // Anytime: right after the first (polished) plan, the proving A* is tried with this many expansions; most small
   // tasks are proven optimal here, before the restarts spend their caps under an already optimal incumbent.
   std::uint64_t early_proof_max_expansions = 1000;
+  // Anytime, after that: the same proof by blind A* (g pruning and dominance only, a few microseconds per state),
+  // capped at this many expansions and a tenth of the time left. Where dominance collapses the space (survey tasks:
+  // orders of the legs meet with comparable uncertainty and credit) it proves in milliseconds what the LP-based
+  // heuristic needs a second for; elsewhere it costs its cap. 0: no such phase.
+  std::uint64_t blind_proof_max_expansions = 20000;
   // Anytime, after the restarts: large-neighbourhood search around the incumbent. For k = n-1 down to 0, a search
   // from the state after the incumbent's first k steps (f = g + neighbourhood_weight * h, pruned by the incumbent,
   // capped at this many expansions; 0 = no such phase); a better plan is polished and the sweep restarts from its
@@ -46,6 +51,9 @@ struct PlannerOptions {
   FirstPlan first_plan = FirstPlan::Portfolio;
   bool lazy_plus_one = true;
   bool preferred_operators = true;
+  // The best-first phases drop states another known state dominates at no greater cost (numeric_dominance.hpp);
+  // sound for the optimality proof. Off only to measure what it saves.
+  bool dominance_pruning = true;
   SearchLimits limits;
   PlanCallback on_plan;
 };

@@ -43,6 +43,7 @@ struct SolveOptions {
   std::string heuristic;  // empty: the default of the mode
   std::string plan_file;
   bool json = false;
+  bool no_dominance = false;  // --no-dominance: the search without dominance pruning (to measure it)
 };
 
 struct CheckedPlan {
@@ -113,6 +114,7 @@ int run_solve(const SolveOptions& o) {
   } else if (!o.heuristic.empty()) {
     options.heuristic = o.heuristic;
   }
+  options.dominance_pruning = !o.no_dominance;
   const auto names = planner::heuristic_names();
   if (std::find(names.begin(), names.end(), options.heuristic) == names.end()) {
     std::string known;
@@ -126,8 +128,10 @@ int run_solve(const SolveOptions& o) {
   Stop limit_hit = Stop::None;
   unsigned polls = 0;
   auto interrupt = [&] {
-    if (limits.left_s() <= 0.0) limit_hit = Stop::Timeout;
-    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes()) limit_hit = Stop::Memory;
+    if (limits.left_s() <= 0.0)
+      limit_hit = Stop::Timeout;
+    else if ((++polls & 15U) == 0 && resident_bytes() > limits.memory_limit_bytes())
+      limit_hit = Stop::Memory;
     return limit_hit != Stop::None;
   };
   model::GroundingOptions grounding;
@@ -136,10 +140,9 @@ int run_solve(const SolveOptions& o) {
   auto stopped_early = [&](Stop stop, const char* stage) {
     const std::string status = to_string(stop);
     if (o.json) {
-      nlohmann::json j{{"status", status},      {"cost", nullptr},    {"cost_exact", nullptr},
-                       {"optimal", false},      {"plan", nullptr},    {"expanded", 0},
-                       {"generated", 0},        {"ground_actions", nullptr},
-                       {"stopped_in", stage}};
+      nlohmann::json j{{"status", status}, {"cost", nullptr},           {"cost_exact", nullptr},
+                       {"optimal", false}, {"plan", nullptr},           {"expanded", 0},
+                       {"generated", 0},   {"ground_actions", nullptr}, {"stopped_in", stage}};
       j.update(limits.report(stop));
       std::cout << j.dump(2) << "\n";
     } else {
@@ -202,6 +205,7 @@ int run_solve(const SolveOptions& o) {
                      {"plan", nullptr},
                      {"expanded", r.expanded},
                      {"generated", r.generated},
+                     {"dominance_pruned", r.dominance_pruned},
                      {"peak_search_mib", static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0)},
                      {"peak_rss_mib", static_cast<double>(peak_resident_bytes()) / (1024.0 * 1024.0)},
                      {"stopped_by", std::string(planner::to_string(r.stopped))},
@@ -250,6 +254,8 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
                   "Heuristic (" + names + "): guides the anytime search (default " + defaults.heuristic +
                       "), or A*'s with --optimal (default " + defaults.admissible_heuristic + ")");
   cmd->add_option("--plan", options->plan_file, "Write the best plan to this file (IPC format)");
+  cmd->add_flag("--no-dominance", options->no_dominance,
+                "Search without numeric dominance pruning (docs/benchmarks.md measures what it saves)");
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: status, cost, cost_exact, optimal, plan, expanded, generated, time_s, ...");
   cmd->callback([options, &selected] { selected = [options] { return run_solve(*options); }; });

@@ -5,14 +5,14 @@
 // nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,7 +42,8 @@ struct Row {
                    // loaded machine, where the wall-clock limit buys less
 };
 
-Row run(const model::Domain& domain, const model::Problem& problem, double limit, const std::string& algorithm = "anytime") {
+Row run(const model::Domain& domain, const model::Problem& problem, double limit,
+        const std::string& algorithm = "anytime") {
   Row row;
   const auto start = std::chrono::steady_clock::now();
   const std::clock_t cpu_start = std::clock();
@@ -57,6 +58,8 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     for (std::string t; std::getline(ss, t, ',');) o.anytime_weights.push_back(std::stod(t));
   }
   if (std::getenv("PLANNER_BENCH_NO_IMPROVE")) o.improve_plans = false;
+  if (std::getenv("PLANNER_BENCH_NO_DOMINANCE")) o.dominance_pruning = false;  // the baseline of docs/benchmarks.md
+  if (const char* n = std::getenv("PLANNER_BENCH_BLIND_PROOF")) o.blind_proof_max_expansions = std::stoull(n);
   if (const char* n = std::getenv("PLANNER_BENCH_EARLY_PROOF")) o.early_proof_max_expansions = std::stoull(n);
   if (const char* n = std::getenv("PLANNER_BENCH_LNS_CAP")) o.neighbourhood_max_expansions = std::stoull(n);
   if (const char* h = std::getenv("PLANNER_BENCH_LNS_HEURISTIC")) o.neighbourhood_heuristic = h;
@@ -130,15 +133,18 @@ void print(const std::string& name, const std::string& variant, const Row& r) {
 }
 
 void header() {
-  std::printf("| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
-              "expanded | generated | peak MiB | valid | cpu (s) |\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
+  std::printf(
+      "| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
+      "expanded | generated | peak MiB | valid | cpu (s) "
+      "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
 }
 
 int survey(double limit, const std::vector<int>& legs) {
   header();
   for (int n : legs) {
-    for (auto [g, r, c] : {std::tuple{false, false, false}, std::tuple{true, false, false},
-                           std::tuple{true, true, false}, std::tuple{true, false, true}, std::tuple{true, true, true}}) {
+    for (auto [g, r, c] :
+         {std::tuple{false, false, false}, std::tuple{true, false, false}, std::tuple{true, true, false},
+          std::tuple{true, false, true}, std::tuple{true, true, true}}) {
       const bench::SurveyShape shape{n, g, r, c};
       if (const char* only = std::getenv("PLANNER_BENCH_ONLY"); only && shape.name() != only) continue;
       const auto data = bench::survey_bench_problem(shape);
@@ -149,7 +155,8 @@ int survey(double limit, const std::vector<int>& legs) {
         const model::Problem problem = model::survey_problem(data, options);
         const std::string variant = deadlock_free ? "has_survey" : "original";
         print(shape.name(), variant, run(domain, problem, limit));
-        if (n >= 16 && !deadlock_free) print(shape.name(), "original, greedy only", run(domain, problem, limit, "greedy"));
+        if (n >= 16 && !deadlock_free)
+          print(shape.name(), "original, greedy only", run(domain, problem, limit, "greedy"));
         if (std::getenv("PLANNER_BENCH_ORIGINAL_ONLY")) break;
       }
     }
@@ -227,8 +234,8 @@ int ipc(double limit, const fs::path& root) {
       }
     }
   }
-  std::printf("\nsolved %d of %d run (%d proven optimal, %d plans accepted by the validator), %.0f s limit each", solved,
-              total - skipped, optimal, valid, limit);
+  std::printf("\nsolved %d of %d run (%d proven optimal, %d plans accepted by the validator), %.0f s limit each",
+              solved, total - skipped, optimal, valid, limit);
   std::printf("; %.1f s CPU in all", cpu);
   if (skip_file) std::printf("; %d more skipped as solved in %s", skipped, skip_file);
   std::printf("\n");

@@ -6,6 +6,7 @@ auvplan_add_test_executable(planner_tests
   cost_model_test.cpp
   heuristic_test.cpp
   lazy_search_test.cpp
+  numeric_dominance_test.cpp
   operator_counting_test.cpp
   plan_improvement_test.cpp
   plan_test.cpp
