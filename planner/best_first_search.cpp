@@ -54,7 +54,21 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
 
   StateRegistry registry(task.words(), task.slots());
   std::vector<Node> nodes;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+  // The priority queue with its entries readable: the lower bound at a stop is the least f among them.
+  struct Open : std::priority_queue<Entry, std::vector<Entry>, std::greater<>> {
+    double least_f() const {
+      double f = kInf;
+      for (const Entry& e : c) f = std::min(f, e.f);
+      return f;
+    }
+  } open;
+  // Only an A* from the initial state with admissible pruning proves bounds (f = g + h with h admissible).
+  const bool proves_bounds = options.prune_with_h && monotone && options.prefix.empty() && options.g_weight == 1.0 &&
+                             options.h_weight == 1.0 && heuristic.admissible();
+  // A stop before the space is exhausted: the bound the open list (and an interrupted expansion's f) still proves.
+  auto stop_bound = [&](double interrupted_f = kInf) {
+    if (proves_bounds) out.lower_bound_g = std::min(open.least_f(), interrupted_f);
+  };
   std::vector<int> applicable;
   std::vector<Word> succ_bits(task.words());
   std::vector<double> succ_values(task.slots());
@@ -158,10 +172,12 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   while (!open.empty()) {
     if (budget.out_of_time()) {
       out.end = BestFirstOutcome::End::Timeout;
+      stop_bound();
       break;
     }
     if (budget.out_of_expansions() || expanded_here >= options.max_expansions) {
       out.end = BestFirstOutcome::End::NodeLimit;
+      stop_bound();
       break;
     }
     if ((++ticks & 255U) == 0) {
@@ -171,6 +187,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       // still fit, so the search never holds more than the limit (it uses between half of it and all of it).
       if (budget.out_of_memory(2 * b)) {
         out.end = BestFirstOutcome::End::Memory;
+        stop_bound();
         break;
       }
     }
@@ -225,6 +242,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
         if (budget.out_of_time()) {
           nodes[sid].closed = true;  // not queued: the search ends here
           out.end = BestFirstOutcome::End::Timeout;
+          // The rest of this expansion's successors are not queued: the expanded state's own f still bounds them.
+          stop_bound(g + nodes[e.id].h);
           budget.peak_bytes = std::max(budget.peak_bytes, bytes());
           return out;
         }

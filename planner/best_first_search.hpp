@@ -37,6 +37,10 @@ struct BestFirstOutcome {
   enum class End { Exhausted, FirstPlan, Timeout, Memory, NodeLimit };
   End end = End::Exhausted;
   std::optional<Plan> best;  // the best plan this search found (cost < the initial bound)
+  // A* from the initial state with an admissible heuristic and monotone costs, stopped before it exhausted its space
+  // (a limit or its cap): a lower bound, in g, on every plan cheaper than the incumbent: the least g + h in the open
+  // list (and of the state whose expansion the limit interrupted). The optimum is >= min(incumbent, this).
+  std::optional<double> lower_bound_g;
 };
 
 BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristic, const BestFirstOptions& options,

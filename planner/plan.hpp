@@ -44,6 +44,9 @@ struct SearchResult {
   SearchStatus status = SearchStatus::Unsolvable;
   std::optional<Plan> plan;  // the best plan found (set iff status == Solved)
   bool optimal = false;      // the plan is proven optimal (search space exhausted under its cost)
+  // Not optimal: the best lower bound on the metric of every plan that an admissible A* from the initial state
+  // proved before it stopped (its least open g + h, capped by the plan's cost); nullopt when none ran.
+  std::optional<double> lower_bound;
   // Why the search stopped (Solved when it ended normally: exhausted, or first plan wanted).
   SearchStatus stopped = SearchStatus::Solved;
   std::uint64_t expanded = 0, generated = 0;

@@ -98,6 +98,15 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   if (options.dominance_pruning) dominance.emplace(task);
   const NumericDominance* dominance_used = dominance && dominance->enabled() ? &*dominance : nullptr;
 
+  // The best lower bound a stopped A* proved: the optimum is >= min(incumbent, metric_value(its least open f)).
+  const bool minimising = !task.cost_model().has_metric || task.cost_model().minimize;
+  auto record_bound = [&](const BestFirstOutcome& out) {
+    if (!out.lower_bound_g || !minimising) return;
+    double bound = task.metric_value(*out.lower_bound_g);
+    if (result.plan) bound = std::min(bound, result.plan->cost);
+    if (!result.lower_bound || bound > *result.lower_bound) result.lower_bound = bound;
+  };
+
   auto improve = [&](const Plan& p) {
     result.plan = p;
     if (options.on_plan) options.on_plan(p);
@@ -117,6 +126,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     o.prune_with_h = admissible_pruning;
     o.dominance = dominance_used;
     const auto out = best_first_search(task, h, o, budget, improve);
+    record_bound(out);
     result.stopped = status_of(out.end);
     if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
     return out.end;

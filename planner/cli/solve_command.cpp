@@ -202,6 +202,9 @@ int run_solve(const SolveOptions& o) {
                      {"cost", nullptr},
                      {"cost_exact", nullptr},
                      {"optimal", r.optimal},
+                     {"lower_bound", r.optimal && best ? nlohmann::json(best->cost)
+                                     : r.lower_bound   ? nlohmann::json(*r.lower_bound)
+                                                       : nlohmann::json(nullptr)},
                      {"plan", nullptr},
                      {"expanded", r.expanded},
                      {"generated", r.generated},
@@ -256,8 +259,9 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--plan", options->plan_file, "Write the best plan to this file (IPC format)");
   cmd->add_flag("--no-dominance", options->no_dominance,
                 "Search without numeric dominance pruning (docs/benchmarks.md measures what it saves)");
-  cmd->add_flag("--json", options->json,
-                "Print one JSON object: status, cost, cost_exact, optimal, plan, expanded, generated, time_s, ...");
+  cmd->add_flag(
+      "--json", options->json,
+      "Print one JSON object: status, cost, cost_exact, optimal, lower_bound, plan, expanded, generated, time_s, ...");
   cmd->callback([options, &selected] { selected = [options] { return run_solve(*options); }; });
 }
 

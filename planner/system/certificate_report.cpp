@@ -41,6 +41,7 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"planner_optimal", sp.result.optimal},
            {"planner_lower_bound", sp.result.lower_bound ? json(*sp.result.lower_bound) : json(nullptr)},
            {"planner_hmax_bound", sp.result.hmax_bound ? json(*sp.result.hmax_bound) : json(nullptr)},
+           {"planner_search_bound", sp.result.search_bound ? json(*sp.result.search_bound) : json(nullptr)},
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
@@ -88,7 +89,8 @@ void record_model_check(json& certificate, const json& model_check) {
 
 json optimality_summary(const json& certificate) {
   // Per chosen task plan: proven (search exhausted), bounded (Z3: no cheaper plan within the step bound), or a gap
-  // (cost - lower bound) / cost with the admissible h-max bound at the initial state (task_planning.hpp).
+  // (cost - lower bound) / cost with the larger of h-max at the initial state and the proving search's bound
+  // (task_planning.hpp).
   bool all_proven = true, all_bounded = true, any = false;
   double worst_gap = 0.0;
   bool gap_known = true;
@@ -132,14 +134,16 @@ json optimality_summary(const json& certificate) {
                 {"gap", gap_known ? json(worst_gap) : json(nullptr)},
                 {"scope",
                  "each chosen task plan: proven by search, or by Z3 within its step bound; 'gap' is the "
-                 "largest (cost - h-max bound) / cost over the plans not proven by search"},
+                 "largest (cost - lower bound) / cost over the plans not proven by search (the lower bound: h-max at "
+                 "the start or the proving A*'s least open f, the larger)"},
                 {"task_plans", per_task}};
   }
   return json{{"kind", "gap"},
               {"gap", gap_known ? json(worst_gap) : json(nullptr)},
               {"detail",
                "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
-               "(cost - lower bound) / cost, the bound being the admissible h-max value at the initial state"},
+               "(cost - lower bound) / cost, the bound being the larger of the admissible h-max value at the initial state and "
+               "the least g + h left in the proving A*'s open list when it stopped"},
               {"task_plans", per_task}};
 }
 

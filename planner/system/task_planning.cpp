@@ -13,10 +13,14 @@ namespace auvplan::system {
 
 std::string to_string(TaskPlanResult::Status status) {
   switch (status) {
-    case TaskPlanResult::Status::Solved: return "solved";
-    case TaskPlanResult::Status::Unsolvable: return "unsolvable";
-    case TaskPlanResult::Status::Timeout: return "timeout";
-    case TaskPlanResult::Status::Invalid: return "invalid";
+    case TaskPlanResult::Status::Solved:
+      return "solved";
+    case TaskPlanResult::Status::Unsolvable:
+      return "unsolvable";
+    case TaskPlanResult::Status::Timeout:
+      return "timeout";
+    case TaskPlanResult::Status::Invalid:
+      return "invalid";
   }
   return "?";
 }
@@ -67,6 +71,10 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     result.status = TaskPlanResult::Status::Solved;
     result.cost = r.plan->cost;
     result.optimal = r.optimal;
+    if (r.lower_bound && task.monotone_cost()) {
+      result.search_bound = r.lower_bound;
+      if (!result.lower_bound || *r.lower_bound > *result.lower_bound) result.lower_bound = r.lower_bound;
+    }
     if (r.optimal) result.lower_bound = result.cost;
     for (int id : r.plan->actions) {
       const model::GroundAction& a = ground.actions[static_cast<std::size_t>(id)];
@@ -87,7 +95,8 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
     if (!check.valid) {
       result.status = TaskPlanResult::Status::Invalid;
       result.optimal = false;
-      result.lower_bound = result.hmax_bound;
+      result.lower_bound = result.hmax_bound;  // the search's bound came from the same floating-point comparisons
+      result.search_bound.reset();
       result.reason = "the Task Planner's plan (its search compares in floating point) fails the exact validator: " +
                       check.summary();
       result.steps.clear();

@@ -20,12 +20,14 @@ struct TaskPlanResult {
   std::vector<verify::PlanStep> steps;  // the best plan found (Solved)
   double cost = 0.0;                    // its metric value as the planner computed it (double arithmetic)
   bool optimal = false;                 // the planner exhausted the space under the plan's cost
-  // A lower bound on the metric of every plan: the admissible h-max at the initial state (planner/heuristic.hpp),
-  // or the cost itself when optimal; nullopt when the costs are not monotone (h-max then bounds nothing).
+  // A lower bound on the metric of every plan: the cost itself when optimal, else the larger of the admissible h-max
+  // at the initial state (planner/heuristic.hpp) and the bound the proving A* reached before it stopped (its least
+  // open g + h); nullopt when the costs are not monotone (then neither bounds anything).
   std::optional<double> lower_bound;
-  std::optional<double> hmax_bound;  // the h-max part alone (what lower_bound is when the plan is not proven optimal)
-  std::string reason;                   // Unsolvable / Timeout: why
-  double time_s = 0.0;                  // grounding and search
+  std::optional<double> hmax_bound;    // the h-max part alone
+  std::optional<double> search_bound;  // the proving search's part alone (planner::SearchResult::lower_bound)
+  std::string reason;                  // Unsolvable / Timeout: why
+  double time_s = 0.0;                 // grounding and search
   std::uint64_t expanded = 0;
   std::size_t ground_actions = 0;
   bool memory_limited = false;  // the search stopped at its memory limit (with or without a plan)

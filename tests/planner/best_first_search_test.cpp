@@ -115,7 +115,7 @@ TEST_CASE("memory limit stops the search") {
 namespace {
 // Admissible (0) but slow: busy for `seconds` per evaluation, like a costly heuristic on a large task.
 class SlowHeuristic final : public Heuristic {
-public:
+ public:
   explicit SlowHeuristic(double seconds) : seconds_(seconds) {}
   std::string_view name() const override { return "slow"; }
   bool admissible() const override { return true; }
@@ -129,7 +129,7 @@ public:
   }
   int evaluations = 0;
 
-private:
+ private:
   double seconds_;
 };
 }  // namespace
@@ -157,4 +157,62 @@ TEST_CASE("the time limit is kept within one heuristic evaluation, not one expan
   CHECK(budget.elapsed_s() < 0.3 + 0.15);  // one evaluation (0.05 s) and slack; the rest of an expansion is 1 s
   CHECK(h.evaluations >= 6);
   CHECK(h.evaluations <= 9);
+}
+
+TEST_CASE("an A* stopped by its cap proves its least open g + h as a lower bound: never above the optimum") {
+  const std::vector<std::pair<auvplan::model::GroundTask, double>> tasks = {{road_task(), 4.0},
+                                                                            {counter_task(), 4.0},
+                                                                            {mini_survey_task(), 23.0},
+                                                                            {grid_task(6), 10.0},
+                                                                            {counters_task(4), 10.0}};
+  int improved_on_root = 0;
+  for (const auto& [g, optimum] : tasks) {
+    const CompiledTask t(g);
+    for (const char* h : {"blind", "hmax", "oc"}) {
+      CAPTURE(h);
+      auto heur = make_heuristic(h, t);
+      const double root_h = heur->evaluate(StateView{t.initial_bits().data(), t.initial_values().data()});
+      for (std::uint64_t cap = 1; cap <= 64; ++cap) {
+        CAPTURE(cap);
+        BestFirstOptions o;
+        o.prune_with_h = true;
+        o.max_expansions = cap;
+        Budget budget(SearchLimits{});
+        const BestFirstOutcome out = best_first_search(t, *heur, o, budget, {});
+        if (out.end == BestFirstOutcome::End::Exhausted) {
+          CHECK_FALSE(out.lower_bound_g.has_value());  // the incumbent is the optimum: no bound to report
+          break;
+        }
+        REQUIRE(out.end == BestFirstOutcome::End::NodeLimit);
+        REQUIRE(out.lower_bound_g.has_value());
+        // In g: the metrics here start at 0, so the bound compares with the optimum directly.
+        CHECK(std::min(*out.lower_bound_g, out.best ? out.best->cost : 1e300) <= optimum + 1e-9);
+        CHECK(*out.lower_bound_g >= root_h - 1e-9);
+        if (*out.lower_bound_g > root_h + 1e-9) ++improved_on_root;
+      }
+    }
+  }
+  CHECK(improved_on_root > 20);  // the bound grows past the root's h as the search goes on
+}
+
+TEST_CASE("only an admissible A* from the initial state reports a bound (not greedy, weighted A* or a prefix search)") {
+  const auto g = grid_task(6);
+  const CompiledTask t(g);
+  auto hadd = make_heuristic("hadd", t);
+  auto hmax = make_heuristic("hmax", t);
+  BestFirstOptions o;
+  o.max_expansions = 3;
+  Budget b1(SearchLimits{});
+  o.prune_with_h = true;
+  CHECK_FALSE(best_first_search(t, *hadd, o, b1, {}).lower_bound_g);  // inadmissible guide
+  o.h_weight = 2.0;
+  Budget b2(SearchLimits{});
+  CHECK_FALSE(best_first_search(t, *hmax, o, b2, {}).lower_bound_g);  // weighted
+  o.h_weight = 1.0;
+  o.prefix = {0};
+  Budget b3(SearchLimits{});
+  CHECK_FALSE(best_first_search(t, *hmax, o, b3, {}).lower_bound_g);  // below a prefix
+  o.prefix.clear();
+  Budget b4(SearchLimits{});
+  CHECK(best_first_search(t, *hmax, o, b4, {}).lower_bound_g);
 }
