@@ -143,16 +143,18 @@ TEST_CASE("no order where an effect reverses it, an equality or a conditional ef
   }
   SUBCASE("a quotient by a divisor that may be zero") {
     TaskBuilder b;
-    const int x = b.variable("x", 1.0);
+    const int x = b.variable("x", 3.0);
     const int y = b.variable("y", 0.0);
     auto& a = b.action("step");
-    a.precondition.numeric = {cmp(Comparison::LessEqual, var(x), num(5)),
-                              cmp(Comparison::GreaterEqual, var(x), num(-5))};
-    a.effects.numeric = {eff(NumericOp::Decrease, x, num(1)), eff(NumericOp::Increase, y, div(num(1), var(x)))};
+    // Only x >= -3 reads x: the conditions and y -= 1 / x (for x > 0: larger x, larger y) would order it More; x passes
+    // 0 on the way, where 1 / x has a pole: no order.
+    a.precondition.numeric = {cmp(Comparison::GreaterEqual, var(x), num(-3))};
+    a.effects.numeric = {eff(NumericOp::Decrease, x, num(1)), eff(NumericOp::Decrease, y, div(num(1), var(x)))};
     b.task.goal.numeric = {cmp(Comparison::GreaterEqual, var(y), num(2))};
     const CompiledTask task(b.task);
     const NumericDominance d(task);
     CHECK(d.direction(slot(task, "x")) == Direction::Equal);
+    CHECK(d.direction(slot(task, "y")) == Direction::More);
   }
 }
 
