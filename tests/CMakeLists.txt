@@ -14,6 +14,7 @@ function(auvplan_add_test_executable name)
 endfunction()
 
 add_subdirectory(model)
+add_subdirectory(imc)
 add_subdirectory(planner)
 if(AUVPLAN_BENCHMARKS)
   add_subdirectory(bench)
