@@ -32,5 +32,5 @@ add_library(generator
   via_pairs.cpp
 )
 auvplan_target_defaults(generator)
-target_link_libraries(generator PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
+target_link_libraries(generator PUBLIC model imc Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
 target_include_directories(generator SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})

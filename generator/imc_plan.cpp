@@ -1,17 +1,17 @@
 #include "generator/imc_plan.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include <nlohmann/json.hpp>
-
 #include "generator/geodesy.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "model/error.hpp"
 
 namespace auvplan::generator {
 namespace {
 
-using nlohmann::json;
 constexpr double kRad = std::numbers::pi / 180.0;
 
 struct Group {
@@ -19,41 +19,46 @@ struct Group {
   std::vector<PathSegment> segments;
 };
 
-json follow_path(const Mission& m, const std::vector<PathSegment>& segs, double spacing) {
+float centimetres(double metres) {
+  return static_cast<float>(std::round(metres * 100.0) / 100.0);
+}
+
+// Seconds as IMC's uint16_t: rounded up, at most 65535.
+std::uint16_t seconds_u16(double s) {
+  return static_cast<std::uint16_t>(std::clamp(std::ceil(s), 0.0, 65535.0));
+}
+
+imc::FollowPath follow_path(const Mission& m, const std::vector<PathSegment>& segs, double spacing) {
   Path part;
   part.segments = segs;
   const auto samples = part.sample(spacing);
   const PathSample& ref = samples.front();
   const LonLat g = to_geographic(*m.origin, {ref.x_m, ref.y_m});
-  json points = json::array();
-  double speed = 0.0, length = 0.0, duration = 0.0;
+  double length = 0.0, duration = 0.0;
   for (const PathSegment& s : segs) {
     length += s.length_m;
     duration += s.duration_s;
   }
-  speed = duration > 0.0 ? length / duration : m.vehicle.transit_speed_mps;
+  imc::FollowPath f;
+  f.timeout = seconds_u16(duration * 2.0 + 60.0);
+  f.lat = g.lat_deg * kRad;
+  f.lon = g.lon_deg * kRad;
+  f.z = static_cast<float>(ref.depth_m);
+  f.z_units = imc::ZUnits::Depth;
+  const double speed = duration > 0.0 ? length / duration : m.vehicle.transit_speed_mps;
+  f.speed = static_cast<float>(std::round(speed * 1000.0) / 1000.0);
+  f.speed_units = imc::SpeedUnits::MetersPerSecond;
   for (const PathSample& s : samples) {
     // IMC offsets: x north, y east, z down, from the reference.
-    points.push_back({{"abbrev", "PathPoint"},
-                      {"x", std::round((s.y_m - ref.y_m) * 100.0) / 100.0},
-                      {"y", std::round((s.x_m - ref.x_m) * 100.0) / 100.0},
-                      {"z", std::round((s.depth_m - ref.depth_m) * 100.0) / 100.0}});
+    f.points.push_back(
+        {centimetres(s.y_m - ref.y_m), centimetres(s.x_m - ref.x_m), centimetres(s.depth_m - ref.depth_m)});
   }
-  return {{"abbrev", "FollowPath"},
-          {"timeout", static_cast<int>(std::ceil(duration * 2.0 + 60.0))},
-          {"lat", g.lat_deg * kRad},
-          {"lon", g.lon_deg * kRad},
-          {"z", ref.depth_m},
-          {"z_units", "DEPTH"},
-          {"speed", std::round(speed * 1000.0) / 1000.0},
-          {"speed_units", "METERS_PS"},
-          {"points", points},
-          {"custom", ""}};
+  return f;
 }
 
 }  // namespace
 
-std::string to_imc_plan(const Mission& m, const Path& path, const std::string& plan_id, double spacing) {
+imc::PlanSpecification imc_plan(const Mission& m, const Path& path, const std::string& plan_id, double spacing) {
   if (!m.origin) {
     throw model::InputError("IMC plan: the mission has no geographic origin (give it in wgs84 or add /origin)");
   }
@@ -62,21 +67,14 @@ std::string to_imc_plan(const Mission& m, const Path& path, const std::string& p
     if (groups.empty() || groups.back().action != s.action) groups.push_back({s.action, {}});
     groups.back().segments.push_back(s);
   }
-  json maneuvers = json::array(), transitions = json::array();
-  const auto add = [&](json data) {
-    const std::string id = std::to_string(maneuvers.size() + 1);
-    if (!maneuvers.empty()) {
-      transitions.push_back({{"abbrev", "PlanTransition"},
-                             {"source_man", maneuvers.back()["maneuver_id"]},
-                             {"dest_man", id},
-                             {"conditions", "ManeuverIsDone"},
-                             {"actions", json::array()}});
-    }
-    maneuvers.push_back({{"abbrev", "PlanManeuver"},
-                         {"maneuver_id", id},
-                         {"data", std::move(data)},
-                         {"start_actions", json::array()},
-                         {"end_actions", json::array()}});
+  imc::PlanSpecification plan;
+  plan.plan_id = plan_id;
+  plan.description = "auvplan: " + m.name;
+  const auto add = [&](imc::Message data) {
+    const std::string id = std::to_string(plan.maneuvers.size() + 1);
+    if (!plan.maneuvers.empty())
+      plan.transitions.push_back({plan.maneuvers.back().maneuver_id, id, "ManeuverIsDone", {}});
+    plan.maneuvers.push_back({id, std::move(data), {}, {}});
   };
   for (const Group& g : groups) {
     const bool gps = g.segments.front().activity == Activity::GpsFix;
@@ -97,35 +95,35 @@ std::string to_imc_plan(const Mission& m, const Path& path, const std::string& p
     }
     const PathSegment& up_end = g.segments[first_down == 0 ? 0 : first_down - 1];
     const LonLat at = to_geographic(*m.origin, {up_end.end.x_m, up_end.end.y_m});
-    add({{"abbrev", "PopUp"},
-         {"timeout", static_cast<int>(std::ceil(surface_s * 2.0 + 300.0))},
-         {"lat", at.lat_deg * kRad},
-         {"lon", at.lon_deg * kRad},
-         {"z", m.depth_m},
-         {"z_units", "DEPTH"},
-         {"speed", m.vehicle.transit_speed_mps},
-         {"speed_units", "METERS_PS"},
-         {"duration", static_cast<int>(std::ceil(surface_s))},
-         {"radius", m.vehicle.min_turn_radius_m},
-         {"flags", "FLG_WAIT_AT_SURFACE"},
-         {"custom", ""}});
+    imc::PopUp p;
+    p.timeout = seconds_u16(surface_s * 2.0 + 300.0);
+    p.lat = at.lat_deg * kRad;
+    p.lon = at.lon_deg * kRad;
+    p.z = static_cast<float>(m.depth_m);
+    p.z_units = imc::ZUnits::Depth;
+    p.speed = static_cast<float>(m.vehicle.transit_speed_mps);
+    p.speed_units = imc::SpeedUnits::MetersPerSecond;
+    p.duration = seconds_u16(surface_s);
+    p.radius = static_cast<float>(m.vehicle.min_turn_radius_m);
+    p.flags = imc::PopUpFlags::WaitAtSurface;
+    add(p);
     if (first_down < g.segments.size()) {
-      add(follow_path(m, std::vector<PathSegment>(g.segments.begin() + static_cast<std::ptrdiff_t>(first_down),
-                                                  g.segments.end()),
-                      spacing));
+      add(follow_path(
+          m, std::vector<PathSegment>(g.segments.begin() + static_cast<std::ptrdiff_t>(first_down), g.segments.end()),
+          spacing));
     }
   }
-  json plan{{"abbrev", "PlanSpecification"},
-            {"plan_id", plan_id},
-            {"description", "auvplan: " + m.name},
-            {"vnamespace", ""},
-            {"variables", json::array()},
-            {"start_man_id", maneuvers.empty() ? "" : "1"},
-            {"maneuvers", maneuvers},
-            {"transitions", transitions},
-            {"start_actions", json::array()},
-            {"end_actions", json::array()}};
-  return plan.dump(1) + "\n";
+  if (!plan.maneuvers.empty()) plan.start_man_id = "1";
+  return plan;
+}
+
+std::string to_imc_plan(const Mission& m, const Path& path, const std::string& plan_id, double spacing) {
+  return imc::to_json(imc_plan(m, path, plan_id, spacing)).dump(1) + "\n";
+}
+
+std::vector<std::uint8_t> to_imc_packet(const Mission& m, const Path& path, const std::string& plan_id,
+                                        double spacing) {
+  return imc::encode(imc_plan(m, path, plan_id, spacing));
 }
 
 }  // namespace auvplan::generator

@@ -1,18 +1,33 @@
 #pragma once
-// The path as an IMC PlanSpecification in IMC's JSON form (field names and units of the IMC v5 message
-// definitions, as LSTS Neptus / DUNE use them): one FollowPath maneuver per plan step (PathPoint offsets x north,
-// y east, z down in metres from the maneuver's lat/lon/z reference; lat/lon in radians), and for each GPS fix a
-// PopUp maneuver at the point where the path reaches the surface (FLG_WAIT_AT_SURFACE, duration = surface time +
-// surface distance / speed) followed by the FollowPath of the descent. Maneuvers are chained with
-// "ManeuverIsDone" transitions. Needs a geographic origin (a WGS84 mission); throws InputError otherwise.
+// The path as an IMC PlanSpecification (imc/): one FollowPath maneuver per plan step (PathPoint offsets x north,
+// y east, z down in metres from the maneuver's lat/lon/z reference, rounded to centimetres; lat/lon in radians; z
+// units DEPTH), and for each GPS fix a PopUp maneuver at the point where the path reaches the surface
+// (WAIT_AT_SURFACE, duration = surface time + surface distance / speed) followed by the FollowPath of the descent.
+// Maneuvers are chained with "ManeuverIsDone" transitions. Timeouts: twice the maneuver's time plus a margin, at
+// most 65535 s (IMC's uint16_t; DUNE does not enforce a FollowPath's). Needs a geographic origin (a WGS84
+// mission); throws InputError otherwise.
+// Two forms of the same specification: IMC's binary packet (vehicle_plan.imc, what DUNE and Neptus read) and
+// auvplan's JSON form of it (vehicle_plan.imc.json, imc/json.hpp; for people and scripts, no IMC tool reads it).
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "generator/mission.hpp"
 #include "generator/path.hpp"
+#include "imc/plan_messages.hpp"
 
 namespace auvplan::generator {
 
+imc::PlanSpecification imc_plan(const Mission& mission, const Path& path, const std::string& plan_id,
+                                double sample_spacing_m = 10.0);
+
+// The JSON form, indented, with a final newline.
 std::string to_imc_plan(const Mission& mission, const Path& path, const std::string& plan_id,
                         double sample_spacing_m = 10.0);
+
+// The binary packet (header with timestamp 0 and null addresses: a plan file, not a sent message). EncodeError
+// (an InputError) if the plan exceeds IMC's 65535-byte payload.
+std::vector<std::uint8_t> to_imc_packet(const Mission& mission, const Path& path, const std::string& plan_id,
+                                        double sample_spacing_m = 10.0);
 
 }  // namespace auvplan::generator

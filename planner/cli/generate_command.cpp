@@ -11,6 +11,8 @@
 
 #include "generator/geojson.hpp"
 #include "generator/imc_plan.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/path_planner.hpp"
 #include "generator/problem_generator.hpp"
@@ -102,7 +104,11 @@ int run_generate(const GenerateOptions& o) {
     written.push_back(out(stem + ".geojson"));
     written.push_back(out(stem + ".svg"));
     if (mission.origin) {
-      write_text_output(out(stem + ".imc.json"), generator::to_imc_plan(mission, path, mission.name + "_" + stem));
+      const imc::PlanSpecification spec = generator::imc_plan(mission, path, mission.name + "_" + stem);
+      const std::vector<std::uint8_t> packet = imc::encode(spec);
+      write_text_output(out(stem + ".imc"), std::string(packet.begin(), packet.end()));
+      write_text_output(out(stem + ".imc.json"), imc::to_json(spec).dump(1) + "\n");
+      written.push_back(out(stem + ".imc"));
       written.push_back(out(stem + ".imc.json"));
     }
     s[stem] = {{"length_m", path.length_m()}, {"duration_s", path.duration_s()}, {"segments", path.segments.size()}};

@@ -28,6 +28,8 @@
 
 #include "generator/geojson.hpp"
 #include "generator/imc_plan.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
 #include "model/pddl_writer.hpp"
@@ -212,11 +214,18 @@ int run_plan(const PlanOptions& o) {
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   if (mission.origin) {
-    write("vehicle_plan.imc.json", generator::to_imc_plan(chosen_mission, r.path, mission.name));
-    vehicle_plan = path("vehicle_plan.imc.json");
+    // The binary IMC packet for DUNE and Neptus, and auvplan's JSON form of the same PlanSpecification.
+    const auto write_plan = [&](const std::string& stem, const generator::Mission& m, const generator::Path& p) {
+      const imc::PlanSpecification spec = generator::imc_plan(m, p, mission.name);
+      const std::vector<std::uint8_t> packet = imc::encode(spec);
+      write(stem + ".imc", std::string(packet.begin(), packet.end()));
+      write(stem + ".imc.json", imc::to_json(spec).dump(1) + "\n");
+    };
+    write_plan("vehicle_plan", chosen_mission, r.path);
+    vehicle_plan = path("vehicle_plan.imc");
     if (fly_pattern) {
-      write("selected_vehicle_plan.imc.json", generator::to_imc_plan(mission, flown, mission.name));
-      vehicle_plan = path("selected_vehicle_plan.imc.json");
+      write_plan("selected_vehicle_plan", mission, flown);
+      vehicle_plan = path("selected_vehicle_plan.imc");
     }
   } else if (terminal) {
     std::fprintf(stderr,

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <string>
 
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "tests/cli/run_program.hpp"
 
 namespace {
@@ -52,6 +54,26 @@ TEST_CASE("plan --simulate N: the same runs as simulate --runs N, in the summary
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("plan of a georeferenced mission writes the IMC PlanSpecification as a packet and in its JSON form") {
+  const std::string dir = output_dir("imc");
+  const auto r = run_auvplan(
+      {"plan", std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/lonlat-pentagon.json", "-o", dir, "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(nlohmann::json::parse(r.out)["vehicle_plan"] == dir + "/vehicle_plan.imc");
+  std::ifstream in(dir + "/vehicle_plan.imc", std::ios::binary);
+  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const auvplan::imc::Packet packet = auvplan::imc::decode(bytes);
+  const auto* spec = packet.message.get_if<auvplan::imc::PlanSpecification>();
+  REQUIRE(spec != nullptr);
+  CHECK(spec->plan_id == "lonlat_pentagon");
+  CHECK(spec->maneuvers.size() >= 2);
+  CHECK(spec->start_man_id == "1");
+  std::ifstream json_in(dir + "/vehicle_plan.imc.json");
+  CHECK(nlohmann::json::parse(json_in) == auvplan::imc::to_json(packet.message));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("plan without --simulate flies nothing; a negative count is bad input") {
   const std::string dir = output_dir("plain");
   const auto r = run_auvplan({"plan", kMission, "-o", dir, "--json"});
@@ -86,8 +108,10 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     j["data"] = {{"per_leg_bytes", 1000}};
     j["coverage_requirement"]["max_operation_time_s"] = 1000;
   }
-  if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
-  else j["area"]["polygon"] = {{0, 0}, {350, 0}, {350, 330}, {0, 330}};  // where the other edge's 5 legs are cheaper
+  if (fix_edge)
+    j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's candidates too
+  else
+    j["area"]["polygon"] = {{0, 0}, {350, 0}, {350, 330}, {0, 330}};  // where the other edge's 5 legs are cheaper
   if (optimistic) {
     j["vehicle"]["navigation_grade"] = "mems_ahrs_dvl";
     j["navigation"]["growth_straight_per_m"] = 0.02;

@@ -20,4 +20,4 @@ auvplan_add_test_executable(generator_tests
   svg_test.cpp
   transit_planner_test.cpp
 )
-target_link_libraries(generator_tests PRIVATE generator model)
+target_link_libraries(generator_tests PRIVATE generator imc model)

@@ -5,6 +5,8 @@
 #include <doctest/doctest.h>
 
 #include "generator/path_planner.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "model/error.hpp"
 #include "test_missions.hpp"
 
@@ -41,6 +43,45 @@ TEST_CASE("an IMC PlanSpecification with FollowPath per step and a PopUp for the
   // Without an origin there is nothing to georeference.
   const Mission local = parse_mission(testing::box_mission().dump());
   CHECK_THROWS_AS(to_imc_plan(local, p.path, "box"), model::InputError);
+}
+
+TEST_CASE("the binary packet and the JSON form hold the same PlanSpecification") {
+  nlohmann::json j = testing::box_mission();
+  j["origin"] = {{"lat_deg", 41.185}, {"lon_deg", -8.7062}};
+  const Mission m = parse_mission(j.dump());
+  const GeneratedProblem g = generate_problem(m);
+  const std::vector<PlanStep> plan{{"transit", {"start", "wp0"}}, {"survey", {"wp0", "wp1"}}};
+  const PlannedPath p = plan_path(plan, g, m);
+  const imc::PlanSpecification spec = imc_plan(m, p.path, "box");
+  const imc::Packet packet = imc::decode(to_imc_packet(m, p.path, "box"));
+  CHECK(packet.header.mgid == imc::PlanSpecification::kId);
+  CHECK(packet.header.timestamp == 0.0);
+  CHECK(packet.message == imc::Message(spec));
+  CHECK(nlohmann::json::parse(to_imc_plan(m, p.path, "box")) == imc::to_json(spec));
+  REQUIRE(spec.maneuvers.size() == 2);
+  const auto* leg = spec.maneuvers[1].data->get_if<imc::FollowPath>();
+  REQUIRE(leg != nullptr);
+  CHECK(leg->z_units == imc::ZUnits::Depth);
+  CHECK(leg->z == 10.0f);
+  CHECK(leg->lat == doctest::Approx(41.185 * 3.14159265358979 / 180.0).epsilon(1e-5));
+  // Points: centimetres north of the reference, the leg's 350 m and more (the run-in) at 10 m spacing.
+  CHECK(leg->points.front() == imc::PathPoint{0.0f, 0.0f, 0.0f});
+  CHECK(leg->points.back().x > 350.0f);
+  CHECK(leg->points.size() > 35);
+  CHECK(spec.transitions.size() == 1);
+  CHECK(spec.transitions[0].conditions == "ManeuverIsDone");
+}
+
+TEST_CASE("a maneuver longer than IMC's uint16_t timeout gets the largest one, 65535 s") {
+  nlohmann::json j = testing::box_mission();
+  j["origin"] = {{"lat_deg", 41.185}, {"lon_deg", -8.7062}};
+  j["vehicle"]["survey_speed_mps"] = 0.01;  // the 350 m leg takes 35000 s: twice that and 60 s exceed 65535
+  const Mission m = parse_mission(j.dump());
+  const PlannedPath p = plan_path({{"transit", {"start", "wp0"}}, {"survey", {"wp0", "wp1"}}}, generate_problem(m), m);
+  const imc::PlanSpecification spec = imc_plan(m, p.path, "slow");
+  REQUIRE(spec.maneuvers.size() == 2);
+  CHECK(spec.maneuvers[0].data->get_if<imc::FollowPath>()->timeout < 65535);  // the transit at 2 m/s
+  CHECK(spec.maneuvers[1].data->get_if<imc::FollowPath>()->timeout == 65535);
 }
 
 }  // namespace
