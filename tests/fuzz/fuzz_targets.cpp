@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <fstream>
+#include <span>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "generator/mission.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "model/error.hpp"
 #include "model/pddl_reader.hpp"
 #include "verify/plan_file.hpp"
@@ -89,6 +93,24 @@ void plan_file(std::string_view input) {
 
 void mission(std::string_view input) {
   expect_clean([&] { (void)generator::parse_mission(std::string(input), "fuzz_mission"); });
+}
+
+void imc_packet(std::string_view input) {
+  const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(input.data()), input.size());
+  expect_clean([&] {
+    const imc::Packet packet = imc::decode(bytes);
+    // Every field keeps its bits (floats by bit_cast), so a decoded packet re-encodes to exactly its bytes.
+    if (imc::encode(packet.message, packet.header) != std::vector<std::uint8_t>(bytes.begin(), bytes.end())) {
+      throw std::logic_error("imc_packet: decoding then encoding changed the bytes");
+    }
+    // Text from a vehicle need not be UTF-8: printed with replacement characters.
+    (void)imc::to_json(packet.message).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  });
+  expect_clean([&] {
+    for (const imc::Frame& frame : imc::split_frames(bytes)) {
+      expect_clean([&] { (void)imc::decode_payload(frame.header.mgid, frame.payload); });
+    }
+  });
 }
 
 }  // namespace auvplan::fuzz

@@ -18,6 +18,9 @@ void pddl_pair(std::string_view input);
 void plan_file(std::string_view input);
 // The mission reader (JSON).
 void mission(std::string_view input);
+// The IMC decoder: the input as one packet (which, once decoded, must re-encode to the same bytes, and print as
+// JSON), then as a stream of packets, each payload decoded.
+void imc_packet(std::string_view input);
 
 // The separator of pddl_pair inputs.
 inline constexpr std::string_view kPairSeparator = "\n;;;; problem\n";

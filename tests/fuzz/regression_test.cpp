@@ -22,7 +22,7 @@ const std::map<std::string, std::function<void(std::string_view)>>& targets() {
   static const std::map<std::string, std::function<void(std::string_view)>> all = {
       {"pddl_domain", auvplan::fuzz::pddl_domain}, {"pddl_problem", auvplan::fuzz::pddl_problem},
       {"pddl_pair", auvplan::fuzz::pddl_pair},     {"plan_file", auvplan::fuzz::plan_file},
-      {"mission", auvplan::fuzz::mission},
+      {"mission", auvplan::fuzz::mission},         {"imc_packet", auvplan::fuzz::imc_packet},
   };
   return all;
 }
