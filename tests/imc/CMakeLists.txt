@@ -6,3 +6,8 @@ auvplan_add_test_executable(imc_tests
   wire_test.cpp
 )
 target_link_libraries(imc_tests PRIVATE imc)
+
+# A test aid for looking into IMC streams and writing the captured packets of tests/imc/data (its README).
+add_executable(imc_tool imc_tool.cpp)
+auvplan_target_defaults(imc_tool)
+target_link_libraries(imc_tool PRIVATE imc)
