@@ -6,6 +6,7 @@ add_library(imc
   crc16.cpp
   json.cpp
   message.cpp
+  plan_check.cpp
   wire.cpp
 )
 auvplan_target_defaults(imc)

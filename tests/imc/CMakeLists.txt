@@ -3,6 +3,7 @@ auvplan_add_test_executable(imc_tests
   crc16_test.cpp
   json_test.cpp
   message_test.cpp
+  plan_check_test.cpp
   wire_test.cpp
 )
 target_link_libraries(imc_tests PRIVATE imc)
