@@ -18,7 +18,7 @@ template <class T>
 struct IsVector<std::vector<T>> : std::true_type {};
 
 template <class>
-inline constexpr bool kUnsupported = false;
+struct Unsupported : std::false_type {};
 
 std::string hex(unsigned v) {
   char text[8];
@@ -73,7 +73,7 @@ void put(ByteWriter& w, const T& v) {
       }
     }
   } else {
-    static_assert(kUnsupported<T>, "a field type IMC's codec does not know");
+    static_assert(Unsupported<T>::value, "a field type IMC's codec does not know");
   }
 }
 
@@ -137,7 +137,7 @@ void get(ByteReader& r, T& v, int depth) {
       }
     }
   } else {
-    static_assert(kUnsupported<T>, "a field type IMC's codec does not know");
+    static_assert(Unsupported<T>::value, "a field type IMC's codec does not know");
   }
 }
 

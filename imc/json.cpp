@@ -16,7 +16,7 @@ template <class T>
 struct IsVector<std::vector<T>> : std::true_type {};
 
 template <class>
-inline constexpr bool kUnsupported = false;
+struct Unsupported : std::false_type {};
 
 // A float as the shortest decimal that reads back as the same float (0.1f -> 0.1, not 0.10000000149011612).
 double shortest(float v) {
@@ -72,7 +72,7 @@ json value(const T& v) {
     }
     return a;
   } else {
-    static_assert(kUnsupported<T>, "a field type the JSON form does not know");
+    static_assert(Unsupported<T>::value, "a field type the JSON form does not know");
   }
 }
 

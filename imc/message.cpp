@@ -24,9 +24,20 @@ std::string_view message_name(std::uint16_t id) {
   return name;
 }
 
-bool PlanManeuver::operator==(const PlanManeuver&) const = default;
-bool PlanTransition::operator==(const PlanTransition&) const = default;
-bool PlanSpecification::operator==(const PlanSpecification&) const = default;
+// Written out: clang 14 recurses without end when it defaults the comparisons of these mutually recursive types.
+bool Message::operator==(const Message& o) const { return value == o.value; }
+bool PlanManeuver::operator==(const PlanManeuver& o) const {
+  return maneuver_id == o.maneuver_id && data == o.data && start_actions == o.start_actions &&
+         end_actions == o.end_actions;
+}
+bool PlanTransition::operator==(const PlanTransition& o) const {
+  return source_man == o.source_man && dest_man == o.dest_man && conditions == o.conditions && actions == o.actions;
+}
+bool PlanSpecification::operator==(const PlanSpecification& o) const {
+  return plan_id == o.plan_id && description == o.description && vnamespace == o.vnamespace &&
+         variables == o.variables && start_man_id == o.start_man_id && maneuvers == o.maneuvers &&
+         transitions == o.transitions && start_actions == o.start_actions && end_actions == o.end_actions;
+}
 
 InlineMessage::InlineMessage() = default;
 InlineMessage::InlineMessage(Message message) : message_(std::make_unique<Message>(std::move(message))) {}

@@ -31,7 +31,7 @@ struct Message {
   const T* get_if() const {
     return std::get_if<T>(&value);
   }
-  bool operator==(const Message&) const = default;
+  bool operator==(const Message&) const;
 };
 
 // The name of a known message id ("FollowPath"), or an empty view for an id auvplan does not know.

@@ -46,7 +46,8 @@ TEST_CASE("a read past the end is a DecodeError that says how much was missing")
   const std::vector<std::uint8_t> bytes{5, 0, 'a', 'b'};  // a text of 5 bytes with 2 present
   ByteReader r(bytes);
   CHECK_THROWS_WITH_AS(r.plaintext(), "truncated: 5 bytes needed at offset 2, 2 left", DecodeError);
-  ByteReader r2(std::vector<std::uint8_t>{1, 2, 3});
+  const std::vector<std::uint8_t> three{1, 2, 3};
+  ByteReader r2(three);
   (void)r2.u16();
   CHECK_THROWS_AS(r2.u16(), DecodeError);
 }
