@@ -25,7 +25,9 @@ std::string_view message_name(std::uint16_t id) {
 }
 
 // Written out: clang 14 recurses without end when it defaults the comparisons of these mutually recursive types.
-bool Message::operator==(const Message& o) const { return value == o.value; }
+bool Message::operator==(const Message& o) const {
+  return value == o.value;
+}
 bool PlanManeuver::operator==(const PlanManeuver& o) const {
   return maneuver_id == o.maneuver_id && data == o.data && start_actions == o.start_actions &&
          end_actions == o.end_actions;
