@@ -28,10 +28,10 @@
 
 #include "generator/geojson.hpp"
 #include "generator/imc_plan.hpp"
-#include "imc/codec.hpp"
-#include "imc/json.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
+#include "imc/codec.hpp"
+#include "imc/json.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
