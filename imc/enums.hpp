@@ -39,6 +39,9 @@ enum class PlanControlFlags : std::uint16_t { None = 0, Calibrate = 0x0001, Igno
 // PlanControlState state (prefix PCS) and last outcome (prefix LPO).
 enum class PlanState : std::uint8_t { Blocked = 0, Ready = 1, Initializing = 2, Executing = 3 };
 enum class PlanOutcome : std::uint8_t { None = 0, Success = 1, Failure = 2 };
+// PlanStatistics type (prefix TP) and properties (bitfield, prefix PRP).
+enum class StatisticsType : std::uint8_t { PrePlan = 0, InPlan = 1, PostPlan = 2 };
+enum class PlanProperties : std::uint8_t { Basic = 0, Nonlinear = 0x01, Infinite = 0x02, Cyclical = 0x04 };
 // PlanVariable type (prefix PVT) and access (prefix PVA).
 enum class VariableType : std::uint8_t { Boolean = 0, Number = 1, Text = 2, Message = 3 };
 enum class VariableAccess : std::uint8_t { Input = 0, Output = 1, Local = 2 };
@@ -78,6 +81,10 @@ AUVPLAN_IMC_ENUM(PlanState, false, {PlanState::Blocked, "BLOCKED"}, {PlanState::
                  {PlanState::Initializing, "INITIALIZING"}, {PlanState::Executing, "EXECUTING"})
 AUVPLAN_IMC_ENUM(PlanOutcome, false, {PlanOutcome::None, "NONE"}, {PlanOutcome::Success, "SUCCESS"},
                  {PlanOutcome::Failure, "FAILURE"})
+AUVPLAN_IMC_ENUM(StatisticsType, false, {StatisticsType::PrePlan, "PREPLAN"}, {StatisticsType::InPlan, "INPLAN"},
+                 {StatisticsType::PostPlan, "POSTPLAN"})
+AUVPLAN_IMC_ENUM(PlanProperties, true, {PlanProperties::Nonlinear, "PRP_NONLINEAR"},
+                 {PlanProperties::Infinite, "PRP_INFINITE"}, {PlanProperties::Cyclical, "PRP_CYCLICAL"})
 AUVPLAN_IMC_ENUM(VariableType, false, {VariableType::Boolean, "BOOLEAN"}, {VariableType::Number, "NUMBER"},
                  {VariableType::Text, "TEXT"}, {VariableType::Message, "MESSAGE"})
 AUVPLAN_IMC_ENUM(VariableAccess, false, {VariableAccess::Input, "INPUT"}, {VariableAccess::Output, "OUTPUT"},

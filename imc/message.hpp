@@ -12,9 +12,10 @@
 
 namespace auvplan::imc {
 
-using MessageVariant = std::variant<Heartbeat, Announce, EstimatedState, Goto, PopUp, Loiter, FollowPath, PathPoint,
-                                    StationKeeping, PlanSpecification, PlanManeuver, PlanTransition, PlanControl,
-                                    PlanControlState, PlanVariable, EntityParameter, SetEntityParameters>;
+using MessageVariant =
+    std::variant<Heartbeat, Announce, EstimatedState, Goto, PopUp, Loiter, FollowPath, PathPoint, StationKeeping,
+                 PlanSpecification, PlanManeuver, PlanTransition, PlanControl, PlanControlState, PlanStatistics,
+                 PlanVariable, EntityParameter, SetEntityParameters>;
 
 struct Message {
   MessageVariant value;

@@ -132,4 +132,25 @@ struct PlanControlState {
   bool operator==(const PlanControlState&) const = default;
 };
 
+// PlanStatistics (564): what a vehicle computed of a plan (DUNE puts it in the arg of its PlanControl SUCCESS
+// reply to a START): TupleLists of durations (s), distances (m), actions and fuel, "name=value;...".
+struct PlanStatistics {
+  static constexpr std::uint16_t kId = 564;
+  static constexpr std::string_view kName = "PlanStatistics";
+  std::string plan_id;
+  StatisticsType type = StatisticsType::PrePlan;
+  PlanProperties properties = PlanProperties::Basic;
+  std::string durations, distances, actions, fuel;
+  static void visit_fields(auto& m, auto&& f) {
+    f("plan_id", m.plan_id);
+    f("type", m.type);
+    f("properties", m.properties);
+    f("durations", m.durations);
+    f("distances", m.distances);
+    f("actions", m.actions);
+    f("fuel", m.fuel);
+  }
+  bool operator==(const PlanStatistics&) const = default;
+};
+
 }  // namespace auvplan::imc

@@ -1,4 +1,5 @@
 auvplan_add_test_executable(imc_tests
+  codec_dune_test.cpp
   codec_test.cpp
   crc16_test.cpp
   json_test.cpp

@@ -3,8 +3,12 @@
 //   imc_tool dump FILE [--json]          one line per packet of a file of packets (a TCP capture, an unzipped LSF
 //                                        log): offset, id, name, size, source, timestamp; --json adds the message
 //   imc_tool extract FILE NAME N OUT     writes the N-th (from 0) packet named NAME of FILE, byte for byte, to OUT
-//   imc_tool start PLAN.imc REQUEST_ID OUT
-//                                        writes PlanControl{REQUEST, START, plan_id, arg = the plan} to OUT
+//   imc_tool start PLAN.imc REQUEST_ID DST OUT
+//                                        writes PlanControl{REQUEST, START, plan_id, arg = the plan} to OUT, from
+//                                        0x4001 to the system DST (DUNE's plan engine answers only requests sent to
+//                                        its own address, e.g. 0x001E, or to its broadcast 0xFFF0)
+//   imc_tool start-id PLAN_ID REQUEST_ID DST OUT
+//                                        the same without a plan: start the plan of that id in the vehicle's database
 // Exit 0 on success, 2 on bad input (a DecodeError says where).
 #include <cstdio>
 #include <cstdlib>
@@ -93,18 +97,27 @@ int extract(const std::string& path, const std::string& name, int nth, const std
   return 2;
 }
 
-int start(const std::string& plan_path, int request_id, const std::string& out) {
-  const imc::Packet plan = imc::decode(read_file(plan_path));
-  const auto* spec = plan.message.get_if<imc::PlanSpecification>();
-  if (!spec) throw model::InputError(plan_path + ": not a PlanSpecification");
+int start(const std::string& plan_id, const imc::InlineMessage& plan, int request_id, const std::string& dst,
+          const std::string& out) {
   imc::PlanControl pc;
   pc.type = imc::PlanControlType::Request;
   pc.op = imc::PlanControlOp::Start;
   pc.request_id = static_cast<std::uint16_t>(request_id);
-  pc.plan_id = spec->plan_id;
-  pc.arg = plan.message;
-  write_file(out, imc::encode(pc));
+  pc.plan_id = plan_id;
+  pc.arg = plan;
+  imc::Header h;
+  h.src = 0x4001;
+  h.src_ent = 0xFF;
+  h.dst = static_cast<std::uint16_t>(std::stoul(dst, nullptr, 0));
+  write_file(out, imc::encode(pc, h));
   return 0;
+}
+
+int start(const std::string& plan_path, int request_id, const std::string& dst, const std::string& out) {
+  const imc::Packet plan = imc::decode(read_file(plan_path));
+  const auto* spec = plan.message.get_if<imc::PlanSpecification>();
+  if (!spec) throw model::InputError(plan_path + ": not a PlanSpecification");
+  return start(spec->plan_id, plan.message, request_id, dst, out);
 }
 
 }  // namespace
@@ -114,8 +127,13 @@ int main(int argc, char** argv) {
   try {
     if (a.size() >= 2 && a[0] == "dump") return dump(a[1], a.size() > 2 && a[2] == "--json");
     if (a.size() == 5 && a[0] == "extract") return extract(a[1], a[2], std::atoi(a[3].c_str()), a[4]);
-    if (a.size() == 4 && a[0] == "start") return start(a[1], std::atoi(a[2].c_str()), a[3]);
-    std::fprintf(stderr, "usage: imc_tool dump FILE [--json] | extract FILE NAME N OUT | start PLAN.imc ID OUT\n");
+    if (a.size() == 5 && a[0] == "start") return start(a[1], std::atoi(a[2].c_str()), a[3], a[4]);
+    if (a.size() == 5 && a[0] == "start-id") {
+      return start(a[1], imc::InlineMessage(), std::atoi(a[2].c_str()), a[3], a[4]);
+    }
+    std::fprintf(stderr,
+                 "usage: imc_tool dump FILE [--json] | extract FILE NAME N OUT | start PLAN.imc ID OUT | start-id "
+                 "PLAN_ID ID OUT\n");
     return 2;
   } catch (const model::InputError& e) {
     std::fprintf(stderr, "imc_tool: %s\n", e.what());

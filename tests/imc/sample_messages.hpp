@@ -125,6 +125,8 @@ inline std::vector<Message> sample_messages() {
           sample_plan().transitions[0],
           start,
           state,
+          PlanStatistics{"harbour_approach", StatisticsType::PrePlan, PlanProperties::Basic, "Total=1520;1=1380",
+                         "Total=2130", "", "Total=12.5"},
           PlanVariable{"n", "1", VariableType::Number, VariableAccess::Local},
           EntityParameter{"Active", "true"},
           SetEntityParameters{"Sidescan", {{"Active", "true"}}}};
