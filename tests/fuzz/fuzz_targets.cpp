@@ -106,6 +106,16 @@ void imc_packet(std::string_view input) {
     // Text from a vehicle need not be UTF-8: printed with replacement characters.
     (void)imc::to_json(packet.message).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   });
+  // Past the CRC, which mutated packets rarely pass: the first two bytes as a message id, the rest as its payload.
+  if (bytes.size() >= 2) {
+    expect_clean([&] {
+      const auto id = static_cast<std::uint16_t>(bytes[0] | (bytes[1] << 8));
+      const imc::Message m = imc::decode_payload(id, bytes.subspan(2));
+      if (imc::encode_payload(m) != std::vector<std::uint8_t>(bytes.begin() + 2, bytes.end())) {
+        throw std::logic_error("imc_packet: decoding then encoding a payload changed its bytes");
+      }
+    });
+  }
   expect_clean([&] {
     for (const imc::Frame& frame : imc::split_frames(bytes)) {
       expect_clean([&] { (void)imc::decode_payload(frame.header.mgid, frame.payload); });

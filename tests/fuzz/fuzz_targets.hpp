@@ -19,7 +19,7 @@ void plan_file(std::string_view input);
 // The mission reader (JSON).
 void mission(std::string_view input);
 // The IMC decoder: the input as one packet (which, once decoded, must re-encode to the same bytes, and print as
-// JSON), then as a stream of packets, each payload decoded.
+// JSON), as a message id and its payload (past the CRC; must re-encode likewise), then as a stream of packets.
 void imc_packet(std::string_view input);
 
 // The separator of pddl_pair inputs.
