@@ -9,6 +9,8 @@
 //                                        its own address, e.g. 0x001E, or to its broadcast 0xFFF0)
 //   imc_tool start-id PLAN_ID REQUEST_ID DST OUT
 //                                        the same without a plan: start the plan of that id in the vehicle's database
+//   imc_tool refused PLAN.imc FIRST_REQUEST_ID DST OUT_PREFIX
+//                                        writes OUT_PREFIX<name>.imc, a START of each plan of refused_plans.hpp
 // Exit 0 on success, 2 on bad input (a DecodeError says where).
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +25,7 @@
 #include "imc/error.hpp"
 #include "imc/json.hpp"
 #include "model/error.hpp"
+#include "tests/imc/refused_plans.hpp"
 
 namespace {
 
@@ -120,6 +123,17 @@ int start(const std::string& plan_path, int request_id, const std::string& dst, 
   return start(spec->plan_id, plan.message, request_id, dst, out);
 }
 
+int refused(const std::string& plan_path, int first_id, const std::string& dst, const std::string& prefix) {
+  const imc::Packet plan = imc::decode(read_file(plan_path));
+  const auto* spec = plan.message.get_if<imc::PlanSpecification>();
+  if (!spec) throw model::InputError(plan_path + ": not a PlanSpecification");
+  int id = first_id;
+  for (const auto& [name, variant] : imc::testing::refused_plans(*spec)) {
+    start(variant.plan_id, imc::Message(variant), id++, dst, prefix + name + ".imc");
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -128,6 +142,7 @@ int main(int argc, char** argv) {
     if (a.size() >= 2 && a[0] == "dump") return dump(a[1], a.size() > 2 && a[2] == "--json");
     if (a.size() == 5 && a[0] == "extract") return extract(a[1], a[2], std::atoi(a[3].c_str()), a[4]);
     if (a.size() == 5 && a[0] == "start") return start(a[1], std::atoi(a[2].c_str()), a[3], a[4]);
+    if (a.size() == 5 && a[0] == "refused") return refused(a[1], std::atoi(a[2].c_str()), a[3], a[4]);
     if (a.size() == 5 && a[0] == "start-id") {
       return start(a[1], imc::InlineMessage(), std::atoi(a[2].c_str()), a[3], a[4]);
     }

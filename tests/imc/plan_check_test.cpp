@@ -2,9 +2,13 @@
 
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <string>
+#include <vector>
 
+#include "imc/codec.hpp"
 #include "imc/message.hpp"
+#include "refused_plans.hpp"
 #include "sample_messages.hpp"
 
 namespace auvplan::imc {
@@ -114,6 +118,43 @@ TEST_CASE("a PopUp at the current position has no place to check; one at lat/lon
   CHECK(check_plan(p, lauv()).size() == 1);
   up.flags = PopUpFlags::CurrentPosition | PopUpFlags::WaitAtSurface;
   CHECK(check_plan(p, lauv()).empty());
+}
+
+std::vector<std::uint8_t> data(const std::string& name) {
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/imc/data/" + name, std::ios::binary);
+  REQUIRE(in.good());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_CASE("every plan DUNE refused (its own FAILURE replies, tests/imc/data) is refused by auvplan's checks first") {
+  // The plan DUNE accepted and flew; the variants are the plans sent to DUNE, one change each.
+  const Packet sent = decode(data("auvplan-start-lonlat-pentagon.imc"));
+  const PlanSpecification& good = *sent.message.get_if<PlanControl>()->arg->get_if<PlanSpecification>();
+  CHECK(check_plan(good, lauv()).empty());
+  const std::vector<std::pair<std::string, std::string>> dune_says = {
+      {"no_maneuvers", "parse error: lonlat_pentagon_no_maneuvers: no maneuvers"},
+      {"bad_start", "parse error: 1: maneuver has no incoming transition and it's not the initial maneuver"},
+      {"duplicate_id", "parse error: invalid maneuver id '2'"},
+      {"no_incoming", "parse error: 2: maneuver has no incoming transition and it's not the initial maneuver"},
+      {"too_deep", "parse error: 2: maneuver depth beyond limits"},
+  };
+  const auto variants = testing::refused_plans(good);
+  REQUIRE(variants.size() == dune_says.size());
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    const std::string name = variants[i].first;
+    CAPTURE(name);
+    REQUIRE(name == dune_says[i].first);
+    const Packet reply = decode(data("dune-refused-" + name + ".imc"));
+    const auto* pc = reply.message.get_if<PlanControl>();
+    REQUIRE(pc != nullptr);
+    CHECK(pc->type == PlanControlType::Failure);
+    CHECK(pc->plan_id == variants[i].second.plan_id);
+    CHECK(pc->info == dune_says[i].second);
+    CHECK_FALSE(check_plan(variants[i].second, lauv()).empty());
+  }
+  // What auvplan says of the deep one, where DUNE names only the maneuver.
+  CHECK(only_issue(variants[4].second)
+            .find("maneuver 2 (FollowPath): depth 200 m is beyond the vehicle's limit of 105 m") == 0);
 }
 
 }  // namespace
