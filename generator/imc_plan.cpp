@@ -28,10 +28,28 @@ std::uint16_t seconds_u16(double s) {
   return static_cast<std::uint16_t>(std::clamp(std::ceil(s), 0.0, 65535.0));
 }
 
+// The points a FollowPath needs: a level straight segment by its end alone (the vehicle flies straight between
+// points), turns and depth changes every `spacing` metres, no point twice in a row.
+std::vector<PathSample> path_points(const std::vector<PathSegment>& segs, double spacing) {
+  std::vector<PathSample> out;
+  for (const PathSegment& seg : segs) {
+    Path one;
+    one.segments = {seg};
+    const bool level_straight = seg.kind == PathSegment::Kind::Straight && seg.start_depth_m == seg.end_depth_m;
+    const std::vector<PathSample> samples = one.sample(level_straight ? seg.length_m + 1.0 : spacing);
+    for (const PathSample& p : samples) {
+      if (!out.empty() && std::abs(p.x_m - out.back().x_m) < 0.005 && std::abs(p.y_m - out.back().y_m) < 0.005 &&
+          std::abs(p.depth_m - out.back().depth_m) < 0.005) {
+        continue;
+      }
+      out.push_back(p);
+    }
+  }
+  return out;
+}
+
 imc::FollowPath follow_path(const Mission& m, const std::vector<PathSegment>& segs, double spacing) {
-  Path part;
-  part.segments = segs;
-  const auto samples = part.sample(spacing);
+  const std::vector<PathSample> samples = path_points(segs, spacing);
   const PathSample& ref = samples.front();
   const LonLat g = to_geographic(*m.origin, {ref.x_m, ref.y_m});
   double length = 0.0, duration = 0.0;

@@ -1,5 +1,7 @@
 #include "generator/imc_plan.hpp"
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include <doctest/doctest.h>
@@ -64,10 +66,21 @@ TEST_CASE("the binary packet and the JSON form hold the same PlanSpecification")
   CHECK(leg->z_units == imc::ZUnits::Depth);
   CHECK(leg->z == 10.0f);
   CHECK(leg->lat == doctest::Approx(41.185 * 3.14159265358979 / 180.0).epsilon(1e-5));
-  // Points: centimetres north of the reference, the leg's 350 m and more (the run-in) at 10 m spacing.
+  // The level straight leg (350 m and its run-in, due north) by its two ends, in centimetres from the reference.
+  REQUIRE(leg->points.size() == 2);
   CHECK(leg->points.front() == imc::PathPoint{0.0f, 0.0f, 0.0f});
   CHECK(leg->points.back().x > 350.0f);
-  CHECK(leg->points.size() > 35);
+  CHECK(std::abs(leg->points.back().y) < 0.02f);
+  CHECK(leg->points.back().z == 0.0f);
+  // The transit turns (Dubins arcs): a point every 10 m or less there, none twice in a row.
+  const auto* transit = spec.maneuvers[0].data->get_if<imc::FollowPath>();
+  REQUIRE(transit != nullptr);
+  CHECK(transit->points.size() > 3);
+  for (std::size_t i = 1; i < transit->points.size(); ++i) {
+    const imc::PathPoint& a = transit->points[i - 1];
+    const imc::PathPoint& b = transit->points[i];
+    CHECK(std::hypot(b.x - a.x, b.y - a.y, b.z - a.z) > 0.0f);
+  }
   CHECK(spec.transitions.size() == 1);
   CHECK(spec.transitions[0].conditions == "ManeuverIsDone");
 }
