@@ -81,9 +81,8 @@ target_link_libraries(auvplan_z3 INTERFACE ${Z3_LIBRARY})
 enable_testing()
 include(doctest)
 
-# Modules, in dependency order: model <- imc, planner, verify, generator (imc) <- sim <- the program.
+# Modules, in dependency order: model <- planner, verify, generator <- sim <- the program.
 add_subdirectory(model)
-add_subdirectory(imc)
 add_subdirectory(planner)
 add_subdirectory(verify)
 add_subdirectory(generator)

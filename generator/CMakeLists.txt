@@ -1,4 +1,7 @@
-# generator: mission files, the Problem Generator's sub-planners, the Dubins/helix Path Planner, exporters.
+# generator: mission files, the Problem Generator's sub-planners, the Dubins/helix Path Planner, exporters, and
+# imc/: the IMC 5.4 binary format (LSTS's Inter-Module Communication protocol, as DUNE and Neptus speak it) for the
+# messages auvplan writes and reads, with auvplan's JSON form of them. Its message tables are written by hand from
+# IMC.xml's facts (ids, field order, types, units); no IMC.xml and no generated IMC code is part of the project.
 # CGAL and GeographicLib stay inside geometry.cpp and geodesy.cpp (private dependencies).
 find_package(CGAL REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
@@ -30,7 +33,13 @@ add_library(generator
   transit_planner.cpp
   vehicle_model.cpp
   via_pairs.cpp
+  imc/codec.cpp
+  imc/crc16.cpp
+  imc/json.cpp
+  imc/message.cpp
+  imc/plan_check.cpp
+  imc/wire.cpp
 )
 auvplan_target_defaults(generator)
-target_link_libraries(generator PUBLIC model imc Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
+target_link_libraries(generator PUBLIC model Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL ${GEOGRAPHICLIB_LIBRARY})
 target_include_directories(generator SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})

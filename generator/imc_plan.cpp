@@ -5,8 +5,8 @@
 #include <numbers>
 
 #include "generator/geodesy.hpp"
-#include "imc/codec.hpp"
-#include "imc/json.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/json.hpp"
 #include "model/error.hpp"
 
 namespace auvplan::generator {

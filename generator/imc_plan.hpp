@@ -7,14 +7,14 @@
 // most 65535 s (IMC's uint16_t; DUNE does not enforce a FollowPath's). Needs a geographic origin (a WGS84
 // mission); throws InputError otherwise.
 // Two forms of the same specification: IMC's binary packet (vehicle_plan.imc, what DUNE and Neptus read) and
-// auvplan's JSON form of it (vehicle_plan.imc.json, imc/json.hpp; for people and scripts, no IMC tool reads it).
+// auvplan's JSON form of it (vehicle_plan.imc.json, generator/imc/json.hpp; for people and scripts, no IMC tool reads it).
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include "generator/mission.hpp"
 #include "generator/path.hpp"
-#include "imc/plan_messages.hpp"
+#include "generator/imc/plan_messages.hpp"
 
 namespace auvplan::generator {
 

@@ -14,7 +14,6 @@ function(auvplan_add_test_executable name)
 endfunction()
 
 add_subdirectory(model)
-add_subdirectory(imc)
 add_subdirectory(planner)
 if(AUVPLAN_BENCHMARKS)
   add_subdirectory(bench)

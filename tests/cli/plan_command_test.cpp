@@ -7,8 +7,8 @@
 #include <fstream>
 #include <string>
 
-#include "imc/codec.hpp"
-#include "imc/json.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/json.hpp"
 #include "tests/cli/run_program.hpp"
 
 namespace {

@@ -2,7 +2,7 @@
 # only with clang and -DAUVPLAN_FUZZ=ON (which also instruments every library with -fsanitize=fuzzer-no-link).
 add_library(auvplan_fuzz_targets STATIC fuzz_targets.cpp)
 auvplan_target_defaults(auvplan_fuzz_targets)
-target_link_libraries(auvplan_fuzz_targets PUBLIC model verify generator imc)
+target_link_libraries(auvplan_fuzz_targets PUBLIC model verify generator)
 target_compile_definitions(auvplan_fuzz_targets PRIVATE AUVPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # Replays every input of tests/fuzz/regressions/<target>/ through its target: no crash, a clean error at most.

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "generator/mission.hpp"
-#include "imc/codec.hpp"
-#include "imc/json.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/json.hpp"
 #include "model/error.hpp"
 #include "model/pddl_reader.hpp"
 #include "verify/plan_file.hpp"

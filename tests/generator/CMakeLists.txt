@@ -20,4 +20,7 @@ auvplan_add_test_executable(generator_tests
   svg_test.cpp
   transit_planner_test.cpp
 )
-target_link_libraries(generator_tests PRIVATE generator imc model)
+target_link_libraries(generator_tests PRIVATE generator model)
+
+# The IMC codec's tests (generator/imc/), one file per unit, and the capture aid imc_tool.
+add_subdirectory(imc)

@@ -7,8 +7,8 @@
 #include <doctest/doctest.h>
 
 #include "generator/path_planner.hpp"
-#include "imc/codec.hpp"
-#include "imc/json.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/json.hpp"
 #include "model/error.hpp"
 #include "test_missions.hpp"
 

@@ -1,4 +1,4 @@
-#include "imc/json.hpp"
+#include "generator/imc/json.hpp"
 
 #include <charconv>
 #include <cstdlib>

@@ -1,4 +1,4 @@
-// The codec against bytes DUNE produced (tests/imc/data/README.md: the simulated LAUV lauv-xplore-1, captured from
+// The codec against bytes DUNE produced (tests/generator/imc/data/README.md: the simulated LAUV lauv-xplore-1, captured from
 // its TCP stream and its log): every packet decodes to the values DUNE reported, and re-encodes to exactly DUNE's
 // bytes, header and CRC included.
 #include <doctest/doctest.h>
@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "imc/codec.hpp"
-#include "imc/plan_check.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/plan_check.hpp"
 #include "sample_messages.hpp"
 
 namespace auvplan::imc {
@@ -18,7 +18,7 @@ namespace {
 using Bytes = std::vector<std::uint8_t>;
 
 Bytes data(const std::string& name) {
-  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/imc/data/" + name, std::ios::binary);
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/generator/imc/data/" + name, std::ios::binary);
   REQUIRE(in.good());
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }

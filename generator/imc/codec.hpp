@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 namespace auvplan::imc {
 

@@ -1,11 +1,11 @@
 #pragma once
 // Plans DUNE refuses at start (../shared/dune/README.md), each made from a good plan by one change. imc_tool sent
-// them to DUNE (tests/imc/data/README.md) and codec_dune_test checks that auvplan's own checks refuse them too.
+// them to DUNE (tests/generator/imc/data/README.md) and codec_dune_test checks that auvplan's own checks refuse them too.
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 namespace auvplan::imc::testing {
 

@@ -1,4 +1,4 @@
-#include "imc/plan_check.hpp"
+#include "generator/imc/plan_check.hpp"
 
 #include <doctest/doctest.h>
 
@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "imc/codec.hpp"
-#include "imc/message.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/message.hpp"
 #include "refused_plans.hpp"
 #include "sample_messages.hpp"
 
@@ -121,12 +121,12 @@ TEST_CASE("a PopUp at the current position has no place to check; one at lat/lon
 }
 
 std::vector<std::uint8_t> data(const std::string& name) {
-  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/imc/data/" + name, std::ios::binary);
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/generator/imc/data/" + name, std::ios::binary);
   REQUIRE(in.good());
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST_CASE("every plan DUNE refused (its own FAILURE replies, tests/imc/data) is refused by auvplan's checks first") {
+TEST_CASE("every plan DUNE refused (its own FAILURE replies, tests/generator/imc/data) is refused by auvplan's checks first") {
   // The plan DUNE accepted and flew; the variants are the plans sent to DUNE, one change each.
   const Packet sent = decode(data("auvplan-start-lonlat-pentagon.imc"));
   const PlanSpecification& good = *sent.message.get_if<PlanControl>()->arg->get_if<PlanSpecification>();

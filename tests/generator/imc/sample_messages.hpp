@@ -4,7 +4,7 @@
 #include <numbers>
 #include <vector>
 
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 namespace auvplan::imc::testing {
 

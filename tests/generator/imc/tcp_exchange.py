@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""A test aid (tests/imc/data/README.md): connects to an IMC TCP server (DUNE's back seat server, port 6006), sends
+"""A test aid (tests/generator/imc/data/README.md): connects to an IMC TCP server (DUNE's back seat server, port 6006), sends
 the bytes of the given files (IMC packets written by imc_tool) after --delay seconds, and records everything the
 server sends for --seconds seconds into OUT. It parses nothing: imc_tool (the project's own decoder) reads OUT.
 

@@ -1,11 +1,11 @@
-#include "imc/plan_check.hpp"
+#include "generator/imc/plan_check.hpp"
 
 #include <cmath>
 #include <map>
 #include <numbers>
 #include <set>
 
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 namespace auvplan::imc {
 namespace {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "imc/plan_messages.hpp"
+#include "generator/imc/plan_messages.hpp"
 
 namespace auvplan::imc {
 

@@ -1,4 +1,4 @@
-#include "imc/wire.hpp"
+#include "generator/imc/wire.hpp"
 
 #include <doctest/doctest.h>
 
@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "imc/error.hpp"
+#include "generator/imc/error.hpp"
 
 namespace auvplan::imc {
 namespace {

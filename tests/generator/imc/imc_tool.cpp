@@ -1,5 +1,5 @@
 // A test aid beside the IMC tests (not part of auvplan): looks into IMC byte streams and writes the packets the
-// tests keep as data (tests/imc/data/README.md says how they were captured).
+// tests keep as data (tests/generator/imc/data/README.md says how they were captured).
 //   imc_tool dump FILE [--json]          one line per packet of a file of packets (a TCP capture, an unzipped LSF
 //                                        log): offset, id, name, size, source, timestamp; --json adds the message
 //   imc_tool extract FILE NAME N OUT     writes the N-th (from 0) packet named NAME of FILE, byte for byte, to OUT
@@ -21,11 +21,11 @@
 #include <string>
 #include <vector>
 
-#include "imc/codec.hpp"
-#include "imc/error.hpp"
-#include "imc/json.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/error.hpp"
+#include "generator/imc/json.hpp"
 #include "model/error.hpp"
-#include "tests/imc/refused_plans.hpp"
+#include "tests/generator/imc/refused_plans.hpp"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "imc/crc16.hpp"
+#include "generator/imc/crc16.hpp"
 
 #include <doctest/doctest.h>
 

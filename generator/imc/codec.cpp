@@ -1,13 +1,13 @@
-#include "imc/codec.hpp"
+#include "generator/imc/codec.hpp"
 
 #include <cstdio>
 #include <string>
 #include <type_traits>
 #include <utility>
 
-#include "imc/crc16.hpp"
-#include "imc/error.hpp"
-#include "imc/wire.hpp"
+#include "generator/imc/crc16.hpp"
+#include "generator/imc/error.hpp"
+#include "generator/imc/wire.hpp"
 
 namespace auvplan::imc {
 namespace {

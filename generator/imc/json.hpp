@@ -5,7 +5,7 @@
 // for none), a message field as an object or null, a message list as an array of objects.
 #include <nlohmann/json.hpp>
 
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 namespace auvplan::imc {
 

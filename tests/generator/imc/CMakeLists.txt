@@ -7,9 +7,9 @@ auvplan_add_test_executable(imc_tests
   plan_check_test.cpp
   wire_test.cpp
 )
-target_link_libraries(imc_tests PRIVATE imc)
+target_link_libraries(imc_tests PRIVATE generator)
 
-# A test aid for looking into IMC streams and writing the captured packets of tests/imc/data (its README).
+# A test aid for looking into IMC streams and writing the captured packets of tests/generator/imc/data (its README).
 add_executable(imc_tool imc_tool.cpp)
 auvplan_target_defaults(imc_tool)
-target_link_libraries(imc_tool PRIVATE imc)
+target_link_libraries(imc_tool PRIVATE generator)

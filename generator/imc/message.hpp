@@ -6,9 +6,9 @@
 #include <utility>
 #include <variant>
 
-#include "imc/maneuvers.hpp"
-#include "imc/plan_messages.hpp"
-#include "imc/vehicle_messages.hpp"
+#include "generator/imc/maneuvers.hpp"
+#include "generator/imc/plan_messages.hpp"
+#include "generator/imc/vehicle_messages.hpp"
 
 namespace auvplan::imc {
 

@@ -1,4 +1,4 @@
-#include "imc/message.hpp"
+#include "generator/imc/message.hpp"
 
 #include <utility>
 

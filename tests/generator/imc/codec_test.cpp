@@ -1,4 +1,4 @@
-#include "imc/codec.hpp"
+#include "generator/imc/codec.hpp"
 
 #include <doctest/doctest.h>
 
@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "imc/crc16.hpp"
-#include "imc/error.hpp"
+#include "generator/imc/crc16.hpp"
+#include "generator/imc/error.hpp"
 #include "sample_messages.hpp"
 
 namespace auvplan::imc {

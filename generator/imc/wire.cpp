@@ -1,8 +1,8 @@
-#include "imc/wire.hpp"
+#include "generator/imc/wire.hpp"
 
 #include <bit>
 
-#include "imc/error.hpp"
+#include "generator/imc/error.hpp"
 
 namespace auvplan::imc {
 

@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "imc/enums.hpp"
+#include "generator/imc/enums.hpp"
 
 namespace auvplan::imc {
 

@@ -7,8 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "imc/enums.hpp"
-#include "imc/inline_message.hpp"
+#include "generator/imc/enums.hpp"
+#include "generator/imc/inline_message.hpp"
 
 namespace auvplan::imc {
 
