@@ -182,11 +182,6 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     case Algorithm::Anytime: {
       if (first_plan() != End::FirstPlan) break;
       polish();
-      if (monotone && options.early_proof_max_expansions > 0) {
-        const End end = phase(*proving, 1.0, 1.0, false, true, options.early_proof_max_expansions);
-        if (end != End::NodeLimit || budget.out_of_expansions()) break;  // proven optimal, or out of budget
-        result.stopped = SearchStatus::Solved;
-      }
       if (monotone && options.blind_proof_max_expansions > 0) {
         End end = End::NodeLimit;
         {
@@ -196,6 +191,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         if (end == End::Exhausted || end == End::Memory || budget.out_of_total_time() || budget.out_of_expansions())
           break;                                // proven optimal, or out of budget
         result.stopped = SearchStatus::Solved;  // only its cap or its share of the time: on to the restarts
+      }
+      if (monotone && options.early_proof_max_expansions > 0) {
+        const End end = phase(*proving, 1.0, 1.0, false, true, options.early_proof_max_expansions);
+        if (end != End::NodeLimit || budget.out_of_expansions()) break;  // proven optimal, or out of budget
+        result.stopped = SearchStatus::Solved;
       }
       if (monotone) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.

@@ -29,13 +29,15 @@ struct PlannerOptions {
   // Anytime: every plan a greedy or restart phase finds is first improved by plan-space local search
   // (plan_improvement.hpp) before the next phase is pruned by it.
   bool improve_plans = true;
-  // Anytime: right after the first (polished) plan, the proving A* is tried with this many expansions; most small
-  // tasks are proven optimal here, before the restarts spend their caps under an already optimal incumbent.
+  // Anytime: after the first (polished) plan and the blind proof below, the proving A* is tried with this many
+  // expansions; most small tasks are proven optimal here, before the restarts spend their caps under an already
+  // optimal incumbent.
   std::uint64_t early_proof_max_expansions = 1000;
-  // Anytime, after that: the same proof by blind A* (g pruning and dominance only, a few microseconds per state),
-  // capped at this many expansions and a tenth of the time left. Where dominance collapses the space (survey tasks:
-  // orders of the legs meet with comparable uncertainty and credit) it proves in milliseconds what the LP-based
-  // heuristic needs a second for; elsewhere it costs its cap. 0: no such phase.
+  // Anytime, right after the first plan and before that oc proof: the same proof by blind A* (g pruning and
+  // dominance only, a few microseconds per state), capped at this many expansions and a tenth of the time left.
+  // Where dominance collapses the space (survey tasks: orders of the legs meet with comparable uncertainty and
+  // credit) it proves in milliseconds what the LP-based heuristic needs a second for; elsewhere it costs its cap
+  // (about 0.04 s on the 8-leg survey bench). 0: no such phase.
   std::uint64_t blind_proof_max_expansions = 20000;
   // Anytime, after the restarts: large-neighbourhood search around the incumbent. For k = n-1 down to 0, a search
   // from the state after the incumbent's first k steps (f = g + neighbourhood_weight * h, pruned by the incumbent,
