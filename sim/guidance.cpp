@@ -43,6 +43,59 @@ void Tracker::advance(double /*time_s*/) {
   extra_turn_ = false;
 }
 
+// The carrot: the look-ahead distance ahead of the projected point along the current segment's tangent there
+// (beyond a straight's end on its extended line). On a straight this is the classic carrot on the path; on an arc it
+// is line-of-sight guidance, which with the curvature feed-forward settles on the arc itself rather than inside it
+// as a carrot on the circle does (sqrt(R^2 - L^2)). The carrot never jumps to the next segment, so a leg is flown
+// straight over its whole length and a turn starts where it is planned to.
+// Before a segment's start (e.g. after a GPS fix moved the estimate) the segment is extended backwards: a straight
+// along its line, a circle round itself, so the carrot moves with the vehicle and the vehicle joins the path
+// instead of circling a carrot that lies inside its turning circle.
+double Tracker::steer(const PathSegment& seg, double progress_m, const NavigationEstimate& est, double dt_s) {
+  SegmentPoint carrot;
+  if (seg.kind == PathSegment::Kind::Straight) {
+    carrot = segment_point(seg, 0.0);
+    carrot.x_m += (progress_m + params_.look_ahead_m) * std::cos(carrot.heading_rad);
+    carrot.y_m += (progress_m + params_.look_ahead_m) * std::sin(carrot.heading_rad);
+  } else {
+    carrot = segment_point(seg, progress_m, false);
+    carrot.x_m += params_.look_ahead_m * std::cos(carrot.heading_rad);
+    carrot.y_m += params_.look_ahead_m * std::sin(carrot.heading_rad);
+  }
+  const double desired_heading = std::atan2(carrot.y_m - est.position.y(), carrot.x_m - est.position.x());
+  const double heading_error = std::remainder(desired_heading - est.heading_rad, 2.0 * M_PI);
+  const double yaw_feed_forward = segment_curvature(seg) * std::max(est.speed_mps, 0.0);
+  return heading_pid_.update(heading_error, dt_s, yaw_feed_forward);
+}
+
+// At a hold: the segment after it (from where the vehicle is, before its start: extended backwards), else the one
+// before it (extended beyond its end); a path of nothing but holds gives no heading to keep.
+double Tracker::hold_yaw_rate(const NavigationEstimate& est, double dt_s) {
+  const auto flown = [&](std::size_t k) { return path_.segments[k].kind != PathSegment::Kind::SurfaceHold; };
+  const double x = est.position.x(), y = est.position.y();
+  if (segment_ + 1 < path_.segments.size() && flown(segment_ + 1)) {
+    const PathSegment& next = path_.segments[segment_ + 1];
+    return steer(next, segment_project(next, x, y, 0.0), est, dt_s);
+  }
+  if (segment_ > 0 && flown(segment_ - 1)) {
+    const PathSegment& previous = path_.segments[segment_ - 1];
+    return steer(previous, segment_project(previous, x, y, segment_length(previous)), est, dt_s);
+  }
+  return 0.0;
+}
+
+// Going to a hold's depth: the slope of the segment that arrived there, while the vehicle is still on its way (it
+// lags the plan's climb by its pitch response); otherwise the depth controller alone.
+double Tracker::approach_pitch(double depth, double target) const {
+  if (segment_ == 0) return 0.0;
+  const PathSegment& previous = path_.segments[segment_ - 1];
+  if (previous.kind == PathSegment::Kind::SurfaceHold || std::abs(previous.end_depth_m - target) > 1e-9) return 0.0;
+  const double change = previous.end_depth_m - previous.start_depth_m;
+  const double length = segment_length(previous);
+  if (!(length > 0.0) || change * (target - depth) <= 0.0) return 0.0;
+  return -std::atan(change / length);
+}
+
 ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, double dt_s) {
   const double x = est.position.x();
   const double y = est.position.y();
@@ -53,20 +106,24 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
     if (seg.kind == PathSegment::Kind::SurfaceHold) {
       // A hold is kept at its own depth: the surface for a GPS fix (its clock starts with the antenna out of the
       // water), the path's depth for a communication stop. Getting there is flown at the transit speed.
+      // The vehicle keeps to the path meanwhile: it steers along the segment after the hold (which starts where the
+      // hold is, extended backwards: the same circle or line as the one it arrives on), so it neither leaves a
+      // turn's circle on a straight tangent while it surfaces nor drifts off it while it coasts; and it reaches
+      // the hold's depth on the slope it arrived on (the plan's climb, which the vehicle's pitch response lags).
       const double target = seg.start_depth_m;
       const bool away =
           target <= 0.0 ? depth > params_.surface_depth_m : std::abs(depth - target) > params_.helix_depth_tolerance_m;
       if (away) {
         hold_started_s_ = -1.0;
-        const double pitch = depth_pid_.update(depth - target, dt_s);
-        return ActuatorCommand{params_.default_speed_mps, 0.0, pitch};
+        const double pitch = depth_pid_.update(depth - target, dt_s, approach_pitch(depth, target));
+        return ActuatorCommand{params_.default_speed_mps, hold_yaw_rate(est, dt_s), pitch};
       }
       if (hold_started_s_ < 0.0) hold_started_s_ = time_s;
       if (time_s - hold_started_s_ + 1e-9 >= seg.duration_s) {
         advance(time_s);
         continue;
       }
-      return ActuatorCommand{0.0, 0.0, 0.0};
+      return ActuatorCommand{0.0, hold_yaw_rate(est, dt_s), 0.0};
     }
     const double length = segment_length(seg);
     const double s = segment_project(seg, x, y, progress_m_);
@@ -84,30 +141,8 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   }
   if (finished()) return ActuatorCommand{0.0, 0.0, 0.0};
 
-  // The carrot: the look-ahead distance ahead of the projected point along the current segment's tangent there
-  // (beyond a straight's end on its extended line). On a straight this is the classic carrot on the path; on an arc it
-  // is line-of-sight guidance, which with the curvature feed-forward settles on the arc itself rather than inside it
-  // as a carrot on the circle does (sqrt(R^2 - L^2)). The carrot never jumps to the next segment, so a leg is flown
-  // straight over its whole length and a turn starts where it is planned to.
-  // Before a segment's start (e.g. after a GPS fix moved the estimate) the segment is extended backwards: a straight
-  // along its line, a circle round itself, so the carrot moves with the vehicle and the vehicle joins the path
-  // instead of circling a carrot that lies inside its turning circle.
   const PathSegment& seg = path_.segments[segment_];
-  SegmentPoint carrot;
-  if (seg.kind == PathSegment::Kind::Straight) {
-    carrot = segment_point(seg, 0.0);
-    carrot.x_m += (progress_m_ + params_.look_ahead_m) * std::cos(carrot.heading_rad);
-    carrot.y_m += (progress_m_ + params_.look_ahead_m) * std::sin(carrot.heading_rad);
-  } else {
-    carrot = segment_point(seg, progress_m_, false);
-    carrot.x_m += params_.look_ahead_m * std::cos(carrot.heading_rad);
-    carrot.y_m += params_.look_ahead_m * std::sin(carrot.heading_rad);
-  }
-
-  const double desired_heading = std::atan2(carrot.y_m - y, carrot.x_m - x);
-  const double heading_error = std::remainder(desired_heading - est.heading_rad, 2.0 * M_PI);
-  const double yaw_feed_forward = segment_curvature(seg) * std::max(est.speed_mps, 0.0);
-  const double yaw_rate = heading_pid_.update(heading_error, dt_s, yaw_feed_forward);
+  const double yaw_rate = steer(seg, progress_m_, est, dt_s);
 
   // A segment's speed is horizontal: on a slope the plan's v cos(theta) is the vehicle's v through the water at pitch
   // theta, so the speed measured along the body (the DVL's) is held at the horizontal speed / cos(slope angle).

@@ -45,6 +45,9 @@ class Tracker {
   void advance(double time_s);
   double segment_speed(std::size_t index) const;
   bool helix_short(double depth) const;
+  double steer(const generator::PathSegment& seg, double progress_m, const NavigationEstimate& estimate, double dt_s);
+  double hold_yaw_rate(const NavigationEstimate& estimate, double dt_s);
+  double approach_pitch(double depth, double target) const;
 
   const generator::Path& path_;
   GuidanceParams params_;

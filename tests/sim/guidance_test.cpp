@@ -188,3 +188,48 @@ TEST_CASE("a communication stop holds at the path's depth; the vehicle does not 
   CHECK(hold_end - hold_start == doctest::Approx(30.0).epsilon(0.02));
   CHECK(t.operation_time_s < 1.03 * path.duration_s());
 }
+
+TEST_CASE("a helix climb to a GPS fix at the pitch limit: the vehicle surfaces on the turn's circle and flies on along it") {
+  // As the generator plans a GPS transit between two adjacent legs (gps_path.hpp): a helix up at the pitch limit to
+  // the surface, the hold where it surfaces, the rest of the turn at the surface on the same circle. The vehicle
+  // lags the climb by its pitch response (about 2 m here) and finishes it in the hold; before issue 14's steep
+  // missions it did so, and coasted there, on a straight tangent, so it left the circle by 10-20 m and the arc after
+  // the hold took twice its planned time (untuned mission 56: +5.5 % over the whole mission).
+  SimulationParams p = noise_free();
+  const double theta = 28.9 * M_PI / 180.0, v = 2.15, r = 7.7, z = 41.2, hold_s = 7.7;
+  p.vehicle.max_pitch_rad = theta;
+  p.vehicle.min_turn_radius_m = r;
+  p.vehicle.max_speed_mps = 2.5;
+  p.guidance.default_speed_mps = v;
+  const double climb_sweep = z / std::tan(theta) / r;  // 74.6 m, 1.54 turns
+  const double arc_sweep = 22.0 / r;
+  Path path;
+  path.segments.push_back(straight(-60.0, -r, 0.0, -r, z, z, v, Activity::Transit));
+  path.segments.push_back(circle(PathSegment::Kind::Helix, 0.0, 0.0, r, -M_PI / 2, climb_sweep, z, 0.0,
+                                 v * std::cos(theta), Activity::GpsFix));
+  const auto top = path.segments.back().end;
+  path.segments.push_back(surface_hold(top.x_m, top.y_m, hold_s));
+  path.segments.push_back(
+      circle(PathSegment::Kind::Arc, 0.0, 0.0, r, -M_PI / 2 + climb_sweep, arc_sweep, 0.0, 0.0, v, Activity::GpsFix));
+  const auto out = path.segments.back().end;
+  path.segments.push_back(straight(out.x_m, out.y_m, out.x_m + 40.0 * std::cos(out.heading_rad),
+                                   out.y_m + 40.0 * std::sin(out.heading_rad), 0.0, 0.0, v, Activity::Transit));
+  const Trajectory t = simulate(path, p, 1);
+  REQUIRE(t.completed);
+  std::vector<double> enter(path.segments.size() + 1, -1.0);
+  double off_circle = 0.0;  // during the hold and the arc
+  for (const auto& s : t.samples) {
+    if (enter[s.segment] < 0.0) enter[s.segment] = s.time_s;
+    if (s.segment == 2 || s.segment == 3) off_circle = std::max(off_circle, std::abs(std::hypot(s.true_x_m, s.true_y_m) - r));
+  }
+  enter.back() = t.operation_time_s;
+  const double hold = enter[3] - enter[2], arc = enter[4] - enter[3];
+  MESSAGE("hold " << hold << " s (planned " << hold_s << "), arc " << arc << " s (planned " << path.segments[3].duration_s
+                  << "), off the circle up to " << off_circle << " m; flown " << t.operation_time_s << " s, planned "
+                  << path.duration_s() << " s");
+  CHECK(off_circle < 2.0);                                 // 10-20 m on the tangent
+  CHECK(hold < hold_s + 4.0);                              // the rest of the climb: the lag at the pitch limit
+  CHECK(arc < path.segments[3].duration_s + 4.0);          // the start from rest (surge tau 3 s)
+  CHECK(t.operation_time_s < 1.03 * path.duration_s());
+  CHECK(t.operation_time_s > 0.98 * path.duration_s());
+}
