@@ -64,9 +64,13 @@ GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& m
   const double sloped = 2.0 * g.climb_m;
   // The vehicle stays at the surface (the hold, then the surface run) at least its sensors' time to a first fix, so
   // the fix the plan credits happens in the vehicle: the hold is the mission's surface time or what the run lacks.
-  const double run_s = std::max(0.0, g.length_m - sloped) / v;
+  // The vehicle finishes the climb late, by its depth lag at the pitch limit (VehicleResponse::depth_lag_s), on the
+  // path meanwhile: the surface run's first v cos(theta) x lag metres are flown under water and give no fix time.
+  const double theta = m.vehicle.max_pitch_rad;
+  const double late_m = g.climb_m > 0.0 ? v * std::cos(theta) * m.vehicle.response.depth_lag_s() : 0.0;
+  const double run_s = std::max(0.0, g.length_m - sloped - late_m) / v;
   g.hold_s = std::max(m.gps.surface_time_s, m.navigation.sensors.gps_time_to_fix_s - run_s);
-  g.time_s = sloped / (v * std::cos(m.vehicle.max_pitch_rad)) + (g.length_m - sloped) / v + g.hold_s;
+  g.time_s = sloped / (v * std::cos(theta)) + (g.length_m - sloped) / v + g.hold_s;
   const auto [straight, turning] = lengths_within(pieces(g), g.length_m - g.climb_m, g.length_m);
   g.reset_uncertainty_m = m.gps.fix_uncertainty_m + growth_m(m.navigation, straight, turning);
   return g;

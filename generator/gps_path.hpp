@@ -5,7 +5,8 @@
 // needs d_gps at the surface, so when the Dubins length d_total < 2 z / tan(theta) + d_gps (eq. 5-1) full turns at
 // the minimum radius are inserted at the start, on the circle of the path's first turn: a helix up and over. The
 // vehicle holds at the surface where it reaches it, for the mission's surface time or longer, so that the hold and
-// the surface run together last at least the sensors' time to a first fix (gps_time_to_fix_s).
+// the surface run together last at least the sensors' time to a first fix (gps_time_to_fix_s), less the run's
+// part the vehicle flies still finishing its climb (it lags a climb at the pitch limit: VehicleResponse).
 #include <string>
 #include <vector>
 
@@ -20,8 +21,8 @@ struct GpsTransit {
   int loop_turn = 1;      // +1 left, -1 right
   double climb_m = 0.0;   // horizontal distance of the climb (and of the descent): z / tan(theta)
   double length_m = 0.0;  // horizontal length: Dubins + loops
-  double hold_s = 0.0;    // the surface hold: gps.surface_time_s, longer where the surface run alone is shorter
-                          // than the sensors' time to a fix
+  double hold_s = 0.0;    // the surface hold: gps.surface_time_s, longer where the surface run alone (what of it
+                          // the vehicle flies at the surface) is shorter than the sensors' time to a fix
   double time_s = 0.0;    // including the surface hold
   double reset_uncertainty_m = 0.0;  // GPS fix + growth over the descent
   bool helix() const { return loops > 0; }

@@ -34,6 +34,7 @@ struct Vehicle {
   double min_turn_radius_m = 10.0;
   double max_pitch_rad = 0.26;
   PerformanceLimits limits;  // what the mission states; nothing caps what it does not state
+  VehicleResponse response;  // the vehicle class's, not a mission key
   friend bool operator==(const Vehicle&, const Vehicle&) = default;
 };
 

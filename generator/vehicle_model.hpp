@@ -43,6 +43,20 @@ struct PerformanceLimits {
   friend bool operator==(const PerformanceLimits&, const PerformanceLimits&) = default;
 };
 
+// How fast the vehicle answers a new demand: the first-order time constants of its surge, yaw rate and pitch (LAUV
+// class). The simulated vehicle flies with them (sim/vehicle.hpp); the plan times what they cost where they cost
+// time it must give: a climb flown at the pitch limit from level lags by the pitch response, so the vehicle reaches
+// the surface late and flies the first metres of the surface run still under water.
+struct VehicleResponse {
+  double speed_time_constant_s = 3.0;
+  double yaw_time_constant_s = 1.0;
+  double pitch_time_constant_s = 2.0;
+  // How far, in time, the depth lags a slope flown at the pitch limit: the depth controller has no pitch left to
+  // catch up with, so the lag the pitch response leaves at the slope's start stays (twice its time constant).
+  double depth_lag_s() const { return 2.0 * pitch_time_constant_s; }
+  friend bool operator==(const VehicleResponse&, const VehicleResponse&) = default;
+};
+
 // A horizontal current: a mean plus a first-order Gauss-Markov variation per axis.
 struct CurrentDescription {
   double east_mps = 0.0;

@@ -9,8 +9,9 @@
 // whose horizontal part it is. Segments run in order: a straight, arc or helix ends when the projection passes its
 // end (the last helix of a climb or dive that has not come within the vehicle's lag of its end depth goes round once
 // more: a path steeper than the vehicle can fly takes the time it takes); a hold first goes to its depth (a GPS fix
-// the surface, a communication stop the path's depth) at the default (the mission's transit) speed and then waits
-// there for its duration, engine stopped.
+// the surface, a communication stop the path's depth) at the default (the mission's transit) speed, on the slope of
+// the segment it arrived on, and then waits there for its duration, engine stopped; meanwhile it steers along the
+// segment after the hold (extended backwards: the circle or line it arrived on), so it keeps to the path.
 #include <cstddef>
 
 #include "generator/path.hpp"

@@ -7,7 +7,8 @@ namespace auvplan::cli {
 // The simulated vehicle is the mission's (issue 14): its sensors (the named grade with the mission's overrides, or
 // for a growth-only mission the calibrated grade scaled to its numbers, generator/navigation_model.hpp), its limits
 // (a maximum speed only where the mission states one: no hidden cap on what it asks), its current, and its start
-// error, and the manoeuvres' constants (climb and dive rates, the speed a hold is reached at). `noise_scale` multiplies
+// error, its response (surge, yaw and pitch time constants: the ones the plan times its climbs with), and the
+// manoeuvres' constants (climb and dive rates, the speed a hold is reached at). `noise_scale` multiplies
 // every sensor noise and the start error (not the GPS) for robustness runs.
 sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale) {
   sim::SurveyScenario s;
@@ -15,6 +16,9 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   s.swath.range_m = m.sonar_range_per_side_m;
   s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
   s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;
+  s.simulation.vehicle.speed_time_constant_s = m.vehicle.response.speed_time_constant_s;
+  s.simulation.vehicle.yaw_time_constant_s = m.vehicle.response.yaw_time_constant_s;
+  s.simulation.vehicle.pitch_time_constant_s = m.vehicle.response.pitch_time_constant_s;
   s.simulation.vehicle.max_speed_mps =
       m.vehicle.limits.max_speed_mps.value_or(std::max(m.vehicle.survey_speed_mps, m.vehicle.transit_speed_mps));
   if (m.vehicle.limits.max_climb_rate_mps)
@@ -24,7 +28,7 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   // starts where the sensors' antenna is out of the water; a helix is flown again only past the pitch response's lag.
   s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
   s.simulation.guidance.surface_depth_m = m.navigation.sensors.gps_antenna_depth_m;
-  s.simulation.guidance.depth_lag_s = 2.0 * s.simulation.vehicle.pitch_time_constant_s;
+  s.simulation.guidance.depth_lag_s = m.vehicle.response.depth_lag_s();
   s.simulation.initial_position_sigma_m = noise_scale * m.navigation.initial_uncertainty_m / 3.0;
   s.simulation.sensors = generator::scaled(m.navigation.sensors, noise_scale, false);
   s.simulation.current.mean_mps = Eigen::Vector2d(m.current.east_mps, m.current.north_mps);

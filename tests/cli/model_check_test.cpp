@@ -14,6 +14,7 @@
 #include <sstream>
 #include <string>
 
+#include "generator/gps_path.hpp"
 #include "generator/mission.hpp"
 #include "planner/system/full_model.hpp"
 #include "planner/system/planning_system.hpp"
@@ -101,6 +102,61 @@ TEST_CASE("an old growth-only mission is flown by a vehicle matched to its numbe
   CAPTURE(model_check_text(c));
   CHECK(c.verdict == ModelCheck::Verdict::Holds);
   CHECK(c.legs_within_percent() >= 99.0);
+  CHECK(std::abs(c.time_error_percent()) < 2.0);
+}
+
+TEST_CASE("a deep GPS transit at a steep pitch (untuned mission 56's vehicle): the flown time is the planned") {
+  // mems_ahrs_no_dvl at 2.09 / 2.15 m/s, 41.2 m deep, 28.9 degrees, 7.7 m turns: every turn between two legs is a
+  // GPS transit with a helix up to the surface, a hold, the rest of the turn at the surface and a descent. The
+  // vehicle lags the climb at the pitch limit by its pitch response; before the tracker kept to the turn's circle
+  // while it surfaced and held there, such a mission flew +5.5 % (the untuned benchmark, seed 14).
+  const nlohmann::json j = {
+      {"name", "steep_gps"},
+      {"coordinates", "local_m"},
+      {"area", {{"polygon", {{0, 0}, {200, 0}, {200, 360}, {0, 360}}}, {"depth_m", 41.2}}},
+      {"start", {{"position", {0, -40}}, {"heading_deg", 90}, {"uncertainty_m", 3.35}}},
+      {"vehicle",
+       {{"navigation_grade", "mems_ahrs_no_dvl"},
+        {"survey_speed_mps", 2.09},
+        {"transit_speed_mps", 2.15},
+        {"max_speed_mps", 2.5},
+        {"min_turn_radius_m", 7.7},
+        {"max_pitch_deg", 28.9}}},
+      {"sonar", {{"range_per_side_m", 73.4}}},
+      {"gps", {{"allowed", true}, {"surface_distance_m", 14.5}, {"surface_time_s", 7.7}}}};
+  const generator::Mission m = generator::parse_mission(j.dump(), "steep_gps.json");
+  // Five legs 28 m apart, alternately north and south, joined by GPS transits as the generator plans them.
+  generator::Path path;
+  double planned_transits_s = 0.0;
+  const double leg_m = 360.0, spacing_m = 28.0, z = m.depth_m;
+  for (int k = 0; k < 5; ++k) {
+    const bool north = k % 2 == 0;
+    const double x = k * spacing_m, y0 = north ? 0.0 : leg_m, y1 = north ? leg_m : 0.0;
+    const generator::Pose2 start{x, y0, north ? M_PI / 2 : -M_PI / 2};
+    if (k > 0) {
+      const generator::GpsTransit g = generator::plan_gps_transit(path.segments.back().end, start, m);
+      planned_transits_s += g.time_s;
+      CHECK(g.helix());
+      for (const auto& seg : generator::gps_segments(g, m, "(transit_gps)")) path.segments.push_back(seg);
+    }
+    generator::PathSegment leg;
+    leg.kind = generator::PathSegment::Kind::Straight;
+    leg.activity = generator::Activity::Survey;
+    leg.start = start;
+    leg.end = {x, y1, start.heading_rad};
+    leg.start_depth_m = leg.end_depth_m = z;
+    leg.length_m = leg_m;
+    leg.speed_mps = m.vehicle.survey_speed_mps;
+    leg.duration_s = leg_m / leg.speed_mps;
+    leg.action = "(survey)";
+    path.segments.push_back(leg);
+  }
+  // The segments carry the transits' planned times (their holds included).
+  CHECK(path.duration_s() == doctest::Approx(5 * leg_m / m.vehicle.survey_speed_mps + planned_transits_s));
+  const ModelCheck c = check_model(m, path, path.duration_s(), 6, two_threads());
+  CAPTURE(model_check_text(c));
+  REQUIRE(c.runs_completed == 6);
+  MESSAGE("planned " << c.planned_time_s << " s, flown " << c.flown_time_mean_s << " s");
   CHECK(std::abs(c.time_error_percent()) < 2.0);
 }
 

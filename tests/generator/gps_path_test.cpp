@@ -84,6 +84,39 @@ TEST_CASE("a GPS transit stays at the surface at least the sensors' time to a fi
   CHECK(plan_gps_transit({0, 0, 0}, {200, 0, 0}, m).hold_s == 20.0);
 }
 
+TEST_CASE("the surface run's first metres, flown while the vehicle finishes its lagging climb, give no fix time") {
+  // The vehicle lags a climb at the pitch limit by its depth lag (VehicleResponse: twice the pitch time constant,
+  // 4 s) and flies on along the path meanwhile, so it reaches the surface v cos(theta) x 4 s = 6.93 m into the
+  // surface run. Untuned mission 30 (issue 14) planned 1.18 s of hold and 6.32 s of surface run for a 7.5 s time to
+  // a fix; the vehicle was at the surface for 6 s and got no fix.
+  Mission m = gps_mission();
+  REQUIRE(m.vehicle.response.depth_lag_s() == doctest::Approx(4.0));
+  m.gps.surface_time_s = 0.0;
+  m.gps.surface_distance_m = 20.0;  // 10 s at 2 m/s
+  m.navigation.sensors.gps_time_to_fix_s = 12.0;
+  const double late_s = std::cos(std::numbers::pi / 6) * 4.0;  // 3.46 s of the run under water
+  for (const double distance : {100.0, 40.0, 10.0}) {          // a simple fix and helices
+    CAPTURE(distance);
+    const GpsTransit g = plan_gps_transit({0, 0, 0}, {distance, 0, 0}, m);
+    const auto segs = gps_segments(g, m, "(transit_gps a b)");
+    CHECK(surface_time_s(segs) - late_s >= 12.0 - 1e-9);
+    double total = 0.0;
+    for (const auto& s : segs) total += s.duration_s;
+    CHECK(total == doctest::Approx(g.time_s));
+  }
+  const GpsTransit simple = plan_gps_transit({0, 0, 0}, {100, 0, 0}, m);
+  const double run_s = (100.0 - 2.0 * simple.climb_m) / 2.0;  // 32.7 s: no hold needed
+  CHECK(simple.hold_s == 0.0);
+  CHECK(run_s > 12.0 + late_s);
+  const GpsTransit tight = plan_gps_transit({0, 0, 0}, {2.0 * simple.climb_m + 20.0, 0, 0}, m);  // run of 20 m
+  CHECK_FALSE(tight.helix());
+  CHECK(tight.hold_s == doctest::Approx(12.0 - (20.0 - 2.0 * late_s) / 2.0));  // 5.46 s (2 s before)
+  // At the surface there is no climb to lag.
+  Mission surface = m;
+  surface.depth_m = 0.0;
+  CHECK(plan_gps_transit({0, 0, 0}, {20.0, 0, 0}, surface).hold_s == doctest::Approx(12.0 - 10.0));
+}
+
 TEST_CASE("simple fix: time at pitch, surface hold, reset = fix + growth while descending") {
   const Mission m = gps_mission();
   const GpsTransit g = plan_gps_transit({0, 0, 0}, {100, 0, 0}, m);
