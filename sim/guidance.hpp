@@ -15,6 +15,7 @@
 #include <cstddef>
 
 #include "generator/path.hpp"
+#include "generator/vehicle_model.hpp"
 #include "sim/navigation.hpp"
 #include "sim/pid.hpp"
 #include "sim/vehicle.hpp"
@@ -23,9 +24,10 @@ namespace auvplan::sim {
 
 struct GuidanceParams {
   double look_ahead_m = 8.0;
-  double default_speed_mps = 1.5;               // for segments that give no speed, and to reach a hold's depth
-  double helix_depth_tolerance_m = 1.0;         // a helix ends only within this of its end depth (or the lag below)
-  double depth_lag_s = 4.0;                     // how far (in time) the depth lags a slope flown at the pitch limit
+  double default_speed_mps = 1.5;        // for segments that give no speed, and to reach a hold's depth
+  double helix_depth_tolerance_m = 1.0;  // a helix ends only within this of its end depth (or the lag below)
+  // How far (in time) the depth lags a slope flown at the pitch limit: the vehicle description's.
+  double depth_lag_s = generator::VehicleResponse{}.depth_lag_s();
   double surface_depth_m = 0.3;                 // a surface hold starts its clock above this (estimated) depth
   PidGains heading{1.0, 0.0, 0.3, -1.0, 1.0};   // rad error -> rad/s
   PidGains speed{0.8, 0.1, 0.0, -1.0, 1.0};     // m/s error -> m/s added to the reference

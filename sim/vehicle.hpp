@@ -8,15 +8,19 @@
 
 #include <Eigen/Core>
 
+#include "generator/vehicle_model.hpp"
+
 namespace auvplan::sim {
 
 struct VehicleParams {
-  double max_speed_mps = 2.0;          // LAUV: up to 4 kn
-  double speed_time_constant_s = 3.0;  // first-order surge response to a new speed demand
-  double min_turn_radius_m = 10.0;     // yaw rate bounded by speed / radius
-  double yaw_time_constant_s = 1.0;    // first-order yaw-rate response (rudder and hull)
-  double max_pitch_rad = 0.35;         // about 20 degrees
-  double pitch_time_constant_s = 2.0;  // first-order pitch response (elevators)
+  double max_speed_mps = 2.0;       // LAUV: up to 4 kn
+  double min_turn_radius_m = 10.0;  // yaw rate bounded by speed / radius
+  double max_pitch_rad = 0.35;      // about 20 degrees
+  // First-order responses to a new demand (surge; yaw rate: rudder and hull; pitch: elevators): the vehicle
+  // description's (generator::VehicleResponse), which the plan times with.
+  double speed_time_constant_s = generator::VehicleResponse{}.speed_time_constant_s;
+  double yaw_time_constant_s = generator::VehicleResponse{}.yaw_time_constant_s;
+  double pitch_time_constant_s = generator::VehicleResponse{}.pitch_time_constant_s;
   // Vertical rates through the water the vehicle can fly (infinite: only the pitch limit bounds them).
   double max_climb_rate_mps = std::numeric_limits<double>::infinity();
   double max_dive_rate_mps = std::numeric_limits<double>::infinity();

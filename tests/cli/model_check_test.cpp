@@ -110,20 +110,19 @@ TEST_CASE("a deep GPS transit at a steep pitch (untuned mission 56's vehicle): t
   // GPS transit with a helix up to the surface, a hold, the rest of the turn at the surface and a descent. The
   // vehicle lags the climb at the pitch limit by its pitch response; before the tracker kept to the turn's circle
   // while it surfaced and held there, such a mission flew +5.5 % (the untuned benchmark, seed 14).
-  const nlohmann::json j = {
-      {"name", "steep_gps"},
-      {"coordinates", "local_m"},
-      {"area", {{"polygon", {{0, 0}, {200, 0}, {200, 360}, {0, 360}}}, {"depth_m", 41.2}}},
-      {"start", {{"position", {0, -40}}, {"heading_deg", 90}, {"uncertainty_m", 3.35}}},
-      {"vehicle",
-       {{"navigation_grade", "mems_ahrs_no_dvl"},
-        {"survey_speed_mps", 2.09},
-        {"transit_speed_mps", 2.15},
-        {"max_speed_mps", 2.5},
-        {"min_turn_radius_m", 7.7},
-        {"max_pitch_deg", 28.9}}},
-      {"sonar", {{"range_per_side_m", 73.4}}},
-      {"gps", {{"allowed", true}, {"surface_distance_m", 14.5}, {"surface_time_s", 7.7}}}};
+  const nlohmann::json j = {{"name", "steep_gps"},
+                            {"coordinates", "local_m"},
+                            {"area", {{"polygon", {{0, 0}, {200, 0}, {200, 360}, {0, 360}}}, {"depth_m", 41.2}}},
+                            {"start", {{"position", {0, -40}}, {"heading_deg", 90}, {"uncertainty_m", 3.35}}},
+                            {"vehicle",
+                             {{"navigation_grade", "mems_ahrs_no_dvl"},
+                              {"survey_speed_mps", 2.09},
+                              {"transit_speed_mps", 2.15},
+                              {"max_speed_mps", 2.5},
+                              {"min_turn_radius_m", 7.7},
+                              {"max_pitch_deg", 28.9}}},
+                            {"sonar", {{"range_per_side_m", 73.4}}},
+                            {"gps", {{"allowed", true}, {"surface_distance_m", 14.5}, {"surface_time_s", 7.7}}}};
   const generator::Mission m = generator::parse_mission(j.dump(), "steep_gps.json");
   // Five legs 28 m apart, alternately north and south, joined by GPS transits as the generator plans them.
   generator::Path path;

@@ -189,7 +189,8 @@ TEST_CASE("a communication stop holds at the path's depth; the vehicle does not 
   CHECK(t.operation_time_s < 1.03 * path.duration_s());
 }
 
-TEST_CASE("a helix climb to a GPS fix at the pitch limit: the vehicle surfaces on the turn's circle and flies on along it") {
+TEST_CASE(
+    "a helix climb to a GPS fix at the pitch limit: the vehicle surfaces on the turn's circle and flies on along it") {
   // As the generator plans a GPS transit between two adjacent legs (gps_path.hpp): a helix up at the pitch limit to
   // the surface, the hold where it surfaces, the rest of the turn at the surface on the same circle. The vehicle
   // lags the climb by its pitch response (about 2 m here) and finishes it in the hold; before issue 14's steep
@@ -220,16 +221,17 @@ TEST_CASE("a helix climb to a GPS fix at the pitch limit: the vehicle surfaces o
   double off_circle = 0.0;  // during the hold and the arc
   for (const auto& s : t.samples) {
     if (enter[s.segment] < 0.0) enter[s.segment] = s.time_s;
-    if (s.segment == 2 || s.segment == 3) off_circle = std::max(off_circle, std::abs(std::hypot(s.true_x_m, s.true_y_m) - r));
+    if (s.segment == 2 || s.segment == 3)
+      off_circle = std::max(off_circle, std::abs(std::hypot(s.true_x_m, s.true_y_m) - r));
   }
   enter.back() = t.operation_time_s;
   const double hold = enter[3] - enter[2], arc = enter[4] - enter[3];
-  MESSAGE("hold " << hold << " s (planned " << hold_s << "), arc " << arc << " s (planned " << path.segments[3].duration_s
-                  << "), off the circle up to " << off_circle << " m; flown " << t.operation_time_s << " s, planned "
-                  << path.duration_s() << " s");
-  CHECK(off_circle < 2.0);                                 // 10-20 m on the tangent
-  CHECK(hold < hold_s + 4.0);                              // the rest of the climb: the lag at the pitch limit
-  CHECK(arc < path.segments[3].duration_s + 4.0);          // the start from rest (surge tau 3 s)
+  MESSAGE("hold " << hold << " s (planned " << hold_s << "), arc " << arc << " s (planned "
+                  << path.segments[3].duration_s << "), off the circle up to " << off_circle << " m; flown "
+                  << t.operation_time_s << " s, planned " << path.duration_s() << " s");
+  CHECK(off_circle < 2.0);                         // 10-20 m on the tangent
+  CHECK(hold < hold_s + 4.0);                      // the rest of the climb: the lag at the pitch limit
+  CHECK(arc < path.segments[3].duration_s + 4.0);  // the start from rest (surge tau 3 s)
   CHECK(t.operation_time_s < 1.03 * path.duration_s());
   CHECK(t.operation_time_s > 0.98 * path.duration_s());
 }
