@@ -9,11 +9,13 @@
 // whose horizontal part it is. Segments run in order: a straight, arc or helix ends when the projection passes its
 // end (the last helix of a climb or dive that has not come within the vehicle's lag of its end depth goes round once
 // more: a path steeper than the vehicle can fly takes the time it takes); a hold first goes to its depth (a GPS fix
-// the surface, a communication stop the path's depth) at the default (the mission's transit) speed and then waits
-// there for its duration, engine stopped.
+// the surface, a communication stop the path's depth) at the default (the mission's transit) speed, on the slope of
+// the segment it arrived on, and then waits there for its duration, engine stopped; meanwhile it steers along the
+// segment after the hold (extended backwards: the circle or line it arrived on), so it keeps to the path.
 #include <cstddef>
 
 #include "generator/path.hpp"
+#include "generator/vehicle_model.hpp"
 #include "sim/navigation.hpp"
 #include "sim/pid.hpp"
 #include "sim/vehicle.hpp"
@@ -22,9 +24,10 @@ namespace auvplan::sim {
 
 struct GuidanceParams {
   double look_ahead_m = 8.0;
-  double default_speed_mps = 1.5;               // for segments that give no speed, and to reach a hold's depth
-  double helix_depth_tolerance_m = 1.0;         // a helix ends only within this of its end depth (or the lag below)
-  double depth_lag_s = 4.0;                     // how far (in time) the depth lags a slope flown at the pitch limit
+  double default_speed_mps = 1.5;        // for segments that give no speed, and to reach a hold's depth
+  double helix_depth_tolerance_m = 1.0;  // a helix ends only within this of its end depth (or the lag below)
+  // How far (in time) the depth lags a slope flown at the pitch limit: the vehicle description's.
+  double depth_lag_s = generator::VehicleResponse{}.depth_lag_s();
   double surface_depth_m = 0.3;                 // a surface hold starts its clock above this (estimated) depth
   PidGains heading{1.0, 0.0, 0.3, -1.0, 1.0};   // rad error -> rad/s
   PidGains speed{0.8, 0.1, 0.0, -1.0, 1.0};     // m/s error -> m/s added to the reference
@@ -45,6 +48,9 @@ class Tracker {
   void advance(double time_s);
   double segment_speed(std::size_t index) const;
   bool helix_short(double depth) const;
+  double steer(const generator::PathSegment& seg, double progress_m, const NavigationEstimate& estimate, double dt_s);
+  double hold_yaw_rate(const NavigationEstimate& estimate, double dt_s);
+  double approach_pitch(double depth, double target) const;
 
   const generator::Path& path_;
   GuidanceParams params_;
