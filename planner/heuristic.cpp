@@ -1,13 +1,14 @@
 #include "planner/heuristic.hpp"
 
+#include <algorithm>
+
 #include "model/error.hpp"
 #include "planner/operator_counting.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
 namespace auvplan::planner {
 
-std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task,
-                                          const Interrupt& interrupt) {
+std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task, const Interrupt& interrupt) {
   using Kind = RelaxationHeuristic::Kind;
   auto relaxation = [&](Kind kind, double offset) {
     return std::make_unique<RelaxationHeuristic>(task, kind, offset, interrupt);
@@ -24,6 +25,17 @@ std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledT
   throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");
 }
 
-std::vector<std::string> heuristic_names() { return {"blind", "hmax", "hadd", "hmrp", "hadd1", "hmrp1", "oc"}; }
+bool heuristic_admissible(std::string_view name) {
+  if (name == "blind" || name == "hmax" || name == "oc") return true;
+  const auto names = heuristic_names();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return false;
+  std::string known;
+  for (const auto& n : names) known += " " + n;
+  throw model::InputError("unknown heuristic '" + std::string(name) + "' (known:" + known + ")");
+}
+
+std::vector<std::string> heuristic_names() {
+  return {"blind", "hmax", "hadd", "hmrp", "hadd1", "hmrp1", "oc"};
+}
 
 }  // namespace auvplan::planner

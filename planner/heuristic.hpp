@@ -11,7 +11,7 @@
 namespace auvplan::planner {
 
 class Heuristic {
-public:
+ public:
   virtual ~Heuristic() = default;
   virtual std::string_view name() const = 0;
   // h(s) never exceeds the cost of a cheapest plan from s (when action costs are monotone, see CompiledTask).
@@ -34,7 +34,8 @@ public:
 };
 
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with
-// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "hadd1" / "hmrp1" (the same with every action's cost
+// repeated numeric effects), "hmrp" (relaxed plan with repeated numeric effects), "hadd1" / "hmrp1" (the same with
+// every action's cost
 // + 1, for first plans), "oc" (admissible: the larger of
 // hmax and an operator-counting LP, see operator_counting.hpp). Throws model::InputError for an unknown name, and
 // Interrupted when `interrupt` fires while the heuristic's tables are built (polled every few thousand items,
@@ -42,9 +43,11 @@ public:
 std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledTask& task,
                                           const Interrupt& interrupt = {});
 std::vector<std::string> heuristic_names();
+// Whether the heuristic of that name is admissible, without building it; InputError for an unknown name.
+bool heuristic_admissible(std::string_view name);
 
 class BlindHeuristic final : public Heuristic {
-public:
+ public:
   std::string_view name() const override { return "blind"; }
   bool admissible() const override { return true; }
   using Heuristic::evaluate;

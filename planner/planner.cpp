@@ -71,16 +71,17 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (options.algorithm == Algorithm::AStar && !guide->admissible())
       throw model::InputError("optimal search needs an admissible heuristic; '" + options.heuristic + "' is not");
     if (options.algorithm == Algorithm::Anytime) {
-      proving = build(options.admissible_heuristic);
+      // The proving heuristic is built when a phase first needs it: where the blind proof settles a task, oc's LP
+      // (tens of milliseconds on a few hundred actions) is never built.
+      if (!heuristic_admissible(options.admissible_heuristic))
+        throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
+                                "' is not");
       if (!options.restart_heuristic.empty() && !options.anytime_weights.empty() &&
           options.restart_heuristic != options.admissible_heuristic)
         restarting = build(options.restart_heuristic);
       if (!options.neighbourhood_heuristic.empty() && options.neighbourhood_heuristic != options.admissible_heuristic)
         neighbourhood = build(options.neighbourhood_heuristic);
       if (options.blind_proof_max_expansions > 0) blind = build("blind");
-      if (!proving->admissible())
-        throw model::InputError("the proving phase needs an admissible heuristic; '" + options.admissible_heuristic +
-                                "' is not");
     }
   } catch (const Interrupted&) {
     result.stopped = interrupted_by;
@@ -92,6 +93,19 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   }
   // Unsolvable even in the relaxation, or proven so by the grounder.
   if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
+
+  // The proving heuristic on first use; nullptr when building it was interrupted (result.stopped says why).
+  auto proving_heuristic = [&]() -> Heuristic* {
+    if (!proving) {
+      try {
+        proving = build(options.admissible_heuristic);
+      } catch (const Interrupted&) {
+        result.stopped = interrupted_by;
+        return nullptr;
+      }
+    }
+    return proving.get();
+  };
 
   // Numeric dominance (numeric_dominance.hpp) for the best-first phases: one analysis of the compiled programs.
   std::optional<NumericDominance> dominance;
@@ -193,6 +207,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         result.stopped = SearchStatus::Solved;  // only its cap or its share of the time: on to the restarts
       }
       if (monotone && options.early_proof_max_expansions > 0) {
+        if (!proving_heuristic()) break;
         const End end = phase(*proving, 1.0, 1.0, false, true, options.early_proof_max_expansions);
         if (end != End::NodeLimit || budget.out_of_expansions()) break;  // proven optimal, or out of budget
         result.stopped = SearchStatus::Solved;
@@ -200,6 +215,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       if (monotone) {
         // Restarting weighted A*: each restart stops at its first (necessarily better) plan.
         bool stop = false;
+        if (options.restart_heuristic == options.admissible_heuristic && !proving_heuristic()) break;
         for (double w : options.anytime_weights) {
           Heuristic& h = options.restart_heuristic.empty()                           ? *guide
                          : options.restart_heuristic == options.admissible_heuristic ? *proving
@@ -218,6 +234,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         if (stop) break;
       }
       if (monotone && options.neighbourhood_max_expansions > 0 && result.plan) {
+        if (options.neighbourhood_heuristic == options.admissible_heuristic && !proving_heuristic()) break;
         Heuristic& h = options.neighbourhood_heuristic.empty()                           ? *guide
                        : options.neighbourhood_heuristic == options.admissible_heuristic ? *proving
                                                                                          : *neighbourhood;
@@ -254,6 +271,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
           break;
         }
       }
+      if (!proving_heuristic()) break;
       phase(*proving, 1.0, 1.0, false, true);
       break;
     }
