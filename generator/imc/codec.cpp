@@ -7,18 +7,14 @@
 
 #include "generator/imc/crc16.hpp"
 #include "generator/imc/error.hpp"
+#include "generator/imc/field_traits.hpp"
 #include "generator/imc/wire.hpp"
 
 namespace auvplan::imc {
 namespace {
 
-template <class T>
-struct IsVector : std::false_type {};
-template <class T>
-struct IsVector<std::vector<T>> : std::true_type {};
-
-template <class>
-struct Unsupported : std::false_type {};
+using detail::IsVector;
+using detail::Unsupported;
 
 std::string hex(unsigned v) {
   char text[8];

@@ -5,18 +5,15 @@
 #include <string>
 #include <type_traits>
 
+#include "generator/imc/field_traits.hpp"
+
 namespace auvplan::imc {
 namespace {
 
 using nlohmann::json;
 
-template <class T>
-struct IsVector : std::false_type {};
-template <class T>
-struct IsVector<std::vector<T>> : std::true_type {};
-
-template <class>
-struct Unsupported : std::false_type {};
+using detail::IsVector;
+using detail::Unsupported;
 
 // A float as the shortest decimal that reads back as the same float (0.1f -> 0.1, not 0.10000000149011612).
 double shortest(float v) {
