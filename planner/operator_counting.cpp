@@ -52,7 +52,9 @@ std::optional<Interval> slot_change(const CompiledAction& a, int slot, const std
   return total;
 }
 
-bool contains(const std::vector<int>& v, int x) { return std::find(v.begin(), v.end(), x) != v.end(); }
+bool contains(const std::vector<int>& v, int x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
 
 // [lo, hi] of the change of proposition p (0/1) by the action; nullopt if the action never touches p.
 std::optional<std::pair<int, int>> proposition_change(const CompiledAction& a, int p) {
@@ -100,9 +102,9 @@ struct OperatorCountingHeuristic::Impl {
   struct Row {
     enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded };
     Kind kind = Kind::Goal;
-    int index = 0;         // proposition, slot, or goal form
-    double bound = 0.0;    // target of the final value (Proposition*/Numeric*), or lambda (GoalRounded: the row is
-                           // sum ceil(lambda k_a) x_a >= ceil(lambda gap); lambda 0 disables it)
+    int index = 0;       // proposition, slot, or goal form
+    double bound = 0.0;  // target of the final value (Proposition*/Numeric*), or lambda (GoalRounded: the row is
+                         // sum ceil(lambda k_a) x_a >= ceil(lambda gap); lambda 0 disables it)
     std::vector<std::pair<int, double>> coefficients;  // (column, coefficient)
   };
   struct GoalForm {
@@ -120,8 +122,8 @@ struct OperatorCountingHeuristic::Impl {
   glp_smcp parm{};
   // State-dependent tightening: a slot that no action decreases (increases) stays >= (<=) its value in s in every
   // state reachable from s, so costs and goal-row coefficients that read it are re-bounded per state.
-  std::vector<Interval> bounds;       // tightened_bounds()
-  std::vector<int> rising, falling;   // slots never decreased / never increased
+  std::vector<Interval> bounds;      // tightened_bounds()
+  std::vector<int> rising, falling;  // slots never decreased / never increased
   struct DynamicColumn {
     int column;
     int action;
@@ -130,7 +132,7 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<DynamicColumn> dynamic_columns;
   struct DynamicGoal {
     int goal;
-    int row, rounded_row;  // LP rows (0-based); rounded_row -1 if none
+    int row, rounded_row;                       // LP rows (0-based); rounded_row -1 if none
     std::vector<std::pair<int, int>> touching;  // (action, column)
   };
   std::vector<DynamicGoal> dynamic_goals;
@@ -178,11 +180,11 @@ struct OperatorCountingHeuristic::Impl {
           if (!lin) continue;
           for (double sign : {1.0, -1.0}) {
             // sign * (lhs - rhs) >= 0 is implied by the comparison?
-            const bool implied = n.comparison == model::Comparison::Equal ||
-                                 (sign > 0 ? (n.comparison == model::Comparison::GreaterEqual ||
-                                              n.comparison == model::Comparison::Greater)
-                                           : (n.comparison == model::Comparison::LessEqual ||
-                                              n.comparison == model::Comparison::Less));
+            const bool implied =
+                n.comparison == model::Comparison::Equal ||
+                (sign > 0
+                     ? (n.comparison == model::Comparison::GreaterEqual || n.comparison == model::Comparison::Greater)
+                     : (n.comparison == model::Comparison::LessEqual || n.comparison == model::Comparison::Less));
             if (!implied) continue;
             // sign * (constant + sum c x) >= 0, solved for the slot's variable: w * v >= -rest.
             double w = 0.0;
@@ -361,8 +363,8 @@ struct OperatorCountingHeuristic::Impl {
       poll.tick();
       if (fixed[j]) continue;
       auto [it, inserted] = best.emplace(signature[j], j);
-      if (!inserted && static_cost(task.actions()[column_action[j]]) <
-                           static_cost(task.actions()[column_action[it->second]]))
+      if (!inserted &&
+          static_cost(task.actions()[column_action[j]]) < static_cost(task.actions()[column_action[it->second]]))
         it->second = j;
     }
     std::vector<int> renumber(n, -1), kept;
@@ -467,7 +469,8 @@ struct OperatorCountingHeuristic::Impl {
       const auto& ch = slot_changes[s];
       if (ch.empty() || b[s].is_empty()) continue;
       const bool some_negative = std::any_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.hi < 0.0; });
-      const bool hi_finite = std::all_of(ch.begin(), ch.end(), [](const auto& c) { return std::isfinite(c.second.hi); });
+      const bool hi_finite =
+          std::all_of(ch.begin(), ch.end(), [](const auto& c) { return std::isfinite(c.second.hi); });
       if (std::isfinite(b[s].lo) && some_negative && hi_finite) {
         Row r{Row::Kind::NumericLower, s, b[s].lo, {}};
         for (const auto& [a, c] : ch)
@@ -475,7 +478,8 @@ struct OperatorCountingHeuristic::Impl {
         rows.push_back(std::move(r));
       }
       const bool some_positive = std::any_of(ch.begin(), ch.end(), [](const auto& c) { return c.second.lo > 0.0; });
-      const bool lo_finite = std::all_of(ch.begin(), ch.end(), [](const auto& c) { return std::isfinite(c.second.lo); });
+      const bool lo_finite =
+          std::all_of(ch.begin(), ch.end(), [](const auto& c) { return std::isfinite(c.second.lo); });
       if (std::isfinite(b[s].hi) && some_positive && lo_finite) {
         Row r{Row::Kind::NumericUpper, s, b[s].hi, {}};
         for (const auto& [a, c] : ch)
@@ -494,10 +498,16 @@ struct OperatorCountingHeuristic::Impl {
       std::vector<double> signs;
       switch (n.comparison) {
         case model::Comparison::Greater:
-        case model::Comparison::GreaterEqual: signs = {1.0}; break;
+        case model::Comparison::GreaterEqual:
+          signs = {1.0};
+          break;
         case model::Comparison::Less:
-        case model::Comparison::LessEqual: signs = {-1.0}; break;
-        case model::Comparison::Equal: signs = {1.0, -1.0}; break;
+        case model::Comparison::LessEqual:
+          signs = {-1.0};
+          break;
+        case model::Comparison::Equal:
+          signs = {1.0, -1.0};
+          break;
       }
       for (double sign : signs) {
         GoalForm g;
@@ -632,10 +642,16 @@ struct OperatorCountingHeuristic::Impl {
       double v = 0.0;
       switch (r.kind) {
         case Row::Kind::PropositionLower:
-        case Row::Kind::PropositionUpper: v = r.bound - (test_bit(s.bits, r.index) ? 1.0 : 0.0); break;
+        case Row::Kind::PropositionUpper:
+          v = r.bound - (test_bit(s.bits, r.index) ? 1.0 : 0.0);
+          break;
         case Row::Kind::NumericLower:
-        case Row::Kind::NumericUpper: v = r.bound - s.values[r.index]; break;
-        case Row::Kind::Goal: v = -goal_value_in(goals[r.index], s.values); break;
+        case Row::Kind::NumericUpper:
+          v = r.bound - s.values[r.index];
+          break;
+        case Row::Kind::Goal:
+          v = -goal_value_in(goals[r.index], s.values);
+          break;
         case Row::Kind::GoalRounded:
           v = r.bound > 0.0 ? std::ceil(-goal_value_in(goals[r.index], s.values) * r.bound - 1e-9) : -kInf;
           break;
@@ -733,7 +749,9 @@ OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, c
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 
-double OperatorCountingHeuristic::evaluate(StateView s) { return evaluate(s, kInf); }
+double OperatorCountingHeuristic::evaluate(StateView s) {
+  return evaluate(s, kInf);
+}
 
 double OperatorCountingHeuristic::evaluate(StateView s, double bound) {
   const double h = impl_->hmax.evaluate(s);
@@ -741,9 +759,19 @@ double OperatorCountingHeuristic::evaluate(StateView s, double bound) {
   return std::max(h, impl_->solve(s, bound));
 }
 
-double OperatorCountingHeuristic::lp_bound(StateView s, double bound) { return impl_->solve(s, bound); }
+double OperatorCountingHeuristic::lp_bound(StateView s, double bound) {
+  return impl_->solve(s, bound);
+}
 
-int OperatorCountingHeuristic::rows() const { return static_cast<int>(impl_->rows.size()); }
-int OperatorCountingHeuristic::columns() const { return static_cast<int>(impl_->column_action.size()); }
+int OperatorCountingHeuristic::rows() const {
+  return static_cast<int>(impl_->rows.size());
+}
+int OperatorCountingHeuristic::columns() const {
+  return static_cast<int>(impl_->column_action.size());
+}
+
+void release_thread_lp_environment() {
+  glp_free_env();
+}  // 1 (nothing done) when the thread never used GLPK
 
 }  // namespace auvplan::planner

@@ -20,7 +20,7 @@
 namespace auvplan::planner {
 
 class OperatorCountingHeuristic final : public Heuristic {
-public:
+ public:
   // Building the LP (and its hmax) polls `interrupt` every few thousand items (interrupt.hpp) and throws Interrupted
   // when it fires.
   explicit OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt = {});
@@ -39,9 +39,13 @@ public:
   int rows() const;
   int columns() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// GLPK keeps an environment per thread (thread-local storage) that it never frees by itself: a thread that built
+// an oc heuristic calls this before it ends, when it holds no heuristic any more (the planning system's workers).
+void release_thread_lp_environment();
 
 }  // namespace auvplan::planner

@@ -13,6 +13,7 @@
 #include "model/error.hpp"
 #include "model/survey_domain.hpp"
 #include "model/survey_domain_variant.hpp"
+#include "planner/operator_counting.hpp"
 #include "planner/system/sub_problem.hpp"
 #include "verify/validator.hpp"
 
@@ -260,7 +261,11 @@ class System {
             }
         };
         std::vector<std::thread> threads;
-        for (std::size_t w = 1; w < std::min(workers, variants.size()); ++w) threads.emplace_back(work);
+        for (std::size_t w = 1; w < std::min(workers, variants.size()); ++w)
+          threads.emplace_back([&] {
+            work();
+            planner::release_thread_lp_environment();  // GLPK's per-thread environment ends with the thread
+          });
         work();
         for (std::thread& t : threads) t.join();
         if (failure) std::rethrow_exception(failure);
