@@ -104,11 +104,15 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       options.dominance && options.dominance->enabled() && monotone ? options.dominance : nullptr;
   std::unordered_map<std::uint64_t, std::vector<StateId>> same_key;
   std::size_t same_key_entries = 0;
-  auto dominated = [&](const Word* bits, const double* values, double g) {
-    const auto it = same_key.find(dominance->key(bits, values));
+  // The latest dominance_window states of a key are the ones compared.
+  auto window_start = [&](const std::vector<StateId>& ids) {
+    return ids.size() > options.dominance_window ? ids.size() - options.dominance_window : std::size_t{0};
+  };
+  auto dominated = [&](std::uint64_t key, const Word* bits, const double* values, double g) {
+    const auto it = same_key.find(key);
     if (it == same_key.end()) return false;
     const std::vector<StateId>& ids = it->second;
-    const std::size_t first = ids.size() > options.dominance_window ? ids.size() - options.dominance_window : 0;
+    const std::size_t first = window_start(ids);
     for (std::size_t k = ids.size(); k-- > first;) {
       const StateView t = registry.get(ids[k]);
       if (!cheaper(g, nodes[ids[k]].g) && dominance->dominates(t.bits, t.values, bits, values)) return true;
@@ -116,11 +120,10 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     return false;
   };
   // Files a new state under its key and closes the open states it dominates at no smaller g.
-  auto file = [&](StateId id) {
+  auto file = [&](std::uint64_t key, StateId id) {
     const StateView s = registry.get(id);
-    std::vector<StateId>& ids = same_key[dominance->key(s.bits, s.values)];
-    const std::size_t first = ids.size() > options.dominance_window ? ids.size() - options.dominance_window : 0;
-    for (std::size_t k = first; k < ids.size(); ++k) {
+    std::vector<StateId>& ids = same_key[key];
+    for (std::size_t k = window_start(ids); k < ids.size(); ++k) {
       Node& other = nodes[ids[k]];
       if (other.closed || cheaper(other.g, nodes[id].g)) continue;
       const StateView o = registry.get(ids[k]);
@@ -153,7 +156,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   (void)inserted;
   nodes.push_back({});
   nodes[root].g = root_g;
-  if (dominance) file(root);
+  if (dominance) file(dominance->key(root_bits.data(), root_values.data()), root);
   nodes[root].h =
       prune_h ? heuristic.evaluate(registry.get(root), bound_g - root_g) : heuristic.evaluate(registry.get(root));
   const auto root_view = registry.get(root);
@@ -211,15 +214,18 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       ++budget.generated;
       const double ng = g + cost;
       if (monotone && !cheaper(ng, bound_g)) continue;
-      if (dominance && !registry.contains(succ_bits.data(), succ_values.data()) &&
-          dominated(succ_bits.data(), succ_values.data(), ng)) {
-        ++budget.dominance_pruned;
-        continue;
+      std::uint64_t key = 0;  // of a state the registry does not hold yet (the dominance check needs it twice)
+      if (dominance && !registry.contains(succ_bits.data(), succ_values.data())) {
+        key = dominance->key(succ_bits.data(), succ_values.data());
+        if (dominated(key, succ_bits.data(), succ_values.data(), ng)) {
+          ++budget.dominance_pruned;
+          continue;
+        }
       }
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
         nodes.push_back({ng, 0.0, e.id, a, false});
-        if (dominance) file(sid);
+        if (dominance) file(key, sid);
       } else {
         Node& old = nodes[sid];
         if (!monotone || std::isinf(old.h) || !cheaper(ng, old.g)) continue;

@@ -770,8 +770,9 @@ int OperatorCountingHeuristic::columns() const {
   return static_cast<int>(impl_->column_action.size());
 }
 
+// glp_free_env returns 1 and does nothing when the thread never used GLPK.
 void release_thread_lp_environment() {
   glp_free_env();
-}  // 1 (nothing done) when the thread never used GLPK
+}
 
 }  // namespace auvplan::planner

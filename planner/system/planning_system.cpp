@@ -136,10 +136,11 @@ class System {
       }
       Candidate c;
       c.plan = to_mission_plan(sp.result.steps, base_);
-      const auto [cost, covered] = realise_timed(c);
+      const Realised real = realise_timed(c);
+      const std::optional<double>& cost = real.operation_time_s;
       sp.total_operation_time_s = cost;
       result.sub_plans.push_back(sp);
-      if (covered) {
+      if (real.covered) {
         c.cost = *cost;
         best = std::move(c);
       } else {
@@ -313,15 +314,21 @@ class System {
   struct Realised {
     std::optional<double> operation_time_s;
     bool covered = false;  // it has an operation time and its shrunk swaths cover the area
+    double seconds = 0.0;  // the realisation and coverage check took
   };
   // Realises c.plan in the full model and checks its coverage; that time is uninterruptible work which later searches
-  // leave room for (realise_s_).
-  Realised realise_timed(Candidate& c) {
+  // leave room for (realise_s_, which the caller updates: variants run beside each other).
+  Realised realise_measured(Candidate& c) const {
     const auto begin = Clock::now();
     c.real = realise(m_, base_, areas_, c.plan);
     Realised r{operation_time_s(c.real)};
     r.covered = r.operation_time_s && covers(c.real);
-    realise_s_ = std::max(realise_s_, seconds_since(begin));
+    r.seconds = seconds_since(begin);
+    return r;
+  }
+  Realised realise_timed(Candidate& c) {
+    const Realised r = realise_measured(c);
+    realise_s_ = std::max(realise_s_, r.seconds);
     return r;
   }
 
@@ -389,14 +396,12 @@ class System {
       Candidate c;
       c.plan = concatenate(prefix, to_mission_plan(sp.result.steps, sub->layout));
       c.fix_visit = f;
-      const auto begin = Clock::now();
-      c.real = realise(m_, base_, areas_, c.plan);
-      const std::optional<double> cost = operation_time_s(c.real);
-      out.realise_s = std::max(out.realise_s, seconds_since(begin));
-      sp.total_operation_time_s = cost;
+      const Realised real = realise_measured(c);
+      out.realise_s = std::max(out.realise_s, real.seconds);
+      sp.total_operation_time_s = real.operation_time_s;
       out.sub_plans.push_back(sp);
-      if (cost && covers(c.real)) {
-        c.cost = *cost;
+      if (real.covered) {
+        c.cost = *real.operation_time_s;
         out.candidate = std::move(c);
         return out;
       }
