@@ -4,6 +4,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <type_traits>
 
 #include "generator/imc/message.hpp"
 
@@ -93,20 +94,13 @@ struct Checker {
     vertical(where, p.z, p.z_units);
     speed(where, p.speed, p.speed_units);
   }
-  void maneuver(const std::string& where, const Goto& g) {
-    (void)position(where, g.lat, g.lon);
-    vertical(where, g.z, g.z_units);
-    speed(where, g.speed, g.speed_units);
-  }
-  void maneuver(const std::string& where, const Loiter& l) {
-    (void)position(where, l.lat, l.lon);
-    vertical(where, l.z, l.z_units);
-    speed(where, l.speed, l.speed_units);
-  }
-  void maneuver(const std::string& where, const StationKeeping& s) {
-    (void)position(where, s.lat, s.lon);
-    vertical(where, s.z, s.z_units);
-    speed(where, s.speed, s.speed_units);
+  // Goto, Loiter, StationKeeping: a place, a vertical reference and a speed, and nothing else to check.
+  template <class M>
+  requires std::is_same_v<M, Goto> || std::is_same_v<M, Loiter> || std::is_same_v<M, StationKeeping>
+  void maneuver(const std::string& where, const M& m) {
+    (void)position(where, m.lat, m.lon);
+    vertical(where, m.z, m.z_units);
+    speed(where, m.speed, m.speed_units);
   }
   template <class M>
   void maneuver(const std::string& where, const M&) {

@@ -72,6 +72,25 @@ TEST_CASE("unsupported maneuvers and missing data") {
   CHECK(only_issue(p) == "maneuver 2: has no maneuver data");
 }
 
+TEST_CASE("Goto, Loiter and StationKeeping: their place, depth and speed are checked like a path's") {
+  PlanSpecification sample = testing::sample_plan();
+  const FollowPath& path = path_of(sample);
+  const auto with = [&](auto m) {
+    m.lat = path.lat;
+    m.lon = path.lon;
+    m.z = 200.0f;  // beyond the LAUV's 105 m
+    m.z_units = ZUnits::Depth;
+    m.speed = 1.2f;
+    m.speed_units = SpeedUnits::MetersPerSecond;
+    PlanSpecification p = testing::sample_plan();
+    p.maneuvers[1].data = Message(m);
+    return only_issue(p);
+  };
+  CHECK(with(Goto{}) == "maneuver 2 (Goto): depth 200 m is beyond the vehicle's limit of 105 m");
+  CHECK(with(Loiter{}) == "maneuver 2 (Loiter): depth 200 m is beyond the vehicle's limit of 105 m");
+  CHECK(with(StationKeeping{}) == "maneuver 2 (StationKeeping): depth 200 m is beyond the vehicle's limit of 105 m");
+}
+
 TEST_CASE("what DUNE accepts and then flies wrongly: degrees, depths of points, z_units NONE, empty paths, far away") {
   PlanSpecification degrees = testing::sample_plan();
   path_of(degrees).lat = 41.185;  // degrees where radians belong
@@ -126,7 +145,9 @@ std::vector<std::uint8_t> data(const std::string& name) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST_CASE("every plan DUNE refused (its own FAILURE replies, tests/generator/imc/data) is refused by auvplan's checks first") {
+TEST_CASE(
+    "every plan DUNE refused (its own FAILURE replies, tests/generator/imc/data) is refused by auvplan's checks "
+    "first") {
   // The plan DUNE accepted and flew; the variants are the plans sent to DUNE, one change each.
   const Packet sent = decode(data("auvplan-start-lonlat-pentagon.imc"));
   const PlanSpecification& good = *sent.message.get_if<PlanControl>()->arg->get_if<PlanSpecification>();
