@@ -76,47 +76,28 @@ GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& m
   return g;
 }
 
-std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, const std::string& action) {
-  const double rho = g.dubins.radius_m;
-  const double z = m.depth_m;
-  const double v = m.vehicle.transit_speed_mps;
-  const double a = g.climb_m;
-  const double total = g.length_m;
-  const auto depth_at = [&](double s) {
-    if (a <= 0.0) return 0.0;
-    if (s <= a) return z * (1.0 - s / a);
-    if (s >= total - a) return z * (s - (total - a)) / a;
-    return 0.0;
-  };
-  // Cut points: the phase changes at a and total - a.
-  const double cuts[2] = {a, total - a};
+namespace {
+
+// The pieces as 3-D segments split at the cut points (where the depth profile changes slope), at the depth
+// depth_at(s) gives s metres along; level pieces at v, sloped ones at v cos(pitch) (the horizontal speed of a slope
+// flown at the pitch limit).
+template <class DepthAt>
+std::vector<PathSegment> profiled_segments(const std::vector<Piece>& ps, Pose2 pose, double rho, const DepthAt& depth_at,
+                                           const std::vector<double>& cuts, double v, double pitch,
+                                           const std::string& action) {
   std::vector<PathSegment> out;
-  Pose2 pose = g.dubins.start;
   double s = 0.0;
-  bool held = false;  // always one hold, if only of 0 s: where the vehicle reaches the surface (its fix)
-  const auto hold = [&](const Pose2& p) {
-    PathSegment seg;
-    seg.kind = PathSegment::Kind::SurfaceHold;
-    seg.activity = Activity::GpsFix;
-    seg.start = seg.end = p;
-    seg.duration_s = g.hold_s;
-    seg.action = action;
-    out.push_back(seg);
-    held = true;
-  };
-  for (const Piece& piece : pieces(g)) {
+  for (const Piece& piece : ps) {
     if (!(piece.length_m >= 1e-9)) continue;
-    // The piece's sub-intervals between the cut points inside it: at most three, whatever the magnitudes (an
-    // accumulated "done < length" loop never ended where s + (length - done) == s, at lengths of 1e300 m).
+    // The piece's sub-intervals between the cut points inside it, whatever the magnitudes (an accumulated
+    // "done < length" loop never ended where s + (length - done) == s, at lengths of 1e300 m).
     const double piece_end = s + piece.length_m;
-    double stops[3];
-    int n_stops = 0;
+    std::vector<double> stops;
     for (double c : cuts) {
-      if (c > s + 1e-9 && c < piece_end - 1e-9 && (n_stops == 0 || c > stops[n_stops - 1])) stops[n_stops++] = c;
+      if (c > s + 1e-9 && c < piece_end - 1e-9 && (stops.empty() || c > stops.back())) stops.push_back(c);
     }
-    stops[n_stops++] = piece_end;
-    for (int k = 0; k < n_stops; ++k) {
-      const double next = stops[k];
+    stops.push_back(piece_end);
+    for (const double next : stops) {
       const double len = next - s;
       const Pose2 end = advance(pose, piece.turn, rho, len);
       PathSegment seg;
@@ -135,18 +116,85 @@ std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, con
         seg.centre_y_m = pose.y_m + piece.turn * rho * std::cos(pose.heading_rad);
       }
       seg.length_m = len;
-      seg.speed_mps = level ? v : v * std::cos(m.vehicle.max_pitch_rad);
+      seg.speed_mps = level ? v : v * std::cos(pitch);
       seg.duration_s = len / seg.speed_mps;
       seg.action = action;
-      if (!held && seg.start_depth_m == 0.0 && seg.end_depth_m == 0.0) hold(pose);
       out.push_back(seg);
-      if (!held && std::abs(next - a) < 1e-9 && a > 0.0 && std::abs(total - 2.0 * a) < 1e-9) hold(end);
       pose = end;
       s = next;
     }
   }
-  if (!held) hold(out.empty() ? g.dubins.start : out.back().end);
   return out;
+}
+
+}  // namespace
+
+std::vector<PathSegment> gps_segments(const GpsTransit& g, const Mission& m, const std::string& action) {
+  const double z = m.depth_m;
+  const double a = g.climb_m;
+  const double total = g.length_m;
+  const auto depth_at = [&](double s) {
+    if (a <= 0.0) return 0.0;
+    if (s <= a) return z * (1.0 - s / a);
+    if (s >= total - a) return z * (s - (total - a)) / a;
+    return 0.0;
+  };
+  std::vector<PathSegment> out = profiled_segments(pieces(g), g.dubins.start, g.dubins.radius_m, depth_at,
+                                                   {a, total - a}, m.vehicle.transit_speed_mps,
+                                                   m.vehicle.max_pitch_rad, action);
+  // Always one hold, if only of 0 s: where the vehicle reaches the surface (its fix), i.e. after the first segment
+  // that ends there (before the first, if it starts there), or at the end.
+  PathSegment hold;
+  hold.kind = PathSegment::Kind::SurfaceHold;
+  hold.activity = Activity::GpsFix;
+  hold.duration_s = g.hold_s;
+  hold.action = action;
+  auto at = out.begin();
+  while (at != out.end() && at->end_depth_m != 0.0) ++at;
+  if (at == out.end()) {
+    hold.start = out.empty() ? g.dubins.start : out.back().end;
+  } else if (at->start_depth_m == 0.0) {
+    hold.start = at->start;
+  } else {
+    hold.start = at->end;
+    ++at;
+  }
+  hold.end = hold.start;
+  out.insert(at, hold);
+  return out;
+}
+
+std::vector<PathSegment> rejoin_segments(const Pose2& from, const Pose2& to, double depth_m, const RejoinLimits& limits,
+                                         const std::string& action) {
+  const double rho = limits.turn_radius_m;
+  // The shortest way onto the leg's line at most run_in_m before its start (the longer run-in where it costs
+  // less than a metre more): joining the line early is often shorter than turning onto it at the start.
+  GpsTransit g;
+  double run_in = 0.0;
+  g.dubins = dubins_shortest(from, to, rho);
+  double best = g.dubins.length_m();
+  const int steps = static_cast<int>(std::ceil(std::max(limits.run_in_m, 0.0) / 1.0));
+  for (int k = 1; k <= steps; ++k) {
+    const double d = limits.run_in_m * k / steps;
+    const DubinsPath candidate = dubins_shortest(from, advance(to, 0, rho, -d), rho);
+    if (candidate.length_m() + d < best + 1.0) {
+      best = std::min(best, candidate.length_m() + d);
+      g.dubins = candidate;
+      run_in = d;
+    }
+  }
+  g.loop_turn = first_turn(g.dubins.word);
+  const double descent = depth_m > 0.0 ? depth_m / std::tan(limits.max_pitch_rad) : 0.0;
+  const double d_total = g.dubins.length_m() + run_in;
+  if (d_total < descent) g.loops = static_cast<int>(std::ceil((descent - d_total) / (kTwoPi * rho) - 1e-12));
+  const double total = d_total + g.loops * kTwoPi * rho;
+  const auto depth_at = [&](double s) {
+    if (descent <= 0.0) return std::max(depth_m, 0.0);
+    return s <= total - descent ? 0.0 : depth_m * (s - (total - descent)) / descent;
+  };
+  std::vector<Piece> ps = pieces(g);
+  ps.push_back({0, run_in});
+  return profiled_segments(ps, from, rho, depth_at, {total - descent}, limits.speed_mps, limits.max_pitch_rad, action);
 }
 
 }  // namespace auvplan::generator

@@ -36,4 +36,19 @@ GpsTransit plan_gps_transit(const Pose2& from, const Pose2& to, const Mission& m
 // The 3-D segments (straight / arc / helix / surface hold), activity GpsFix.
 std::vector<PathSegment> gps_segments(const GpsTransit& transit, const Mission& mission, const std::string& action);
 
+// The rest of a GPS transit re-planned from where the fix put the vehicle (Algorithm 3.1 on the vehicle: a fix moves
+// the estimate by up to the pre-fix 3-sigma, and the planned rest of the turn is then somewhere else): the Dubins
+// path from `from` at the surface to `run_in_m` before `to` on its line, then straight to `to` (a run-in that lets
+// the vehicle settle on the line), descending at `max_pitch_rad` to `depth_m` over the last depth / tan(pitch)
+// metres, after full turns on the circle of its first turn where it is shorter than that (a helix down). Level at
+// `speed_mps`, sloped at speed cos(pitch), as gps_segments; activity GpsFix.
+struct RejoinLimits {
+  double turn_radius_m = 10.0;
+  double max_pitch_rad = 0.26;
+  double speed_mps = 1.2;
+  double run_in_m = 0.0;
+};
+std::vector<PathSegment> rejoin_segments(const Pose2& from, const Pose2& to, double depth_m,
+                                         const RejoinLimits& limits, const std::string& action);
+
 }  // namespace auvplan::generator

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "generator/gps_path.hpp"
 #include "sim/segment_geometry.hpp"
 
 namespace auvplan::sim {
@@ -10,10 +11,18 @@ namespace auvplan::sim {
 using generator::PathSegment;
 
 Tracker::Tracker(const generator::Path& path, const GuidanceParams& params)
-    : path_(path), params_(params), heading_pid_(params.heading), speed_pid_(params.speed), depth_pid_(params.depth) {}
+    : segments_(path.segments),
+      planned_count_(path.segments.size()),
+      params_(params),
+      heading_pid_(params.heading),
+      speed_pid_(params.speed),
+      depth_pid_(params.depth) {
+  planned_.resize(segments_.size());
+  for (std::size_t k = 0; k < planned_.size(); ++k) planned_[k] = k;
+}
 
 double Tracker::segment_speed(std::size_t index) const {
-  const double v = path_.segments[index].speed_mps;
+  const double v = segments_[index].speed_mps;
   return v > 0.0 ? v : params_.default_speed_mps;
 }
 
@@ -22,11 +31,11 @@ double Tracker::segment_speed(std::size_t index) const {
 // of a depth change. A piece that the next one continues (the same direction) or a surface hold that follows (it
 // goes to its depth itself) takes the rest of the change with it.
 bool Tracker::helix_short(double depth) const {
-  const PathSegment& seg = path_.segments[segment_];
+  const PathSegment& seg = segments_[segment_];
   if (seg.kind != PathSegment::Kind::Helix || seg.signed_radius_m == 0.0) return false;
   const double change = seg.end_depth_m - seg.start_depth_m;
-  if (segment_ + 1 < path_.segments.size()) {
-    const PathSegment& next = path_.segments[segment_ + 1];
+  if (segment_ + 1 < segments_.size()) {
+    const PathSegment& next = segments_[segment_ + 1];
     if (next.kind == PathSegment::Kind::SurfaceHold) return false;
     if ((next.end_depth_m - next.start_depth_m) * change > 0.0) return false;
   }
@@ -36,11 +45,36 @@ bool Tracker::helix_short(double depth) const {
   return std::abs(depth - seg.end_depth_m) > tolerance;
 }
 
-void Tracker::advance(double /*time_s*/) {
+void Tracker::advance() {
   ++segment_;
   progress_m_ = 0.0;
   hold_started_s_ = -1.0;
   extra_turn_ = false;
+}
+
+// Just past a GPS hold: the segments up to the next leg (transit only, no other hold) replaced by the path from
+// the estimated pose, which the fix has just corrected, to the leg's start at its depth.
+void Tracker::rejoin(const NavigationEstimate& est) {
+  std::size_t leg = segment_;
+  while (leg < segments_.size() && !segments_[leg].sonar_on() && segments_[leg].kind != PathSegment::Kind::SurfaceHold)
+    ++leg;
+  if (leg == segment_ || leg >= segments_.size() || !segments_[leg].sonar_on()) return;
+  const PathSegment& target = segments_[leg];
+  const generator::RejoinLimits limits{params_.rejoin_turn_radius_m, params_.rejoin_max_pitch_rad,
+                                      params_.default_speed_mps, params_.rejoin_run_in_m};
+  std::vector<PathSegment> path =
+      generator::rejoin_segments({est.position.x(), est.position.y(), est.heading_rad}, target.start,
+                                 target.start_depth_m, limits, segments_[segment_].action);
+  if (path.empty()) return;
+  const std::size_t planned = planned_[segment_];
+  const auto first = static_cast<std::ptrdiff_t>(segment_);
+  segments_.erase(segments_.begin() + first, segments_.begin() + static_cast<std::ptrdiff_t>(leg));
+  planned_.erase(planned_.begin() + first, planned_.begin() + static_cast<std::ptrdiff_t>(leg));
+  planned_.insert(planned_.begin() + first, path.size(), planned);
+  segments_.insert(segments_.begin() + first, path.begin(), path.end());
+  progress_m_ = 0.0;
+  extra_turn_ = false;
+  ++rejoins_;
 }
 
 // The carrot: the look-ahead distance ahead of the projected point along the current segment's tangent there
@@ -71,14 +105,14 @@ double Tracker::steer(const PathSegment& seg, double progress_m, const Navigatio
 // At a hold: the segment after it (from where the vehicle is, before its start: extended backwards), else the one
 // before it (extended beyond its end); a path of nothing but holds gives no heading to keep.
 double Tracker::hold_yaw_rate(const NavigationEstimate& est, double dt_s) {
-  const auto flown = [&](std::size_t k) { return path_.segments[k].kind != PathSegment::Kind::SurfaceHold; };
+  const auto flown = [&](std::size_t k) { return segments_[k].kind != PathSegment::Kind::SurfaceHold; };
   const double x = est.position.x(), y = est.position.y();
-  if (segment_ + 1 < path_.segments.size() && flown(segment_ + 1)) {
-    const PathSegment& next = path_.segments[segment_ + 1];
+  if (segment_ + 1 < segments_.size() && flown(segment_ + 1)) {
+    const PathSegment& next = segments_[segment_ + 1];
     return steer(next, segment_project(next, x, y, 0.0), est, dt_s);
   }
   if (segment_ > 0 && flown(segment_ - 1)) {
-    const PathSegment& previous = path_.segments[segment_ - 1];
+    const PathSegment& previous = segments_[segment_ - 1];
     return steer(previous, segment_project(previous, x, y, segment_length(previous)), est, dt_s);
   }
   return 0.0;
@@ -88,7 +122,7 @@ double Tracker::hold_yaw_rate(const NavigationEstimate& est, double dt_s) {
 // lags the plan's climb by its pitch response); otherwise the depth controller alone.
 double Tracker::approach_pitch(double depth, double target) const {
   if (segment_ == 0) return 0.0;
-  const PathSegment& previous = path_.segments[segment_ - 1];
+  const PathSegment& previous = segments_[segment_ - 1];
   if (previous.kind == PathSegment::Kind::SurfaceHold || std::abs(previous.end_depth_m - target) > 1e-9) return 0.0;
   const double change = previous.end_depth_m - previous.start_depth_m;
   const double length = segment_length(previous);
@@ -102,7 +136,7 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
   const double depth = est.position.z();
   // Move on past every segment the vehicle has completed.
   while (!finished()) {
-    const PathSegment& seg = path_.segments[segment_];
+    const PathSegment& seg = segments_[segment_];
     if (seg.kind == PathSegment::Kind::SurfaceHold) {
       // A hold is kept at its own depth: the surface for a GPS fix (its clock starts with the antenna out of the
       // water), the path's depth for a communication stop. Getting there is flown at the transit speed.
@@ -120,7 +154,8 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
       }
       if (hold_started_s_ < 0.0) hold_started_s_ = time_s;
       if (time_s - hold_started_s_ + 1e-9 >= seg.duration_s) {
-        advance(time_s);
+        advance();
+        after_gps_hold_ = target <= 0.0;
         continue;
       }
       return ActuatorCommand{0.0, hold_yaw_rate(est, dt_s), 0.0};
@@ -133,15 +168,26 @@ ActuatorCommand Tracker::update(const NavigationEstimate& est, double time_s, do
         extra_turn_ = true;
         break;
       }
-      advance(time_s);
+      advance();
       continue;
     }
     progress_m_ = s;
     break;
   }
   if (finished()) return ActuatorCommand{0.0, 0.0, 0.0};
+  if (est.gps_fixes != fixes_seen_) {
+    fixes_seen_ = est.gps_fixes;
+    fix_pending_ = true;
+  }
+  if (segments_[segment_].sonar_on()) after_gps_hold_ = fix_pending_ = false;  // what came before is flown
+  // Once per surfacing: the first fix moves the estimate (the filter's prior is wide), later ones are the GPS noise.
+  if (fix_pending_ && after_gps_hold_ && params_.rejoin_turn_radius_m > 0.0) {
+    rejoin(est);
+    fix_pending_ = false;
+    after_gps_hold_ = false;
+  }
 
-  const PathSegment& seg = path_.segments[segment_];
+  const PathSegment& seg = segments_[segment_];
   const double yaw_rate = steer(seg, progress_m_, est, dt_s);
 
   // A segment's speed is horizontal: on a slope the plan's v cos(theta) is the vehicle's v through the water at pitch

@@ -26,7 +26,10 @@ Navigation::Navigation(const Eigen::Vector3d& position, double position_sigma_m,
 
 void Navigation::step(const SensorReadings& r, double dt_s) {
   horizontal_.predict(r.heading_rad, r.pitch_rad, r.dvl_body, dt_s);
-  if (r.gps) horizontal_.update_gps(*r.gps, sensors_.gps_noise_m * sensors_.gps_noise_m);
+  if (r.gps) {
+    horizontal_.update_gps(*r.gps, sensors_.gps_noise_m * sensors_.gps_noise_m);
+    ++gps_fixes_;
+  }
   speed_ = r.dvl_body.x() / (1.0 + horizontal_.dvl_scale());
 
   // Vertical channel (appendix A): rotate the body-frame readings into the world frame; up becomes depth rate.
@@ -49,6 +52,7 @@ NavigationEstimate Navigation::estimate() const {
   e.speed_mps = speed_;
   e.position_covariance = horizontal_.position_covariance();
   e.depth_variance_m2 = vertical_.covariance()(0, 0);
+  e.gps_fixes = gps_fixes_;
   return e;
 }
 

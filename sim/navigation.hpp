@@ -18,6 +18,7 @@ struct NavigationEstimate {
   double speed_mps = 0.0;                              // DVL forward speed over ground
   Eigen::Matrix2d position_covariance = Eigen::Matrix2d::Zero();
   double depth_variance_m2 = 0.0;
+  long gps_fixes = 0;  // GPS readings fused so far: guidance re-plans after the estimate has jumped
 };
 
 class Navigation {
@@ -35,6 +36,7 @@ class Navigation {
   DvlFilter horizontal_;
   AxisFilter vertical_;
   double speed_ = 0.0;
+  long gps_fixes_ = 0;
 };
 
 }  // namespace auvplan::sim

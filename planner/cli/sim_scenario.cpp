@@ -29,6 +29,9 @@ sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale)
   s.simulation.guidance.default_speed_mps = m.vehicle.transit_speed_mps;
   s.simulation.guidance.surface_depth_m = m.navigation.sensors.gps_antenna_depth_m;
   s.simulation.guidance.depth_lag_s = m.vehicle.response.depth_lag_s();
+  // After a GPS fix the vehicle re-plans its way to the next leg from the corrected estimate, within its limits.
+  s.simulation.guidance.rejoin_turn_radius_m = m.vehicle.min_turn_radius_m;
+  s.simulation.guidance.rejoin_max_pitch_rad = m.vehicle.max_pitch_rad;
   s.simulation.initial_position_sigma_m = noise_scale * m.navigation.initial_uncertainty_m / 3.0;
   s.simulation.sensors = generator::scaled(m.navigation.sensors, noise_scale, false);
   s.simulation.current.mean_mps = Eigen::Vector2d(m.current.east_mps, m.current.north_mps);

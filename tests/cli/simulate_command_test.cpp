@@ -31,11 +31,13 @@ TEST_CASE("simulate --mid-leg-fixes flies the pattern as a third path, seeds 1-3
   // pattern's 4 legs with their mid-leg fixes, at a higher price in time.
   CHECK(paths["planned"]["coverage_mean"].get<double>() > 99.5);
   CHECK(mid["operation_time_mean_s"].get<double>() < paths["planned"]["operation_time_mean_s"].get<double>());
-  // 2935.2 s of segments; the tracker's settling after the holds and turns adds about 34 s (64 s while helices went
-  // round again past the pitch response's lag, before issue 14).
+  // 2935.2 s of segments. After each fix the vehicle re-plans its way back onto the leg from where the fix put it
+  // (sim/guidance.hpp), shorter or longer than planned by where the fix moved it: 2914 s on seeds 1-3 (GCC); before
+  // it steered back to the planned path, which took about 34 s more (64 s while helices went round again past the
+  // pitch response's lag, before issue 14).
   const double time = mid["operation_time_mean_s"].get<double>();
-  CHECK(time > 2950.0);
-  CHECK(time < 3060.0);
+  CHECK(time > 2870.0);
+  CHECK(time < 3000.0);
   CHECK(time / paths["lawnmower"]["operation_time_mean_s"].get<double>() < 1.3);
 }
 

@@ -165,5 +165,49 @@ TEST_CASE("helix fix: climbs on full turns at the minimum radius and arrives at 
   CHECK(segs.back().end_depth_m == doctest::Approx(10.0));
 }
 
+
+TEST_CASE("a transit re-planned after a fix: from the surface to the leg's start at depth, descending at the pitch") {
+  const RejoinLimits limits{8.0, 0.4, 1.5, 40.0};
+  const Pose2 from{0.0, 0.0, 0.0}, to{-60.0, 50.0, M_PI};
+  const std::vector<PathSegment> segs = rejoin_segments(from, to, 12.0, limits, "(transit_gps a b)");
+  REQUIRE(!segs.empty());
+  CHECK(segs.front().start.x_m == doctest::Approx(0.0));
+  CHECK(segs.front().start_depth_m == 0.0);
+  CHECK(segs.back().end.x_m == doctest::Approx(-60.0).epsilon(1e-9));
+  CHECK(segs.back().end.y_m == doctest::Approx(50.0).epsilon(1e-9));
+  CHECK(std::cos(segs.back().end.heading_rad - M_PI) == doctest::Approx(1.0));
+  CHECK(segs.back().end_depth_m == doctest::Approx(12.0));
+  // The descent: 12 / tan(0.4) = 28.4 m at the end, each sloped piece at 1.5 cos(0.4) m/s; level pieces at 1.5.
+  double sloped = 0.0, total = 0.0;
+  for (const auto& s : segs) {
+    total += s.length_m;
+    const bool level = s.start_depth_m == s.end_depth_m;
+    if (!level) sloped += s.length_m;
+    CHECK(s.speed_mps == doctest::Approx(level ? 1.5 : 1.5 * std::cos(0.4)));
+    CHECK(s.activity == Activity::GpsFix);
+  }
+  CHECK(sloped == doctest::Approx(12.0 / std::tan(0.4)));
+  // A U-turn onto a line 50 m across joins it early: the half circle of 8 m, then straight along the leg's line.
+  CHECK(segs.back().kind == PathSegment::Kind::Straight);
+  CHECK(total < 60.0 + 50.0 + 1.0);
+}
+
+TEST_CASE("a re-planned transit shorter than its descent goes round first: a helix down") {
+  const RejoinLimits limits{10.0, 0.3, 1.2, 0.0};
+  const Pose2 from{0.0, 0.0, 0.0}, to{20.0, 0.0, 0.0};
+  const std::vector<PathSegment> segs = rejoin_segments(from, to, 30.0, limits, "(transit_gps a b)");
+  double total = 0.0;
+  bool helix = false;
+  for (const auto& s : segs) {
+    total += s.length_m;
+    helix = helix || s.kind == PathSegment::Kind::Helix;
+  }
+  // 20 m straight ahead against a descent of 30 / tan(0.3) = 96.7 m: two full turns of 62.8 m first.
+  CHECK(helix);
+  CHECK(total == doctest::Approx(20.0 + 2 * 2 * M_PI * 10.0));
+  CHECK(segs.back().end_depth_m == doctest::Approx(30.0));
+  CHECK(segs.front().start_depth_m == 0.0);
+}
+
 }  // namespace
 }  // namespace auvplan::generator
