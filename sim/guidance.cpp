@@ -52,8 +52,8 @@ void Tracker::advance() {
   extra_turn_ = false;
 }
 
-// Just past a GPS hold: the segments up to the next leg (transit only, no other hold) replaced by the path from
-// the estimated pose, which the fix has just corrected, to the leg's start at its depth.
+// At the first fix after a GPS hold: the segments up to the next leg (transit only, no other hold) replaced by the
+// path from the estimated pose, which the fix has just corrected, to the leg's start at its depth.
 void Tracker::rejoin(const NavigationEstimate& est) {
   std::size_t leg = segment_;
   while (leg < segments_.size() && !segments_[leg].sonar_on() && segments_[leg].kind != PathSegment::Kind::SurfaceHold)
@@ -74,7 +74,6 @@ void Tracker::rejoin(const NavigationEstimate& est) {
   segments_.insert(segments_.begin() + first, path.begin(), path.end());
   progress_m_ = 0.0;
   extra_turn_ = false;
-  ++rejoins_;
 }
 
 // The carrot: the look-ahead distance ahead of the projected point along the current segment's tangent there

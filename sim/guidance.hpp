@@ -53,7 +53,6 @@ class Tracker {
   std::size_t segment() const { return finished() ? planned_count_ + segment_ - segments_.size() : planned_[segment_]; }
   bool sonar_on() const { return !finished() && segments_[segment_].sonar_on(); }
   double progress_m() const { return progress_m_; }
-  int rejoins() const { return rejoins_; }
 
  private:
   void advance();
@@ -72,7 +71,6 @@ class Tracker {
   double progress_m_ = 0.0;
   double hold_started_s_ = -1.0;
   bool extra_turn_ = false;  // a helix going round again to reach its end depth
-  int rejoins_ = 0;
   long fixes_seen_ = 0;       // the estimate's GPS fixes at the last update
   bool fix_pending_ = false;  // a fix since the last re-plan, not yet acted on
   bool after_gps_hold_ = false;  // between a GPS hold and the next leg: the transit that can be re-planned
