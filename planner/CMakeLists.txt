@@ -10,6 +10,7 @@ add_library(planner
   plan.cpp
   plan_improvement.cpp
   planner.cpp
+  proof_log.cpp
   reachability.cpp
   numeric_dominance.cpp
   relaxation_heuristic.cpp

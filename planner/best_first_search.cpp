@@ -38,6 +38,37 @@ bool cheaper(double x, double bound) {
   return x < bound - 1e-9 * std::max(1.0, std::abs(bound));
 }
 
+// The expanded states and their ancestors, parents first (a node's parent may have a larger id after a reopening).
+void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
+                    ProofLog& log) {
+  std::vector<std::vector<StateId>> children(nodes.size());
+  for (StateId id = 0; id < nodes.size(); ++id)
+    if (id != root && nodes[id].action >= 0) children[nodes[id].parent].push_back(id);
+  std::vector<bool> needed(nodes.size(), false);
+  needed[root] = true;
+  for (StateId id = 0; id < nodes.size(); ++id) {
+    if (!nodes[id].closed) continue;
+    for (StateId a = id; !needed[a]; a = nodes[a].parent) needed[a] = true;  // parent g < child g: no cycles
+  }
+  std::vector<std::int64_t> index(nodes.size(), -1);
+  std::vector<StateId> queue{root};
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const StateId id = queue[q];
+    ProofLogEntry e;
+    e.parent = id == root ? -1 : index[nodes[id].parent];
+    e.action = id == root ? -1 : nodes[id].action;
+    e.g = nodes[id].g;
+    e.expanded = nodes[id].closed;
+    const StateView v = registry.get(id);
+    e.values.assign(v.values, v.values + slots);
+    index[id] = static_cast<std::int64_t>(log.entries.size());
+    log.entries.push_back(std::move(e));
+    for (StateId c : children[id])
+      if (needed[c]) queue.push_back(c);
+  }
+  log.complete = true;
+}
+
 }  // namespace
 
 BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristic, const BestFirstOptions& options,
@@ -167,7 +198,14 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       return out;
     }
   }
-  if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) return out;
+  // Proof logging (proof_log.hpp): only where every state not expanded at exhaustion has g >= the bound.
+  const bool logs = options.proof_log != nullptr && monotone && options.prefix.empty() && dominance == nullptr &&
+                    heuristic.name() == "blind";
+  if (options.proof_log) *options.proof_log = ProofLog{};
+  if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) {
+    if (logs) fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
+    return out;
+  }
   if (std::isfinite(nodes[root].h))
     open.push({options.g_weight * root_g + options.h_weight * nodes[root].h, nodes[root].h, root_g, root});
 
@@ -261,6 +299,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     }
   }
   budget.peak_bytes = std::max(budget.peak_bytes, bytes());
+  if (logs && out.end == BestFirstOutcome::End::Exhausted)
+    fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "planner/heuristic.hpp"
 #include "planner/numeric_dominance.hpp"
 #include "planner/plan.hpp"
+#include "planner/proof_log.hpp"
 
 namespace auvplan::planner {
 
@@ -31,6 +32,10 @@ struct BestFirstOptions {
   // How many of the latest states with the same key a new state is compared with (the check is optional: fewer
   // comparisons only prune less).
   std::size_t dominance_window = 64;
+  // When set: at exhaustion, the expanded states for an optimality certificate (proof_log.hpp). Only a blind search
+  // from the initial state without dominance logs (complete = true); the log costs nothing during the search, it is
+  // read from the search's own nodes at the end.
+  ProofLog* proof_log = nullptr;
 };
 
 struct BestFirstOutcome {

@@ -91,9 +91,6 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     result.stopped = SearchStatus::Timeout;
     return finish();
   }
-  // Unsolvable even in the relaxation, or proven so by the grounder.
-  if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
-
   // The proving heuristic on first use; nullptr when building it was interrupted (result.stopped says why).
   auto proving_heuristic = [&]() -> Heuristic* {
     if (!proving) {
@@ -126,6 +123,26 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (options.on_plan) options.on_plan(p);
   };
   using End = BestFirstOutcome::End;
+  // The certifying search (PlannerOptions::proof_log): blind A* without dominance, pruned by the claimed optimum.
+  auto certify = [&] {
+    if (!options.proof_log || options.algorithm != Algorithm::AStar || options.proof_log->complete) return;
+    if (!task.ground().unsolvable.empty() || !monotone || result.stopped != SearchStatus::Solved) return;
+    if (result.plan && !result.optimal) return;
+    BlindHeuristic blind_h;
+    BestFirstOptions o;
+    if (result.plan) o.incumbent = result.plan->cost;
+    o.prune_with_h = true;
+    o.proof_log = options.proof_log;
+    const auto out = best_first_search(task, blind_h, o, budget, improve);
+    result.stopped = status_of(out.end);
+    if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
+  };
+  // Unsolvable even in the relaxation, or proven so by the grounder.
+  if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) {
+    certify();
+    return finish();
+  }
+
   // One search phase, pruned by the incumbent. When it exhausts its space with a plan in hand, every path cheaper
   // than the incumbent was considered (monotone costs: pruning by g, or by g + h with an admissible h), so the
   // incumbent is optimal; without a plan the task is unsolvable.
@@ -190,9 +207,20 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     case Algorithm::WeightedAStar:
       phase(*guide, 1.0, options.weight, false, false);
       break;
-    case Algorithm::AStar:
-      phase(*guide, 1.0, 1.0, false, true);
+    case Algorithm::AStar: {
+      // A blind A* without dominance logs its own proof; any other is followed by the certifying search.
+      const bool logs_itself = guide->name() == "blind" && dominance_used == nullptr;
+      BestFirstOptions o;
+      o.prune_with_h = true;
+      o.dominance = dominance_used;
+      o.proof_log = logs_itself ? options.proof_log : nullptr;
+      const auto out = best_first_search(task, *guide, o, budget, improve);
+      record_bound(out);
+      result.stopped = status_of(out.end);
+      if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
+      certify();
       break;
+    }
     case Algorithm::Anytime: {
       if (first_plan() != End::FirstPlan) break;
       polish();

@@ -1,0 +1,32 @@
+#pragma once
+// What an exhausted A* logs for an optimality certificate (docs/verification.md, "Optimality certificates"): the
+// states it expanded, each named by its parent and the action that reached it (so that a checker can recompute it
+// exactly), with the search's g and numeric values for cross-checking. Filled only when the search exhausted its
+// space with pure g pruning (blind heuristic, no dominance): then every state not expanded has g >= the bound.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/compiled_task.hpp"
+
+namespace auvplan::planner {
+
+struct ProofLogEntry {
+  std::int64_t parent = -1;  // index into ProofLog::entries (parents come first); -1 for the initial state
+  int action = -1;           // ground action index reaching it from the parent; -1 for the initial state
+  double g = 0.0;            // the search's g (metric change from the initial state)
+  bool expanded = false;     // false: listed only as an ancestor of an expanded state
+  std::vector<double> values;  // the search's numeric slots
+};
+
+struct ProofLog {
+  bool complete = false;  // set by a search that exhausted its space under g pruning only
+  std::vector<ProofLogEntry> entries;
+};
+
+// Writes the certificate's line format (version 1, docs/verification.md). `claim` is "optimal" or "unsolvable";
+// `bound_exact` the exact metric value of the optimal plan (the validator's), ignored for "unsolvable".
+std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,
+                                         const std::string& bound_exact);
+
+}  // namespace auvplan::planner
