@@ -1,6 +1,7 @@
 # verify: SMT encodings (Z3), invariant obligations, deadlock BMC, optimality certificates, plan validator.
 add_library(verify
   certificate.cpp
+  certificate_costs.cpp
   counterexample_problem.cpp
   deadlock.cpp
   evaluator.cpp
@@ -11,6 +12,8 @@ add_library(verify
   loss.cpp
   obligation.cpp
   optimality.cpp
+  optimality_certificate_check.cpp
+  optimality_certificate_file.cpp
   plan_file.cpp
   rational.cpp
   sha256.cpp

@@ -198,10 +198,9 @@ void check(const Evaluator& ev, const model::Condition& condition, const Binding
   }
 }
 
-// The state after `step` from `before`; throws Failure.
-State apply(const Evaluator& ev, const model::Action& action, const Binding& binding, const State& before,
-            const std::string& where, std::vector<std::string>& notes) {
-  check(ev, action.precondition, binding, before, "precondition");
+// The effects of a step whose precondition holds; throws Failure.
+State apply_effects(const Evaluator& ev, const model::Action& action, const Binding& binding, const State& before,
+                    const std::string& where, std::vector<std::string>& notes) {
   const StepReplay replay(ev, before);
   Collected effects;
   for (const auto& e : action.effects) replay.collect(e, binding, effects);
@@ -222,7 +221,30 @@ State apply(const Evaluator& ev, const model::Action& action, const Binding& bin
   return after;
 }
 
+// The state after `step` from `before`; throws Failure.
+State apply(const Evaluator& ev, const model::Action& action, const Binding& binding, const State& before,
+            const std::string& where, std::vector<std::string>& notes) {
+  check(ev, action.precondition, binding, before, "precondition");
+  return apply_effects(ev, action, binding, before, where, notes);
+}
+
 }  // namespace
+
+std::optional<State> successor(const Evaluator& ev, const model::Action& action, const Binding& binding,
+                               const State& before) {
+  // holds() gives what check() decides, without building the explanation of a false precondition.
+  try {
+    if (!ev.holds(action.precondition, binding, before)) return std::nullopt;
+  } catch (const EvaluationError&) {
+    return std::nullopt;
+  }
+  std::vector<std::string> notes;
+  try {
+    return apply_effects(ev, action, binding, before, "", notes);
+  } catch (const Failure&) {
+    return std::nullopt;
+  }
+}
 
 std::string ValidationFailure::message() const {
   if (step == 0) return detail;

@@ -18,6 +18,7 @@
 
 #include "model/domain.hpp"
 #include "model/problem.hpp"
+#include "verify/evaluator.hpp"
 #include "verify/plan_file.hpp"
 #include "verify/rational.hpp"
 #include "verify/state.hpp"
@@ -81,6 +82,12 @@ struct ValidationOptions {
 
 ValidationResult validate(const model::Domain& domain, const model::Problem& problem,
                           const std::vector<PlanStep>& plan, const ValidationOptions& options = {});
+
+// One step with the validator's semantics: the state after `action` under `binding` (types already checked), or
+// nullopt where validate() would fail the step (a false precondition, an undefined fluent, a division by zero,
+// conflicting effects, a number beyond kMaxNumberBits). What the optimality certificate checker expands states with.
+std::optional<State> successor(const Evaluator& ev, const model::Action& action, const Binding& binding,
+                               const State& before);
 
 // The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined. With the
 // domain, the atoms and fluents no action changes go to State::statics.

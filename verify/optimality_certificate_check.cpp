@@ -1,0 +1,282 @@
+#include "verify/optimality_certificate_check.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "model/error.hpp"
+#include "model/grounding.hpp"
+#include "verify/certificate_costs.hpp"
+#include "verify/evaluator.hpp"
+#include "verify/validator.hpp"
+
+namespace auvplan::verify {
+
+namespace {
+
+using Kind = CertificateVerdict::Kind;
+
+struct Candidate {
+  const model::Action* action = nullptr;
+  Binding binding;
+  std::string text;  // "(survey wp0 wp1)"
+};
+
+// Thrown on the first failing item, caught in check_optimality_certificate().
+struct Rejection {
+  long long state;
+  std::string action;
+  std::string condition;
+  std::string detail;
+};
+
+// The exact state without the cost functions: what a search state is. Statics are shared by all the states.
+std::string state_key(const State& s, const std::set<std::string>& cost_functions) {
+  std::string key;
+  for (const auto& atom : s.atoms) key += atom.to_string();
+  key += '|';
+  for (const auto& [fluent, value] : s.fluents) {
+    if (cost_functions.contains(fluent.name)) continue;
+    key += fluent.to_string() + '=' + (value ? value->exact_string() : std::string("?")) + ';';
+  }
+  return key;
+}
+
+bool close(double claimed, const Rational& exact) {
+  const double e = exact.to_double();
+  return std::abs(claimed - e) <= 1e-6 * std::max(1.0, std::abs(e));
+}
+
+Rational parse_bound(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash != std::string::npos) return Rational::fraction(text.substr(0, slash), text.substr(slash + 1));
+  return Rational(model::Number::parse(text));
+}
+
+// Binds a step's arguments (arity and types checked); nullopt when it names no valid ground action.
+std::optional<Candidate> bind(const Evaluator& ev, const model::Domain& domain, const PlanStep& step) {
+  const model::Action* action = domain.find_action(step.action);
+  if (action == nullptr || action->parameters.size() != step.arguments.size()) return std::nullopt;
+  Candidate c{action, {}, step.to_string()};
+  for (std::size_t i = 0; i < step.arguments.size(); ++i) {
+    if (ev.types_of(step.arguments[i]) == nullptr || !ev.has_type(step.arguments[i], action->parameters[i].types))
+      return std::nullopt;
+    c.binding[action->parameters[i].name] = step.arguments[i];
+  }
+  return c;
+}
+
+bool is_goal(const Evaluator& ev, const model::Problem& problem, const State& s) {
+  try {
+    return ev.holds(problem.goal, {}, s);
+  } catch (const EvaluationError&) {
+    return false;  // the validator fails such a plan
+  }
+}
+
+class Checker {
+ public:
+  Checker(const model::Domain& domain, const model::Problem& problem, const OptimalityCertificate& certificate,
+          const CertificateCosts& costs, CertificateVerdict& verdict)
+      : domain_(domain), problem_(problem), cert_(certificate), costs_(costs), ev_(domain, problem), v_(verdict) {}
+
+  void run() {
+    if (cert_.domain != domain_.name || cert_.problem != problem_.name)
+      throw Rejection{-1, "", "task", "the certificate is for domain '" + cert_.domain + "', problem '" +
+                                          cert_.problem + "', not '" + domain_.name + "', '" + problem_.name + "'"};
+    if (cert_.states.empty()) throw Rejection{-1, "", "initial state", "the certificate lists no state"};
+    candidates();
+    replay_states();
+    const bool unsolvable = cert_.claim == OptimalityCertificate::Claim::Unsolvable;
+    std::optional<Rational> bound_g;  // nullopt: +infinity
+    if (!unsolvable) {
+      Rational b;
+      try {
+        b = parse_bound(cert_.bound);
+      } catch (const std::exception&) {
+        throw Rejection{-1, "", "claim", "malformed bound '" + cert_.bound + "'"};
+      }
+      const Rational claimed_min = costs_.unit || costs_.minimize ? b : -b;
+      bound_g = claimed_min - m0_;
+    }
+    auto below = [&](const Rational& g) { return !bound_g || g < *bound_g; };
+    auto bound_text = [&] { return bound_g ? bound_g->to_string() : std::string("infinity (unsolvable)"); };
+    if (!cert_.states[0].expanded && below(Rational(0)))
+      throw Rejection{0, "", "initial state in C", "the initial state is not expanded and the bound " + bound_text() +
+                                                        " exceeds 0"};
+    for (std::size_t i = 0; i < cert_.states.size(); ++i) {
+      if (!cert_.states[i].expanded) continue;
+      ++v_.expanded;
+      const State& s = states_[i];
+      const Rational& g = g_[i];
+      const auto id = static_cast<long long>(i);
+      if (below(g) && is_goal(ev_, problem_, s))
+        throw Rejection{id, "", "goal state below the bound",
+                        "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
+      const Rational m = metric(s, id, "");
+      for (const Candidate& a : candidates_) {
+        std::optional<State> next = successor(ev_, *a.action, a.binding, s);
+        if (!next) continue;
+        ++v_.successors;
+        Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a.text) - m;
+        if (cost.sign() < 0)
+          throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
+        Rational ng = g + cost;
+        const auto it = expanded_.find(state_key(*next, costs_.cost_functions));
+        if (it != expanded_.end() && g_[it->second] <= ng) continue;
+        if (!below(ng)) continue;
+        throw Rejection{id, a.text, it == expanded_.end() ? "successor in C or g + cost >= bound"
+                                                           : "successor's g <= g + cost, or g + cost >= bound",
+                        (it == expanded_.end() ? std::string("the successor is no expanded state of the certificate")
+                                               : "the successor is state " + std::to_string(it->second) + " with g = " +
+                                                     g_[it->second].to_string()) +
+                            "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() +
+                            " < bound " + bound_text()};
+      }
+    }
+  }
+
+ private:
+  Rational metric(const State& s, long long id, const std::string& action) const {
+    try {
+      return min_form_metric(costs_, ev_, problem_, s);
+    } catch (const EvaluationError& e) {
+      throw Rejection{id, action, "metric defined", e.what()};
+    }
+  }
+
+  // Every ground action the model's grounder instantiates (relaxed reachability off), once per schema and arguments.
+  void candidates() {
+    model::GroundingOptions o;
+    o.relaxed_reachability = false;
+    const model::GroundTask task = model::ground(domain_, problem_, o);
+    std::set<std::string> seen;
+    for (const auto& a : task.actions) {
+      if (a.auxiliary) continue;
+      PlanStep step;
+      step.action = a.schema;
+      step.arguments = a.arguments;
+      if (!seen.insert(step.to_string()).second) continue;
+      if (auto c = bind(ev_, domain_, step)) candidates_.push_back(std::move(*c));
+    }
+    v_.candidate_actions = candidates_.size();
+  }
+
+  // Recomputes every listed state from its parent with the validator's step; cross-checks the listed g and values.
+  void replay_states() {
+    const State initial = initial_state(domain_, problem_);
+    m0_ = metric(initial, 0, "");
+    for (std::size_t i = 0; i < cert_.states.size(); ++i) {
+      const CertificateState& cs = cert_.states[i];
+      const auto id = static_cast<long long>(i);
+      if (cs.parent < 0) {
+        if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
+        states_.push_back(initial);
+        g_.emplace_back(0);
+      } else {
+        if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
+        const auto p = static_cast<std::size_t>(cs.parent);
+        const std::optional<Candidate> a = bind(ev_, domain_, *cs.action);
+        if (!a) throw Rejection{id, cs.action->to_string(), "known action", "no such ground action in the domain"};
+        std::optional<State> next = successor(ev_, *a->action, a->binding, states_[p]);
+        if (!next)
+          throw Rejection{id, a->text, "applicable in the parent",
+                          "the action is not applicable in state " + std::to_string(p)};
+        const Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a->text) - metric(states_[p], id, "");
+        g_.push_back(g_[p] + cost);
+        states_.push_back(std::move(*next));
+      }
+      if (!close(cs.g, g_[i]))
+        throw Rejection{id, "", "listed g", "the certificate says g = " + std::to_string(cs.g) +
+                                                ", the exact cost of its path is " + g_[i].to_string()};
+      if (cs.values.size() != cert_.value_names.size())
+        throw Rejection{id, "", "listed values", "wrong number of values"};
+      for (std::size_t k = 0; k < cs.values.size(); ++k) {
+        const std::optional<Rational> exact = states_[i].value(cert_.value_names[k]);
+        const bool same = exact ? cs.values[k] && close(*cs.values[k], *exact) : !cs.values[k];
+        if (!same)
+          throw Rejection{id, "", "listed values",
+                          cert_.value_names[k].to_string() + " is listed as " +
+                              (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) +
+                              ", exactly " + (exact ? exact->to_string() : std::string("undefined"))};
+      }
+      if (cs.expanded) {
+        auto [it, inserted] = expanded_.try_emplace(state_key(states_[i], costs_.cost_functions), i);
+        if (!inserted && g_[i] < g_[it->second]) it->second = i;  // the same state twice: its least g
+      }
+    }
+    v_.states = cert_.states.size();
+  }
+
+  const model::Domain& domain_;
+  const model::Problem& problem_;
+  const OptimalityCertificate& cert_;
+  const CertificateCosts& costs_;
+  const Evaluator ev_;
+  CertificateVerdict& v_;
+  std::vector<Candidate> candidates_;
+  std::vector<State> states_;
+  std::vector<Rational> g_;
+  Rational m0_;
+  std::unordered_map<std::string, std::size_t> expanded_;
+};
+
+}  // namespace
+
+std::string CertificateVerdict::summary() const {
+  switch (kind) {
+    case Kind::Certified:
+      return "certified: " +
+             (claim == "unsolvable" ? std::string("no plan exists") : "every plan has metric " + bound + " or worse") +
+             " (" + std::to_string(states) + " states, " + std::to_string(expanded) + " expanded, " +
+             std::to_string(successors) + " successors checked)";
+    case Kind::Unsupported:
+      return "unsupported: " + reason;
+    case Kind::Rejected:
+      break;
+  }
+  std::string s = "rejected: ";
+  if (state >= 0) {
+    s += "state " + std::to_string(state);
+    if (line > 0) s += " (line " + std::to_string(line) + ")";
+    if (!action.empty()) s += ", action " + action;
+    s += ": ";
+  }
+  return s + condition + ": " + detail;
+}
+
+CertificateVerdict check_optimality_certificate(const model::Domain& domain, const model::Problem& problem,
+                                                const OptimalityCertificate& certificate) {
+  const auto start = std::chrono::steady_clock::now();
+  CertificateVerdict v;
+  v.claim = certificate.claim == OptimalityCertificate::Claim::Optimal ? "optimal" : "unsolvable";
+  if (certificate.claim == OptimalityCertificate::Claim::Optimal) v.bound = certificate.bound;
+  const CertificateCosts costs = analyse_certificate_costs(domain, problem);
+  if (!costs.supported) {
+    v.kind = Kind::Unsupported;
+    v.reason = costs.reason;
+  } else {
+    try {
+      Checker(domain, problem, certificate, costs, v).run();
+      v.kind = Kind::Certified;
+    } catch (const Rejection& r) {
+      v.kind = Kind::Rejected;
+      v.state = r.state;
+      if (r.state >= 0 && static_cast<std::size_t>(r.state) < certificate.states.size())
+        v.line = certificate.states[static_cast<std::size_t>(r.state)].line;
+      v.action = r.action;
+      v.condition = r.condition;
+      v.detail = r.detail;
+    } catch (const model::InputError& e) {
+      v.kind = Kind::Unsupported;
+      v.reason = std::string("grounding for the candidate actions failed: ") + e.what();
+    }
+  }
+  v.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return v;
+}
+
+}  // namespace auvplan::verify

@@ -1,0 +1,53 @@
+#pragma once
+// The independent checker of optimality certificates (docs/verification.md, "Optimality certificates"). It shares
+// no code with the planner: states are recomputed from the lifted domain and problem with the validator's exact
+// semantics (verify/validator.hpp: successor()), costs and bounds in exact rationals.
+//
+// A certificate lists states, each reached from an earlier one by a named action; those marked expanded form the set
+// C. With g(s) the checker's exact cost of the listed path to s, and c the claimed bound (in minimisation form,
+// relative to the initial state's metric; +infinity for "unsolvable"), the checker establishes:
+//   1. the initial state is in C (or c <= 0);
+//   2. for every s in C and every applicable ground action a, with s' = a(s) and cost k = M(s') - M(s):
+//      s' matches (exactly, cost functions left out) some t in C with g(t) <= g(s) + k, or g(s) + k >= c;
+//   3. no goal state in C has g(s) < c;
+//   4. every step cost is >= 0 in every reachable state (certificate_costs.hpp).
+// By induction on a plan's steps, the plan stays in C with g <= its prefix costs until a step whose cost puts it at
+// >= c, or it ends in a goal state of C; either way it costs >= c. The candidate ground actions come from the model's
+// grounder (model/grounding.hpp) with relaxed reachability off (only static folding: an action whose static
+// precondition is false initially is false in every state); applicability, successors and costs are the
+// validator's own. The listed g and values are only cross-checked (within 1e-6 relative): a mismatch means the
+// certificate was not written for this task by a search that agrees with the validator.
+#include <cstddef>
+#include <optional>
+#include <string>
+
+#include "model/domain.hpp"
+#include "model/problem.hpp"
+#include "verify/optimality_certificate_file.hpp"
+
+namespace auvplan::verify {
+
+struct CertificateVerdict {
+  enum class Kind { Certified, Rejected, Unsupported };
+  Kind kind = Kind::Rejected;
+  std::string claim;        // "optimal" or "unsolvable"
+  std::string bound;        // the claimed optimum's metric value (exact), empty for "unsolvable"
+  // Rejected: the first failing item. state: the certificate's state id (-1: the certificate as a whole); action:
+  // the ground action ("" when none); condition: which check failed; detail: the values involved.
+  long long state = -1;
+  int line = 0;             // the state's line in the file (0: none)
+  std::string action;
+  std::string condition;
+  std::string detail;
+  std::string reason;       // Unsupported: why
+  std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0;
+  double time_s = 0.0;
+  // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or
+  // "unsupported: REASON".
+  std::string summary() const;
+};
+
+CertificateVerdict check_optimality_certificate(const model::Domain& domain, const model::Problem& problem,
+                                                const OptimalityCertificate& certificate);
+
+}  // namespace auvplan::verify
