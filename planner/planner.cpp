@@ -133,7 +133,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (result.plan) o.incumbent = result.plan->cost;
     o.prune_with_h = true;
     o.proof_log = options.proof_log;
+    const double start = budget.elapsed_s();
     const auto out = best_first_search(task, blind_h, o, budget, improve);
+    options.proof_log->certifying_search = true;
+    options.proof_log->search_time_s = budget.elapsed_s() - start;
     result.stopped = status_of(out.end);
     if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
   };
@@ -214,7 +217,9 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       o.prune_with_h = true;
       o.dominance = dominance_used;
       o.proof_log = logs_itself ? options.proof_log : nullptr;
+      const double start = budget.elapsed_s();
       const auto out = best_first_search(task, *guide, o, budget, improve);
+      if (logs_itself && options.proof_log) options.proof_log->search_time_s = budget.elapsed_s() - start;
       record_bound(out);
       result.stopped = status_of(out.end);
       if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);

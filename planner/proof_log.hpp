@@ -22,6 +22,8 @@ struct ProofLogEntry {
 struct ProofLog {
   bool complete = false;  // set by a search that exhausted its space under g pruning only
   std::vector<ProofLogEntry> entries;
+  bool certifying_search = false;  // written by a second, blind search after the proving A* (planner.hpp)
+  double search_time_s = 0.0;      // the time of the search that wrote it
 };
 
 // Writes the certificate's line format (version 1, docs/verification.md). `claim` is "optimal" or "unsolvable";

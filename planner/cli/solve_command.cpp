@@ -28,6 +28,7 @@
 #include "planner/compiled_task.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
+#include "planner/proof_log.hpp"
 #include "verify/plan_file.hpp"
 #include "verify/validator.hpp"
 
@@ -44,6 +45,7 @@ struct SolveOptions {
   std::string plan_file;
   bool json = false;
   bool no_dominance = false;  // --no-dominance: the search without dominance pruning (to measure it)
+  std::string certificate_file;  // --certificate: the optimality certificate (planner/proof_log.hpp)
 };
 
 struct CheckedPlan {
@@ -115,6 +117,9 @@ int run_solve(const SolveOptions& o) {
     options.heuristic = o.heuristic;
   }
   options.dominance_pruning = !o.no_dominance;
+  if (!o.certificate_file.empty() && !o.optimal) throw model::InputError("--certificate needs --optimal");
+  planner::ProofLog proof_log;
+  if (!o.certificate_file.empty()) options.proof_log = &proof_log;
   const auto names = planner::heuristic_names();
   if (std::find(names.begin(), names.end(), options.heuristic) == names.end()) {
     std::string known;
@@ -197,6 +202,33 @@ int run_solve(const SolveOptions& o) {
     if (!o.plan_file.empty()) write_text_output(o.plan_file, ipc_text(*best));
   }
   const std::string status(planner::to_string(r.status));
+  // The certificate: of optimality when proven, of unsolvability when the search ended without a plan.
+  nlohmann::json certificate = nullptr;
+  if (!o.certificate_file.empty()) {
+    const bool unsolvable = !best && r.status == planner::SearchStatus::Unsolvable;
+    const bool has_goal_actions = std::any_of(ground.actions.begin(), ground.actions.end(),
+                                              [](const model::GroundAction& a) { return a.auxiliary; });
+    std::string why_not;
+    if (!(best && r.optimal) && !unsolvable)
+      why_not = "nothing proven (the search stopped: " + std::string(planner::to_string(r.stopped)) + ")";
+    else if (has_goal_actions)
+      why_not = "a disjunctive goal (the grounder's goal actions are no steps of the PDDL domain)";
+    else if (!proof_log.complete)
+      why_not = !task.ground().unsolvable.empty() ? "the grounder alone proved the task unsolvable (no search)"
+                : !task.monotone_cost()          ? "step costs are not provably >= 0"
+                                                 : "the certifying search stopped: " +
+                                                       std::string(planner::to_string(r.stopped));
+    certificate = {{"file", o.certificate_file}, {"written", why_not.empty()}, {"states", nullptr},
+                   {"certifying_search", proof_log.certifying_search}, {"search_time_s", proof_log.search_time_s}};
+    if (why_not.empty()) {
+      write_text_output(o.certificate_file,
+                        planner::write_optimality_certificate(task, proof_log, unsolvable ? "unsolvable" : "optimal",
+                                                              best ? best->cost_exact : ""));
+      certificate["states"] = proof_log.entries.size();
+    } else {
+      certificate["reason"] = why_not;
+    }
+  }
   if (o.json) {
     nlohmann::json j{{"status", status},
                      {"cost", nullptr},
@@ -217,6 +249,7 @@ int run_solve(const SolveOptions& o) {
     nlohmann::json history = nlohmann::json::array();
     for (const auto& c : improvements) history.push_back({{"cost", c.cost}, {"time_s", c.time_s}});
     j["improvements"] = history;
+    if (!certificate.is_null()) j["certificate"] = certificate;
     if (best) {
       j["cost"] = best->cost;
       j["cost_exact"] = best->cost_exact;
@@ -232,6 +265,14 @@ int run_solve(const SolveOptions& o) {
         std::cout << "search stopped: " << planner::to_string(r.stopped) << "\n";
     } else {
       std::cout << "no plan: " << status << "\n";
+    }
+    if (!certificate.is_null()) {
+      if (certificate["written"].get<bool>())
+        std::cout << "certificate: " << o.certificate_file << " (" << proof_log.entries.size() << " states, "
+                  << (proof_log.certifying_search ? "certifying blind search " : "logged by the blind A* ")
+                  << format_cost(proof_log.search_time_s) << " s)\n";
+      else
+        std::cout << "certificate: not written: " << certificate["reason"].get<std::string>() << "\n";
     }
     std::cout << "expanded: " << r.expanded << ", generated: " << r.generated << "\n"
               << "time: " << format_cost(time_s) << " s\n";
@@ -257,6 +298,9 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
                   "Heuristic (" + names + "): guides the anytime search (default " + defaults.heuristic +
                       "), or A*'s with --optimal (default " + defaults.admissible_heuristic + ")");
   cmd->add_option("--plan", options->plan_file, "Write the best plan to this file (IPC format)");
+  cmd->add_option("--certificate", options->certificate_file,
+                  "With --optimal: write an optimality (or unsolvability) certificate to FILE, checked by `auvplan "
+                  "verify DOMAIN PROBLEM --check-certificate FILE` (docs/verification.md)");
   cmd->add_flag("--no-dominance", options->no_dominance,
                 "Search without numeric dominance pruning (docs/benchmarks.md measures what it saves)");
   cmd->add_flag(

@@ -24,6 +24,7 @@
 #include "verify/invariants.hpp"
 #include "verify/loss.hpp"
 #include "verify/optimality.hpp"
+#include "verify/optimality_certificate_check.hpp"
 #include "verify/plan_file.hpp"
 #include "verify/validator.hpp"
 
@@ -40,6 +41,7 @@ struct VerifyOptions {
   int bound = 0;  // 0: default (deadlock: 20; optimality: the execution-length bound)
   std::string optimality_plan;
   std::string certificate;
+  std::string check_certificate;  // --check-certificate: an optimality certificate of `solve --certificate`
   std::string tolerance = "0";
   unsigned timeout_s = 600;
   bool deadlock_free = false;
@@ -87,13 +89,18 @@ int run_verify(const VerifyOptions& o) {
   std::optional<model::Problem> problem;
   if (!o.problem.empty()) problem = model::read_problem_file(o.problem, domain);
   const bool loss = !o.loss_check.empty();
-  if ((o.deadlock || !o.optimality_plan.empty() || loss) && !problem)
-    throw model::InputError("--deadlock, --optimality and --loss-check need a PROBLEM");
+  const bool check_certificate = !o.check_certificate.empty();
+  if ((o.deadlock || !o.optimality_plan.empty() || loss || check_certificate) && !problem)
+    throw model::InputError("--deadlock, --optimality, --loss-check and --check-certificate need a PROBLEM");
   if (o.loss_check.size() > 2) throw model::InputError("--loss-check takes ORIGINAL_DOMAIN [ORIGINAL_PROBLEM]");
   if (!o.certificate.empty() && o.optimality_plan.empty())
     throw model::InputError("--certificate needs --optimality PLAN");
-  if (!o.invariants && !o.deadlock && o.optimality_plan.empty() && !loss)
-    throw model::InputError("nothing to verify: give --invariants, --deadlock, --optimality PLAN or --loss-check");
+  if (!o.invariants && !o.deadlock && o.optimality_plan.empty() && !loss && !check_certificate)
+    throw model::InputError(
+        "nothing to verify: give --invariants, --deadlock, --optimality PLAN, --loss-check or --check-certificate");
+  // Read before any proof runs: a malformed certificate is bad input (exit 2), naming its file, line and field.
+  std::optional<verify::OptimalityCertificate> optimality_certificate;
+  if (check_certificate) optimality_certificate = verify::read_optimality_certificate_file(o.check_certificate);
   // The original domain of --loss-check ('survey': the built-in one without the deadlock options) and its
   // problem (default: PROBLEM without the facts of predicates the original does not declare, e.g. has_survey).
   std::optional<model::Domain> original_domain;
@@ -265,6 +272,32 @@ int run_verify(const VerifyOptions& o) {
       }
     }
   }
+  if (check_certificate) {
+    const verify::CertificateVerdict v = verify::check_optimality_certificate(domain, *problem, *optimality_certificate);
+    holds = holds && v.kind == verify::CertificateVerdict::Kind::Certified;
+    const char* result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
+                         : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"
+                                                                                 : "unsupported";
+    nlohmann::json j{{"result", result},
+                     {"claim", v.claim},
+                     {"bound", v.bound.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.bound)},
+                     {"states", v.states},
+                     {"expanded", v.expanded},
+                     {"candidate_actions", v.candidate_actions},
+                     {"successors", v.successors},
+                     {"time_s", v.time_s},
+                     {"failure", nullptr}};
+    if (v.kind == verify::CertificateVerdict::Kind::Rejected)
+      j["failure"] = {{"state", v.state >= 0 ? nlohmann::json(v.state) : nlohmann::json(nullptr)},
+                      {"line", v.line > 0 ? nlohmann::json(v.line) : nlohmann::json(nullptr)},
+                      {"action", v.action.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.action)},
+                      {"condition", v.condition},
+                      {"detail", v.detail}};
+    if (!v.reason.empty()) j["reason"] = v.reason;
+    out["certificate_check"] = j;
+    if (!o.json)
+      std::cout << "certificate " << o.check_certificate << ": " << v.summary() << " (" << v.time_s << " s)\n";
+  }
   out.update(limits.report(stopped));
   if (o.json) std::cout << out.dump(2) << "\n";
   else if (stopped != Stop::None) std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
@@ -291,6 +324,9 @@ void register_verify_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--optimality", options->optimality_plan, "Certify that PLAN (IPC plan file) is cost-optimal");
   cmd->add_option("--tolerance", options->tolerance, "Cheaper means cheaper by more than this (default 0)");
   cmd->add_option("--certificate", options->certificate, "Write the plan certificate (JSON) to FILE");
+  cmd->add_option("--check-certificate", options->check_certificate,
+                  "Check an optimality certificate written by `solve --optimal --certificate FILE` (exact, without "
+                  "Z3): exit 0 certified, 1 rejected or unsupported, 2 malformed");
   cmd->add_option("--timeout", options->timeout_s, "Z3 timeout per query in seconds (default 600)");
   add_limit_options(*cmd, options->limits,
                     "Wall-clock limit in seconds for the whole verification; queries not reached are unknown "
