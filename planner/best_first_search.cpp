@@ -19,6 +19,7 @@ struct Node {
   StateId parent = 0;
   int action = -1;
   bool closed = false;
+  bool expanded = false;  // expanded at its current g (a proof log's set C); dominance closes without expanding
 };
 
 struct Entry {
@@ -47,7 +48,7 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
   std::vector<bool> needed(nodes.size(), false);
   needed[root] = true;
   for (StateId id = 0; id < nodes.size(); ++id) {
-    if (!nodes[id].closed) continue;
+    if (!nodes[id].expanded) continue;
     for (StateId a = id; !needed[a]; a = nodes[a].parent) needed[a] = true;  // parent g < child g: no cycles
   }
   std::vector<std::int64_t> index(nodes.size(), -1);
@@ -58,7 +59,7 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
     e.parent = id == root ? -1 : index[nodes[id].parent];
     e.action = id == root ? -1 : nodes[id].action;
     e.g = nodes[id].g;
-    e.expanded = nodes[id].closed;
+    e.expanded = nodes[id].expanded;
     const StateView v = registry.get(id);
     e.values.assign(v.values, v.values + slots);
     index[id] = static_cast<std::int64_t>(log.entries.size());
@@ -199,8 +200,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     }
   }
   // Proof logging (proof_log.hpp): only where every state not expanded at exhaustion has g >= the bound.
-  const bool logs = options.proof_log != nullptr && monotone && options.prefix.empty() && dominance == nullptr &&
-                    heuristic.name() == "blind";
+  // Dominance pruning is covered: the checker finds a dominating expanded state itself (its own relation).
+  const bool logs = options.proof_log != nullptr && monotone && options.prefix.empty() && heuristic.name() == "blind";
   if (options.proof_log) *options.proof_log = ProofLog{};
   if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) {
     if (logs) fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
@@ -240,6 +241,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     const StateView s = registry.get(e.id);
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
+    n.expanded = true;
     ++budget.expanded;
     ++expanded_here;
     const double g = n.g;
@@ -262,7 +264,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       }
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
-        nodes.push_back({ng, 0.0, e.id, a, false});
+        nodes.push_back({ng, 0.0, e.id, a, false, false});
         if (dominance) file(key, sid);
       } else {
         Node& old = nodes[sid];
@@ -271,6 +273,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
         old.parent = e.id;
         old.action = a;
         old.closed = false;
+        old.expanded = false;
       }
       const bool goal = task.is_goal(succ_bits.data(), succ_values.data());
       if (goal && record(sid, ng) && options.stop_at_first) {

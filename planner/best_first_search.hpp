@@ -33,8 +33,9 @@ struct BestFirstOptions {
   // comparisons only prune less).
   std::size_t dominance_window = 64;
   // When set: at exhaustion, the expanded states for an optimality certificate (proof_log.hpp). Only a blind search
-  // from the initial state without dominance logs (complete = true); the log costs nothing during the search, it is
-  // read from the search's own nodes at the end.
+  // from the initial state logs (complete = true); dominance pruning is allowed (the checker justifies each pruned
+  // state by a dominating expanded one). The log costs nothing during the search: it is read from the search's own
+  // nodes at the end.
   ProofLog* proof_log = nullptr;
 };
 

@@ -123,7 +123,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (options.on_plan) options.on_plan(p);
   };
   using End = BestFirstOutcome::End;
-  // The certifying search (PlannerOptions::proof_log): blind A* without dominance, pruned by the claimed optimum.
+  // The certifying search (PlannerOptions::proof_log): blind A*, pruned by the claimed optimum.
   auto certify = [&] {
     if (!options.proof_log || options.algorithm != Algorithm::AStar || options.proof_log->complete) return;
     if (!task.ground().unsolvable.empty() || !monotone || result.stopped != SearchStatus::Solved) return;
@@ -132,6 +132,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     BestFirstOptions o;
     if (result.plan) o.incumbent = result.plan->cost;
     o.prune_with_h = true;
+    o.dominance = dominance_used;
     o.proof_log = options.proof_log;
     const double start = budget.elapsed_s();
     const auto out = best_first_search(task, blind_h, o, budget, improve);
@@ -211,8 +212,8 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       phase(*guide, 1.0, options.weight, false, false);
       break;
     case Algorithm::AStar: {
-      // A blind A* without dominance logs its own proof; any other is followed by the certifying search.
-      const bool logs_itself = guide->name() == "blind" && dominance_used == nullptr;
+      // A blind A* logs its own proof; any other is followed by the certifying search.
+      const bool logs_itself = guide->name() == "blind";
       BestFirstOptions o;
       o.prune_with_h = true;
       o.dominance = dominance_used;

@@ -59,9 +59,9 @@ struct PlannerOptions {
   bool dominance_pruning = true;
   SearchLimits limits;
   PlanCallback on_plan;
-  // AStar only: when set, a claim of optimality or unsolvability comes with the proof log of a blind A* without
-  // dominance pruned by the claimed optimum (proof_log.hpp): the A* itself when it is one (--heuristic blind,
-  // dominance_pruning off), else a second, certifying search after it. ProofLog::complete stays false when that
+  // AStar only: when set, a claim of optimality or unsolvability comes with the proof log of a blind A* pruned by the
+  // claimed optimum (and dominance, when on; proof_log.hpp): the A* itself when it is blind, else a second,
+  // certifying search after it. ProofLog::complete stays false when that
   // search was stopped by a limit, or when the grounder alone proved the task unsolvable.
   ProofLog* proof_log = nullptr;
 };

@@ -1,8 +1,8 @@
 #pragma once
 // What an exhausted A* logs for an optimality certificate (docs/verification.md, "Optimality certificates"): the
 // states it expanded, each named by its parent and the action that reached it (so that a checker can recompute it
-// exactly), with the search's g and numeric values for cross-checking. Filled only when the search exhausted its
-// space with pure g pruning (blind heuristic, no dominance): then every state not expanded has g >= the bound.
+// exactly), with the search's g and numeric values for cross-checking. Filled only when a blind search exhausted its
+// space: then every state not expanded has g >= the bound, or is dominated by a known state with no greater g.
 #include <cstdint>
 #include <string>
 #include <vector>

@@ -2,6 +2,7 @@
 add_library(verify
   certificate.cpp
   certificate_costs.cpp
+  certificate_dominance.cpp
   counterexample_problem.cpp
   deadlock.cpp
   evaluator.cpp

@@ -36,82 +36,6 @@ void for_each_numeric(const Effect& e, std::set<std::string>& read, Visit visit)
   for (const auto& child : e.children) for_each_numeric(child, read, visit);
 }
 
-struct Sign {
-  bool nonneg = false;
-  bool nonpos = false;
-};
-
-class SignAnalysis {
- public:
-  SignAnalysis(const model::Problem& problem, const std::set<std::string>& updated) : updated_(updated) {
-    for (const auto& fv : problem.initial_values) {
-      auto& s = initial_[fv.fluent.function];
-      const int sign = Rational(fv.value).sign();
-      if (!s.seen) {
-        s = {true, sign >= 0, sign <= 0};
-      } else {
-        s.nonneg = s.nonneg && sign >= 0;
-        s.nonpos = s.nonpos && sign <= 0;
-      }
-    }
-  }
-  // Undefined initial values are harmless: reading one fails the step.
-  bool initially_nonneg(const std::string& f) const {
-    const auto it = initial_.find(f);
-    return it == initial_.end() || it->second.nonneg;
-  }
-  Sign of(const Expression& e, const std::set<std::string>& nonneg) const {
-    switch (e.kind) {
-      case Expression::Kind::Constant: {
-        const int s = Rational(e.constant).sign();
-        return {s >= 0, s <= 0};
-      }
-      case Expression::Kind::Fluent: {
-        const std::string& f = e.fluent.function;
-        if (updated_.contains(f)) return {nonneg.contains(f), false};
-        const auto it = initial_.find(f);
-        if (it == initial_.end()) return {true, true};  // never defined: every read fails
-        return {it->second.nonneg, it->second.nonpos};
-      }
-      case Expression::Kind::Arithmetic:
-        break;
-    }
-    std::vector<Sign> s;
-    for (const auto& o : e.operands) s.push_back(of(o, nonneg));
-    switch (e.op) {
-      case ArithmeticOp::Add: {
-        Sign r{true, true};
-        for (const auto& x : s) r = {r.nonneg && x.nonneg, r.nonpos && x.nonpos};
-        return r;
-      }
-      case ArithmeticOp::Subtract:
-        return {s[0].nonneg && s[1].nonpos, s[0].nonpos && s[1].nonneg};
-      case ArithmeticOp::Negate:
-        return {s[0].nonpos, s[0].nonneg};
-      case ArithmeticOp::Multiply:
-      case ArithmeticOp::Divide: {
-        Sign r{true, false};  // the empty product is 1
-        for (const auto& x : s) {
-          const bool zero = x.nonneg && x.nonpos;
-          if (zero) return {true, true};
-          r = {(r.nonneg && x.nonneg) || (r.nonpos && x.nonpos), (r.nonneg && x.nonpos) || (r.nonpos && x.nonneg)};
-        }
-        return r;
-      }
-    }
-    return {};
-  }
-
- private:
-  struct Initial {
-    bool seen = false;
-    bool nonneg = true;
-    bool nonpos = true;
-  };
-  std::map<std::string, Initial> initial_;
-  const std::set<std::string>& updated_;
-};
-
 // The sign of cost function f's coefficient in the linear metric e (+1 / -1), 0 when absent; nullopt when e is not
 // linear in the cost functions with constant coefficients, or reads another changing function.
 std::optional<int> coefficient_sign(const Expression& e, const std::string& f, const std::set<std::string>& cost,
@@ -177,6 +101,66 @@ std::optional<int> coefficient_sign(const Expression& e, const std::string& f, c
 
 }  // namespace
 
+SignAnalysis::SignAnalysis(const model::Problem& problem, const std::set<std::string>& updated) : updated_(updated) {
+  for (const auto& fv : problem.initial_values) {
+    auto& s = initial_[fv.fluent.function];
+    const int sign = Rational(fv.value).sign();
+    if (!s.seen) {
+      s = {true, sign >= 0, sign <= 0};
+    } else {
+      s.nonneg = s.nonneg && sign >= 0;
+      s.nonpos = s.nonpos && sign <= 0;
+    }
+  }
+}
+
+bool SignAnalysis::initially_nonneg(const std::string& f) const {
+  const auto it = initial_.find(f);
+  return it == initial_.end() || it->second.nonneg;
+}
+
+Sign SignAnalysis::of(const Expression& e, const std::set<std::string>& nonneg) const {
+  switch (e.kind) {
+    case Expression::Kind::Constant: {
+      const int s = Rational(e.constant).sign();
+      return {s >= 0, s <= 0};
+    }
+    case Expression::Kind::Fluent: {
+      const std::string& f = e.fluent.function;
+      if (updated_.contains(f)) return {nonneg.contains(f), false};
+      const auto it = initial_.find(f);
+      if (it == initial_.end()) return {true, true};  // never defined: every read fails
+      return {it->second.nonneg, it->second.nonpos};
+    }
+    case Expression::Kind::Arithmetic:
+      break;
+  }
+  std::vector<Sign> s;
+  for (const auto& o : e.operands) s.push_back(of(o, nonneg));
+  switch (e.op) {
+    case ArithmeticOp::Add: {
+      Sign r{true, true};
+      for (const auto& x : s) r = {r.nonneg && x.nonneg, r.nonpos && x.nonpos};
+      return r;
+    }
+    case ArithmeticOp::Subtract:
+      return {s[0].nonneg && s[1].nonpos, s[0].nonpos && s[1].nonneg};
+    case ArithmeticOp::Negate:
+      return {s[0].nonpos, s[0].nonneg};
+    case ArithmeticOp::Multiply:
+    case ArithmeticOp::Divide: {
+      Sign r{true, false};  // the empty product is 1
+      for (const auto& x : s) {
+        const bool zero = x.nonneg && x.nonpos;
+        if (zero) return {true, true};
+        r = {(r.nonneg && x.nonneg) || (r.nonpos && x.nonpos), (r.nonneg && x.nonpos) || (r.nonpos && x.nonneg)};
+      }
+      return r;
+    }
+  }
+  return {};
+}
+
 CertificateCosts analyse_certificate_costs(const model::Domain& domain, const model::Problem& problem) {
   CertificateCosts c;
   std::set<std::string> read, updated, non_additive;
@@ -213,7 +197,8 @@ CertificateCosts analyse_certificate_costs(const model::Domain& domain, const mo
     }
   }
   // The sign analysis: the greatest inductive set of nonnegative changing functions.
-  const SignAnalysis signs(problem, updated);
+  c.updated = updated;
+  const SignAnalysis signs(problem, c.updated);
   for (const auto& f : updated)
     if (signs.initially_nonneg(f)) c.nonnegative.insert(f);
   auto keeps_nonneg = [&](const Effect& n) {

@@ -11,6 +11,7 @@
 // effect keeps them >= 0 whenever all of N are >= 0 before the step (an inductive invariant over reachable states);
 // then each cost effect's value must be >= 0 (<= 0 for a decrease, or where the metric's coefficient is negative)
 // by the signs of constants, static values and N.
+#include <map>
 #include <set>
 #include <string>
 
@@ -22,13 +23,39 @@
 
 namespace auvplan::verify {
 
+// What the sign analysis knows of an expression's value in every reachable state.
+struct Sign {
+  bool nonneg = false;
+  bool nonpos = false;
+};
+
+class SignAnalysis {
+ public:
+  // `updated`: the functions some effect changes (the others keep their initial values).
+  SignAnalysis(const model::Problem& problem, const std::set<std::string>& updated);
+  // Undefined initial values count as nonnegative: reading one fails the step.
+  bool initially_nonneg(const std::string& function) const;
+  // The sign of `e` when every function in `nonneg` is >= 0.
+  Sign of(const model::Expression& e, const std::set<std::string>& nonneg) const;
+
+ private:
+  struct Initial {
+    bool seen = false;
+    bool nonneg = true;
+    bool nonpos = true;
+  };
+  std::map<std::string, Initial> initial_;
+  const std::set<std::string>& updated_;
+};
+
 struct CertificateCosts {
   bool supported = false;
   std::string reason;                      // when not supported: why
   bool unit = false;                       // no metric: every step costs 1
   bool minimize = true;
   std::set<std::string> cost_functions;    // left out of the state key
-  std::set<std::string> nonnegative;       // N of the sign analysis (for the report)
+  std::set<std::string> nonnegative;       // N of the sign analysis
+  std::set<std::string> updated;           // the functions some effect changes
 };
 
 CertificateCosts analyse_certificate_costs(const model::Domain& domain, const model::Problem& problem);

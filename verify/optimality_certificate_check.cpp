@@ -10,6 +10,7 @@
 #include "model/error.hpp"
 #include "model/grounding.hpp"
 #include "verify/certificate_costs.hpp"
+#include "verify/certificate_dominance.hpp"
 #include "verify/evaluator.hpp"
 #include "verify/validator.hpp"
 
@@ -81,7 +82,15 @@ class Checker {
  public:
   Checker(const model::Domain& domain, const model::Problem& problem, const OptimalityCertificate& certificate,
           const CertificateCosts& costs, CertificateVerdict& verdict)
-      : domain_(domain), problem_(problem), cert_(certificate), costs_(costs), ev_(domain, problem), v_(verdict) {}
+      : domain_(domain),
+        problem_(problem),
+        cert_(certificate),
+        costs_(costs),
+        dominance_(analyse_certificate_dominance(domain, problem, costs)),
+        ev_(domain, problem),
+        v_(verdict) {
+    v_.dominance = dominance_.describe();
+  }
 
   void run() {
     if (cert_.domain != domain_.name || cert_.problem != problem_.name)
@@ -128,9 +137,13 @@ class Checker {
         const auto it = expanded_.find(state_key(*next, costs_.cost_functions));
         if (it != expanded_.end() && g_[it->second] <= ng) continue;
         if (!below(ng)) continue;
-        throw Rejection{id, a.text, it == expanded_.end() ? "successor in C or g + cost >= bound"
-                                                           : "successor's g <= g + cost, or g + cost >= bound",
-                        (it == expanded_.end() ? std::string("the successor is no expanded state of the certificate")
+        if (dominated(*next, ng)) continue;
+        throw Rejection{id, a.text,
+                        it == expanded_.end() ? "successor in C (or dominated by a state of C) with g <= g + cost, "
+                                                "or g + cost >= bound"
+                                              : "successor's g <= g + cost, or g + cost >= bound",
+                        (it == expanded_.end() ? std::string("the successor is no expanded state of the certificate, "
+                                                             "nor dominated by one with g <= g + cost")
                                                : "the successor is state " + std::to_string(it->second) + " with g = " +
                                                      g_[it->second].to_string()) +
                             "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() +
@@ -146,6 +159,18 @@ class Checker {
     } catch (const EvaluationError& e) {
       throw Rejection{id, action, "metric defined", e.what()};
     }
+  }
+
+  // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
+  bool dominated(const State& s, const Rational& g) {
+    if (!dominance_.ordered()) return false;
+    const auto it = groups_.find(dominance_group_key(dominance_, costs_, s));
+    if (it == groups_.end()) return false;
+    for (std::size_t t : it->second) {
+      ++v_.dominance_comparisons;
+      if (g_[t] <= g && dominates(dominance_, costs_, states_[t], s)) return true;
+    }
+    return false;
   }
 
   // Every ground action the model's grounder instantiates (relaxed reachability off), once per schema and arguments.
@@ -189,7 +214,10 @@ class Checker {
         g_.push_back(g_[p] + cost);
         states_.push_back(std::move(*next));
       }
-      if (!close(cs.g, g_[i]))
+      // One-sided: a parent reached more cheaply after its expansion gives its children an exact g below the
+      // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
+      // disagree on the costs.
+      if (!(g_[i].to_double() <= cs.g + 1e-6 * std::max(1.0, std::abs(cs.g))))
         throw Rejection{id, "", "listed g", "the certificate says g = " + std::to_string(cs.g) +
                                                 ", the exact cost of its path is " + g_[i].to_string()};
       if (cs.values.size() != cert_.value_names.size())
@@ -206,6 +234,7 @@ class Checker {
       if (cs.expanded) {
         auto [it, inserted] = expanded_.try_emplace(state_key(states_[i], costs_.cost_functions), i);
         if (!inserted && g_[i] < g_[it->second]) it->second = i;  // the same state twice: its least g
+        if (dominance_.ordered()) groups_[dominance_group_key(dominance_, costs_, states_[i])].push_back(i);
       }
     }
     v_.states = cert_.states.size();
@@ -215,6 +244,7 @@ class Checker {
   const model::Problem& problem_;
   const OptimalityCertificate& cert_;
   const CertificateCosts& costs_;
+  const CertificateDominance dominance_;
   const Evaluator ev_;
   CertificateVerdict& v_;
   std::vector<Candidate> candidates_;
@@ -222,6 +252,7 @@ class Checker {
   std::vector<Rational> g_;
   Rational m0_;
   std::unordered_map<std::string, std::size_t> expanded_;
+  std::unordered_map<std::string, std::vector<std::size_t>> groups_;  // expanded states by dominance group
 };
 
 }  // namespace
@@ -232,7 +263,7 @@ std::string CertificateVerdict::summary() const {
       return "certified: " +
              (claim == "unsolvable" ? std::string("no plan exists") : "every plan has metric " + bound + " or worse") +
              " (" + std::to_string(states) + " states, " + std::to_string(expanded) + " expanded, " +
-             std::to_string(successors) + " successors checked)";
+             std::to_string(successors) + " successors checked; dominance: " + dominance + ")";
     case Kind::Unsupported:
       return "unsupported: " + reason;
     case Kind::Rejected:

@@ -8,15 +8,18 @@
 // relative to the initial state's metric; +infinity for "unsolvable"), the checker establishes:
 //   1. the initial state is in C (or c <= 0);
 //   2. for every s in C and every applicable ground action a, with s' = a(s) and cost k = M(s') - M(s):
-//      s' matches (exactly, cost functions left out) some t in C with g(t) <= g(s) + k, or g(s) + k >= c;
+//      s' matches (exactly, cost functions left out) some t in C with g(t) <= g(s) + k, or some t in C with
+//      g(t) <= g(s) + k dominates s' (the checker's own relation, certificate_dominance.hpp), or g(s) + k >= c;
 //   3. no goal state in C has g(s) < c;
 //   4. every step cost is >= 0 in every reachable state (certificate_costs.hpp).
-// By induction on a plan's steps, the plan stays in C with g <= its prefix costs until a step whose cost puts it at
-// >= c, or it ends in a goal state of C; either way it costs >= c. The candidate ground actions come from the model's
+// By induction on a plan's steps, each state of the plan is dominated by (or is) a state of C with g <= the plan's
+// cost so far, until a step puts that cost at >= c; a goal state is dominated only by goal states, so a plan ends
+// dominated by a goal state of C; either way it costs >= c. The candidate ground actions come from the model's
 // grounder (model/grounding.hpp) with relaxed reachability off (only static folding: an action whose static
 // precondition is false initially is false in every state); applicability, successors and costs are the
-// validator's own. The listed g and values are only cross-checked (within 1e-6 relative): a mismatch means the
-// certificate was not written for this task by a search that agrees with the validator.
+// validator's own. The listed g and values are only cross-checked (within 1e-6 relative; g one-sided: the exact g
+// may be lower): a mismatch means the certificate was not written for this task by a search that agrees with the
+// validator.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -40,7 +43,8 @@ struct CertificateVerdict {
   std::string condition;
   std::string detail;
   std::string reason;       // Unsupported: why
-  std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0;
+  std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0, dominance_comparisons = 0;
+  std::string dominance;    // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
   double time_s = 0.0;
   // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or
   // "unsupported: REASON".
