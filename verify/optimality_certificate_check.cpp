@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <set>
 #include <unordered_map>
 #include <utility>
@@ -126,7 +127,8 @@ class Checker {
         throw Rejection{id, "", "goal state below the bound",
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
       const Rational m = metric(s, id, "");
-      for (const Candidate& a : candidates_) {
+      for (const Candidate* candidate : applicable_candidates(s)) {
+        const Candidate& a = *candidate;
         std::optional<State> next = successor(ev_, *a.action, a.binding, s);
         if (!next) continue;
         ++v_.successors;
@@ -188,6 +190,55 @@ class Checker {
       if (auto c = bind(ev_, domain_, step)) candidates_.push_back(std::move(*c));
     }
     v_.candidate_actions = candidates_.size();
+    index_candidates();
+  }
+
+  // Each candidate under one dynamic atom its precondition requires (a top-level positive conjunct): a state offers
+  // only the candidates of its true atoms, and those requiring none. Candidates requiring a static atom that is false
+  // are never applicable.
+  void index_candidates() {
+    std::set<std::string> changed;
+    auto collect = [&](const model::Effect& e, auto& self) -> void {
+      if (e.kind == model::Effect::Kind::Add || e.kind == model::Effect::Kind::Delete) changed.insert(e.atom.predicate);
+      for (const auto& child : e.children) self(child, self);
+    };
+    for (const auto& action : domain_.actions)
+      for (const auto& e : action.effects) collect(e, collect);
+    const State initial = initial_state(domain_, problem_);
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      const Candidate& c = candidates_[k];
+      std::vector<const model::Condition*> conjuncts;
+      if (c.action->precondition.kind == model::Condition::Kind::And) {
+        for (const auto& child : c.action->precondition.children) conjuncts.push_back(&child);
+      } else {
+        conjuncts.push_back(&c.action->precondition);
+      }
+      bool indexed = false, never = false;
+      for (const model::Condition* conjunct : conjuncts) {
+        if (conjunct->kind != model::Condition::Kind::Atom) continue;
+        const GroundName atom = ev_.ground(conjunct->atom, c.binding);
+        if (!changed.contains(atom.name)) {
+          never = !initial.holds(atom);  // static: as in the initial state
+          if (never) break;
+          continue;
+        }
+        by_atom_[atom].push_back(k);
+        indexed = true;
+        break;
+      }
+      if (!indexed && !never) unindexed_.push_back(k);
+    }
+  }
+
+  std::vector<const Candidate*> applicable_candidates(const State& s) const {
+    std::vector<const Candidate*> out;
+    for (std::size_t k : unindexed_) out.push_back(&candidates_[k]);
+    for (const auto& atom : s.atoms) {
+      const auto it = by_atom_.find(atom);
+      if (it == by_atom_.end()) continue;
+      for (std::size_t k : it->second) out.push_back(&candidates_[k]);
+    }
+    return out;
   }
 
   // Recomputes every listed state from its parent with the validator's step; cross-checks the listed g and values.
@@ -248,6 +299,8 @@ class Checker {
   const Evaluator ev_;
   CertificateVerdict& v_;
   std::vector<Candidate> candidates_;
+  std::map<GroundName, std::vector<std::size_t>> by_atom_;
+  std::vector<std::size_t> unindexed_;
   std::vector<State> states_;
   std::vector<Rational> g_;
   Rational m0_;

@@ -8,6 +8,8 @@ auvplan_add_test_executable(verify_tests
   smt_loss_test.cpp
   smt_optimality_test.cpp
   ../planner/test_tasks.cpp
+  ../bench/survey_bench_problems.cpp
+  optimality_certificate_check_test.cpp
   validator_cross_test.cpp
   validator_pddl_test.cpp
   validator_adversarial_test.cpp

@@ -1,0 +1,277 @@
+// The optimality certificate checker (verify/optimality_certificate_check.hpp) on certificates the planner writes:
+// accepted where the claim holds, and every kind of mutation rejected with the failing item named.
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <string>
+
+#include "tests/bench/survey_bench_problems.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/survey_domain.hpp"
+#include "model/survey_problem.hpp"
+#include "tests/verify/certificate_helpers.hpp"
+
+using namespace auvplan;
+using verify::CertificateVerdict;
+using verify_test::certificate_of;
+using verify_test::check_text;
+using verify_test::fields;
+using verify_test::joined;
+using verify_test::lines_of;
+using verify_test::state_line;
+using verify_test::text_of;
+
+namespace {
+
+constexpr const char* kRoads = R"((define (domain roads)
+  (:requirements :strips :typing :fluents)
+  (:types place)
+  (:predicates (at ?p - place) (road ?a ?b - place))
+  (:functions (length ?a ?b - place) (total-cost))
+  (:action drive
+    :parameters (?a ?b - place)
+    :precondition (and (at ?a) (road ?a ?b))
+    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
+)";
+
+// An n x n grid of places with roads right and up (lengths 1 + (i + 2j) mod 3), from the corner p0_0 to `goal`.
+std::string grid_problem(int n, const std::string& goal) {
+  std::string objects, init = "(at p0_0) (= (total-cost) 0)";
+  auto name = [](int i, int j) { return "p" + std::to_string(i) + "_" + std::to_string(j); };
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      objects += " " + name(i, j);
+      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{0, 1}}) {
+        if (i + di >= n || j + dj >= n) continue;
+        init += " (road " + name(i, j) + " " + name(i + di, j + dj) + ") (= (length " + name(i, j) + " " +
+                name(i + di, j + dj) + ") " + std::to_string(1 + (i + 2 * j) % 3) + ")";
+      }
+    }
+  }
+  return "(define (problem grid) (:domain roads) (:objects" + objects + " - place extra - place) (:init " + init +
+         ") (:goal (at " + goal + ")) (:metric minimize (total-cost)))";
+}
+
+struct Task {
+  model::Domain domain;
+  model::Problem problem;
+};
+
+Task roads(int n, const std::string& goal) {
+  Task t{model::read_domain(kRoads), {}};
+  t.problem = model::read_problem(grid_problem(n, goal), t.domain);
+  return t;
+}
+
+Task gps40() {
+  const std::string dir = std::string(AUVPLAN_SOURCE_DIR) + "/tests/planner/data/";
+  Task t{model::read_domain_file(dir + "survey_gps40_domain.pddl"), {}};
+  t.problem = model::read_problem_file(dir + "survey_gps40_problem.pddl", t.domain);
+  return t;
+}
+
+}  // namespace
+
+TEST_CASE("a grid route's certificate is certified, with the exact optimum as its bound") {
+  const Task t = roads(5, "p4_4");
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  CHECK(c.optimum == "12");  // 8 roads of lengths 1-3: Dijkstra by hand (a Python one-liner) gives 12
+  const CertificateVerdict v = check_text(t.domain, t.problem, c.text);
+  INFO(v.summary());
+  CHECK(v.kind == CertificateVerdict::Kind::Certified);
+  CHECK(v.claim == "optimal");
+  CHECK(v.expanded > 10);
+  CHECK(v.dominance == "none");  // no numeric state besides the cost
+}
+
+TEST_CASE("an unsolvable task is certified: every reachable state expanded, no goal among them") {
+  // Three hops of 2 fuel each with 5 in the tank: the grounder's relaxation reaches q3, the search does not.
+  constexpr const char* kHops = R"((define (domain hops)
+    (:requirements :strips :typing :fluents)
+    (:types place)
+    (:predicates (at ?p - place) (link ?a ?b - place))
+    (:functions (fuel) (cost ?a ?b - place))
+    (:action hop
+      :parameters (?a ?b - place)
+      :precondition (and (at ?a) (link ?a ?b) (>= (fuel) (cost ?a ?b)))
+      :effect (and (not (at ?a)) (at ?b) (decrease (fuel) (cost ?a ?b))))))";
+  const model::Domain domain = model::read_domain(kHops);
+  const model::Problem problem = model::read_problem(
+      "(define (problem line) (:domain hops) (:objects q0 q1 q2 q3 - place) (:init (at q0) (= (fuel) 5) "
+      "(link q0 q1) (link q1 q2) (link q2 q3) (= (cost q0 q1) 2) (= (cost q1 q2) 2) (= (cost q2 q3) 2)) "
+      "(:goal (at q3)))",
+      domain);
+  const auto c = certificate_of(domain, problem);
+  REQUIRE_FALSE(c.text.empty());
+  CHECK(c.text.find("claim unsolvable") != std::string::npos);
+  const CertificateVerdict v = check_text(domain, problem, c.text);
+  INFO(v.summary());
+  CHECK(v.kind == CertificateVerdict::Kind::Certified);
+  CHECK(v.states == 3);  // q0 with 5 fuel, q1 with 3, q2 with 1
+  CHECK(v.dominance == "fuel more");
+  SUBCASE("the last state dropped from C") {
+    // q2 (1 fuel) has no applicable hop; dropping it from C leaves q1's hop to it unjustified.
+    std::string text = c.text;
+    const auto at = text.find(" e ", text.find("\n2 1"));
+    REQUIRE(at != std::string::npos);
+    text.replace(at, 3, " r ");
+    const CertificateVerdict w = check_text(domain, problem, text);
+    CHECK(w.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(w.state == 1);
+  }
+}
+
+TEST_CASE("claiming the wrong bound or unsolvability is rejected") {
+  const Task t = roads(5, "p4_4");
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  SUBCASE("a bound above the optimum") {
+    std::string text = c.text;
+    text.replace(text.find("claim optimal 12"), 16, "claim optimal 13");
+    const CertificateVerdict v = check_text(t.domain, t.problem, text);
+    CHECK(v.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(v.condition.find("bound") != std::string::npos);
+  }
+  SUBCASE("a bound just above the optimum, as a fraction") {
+    std::string text = c.text;
+    text.replace(text.find("claim optimal 12"), 16, "claim optimal 1201/100");
+    CHECK(check_text(t.domain, t.problem, text).kind == CertificateVerdict::Kind::Rejected);
+  }
+  SUBCASE("unsolvable") {
+    std::string text = c.text;
+    text.replace(text.find("claim optimal 12"), 16, "claim unsolvable");
+    const CertificateVerdict v = check_text(t.domain, t.problem, text);
+    CHECK(v.kind == CertificateVerdict::Kind::Rejected);
+  }
+  SUBCASE("a bound below the optimum is a weaker claim, and holds") {
+    std::string text = c.text;
+    text.replace(text.find("claim optimal 12"), 16, "claim optimal 11");
+    CHECK(check_text(t.domain, t.problem, text).kind == CertificateVerdict::Kind::Certified);
+  }
+  SUBCASE("the certificate of another problem") {
+    std::string text = c.text;
+    text.replace(text.find("problem grid"), 12, "problem other");
+    const CertificateVerdict v = check_text(t.domain, t.problem, text);
+    CHECK(v.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(v.condition == "task");
+  }
+}
+
+TEST_CASE("every state of a grid certificate with a lowered g or dropped from C is rejected (mutants)") {
+  const Task t = roads(7, "p6_6");
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  const auto lines = lines_of(c.text);
+  int mutants = 0, rejected = 0;
+  for (std::size_t id = 0; id < c.states; ++id) {
+    auto f = fields(lines[state_line(lines, id)]);
+    if (f[2] != "e") continue;
+    {  // g lowered by 0.5: the exact path cost is above the listed one
+      auto m = lines;
+      auto g = f;
+      g[3] = std::to_string(std::stod(g[3]) - 0.5);
+      m[state_line(lines, id)] = joined(g);
+      const CertificateVerdict v = check_text(t.domain, t.problem, text_of(m));
+      ++mutants;
+      if (v.kind == CertificateVerdict::Kind::Rejected && v.state == static_cast<long long>(id) &&
+          v.condition == "listed g")
+        ++rejected;
+    }
+    {  // dropped from C: its parent's step to it (g < the bound) is then unjustified
+      auto m = lines;
+      auto r = f;
+      r[2] = "r";
+      m[state_line(lines, id)] = joined(r);
+      const CertificateVerdict v = check_text(t.domain, t.problem, text_of(m));
+      ++mutants;
+      if (v.kind == CertificateVerdict::Kind::Rejected) ++rejected;
+    }
+  }
+  CHECK(mutants > 60);
+  CHECK(rejected == mutants);
+}
+
+TEST_CASE("a survey certificate: certified, and a changed value, a changed action or a dropped state rejected") {
+  const Task t = gps40();
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  CHECK(c.optimum == "254299/150");  // 1695.33 (the planner's optimum, validated)
+  const CertificateVerdict v = check_text(t.domain, t.problem, c.text);
+  INFO(v.summary());
+  REQUIRE(v.kind == CertificateVerdict::Kind::Certified);
+  CHECK(v.dominance == "total_data less, total_uncertainty less, total_width more");
+  const auto lines = lines_of(c.text);
+  const std::size_t s5 = state_line(lines, 5);
+  SUBCASE("changed state value") {
+    auto m = lines;
+    auto f = fields(m[s5]);
+    f[4] = std::to_string(std::stod(f[4]) + 1.0);  // (total_uncertainty)
+    m[s5] = joined(f);
+    const CertificateVerdict w = check_text(t.domain, t.problem, text_of(m));
+    CHECK(w.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(w.state == 5);
+    CHECK(w.condition == "listed values");
+  }
+  SUBCASE("an action not applicable in the parent") {
+    auto m = lines;
+    auto f = fields(m[s5]);
+    f.resize(f.size() - 3);
+    f.insert(f.end(), {"(survey", "wp8", "wp9)"});  // the vehicle is not at wp8 after one step
+    m[s5] = joined(f);
+    const CertificateVerdict w = check_text(t.domain, t.problem, text_of(m));
+    CHECK(w.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(w.condition == "applicable in the parent");
+  }
+  SUBCASE("the initial state dropped from C") {
+    auto m = lines;
+    auto f = fields(m[state_line(lines, 0)]);
+    f[2] = "r";
+    m[state_line(lines, 0)] = joined(f);
+    const CertificateVerdict w = check_text(t.domain, t.problem, text_of(m));
+    CHECK(w.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(w.condition == "initial state in C");
+  }
+  SUBCASE("the last state removed") {
+    auto m = lines;
+    const std::size_t last = state_line(lines, c.states - 1);
+    m.erase(m.begin() + static_cast<std::ptrdiff_t>(last));
+    for (auto& l : m)
+      if (l.starts_with("states ")) l = "states " + std::to_string(c.states - 1);
+    const CertificateVerdict w = check_text(t.domain, t.problem, text_of(m));
+    CHECK(w.kind == CertificateVerdict::Kind::Rejected);
+  }
+}
+
+TEST_CASE("the certifying search and a blind A* logging itself give certified certificates of one task") {
+  const Task t = gps40();
+  const auto blind = certificate_of(t.domain, t.problem, "blind");
+  const auto without_dominance = certificate_of(t.domain, t.problem, "blind", false);
+  REQUIRE_FALSE(blind.text.empty());
+  REQUIRE_FALSE(without_dominance.text.empty());
+  CHECK(blind.optimum == without_dominance.optimum);
+  CHECK(without_dominance.states > 2 * blind.states);  // dominance prunes more than half of the states
+  CHECK(check_text(t.domain, t.problem, blind.text).kind == CertificateVerdict::Kind::Certified);
+  CHECK(check_text(t.domain, t.problem, without_dominance.text).kind == CertificateVerdict::Kind::Certified);
+}
+
+// In the release build only (the asan test preset leaves out names with "release build only"): about 3 s to solve
+// and 5 s to check there, far more under the sanitizers.
+TEST_CASE("the 12-leg survey without GPS is certified unsolvable (release build only)") {
+  const auto data = bench::survey_bench_problem({.legs = 12, .gps = false, .revisit = false, .comm = false});
+  const model::Domain domain = model::survey_domain();
+  const model::Problem problem = model::survey_problem(data);
+  const auto start = std::chrono::steady_clock::now();
+  const auto c = certificate_of(domain, problem);
+  const double solve_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  REQUIRE_FALSE(c.text.empty());
+  CHECK(c.optimum.empty());
+  CHECK(c.states > 10000);
+  const CertificateVerdict v = check_text(domain, problem, c.text);
+  INFO(v.summary());
+  MESSAGE("12 legs: " << c.states << " states, " << c.text.size() << " bytes, solve " << solve_s << " s, check "
+                      << v.time_s << " s");
+  CHECK(v.kind == CertificateVerdict::Kind::Certified);
+  CHECK(v.claim == "unsolvable");
+}
