@@ -2,9 +2,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <sstream>
+
 #include "model/pddl_writer.hpp"
 #include "model/survey_domain.hpp"
 #include "tests/cli/run_program.hpp"
+#include "tests/cli/small_domains.hpp"
 #include "tests/verify/smt_problems.hpp"
 
 using auvplan::cli_test::run_auvplan;
@@ -82,4 +86,71 @@ TEST_CASE("auvplan verify --deadlock: a domain whose executions never end is pro
   CHECK_FALSE(j["deadlock"].contains("longest_execution"));
   const auto text = run_auvplan({"verify", d, p, "--deadlock", "--bound", "4"});
   CHECK(text.out.find("by 1-induction") != std::string::npos);
+}
+
+// Optimality certificates (docs/verification.md): solve --optimal --certificate writes one, verify
+// --check-certificate checks it.
+namespace {
+constexpr const char* kRoadProblem = R"((define (problem two-routes) (:domain roads)
+  (:objects a b c d - place)
+  (:init (at a) (road a b) (road b d) (road a c) (road c d) (= (length a b) 2) (= (length b d) 5)
+         (= (length a c) 3) (= (length c d) 3) (= (total-cost) 0))
+  (:goal (at d)) (:metric minimize (total-cost))))";
+}  // namespace
+
+TEST_CASE("auvplan verify --check-certificate: certified (exit 0), rejected (exit 1), malformed (exit 2)") {
+  const std::string domain = temporary_file("cert_roads_domain.pddl", cli_test::kRoadDomain);
+  const std::string problem = temporary_file("cert_roads_problem.pddl", kRoadProblem);
+  const std::string certificate = temporary_file("cert_roads.cert", "");
+  const auto s = run_auvplan({"solve", domain, problem, "--optimal", "--certificate", certificate, "--json"});
+  CAPTURE(s.err);
+  REQUIRE(s.exit_code == 0);
+  const auto sj = nlohmann::json::parse(s.out);
+  CHECK(sj["cost_exact"] == "6");  // a-c-d: 3 + 3 (a-b-d costs 7)
+  CHECK(sj["certificate"]["written"] == true);
+  CHECK(sj["certificate"]["certifying_search"] == true);  // oc guided the A*; a blind search logged the proof
+
+  const auto v = run_auvplan({"verify", domain, problem, "--check-certificate", certificate, "--json"});
+  CAPTURE(v.err);
+  CHECK(v.exit_code == 0);
+  const auto vj = nlohmann::json::parse(v.out)["certificate_check"];
+  CHECK(vj["result"] == "certified");
+  CHECK(vj["claim"] == "optimal");
+  CHECK(vj["bound"] == "6");
+  CHECK(vj["failure"].is_null());
+
+  // The same certificate claiming 7: the route a-c-d (6) is a goal state of C below the bound.
+  std::string text;
+  {
+    std::ifstream in(certificate);
+    std::ostringstream b;
+    b << in.rdbuf();
+    text = b.str();
+  }
+  const std::string wrong = temporary_file("cert_roads_wrong.cert", std::string(text).replace(
+                                                                        text.find("claim optimal 6"), 15, "claim optimal 7"));
+  const auto r = run_auvplan({"verify", domain, problem, "--check-certificate", wrong, "--json"});
+  CHECK(r.exit_code == 1);
+  const auto rj = nlohmann::json::parse(r.out)["certificate_check"];
+  CHECK(rj["result"] == "rejected");
+  CHECK(rj["failure"]["condition"].get<std::string>().find("bound") != std::string::npos);
+  const auto rt = run_auvplan({"verify", domain, problem, "--check-certificate", wrong});
+  CHECK(rt.exit_code == 1);
+  CHECK(rt.out.find("rejected: state ") != std::string::npos);
+
+  // Malformed: the error names the file, the line and the field.
+  const std::string bad = temporary_file("cert_roads_bad.cert", std::string(text).replace(text.find("states "), 7,
+                                                                                          "states x"));
+  const auto b = run_auvplan({"verify", domain, problem, "--check-certificate", bad});
+  CHECK(b.exit_code == 2);
+  CHECK(b.err.find("cert_roads_bad.cert:6:") != std::string::npos);
+  CHECK(b.err.find("state count") != std::string::npos);
+}
+
+TEST_CASE("auvplan solve --certificate needs --optimal (exit 2)") {
+  const std::string domain = temporary_file("cert_opt_domain.pddl", cli_test::kRoadDomain);
+  const std::string problem = temporary_file("cert_opt_problem.pddl", kRoadProblem);
+  const auto r = run_auvplan({"solve", domain, problem, "--certificate", "x.cert"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("--certificate needs --optimal") != std::string::npos);
 }
