@@ -9,7 +9,10 @@ auvplan_add_test_executable(verify_tests
   smt_optimality_test.cpp
   ../planner/test_tasks.cpp
   ../bench/survey_bench_problems.cpp
+  certificate_costs_test.cpp
+  certificate_dominance_test.cpp
   optimality_certificate_check_test.cpp
+  optimality_certificate_file_test.cpp
   validator_cross_test.cpp
   validator_pddl_test.cpp
   validator_adversarial_test.cpp
