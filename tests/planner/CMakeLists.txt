@@ -10,6 +10,7 @@ auvplan_add_test_executable(planner_tests
   operator_counting_test.cpp
   plan_improvement_test.cpp
   plan_test.cpp
+  proof_log_test.cpp
   planner_test.cpp
   reachability_test.cpp
   state_registry_test.cpp
