@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "verify/state_hash.hpp"
+
 namespace auvplan::verify {
 
 namespace {
@@ -358,17 +360,34 @@ CertificateDominance analyse_certificate_dominance(const model::Domain& domain, 
   return Analysis(domain, problem, costs).run();
 }
 
-std::string dominance_group_key(const CertificateDominance& d, const CertificateCosts& costs, const State& s) {
-  std::string key;
-  for (const auto& atom : s.atoms) key += atom.to_string();
-  key += '|';
+namespace {
+
+// Whether the fluent's exact value belongs to the group (Equal directions; cost functions are left out entirely).
+bool value_in_group(const CertificateDominance& d, const std::string& function) {
+  const auto it = d.directions.find(function);
+  return it == d.directions.end() || it->second == Dir::Equal;
+}
+
+}  // namespace
+
+std::uint64_t dominance_group_hash(const CertificateDominance& d, const CertificateCosts& costs, const State& s) {
+  std::uint64_t h = state_atoms_hash(s);
   for (const auto& [fluent, value] : s.fluents) {
     if (costs.cost_functions.contains(fluent.name)) continue;
-    const auto it = d.directions.find(fluent.name);
-    const bool equal = it == d.directions.end() || it->second == Dir::Equal;
-    key += fluent.to_string() + '=' + (!value ? std::string("?") : equal ? value->exact_string() : std::string("#")) + ';';
+    h = hash_combine(h, ground_name_hash(fluent));
+    h = hash_combine(h, !value ? 1 : value_in_group(d, fluent.name) ? rational_hash(*value) : 2);
   }
-  return key;
+  return h;
+}
+
+bool same_dominance_group(const CertificateDominance& d, const CertificateCosts& costs, const State& s,
+                          const State& t) {
+  if (s.atoms != t.atoms) return false;
+  return same_fluents(s, t, costs.cost_functions, [&](const GroundName& f, const std::optional<Rational>& a,
+                                                      const std::optional<Rational>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    return !a || !value_in_group(d, f.name) || *a == *b;
+  });
 }
 
 bool dominates(const CertificateDominance& d, const CertificateCosts& costs, const State& s, const State& t) {

@@ -11,6 +11,7 @@
 // contribution is no greater from s. A direction that fails a check is demoted to Equal, with every ordered function
 // the failing expression reads, until all checks pass (a greatest fixpoint). By induction every plan from t has a
 // counterpart from s, step by step, no more costly, ending in a goal state.
+#include <cstdint>
 #include <map>
 #include <set>
 #include <string>
@@ -34,9 +35,12 @@ struct CertificateDominance {
 CertificateDominance analyse_certificate_dominance(const model::Domain& domain, const model::Problem& problem,
                                                    const CertificateCosts& costs);
 
-// What dominating and dominated states must share (atoms, Equal values, which fluents are defined), as a string.
-std::string dominance_group_key(const CertificateDominance& d, const CertificateCosts& costs, const State& s);
-// Whether s dominates t; their group keys must be equal.
+// What dominating and dominated states must share (atoms, Equal values, which fluents are defined): a hash of it,
+// and whether two states share it exactly.
+std::uint64_t dominance_group_hash(const CertificateDominance& d, const CertificateCosts& costs, const State& s);
+bool same_dominance_group(const CertificateDominance& d, const CertificateCosts& costs, const State& s,
+                          const State& t);
+// Whether s dominates t; they must be in the same group.
 bool dominates(const CertificateDominance& d, const CertificateCosts& costs, const State& s, const State& t);
 
 }  // namespace auvplan::verify

@@ -13,6 +13,7 @@
 #include "verify/certificate_costs.hpp"
 #include "verify/certificate_dominance.hpp"
 #include "verify/evaluator.hpp"
+#include "verify/state_hash.hpp"
 #include "verify/validator.hpp"
 
 namespace auvplan::verify {
@@ -35,16 +36,22 @@ struct Rejection {
   std::string detail;
 };
 
-// The exact state without the cost functions: what a search state is. Statics are shared by all the states.
-std::string state_key(const State& s, const std::set<std::string>& cost_functions) {
-  std::string key;
-  for (const auto& atom : s.atoms) key += atom.to_string();
-  key += '|';
+// The exact state without the cost functions is what a search state is: its hash, and exact equality.
+std::uint64_t state_hash(const State& s, const std::set<std::string>& cost_functions) {
+  std::uint64_t h = state_atoms_hash(s);
   for (const auto& [fluent, value] : s.fluents) {
     if (cost_functions.contains(fluent.name)) continue;
-    key += fluent.to_string() + '=' + (value ? value->exact_string() : std::string("?")) + ';';
+    h = hash_combine(hash_combine(h, ground_name_hash(fluent)), value ? rational_hash(*value) : 1);
   }
-  return key;
+  return h;
+}
+
+bool same_state(const State& s, const State& t, const std::set<std::string>& cost_functions) {
+  return s.atoms == t.atoms &&
+         same_fluents(s, t, cost_functions,
+                      [](const GroundName&, const std::optional<Rational>& a, const std::optional<Rational>& b) {
+                        return a == b;
+                      });
 }
 
 bool close(double claimed, const Rational& exact) {
@@ -136,18 +143,18 @@ class Checker {
         if (cost.sign() < 0)
           throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
-        const auto it = expanded_.find(state_key(*next, costs_.cost_functions));
-        if (it != expanded_.end() && g_[it->second] <= ng) continue;
+        const std::optional<std::size_t> match = find_expanded(*next);
+        if (match && g_[*match] <= ng) continue;
         if (!below(ng)) continue;
         if (dominated(*next, ng)) continue;
         throw Rejection{id, a.text,
-                        it == expanded_.end() ? "successor in C (or dominated by a state of C) with g <= g + cost, "
+                        !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
                                                 "or g + cost >= bound"
                                               : "successor's g <= g + cost, or g + cost >= bound",
-                        (it == expanded_.end() ? std::string("the successor is no expanded state of the certificate, "
+                        (!match ? std::string("the successor is no expanded state of the certificate, "
                                                              "nor dominated by one with g <= g + cost")
-                                               : "the successor is state " + std::to_string(it->second) + " with g = " +
-                                                     g_[it->second].to_string()) +
+                                               : "the successor is state " + std::to_string(*match) + " with g = " +
+                                                     g_[*match].to_string()) +
                             "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() +
                             " < bound " + bound_text()};
       }
@@ -166,13 +173,25 @@ class Checker {
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
   bool dominated(const State& s, const Rational& g) {
     if (!dominance_.ordered()) return false;
-    const auto it = groups_.find(dominance_group_key(dominance_, costs_, s));
+    const auto it = groups_.find(dominance_group_hash(dominance_, costs_, s));
     if (it == groups_.end()) return false;
     for (std::size_t t : it->second) {
       ++v_.dominance_comparisons;
-      if (g_[t] <= g && dominates(dominance_, costs_, states_[t], s)) return true;
+      if (g_[t] <= g && same_dominance_group(dominance_, costs_, states_[t], s) &&
+          dominates(dominance_, costs_, states_[t], s))
+        return true;
     }
     return false;
+  }
+
+  // The expanded state equal to `s` (cost functions left out) with the least g.
+  std::optional<std::size_t> find_expanded(const State& s) const {
+    const auto it = expanded_.find(state_hash(s, costs_.cost_functions));
+    if (it == expanded_.end()) return std::nullopt;
+    std::optional<std::size_t> best;
+    for (std::size_t t : it->second)
+      if (same_state(states_[t], s, costs_.cost_functions) && (!best || g_[t] < g_[*best])) best = t;
+    return best;
   }
 
   // Every ground action the model's grounder instantiates (relaxed reachability off), once per schema and arguments.
@@ -283,9 +302,8 @@ class Checker {
                               ", exactly " + (exact ? exact->to_string() : std::string("undefined"))};
       }
       if (cs.expanded) {
-        auto [it, inserted] = expanded_.try_emplace(state_key(states_[i], costs_.cost_functions), i);
-        if (!inserted && g_[i] < g_[it->second]) it->second = i;  // the same state twice: its least g
-        if (dominance_.ordered()) groups_[dominance_group_key(dominance_, costs_, states_[i])].push_back(i);
+        expanded_[state_hash(states_[i], costs_.cost_functions)].push_back(i);
+        if (dominance_.ordered()) groups_[dominance_group_hash(dominance_, costs_, states_[i])].push_back(i);
       }
     }
     v_.states = cert_.states.size();
@@ -304,8 +322,8 @@ class Checker {
   std::vector<State> states_;
   std::vector<Rational> g_;
   Rational m0_;
-  std::unordered_map<std::string, std::size_t> expanded_;
-  std::unordered_map<std::string, std::vector<std::size_t>> groups_;  // expanded states by dominance group
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> expanded_;  // by state_hash
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> groups_;    // by dominance_group_hash
 };
 
 }  // namespace

@@ -72,7 +72,8 @@ TEST_CASE("the survey domain: less uncertainty and data, more width") {
   const verify::State s = verify::initial_state(d, p);
   verify::State t = s;
   t.fluents[{"total_uncertainty", {}}] = verify::Rational(3);
-  CHECK(verify::dominance_group_key(dom, costs, s) == verify::dominance_group_key(dom, costs, t));
+  CHECK(verify::dominance_group_hash(dom, costs, s) == verify::dominance_group_hash(dom, costs, t));
+  CHECK(verify::same_dominance_group(dom, costs, s, t));
   CHECK(verify::dominates(dom, costs, s, t));
   CHECK_FALSE(verify::dominates(dom, costs, t, s));
   verify::State u = s;
@@ -81,5 +82,8 @@ TEST_CASE("the survey domain: less uncertainty and data, more width") {
   CHECK_FALSE(verify::dominates(dom, costs, u, t) == verify::dominates(dom, costs, t, u));
   verify::State w = s;
   w.atoms.insert({"can_survey", {}});
-  CHECK(verify::dominance_group_key(dom, costs, s) != verify::dominance_group_key(dom, costs, w));
+  CHECK_FALSE(verify::same_dominance_group(dom, costs, s, w));
+  verify::State x = s;
+  x.fluents[{"total_time", {}}] = verify::Rational(7);  // the cost function: no part of the group
+  CHECK(verify::same_dominance_group(dom, costs, s, x));
 }
