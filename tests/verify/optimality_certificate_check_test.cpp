@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <random>
 #include <string>
 
 #include "tests/bench/survey_bench_problems.hpp"
@@ -191,6 +192,38 @@ TEST_CASE("every state of a grid certificate with a lowered g or dropped from C 
   }
   CHECK(mutants > 60);
   CHECK(rejected == mutants);
+}
+
+TEST_CASE("1000 random mutants of a grid certificate: every false claim and every lowered g is rejected") {
+  const Task t = roads(7, "p6_6");  // optimum 18 (Dijkstra by hand)
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE(c.optimum == "18");
+  const auto lines = lines_of(c.text);
+  std::size_t claim = 0;
+  while (!lines[claim].starts_with("claim ")) ++claim;
+  std::mt19937 random(17);
+  auto pick = [&](std::size_t n) { return static_cast<std::size_t>(random() % n); };
+  const std::vector<std::string> false_claims = {"claim optimal 1801/100", "claim optimal 19", "claim optimal 37/2",
+                                                 "claim unsolvable"};
+  int rejected = 0;
+  for (int k = 0; k < 1000; ++k) {
+    auto m = lines;
+    const std::size_t id = pick(c.states);
+    auto f = fields(m[state_line(lines, id)]);
+    const int kind = k % 5;
+    if (kind == 4) {
+      f[3] = std::to_string(std::stod(f[3]) - 0.25 - static_cast<double>(pick(4)));  // the true claim, a g too low
+    } else {
+      m[claim] = false_claims[pick(false_claims.size())];
+      if (kind == 1) f[3] = std::to_string(std::stod(f[3]) + 1.0 + static_cast<double>(pick(5)));  // g raised
+      if (kind == 2) f[2] = f[2] == "e" ? "r" : "e";  // in or out of C
+      if (kind == 3 && id > 0) f[1] = std::to_string(pick(id));  // another parent, if its action applies there
+    }
+    m[state_line(lines, id)] = joined(f);
+    const CertificateVerdict v = check_text(t.domain, t.problem, text_of(m));
+    if (v.kind == CertificateVerdict::Kind::Rejected) ++rejected;
+  }
+  CHECK(rejected == 1000);
 }
 
 TEST_CASE("a survey certificate: certified, and a changed value, a changed action or a dropped state rejected") {
