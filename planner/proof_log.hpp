@@ -12,10 +12,10 @@
 namespace auvplan::planner {
 
 struct ProofLogEntry {
-  std::int64_t parent = -1;  // index into ProofLog::entries (parents come first); -1 for the initial state
-  int action = -1;           // ground action index reaching it from the parent; -1 for the initial state
-  double g = 0.0;            // the search's g (metric change from the initial state)
-  bool expanded = false;     // false: listed only as an ancestor of an expanded state
+  std::int64_t parent = -1;    // index into ProofLog::entries (parents come first); -1 for the initial state
+  int action = -1;             // ground action index reaching it from the parent; -1 for the initial state
+  double g = 0.0;              // the search's g (metric change from the initial state)
+  bool expanded = false;       // false: listed only as an ancestor of an expanded state
   std::vector<double> values;  // the search's numeric slots
 };
 

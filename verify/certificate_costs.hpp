@@ -50,12 +50,12 @@ class SignAnalysis {
 
 struct CertificateCosts {
   bool supported = false;
-  std::string reason;                      // when not supported: why
-  bool unit = false;                       // no metric: every step costs 1
+  std::string reason;  // when not supported: why
+  bool unit = false;   // no metric: every step costs 1
   bool minimize = true;
-  std::set<std::string> cost_functions;    // left out of the state key
-  std::set<std::string> nonnegative;       // N of the sign analysis
-  std::set<std::string> updated;           // the functions some effect changes
+  std::set<std::string> cost_functions;  // left out of the state key
+  std::set<std::string> nonnegative;     // N of the sign analysis
+  std::set<std::string> updated;         // the functions some effect changes
 };
 
 CertificateCosts analyse_certificate_costs(const model::Domain& domain, const model::Problem& problem);

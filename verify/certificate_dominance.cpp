@@ -23,7 +23,9 @@ struct Mono {
   bool same() const { return inc && dec; }
 };
 
-Mono flip(Mono m) { return {m.dec, m.inc}; }
+Mono flip(Mono m) {
+  return {m.dec, m.inc};
+}
 
 void functions_in(const Expression& e, std::set<std::string>& out) {
   if (e.kind == Expression::Kind::Fluent) out.insert(e.fluent.function);
@@ -96,7 +98,8 @@ class Analysis {
           const Mono m = mono(e.operands[i]);
           const Sign ms = signs_.of(e.operands[i], costs_.nonnegative);
           r = product(r, rs, m, ms);
-          rs = {(rs.nonneg && ms.nonneg) || (rs.nonpos && ms.nonpos), (rs.nonneg && ms.nonpos) || (rs.nonpos && ms.nonneg)};
+          rs = {(rs.nonneg && ms.nonneg) || (rs.nonpos && ms.nonpos),
+                (rs.nonneg && ms.nonpos) || (rs.nonpos && ms.nonneg)};
         }
         return r;
       }
@@ -315,8 +318,7 @@ class Analysis {
       }
     };
     auto effect = [&](const Effect& e, auto& self) -> void {
-      if (e.kind == Effect::Kind::Numeric && costs_.cost_functions.contains(e.target.function))
-        vote(e.value, 1, vote);
+      if (e.kind == Effect::Kind::Numeric && costs_.cost_functions.contains(e.target.function)) vote(e.value, 1, vote);
       for (const auto& child : e.children) self(child, self);
     };
     for (const auto& action : domain_.actions) {
@@ -383,11 +385,11 @@ std::uint64_t dominance_group_hash(const CertificateDominance& d, const Certific
 bool same_dominance_group(const CertificateDominance& d, const CertificateCosts& costs, const State& s,
                           const State& t) {
   if (s.atoms != t.atoms) return false;
-  return same_fluents(s, t, costs.cost_functions, [&](const GroundName& f, const std::optional<Rational>& a,
-                                                      const std::optional<Rational>& b) {
-    if (a.has_value() != b.has_value()) return false;
-    return !a || !value_in_group(d, f.name) || *a == *b;
-  });
+  return same_fluents(s, t, costs.cost_functions,
+                      [&](const GroundName& f, const std::optional<Rational>& a, const std::optional<Rational>& b) {
+                        if (a.has_value() != b.has_value()) return false;
+                        return !a || !value_in_group(d, f.name) || *a == *b;
+                      });
 }
 
 bool dominates(const CertificateDominance& d, const CertificateCosts& costs, const State& s, const State& t) {

@@ -27,7 +27,7 @@ enum class DominanceDirection { Equal, Less, More };
 
 struct CertificateDominance {
   std::map<std::string, DominanceDirection> directions;  // per changing function that is no cost function
-  bool ordered() const;  // some direction is not Equal
+  bool ordered() const;                                  // some direction is not Equal
   // "total_uncertainty less, total_width more", for the report.
   std::string describe() const;
 };
@@ -38,8 +38,7 @@ CertificateDominance analyse_certificate_dominance(const model::Domain& domain, 
 // What dominating and dominated states must share (atoms, Equal values, which fluents are defined): a hash of it,
 // and whether two states share it exactly.
 std::uint64_t dominance_group_hash(const CertificateDominance& d, const CertificateCosts& costs, const State& s);
-bool same_dominance_group(const CertificateDominance& d, const CertificateCosts& costs, const State& s,
-                          const State& t);
+bool same_dominance_group(const CertificateDominance& d, const CertificateCosts& costs, const State& s, const State& t);
 // Whether s dominates t; they must be in the same group.
 bool dominates(const CertificateDominance& d, const CertificateCosts& costs, const State& s, const State& t);
 

@@ -47,11 +47,9 @@ std::uint64_t state_hash(const State& s, const std::set<std::string>& cost_funct
 }
 
 bool same_state(const State& s, const State& t, const std::set<std::string>& cost_functions) {
-  return s.atoms == t.atoms &&
-         same_fluents(s, t, cost_functions,
-                      [](const GroundName&, const std::optional<Rational>& a, const std::optional<Rational>& b) {
-                        return a == b;
-                      });
+  return s.atoms == t.atoms && same_fluents(s, t, cost_functions,
+                                            [](const GroundName&, const std::optional<Rational>& a,
+                                               const std::optional<Rational>& b) { return a == b; });
 }
 
 bool close(double claimed, const Rational& exact) {
@@ -102,8 +100,9 @@ class Checker {
 
   void run() {
     if (cert_.domain != domain_.name || cert_.problem != problem_.name)
-      throw Rejection{-1, "", "task", "the certificate is for domain '" + cert_.domain + "', problem '" +
-                                          cert_.problem + "', not '" + domain_.name + "', '" + problem_.name + "'"};
+      throw Rejection{-1, "", "task",
+                      "the certificate is for domain '" + cert_.domain + "', problem '" + cert_.problem + "', not '" +
+                          domain_.name + "', '" + problem_.name + "'"};
     if (cert_.states.empty()) throw Rejection{-1, "", "initial state", "the certificate lists no state"};
     candidates();
     replay_states();
@@ -122,8 +121,8 @@ class Checker {
     auto below = [&](const Rational& g) { return !bound_g || g < *bound_g; };
     auto bound_text = [&] { return bound_g ? bound_g->to_string() : std::string("infinity (unsolvable)"); };
     if (!cert_.states[0].expanded && below(Rational(0)))
-      throw Rejection{0, "", "initial state in C", "the initial state is not expanded and the bound " + bound_text() +
-                                                        " exceeds 0"};
+      throw Rejection{0, "", "initial state in C",
+                      "the initial state is not expanded and the bound " + bound_text() + " exceeds 0"};
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       if (!cert_.states[i].expanded) continue;
       ++v_.expanded;
@@ -140,23 +139,22 @@ class Checker {
         if (!next) continue;
         ++v_.successors;
         Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a.text) - m;
-        if (cost.sign() < 0)
-          throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
+        if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
         const std::optional<std::size_t> match = find_expanded(*next);
         if (match && g_[*match] <= ng) continue;
         if (!below(ng)) continue;
         if (dominated(*next, ng)) continue;
-        throw Rejection{id, a.text,
-                        !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
-                                                "or g + cost >= bound"
-                                              : "successor's g <= g + cost, or g + cost >= bound",
-                        (!match ? std::string("the successor is no expanded state of the certificate, "
-                                                             "nor dominated by one with g <= g + cost")
-                                               : "the successor is state " + std::to_string(*match) + " with g = " +
-                                                     g_[*match].to_string()) +
-                            "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() +
-                            " < bound " + bound_text()};
+        throw Rejection{
+            id, a.text,
+            !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
+                     "or g + cost >= bound"
+                   : "successor's g <= g + cost, or g + cost >= bound",
+            (!match ? std::string("the successor is no expanded state of the certificate, "
+                                  "nor dominated by one with g <= g + cost")
+                    : "the successor is state " + std::to_string(*match) + " with g = " + g_[*match].to_string()) +
+                "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() + " < bound " +
+                bound_text()};
       }
     }
   }
@@ -288,8 +286,9 @@ class Checker {
       // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
       // disagree on the costs.
       if (!(g_[i].to_double() <= cs.g + 1e-6 * std::max(1.0, std::abs(cs.g))))
-        throw Rejection{id, "", "listed g", "the certificate says g = " + std::to_string(cs.g) +
-                                                ", the exact cost of its path is " + g_[i].to_string()};
+        throw Rejection{id, "", "listed g",
+                        "the certificate says g = " + std::to_string(cs.g) + ", the exact cost of its path is " +
+                            g_[i].to_string()};
       if (cs.values.size() != cert_.value_names.size())
         throw Rejection{id, "", "listed values", "wrong number of values"};
       for (std::size_t k = 0; k < cs.values.size(); ++k) {
@@ -298,8 +297,8 @@ class Checker {
         if (!same)
           throw Rejection{id, "", "listed values",
                           cert_.value_names[k].to_string() + " is listed as " +
-                              (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) +
-                              ", exactly " + (exact ? exact->to_string() : std::string("undefined"))};
+                              (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) + ", exactly " +
+                              (exact ? exact->to_string() : std::string("undefined"))};
       }
       if (cs.expanded) {
         expanded_[state_hash(states_[i], costs_.cost_functions)].push_back(i);

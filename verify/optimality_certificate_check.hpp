@@ -33,18 +33,18 @@ namespace auvplan::verify {
 struct CertificateVerdict {
   enum class Kind { Certified, Rejected, Unsupported };
   Kind kind = Kind::Rejected;
-  std::string claim;        // "optimal" or "unsolvable"
-  std::string bound;        // the claimed optimum's metric value (exact), empty for "unsolvable"
+  std::string claim;  // "optimal" or "unsolvable"
+  std::string bound;  // the claimed optimum's metric value (exact), empty for "unsolvable"
   // Rejected: the first failing item. state: the certificate's state id (-1: the certificate as a whole); action:
   // the ground action ("" when none); condition: which check failed; detail: the values involved.
   long long state = -1;
-  int line = 0;             // the state's line in the file (0: none)
+  int line = 0;  // the state's line in the file (0: none)
   std::string action;
   std::string condition;
   std::string detail;
-  std::string reason;       // Unsupported: why
+  std::string reason;  // Unsupported: why
   std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0, dominance_comparisons = 0;
-  std::string dominance;    // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
+  std::string dominance;  // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
   double time_s = 0.0;
   // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or
   // "unsupported: REASON".

@@ -23,7 +23,9 @@ inline std::uint64_t ground_name_hash(const GroundName& g) {
 }
 
 // Equal rationals have equal nearest doubles.
-inline std::uint64_t rational_hash(const Rational& r) { return std::hash<double>{}(r.to_double()); }
+inline std::uint64_t rational_hash(const Rational& r) {
+  return std::hash<double>{}(r.to_double());
+}
 
 inline std::uint64_t state_atoms_hash(const State& s) {
   std::uint64_t h = 0;

@@ -17,11 +17,11 @@ verify::CertificateCosts costs_of(const std::string& effect, const std::string& 
       "(define (domain d) (:requirements :typing :fluents) (:types place) (:predicates (at ?p - place)) "
       "(:functions (fuel) (total-cost) (step)) "
       "(:action go :parameters (?a ?b - place) :precondition (and (at ?a) (>= (fuel) 1)) "
-      ":effect (and (not (at ?a)) (at ?b) " + effect + ")))");
-  const model::Problem p = model::read_problem(
-      "(define (problem p) (:domain d) (:objects x y - place) (:init (at x) " + init + ") (:goal (at y)) " + metric +
-          ")",
-      d);
+      ":effect (and (not (at ?a)) (at ?b) " +
+      effect + ")))");
+  const model::Problem p = model::read_problem("(define (problem p) (:domain d) (:objects x y - place) (:init (at x) " +
+                                                   init + ") (:goal (at y)) " + metric + ")",
+                                               d);
   return verify::analyse_certificate_costs(d, p);
 }
 
@@ -33,7 +33,7 @@ TEST_CASE("a cost function increased by a value the sign analysis proves nonnega
   INFO(c.reason);
   CHECK(c.supported);
   CHECK(c.cost_functions == std::set<std::string>{"total-cost"});
-  CHECK(c.nonnegative.contains("step"));      // 2, then increased by 1
+  CHECK(c.nonnegative.contains("step"));        // 2, then increased by 1
   CHECK_FALSE(c.nonnegative.contains("fuel"));  // decreased
 }
 
@@ -63,8 +63,8 @@ TEST_CASE("costs that may be negative, and metrics that are no linear form over 
     CHECK(c.supported);
   }
   SUBCASE("the metric reads a state variable") {
-    const auto c = costs_of("(increase (total-cost) 1) (decrease (fuel) 1)",
-                            "(:metric minimize (+ (total-cost) (fuel)))");
+    const auto c =
+        costs_of("(increase (total-cost) 1) (decrease (fuel) 1)", "(:metric minimize (+ (total-cost) (fuel)))");
     CHECK_FALSE(c.supported);
     CHECK(c.reason.find("(fuel)") != std::string::npos);
   }

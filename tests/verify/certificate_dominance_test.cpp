@@ -25,7 +25,8 @@ Task tank(const std::string& effect) {
       "(define (domain d) (:requirements :typing :fluents) (:types place) (:predicates (at ?p - place)) "
       "(:functions (fuel) (mark) (total-cost)) "
       "(:action go :parameters (?a ?b - place) :precondition (and (at ?a) (>= (fuel) 1)) "
-      ":effect (and (not (at ?a)) (at ?b) (decrease (fuel) 1) (increase (total-cost) 1) " + effect + ")))");
+      ":effect (and (not (at ?a)) (at ?b) (decrease (fuel) 1) (increase (total-cost) 1) " +
+      effect + ")))");
   t.problem = model::read_problem(
       "(define (problem p) (:domain d) (:objects x y - place) (:init (at x) (= (fuel) 3) (= (mark) 0) "
       "(= (total-cost) 0)) (:goal (at y)) (:metric minimize (total-cost)))",

@@ -19,8 +19,8 @@
 namespace auvplan::verify_test {
 
 struct Certified {
-  std::string text;         // the certificate, empty when none was written
-  std::string optimum;      // the validator's exact metric of the plan ("" when unsolvable)
+  std::string text;     // the certificate, empty when none was written
+  std::string optimum;  // the validator's exact metric of the plan ("" when unsolvable)
   std::size_t states = 0;
 };
 

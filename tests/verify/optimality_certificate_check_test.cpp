@@ -7,10 +7,10 @@
 #include <random>
 #include <string>
 
-#include "tests/bench/survey_bench_problems.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
 #include "model/survey_problem.hpp"
+#include "tests/bench/survey_bench_problems.hpp"
 #include "tests/verify/certificate_helpers.hpp"
 
 using namespace auvplan;
@@ -216,7 +216,7 @@ TEST_CASE("1000 random mutants of a grid certificate: every false claim and ever
     } else {
       m[claim] = false_claims[pick(false_claims.size())];
       if (kind == 1) f[3] = std::to_string(std::stod(f[3]) + 1.0 + static_cast<double>(pick(5)));  // g raised
-      if (kind == 2) f[2] = f[2] == "e" ? "r" : "e";  // in or out of C
+      if (kind == 2) f[2] = f[2] == "e" ? "r" : "e";                                               // in or out of C
       if (kind == 3 && id > 0) f[1] = std::to_string(pick(id));  // another parent, if its action applies there
     }
     m[state_line(lines, id)] = joined(f);
