@@ -12,6 +12,7 @@
 #include "model/grounding.hpp"
 #include "verify/certificate_costs.hpp"
 #include "verify/certificate_dominance.hpp"
+#include "verify/compact_state.hpp"
 #include "verify/evaluator.hpp"
 #include "verify/state_hash.hpp"
 #include "verify/validator.hpp"
@@ -35,22 +36,6 @@ struct Rejection {
   std::string condition;
   std::string detail;
 };
-
-// The exact state without the cost functions is what a search state is: its hash, and exact equality.
-std::uint64_t state_hash(const State& s, const std::set<std::string>& cost_functions) {
-  std::uint64_t h = state_atoms_hash(s);
-  for (const auto& [fluent, value] : s.fluents) {
-    if (cost_functions.contains(fluent.name)) continue;
-    h = hash_combine(hash_combine(h, ground_name_hash(fluent)), value ? rational_hash(*value) : 1);
-  }
-  return h;
-}
-
-bool same_state(const State& s, const State& t, const std::set<std::string>& cost_functions) {
-  return s.atoms == t.atoms && same_fluents(s, t, cost_functions,
-                                            [](const GroundName&, const std::optional<Rational>& a,
-                                               const std::optional<Rational>& b) { return a == b; });
-}
 
 bool close(double claimed, const Rational& exact) {
   const double e = exact.to_double();
@@ -126,7 +111,7 @@ class Checker {
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       if (!cert_.states[i].expanded) continue;
       ++v_.expanded;
-      const State& s = states_[i];
+      const State s = interner_.expand(states_[i]);
       const Rational& g = g_[i];
       const auto id = static_cast<long long>(i);
       if (below(g) && is_goal(ev_, problem_, s))
@@ -141,10 +126,11 @@ class Checker {
         Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a.text) - m;
         if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
-        const std::optional<std::size_t> match = find_expanded(*next);
+        const CompactState compact = interner_.compact(*next);
+        const std::optional<std::size_t> match = find_expanded(compact);
         if (match && g_[*match] <= ng) continue;
         if (!below(ng)) continue;
-        if (dominated(*next, ng)) continue;
+        if (dominated(compact, ng)) continue;
         throw Rejection{
             id, a.text,
             !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
@@ -168,27 +154,76 @@ class Checker {
     }
   }
 
+  // Per fluent id: 0 cost function (no part of the search state), 1 Equal, 2 Less, 3 More.
+  int role(std::uint32_t fluent) {
+    while (roles_.size() <= fluent) {
+      const std::string& name = interner_.fluent(static_cast<std::uint32_t>(roles_.size())).name;
+      const auto it = dominance_.directions.find(name);
+      roles_.push_back(costs_.cost_functions.contains(name)     ? 0
+                       : it == dominance_.directions.end()      ? 1
+                       : it->second == DominanceDirection::Less ? 2
+                       : it->second == DominanceDirection::More ? 3
+                                                                : 1);
+    }
+    return roles_[fluent];
+  }
+
+  // Calls same(role, a's value, b's value) for the fluents of a and b that are no cost functions; false when they
+  // are not the same fluents, or when `same` says so.
+  template <typename Same>
+  bool pairwise(const CompactState& a, const CompactState& b, Same same) {
+    std::size_t i = 0, j = 0;
+    for (;;) {
+      while (i < a.fluents.size() && role(a.fluents[i]) == 0) ++i;
+      while (j < b.fluents.size() && role(b.fluents[j]) == 0) ++j;
+      if (i == a.fluents.size() || j == b.fluents.size()) return i == a.fluents.size() && j == b.fluents.size();
+      if (a.fluents[i] != b.fluents[j] || !same(role(a.fluents[i]), a.values[i], b.values[j])) return false;
+      ++i;
+      ++j;
+    }
+  }
+
+  // Hash of the search state (cost functions left out); with `group`, of what dominance needs equal.
+  std::uint64_t hash(const CompactState& c, bool group) {
+    std::uint64_t h = 0;
+    for (std::uint32_t a : c.atoms) h = hash_combine(h, a);
+    for (std::size_t k = 0; k < c.fluents.size(); ++k) {
+      const int r = role(c.fluents[k]);
+      if (r == 0) continue;
+      h = hash_combine(h, c.fluents[k]);
+      h = hash_combine(h, !c.values[k] ? 1 : (group && r != 1) ? 2 : rational_hash(*c.values[k]));
+    }
+    return h;
+  }
+
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
-  bool dominated(const State& s, const Rational& g) {
+  bool dominated(const CompactState& s, const Rational& g) {
     if (!dominance_.ordered()) return false;
-    const auto it = groups_.find(dominance_group_hash(dominance_, costs_, s));
+    const auto it = groups_.find(hash(s, true));
     if (it == groups_.end()) return false;
     for (std::size_t t : it->second) {
       ++v_.dominance_comparisons;
-      if (g_[t] <= g && same_dominance_group(dominance_, costs_, states_[t], s) &&
-          dominates(dominance_, costs_, states_[t], s))
-        return true;
+      if (!(g_[t] <= g) || states_[t].atoms != s.atoms) continue;
+      const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, const auto& b) {
+        if (a.has_value() != b.has_value()) return false;
+        if (!a) return true;
+        return r == 1 ? *a == *b : r == 2 ? *a <= *b : *a >= *b;
+      });
+      if (dominates) return true;
     }
     return false;
   }
 
   // The expanded state equal to `s` (cost functions left out) with the least g.
-  std::optional<std::size_t> find_expanded(const State& s) const {
-    const auto it = expanded_.find(state_hash(s, costs_.cost_functions));
+  std::optional<std::size_t> find_expanded(const CompactState& s) {
+    const auto it = expanded_.find(hash(s, false));
     if (it == expanded_.end()) return std::nullopt;
     std::optional<std::size_t> best;
-    for (std::size_t t : it->second)
-      if (same_state(states_[t], s, costs_.cost_functions) && (!best || g_[t] < g_[*best])) best = t;
+    for (std::size_t t : it->second) {
+      if (states_[t].atoms != s.atoms) continue;
+      if (!pairwise(states_[t], s, [](int, const auto& a, const auto& b) { return a == b; })) continue;
+      if (!best || g_[t] < g_[*best]) best = t;
+    }
     return best;
   }
 
@@ -261,26 +296,29 @@ class Checker {
   // Recomputes every listed state from its parent with the validator's step; cross-checks the listed g and values.
   void replay_states() {
     const State initial = initial_state(domain_, problem_);
+    interner_ = StateInterner(initial.statics);
     m0_ = metric(initial, 0, "");
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       const CertificateState& cs = cert_.states[i];
       const auto id = static_cast<long long>(i);
+      State current;
       if (cs.parent < 0) {
         if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
-        states_.push_back(initial);
+        current = initial;
         g_.emplace_back(0);
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
         const std::optional<Candidate> a = bind(ev_, domain_, *cs.action);
         if (!a) throw Rejection{id, cs.action->to_string(), "known action", "no such ground action in the domain"};
-        std::optional<State> next = successor(ev_, *a->action, a->binding, states_[p]);
+        const State parent = interner_.expand(states_[p]);
+        std::optional<State> next = successor(ev_, *a->action, a->binding, parent);
         if (!next)
           throw Rejection{id, a->text, "applicable in the parent",
                           "the action is not applicable in state " + std::to_string(p)};
-        const Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a->text) - metric(states_[p], id, "");
+        const Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a->text) - metric(parent, id, "");
         g_.push_back(g_[p] + cost);
-        states_.push_back(std::move(*next));
+        current = std::move(*next);
       }
       // One-sided: a parent reached more cheaply after its expansion gives its children an exact g below the
       // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
@@ -292,7 +330,7 @@ class Checker {
       if (cs.values.size() != cert_.value_names.size())
         throw Rejection{id, "", "listed values", "wrong number of values"};
       for (std::size_t k = 0; k < cs.values.size(); ++k) {
-        const std::optional<Rational> exact = states_[i].value(cert_.value_names[k]);
+        const std::optional<Rational> exact = current.value(cert_.value_names[k]);
         const bool same = exact ? cs.values[k] && close(*cs.values[k], *exact) : !cs.values[k];
         if (!same)
           throw Rejection{id, "", "listed values",
@@ -300,9 +338,10 @@ class Checker {
                               (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) + ", exactly " +
                               (exact ? exact->to_string() : std::string("undefined"))};
       }
+      states_.push_back(interner_.compact(current));
       if (cs.expanded) {
-        expanded_[state_hash(states_[i], costs_.cost_functions)].push_back(i);
-        if (dominance_.ordered()) groups_[dominance_group_hash(dominance_, costs_, states_[i])].push_back(i);
+        expanded_[hash(states_[i], false)].push_back(i);
+        if (dominance_.ordered()) groups_[hash(states_[i], true)].push_back(i);
       }
     }
     v_.states = cert_.states.size();
@@ -318,7 +357,9 @@ class Checker {
   std::vector<Candidate> candidates_;
   std::map<GroundName, std::vector<std::size_t>> by_atom_;
   std::vector<std::size_t> unindexed_;
-  std::vector<State> states_;
+  StateInterner interner_{nullptr};
+  std::vector<CompactState> states_;
+  std::vector<int> roles_;
   std::vector<Rational> g_;
   Rational m0_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> expanded_;  // by state_hash

@@ -1,0 +1,40 @@
+#include "verify/compact_state.hpp"
+
+#include "verify/state_hash.hpp"
+
+namespace auvplan::verify {
+
+std::size_t StateInterner::NameHash::operator()(const GroundName& g) const {
+  return ground_name_hash(g);
+}
+
+std::uint32_t StateInterner::id(const GroundName& name, std::unordered_map<GroundName, std::uint32_t, NameHash>& ids,
+                                std::vector<GroundName>& names) {
+  const auto [it, inserted] = ids.try_emplace(name, static_cast<std::uint32_t>(names.size()));
+  if (inserted) names.push_back(name);
+  return it->second;
+}
+
+CompactState StateInterner::compact(const State& s) {
+  CompactState c;
+  c.atoms.reserve(s.atoms.size());
+  for (const auto& atom : s.atoms) c.atoms.push_back(id(atom, atom_ids_, atom_names_));
+  c.fluents.reserve(s.fluents.size());
+  c.values.reserve(s.fluents.size());
+  for (const auto& [fluent, value] : s.fluents) {
+    c.fluents.push_back(id(fluent, fluent_ids_, fluent_names_));
+    c.values.push_back(value);
+  }
+  return c;
+}
+
+State StateInterner::expand(const CompactState& c) const {
+  State s;
+  for (std::uint32_t a : c.atoms) s.atoms.insert(s.atoms.end(), atom_names_[a]);  // already in the set's order
+  for (std::size_t k = 0; k < c.fluents.size(); ++k)
+    s.fluents.emplace_hint(s.fluents.end(), fluent_names_[c.fluents[k]], c.values[k]);
+  s.statics = statics_;
+  return s;
+}
+
+}  // namespace auvplan::verify

@@ -1,0 +1,43 @@
+#pragma once
+// Validator states stored compactly for the certificate checker: atoms and fluent names interned as numbers, so a
+// certificate of a million states holds a few hundred bytes per state instead of the validator's sets of names.
+// Equal states have equal compact forms (both follow the State's sorted order).
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+#include "verify/rational.hpp"
+#include "verify/state.hpp"
+
+namespace auvplan::verify {
+
+struct CompactState {
+  std::vector<std::uint32_t> atoms;             // the true non-static atoms' ids, in the State's order
+  std::vector<std::uint32_t> fluents;           // the non-static fluents' ids, in the State's order
+  std::vector<std::optional<Rational>> values;  // their values
+  friend bool operator==(const CompactState&, const CompactState&) = default;
+};
+
+class StateInterner {
+ public:
+  // The statics every expanded state shares (those of the initial state).
+  explicit StateInterner(std::shared_ptr<const Facts> statics) : statics_(std::move(statics)) {}
+  CompactState compact(const State& s);
+  State expand(const CompactState& c) const;
+  const GroundName& fluent(std::uint32_t id) const { return fluent_names_[id]; }
+  std::size_t fluent_count() const { return fluent_names_.size(); }
+
+ private:
+  struct NameHash {
+    std::size_t operator()(const GroundName& g) const;
+  };
+  std::uint32_t id(const GroundName& name, std::unordered_map<GroundName, std::uint32_t, NameHash>& ids,
+                   std::vector<GroundName>& names);
+  std::unordered_map<GroundName, std::uint32_t, NameHash> atom_ids_, fluent_ids_;
+  std::vector<GroundName> atom_names_, fluent_names_;
+  std::shared_ptr<const Facts> statics_;
+};
+
+}  // namespace auvplan::verify
