@@ -12,3 +12,7 @@ target_compile_definitions(planner_bench PRIVATE AUVPLAN_SHARED_DIR="${PROJECT_S
 add_executable(smt_bench smt_bench.cpp survey_bench_problems.cpp)
 target_link_libraries(smt_bench PRIVATE planner verify model)
 auvplan_target_defaults(smt_bench)
+
+add_executable(survey_pddl survey_pddl.cpp survey_bench_problems.cpp)
+target_link_libraries(survey_pddl PRIVATE model)
+auvplan_target_defaults(survey_pddl)
