@@ -52,6 +52,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return result;
   };
   const bool monotone = task.monotone_cost();
+  if (options.proof_log) *options.proof_log = ProofLog{};  // nothing from an earlier run
   // Building the heuristics' tables takes seconds on a task of millions of actions: it stops at the time limit, or
   // when the process holds more than its memory bound (read every 16th poll), as the search would.
   SearchStatus interrupted_by = SearchStatus::Solved;
@@ -91,6 +92,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     result.stopped = SearchStatus::Timeout;
     return finish();
   }
+  // Unsolvable even in the relaxation, or proven so by the grounder (with a proof log: after the certifying search).
+  const bool relaxed_unsolvable = !task.goal_relaxed_reachable() || !task.ground().unsolvable.empty();
+  if (relaxed_unsolvable && !options.proof_log) return finish();
+
   // The proving heuristic on first use; nullptr when building it was interrupted (result.stopped says why).
   auto proving_heuristic = [&]() -> Heuristic* {
     if (!proving) {
@@ -138,11 +143,11 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     const auto out = best_first_search(task, blind_h, o, budget, improve);
     options.proof_log->certifying_search = true;
     options.proof_log->search_time_s = budget.elapsed_s() - start;
-    result.stopped = status_of(out.end);
+    // A limit stops only the certificate: the proving search's verdict stands.
+    if (out.end != End::Exhausted) options.proof_log->stopped_by = to_string(status_of(out.end));
     if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
   };
-  // Unsolvable even in the relaxation, or proven so by the grounder.
-  if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) {
+  if (relaxed_unsolvable) {
     certify();
     return finish();
   }

@@ -24,6 +24,7 @@ struct ProofLog {
   std::vector<ProofLogEntry> entries;
   bool certifying_search = false;  // written by a second, blind search after the proving A* (planner.hpp)
   double search_time_s = 0.0;      // the time of the search that wrote it
+  std::string stopped_by;          // the limit that stopped the certifying search ("" when none did)
 };
 
 // Writes the certificate's line format (version 1, docs/verification.md). `claim` is "optimal" or "unsolvable";

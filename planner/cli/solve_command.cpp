@@ -217,7 +217,9 @@ int run_solve(const SolveOptions& o) {
       why_not = !task.ground().unsolvable.empty() ? "the grounder alone proved the task unsolvable (no search)"
                 : !task.monotone_cost()          ? "step costs are not provably >= 0"
                                                  : "the certifying search stopped: " +
-                                                       std::string(planner::to_string(r.stopped));
+                                                       (proof_log.stopped_by.empty()
+                                                            ? std::string(planner::to_string(r.stopped))
+                                                            : proof_log.stopped_by);
     certificate = {{"file", o.certificate_file}, {"written", why_not.empty()}, {"states", nullptr},
                    {"certifying_search", proof_log.certifying_search}, {"search_time_s", proof_log.search_time_s}};
     if (why_not.empty()) {

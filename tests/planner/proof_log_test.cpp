@@ -103,3 +103,25 @@ TEST_CASE("the certificate text: header, value names, one line per state") {
   CHECK(text.find("\nvalues (x)\nstates 5\n0 - e 0 0 -\n") != std::string::npos);
   CHECK(text.ends_with("\nend\n"));
 }
+
+TEST_CASE("a limit that stops the certifying search leaves the proven optimum and only drops the certificate") {
+  const auto ground = test::mini_survey_task();
+  const CompiledTask task(ground);
+  PlannerOptions o;
+  o.algorithm = Algorithm::AStar;
+  o.heuristic = "oc";
+  const SearchResult proving = solve(task, o);  // oc alone
+  REQUIRE(proving.optimal);
+  ProofLog log;
+  o.proof_log = &log;
+  const SearchResult both = solve(task, o);
+  REQUIRE(log.complete);
+  REQUIRE(both.expanded > proving.expanded + 1);  // the certifying search expands states of its own
+  o.limits.max_expansions = proving.expanded + 1;
+  const SearchResult cut = solve(task, o);
+  CHECK(cut.optimal);
+  CHECK(cut.status == SearchStatus::Solved);
+  CHECK(cut.plan->cost == doctest::Approx(23.0));
+  CHECK_FALSE(log.complete);
+  CHECK(log.stopped_by == "node_limit");
+}
