@@ -1,18 +1,21 @@
 #include "planner/proof_log.hpp"
 
 #include <cmath>
-#include <cstdio>
+#include <charconv>
 
 namespace auvplan::planner {
 
 namespace {
 
-// Round-trip precision: the checker compares these with its exact values within a tolerance.
-std::string number(double v) {
-  if (std::isnan(v)) return "undefined";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.17g", v);
-  return b;
+// The shortest text that reads back as the same double: the checker compares these with its exact values.
+void append_number(std::string& out, double v) {
+  if (std::isnan(v)) {
+    out += "undefined";
+    return;
+  }
+  char b[32];
+  const auto r = std::to_chars(b, b + sizeof b, v);
+  out.append(b, r.ptr);
 }
 
 }  // namespace
@@ -27,12 +30,29 @@ std::string write_optimality_certificate(const CompiledTask& task, const ProofLo
   out += "values";
   for (int slot = 0; slot < task.slots(); ++slot) out += " " + ground.numeric_variables[task.variable_of(slot)];
   out += "\nstates " + std::to_string(log.entries.size()) + "\n";
+  // The action texts once each: a million states name a few hundred actions.
+  std::vector<std::string> action_text(ground.actions.size());
+  out.reserve(out.size() + log.entries.size() * (24 + 20 * static_cast<std::size_t>(task.slots())));
   for (std::size_t i = 0; i < log.entries.size(); ++i) {
     const ProofLogEntry& e = log.entries[i];
-    out += std::to_string(i) + " " + (e.parent < 0 ? std::string("-") : std::to_string(e.parent)) + " " +
-           (e.expanded ? "e" : "r") + " " + number(e.g);
-    for (double v : e.values) out += " " + number(v);
-    out += " " + (e.action < 0 ? std::string("-") : ground.actions[e.action].to_string()) + "\n";
+    out += std::to_string(i);
+    out += ' ';
+    out += e.parent < 0 ? std::string("-") : std::to_string(e.parent);
+    out += e.expanded ? " e " : " r ";
+    append_number(out, e.g);
+    for (double v : e.values) {
+      out += ' ';
+      append_number(out, v);
+    }
+    out += ' ';
+    if (e.action < 0) {
+      out += '-';
+    } else {
+      std::string& text = action_text[static_cast<std::size_t>(e.action)];
+      if (text.empty()) text = ground.actions[static_cast<std::size_t>(e.action)].to_string();
+      out += text;
+    }
+    out += '\n';
   }
   out += "end\n";
   return out;
