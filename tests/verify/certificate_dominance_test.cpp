@@ -42,7 +42,7 @@ verify::CertificateDominance dominance_of(const Task& t) {
 
 }  // namespace
 
-TEST_CASE("more fuel is never worse; a counter no condition reads is never worse lower") {
+TEST_CASE("more fuel is never worse, and a lower counter that no condition reads") {
   CHECK(dominance_of(tank("(increase (mark) 1)")).describe() == "fuel more, mark less");
 }
 
