@@ -370,11 +370,18 @@ class Checker {
 
 std::string CertificateVerdict::summary() const {
   switch (kind) {
-    case Kind::Certified:
+    case Kind::Certified: {
+      std::string readable = bound;  // "254299/150 (~1695.33)" for a fraction
+      try {
+        readable = parse_bound(bound).to_string();
+      } catch (const std::exception&) {
+      }
       return "certified: " +
-             (claim == "unsolvable" ? std::string("no plan exists") : "every plan has metric " + bound + " or worse") +
+             (claim == "unsolvable" ? std::string("no plan exists")
+                                    : "every plan has metric " + readable + " or worse") +
              " (" + std::to_string(states) + " states, " + std::to_string(expanded) + " expanded, " +
              std::to_string(successors) + " successors checked; dominance: " + dominance + ")";
+    }
     case Kind::Unsupported:
       return "unsupported: " + reason;
     case Kind::Rejected:
