@@ -130,7 +130,8 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   using End = BestFirstOutcome::End;
   // The certifying search (PlannerOptions::proof_log): blind A*, pruned by the claimed optimum.
   auto certify = [&] {
-    if (!options.proof_log || options.algorithm != Algorithm::AStar || options.proof_log->complete) return;
+    if (!options.proof_log || options.proof_log->complete) return;
+    if (options.algorithm != Algorithm::AStar && options.algorithm != Algorithm::Anytime) return;
     if (!task.ground().unsolvable.empty() || !monotone || result.stopped != SearchStatus::Solved) return;
     if (result.plan && !result.optimal) return;
     BlindHeuristic blind_h;
@@ -315,6 +316,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       break;
     }
   }
+  if (options.algorithm == Algorithm::Anytime) certify();
   return finish();
 }
 

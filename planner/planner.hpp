@@ -59,10 +59,10 @@ struct PlannerOptions {
   bool dominance_pruning = true;
   SearchLimits limits;
   PlanCallback on_plan;
-  // AStar only: when set, a claim of optimality or unsolvability comes with the proof log of a blind A* pruned by the
-  // claimed optimum (and dominance, when on; proof_log.hpp): the A* itself when it is blind, else a second,
-  // certifying search after it. ProofLog::complete stays false when that
-  // search was stopped by a limit, or when the grounder alone proved the task unsolvable.
+  // AStar and Anytime: when set, a claim of optimality or unsolvability comes with the proof log of a blind A*
+  // pruned by the claimed optimum (and dominance, when on; proof_log.hpp): the A* itself when it is blind, else a
+  // second, certifying search after the schedule. ProofLog::complete stays false when that search was stopped by a
+  // limit, or when the grounder alone proved the task unsolvable.
   ProofLog* proof_log = nullptr;
 };
 

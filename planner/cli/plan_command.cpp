@@ -64,6 +64,7 @@ struct PlanOptions {
   LimitOptions limits{.time_limit_s = 4.0};
   bool json = false;
   bool single_pass = false;
+  bool check_certificates = false;  // --check-optimality-certificates
   bool time_limit_given = false;
   int simulate_runs = 0;      // --simulate N: fly the plan and the lawnmower N times (0: not)
   int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
@@ -143,6 +144,7 @@ int run_plan(const PlanOptions& o) {
   limits.bound_solver(0.1);  // the certificate's queries: the last 10 % are for the report and the outputs
   so.iterate = !o.single_pass;
   so.workers = o.threads;
+  so.check_optimality_certificates = o.check_certificates;
   so.progress = progress;
   const system::SystemResult result = system::plan_mission(mission, so);
   if (result.status != system::SystemResult::Status::Planned) {
@@ -340,6 +342,9 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
                     "Memory limit in MiB: each Task Planner search gets what is left after reading the mission, and "
                     "the certificate's Z3 queries are bounded by it");
   cmd->add_flag("--single-pass", options->single_pass, "Plan once, without Algorithm 3.1's iteration");
+  cmd->add_flag("--check-optimality-certificates", options->check_certificates,
+                "Each Task Planner call proven optimal writes its optimality certificate and has it checked by the "
+                "independent checker (certificate.json: optimality_certificate per call; docs/verification.md)");
   cmd->add_option("--simulate", options->simulate_runs,
                   "Fly the certified path and the lawnmower N times in simulation (seeds 1..N, as `auvplan "
                   "simulate`) and add the coverage statistics to the certificate and the summary")

@@ -45,6 +45,10 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
+    // The checked optimality certificate of the call's claim (SystemOptions::check_optimality_certificates).
+    if (const auto& c = sp.result.certificate)
+      s["optimality_certificate"] = {
+          {"result", c->result}, {"detail", c->detail}, {"states", c->states}, {"check_s", c->check_s}};
     if (sp.chosen && sp.result.status == TaskPlanResult::Status::Solved && options.z3 &&
         sp.result.ground_actions <= options.max_ground_actions) {
       verify::CertificateOptions co;

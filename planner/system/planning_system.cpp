@@ -109,7 +109,8 @@ class System {
       const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
       sp.result =
           plan_task(model::survey_domain(sp.options), problem,
-                    std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)), search_memory());
+                    std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)), search_memory(),
+                    o_.check_optimality_certificates);
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       // Planning once, the initial search has the whole limit: its end by time is the limit's.
       result.stopped_by_time = result.stopped_by_time || (!o_.iterate && sp.result.time_limited);
@@ -388,7 +389,8 @@ class System {
       // A quarter of what is left, but never past the point where the realisation after it would pass the limit.
       const double slot = std::min(std::clamp(left / 4.0, kShortestSearchSlotS, 0.25 * o_.time_limit_s),
                                    std::max(0.02, 0.95 * left - realise_s_));
-      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, memory);
+      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, memory,
+                            o_.check_optimality_certificates);
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         out.sub_plans.push_back(sp);
         return out;

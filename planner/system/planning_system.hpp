@@ -29,6 +29,9 @@ struct SystemOptions {
   // the realisations all count; TaskPlanResult::memory_limited says so).
   std::function<std::size_t()> resident_bytes;
   std::size_t process_memory_limit_bytes = std::numeric_limits<std::size_t>::max();
+  // Each Task Planner call proven optimal (or unsolvable) writes its optimality certificate and has it checked by the
+  // independent checker (TaskPlanResult::certificate; certificate.json's optimality_certificate per call).
+  bool check_optimality_certificates = false;
   // Stage messages ("generating the problem", "planning sub-problem 2 (fix one transit later)", ...).
   std::function<void(const std::string&)> progress;
 };

@@ -2,11 +2,15 @@
 
 #include <chrono>
 #include <cmath>
+#include <sstream>
 
 #include "model/grounding.hpp"
 #include "planner/compiled_task.hpp"
 #include "planner/heuristic.hpp"
 #include "planner/planner.hpp"
+#include "planner/proof_log.hpp"
+#include "verify/optimality_certificate_check.hpp"
+#include "verify/optimality_certificate_file.hpp"
 #include "verify/validator.hpp"
 
 namespace auvplan::system {
@@ -25,8 +29,35 @@ std::string to_string(TaskPlanResult::Status status) {
   return "?";
 }
 
+namespace {
+
+// The certificate of a proven claim, written by the planner and checked by verify's independent checker.
+TaskPlanResult::CertificateCheck check_claim(const model::Domain& domain, const model::Problem& problem,
+                                             const planner::CompiledTask& task, const planner::ProofLog& log,
+                                             const std::optional<std::string>& optimum) {
+  TaskPlanResult::CertificateCheck c;
+  if (!log.complete) {
+    c.result = "not written";
+    c.detail = log.stopped_by.empty() ? "no certifying search ran" : "the certifying search stopped: " + log.stopped_by;
+    return c;
+  }
+  std::istringstream text(planner::write_optimality_certificate(task, log, optimum ? "optimal" : "unsolvable",
+                                                                optimum.value_or("")));
+  const verify::CertificateVerdict v = verify::check_optimality_certificate(
+      domain, problem, verify::read_optimality_certificate(text, "<certificate of " + problem.name + ">"));
+  c.result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
+             : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"
+                                                                     : "unsupported";
+  c.detail = v.summary();
+  c.states = log.entries.size();
+  c.check_s = v.time_s;
+  return c;
+}
+
+}  // namespace
+
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         const MemoryBudget& memory) {
+                         const MemoryBudget& memory, bool check_certificate) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TaskPlanResult result;
@@ -62,6 +93,8 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   options.limits.memory_limit_bytes = memory.search_bytes;
   options.limits.resident_bytes = memory.resident;
   options.limits.process_memory_limit_bytes = memory.process_limit_bytes;
+  planner::ProofLog proof_log;
+  if (check_certificate) options.proof_log = &proof_log;
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
@@ -101,10 +134,15 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
                       check.summary();
       result.steps.clear();
     }
+    if (check_certificate && result.optimal) {
+      const std::string optimum = check.metric ? check.metric->exact_string() : std::to_string(result.steps.size());
+      result.certificate = check_claim(domain, problem, task, proof_log, optimum);
+    }
     return result;
   }
   if (r.status == planner::SearchStatus::Unsolvable) {
     result.reason = "the search space was exhausted without reaching the goal";
+    if (check_certificate) result.certificate = check_claim(domain, problem, task, proof_log, std::nullopt);
   } else {
     result.status = TaskPlanResult::Status::Timeout;
     result.reason = "no plan within the budget (" + std::string(planner::to_string(r.status)) + " after " +

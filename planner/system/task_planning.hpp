@@ -32,6 +32,16 @@ struct TaskPlanResult {
   std::size_t ground_actions = 0;
   bool memory_limited = false;  // the search stopped at its memory limit (with or without a plan)
   bool time_limited = false;    // the search stopped at its time limit (with or without a plan)
+  // With check_certificate: the optimality (or unsolvability) certificate of the claim, checked by the independent
+  // checker (verify/optimality_certificate_check.hpp) in memory. result: "certified", "rejected", "unsupported" or
+  // "not written"; detail: the checker's summary or why none was written.
+  struct CertificateCheck {
+    std::string result;
+    std::string detail;
+    std::size_t states = 0;
+    double check_s = 0.0;
+  };
+  std::optional<CertificateCheck> certificate;
 };
 
 std::string to_string(TaskPlanResult::Status status);
@@ -46,7 +56,9 @@ struct MemoryBudget {
 };
 
 // Throws model::InputError when the problem cannot be grounded.
+// With check_certificate, a proven claim (optimal, or unsolvable by search) is certified (TaskPlanResult::certificate):
+// a certifying search, then the checker, both within the call's time (the certifying search shares its budget).
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         const MemoryBudget& memory = {});
+                         const MemoryBudget& memory = {}, bool check_certificate = false);
 
 }  // namespace auvplan::system

@@ -127,3 +127,23 @@ TEST_CASE("a model check that does not hold makes the certificate not certified,
   CHECK(stopped["verdict"] == "certified");
   CHECK(report_svg(m, r, coverage, stopped).find("model check: stopped (3 of 20 runs)") != std::string::npos);
 }
+
+TEST_CASE("with check_optimality_certificates every call proven optimal carries its checked certificate") {
+  const generator::Mission mission =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_gps40.json");
+  SystemOptions o = one_second();
+  o.check_optimality_certificates = true;
+  const SystemResult result = plan_mission(mission, o);
+  const json c = certificate_json(result, check_coverage(mission.area, result.final.value()), CertifyOptions{.z3 = false});
+  int certified = 0;
+  for (const json& t : c["task_plans"]) {
+    if (!t["planner_optimal"].get<bool>()) continue;
+    REQUIRE(t.contains("optimality_certificate"));
+    CHECK(t["optimality_certificate"]["result"] == "certified");
+    ++certified;
+  }
+  CHECK(certified > 0);
+  // Off (the default): no such field.
+  const PlannedThesisGps40 plain;
+  for (const json& t : plain.certificate()["task_plans"]) CHECK_FALSE(t.contains("optimality_certificate"));
+}

@@ -28,6 +28,22 @@ TEST_CASE("plan_task: an optimal plan's lower bound is its cost; h-max alone bou
   CHECK(*r.hmax_bound < r.cost);
 }
 
+TEST_CASE("plan_task with check_certificate: the optimal claim's certificate is checked by the independent checker") {
+  const auto m = generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/system/data/thesis_nofix.json");
+  const generator::GeneratedProblem g = generator::generate_problem(m);
+  const model::Domain domain = model::survey_domain(g.options);
+  const TaskPlanResult plain = plan_task(domain, g.problem, 2.0);
+  CHECK_FALSE(plain.certificate.has_value());  // off by default
+  const TaskPlanResult r = plan_task(domain, g.problem, 2.0, {}, true);
+  REQUIRE(r.status == TaskPlanResult::Status::Solved);
+  REQUIRE(r.optimal);
+  CHECK(r.cost == doctest::Approx(plain.cost));
+  REQUIRE(r.certificate.has_value());
+  INFO(r.certificate->detail);
+  CHECK(r.certificate->result == "certified");
+  CHECK(r.certificate->states > 0);
+}
+
 TEST_CASE("plan_task: a disjunctive goal's auxiliary goal actions are no plan steps; the steps validate") {
   const model::Domain domain = model::read_domain(R"((define (domain roads)
   (:requirements :strips :typing :fluents :disjunctive-preconditions)
