@@ -273,7 +273,8 @@ int run_verify(const VerifyOptions& o) {
     }
   }
   if (check_certificate) {
-    const verify::CertificateVerdict v = verify::check_optimality_certificate(domain, *problem, *optimality_certificate);
+    const verify::CertificateVerdict v =
+        verify::check_optimality_certificate(domain, *problem, *optimality_certificate);
     holds = holds && v.kind == verify::CertificateVerdict::Kind::Certified;
     const char* result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
                          : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"

@@ -127,8 +127,9 @@ TEST_CASE("auvplan verify --check-certificate: certified (exit 0), rejected (exi
     b << in.rdbuf();
     text = b.str();
   }
-  const std::string wrong = temporary_file("cert_roads_wrong.cert", std::string(text).replace(
-                                                                        text.find("claim optimal 6"), 15, "claim optimal 7"));
+  std::string wrong_text = text;
+  wrong_text.replace(wrong_text.find("claim optimal 6"), 15, "claim optimal 7");
+  const std::string wrong = temporary_file("cert_roads_wrong.cert", wrong_text);
   const auto r = run_auvplan({"verify", domain, problem, "--check-certificate", wrong, "--json"});
   CHECK(r.exit_code == 1);
   const auto rj = nlohmann::json::parse(r.out)["certificate_check"];

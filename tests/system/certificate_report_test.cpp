@@ -134,7 +134,8 @@ TEST_CASE("with check_optimality_certificates every call proven optimal carries 
   SystemOptions o = one_second();
   o.check_optimality_certificates = true;
   const SystemResult result = plan_mission(mission, o);
-  const json c = certificate_json(result, check_coverage(mission.area, result.final.value()), CertifyOptions{.z3 = false});
+  const CoverageCheck coverage = check_coverage(mission.area, result.final.value());
+  const json c = certificate_json(result, coverage, CertifyOptions{.z3 = false});
   int certified = 0;
   for (const json& t : c["task_plans"]) {
     if (!t["planner_optimal"].get<bool>()) continue;
