@@ -96,6 +96,7 @@ json optimality_summary(const json& certificate) {
   // (cost - lower bound) / cost with the larger of h-max at the initial state and the proving search's bound
   // (task_planning.hpp).
   bool all_proven = true, all_bounded = true, any = false;
+  bool all_certified = true;  // every chosen task plan's claim has a checked optimality certificate
   double worst_gap = 0.0;
   bool gap_known = true;
   json per_task = json::array();
@@ -114,6 +115,9 @@ json optimality_summary(const json& certificate) {
     all_bounded = all_bounded && (bounded || proven);
     const double cost = s["planner_cost"].get<double>();
     json t{{"label", label}, {"cost", cost}, {"lower_bound", s["planner_lower_bound"]}};
+    const bool certified = s.contains("optimality_certificate") && s["optimality_certificate"]["result"] == "certified";
+    all_certified = all_certified && certified;
+    if (s.contains("optimality_certificate")) t["optimality_certificate"] = s["optimality_certificate"]["result"];
     if (proven) {
       t["gap"] = 0.0;
     } else if (s["planner_lower_bound"].is_number() && cost > 0.0) {
@@ -128,8 +132,10 @@ json optimality_summary(const json& certificate) {
   }
   if (!any) return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "no task plan was chosen"}};
   if (all_proven) {
+    // "checked": the independent checker re-established every claim from its certificate (docs/verification.md).
     return json{{"kind", "proven"},
                 {"gap", 0.0},
+                {"certificate", all_certified ? "checked" : "not checked"},
                 {"scope", "each chosen task plan, on its own (linearised) problem"},
                 {"task_plans", per_task}};
   }
@@ -309,6 +315,7 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const json optimality = optimality_summary(certificate);
   line("certificate: " + certificate["verdict"].get<std::string>() +
        ", optimality: " + optimality["kind"].get<std::string>() +
+       (optimality.value("certificate", "") == "checked" ? std::string(", certificate checked") : std::string()) +
        (optimality["gap"].is_number() ? fmt(", gap %.2f %%", 100.0 * optimality["gap"].get<double>()) : std::string()));
   // The model check: the plan flown in the simulated vehicle against the model the certificate rests on.
   if (certificate.contains("model_check")) {

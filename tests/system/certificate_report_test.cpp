@@ -144,7 +144,11 @@ TEST_CASE("with check_optimality_certificates every call proven optimal carries 
     ++certified;
   }
   CHECK(certified > 0);
-  // Off (the default): no such field.
+  const json summary = optimality_summary(c);
+  CHECK(summary["kind"] == "proven");
+  CHECK(summary["certificate"] == "checked");
+  // Off (the default): no such field, and the summary says so.
   const PlannedThesisGps40 plain;
   for (const json& t : plain.certificate()["task_plans"]) CHECK_FALSE(t.contains("optimality_certificate"));
+  CHECK(optimality_summary(plain.certificate())["certificate"] == "not checked");
 }
