@@ -19,6 +19,7 @@ struct Node {
   StateId parent = 0;
   int action = -1;
   bool closed = false;
+  bool expanded = false;  // expanded at its current g (a proof log's set C); dominance closes without expanding
 };
 
 struct Entry {
@@ -36,6 +37,37 @@ struct Entry {
 bool cheaper(double x, double bound) {
   if (std::isinf(bound)) return x < bound;
   return x < bound - 1e-9 * std::max(1.0, std::abs(bound));
+}
+
+// The expanded states and their ancestors, parents first (a node's parent may have a larger id after a reopening).
+void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
+                    ProofLog& log) {
+  std::vector<std::vector<StateId>> children(nodes.size());
+  for (StateId id = 0; id < nodes.size(); ++id)
+    if (id != root && nodes[id].action >= 0) children[nodes[id].parent].push_back(id);
+  std::vector<bool> needed(nodes.size(), false);
+  needed[root] = true;
+  for (StateId id = 0; id < nodes.size(); ++id) {
+    if (!nodes[id].expanded) continue;
+    for (StateId a = id; !needed[a]; a = nodes[a].parent) needed[a] = true;  // parent g < child g: no cycles
+  }
+  std::vector<std::int64_t> index(nodes.size(), -1);
+  std::vector<StateId> queue{root};
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const StateId id = queue[q];
+    ProofLogEntry e;
+    e.parent = id == root ? -1 : index[nodes[id].parent];
+    e.action = id == root ? -1 : nodes[id].action;
+    e.g = nodes[id].g;
+    e.expanded = nodes[id].expanded;
+    const StateView v = registry.get(id);
+    e.values.assign(v.values, v.values + slots);
+    index[id] = static_cast<std::int64_t>(log.entries.size());
+    log.entries.push_back(std::move(e));
+    for (StateId c : children[id])
+      if (needed[c]) queue.push_back(c);
+  }
+  log.complete = true;
 }
 
 }  // namespace
@@ -167,7 +199,14 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       return out;
     }
   }
-  if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) return out;
+  // Proof logging (proof_log.hpp): only where every state not expanded at exhaustion has g >= the bound.
+  // Dominance pruning is covered: the checker finds a dominating expanded state itself (its own relation).
+  const bool logs = options.proof_log != nullptr && monotone && options.prefix.empty() && heuristic.name() == "blind";
+  if (options.proof_log) *options.proof_log = ProofLog{};
+  if (monotone && !cheaper(root_g + (prune_h ? nodes[root].h : 0.0), bound_g)) {
+    if (logs) fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
+    return out;
+  }
   if (std::isfinite(nodes[root].h))
     open.push({options.g_weight * root_g + options.h_weight * nodes[root].h, nodes[root].h, root_g, root});
 
@@ -202,6 +241,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     const StateView s = registry.get(e.id);
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
+    n.expanded = true;
     ++budget.expanded;
     ++expanded_here;
     const double g = n.g;
@@ -224,7 +264,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       }
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
-        nodes.push_back({ng, 0.0, e.id, a, false});
+        nodes.push_back({ng, 0.0, e.id, a, false, false});
         if (dominance) file(key, sid);
       } else {
         Node& old = nodes[sid];
@@ -233,6 +273,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
         old.parent = e.id;
         old.action = a;
         old.closed = false;
+        old.expanded = false;
       }
       const bool goal = task.is_goal(succ_bits.data(), succ_values.data());
       if (goal && record(sid, ng) && options.stop_at_first) {
@@ -261,6 +302,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     }
   }
   budget.peak_bytes = std::max(budget.peak_bytes, bytes());
+  if (logs && out.end == BestFirstOutcome::End::Exhausted)
+    fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
   return out;
 }
 

@@ -52,6 +52,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     return result;
   };
   const bool monotone = task.monotone_cost();
+  if (options.proof_log) *options.proof_log = ProofLog{};  // nothing from an earlier run
   // Building the heuristics' tables takes seconds on a task of millions of actions: it stops at the time limit, or
   // when the process holds more than its memory bound (read every 16th poll), as the search would.
   SearchStatus interrupted_by = SearchStatus::Solved;
@@ -91,8 +92,9 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     result.stopped = SearchStatus::Timeout;
     return finish();
   }
-  // Unsolvable even in the relaxation, or proven so by the grounder.
-  if (!task.goal_relaxed_reachable() || !task.ground().unsolvable.empty()) return finish();
+  // Unsolvable even in the relaxation, or proven so by the grounder (with a proof log: after the certifying search).
+  const bool relaxed_unsolvable = !task.goal_relaxed_reachable() || !task.ground().unsolvable.empty();
+  if (relaxed_unsolvable && !options.proof_log) return finish();
 
   // The proving heuristic on first use; nullptr when building it was interrupted (result.stopped says why).
   auto proving_heuristic = [&]() -> Heuristic* {
@@ -126,6 +128,31 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (options.on_plan) options.on_plan(p);
   };
   using End = BestFirstOutcome::End;
+  // The certifying search (PlannerOptions::proof_log): blind A*, pruned by the claimed optimum.
+  auto certify = [&] {
+    if (!options.proof_log || options.proof_log->complete) return;
+    if (options.algorithm != Algorithm::AStar && options.algorithm != Algorithm::Anytime) return;
+    if (!task.ground().unsolvable.empty() || !monotone || result.stopped != SearchStatus::Solved) return;
+    if (result.plan && !result.optimal) return;
+    BlindHeuristic blind_h;
+    BestFirstOptions o;
+    if (result.plan) o.incumbent = result.plan->cost;
+    o.prune_with_h = true;
+    o.dominance = dominance_used;
+    o.proof_log = options.proof_log;
+    const double start = budget.elapsed_s();
+    const auto out = best_first_search(task, blind_h, o, budget, improve);
+    options.proof_log->certifying_search = true;
+    options.proof_log->search_time_s = budget.elapsed_s() - start;
+    // A limit stops only the certificate: the proving search's verdict stands.
+    if (out.end != End::Exhausted) options.proof_log->stopped_by = to_string(status_of(out.end));
+    if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
+  };
+  if (relaxed_unsolvable) {
+    certify();
+    return finish();
+  }
+
   // One search phase, pruned by the incumbent. When it exhausts its space with a plan in hand, every path cheaper
   // than the incumbent was considered (monotone costs: pruning by g, or by g + h with an admissible h), so the
   // incumbent is optimal; without a plan the task is unsolvable.
@@ -190,9 +217,22 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     case Algorithm::WeightedAStar:
       phase(*guide, 1.0, options.weight, false, false);
       break;
-    case Algorithm::AStar:
-      phase(*guide, 1.0, 1.0, false, true);
+    case Algorithm::AStar: {
+      // A blind A* logs its own proof; any other is followed by the certifying search.
+      const bool logs_itself = guide->name() == "blind";
+      BestFirstOptions o;
+      o.prune_with_h = true;
+      o.dominance = dominance_used;
+      o.proof_log = logs_itself ? options.proof_log : nullptr;
+      const double start = budget.elapsed_s();
+      const auto out = best_first_search(task, *guide, o, budget, improve);
+      if (logs_itself && options.proof_log) options.proof_log->search_time_s = budget.elapsed_s() - start;
+      record_bound(out);
+      result.stopped = status_of(out.end);
+      if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
+      certify();
       break;
+    }
     case Algorithm::Anytime: {
       if (first_plan() != End::FirstPlan) break;
       polish();
@@ -276,6 +316,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       break;
     }
   }
+  if (options.algorithm == Algorithm::Anytime) certify();
   return finish();
 }
 
