@@ -38,6 +38,8 @@ add_library(generator
   imc/json.cpp
   imc/message.cpp
   imc/plan_check.cpp
+  imc/plan_limits_json.cpp
+  imc/stream_reader.cpp
   imc/wire.cpp
 )
 auvplan_target_defaults(generator)

@@ -135,6 +135,17 @@ imc::PlanSpecification imc_plan(const Mission& m, const Path& path, const std::s
   return plan;
 }
 
+imc::PlanLimits vehicle_plan_limits(const Mission& m) {
+  imc::PlanLimits limits;
+  // Without a stated limit: the survey depth, and a centimetre for the rounding of the points' offsets.
+  limits.max_depth_m = m.vehicle.limits.max_depth_m.value_or(m.depth_m + 0.01);
+  if (m.vehicle.home) {
+    limits.home = imc::PlanLimits::Home{m.vehicle.home->position.lat_deg * kRad, m.vehicle.home->position.lon_deg * kRad,
+                                        m.vehicle.home->max_distance_m};
+  }
+  return limits;
+}
+
 std::string to_imc_plan(const Mission& m, const Path& path, const std::string& plan_id, double spacing) {
   return imc::to_json(imc_plan(m, path, plan_id, spacing)).dump(1) + "\n";
 }

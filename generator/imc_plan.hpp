@@ -14,12 +14,17 @@
 
 #include "generator/mission.hpp"
 #include "generator/path.hpp"
+#include "generator/imc/plan_check.hpp"
 #include "generator/imc/plan_messages.hpp"
 
 namespace auvplan::generator {
 
 imc::PlanSpecification imc_plan(const Mission& mission, const Path& path, const std::string& plan_id,
                                 double sample_spacing_m = 10.0);
+
+// The limits the vehicle plan of `mission` is checked against before it is written or sent: /vehicle/max_depth_m
+// (without it the survey depth and a centimetre: no point of the plan goes deeper than the mission asks) and /vehicle/home.
+imc::PlanLimits vehicle_plan_limits(const Mission& mission);
 
 // The JSON form, indented, with a final newline.
 std::string to_imc_plan(const Mission& mission, const Path& path, const std::string& plan_id,

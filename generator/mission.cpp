@@ -339,12 +339,24 @@ private:
 
   // The performance limits the mission states (PerformanceLimits). Not given: nothing is capped.
   void read_limits(JsonObject& vehicle, Vehicle& v) {
-    for (const char* key : {"max_speed_mps", "max_climb_rate_mps", "max_dive_rate_mps", "navigation_grade", "sensors"}) {
+    for (const char* key : {"max_speed_mps", "max_climb_rate_mps", "max_dive_rate_mps", "max_depth_m", "home",
+                            "navigation_grade", "sensors"}) {
       vehicle.allow(key);
     }
     if (vehicle.has("max_speed_mps")) v.limits.max_speed_mps = vehicle.positive("max_speed_mps");
     if (vehicle.has("max_climb_rate_mps")) v.limits.max_climb_rate_mps = vehicle.positive("max_climb_rate_mps");
     if (vehicle.has("max_dive_rate_mps")) v.limits.max_dive_rate_mps = vehicle.positive("max_dive_rate_mps");
+    if (vehicle.has("max_depth_m")) v.limits.max_depth_m = vehicle.positive("max_depth_m");
+    if (auto home = vehicle.optional_object("home")) {
+      VehicleHome h;
+      h.position.lat_deg = home->number("lat_deg");
+      h.position.lon_deg = home->number("lon_deg");
+      if (std::abs(h.position.lat_deg) > 89.0) home->fail("lat_deg", "a latitude within [-89, 89] degrees");
+      if (std::abs(h.position.lon_deg) > 180.0) home->fail("lon_deg", "a longitude within [-180, 180] degrees");
+      h.max_distance_m = home->positive("max_distance_m");
+      home->finish();
+      v.home = h;
+    }
   }
 
   // The named grade (default: the calibrated one) with the mission's overrides of single sensor figures.
@@ -382,6 +394,11 @@ private:
   void check_limits(const Mission& m) {
     const PerformanceLimits& l = m.vehicle.limits;
     char text[400];
+    if (l.max_depth_m && m.depth_m > *l.max_depth_m) {
+      std::snprintf(text, sizeof text, "expected a depth the vehicle can dive to, at most /vehicle/max_depth_m = %g m, got %g",
+                    *l.max_depth_m, m.depth_m);
+      throw_input_error(source_, "/area/depth_m", text);
+    }
     if (l.max_speed_mps) {
       for (const auto& [key, v] : {std::pair{"survey_speed_mps", m.vehicle.survey_speed_mps},
                                    std::pair{"transit_speed_mps", m.vehicle.transit_speed_mps}}) {

@@ -28,6 +28,14 @@ struct GeoOrigin {
   friend bool operator==(const GeoOrigin&, const GeoOrigin&) = default;
 };
 
+// Where the vehicle is operated from and how far from there it may go (the IMC plan's checks before sending,
+// generator/imc/plan_check.hpp): a plan beyond it is a mistake (degrees for radians, the wrong place).
+struct VehicleHome {
+  GeoOrigin position;
+  double max_distance_m = 0.0;
+  friend bool operator==(const VehicleHome&, const VehicleHome&) = default;
+};
+
 struct Vehicle {
   double survey_speed_mps = 1.2;
   double transit_speed_mps = 1.2;
@@ -35,6 +43,7 @@ struct Vehicle {
   double max_pitch_rad = 0.26;
   PerformanceLimits limits;  // what the mission states; nothing caps what it does not state
   VehicleResponse response;  // the vehicle class's, not a mission key
+  std::optional<VehicleHome> home;
   friend bool operator==(const Vehicle&, const Vehicle&) = default;
 };
 

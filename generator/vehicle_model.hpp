@@ -40,6 +40,7 @@ struct PerformanceLimits {
   std::optional<double> max_speed_mps;
   std::optional<double> max_climb_rate_mps;
   std::optional<double> max_dive_rate_mps;
+  std::optional<double> max_depth_m;  // the vehicle's rated depth: the survey depth and every plan point within it
   friend bool operator==(const PerformanceLimits&, const PerformanceLimits&) = default;
 };
 

@@ -6,6 +6,10 @@ add_library(cli_support STATIC
   navigation_summary.cpp
   model_check.cpp
   coverage_selection.cpp
+  planned_route.cpp
+  dispatch_session.cpp
+  flown_track.cpp
+  imc_tcp.cpp
 )
 auvplan_target_defaults(cli_support)
 target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlohmann_json)
@@ -13,6 +17,7 @@ target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlo
 add_executable(auvplan
   main.cpp
   output.cpp
+  dispatch_command.cpp
   domain_command.cpp
   generate_command.cpp
   ground_command.cpp

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
 
   CommandAction selected;
   for (const CommandRegistrar registrar : {
+           &register_dispatch_command,
            &register_domain_command,
            &register_generate_command,
            &register_ground_command,

@@ -9,8 +9,11 @@
 // path other than the certified plan's is written as selected_*.
 // The certified plan is flown --model-check N times against the model its certificate rests on
 // (planner/cli/model_check.hpp); where the model does not hold, the plan is not certified.
+// The vehicle plan (vehicle_plan.imc) is written only if it passes imc::check_plan against the mission's vehicle limits
+// (vehicle_limits.json, written beside it); one that fails is reported and the command exits 1.
 // Exit codes: 0 certified (and, with a coverage requirement, met); 1 no plan (infeasible, or status "timeout" /
-// "memory": the limit stopped the planner before a first plan), or a plan that is not certified; 2 bad input; 3
+// "memory": the limit stopped the planner before a first plan), a plan that is not certified, or a vehicle plan
+// that fails the checks before sending; 2 bad input; 3
 // internal error.
 #include <CLI/CLI.hpp>
 
@@ -32,6 +35,8 @@
 #include "generator/mission.hpp"
 #include "generator/imc/codec.hpp"
 #include "generator/imc/json.hpp"
+#include "generator/imc/plan_check.hpp"
+#include "generator/imc/plan_limits_json.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
@@ -217,20 +222,31 @@ int run_plan(const PlanOptions& o) {
     write("selected_path.geojson", generator::to_geojson(mission, frame, &flown));
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
+  std::vector<imc::PlanIssue> vehicle_plan_issues;
   if (mission.origin) {
-    // The binary IMC packet for DUNE and Neptus, and auvplan's JSON form of the same PlanSpecification.
+    // The binary IMC packet for DUNE and Neptus, and auvplan's JSON form of the same PlanSpecification, written only
+    // when it passes the checks a vehicle does not make (generator/imc/plan_check.hpp); the limits go beside it for
+    // `dispatch` to check it again.
+    const imc::PlanLimits plan_limits = generator::vehicle_plan_limits(mission);
     const auto write_plan = [&](const std::string& stem, const generator::Mission& m, const generator::Path& p) {
       const imc::PlanSpecification spec = generator::imc_plan(m, p, mission.name);
+      std::vector<imc::PlanIssue> issues = imc::check_plan(spec, plan_limits);
+      if (!issues.empty()) {
+        for (imc::PlanIssue& i : issues) i.where = stem + ".imc: " + i.where;
+        vehicle_plan_issues.insert(vehicle_plan_issues.end(), issues.begin(), issues.end());
+        return false;
+      }
       const std::vector<std::uint8_t> packet = imc::encode(spec);
       write(stem + ".imc", std::string(packet.begin(), packet.end()));
       write(stem + ".imc.json", imc::to_json(spec).dump(1) + "\n");
+      return true;
     };
-    write_plan("vehicle_plan", chosen_mission, r.path);
-    vehicle_plan = path("vehicle_plan.imc");
-    if (fly_pattern) {
-      write_plan("selected_vehicle_plan", mission, flown);
+    write("vehicle_limits.json", imc::limits_to_json(plan_limits).dump(1) + "\n");
+    if (write_plan("vehicle_plan", chosen_mission, r.path)) vehicle_plan = path("vehicle_plan.imc");
+    if (fly_pattern && write_plan("selected_vehicle_plan", mission, flown)) {
       vehicle_plan = path("selected_vehicle_plan.imc");
     }
+    if (!vehicle_plan_issues.empty()) vehicle_plan = "not written: it fails the checks before sending";
   } else if (terminal) {
     std::fprintf(stderr,
                  "\r\033[Kno vehicle plan: the mission has local coordinates without an origin (IMC plans "
@@ -287,6 +303,10 @@ int run_plan(const PlanOptions& o) {
   summary["outputs"] = written;
   if (!simulated.is_null()) summary["simulated_coverage"] = simulated;
   summary["vehicle_plan"] = vehicle_plan;
+  if (!vehicle_plan_issues.empty()) {
+    summary["vehicle_plan_issues"] = nlohmann::json::array();
+    for (const imc::PlanIssue& i : vehicle_plan_issues) summary["vehicle_plan_issues"].push_back(i.where + ": " + i.what);
+  }
   // Did a limit cut the work short? The plan written is the best validated one so far.
   const bool certificate_timed_out = certificate.dump().find("\"time limit") != std::string::npos;
   const bool certificate_memory = certificate.dump().find("\"memory limit") != std::string::npos;
@@ -316,6 +336,11 @@ int run_plan(const PlanOptions& o) {
     std::cerr << "auvplan: not certified for coverage: the plan's model does not hold in the simulated vehicle";
     for (const auto& reason : model_check.reasons) std::cerr << "; " << reason;
     std::cerr << " (certificate.json, model_check)\n";
+  }
+  if (!vehicle_plan_issues.empty()) {
+    std::cerr << "auvplan: the vehicle plan is not written: it fails the checks before sending (vehicle_limits.json):\n"
+              << imc::issues_text(vehicle_plan_issues);
+    return kNo;
   }
   if (selection && !selected) {
     std::cerr << "auvplan: the coverage requirement is "

@@ -1,6 +1,9 @@
 # End-to-end tests of the auvplan program: exit codes, stdout/stderr, JSON.
 auvplan_add_test_executable(cli_tests
   run_program.cpp
+  fake_vehicle.cpp
+  dispatch_command_test.cpp
+  dispatch_session_test.cpp
   coverage_selection_test.cpp
   model_check_test.cpp
   domain_command_test.cpp

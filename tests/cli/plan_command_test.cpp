@@ -71,6 +71,32 @@ TEST_CASE("plan of a georeferenced mission writes the IMC PlanSpecification as a
   CHECK(spec->start_man_id == "1");
   std::ifstream json_in(dir + "/vehicle_plan.imc.json");
   CHECK(nlohmann::json::parse(json_in) == auvplan::imc::to_json(packet.message));
+  // The limits it was checked against, for dispatch: no rated depth stated, so the survey depth and a centimetre.
+  std::ifstream limits_in(dir + "/vehicle_limits.json");
+  const auto limits = nlohmann::json::parse(limits_in);
+  CHECK(limits["max_depth_m"].get<double>() == doctest::Approx(25.01));
+  CHECK_FALSE(limits.contains("home"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("plan refuses to write a vehicle plan that fails the checks before sending: exit 1, what and where") {
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/lonlat-pentagon.json");
+  nlohmann::json mission = nlohmann::json::parse(in);
+  // A home 35 km north of the survey with a 5 km radius: the wrong place (or degrees mistaken somewhere).
+  mission["vehicle"]["home"] = {{"lat_deg", 41.5}, {"lon_deg", -8.72}, {"max_distance_m", 5000}};
+  mission["vehicle"]["max_depth_m"] = 100;
+  const std::string file = auvplan::cli_test::temporary_file("far-home.json", mission.dump());
+  const std::string dir = output_dir("far-home");
+  const auto r = run_auvplan({"plan", file, "-o", dir, "--json", "--model-check", "0"});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("the vehicle plan is not written: it fails the checks before sending") != std::string::npos);
+  CHECK(r.err.find("vehicle_plan.imc: maneuver 1 (FollowPath): is ") != std::string::npos);
+  CHECK(r.err.find("m from home, beyond the 5000 m allowed") != std::string::npos);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["vehicle_plan"] == "not written: it fails the checks before sending");
+  CHECK_FALSE(summary["vehicle_plan_issues"].empty());
+  CHECK_FALSE(std::filesystem::exists(dir + "/vehicle_plan.imc"));
+  CHECK(std::filesystem::exists(dir + "/vehicle_limits.json"));
   std::filesystem::remove_all(dir);
 }
 

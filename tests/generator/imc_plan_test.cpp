@@ -9,6 +9,7 @@
 #include "generator/path_planner.hpp"
 #include "generator/imc/codec.hpp"
 #include "generator/imc/json.hpp"
+#include "generator/imc/plan_check.hpp"
 #include "model/error.hpp"
 #include "test_missions.hpp"
 
@@ -95,6 +96,38 @@ TEST_CASE("a maneuver longer than IMC's uint16_t timeout gets the largest one, 6
   REQUIRE(spec.maneuvers.size() == 2);
   CHECK(spec.maneuvers[0].data->get_if<imc::FollowPath>()->timeout < 65535);  // the transit at 2 m/s
   CHECK(spec.maneuvers[1].data->get_if<imc::FollowPath>()->timeout == 65535);
+}
+
+TEST_CASE("the vehicle plan passes its checks against the mission's limits; one beyond its home's radius fails") {
+  nlohmann::json j = testing::box_mission();
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}};
+  j["gps"] = {{"allowed", true}, {"surface_distance_m", 20}, {"surface_time_s", 30}, {"fix_uncertainty_m", 1}};
+  const std::vector<PlanStep> plan{{"transit", {"start", "wp0"}},
+                                   {"survey", {"wp0", "wp1"}},
+                                   {"transit_gps", {"wp1", "wp3"}},
+                                   {"survey", {"wp3", "wp2"}}};
+  const auto issues = [&](const nlohmann::json& mission) {
+    const Mission m = parse_mission(mission.dump());
+    const PlannedPath p = plan_path(plan, generate_problem(m), m);
+    return imc::check_plan(imc_plan(m, p.path, "box"), vehicle_plan_limits(m));
+  };
+  // No limits stated: the survey depth (and a centimetre of rounding), no home.
+  CHECK(issues(j).empty());
+  const imc::PlanLimits defaults = vehicle_plan_limits(parse_mission(j.dump()));
+  CHECK(defaults.max_depth_m == doctest::Approx(j["area"]["depth_m"].get<double>() + 0.01));
+  CHECK_FALSE(defaults.home.has_value());
+  SUBCASE("home near, rated deep enough") {
+    j["vehicle"]["max_depth_m"] = 100;
+    j["vehicle"]["home"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}, {"max_distance_m", 2000}};
+    CHECK(issues(j).empty());
+  }
+  SUBCASE("a home 5 km away with a 2 km radius") {
+    j["vehicle"]["home"] = {{"lat_deg", 41.045}, {"lon_deg", -8.7}, {"max_distance_m", 2000}};
+    const auto found = issues(j);
+    REQUIRE_FALSE(found.empty());
+    CHECK(found.front().where.find("maneuver 1 (FollowPath)") == 0);
+    CHECK(found.front().what.find("m from home, beyond the 2000 m allowed") != std::string::npos);
+  }
 }
 
 }  // namespace

@@ -131,8 +131,8 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
     json j = testing::box_mission();
     j["vehicle"]["top_speed_mps"] = 2;
     CHECK(testing::mission_error(j).find(
-              "m.json: /vehicle/top_speed_mps: unknown key (expected one of: max_climb_rate_mps, "
-              "max_dive_rate_mps, max_pitch_deg, max_speed_mps, min_turn_radius_m, navigation_grade, "
+              "m.json: /vehicle/top_speed_mps: unknown key (expected one of: home, max_climb_rate_mps, "
+              "max_depth_m, max_dive_rate_mps, max_pitch_deg, max_speed_mps, min_turn_radius_m, navigation_grade, "
               "sensors, survey_speed_mps, transit_speed_mps)") == 0);
   }
   SUBCASE("wrong type") {
@@ -275,6 +275,14 @@ TEST_CASE("a speed or manoeuvre beyond the vehicle's stated limits is an input e
               "/vehicle/max_pitch_deg and /vehicle/transit_speed_mps a GPS fix climbs at 1 m/s, above "
               "/vehicle/max_climb_rate_mps = 0.5 m/s") == 0);
   }
+  SUBCASE("a survey deeper than the vehicle's rated depth") {
+    json j = testing::box_mission();
+    j["area"]["depth_m"] = 120;
+    j["vehicle"]["max_depth_m"] = 100;
+    CHECK(testing::mission_error(j) ==
+          "m.json: /area/depth_m: expected a depth the vehicle can dive to, at most /vehicle/max_depth_m = 100 m, "
+          "got 120");
+  }
   SUBCASE("no limit stated: nothing caps what the mission asks") {
     json j = testing::box_mission();
     j["vehicle"]["survey_speed_mps"] = 2.5;
@@ -298,6 +306,30 @@ TEST_CASE("a speed or manoeuvre beyond the vehicle's stated limits is an input e
     j["current"] = {{"east_mps", 1.0}};
     CHECK(testing::mission_error(j).find("m.json: /current/east_mps: expected a current slower than the vehicle's") ==
           0);
+  }
+}
+
+TEST_CASE("the vehicle's operational limits for its IMC plan: rated depth and home, named by pointer when bad") {
+  json j = testing::box_mission();
+  j["vehicle"]["max_depth_m"] = 50;
+  j["vehicle"]["home"] = {{"lat_deg", 41.185}, {"lon_deg", -8.7062}, {"max_distance_m", 3000}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  CHECK(m.vehicle.limits.max_depth_m == 50.0);
+  REQUIRE(m.vehicle.home.has_value());
+  CHECK(m.vehicle.home->position.lat_deg == 41.185);
+  CHECK(m.vehicle.home->max_distance_m == 3000.0);
+  SUBCASE("a home without its radius") {
+    j["vehicle"]["home"].erase("max_distance_m");
+    CHECK(testing::mission_error(j).find("m.json: /vehicle/home/max_distance_m: ") == 0);
+  }
+  SUBCASE("a home latitude out of range") {
+    j["vehicle"]["home"]["lat_deg"] = 141.185;
+    CHECK(testing::mission_error(j) ==
+          "m.json: /vehicle/home/lat_deg: expected a latitude within [-89, 89] degrees, got number 141.185");
+  }
+  SUBCASE("a rated depth that is not positive") {
+    j["vehicle"]["max_depth_m"] = 0;
+    CHECK(testing::mission_error(j).find("m.json: /vehicle/max_depth_m: expected a number > 0") == 0);
   }
 }
 

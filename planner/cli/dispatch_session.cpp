@@ -1,0 +1,209 @@
+#include "planner/cli/dispatch_session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <utility>
+
+#include "generator/imc/plan_limits_json.hpp"
+
+namespace auvplan::cli {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+// The vehicle has reached the plan's first point when this close: before, it flies there from where it was.
+constexpr double kReachedM = 10.0;
+
+std::string format(const char* pattern, auto... values) {
+  char text[256];
+  std::snprintf(text, sizeof text, pattern, values...);
+  return text;
+}
+
+}  // namespace
+
+const char* to_string(DispatchSession::Status status) {
+  switch (status) {
+    case DispatchSession::Status::WaitingForVehicle: return "waiting";
+    case DispatchSession::Status::Requested: return "requested";
+    case DispatchSession::Status::Executing: return "executing";
+    case DispatchSession::Status::Completed: return "completed";
+    case DispatchSession::Status::Failed: return "failed";
+    case DispatchSession::Status::Stopped: return "stopped";
+  }
+  return "unknown";
+}
+
+DispatchSession::DispatchSession(DispatchConfig config) : config_(std::move(config)) {}
+
+std::vector<std::string> DispatchSession::take_messages() { return std::exchange(messages_, {}); }
+
+void DispatchSession::finish(Status status, std::string reason) {
+  status_ = status;
+  reason_ = std::move(reason);
+  messages_.push_back(std::string(to_string(status)) + (reason_.empty() ? "" : ": " + reason_));
+}
+
+std::vector<std::uint8_t> DispatchSession::request(imc::PlanControlOp op, std::uint16_t id, bool with_plan) const {
+  imc::PlanControl pc;
+  pc.type = imc::PlanControlType::Request;
+  pc.op = op;
+  pc.request_id = id;
+  pc.plan_id = config_.plan.plan_id;
+  if (with_plan) pc.arg = imc::Message(config_.plan);
+  imc::Header h;
+  h.src = config_.own_address;
+  h.src_ent = imc::kNullEntity;
+  h.dst = *vehicle_;
+  h.dst_ent = imc::kNullEntity;
+  return imc::encode(pc, h);
+}
+
+std::vector<std::vector<std::uint8_t>> DispatchSession::start(double now_s) {
+  started_s_ = now_s;
+  messages_.push_back("waiting for the vehicle's EstimatedState");
+  return {};
+}
+
+void DispatchSession::first_state(const imc::Packet& packet, const imc::EstimatedState& s,
+                                  std::vector<std::vector<std::uint8_t>>& out) {
+  vehicle_ = packet.header.src;
+  route_.emplace(config_.plan, generator::GeoOrigin{s.lat / kDegree, s.lon / kDegree});
+  // Where the vehicle is: a plan far from it is the wrong place, or degrees given as radians.
+  const generator::LonLat here = generator::to_geographic(route_->origin(), route_->local(s.lat, s.lon, s.x, s.y));
+  imc::PlanLimits near_vehicle;
+  near_vehicle.max_depth_m = 1e9;  // depths were checked against the vehicle's limits before connecting
+  near_vehicle.home = imc::PlanLimits::Home{here.lat_deg * kDegree, here.lon_deg * kDegree,
+                                            config_.max_distance_from_vehicle_m};
+  const std::vector<imc::PlanIssue> issues = imc::check_plan(config_.plan, near_vehicle);
+  if (!issues.empty()) {
+    finish(Status::Failed, "not sent: the plan is not near the vehicle (" + format("%.6f, %.6f", here.lat_deg, here.lon_deg) +
+                               "): " + issues.front().where + " " + issues.front().what);
+    return;
+  }
+  messages_.push_back(format("vehicle 0x%04X at %.6f, %.6f; sending plan %s (%zu maneuvers)", *vehicle_, here.lat_deg,
+                             here.lon_deg, config_.plan.plan_id.c_str(), config_.plan.maneuvers.size()));
+  out.push_back(request(imc::PlanControlOp::Start, config_.request_id, true));
+  status_ = Status::Requested;
+}
+
+void DispatchSession::reply(const imc::PlanControl& pc, double vehicle_t) {
+  if (pc.type == imc::PlanControlType::Request) return;
+  if (status_ == Status::Requested && pc.request_id == config_.request_id) {
+    if (pc.type == imc::PlanControlType::Success) {
+      loaded_vehicle_t_ = vehicle_t;
+      last_vehicle_t_ = vehicle_t;
+      status_ = Status::Executing;
+      next_progress_t_ = vehicle_t;
+      messages_.push_back("the vehicle accepted the plan: " + pc.info);
+    } else if (pc.type == imc::PlanControlType::Failure) {
+      finish(Status::Failed, "the vehicle refused the plan: " + pc.info);
+    }
+    return;
+  }
+  // A failure the plan supervisor reports while executing (e.g. a maneuver that timed out).
+  if (status_ == Status::Executing && pc.type == imc::PlanControlType::Failure && pc.plan_id == config_.plan.plan_id) {
+    finish(Status::Failed, "the vehicle reports: " + pc.info);
+  }
+}
+
+void DispatchSession::plan_state(const imc::PlanControlState& s, double vehicle_t) {
+  if (status_ != Status::Executing) return;
+  const bool ours = s.plan_id == config_.plan.plan_id;
+  if (s.state == imc::PlanState::Executing && ours) {
+    seen_executing_ = true;
+    if (s.man_id != man_id_) {
+      man_id_ = s.man_id;
+      const auto i = route_->index_of(man_id_);
+      messages_.push_back(format("[%7.1f s] maneuver %s of %zu (%s)", vehicle_t - *loaded_vehicle_t_, man_id_.c_str(),
+                                 route_->maneuvers().size(),
+                                 i ? route_->maneuvers()[*i].kind.c_str() : "not in the plan"));
+    }
+    return;
+  }
+  if (!seen_executing_) return;  // the state before ours started (a previous plan's outcome)
+  last_vehicle_t_ = vehicle_t;
+  if (s.last_outcome == imc::PlanOutcome::Success && ours) {
+    finish(Status::Completed, "plan completed");
+  } else {
+    finish(Status::Failed, "the plan ended " +
+                               std::string(s.last_outcome == imc::PlanOutcome::Failure ? "in failure" : "without success") +
+                               " in maneuver " + man_id_ + " (PlanControlState " + (ours ? "" : "of plan " + s.plan_id + " ") +
+                               (s.state == imc::PlanState::Blocked ? "BLOCKED" : "READY") + ")");
+  }
+}
+
+void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
+  if (status_ != Status::Executing) return;
+  last_vehicle_t_ = vehicle_t;
+  const generator::Point2 p = route_->local(s.lat, s.lon, s.x, s.y);
+  const generator::LonLat g = generator::to_geographic(route_->origin(), p);
+  TrackSample t;
+  t.t_s = vehicle_t - *loaded_vehicle_t_;
+  t.lat_deg = g.lat_deg;
+  t.lon_deg = g.lon_deg;
+  t.depth_m = s.depth;
+  t.man_id = man_id_;
+  const auto i = route_->index_of(man_id_);
+  if (i && route_->maneuvers()[*i].follows_path) {
+    const RouteManeuver& m = route_->maneuvers()[*i];
+    const RouteFix fix = route_->locate(*i, p);
+    t.cross_track_m = fix.cross_track_m;
+    t.straight_leg = m.straight_level_leg;
+    if (*i == 0 && !reached_first_point_) {
+      const double d = std::hypot(p.x_m - m.points.front().x_m, p.y_m - m.points.front().y_m);
+      reached_first_point_ = d < kReachedM;
+      t.approach = !reached_first_point_;
+    }
+    if (vehicle_t >= next_progress_t_) {
+      next_progress_t_ = vehicle_t + config_.progress_interval_s;
+      messages_.push_back(format("[%7.1f s] maneuver %s: %.0f m to go in it, %.0f m in the plan; cross-track %.1f m%s; "
+                                 "depth %.1f m",
+                                 t.t_s, man_id_.c_str(), fix.to_go_m, route_->plan_to_go_m(*i, p), fix.cross_track_m,
+                                 t.approach ? " (approaching the first point)" : "", t.depth_m));
+    }
+  }
+  track_.push_back(std::move(t));
+}
+
+std::vector<std::vector<std::uint8_t>> DispatchSession::on_packet(const imc::Packet& packet, double now_s) {
+  std::vector<std::vector<std::uint8_t>> out;
+  if (done() || packet.header.src == config_.own_address) return out;
+  const double vehicle_t = packet.header.timestamp;
+  if (!vehicle_) {
+    if (const auto* s = packet.message.get_if<imc::EstimatedState>()) first_state(packet, *s, out);
+    if (status_ == Status::Requested) requested_s_ = now_s;
+    return out;
+  }
+  if (packet.header.src != *vehicle_) return out;  // another system on the same link
+  if (const auto* pc = packet.message.get_if<imc::PlanControl>()) reply(*pc, vehicle_t);
+  if (const auto* s = packet.message.get_if<imc::PlanControlState>()) plan_state(*s, vehicle_t);
+  if (const auto* s = packet.message.get_if<imc::EstimatedState>()) sample(*s, vehicle_t);
+  return out;
+}
+
+std::vector<std::vector<std::uint8_t>> DispatchSession::on_time(double now_s) {
+  std::vector<std::vector<std::uint8_t>> out;
+  if (done()) return out;
+  if (config_.time_limit_s > 0.0 && now_s - started_s_ >= config_.time_limit_s) {
+    // Only a vehicle that has the plan is told to stop it.
+    if (status_ == Status::Requested || status_ == Status::Executing) {
+      out.push_back(request(imc::PlanControlOp::Stop, static_cast<std::uint16_t>(config_.request_id + 1), false));
+    }
+    finish(Status::Stopped, format("the time limit of %g s was reached", config_.time_limit_s) +
+                                (out.empty() ? "" : "; the vehicle was told to stop the plan"));
+    return out;
+  }
+  if (status_ == Status::WaitingForVehicle && now_s - started_s_ >= config_.vehicle_timeout_s) {
+    finish(Status::Failed, format("no EstimatedState from the vehicle in %g s", config_.vehicle_timeout_s));
+  } else if (status_ == Status::Requested && now_s - requested_s_ >= config_.answer_timeout_s) {
+    finish(Status::Failed, format("no answer to the plan's START in %g s", config_.answer_timeout_s));
+  }
+  return out;
+}
+
+void DispatchSession::on_disconnect(double) {
+  if (!done()) finish(Status::Failed, std::string("the vehicle closed the connection while ") + to_string(status_));
+}
+
+}  // namespace auvplan::cli

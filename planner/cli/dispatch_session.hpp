@@ -1,0 +1,94 @@
+#pragma once
+// The decisions of `auvplan dispatch`, without a network: IMC packets from the vehicle and the time in, packets to
+// send and the plan's outcome out (planner/cli/imc_tcp.hpp carries the bytes). The sequence, as DUNE's plan
+// supervisor speaks it (../shared/dune/README.md):
+//   1. wait for the vehicle's first EstimatedState: its source address is where requests go (DUNE's plan engine
+//      ignores requests to other addresses), its position the place the plan must be near;
+//   2. send PlanControl{REQUEST, START, request_id, plan_id, arg = the PlanSpecification};
+//   3. the reply with that request_id: SUCCESS ("plan loaded") or FAILURE (the vehicle's reason in `info`);
+//   4. follow PlanControlState (the maneuver executing) and EstimatedState (the track) until the plan, once seen
+//      executing, is no longer: last_outcome SUCCESS is completed, FAILURE failed;
+//   5. at the time limit, send PlanControl{REQUEST, STOP} and end as stopped.
+// Times: `now_s` is the dispatcher's clock (limits and timeouts); durations and the track use the vehicle's packet
+// timestamps (DUNE's simulated clock runs 10 x faster with -c feas-xplore-sim).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "generator/imc/codec.hpp"
+#include "generator/imc/plan_check.hpp"
+#include "planner/cli/planned_route.hpp"
+
+namespace auvplan::cli {
+
+struct DispatchConfig {
+  imc::PlanSpecification plan;
+  std::uint16_t own_address = 0x4001;  // a CCU address in IMC's range for consoles
+  std::uint16_t request_id = 1;
+  double time_limit_s = 0.0;           // 0: none
+  double vehicle_timeout_s = 10.0;     // for the first EstimatedState
+  double answer_timeout_s = 30.0;      // for the reply to START
+  double max_distance_from_vehicle_m = 20000.0;  // every maneuver within this of where the vehicle is
+  double progress_interval_s = 10.0;   // vehicle seconds between progress lines
+};
+
+struct TrackSample {
+  double t_s = 0.0;  // vehicle time since the plan was loaded
+  double lat_deg = 0.0, lon_deg = 0.0, depth_m = 0.0;
+  std::string man_id;                  // the maneuver executing (empty before the first PlanControlState)
+  std::optional<double> cross_track_m;  // against the maneuver's path, where it has one
+  bool straight_leg = false;           // the maneuver is a straight level leg (a survey leg in auvplan's plans)
+  bool approach = false;               // flying from where the vehicle was to the plan's first point
+};
+
+class DispatchSession {
+ public:
+  enum class Status { WaitingForVehicle, Requested, Executing, Completed, Failed, Stopped };
+
+  explicit DispatchSession(DispatchConfig config);
+
+  // Each returns the packets to send now (whole IMC packets).
+  std::vector<std::vector<std::uint8_t>> start(double now_s);
+  std::vector<std::vector<std::uint8_t>> on_packet(const imc::Packet& packet, double now_s);
+  std::vector<std::vector<std::uint8_t>> on_time(double now_s);
+  void on_disconnect(double now_s);
+
+  Status status() const { return status_; }
+  bool done() const { return status_ == Status::Completed || status_ == Status::Failed || status_ == Status::Stopped; }
+  const std::string& reason() const { return reason_; }
+  // Vehicle seconds from the plan loaded to its end (or the last packet, when stopped or failed while executing).
+  double duration_s() const { return last_vehicle_t_ - loaded_vehicle_t_.value_or(last_vehicle_t_); }
+  const std::vector<TrackSample>& track() const { return track_; }
+  const std::optional<PlannedRoute>& route() const { return route_; }
+  std::optional<std::uint16_t> vehicle_address() const { return vehicle_; }
+  // Lines for the operator since the last call (progress, maneuver changes, the outcome).
+  std::vector<std::string> take_messages();
+
+ private:
+  std::vector<std::uint8_t> request(imc::PlanControlOp op, std::uint16_t id, bool with_plan) const;
+  void first_state(const imc::Packet& packet, const imc::EstimatedState& s, std::vector<std::vector<std::uint8_t>>& out);
+  void reply(const imc::PlanControl& pc, double vehicle_t);
+  void plan_state(const imc::PlanControlState& s, double vehicle_t);
+  void sample(const imc::EstimatedState& s, double vehicle_t);
+  void finish(Status status, std::string reason);
+
+  DispatchConfig config_;
+  Status status_ = Status::WaitingForVehicle;
+  std::string reason_;
+  double started_s_ = 0.0, requested_s_ = 0.0;
+  std::optional<std::uint16_t> vehicle_;
+  std::optional<PlannedRoute> route_;
+  std::optional<double> loaded_vehicle_t_;
+  double last_vehicle_t_ = 0.0;
+  bool seen_executing_ = false;
+  bool reached_first_point_ = false;
+  std::string man_id_;
+  double next_progress_t_ = 0.0;
+  std::vector<TrackSample> track_;
+  std::vector<std::string> messages_;
+};
+
+const char* to_string(DispatchSession::Status status);
+
+}  // namespace auvplan::cli

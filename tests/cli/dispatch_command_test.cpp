@@ -1,0 +1,148 @@
+// auvplan dispatch against a fake vehicle on the loopback (tests/cli/fake_vehicle.hpp): completed, refused by the
+// vehicle, stopped by --time-limit, no vehicle there, and plans auvplan refuses to send.
+#include <doctest/doctest.h>
+
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "tests/cli/fake_vehicle.hpp"
+#include "tests/cli/run_program.hpp"
+
+namespace {
+
+using auvplan::cli_test::FakeVehicle;
+using auvplan::cli_test::PlanDir;
+using auvplan::cli_test::run_auvplan;
+
+std::string url(std::uint16_t port) { return "tcp://127.0.0.1:" + std::to_string(port); }
+
+// A port nothing listens on: bound, read back and closed again.
+std::uint16_t closed_port() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof a;
+  bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
+  close(fd);
+  return ntohs(a.sin_port);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("dispatch: the vehicle accepts and flies the plan; the track, its cross-track error and duration are reported") {
+  const auvplan::imc::PlanSpecification plan = auvplan::cli_test::small_plan();
+  const PlanDir dir(plan, 10.0);
+  const std::string out = dir.path + "/flown";
+  FakeVehicle vehicle(FakeVehicle::Behaviour::Complete);
+  const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(vehicle.port()), "-o", out, "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "completed");
+  CHECK(j["reason"] == "plan completed");
+  // The fake flies 1 m to the left of every leg, one vehicle second per sample.
+  CHECK(j["cross_track_p95_m"].get<double>() == doctest::Approx(FakeVehicle::kLateralOffsetM).epsilon(0.02));
+  CHECK(j["straight_legs_cross_track_p95_m"].get<double>() ==
+        doctest::Approx(FakeVehicle::kLateralOffsetM).epsilon(0.02));
+  CHECK(j["duration_s"].get<double>() == doctest::Approx(vehicle.flown_s()).epsilon(1e-6));
+  CHECK(vehicle.flown_s() > 30.0);
+  REQUIRE(vehicle.start_request().has_value());
+  const auvplan::imc::PlanControl start = *vehicle.start_request();
+  CHECK(start.plan_id == plan.plan_id);
+  REQUIRE(start.arg.has_value());
+  CHECK(*start.arg->get_if<auvplan::imc::PlanSpecification>() == plan);
+  CHECK(j["track_file"] == out + "/flown_track.csv");
+  const std::string csv = slurp(out + "/flown_track.csv");
+  CHECK(csv.rfind("t_s,lat_deg,lon_deg,depth_m,maneuver,cross_track_m", 0) == 0);
+  CHECK(std::count(csv.begin(), csv.end(), '\n') == j["samples"].get<int>() + 1);
+  const auto geojson = nlohmann::json::parse(slurp(out + "/flown_track.geojson"));
+  CHECK(geojson["features"].size() == 2);
+  CHECK(r.err.find("maneuver 3 of 3 (FollowPath)") != std::string::npos);
+}
+
+TEST_CASE("dispatch: the vehicle refuses the plan; its reason is the error and the exit is 1") {
+  const PlanDir dir(auvplan::cli_test::small_plan(), 10.0);
+  FakeVehicle vehicle(FakeVehicle::Behaviour::Refuse, "maneuver has no incoming transition");
+  const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(vehicle.port()), "--json"});
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "failed");
+  CHECK(j["reason"] == "the vehicle refused the plan: maneuver has no incoming transition");
+  CHECK(r.err.find("maneuver has no incoming transition") != std::string::npos);
+}
+
+TEST_CASE("dispatch --time-limit: the wait ends, the vehicle is told to stop, status stopped") {
+  const PlanDir dir(auvplan::cli_test::small_plan(), 10.0);
+  FakeVehicle vehicle(FakeVehicle::Behaviour::RunUntilStopped);
+  const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(vehicle.port()), "--time-limit", "1", "--json"});
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "stopped");
+  CHECK(j["reason"].get<std::string>().find("time limit of 1 s") != std::string::npos);
+  CHECK(j["wall_time_s"].get<double>() >= 1.0);
+  CHECK(j["wall_time_s"].get<double>() < 5.0);
+  CHECK(vehicle.received_stop());
+}
+
+TEST_CASE("dispatch to a port nobody listens on: a clear error, exit 1") {
+  const PlanDir dir(auvplan::cli_test::small_plan(), 10.0);
+  const std::uint16_t port = closed_port();
+  const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(port), "--json"});
+  CHECK(r.exit_code == 1);
+  const auto j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "failed");
+  CHECK(j["reason"] == "cannot connect to " + url(port) + ": Connection refused");
+}
+
+TEST_CASE("dispatch checks the plan before sending: too deep for its limits, far from the vehicle") {
+  SUBCASE("deeper than vehicle_limits.json allows: not sent, the vehicle never asked") {
+    const PlanDir dir(auvplan::cli_test::small_plan(), 4.0);
+    FakeVehicle vehicle(FakeVehicle::Behaviour::Complete);
+    const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(vehicle.port()), "--json"});
+    CHECK(r.exit_code == 1);
+    const auto reason = nlohmann::json::parse(r.out)["reason"].get<std::string>();
+    CHECK(reason.find("not sent") != std::string::npos);
+    CHECK(reason.find("depth 5 m is beyond the vehicle's limit of 4 m") != std::string::npos);
+    CHECK_FALSE(vehicle.start_request().has_value());
+  }
+  SUBCASE("a plan 35 km from the vehicle") {
+    const PlanDir dir(auvplan::cli_test::small_plan(35000.0), 10.0);
+    FakeVehicle vehicle(FakeVehicle::Behaviour::Complete);
+    const auto r = run_auvplan({"dispatch", dir.path, "--imc", url(vehicle.port()), "--json"});
+    CHECK(r.exit_code == 1);
+    const auto reason = nlohmann::json::parse(r.out)["reason"].get<std::string>();
+    CHECK(reason.find("not near the vehicle") != std::string::npos);
+    CHECK_FALSE(vehicle.start_request().has_value());
+  }
+}
+
+TEST_CASE("dispatch of a directory without a plan, or a bad address: bad input, exit 2") {
+  const std::string empty = (std::filesystem::temp_directory_path() / "auvplan-dispatch-empty").string();
+  std::filesystem::create_directories(empty);
+  const auto r = run_auvplan({"dispatch", empty, "--imc", "tcp://127.0.0.1:6006"});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("vehicle_plan.imc: missing") != std::string::npos);
+  const PlanDir dir(auvplan::cli_test::small_plan(), 10.0);
+  const auto bad = run_auvplan({"dispatch", dir.path, "--imc", "udp://127.0.0.1:6002"});
+  CHECK(bad.exit_code == 2);
+  CHECK(bad.err.find("--imc: \"udp://127.0.0.1:6002\": not a tcp:// address") != std::string::npos);
+  std::filesystem::remove_all(empty);
+}

@@ -1,0 +1,193 @@
+// DispatchSession without a network: IMC packets in, the packets it sends and its outcome out.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "generator/imc/codec.hpp"
+#include "planner/cli/dispatch_session.hpp"
+#include "tests/cli/fake_vehicle.hpp"
+
+namespace {
+
+using namespace auvplan;
+using cli::DispatchSession;
+using Status = DispatchSession::Status;
+
+constexpr std::uint16_t kVehicle = 0x001E;
+constexpr double kDegree = std::numbers::pi / 180.0;
+
+imc::Packet from_vehicle(imc::Message m, double t) {
+  imc::Header h;
+  h.timestamp = t;
+  h.src = kVehicle;
+  h.mgid = m.id();
+  return {h, std::move(m)};
+}
+
+imc::EstimatedState at_home(double north_m = 0.0, double east_m = 0.0) {
+  imc::EstimatedState s;
+  s.lat = cli_test::FakeVehicle::kHomeLatDeg * kDegree;
+  s.lon = cli_test::FakeVehicle::kHomeLonDeg * kDegree;
+  s.x = static_cast<float>(north_m);
+  s.y = static_cast<float>(east_m);
+  s.depth = 5.0f;
+  return s;
+}
+
+imc::PlanControl answer(imc::PlanControlType type, std::uint16_t request_id, const std::string& info) {
+  imc::PlanControl pc;
+  pc.type = type;
+  pc.request_id = request_id;
+  pc.plan_id = "fake_plan";
+  pc.info = info;
+  return pc;
+}
+
+imc::PlanControlState plan_state(imc::PlanState state, const std::string& man, imc::PlanOutcome outcome,
+                                 const std::string& plan_id = "fake_plan") {
+  imc::PlanControlState s;
+  s.state = state;
+  s.plan_id = plan_id;
+  s.man_id = man;
+  s.last_outcome = outcome;
+  return s;
+}
+
+cli::DispatchConfig config() {
+  cli::DispatchConfig c;
+  c.plan = cli_test::small_plan();
+  c.request_id = 42;
+  return c;
+}
+
+// The session after the vehicle's first EstimatedState: the START it sent.
+imc::Packet started(DispatchSession& s) {
+  (void)s.start(0.0);
+  const auto out = s.on_packet(from_vehicle(at_home(), 100.0), 0.1);
+  REQUIRE(out.size() == 1);
+  return imc::decode(out.front());
+}
+
+}  // namespace
+
+TEST_CASE("the START goes to the address the vehicle's EstimatedState came from, with the plan and the request id") {
+  DispatchSession s(config());
+  CHECK(s.start(0.0).empty());  // nothing before the vehicle is heard
+  CHECK(s.status() == Status::WaitingForVehicle);
+  const imc::Packet p = started(s);
+  CHECK(p.header.dst == kVehicle);
+  CHECK(p.header.src == cli::DispatchConfig{}.own_address);
+  const auto* pc = p.message.get_if<imc::PlanControl>();
+  REQUIRE(pc);
+  CHECK(pc->type == imc::PlanControlType::Request);
+  CHECK(pc->op == imc::PlanControlOp::Start);
+  CHECK(pc->request_id == 42);
+  CHECK(pc->plan_id == "fake_plan");
+  REQUIRE(pc->arg.has_value());
+  CHECK(*pc->arg->get_if<imc::PlanSpecification>() == cli_test::small_plan());
+  CHECK(s.status() == Status::Requested);
+}
+
+TEST_CASE("FAILURE with the request id: failed with the vehicle's reason; a reply to another request is not ours") {
+  DispatchSession s(config());
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 7, "not ours"), 100.2), 0.2);
+  CHECK(s.status() == Status::Requested);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 42, "maneuver depth beyond limits"), 100.3), 0.3);
+  CHECK(s.status() == Status::Failed);
+  CHECK(s.reason() == "the vehicle refused the plan: maneuver depth beyond limits");
+}
+
+TEST_CASE("completed only after the plan was seen executing: a READY with a previous plan's SUCCESS does not count") {
+  DispatchSession s(config());
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  CHECK(s.status() == Status::Executing);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "", imc::PlanOutcome::Success), 101.5), 0.3);
+  CHECK(s.status() == Status::Executing);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 102.0), 0.4);
+  (void)s.on_packet(from_vehicle(at_home(50.0, 2.0), 103.0), 0.5);  // 2 m east of the northward leg
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "", imc::PlanOutcome::Success), 131.0), 0.6);
+  CHECK(s.status() == Status::Completed);
+  CHECK(s.duration_s() == doctest::Approx(30.0));
+  REQUIRE(s.track().size() == 1);
+  REQUIRE(s.track()[0].cross_track_m.has_value());
+  CHECK(*s.track()[0].cross_track_m == doctest::Approx(2.0).epsilon(0.01));
+  CHECK(s.track()[0].straight_leg);
+  CHECK(s.track()[0].man_id == "1");
+}
+
+TEST_CASE("a plan that ends in failure, and a failure reported while executing") {
+  DispatchSession s(config());
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "2", imc::PlanOutcome::None), 102.0), 0.3);
+  SUBCASE("the state ends with FAILURE") {
+    (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "", imc::PlanOutcome::Failure), 103.0), 0.4);
+    CHECK(s.status() == Status::Failed);
+    CHECK(s.reason().find("in failure in maneuver 2") != std::string::npos);
+  }
+  SUBCASE("a PlanControl FAILURE of the plan") {
+    (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 9, "maneuver timed out"), 103.0), 0.4);
+    CHECK(s.status() == Status::Failed);
+    CHECK(s.reason() == "the vehicle reports: maneuver timed out");
+  }
+}
+
+TEST_CASE("the time limit sends STOP to a vehicle that has the plan, and nothing to one not heard yet") {
+  cli::DispatchConfig c = config();
+  c.time_limit_s = 5.0;
+  SUBCASE("executing") {
+    DispatchSession s(c);
+    (void)started(s);
+    (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+    CHECK(s.on_time(4.9).empty());
+    const auto out = s.on_time(5.0);
+    REQUIRE(out.size() == 1);
+    const imc::Packet stop = imc::decode(out.front());
+    const auto* pc = stop.message.get_if<imc::PlanControl>();
+    REQUIRE(pc);
+    CHECK(pc->op == imc::PlanControlOp::Stop);
+    CHECK(pc->plan_id == "fake_plan");
+    CHECK(s.status() == Status::Stopped);
+  }
+  SUBCASE("never heard: stopped, and no STOP to send") {
+    DispatchSession s(c);
+    (void)s.start(0.0);
+    CHECK(s.on_time(4.0).empty());
+    CHECK(s.status() == Status::WaitingForVehicle);
+    CHECK(s.on_time(5.0).empty());
+    CHECK(s.status() == Status::Stopped);
+  }
+}
+
+TEST_CASE("no vehicle, no answer: failed with what was missing") {
+  SUBCASE("no EstimatedState") {
+    DispatchSession s(config());
+    (void)s.start(0.0);
+    (void)s.on_time(10.0);
+    CHECK(s.status() == Status::Failed);
+    CHECK(s.reason() == "no EstimatedState from the vehicle in 10 s");
+  }
+  SUBCASE("no reply to START") {
+    DispatchSession s(config());
+    (void)started(s);
+    (void)s.on_time(30.0);
+    CHECK(s.status() == Status::Requested);
+    (void)s.on_time(30.2);
+    CHECK(s.status() == Status::Failed);
+    CHECK(s.reason() == "no answer to the plan's START in 30 s");
+  }
+}
+
+TEST_CASE("a plan far from the vehicle is not sent") {
+  cli::DispatchConfig c = config();
+  c.plan = cli_test::small_plan(35000.0);
+  DispatchSession s(c);
+  (void)s.start(0.0);
+  CHECK(s.on_packet(from_vehicle(at_home(), 100.0), 0.1).empty());
+  CHECK(s.status() == Status::Failed);
+  CHECK(s.reason().find("not near the vehicle") != std::string::npos);
+  CHECK(s.reason().find("maneuver 1 (FollowPath)") != std::string::npos);
+}
