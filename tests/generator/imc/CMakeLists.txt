@@ -5,6 +5,7 @@ auvplan_add_test_executable(imc_tests
   json_test.cpp
   message_test.cpp
   plan_check_test.cpp
+  stream_reader_test.cpp
   wire_test.cpp
 )
 target_link_libraries(imc_tests PRIVATE generator)
