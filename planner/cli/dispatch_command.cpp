@@ -38,6 +38,7 @@ struct DispatchOptions {
   double time_limit_s = 0.0;
   double max_distance_m = 20000.0;
   bool json = false;
+  bool ignore_errors = false;
 };
 
 struct PlanFiles {
@@ -141,6 +142,7 @@ int run_dispatch(const DispatchOptions& o) {
   config.plan = files.plan;
   config.time_limit_s = o.time_limit_s;
   config.max_distance_from_vehicle_m = o.max_distance_m;
+  config.ignore_errors = o.ignore_errors;
   config.request_id = static_cast<std::uint16_t>(1 + (std::chrono::system_clock::now().time_since_epoch().count() % 60000));
   DispatchSession session(config);
   std::optional<TcpLink> link;
@@ -195,6 +197,9 @@ void register_dispatch_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--max-distance-m", options->max_distance_m,
                   "Refuse to send a plan with a maneuver farther than this from the vehicle (default 20000)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--ignore-errors", options->ignore_errors,
+                "Start the plan with IMC's FLG_IGNORE_ERRORS: DUNE goes on through errors of entities that are not "
+                "vital (for a simulator on a loaded machine, whose CPU monitor aborts plans; not for a real dive)");
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: status (completed / failed / stopped), reason, duration_s, "
                 "cross_track_p95_m, track_file and more");

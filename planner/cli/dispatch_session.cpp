@@ -51,6 +51,7 @@ std::vector<std::uint8_t> DispatchSession::request(imc::PlanControlOp op, std::u
   pc.request_id = id;
   pc.plan_id = config_.plan.plan_id;
   if (with_plan) pc.arg = imc::Message(config_.plan);
+  if (op == imc::PlanControlOp::Start && config_.ignore_errors) pc.flags = imc::PlanControlFlags::IgnoreErrors;
   imc::Header h;
   h.src = config_.own_address;
   h.src_ent = imc::kNullEntity;

@@ -31,6 +31,9 @@ struct DispatchConfig {
   double answer_timeout_s = 30.0;      // for the reply to START
   double max_distance_from_vehicle_m = 20000.0;  // every maneuver within this of where the vehicle is
   double progress_interval_s = 10.0;   // vehicle seconds between progress lines
+  // START with FLG_IGNORE_ERRORS: DUNE then goes on with the plan through errors of entities that are not vital
+  // (its Daemon's "CPU usage is too high" on a loaded machine aborts a simulated plan otherwise). Not for a real dive.
+  bool ignore_errors = false;
 };
 
 struct TrackSample {

@@ -84,9 +84,23 @@ TEST_CASE("the START goes to the address the vehicle's EstimatedState came from,
   CHECK(pc->op == imc::PlanControlOp::Start);
   CHECK(pc->request_id == 42);
   CHECK(pc->plan_id == "fake_plan");
+  CHECK(pc->flags == imc::PlanControlFlags::None);  // errors are not ignored unless asked
   REQUIRE(pc->arg.has_value());
   CHECK(*pc->arg->get_if<imc::PlanSpecification>() == cli_test::small_plan());
   CHECK(s.status() == Status::Requested);
+}
+
+TEST_CASE("--ignore-errors: the START carries FLG_IGNORE_ERRORS, the STOP does not") {
+  cli::DispatchConfig c = config();
+  c.ignore_errors = true;
+  c.time_limit_s = 1.0;
+  DispatchSession s(c);
+  const imc::Packet start = started(s);
+  CHECK(start.message.get_if<imc::PlanControl>()->flags == imc::PlanControlFlags::IgnoreErrors);
+  const auto out = s.on_time(1.0);
+  REQUIRE(out.size() == 1);
+  const imc::Packet stop = imc::decode(out.front());
+  CHECK(stop.message.get_if<imc::PlanControl>()->flags == imc::PlanControlFlags::None);
 }
 
 TEST_CASE("FAILURE with the request id: failed with the vehicle's reason; a reply to another request is not ours") {
