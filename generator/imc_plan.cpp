@@ -100,16 +100,30 @@ imc::PlanSpecification imc_plan(const Mission& m, const Path& path, const std::s
       add(follow_path(m, g.segments, spacing));
       continue;
     }
-    // Up to the surface and the fix (PopUp), then the descent (FollowPath).
-    std::size_t first_down = g.segments.size();
-    double surface_s = 0.0;
+    // The climb as planned (FollowPath), the fix at the surface (PopUp at depth 0), then the descent (FollowPath).
+    // DUNE's PopUp flies to its lat/lon at its z, rises to the surface in a spiral there, holds `duration` and
+    // spirals back down to its z: a PopUp at the survey depth would fly the surface run under water, add a spiral up
+    // and one down, and leave the descent to start with a second climb (docs/dispatch.md). At z 0 it is the surface
+    // run to the end of the fix and the hold.
+    std::size_t first_surface = g.segments.size(), first_down = g.segments.size();
+    double surface_s = 0.0, hold_s = 0.0;
     for (std::size_t i = 0; i < g.segments.size(); ++i) {
       const PathSegment& s = g.segments[i];
-      if (s.start_depth_m == 0.0 && s.end_depth_m == 0.0) surface_s += s.duration_s;
       if (s.end_depth_m > s.start_depth_m) {
         first_down = i;
         break;
       }
+      if (s.start_depth_m == 0.0 && first_surface == g.segments.size()) first_surface = i;
+      if (s.start_depth_m == 0.0 && s.end_depth_m == 0.0) {
+        surface_s += s.duration_s;
+        if (s.kind == PathSegment::Kind::SurfaceHold) hold_s += s.duration_s;
+      }
+    }
+    first_surface = std::min(first_surface, first_down);
+    if (first_surface > 0) {
+      add(follow_path(
+          m, std::vector<PathSegment>(g.segments.begin(), g.segments.begin() + static_cast<std::ptrdiff_t>(first_surface)),
+          spacing));
     }
     const PathSegment& up_end = g.segments[first_down == 0 ? 0 : first_down - 1];
     const LonLat at = to_geographic(*m.origin, {up_end.end.x_m, up_end.end.y_m});
@@ -117,11 +131,11 @@ imc::PlanSpecification imc_plan(const Mission& m, const Path& path, const std::s
     p.timeout = seconds_u16(surface_s * 2.0 + 300.0);
     p.lat = at.lat_deg * kRad;
     p.lon = at.lon_deg * kRad;
-    p.z = static_cast<float>(m.depth_m);
+    p.z = 0.0f;
     p.z_units = imc::ZUnits::Depth;
     p.speed = static_cast<float>(m.vehicle.transit_speed_mps);
     p.speed_units = imc::SpeedUnits::MetersPerSecond;
-    p.duration = seconds_u16(surface_s);
+    p.duration = seconds_u16(hold_s);
     p.radius = static_cast<float>(m.vehicle.min_turn_radius_m);
     p.flags = imc::PopUpFlags::WaitAtSurface;
     add(p);

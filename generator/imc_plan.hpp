@@ -1,8 +1,10 @@
 #pragma once
 // The path as an IMC PlanSpecification (imc/): one FollowPath maneuver per plan step (PathPoint offsets x north,
 // y east, z down in metres from the maneuver's lat/lon/z reference, rounded to centimetres; lat/lon in radians; z
-// units DEPTH; a level straight segment by its end point, turns and depth changes a point every sample_spacing_m), and for each GPS fix a PopUp maneuver at the point where the path reaches the surface
-// (WAIT_AT_SURFACE, duration = surface time + surface distance / speed) followed by the FollowPath of the descent.
+// units DEPTH; a level straight segment by its end point, turns and depth changes a point every sample_spacing_m), and for
+// each GPS fix the FollowPath of the climb, a PopUp at depth 0 at the end of the surface run (WAIT_AT_SURFACE,
+// duration = the surface hold; DUNE flies the surface run as the PopUp's way to its lat/lon) and the FollowPath of
+// the descent.
 // Maneuvers are chained with "ManeuverIsDone" transitions. Timeouts: twice the maneuver's time plus a margin, at
 // most 65535 s (IMC's uint16_t; DUNE does not enforce a FollowPath's). Needs a geographic origin (a WGS84
 // mission); throws InputError otherwise.

@@ -30,13 +30,22 @@ TEST_CASE("an IMC PlanSpecification with FollowPath per step and a PopUp for the
   const auto doc = nlohmann::json::parse(to_imc_plan(m, p.path, "box"));
   CHECK(doc["abbrev"] == "PlanSpecification");
   const auto& man = doc["maneuvers"];
-  REQUIRE(man.size() == 5);  // transit, survey, popup, descent, survey
+  REQUIRE(man.size() == 6);  // transit, survey, climb, popup, descent, survey
   CHECK(man[0]["data"]["abbrev"] == "FollowPath");
-  CHECK(man[2]["data"]["abbrev"] == "PopUp");
-  CHECK(man[2]["data"]["flags"] == "FLG_WAIT_AT_SURFACE");
-  CHECK(man[2]["data"]["duration"].get<int>() >= 30 + 10);  // 30 s hold + 20 m at 2 m/s
-  CHECK(man[3]["data"]["abbrev"] == "FollowPath");
-  CHECK(doc["transitions"].size() == 4);
+  // The climb to the surface as planned: its last point at depth 0.
+  const auto& climb = man[2]["data"];
+  CHECK(climb["abbrev"] == "FollowPath");
+  CHECK(climb["z"].get<double>() + climb["points"].back()["z"].get<double>() == doctest::Approx(0.0).epsilon(0.01));
+  CHECK(climb["points"].front()["z"].get<double>() == 0.0);
+  // The fix at the surface: z 0 (DUNE's PopUp goes back down to its z), the hold alone (the 20 m surface run is its
+  // way to lat/lon).
+  CHECK(man[3]["data"]["abbrev"] == "PopUp");
+  CHECK(man[3]["data"]["flags"] == "FLG_WAIT_AT_SURFACE");
+  CHECK(man[3]["data"]["z"].get<double>() == 0.0);
+  CHECK(man[3]["data"]["duration"].get<int>() >= 30);
+  CHECK(man[3]["data"]["duration"].get<int>() < 30 + 10);
+  CHECK(man[4]["data"]["abbrev"] == "FollowPath");
+  CHECK(doc["transitions"].size() == 5);
   // The survey leg: points north of its reference, at constant depth, lat/lon in radians.
   const auto& leg = man[1]["data"];
   CHECK(leg["lat"].get<double>() == doctest::Approx(41.0 * 3.14159265 / 180.0).epsilon(1e-4));
