@@ -1,6 +1,6 @@
 # The `auvplan` program: one executable, one source file per subcommand. Sits on top of every module.
-# What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission and the
-# statistical check of its coverage requirement.
+# What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission, the
+# statistical check of its coverage requirement, and dispatch's session logic, planned route, track and TCP link.
 add_library(cli_support STATIC
   sim_scenario.cpp
   navigation_summary.cpp

@@ -50,12 +50,14 @@ struct PlanFiles {
 // The plan `plan` selected (selected_vehicle_plan.imc when a coverage requirement chose a pattern), and its limits.
 PlanFiles read_plan_dir(const std::string& dir) {
   namespace fs = std::filesystem;
-  if (!fs::is_directory(dir)) throw model::InputError(dir + ": not a directory (the output directory of `auvplan plan`)");
+  if (!fs::is_directory(dir))
+    throw model::InputError(dir + ": not a directory (the output directory of `auvplan plan`)");
   PlanFiles files;
   const fs::path selected = fs::path(dir) / "selected_vehicle_plan.imc";
   files.plan_file = (fs::exists(selected) ? selected : fs::path(dir) / "vehicle_plan.imc").string();
   if (!fs::exists(files.plan_file)) {
-    throw model::InputError(files.plan_file + ": missing (`auvplan plan` writes it for a mission with a WGS84 origin "
+    throw model::InputError(files.plan_file +
+                            ": missing (`auvplan plan` writes it for a mission with a WGS84 origin "
                             "whose plan passes the checks before sending)");
   }
   const std::string bytes = read_text_file(files.plan_file);
@@ -82,14 +84,21 @@ PlanFiles read_plan_dir(const std::string& dir) {
   return files;
 }
 
-nlohmann::json optional_number(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(); }
+nlohmann::json optional_number(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json();
+}
 
 int report(const DispatchOptions& o, const PlanFiles& files, const DispatchSession* session, const std::string& status,
            const std::string& reason, double wall_s) {
   namespace fs = std::filesystem;
-  nlohmann::json j{{"status", status},       {"reason", reason},           {"plan_file", files.plan_file},
-                   {"plan_id", files.plan.plan_id}, {"maneuvers", files.plan.maneuvers.size()},
-                   {"wall_time_s", wall_s}, {"duration_s", nullptr},       {"cross_track_p95_m", nullptr},
+  nlohmann::json j{{"status", status},
+                   {"reason", reason},
+                   {"plan_file", files.plan_file},
+                   {"plan_id", files.plan.plan_id},
+                   {"maneuvers", files.plan.maneuvers.size()},
+                   {"wall_time_s", wall_s},
+                   {"duration_s", nullptr},
+                   {"cross_track_p95_m", nullptr},
                    {"track_file", nullptr}};
   if (session && session->route()) {
     const std::string dir = o.out_dir.empty() ? o.plan_dir : o.out_dir;
@@ -135,7 +144,8 @@ int run_dispatch(const DispatchOptions& o) {
   if (const auto issues = imc::check_plan(files.plan, files.limits); !issues.empty()) {
     return report(o, files, nullptr, "failed",
                   "not sent: the plan fails the checks before sending: " + issues.front().where + " " +
-                      issues.front().what + (issues.size() > 1 ? " (and " + std::to_string(issues.size() - 1) + " more)" : ""),
+                      issues.front().what +
+                      (issues.size() > 1 ? " (and " + std::to_string(issues.size() - 1) + " more)" : ""),
                   now());
   }
   DispatchConfig config;
@@ -143,7 +153,8 @@ int run_dispatch(const DispatchOptions& o) {
   config.time_limit_s = o.time_limit_s;
   config.max_distance_from_vehicle_m = o.max_distance_m;
   config.ignore_errors = o.ignore_errors;
-  config.request_id = static_cast<std::uint16_t>(1 + (std::chrono::system_clock::now().time_since_epoch().count() % 60000));
+  config.request_id =
+      static_cast<std::uint16_t>(1 + (std::chrono::system_clock::now().time_since_epoch().count() % 60000));
   DispatchSession session(config);
   std::optional<TcpLink> link;
   try {
@@ -185,7 +196,8 @@ void register_dispatch_command(CLI::App& app, CommandAction& selected) {
   CLI::App* cmd = app.add_subcommand("dispatch",
                                      "Send the vehicle plan of a `plan` output directory to a vehicle over IMC, start "
                                      "it, follow it and write the flown track");
-  cmd->add_option("plan_dir", options->plan_dir, "The output directory of `auvplan plan` (vehicle_plan.imc)")->required();
+  cmd->add_option("plan_dir", options->plan_dir, "The output directory of `auvplan plan` (vehicle_plan.imc)")
+      ->required();
   cmd->add_option("--imc", options->imc, "The vehicle's IMC link: tcp://HOST:PORT (DUNE's back seat server: 6006)")
       ->required();
   cmd->add_option("-o,--output", options->out_dir,

@@ -24,19 +24,27 @@ std::string format(const char* pattern, auto... values) {
 
 const char* to_string(DispatchSession::Status status) {
   switch (status) {
-    case DispatchSession::Status::WaitingForVehicle: return "waiting";
-    case DispatchSession::Status::Requested: return "requested";
-    case DispatchSession::Status::Executing: return "executing";
-    case DispatchSession::Status::Completed: return "completed";
-    case DispatchSession::Status::Failed: return "failed";
-    case DispatchSession::Status::Stopped: return "stopped";
+    case DispatchSession::Status::WaitingForVehicle:
+      return "waiting";
+    case DispatchSession::Status::Requested:
+      return "requested";
+    case DispatchSession::Status::Executing:
+      return "executing";
+    case DispatchSession::Status::Completed:
+      return "completed";
+    case DispatchSession::Status::Failed:
+      return "failed";
+    case DispatchSession::Status::Stopped:
+      return "stopped";
   }
   return "unknown";
 }
 
 DispatchSession::DispatchSession(DispatchConfig config) : config_(std::move(config)) {}
 
-std::vector<std::string> DispatchSession::take_messages() { return std::exchange(messages_, {}); }
+std::vector<std::string> DispatchSession::take_messages() {
+  return std::exchange(messages_, {});
+}
 
 void DispatchSession::finish(Status status, std::string reason) {
   status_ = status;
@@ -74,12 +82,13 @@ void DispatchSession::first_state(const imc::Packet& packet, const imc::Estimate
   const generator::LonLat here = generator::to_geographic(route_->origin(), route_->local(s.lat, s.lon, s.x, s.y));
   imc::PlanLimits near_vehicle;
   near_vehicle.max_depth_m = 1e9;  // depths were checked against the vehicle's limits before connecting
-  near_vehicle.home = imc::PlanLimits::Home{here.lat_deg * kDegree, here.lon_deg * kDegree,
-                                            config_.max_distance_from_vehicle_m};
+  near_vehicle.home =
+      imc::PlanLimits::Home{here.lat_deg * kDegree, here.lon_deg * kDegree, config_.max_distance_from_vehicle_m};
   const std::vector<imc::PlanIssue> issues = imc::check_plan(config_.plan, near_vehicle);
   if (!issues.empty()) {
-    finish(Status::Failed, "not sent: the plan is not near the vehicle (" + format("%.6f, %.6f", here.lat_deg, here.lon_deg) +
-                               "): " + issues.front().where + " " + issues.front().what);
+    finish(Status::Failed, "not sent: the plan is not near the vehicle (" +
+                               format("%.6f, %.6f", here.lat_deg, here.lon_deg) + "): " + issues.front().where + " " +
+                               issues.front().what);
     return;
   }
   messages_.push_back(format("vehicle 0x%04X at %.6f, %.6f; sending plan %s (%zu maneuvers)", *vehicle_, here.lat_deg,
@@ -127,10 +136,11 @@ void DispatchSession::plan_state(const imc::PlanControlState& s, double vehicle_
   if (s.last_outcome == imc::PlanOutcome::Success && ours) {
     finish(Status::Completed, "plan completed");
   } else {
-    finish(Status::Failed, "the plan ended " +
-                               std::string(s.last_outcome == imc::PlanOutcome::Failure ? "in failure" : "without success") +
-                               " in maneuver " + man_id_ + " (PlanControlState " + (ours ? "" : "of plan " + s.plan_id + " ") +
-                               (s.state == imc::PlanState::Blocked ? "BLOCKED" : "READY") + ")");
+    finish(Status::Failed,
+           "the plan ended " +
+               std::string(s.last_outcome == imc::PlanOutcome::Failure ? "in failure" : "without success") +
+               " in maneuver " + man_id_ + " (PlanControlState " + (ours ? "" : "of plan " + s.plan_id + " ") +
+               (s.state == imc::PlanState::Blocked ? "BLOCKED" : "READY") + ")");
   }
 }
 
@@ -158,10 +168,11 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
     }
     if (vehicle_t >= next_progress_t_) {
       next_progress_t_ = vehicle_t + config_.progress_interval_s;
-      messages_.push_back(format("[%7.1f s] maneuver %s: %.0f m to go in it, %.0f m in the plan; cross-track %.1f m%s; "
-                                 "depth %.1f m",
-                                 t.t_s, man_id_.c_str(), fix.to_go_m, route_->plan_to_go_m(*i, p), fix.cross_track_m,
-                                 t.approach ? " (approaching the first point)" : "", t.depth_m));
+      messages_.push_back(
+          format("[%7.1f s] maneuver %s: %.0f m to go in it, %.0f m in the plan; cross-track %.1f m%s; "
+                 "depth %.1f m",
+                 t.t_s, man_id_.c_str(), fix.to_go_m, route_->plan_to_go_m(*i, p), fix.cross_track_m,
+                 t.approach ? " (approaching the first point)" : "", t.depth_m));
     }
   }
   track_.push_back(std::move(t));

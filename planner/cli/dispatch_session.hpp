@@ -26,11 +26,11 @@ struct DispatchConfig {
   imc::PlanSpecification plan;
   std::uint16_t own_address = 0x4001;  // a CCU address in IMC's range for consoles
   std::uint16_t request_id = 1;
-  double time_limit_s = 0.0;           // 0: none
-  double vehicle_timeout_s = 10.0;     // for the first EstimatedState
-  double answer_timeout_s = 30.0;      // for the reply to START
+  double time_limit_s = 0.0;                     // 0: none
+  double vehicle_timeout_s = 10.0;               // for the first EstimatedState
+  double answer_timeout_s = 30.0;                // for the reply to START
   double max_distance_from_vehicle_m = 20000.0;  // every maneuver within this of where the vehicle is
-  double progress_interval_s = 10.0;   // vehicle seconds between progress lines
+  double progress_interval_s = 10.0;             // vehicle seconds between progress lines
   // START with FLG_IGNORE_ERRORS: DUNE then goes on with the plan through errors of entities that are not vital
   // (its Daemon's "CPU usage is too high" on a loaded machine aborts a simulated plan otherwise). Not for a real dive.
   bool ignore_errors = false;
@@ -39,10 +39,10 @@ struct DispatchConfig {
 struct TrackSample {
   double t_s = 0.0;  // vehicle time since the plan was loaded
   double lat_deg = 0.0, lon_deg = 0.0, depth_m = 0.0;
-  std::string man_id;                  // the maneuver executing (empty before the first PlanControlState)
+  std::string man_id;                   // the maneuver executing (empty before the first PlanControlState)
   std::optional<double> cross_track_m;  // against the maneuver's path, where it has one
-  bool straight_leg = false;           // the maneuver is a straight level leg (a survey leg in auvplan's plans)
-  bool approach = false;               // flying from where the vehicle was to the plan's first point
+  bool straight_leg = false;            // the maneuver is a straight level leg (a survey leg in auvplan's plans)
+  bool approach = false;                // flying from where the vehicle was to the plan's first point
 };
 
 class DispatchSession {
@@ -70,7 +70,8 @@ class DispatchSession {
 
  private:
   std::vector<std::uint8_t> request(imc::PlanControlOp op, std::uint16_t id, bool with_plan) const;
-  void first_state(const imc::Packet& packet, const imc::EstimatedState& s, std::vector<std::vector<std::uint8_t>>& out);
+  void first_state(const imc::Packet& packet, const imc::EstimatedState& s,
+                   std::vector<std::vector<std::uint8_t>>& out);
   void reply(const imc::PlanControl& pc, double vehicle_t);
   void plan_state(const imc::PlanControlState& s, double vehicle_t);
   void sample(const imc::EstimatedState& s, double vehicle_t);

@@ -15,7 +15,9 @@
 namespace auvplan::cli {
 namespace {
 
-int milliseconds(double s) { return static_cast<int>(std::ceil(std::max(0.0, s) * 1000.0)); }
+int milliseconds(double s) {
+  return static_cast<int>(std::ceil(std::max(0.0, s) * 1000.0));
+}
 
 }  // namespace
 

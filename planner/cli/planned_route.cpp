@@ -14,7 +14,9 @@ namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
 
-double distance(generator::Point2 a, generator::Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+double distance(generator::Point2 a, generator::Point2 b) {
+  return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+}
 
 }  // namespace
 
@@ -80,7 +82,8 @@ RouteFix PlannedRoute::locate(std::size_t i, generator::Point2 p) const {
     const generator::Point2 a = pts[k - 1], b = pts[k];
     const double len = distance(a, b);
     double t = 0.0;
-    if (len > 0.0) t = std::clamp(((p.x_m - a.x_m) * (b.x_m - a.x_m) + (p.y_m - a.y_m) * (b.y_m - a.y_m)) / (len * len), 0.0, 1.0);
+    if (len > 0.0)
+      t = std::clamp(((p.x_m - a.x_m) * (b.x_m - a.x_m) + (p.y_m - a.y_m) * (b.y_m - a.y_m)) / (len * len), 0.0, 1.0);
     const generator::Point2 q{a.x_m + t * (b.x_m - a.x_m), a.y_m + t * (b.y_m - a.y_m)};
     const double d = distance(p, q);
     if (d < best.cross_track_m) best = {d, maneuvers_[i].length_m - before - t * len};

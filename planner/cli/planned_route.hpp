@@ -16,9 +16,9 @@ namespace auvplan::cli {
 
 struct RouteManeuver {
   std::string id;
-  std::string kind;                    // "FollowPath", "PopUp", ...
+  std::string kind;                       // "FollowPath", "PopUp", ...
   std::vector<generator::Point2> points;  // east, north (m); empty: a PopUp where the vehicle is
-  bool follows_path = false;           // cross-track is measured against `points`
+  bool follows_path = false;              // cross-track is measured against `points`
   bool straight_level_leg = false;
   double length_m = 0.0;
 };

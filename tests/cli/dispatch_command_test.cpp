@@ -23,7 +23,9 @@ using auvplan::cli_test::FakeVehicle;
 using auvplan::cli_test::PlanDir;
 using auvplan::cli_test::run_auvplan;
 
-std::string url(std::uint16_t port) { return "tcp://127.0.0.1:" + std::to_string(port); }
+std::string url(std::uint16_t port) {
+  return "tcp://127.0.0.1:" + std::to_string(port);
+}
 
 // A port nothing listens on: bound, read back and closed again.
 std::uint16_t closed_port() {
@@ -47,7 +49,8 @@ std::string slurp(const std::string& path) {
 
 }  // namespace
 
-TEST_CASE("dispatch: the vehicle accepts and flies the plan; the track, its cross-track error and duration are reported") {
+TEST_CASE(
+    "dispatch: the vehicle accepts and flies the plan; the track, its cross-track error and duration are reported") {
   const auvplan::imc::PlanSpecification plan = auvplan::cli_test::small_plan();
   const PlanDir dir(plan, 10.0);
   const std::string out = dir.path + "/flown";

@@ -108,7 +108,8 @@ TEST_CASE("FAILURE with the request id: failed with the vehicle's reason; a repl
   (void)started(s);
   (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 7, "not ours"), 100.2), 0.2);
   CHECK(s.status() == Status::Requested);
-  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 42, "maneuver depth beyond limits"), 100.3), 0.3);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 42, "maneuver depth beyond limits"), 100.3),
+                    0.3);
   CHECK(s.status() == Status::Failed);
   CHECK(s.reason() == "the vehicle refused the plan: maneuver depth beyond limits");
 }

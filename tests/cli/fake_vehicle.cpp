@@ -209,7 +209,8 @@ imc::PlanSpecification small_plan(double north_m) {
   imc::PlanSpecification plan;
   plan.plan_id = "fake_plan";
   plan.start_man_id = "1";
-  plan.maneuvers = {{"1", imc::Message(north), {}, {}}, {"2", imc::Message(up), {}, {}}, {"3", imc::Message(east), {}, {}}};
+  plan.maneuvers = {
+      {"1", imc::Message(north), {}, {}}, {"2", imc::Message(up), {}, {}}, {"3", imc::Message(east), {}, {}}};
   plan.transitions = {{"1", "2", "ManeuverIsDone", {}}, {"2", "3", "ManeuverIsDone", {}}};
   return plan;
 }

@@ -53,7 +53,8 @@ TEST_CASE("packets come out whole however the stream is cut") {
   }
 }
 
-TEST_CASE("bytes before, between and inside packets are skipped up to the next sync number; unknown kinds are counted") {
+TEST_CASE(
+    "bytes before, between and inside packets are skipped up to the next sync number; unknown kinds are counted") {
   Bytes corrupted = data("dune-estimated-state-diving.imc");
   corrupted[30] ^= 0xFFu;  // a CRC mismatch
   Bytes unknown = data("dune-heartbeat.imc");
