@@ -241,6 +241,12 @@ int run_plan(const PlanOptions& o) {
       write(stem + ".imc.json", imc::to_json(spec).dump(1) + "\n");
       return true;
     };
+    // A vehicle plan left from an earlier run in the same directory must not be taken for this one's (dispatch sends
+    // what it finds).
+    for (const char* stale : {"vehicle_plan.imc", "vehicle_plan.imc.json", "selected_vehicle_plan.imc",
+                              "selected_vehicle_plan.imc.json"}) {
+      std::filesystem::remove(path(stale));
+    }
     write("vehicle_limits.json", imc::limits_to_json(plan_limits).dump(1) + "\n");
     if (write_plan("vehicle_plan", chosen_mission, r.path)) vehicle_plan = path("vehicle_plan.imc");
     if (fly_pattern && write_plan("selected_vehicle_plan", mission, flown)) {

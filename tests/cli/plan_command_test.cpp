@@ -87,6 +87,10 @@ TEST_CASE("plan refuses to write a vehicle plan that fails the checks before sen
   mission["vehicle"]["max_depth_m"] = 100;
   const std::string file = auvplan::cli_test::temporary_file("far-home.json", mission.dump());
   const std::string dir = output_dir("far-home");
+  // A plan from an earlier run in the same directory does not survive: dispatch would send it.
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/vehicle_plan.imc") << "an earlier plan";
+  std::ofstream(dir + "/selected_vehicle_plan.imc") << "an earlier selected plan";
   const auto r = run_auvplan({"plan", file, "-o", dir, "--json", "--model-check", "0"});
   CHECK(r.exit_code == 1);
   CHECK(r.err.find("the vehicle plan is not written: it fails the checks before sending") != std::string::npos);
@@ -96,6 +100,7 @@ TEST_CASE("plan refuses to write a vehicle plan that fails the checks before sen
   CHECK(summary["vehicle_plan"] == "not written: it fails the checks before sending");
   CHECK_FALSE(summary["vehicle_plan_issues"].empty());
   CHECK_FALSE(std::filesystem::exists(dir + "/vehicle_plan.imc"));
+  CHECK_FALSE(std::filesystem::exists(dir + "/selected_vehicle_plan.imc"));
   CHECK(std::filesystem::exists(dir + "/vehicle_limits.json"));
   std::filesystem::remove_all(dir);
 }
