@@ -115,6 +115,16 @@ int report(const DispatchOptions& o, const PlanFiles& files, const DispatchSessi
     j["straight_legs_cross_track_p95_m"] = optional_number(legs.p95_m);
     j["straight_legs_cross_track_max_m"] = optional_number(legs.max_m);
     j["samples"] = session->track().size();
+    nlohmann::json per = nlohmann::json::array();
+    for (const ManeuverFlown& m : maneuvers_flown(session->track(), *session->route(), session->duration_s())) {
+      per.push_back({{"id", m.id},
+                     {"kind", m.kind},
+                     {"started_s", m.started_s},
+                     {"flown_s", m.flown_s},
+                     {"planned_s", optional_number(m.planned_s)},
+                     {"cross_track_max_m", optional_number(m.cross_track_max_m)}});
+    }
+    j["maneuvers_flown"] = per;
     j["track_file"] = csv;
     j["track_geojson"] = geojson;
     j["vehicle_address"] = session->vehicle_address() ? nlohmann::json(*session->vehicle_address()) : nlohmann::json();

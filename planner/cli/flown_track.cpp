@@ -60,4 +60,28 @@ CrossTrackStats cross_track_stats(const std::vector<TrackSample>& track, bool st
   return stats;
 }
 
+std::vector<ManeuverFlown> maneuvers_flown(const std::vector<TrackSample>& track, const PlannedRoute& route,
+                                           double end_s) {
+  std::vector<ManeuverFlown> out;
+  for (const TrackSample& s : track) {
+    if (s.man_id.empty()) continue;
+    if (out.empty() || out.back().id != s.man_id) {
+      if (!out.empty()) out.back().flown_s = s.t_s - out.back().started_s;
+      ManeuverFlown m;
+      m.id = s.man_id;
+      m.started_s = s.t_s;
+      if (const auto i = route.index_of(s.man_id)) {
+        m.kind = route.maneuvers()[*i].kind;
+        m.planned_s = route.maneuvers()[*i].planned_s;
+      }
+      out.push_back(std::move(m));
+    }
+    if (s.cross_track_m && !s.approach) {
+      out.back().cross_track_max_m = std::max(out.back().cross_track_max_m.value_or(0.0), *s.cross_track_m);
+    }
+  }
+  if (!out.empty()) out.back().flown_s = std::max(0.0, end_s - out.back().started_s);
+  return out;
+}
+
 }  // namespace auvplan::cli

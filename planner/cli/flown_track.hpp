@@ -23,4 +23,14 @@ struct CrossTrackStats {
 // straight level legs (the survey legs).
 CrossTrackStats cross_track_stats(const std::vector<TrackSample>& track, bool straight_legs_only);
 
+// Each maneuver as flown: from its first sample to the next maneuver's first (the last to `end_s`), with the time
+// the plan gives it and its largest cross-track error (none where it has no path or only approach samples).
+struct ManeuverFlown {
+  std::string id, kind;
+  double started_s = 0.0, flown_s = 0.0;
+  std::optional<double> planned_s, cross_track_max_m;
+};
+std::vector<ManeuverFlown> maneuvers_flown(const std::vector<TrackSample>& track, const PlannedRoute& route,
+                                           double end_s);
+
 }  // namespace auvplan::cli

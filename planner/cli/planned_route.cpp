@@ -18,7 +18,35 @@ double distance(generator::Point2 a, generator::Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
 }
 
+// The time the plan gives a maneuver (RouteManeuver::planned_s); `from`: where the previous maneuver ends.
+std::optional<double> planned_time(const imc::PlanManeuver& pm, const RouteManeuver& m,
+                                   std::optional<generator::Point2> from) {
+  if (!pm.data.has_value()) return std::nullopt;
+  const auto way_s = [&](float speed) {
+    return from && !m.points.empty() && speed > 0.0f ? distance(*from, m.points.front()) / speed : 0.0;
+  };
+  if (const auto* f = pm.data->get_if<imc::FollowPath>()) {
+    if (f->speed > 0.0f) return m.length_m / f->speed;
+  } else if (const auto* p = pm.data->get_if<imc::PopUp>()) {
+    return p->duration + way_s(p->speed);
+  } else if (const auto* g = pm.data->get_if<imc::Goto>()) {
+    return way_s(g->speed);
+  } else if (const auto* l = pm.data->get_if<imc::Loiter>()) {
+    if (l->duration > 0) return static_cast<double>(l->duration);
+  } else if (const auto* k = pm.data->get_if<imc::StationKeeping>()) {
+    if (k->duration > 0) return static_cast<double>(k->duration);
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<generator::Point2> PlannedRoute::previous_end() const {
+  for (auto it = maneuvers_.rbegin(); it != maneuvers_.rend(); ++it) {
+    if (!it->points.empty()) return it->points.back();
+  }
+  return std::nullopt;
+}
 
 generator::Point2 PlannedRoute::local(double lat_rad, double lon_rad, double north_m, double east_m) const {
   const generator::Point2 base = generator::to_local(origin_, {lon_rad / kDegree, lat_rad / kDegree});
@@ -50,6 +78,7 @@ PlannedRoute::PlannedRoute(const imc::PlanSpecification& plan, generator::GeoOri
           pm.data->value);
     }
     for (std::size_t k = 1; k < m.points.size(); ++k) m.length_m += distance(m.points[k - 1], m.points[k]);
+    m.planned_s = planned_time(pm, m, previous_end());
     maneuvers_.push_back(std::move(m));
   }
   // Lengths after each maneuver, from the end back: a maneuver's own length and the link from the last point before it.

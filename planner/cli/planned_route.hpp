@@ -21,6 +21,9 @@ struct RouteManeuver {
   bool follows_path = false;              // cross-track is measured against `points`
   bool straight_level_leg = false;
   double length_m = 0.0;
+  // The time the plan gives it: a FollowPath's length at its speed (auvplan's plans give the horizontal speed); a
+  // PopUp's hold and its way from the previous maneuver's end; a Goto's way; a Loiter's or StationKeeping's duration.
+  std::optional<double> planned_s;
 };
 
 // Where a position is against one maneuver's polyline.
@@ -46,6 +49,7 @@ class PlannedRoute {
   generator::Point2 local(double lat_rad, double lon_rad, double north_m, double east_m) const;
 
  private:
+  std::optional<generator::Point2> previous_end() const;  // the last point of the maneuvers so far
   generator::GeoOrigin origin_;
   std::vector<RouteManeuver> maneuvers_;
   std::vector<double> after_m_;  // after_m_[i]: the route's length after maneuver i ends (links included)

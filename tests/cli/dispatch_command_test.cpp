@@ -79,6 +79,19 @@ TEST_CASE(
   const auto geojson = nlohmann::json::parse(slurp(out + "/flown_track.geojson"));
   CHECK(geojson["features"].size() == 2);
   CHECK(r.err.find("maneuver 3 of 3 (FollowPath)") != std::string::npos);
+  // Per maneuver: the plan's times (200 m and 100 m at 1.2 m/s; the PopUp's 10 s hold and no way to go), the
+  // flown times adding up to the whole.
+  const auto& per = j["maneuvers_flown"];
+  REQUIRE(per.size() == 3);
+  CHECK(per[0]["id"] == "1");
+  CHECK(per[1]["kind"] == "PopUp");
+  CHECK(per[0]["planned_s"].get<double>() == doctest::Approx(200.0 / 1.2).epsilon(0.01));
+  CHECK(per[1]["planned_s"].get<double>() == doctest::Approx(10.0).epsilon(0.05));  // a way of centimetres
+  CHECK(per[2]["planned_s"].get<double>() == doctest::Approx(100.0 / 1.2).epsilon(0.01));
+  CHECK(per[1]["cross_track_max_m"].is_null());
+  double flown = 0.0;
+  for (const auto& m : per) flown += m["flown_s"].get<double>();
+  CHECK(flown + per[0]["started_s"].get<double>() == doctest::Approx(j["duration_s"].get<double>()).epsilon(1e-6));
 }
 
 TEST_CASE("dispatch: the vehicle refuses the plan; its reason is the error and the exit is 1") {
