@@ -125,6 +125,15 @@ int report(const DispatchOptions& o, const PlanFiles& files, const DispatchSessi
                      {"cross_track_max_m", optional_number(m.cross_track_max_m)}});
     }
     j["maneuvers_flown"] = per;
+    nlohmann::json jumps = nlohmann::json::array();
+    for (const PositionJump& p : session->position_jumps()) {
+      jumps.push_back({{"t_s", p.t_s},
+                       {"maneuver", p.man_id},
+                       {"distance_m", p.distance_m()},
+                       {"east_m", p.east_m},
+                       {"north_m", p.north_m}});
+    }
+    j["position_jumps"] = jumps;
     j["track_file"] = csv;
     j["track_geojson"] = geojson;
     j["vehicle_address"] = session->vehicle_address() ? nlohmann::json(*session->vehicle_address()) : nlohmann::json();

@@ -1,5 +1,6 @@
 #include "planner/cli/dispatch_session.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -13,6 +14,10 @@ namespace {
 constexpr double kDegree = std::numbers::pi / 180.0;
 // The vehicle has reached the plan's first point when this close: before, it flies there from where it was.
 constexpr double kReachedM = 10.0;
+// A move between two estimates beyond this and what the vehicle flies in the time between (at 3 m/s, above any
+// AUV's speed) is a jump of the estimate, not the vehicle's motion.
+constexpr double kJumpM = 3.0;
+constexpr double kFastestMps = 3.0;
 
 std::string format(const char* pattern, auto... values) {
   char text[256];
@@ -21,6 +26,10 @@ std::string format(const char* pattern, auto... values) {
 }
 
 }  // namespace
+
+double PositionJump::distance_m() const {
+  return std::hypot(east_m, north_m);
+}
 
 const char* to_string(DispatchSession::Status status) {
   switch (status) {
@@ -151,6 +160,18 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
   const generator::LonLat g = generator::to_geographic(route_->origin(), p);
   TrackSample t;
   t.t_s = vehicle_t - *loaded_vehicle_t_;
+  if (last_position_ && !track_.empty()) {
+    const double dt = std::max(0.0, t.t_s - track_.back().t_s);
+    const PositionJump jump{t.t_s, man_id_, p.x_m - last_position_->x_m, p.y_m - last_position_->y_m};
+    if (jump.distance_m() > kJumpM + kFastestMps * dt) {
+      jumps_.push_back(jump);
+      messages_.push_back(
+          format("[%7.1f s] maneuver %s: the vehicle's position estimate moved %.1f m (east %.1f, "
+                 "north %.1f) in %.2f s: a correction (a GPS fix?)",
+                 t.t_s, man_id_.c_str(), jump.distance_m(), jump.east_m, jump.north_m, dt));
+    }
+  }
+  last_position_ = p;
   t.lat_deg = g.lat_deg;
   t.lon_deg = g.lon_deg;
   t.depth_m = s.depth;

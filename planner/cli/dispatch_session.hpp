@@ -45,6 +45,15 @@ struct TrackSample {
   bool approach = false;                // flying from where the vehicle was to the plan's first point
 };
 
+// The vehicle's position estimate moving farther between two EstimatedStates than it can fly: a correction (in
+// DUNE, a GPS fix at the surface putting the dead-reckoned estimate right).
+struct PositionJump {
+  double t_s = 0.0;
+  std::string man_id;
+  double east_m = 0.0, north_m = 0.0;
+  double distance_m() const;
+};
+
 class DispatchSession {
  public:
   enum class Status { WaitingForVehicle, Requested, Executing, Completed, Failed, Stopped };
@@ -63,6 +72,7 @@ class DispatchSession {
   // Vehicle seconds from the plan loaded to its end (or the last packet, when stopped or failed while executing).
   double duration_s() const { return last_vehicle_t_ - loaded_vehicle_t_.value_or(last_vehicle_t_); }
   const std::vector<TrackSample>& track() const { return track_; }
+  const std::vector<PositionJump>& position_jumps() const { return jumps_; }
   const std::optional<PlannedRoute>& route() const { return route_; }
   std::optional<std::uint16_t> vehicle_address() const { return vehicle_; }
   // Lines for the operator since the last call (progress, maneuver changes, the outcome).
@@ -90,6 +100,8 @@ class DispatchSession {
   std::string man_id_;
   double next_progress_t_ = 0.0;
   std::vector<TrackSample> track_;
+  std::optional<generator::Point2> last_position_;
+  std::vector<PositionJump> jumps_;
   std::vector<std::string> messages_;
 };
 

@@ -61,7 +61,7 @@ TEST_CASE(
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "completed");
   CHECK(j["reason"] == "plan completed");
-  // The fake flies 1 m to the left of every leg, one vehicle second per sample.
+  // The fake flies 1 m to the left of every leg; its clock gives the duration.
   CHECK(j["cross_track_p95_m"].get<double>() == doctest::Approx(FakeVehicle::kLateralOffsetM).epsilon(0.02));
   CHECK(j["straight_legs_cross_track_p95_m"].get<double>() ==
         doctest::Approx(FakeVehicle::kLateralOffsetM).epsilon(0.02));
@@ -79,6 +79,7 @@ TEST_CASE(
   const auto geojson = nlohmann::json::parse(slurp(out + "/flown_track.geojson"));
   CHECK(geojson["features"].size() == 2);
   CHECK(r.err.find("maneuver 3 of 3 (FollowPath)") != std::string::npos);
+  CHECK(j["position_jumps"].empty());  // the fake flies at 1.2 m/s
   // Per maneuver: the plan's times (200 m and 100 m at 1.2 m/s; the PopUp's 10 s hold and no way to go), the
   // flown times adding up to the whole.
   const auto& per = j["maneuvers_flown"];

@@ -133,6 +133,24 @@ TEST_CASE("completed only after the plan was seen executing: a READY with a prev
   CHECK(s.track()[0].man_id == "1");
 }
 
+TEST_CASE("a position estimate that moves farther than the vehicle can fly is recorded as a jump") {
+  DispatchSession s(config());
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 102.0), 0.3);
+  (void)s.on_packet(from_vehicle(at_home(10.0, 0.0), 103.0), 0.4);
+  (void)s.on_packet(from_vehicle(at_home(11.2, 0.0), 104.0), 0.5);   // 1.2 m in 1 s: flown
+  (void)s.on_packet(from_vehicle(at_home(11.3, 0.0), 104.05), 0.6);  // 0.1 m in 0.05 s: flown
+  (void)s.on_packet(from_vehicle(at_home(51.3, 30.0), 104.1), 0.7);  // 50 m in 0.05 s: a correction
+  REQUIRE(s.position_jumps().size() == 1);
+  const cli::PositionJump& jump = s.position_jumps().front();
+  CHECK(jump.distance_m() == doctest::Approx(50.0).epsilon(0.01));
+  CHECK(jump.north_m == doctest::Approx(40.0).epsilon(0.01));
+  CHECK(jump.east_m == doctest::Approx(30.0).epsilon(0.01));
+  CHECK(jump.man_id == "1");
+  CHECK(jump.t_s == doctest::Approx(3.1));
+}
+
 TEST_CASE("a plan that ends in failure, and a failure reported while executing") {
   DispatchSession s(config());
   (void)started(s);

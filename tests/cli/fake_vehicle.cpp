@@ -21,6 +21,7 @@ namespace auvplan::cli_test {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kSpeedMps = 1.2;  // the fake flies the plan's legs at this speed
 
 class Link {
  public:
@@ -153,7 +154,7 @@ void FakeVehicle::serve() {
             // 1 m to the left of the direction of travel (x north, y east).
             const double north = a.x + u * (b.x - a.x) + kLateralOffsetM * (b.y - a.y) / len;
             const double east = a.y + u * (b.y - a.y) - kLateralOffsetM * (b.x - a.x) / len;
-            link.send(state_at(f->lat, f->lon, north, east, f->z + a.z), t += 1.0);
+            link.send(state_at(f->lat, f->lon, north, east, f->z + a.z), t += s == 0 ? 1.0 : len / steps / kSpeedMps);
             link.send(executing(plan->plan_id, m.maneuver_id), t);
           }
         }

@@ -2,7 +2,7 @@
 // A vehicle for dispatch tests without DUNE: a TCP server on the loopback (port 0, the system's choice) that speaks
 // IMC with the project's codec as DUNE's back seat server does: it streams EstimatedState from address 0x001E, answers
 // a PlanControl START with SUCCESS or FAILURE (the same request_id), then flies the plan's points (each sample 1 m to
-// the left of the path, one vehicle second apart) with PlanControlState EXECUTING per maneuver and ends READY with
+// the left of the path, 10 m apart at 1.2 m/s of its clock) with PlanControlState EXECUTING per maneuver and ends READY with
 // last_outcome SUCCESS; or keeps executing until a PlanControl STOP comes.
 #include <atomic>
 #include <cstdint>
