@@ -6,8 +6,6 @@
 #include <numbers>
 #include <utility>
 
-#include "generator/imc/plan_limits_json.hpp"
-
 namespace auvplan::cli {
 namespace {
 
