@@ -1,11 +1,15 @@
 # The `auvplan` program: one executable, one source file per subcommand. Sits on top of every module.
-# What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission and the
-# statistical check of its coverage requirement.
+# What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission, the
+# statistical check of its coverage requirement, and dispatch's session logic, planned route, track and TCP link.
 add_library(cli_support STATIC
   sim_scenario.cpp
   navigation_summary.cpp
   model_check.cpp
   coverage_selection.cpp
+  planned_route.cpp
+  dispatch_session.cpp
+  flown_track.cpp
+  imc_tcp.cpp
 )
 auvplan_target_defaults(cli_support)
 target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlohmann_json)
@@ -13,6 +17,7 @@ target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlo
 add_executable(auvplan
   main.cpp
   output.cpp
+  dispatch_command.cpp
   domain_command.cpp
   generate_command.cpp
   ground_command.cpp

@@ -9,6 +9,7 @@
 #include "generator/path_planner.hpp"
 #include "generator/imc/codec.hpp"
 #include "generator/imc/json.hpp"
+#include "generator/imc/plan_check.hpp"
 #include "model/error.hpp"
 #include "test_missions.hpp"
 
@@ -29,13 +30,22 @@ TEST_CASE("an IMC PlanSpecification with FollowPath per step and a PopUp for the
   const auto doc = nlohmann::json::parse(to_imc_plan(m, p.path, "box"));
   CHECK(doc["abbrev"] == "PlanSpecification");
   const auto& man = doc["maneuvers"];
-  REQUIRE(man.size() == 5);  // transit, survey, popup, descent, survey
+  REQUIRE(man.size() == 6);  // transit, survey, climb, popup, descent, survey
   CHECK(man[0]["data"]["abbrev"] == "FollowPath");
-  CHECK(man[2]["data"]["abbrev"] == "PopUp");
-  CHECK(man[2]["data"]["flags"] == "FLG_WAIT_AT_SURFACE");
-  CHECK(man[2]["data"]["duration"].get<int>() >= 30 + 10);  // 30 s hold + 20 m at 2 m/s
-  CHECK(man[3]["data"]["abbrev"] == "FollowPath");
-  CHECK(doc["transitions"].size() == 4);
+  // The climb to the surface as planned: its last point at depth 0.
+  const auto& climb = man[2]["data"];
+  CHECK(climb["abbrev"] == "FollowPath");
+  CHECK(climb["z"].get<double>() + climb["points"].back()["z"].get<double>() == doctest::Approx(0.0).epsilon(0.01));
+  CHECK(climb["points"].front()["z"].get<double>() == 0.0);
+  // The fix at the surface: z 0 (DUNE's PopUp goes back down to its z), the hold alone (the 20 m surface run is its
+  // way to lat/lon).
+  CHECK(man[3]["data"]["abbrev"] == "PopUp");
+  CHECK(man[3]["data"]["flags"] == "FLG_WAIT_AT_SURFACE");
+  CHECK(man[3]["data"]["z"].get<double>() == 0.0);
+  CHECK(man[3]["data"]["duration"].get<int>() >= 30);
+  CHECK(man[3]["data"]["duration"].get<int>() < 30 + 10);
+  CHECK(man[4]["data"]["abbrev"] == "FollowPath");
+  CHECK(doc["transitions"].size() == 5);
   // The survey leg: points north of its reference, at constant depth, lat/lon in radians.
   const auto& leg = man[1]["data"];
   CHECK(leg["lat"].get<double>() == doctest::Approx(41.0 * 3.14159265 / 180.0).epsilon(1e-4));
@@ -95,6 +105,38 @@ TEST_CASE("a maneuver longer than IMC's uint16_t timeout gets the largest one, 6
   REQUIRE(spec.maneuvers.size() == 2);
   CHECK(spec.maneuvers[0].data->get_if<imc::FollowPath>()->timeout < 65535);  // the transit at 2 m/s
   CHECK(spec.maneuvers[1].data->get_if<imc::FollowPath>()->timeout == 65535);
+}
+
+TEST_CASE("the vehicle plan passes its checks against the mission's limits; one beyond its home's radius fails") {
+  nlohmann::json j = testing::box_mission();
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}};
+  j["gps"] = {{"allowed", true}, {"surface_distance_m", 20}, {"surface_time_s", 30}, {"fix_uncertainty_m", 1}};
+  const std::vector<PlanStep> plan{{"transit", {"start", "wp0"}},
+                                   {"survey", {"wp0", "wp1"}},
+                                   {"transit_gps", {"wp1", "wp3"}},
+                                   {"survey", {"wp3", "wp2"}}};
+  const auto issues = [&](const nlohmann::json& mission) {
+    const Mission m = parse_mission(mission.dump());
+    const PlannedPath p = plan_path(plan, generate_problem(m), m);
+    return imc::check_plan(imc_plan(m, p.path, "box"), vehicle_plan_limits(m));
+  };
+  // No limits stated: the survey depth (and a centimetre of rounding), no home.
+  CHECK(issues(j).empty());
+  const imc::PlanLimits defaults = vehicle_plan_limits(parse_mission(j.dump()));
+  CHECK(defaults.max_depth_m == doctest::Approx(j["area"]["depth_m"].get<double>() + 0.01));
+  CHECK_FALSE(defaults.home.has_value());
+  SUBCASE("home near, rated deep enough") {
+    j["vehicle"]["max_depth_m"] = 100;
+    j["vehicle"]["home"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}, {"max_distance_m", 2000}};
+    CHECK(issues(j).empty());
+  }
+  SUBCASE("a home 5 km away with a 2 km radius") {
+    j["vehicle"]["home"] = {{"lat_deg", 41.045}, {"lon_deg", -8.7}, {"max_distance_m", 2000}};
+    const auto found = issues(j);
+    REQUIRE_FALSE(found.empty());
+    CHECK(found.front().where.find("maneuver 1 (FollowPath)") == 0);
+    CHECK(found.front().what.find("m from home, beyond the 2000 m allowed") != std::string::npos);
+  }
 }
 
 }  // namespace
