@@ -12,19 +12,6 @@ using model::Effect;
 using model::Expression;
 using model::NumericOp;
 
-void functions_in(const Expression& e, std::set<std::string>& out) {
-  if (e.kind == Expression::Kind::Fluent) out.insert(e.fluent.function);
-  for (const auto& o : e.operands) functions_in(o, out);
-}
-
-void functions_in(const Condition& c, std::set<std::string>& out) {
-  if (c.kind == Condition::Kind::Compare) {
-    functions_in(c.lhs, out);
-    functions_in(c.rhs, out);
-  }
-  for (const auto& child : c.children) functions_in(child, out);
-}
-
 // Every numeric effect (inside when / forall too), with what its conditions and values read.
 template <typename Visit>
 void for_each_numeric(const Effect& e, std::set<std::string>& read, Visit visit) {
@@ -248,6 +235,19 @@ Rational min_form_metric(const CertificateCosts& costs, const Evaluator& ev, con
   if (costs.unit || !problem.metric) return Rational(0);
   const Rational m = ev.value(problem.metric->expression, {}, state);
   return costs.minimize ? m : -m;
+}
+
+void functions_in(const model::Expression& e, std::set<std::string>& out) {
+  if (e.kind == model::Expression::Kind::Fluent) out.insert(e.fluent.function);
+  for (const auto& o : e.operands) functions_in(o, out);
+}
+
+void functions_in(const model::Condition& c, std::set<std::string>& out) {
+  if (c.kind == model::Condition::Kind::Compare) {
+    functions_in(c.lhs, out);
+    functions_in(c.rhs, out);
+  }
+  for (const auto& child : c.children) functions_in(child, out);
 }
 
 }  // namespace auvplan::verify

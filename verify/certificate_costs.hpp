@@ -65,4 +65,8 @@ CertificateCosts analyse_certificate_costs(const model::Domain& domain, const mo
 Rational min_form_metric(const CertificateCosts& costs, const Evaluator& ev, const model::Problem& problem,
                          const State& state);
 
+// The functions an expression or a condition reads (inserted into `out`).
+void functions_in(const model::Expression& e, std::set<std::string>& out);
+void functions_in(const model::Condition& c, std::set<std::string>& out);
+
 }  // namespace auvplan::verify

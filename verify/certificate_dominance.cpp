@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "verify/certificate_costs.hpp"
 #include "verify/state_hash.hpp"
 
 namespace auvplan::verify {
@@ -25,19 +26,6 @@ struct Mono {
 
 Mono flip(Mono m) {
   return {m.dec, m.inc};
-}
-
-void functions_in(const Expression& e, std::set<std::string>& out) {
-  if (e.kind == Expression::Kind::Fluent) out.insert(e.fluent.function);
-  for (const auto& o : e.operands) functions_in(o, out);
-}
-
-void functions_in(const Condition& c, std::set<std::string>& out) {
-  if (c.kind == Condition::Kind::Compare) {
-    functions_in(c.lhs, out);
-    functions_in(c.rhs, out);
-  }
-  for (const auto& child : c.children) functions_in(child, out);
 }
 
 class Analysis {

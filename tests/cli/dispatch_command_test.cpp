@@ -22,6 +22,7 @@ namespace {
 using auvplan::cli_test::FakeVehicle;
 using auvplan::cli_test::PlanDir;
 using auvplan::cli_test::run_auvplan;
+using auvplan::cli_test::slurp;
 
 std::string url(std::uint16_t port) {
   return "tcp://127.0.0.1:" + std::to_string(port);
@@ -38,13 +39,6 @@ std::uint16_t closed_port() {
   getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len);
   close(fd);
   return ntohs(a.sin_port);
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace

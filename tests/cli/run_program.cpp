@@ -12,14 +12,14 @@
 
 namespace auvplan::cli_test {
 
-namespace {
-
-std::string slurp(const std::filesystem::path& path) {
+std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
 }
+
+namespace {
 
 const std::filesystem::path& scratch_directory() {
   static const std::filesystem::path dir = [] {

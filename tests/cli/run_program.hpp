@@ -14,6 +14,9 @@ struct ProgramResult {
 // Runs AUVPLAN_PROGRAM with `arguments` (each passed as one argument, no shell).
 ProgramResult run_auvplan(const std::vector<std::string>& arguments);
 
+// The whole content of a file ("" when it cannot be read).
+std::string slurp(const std::string& path);
+
 // A file in a fresh temporary directory, removed with the directory at exit.
 std::string temporary_file(const std::string& name, const std::string& content);
 

@@ -11,6 +11,7 @@
 using auvplan::cli_test::kHopDomain;
 using auvplan::cli_test::kRoadDomain;
 using auvplan::cli_test::run_auvplan;
+using auvplan::cli_test::slurp;
 using auvplan::cli_test::temporary_file;
 
 namespace {
@@ -34,13 +35,6 @@ const char* const kFuelProblem = R"((define (problem short)
   (:init (at x) (link x y) (link y x) (link y z) (= (fuel) 6) (= (cost x y) 3) (= (cost y x) 3) (= (cost y z) 4))
   (:goal (at z)))
 )";
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 }  // namespace
 

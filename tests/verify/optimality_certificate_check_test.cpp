@@ -11,6 +11,7 @@
 #include "model/survey_domain.hpp"
 #include "model/survey_problem.hpp"
 #include "tests/bench/survey_bench_problems.hpp"
+#include "tests/cli/small_domains.hpp"
 #include "tests/verify/certificate_helpers.hpp"
 
 using namespace auvplan;
@@ -24,17 +25,6 @@ using verify_test::state_line;
 using verify_test::text_of;
 
 namespace {
-
-constexpr const char* kRoads = R"((define (domain roads)
-  (:requirements :strips :typing :fluents)
-  (:types place)
-  (:predicates (at ?p - place) (road ?a ?b - place))
-  (:functions (length ?a ?b - place) (total-cost))
-  (:action drive
-    :parameters (?a ?b - place)
-    :precondition (and (at ?a) (road ?a ?b))
-    :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (length ?a ?b)))))
-)";
 
 // An n x n grid of places with roads right and up (lengths 1 + (i + 2j) mod 3), from the corner p0_0 to `goal`.
 std::string grid_problem(int n, const std::string& goal) {
@@ -60,7 +50,7 @@ struct Task {
 };
 
 Task roads(int n, const std::string& goal) {
-  Task t{model::read_domain(kRoads), {}};
+  Task t{model::read_domain(cli_test::kRoadDomain), {}};
   t.problem = model::read_problem(grid_problem(n, goal), t.domain);
   return t;
 }
@@ -89,16 +79,7 @@ TEST_CASE("a grid route's certificate is certified, with the exact optimum as it
 
 TEST_CASE("an unsolvable task is certified: every reachable state expanded, no goal among them") {
   // Three hops of 2 fuel each with 5 in the tank: the grounder's relaxation reaches q3, the search does not.
-  constexpr const char* kHops = R"((define (domain hops)
-    (:requirements :strips :typing :fluents)
-    (:types place)
-    (:predicates (at ?p - place) (link ?a ?b - place))
-    (:functions (fuel) (cost ?a ?b - place))
-    (:action hop
-      :parameters (?a ?b - place)
-      :precondition (and (at ?a) (link ?a ?b) (>= (fuel) (cost ?a ?b)))
-      :effect (and (not (at ?a)) (at ?b) (decrease (fuel) (cost ?a ?b))))))";
-  const model::Domain domain = model::read_domain(kHops);
+  const model::Domain domain = model::read_domain(cli_test::kHopDomain);
   const model::Problem problem = model::read_problem(
       "(define (problem line) (:domain hops) (:objects q0 q1 q2 q3 - place) (:init (at q0) (= (fuel) 5) "
       "(link q0 q1) (link q1 q2) (link q2 q3) (= (cost q0 q1) 2) (= (cost q1 q2) 2) (= (cost q2 q3) 2)) "

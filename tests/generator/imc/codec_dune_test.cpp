@@ -4,24 +4,20 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "generator/imc/codec.hpp"
 #include "generator/imc/plan_check.hpp"
 #include "sample_messages.hpp"
+#include "tests/generator/imc/captured_packets.hpp"
 
 namespace auvplan::imc {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using testing::Bytes;
 
-Bytes data(const std::string& name) {
-  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/generator/imc/data/" + name, std::ios::binary);
-  REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+Bytes data(const std::string& name) { return testing::captured(name); }
 
 constexpr std::uint16_t kDune = 0x001E;  // lauv-xplore-1's IMC address
 constexpr double kHomeLat = 41.1850 * testing::kRad, kHomeLon = -8.7062 * testing::kRad;

@@ -5,20 +5,17 @@
 
 #include <doctest/doctest.h>
 
-#include <fstream>
 #include <string>
 #include <vector>
+
+#include "tests/generator/imc/captured_packets.hpp"
 
 namespace auvplan::imc {
 namespace {
 
-using Bytes = std::vector<std::uint8_t>;
+using testing::Bytes;
 
-Bytes data(const std::string& name) {
-  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/tests/generator/imc/data/" + name, std::ios::binary);
-  REQUIRE(in.good());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+Bytes data(const std::string& name) { return testing::captured(name); }
 
 Bytes operator+(Bytes a, const Bytes& b) {
   a.insert(a.end(), b.begin(), b.end());
