@@ -339,5 +339,7 @@ TEST_CASE("solve --time-limit during grounding: a 6-parameter schema over 40 obj
   CHECK(j["plan"].is_null());
   const double t = j["time_s"].get<double>();
   CHECK(t >= 0.95);
-  CHECK(t <= 1.2);  // the poll every 1024 bindings, then freeing the partial grounding (about 0.1 s here)
+  // The poll every 1024 bindings, then freeing the partial grounding: about 0.1 s on a quiet machine, 0.21 s in a
+  // clean-clone CI run while another program ran (13 s before the limit held in grounding).
+  CHECK(t <= 1.5);
 }
