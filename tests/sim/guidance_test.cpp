@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
 #include "sim/guidance.hpp"
@@ -236,51 +237,67 @@ TEST_CASE(
   CHECK(t.operation_time_s > 0.98 * path.duration_s());
 }
 
-// Two legs joined by a GPS transit (climb, hold, half turn at the surface, descent), flown by a vehicle whose
-// navigation starts off by a known error: noise-free sensors, so the estimate carries the start error to the fix,
-// where it jumps by it. The planned rest of the turn is then the error away from where the vehicle is; steering
-// alone has not rejoined it by the second leg's start, the re-planned rest (generator::rejoin_segments) nearly has.
-TEST_CASE("after a fix moves the estimate, the re-planned rest of the transit starts the next leg on its line") {
+// Two legs joined by a GPS transit: climb, half turn at the surface, the hold for the fix, descent. The tracker is
+// given the estimate directly: at the hold, then, as the hold ends, the estimate a fix moved 15 m across the legs.
+// The rest of the transit is re-planned from there to the second leg's start (generator::rejoin_segments), and the
+// tracker reports the planned index of the segment it replaces. (Flown in the closed loop, the rejoin takes untuned
+// mission 2's legs from 93.2 % to 100 % within the planned 3-sigma: docs/simulation.md.)
+TEST_CASE("after a fix moves the estimate, the rest of the transit is re-planned from there to the next leg") {
   Path path;
-  // Adjacent legs 20 m apart, as a narrow swath and a tight turn give them: little path left after the hold.
-  const double z = 9.0, v = 1.5, r = 10.0, a = 16.0, slow = v * std::cos(std::atan(z / a));
+  const double z = 9.0, v = 1.5, r = 15.0, a = 16.0, slow = v * std::cos(std::atan(z / a));
   path.segments.push_back(straight(0.0, 0.0, 300.0, 0.0, z, z, v));
   path.segments.push_back(straight(300.0, 0.0, 300.0 + a, 0.0, z, 0.0, slow, Activity::GpsFix));
-  path.segments.push_back(surface_hold(300.0 + a, 0.0, 0.5));  // the fix comes on the arc, 7.5 s up
   path.segments.push_back(circle(PathSegment::Kind::Arc, 300.0 + a, r, r, -M_PI / 2, M_PI, 0.0, 0.0, v));
+  path.segments.push_back(surface_hold(300.0 + a, 2 * r, 20.0));
   path.segments.push_back(straight(300.0 + a, 2 * r, 300.0, 2 * r, 0.0, z, slow, Activity::GpsFix));
   path.segments.push_back(straight(300.0, 2 * r, 0.0, 2 * r, z, z, v));
-  const auto leg_start_offset = [&](double rejoin_radius, int& rejoins_seen, double& start_error) {
-    SimulationParams p = noise_free();
-    p.vehicle.min_turn_radius_m = r;
-    p.guidance.default_speed_mps = v;
-    p.guidance.rejoin_turn_radius_m = rejoin_radius;
-    p.guidance.rejoin_max_pitch_rad = p.vehicle.max_pitch_rad;
-    p.initial_position_sigma_m = 8.0;
-    const Trajectory t = simulate(path, p, 3);
-    REQUIRE(t.completed);
-    const auto first = std::find_if(t.samples.begin(), t.samples.end(), [](const TrajectorySample& s) {
-      return s.segment == 5;
-    });
-    REQUIRE(first != t.samples.end());
-    start_error = std::hypot(t.samples.front().est_x_m - t.samples.front().true_x_m,
-                             t.samples.front().est_y_m - t.samples.front().true_y_m);
-    rejoins_seen = 0;
-    for (std::size_t k = 1; k < t.samples.size(); ++k) {
-      if (t.samples[k].segment < t.samples[k - 1].segment) ++rejoins_seen;  // the planned indices never go back
-    }
-    return std::abs(first->true_y_m - 2 * r);
+  const auto run = [&](double rejoin_radius) {
+    GuidanceParams params;
+    params.default_speed_mps = v;
+    params.rejoin_turn_radius_m = rejoin_radius;
+    params.rejoin_max_pitch_rad = 0.6;
+    Tracker tracker(path, params);
+    NavigationEstimate at_hold;
+    at_hold.position = Eigen::Vector3d(300.0 + a - 0.5, 2 * r, 0.0);  // just past the arc
+    at_hold.heading_rad = M_PI;
+    NavigationEstimate climbed = at_hold;
+    climbed.position = Eigen::Vector3d(300.0 + a + 0.5, 0.0, 0.0);  // just past the climb
+    climbed.heading_rad = 0.0;
+    tracker.update(climbed, 0.0, 0.1);
+    REQUIRE(tracker.segment() == 2);
+    tracker.update(at_hold, 0.0, 0.1);  // past the arc: the hold
+    REQUIRE(tracker.segment() == 3);
+    NavigationEstimate fixed = at_hold;
+    fixed.position.y() += 15.0;
+    fixed.gps_fixes = 1;
+    tracker.update(fixed, 20.5, 0.1);  // the hold ends with the fix
+    return tracker;
   };
-  int back_steps = 0;
-  double start_error = 0.0;
-  const double steered = leg_start_offset(0.0, back_steps, start_error);
-  const double replanned = leg_start_offset(r, back_steps, start_error);
-  MESSAGE("start error " << start_error << " m; the second leg starts " << steered << " m off its line steered, "
-                         << replanned << " m re-planned");
-  REQUIRE(start_error > 5.0);  // the seed gives a jump worth re-planning for
-  CHECK(back_steps == 0);
-  // 14.5 m steered, 2.6 m re-planned (the vehicle lags the re-planned turns at its minimum radius: a larger radius
-  // arrives closer here, but costs more time and more legs outside the 3-sigma on the no-DVL missions).
-  CHECK(replanned < 4.0);
-  CHECK(steered > 10.0);
+  const Tracker steered = run(0.0);
+  CHECK(steered.flown_segments() == path.segments);
+  const Tracker replanned = run(8.0);
+  CHECK(replanned.segment() == 4);  // the first planned segment replaced
+  const auto& flown = replanned.flown_segments();
+  REQUIRE(flown.size() > path.segments.size() - 1);
+  CHECK(flown.front() == path.segments.front());
+  CHECK(flown[3] == path.segments[3]);
+  CHECK(flown.back() == path.segments.back());
+  const PathSegment& first = flown[4];
+  const PathSegment& last = flown[flown.size() - 2];
+  CHECK(first.start.x_m == doctest::Approx(300.0 + a - 0.5));
+  CHECK(first.start.y_m == doctest::Approx(2 * r + 15.0));
+  CHECK(first.start_depth_m == 0.0);
+  CHECK(last.end.x_m == doctest::Approx(300.0));
+  CHECK(last.end.y_m == doctest::Approx(2 * r));
+  CHECK(last.end_depth_m == doctest::Approx(z));
+  CHECK(std::cos(last.end.heading_rad - M_PI) == doctest::Approx(1.0));
+  // A fix long after the hold (on the next leg) re-plans nothing: the transit it could change is flown.
+  Tracker late = run(8.0);
+  NavigationEstimate on_leg;
+  on_leg.position = Eigen::Vector3d(200.0, 2 * r, z);
+  on_leg.heading_rad = M_PI;
+  on_leg.gps_fixes = 2;
+  const std::size_t before = late.flown_segments().size();
+  for (int k = 0; k < 10; ++k) late.update(on_leg, 30.0 + k, 0.1);
+  CHECK(late.flown_segments().size() == before);
 }

@@ -149,6 +149,7 @@ TEST_CASE("with check_optimality_certificates every call proven optimal carries 
   CHECK(summary["certificate"] == "checked");
   // Off (the default): no such field, and the summary says so.
   const PlannedThesisGps40 plain;
-  for (const json& t : plain.certificate()["task_plans"]) CHECK_FALSE(t.contains("optimality_certificate"));
+  const json plain_certificate = plain.certificate();  // a range-for over a temporary's member would dangle
+  for (const json& t : plain_certificate["task_plans"]) CHECK_FALSE(t.contains("optimality_certificate"));
   CHECK(optimality_summary(plain.certificate())["certificate"] == "not checked");
 }
