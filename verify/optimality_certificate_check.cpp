@@ -48,17 +48,14 @@ Rational parse_bound(const std::string& text) {
   return Rational(model::Number::parse(text));
 }
 
-// Binds a step's arguments (arity and types checked); nullopt when it names no valid ground action.
+// Binds a step's arguments as the validator does (arity and types checked); nullopt when it names no valid ground
+// action.
 std::optional<Candidate> bind(const Evaluator& ev, const model::Domain& domain, const PlanStep& step) {
   const model::Action* action = domain.find_action(step.action);
-  if (action == nullptr || action->parameters.size() != step.arguments.size()) return std::nullopt;
-  Candidate c{action, {}, step.to_string()};
-  for (std::size_t i = 0; i < step.arguments.size(); ++i) {
-    if (ev.types_of(step.arguments[i]) == nullptr || !ev.has_type(step.arguments[i], action->parameters[i].types))
-      return std::nullopt;
-    c.binding[action->parameters[i].name] = step.arguments[i];
-  }
-  return c;
+  if (action == nullptr) return std::nullopt;
+  std::optional<Binding> binding = bind_step(ev, *action, step);
+  if (!binding) return std::nullopt;
+  return Candidate{action, std::move(*binding), step.to_string()};
 }
 
 bool is_goal(const Evaluator& ev, const model::Problem& problem, const State& s) {
@@ -117,7 +114,7 @@ class Checker {
       if (below(g) && is_goal(ev_, problem_, s))
         throw Rejection{id, "", "goal state below the bound",
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
-      const Rational m = metric(s, id, "");
+      const Rational& m = metric_[i];
       for (const Candidate* candidate : applicable_candidates(s)) {
         const Candidate& a = *candidate;
         std::optional<State> next = successor(ev_, *a.action, a.binding, s);
@@ -306,6 +303,7 @@ class Checker {
         if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
         current = initial;
         g_.emplace_back(0);
+        metric_.push_back(m0_);
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
@@ -316,7 +314,8 @@ class Checker {
         if (!next)
           throw Rejection{id, a->text, "applicable in the parent",
                           "the action is not applicable in state " + std::to_string(p)};
-        const Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a->text) - metric(parent, id, "");
+        metric_.push_back(costs_.unit ? Rational(0) : metric(*next, id, a->text));
+        const Rational cost = costs_.unit ? Rational(1) : metric_.back() - metric_[p];
         g_.push_back(g_[p] + cost);
         current = std::move(*next);
       }
@@ -361,6 +360,7 @@ class Checker {
   std::vector<CompactState> states_;
   std::vector<int> roles_;
   std::vector<Rational> g_;
+  std::vector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
   Rational m0_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> expanded_;  // by state_hash
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> groups_;    // by dominance_group_hash

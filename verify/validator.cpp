@@ -246,6 +246,14 @@ std::optional<State> successor(const Evaluator& ev, const model::Action& action,
   }
 }
 
+std::optional<Binding> bind_step(const Evaluator& ev, const model::Action& action, const PlanStep& step) {
+  try {
+    return bind(ev, action, step);
+  } catch (const Failure&) {
+    return std::nullopt;
+  }
+}
+
 std::string ValidationFailure::message() const {
   if (step == 0) return detail;
   return "step " + std::to_string(step) + " " + action + ": " + detail;

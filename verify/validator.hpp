@@ -89,6 +89,10 @@ ValidationResult validate(const model::Domain& domain, const model::Problem& pro
 std::optional<State> successor(const Evaluator& ev, const model::Action& action, const Binding& binding,
                                const State& before);
 
+// The step's arguments bound to the action's parameters, as validate() binds them (arity, objects and types checked),
+// or nullopt where validate() would fail the step for them.
+std::optional<Binding> bind_step(const Evaluator& ev, const model::Action& action, const PlanStep& step);
+
 // The problem's initial state (atoms and fluent values of :init); fluents not given there are undefined. With the
 // domain, the atoms and fluents no action changes go to State::statics.
 State initial_state(const model::Problem& problem);
