@@ -157,8 +157,9 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   // than the incumbent was considered (monotone costs: pruning by g, or by g + h with an admissible h), so the
   // incumbent is optimal; without a plan the task is unsolvable.
   auto phase = [&](Heuristic& h, double gw, double hw, bool first_only, bool admissible_pruning,
-                   std::uint64_t cap = std::numeric_limits<std::uint64_t>::max()) {
+                   std::uint64_t cap = std::numeric_limits<std::uint64_t>::max(), ProofLog* log = nullptr) {
     BestFirstOptions o;
+    o.proof_log = log;
     o.max_expansions = cap;
     o.g_weight = gw;
     o.h_weight = hw;
@@ -220,16 +221,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     case Algorithm::AStar: {
       // A blind A* logs its own proof; any other is followed by the certifying search.
       const bool logs_itself = guide->name() == "blind";
-      BestFirstOptions o;
-      o.prune_with_h = true;
-      o.dominance = dominance_used;
-      o.proof_log = logs_itself ? options.proof_log : nullptr;
       const double start = budget.elapsed_s();
-      const auto out = best_first_search(task, *guide, o, budget, improve);
+      phase(*guide, 1.0, 1.0, false, true, std::numeric_limits<std::uint64_t>::max(),
+            logs_itself ? options.proof_log : nullptr);
       if (logs_itself && options.proof_log) options.proof_log->search_time_s = budget.elapsed_s() - start;
-      record_bound(out);
-      result.stopped = status_of(out.end);
-      if (out.end == End::Exhausted && result.plan) result.optimal = monotone || metric_in_state(task);
       certify();
       break;
     }
