@@ -50,7 +50,7 @@ class Tracker {
   ActuatorCommand update(const NavigationEstimate& estimate, double time_s, double dt_s);
   bool finished() const { return segment_ >= segments_.size(); }
   // The planned path's index of the segment flown (a re-planned transit: the first planned segment it replaces).
-  std::size_t segment() const { return finished() ? planned_count_ + segment_ - segments_.size() : planned_[segment_]; }
+  std::size_t segment() const { return finished() ? planned_count_ : planned_[segment_]; }
   bool sonar_on() const { return !finished() && segments_[segment_].sonar_on(); }
   // The segments being flown: the planned path's, with the re-planned transits in place.
   const std::vector<generator::PathSegment>& flown_segments() const { return segments_; }
