@@ -37,6 +37,8 @@ const char* to_string(DispatchSession::Status status) {
       return "requested";
     case DispatchSession::Status::Executing:
       return "executing";
+    case DispatchSession::Status::Stopping:
+      return "stopping";
     case DispatchSession::Status::Completed:
       return "completed";
     case DispatchSession::Status::Failed:
@@ -106,6 +108,16 @@ void DispatchSession::first_state(const imc::Packet& packet, const imc::Estimate
 
 void DispatchSession::reply(const imc::PlanControl& pc, double vehicle_t) {
   if (pc.type == imc::PlanControlType::Request) return;
+  if (status_ == Status::Stopping) {
+    if (pc.request_id != stop_request_id()) return;
+    last_vehicle_t_ = vehicle_t;
+    if (pc.type == imc::PlanControlType::Success) {
+      finish(Status::Stopped, stop_reason_ + "; the vehicle stopped the plan");
+    } else if (pc.type == imc::PlanControlType::Failure) {
+      finish(Status::Failed, stop_reason_ + "; the vehicle did not stop the plan: " + pc.info);
+    }
+    return;
+  }
   if (status_ == Status::Requested && pc.request_id == config_.request_id) {
     if (pc.type == imc::PlanControlType::Success) {
       loaded_vehicle_t_ = vehicle_t;
@@ -152,7 +164,8 @@ void DispatchSession::plan_state(const imc::PlanControlState& s, double vehicle_
 }
 
 void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
-  if (status_ != Status::Executing) return;
+  // While stopping the vehicle still flies the plan: its track goes on until the STOP's reply.
+  if (status_ != Status::Executing && !(status_ == Status::Stopping && loaded_vehicle_t_)) return;
   last_vehicle_t_ = vehicle_t;
   const generator::Point2 p = route_->local(s.lat, s.lon, s.x, s.y);
   const generator::LonLat g = generator::to_geographic(route_->origin(), p);
@@ -216,13 +229,26 @@ std::vector<std::vector<std::uint8_t>> DispatchSession::on_packet(const imc::Pac
 std::vector<std::vector<std::uint8_t>> DispatchSession::on_time(double now_s) {
   std::vector<std::vector<std::uint8_t>> out;
   if (done()) return out;
-  if (config_.time_limit_s > 0.0 && now_s - started_s_ >= config_.time_limit_s) {
-    // Only a vehicle that has the plan is told to stop it.
-    if (status_ == Status::Requested || status_ == Status::Executing) {
-      out.push_back(request(imc::PlanControlOp::Stop, static_cast<std::uint16_t>(config_.request_id + 1), false));
+  if (status_ == Status::Stopping) {
+    if (now_s - stop_sent_s_ >= config_.stop_timeout_s) {
+      finish(Status::Stopped,
+             stop_reason_ + format("; the vehicle was told to stop the plan and did not confirm in %g s",
+                                   config_.stop_timeout_s));
     }
-    finish(Status::Stopped, format("the time limit of %g s was reached", config_.time_limit_s) +
-                                (out.empty() ? "" : "; the vehicle was told to stop the plan"));
+    return out;
+  }
+  if (config_.time_limit_s > 0.0 && now_s - started_s_ >= config_.time_limit_s) {
+    const std::string limit_reached = format("the time limit of %g s was reached", config_.time_limit_s);
+    // Only a vehicle that has the plan (or may have it) is told to stop it.
+    if (status_ == Status::Requested || status_ == Status::Executing) {
+      out.push_back(request(imc::PlanControlOp::Stop, stop_request_id(), false));
+      status_ = Status::Stopping;
+      stop_sent_s_ = now_s;
+      stop_reason_ = limit_reached;
+      messages_.push_back(limit_reached + "; STOP sent to the vehicle");
+    } else {
+      finish(Status::Stopped, limit_reached);
+    }
     return out;
   }
   if (status_ == Status::WaitingForVehicle && now_s - started_s_ >= config_.vehicle_timeout_s) {
@@ -234,7 +260,9 @@ std::vector<std::vector<std::uint8_t>> DispatchSession::on_time(double now_s) {
 }
 
 void DispatchSession::on_disconnect(double) {
-  if (!done()) finish(Status::Failed, std::string("the vehicle closed the connection while ") + to_string(status_));
+  if (status_ == Status::Stopping) {
+    finish(Status::Stopped, stop_reason_ + "; the vehicle was told to stop the plan and closed the connection");
+  } else if (!done()) finish(Status::Failed, std::string("the vehicle closed the connection while ") + to_string(status_));
 }
 
 }  // namespace auvplan::cli

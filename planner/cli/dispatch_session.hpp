@@ -8,7 +8,8 @@
 //   3. the reply with that request_id: SUCCESS ("plan loaded") or FAILURE (the vehicle's reason in `info`);
 //   4. follow PlanControlState (the maneuver executing) and EstimatedState (the track) until the plan, once seen
 //      executing, is no longer: last_outcome SUCCESS is completed, FAILURE failed;
-//   5. at the time limit, send PlanControl{REQUEST, STOP} and end as stopped.
+//   5. at the time limit, send PlanControl{REQUEST, STOP} and wait for its reply (DUNE answers SUCCESS, then READY with
+//      last_outcome FAILURE): stopped, with whether the vehicle confirmed the stop in stop_timeout_s.
 // Times: `now_s` is the dispatcher's clock (limits and timeouts); durations and the track use the vehicle's packet
 // timestamps (DUNE's simulated clock runs 10 x faster with -c feas-xplore-sim).
 #include <cstdint>
@@ -29,6 +30,7 @@ struct DispatchConfig {
   double time_limit_s = 0.0;                     // 0: none
   double vehicle_timeout_s = 10.0;               // for the first EstimatedState
   double answer_timeout_s = 30.0;                // for the reply to START
+  double stop_timeout_s = 5.0;                   // for the reply to STOP
   double max_distance_from_vehicle_m = 20000.0;  // every maneuver within this of where the vehicle is
   double progress_interval_s = 10.0;             // vehicle seconds between progress lines
   // START with FLG_IGNORE_ERRORS: DUNE then goes on with the plan through errors of entities that are not vital
@@ -56,7 +58,7 @@ struct PositionJump {
 
 class DispatchSession {
  public:
-  enum class Status { WaitingForVehicle, Requested, Executing, Completed, Failed, Stopped };
+  enum class Status { WaitingForVehicle, Requested, Executing, Stopping, Completed, Failed, Stopped };
 
   explicit DispatchSession(DispatchConfig config);
 
@@ -80,6 +82,7 @@ class DispatchSession {
 
  private:
   std::vector<std::uint8_t> request(imc::PlanControlOp op, std::uint16_t id, bool with_plan) const;
+  std::uint16_t stop_request_id() const { return static_cast<std::uint16_t>(config_.request_id + 1); }
   void first_state(const imc::Packet& packet, const imc::EstimatedState& s,
                    std::vector<std::vector<std::uint8_t>>& out);
   void reply(const imc::PlanControl& pc, double vehicle_t);
@@ -90,7 +93,8 @@ class DispatchSession {
   DispatchConfig config_;
   Status status_ = Status::WaitingForVehicle;
   std::string reason_;
-  double started_s_ = 0.0, requested_s_ = 0.0;
+  double started_s_ = 0.0, requested_s_ = 0.0, stop_sent_s_ = 0.0;
+  std::string stop_reason_;  // why STOP was sent, the start of the reason once the vehicle answers
   std::optional<std::uint16_t> vehicle_;
   std::optional<PlannedRoute> route_;
   std::optional<double> loaded_vehicle_t_;

@@ -107,7 +107,7 @@ TEST_CASE("dispatch --time-limit: the wait ends, the vehicle is told to stop, st
   CHECK(r.exit_code == 1);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "stopped");
-  CHECK(j["reason"].get<std::string>().find("time limit of 1 s") != std::string::npos);
+  CHECK(j["reason"] == "the time limit of 1 s was reached; the vehicle stopped the plan");
   CHECK(j["wall_time_s"].get<double>() >= 1.0);
   CHECK(j["wall_time_s"].get<double>() < 5.0);
   CHECK(vehicle.received_stop());

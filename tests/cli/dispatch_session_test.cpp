@@ -183,7 +183,41 @@ TEST_CASE("the time limit sends STOP to a vehicle that has the plan, and nothing
     REQUIRE(pc);
     CHECK(pc->op == imc::PlanControlOp::Stop);
     CHECK(pc->plan_id == "fake_plan");
-    CHECK(s.status() == Status::Stopped);
+    CHECK(pc->request_id == 43);
+    CHECK(s.status() == Status::Stopping);
+    // The vehicle still flies until it answers: its track goes on.
+    const std::size_t samples = s.track().size();
+    (void)s.on_packet(from_vehicle(at_home(10.0), 105.0), 5.1);
+    CHECK(s.track().size() == samples + 1);
+    SUBCASE("the vehicle confirms (DUNE: SUCCESS, then READY with last_outcome FAILURE)") {
+      (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "not the stop's"), 105.1), 5.2);
+      CHECK(s.status() == Status::Stopping);
+      (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 43, "OK"), 105.2), 5.3);
+      CHECK(s.status() == Status::Stopped);
+      CHECK(s.reason() == "the time limit of 5 s was reached; the vehicle stopped the plan");
+      CHECK(s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "", imc::PlanOutcome::Failure), 105.3), 5.4)
+                .empty());
+      CHECK(s.status() == Status::Stopped);
+    }
+    SUBCASE("the vehicle refuses to stop: failed, with its reason") {
+      (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 43, "engine not ready"), 105.2), 5.3);
+      CHECK(s.status() == Status::Failed);
+      CHECK(s.reason() == "the time limit of 5 s was reached; the vehicle did not stop the plan: engine not ready");
+    }
+    SUBCASE("no answer: stopped after the stop timeout, saying so") {
+      CHECK(s.on_time(9.9).empty());
+      CHECK(s.status() == Status::Stopping);
+      CHECK(s.on_time(10.0).empty());
+      CHECK(s.status() == Status::Stopped);
+      CHECK(s.reason() ==
+            "the time limit of 5 s was reached; the vehicle was told to stop the plan and did not confirm in 5 s");
+    }
+    SUBCASE("the vehicle hangs up: stopped, saying so") {
+      s.on_disconnect(5.5);
+      CHECK(s.status() == Status::Stopped);
+      CHECK(s.reason() == "the time limit of 5 s was reached; the vehicle was told to stop the plan and closed the "
+                          "connection");
+    }
   }
   SUBCASE("never heard: stopped, and no STOP to send") {
     DispatchSession s(c);

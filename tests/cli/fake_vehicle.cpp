@@ -169,8 +169,9 @@ void FakeVehicle::serve() {
     done.state = imc::PlanState::Ready;
     done.plan_id = plan->plan_id;
     done.last_outcome = imc::PlanOutcome::Success;
-    link.send(done, t += 1.0);
-    flown_s_ = t - loaded_t;
+    t += 1.0;
+    flown_s_ = t - loaded_t;  // before READY: the dispatcher may end and the test read it at once
+    link.send(done, t);
   } else if (behaviour_ == Behaviour::RunUntilStopped && plan) {
     for (int i = 0; i < 2000 && link.open() && !received_stop_; ++i) {
       link.send(state_at(home_lat, home_lon, 0.0, 0.0, 5.0), t += 0.05);
@@ -180,6 +181,16 @@ void FakeVehicle::serve() {
         if (pc && pc->type == imc::PlanControlType::Request && pc->op == imc::PlanControlOp::Stop &&
             pc->plan_id == plan->plan_id) {
           received_stop_ = true;
+          // As DUNE's plan engine: SUCCESS to the request, then READY with the plan's outcome a failure.
+          imc::PlanControl stopped = *pc;
+          stopped.type = imc::PlanControlType::Success;
+          stopped.info = "OK";
+          link.send(stopped, t += 0.05);
+          imc::PlanControlState ready;
+          ready.state = imc::PlanState::Ready;
+          ready.plan_id = plan->plan_id;
+          ready.last_outcome = imc::PlanOutcome::Failure;
+          link.send(ready, t);
         }
       }
     }

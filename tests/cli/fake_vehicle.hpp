@@ -3,7 +3,7 @@
 // IMC with the project's codec as DUNE's back seat server does: it streams EstimatedState from address 0x001E, answers
 // a PlanControl START with SUCCESS or FAILURE (the same request_id), then flies the plan's points (each sample 1 m to
 // the left of the path, 10 m apart at 1.2 m/s of its clock) with PlanControlState EXECUTING per maneuver and ends READY with
-// last_outcome SUCCESS; or keeps executing until a PlanControl STOP comes.
+// last_outcome SUCCESS; or keeps executing until a PlanControl STOP comes, answered with SUCCESS and READY.
 #include <atomic>
 #include <cstdint>
 #include <mutex>
