@@ -31,6 +31,7 @@ add_library(generator
   survey_planner.cpp
   svg.cpp
   transit_planner.cpp
+  uncovered_region.cpp
   vehicle_model.cpp
   via_pairs.cpp
   imc/codec.cpp

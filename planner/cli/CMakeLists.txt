@@ -8,6 +8,7 @@ add_library(cli_support STATIC
   coverage_selection.cpp
   planned_route.cpp
   dispatch_session.cpp
+  dispatch_replan.cpp
   flown_track.cpp
   imc_tcp.cpp
 )

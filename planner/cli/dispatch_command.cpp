@@ -17,8 +17,10 @@
 #include "generator/imc/plan_check.hpp"
 #include "generator/imc/plan_limits_json.hpp"
 #include "generator/imc/stream_reader.hpp"
+#include "generator/mission.hpp"
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/dispatch_replan.hpp"
 #include "planner/cli/dispatch_session.hpp"
 #include "planner/cli/flown_track.hpp"
 #include "planner/cli/imc_tcp.hpp"
@@ -39,6 +41,19 @@ struct DispatchOptions {
   double max_distance_m = 20000.0;
   bool json = false;
   bool ignore_errors = false;
+  std::string replan_mission;  // --replan: the mission the plan was made for
+  int max_replans = 3;
+  double replan_time_limit_s = 10.0;
+  double replan_cross_track_m = 0.0;  // 0: default_replan_cross_track_m
+};
+
+// A re-plan sent (or tried) while the plan flew, for --json.
+struct ReplanRecord {
+  double t_s = 0.0;
+  std::string trigger, outcome, plan_id;
+  bool sent = false;
+  double uncovered_m2 = 0.0, planning_time_s = 0.0;
+  int legs = 0;
 };
 
 struct PlanFiles {
@@ -89,7 +104,8 @@ nlohmann::json optional_number(const std::optional<double>& v) {
 }
 
 int report(const DispatchOptions& o, const PlanFiles& files, const DispatchSession* session, const std::string& status,
-           const std::string& reason, double wall_s) {
+           const std::string& reason, double wall_s, const generator::Mission* mission = nullptr,
+           const std::vector<ReplanRecord>& replans = {}) {
   namespace fs = std::filesystem;
   nlohmann::json j{{"status", status},
                    {"reason", reason},
@@ -137,6 +153,25 @@ int report(const DispatchOptions& o, const PlanFiles& files, const DispatchSessi
     j["track_file"] = csv;
     j["track_geojson"] = geojson;
     j["vehicle_address"] = session->vehicle_address() ? nlohmann::json(*session->vehicle_address()) : nlohmann::json();
+    if (mission) {
+      // What the track imaged of the area, in the planner's model (dispatch_replan.hpp).
+      const ImagedGround ground = imaged_ground(*mission, session->track(), session->position_jumps());
+      const generator::UncoveredRegion left = generator::uncovered_region(mission->area, ground.swaths, kSliverWidthM);
+      j["imaged_percent"] = 100.0 * (1.0 - left.uncovered_m2 / left.area_m2);
+      j["uncovered_m2"] = left.uncovered_m2;
+      nlohmann::json list = nlohmann::json::array();
+      for (const ReplanRecord& r : replans) {
+        list.push_back({{"t_s", r.t_s},
+                        {"trigger", r.trigger},
+                        {"outcome", r.outcome},
+                        {"plan_id", r.plan_id},
+                        {"sent", r.sent},
+                        {"uncovered_m2", r.uncovered_m2},
+                        {"legs", r.legs},
+                        {"planning_time_s", r.planning_time_s}});
+      }
+      j["replans"] = list;
+    }
   }
   if (o.json) {
     std::cout << j.dump(2) << "\n";
@@ -174,6 +209,25 @@ int run_dispatch(const DispatchOptions& o) {
   config.ignore_errors = o.ignore_errors;
   config.request_id =
       static_cast<std::uint16_t>(1 + (std::chrono::system_clock::now().time_since_epoch().count() % 60000));
+  std::optional<generator::Mission> mission;
+  if (!o.replan_mission.empty()) {
+    mission = generator::load_mission(o.replan_mission);
+    if (!mission->origin) throw model::InputError(o.replan_mission + ": --replan needs a mission with a WGS84 origin");
+    if (mission->name != files.plan.plan_id) {
+      throw model::InputError(o.replan_mission + ": not the mission of " + files.plan_file + " (its plan id is \"" +
+                              files.plan.plan_id + "\", this mission's would be \"" + mission->name + "\")");
+    }
+    config.replan = true;
+    config.initial_uncertainty_m = mission->navigation.initial_uncertainty_m;
+    config.growth_straight_per_m = mission->navigation.growth_straight_per_m;
+    config.growth_turning_per_m = mission->navigation.growth_turning_per_m;
+    config.fix_uncertainty_m = mission->gps.fix_uncertainty_m;
+    config.replan_cross_track_m =
+        o.replan_cross_track_m > 0.0
+            ? o.replan_cross_track_m
+            : default_replan_cross_track_m(PlannedRoute(files.plan, *mission->origin), mission->sonar_range_per_side_m);
+  }
+  std::vector<ReplanRecord> replans;
   DispatchSession session(config);
   std::optional<TcpLink> link;
   try {
@@ -198,6 +252,31 @@ int run_dispatch(const DispatchOptions& o) {
       }
       if (!session.done() && link->closed()) session.on_disconnect(now());
       send_all(session.on_time(now()));
+      if (const std::optional<std::string> why = session.take_replan_request(); why && mission) {
+        ReplanRecord record;
+        record.trigger = *why;
+        record.t_s = session.track().empty() ? 0.0 : session.track().back().t_s;
+        record.plan_id = files.plan.plan_id + "_r" + std::to_string(replans.size() + 1);
+        if (session.done()) {
+          record.outcome = "not re-planned: the plan had ended";
+        } else if (static_cast<int>(replans.size()) >= o.max_replans) {
+          record.outcome = "not re-planned: --max-replans " + std::to_string(o.max_replans) + " reached";
+        } else {
+          std::cerr << "dispatch: re-planning: " << *why << "\n";
+          const Replan r = replan_remaining(*mission, session.track(), session.position_jumps(), files.limits,
+                                            record.plan_id, o.replan_time_limit_s);
+          record.outcome = r.outcome;
+          record.uncovered_m2 = r.left.uncovered_m2;
+          record.planning_time_s = r.planning_time_s;
+          record.legs = r.legs;
+          if (r.plan) {
+            send_all(session.switch_plan(*r.plan, now()));
+            record.sent = true;
+          }
+        }
+        std::cerr << "dispatch: re-plan " << record.plan_id << ": " << record.outcome << "\n";
+        replans.push_back(std::move(record));
+      }
       print();
     }
   } catch (const LinkError& e) {
@@ -205,7 +284,8 @@ int run_dispatch(const DispatchOptions& o) {
     std::cerr << "dispatch: " << e.what() << "\n";
   }
   print();
-  return report(o, files, &session, to_string(session.status()), session.reason(), now());
+  return report(o, files, &session, to_string(session.status()), session.reason(), now(), mission ? &*mission : nullptr,
+                replans);
 }
 
 }  // namespace
@@ -231,6 +311,19 @@ void register_dispatch_command(CLI::App& app, CommandAction& selected) {
   cmd->add_flag("--ignore-errors", options->ignore_errors,
                 "Start the plan with IMC's FLG_IGNORE_ERRORS: DUNE goes on through errors of entities that are not "
                 "vital (for a simulator on a loaded machine, whose CPU monitor aborts plans; not for a real dive)");
+  cmd->add_option("--replan", options->replan_mission,
+                  "The mission file the plan was made for: re-plan what is left of its area after each GPS fix and "
+                  "when a survey leg is flown off its line, and send the new plan (docs/dispatch.md)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--max-replans", options->max_replans, "At most this many re-plans (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--replan-time-limit", options->replan_time_limit_s,
+                  "Planning seconds per re-plan (default 10); the vehicle goes on with its plan meanwhile")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--replan-cross-track-m", options->replan_cross_track_m,
+                  "Re-plan when a survey leg is flown farther than this off its line (default: the sonar's range less "
+                  "half the legs' spacing)")
+      ->check(CLI::PositiveNumber);
   cmd->add_flag("--json", options->json,
                 "Print one JSON object: status (completed / failed / stopped), reason, duration_s, "
                 "cross_track_p95_m, track_file and more");

@@ -16,6 +16,8 @@ constexpr double kReachedM = 10.0;
 // AUV's speed) is a jump of the estimate, not the vehicle's motion.
 constexpr double kJumpM = 3.0;
 constexpr double kFastestMps = 3.0;
+// Shallower than this in a PopUp: at the surface, where the plan takes its GPS fix.
+constexpr double kSurfaceM = 0.5;
 
 std::string format(const char* pattern, auto... values) {
   char text[256];
@@ -118,6 +120,22 @@ void DispatchSession::reply(const imc::PlanControl& pc, double vehicle_t) {
     }
     return;
   }
+  if (status_ == Status::Requested && pc.request_id == config_.request_id && loaded_vehicle_t_) {
+    // The answer to a re-plan's START: the vehicle flies the new plan from here on.
+    if (pc.type == imc::PlanControlType::Success) {
+      status_ = Status::Executing;
+      route_.emplace(config_.plan, route_->origin());
+      man_id_.clear();
+      seen_executing_ = false;
+      reached_first_point_ = false;
+      messages_.push_back(format("the vehicle accepted re-plan %d (%s, %zu maneuvers): ", plan_number_,
+                                 config_.plan.plan_id.c_str(), config_.plan.maneuvers.size()) +
+                          pc.info);
+    } else if (pc.type == imc::PlanControlType::Failure) {
+      finish(Status::Failed, "the vehicle refused the re-planned plan " + config_.plan.plan_id + ": " + pc.info);
+    }
+    return;
+  }
   if (status_ == Status::Requested && pc.request_id == config_.request_id) {
     if (pc.type == imc::PlanControlType::Success) {
       loaded_vehicle_t_ = vehicle_t;
@@ -143,6 +161,7 @@ void DispatchSession::plan_state(const imc::PlanControlState& s, double vehicle_
     seen_executing_ = true;
     if (s.man_id != man_id_) {
       man_id_ = s.man_id;
+      deviation_requested_ = false;
       const auto i = route_->index_of(man_id_);
       messages_.push_back(format("[%7.1f s] maneuver %s of %zu (%s)", vehicle_t - *loaded_vehicle_t_, man_id_.c_str(),
                                  route_->maneuvers().size(),
@@ -164,13 +183,14 @@ void DispatchSession::plan_state(const imc::PlanControlState& s, double vehicle_
 }
 
 void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
-  // While stopping the vehicle still flies the plan: its track goes on until the STOP's reply.
-  if (status_ != Status::Executing && !(status_ == Status::Stopping && loaded_vehicle_t_)) return;
+  // While stopping or switching to a re-plan the vehicle still flies the plan: its track goes on.
+  if (!flying()) return;
   last_vehicle_t_ = vehicle_t;
   const generator::Point2 p = route_->local(s.lat, s.lon, s.x, s.y);
   const generator::LonLat g = generator::to_geographic(route_->origin(), p);
   TrackSample t;
   t.t_s = vehicle_t - *loaded_vehicle_t_;
+  double step_m = 0.0;  // flown since the last sample (no jump)
   if (last_position_ && !track_.empty()) {
     const double dt = std::max(0.0, t.t_s - track_.back().t_s);
     const PositionJump jump{t.t_s, man_id_, p.x_m - last_position_->x_m, p.y_m - last_position_->y_m};
@@ -180,19 +200,37 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
           format("[%7.1f s] maneuver %s: the vehicle's position estimate moved %.1f m (east %.1f, "
                  "north %.1f) in %.2f s: a correction (a GPS fix?)",
                  t.t_s, man_id_.c_str(), jump.distance_m(), jump.east_m, jump.north_m, dt));
+      if (config_.replan && jump.distance_m() > uncertainty_m_) {
+        request_replan(
+            format("a GPS fix in maneuver %s moved the estimate %.1f m, more than the 3-sigma of %.1f m "
+                   "flown with before it",
+                   man_id_.c_str(), jump.distance_m(), uncertainty_m_));
+      }
+      uncertainty_m_ = config_.fix_uncertainty_m;
+    } else {
+      step_m = jump.distance_m();
     }
+  } else {
+    uncertainty_m_ = config_.initial_uncertainty_m;
   }
   last_position_ = p;
   t.lat_deg = g.lat_deg;
   t.lon_deg = g.lon_deg;
   t.depth_m = s.depth;
   t.man_id = man_id_;
+  t.plan_number = plan_number_;
   const auto i = route_->index_of(man_id_);
   if (i && route_->maneuvers()[*i].follows_path) {
     const RouteManeuver& m = route_->maneuvers()[*i];
     const RouteFix fix = route_->locate(*i, p);
     t.cross_track_m = fix.cross_track_m;
     t.straight_leg = m.straight_level_leg;
+    if (config_.replan && config_.replan_cross_track_m > 0.0 && m.straight_level_leg && !deviation_requested_ &&
+        std::abs(fix.cross_track_m) > config_.replan_cross_track_m && status_ == Status::Executing) {
+      deviation_requested_ = true;
+      request_replan(format("maneuver %s, a survey leg, is %.1f m off its line (more than %.1f m)", man_id_.c_str(),
+                            std::abs(fix.cross_track_m), config_.replan_cross_track_m));
+    }
     if (*i == 0 && !reached_first_point_) {
       const double d = std::hypot(p.x_m - m.points.front().x_m, p.y_m - m.points.front().y_m);
       reached_first_point_ = d < kReachedM;
@@ -206,6 +244,12 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
                  t.t_s, man_id_.c_str(), fix.to_go_m, route_->plan_to_go_m(*i, p), fix.cross_track_m,
                  t.approach ? " (approaching the first point)" : "", t.depth_m));
     }
+  }
+  if (i && route_->maneuvers()[*i].kind == "PopUp" && t.depth_m < kSurfaceM) t.surface_fix = true;
+  if (t.surface_fix) {
+    uncertainty_m_ = config_.fix_uncertainty_m;
+  } else {
+    uncertainty_m_ += step_m * (t.straight_leg ? config_.growth_straight_per_m : config_.growth_turning_per_m);
   }
   track_.push_back(std::move(t));
 }
@@ -226,14 +270,30 @@ std::vector<std::vector<std::uint8_t>> DispatchSession::on_packet(const imc::Pac
   return out;
 }
 
+void DispatchSession::request_replan(const std::string& why) {
+  replan_request_ = replan_request_ ? *replan_request_ + "; " + why : why;
+}
+
+std::vector<std::vector<std::uint8_t>> DispatchSession::switch_plan(imc::PlanSpecification plan, double now_s) {
+  if (status_ != Status::Executing) return {};  // stopping, switching already, or done: nothing to switch
+  config_.plan = std::move(plan);
+  config_.request_id = static_cast<std::uint16_t>(config_.request_id + 2);  // + 1 is its STOP's
+  status_ = Status::Requested;
+  requested_s_ = now_s;
+  ++plan_number_;
+  messages_.push_back(format("sending re-plan %d: %s (%zu maneuvers)", plan_number_, config_.plan.plan_id.c_str(),
+                             config_.plan.maneuvers.size()));
+  return {request(imc::PlanControlOp::Start, config_.request_id, true)};
+}
+
 std::vector<std::vector<std::uint8_t>> DispatchSession::on_time(double now_s) {
   std::vector<std::vector<std::uint8_t>> out;
   if (done()) return out;
   if (status_ == Status::Stopping) {
     if (now_s - stop_sent_s_ >= config_.stop_timeout_s) {
       finish(Status::Stopped,
-             stop_reason_ + format("; the vehicle was told to stop the plan and did not confirm in %g s",
-                                   config_.stop_timeout_s));
+             stop_reason_ +
+                 format("; the vehicle was told to stop the plan and did not confirm in %g s", config_.stop_timeout_s));
     }
     return out;
   }
@@ -262,7 +322,8 @@ std::vector<std::vector<std::uint8_t>> DispatchSession::on_time(double now_s) {
 void DispatchSession::on_disconnect(double) {
   if (status_ == Status::Stopping) {
     finish(Status::Stopped, stop_reason_ + "; the vehicle was told to stop the plan and closed the connection");
-  } else if (!done()) finish(Status::Failed, std::string("the vehicle closed the connection while ") + to_string(status_));
+  } else if (!done())
+    finish(Status::Failed, std::string("the vehicle closed the connection while ") + to_string(status_));
 }
 
 }  // namespace auvplan::cli

@@ -8,13 +8,18 @@
 //   3. the reply with that request_id: SUCCESS ("plan loaded") or FAILURE (the vehicle's reason in `info`);
 //   4. follow PlanControlState (the maneuver executing) and EstimatedState (the track) until the plan, once seen
 //      executing, is no longer: last_outcome SUCCESS is completed, FAILURE failed;
-//   5. at the time limit, send PlanControl{REQUEST, STOP} and wait for its reply (DUNE answers SUCCESS, then READY with
+//   5. with re-planning on (dispatch --replan), after a GPS fix or a survey leg flown off its line the session asks
+//      for a re-plan (take_replan_request); the command plans what is left and switch_plan sends it as a new START,
+//      which DUNE's plan engine takes while executing ("switching to new plan"); its reply and states are then
+//      followed as the first plan's;
+//   6. at the time limit, send PlanControl{REQUEST, STOP} and wait for its reply (DUNE answers SUCCESS, then READY with
 //      last_outcome FAILURE): stopped, with whether the vehicle confirmed the stop in stop_timeout_s.
 // Times: `now_s` is the dispatcher's clock (limits and timeouts); durations and the track use the vehicle's packet
 // timestamps (DUNE's simulated clock runs 10 x faster with -c feas-xplore-sim).
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "generator/imc/codec.hpp"
@@ -36,6 +41,16 @@ struct DispatchConfig {
   // START with FLG_IGNORE_ERRORS: DUNE then goes on with the plan through errors of entities that are not vital
   // (its Daemon's "CPU usage is too high" on a loaded machine aborts a simulated plan otherwise). Not for a real dive.
   bool ignore_errors = false;
+  // Re-planning (dispatch --replan): ask for a re-plan after a GPS fix (a position jump) that moved the estimate
+  // farther than the 3-sigma the vehicle flew with before it (what was imaged then was off by more than the plan
+  // allowed), and when a straight level leg is flown farther than replan_cross_track_m off its line (once per maneuver;
+  // 0: never). The 3-sigma is the planner's linear model (dispatch_replan.hpp): from initial_uncertainty_m, growing
+  // growth_straight_per_m per metre of the track on straight level legs and growth_turning_per_m elsewhere,
+  // fix_uncertainty_m after a fix (at the surface in a PopUp, or a position jump).
+  bool replan = false;
+  double replan_cross_track_m = 0.0;
+  double initial_uncertainty_m = 0.0, growth_straight_per_m = 0.0, growth_turning_per_m = 0.0;
+  double fix_uncertainty_m = 0.0;
 };
 
 struct TrackSample {
@@ -45,6 +60,8 @@ struct TrackSample {
   std::optional<double> cross_track_m;  // against the maneuver's path, where it has one
   bool straight_leg = false;            // the maneuver is a straight level leg (a survey leg in auvplan's plans)
   bool approach = false;                // flying from where the vehicle was to the plan's first point
+  int plan_number = 0;                  // 0: the plan dispatched first; k: the k-th re-plan
+  bool surface_fix = false;             // at the surface in a PopUp: the plan's GPS fix
 };
 
 // The vehicle's position estimate moving farther between two EstimatedStates than it can fly: a correction (in
@@ -77,12 +94,27 @@ class DispatchSession {
   const std::vector<PositionJump>& position_jumps() const { return jumps_; }
   const std::optional<PlannedRoute>& route() const { return route_; }
   std::optional<std::uint16_t> vehicle_address() const { return vehicle_; }
+  // Re-planning: why a re-plan is due (once per trigger), and the re-planned plan to send now (a START with a new
+  // request id; the session then follows it). The route's frame stays the first plan's.
+  // Triggers while a re-plan is being switched to wait for it to be flying; several at once are one request.
+  std::optional<std::string> take_replan_request() {
+    if (status_ == Status::Requested) return std::nullopt;
+    return std::exchange(replan_request_, std::nullopt);
+  }
+  std::vector<std::vector<std::uint8_t>> switch_plan(imc::PlanSpecification plan, double now_s);
+  int plan_number() const { return plan_number_; }
   // Lines for the operator since the last call (progress, maneuver changes, the outcome).
   std::vector<std::string> take_messages();
 
  private:
   std::vector<std::uint8_t> request(imc::PlanControlOp op, std::uint16_t id, bool with_plan) const;
   std::uint16_t stop_request_id() const { return static_cast<std::uint16_t>(config_.request_id + 1); }
+  // The vehicle flies a plan of ours: executing, stopping, or switching to a re-plan.
+  bool flying() const {
+    return loaded_vehicle_t_ &&
+           (status_ == Status::Executing || status_ == Status::Stopping || status_ == Status::Requested);
+  }
+  void request_replan(const std::string& why);
   void first_state(const imc::Packet& packet, const imc::EstimatedState& s,
                    std::vector<std::vector<std::uint8_t>>& out);
   void reply(const imc::PlanControl& pc, double vehicle_t);
@@ -107,6 +139,10 @@ class DispatchSession {
   std::optional<generator::Point2> last_position_;
   std::vector<PositionJump> jumps_;
   std::vector<std::string> messages_;
+  int plan_number_ = 0;
+  std::optional<std::string> replan_request_;
+  double uncertainty_m_ = 0.0;        // the 3-sigma of the model above at the last sample
+  bool deviation_requested_ = false;  // for the maneuver executing
 };
 
 const char* to_string(DispatchSession::Status status);

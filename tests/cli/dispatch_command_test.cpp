@@ -157,3 +157,92 @@ TEST_CASE("dispatch of a directory without a plan, or a bad address: bad input, 
   CHECK(bad.err.find("--imc: \"udp://127.0.0.1:6002\": not a tcp:// address") != std::string::npos);
   std::filesystem::remove_all(empty);
 }
+
+namespace {
+
+// `auvplan plan` of the WGS84 pentagon (docs/examples/lonlat-pentagon.json: 6 legs, GPS fixes) into a fresh directory.
+struct PentagonPlan {
+  PentagonPlan() {
+    std::string pattern = (std::filesystem::temp_directory_path() / "auvplan-replan-XXXXXX").string();
+    REQUIRE(mkdtemp(pattern.data()) != nullptr);
+    dir = pattern;
+    const auto r = run_auvplan({"plan", mission, "-o", dir, "--model-check", "0", "--time-limit", "10"});
+    REQUIRE(r.exit_code == 0);
+  }
+  ~PentagonPlan() {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+  PentagonPlan(const PentagonPlan&) = delete;
+  PentagonPlan& operator=(const PentagonPlan&) = delete;
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/lonlat-pentagon.json";
+  std::string dir;
+};
+
+}  // namespace
+
+TEST_CASE("dispatch --replan: a survey leg pushed off its line is re-planned, and what it missed is flown") {
+  const PentagonPlan plan;
+  SUBCASE("re-planning: the missed lane is flown again, the area imaged") {
+    FakeVehicle vehicle(FakeVehicle::Behaviour::CompleteDrifting, "", 20000);
+    const auto r = run_auvplan(
+        {"dispatch", plan.dir, "--imc", url(vehicle.port()), "--replan", plan.mission, "--max-replans", "8", "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "completed");
+    const auto& replans = j["replans"];
+    REQUIRE(!replans.empty());
+    const auto off_line = std::find_if(replans.begin(), replans.end(), [](const nlohmann::json& x) {
+      return x["trigger"].get<std::string>().find("off its line") != std::string::npos;
+    });
+    REQUIRE(off_line != replans.end());
+    CHECK((*off_line)["sent"] == true);
+    CHECK((*off_line)["legs"].get<int>() >= 1);
+    CHECK((*off_line)["uncovered_m2"].get<double>() > 0.0);
+    // Every re-plan sent reached the vehicle as a new START, with the plan's id and its number.
+    const std::vector<auvplan::imc::PlanSpecification> switched = vehicle.switched_to();
+    const auto sent = std::count_if(replans.begin(), replans.end(), [](const nlohmann::json& x) { return x["sent"]; });
+    CHECK(static_cast<std::size_t>(sent) == switched.size());
+    REQUIRE(!switched.empty());
+    CHECK(switched.front().plan_id == "lonlat_pentagon_r1");
+    CHECK(j["imaged_percent"].get<double>() > 99.9);
+  }
+  SUBCASE("without re-plans (--max-replans 0) the drift leaves a gap: the trigger is reported, nothing sent") {
+    FakeVehicle vehicle(FakeVehicle::Behaviour::CompleteDrifting);
+    const auto r = run_auvplan(
+        {"dispatch", plan.dir, "--imc", url(vehicle.port()), "--replan", plan.mission, "--max-replans", "0", "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(vehicle.switched_to().empty());
+    REQUIRE(!j["replans"].empty());
+    for (const auto& x : j["replans"]) CHECK(x["sent"] == false);
+    CHECK(j["imaged_percent"].get<double>() < 99.0);
+  }
+  SUBCASE("flown as planned: the area is imaged") {
+    FakeVehicle vehicle(FakeVehicle::Behaviour::Complete);
+    const auto r = run_auvplan(
+        {"dispatch", plan.dir, "--imc", url(vehicle.port()), "--replan", plan.mission, "--max-replans", "0", "--json"});
+    CAPTURE(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["replans"].empty());
+    CHECK(j["imaged_percent"].get<double>() > 99.9);
+  }
+  SUBCASE("a mission that is not the plan's, or has no WGS84 origin: bad input, nothing sent") {
+    FakeVehicle vehicle(FakeVehicle::Behaviour::Complete);
+    auto other = nlohmann::json::parse(slurp(plan.mission));
+    other["name"] = "another_pentagon";
+    const std::string other_file = plan.dir + "/another.json";
+    std::ofstream(other_file) << other.dump();
+    const auto r = run_auvplan({"dispatch", plan.dir, "--imc", url(vehicle.port()), "--replan", other_file});
+    CHECK(r.exit_code == 2);
+    CHECK(r.err.find("not the mission of") != std::string::npos);
+    const auto local = run_auvplan({"dispatch", plan.dir, "--imc", url(vehicle.port()), "--replan",
+                                    std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/thesis-12.5m-gps.json"});
+    CHECK(local.exit_code == 2);
+    CHECK(local.err.find("--replan needs a mission with a WGS84 origin") != std::string::npos);
+    CHECK_FALSE(vehicle.start_request().has_value());
+  }
+}

@@ -215,8 +215,9 @@ TEST_CASE("the time limit sends STOP to a vehicle that has the plan, and nothing
     SUBCASE("the vehicle hangs up: stopped, saying so") {
       s.on_disconnect(5.5);
       CHECK(s.status() == Status::Stopped);
-      CHECK(s.reason() == "the time limit of 5 s was reached; the vehicle was told to stop the plan and closed the "
-                          "connection");
+      CHECK(s.reason() ==
+            "the time limit of 5 s was reached; the vehicle was told to stop the plan and closed the "
+            "connection");
     }
   }
   SUBCASE("never heard: stopped, and no STOP to send") {
@@ -257,4 +258,91 @@ TEST_CASE("a plan far from the vehicle is not sent") {
   CHECK(s.status() == Status::Failed);
   CHECK(s.reason().find("not near the vehicle") != std::string::npos);
   CHECK(s.reason().find("maneuver 1 (FollowPath)") != std::string::npos);
+}
+
+TEST_CASE("re-planning: a GPS fix beyond the flown 3-sigma and a survey leg off its line ask for a re-plan") {
+  cli::DispatchConfig c = config();
+  c.replan = true;
+  c.replan_cross_track_m = 8.0;
+  c.initial_uncertainty_m = 5.0;
+  c.growth_straight_per_m = 0.01;
+  c.growth_turning_per_m = 0.02;
+  c.fix_uncertainty_m = 2.0;
+  DispatchSession s(c);
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
+  // Maneuver 1 is the 200 m leg north: 10 m steps at 1.2 m/s, 1 m off its line; 7 m of 3-sigma by its end.
+  for (int k = 0; k <= 20; ++k) (void)s.on_packet(from_vehicle(at_home(10.0 * k, 1.0), 102.0 + 8.3 * k), 0.3);
+  CHECK_FALSE(s.take_replan_request().has_value());
+  SUBCASE("a jump of 6 m is within the 7 m flown with: no re-plan") {
+    (void)s.on_packet(from_vehicle(at_home(200.0, 7.0), 268.0), 0.4);
+    CHECK(s.position_jumps().size() == 1);
+    CHECK_FALSE(s.take_replan_request().has_value());
+  }
+  SUBCASE("a jump of 20 m: a re-plan, once") {
+    (void)s.on_packet(from_vehicle(at_home(220.0, 1.0), 268.0), 0.4);
+    REQUIRE(s.position_jumps().size() == 1);
+    const auto why = s.take_replan_request();
+    REQUIRE(why.has_value());
+    CHECK(why->find("a GPS fix in maneuver 1 moved the estimate 20.0 m, more than the 3-sigma of 7.0 m") == 0);
+    CHECK_FALSE(s.take_replan_request().has_value());
+  }
+  SUBCASE("the leg 9 m off its line: a re-plan, once per maneuver") {
+    (void)s.on_packet(from_vehicle(at_home(200.0, 9.0), 275.0), 0.4);  // 8 m in 7 s: flown, not a jump
+    const auto why = s.take_replan_request();
+    REQUIRE(why.has_value());
+    CHECK(*why == "maneuver 1, a survey leg, is 9.0 m off its line (more than 8.0 m)");
+    (void)s.on_packet(from_vehicle(at_home(200.0, 10.0), 276.0), 0.4);
+    CHECK_FALSE(s.take_replan_request().has_value());
+  }
+}
+
+TEST_CASE("switch_plan: a re-plan's START while executing; the old plan's end is not the outcome, the new one's is") {
+  DispatchSession s(config());
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
+  imc::PlanSpecification next = cli_test::small_plan(50.0);
+  next.plan_id = "fake_plan_r1";
+  const auto out = s.switch_plan(next, 1.0);
+  REQUIRE(out.size() == 1);
+  const imc::Packet start = imc::decode(out.front());
+  const auto* pc = start.message.get_if<imc::PlanControl>();
+  REQUIRE(pc);
+  CHECK(pc->op == imc::PlanControlOp::Start);
+  CHECK(pc->request_id == 44);  // 43 is the first plan's STOP
+  CHECK(pc->plan_id == "fake_plan_r1");
+  CHECK(s.status() == Status::Requested);
+  CHECK(s.plan_number() == 1);
+  CHECK(s.switch_plan(next, 1.1).empty());  // one switch at a time
+  // The vehicle flies on meanwhile: the track goes on.
+  const std::size_t samples = s.track().size();
+  (void)s.on_packet(from_vehicle(at_home(20.0), 110.0), 1.2);
+  CHECK(s.track().size() == samples + 1);
+  // DUNE: the old plan's state, then SUCCESS to the new START.
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "1", imc::PlanOutcome::Failure), 110.1), 1.3);
+  CHECK(s.status() == Status::Requested);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 44, "plan loaded"), 110.2), 1.4);
+  CHECK(s.status() == Status::Executing);
+  CHECK(s.route()->maneuvers().size() == next.maneuvers.size());
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Ready, "1", imc::PlanOutcome::Failure), 110.3), 1.5);
+  CHECK(s.status() == Status::Executing);  // the old plan's, before the new one is seen executing
+  (void)s.on_packet(
+      from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None, "fake_plan_r1"), 111.0), 1.6);
+  (void)s.on_packet(from_vehicle(at_home(60.0), 140.0), 1.7);
+  CHECK(s.track().back().plan_number == 1);
+  (void)s.on_packet(
+      from_vehicle(plan_state(imc::PlanState::Ready, "3", imc::PlanOutcome::Success, "fake_plan_r1"), 500.0), 1.8);
+  CHECK(s.status() == Status::Completed);
+  CHECK(s.duration_s() == doctest::Approx(399.0));  // from the first plan's loading
+  SUBCASE("refused") {
+    DispatchSession r(config());
+    (void)started(r);
+    (void)r.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+    (void)r.switch_plan(next, 1.0);
+    (void)r.on_packet(from_vehicle(answer(imc::PlanControlType::Failure, 44, "busy"), 102.0), 1.1);
+    CHECK(r.status() == Status::Failed);
+    CHECK(r.reason() == "the vehicle refused the re-planned plan fake_plan_r1: busy");
+  }
 }

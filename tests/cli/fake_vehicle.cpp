@@ -18,17 +18,13 @@
 #include "generator/imc/stream_reader.hpp"
 
 namespace auvplan::cli_test {
-namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kSpeedMps = 1.2;  // the fake flies the plan's legs at this speed
-
-class Link {
+class FakeLink {
  public:
-  explicit Link(int fd) : fd_(fd) {}
-  ~Link() { close(fd_); }
-  Link(const Link&) = delete;
-  Link& operator=(const Link&) = delete;
+  explicit FakeLink(int fd) : fd_(fd) {}
+  ~FakeLink() { close(fd_); }
+  FakeLink(const FakeLink&) = delete;
+  FakeLink& operator=(const FakeLink&) = delete;
 
   void send(const imc::Message& m, double t) {
     imc::Header h;
@@ -58,6 +54,12 @@ class Link {
   imc::StreamReader reader_;
 };
 
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kSpeedMps = 1.2;            // the fake flies the plan's legs at this speed
+constexpr double kEarthRadiusM = 6371008.8;  // small offsets in radians, as small_plan places its points
+
 imc::EstimatedState state_at(double lat, double lon, double north, double east, double depth) {
   imc::EstimatedState s;
   s.lat = lat;
@@ -79,8 +81,8 @@ imc::PlanControlState executing(const std::string& plan_id, const std::string& m
 
 }  // namespace
 
-FakeVehicle::FakeVehicle(Behaviour behaviour, std::string refusal)
-    : behaviour_(behaviour), refusal_(std::move(refusal)) {
+FakeVehicle::FakeVehicle(Behaviour behaviour, std::string refusal, int hold_for_start_ms)
+    : behaviour_(behaviour), refusal_(std::move(refusal)), hold_for_start_ms_(hold_for_start_ms) {
   listener_ = socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (listener_ < 0) throw std::runtime_error("fake vehicle: socket failed");
   sockaddr_in a{};
@@ -103,9 +105,83 @@ FakeVehicle::~FakeVehicle() {
   close(listener_);
 }
 
+std::vector<imc::PlanSpecification> FakeVehicle::switched_to() const {
+  std::lock_guard lock(mutex_);
+  return switched_to_;
+}
+
 std::optional<imc::PlanControl> FakeVehicle::start_request() const {
   std::lock_guard lock(mutex_);
   return start_;
+}
+
+std::optional<imc::PlanControl> FakeVehicle::fly(FakeLink& link, const imc::PlanSpecification& plan, bool first_plan,
+                                                 double& t) {
+  std::optional<imc::PlanControl> next;
+  // A START that came while flying (checked at every sample, as the plan engine would take it at once).
+  const auto listen = [&](int timeout_ms = 0) {
+    for (const imc::Packet& packet : link.receive(timeout_ms)) {
+      const auto* pc = packet.message.get_if<imc::PlanControl>();
+      if (pc && pc->type == imc::PlanControlType::Request && pc->op == imc::PlanControlOp::Start &&
+          packet.header.dst == kAddress) {
+        next = *pc;
+      }
+    }
+    return next.has_value() || !link.open();
+  };
+  const auto hold = [&] {
+    const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(hold_for_start_ms_);
+    while (std::chrono::steady_clock::now() < until) {
+      if (listen(20)) return true;
+    }
+    return false;
+  };
+  int straight_legs = 0;
+  double last_lat = kHomeLatDeg * kDegree, last_lon = kHomeLonDeg * kDegree;
+  for (const imc::PlanManeuver& m : plan.maneuvers) {
+    link.send(executing(plan.plan_id, m.maneuver_id), t);
+    if (const auto* f = m.data.has_value() ? m.data->get_if<imc::FollowPath>() : nullptr) {
+      const bool straight = f->points.size() == 2 && f->points[0].z == f->points[1].z;
+      straight_legs += straight ? 1 : 0;
+      // The drifting vehicle is pushed off the second survey leg of the first plan (a current it cannot hold).
+      const double drift =
+          behaviour_ == Behaviour::CompleteDrifting && first_plan && straight && straight_legs == 2 ? kDriftM : 0.0;
+      for (std::size_t k = 1; k < f->points.size(); ++k) {
+        const imc::PathPoint &a = f->points[k - 1], &b = f->points[k];
+        const double len = std::hypot(b.x - a.x, b.y - a.y);
+        const int steps = std::max(1, static_cast<int>(len / 10.0));
+        for (int s = 0; s <= steps; ++s) {
+          const double u = static_cast<double>(s) / steps;
+          // 1 m to the left of the direction of travel (x north, y east), and the drift to the right.
+          const double left = kLateralOffsetM - drift * std::sin(std::numbers::pi * u);
+          const double north = a.x + u * (b.x - a.x) + left * (b.y - a.y) / len;
+          const double east = a.y + u * (b.y - a.y) - left * (b.x - a.x) / len;
+          link.send(state_at(f->lat, f->lon, north, east, f->z + a.z), t += s == 0 ? 1.0 : len / steps / kSpeedMps);
+          last_lat = f->lat + north / kEarthRadiusM;
+          last_lon = f->lon + east / (kEarthRadiusM * std::cos(f->lat));
+          link.send(executing(plan.plan_id, m.maneuver_id), t);
+          if (listen()) return next;
+        }
+      }
+      if (drift > 0.0 && hold_for_start_ms_ > 0 && hold()) return next;  // where the dispatcher re-plans
+    } else if (const auto* u = m.data.has_value() ? m.data->get_if<imc::PopUp>() : nullptr) {
+      // Its way at the surface from where the fake is (the surface run of auvplan's plans), then the hold there.
+      const double north = (last_lat - u->lat) * kEarthRadiusM;
+      const double east = (last_lon - u->lon) * kEarthRadiusM * std::cos(u->lat);
+      const int steps = static_cast<int>(std::hypot(north, east) / 10.0);
+      for (int s = 1; s <= steps; ++s) {
+        const double f = 1.0 - static_cast<double>(s) / steps;
+        link.send(state_at(u->lat, u->lon, f * north, f * east, 0.0), t += std::hypot(north, east) / steps / kSpeedMps);
+        link.send(executing(plan.plan_id, m.maneuver_id), t);
+      }
+      for (int s = 0; s < 5; ++s) {
+        link.send(state_at(u->lat, u->lon, 0.0, 0.0, 0.0), t += 1.0);
+        link.send(executing(plan.plan_id, m.maneuver_id), t);
+        if (listen()) return next;
+      }
+    }
+  }
+  return next;
 }
 
 void FakeVehicle::serve() {
@@ -114,7 +190,7 @@ void FakeVehicle::serve() {
   while (poll(&p, 1, 50) == 0) {
     if (closing_ || (waited_ms += 50) > 20000) return;  // nobody came
   }
-  Link link(accept(listener_, nullptr, nullptr));
+  FakeLink link(accept(listener_, nullptr, nullptr));
   const double home_lat = kHomeLatDeg * kDegree, home_lon = kHomeLonDeg * kDegree;
   double t = 1000.0;  // the vehicle's clock: one second per sample
   std::optional<imc::PlanControl> request;
@@ -141,33 +217,31 @@ void FakeVehicle::serve() {
   link.send(answer, t += 1.0);
   const double loaded_t = t;
   const auto* plan = request->arg.has_value() ? request->arg->get_if<imc::PlanSpecification>() : nullptr;
-  if (behaviour_ == Behaviour::Complete && plan) {
-    for (const imc::PlanManeuver& m : plan->maneuvers) {
-      link.send(executing(plan->plan_id, m.maneuver_id), t);
-      if (const auto* f = m.data.has_value() ? m.data->get_if<imc::FollowPath>() : nullptr) {
-        for (std::size_t k = 1; k < f->points.size(); ++k) {
-          const imc::PathPoint &a = f->points[k - 1], &b = f->points[k];
-          const double len = std::hypot(b.x - a.x, b.y - a.y);
-          const int steps = std::max(1, static_cast<int>(len / 10.0));
-          for (int s = 0; s <= steps; ++s) {
-            const double u = static_cast<double>(s) / steps;
-            // 1 m to the left of the direction of travel (x north, y east).
-            const double north = a.x + u * (b.x - a.x) + kLateralOffsetM * (b.y - a.y) / len;
-            const double east = a.y + u * (b.y - a.y) - kLateralOffsetM * (b.x - a.x) / len;
-            link.send(state_at(f->lat, f->lon, north, east, f->z + a.z), t += s == 0 ? 1.0 : len / steps / kSpeedMps);
-            link.send(executing(plan->plan_id, m.maneuver_id), t);
-          }
-        }
-      } else if (const auto* u = m.data.has_value() ? m.data->get_if<imc::PopUp>() : nullptr) {
-        for (int s = 0; s < 5; ++s) {
-          link.send(state_at(u->lat, u->lon, 0.0, 0.0, 0.0), t += 1.0);
-          link.send(executing(plan->plan_id, m.maneuver_id), t);
-        }
+  if ((behaviour_ == Behaviour::Complete || behaviour_ == Behaviour::CompleteDrifting) && plan) {
+    imc::PlanSpecification flying = *plan;
+    int plans_flown = 0;
+    for (;;) {
+      std::optional<imc::PlanControl> next = fly(link, flying, plans_flown == 0, t);
+      if (!next) break;
+      // A START while executing: DUNE's plan engine switches to the new plan ("switching to new plan").
+      const auto* spec = next->arg.has_value() ? next->arg->get_if<imc::PlanSpecification>() : nullptr;
+      imc::PlanControl reply = *next;
+      reply.arg = imc::InlineMessage();
+      reply.type = spec ? imc::PlanControlType::Success : imc::PlanControlType::Failure;
+      reply.info = spec ? "plan loaded" : "no plan specification";
+      link.send(reply, t += 0.05);
+      if (!spec) return;
+      {
+        std::lock_guard lock(mutex_);
+        switched_to_.push_back(*spec);
       }
+      flying = *spec;
+      ++plans_flown;
     }
+    if (!link.open()) return;
     imc::PlanControlState done;
     done.state = imc::PlanState::Ready;
-    done.plan_id = plan->plan_id;
+    done.plan_id = flying.plan_id;
     done.last_outcome = imc::PlanOutcome::Success;
     t += 1.0;
     flown_s_ = t - loaded_t;  // before READY: the dispatcher may end and the test read it at once

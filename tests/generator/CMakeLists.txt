@@ -19,6 +19,7 @@ auvplan_add_test_executable(generator_tests
   survey_planner_test.cpp
   svg_test.cpp
   transit_planner_test.cpp
+  uncovered_region_test.cpp
 )
 target_link_libraries(generator_tests PRIVATE generator model)
 
