@@ -42,17 +42,33 @@ bool cheaper(double x, double bound) {
 // The expanded states and their ancestors, parents first (a node's parent may have a larger id after a reopening).
 void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
                     ProofLog& log) {
-  std::vector<std::vector<StateId>> children(nodes.size());
+  // Children per parent in one array (counting sort by parent): a vector each costs an allocation per state.
+  std::vector<std::size_t> first_child(nodes.size() + 1, 0);
   for (StateId id = 0; id < nodes.size(); ++id)
-    if (id != root && nodes[id].action >= 0) children[nodes[id].parent].push_back(id);
+    if (id != root && nodes[id].action >= 0) ++first_child[nodes[id].parent + 1];
+  for (std::size_t k = 1; k < first_child.size(); ++k) first_child[k] += first_child[k - 1];
+  std::vector<StateId> children(first_child.back());
+  {
+    std::vector<std::size_t> next(first_child.begin(), first_child.end() - 1);
+    for (StateId id = 0; id < nodes.size(); ++id)
+      if (id != root && nodes[id].action >= 0) children[next[nodes[id].parent]++] = id;
+  }
   std::vector<bool> needed(nodes.size(), false);
   needed[root] = true;
+  std::size_t listed = 1;
   for (StateId id = 0; id < nodes.size(); ++id) {
     if (!nodes[id].expanded) continue;
-    for (StateId a = id; !needed[a]; a = nodes[a].parent) needed[a] = true;  // parent g < child g: no cycles
+    for (StateId a = id; !needed[a]; a = nodes[a].parent) {  // parent g < child g: no cycles
+      needed[a] = true;
+      ++listed;
+    }
   }
   std::vector<std::int64_t> index(nodes.size(), -1);
   std::vector<StateId> queue{root};
+  queue.reserve(listed);
+  log.entries.reserve(log.entries.size() + listed);
+  log.slots = slots;
+  log.values.reserve(log.values.size() + listed * static_cast<std::size_t>(slots));
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const StateId id = queue[q];
     ProofLogEntry e;
@@ -61,11 +77,11 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
     e.g = nodes[id].g;
     e.expanded = nodes[id].expanded;
     const StateView v = registry.get(id);
-    e.values.assign(v.values, v.values + slots);
+    log.values.insert(log.values.end(), v.values, v.values + slots);
     index[id] = static_cast<std::int64_t>(log.entries.size());
-    log.entries.push_back(std::move(e));
-    for (StateId c : children[id])
-      if (needed[c]) queue.push_back(c);
+    log.entries.push_back(e);
+    for (std::size_t k = first_child[id]; k < first_child[id + 1]; ++k)
+      if (needed[children[k]]) queue.push_back(children[k]);
   }
   log.complete = true;
 }

@@ -1,7 +1,8 @@
 #include "planner/proof_log.hpp"
 
-#include <cmath>
 #include <charconv>
+#include <cmath>
+#include <sstream>
 
 namespace auvplan::planner {
 
@@ -20,8 +21,9 @@ void append_number(std::string& out, double v) {
 
 }  // namespace
 
-std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,
-                                         const std::string& bound_exact) {
+void write_optimality_certificate(std::ostream& sink, const CompiledTask& task, const ProofLog& log,
+                                  const std::string& claim, const std::string& bound_exact) {
+  constexpr std::size_t kChunk = std::size_t{1} << 20;
   const model::GroundTask& ground = task.ground();
   std::string out = "auvplan-optimality-certificate 1\n";
   out += "domain " + ground.domain_name + "\n";
@@ -32,7 +34,7 @@ std::string write_optimality_certificate(const CompiledTask& task, const ProofLo
   out += "\nstates " + std::to_string(log.entries.size()) + "\n";
   // The action texts once each: a million states name a few hundred actions.
   std::vector<std::string> action_text(ground.actions.size());
-  out.reserve(out.size() + log.entries.size() * (24 + 20 * static_cast<std::size_t>(task.slots())));
+  out.reserve(kChunk + 4096);
   for (std::size_t i = 0; i < log.entries.size(); ++i) {
     const ProofLogEntry& e = log.entries[i];
     out += std::to_string(i);
@@ -40,7 +42,7 @@ std::string write_optimality_certificate(const CompiledTask& task, const ProofLo
     out += e.parent < 0 ? std::string("-") : std::to_string(e.parent);
     out += e.expanded ? " e " : " r ";
     append_number(out, e.g);
-    for (double v : e.values) {
+    for (double v : log.values_of(i)) {
       out += ' ';
       append_number(out, v);
     }
@@ -53,9 +55,20 @@ std::string write_optimality_certificate(const CompiledTask& task, const ProofLo
       out += text;
     }
     out += '\n';
+    if (out.size() >= kChunk) {
+      sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+      out.clear();
+    }
   }
   out += "end\n";
-  return out;
+  sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+}
+
+std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,
+                                         const std::string& bound_exact) {
+  std::ostringstream out;
+  write_optimality_certificate(out, task, log, claim, bound_exact);
+  return std::move(out).str();
 }
 
 }  // namespace auvplan::planner

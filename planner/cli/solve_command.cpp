@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -44,7 +45,7 @@ struct SolveOptions {
   std::string heuristic;  // empty: the default of the mode
   std::string plan_file;
   bool json = false;
-  bool no_dominance = false;  // --no-dominance: the search without dominance pruning (to measure it)
+  bool no_dominance = false;     // --no-dominance: the search without dominance pruning (to measure it)
   std::string certificate_file;  // --certificate: the optimality certificate (planner/proof_log.hpp)
 };
 
@@ -215,17 +216,26 @@ int run_solve(const SolveOptions& o) {
       why_not = "a disjunctive goal (the grounder's goal actions are no steps of the PDDL domain)";
     else if (!proof_log.complete)
       why_not = !task.ground().unsolvable.empty() ? "the grounder alone proved the task unsolvable (no search)"
-                : !task.monotone_cost()          ? "step costs are not provably >= 0"
-                                                 : "the certifying search stopped: " +
-                                                       (proof_log.stopped_by.empty()
-                                                            ? std::string(planner::to_string(r.stopped))
-                                                            : proof_log.stopped_by);
-    certificate = {{"file", o.certificate_file}, {"written", why_not.empty()}, {"states", nullptr},
-                   {"certifying_search", proof_log.certifying_search}, {"search_time_s", proof_log.search_time_s}};
+                : !task.monotone_cost()           ? "step costs are not provably >= 0"
+                                                  : "the certifying search stopped: " +
+                                              (proof_log.stopped_by.empty() ? std::string(planner::to_string(r.stopped))
+                                                                            : proof_log.stopped_by);
+    certificate = {{"file", o.certificate_file},
+                   {"written", why_not.empty()},
+                   {"states", nullptr},
+                   {"certifying_search", proof_log.certifying_search},
+                   {"search_time_s", proof_log.search_time_s}};
     if (why_not.empty()) {
-      write_text_output(o.certificate_file,
-                        planner::write_optimality_certificate(task, proof_log, unsolvable ? "unsolvable" : "optimal",
-                                                              best ? best->cost_exact : ""));
+      const std::string claim = unsolvable ? "unsolvable" : "optimal";
+      const std::string bound = best ? best->cost_exact : "";
+      if (o.certificate_file == "-") {
+        planner::write_optimality_certificate(std::cout, task, proof_log, claim, bound);
+      } else {
+        std::ofstream file(o.certificate_file, std::ios::binary);
+        if (!file) throw model::InputError(o.certificate_file + ": cannot open file for writing");
+        planner::write_optimality_certificate(file, task, proof_log, claim, bound);
+        if (!file.flush()) throw model::InputError(o.certificate_file + ": write error");
+      }
       certificate["states"] = proof_log.entries.size();
     } else {
       certificate["reason"] = why_not;
