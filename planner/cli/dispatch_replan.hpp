@@ -5,7 +5,9 @@
 // of the track images a band r - u wide (eq. 4-1; r the range of both sides, u the 3-sigma at the leg's start, half
 // of it off each side), shortened by u at both ends (eq. 4-2); the uncertainty grown from the mission's start value (or
 // the last GPS fix: at the surface in a PopUp, or a position jump) at the mission's straight growth per metre on
-// straight level legs and its turning growth elsewhere: the planner's linear model.
+// straight level legs and its turning growth elsewhere: the planner's linear model. Each fix's correction (a position
+// jump) is spread back over the track flown since the previous fix in proportion to the time (a constant drift): what
+// the legs imaged is where they were, not where the estimate put them.
 #include <optional>
 #include <string>
 #include <vector>

@@ -200,13 +200,15 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
           format("[%7.1f s] maneuver %s: the vehicle's position estimate moved %.1f m (east %.1f, "
                  "north %.1f) in %.2f s: a correction (a GPS fix?)",
                  t.t_s, man_id_.c_str(), jump.distance_m(), jump.east_m, jump.north_m, dt));
-      if (config_.replan && jump.distance_m() > uncertainty_m_) {
+      // At the surface the 3-sigma still is the one flown with before it (reset when the surface phase ends).
+      if (config_.replan && jump.distance_m() > uncertainty_m_ && !(fixing_ && asked_in_fix_)) {
+        asked_in_fix_ = fixing_;
         request_replan(
             format("a GPS fix in maneuver %s moved the estimate %.1f m, more than the 3-sigma of %.1f m "
                    "flown with before it",
                    man_id_.c_str(), jump.distance_m(), uncertainty_m_));
       }
-      uncertainty_m_ = config_.fix_uncertainty_m;
+      if (!fixing_) uncertainty_m_ = config_.fix_uncertainty_m;
     } else {
       step_m = jump.distance_m();
     }
@@ -247,8 +249,12 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
   }
   if (i && route_->maneuvers()[*i].kind == "PopUp" && t.depth_m < kSurfaceM) t.surface_fix = true;
   if (t.surface_fix) {
-    uncertainty_m_ = config_.fix_uncertainty_m;
+    fixing_ = true;
   } else {
+    if (std::exchange(fixing_, false)) {  // the fix is taken
+      uncertainty_m_ = config_.fix_uncertainty_m;
+      asked_in_fix_ = false;
+    }
     uncertainty_m_ += step_m * (t.straight_leg ? config_.growth_straight_per_m : config_.growth_turning_per_m);
   }
   track_.push_back(std::move(t));

@@ -3,6 +3,7 @@ auvplan_add_test_executable(cli_tests
   run_program.cpp
   fake_vehicle.cpp
   dispatch_command_test.cpp
+  dispatch_replan_test.cpp
   dispatch_session_test.cpp
   coverage_selection_test.cpp
   model_check_test.cpp
