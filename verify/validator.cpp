@@ -30,7 +30,11 @@ Kind kind_of(const EvaluationError& e) {
 struct Update {
   NumericOp op;
   Rational value;
-  std::string text;  // the ground effect, "(increase (total_time) 10)"
+  // The effect and its binding, for the text of a failure ("(increase (total_time) 10)"), made only then: a checker
+  // replays a million steps that do not fail. A binding of a forall is owned; the step's own outlives the replay.
+  const Effect* effect = nullptr;
+  const Binding* binding = nullptr;
+  std::shared_ptr<const Binding> owned;
 };
 
 // The effects of one step, all evaluated in the state before it.
@@ -44,7 +48,7 @@ class StepReplay {
  public:
   StepReplay(const Evaluator& ev, const State& before) : ev_(ev), before_(before) {}
 
-  void collect(const Effect& e, const Binding& b, Collected& out) const {
+  void collect(const Effect& e, const Binding& b, Collected& out, bool owns_binding = false) const {
     switch (e.kind) {
       case Effect::Kind::Add:
         out.adds.push_back(ev_.ground(e.atom, b));
@@ -53,13 +57,17 @@ class StepReplay {
         out.deletes.push_back(ev_.ground(e.atom, b));
         return;
       case Effect::Kind::Numeric: {
-        const std::string text = std::string("(") + model::pddl_symbol(e.op) + " " +
-                                 ev_.text(model::Expression::of(e.target), b) + " " + ev_.text(e.value, b) + ")";
+        Update u{e.op, Rational(), &e, &b, nullptr};
         try {
-          out.updates[ev_.ground(e.target, b)].push_back(Update{e.op, ev_.value(e.value, b, before_), text});
+          u.value = ev_.value(e.value, b, before_);
         } catch (const EvaluationError& error) {
-          throw Failure{kind_of(error), std::string(error.what()) + " in the effect " + text};
+          throw Failure{kind_of(error), std::string(error.what()) + " in the effect " + text(u)};
         }
+        if (owns_binding) {
+          u.owned = std::make_shared<const Binding>(b);
+          u.binding = u.owned.get();
+        }
+        out.updates[ev_.ground(e.target, b)].push_back(std::move(u));
         return;
       }
       case Effect::Kind::When: {
@@ -71,17 +79,24 @@ class StepReplay {
                         std::string(error.what()) + " in the effect condition " + ev_.text(e.condition, b)};
         }
         if (applies) {
-          for (const auto& child : e.children) collect(child, b, out);
+          for (const auto& child : e.children) collect(child, b, out, owns_binding);
         }
         return;
       }
       case Effect::Kind::Forall:
         ev_.for_each_binding(e.variables, b, [&](const Binding& inner) {
-          for (const auto& child : e.children) collect(child, inner, out);
+          for (const auto& child : e.children) collect(child, inner, out, true);
           return true;
         });
         return;
     }
+  }
+
+  // The ground effect of an update, "(increase (total_time) 10)".
+  std::string text(const Update& u) const {
+    return std::string("(") + model::pddl_symbol(u.effect->op) + " " +
+           ev_.text(model::Expression::of(u.effect->target), *u.binding) + " " + ev_.text(u.effect->value, *u.binding) +
+           ")";
   }
 
   // The fluent's value after all of its updates, within the size bound of exact numbers.
@@ -89,7 +104,7 @@ class StepReplay {
     Rational value = unbounded(fluent, updates);
     if (value.bits() > kMaxNumberBits) {
       std::string effects;
-      for (const auto& u : updates) effects += (effects.empty() ? "" : ", ") + u.text;
+      for (const auto& u : updates) effects += (effects.empty() ? "" : ", ") + text(u);
       throw Failure{Kind::NumberTooLarge,
                     fluent.to_string() + " would get a value of " + std::to_string(value.bits()) + " bits (about " +
                         std::to_string(static_cast<std::size_t>(static_cast<double>(value.bits()) * 0.30103)) +
@@ -107,11 +122,11 @@ class StepReplay {
       const bool u_additive = u.op == NumericOp::Increase || u.op == NumericOp::Decrease;
       const bool u_scaling = u.op == NumericOp::ScaleUp || u.op == NumericOp::ScaleDown;
       if (u_additive != additive || u_scaling != scaling) {
-        throw Failure{Kind::ConflictingEffects, first.text + " and " + u.text + " both update " + fluent.to_string() +
+        throw Failure{Kind::ConflictingEffects, text(first) + " and " + text(u) + " both update " + fluent.to_string() +
                                                     " and their result depends on an order PDDL leaves undefined"};
       }
       if (first.op == NumericOp::Assign && u.value != first.value) {
-        throw Failure{Kind::ConflictingEffects, first.text + " and " + u.text + " assign different values to " +
+        throw Failure{Kind::ConflictingEffects, text(first) + " and " + text(u) + " assign different values to " +
                                                     fluent.to_string() + ": " + first.value.to_string() + " and " +
                                                     u.value.to_string()};
       }
@@ -119,7 +134,7 @@ class StepReplay {
     if (first.op == NumericOp::Assign) return first.value;
     std::optional<Rational> current = before_.value(fluent);
     if (!current) {
-      throw Failure{Kind::UndefinedFluent, "undefined fluent " + fluent.to_string() + " in the effect " + first.text};
+      throw Failure{Kind::UndefinedFluent, "undefined fluent " + fluent.to_string() + " in the effect " + text(first)};
     }
     Rational result = std::move(*current);
     for (const auto& u : updates) {
@@ -134,7 +149,7 @@ class StepReplay {
           result *= u.value;
           break;
         case NumericOp::ScaleDown:
-          if (u.value.is_zero()) throw Failure{Kind::DivisionByZero, "division by zero in the effect " + u.text};
+          if (u.value.is_zero()) throw Failure{Kind::DivisionByZero, "division by zero in the effect " + text(u)};
           result /= u.value;
           break;
         case NumericOp::Assign:
