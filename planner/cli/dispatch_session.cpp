@@ -247,9 +247,11 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
                  t.approach ? " (approaching the first point)" : "", t.depth_m));
     }
   }
-  if (i && route_->maneuvers()[*i].kind == "PopUp" && t.depth_m < kSurfaceM) t.surface_fix = true;
-  if (t.surface_fix) {
-    fixing_ = true;
+  const bool in_popup = i && route_->maneuvers()[*i].kind == "PopUp";
+  t.surface_fix = in_popup && t.depth_m < kSurfaceM;
+  // The fix is taken when the PopUp ends (at the surface the depth wavers; the correction may come at any time in it).
+  if (in_popup) {
+    fixing_ = fixing_ || t.surface_fix;
   } else {
     if (std::exchange(fixing_, false)) {  // the fix is taken
       uncertainty_m_ = config_.fix_uncertainty_m;

@@ -142,7 +142,7 @@ class DispatchSession {
   int plan_number_ = 0;
   std::optional<std::string> replan_request_;
   double uncertainty_m_ = 0.0;        // the 3-sigma of the model above at the last sample
-  bool fixing_ = false;               // at the surface in a PopUp: the fix resets the 3-sigma when the phase ends
+  bool fixing_ = false;               // surfaced in the PopUp executing: the fix resets the 3-sigma when it ends
   bool asked_in_fix_ = false;         // a re-plan was asked for in this surface phase already
   bool deviation_requested_ = false;  // for the maneuver executing
 };

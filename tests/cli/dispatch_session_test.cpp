@@ -346,3 +346,32 @@ TEST_CASE("switch_plan: a re-plan's START while executing; the old plan's end is
     CHECK(r.reason() == "the vehicle refused the re-planned plan fake_plan_r1: busy");
   }
 }
+
+TEST_CASE(
+    "re-planning: in a PopUp the 3-sigma flown with holds until it ends, though the depth wavers at the surface") {
+  cli::DispatchConfig c = config();
+  c.replan = true;
+  c.initial_uncertainty_m = 5.0;
+  c.growth_straight_per_m = 0.01;
+  c.growth_turning_per_m = 0.02;
+  c.fix_uncertainty_m = 2.0;
+  DispatchSession s(c);
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
+  for (int k = 0; k <= 20; ++k) (void)s.on_packet(from_vehicle(at_home(10.0 * k), 102.0 + 8.3 * k), 0.3);
+  // The PopUp (maneuver 2) at the leg's end: surfaced, a wave takes it to 0.8 m, surfaced again, then the fix.
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "2", imc::PlanOutcome::None), 270.0), 0.4);
+  for (const float depth : {0.0f, 0.8f, 0.1f}) {
+    imc::EstimatedState e = at_home(200.0);
+    e.depth = depth;
+    (void)s.on_packet(from_vehicle(e, 271.0 + depth), 0.4);
+  }
+  CHECK(s.track().back().surface_fix);
+  CHECK_FALSE(s.take_replan_request().has_value());
+  imc::EstimatedState fixed = at_home(206.0);  // 6 m: within the 7 m flown with, beyond the fix's 2 m
+  fixed.depth = 0.0f;
+  (void)s.on_packet(from_vehicle(fixed, 271.2), 0.5);
+  REQUIRE(s.position_jumps().size() == 1);
+  CHECK_FALSE(s.take_replan_request().has_value());
+}
