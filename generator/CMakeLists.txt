@@ -2,13 +2,17 @@
 # imc/: the IMC 5.4 binary format (LSTS's Inter-Module Communication protocol, as DUNE and Neptus speak it) for the
 # messages auvplan writes and reads, with auvplan's JSON form of them. Its message tables are written by hand from
 # IMC.xml's facts (ids, field order, types, units); no IMC.xml and no generated IMC code is part of the project.
-# CGAL and GeographicLib stay inside geometry.cpp and geodesy.cpp (private dependencies).
+# CGAL and GeographicLib stay inside geometry.cpp, area_region.cpp and geodesy.cpp (private dependencies).
 find_package(CGAL REQUIRED)
 find_library(GEOGRAPHICLIB_LIBRARY NAMES Geographic GeographicLib REQUIRED)
 find_path(GEOGRAPHICLIB_INCLUDE_DIR GeographicLib/LocalCartesian.hpp REQUIRED)
 
 add_library(generator
+  area_decomposition.cpp
+  area_region.cpp
+  cell_survey_planner.cpp
   comm_planner.cpp
+  detour.cpp
   dubins.cpp
   geodesy.cpp
   geojson.cpp
@@ -22,6 +26,7 @@ add_library(generator
   mid_leg_fixes.cpp
   mission.cpp
   navigation_error.cpp
+  no_go_check.cpp
   navigation_model.cpp
   path.cpp
   path_planner.cpp

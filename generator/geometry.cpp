@@ -101,4 +101,21 @@ double distance_to_boundary_m(const Polygon2& polygon, Point2 p) {
   return best;
 }
 
+double distance_to_polygon_m(const Polygon2& polygon, Point2 p) {
+  return contains(polygon, p) ? 0.0 : distance_to_boundary_m(polygon, p);
+}
+
+bool strictly_inside(const Polygon2& outer, const Polygon2& inner) {
+  const Polygon o = to_cgal(outer), i = to_cgal(inner);
+  for (const Point& v : i) {
+    if (o.bounded_side(v) != CGAL::ON_BOUNDED_SIDE) return false;
+  }
+  for (auto a = o.edges_begin(); a != o.edges_end(); ++a) {
+    for (auto b = i.edges_begin(); b != i.edges_end(); ++b) {
+      if (CGAL::do_intersect(*a, *b)) return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace auvplan::generator

@@ -16,5 +16,9 @@ Polygon2 min_area_rectangle(const Polygon2& polygon);
 Point2 centroid(const Polygon2& polygon);  // area centroid
 bool contains(const Polygon2& polygon, Point2 p);  // inside or on the boundary
 double distance_to_boundary_m(const Polygon2& polygon, Point2 p);
+// 0 inside or on the boundary, else the distance to the boundary.
+double distance_to_polygon_m(const Polygon2& polygon, Point2 p);
+// Whether `inner` lies strictly inside `outer`: every vertex in its interior and no edges meeting.
+bool strictly_inside(const Polygon2& outer, const Polygon2& inner);
 
 }  // namespace auvplan::generator

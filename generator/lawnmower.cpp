@@ -11,6 +11,7 @@ Path lawnmower_path(const Mission& m) {
   Mission one = m;
   one.navigation.growth_straight_per_m = 0.0;  // only the rectangle and axes are wanted
   one.navigation.growth_turning_per_m = 0.0;
+  one.parameters.decomposition = GeneratorParameters::Decomposition::BoundingRectangle;  // the thesis's baseline
   const SurveyLayout layout = plan_survey(one);
   const double swath = 2.0 * m.sonar_range_per_side_m;
   const int n = static_cast<int>(std::ceil(layout.area_width_m / swath - 1e-9));

@@ -2,6 +2,7 @@
 // What the Problem Generator's sub-planners decide (section 5-1): the survey rectangle, legs and waypoints, the
 // revisit and communication areas, and every allowed move with its duration and uncertainty. The PDDL problem is
 // derived from it (problem_generator.hpp); the Path Planner flies it (path_planner.hpp).
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -51,7 +52,19 @@ struct Move {
   double uncertainty_m = 0.0;  // growth (transit, comm) or the value assigned (gps, revisit)
   double length_m = 0.0;       // horizontal length of the move's path
   bool helix = false;          // GPS fixes only: eq. 5-1 asked for a helix
+  // Transits only: the points a transit rerouted around no-go zones passes through, in order (detour.hpp); empty
+  // for the direct Dubins path.
+  std::vector<Point2> detour;
   friend bool operator==(const Move&, const Move&) = default;
+};
+
+// A cell of a decomposed area (issue 16, area_decomposition.hpp): its legs are legs[first_leg, first_leg + legs).
+struct LayoutCell {
+  Polygon2 outline;
+  double heading_rad = 0.0;  // along its legs
+  double width_m = 0.0;      // across its legs
+  std::size_t first_leg = 0, legs = 0;
+  friend bool operator==(const LayoutCell&, const LayoutCell&) = default;
 };
 
 struct SurveyLayout {
@@ -68,6 +81,11 @@ struct SurveyLayout {
   std::vector<RevisitArea> revisit_areas;
   std::vector<CommCentre> comm_centres;
   std::vector<Move> transits, gps_transits, revisits, comms;
+  // Decomposed areas only (empty for the bounding-rectangle layout): the cells, whose legs have their own lengths
+  // (the distance between their waypoints; leg_length_m is the longest), and how far beyond each leg end the
+  // along-track extension may run before it would enter a grown no-go zone.
+  std::vector<LayoutCell> cells;
+  std::map<std::string, double> extension_limit_m;
 
   const Waypoint* find_waypoint(const std::string& name) const;
   const Leg* leg_of(const std::string& waypoint) const;  // nullptr for "start"

@@ -40,6 +40,9 @@ MidLegFixPattern mid_leg_fix_pattern(const Mission& m, const MidLegFixOptions& o
   if (!m.gps.allowed) throw model::InputError("mid-leg fixes: the mission does not allow GPS fixes");
   const double g = m.navigation.growth_straight_per_m;
   if (!(g >= 0.0 && g < 1.0)) throw model::InputError("mid-leg fixes: the straight growth must be in [0, 1)");
+  if (m.parameters.decomposition == GeneratorParameters::Decomposition::Cells) {
+    throw model::InputError("mid-leg fixes: the pattern is laid over the bounding rectangle, not over an area's cells");
+  }
   Mission flat = m;
   flat.navigation.growth_straight_per_m = 0.0;  // only the rectangle and axes are wanted
   flat.navigation.growth_turning_per_m = 0.0;

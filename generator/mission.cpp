@@ -1,5 +1,6 @@
 #include "generator/mission.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -63,12 +64,7 @@ public:
       m.origin = o;
     }
 
-    JsonObject area = top.object("area");
-    if (geographic_ && !m.origin) m.origin = first_vertex(area.raw("polygon"), area.child_pointer("polygon"));
-    origin_ = m.origin;
-    m.area = polygon(area.raw("polygon"), area.child_pointer("polygon"));
-    m.depth_m = area.non_negative("depth_m");
-    area.finish();
+    read_areas(top, m);
 
     JsonObject vehicle = top.object("vehicle");
     m.vehicle.survey_speed_mps = vehicle.positive("survey_speed_mps");
@@ -138,6 +134,8 @@ public:
       gps->finish();
     }
 
+    if (top.has("no_go")) read_no_go(top.raw("no_go"), top.child_pointer("no_go"), m);
+    check_outside_no_go(m);
     if (top.has("contacts")) read_contacts(top.raw("contacts"), top.child_pointer("contacts"), m);
     if (top.has("communication_areas")) {
       read_comm_areas(top.raw("communication_areas"), top.child_pointer("communication_areas"), m);
@@ -158,7 +156,15 @@ public:
       data->finish();
     }
 
+    const bool needs_cells = m.areas.size() > 1 || !m.no_go.empty() ||
+                             std::any_of(m.areas.begin(), m.areas.end(), [](const SurveyArea& a) { return !a.holes.empty(); });
+    if (needs_cells) m.parameters.decomposition = GeneratorParameters::Decomposition::Cells;
     if (auto generator = top.optional_object("generator")) read_parameters(*generator, m.parameters);
+    if (needs_cells && m.parameters.decomposition != GeneratorParameters::Decomposition::Cells) {
+      throw_input_error(source_, "/generator/decomposition",
+                        "expected \"cells\": the bounding rectangle cannot leave out holes, no-go zones or the water "
+                        "between several areas");
+    }
     if (auto requirement = top.optional_object("coverage_requirement")) {
       m.coverage_requirement = read_coverage_requirement(*requirement);
     }
@@ -221,6 +227,99 @@ private:
     }
     if (polygon_area_m2(result) <= 1e-6) throw_input_error(source_, pointer, "expected a polygon with a positive area");
     return result;
+  }
+
+  // `area` (one survey area) or `areas` (several, at one survey depth), each a polygon with optional holes.
+  void read_areas(JsonObject& top, Mission& m) {
+    if (top.has("area") && top.has("areas")) {
+      throw_input_error(source_, "/areas", "expected either area (one survey area) or areas (several), not both");
+    }
+    if (!top.has("area") && !top.has("areas")) {
+      throw_input_error(source_, "/area", "required key is missing (or areas, for several survey areas)");
+    }
+    if (top.has("area")) {
+      JsonObject area = top.object("area");
+      m.depth_m = read_area(area, m);
+      return;
+    }
+    areas_listed_ = true;
+    const json& list = top.raw("areas");
+    const std::string pointer = top.child_pointer("areas");
+    if (!list.is_array() || list.empty()) {
+      throw_input_error(source_, pointer, "expected an array of at least one area, got " + describe_json_type(list));
+    }
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      JsonObject area(list.at(i), pointer + "/" + std::to_string(i), source_);
+      const double depth = read_area(area, m);
+      if (i == 0) m.depth_m = depth;
+      if (depth != m.depth_m) {
+        area.fail("depth_m", "the depth of /areas/0 (the survey has one depth: " + std::to_string(m.depth_m) + " m)");
+      }
+    }
+  }
+
+  // One area object: its polygon, holes strictly inside it, and its depth (returned).
+  double read_area(JsonObject& area, Mission& m) {
+    if (geographic_ && !m.origin) m.origin = first_vertex(area.raw("polygon"), area.child_pointer("polygon"));
+    origin_ = m.origin;
+    SurveyArea a;
+    a.outline = polygon(area.raw("polygon"), area.child_pointer("polygon"));
+    if (area.has("holes")) {
+      const json& holes = area.raw("holes");
+      const std::string pointer = area.child_pointer("holes");
+      if (!holes.is_array()) throw_input_error(source_, pointer, "expected an array of polygons");
+      for (std::size_t i = 0; i < holes.size(); ++i) {
+        const std::string at = pointer + "/" + std::to_string(i);
+        Polygon2 hole = polygon(holes.at(i), at);
+        if (!strictly_inside(a.outline, hole)) {
+          throw_input_error(source_, at, "expected a hole strictly inside its area's polygon (" + area.child_pointer("polygon") +
+                                             "), not touching or crossing its boundary");
+        }
+        a.holes.push_back(std::move(hole));
+      }
+    }
+    const double depth = area.non_negative("depth_m");
+    area.finish();
+    if (m.areas.empty()) m.area = a.outline;
+    m.areas.push_back(std::move(a));
+    return depth;
+  }
+
+  void read_no_go(const json& value, const std::string& pointer, Mission& m) {
+    if (!value.is_array()) throw_input_error(source_, pointer, "expected an array of no-go zones");
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      JsonObject z(value.at(i), pointer + "/" + std::to_string(i), source_);
+      NoGoZone zone;
+      zone.name = z.string("name", "no_go" + std::to_string(i));
+      zone.polygon = polygon(z.raw("polygon"), z.child_pointer("polygon"));
+      zone.clearance_m = z.non_negative("clearance_m", 0.0);
+      if (zone.clearance_m > 1e5) z.fail("clearance_m", "a clearance of at most 1e5 m");
+      z.finish();
+      m.no_go.push_back(std::move(zone));
+    }
+  }
+
+  // The vehicle starts, and is operated from, outside every no-go zone and its clearance.
+  void check_outside_no_go(const Mission& m) {
+    const auto check = [&](Point2 p, const std::string& pointer, const std::string& what) {
+      for (std::size_t i = 0; i < m.no_go.size(); ++i) {
+        const NoGoZone& z = m.no_go[i];
+        const double distance = distance_to_polygon_m(z.polygon, p);
+        if (distance == 0.0 || distance < z.clearance_m) {
+          char clearance[32];
+          std::snprintf(clearance, sizeof clearance, "%g", z.clearance_m);
+          throw_input_error(source_, pointer,
+                            "expected " + what + " outside no-go zone /no_go/" + std::to_string(i) + " (" + z.name +
+                                ") and its clearance of " + clearance + " m, but it is " +
+                                (distance == 0.0 ? std::string("inside it") : std::to_string(distance) + " m from it"));
+        }
+      }
+    };
+    check({m.start.x_m, m.start.y_m}, "/start/position", "a start");
+    if (m.vehicle.home && m.origin) {
+      check(to_local(*m.origin, LonLat{m.vehicle.home->position.lon_deg, m.vehicle.home->position.lat_deg}),
+            "/vehicle/home", "a home");
+    }
   }
 
   void read_sonar(JsonObject sonar, Mission& m) {
@@ -315,6 +414,11 @@ private:
     if (along == "longest_edge") p.legs_along = GeneratorParameters::LegsAlong::LongestEdge;
     else if (along == "shortest_edge") p.legs_along = GeneratorParameters::LegsAlong::ShortestEdge;
     else g.fail("legs_along", "\"longest_edge\" or \"shortest_edge\"");
+    const std::string decomposition = g.string(
+        "decomposition", p.decomposition == GeneratorParameters::Decomposition::Cells ? "cells" : "bounding_rectangle");
+    if (decomposition == "cells") p.decomposition = GeneratorParameters::Decomposition::Cells;
+    else if (decomposition == "bounding_rectangle") p.decomposition = GeneratorParameters::Decomposition::BoundingRectangle;
+    else g.fail("decomposition", "\"bounding_rectangle\" or \"cells\"");
     p.nearest_connections = g.integer("nearest_connections", 1, p.nearest_connections);
     p.distance_threshold_m = g.positive("distance_threshold_m", p.distance_threshold_m);
     p.cluster_max_length_m = g.non_negative("cluster_max_length_m", p.cluster_max_length_m);
@@ -425,28 +529,35 @@ private:
   }
 
   // The leg length and the width across the legs of the minimum-area rectangle, for the mission's leg direction.
-  static std::pair<double, double> length_and_width(const Mission& m) {
-    const Polygon2 r = min_area_rectangle(m.area);
+  static std::pair<double, double> length_and_width(const Mission& m, const Polygon2& area) {
+    const Polygon2 r = min_area_rectangle(area);
     const double a = std::hypot(r[1].x_m - r[0].x_m, r[1].y_m - r[0].y_m);
     const double b = std::hypot(r[2].x_m - r[1].x_m, r[2].y_m - r[1].y_m);
     const bool longest = m.parameters.legs_along == GeneratorParameters::LegsAlong::LongestEdge;
     return longest ? std::pair{std::max(a, b), std::min(a, b)} : std::pair{std::min(a, b), std::max(a, b)};
   }
 
+  std::string area_pointer(std::size_t i) const {
+    return areas_listed_ ? "/areas/" + std::to_string(i) : std::string("/area");
+  }
+
   // The area must be wider than one swath (before the navigation model lays lawnmowers over it).
   void check_width(const Mission& m) {
-    const double width = length_and_width(m).second;
-    const double swath = 2.0 * m.sonar_range_per_side_m;
-    if (width <= swath) {
-      throw_input_error(source_, "/area/polygon",
-                        "expected an area wider than one sonar swath (" + std::to_string(swath) +
-                            " m across the legs), but it is " + std::to_string(width) + " m wide");
+    for (std::size_t i = 0; i < m.areas.size(); ++i) {
+      const double width = length_and_width(m, m.areas[i].outline).second;
+      const double swath = 2.0 * m.sonar_range_per_side_m;
+      if (width <= swath) {
+        throw_input_error(source_, area_pointer(i) + "/polygon",
+                          "expected an area wider than one sonar swath (" + std::to_string(swath) +
+                              " m across the legs), but it is " + std::to_string(width) + " m wide");
+      }
     }
   }
 
   // Checks that need the growth: one leg must not use up the sonar's margin by itself.
   void check_geometry(const Mission& m) {
-    const double length = length_and_width(m).first;
+    double length = 0.0;
+    for (const SurveyArea& a : m.areas) length = std::max(length, length_and_width(m, a.outline).first);
     const double swath = 2.0 * m.sonar_range_per_side_m;
     const double leg_growth = m.navigation.growth_straight_per_m * length;
     if (swath <= leg_growth + m.navigation.initial_uncertainty_m) {
@@ -515,6 +626,7 @@ private:
 
   std::string source_;
   bool geographic_ = false;
+  bool areas_listed_ = false;  // the file used `areas` (errors name /areas/i, not /area)
   std::optional<GeoOrigin> origin_;
 };
 

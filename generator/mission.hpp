@@ -94,10 +94,32 @@ struct CommArea {
   friend bool operator==(const CommArea&, const CommArea&) = default;
 };
 
+// A survey area: its outline and the holes inside it that are not surveyed (docs/mission-format.md, "Areas and
+// no-go zones"). Holes lie inside the outline; they may overlap each other.
+struct SurveyArea {
+  Polygon2 outline;
+  std::vector<Polygon2> holes;
+  friend bool operator==(const SurveyArea&, const SurveyArea&) = default;
+};
+
+// A place the vehicle must not go, nor come closer to than clearance_m: a hole of every survey area it overlaps and
+// an obstacle for every transit. Zones may overlap.
+struct NoGoZone {
+  std::string name;
+  Polygon2 polygon;
+  double clearance_m = 0.0;
+  friend bool operator==(const NoGoZone&, const NoGoZone&) = default;
+};
+
 struct GeneratorParameters {
   enum class LegsAlong { LongestEdge, ShortestEdge };
   LegsAlong legs_along = LegsAlong::LongestEdge;
   bool legs_along_given = false;            // the mission file says which (a coverage requirement keeps to it)
+  // How the survey area is covered (generator.decomposition): legs over its minimum-area bounding rectangle (the
+  // thesis's planner), or cells of the area minus its holes and no-go zones, each with its own leg direction
+  // (cell_survey_planner.hpp). Cells by default when the mission has holes, no-go zones or several areas.
+  enum class Decomposition { BoundingRectangle, Cells };
+  Decomposition decomposition = Decomposition::BoundingRectangle;
   int nearest_connections = 4;              // k nearest waypoints per waypoint
   double distance_threshold_m = 1.0e9;      // no connection longer than this (straight-line distance)
   double cluster_max_length_m = 100.0;      // revisit clusters: along-heading extent
@@ -127,7 +149,9 @@ struct Mission {
   std::string source = "mission";   // the file it was read from: errors found after reading (survey planner) name it
   std::string name = "survey_task";
   std::optional<GeoOrigin> origin;  // set when the file was in WGS84
-  Polygon2 area;                    // local metres
+  Polygon2 area;                    // local metres: the first survey area's outline (areas.front().outline)
+  std::vector<SurveyArea> areas;    // every survey area (`area`, or `areas[]`), at least one
+  std::vector<NoGoZone> no_go;
   double depth_m = 0.0;
   Pose2 start;
   Vehicle vehicle;

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "generator/comm_planner.hpp"
+#include "generator/detour.hpp"
 #include "generator/dubins.hpp"
 #include "generator/gps_path.hpp"
 #include "model/error.hpp"
@@ -122,7 +123,8 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
   for (const auto& [leg, u0] : surveyed) out.predicted_width_m += swath - u0;
 
   // Re-spacing: surveyed legs in across order share the width in proportion to their credited width.
-  if (options.respace_legs && !surveyed.empty() && out.predicted_width_m > 0.0) {
+  // Not over cells (issue 16): their legs are each clipped to their own strip of their cell.
+  if (options.respace_legs && layout.cells.empty() && !surveyed.empty() && out.predicted_width_m > 0.0) {
     std::vector<std::pair<double, std::pair<std::string, double>>> order;  // across, (leg a, credited width)
     for (const auto& [leg, u0] : surveyed) order.push_back({leg->across_m, {leg->a, swath - u0}});
     std::sort(order.begin(), order.end());
@@ -149,10 +151,15 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     return advance(p, 0, 1.0, -extension);
   };
   const auto extension = [&](std::size_t i) { return options.along_track_compensation ? out.uncertainty_before[i] : 0.0; };
+  // A decomposed area's leg end may lie before a grown no-go zone: the extension beyond it stops there.
+  const auto limited = [&](const std::string& waypoint, double e) {
+    const auto it = layout.extension_limit_m.find(waypoint);
+    return it == layout.extension_limit_m.end() ? e : std::min(e, it->second);
+  };
   // Where a transit-type step i must end: the start of the following survey, or the arrival pose.
   const auto transit_goal = [&](std::size_t i) {
     const std::string& to = plan[i].arguments[1];
-    if (i + 1 < plan.size() && plan[i + 1].schema == "survey") return leg_start(to, extension(i + 1));
+    if (i + 1 < plan.size() && plan[i + 1].schema == "survey") return leg_start(to, limited(to, extension(i + 1)));
     return layout.arrival_pose(to, m.start);
   };
 
@@ -167,17 +174,24 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
                                (s.arguments.size() > 2 ? " " + s.arguments[2] : "") + ")";
     if (s.schema == "survey") {
       const double e = extension(i);
-      const Pose2 begin = leg_start(s.arguments[0], e);
+      const double e_begin = limited(s.arguments[0], e), e_end = limited(s.arguments[1], e);
+      const Pose2 begin = leg_start(s.arguments[0], e_begin);
       if (std::hypot(begin.x_m - pose.x_m, begin.y_m - pose.y_m) > 1e-6) {  // e.g. a plan starting with a survey
         append(path, to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit, action));
       }
-      path.segments.push_back(straight(begin, layout.leg_length_m + 2.0 * e, depth, vs, Activity::Survey, action));
+      const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
+      const double flown = layout.cells.empty() ? layout.leg_length_m + 2.0 * e
+                                                : std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + e_begin + e_end;
+      path.segments.push_back(straight(begin, flown, depth, vs, Activity::Survey, action));
       pose = path.segments.back().end;
       continue;
     }
     const Pose2 goal = transit_goal(i);
     if (s.schema == "transit") {
-      append(path, to_segments(dubins_shortest(pose, goal, rho), depth, vt, Activity::Transit, action));
+      // Around no-go zones through the detour's points, as the transit planner planned it (detour.hpp).
+      for (const DubinsPath& p : detour_paths(pose, goal, find_move(layout.transits, s)->detour, rho)) {
+        append(path, to_segments(p, depth, vt, Activity::Transit, action));
+      }
     } else if (s.schema == "transit_gps") {
       append(path, gps_segments(plan_gps_transit(pose, goal, m), m, action));
     } else if (s.schema == "transit_revisit") {

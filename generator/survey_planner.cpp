@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "generator/cell_survey_planner.hpp"
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
@@ -77,6 +78,7 @@ Coverage simulate(const SurveyLayout& layout, const Mission& m, bool allow_fixes
 }  // namespace
 
 SurveyLayout plan_survey(const Mission& m, LegCount* count) {
+  if (m.parameters.decomposition == GeneratorParameters::Decomposition::Cells) return plan_cell_survey(m, count);
   SurveyLayout layout;
   layout.rectangle = min_area_rectangle(m.area);
   const Polygon2& r = layout.rectangle;

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 
 #include "generator/dubins.hpp"
+#include "generator/detour.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/uncertainty.hpp"
 
 namespace auvplan::generator {
@@ -60,15 +63,26 @@ std::vector<std::pair<std::string, std::string>> transit_pairs(const SurveyLayou
 
 void plan_transits(SurveyLayout& layout, const Mission& m) {
   layout.transits.clear();
+  const NoGoCheck no_go(m);
+  const std::optional<DetourPlanner> detours =
+      no_go.empty() ? std::nullopt : std::optional<DetourPlanner>(std::in_place, no_go, m.vehicle.min_turn_radius_m);
   for (const auto& [from, to] : transit_pairs(layout, m.parameters)) {
-    const DubinsPath p = dubins_shortest(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start),
-                                         m.vehicle.min_turn_radius_m);
+    const Pose2 departure = layout.departure_pose(from, m.start), arrival = layout.arrival_pose(to, m.start);
+    std::vector<DubinsPath> paths{dubins_shortest(departure, arrival, m.vehicle.min_turn_radius_m)};
     Move move;
+    if (no_go.enters(paths.front())) {
+      const auto via = detours->find(departure, arrival);
+      if (!via) continue;  // not a move: it would enter a no-go zone or its clearance, and no detour is clear
+      move.detour = *via;
+      paths = detour_paths(departure, arrival, *via, m.vehicle.min_turn_radius_m);
+    }
     move.from = from;
     move.to = to;
-    move.length_m = p.length_m();
-    move.time_s = p.length_m() / m.vehicle.transit_speed_mps;
-    move.uncertainty_m = growth_m(m.navigation, p);
+    for (const DubinsPath& p : paths) {
+      move.length_m += p.length_m();
+      move.uncertainty_m += growth_m(m.navigation, p);
+    }
+    move.time_s = move.length_m / m.vehicle.transit_speed_mps;
     layout.transits.push_back(move);
   }
 }

@@ -72,6 +72,14 @@ class System {
   System(const Mission& m, const SystemOptions& o) : m_(m), o_(o), areas_(m), start_(Clock::now()) {}
 
   SystemResult run() {
+    // The full model's final layout and Algorithm 3.1's sub-problems lay the legs across one rectangle; they do not
+    // know an area's cells yet (issue 16), and laying cells' legs across a rectangle would cross holes and no-go zones.
+    if (m_.parameters.decomposition == generator::GeneratorParameters::Decomposition::Cells) {
+      throw model::InputError(m_.source +
+                              ": /generator/decomposition: the planning system cannot realise an area's cells yet (its "
+                              "final layout and Algorithm 3.1's sub-problems lay the legs across one rectangle); "
+                              "`auvplan generate` writes the cells' problem");
+    }
     SystemResult result;
     say("generating the initial problem");
     try {

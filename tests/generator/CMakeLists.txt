@@ -1,5 +1,8 @@
 auvplan_add_test_executable(generator_tests
+  area_decomposition_test.cpp
+  cell_survey_planner_test.cpp
   comm_planner_test.cpp
+  detour_test.cpp
   dubins_test.cpp
   examples_test.cpp
   geojson_test.cpp
@@ -9,9 +12,11 @@ auvplan_add_test_executable(generator_tests
   lawnmower_test.cpp
   mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp
+  mission_areas_test.cpp
   mission_domain_test.cpp
   mission_test.cpp
   navigation_model_test.cpp
+  no_go_check_test.cpp
   path_planner_test.cpp
   problem_generator_test.cpp
   revisit_planner_test.cpp

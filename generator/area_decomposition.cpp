@@ -1,0 +1,349 @@
+#include "generator/area_decomposition.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "generator/dubins.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+constexpr double kEps = 1e-7;  // metres: thinner bands and shorter overlaps are degenerate
+
+double dot(Point2 a, Point2 b) { return a.x_m * b.x_m + a.y_m * b.y_m; }
+
+// An edge in the frame (s along, t across), with t_a <= t_b.
+struct FrameEdge {
+  double s_a, t_a, s_b, t_b;
+  double s_at(double t) const { return s_a + (s_b - s_a) * (t - t_a) / (t_b - t_a); }
+};
+
+double signed_area(const Polygon2& ring) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 p = ring[i], q = ring[(i + 1) % ring.size()];
+    a += p.x_m * q.y_m - q.x_m * p.y_m;
+  }
+  return a / 2.0;
+}
+
+// The cell's outline: up its left side, down its right side, without repeated or collinear points.
+Polygon2 outline_of(const Cell& c) {
+  std::vector<std::pair<double, double>> st;  // (s, t)
+  for (const CellSlice& x : c.slices) {
+    st.emplace_back(x.left_lo, x.t_lo);
+    st.emplace_back(x.left_hi, x.t_hi);
+  }
+  for (auto x = c.slices.rbegin(); x != c.slices.rend(); ++x) {
+    st.emplace_back(x->right_hi, x->t_hi);
+    st.emplace_back(x->right_lo, x->t_lo);
+  }
+  Polygon2 ring;
+  for (const auto& [s, t] : st) {
+    const Point2 p = c.point(s, t);
+    if (!ring.empty() && std::hypot(p.x_m - ring.back().x_m, p.y_m - ring.back().y_m) < kEps) continue;
+    ring.push_back(p);
+  }
+  while (ring.size() > 1 && std::hypot(ring.front().x_m - ring.back().x_m, ring.front().y_m - ring.back().y_m) < kEps) {
+    ring.pop_back();
+  }
+  // Drop vertices on a straight line between their neighbours.
+  for (bool removed = true; removed && ring.size() > 3;) {
+    removed = false;
+    for (std::size_t i = 0; i < ring.size() && ring.size() > 3; ++i) {
+      const Point2 a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c2 = ring[(i + 1) % ring.size()];
+      const double cross = (b.x_m - a.x_m) * (c2.y_m - a.y_m) - (b.y_m - a.y_m) * (c2.x_m - a.x_m);
+      if (std::abs(cross) < kEps * std::hypot(c2.x_m - a.x_m, c2.y_m - a.y_m)) {
+        ring.erase(ring.begin() + static_cast<std::ptrdiff_t>(i));
+        removed = true;
+      }
+    }
+  }
+  if (signed_area(ring) < 0.0) std::reverse(ring.begin(), ring.end());
+  return ring;
+}
+
+// The directions of the region's edges, modulo a half turn, without near-repeats.
+std::vector<double> edge_headings(const Region& region) {
+  std::vector<double> headings;
+  const auto add_ring = [&](const Polygon2& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+      if (std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) < 1.0) continue;  // a sliver edge says nothing of the shape
+      double h = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+      if (h < 0.0) h += std::numbers::pi;
+      if (h >= std::numbers::pi) h -= std::numbers::pi;
+      bool known = false;
+      for (double k : headings) {
+        const double d = std::abs(k - h);
+        known = known || d < 1e-6 || std::numbers::pi - d < 1e-6;
+      }
+      if (!known) headings.push_back(h);
+    }
+  };
+  for (const SurveyArea& piece : region) {
+    add_ring(piece.outline);
+    for (const Polygon2& hole : piece.holes) add_ring(hole);
+  }
+  return headings;
+}
+
+// A cell's cheapest heading among `headings` in which it stays one cell (its own heading always does).
+std::pair<Cell, CellCost> best_heading(const Cell& cell, const std::vector<double>& headings, double spacing_m,
+                                       double turn_radius_m) {
+  std::pair<Cell, CellCost> best{cell, cell_cost(cell, spacing_m, turn_radius_m)};
+  for (double h : headings) {
+    const std::vector<Cell> again = decompose(SurveyArea{cell.outline, {}}, h);
+    if (again.size() != 1) continue;
+    const CellCost c = cell_cost(again.front(), spacing_m, turn_radius_m);
+    if (c.track_m < best.second.track_m - 1e-6) best = {again.front(), c};
+  }
+  return best;
+}
+
+// Whether two cells share a stretch of boundary (an edge of one overlapping an edge of the other).
+bool neighbours(const Polygon2& a, const Polygon2& b) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const Point2 p = a[i], q = a[(i + 1) % a.size()];
+    const double length = std::hypot(q.x_m - p.x_m, q.y_m - p.y_m);
+    if (length < kEps) continue;
+    const Point2 u{(q.x_m - p.x_m) / length, (q.y_m - p.y_m) / length};
+    for (std::size_t j = 0; j < b.size(); ++j) {
+      const Point2 r = b[j], s = b[(j + 1) % b.size()];
+      const auto off = [&](Point2 x) { return std::abs((x.x_m - p.x_m) * u.y_m - (x.y_m - p.y_m) * u.x_m); };
+      if (off(r) > 1e-4 || off(s) > 1e-4) continue;
+      const double r_along = dot({r.x_m - p.x_m, r.y_m - p.y_m}, u), s_along = dot({s.x_m - p.x_m, s.y_m - p.y_m}, u);
+      const double overlap = std::min(length, std::max(r_along, s_along)) - std::max(0.0, std::min(r_along, s_along));
+      if (overlap > 1e-3) return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+Point2 Cell::along() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
+Point2 Cell::across() const { return {-std::sin(heading_rad), std::cos(heading_rad)}; }
+
+Point2 Cell::point(double s, double t) const {
+  const Point2 u = along(), v = across();
+  return {s * u.x_m + t * v.x_m, s * u.y_m + t * v.y_m};
+}
+
+std::pair<double, double> Cell::leg_span(double t, double half_width_m) const {
+  const double a = std::max(t - half_width_m, t_min()), b = std::min(t + half_width_m, t_max());
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const CellSlice& x : slices) {
+    // A strip only touching a slice at its edge does not image it (an L's inner corner exactly at a strip's edge).
+    if (b - a > kEps ? x.t_hi <= a + kEps || x.t_lo >= b - kEps : x.t_hi < a || x.t_lo > b) continue;
+    const double height = x.t_hi - x.t_lo;
+    for (double at : {std::max(a, x.t_lo), std::min(b, x.t_hi)}) {
+      const double f = (at - x.t_lo) / height;
+      lo = std::min(lo, x.left_lo + f * (x.left_hi - x.left_lo));
+      hi = std::max(hi, x.right_lo + f * (x.right_hi - x.right_lo));
+    }
+  }
+  return {lo, hi};
+}
+
+std::vector<Cell> decompose(const SurveyArea& piece, double heading_rad) {
+  Cell frame;
+  frame.heading_rad = heading_rad;
+  const Point2 u = frame.along(), v = frame.across();
+  std::vector<FrameEdge> edges;
+  std::vector<double> cuts;
+  const auto add_ring = [&](const Polygon2& ring) {
+    for (std::size_t i = 0; i < ring.size(); ++i) {
+      const Point2 p = ring[i], q = ring[(i + 1) % ring.size()];
+      FrameEdge e{dot(p, u), dot(p, v), dot(q, u), dot(q, v)};
+      cuts.push_back(e.t_a);
+      if (e.t_a > e.t_b) e = {e.s_b, e.t_b, e.s_a, e.t_a};
+      if (e.t_b - e.t_a > kEps) edges.push_back(e);  // edges along the legs bound no band
+    }
+  };
+  add_ring(piece.outline);
+  for (const Polygon2& hole : piece.holes) add_ring(hole);
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<double> levels;
+  for (double t : cuts) {
+    if (levels.empty() || t - levels.back() > kEps) levels.push_back(t);
+  }
+
+  // Trapezoids band by band (even-odd between the edges crossing the band), each with its cell's index.
+  struct Trapezoid {
+    CellSlice slice;
+    int cell = -1;
+  };
+  std::vector<std::vector<Trapezoid>> bands;
+  for (std::size_t k = 0; k + 1 < levels.size(); ++k) {
+    const double lo = levels[k], hi = levels[k + 1], mid = (lo + hi) / 2.0;
+    std::vector<const FrameEdge*> crossing;
+    for (const FrameEdge& e : edges) {
+      if (e.t_a <= mid && e.t_b >= mid) crossing.push_back(&e);
+    }
+    std::sort(crossing.begin(), crossing.end(),
+              [mid](const FrameEdge* a, const FrameEdge* b) { return a->s_at(mid) < b->s_at(mid); });
+    std::vector<Trapezoid> band;
+    for (std::size_t i = 0; i + 1 < crossing.size(); i += 2) {
+      const FrameEdge &l = *crossing[i], &r = *crossing[i + 1];
+      band.push_back({CellSlice{lo, hi, l.s_at(lo), l.s_at(hi), r.s_at(lo), r.s_at(hi)}, -1});
+    }
+    bands.push_back(std::move(band));
+  }
+
+  // Boustrophedon: a trapezoid continues the cell below it when each is the other's only neighbour.
+  std::vector<Cell> cells;
+  const auto touch = [](const CellSlice& below, const CellSlice& above) {
+    return std::min(below.right_hi, above.right_lo) - std::max(below.left_hi, above.left_lo) > kEps;
+  };
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    for (Trapezoid& z : bands[k]) {
+      int below_count = 0;
+      Trapezoid* below = nullptr;
+      if (k > 0) {
+        for (Trapezoid& y : bands[k - 1]) {
+          if (touch(y.slice, z.slice)) {
+            ++below_count;
+            below = &y;
+          }
+        }
+      }
+      int above_of_below = 0;
+      if (below_count == 1) {
+        for (const Trapezoid& w : bands[k]) above_of_below += touch(below->slice, w.slice) ? 1 : 0;
+      }
+      if (below_count == 1 && above_of_below == 1) {
+        z.cell = below->cell;
+      } else {
+        z.cell = static_cast<int>(cells.size());
+        cells.push_back(frame);
+      }
+      cells[static_cast<std::size_t>(z.cell)].slices.push_back(z.slice);
+    }
+  }
+  for (Cell& c : cells) c.outline = outline_of(c);
+  return cells;
+}
+
+double CellLeg::length_m() const { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+
+namespace {
+
+// How far from `from` towards unit `dir` the vehicle can go, up to `wanted`, before it meets an obstacle's edge.
+double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacles) {
+  double run = wanted;
+  const auto ring = [&](const Polygon2& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Point2 p = r[i], q = r[(i + 1) % r.size()];
+      const Point2 e{q.x_m - p.x_m, q.y_m - p.y_m};
+      const double denom = dir.x_m * e.y_m - dir.y_m * e.x_m;
+      if (std::abs(denom) < 1e-12) continue;
+      const Point2 w{p.x_m - from.x_m, p.y_m - from.y_m};
+      const double along = (w.x_m * e.y_m - w.y_m * e.x_m) / denom;  // distance along dir to the edge's line
+      const double at = (w.x_m * dir.y_m - w.y_m * dir.x_m) / denom;  // where on the edge, 0..1
+      // A start on the obstacle's boundary (to rounding: the cells' sides are the obstacles' edges) hits it at 0.
+      if (along >= -1e-6 && at >= -1e-9 && at <= 1.0 + 1e-9) run = std::min(run, std::max(0.0, along));
+    }
+  };
+  for (const SurveyArea& o : obstacles) {
+    ring(o.outline);
+    for (const Polygon2& h : o.holes) ring(h);
+  }
+  return run;
+}
+
+}  // namespace
+
+std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
+                               double stand_off_m) {
+  std::vector<CellLeg> legs;
+  const double spacing = cell.width_m() / n;
+  const Point2 u = cell.along();
+  for (int i = 0; i < n; ++i) {
+    const double t = cell.t_min() + (i + 0.5) * spacing;
+    // From the cell's own interval on the leg's line out to where the strip needs it, then the extension: both
+    // stop before an obstacle (the strip's far corner may lie beside a no-go zone the line itself runs into).
+    const auto [on_lo, on_hi] = cell.leg_span(t, 0.0);
+    const auto [s_lo, s_hi] = cell.leg_span(t, spacing / 2.0);
+    const Point2 a = cell.point(on_lo, t), b = cell.point(on_hi, t);
+    // A leg ends stand_off_m before an obstacle (pulled back into the cell if need be), so the turn after it is
+    // clear.
+    const double wanted_back = on_lo - s_lo + extension_m, wanted_ahead = s_hi - on_hi + extension_m;
+    double back = std::min(wanted_back, free_run_m(a, {-u.x_m, -u.y_m}, wanted_back + stand_off_m, obstacles) - stand_off_m);
+    double ahead = std::min(wanted_ahead, free_run_m(b, u, wanted_ahead + stand_off_m, obstacles) - stand_off_m);
+    const double room = on_hi - on_lo - 1.0;  // keep at least a metre of leg
+    if (back + ahead < -room) {
+      const double excess = -room - (back + ahead);
+      back += excess / 2.0;
+      ahead += excess / 2.0;
+    }
+    legs.push_back({cell.point(on_lo - back, t), cell.point(on_hi + ahead, t)});
+  }
+  return legs;
+}
+
+CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m) {
+  CellCost c;
+  c.legs = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
+  const std::vector<CellLeg> legs = cell_legs(cell, c.legs, 0.0, {}, 0.0);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    // Flown alternately: leg i from a to b when i is even.
+    const bool forward = i % 2 == 0;
+    const Point2 from = forward ? legs[i].a : legs[i].b, to = forward ? legs[i].b : legs[i].a;
+    c.track_m += legs[i].length_m();
+    if (i + 1 < legs.size()) {
+      const Point2 next = forward ? legs[i + 1].b : legs[i + 1].a, after = forward ? legs[i + 1].a : legs[i + 1].b;
+      const Pose2 leave{to.x_m, to.y_m, std::atan2(to.y_m - from.y_m, to.x_m - from.x_m)};
+      const Pose2 arrive{next.x_m, next.y_m, std::atan2(after.y_m - next.y_m, after.x_m - next.x_m)};
+      c.track_m += dubins_shortest(leave, arrive, turn_radius_m).length_m();
+    }
+  }
+  return c;
+}
+
+Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m) {
+  const std::vector<double> headings = edge_headings(region);
+  Decomposition best;
+  best.track_m = std::numeric_limits<double>::infinity();
+  for (double h : headings) {
+    Decomposition d;
+    for (const SurveyArea& piece : region) {
+      for (const Cell& c : decompose(piece, h)) {
+        auto [cell, cost] = best_heading(c, headings, spacing_m, turn_radius_m);
+        d.cells.push_back(std::move(cell));
+        d.track_m += cost.track_m;
+      }
+    }
+    if (d.track_m < best.track_m) best = std::move(d);
+  }
+  // Merge neighbours while it pays: the merged cell must be one cell in some heading and cost less than the two.
+  for (bool merged = true; merged;) {
+    merged = false;
+    for (std::size_t i = 0; i < best.cells.size() && !merged; ++i) {
+      for (std::size_t j = i + 1; j < best.cells.size() && !merged; ++j) {
+        if (!neighbours(best.cells[i].outline, best.cells[j].outline)) continue;
+        const Region joined = join_regions({SurveyArea{best.cells[i].outline, {}}}, {SurveyArea{best.cells[j].outline, {}}});
+        if (joined.size() != 1 || !joined.front().holes.empty()) continue;
+        const double apart = cell_cost(best.cells[i], spacing_m, turn_radius_m).track_m +
+                             cell_cost(best.cells[j], spacing_m, turn_radius_m).track_m;
+        for (double h : headings) {
+          const std::vector<Cell> one = decompose(joined.front(), h);
+          if (one.size() != 1) continue;
+          const double together = cell_cost(one.front(), spacing_m, turn_radius_m).track_m;
+          if (together < apart - 1e-6) {
+            best.track_m += together - apart;
+            best.cells[i] = one.front();
+            best.cells.erase(best.cells.begin() + static_cast<std::ptrdiff_t>(j));
+            merged = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace auvplan::generator

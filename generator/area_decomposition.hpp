@@ -1,0 +1,86 @@
+#pragma once
+// Real survey areas (issue 16): the region to image (the survey areas minus their holes and minus the no-go zones
+// grown by their clearance) and its split into cells that straight parallel legs cover, each cell with its own leg
+// direction chosen by cost. CGAL computes the region exactly (area_region.cpp); the cells are a boustrophedon
+// decomposition computed here: the region is cut into trapezoids between the across-positions of its vertices,
+// and a trapezoid is joined to the one next to it across the legs when each is the other's only neighbour there,
+// so every line along the legs meets a cell in one interval (the cell is monotone across the legs).
+#include <utility>
+#include <vector>
+
+#include "generator/mission.hpp"
+
+namespace auvplan::generator {
+
+// Pieces of the plane, each an outline (counter-clockwise) with holes (clockwise), pairwise disjoint interiors.
+using Region = std::vector<SurveyArea>;
+
+// Every survey area minus its holes minus the grown no-go zones (CGAL Boolean set operations, exact kernel).
+Region surveyed_region(const Mission& m);
+// The no-go zones grown by their clearance: the Minkowski sum with a regular 16-gon whose inscribed circle has the
+// clearance's radius, so the grown zone contains every point within the clearance. Overlapping zones are joined.
+Region grown_no_go(const Mission& m);
+double region_area_m2(const Region& region);
+// The area of a minus b (exact, CGAL), for checks that cells cover a region.
+double difference_area_m2(const Region& a, const Region& b);
+Region join_regions(const Region& a, const Region& b);
+
+// One trapezoid of a cell in the cell's frame: t across the legs, s along them; left (smaller s) and right sides
+// linear in t between t_lo and t_hi.
+struct CellSlice {
+  double t_lo = 0.0, t_hi = 0.0;
+  double left_lo = 0.0, left_hi = 0.0, right_lo = 0.0, right_hi = 0.0;
+  friend bool operator==(const CellSlice&, const CellSlice&) = default;
+};
+
+struct Cell {
+  double heading_rad = 0.0;       // direction of the legs (math convention, counter-clockwise from east)
+  std::vector<CellSlice> slices;  // increasing t, each starting where the previous ends
+  Polygon2 outline;               // counter-clockwise, in the local frame
+
+  Point2 along() const;   // unit vector along the legs
+  Point2 across() const;  // unit vector across the legs (increasing t)
+  Point2 point(double s, double t) const;  // the frame's point at along s, across t
+  double t_min() const { return slices.front().t_lo; }
+  double t_max() const { return slices.back().t_hi; }
+  double width_m() const { return t_max() - t_min(); }
+  // The along interval a leg at across position t must span to image the cell's strip [t - h, t + h].
+  std::pair<double, double> leg_span(double t, double half_width_m) const;
+  friend bool operator==(const Cell&, const Cell&) = default;
+};
+
+// The boustrophedon cells of one piece for legs along heading_rad.
+std::vector<Cell> decompose(const SurveyArea& piece, double heading_rad);
+
+// A straight survey leg, from a to b.
+struct CellLeg {
+  Point2 a, b;
+  double length_m() const;
+};
+
+// n legs across the cell, equidistant (width / n), each spanning its strip of the cell and extended by
+// extension_m at both ends (eq. 4-2); beyond the cell's own interval on the leg's line, the leg stops before an
+// obstacle by stand_off_m, pulled back into the cell if need be (the turning radius: a vehicle that ran up to a
+// zone could not turn away from it); the strip beside and before the obstacle is then not imaged.
+std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
+                               double stand_off_m);
+
+// What a leg direction costs in a cell: legs `spacing_m` apart (the fewest covering the width), their length and
+// the Dubins turns between them (radius turn_radius_m).
+struct CellCost {
+  int legs = 0;
+  double track_m = 0.0;  // legs + turns
+};
+CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m);
+
+struct Decomposition {
+  std::vector<Cell> cells;
+  double track_m = 0.0;  // the sum of the cells' costs
+};
+
+// The region's cells with a leg direction each: over the directions of the region's edges, the decomposition whose
+// cells, each given the cheapest direction in which it stays one cell, cost least; then neighbouring cells are
+// merged while a merged cell, in its cheapest direction, costs less than the two.
+Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m);
+
+}  // namespace auvplan::generator

@@ -1,0 +1,180 @@
+#include "generator/cell_survey_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "generator/area_decomposition.hpp"
+#include "generator/dubins.hpp"
+#include "generator/geometry.hpp"
+#include "generator/gps_path.hpp"
+#include "generator/rounding.hpp"
+#include "generator/uncertainty.hpp"
+#include "model/error.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+constexpr int kMaxLegsPerCell = 400;
+constexpr double kUnlimitedRunM = 1e7;  // an extension limit no along-track 3-sigma reaches
+
+double distance(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+
+// The cell's legs in flying order from `from`: the nearest side first, each leg entered at the end that the
+// alternating lawnmower reaches; with each, how far it may run on at either end before a no-go zone (`runs`, in the
+// same order and direction).
+std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Region& obstacles, double stand_off_m,
+                                  std::vector<CellLeg>* runs = nullptr) {
+  std::vector<CellLeg> legs = cell_legs(cell, n, 0.0, obstacles, stand_off_m);
+  std::vector<CellLeg> far = runs != nullptr ? cell_legs(cell, n, kUnlimitedRunM, obstacles, stand_off_m) : legs;
+  if (std::min(distance(from, legs.back().a), distance(from, legs.back().b)) <
+      std::min(distance(from, legs.front().a), distance(from, legs.front().b))) {
+    std::reverse(legs.begin(), legs.end());
+    std::reverse(far.begin(), far.end());
+  }
+  const bool first_from_a = distance(from, legs.front().a) <= distance(from, legs.front().b);
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    if ((i % 2 == 0) != first_from_a) {
+      std::swap(legs[i].a, legs[i].b);
+      std::swap(far[i].a, far[i].b);
+    }
+  }
+  if (runs != nullptr) *runs = std::move(far);
+  return legs;
+}
+
+struct Flight {
+  Pose2 pose;
+  double u = 0.0;
+  int fixes = 0;
+};
+
+// Flies the legs from `f` in the problem's rounded numbers: the width credited, or -1 when the guard or the cap fails.
+double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, double leg_growth, bool allow_fixes) {
+  const int d = m.parameters.decimals;
+  const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
+  const double cap = uncertainty_cap(m.navigation, d);
+  double width = 0.0;
+  for (const CellLeg& leg : legs) {
+    const double heading = std::atan2(leg.b.y_m - leg.a.y_m, leg.b.x_m - leg.a.x_m);
+    const Pose2 arrive{leg.a.x_m, leg.a.y_m, heading};
+    double next = f.u + round_up(growth_m(m.navigation, dubins_shortest(f.pose, arrive, m.vehicle.min_turn_radius_m)), d);
+    if (allow_fixes && (swath - (next + leg_growth) < 0.5 * swath || next + leg_growth > cap)) {
+      next = round_up(plan_gps_transit(f.pose, arrive, m).reset_uncertainty_m, d);
+      ++f.fixes;
+    }
+    if (!(swath > next + leg_growth) || next + leg_growth > cap) return -1.0;
+    width += swath - (next + leg_growth);
+    f.u = next + leg_growth;
+    f.pose = Pose2{leg.b.x_m, leg.b.y_m, heading};
+  }
+  return width;
+}
+
+// The cells nearest first: from the start, then from where the previous cell's legs end (approximated by its
+// centroid's distance).
+std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
+  std::vector<Cell> order;
+  Point2 at = start;
+  while (!cells.empty()) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < cells.size(); ++i) {
+      if (distance(at, centroid(cells[i].outline)) < distance(at, centroid(cells[best].outline))) best = i;
+    }
+    at = centroid(cells[best].outline);
+    order.push_back(std::move(cells[best]));
+    cells.erase(cells.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return order;
+}
+
+}  // namespace
+
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
+  const Region region = surveyed_region(m);
+  if (region.empty() || region_area_m2(region) <= 1e-6) {
+    throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
+  }
+  const Region obstacles = grown_no_go(m);
+  const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
+  // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
+  // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
+  const double track = region_area_m2(region) / swath;
+  const double spacing = std::max(0.25 * swath, swath - m.navigation.initial_uncertainty_m -
+                                                    m.navigation.growth_straight_per_m * track / 2.0);
+  const std::vector<Cell> cells = visiting_order(decompose_by_cost(region, spacing, rho).cells, {m.start.x_m, m.start.y_m});
+
+  // The domain's one leg growth: over the longest a leg can be, the cell's whole extent along its legs.
+  double longest = 0.0;
+  for (const Cell& c : cells) {
+    const auto [lo, hi] = c.leg_span((c.t_min() + c.t_max()) / 2.0, c.width_m());
+    longest = std::max(longest, hi - lo);
+  }
+  const int d = m.parameters.decimals;
+  const double leg_growth = round_up(m.navigation.growth_straight_per_m * longest, d);
+
+  for (bool fixes : {false, true}) {
+    if (fixes && !m.gps.allowed) break;
+    SurveyLayout layout;
+    layout.waypoints.push_back({"start", {m.start.x_m, m.start.y_m}});
+    Flight f{m.start, round_up(m.navigation.initial_uncertainty_m, d), 0};
+    bool covered = true;
+    int legs_total = 0;
+    for (const Cell& cell : cells) {
+      bool cell_covered = false;
+      for (int n = 1; n <= kMaxLegsPerCell && !cell_covered; ++n) {
+        Flight trial = f;
+        const std::vector<CellLeg> legs = ordered_legs(cell, n, {f.pose.x_m, f.pose.y_m}, obstacles, rho);
+        const double width = fly(legs, trial, m, leg_growth, fixes);
+        if (width < 0.0) break;  // more legs only add uncertainty
+        if (width < round_up(cell.width_m(), d)) continue;
+        cell_covered = true;
+        std::vector<CellLeg> runs;
+        ordered_legs(cell, n, {f.pose.x_m, f.pose.y_m}, obstacles, rho, &runs);
+        layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
+        for (std::size_t i = 0; i < legs.size(); ++i) {
+          // As the rectangle's legs (transit_planner.hpp, the lawnmower's own moves): leg k is entered at its "a"
+          // end when k is even, at its "b" end when k is odd, so the lawnmower moves b -> b and a -> a.
+          const std::size_t k = layout.legs.size();
+          const bool entered_at_a = k % 2 == 0;
+          const std::string a = "wp" + std::to_string(2 * k), b = "wp" + std::to_string(2 * k + 1);
+          const Point2 pa = entered_at_a ? legs[i].a : legs[i].b, pb = entered_at_a ? legs[i].b : legs[i].a;
+          const Point2 ra = entered_at_a ? runs[i].a : runs[i].b, rb = entered_at_a ? runs[i].b : runs[i].a;
+          layout.waypoints.push_back({a, pa});
+          layout.waypoints.push_back({b, pb});
+          const Point2 v = cell.across();
+          layout.legs.push_back({a, b, pa.x_m * v.x_m + pa.y_m * v.y_m});
+          layout.extension_limit_m[a] = distance(ra, pa);
+          layout.extension_limit_m[b] = distance(rb, pb);
+          layout.leg_length_m = std::max(layout.leg_length_m, legs[i].length_m());
+        }
+        layout.area_width_m += cell.width_m();
+        layout.spacing_m = layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
+        legs_total += n;
+        f = trial;
+      }
+      if (!cell_covered) {
+        covered = false;
+        break;
+      }
+    }
+    if (!covered) continue;
+    layout.uncertainty_survey_m = m.navigation.growth_straight_per_m * layout.leg_length_m;
+    // For drawings and the navigation model's estimates: the rectangle around the region, the first cell's axes.
+    Polygon2 all;
+    for (const SurveyArea& piece : region) all.insert(all.end(), piece.outline.begin(), piece.outline.end());
+    layout.rectangle = min_area_rectangle(all);
+    const Cell& first = cells.front();
+    layout.along = first.along();
+    layout.across = first.across();
+    layout.origin = first.point(0.0, first.t_min());
+    if (count != nullptr) *count = LegCount{legs_total, f.fixes};
+    return layout;
+  }
+  throw model::InputError(
+      m.source + ": /navigation: the area's cells cannot be covered: without uncertainty-reducing actions the "
+      "uncertainty reaches the sonar swath before the legs cover a cell's width" +
+      std::string(m.gps.allowed ? ", and GPS fixes on every turn do not help either" : "; allow GPS fixes (/gps)"));
+}
+
+}  // namespace auvplan::generator

@@ -1,0 +1,164 @@
+// The survey planner over cells (issue 16): legs of an L-shaped area, of an area with a no-go zone, and of two
+// areas, their counts, lengths and widths, and that no leg (with the extension the path planner flies) enters a
+// grown no-go zone.
+#include "generator/cell_survey_planner.hpp"
+
+#include <cmath>
+
+#include <doctest/doctest.h>
+
+#include "generator/area_decomposition.hpp"
+#include "generator/geometry.hpp"
+#include "generator/path_planner.hpp"
+#include "generator/problem_generator.hpp"
+#include "generator/rounding.hpp"
+#include "test_missions.hpp"
+
+namespace auvplan::generator {
+namespace {
+
+nlohmann::json l_mission() {
+  nlohmann::json j = testing::box_mission();
+  j["area"]["polygon"] = {{0, 0}, {806, 0}, {806, 445}, {403, 445}, {403, 890}, {0, 890}};
+  j["start"]["position"] = {-40, -40};
+  j["sonar"]["range_per_side_m"] = 75;
+  j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
+  j["generator"]["decomposition"] = "cells";
+  return j;
+}
+
+double leg_length(const SurveyLayout& l, const Leg& leg) {
+  const Point2 a = l.find_waypoint(leg.a)->position, b = l.find_waypoint(leg.b)->position;
+  return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+}
+
+// Whether the segment a-b passes through the inside of a polygon (sampled every metre).
+bool enters(const Region& zones, Point2 a, Point2 b) {
+  const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  for (double s = 0.0; s <= length; s += 1.0) {
+    const Point2 p{a.x_m + (b.x_m - a.x_m) * s / length, a.y_m + (b.y_m - a.y_m) * s / length};
+    for (const SurveyArea& z : zones) {
+      if (contains(z.outline, p) && distance_to_boundary_m(z.outline, p) > 1e-6) return true;
+    }
+  }
+  return false;
+}
+
+TEST_CASE("an L-shaped area is one cell whose legs are clipped to it") {
+  const Mission m = parse_mission(l_mission().dump(), "l.json");
+  LegCount count;
+  const SurveyLayout layout = plan_cell_survey(m, &count);
+  REQUIRE(layout.cells.size() == 1);
+  CHECK(count.assumed_fixes == 0);
+  CHECK(layout.legs.size() == static_cast<std::size_t>(count.legs));
+  // Legs north-south (the cost's choice at the spacing the uncertainty leaves: 6 legs across 806 m, 7 across 890 m).
+  CHECK(std::abs(std::cos(layout.cells[0].heading_rad)) == doctest::Approx(0.0).scale(1));
+  CHECK(layout.legs.size() == 6);
+  CHECK(layout.area_width_m == doctest::Approx(806.0));
+  CHECK(layout.leg_length_m == doctest::Approx(890.0));  // the western legs span the whole height
+  double total = 0.0;
+  int short_legs = 0;
+  for (const Leg& leg : layout.legs) {
+    total += leg_length(layout, leg);
+    short_legs += leg_length(layout, leg) < 500.0 ? 1 : 0;
+  }
+  CHECK(short_legs == 3);  // east of x = 403 (3 strips of 134.33 m) the legs span the southern 445 m only
+  CHECK(total == doctest::Approx(3 * 890.0 + 3 * 445.0));
+}
+
+// The no-fix lawnmower in the layout's names: leg i entered at its a end when i is even (as the survey planner counts).
+std::vector<PlanStep> lawnmower_plan(const SurveyLayout& layout) {
+  std::vector<PlanStep> plan;
+  std::string at = "start";
+  for (std::size_t i = 0; i < layout.legs.size(); ++i) {
+    const Leg& leg = layout.legs[i];
+    const std::string entry = i % 2 == 0 ? leg.a : leg.b, exit = i % 2 == 0 ? leg.b : leg.a;
+    plan.push_back({"transit", {at, entry}});
+    plan.push_back({"survey", {entry, exit}});
+    at = exit;
+  }
+  return plan;
+}
+
+struct Flown {
+  double survey_m = 0.0, total_m = 0.0, time_s = 0.0;
+};
+
+Flown flown(const Path& path) {
+  Flown f;
+  for (const PathSegment& s : path.segments) {
+    f.total_m += s.length_m;
+    f.time_s += s.duration_s;
+    if (s.activity == Activity::Survey) f.survey_m += s.length_m;
+  }
+  return f;
+}
+
+TEST_CASE("the L-shaped area's no-fix lawnmower is a plan of its problem and flies less than the rectangle's") {
+  nlohmann::json j = l_mission();
+  const Mission cells = parse_mission(j.dump(), "l.json");
+  j["generator"]["decomposition"] = "bounding_rectangle";
+  const Mission rectangle = parse_mission(j.dump(), "l.json");
+  const GeneratedProblem gc = generate_problem(cells), gr = generate_problem(rectangle);
+  CHECK(gc.layout.legs.size() == 6);
+  CHECK(gr.layout.legs.size() == 6);
+  // Every move of the lawnmower is in the problem (plan_path throws otherwise).
+  const Flown c = flown(plan_path(lawnmower_plan(gc.layout), gc, cells).path);
+  const Flown r = flown(plan_path(lawnmower_plan(gr.layout), gr, rectangle).path);
+  CHECK(r.survey_m > gr.layout.legs.size() * 890.0);
+  // Measured (issue 16): survey 4145.9 against 5472.62 m (0.758), the whole lawnmower 4740.64 against 5900.09 s.
+  CHECK(c.survey_m == doctest::Approx(4145.9).epsilon(1e-4));
+  CHECK(r.survey_m == doctest::Approx(5472.62).epsilon(1e-4));
+  CHECK(c.time_s == doctest::Approx(4740.64).epsilon(1e-4));
+  CHECK(r.time_s == doctest::Approx(5900.09).epsilon(1e-4));
+  CHECK(c.survey_m < 0.8 * r.survey_m);
+  MESSAGE("L-shape lawnmower: cells survey " << c.survey_m << " m, total " << c.total_m << " m, " << c.time_s
+                                             << " s; rectangle survey " << r.survey_m << " m, total " << r.total_m
+                                             << " m, " << r.time_s << " s");
+}
+
+TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown by its clearance") {
+  nlohmann::json j = testing::box_mission();
+  j["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 400}, {0, 400}};
+  j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
+  j["no_go"] = {{{"name", "wreck"}, {"polygon", {{250, 150}, {350, 150}, {350, 250}, {250, 250}}}, {"clearance_m", 20}}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  CHECK(m.parameters.decomposition == GeneratorParameters::Decomposition::Cells);
+  const GeneratedProblem g = generate_problem(m);
+  const SurveyLayout& layout = g.layout;
+  CHECK(layout.cells.size() >= 3);
+  const Region zones = grown_no_go(m);
+  for (const Leg& leg : layout.legs) {
+    CHECK_FALSE(enters(zones, layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position));
+  }
+  // Extended along-track as far as the path planner may (up to 60 m each end), the legs stay out of the zone too.
+  int limited = 0;
+  for (const Leg& leg : layout.legs) {
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
+    const double ea = std::min(60.0, layout.extension_limit_m.at(leg.a)), eb = std::min(60.0, layout.extension_limit_m.at(leg.b));
+    limited += (ea < 60.0 ? 1 : 0) + (eb < 60.0 ? 1 : 0);
+    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
+  }
+  CHECK(limited > 0);  // some legs end at the zone
+  double width = 0.0;
+  for (const LayoutCell& c : layout.cells) width += c.width_m;
+  CHECK(layout.area_width_m == doctest::Approx(width));
+  CHECK(g.data.area_width.canonical() == to_number(round_up(width, 2), 2).canonical());
+}
+
+TEST_CASE("two areas are surveyed as cells of one problem") {
+  nlohmann::json j = testing::box_mission();
+  j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
+  j["areas"] = {j["area"], {{"polygon", {{500, 0}, {800, 0}, {800, 300}, {500, 300}}}, {"depth_m", 10}}};
+  j.erase("area");
+  const GeneratedProblem g = generate_problem(parse_mission(j.dump(), "m.json"));
+  REQUIRE(g.layout.cells.size() == 2);
+  CHECK(g.layout.area_width_m == doctest::Approx(300.0 + 300.0));
+  CHECK(g.data.legs.size() == g.layout.legs.size());
+  CHECK(g.layout.legs.size() == g.layout.cells[0].legs + g.layout.cells[1].legs);
+}
+
+}  // namespace
+}  // namespace auvplan::generator
