@@ -12,7 +12,9 @@ namespace {
 
 constexpr double kEps = 1e-7;  // metres: thinner bands and shorter overlaps are degenerate
 
-double dot(Point2 a, Point2 b) { return a.x_m * b.x_m + a.y_m * b.y_m; }
+double dot(Point2 a, Point2 b) {
+  return a.x_m * b.x_m + a.y_m * b.y_m;
+}
 
 // An edge in the frame (s along, t across), with t_a <= t_b.
 struct FrameEdge {
@@ -124,8 +126,12 @@ bool neighbours(const Polygon2& a, const Polygon2& b) {
 
 }  // namespace
 
-Point2 Cell::along() const { return {std::cos(heading_rad), std::sin(heading_rad)}; }
-Point2 Cell::across() const { return {-std::sin(heading_rad), std::cos(heading_rad)}; }
+Point2 Cell::along() const {
+  return {std::cos(heading_rad), std::sin(heading_rad)};
+}
+Point2 Cell::across() const {
+  return {-std::sin(heading_rad), std::cos(heading_rad)};
+}
 
 Point2 Cell::point(double s, double t) const {
   const Point2 u = along(), v = across();
@@ -227,7 +233,9 @@ std::vector<Cell> decompose(const SurveyArea& piece, double heading_rad) {
   return cells;
 }
 
-double CellLeg::length_m() const { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+double CellLeg::length_m() const {
+  return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+}
 
 namespace {
 
@@ -241,7 +249,7 @@ double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacle
       const double denom = dir.x_m * e.y_m - dir.y_m * e.x_m;
       if (std::abs(denom) < 1e-12) continue;
       const Point2 w{p.x_m - from.x_m, p.y_m - from.y_m};
-      const double along = (w.x_m * e.y_m - w.y_m * e.x_m) / denom;  // distance along dir to the edge's line
+      const double along = (w.x_m * e.y_m - w.y_m * e.x_m) / denom;   // distance along dir to the edge's line
       const double at = (w.x_m * dir.y_m - w.y_m * dir.x_m) / denom;  // where on the edge, 0..1
       // A start on the obstacle's boundary (to rounding: the cells' sides are the obstacles' edges) hits it at 0.
       if (along >= -1e-6 && at >= -1e-9 && at <= 1.0 + 1e-9) run = std::min(run, std::max(0.0, along));
@@ -271,7 +279,8 @@ std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, cons
     // A leg ends stand_off_m before an obstacle (pulled back into the cell if need be), so the turn after it is
     // clear.
     const double wanted_back = on_lo - s_lo + extension_m, wanted_ahead = s_hi - on_hi + extension_m;
-    double back = std::min(wanted_back, free_run_m(a, {-u.x_m, -u.y_m}, wanted_back + stand_off_m, obstacles) - stand_off_m);
+    double back =
+        std::min(wanted_back, free_run_m(a, {-u.x_m, -u.y_m}, wanted_back + stand_off_m, obstacles) - stand_off_m);
     double ahead = std::min(wanted_ahead, free_run_m(b, u, wanted_ahead + stand_off_m, obstacles) - stand_off_m);
     const double room = on_hi - on_lo - 1.0;  // keep at least a metre of leg
     if (back + ahead < -room) {
@@ -324,7 +333,8 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     for (std::size_t i = 0; i < best.cells.size() && !merged; ++i) {
       for (std::size_t j = i + 1; j < best.cells.size() && !merged; ++j) {
         if (!neighbours(best.cells[i].outline, best.cells[j].outline)) continue;
-        const Region joined = join_regions({SurveyArea{best.cells[i].outline, {}}}, {SurveyArea{best.cells[j].outline, {}}});
+        const Region joined =
+            join_regions({SurveyArea{best.cells[i].outline, {}}}, {SurveyArea{best.cells[j].outline, {}}});
         if (joined.size() != 1 || !joined.front().holes.empty()) continue;
         const double apart = cell_cost(best.cells[i], spacing_m, turn_radius_m).track_m +
                              cell_cost(best.cells[j], spacing_m, turn_radius_m).track_m;

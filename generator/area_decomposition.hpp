@@ -38,8 +38,8 @@ struct Cell {
   std::vector<CellSlice> slices;  // increasing t, each starting where the previous ends
   Polygon2 outline;               // counter-clockwise, in the local frame
 
-  Point2 along() const;   // unit vector along the legs
-  Point2 across() const;  // unit vector across the legs (increasing t)
+  Point2 along() const;                    // unit vector along the legs
+  Point2 across() const;                   // unit vector across the legs (increasing t)
   Point2 point(double s, double t) const;  // the frame's point at along s, across t
   double t_min() const { return slices.front().t_lo; }
   double t_max() const { return slices.back().t_hi; }

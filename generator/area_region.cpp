@@ -99,7 +99,9 @@ PolygonSet grown_set(const Mission& m) {
 
 }  // namespace
 
-Region grown_no_go(const Mission& m) { return to_region(grown_set(m)); }
+Region grown_no_go(const Mission& m) {
+  return to_region(grown_set(m));
+}
 
 Region surveyed_region(const Mission& m) {
   PolygonSet set = to_set(m.areas);
@@ -107,7 +109,9 @@ Region surveyed_region(const Mission& m) {
   return to_region(set);
 }
 
-double region_area_m2(const Region& region) { return CGAL::to_double(set_area(to_set(region))); }
+double region_area_m2(const Region& region) {
+  return CGAL::to_double(set_area(to_set(region)));
+}
 
 double difference_area_m2(const Region& a, const Region& b) {
   PolygonSet set = to_set(a);

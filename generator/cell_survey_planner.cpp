@@ -18,7 +18,9 @@ namespace {
 constexpr int kMaxLegsPerCell = 400;
 constexpr double kUnlimitedRunM = 1e7;  // an extension limit no along-track 3-sigma reaches
 
-double distance(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+double distance(Point2 a, Point2 b) {
+  return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+}
 
 // The cell's legs in flying order from `from`: the nearest side first, each leg entered at the end that the
 // alternating lawnmower reaches; with each, how far it may run on at either end before a no-go zone (`runs`, in the
@@ -58,7 +60,8 @@ double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, double
   for (const CellLeg& leg : legs) {
     const double heading = std::atan2(leg.b.y_m - leg.a.y_m, leg.b.x_m - leg.a.x_m);
     const Pose2 arrive{leg.a.x_m, leg.a.y_m, heading};
-    double next = f.u + round_up(growth_m(m.navigation, dubins_shortest(f.pose, arrive, m.vehicle.min_turn_radius_m)), d);
+    double next =
+        f.u + round_up(growth_m(m.navigation, dubins_shortest(f.pose, arrive, m.vehicle.min_turn_radius_m)), d);
     if (allow_fixes && (swath - (next + leg_growth) < 0.5 * swath || next + leg_growth > cap)) {
       next = round_up(plan_gps_transit(f.pose, arrive, m).reset_uncertainty_m, d);
       ++f.fixes;
@@ -100,9 +103,10 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
   // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
   // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
   const double track = region_area_m2(region) / swath;
-  const double spacing = std::max(0.25 * swath, swath - m.navigation.initial_uncertainty_m -
-                                                    m.navigation.growth_straight_per_m * track / 2.0);
-  const std::vector<Cell> cells = visiting_order(decompose_by_cost(region, spacing, rho).cells, {m.start.x_m, m.start.y_m});
+  const double spacing = std::max(
+      0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
+  const std::vector<Cell> cells =
+      visiting_order(decompose_by_cost(region, spacing, rho).cells, {m.start.x_m, m.start.y_m});
 
   // The domain's one leg growth: over the longest a leg can be, the cell's whole extent along its legs.
   double longest = 0.0;
@@ -149,7 +153,8 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
           layout.leg_length_m = std::max(layout.leg_length_m, legs[i].length_m());
         }
         layout.area_width_m += cell.width_m();
-        layout.spacing_m = layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
+        layout.spacing_m =
+            layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
         legs_total += n;
         f = trial;
       }
@@ -172,7 +177,8 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
     return layout;
   }
   throw model::InputError(
-      m.source + ": /navigation: the area's cells cannot be covered: without uncertainty-reducing actions the "
+      m.source +
+      ": /navigation: the area's cells cannot be covered: without uncertainty-reducing actions the "
       "uncertainty reaches the sonar swath before the legs cover a cell's width" +
       std::string(m.gps.allowed ? ", and GPS fixes on every turn do not help either" : "; allow GPS fixes (/gps)"));
 }

@@ -10,7 +10,9 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kMarginM = 5.0;  // beyond the turning radius, between a detour point and its zone
 
-double distance(Point2 a, Point2 b) { return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m); }
+double distance(Point2 a, Point2 b) {
+  return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+}
 
 double cross(Point2 o, Point2 a, Point2 b) {
   return (a.x_m - o.x_m) * (b.y_m - o.y_m) - (a.y_m - o.y_m) * (b.x_m - o.x_m);
@@ -21,11 +23,14 @@ bool properly_cross(Point2 a, Point2 b, Point2 c, Point2 d) {
   return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
 }
 
-double heading(Point2 a, Point2 b) { return std::atan2(b.y_m - a.y_m, b.x_m - a.x_m); }
+double heading(Point2 a, Point2 b) {
+  return std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+}
 
 }  // namespace
 
-std::vector<DubinsPath> detour_paths(const Pose2& from, const Pose2& to, const std::vector<Point2>& via, double radius_m) {
+std::vector<DubinsPath> detour_paths(const Pose2& from, const Pose2& to, const std::vector<Point2>& via,
+                                     double radius_m) {
   std::vector<DubinsPath> paths;
   Pose2 at = from;
   for (std::size_t i = 0; i < via.size(); ++i) {

@@ -14,7 +14,8 @@
 namespace auvplan::generator {
 
 // The Dubins paths from `from` through `via` to `to` (`via` empty: the one direct path).
-std::vector<DubinsPath> detour_paths(const Pose2& from, const Pose2& to, const std::vector<Point2>& via, double radius_m);
+std::vector<DubinsPath> detour_paths(const Pose2& from, const Pose2& to, const std::vector<Point2>& via,
+                                     double radius_m);
 
 class DetourPlanner {
  public:

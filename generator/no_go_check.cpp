@@ -13,7 +13,8 @@ bool strictly_in_ring(const Polygon2& ring, Point2 p) {
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
     const Point2 a = ring[i], b = ring[j];
     const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, length2 = dx * dx + dy * dy;
-    const double t = length2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / length2, 0.0, 1.0) : 0.0;
+    const double t =
+        length2 > 0.0 ? std::clamp(((p.x_m - a.x_m) * dx + (p.y_m - a.y_m) * dy) / length2, 0.0, 1.0) : 0.0;
     if (std::hypot(a.x_m + t * dx - p.x_m, a.y_m + t * dy - p.y_m) < 1e-6) return false;
     if ((a.y_m > p.y_m) != (b.y_m > p.y_m) && p.x_m < a.x_m + (p.y_m - a.y_m) * dx / dy) in = !in;
   }

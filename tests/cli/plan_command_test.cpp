@@ -255,3 +255,15 @@ TEST_CASE("plan with a coverage requirement and a free leg direction: the other 
   CHECK(v.exit_code == 0);
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("plan refuses a mission planned over cells, naming the key, until the planning system realises cells") {
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/harbour-l-806x890.json";
+  const auto r = run_auvplan({"plan", mission, "-o", output_dir("cells")});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("harbour-l-806x890.json: /generator/decomposition: the planning system cannot realise an area's "
+                   "cells yet") != std::string::npos);
+  // generate writes the cells' problem.
+  const auto g = run_auvplan({"generate", mission, "-o", output_dir("cells-generate"), "--json"});
+  CHECK(g.exit_code == 0);
+  CHECK(nlohmann::json::parse(g.out)["legs"] == 6);
+}

@@ -118,7 +118,8 @@ TEST_CASE("the L-shaped area's cells fly less track than its bounding rectangle"
   const Decomposition d = decompose_by_cost(region, spacing, radius);
   check_exact_cover(region, d.cells);
   // The bounding rectangle (legs north-south along its longer edge): 9 legs of 890 m and 8 turns.
-  const Cell rectangle = decompose(SurveyArea{{{0, 0}, {806, 0}, {806, 890}, {0, 890}}, {}}, std::numbers::pi / 2).front();
+  const Cell rectangle =
+      decompose(SurveyArea{{{0, 0}, {806, 0}, {806, 890}, {0, 890}}, {}}, std::numbers::pi / 2).front();
   const CellCost box = cell_cost(rectangle, spacing, radius);
   CHECK(box.legs == 9);
   CHECK(box.track_m == doctest::Approx(8817.77).epsilon(1e-5));

@@ -121,7 +121,8 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
   nlohmann::json j = testing::box_mission();
   j["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 400}, {0, 400}};
   j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
-  j["no_go"] = {{{"name", "wreck"}, {"polygon", {{250, 150}, {350, 150}, {350, 250}, {250, 250}}}, {"clearance_m", 20}}};
+  j["no_go"] = {
+      {{"name", "wreck"}, {"polygon", {{250, 150}, {350, 150}, {350, 250}, {250, 250}}}, {"clearance_m", 20}}};
   const Mission m = parse_mission(j.dump(), "m.json");
   CHECK(m.parameters.decomposition == GeneratorParameters::Decomposition::Cells);
   const GeneratedProblem g = generate_problem(m);
@@ -137,7 +138,8 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
     const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
     const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
     const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
-    const double ea = std::min(60.0, layout.extension_limit_m.at(leg.a)), eb = std::min(60.0, layout.extension_limit_m.at(leg.b));
+    const double ea = std::min(60.0, layout.extension_limit_m.at(leg.a)),
+                 eb = std::min(60.0, layout.extension_limit_m.at(leg.b));
     limited += (ea < 60.0 ? 1 : 0) + (eb < 60.0 ? 1 : 0);
     CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
   }

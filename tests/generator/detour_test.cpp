@@ -15,7 +15,8 @@ namespace {
 Mission with_zone() {
   nlohmann::json j = testing::box_mission();
   j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
-  j["no_go"] = {{{"name", "wreck"}, {"polygon", {{100, 100}, {200, 100}, {200, 200}, {100, 200}}}, {"clearance_m", 10}}};
+  j["no_go"] = {
+      {{"name", "wreck"}, {"polygon", {{100, 100}, {200, 100}, {200, 200}, {100, 200}}}, {"clearance_m", 10}}};
   return parse_mission(j.dump(), "m.json");
 }
 
@@ -49,8 +50,9 @@ TEST_CASE("the generated problem reroutes transits around a no-go zone and the p
     if (t.detour.empty()) continue;
     ++rerouted;
     double length = 0.0;
-    for (const DubinsPath& p : detour_paths(g.layout.departure_pose(t.from, m.start), g.layout.arrival_pose(t.to, m.start),
-                                            t.detour, m.vehicle.min_turn_radius_m)) {
+    for (const DubinsPath& p :
+         detour_paths(g.layout.departure_pose(t.from, m.start), g.layout.arrival_pose(t.to, m.start), t.detour,
+                      m.vehicle.min_turn_radius_m)) {
       CHECK_FALSE(check.enters(p));
       length += p.length_m();
     }
@@ -79,7 +81,8 @@ TEST_CASE("the generated problem reroutes transits around a no-go zone and the p
     }
     if (came_from.count(t.from) == 0) continue;
     std::vector<PlanStep> plan{{"transit", {t.from, t.to}}};
-    for (std::string w = t.from; w != "start"; w = came_from[w]) plan.insert(plan.begin(), {"transit", {came_from[w], w}});
+    for (std::string w = t.from; w != "start"; w = came_from[w])
+      plan.insert(plan.begin(), {"transit", {came_from[w], w}});
     flown_once = true;
     const PlannedPath flown = plan_path(plan, g, m, PathPlannerOptions{false, false});
     double transit_m = 0.0;
@@ -88,7 +91,8 @@ TEST_CASE("the generated problem reroutes transits around a no-go zone and the p
     }
     double expected = 0.0;
     const Pose2 from = plan.size() == 1 ? m.start : g.layout.arrival_pose(t.from, m.start);
-    for (const DubinsPath& p : detour_paths(from, g.layout.arrival_pose(t.to, m.start), t.detour, m.vehicle.min_turn_radius_m)) {
+    for (const DubinsPath& p :
+         detour_paths(from, g.layout.arrival_pose(t.to, m.start), t.detour, m.vehicle.min_turn_radius_m)) {
       expected += p.length_m();
     }
     CHECK(transit_m == doctest::Approx(expected));

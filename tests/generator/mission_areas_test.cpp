@@ -47,7 +47,8 @@ TEST_CASE("bad areas, holes and no-go zones are rejected naming the JSON pointer
   json j = testing::box_mission();
   SUBCASE("a self-intersecting hole") {
     j["area"]["holes"] = {{{100, 100}, {150, 150}, {150, 100}, {100, 150}}};
-    CHECK(testing::mission_error(j).find("m.json: /area/holes/0: expected a simple polygon, but edges 0 and 2 intersect") == 0);
+    CHECK(testing::mission_error(j).find(
+              "m.json: /area/holes/0: expected a simple polygon, but edges 0 and 2 intersect") == 0);
   }
   SUBCASE("a hole outside its area") {
     j["area"]["holes"] = {{{100, 100}, {150, 100}, {150, 150}, {100, 150}}, {{250, 100}, {350, 100}, {350, 150}}};

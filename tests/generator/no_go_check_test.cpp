@@ -22,14 +22,15 @@ Mission with_zone(double clearance_m) {
 TEST_CASE("a track is inside a grown zone within its clearance, not on its boundary or beyond") {
   const NoGoCheck check(with_zone(10.0));
   CHECK(check.inside({150, 150}));
-  CHECK(check.inside({95, 150}));   // 5 m from the zone, within the 10 m clearance
+  CHECK(check.inside({95, 150}));  // 5 m from the zone, within the 10 m clearance
   CHECK_FALSE(check.inside({85, 150}));
   CHECK_FALSE(check.inside({90, 150}));  // on the grown boundary
   const Pose2 west{50, 150, 0.0}, east{250, 150, 0.0};
   CHECK(check.enters(dubins_shortest(west, east, 10.0)));
   const Pose2 south{50, 50, 0.0}, far_east{250, 50, 0.0};
   CHECK_FALSE(check.enters(dubins_shortest(south, far_east, 10.0)));
-  CHECK_FALSE(NoGoCheck(parse_mission(testing::box_mission().dump(), "m.json")).enters(dubins_shortest(west, east, 10.0)));
+  CHECK_FALSE(
+      NoGoCheck(parse_mission(testing::box_mission().dump(), "m.json")).enters(dubins_shortest(west, east, 10.0)));
 }
 
 TEST_CASE("no transit of a generated problem enters a grown no-go zone") {
@@ -39,8 +40,9 @@ TEST_CASE("no transit of a generated problem enters a grown no-go zone") {
   REQUIRE(!g.layout.transits.empty());
   std::size_t rerouted = 0;
   for (const Move& t : g.layout.transits) {
-    for (const DubinsPath& p : detour_paths(g.layout.departure_pose(t.from, m.start), g.layout.arrival_pose(t.to, m.start),
-                                            t.detour, m.vehicle.min_turn_radius_m)) {
+    for (const DubinsPath& p :
+         detour_paths(g.layout.departure_pose(t.from, m.start), g.layout.arrival_pose(t.to, m.start), t.detour,
+                      m.vehicle.min_turn_radius_m)) {
       CHECK_FALSE(check.enters(p));
     }
     rerouted += t.detour.empty() ? 0 : 1;
