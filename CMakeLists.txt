@@ -64,6 +64,15 @@ function(auvplan_cgal_sources)
   endif()
 endfunction()
 
+# MPI (issue 18): `mpirun -np N auvplan simulate ...` spreads the Monte Carlo runs over the ranks (planner/cli/mpi_ranks.*,
+# the only code that includes mpi.h). On when an MPI is found; without it auvplan builds and runs as one process.
+set(MPI_CXX_SKIP_MPICXX ON)  # the C API only: no deprecated C++ bindings
+find_package(MPI COMPONENTS CXX)
+option(AUVPLAN_WITH_MPI "Build the MPI runs of the Monte Carlo (needs an MPI, e.g. Open MPI)" ${MPI_CXX_FOUND})
+if(AUVPLAN_WITH_MPI AND NOT MPI_CXX_FOUND)
+  message(FATAL_ERROR "AUVPLAN_WITH_MPI=ON but no MPI was found (Debian: openmpi-bin libopenmpi-dev)")
+endif()
+
 find_package(Boost 1.74 REQUIRED)
 find_package(doctest REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)

@@ -19,6 +19,7 @@ add_library(sim
   coverage.cpp
   progress.cpp
   confidence.cpp
+  run_exchange.cpp
   monte_carlo.cpp
   report.cpp
   leg_diagnostics.cpp

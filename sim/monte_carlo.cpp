@@ -10,6 +10,7 @@
 #include "model/error.hpp"
 #include "sim/confidence.hpp"
 #include "sim/progress.hpp"
+#include "sim/run_exchange.hpp"
 
 namespace auvplan::sim {
 
@@ -60,12 +61,91 @@ MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs) {
   const auto interval = clopper_pearson_95(s.runs_full, static_cast<int>(s.runs.size()));
   s.full_probability_low = interval.first;
   s.full_probability_high = interval.second;
+  s.not_full_rate_upper = clopper_pearson_upper_95(static_cast<int>(s.runs.size()) - s.runs_full,
+                                                   static_cast<int>(s.runs.size()));
   std::sort(coverage.begin(), coverage.end());
   s.coverage_min = coverage.front();
   const auto rank = static_cast<std::size_t>(std::ceil(0.05 * n));
   s.coverage_p5 = coverage[std::max<std::size_t>(rank, 1) - 1];
   return s;
 }
+
+namespace {
+
+// Sends this process's completed runs (and its failure, if a run threw) to the others and takes theirs, so that
+// every process holds every completed run. A failure elsewhere becomes this process's too (model::InputError stays
+// one); processes that flew different Monte Carlos all throw std::runtime_error.
+BoundedMonteCarlo::Exchange exchange_shares(RankGroup& group, std::uint64_t key, double runs_s,
+                                            std::exception_ptr& failure, bool& out_of_memory, std::size_t& peak,
+                                            std::vector<RunResult>& results, std::vector<char>& done) {
+  BoundedMonteCarlo::Exchange cost{group.size(), runs_s, runs_s, 0.0, 0.0, 0};
+  // First the keys: every process is done with its share, and all flew the same Monte Carlo (else all say so).
+  const auto wait_start = std::chrono::steady_clock::now();
+  const std::vector<std::string> keys = group.all_gather(encode_key(key));
+  cost.waiting_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wait_start).count();
+  for (std::size_t r = 0; r < keys.size(); ++r) {
+    const std::optional<std::uint64_t> theirs = decode_key(keys[r]);
+    if (!theirs) {
+      throw std::runtime_error("rank " + std::to_string(r) +
+                               " did not fly this Monte Carlo: the ranks took different paths through the command");
+    }
+    if (*theirs != key) {
+      throw std::runtime_error("rank " + std::to_string(r) + " flew other paths, runs or seeds than rank " +
+                               std::to_string(group.rank()) +
+                               ": the ranks planned differently (e.g. a planning time limit hit on one of them)");
+    }
+  }
+  RankShare mine;
+  mine.runs_s = runs_s;
+  mine.key = key;
+  mine.out_of_memory = out_of_memory;
+  mine.peak_accounted_bytes = peak;
+  if (failure) {
+    mine.failed = true;
+    try {
+      std::rethrow_exception(failure);
+    } catch (const model::InputError& e) {
+      mine.input_error = true;
+      mine.failure = e.what();
+    } catch (const std::exception& e) {
+      mine.failure = e.what();
+    } catch (...) {
+      mine.failure = "a run failed";
+    }
+  }
+  for (std::size_t slot = 0; slot < done.size(); ++slot)
+    if (done[slot]) mine.runs.emplace_back(slot, results[slot]);
+  const auto exchange_start = std::chrono::steady_clock::now();
+  const std::vector<std::string> shares = group.all_gather(encode_share(mine));
+  cost.exchange_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - exchange_start).count();
+  for (const auto& s : shares) cost.bytes += s.size();
+  for (std::size_t r = 0; r < shares.size(); ++r) {
+    if (static_cast<int>(r) == group.rank()) continue;
+    RankShare theirs;
+    try {
+      theirs = decode_share(shares[r]);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error("rank " + std::to_string(r) + " sent no share of the runs (" + e.what() + ")");
+    }
+    if (theirs.key != key) throw std::runtime_error("rank " + std::to_string(r) + " sent a share of another key");
+    if (theirs.failed && !failure) {
+      const std::string what = "rank " + std::to_string(r) + ": " + theirs.failure;
+      failure = theirs.input_error ? std::make_exception_ptr(model::InputError(theirs.failure))
+                                   : std::make_exception_ptr(std::runtime_error(what));
+    }
+    cost.slowest_runs_s = std::max(cost.slowest_runs_s, theirs.runs_s);
+    out_of_memory = out_of_memory || theirs.out_of_memory;
+    peak = std::max(peak, theirs.peak_accounted_bytes);
+    for (const auto& [slot, run] : theirs.runs) {
+      if (slot >= results.size()) throw std::runtime_error("rank " + std::to_string(r) + " sent a run out of range");
+      results[slot] = run;
+      done[slot] = 1;
+    }
+  }
+  return cost;
+}
+
+}  // namespace
 
 std::vector<MonteCarloSummary> run_monte_carlo(const std::vector<MonteCarloCase>& cases, const SurveyScenario& scenario,
                                                const MonteCarloConfig& config) {
@@ -89,8 +169,14 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   }
   std::vector<RunResult> results(jobs);
   std::vector<char> done(jobs, 0);
+  // This process's runs: every run, or every size-th from its rank when spread over processes.
+  RankGroup* const group = config.ranks && config.ranks->size() > 1 && !config.inspect ? config.ranks : nullptr;
+  const std::size_t first_run = group ? static_cast<std::size_t>(group->rank()) : 0;
+  const std::size_t run_stride = group ? static_cast<std::size_t>(group->size()) : 1;
+  const std::size_t own_runs = first_run < runs ? (runs - first_run + run_stride - 1) / run_stride : 0;
+  const std::size_t own_jobs = cases.size() * own_runs;
   unsigned threads = config.threads > 0 ? config.threads : std::max(1u, std::thread::hardware_concurrency());
-  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(jobs, 1)));
+  threads = static_cast<unsigned>(std::min<std::size_t>(threads, std::max<std::size_t>(own_jobs, 1)));
 
   // The first trace's estimate: one sample per record interval of the path's duration, twice for vector growth.
   std::size_t largest_trace = 0;
@@ -108,16 +194,17 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   Clock::duration coverage_reserve{0};
   std::mutex memory_mutex;
 
-  ProgressBar progress(jobs, config.progress);
+  const auto runs_start = Clock::now();
+  ProgressBar progress(own_jobs, config.progress && (!group || group->rank() == 0));
   std::atomic<std::size_t> next{0};
   std::exception_ptr failure;
   std::mutex failure_mutex;
   const auto past_deadline = [&] { return config.deadline && Clock::now() + coverage_reserve >= *config.deadline; };
   auto worker = [&] {
-    for (std::size_t job = next++; job < jobs; job = next++) {
+    for (std::size_t job = next++; job < own_jobs; job = next++) {
       // Run i of every case before run i + 1 (paired seeds complete together); stored at case * runs + i.
       const std::size_t c = job % cases.size();
-      const std::size_t i = job / cases.size();
+      const std::size_t i = first_run + run_stride * (job / cases.size());
       const std::size_t slot = c * runs + i;
       std::size_t reserved = 0;
       {
@@ -131,7 +218,7 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
             in_flight += reserved;
         }
         if (out_of_time || out_of_memory) {
-          next = jobs;
+          next = own_jobs;
           break;
         }
         peak = std::max(peak, results_bytes + in_flight);
@@ -161,7 +248,7 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
       } catch (...) {
         const std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();
-        next = jobs;
+        next = own_jobs;
       }
       {
         const std::lock_guard<std::mutex> lock(memory_mutex);
@@ -177,6 +264,11 @@ BoundedMonteCarlo run_monte_carlo_bounded(const std::vector<MonteCarloCase>& cas
   for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
   worker();
   for (auto& t : pool) t.join();
+  if (group) {
+    const double runs_s = std::chrono::duration<double>(Clock::now() - runs_start).count();
+    out.exchange = exchange_shares(*group, monte_carlo_key(cases, config.runs, config.seed), runs_s, failure,
+                                   out_of_memory, peak, results, done);
+  }
   if (failure) std::rethrow_exception(failure);
 
   // The completed prefix of runs: run i counts when every case's run i completed.

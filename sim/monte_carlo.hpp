@@ -11,6 +11,7 @@
 
 #include "generator/path.hpp"
 #include "sim/coverage.hpp"
+#include "sim/rank_group.hpp"
 #include "sim/simulation.hpp"
 #include "sim/swaths.hpp"
 
@@ -49,6 +50,9 @@ struct MonteCarloSummary {
   double coverage_mean_stderr = 0.0;
   double full_probability_low = 0.0;
   double full_probability_high = 1.0;
+  // The exact (Clopper-Pearson) one-sided 95 % upper bound on the rate of runs below 99.5 % (not full): the claim
+  // "at most this share of missions miss full coverage" (confidence.hpp).
+  double not_full_rate_upper = 1.0;
 };
 
 struct MonteCarloCase {
@@ -72,6 +76,11 @@ struct MonteCarloConfig {
   std::optional<std::chrono::steady_clock::time_point> deadline = std::nullopt;
   std::size_t memory_limit_bytes = 0;
   RunInspector inspect = nullptr;  // e.g. per-leg diagnostics (leg_diagnostics.hpp), which need the trajectory
+  // Several processes (e.g. MPI ranks): run i is flown by the process of rank i % size, on its threads, and the
+  // results are exchanged so that every process returns all of them, the same as one process would. The bounds are
+  // each process's own; a process's progress bar only on rank 0. Ignored (every process flies every run) with
+  // `inspect`, which must see every trajectory in its own process.
+  RankGroup* ranks = nullptr;
 };
 
 struct BoundedMonteCarlo {
@@ -81,6 +90,17 @@ struct BoundedMonteCarlo {
   int runs_completed = 0;
   std::size_t peak_accounted_bytes = 0;  // results plus traces in flight, at most memory_limit_bytes
   std::vector<MonteCarloSummary> summaries;
+  // Spread over several processes (MonteCarloConfig::ranks): what the exchange of the shares cost, for the
+  // scaling estimate of docs/benchmarks.md. Timings only; nothing above depends on them.
+  struct Exchange {
+    int ranks = 1;
+    double own_runs_s = 0.0;      // this process's share of the runs, wall time
+    double slowest_runs_s = 0.0;  // the slowest process's share
+    double waiting_s = 0.0;       // from the end of this process's share until every process had ended its own
+    double exchange_s = 0.0;      // then the all-gather of the shares: the communication proper
+    std::size_t bytes = 0;        // every process's share, added up
+  };
+  std::optional<Exchange> exchange;
 };
 
 // One run: simulate, then true and estimated coverage. `trajectory` receives the run if not null. With `abort`

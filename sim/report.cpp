@@ -49,7 +49,7 @@ std::string format_table(const std::vector<MonteCarloSummary>& summaries) {
   std::ostringstream out;
   out << "path          runs  coverage mean [%]  min [%]  p5 [%]  est. [%]  operation time [s]  >= 99.5 %  < 96 %\n";
   for (const auto& s : summaries) {
-    char line[256];
+    char line[320];
     if (s.runs.empty()) {
       std::snprintf(line, sizeof line, "%-12s %5zu  (no run completed: no figures)\n", s.name.c_str(), s.runs.size());
       out << line;
@@ -61,9 +61,10 @@ std::string format_table(const std::vector<MonteCarloSummary>& summaries) {
     out << line;
     if (!s.runs.empty()) {
       std::snprintf(line, sizeof line,
-                    "             mean %.3f %% +- %.3f (standard error); full runs: 95 %% interval %.1f-%.1f %% of runs\n",
+                    "             mean %.3f %% +- %.3f (standard error); full runs: 95 %% interval %.1f-%.1f %% of runs; "
+                    "not full: <= %.2f %% of runs (95 %% one-sided)\n",
                     100.0 * s.coverage_mean, 100.0 * s.coverage_mean_stderr, 100.0 * s.full_probability_low,
-                    100.0 * s.full_probability_high);
+                    100.0 * s.full_probability_high, 100.0 * s.not_full_rate_upper);
       out << line;
     }
     if (s.runs_incomplete > 0) out << "  (" << s.runs_incomplete << " runs stopped by the time limit)\n";
@@ -83,11 +84,13 @@ nlohmann::json summaries_json(const std::vector<MonteCarloSummary>& summaries, b
                         {"runs_incomplete", s.runs_incomplete},
                         {"operation_time_mean_s", s.operation_time_mean_s},
                         {"coverage_mean_stderr", 100.0 * s.coverage_mean_stderr},
-                        {"runs_full_ci95", {100.0 * s.full_probability_low, 100.0 * s.full_probability_high}}};
+                        {"runs_full_ci95", {100.0 * s.full_probability_low, 100.0 * s.full_probability_high}},
+                        {"runs_not_full_upper95", 100.0 * s.not_full_rate_upper}};
     if (s.runs.empty()) {
       // No run completed (a limit came first): no statistic exists, and a 0 would read as a measured 0 %.
       for (const char* key : {"coverage_mean", "coverage_min", "coverage_p5", "estimated_coverage_mean",
-                              "operation_time_mean_s", "coverage_mean_stderr", "runs_full_ci95"}) {
+                              "operation_time_mean_s", "coverage_mean_stderr", "runs_full_ci95",
+                              "runs_not_full_upper95"}) {
         j[key] = nullptr;
       }
     }

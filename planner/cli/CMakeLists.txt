@@ -16,6 +16,7 @@ target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlo
 
 add_executable(auvplan
   main.cpp
+  mpi_ranks.cpp
   output.cpp
   dispatch_command.cpp
   domain_command.cpp
@@ -31,3 +32,10 @@ add_executable(auvplan
 auvplan_target_defaults(auvplan)
 target_link_libraries(auvplan PRIVATE cli_support model generator verify system sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(auvplan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# mpi_ranks.cpp alone includes mpi.h; built without MPI it only refuses a launch by mpirun of several processes.
+if(AUVPLAN_WITH_MPI)
+  set_source_files_properties(mpi_ranks.cpp PROPERTIES COMPILE_DEFINITIONS AUVPLAN_WITH_MPI=1)
+  target_link_libraries(auvplan PRIVATE MPI::MPI_CXX)
+else()
+  set_source_files_properties(mpi_ranks.cpp PROPERTIES COMPILE_DEFINITIONS AUVPLAN_WITH_MPI=0)
+endif()

@@ -139,9 +139,21 @@ bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator:
 CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
                                       std::vector<CandidateNotApplicable> not_applicable,
                                       const generator::CoverageRequirement& requirement,
-                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config) {
+                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config,
+                                      std::optional<double> target_failure_rate) {
   CoverageSelection selection;
   selection.requirement = requirement;
+  if (target_failure_rate) {
+    if (!(*target_failure_rate > 0.0 && *target_failure_rate < 1.0))
+      throw model::InputError("--target-failure-rate must be a fraction between 0 and 1 (e.g. 0.001)");
+    selection.target_failure_rate = target_failure_rate;
+    selection.target_source = "--target-failure-rate";
+  } else if (const double implied = 1.0 - requirement.full_runs_percent / 100.0; implied > 0.0 && implied < 1.0) {
+    selection.target_failure_rate = implied;
+    selection.target_source = "full_runs_percent";
+  }
+  if (selection.target_failure_rate)
+    selection.runs_needed = sim::runs_needed_for_bound_95(*selection.target_failure_rate);
   selection.not_applicable = std::move(not_applicable);
   // Cheapest planned operation time first; equal times keep the given order (the certified plan first).
   std::stable_sort(candidates.begin(), candidates.end(), [](const CoverageCandidate& a, const CoverageCandidate& b) {
@@ -169,7 +181,9 @@ CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
     v.path = std::move(candidate.path);
     v.summary = mc.summaries.front();
     v.runs_full = full_runs(v.summary.runs, requirement.full_threshold_percent);
-    std::tie(v.full_low, v.full_high) = sim::clopper_pearson_95(v.runs_full, static_cast<int>(v.summary.runs.size()));
+    const int n = static_cast<int>(v.summary.runs.size());
+    std::tie(v.full_low, v.full_high) = sim::clopper_pearson_95(v.runs_full, n);
+    v.below_rate_upper = sim::clopper_pearson_upper_95(n - v.runs_full, n);
     v.meets = meets_requirement(v.summary.runs, requirement, &v.shortfall);
     selection.evaluated.push_back(std::move(v));
     if (selection.evaluated.back().meets) {
@@ -179,6 +193,22 @@ CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
   }
   return selection;
 }
+
+namespace {
+
+nlohmann::json claim_json(const CoverageSelection& s) {
+  if (!s.target_failure_rate) return nullptr;
+  return {{"target_failure_rate", *s.target_failure_rate},
+          {"target_from", s.target_source},
+          {"confidence", 0.95},
+          {"method",
+           "exact (Clopper-Pearson) one-sided upper bound on the rate of runs below full_threshold_percent; "
+           "runs_needed: the least number of runs, none of them below, whose bound is at most the target"},
+          {"runs_needed", s.runs_needed},
+          {"runs_flown", s.requirement.runs}};
+}
+
+}  // namespace
 
 nlohmann::json selection_json(const CoverageSelection& s) {
   const auto& q = s.requirement;
@@ -194,8 +224,11 @@ nlohmann::json selection_json(const CoverageSelection& s) {
                           {"runs", v.summary.runs.size()},
                           {"runs_full", v.runs_full},
                           {"runs_full_ci95", {100.0 * v.full_low, 100.0 * v.full_high}},
+                          {"runs_below_threshold", v.summary.runs.size() - static_cast<std::size_t>(v.runs_full)},
+                          {"below_threshold_upper95", 100.0 * v.below_rate_upper},
                           {"meets", v.meets},
                           {"shortfall", v.shortfall}});
+    if (s.target_failure_rate) candidates.back()["meets_target_bound"] = v.below_rate_upper <= *s.target_failure_rate;
   }
   nlohmann::json skipped = nlohmann::json::array();
   for (const auto& n : s.not_applicable) skipped.push_back({{"name", n.name}, {"reason", n.reason}});
@@ -216,6 +249,7 @@ nlohmann::json selection_json(const CoverageSelection& s) {
                                            : "not met"},
           {"selected", chosen ? nlohmann::json(chosen->name) : nlohmann::json(nullptr)},
           {"candidates", candidates},
+          {"statistical_claim", claim_json(s)},
           {"not_applicable", skipped}};
 }
 

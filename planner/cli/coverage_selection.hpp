@@ -39,6 +39,8 @@ struct CandidateVerdict {
   int runs_full = 0;               // runs at >= the requirement's full_threshold_percent
   double full_low = 0.0;           // exact 95 % interval of the probability that a run is full
   double full_high = 1.0;
+  // The exact one-sided 95 % upper bound on the rate of runs below full_threshold_percent (sim/confidence.hpp).
+  double below_rate_upper = 1.0;
   bool meets = false;
   std::string shortfall;  // why not, e.g. "mean 99.124 % < 99.9 %"; empty when it meets
 };
@@ -49,6 +51,12 @@ struct CoverageSelection {
   std::vector<CandidateNotApplicable> not_applicable;
   std::optional<std::size_t> chosen;  // into `evaluated`: the cheapest that meets the requirement
   bool stopped_by_limit = false;      // a time or memory limit cut the runs short: nothing more is claimed
+  // The statistical claim asked for: the rate of runs below full_threshold_percent bounded by `target_failure_rate`
+  // at 95 % confidence, which needs `runs_needed` runs none of them below (--target-failure-rate, or else
+  // 1 - full_runs_percent; absent when that is not in (0, 1)).
+  std::optional<double> target_failure_rate;
+  std::string target_source;  // "--target-failure-rate" or "full_runs_percent"
+  int runs_needed = 0;
 
   const CandidateVerdict* selected() const { return chosen ? &evaluated[*chosen] : nullptr; }
 };
@@ -87,15 +95,18 @@ bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator:
                        std::string* shortfall = nullptr);
 
 // Flies the candidates, cheapest planned operation time first, until one meets the requirement. `config` gives the
-// threads, progress, deadline and memory bound; its runs and seed are the requirement's.
+// threads, progress, deadline, memory bound and ranks; its runs and seed are the requirement's. `target_failure_rate`
+// (0 < rate < 1) is the claim to state (CoverageSelection::target_failure_rate); it does not change the selection.
 CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
                                       std::vector<CandidateNotApplicable> not_applicable,
                                       const generator::CoverageRequirement& requirement,
-                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config);
+                                      const sim::SurveyScenario& scenario, sim::MonteCarloConfig config,
+                                      std::optional<double> target_failure_rate = std::nullopt);
 
 // {"requirement": {...}, "verdict": "met" | "not met" | "stopped", "selected": name | null,
 //  "candidates": [{name, basis, planned_operation_time_s, coverage_mean, coverage_mean_stderr, coverage_min,
-//  runs, runs_full, runs_full_ci95, meets, shortfall}], "not_applicable": [{name, reason}]}
+//  runs, runs_full, runs_full_ci95, runs_below_threshold, below_threshold_upper95, meets, shortfall, and
+//  meets_target_bound with a target}], "statistical_claim": {...} with a target, "not_applicable": [{name, reason}]}
 nlohmann::json selection_json(const CoverageSelection& selection);
 
 }  // namespace auvplan::cli

@@ -3,11 +3,15 @@
 
 #include <exception>
 #include <iostream>
+#include <memory>
 
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/mpi_ranks.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command(int argc, char** argv) {
   using namespace auvplan::cli;
   CLI::App app{"auvplan: verified mission planning for AUV side-scan-sonar surveys"};
   app.require_subcommand(1);
@@ -43,4 +47,18 @@ int main(int argc, char** argv) {
     std::cerr << "auvplan: internal error: " << e.what() << "\n";
     return kInternal;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace auvplan::cli;
+  std::unique_ptr<MpiSession> mpi;  // under mpirun: every rank runs the command, rank 0 reports (mpi_ranks.hpp)
+  try {
+    mpi = std::make_unique<MpiSession>();
+  } catch (const auvplan::model::InputError& e) {
+    std::cerr << "auvplan: error: " << e.what() << "\n";
+    return kBadInput;
+  }
+  return mpi->finish(run_command(argc, argv));
 }

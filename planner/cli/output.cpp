@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "model/error.hpp"
+#include "planner/cli/mpi_ranks.hpp"
 
 namespace auvplan::cli {
 
@@ -22,6 +23,7 @@ void write_text_output(const std::string& path, const std::string& text) {
     std::cout << text;
     return;
   }
+  if (!writes_outputs()) return;  // under mpirun every rank has the same outputs: rank 0 writes them
   std::ofstream out(path, std::ios::binary);
   if (!out) throw model::InputError(path + ": cannot open file for writing");
   out << text;

@@ -41,6 +41,7 @@
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
 #include "planner/cli/model_check.hpp"
+#include "planner/cli/mpi_ranks.hpp"
 #include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
@@ -73,6 +74,7 @@ struct PlanOptions {
   bool time_limit_given = false;
   int simulate_runs = 0;      // --simulate N: fly the plan and the lawnmower N times (0: not)
   int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
+  std::optional<double> target_failure_rate;  // --target-failure-rate: the claim the coverage check states
   unsigned threads = 0;       // --threads: the Task Planner calls of an iteration and the simulated runs (0: all cores)
 };
 
@@ -83,7 +85,8 @@ nlohmann::json simulated_coverage(const generator::Mission& mission, const gener
                                   const generator::Path& lawnmower, int runs, unsigned threads,
                                   const ResourceLimits& limits) {
   const std::vector<sim::MonteCarloCase> cases{{"planned", planned}, {"lawnmower", lawnmower}};
-  sim::MonteCarloConfig config{runs, 1, threads, isatty(STDERR_FILENO) != 0};
+  sim::MonteCarloConfig config{runs, 1, threads_per_process(threads), isatty(STDERR_FILENO) != 0};
+  config.ranks = process_ranks();
   config.deadline = limits.deadline_before(0.02);
   config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
   const sim::BoundedMonteCarlo mc = sim::run_monte_carlo_bounded(cases, scenario_of(mission), config);
@@ -107,7 +110,12 @@ std::string requirement_text(const CoverageSelection& s) {
   for (const auto& v : s.evaluated) {
     out << "  " << v.name << ": planned " << v.planned_operation_time_s << " s, mean "
         << 100.0 * v.summary.coverage_mean << " %, " << v.runs_full << " of " << v.summary.runs.size()
-        << " full: " << (v.meets ? "meets it" : v.shortfall) << "\n";
+        << " full, below the threshold <= " << 100.0 * v.below_rate_upper << " % of runs (95 % one-sided)"
+        << ": " << (v.meets ? "meets it" : v.shortfall) << "\n";
+  }
+  if (s.target_failure_rate) {
+    out << "  claim: <= " << 100.0 * *s.target_failure_rate << " % of runs below the threshold at 95 % confidence ("
+        << s.target_source << ") needs " << s.runs_needed << " runs with none below; " << q.runs << " were flown\n";
   }
   for (const auto& n : s.not_applicable) out << "  " << n.name << ": not applicable (" << n.reason << ")\n";
   const CandidateVerdict* chosen = s.selected();
@@ -183,12 +191,13 @@ int run_plan(const PlanOptions& o) {
     other = plan_other_edge(mission, so, certified, not_applicable);
     progress("checking the coverage requirement");
     std::vector<CoverageCandidate> candidates = coverage_candidates(mission, certified, not_applicable);
-    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads,
-                                 terminal};
+    sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
+                                 threads_per_process(o.threads), terminal};
+    config.ranks = process_ranks();  // under mpirun: the candidates' runs spread over the ranks
     config.deadline = limits.deadline_before(0.05);
     config.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
     selection = select_for_coverage(std::move(candidates), std::move(not_applicable), *mission.coverage_requirement,
-                                    scenario_of(mission), config);
+                                    scenario_of(mission), config, o.target_failure_rate);
   }
   const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
   const bool other_selected = selected && selected->name == "certified_plan_other_edge" && other && other->result;
@@ -385,6 +394,10 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
                   "planned 3-sigma (>= 99 %) and the flown operation time (within 2 %); a plan whose model does not "
                   "hold is not certified (default 20, 0 to skip)")
       ->check(CLI::Range(0, 100000));
+  cmd->add_option("--target-failure-rate", options->target_failure_rate,
+                  "For a mission with a coverage_requirement: the claim 'at most this fraction of runs below its "
+                  "full_threshold_percent at 95 % confidence' to state in the certificate (default: 1 - "
+                  "full_runs_percent), with the runs it needs (e.g. 0.001: 2995)");
   cmd->add_option("--threads", options->threads,
                   "Worker threads for the Task Planner calls of each iteration and for the simulated runs (default: "
                   "all cores); the plan does not depend on it unless the time limit cuts the planning short");

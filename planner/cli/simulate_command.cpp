@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -21,11 +22,13 @@
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/mpi_ranks.hpp"
 #include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
 #include "planner/system/planning_system.hpp"
+#include "sim/confidence.hpp"
 #include "sim/leg_diagnostics.hpp"
 #include "sim/monte_carlo.hpp"
 #include "sim/report.hpp"
@@ -50,6 +53,7 @@ struct SimulateOptions {
   double planning_time_s = 4.0;
   int diagnose = 0;
   bool mid_leg_fixes = false;
+  std::optional<double> target_failure_rate;  // --target-failure-rate: the claim to state (sim/confidence.hpp)
   LimitOptions limits{.time_limit_s = 3600.0};
 };
 
@@ -91,6 +95,33 @@ void print_diagnostics(const generator::Mission& m, const std::vector<sim::Monte
   }
 }
 
+// Under mpirun (rank 0, stderr): what spreading the runs cost: the waiting for the slowest rank, then the exchange
+// of the shares, given per run for the scaling estimate (docs/benchmarks.md, "Monte Carlo on MPI").
+void print_exchange_cost(const sim::BoundedMonteCarlo::Exchange& e, std::size_t runs) {
+  std::fprintf(stderr,
+               "auvplan: %d ranks: runs %.3f s on rank 0, %.3f s on the slowest; then waiting %.4f s, exchange "
+               "%.4f s (%.2f us per run, %zu bytes)\n",
+               e.ranks, e.own_runs_s, e.slowest_runs_s, e.waiting_s, e.exchange_s,
+               1e6 * e.exchange_s / static_cast<double>(std::max<std::size_t>(runs, 1)), e.bytes);
+}
+
+// --target-failure-rate R: the runs a claim "at most R of missions are not full, at 95 % confidence" needs (none of
+// them below 99.5 %), and whether each path's sample already supports it.
+nlohmann::json claim_json(double target, const std::vector<sim::MonteCarloSummary>& summaries) {
+  nlohmann::json paths = nlohmann::json::object();
+  for (const auto& s : summaries) {
+    if (s.runs.empty()) continue;
+    paths[s.name] = {{"runs_not_full", static_cast<int>(s.runs.size()) - s.runs_full},
+                     {"runs_not_full_upper95", 100.0 * s.not_full_rate_upper},
+                     {"meets_target_bound", s.not_full_rate_upper <= target}};
+  }
+  return {{"target_failure_rate", target},
+          {"confidence", 0.95},
+          {"method", "exact (Clopper-Pearson) one-sided upper bound on the rate of runs below 99.5 % coverage"},
+          {"runs_needed", sim::runs_needed_for_bound_95(target)},
+          {"paths", paths}};
+}
+
 int run_simulate(const SimulateOptions& o) {
   const ResourceLimits limits(o.limits);
   const auto t0 = std::chrono::steady_clock::now();
@@ -99,6 +130,8 @@ int run_simulate(const SimulateOptions& o) {
     throw model::InputError("--baseline must be 'lawnmower' or 'none', not '" + o.baseline + "'");
   }
   if (!(o.noise_scale >= 0.0)) throw model::InputError("--noise-scale must be a non-negative number");
+  if (o.target_failure_rate && !(*o.target_failure_rate > 0.0 && *o.target_failure_rate < 1.0))
+    throw model::InputError("--target-failure-rate must be a fraction between 0 and 1 (e.g. 0.001)");
   const generator::Mission mission = generator::load_mission(o.mission);
   system::SystemOptions planning;
   planning.time_limit_s = std::min(o.planning_time_s, 0.5 * limits.left_s());
@@ -126,12 +159,14 @@ int run_simulate(const SimulateOptions& o) {
     std::vector<CandidateNotApplicable> not_applicable;
     std::vector<CertifiedPath> certified{{"certified_plan", final.path}};
     plan_other_edge(mission, planning, certified, not_applicable);
-    sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed, o.threads,
-                                true};
+    sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
+                                threads_per_process(o.threads), true};
+    check.ranks = process_ranks();
     check.deadline = limits.deadline_before(0.03);
     check.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
     selection = select_for_coverage(coverage_candidates(mission, certified, not_applicable), std::move(not_applicable),
-                                    *mission.coverage_requirement, scenario_of(mission), check);
+                                    *mission.coverage_requirement, scenario_of(mission), check,
+                                    o.target_failure_rate);
   }
   const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
   const std::string planned_name = selected ? selected->name : "certified_plan";
@@ -140,12 +175,14 @@ int run_simulate(const SimulateOptions& o) {
   // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
   if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
 
-  sim::MonteCarloConfig config{o.runs, o.seed, o.threads, true};
+  sim::MonteCarloConfig config{o.runs, o.seed, threads_per_process(o.threads), true};
+  config.ranks = process_ranks();  // under mpirun: run i on rank i % N, every rank gets every result
   config.deadline = limits.deadline_before(0.03);  // a run ending there still computes its coverage
   config.memory_limit_bytes = limits.memory_left_bytes();
   if (config.memory_limit_bytes == 0) config.memory_limit_bytes = 1;  // none left: no run fits
   const sim::BoundedMonteCarlo bounded = sim::run_monte_carlo_bounded(cases, scenario, config);
   const auto& summaries = bounded.summaries;
+  if (bounded.exchange) print_exchange_cost(*bounded.exchange, static_cast<std::size_t>(o.runs) * cases.size());
   const Stop stopped = bounded.stopped == sim::BoundedMonteCarlo::Stop::Timeout  ? Stop::Timeout
                        : bounded.stopped == sim::BoundedMonteCarlo::Stop::Memory ? Stop::Memory
                                                                                  : Stop::None;
@@ -160,8 +197,9 @@ int run_simulate(const SimulateOptions& o) {
                         {"planned_path", planned_name},
                         {"wall_s", wall}};
   if (selection) out["coverage_requirement"] = selection_json(*selection);
+  if (o.target_failure_rate) out["statistical_claim"] = claim_json(*o.target_failure_rate, summaries);
   out["navigation"] = navigation_summary(mission);
-  if (!o.directory.empty()) {
+  if (!o.directory.empty() && writes_outputs()) {
     std::error_code ec;
     std::filesystem::create_directories(o.directory, ec);
     if (ec) throw model::InputError(o.directory + ": cannot create the output directory: " + ec.message());
@@ -183,7 +221,7 @@ int run_simulate(const SimulateOptions& o) {
                         sim::trajectory_svg(scenario.area, c.path, t, map, title));
     }
   }
-  if (o.diagnose > 0 && stopped == Stop::None) print_diagnostics(mission, cases, scenario, o);
+  if (o.diagnose > 0 && stopped == Stop::None && writes_outputs()) print_diagnostics(mission, cases, scenario, o);
   out.update(limits.report(stopped));
   if (o.json) {
     std::cout << out.dump(2) << "\n";
@@ -201,6 +239,14 @@ int run_simulate(const SimulateOptions& o) {
     }
     std::cout << navigation_line(mission) << "\n" << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
               << " runs of " << cases.size() << " path(s)\n";
+    if (o.target_failure_rate) {
+      const nlohmann::json claim = claim_json(*o.target_failure_rate, summaries);
+      std::cout << "claim: <= " << 100.0 * *o.target_failure_rate << " % of runs below 99.5 % at 95 % confidence needs "
+                << claim["runs_needed"].get<int>() << " runs with none below;";
+      for (const auto& [name, p] : claim["paths"].items())
+        std::cout << " " << name << (p["meets_target_bound"].get<bool>() ? " supports it" : " does not yet");
+      std::cout << "\n";
+    }
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory") << " limit after "
                 << bounded.runs_completed << " of " << o.runs << " runs\n";
@@ -217,7 +263,8 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("mission", options->mission, "Mission JSON (docs/mission-format.md)")->required();
   cmd->add_option("--runs", options->runs, "Number of runs per path (default 100)");
   cmd->add_option("--seed", options->seed, "Seed of run 0; run i uses seed + i (default 1)");
-  cmd->add_option("--threads", options->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", options->threads,
+                  "Worker threads (default: all cores; under mpirun, per rank: the cores over the node's ranks)");
   cmd->add_option("--baseline", options->baseline, "Baseline path: lawnmower (default) or none");
   cmd->add_option("--noise-scale", options->noise_scale,
                   "Multiply every sensor noise and the start position error by this (default 1)");
@@ -233,6 +280,9 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_flag("--mid-leg-fixes", options->mid_leg_fixes,
                 "Also fly the mid-leg-fix pattern (GPS fixes in the middle of the legs, equal overlap; not a plan "
                 "of the planning system) as path mid_leg_fixes");
+  cmd->add_option("--target-failure-rate", options->target_failure_rate,
+                  "State the claim 'at most this fraction of runs below 99.5 % (and below the coverage requirement's "
+                  "threshold) at 95 % confidence': the runs it needs and whether each path supports it (e.g. 0.001)");
   cmd->add_flag("--json", options->json, "Print the summary as JSON");
   cmd->callback([options, &selected] { selected = [options] { return run_simulate(*options); }; });
 }

@@ -19,3 +19,13 @@ auvplan_add_test_executable(cli_tests
 target_link_libraries(cli_tests PRIVATE cli_support model nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>")
 add_dependencies(cli_tests auvplan)
+
+# auvplan under mpirun against the single process (tests/cli/mpi_ranks_test.cpp): only when built with MPI.
+if(AUVPLAN_WITH_MPI)
+  auvplan_add_test_executable(mpi_tests run_program.cpp mpi_ranks_test.cpp)
+  target_link_libraries(mpi_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_compile_definitions(mpi_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>"
+                                               AUVPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}"
+                                               AUVPLAN_MPI_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/mpi_lsan.supp")
+  add_dependencies(mpi_tests auvplan)
+endif()

@@ -45,11 +45,17 @@ std::string temporary_file(const std::string& name, const std::string& content) 
 }
 
 ProgramResult run_auvplan(const std::vector<std::string>& arguments) {
+  std::vector<std::string> command{AUVPLAN_PROGRAM};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  return run_program(command);
+}
+
+ProgramResult run_program(const std::vector<std::string>& command, const std::vector<std::string>& environment) {
   static int counter = 0;
   const auto out_path = scratch_directory() / ("out" + std::to_string(counter) + ".txt");
   const auto err_path = scratch_directory() / ("err" + std::to_string(counter++) + ".txt");
-  std::vector<std::string> argv_storage{AUVPLAN_PROGRAM};
-  argv_storage.insert(argv_storage.end(), arguments.begin(), arguments.end());
+  std::vector<std::string> argv_storage = command;
+  std::vector<std::string> env_storage = environment;
   std::vector<char*> argv;
   for (std::string& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -60,6 +66,7 @@ ProgramResult run_auvplan(const std::vector<std::string>& arguments) {
     const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
     if (out < 0 || err < 0 || dup2(out, 1) < 0 || dup2(err, 2) < 0) _exit(127);
+    for (std::string& e : env_storage) putenv(e.data());
     execv(argv[0], argv.data());
     _exit(127);
   }

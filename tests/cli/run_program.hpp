@@ -14,6 +14,10 @@ struct ProgramResult {
 // Runs AUVPLAN_PROGRAM with `arguments` (each passed as one argument, no shell).
 ProgramResult run_auvplan(const std::vector<std::string>& arguments);
 
+// Runs the program command[0] (a path) with the rest as its arguments, with `environment` ("NAME=value") added to
+// the child's environment only.
+ProgramResult run_program(const std::vector<std::string>& command, const std::vector<std::string>& environment = {});
+
 // The whole content of a file ("" when it cannot be read).
 std::string slurp(const std::string& path);
 

@@ -5,6 +5,7 @@ auvplan_add_test_executable(sim_tests
   swaths_test.cpp
   confidence_test.cpp
   monte_carlo_test.cpp
+  run_exchange_test.cpp
   leg_diagnostics_test.cpp
   report_test.cpp
 )

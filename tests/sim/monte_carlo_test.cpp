@@ -4,10 +4,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "model/error.hpp"
 #include "sim/monte_carlo.hpp"
 #include "tests/sim/test_paths.hpp"
+#include "tests/sim/thread_ranks.hpp"
 
 namespace {
 
@@ -153,4 +156,70 @@ TEST_CASE("the run inspector sees every completed run's trajectory once, at its 
   for (std::size_t c = 0; c < 2; ++c) {
     for (std::size_t i = 0; i < 3; ++i) CHECK(seen[c * 3 + i] == summaries[c].runs[i].operation_time_s);
   }
+}
+
+TEST_CASE("spread over 2 and 3 ranks (threads here, MPI ranks in auvplan), every rank returns one process's numbers") {
+  const SurveyScenario scenario = small_scenario();
+  const std::vector<MonteCarloCase> cases{{"lawnmower", testing::lawnmower(200.0, 150.0, 25.0, 10.0, 1.5)},
+                                          {"dense", testing::lawnmower(200.0, 150.0, 20.0, 10.0, 1.5)}};
+  const MonteCarloConfig config{7, 100, 1, false};
+  const BoundedMonteCarlo one = run_monte_carlo_bounded(cases, scenario, config);
+  for (const int size : {2, 3}) {
+    CAPTURE(size);
+    std::vector<BoundedMonteCarlo> got(static_cast<std::size_t>(size));
+    testing::ThreadRanks(size).run([&](RankGroup& group) {
+      MonteCarloConfig spread = config;
+      spread.ranks = &group;
+      got[static_cast<std::size_t>(group.rank())] = run_monte_carlo_bounded(cases, scenario, spread);
+    });
+    for (const auto& g : got) {
+      CHECK(g.stopped == BoundedMonteCarlo::Stop::None);
+      CHECK(g.runs_completed == 7);
+      REQUIRE(g.exchange);
+      CHECK(g.exchange->ranks == size);
+      CHECK(g.peak_accounted_bytes == one.peak_accounted_bytes);
+      for (std::size_t c = 0; c < 2; ++c) {
+        REQUIRE(g.summaries[c].runs.size() == 7);
+        for (std::size_t i = 0; i < 7; ++i) {
+          CHECK(g.summaries[c].runs[i].seed == 100 + i);
+          CHECK(same_bits(g.summaries[c].runs[i].coverage, one.summaries[c].runs[i].coverage));
+          CHECK(same_bits(g.summaries[c].runs[i].estimated_coverage, one.summaries[c].runs[i].estimated_coverage));
+          CHECK(same_bits(g.summaries[c].runs[i].operation_time_s, one.summaries[c].runs[i].operation_time_s));
+        }
+        CHECK(same_bits(g.summaries[c].coverage_mean, one.summaries[c].coverage_mean));
+        CHECK(same_bits(g.summaries[c].coverage_mean_stderr, one.summaries[c].coverage_mean_stderr));
+        CHECK(same_bits(g.summaries[c].coverage_p5, one.summaries[c].coverage_p5));
+      }
+    }
+  }
+}
+
+TEST_CASE("ranks that fly different Monte Carlos are told so, on every rank, instead of mixing their runs") {
+  const SurveyScenario scenario = small_scenario();
+  std::vector<int> refused(2, 0);
+  testing::ThreadRanks(2).run([&](RankGroup& group) {
+    MonteCarloConfig config{3, group.rank() == 0 ? 100u : 200u, 1, false};  // rank 1 planned other seeds
+    config.ranks = &group;
+    try {
+      run_monte_carlo_bounded({{"lawnmower", testing::lawnmower(200.0, 150.0, 25.0, 10.0, 1.5)}}, scenario, config);
+    } catch (const std::runtime_error& e) {
+      refused[static_cast<std::size_t>(group.rank())] = std::string(e.what()).find("flew other") != std::string::npos;
+    }
+  });
+  CHECK(refused == std::vector<int>{1, 1});
+}
+
+TEST_CASE("a run that fails on one rank fails the Monte Carlo on every rank, an input error staying one") {
+  std::vector<std::string> errors(2);
+  testing::ThreadRanks(2).run([&](RankGroup& group) {
+    MonteCarloConfig config{1, 100, 1, false};  // one run: rank 0 flies it, rank 1 flies none
+    config.ranks = &group;
+    try {
+      run_monte_carlo_bounded({{"empty", auvplan::generator::Path{}}}, small_scenario(), config);
+    } catch (const auvplan::model::InputError& e) {
+      errors[static_cast<std::size_t>(group.rank())] = e.what();
+    }
+  });
+  CHECK(errors[0] == "simulate: the path has no segments");
+  CHECK(errors[1] == errors[0]);  // learnt from rank 0's share
 }

@@ -1,0 +1,81 @@
+// auvplan under mpirun (planner/cli/mpi_ranks.cpp): 2 ranks give the single process's JSON apart from the timings,
+// for simulate and for the coverage-requirement check. Registered only when auvplan is built with MPI.
+#include <doctest/doctest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "tests/cli/run_program.hpp"
+
+namespace {
+
+using auvplan::cli_test::ProgramResult;
+
+// Open MPI refuses to run as root (CI and the developers' machines) unless told so; 2 ranks may exceed the free
+// cores; hwloc's GL probe would try X displays (TCP ports 6000+, where other tests' servers may listen). In the asan
+// build, LeakSanitizer is told of Open MPI's own allocations kept past MPI_Finalize.
+const std::vector<std::string> kMpiEnvironment{
+    "OMPI_ALLOW_RUN_AS_ROOT=1",
+    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+    "OMPI_MCA_rmaps_base_oversubscribe=1",
+    "HWLOC_COMPONENTS=-gl",
+#ifdef AUVPLAN_SANITIZED
+    "LSAN_OPTIONS=suppressions=" AUVPLAN_MPI_LSAN_SUPPRESSIONS,
+#endif
+};
+
+ProgramResult run_mpi(int ranks, const std::vector<std::string>& arguments) {
+  std::vector<std::string> command{AUVPLAN_MPIEXEC, "-np", std::to_string(ranks), AUVPLAN_PROGRAM};
+  command.insert(command.end(), arguments.begin(), arguments.end());
+  return auvplan::cli_test::run_program(command, kMpiEnvironment);
+}
+
+// The JSON without what measures time or memory (wall_s, time_s, peak_rss_mib, accounted_mib).
+nlohmann::json without_timings(const std::string& text) {
+  nlohmann::json j = nlohmann::json::parse(text);
+  for (const char* key : {"wall_s", "time_s", "peak_rss_mib", "accounted_mib"}) j.erase(key);
+  return j;
+}
+
+std::string example(const std::string& name) {
+  return std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/" + name;
+}
+
+}  // namespace
+
+TEST_CASE("mpirun -np 2 auvplan simulate gives the single process's JSON, apart from the timings") {
+  const std::vector<std::string> args{"simulate", example("coverage-600x350.json"), "--runs", "6", "--threads", "1",
+                                      "--json"};
+  const ProgramResult alone = auvplan::cli_test::run_auvplan(args);
+  REQUIRE(alone.exit_code == 0);
+  const ProgramResult spread = run_mpi(2, args);
+  INFO(spread.err);
+  REQUIRE(spread.exit_code == 0);
+  CHECK(without_timings(spread.out) == without_timings(alone.out));
+  CHECK(without_timings(spread.out)["runs_completed"] == 6);
+  // Rank 0 alone prints: one JSON document, and the cost of the exchange on stderr.
+  CHECK(spread.err.find("auvplan: 2 ranks: runs") != std::string::npos);
+}
+
+TEST_CASE("mpirun -np 2: the coverage-requirement check and its claim are the single process's") {
+  const std::vector<std::string> args{"simulate",
+                                      example("coverage-600x350-requirement.json"),
+                                      "--runs",
+                                      "2",
+                                      "--threads",
+                                      "1",
+                                      "--target-failure-rate",
+                                      "0.001",
+                                      "--json"};
+  const ProgramResult alone = auvplan::cli_test::run_auvplan(args);
+  REQUIRE(alone.exit_code == 0);
+  const ProgramResult spread = run_mpi(2, args);
+  INFO(spread.err);
+  REQUIRE(spread.exit_code == 0);
+  const nlohmann::json j = without_timings(spread.out);
+  CHECK(j == without_timings(alone.out));
+  CHECK(j["coverage_requirement"]["statistical_claim"]["runs_needed"] == 2995);
+  CHECK(j["statistical_claim"]["runs_needed"] == 2995);
+}
