@@ -25,7 +25,6 @@ if(AUVPLAN_WITH_MPI)
   auvplan_add_test_executable(mpi_tests run_program.cpp mpi_ranks_test.cpp)
   target_link_libraries(mpi_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(mpi_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>"
-                                               AUVPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}"
-                                               AUVPLAN_MPI_LSAN_SUPPRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/mpi_lsan.supp")
+                                               AUVPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(mpi_tests auvplan)
 endif()

@@ -15,14 +15,14 @@ using auvplan::cli_test::ProgramResult;
 
 // Open MPI refuses to run as root (CI and the developers' machines) unless told so; 2 ranks may exceed the free
 // cores; hwloc's GL probe would try X displays (TCP ports 6000+, where other tests' servers may listen). In the asan
-// build, LeakSanitizer is told of Open MPI's own allocations kept past MPI_Finalize.
+// build LeakSanitizer is off for these runs only: Open MPI keeps allocations past MPI_Finalize in components it has
+// unloaded by then (reported from "<unknown module>", which no suppression can name). auvplan's own code is checked
+// for leaks by every other test; ASan's and UBSan's other checks stay on here.
 const std::vector<std::string> kMpiEnvironment{
-    "OMPI_ALLOW_RUN_AS_ROOT=1",
-    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
-    "OMPI_MCA_rmaps_base_oversubscribe=1",
+    "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1", "OMPI_MCA_rmaps_base_oversubscribe=1",
     "HWLOC_COMPONENTS=-gl",
 #ifdef AUVPLAN_SANITIZED
-    "LSAN_OPTIONS=suppressions=" AUVPLAN_MPI_LSAN_SUPPRESSIONS,
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1",
 #endif
 };
 
