@@ -61,8 +61,8 @@ MonteCarloSummary summarize(std::string name, std::vector<RunResult> runs) {
   const auto interval = clopper_pearson_95(s.runs_full, static_cast<int>(s.runs.size()));
   s.full_probability_low = interval.first;
   s.full_probability_high = interval.second;
-  s.not_full_rate_upper = clopper_pearson_upper_95(static_cast<int>(s.runs.size()) - s.runs_full,
-                                                   static_cast<int>(s.runs.size()));
+  s.not_full_rate_upper =
+      clopper_pearson_upper_95(static_cast<int>(s.runs.size()) - s.runs_full, static_cast<int>(s.runs.size()));
   std::sort(coverage.begin(), coverage.end());
   s.coverage_min = coverage.front();
   const auto rank = static_cast<std::size_t>(std::ceil(0.05 * n));

@@ -60,11 +60,12 @@ std::string format_table(const std::vector<MonteCarloSummary>& summaries) {
                   100.0 * s.estimated_coverage_mean, s.operation_time_mean_s, s.runs_full, s.runs_below_96);
     out << line;
     if (!s.runs.empty()) {
-      std::snprintf(line, sizeof line,
-                    "             mean %.3f %% +- %.3f (standard error); full runs: 95 %% interval %.1f-%.1f %% of runs; "
-                    "not full: <= %.2f %% of runs (95 %% one-sided)\n",
-                    100.0 * s.coverage_mean, 100.0 * s.coverage_mean_stderr, 100.0 * s.full_probability_low,
-                    100.0 * s.full_probability_high, 100.0 * s.not_full_rate_upper);
+      std::snprintf(
+          line, sizeof line,
+          "             mean %.3f %% +- %.3f (standard error); full runs: 95 %% interval %.1f-%.1f %% of runs; "
+          "not full: <= %.2f %% of runs (95 %% one-sided)\n",
+          100.0 * s.coverage_mean, 100.0 * s.coverage_mean_stderr, 100.0 * s.full_probability_low,
+          100.0 * s.full_probability_high, 100.0 * s.not_full_rate_upper);
       out << line;
     }
     if (s.runs_incomplete > 0) out << "  (" << s.runs_incomplete << " runs stopped by the time limit)\n";
@@ -88,9 +89,9 @@ nlohmann::json summaries_json(const std::vector<MonteCarloSummary>& summaries, b
                         {"runs_not_full_upper95", 100.0 * s.not_full_rate_upper}};
     if (s.runs.empty()) {
       // No run completed (a limit came first): no statistic exists, and a 0 would read as a measured 0 %.
-      for (const char* key : {"coverage_mean", "coverage_min", "coverage_p5", "estimated_coverage_mean",
-                              "operation_time_mean_s", "coverage_mean_stderr", "runs_full_ci95",
-                              "runs_not_full_upper95"}) {
+      for (const char* key :
+           {"coverage_mean", "coverage_min", "coverage_p5", "estimated_coverage_mean", "operation_time_mean_s",
+            "coverage_mean_stderr", "runs_full_ci95", "runs_not_full_upper95"}) {
         j[key] = nullptr;
       }
     }

@@ -30,13 +30,13 @@
 #include <stdexcept>
 
 #include "generator/geojson.hpp"
-#include "generator/imc_plan.hpp"
-#include "generator/lawnmower.hpp"
-#include "generator/mission.hpp"
 #include "generator/imc/codec.hpp"
 #include "generator/imc/json.hpp"
 #include "generator/imc/plan_check.hpp"
 #include "generator/imc/plan_limits_json.hpp"
+#include "generator/imc_plan.hpp"
+#include "generator/lawnmower.hpp"
+#include "generator/mission.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"

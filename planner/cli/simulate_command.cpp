@@ -165,8 +165,7 @@ int run_simulate(const SimulateOptions& o) {
     check.deadline = limits.deadline_before(0.03);
     check.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
     selection = select_for_coverage(coverage_candidates(mission, certified, not_applicable), std::move(not_applicable),
-                                    *mission.coverage_requirement, scenario_of(mission), check,
-                                    o.target_failure_rate);
+                                    *mission.coverage_requirement, scenario_of(mission), check, o.target_failure_rate);
   }
   const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
   const std::string planned_name = selected ? selected->name : "certified_plan";
@@ -176,7 +175,7 @@ int run_simulate(const SimulateOptions& o) {
   if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
 
   sim::MonteCarloConfig config{o.runs, o.seed, threads_per_process(o.threads), true};
-  config.ranks = process_ranks();  // under mpirun: run i on rank i % N, every rank gets every result
+  config.ranks = process_ranks();                  // under mpirun: run i on rank i % N, every rank gets every result
   config.deadline = limits.deadline_before(0.03);  // a run ending there still computes its coverage
   config.memory_limit_bytes = limits.memory_left_bytes();
   if (config.memory_limit_bytes == 0) config.memory_limit_bytes = 1;  // none left: no run fits

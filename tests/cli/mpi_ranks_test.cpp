@@ -19,7 +19,9 @@ using auvplan::cli_test::ProgramResult;
 // unloaded by then (reported from "<unknown module>", which no suppression can name). auvplan's own code is checked
 // for leaks by every other test; ASan's and UBSan's other checks stay on here.
 const std::vector<std::string> kMpiEnvironment{
-    "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1", "OMPI_MCA_rmaps_base_oversubscribe=1",
+    "OMPI_ALLOW_RUN_AS_ROOT=1",
+    "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+    "OMPI_MCA_rmaps_base_oversubscribe=1",
     "HWLOC_COMPONENTS=-gl",
 #ifdef AUVPLAN_SANITIZED
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1",

@@ -40,7 +40,7 @@ TEST_CASE("Clopper-Pearson one-sided 95 % upper bounds on a failure rate") {
 }
 
 TEST_CASE("Runs needed, all without a failure, for a 95 % bound on the failure rate") {
-  // The claim: fewer than 0.1 % of missions miss at 95 % confidence needs 2995 runs (2994 bound it at 0.100008 %).
+  // The claim: fewer than 0.1 % of missions miss at 95 % confidence needs 2995 runs (2994 give 0.100008 %).
   CHECK(runs_needed_for_bound_95(0.001) == 2995);
   CHECK(clopper_pearson_upper_95(0, 2995) <= 0.001);
   CHECK(clopper_pearson_upper_95(0, 2994) > 0.001);
