@@ -53,7 +53,7 @@ target_link_libraries(generator PUBLIC model Eigen3::Eigen nlohmann_json::nlohma
 target_include_directories(generator SYSTEM PRIVATE ${GEOGRAPHICLIB_INCLUDE_DIR})
 
 # CGAL's arrangements (under its Boolean set operations) downcast their face iterators to a type the object is not,
-# which UBSan's vptr check reports (CGAL's idiom, not ours): those two files are built without that one check.
+# which UBSan's vptr check reports (CGAL's idiom, not ours): the one file using them is built without that check.
 if(AUVPLAN_SANITIZE)
-  set_source_files_properties(area_region.cpp uncovered_region.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+  set_source_files_properties(area_region.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
 endif()

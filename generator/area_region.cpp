@@ -119,6 +119,12 @@ double difference_area_m2(const Region& a, const Region& b) {
   return CGAL::to_double(set_area(set));
 }
 
+Region difference_regions(const Region& a, const Region& b) {
+  PolygonSet set = to_set(a);
+  set.difference(to_set(b));
+  return to_region(set);
+}
+
 Region join_regions(const Region& a, const Region& b) {
   PolygonSet set = to_set(a);
   set.join(to_set(b));

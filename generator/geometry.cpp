@@ -25,7 +25,9 @@ Polygon to_cgal(const Polygon2& polygon) {
   return p;
 }
 
-Point2 from_cgal(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+Point2 from_cgal(const Point& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
 
 }  // namespace
 
@@ -57,7 +59,9 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const
   return std::nullopt;
 }
 
-double polygon_area_m2(const Polygon2& polygon) { return std::abs(CGAL::to_double(to_cgal(polygon).area())); }
+double polygon_area_m2(const Polygon2& polygon) {
+  return std::abs(CGAL::to_double(to_cgal(polygon).area()));
+}
 
 Polygon2 min_area_rectangle(const Polygon2& polygon) {
   std::vector<Point> points;
@@ -70,6 +74,15 @@ Polygon2 min_area_rectangle(const Polygon2& polygon) {
   Polygon2 result;
   for (const Point& p : rectangle) result.push_back(from_cgal(p));
   return result;
+}
+
+Polygon2 convex_hull(const std::vector<Point2>& points) {
+  std::vector<Point> in, out;
+  for (const Point2& p : points) in.emplace_back(p.x_m, p.y_m);
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));
+  Polygon2 hull;
+  for (const Point& p : out) hull.push_back(from_cgal(p));
+  return hull;
 }
 
 Point2 centroid(const Polygon2& polygon) {

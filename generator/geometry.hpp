@@ -14,6 +14,8 @@ double polygon_area_m2(const Polygon2& polygon);  // absolute value
 // The minimum-area enclosing rectangle (CGAL::min_rectangle_2 of the convex hull), counter-clockwise corners.
 Polygon2 min_area_rectangle(const Polygon2& polygon);
 Point2 centroid(const Polygon2& polygon);  // area centroid
+// The convex hull of the points, counter-clockwise (empty for no points).
+Polygon2 convex_hull(const std::vector<Point2>& points);
 bool contains(const Polygon2& polygon, Point2 p);  // inside or on the boundary
 double distance_to_boundary_m(const Polygon2& polygon, Point2 p);
 // 0 inside or on the boundary, else the distance to the boundary.

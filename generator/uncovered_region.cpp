@@ -1,39 +1,18 @@
 #include "generator/uncovered_region.hpp"
 
 #include <cmath>
-#include <list>
 
-#include <CGAL/Boolean_set_operations_2.h>
-#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
-#include <CGAL/Polygon_set_2.h>
-#include <CGAL/convex_hull_2.h>
+#include "generator/area_decomposition.hpp"
+#include "generator/geometry.hpp"
 
 namespace auvplan::generator {
 namespace {
 
-// Exact constructions: the differences' vertices are intersection points of nearly parallel swath edges.
-using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using Point = Kernel::Point_2;
-using Polygon = CGAL::Polygon_2<Kernel>;
-using PolygonWithHoles = CGAL::Polygon_with_holes_2<Kernel>;
-
-Polygon to_cgal(const Polygon2& polygon) {
-  Polygon p;
-  for (const Point2& v : polygon) p.push_back(Point(v.x_m, v.y_m));
-  if (p.size() >= 3 && p.is_clockwise_oriented()) p.reverse_orientation();
-  return p;
-}
-
-Polygon2 from_cgal(const Polygon& polygon) {
-  Polygon2 out;
-  for (const Point& v : polygon.vertices()) out.push_back({CGAL::to_double(v.x()), CGAL::to_double(v.y())});
-  return out;
-}
-
-double perimeter_m(const Polygon& polygon) {
+double perimeter_m(const Polygon2& ring) {
   double sum = 0.0;
-  for (auto e = polygon.edges_begin(); e != polygon.edges_end(); ++e) {
-    sum += std::sqrt(CGAL::to_double(e->squared_length()));
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    sum += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
   }
   return sum;
 }
@@ -49,27 +28,22 @@ Polygon2 swath_rectangle(Point2 a, Point2 b, double half_width_m) {
 
 UncoveredRegion uncovered_region(const Polygon2& area, const std::vector<Polygon2>& swaths, double min_width_m) {
   UncoveredRegion region;
-  const Polygon outline = to_cgal(area);
-  region.area_m2 = std::abs(CGAL::to_double(outline.area()));
-  CGAL::Polygon_set_2<Kernel> remaining(outline);
+  region.area_m2 = polygon_area_m2(area);
+  Region imaged;
   for (const Polygon2& swath : swaths) {
-    if (swath.size() >= 3) remaining.difference(to_cgal(swath));
+    if (swath.size() >= 3) imaged.push_back({swath, {}});
   }
-  std::list<PolygonWithHoles> pieces;
-  remaining.polygons_with_holes(std::back_inserter(pieces));
-  std::vector<Point> hull_input;
-  for (const PolygonWithHoles& piece : pieces) {
-    double piece_m2 = CGAL::to_double(piece.outer_boundary().area());
-    for (auto h = piece.holes_begin(); h != piece.holes_end(); ++h) piece_m2 -= std::abs(CGAL::to_double(h->area()));
-    const double mean_width_m = 2.0 * piece_m2 / perimeter_m(piece.outer_boundary());
-    if (mean_width_m < min_width_m) continue;
+  std::vector<Point2> hull_input;
+  // The exact difference (CGAL, in area_region.cpp: the one place of the generator's Boolean set operations).
+  for (const SurveyArea& piece : difference_regions({{area, {}}}, imaged)) {
+    double piece_m2 = polygon_area_m2(piece.outline);
+    for (const Polygon2& hole : piece.holes) piece_m2 -= polygon_area_m2(hole);
+    if (2.0 * piece_m2 / perimeter_m(piece.outline) < min_width_m) continue;
     region.uncovered_m2 += piece_m2;
-    region.pieces.push_back(from_cgal(piece.outer_boundary()));
-    hull_input.insert(hull_input.end(), piece.outer_boundary().vertices_begin(), piece.outer_boundary().vertices_end());
+    region.pieces.push_back(piece.outline);
+    hull_input.insert(hull_input.end(), piece.outline.begin(), piece.outline.end());
   }
-  std::vector<Point> hull;
-  CGAL::convex_hull_2(hull_input.begin(), hull_input.end(), std::back_inserter(hull));
-  for (const Point& p : hull) region.hull.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y())});
+  region.hull = convex_hull(hull_input);
   return region;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// What of a survey area the swaths imaged so far leave uncovered (CGAL's Boolean set operations stay in
-// uncovered_region.cpp): the re-plan of `auvplan dispatch --replan` surveys it.
+// What of a survey area the swaths imaged so far leave uncovered (the exact difference of area_decomposition.hpp):
+// the re-plan of `auvplan dispatch --replan` surveys it.
 #include <vector>
 
 #include "generator/mission.hpp"

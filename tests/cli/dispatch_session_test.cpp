@@ -69,6 +69,27 @@ imc::Packet started(DispatchSession& s) {
   return imc::decode(out.front());
 }
 
+// Re-planning on: the 3-sigma from 5 m, growing 0.01 per m on legs and 0.02 elsewhere, 2 m after a fix.
+cli::DispatchConfig replan_config(double cross_track_m) {
+  cli::DispatchConfig c = config();
+  c.replan = true;
+  c.replan_cross_track_m = cross_track_m;
+  c.initial_uncertainty_m = 5.0;
+  c.growth_straight_per_m = 0.01;
+  c.growth_turning_per_m = 0.02;
+  c.fix_uncertainty_m = 2.0;
+  return c;
+}
+
+// The plan accepted and maneuver 1, the 200 m leg north, flown to its end in 10 m steps at 1.2 m/s, `east_m` off its
+// line: 7 m of 3-sigma there.
+void fly_first_leg(DispatchSession& s, double east_m) {
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
+  for (int k = 0; k <= 20; ++k) (void)s.on_packet(from_vehicle(at_home(10.0 * k, east_m), 102.0 + 8.3 * k), 0.3);
+}
+
 }  // namespace
 
 TEST_CASE("the START goes to the address the vehicle's EstimatedState came from, with the plan and the request id") {
@@ -261,19 +282,8 @@ TEST_CASE("a plan far from the vehicle is not sent") {
 }
 
 TEST_CASE("re-planning: a GPS fix beyond the flown 3-sigma and a survey leg off its line ask for a re-plan") {
-  cli::DispatchConfig c = config();
-  c.replan = true;
-  c.replan_cross_track_m = 8.0;
-  c.initial_uncertainty_m = 5.0;
-  c.growth_straight_per_m = 0.01;
-  c.growth_turning_per_m = 0.02;
-  c.fix_uncertainty_m = 2.0;
-  DispatchSession s(c);
-  (void)started(s);
-  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
-  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
-  // Maneuver 1 is the 200 m leg north: 10 m steps at 1.2 m/s, 1 m off its line; 7 m of 3-sigma by its end.
-  for (int k = 0; k <= 20; ++k) (void)s.on_packet(from_vehicle(at_home(10.0 * k, 1.0), 102.0 + 8.3 * k), 0.3);
+  DispatchSession s(replan_config(8.0));
+  fly_first_leg(s, 1.0);
   CHECK_FALSE(s.take_replan_request().has_value());
   SUBCASE("a jump of 6 m is within the 7 m flown with: no re-plan") {
     (void)s.on_packet(from_vehicle(at_home(200.0, 7.0), 268.0), 0.4);
@@ -349,17 +359,8 @@ TEST_CASE("switch_plan: a re-plan's START while executing; the old plan's end is
 
 TEST_CASE(
     "re-planning: in a PopUp the 3-sigma flown with holds until it ends, though the depth wavers at the surface") {
-  cli::DispatchConfig c = config();
-  c.replan = true;
-  c.initial_uncertainty_m = 5.0;
-  c.growth_straight_per_m = 0.01;
-  c.growth_turning_per_m = 0.02;
-  c.fix_uncertainty_m = 2.0;
-  DispatchSession s(c);
-  (void)started(s);
-  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
-  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
-  for (int k = 0; k <= 20; ++k) (void)s.on_packet(from_vehicle(at_home(10.0 * k), 102.0 + 8.3 * k), 0.3);
+  DispatchSession s(replan_config(0.0));
+  fly_first_leg(s, 0.0);
   // The PopUp (maneuver 2) at the leg's end: surfaced, a wave takes it to 0.8 m, surfaced again, then the fix.
   (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "2", imc::PlanOutcome::None), 270.0), 0.4);
   for (const float depth : {0.0f, 0.8f, 0.1f}) {
