@@ -227,16 +227,18 @@ void DispatchSession::sample(const imc::EstimatedState& s, double vehicle_t) {
     const RouteFix fix = route_->locate(*i, p);
     t.cross_track_m = fix.cross_track_m;
     t.straight_leg = m.straight_level_leg;
-    if (config_.replan && config_.replan_cross_track_m > 0.0 && m.straight_level_leg && !deviation_requested_ &&
-        std::abs(fix.cross_track_m) > config_.replan_cross_track_m && status_ == Status::Executing) {
-      deviation_requested_ = true;
-      request_replan(format("maneuver %s, a survey leg, is %.1f m off its line (more than %.1f m)", man_id_.c_str(),
-                            std::abs(fix.cross_track_m), config_.replan_cross_track_m));
-    }
     if (*i == 0 && !reached_first_point_) {
       const double d = std::hypot(p.x_m - m.points.front().x_m, p.y_m - m.points.front().y_m);
       reached_first_point_ = d < kReachedM;
       t.approach = !reached_first_point_;
+    }
+    // Off the line on the way to the plan's first point is no deviation (after a re-plan, too).
+    if (config_.replan && config_.replan_cross_track_m > 0.0 && m.straight_level_leg && !t.approach &&
+        !deviation_requested_ && std::abs(fix.cross_track_m) > config_.replan_cross_track_m &&
+        status_ == Status::Executing) {
+      deviation_requested_ = true;
+      request_replan(format("maneuver %s, a survey leg, is %.1f m off its line (more than %.1f m)", man_id_.c_str(),
+                            std::abs(fix.cross_track_m), config_.replan_cross_track_m));
     }
     if (vehicle_t >= next_progress_t_) {
       next_progress_t_ = vehicle_t + config_.progress_interval_s;

@@ -376,3 +376,22 @@ TEST_CASE(
   REQUIRE(s.position_jumps().size() == 1);
   CHECK_FALSE(s.take_replan_request().has_value());
 }
+
+TEST_CASE("re-planning: flying to the first point of a plan that starts with a survey leg is no deviation") {
+  DispatchSession s(replan_config(8.0));
+  (void)started(s);
+  (void)s.on_packet(from_vehicle(answer(imc::PlanControlType::Success, 42, "plan loaded"), 101.0), 0.2);
+  (void)s.on_packet(from_vehicle(plan_state(imc::PlanState::Executing, "1", imc::PlanOutcome::None), 101.0), 0.2);
+  // 50 m east of the leg's first point, then 30 m: approaching, off the line but not yet on the leg.
+  (void)s.on_packet(from_vehicle(at_home(0.0, 50.0), 102.0), 0.3);
+  (void)s.on_packet(from_vehicle(at_home(0.0, 30.0), 120.0), 0.3);
+  CHECK(s.track().back().approach);
+  CHECK_FALSE(s.take_replan_request().has_value());
+  // At the first point, then 9 m off the line: a deviation.
+  (void)s.on_packet(from_vehicle(at_home(0.0, 2.0), 145.0), 0.4);
+  CHECK_FALSE(s.track().back().approach);
+  (void)s.on_packet(from_vehicle(at_home(50.0, 9.0), 190.0), 0.4);
+  const auto why = s.take_replan_request();
+  REQUIRE(why.has_value());
+  CHECK(*why == "maneuver 1, a survey leg, is 9.0 m off its line (more than 8.0 m)");
+}

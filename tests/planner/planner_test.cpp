@@ -102,13 +102,14 @@ TEST_CASE("the time limit is honoured within 5 %") {
   const CompiledTask t(g);
   PlannerOptions o;
   o.heuristic = "blind";
-  // One second: 5 % is then 50 ms, well above the clock-check granularity even under the sanitizers.
-  o.limits.time_limit_s = 1.0;
+  // Two seconds: 5 % is then 100 ms, well above the clock-check granularity even under the sanitizers, and above
+  // the stalls of this kind of VM (at 1 s, 3 of 10 runs on an idle machine once took 1.06-1.09 s; 0 of 30 later).
+  o.limits.time_limit_s = 2.0;
   o.limits.memory_limit_bytes = std::size_t{1} << 40;
   const auto r = solve(t, o);
   CHECK(r.status == SearchStatus::Timeout);
-  CHECK(r.time_s >= 1.0);
-  CHECK(r.time_s <= 1.05);
+  CHECK(r.time_s >= 2.0);
+  CHECK(r.time_s <= 2.1);
 }
 
 TEST_CASE("node and memory limits give their status") {
