@@ -24,16 +24,16 @@ struct LocalSample {
   generator::Point2 p;
   double t_s = 0.0;
   double uncertainty_m = 0.0;
-  bool on_leg = false;  // a straight level leg's sample, continuing the previous one's leg
+  bool on_leg = false;                 // a straight level leg's sample, continuing the previous one's leg
+  const PositionJump* jump = nullptr;  // the estimate's correction at this sample (the first, if several)
 };
 
 // A GPS fix's correction (a position jump) spread back over the track since the previous fix: the dead-reckoned
 // error grew from zero there to the whole jump here, in proportion to the time (a constant drift, as an unseen
 // current gives). The previous fix: the previous jump, the end of the previous surface phase without one, or the
 // track's start.
-void correct_drift(std::vector<LocalSample>& samples, const std::vector<TrackSample>& track,
-                   const std::vector<PositionJump>& jumps) {
-  std::size_t reference = 0, next_jump = 0;
+void correct_drift(std::vector<LocalSample>& samples, const std::vector<TrackSample>& track) {
+  std::size_t reference = 0;
   bool at_surface = false, jumped_at_surface = false;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (track[i].surface_fix) {
@@ -43,13 +43,12 @@ void correct_drift(std::vector<LocalSample>& samples, const std::vector<TrackSam
       if (!jumped_at_surface) reference = i - 1;  // a fix without a correction worth a jump
       at_surface = jumped_at_surface = false;
     }
-    for (; next_jump < jumps.size() && jumps[next_jump].t_s <= track[i].t_s; ++next_jump) {
-      const PositionJump& j = jumps[next_jump];
+    if (const PositionJump* j = samples[i].jump) {
       const double span = samples[i].t_s - samples[reference].t_s;
       for (std::size_t k = reference + 1; k < i && span > 0.0; ++k) {
         const double f = (samples[k].t_s - samples[reference].t_s) / span;
-        samples[k].p.x_m += f * j.east_m;
-        samples[k].p.y_m += f * j.north_m;
+        samples[k].p.x_m += f * j->east_m;
+        samples[k].p.y_m += f * j->north_m;
       }
       reference = i;
       jumped_at_surface = at_surface;
@@ -71,11 +70,10 @@ ImagedGround imaged_ground(const generator::Mission& mission, const std::vector<
     LocalSample s;
     s.p = generator::to_local(*mission.origin, generator::LonLat{t.lon_deg, t.lat_deg});
     s.t_s = t.t_s;
-    bool jumped = false;
-    while (next_jump < jumps.size() && jumps[next_jump].t_s <= t.t_s) {
-      jumped = true;
-      ++next_jump;
+    for (; next_jump < jumps.size() && jumps[next_jump].t_s <= t.t_s; ++next_jump) {
+      if (!s.jump) s.jump = &jumps[next_jump];
     }
+    const bool jumped = s.jump != nullptr;
     if (jumped || t.surface_fix) {
       u = mission.gps.fix_uncertainty_m;  // the estimate was put right here
     } else if (!samples.empty()) {
@@ -88,7 +86,7 @@ ImagedGround imaged_ground(const generator::Mission& mission, const std::vector<
                t.plan_number == track[i - 1].plan_number;
     samples.push_back(s);
   }
-  correct_drift(samples, track, jumps);
+  correct_drift(samples, track);
   ImagedGround ground;
   ground.uncertainty_now_m = u;
   const double half = mission.sonar_range_per_side_m;

@@ -119,7 +119,7 @@ std::optional<imc::PlanControl> FakeVehicle::fly(FakeLink& link, const imc::Plan
                                                  double& t) {
   std::optional<imc::PlanControl> next;
   // A START that came while flying (checked at every sample, as the plan engine would take it at once).
-  const auto listen = [&](int timeout_ms = 0) {
+  const auto start_came = [&](int timeout_ms = 0) {
     for (const imc::Packet& packet : link.receive(timeout_ms)) {
       const auto* pc = packet.message.get_if<imc::PlanControl>();
       if (pc && pc->type == imc::PlanControlType::Request && pc->op == imc::PlanControlOp::Start &&
@@ -132,7 +132,7 @@ std::optional<imc::PlanControl> FakeVehicle::fly(FakeLink& link, const imc::Plan
   const auto hold = [&] {
     const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(hold_for_start_ms_);
     while (std::chrono::steady_clock::now() < until) {
-      if (listen(20)) return true;
+      if (start_came(20)) return true;
     }
     return false;
   };
@@ -160,7 +160,7 @@ std::optional<imc::PlanControl> FakeVehicle::fly(FakeLink& link, const imc::Plan
           last_lat = f->lat + north / kEarthRadiusM;
           last_lon = f->lon + east / (kEarthRadiusM * std::cos(f->lat));
           link.send(executing(plan.plan_id, m.maneuver_id), t);
-          if (listen()) return next;
+          if (start_came()) return next;
         }
       }
       if (drift > 0.0 && hold_for_start_ms_ > 0 && hold()) return next;  // where the dispatcher re-plans
@@ -177,7 +177,7 @@ std::optional<imc::PlanControl> FakeVehicle::fly(FakeLink& link, const imc::Plan
       for (int s = 0; s < 5; ++s) {
         link.send(state_at(u->lat, u->lon, 0.0, 0.0, 0.0), t += 1.0);
         link.send(executing(plan.plan_id, m.maneuver_id), t);
-        if (listen()) return next;
+        if (start_came()) return next;
       }
     }
   }
