@@ -23,6 +23,7 @@ add_library(model
   requirements.cpp
   survey_domain.cpp
   survey_domain_variant.cpp
+  survey_lanes.cpp
   survey_problem.cpp
 )
 auvplan_target_defaults(model)

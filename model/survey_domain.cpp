@@ -1,6 +1,9 @@
 #include "model/survey_domain.hpp"
 
+#include <optional>
+
 #include "model/dsl.hpp"
+#include "model/survey_lanes.hpp"
 
 namespace auvplan::model {
 
@@ -26,12 +29,13 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function total_time = d.function("total_time");                // operation time, the metric [s]
   const Function total_uncertainty = d.function("total_uncertainty");  // 3-sigma location uncertainty [m]
   const Function total_data = d.function("total_data");                // data still to communicate [byte]
-  const Function total_width = d.function("total_width");              // width covered so far [m]
+  // Width covered so far [m]; the lane model counts coverage per lane instead (no width sum, no sonar range test).
+  const Function total_width = options.lanes ? Function{} : d.function("total_width");
   // Survey functions.
-  const Function sonar_range = d.function("sonar_range");    // range of the sonar (both sides) [m]
-  const Function survey_speed = d.function("survey_speed");  // [m/s]
-  const Function area_width = d.function("area_width");      // width to cover [m]
-  const Function leg_length = d.function("leg_length");      // [m]
+  const Function sonar_range = options.lanes ? Function{} : d.function("sonar_range");  // both sides [m]
+  const Function survey_speed = d.function("survey_speed");                             // [m/s]
+  const Function area_width = options.lanes ? Function{} : d.function("area_width");    // width to cover [m]
+  const Function leg_length = d.function("leg_length");                                 // [m]
   // Communication functions.
   const Function bit_rate = d.function("bit_rate", {{"?a", area}});  // [byte/s]
   const Function survey_data = d.function("survey_data");            // data per survey leg [byte]
@@ -55,32 +59,49 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     return options.uncertainty_horizon ? pre && uncertainty_after <= max_uncertainty() : pre;
   };
 
-  // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2). With
-  // credit_leg_end, u in the guard and the width is the uncertainty at the leg's end.
-  ActionBuilder survey = d.action("survey");
-  const Var from = survey.parameter("?from", waypoint);
-  const Var to = survey.parameter("?to", waypoint);
-  const Expr credited = options.credit_leg_end ? total_uncertainty() + uncertainty_survey() : total_uncertainty();
-  survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
-                                          sonar_range() > credited &&  // not beyond the sonar range
-                                          total_data() + survey_data() < data_threshold(),
-                                      total_uncertainty() + uncertainty_survey()));
-  survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
-                 increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
-                 increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
-                 increase(total_width(), sonar_range() - credited)});
-  if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
+  // The lane model (survey_lanes.hpp) replaces the thesis's survey action and width sum.
+  std::optional<LaneModel> lanes;
+  if (options.lanes) {
+    lanes.emplace(d, waypoint);
+    lanes->add_survey_actions(d, {waypoint, auv_at, can_survey, can_transit, is_survey, has_survey, total_time,
+                                  total_uncertainty, total_data, survey_data, data_threshold, survey_speed, leg_length,
+                                  uncertainty_survey, max_uncertainty, options.has_survey()});
+  } else {
+    // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2). With
+    // credit_leg_end, u in the guard and the width is the uncertainty at the leg's end.
+    ActionBuilder survey = d.action("survey");
+    const Var from = survey.parameter("?from", waypoint);
+    const Var to = survey.parameter("?to", waypoint);
+    const Expr credited = options.credit_leg_end ? total_uncertainty() + uncertainty_survey() : total_uncertainty();
+    survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
+                                           sonar_range() > credited &&  // not beyond the sonar range
+                                           total_data() + survey_data() < data_threshold(),
+                                       total_uncertainty() + uncertainty_survey()));
+    survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
+                   increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
+                   increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
+                   increase(total_width(), sonar_range() - credited)});
+    if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
+  }
 
   // The four transit types; each alternates with surveys through can_transit / can_survey. `uncertainty_after`
   // and `data_after` are the transit's values of total_uncertainty and total_data (data_after null: zero).
   const auto guarded = [&](Cond pre, const Var& target, const Expr& uncertainty_after, const Expr* data_after) {
+    if (options.deadlock_free_repaired && options.lanes) {
+      // The lane model's survey checks its own lanes; the transit keeps room for one more leg's data, or ends
+      // the mission with no data on board.
+      const Cond next_survey_possible =
+          has_survey(target) &&
+          (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
+      return pre && (next_survey_possible || (data_after ? *data_after <= 0 : Cond(all_of({}))));
+    }
     if (options.deadlock_free_repaired) {
       const Cond next_survey_possible =
           has_survey(target) &&
           (options.credit_leg_end ? uncertainty_after + uncertainty_survey() : uncertainty_after) < sonar_range() &&
           (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
-      const Cond mission_end = data_after ? total_width() >= area_width() && *data_after <= 0
-                                          : (total_width() >= area_width());
+      const Cond mission_end =
+          data_after ? total_width() >= area_width() && *data_after <= 0 : (total_width() >= area_width());
       return pre && (next_survey_possible || mission_end);
     }
     return options.deadlock_free ? pre && has_survey(target) : pre;
@@ -99,9 +120,11 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var b = transit.parameter("?to", waypoint);
     const Expr data = total_data();
     const Expr after = total_uncertainty() + uncertainty_transit(a, b);
-    transit.precondition(within_horizon(guarded(auv_at(a) && can_transit() && is_transit(a, b), b, after, &data), after));
+    transit.precondition(
+        within_horizon(guarded(auv_at(a) && can_transit() && is_transit(a, b), b, after, &data), after));
     transit.effect(with(move(a, b), {increase(total_time(), time_transit(a, b)),
                                      increase(total_uncertainty(), uncertainty_transit(a, b))}));
+    if (lanes) transit.effect(lanes->grow(uncertainty_transit(a, b)));
   }
   ActionBuilder transit_gps = d.action("transit_gps");  // surface for a GPS fix: the uncertainty is reset
   {
@@ -110,8 +133,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     transit_gps.precondition(within_horizon(
         guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr), uncertainty_gps(a, b)));
     transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
-                                         assign(total_uncertainty(), uncertainty_gps(a, b)),
-                                         assign(total_data(), 0)}));
+                                         assign(total_uncertainty(), uncertainty_gps(a, b)), assign(total_data(), 0)}));
+    if (lanes) transit_gps.effect(lanes->reset(uncertainty_gps(a, b)));
   }
   ActionBuilder transit_revisit = d.action("transit_revisit");  // revisit known contacts (SLAM)
   {
@@ -119,11 +142,12 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var b = transit_revisit.parameter("?to", waypoint);
     const Var via = transit_revisit.parameter("?via", area);
     const Expr data = total_data();
-    transit_revisit.precondition(
-        within_horizon(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b, uncertainty_revisit(a, b, via), &data),
-                       uncertainty_revisit(a, b, via)));
+    transit_revisit.precondition(within_horizon(
+        guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b, uncertainty_revisit(a, b, via), &data),
+        uncertainty_revisit(a, b, via)));
     transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
                                              assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
+    if (lanes) transit_revisit.effect(lanes->reset(uncertainty_revisit(a, b, via)));
   }
   ActionBuilder transit_comm = d.action("transit_comm");  // hand over data: t += t_comm + d / r_b (eq. 4-3)
   {
@@ -134,9 +158,10 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     if (options.comm_guard) pre = pre && total_uncertainty() < comm_radius(via);
     const Expr after = total_uncertainty() + uncertainty_comm(a, b, via);
     transit_comm.precondition(within_horizon(guarded(pre, b, after, nullptr), after));
-    transit_comm.effect(with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
-                                          increase(total_uncertainty(), uncertainty_comm(a, b, via)),
-                                          assign(total_data(), 0)}));
+    transit_comm.effect(
+        with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
+                          increase(total_uncertainty(), uncertainty_comm(a, b, via)), assign(total_data(), 0)}));
+    if (lanes) transit_comm.effect(lanes->grow(uncertainty_comm(a, b, via)));
   }
 
   SurveyModel model;
@@ -155,8 +180,12 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
       {"total_uncertainty_nonnegative", (total_uncertainty() >= 0).c},
       {"total_data_nonnegative", (total_data() >= 0).c},
       {"total_data_below_threshold", (total_data() < data_threshold()).c},
-      {"total_width_nonnegative", (total_width() >= 0).c},
   };
+  if (lanes) {
+    for (NamedCondition& i : lanes->invariants()) model.invariants.push_back(std::move(i));
+  } else {
+    model.invariants.push_back({"total_width_nonnegative", (total_width() >= 0).c});
+  }
   if (options.uncertainty_horizon) {
     model.invariants.push_back({"total_uncertainty_within_horizon", (total_uncertainty() <= max_uncertainty()).c});
   }
@@ -164,7 +193,6 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   // Assumptions every generated survey problem satisfies; proofs over all problems may use them.
   model.assumptions = {
       {"survey_speed_positive", (survey_speed() > 0).c},
-      {"sonar_range_positive", (sonar_range() > 0).c},
       {"leg_length_nonnegative", (leg_length() >= 0).c},
       {"survey_data_nonnegative", (survey_data() >= 0).c},
       {"data_threshold_positive", (data_threshold() > 0).c},
@@ -179,9 +207,15 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
       {"uncertainty_revisit_nonnegative", forall({w1, w2, v}, uncertainty_revisit(w1, w2, v) >= 0).c},
       {"uncertainty_comm_nonnegative", forall({w1, w2, v}, uncertainty_comm(w1, w2, v) >= 0).c},
   };
+  if (!lanes) model.assumptions.insert(model.assumptions.begin() + 1, {"sonar_range_positive", (sonar_range() > 0).c});
+  if (lanes) {
+    for (NamedCondition& a : lanes->assumptions(waypoint)) model.assumptions.push_back(std::move(a));
+  }
   return model;
 }
 
-Domain survey_domain(const SurveyDomainOptions& options) { return survey_model(options).domain; }
+Domain survey_domain(const SurveyDomainOptions& options) {
+  return survey_model(options).domain;
+}
 
 }  // namespace auvplan::model

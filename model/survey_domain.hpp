@@ -27,11 +27,21 @@ struct SurveyDomainOptions {
   // its width (eq. 4-1); the thesis credits the uncertainty it starts with, which the vehicle has only at its start.
   bool uncertainty_horizon = false;
   bool credit_leg_end = false;
+  // The lane model of issue 15 (model/survey_lanes.hpp): coverage per lane between neighbouring legs with their
+  // relative error, mid-leg GPS fixes (survey_fix_mid), a layout fixed by the Problem Generator. Replaces the
+  // thesis's width sum (total_width, area_width, sonar_range) and credit_leg_end.
+  bool lanes = false;
 
   // The options with the navigation model on, as the Problem Generator writes them.
   SurveyDomainOptions with_navigation_model() const {
     SurveyDomainOptions o = *this;
     o.uncertainty_horizon = o.credit_leg_end = true;
+    return o;
+  }
+
+  SurveyDomainOptions with_lanes() const {
+    SurveyDomainOptions o = with_navigation_model();
+    o.lanes = true;
     return o;
   }
 

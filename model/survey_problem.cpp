@@ -8,6 +8,52 @@ namespace auvplan::model {
 
 using namespace dsl;
 
+namespace {
+
+Cond atom(std::string predicate, std::vector<std::string> args) {
+  Atom a{std::move(predicate), {}};
+  for (std::string& s : args) a.arguments.push_back(Term{std::move(s)});
+  return Cond(Condition::of(std::move(a)));
+}
+
+Expr fluent(std::string function, std::vector<std::string> args = {}) {
+  FluentTerm f{std::move(function), {}};
+  for (std::string& s : args) f.arguments.push_back(Term{std::move(s)});
+  return Expr(Expression::of(std::move(f)));
+}
+
+// The previous leg is a virtual one on the near edge, known exactly: its errors are zero, and the vehicle's
+// displacement relative to it is the vehicle's absolute error.
+void write_lanes(ProblemBuilder& p, const SurveyProblemData& data) {
+  for (const char* section : {"start", "mid", "end"}) {
+    p.init(fluent(std::string("lane_") + section + "_u"), Number::from_integer(0));
+    p.init(fluent(std::string("lane_drift_") + section), data.initial_uncertainty);
+  }
+  p.init(fluent("lane_edge_start"), data.lane_far_edge.start);
+  p.init(fluent("lane_edge_mid"), data.lane_far_edge.mid);
+  p.init(fluent("lane_edge_end"), data.lane_far_edge.end);
+  for (const auto& leg : data.legs) {
+    p.init(fluent("lane_overlap_start", {leg.a, leg.b}), leg.lane.overlap_start);
+    p.init(fluent("lane_overlap_mid", {leg.a, leg.b}), leg.lane.overlap_mid);
+    p.init(fluent("lane_overlap_end", {leg.a, leg.b}), leg.lane.overlap_end);
+    if (!leg.lane.fix_mid) continue;
+    p.init(fluent("time_fix_mid", {leg.a, leg.b}), leg.lane.fix_mid_time_s);
+    p.init(fluent("uncertainty_fix_mid", {leg.a, leg.b}), leg.lane.fix_mid_uncertainty_m);
+  }
+}
+
+// Every leg surveyed, and the last leg's outer swath over the far edge.
+Cond lane_goal(const SurveyProblemData& data) {
+  std::vector<Cond> parts;
+  for (const auto& leg : data.legs) parts.push_back(atom("surveyed", {leg.a, leg.b}));
+  parts.push_back(fluent("lane_start_u") <= fluent("lane_edge_start"));
+  parts.push_back(fluent("lane_mid_u") <= fluent("lane_edge_mid"));
+  parts.push_back(fluent("lane_end_u") <= fluent("lane_edge_end"));
+  return all_of(std::move(parts));
+}
+
+}  // namespace
+
 Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions& options) {
   const Domain domain = survey_domain(options);
   ProblemBuilder p(domain, data.name);
@@ -16,23 +62,13 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
   for (const std::string& w : data.waypoints) p.object(w, waypoint);
   for (const std::string& a : data.areas) p.object(a, area);
 
-  const auto atom = [](std::string predicate, std::vector<std::string> args) {
-    Atom a{std::move(predicate), {}};
-    for (std::string& s : args) a.arguments.push_back(Term{std::move(s)});
-    return Cond(Condition::of(std::move(a)));
-  };
-  const auto fluent = [](std::string function, std::vector<std::string> args = {}) {
-    FluentTerm f{std::move(function), {}};
-    for (std::string& s : args) f.arguments.push_back(Term{std::move(s)});
-    return Expr(Expression::of(std::move(f)));
-  };
-
   p.init(atom("auv_at", {data.start}));
   p.init(atom("can_transit", {}));
   std::set<std::string> leg_ends;
   for (const auto& leg : data.legs) {
     p.init(atom("is_survey", {leg.a, leg.b}));
-    p.init(atom("is_survey", {leg.b, leg.a}));
+    if (!options.lanes) p.init(atom("is_survey", {leg.b, leg.a}));
+    if (options.lanes && leg.lane.fix_mid) p.init(atom("is_fix_mid", {leg.a, leg.b}));
     leg_ends.insert(leg.a);
     leg_ends.insert(leg.b);
   }
@@ -49,10 +85,14 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
   p.init(fluent("total_time"), Number::from_integer(0));
   p.init(fluent("total_uncertainty"), data.initial_uncertainty);
   p.init(fluent("total_data"), Number::from_integer(0));
-  p.init(fluent("total_width"), Number::from_integer(0));
-  p.init(fluent("sonar_range"), data.sonar_range);
+  if (options.lanes) {
+    write_lanes(p, data);
+  } else {
+    p.init(fluent("total_width"), Number::from_integer(0));
+    p.init(fluent("sonar_range"), data.sonar_range);
+    p.init(fluent("area_width"), data.area_width);
+  }
   p.init(fluent("survey_speed"), data.survey_speed);
-  p.init(fluent("area_width"), data.area_width);
   p.init(fluent("leg_length"), data.leg_length);
   p.init(fluent("survey_data"), data.survey_data);
   p.init(fluent("data_threshold"), data.data_threshold);
@@ -79,7 +119,7 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
     p.init(fluent("uncertainty_comm", {m.from, m.to, m.via}), m.uncertainty_m);
   }
 
-  Cond goal = fluent("total_width") >= fluent("area_width");
+  Cond goal = options.lanes ? lane_goal(data) : Cond(fluent("total_width") >= fluent("area_width"));
   if (data.require_data_handover) goal = goal && fluent("total_data") <= 0;
   p.goal(goal);
   p.minimize(fluent("total_time"));

@@ -13,9 +13,9 @@ namespace auvplan::model {
 
 struct SurveyProblemData {
   std::string name = "survey_task";
-  std::string start = "start";          // the waypoint the vehicle starts at (also listed in `waypoints`)
-  std::vector<std::string> waypoints;   // every waypoint object, "start" included
-  std::vector<std::string> areas;       // revisit and communication areas
+  std::string start = "start";         // the waypoint the vehicle starts at (also listed in `waypoints`)
+  std::vector<std::string> waypoints;  // every waypoint object, "start" included
+  std::vector<std::string> areas;      // revisit and communication areas
 
   Number sonar_range = Number::from_integer(100);
   Number survey_speed = Number::parse("1.2");
@@ -27,9 +27,21 @@ struct SurveyProblemData {
   Number initial_uncertainty = Number::from_integer(0);
   Number max_uncertainty = Number::from_integer(1000000);  // the horizon's cap (survey_domain.hpp); default: none
 
-  struct Leg {  // a survey leg, flyable in both directions
-    std::string a, b;
+  // The lane model (options.lanes, model/survey_lanes.hpp): a leg's overlap with the leg before it [m], and
+  // its mid-leg fix if it allows one.
+  struct LaneLeg {
+    Number overlap_start, overlap_mid, overlap_end;
+    bool fix_mid = false;
+    Number fix_mid_time_s, fix_mid_uncertainty_m;
   };
+  struct Leg {  // a survey leg, flyable in both directions; with lanes only from a to b
+    std::string a, b;
+    LaneLeg lane{};
+  };
+  struct LaneEdge {  // the last leg's outer swath beyond the far edge, at its start, middle and end [m]
+    Number start, mid, end;
+  };
+  LaneEdge lane_far_edge{};
   struct Move {  // a transit or GPS transit from -> to
     std::string from, to;
     Number time_s, uncertainty_m;
@@ -47,9 +59,9 @@ struct SurveyProblemData {
   std::vector<Move> gps_transits;
   std::vector<MoveVia> revisits;
   std::vector<MoveVia> comms;
-  std::vector<AreaValue> bit_rates;     // byte/s per communication area
-  std::vector<AreaValue> comm_radii;    // m per communication area (used with comm_guard)
-  bool require_data_handover = true;    // goal (<= (total_data) 0), as in the thesis
+  std::vector<AreaValue> bit_rates;   // byte/s per communication area
+  std::vector<AreaValue> comm_radii;  // m per communication area (used with comm_guard)
+  bool require_data_handover = true;  // goal (<= (total_data) 0), as in the thesis
 };
 
 // The problem in the domain's vocabulary: init facts, numeric values, goal (>= total_width area_width) and

@@ -18,6 +18,7 @@ auvplan_add_test_executable(verify_tests
   validator_adversarial_test.cpp
   validator_mutation_test.cpp
   validator_test.cpp
+  survey_lanes_validation_test.cpp
 )
 target_link_libraries(verify_tests PRIVATE verify planner)
 if(Z3_EXECUTABLE)

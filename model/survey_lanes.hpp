@@ -1,0 +1,76 @@
+#pragma once
+// The lane model of the survey domain (issue 15): coverage counted per lane between neighbouring legs, with the
+// error of each leg relative to its neighbour instead of one absolute 3-sigma summed over the mission, and a GPS
+// fix in the middle of a leg.
+//
+// Why: a heading-bias error is continuous along the track, so two legs joined by a turn are displaced together at
+// that end; what a lane between them must absorb is the error grown on the track between its two sides, not each
+// leg's absolute error. The absolute error matters where there is no neighbour (the area's two outer edges) and
+// across a fix (the estimate jumps, so the errors before and after are independent).
+//
+// The layout is fixed by the Problem Generator: n legs flown boustrophedon, leg k+1 entered at the end where leg k
+// left (the only transits offered), every leg at its own across-track place with the overlap it shares with the
+// leg before it at three sections: its start, its middle and its end ((lane_overlap_* ?from ?to), the first leg's
+// with the near edge of the area). The legs may be tilted; the overlap is linear between the sections, and so is
+// every error bound below between fixes, which happen only at the sections, so checking the sections suffices.
+//
+// What the domain keeps, for the leg surveyed last (initially a virtual leg on the near edge, known exactly):
+//   lane_start_u, lane_mid_u, lane_end_u: its absolute 3-sigma at its start, middle and end [m];
+//   lane_drift_start/mid/end: a bound on the displacement of the vehicle now relative to that leg at each section:
+//     every continuous move of growth d adds d (the error grown between the two); a fix or revisit resetting the
+//     absolute 3-sigma to u sets it to lane_*_u + u (the two errors are independent after the jump).
+// A leg from ?from to ?to (growth g, start uncertainty u) needs, where the leg before it left at its start section
+// (boustrophedon: the previous leg's end):
+//   at its start  lane_drift_end        <= lane_overlap_start
+//   at its middle lane_drift_mid + g/2  <= lane_overlap_mid
+//   at its end    lane_drift_start + g  <= lane_overlap_end
+// and with a fix in its middle (survey_fix_mid, reset to u_f <= u + g/2), the second half's bounds are sums:
+//   at its middle lane_mid_u + u_f      <= lane_overlap_mid (and the first half's bound as above)
+//   at its end    lane_start_u + u_f + g/2 <= lane_overlap_end
+// The goal asks every leg surveyed and the last leg's absolute 3-sigma within the far edge's overlap at each of
+// its sections (lane_edge_*). A leg's run-in and run-out (eq. 4-2) are its absolute 3-sigma at its two ends; a
+// mid-leg fix adds (time_fix_mid ?from ?to), the loop to the surface and back, and the stretch imaged twice: back
+// over the split by the along-track 3-sigma before the fix (u + g/2) and after it (u_f).
+#include <vector>
+
+#include "model/domain.hpp"
+#include "model/dsl.hpp"
+
+namespace auvplan::model {
+
+// The symbols of the survey domain the lane actions use (declared by survey_model).
+struct LaneContext {
+  dsl::Type waypoint;
+  dsl::Predicate auv_at, can_survey, can_transit, is_survey, has_survey;
+  dsl::Function total_time, total_uncertainty, total_data, survey_data, data_threshold;
+  dsl::Function survey_speed, leg_length, uncertainty_survey;
+  dsl::Function max_uncertainty;  // empty name: no horizon
+  bool has_survey_predicate = false;
+};
+
+class LaneModel {
+ public:
+  explicit LaneModel(dsl::DomainBuilder& d, const dsl::Type& waypoint);
+
+  // The effects a continuous move of this growth adds (transit, communication).
+  std::vector<dsl::Eff> grow(const dsl::Expr& growth) const;
+  // The effects of a fix or revisit that resets the absolute 3-sigma to `uncertainty_after`.
+  std::vector<dsl::Eff> reset(const dsl::Expr& uncertainty_after) const;
+  // The two survey actions: survey (a whole leg) and survey_fix_mid (a leg with a GPS fix in its middle).
+  void add_survey_actions(dsl::DomainBuilder& d, const LaneContext& c) const;
+  // The far edge's part of the goal.
+  dsl::Cond far_edge_covered() const;
+  // Non-negativity of the new fluents (invariants) and of the new problem functions (assumptions).
+  std::vector<NamedCondition> invariants() const;
+  std::vector<NamedCondition> assumptions(const dsl::Type& waypoint) const;
+
+ private:
+  dsl::Function start_u_, mid_u_, end_u_;
+  dsl::Function drift_start_, drift_mid_, drift_end_;
+  dsl::Function overlap_start_, overlap_mid_, overlap_end_;
+  dsl::Function edge_start_, edge_mid_, edge_end_;
+  dsl::Predicate surveyed_, is_fix_mid_;
+  dsl::Function time_fix_mid_, uncertainty_fix_mid_;
+};
+
+}  // namespace auvplan::model
