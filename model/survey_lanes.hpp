@@ -14,23 +14,29 @@
 // with the near edge of the area). The legs may be tilted; the overlap is linear between the sections, and so is
 // every error bound below between fixes, which happen only at the sections, so checking the sections suffices.
 //
-// What the domain keeps, for the leg surveyed last (initially a virtual leg on the near edge, known exactly):
-//   lane_start_u, lane_mid_u, lane_end_u: its absolute 3-sigma at its start, middle and end [m];
-//   lane_drift_start/mid/end: a bound on the displacement of the vehicle now relative to that leg at each section:
-//     every continuous move of growth d adds d (the error grown between the two); a fix or revisit resetting the
-//     absolute 3-sigma to u sets it to lane_*_u + u (the two errors are independent after the jump).
-// A leg from ?from to ?to (growth g, start uncertainty u) needs, where the leg before it left at its start section
-// (boustrophedon: the previous leg's end):
-//   at its start  lane_drift_end        <= lane_overlap_start
-//   at its middle lane_drift_mid + g/2  <= lane_overlap_mid
-//   at its end    lane_drift_start + g  <= lane_overlap_end
-// and with a fix in its middle (survey_fix_mid, reset to u_f <= u + g/2), the second half's bounds are sums:
-//   at its middle lane_mid_u + u_f      <= lane_overlap_mid (and the first half's bound as above)
-//   at its end    lane_start_u + u_f + g/2 <= lane_overlap_end
+// A leg has two halves; boustrophedon, a leg's first half lies beside the previous leg's second half, and its
+// second half beside the previous leg's first half. What the domain keeps, for the leg surveyed last (initially
+// a virtual leg on the near edge, known exactly):
+//   lane_start_u, lane_mid_u, lane_mid_restart_u, lane_end_u: its absolute 3-sigma at its start, at its middle
+//     where the first half ends and where the second half starts (after a mid-leg fix: the fix's), at its end [m];
+//   lane_drift_start/mid/mid_restart/end: a bound on the displacement of the vehicle now relative to that leg at
+//     the same four places: every continuous move of growth d adds d (the error grown between the two); a fix or
+//     revisit resetting the absolute 3-sigma to u sets it to lane_*_u + u (the errors before and after a jump are
+//     independent, so the bound is their sum).
+// A leg from ?from to ?to (growth g, start uncertainty u) needs
+//   at its start (beside the previous end)        lane_drift_end              <= lane_overlap_start
+//   first half at the middle (previous restart)   lane_drift_mid_restart + g/2 <= lane_overlap_mid
+//   second half at the middle (previous first half's end)
+//                                 no fix: lane_drift_mid + g/2;  fix to u_f: lane_mid_u + u_f  <= lane_overlap_mid
+//   at its end (beside the previous start)
+//                                 no fix: lane_drift_start + g;  fix: lane_start_u + u_f + g/2 <= lane_overlap_end
 // The goal asks every leg surveyed and the last leg's absolute 3-sigma within the far edge's overlap at each of
 // its sections (lane_edge_*). A leg's run-in and run-out (eq. 4-2) are its absolute 3-sigma at its two ends; a
 // mid-leg fix adds (time_fix_mid ?from ?to), the loop to the surface and back, and the stretch imaged twice: back
 // over the split by the along-track 3-sigma before the fix (u + g/2) and after it (u_f).
+//
+// Errors are combined as the growth model bounds them (linear in the track flown, sums across a fix), not as
+// independent Gaussians would (root of the sum of squares): conservative by up to a factor sqrt(2) across fixes.
 #include <vector>
 
 #include "model/domain.hpp"
@@ -58,15 +64,13 @@ class LaneModel {
   std::vector<dsl::Eff> reset(const dsl::Expr& uncertainty_after) const;
   // The two survey actions: survey (a whole leg) and survey_fix_mid (a leg with a GPS fix in its middle).
   void add_survey_actions(dsl::DomainBuilder& d, const LaneContext& c) const;
-  // The far edge's part of the goal.
-  dsl::Cond far_edge_covered() const;
   // Non-negativity of the new fluents (invariants) and of the new problem functions (assumptions).
   std::vector<NamedCondition> invariants() const;
   std::vector<NamedCondition> assumptions(const dsl::Type& waypoint) const;
 
  private:
-  dsl::Function start_u_, mid_u_, end_u_;
-  dsl::Function drift_start_, drift_mid_, drift_end_;
+  dsl::Function start_u_, mid_u_, mid_restart_u_, end_u_;
+  dsl::Function drift_start_, drift_mid_, drift_mid_restart_, drift_end_;
   dsl::Function overlap_start_, overlap_mid_, overlap_end_;
   dsl::Function edge_start_, edge_mid_, edge_end_;
   dsl::Predicate surveyed_, is_fix_mid_;

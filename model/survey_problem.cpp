@@ -25,7 +25,7 @@ Expr fluent(std::string function, std::vector<std::string> args = {}) {
 // The previous leg is a virtual one on the near edge, known exactly: its errors are zero, and the vehicle's
 // displacement relative to it is the vehicle's absolute error.
 void write_lanes(ProblemBuilder& p, const SurveyProblemData& data) {
-  for (const char* section : {"start", "mid", "end"}) {
+  for (const char* section : {"start", "mid", "mid_restart", "end"}) {
     p.init(fluent(std::string("lane_") + section + "_u"), Number::from_integer(0));
     p.init(fluent(std::string("lane_drift_") + section), data.initial_uncertainty);
   }
@@ -48,6 +48,7 @@ Cond lane_goal(const SurveyProblemData& data) {
   for (const auto& leg : data.legs) parts.push_back(atom("surveyed", {leg.a, leg.b}));
   parts.push_back(fluent("lane_start_u") <= fluent("lane_edge_start"));
   parts.push_back(fluent("lane_mid_u") <= fluent("lane_edge_mid"));
+  parts.push_back(fluent("lane_mid_restart_u") <= fluent("lane_edge_mid"));
   parts.push_back(fluent("lane_end_u") <= fluent("lane_edge_end"));
   return all_of(std::move(parts));
 }

@@ -82,6 +82,11 @@ std::vector<ProofSet> all_sets() {
   const model::SurveyModel generated =
       model::survey_model(model::domain_options(model::kDefaultSurveyDomainVariant).with_navigation_model());
   sets.push_back(make_set("survey_navigation_model", generated, generated.assumptions));
+  // The lane model of issue 15 (model/survey_lanes.hpp) on the generated domain: mid-leg fixes and per-lane relative
+  // errors, with the non-negativity of its six new fluents.
+  const model::SurveyModel lanes =
+      model::survey_model(model::domain_options(model::kDefaultSurveyDomainVariant).with_lanes());
+  sets.push_back(make_set("survey_lanes", lanes, lanes.assumptions));
   // The thesis's one failed proof (section 6-2): total_time >= 0 without survey_speed > 0.
   std::vector<model::NamedCondition> weaker = original.assumptions;
   std::erase_if(weaker, [](const auto& a) { return a.name == "survey_speed_positive"; });

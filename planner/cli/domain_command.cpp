@@ -1,7 +1,8 @@
 // auvplan domain: the survey domain, defined once in the DSL, printed as PDDL (and its invariants on request).
 // Without an option it prints the default variant with the navigation model of issue 14 (the horizon's cap, legs
 // credited at their end): the domain `generate` writes for a mission without generator.domain.
-// --thesis-navigation drops the navigation model: the thesis's appendix B (with the variant's deadlock fix).
+// --thesis-navigation drops the navigation model: the thesis's appendix B (with the variant's deadlock fix);
+// --lanes adds the lane model of issue 15 to the navigation model.
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,7 @@ struct DomainOptions {
   bool comm_guard = false;
   bool deadlock_free_repaired = false;
   bool thesis_navigation = false;
+  bool lanes = false;
   bool json = false;
   std::string output;
   std::string invariants_out;
@@ -52,8 +54,11 @@ model::SurveyDomainVariant chosen_variant(const DomainOptions& o) {
 int run_domain(const DomainOptions& o) {
   const model::SurveyDomainVariant variant = chosen_variant(o);
   const model::SurveyDomainOptions variant_options = model::domain_options(variant, o.comm_guard);
-  const model::SurveyDomainOptions options =
-      o.thesis_navigation ? variant_options : variant_options.with_navigation_model();
+  if (o.lanes && o.thesis_navigation)
+    throw model::InputError("--lanes builds on the navigation model: it cannot go with --thesis-navigation");
+  const model::SurveyDomainOptions options = o.lanes               ? variant_options.with_lanes()
+                                             : o.thesis_navigation ? variant_options
+                                                                   : variant_options.with_navigation_model();
   const model::SurveyModel survey = model::survey_model(options);
   const model::Domain& domain = survey.domain;
   if (!o.invariants_out.empty())
@@ -71,7 +76,8 @@ int run_domain(const DomainOptions& o) {
                      {"deadlock_free", options.deadlock_free},
                      {"comm_guard", options.comm_guard},
                      {"deadlock_free_repaired", options.deadlock_free_repaired},
-                     {"navigation_model", options.uncertainty_horizon}};
+                     {"navigation_model", options.uncertainty_horizon},
+                     {"lanes", options.lanes}};
     if (o.output.empty()) {
       j["pddl"] = pddl;
     } else {
@@ -101,6 +107,9 @@ void register_domain_command(CLI::App& app, CommandAction& selected) {
   cmd->add_flag("--comm-guard", options->comm_guard, "Communicate only while the uncertainty is below comm_radius");
   cmd->add_flag("--thesis-navigation", options->thesis_navigation,
                 "Without the navigation model of issue 14 (no max_uncertainty cap, legs credited at their start)");
+  cmd->add_flag("--lanes", options->lanes,
+                "The lane model of issue 15: coverage per lane with each leg's error relative to its neighbour, and "
+                "GPS fixes in the middle of a leg (survey_fix_mid); docs/verification.md");
   cmd->add_option("-o,--output", options->output, "Write the PDDL to FILE instead of stdout");
   cmd->add_flag("--json", options->json, "Print a JSON summary (with the PDDL text unless -o is given)");
   cmd->add_option("--invariants-out", options->invariants_out,

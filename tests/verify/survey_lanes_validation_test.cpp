@@ -116,7 +116,9 @@ TEST_CASE("lanes: a mid-leg fix resets the second half and costs its loop and th
   const State& end = r.trace.back();
   CHECK(value(end, "total_uncertainty") == Rational(13));  // u_f 3 + half the leg's 20 m
   CHECK(value(end, "lane_start_u") == Rational(25));
-  CHECK(value(end, "lane_mid_u") == Rational(35));  // the first half's, the larger
+  CHECK(value(end, "lane_mid_u") == Rational(35));              // where the first half ends, before the fix
+  CHECK(value(end, "lane_mid_restart_u") == Rational(3));       // where the second half starts, after it
+  CHECK(value(end, "lane_drift_mid_restart") == Rational(10));  // the second half's own growth
   CHECK(value(end, "lane_end_u") == Rational(13));
   CHECK(value(end, "lane_drift_end") == Rational(0));
   CHECK(value(end, "lane_drift_start") == Rational(25 + 13));  // independent errors: their sum
