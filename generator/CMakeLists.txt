@@ -23,6 +23,7 @@ add_library(generator
   json_reader.cpp
   lawnmower.cpp
   layout.cpp
+  lane_problem.cpp
   mid_leg_fixes.cpp
   mission.cpp
   navigation_error.cpp

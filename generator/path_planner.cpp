@@ -16,6 +16,48 @@
 namespace auvplan::generator {
 namespace {
 
+// The lane model's data for the leg a survey step flies (nullptr: none).
+const model::SurveyProblemData::LaneLeg* lane_leg(const model::SurveyProblemData& data, const PlanStep& s) {
+  for (const auto& leg : data.legs) {
+    if (leg.a == s.arguments[0] && leg.b == s.arguments[1]) return &leg.lane;
+  }
+  return nullptr;
+}
+
+PathSegment survey_run(const Pose2& from, double length, double depth, double speed, const std::string& action) {
+  PathSegment p;
+  p.kind = PathSegment::Kind::Straight;
+  p.activity = Activity::Survey;
+  p.start = from;
+  p.end = advance(from, 0, 1.0, length);
+  p.start_depth_m = p.end_depth_m = depth;
+  p.length_m = length;
+  p.speed_mps = speed;
+  p.duration_s = length / speed;
+  p.action = action;
+  return p;
+}
+
+// A leg of the lane model (model/survey_lanes.hpp) from `begin` (its start less the run-in u): run-out u + g at its
+// end; with a mid-leg fix the first half to the middle, the GPS loop back onto the line behind the middle by the
+// along-track 3-sigma on both sides of the fix (u + g/2 before, u_f after), the second half with run-out u_f + g/2.
+std::vector<PathSegment> lane_leg_segments(const PlanStep& s, const Pose2& begin, double u, const GeneratedProblem& g,
+                                           const Mission& m, const std::string& action) {
+  const SurveyLayout& layout = g.layout;
+  const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
+  const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), growth = layout.uncertainty_survey_m;
+  const double vs = m.vehicle.survey_speed_mps;
+  if (s.schema == "survey") return {survey_run(begin, u + length + u + growth, m.depth_m, vs, action)};
+  const double uf = lane_leg(g.data, s)->fix_mid_uncertainty_m.value();
+  std::vector<PathSegment> out{survey_run(begin, u + length / 2.0, m.depth_m, vs, action)};
+  const Pose2 middle = out.back().end;
+  const double back = u + growth / 2.0 + uf;
+  const Pose2 restart = advance(middle, 0, 1.0, -back);
+  for (PathSegment& p : gps_segments(plan_gps_transit(middle, restart, m), m, action)) out.push_back(p);
+  out.push_back(survey_run(restart, back + length / 2.0 + uf + growth / 2.0, m.depth_m, vs, action));
+  return out;
+}
+
 [[noreturn]] void fail(std::size_t step, const std::string& message) {
   throw model::InputError("plan step " + std::to_string(step + 1) + ": " + message);
 }
@@ -61,8 +103,9 @@ PlanStep parse_plan_step(const std::string& text) {
   PlanStep step;
   in >> step.schema;
   for (std::string a; in >> a;) step.arguments.push_back(a);
-  static const std::map<std::string, std::size_t> arity{
-      {"survey", 2}, {"transit", 2}, {"transit_gps", 2}, {"transit_revisit", 3}, {"transit_comm", 3}};
+  static const std::map<std::string, std::size_t> arity{{"survey", 2},          {"survey_fix_mid", 2},
+                                                        {"transit", 2},         {"transit_gps", 2},
+                                                        {"transit_revisit", 3}, {"transit_comm", 3}};
   const auto it = arity.find(step.schema);
   if (it == arity.end() || it->second != step.arguments.size()) {
     throw model::InputError("plan: unknown action or wrong number of arguments in \"" + text + "\"");
@@ -101,21 +144,28 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
       if (layout.find_waypoint(s.arguments[a]) == nullptr) fail(i, "unknown waypoint " + s.arguments[a]);
     }
     if (s.arguments[0] != at) fail(i, "starts at " + s.arguments[0] + " but the vehicle is at " + at);
-    if (s.schema == "survey") {
+    if (s.schema == "survey_fix_mid") {
+      const model::SurveyProblemData::LaneLeg* lane = lane_leg(g.data, s);
+      if (!g.options.lanes || lane == nullptr || !lane->fix_mid) fail(i, "the problem has no mid-leg fix on this leg");
+      u = lane->fix_mid_uncertainty_m.value() + layout.uncertainty_survey_m / 2.0;
+      data += m.data_per_leg_bytes;
+    } else if (s.schema == "survey") {
       const Leg* leg = layout.leg_of(s.arguments[0]);
       if (leg == nullptr || layout.leg_of(s.arguments[1]) != leg) fail(i, "no survey leg between these waypoints");
       u += layout.uncertainty_survey_m;
       surveyed.emplace_back(leg, u);  // credited with the uncertainty it ends with (survey_domain.hpp)
       data += m.data_per_leg_bytes;
     } else {
-      const std::vector<Move>& moves = s.schema == "transit"       ? layout.transits
-                                       : s.schema == "transit_gps" ? layout.gps_transits
+      const std::vector<Move>& moves = s.schema == "transit"           ? layout.transits
+                                       : s.schema == "transit_gps"     ? layout.gps_transits
                                        : s.schema == "transit_revisit" ? layout.revisits
                                                                        : layout.comms;
       const Move* move = find_move(moves, s);
       if (move == nullptr) fail(i, "the problem has no such move");
-      if (s.schema == "transit_gps" || s.schema == "transit_revisit") u = move->uncertainty_m;
-      else u += move->uncertainty_m;
+      if (s.schema == "transit_gps" || s.schema == "transit_revisit")
+        u = move->uncertainty_m;
+      else
+        u += move->uncertainty_m;
       if (s.schema == "transit_gps" || s.schema == "transit_comm") data = 0.0;
     }
     at = s.arguments[1];
@@ -124,7 +174,9 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
 
   // Re-spacing: surveyed legs in across order share the width in proportion to their credited width.
   // Not over cells (issue 16): their legs are each clipped to their own strip of their cell.
-  if (options.respace_legs && layout.cells.empty() && !surveyed.empty() && out.predicted_width_m > 0.0) {
+  // Nor over the lane model's layout, which the plan's lanes were checked against.
+  if (options.respace_legs && layout.cells.empty() && !g.options.lanes && !surveyed.empty() &&
+      out.predicted_width_m > 0.0) {
     std::vector<std::pair<double, std::pair<std::string, double>>> order;  // across, (leg a, credited width)
     for (const auto& [leg, u0] : surveyed) order.push_back({leg->across_m, {leg->a, swath - u0}});
     std::sort(order.begin(), order.end());
@@ -150,7 +202,9 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     Pose2 p = layout.arrival_pose(from, m.start);
     return advance(p, 0, 1.0, -extension);
   };
-  const auto extension = [&](std::size_t i) { return options.along_track_compensation ? out.uncertainty_before[i] : 0.0; };
+  const auto extension = [&](std::size_t i) {
+    return options.along_track_compensation ? out.uncertainty_before[i] : 0.0;
+  };
   // A decomposed area's leg end may lie before a grown no-go zone: the extension beyond it stops there.
   const auto limited = [&](const std::string& waypoint, double e) {
     const auto it = layout.extension_limit_m.find(waypoint);
@@ -159,7 +213,9 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
   // Where a transit-type step i must end: the start of the following survey, or the arrival pose.
   const auto transit_goal = [&](std::size_t i) {
     const std::string& to = plan[i].arguments[1];
-    if (i + 1 < plan.size() && plan[i + 1].schema == "survey") return leg_start(to, limited(to, extension(i + 1)));
+    if (i + 1 < plan.size() && (plan[i + 1].schema == "survey" || plan[i + 1].schema == "survey_fix_mid")) {
+      return leg_start(to, limited(to, extension(i + 1)));
+    }
     return layout.arrival_pose(to, m.start);
   };
 
@@ -172,6 +228,15 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     const PlanStep& s = plan[i];
     const std::string action = "(" + s.schema + " " + s.arguments[0] + " " + s.arguments[1] +
                                (s.arguments.size() > 2 ? " " + s.arguments[2] : "") + ")";
+    if (g.options.lanes && (s.schema == "survey" || s.schema == "survey_fix_mid")) {
+      const Pose2 begin = leg_start(s.arguments[0], extension(i));
+      if (std::hypot(begin.x_m - pose.x_m, begin.y_m - pose.y_m) > 1e-6) {
+        append(path, to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit, action));
+      }
+      append(path, lane_leg_segments(s, begin, extension(i), g, m, action));
+      pose = path.segments.back().end;
+      continue;
+    }
     if (s.schema == "survey") {
       const double e = extension(i);
       const double e_begin = limited(s.arguments[0], e), e_end = limited(s.arguments[1], e);
@@ -179,7 +244,8 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
       if (std::hypot(begin.x_m - pose.x_m, begin.y_m - pose.y_m) > 1e-6) {  // e.g. a plan starting with a survey
         append(path, to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit, action));
       }
-      const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
+      const Point2 a = layout.find_waypoint(s.arguments[0])->position,
+                   b = layout.find_waypoint(s.arguments[1])->position;
       const double flown = layout.cells.empty() ? layout.leg_length_m + 2.0 * e
                                                 : std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + e_begin + e_end;
       path.segments.push_back(straight(begin, flown, depth, vs, Activity::Survey, action));

@@ -10,13 +10,14 @@
 #include <iostream>
 
 #include "generator/geojson.hpp"
+#include "generator/imc/codec.hpp"
+#include "generator/imc/json.hpp"
 #include "generator/imc_plan.hpp"
+#include "generator/lane_problem.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/path_planner.hpp"
 #include "generator/problem_generator.hpp"
 #include "generator/svg.hpp"
-#include "generator/imc/codec.hpp"
-#include "generator/imc/json.hpp"
 #include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "model/survey_domain.hpp"
@@ -36,6 +37,9 @@ struct GenerateOptions {
   std::string plan;
   bool json = false;
   bool lawnmower = false;
+  bool lanes = false;
+  std::string lane_split = "joined";
+  int lane_extra_legs = 0;
   double check_limit_s = 2.0;  // the Task Planner's try of the problem written; 0 skips it
 };
 
@@ -78,10 +82,22 @@ nlohmann::json summary(const generator::GeneratedProblem& g, const generator::Mi
           {"generation_time_s", seconds}};
 }
 
+generator::LaneLayoutOptions lane_options(const GenerateOptions& o) {
+  generator::LaneLayoutOptions l;
+  if (o.lane_split == "parallel") {
+    l.split = generator::LaneLayoutOptions::Split::Parallel;
+  } else if (o.lane_split != "joined") {
+    throw model::InputError("--lane-split: expected \"joined\" or \"parallel\", got '" + o.lane_split + "'");
+  }
+  l.extra_legs = o.lane_extra_legs;
+  return l;
+}
+
 int run_generate(const GenerateOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const generator::Mission mission = generator::load_mission(o.mission);
-  const generator::GeneratedProblem g = generator::generate_problem(mission);
+  const generator::GeneratedProblem g =
+      o.lanes ? generator::generate_lane_problem(mission, lane_options(o)) : generator::generate_problem(mission);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const model::Domain domain = model::survey_domain(g.options);
 
@@ -164,6 +180,15 @@ void register_generate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("-o,--output", options->directory, "Output directory (default: .)");
   cmd->add_option("--plan", options->plan, "A plan (one ground action per line): also write its path outputs");
   cmd->add_flag("--lawnmower", options->lawnmower, "Also write the baseline lawnmower path");
+  cmd->add_flag("--lanes", options->lanes,
+                "Write the lane model's problem (issue 15, docs/verification.md): a fixed boustrophedon layout whose "
+                "lanes must stay closed, with GPS fixes in the turns or in the middle of the legs");
+  cmd->add_option("--lane-split", options->lane_split,
+                  "With --lanes: joined (default; a lane's overlap split between its ends by what it absorbs there) "
+                  "or parallel");
+  cmd->add_option("--lane-extra-legs", options->lane_extra_legs,
+                  "With --lanes: legs beyond the least that leaves swath to spare (default 0)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--check-limit", options->check_limit_s,
                   "Seconds for the Task Planner to try the problem written (default 2; 0: no check). Proven "
                   "unsolvable: exit 1; undecided: a warning")
