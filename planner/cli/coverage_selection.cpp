@@ -66,7 +66,7 @@ OtherEdgePlan plan_other_edge(const generator::Mission& mission, const system::S
     const auto& r = *out.result;
     if (r.status == system::SystemResult::Status::Planned && r.final && r.final->validation &&
         r.final->validation->valid) {
-      certified.push_back({name, r.final->path});
+      certified.push_back({name, r.final->path, ""});
     } else {
       not_applicable.push_back({name, r.explanation.empty() ? "no validated plan" : r.explanation});
       out.result.reset();
@@ -84,7 +84,10 @@ std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mis
   std::vector<CoverageCandidate> candidates;
   for (const auto& c : certified) {
     candidates.push_back(
-        {c.name, "a plan of the planning system: validated and certified under the thesis's model (certificate)",
+        {c.name,
+         c.basis.empty()
+             ? "a plan of the planning system: validated and certified under the thesis's model (certificate)"
+             : c.basis,
          c.path});
   }
   const auto add_pattern = [&](const generator::Mission& m, const std::string& name) {

@@ -62,8 +62,9 @@ struct CoverageSelection {
 };
 
 struct CertifiedPath {
-  std::string name;  // "certified_plan" (the mission's leg direction), "certified_plan_other_edge"
+  std::string name;  // "certified_plan" (the mission's leg direction), "certified_plan_other_edge", "lane_plan"
   generator::Path path;
+  std::string basis;  // what certifies it; empty: a plan of the planning system under the thesis's model
 };
 
 // The mission with its legs along the other edge of the bounding rectangle (a candidate when the mission file does

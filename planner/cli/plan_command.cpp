@@ -75,7 +75,7 @@ struct PlanOptions {
   int simulate_runs = 0;      // --simulate N: fly the plan and the lawnmower N times (0: not)
   int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
   std::optional<double> target_failure_rate;  // --target-failure-rate: the claim the coverage check states
-  unsigned threads = 0;       // --threads: the Task Planner calls of an iteration and the simulated runs (0: all cores)
+  unsigned threads = 0;  // --threads: the Task Planner calls of an iteration and the simulated runs (0: all cores)
 };
 
 // --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
@@ -185,7 +185,7 @@ int run_plan(const PlanOptions& o) {
   std::optional<OtherEdgePlan> other;  // the plan with the legs along the other edge
   std::optional<CoverageSelection> selection;
   if (requirement) {
-    std::vector<CertifiedPath> certified{{"certified_plan", result.final->path}};
+    std::vector<CertifiedPath> certified{{"certified_plan", result.final->path, ""}};
     std::vector<CandidateNotApplicable> not_applicable;
     if (!mission.parameters.legs_along_given) progress("planning with the legs along the other edge");
     other = plan_other_edge(mission, so, certified, not_applicable);
@@ -254,8 +254,8 @@ int run_plan(const PlanOptions& o) {
     };
     // A vehicle plan left from an earlier run in the same directory must not be taken for this one's (dispatch sends
     // what it finds).
-    for (const char* stale : {"vehicle_plan.imc", "vehicle_plan.imc.json", "selected_vehicle_plan.imc",
-                              "selected_vehicle_plan.imc.json"}) {
+    for (const char* stale :
+         {"vehicle_plan.imc", "vehicle_plan.imc.json", "selected_vehicle_plan.imc", "selected_vehicle_plan.imc.json"}) {
       std::filesystem::remove(path(stale));
     }
     write("vehicle_limits.json", imc::limits_to_json(plan_limits).dump(1) + "\n");
@@ -322,7 +322,8 @@ int run_plan(const PlanOptions& o) {
   summary["vehicle_plan"] = vehicle_plan;
   if (!vehicle_plan_issues.empty()) {
     summary["vehicle_plan_issues"] = nlohmann::json::array();
-    for (const imc::PlanIssue& i : vehicle_plan_issues) summary["vehicle_plan_issues"].push_back(i.where + ": " + i.what);
+    for (const imc::PlanIssue& i : vehicle_plan_issues)
+      summary["vehicle_plan_issues"].push_back(i.where + ": " + i.what);
   }
   // Did a limit cut the work short? The plan written is the best validated one so far.
   const bool certificate_timed_out = certificate.dump().find("\"time limit") != std::string::npos;

@@ -27,6 +27,7 @@
 #include "planner/cli/output.hpp"
 #include "planner/cli/resource_limits.hpp"
 #include "planner/cli/sim_scenario.hpp"
+#include "planner/system/lane_planning.hpp"
 #include "planner/system/planning_system.hpp"
 #include "sim/confidence.hpp"
 #include "sim/leg_diagnostics.hpp"
@@ -53,9 +54,43 @@ struct SimulateOptions {
   double planning_time_s = 4.0;
   int diagnose = 0;
   bool mid_leg_fixes = false;
+  bool lanes = false;
   std::optional<double> target_failure_rate;  // --target-failure-rate: the claim to state (sim/confidence.hpp)
   LimitOptions limits{.time_limit_s = 3600.0};
 };
+
+constexpr const char* kLanePlanBasis =
+    "a plan of the lane model (model/survey_lanes.hpp): validated against its problem, every lane closed under the "
+    "neighbour-relative 3-sigma; the domain's invariants proven (proofs/survey_lanes), its optimality certificate "
+    "checked";
+
+nlohmann::json lane_plan_json(const system::LanePlan& l) {
+  nlohmann::json tried = nlohmann::json::array();
+  for (const system::LaneLayoutTried& t : l.tried) {
+    tried.push_back({{"split", t.layout.split == generator::LaneLayoutOptions::Split::Joined ? "joined" : "parallel"},
+                     {"legs", t.legs},
+                     {"status", system::to_string(t.status)},
+                     {"cost", t.cost},
+                     {"optimal", t.optimal},
+                     {"certificate", t.certificate},
+                     {"time_s", t.time_s}});
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const generator::PlanStep& s : l.steps) {
+    std::string text = "(" + s.schema;
+    for (const std::string& a : s.arguments) text += " " + a;
+    steps.push_back(text + ")");
+  }
+  return {{"cost", l.cost},
+          {"validated", true},
+          {"chosen", l.chosen},
+          {"legs", l.problem.data.legs.size()},
+          {"fixes_mid_leg", l.fixes_mid_leg},
+          {"fixes_in_turns", l.fixes_in_turns},
+          {"path_duration_s", l.path.path.duration_s()},
+          {"layouts", tried},
+          {"plan", steps}};
+}
 
 // --diagnose K: where the first K runs of each path lost coverage (stderr): per leg the true across-track offset
 // against the plan's 3-sigma model and the filter's 3-sigma, the uncovered area by place, and the navigation error's
@@ -152,12 +187,20 @@ int run_simulate(const SimulateOptions& o) {
                            "; not simulated");
   }
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
+  // The lane model's plan (planner/system/lane_planning.hpp): flown beside the others, and a certified candidate of
+  // the coverage requirement.
+  std::optional<system::LanePlan> lanes;
+  if (o.lanes) {
+    lanes = system::plan_lanes(mission, o.planning_time_s);
+    if (!lanes->solved) throw model::InputError(o.mission + ": --lanes: no layout of the lane model has a plan");
+  }
   // A mission with a coverage requirement flies the path `plan` selects for it (the same runs on the
   // requirement's seeds, under the calibrated noise): the path an operator would fly.
   std::optional<CoverageSelection> selection;
   if (mission.coverage_requirement) {
     std::vector<CandidateNotApplicable> not_applicable;
-    std::vector<CertifiedPath> certified{{"certified_plan", final.path}};
+    std::vector<CertifiedPath> certified{{"certified_plan", final.path, ""}};
+    if (lanes) certified.push_back({"lane_plan", lanes->path.path, kLanePlanBasis});
     plan_other_edge(mission, planning, certified, not_applicable);
     sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
                                 threads_per_process(o.threads), true};
@@ -173,6 +216,7 @@ int run_simulate(const SimulateOptions& o) {
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
   // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
   if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
+  if (lanes) cases.push_back({"lane_plan", lanes->path.path});
 
   sim::MonteCarloConfig config{o.runs, o.seed, threads_per_process(o.threads), true};
   config.ranks = process_ranks();                  // under mpirun: run i on rank i % N, every rank gets every result
@@ -196,6 +240,7 @@ int run_simulate(const SimulateOptions& o) {
                         {"planned_path", planned_name},
                         {"wall_s", wall}};
   if (selection) out["coverage_requirement"] = selection_json(*selection);
+  if (lanes) out["lane_plan"] = lane_plan_json(*lanes);
   if (o.target_failure_rate) out["statistical_claim"] = claim_json(*o.target_failure_rate, summaries);
   out["navigation"] = navigation_summary(mission);
   if (!o.directory.empty() && writes_outputs()) {
@@ -236,7 +281,8 @@ int run_simulate(const SimulateOptions& o) {
                                                             : "no candidate met the mission's coverage requirement";
       std::cout << "planned = " << planned_name << " (" << why << ")\n";
     }
-    std::cout << navigation_line(mission) << "\n" << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
+    std::cout << navigation_line(mission) << "\n"
+              << sim::format_table(summaries) << "wall time " << wall << " s for " << bounded.runs_completed
               << " runs of " << cases.size() << " path(s)\n";
     if (o.target_failure_rate) {
       const nlohmann::json claim = claim_json(*o.target_failure_rate, summaries);
@@ -276,6 +322,9 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("-o,--output", options->directory, "Write simulation.json and SVG plots to this directory");
   cmd->add_option("--diagnose", options->diagnose,
                   "Print where the first K runs of each path lost coverage, per leg, to stderr (default 0)");
+  cmd->add_flag("--lanes", options->lanes,
+                "Also fly the lane model's plan (issue 15; docs/verification.md), the cheapest validated plan over "
+                "its layouts within --planning-time, as path lane_plan");
   cmd->add_flag("--mid-leg-fixes", options->mid_leg_fixes,
                 "Also fly the mid-leg-fix pattern (GPS fixes in the middle of the legs, equal overlap; not a plan "
                 "of the planning system) as path mid_leg_fixes");

@@ -11,6 +11,7 @@ add_library(system
   mission_plan.cpp
   outputs.cpp
   planning_system.cpp
+  lane_planning.cpp
   solvability_check.cpp
   sub_problem.cpp
   task_planning.cpp

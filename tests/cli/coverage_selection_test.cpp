@@ -83,7 +83,7 @@ TEST_CASE("the candidates: the certified plan always, the mid-leg pattern when t
   const generator::Mission m = small_mission();
   const generator::Path certified = generator::lawnmower_path(m);  // any path stands for the plan's here
   std::vector<CandidateNotApplicable> skipped;
-  const std::vector<CertifiedPath> plans{{"certified_plan", certified}};
+  const std::vector<CertifiedPath> plans{{"certified_plan", certified, ""}};
   const auto all = coverage_candidates(m, plans, skipped);
   REQUIRE(all.size() == 2);
   CHECK(all[0].name == "certified_plan");
@@ -128,8 +128,8 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
     std::vector<CandidateNotApplicable> skipped;
     sim::MonteCarloConfig c = config;
     c.threads = threads;
-    return select_for_coverage(coverage_candidates(m, {{"certified_plan", lawnmower}}, skipped), skipped, q, scenario,
-                               c);
+    return select_for_coverage(coverage_candidates(m, {{"certified_plan", lawnmower, ""}}, skipped), skipped, q,
+                               scenario, c);
   };
 
   const CoverageSelection easy = select(requirement(0.0, 0.0));
@@ -197,8 +197,8 @@ TEST_CASE("a limit that stops the runs claims nothing about the requirement") {
   config.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   std::vector<CandidateNotApplicable> skipped;
   const CoverageSelection s =
-      select_for_coverage(coverage_candidates(m, {{"certified_plan", generator::lawnmower_path(m)}}, skipped), skipped,
-                          requirement(0.0, 0.0), scenario_of(m), config);
+      select_for_coverage(coverage_candidates(m, {{"certified_plan", generator::lawnmower_path(m), ""}}, skipped),
+                          skipped, requirement(0.0, 0.0), scenario_of(m), config);
   CHECK(s.stopped_by_limit);
   CHECK_FALSE(s.selected());
   CHECK(s.evaluated.empty());

@@ -19,8 +19,9 @@ TEST_CASE("auvplan domain prints PDDL that reads back as the DSL's domain, for e
       CAPTURE(r.err);
       REQUIRE(r.exit_code == 0);
       const Domain read = read_domain(r.out, "auvplan-domain-output");
-      CHECK(read == survey_domain(
-                        SurveyDomainOptions{.deadlock_free = deadlock_free, .comm_guard = comm_guard}.with_navigation_model()));
+      CHECK(read ==
+            survey_domain(
+                SurveyDomainOptions{.deadlock_free = deadlock_free, .comm_guard = comm_guard}.with_navigation_model()));
       // --thesis-navigation: appendix B's navigation model (no cap, legs credited at their start).
       args.push_back("--thesis-navigation");
       const auto t = run_auvplan(args);
@@ -82,4 +83,22 @@ TEST_CASE("auvplan domain --deadlock-free-repaired prints the repaired option (d
   CHECK(read == survey_domain(SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model()));
   CHECK(j["navigation_model"] == true);
   CHECK(j["pddl"].get<std::string>().find(":disjunctive-preconditions") != std::string::npos);
+}
+
+TEST_CASE(
+    "auvplan domain --lanes prints the lane model, which reads back as the DSL's; not with the thesis's navigation") {
+  for (const std::string variant : {"repaired", "has_survey", "original"}) {
+    CAPTURE(variant);
+    const auto r = run_auvplan({"domain", "--domain", variant, "--lanes"});
+    REQUIRE(r.exit_code == 0);
+    const Domain read = read_domain(r.out, "auvplan-domain-output");
+    const SurveyDomainOptions options{.deadlock_free = variant == "has_survey",
+                                      .deadlock_free_repaired = variant == "repaired"};
+    CHECK(read == survey_domain(options.with_lanes()));
+    CHECK(read.find_action("survey_fix_mid") != nullptr);
+    CHECK(read.find_function("total_width") == nullptr);  // coverage is per lane, not a width sum
+  }
+  const auto both = run_auvplan({"domain", "--lanes", "--thesis-navigation"});
+  CHECK(both.exit_code != 0);
+  CHECK(both.err.find("--lanes") != std::string::npos);
 }

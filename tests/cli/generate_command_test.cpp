@@ -85,9 +85,8 @@ TEST_CASE("every example's generated problem is solved by auvplan solve and its 
 TEST_CASE("the three hand-over examples' optimal costs, as generated") {
   // Issue 21's missions: unsolvable before, under has_survey. The costs are the planner's proven optima of the
   // repaired domain, equal to the original domain's (the loss check's "same optimal cost").
-  for (const auto& example :
-       {std::pair{"comm-area.json", 2031.702}, std::pair{"comm-area-threshold.json", 2440.365333},
-        std::pair{"combined-fig-6-4.json", 1908.436667}}) {
+  for (const auto& example : {std::pair{"comm-area.json", 2031.702}, std::pair{"comm-area-threshold.json", 2440.365333},
+                              std::pair{"combined-fig-6-4.json", 1908.436667}}) {
     // Not a structured binding: clang 14 (the sanitizer build) rejects one in CAPTURE's lambda.
     const std::string name = example.first;
     const double cost = example.second;
@@ -180,4 +179,39 @@ TEST_CASE("plan's initial problem and domain are generate's, byte for byte (one 
   CHECK(slurp(plan + "/domain.pddl") == slurp(gen + "/domain.pddl"));
   std::filesystem::remove_all(gen);
   std::filesystem::remove_all(plan);
+}
+
+TEST_CASE("generate --lanes writes the lane model's domain and problem; solve and validate take them as PDDL") {
+  const std::string dir = output_dir("lanes");
+  const std::string mission = kExamples + "/coverage-600x350-requirement.json";
+  const auto g = run_auvplan(
+      {"generate", mission, "-o", dir, "--json", "--lanes", "--lane-split", "parallel", "--lane-extra-legs", "1"});
+  CAPTURE(g.err);
+  REQUIRE(g.exit_code == 0);
+  const json summary = json::parse(g.out);
+  CHECK(summary["legs"] == 5);
+  CHECK(summary["connections"]["transit"] == 5);  // the way in and the four turns, no other move
+  CHECK(summary["check"]["result"] == "solvable");
+  CHECK(summary["check"]["cost"].get<double>() == doctest::Approx(4238.04));
+  const auto domain = auvplan::model::read_domain(slurp(dir + "/domain.pddl"), "domain.pddl");
+  CHECK(domain == auvplan::model::survey_domain(
+                      auvplan::model::SurveyDomainOptions{.deadlock_free_repaired = true}.with_lanes()));
+  const std::string plan = dir + "/plan.pddl";
+  const auto s =
+      run_auvplan({"solve", dir + "/domain.pddl", dir + "/problem.pddl", "--optimal", "--plan", plan, "--json"});
+  REQUIRE(s.exit_code == 0);
+  CHECK(json::parse(s.out)["cost"].get<double>() == doctest::Approx(4238.04));
+  CHECK(slurp(plan).find("survey_fix_mid") != std::string::npos);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", plan, "--json"});
+  REQUIRE(v.exit_code == 0);
+  CHECK(json::parse(v.out)["valid"] == true);
+
+  // Four legs leave 10 m per gap: proven unsolvable, exit 1 with the reason.
+  const auto four = run_auvplan({"generate", mission, "-o", dir, "--lanes"});
+  CHECK(four.exit_code == 1);
+  CHECK(four.err.find("unsolvable") != std::string::npos);
+  const auto bad = run_auvplan({"generate", mission, "-o", dir, "--lanes", "--lane-split", "tilted"});
+  CHECK(bad.exit_code != 0);
+  CHECK(bad.err.find("--lane-split") != std::string::npos);
+  std::filesystem::remove_all(dir);
 }

@@ -9,6 +9,7 @@ auvplan_add_test_executable(generator_tests
   geometry_test.cpp
   gps_path_test.cpp
   imc_plan_test.cpp
+  lane_problem_test.cpp
   lawnmower_test.cpp
   mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp

@@ -2,6 +2,7 @@ auvplan_add_test_executable(system_tests
   certificate_report_test.cpp
   dispatcher_test.cpp
   full_model_test.cpp
+  lane_planning_test.cpp
   outputs_test.cpp
   planning_system_test.cpp
   task_planning_test.cpp

@@ -1,0 +1,42 @@
+#pragma once
+// Planning with the lane model (model/survey_lanes.hpp, generator/lane_problem.hpp; issue 15): the Task Planner on
+// the lane problem of every layout tried (both splits of the spare swath, 0 to max_extra_legs extra legs), the
+// cheapest validated plan kept and flown by the Path Planner. Each plan is validated by the exact validator against
+// its own problem (plan_task returns nothing else) and its optimality claim is checked by the independent
+// certificate checker where the search proved one.
+#include <string>
+#include <vector>
+
+#include "generator/lane_problem.hpp"
+#include "generator/mission.hpp"
+#include "generator/path_planner.hpp"
+#include "planner/system/task_planning.hpp"
+
+namespace auvplan::system {
+
+struct LaneLayoutTried {
+  generator::LaneLayoutOptions layout;
+  int legs = 0;
+  TaskPlanResult::Status status = TaskPlanResult::Status::Unsolvable;
+  double cost = 0.0;
+  bool optimal = false;
+  std::string certificate;  // the checker's result for the optimality claim ("" when none was made)
+  double time_s = 0.0;
+};
+
+struct LanePlan {
+  bool solved = false;
+  std::vector<LaneLayoutTried> tried;  // in the order tried
+  std::size_t chosen = 0;              // index into tried (solved)
+  generator::GeneratedProblem problem;
+  std::vector<generator::PlanStep> steps;
+  generator::PlannedPath path;
+  double cost = 0.0;
+  std::size_t fixes_mid_leg = 0, fixes_in_turns = 0;
+};
+
+// `time_limit_s` is shared by all layouts (each gets an equal part). Throws model::InputError for a mission the
+// lane model does not cover (generate_lane_problem).
+LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_extra_legs = 3);
+
+}  // namespace auvplan::system

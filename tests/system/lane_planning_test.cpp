@@ -1,0 +1,93 @@
+#include "planner/system/lane_planning.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <string>
+
+#include "model/survey_domain.hpp"
+#include "model/survey_domain_variant.hpp"
+#include "model/survey_problem.hpp"
+
+namespace auvplan::system {
+namespace {
+
+model::Number n(int v) {
+  return model::Number::from_integer(v);
+}
+
+// Two 600 m legs growing 20 m each, 1 m/s, the second with a mid-leg fix (100 s loop, reset to 3 m) and a GPS fix
+// offered in the turn (200 s, 3 m); the far edge leaves `far_end` m at the second leg's end
+// (tests/verify/survey_lanes_validation_test.cpp works the same numbers through the validator).
+model::Problem two_leg_lane(const model::SurveyDomainOptions& options, int far_end) {
+  model::SurveyProblemData d;
+  d.waypoints = {"start", "s1", "e1", "s2", "e2"};
+  d.survey_speed = n(1);
+  d.leg_length = n(600);
+  d.uncertainty_survey = n(20);
+  d.initial_uncertainty = n(2);
+  d.max_uncertainty = n(200);
+  d.legs = {{"s1", "e1", {n(5), n(15), n(25), false, n(0), n(0)}},
+            {"s2", "e2", {n(5), n(25), n(45), true, n(100), n(3)}}};
+  d.lane_far_edge = {n(30), n(40), n(far_end)};
+  d.transits = {{"start", "s1", n(10), n(1)}, {"e1", "s2", n(20), n(2)}};
+  d.gps_transits = {{"e1", "s2", n(200), n(3)}};
+  d.require_data_handover = false;
+  return model::survey_problem(d, options);
+}
+
+bool uses(const TaskPlanResult& r, const std::string& action) {
+  return std::any_of(r.steps.begin(), r.steps.end(), [&](const verify::PlanStep& s) { return s.action == action; });
+}
+
+TEST_CASE("lanes: the planner takes a mid-leg fix where only it closes the far edge, and not where a plain pass does") {
+  const model::SurveyDomainOptions options = model::domain_options(model::SurveyDomainVariant::Repaired).with_lanes();
+  const model::Domain domain = model::survey_domain(options);
+
+  const TaskPlanResult plain = plan_task(domain, two_leg_lane(options, 50), 5.0, {}, true);
+  REQUIRE(plain.status == TaskPlanResult::Status::Solved);
+  CHECK(plain.optimal);
+  CHECK_FALSE(uses(plain, "survey_fix_mid"));
+  CHECK_FALSE(uses(plain, "transit_gps"));  // a fix in the turn would open the lane's joined end
+  CHECK(plain.cost == doctest::Approx(1326.0));
+  REQUIRE(plain.certificate);
+  CHECK(plain.certificate->result == "certified");
+
+  const TaskPlanResult fixed = plan_task(domain, two_leg_lane(options, 20), 5.0, {}, true);
+  REQUIRE(fixed.status == TaskPlanResult::Status::Solved);
+  CHECK(fixed.optimal);
+  CHECK(uses(fixed, "survey_fix_mid"));
+  CHECK(fixed.cost == doctest::Approx(1432.0));  // leg 2: 676 s imaged and the 100 s loop
+  REQUIRE(fixed.certificate);
+  CHECK(fixed.certificate->result == "certified");
+}
+
+TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts") {
+  const generator::Mission m =
+      generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/coverage-600x350-requirement.json");
+  const LanePlan p = plan_lanes(m, 8.0);
+  REQUIRE(p.solved);
+  REQUIRE(p.tried.size() == 8);  // 0..3 extra legs, two splits each
+  // With 4 legs (10 m per gap on average) no lane closes under the 30 m a leg grows: unsolvable, proven.
+  CHECK(p.tried[0].status == TaskPlanResult::Status::Unsolvable);
+  CHECK(p.tried[1].status == TaskPlanResult::Status::Unsolvable);
+  const LaneLayoutTried& chosen = p.tried[p.chosen];
+  CHECK(chosen.legs == 5);
+  CHECK(chosen.layout.split == generator::LaneLayoutOptions::Split::Parallel);
+  CHECK(chosen.optimal);
+  CHECK(chosen.certificate == "certified");
+  CHECK(p.cost == doctest::Approx(4238.04));
+  for (const LaneLayoutTried& t : p.tried) {
+    if (t.status == TaskPlanResult::Status::Solved) CHECK(t.cost >= p.cost);
+  }
+  // Every leg with a fix in its middle, and every turn (and the way in) with one: the 3-sigma grows 30 m a leg.
+  CHECK(p.fixes_mid_leg == 5);
+  CHECK(p.fixes_in_turns == 5);
+  // The Path Planner flies it in less than the plan's bound (the domain charges the stretch imaged twice on top of
+  // the largest loop).
+  CHECK(p.path.path.duration_s() < p.cost);
+  CHECK(p.path.path.duration_s() > 0.95 * p.cost);
+}
+
+}  // namespace
+}  // namespace auvplan::system
