@@ -241,6 +241,8 @@ int run_simulate(const SimulateOptions& o) {
                         {"wall_s", wall}};
   if (selection) out["coverage_requirement"] = selection_json(*selection);
   if (lanes) out["lane_plan"] = lane_plan_json(*lanes);
+  if (const auto t = system::operation_time_s(final)) out["certified_plan_operation_time_s"] = *t;
+  out["certified_plan_legs"] = final.legs.size();
   if (o.target_failure_rate) out["statistical_claim"] = claim_json(*o.target_failure_rate, summaries);
   out["navigation"] = navigation_summary(mission);
   if (!o.directory.empty() && writes_outputs()) {

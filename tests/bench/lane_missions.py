@@ -1,0 +1,72 @@
+#!/usr/bin/env python3
+"""The lane model against the planning system's certified plan, flown in the simulated vehicle (issue 15;
+docs/benchmarks.md, "The lane model (issue 15)").
+
+For every mission given (or every mission of DIR the lane model covers: GPS allowed, no contacts, no communication
+areas), runs
+
+    auvplan simulate MISSION --lanes --runs N --planning-time T --json
+
+which plans the mission with the planning system (path `planned`), plans it with the lane model over its layouts
+(path `lane_plan`), and flies both and the lawnmower on the same seeds. Prints a markdown table: planned and flown
+operation times, coverage mean / min and full runs (>= 99.5 %) of both plans, the lane plan's layout (legs, fixes
+mid-leg and in turns) and the ratio of the lane plan's planned time to the system's.
+"""
+import argparse
+import glob
+import json
+import os
+import subprocess
+import sys
+
+
+def eligible(path):
+    m = json.load(open(path))
+    return m.get("gps", {}).get("allowed") and not m.get("contacts") and not m.get("communication_areas")
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("missions", nargs="+", help="mission files, or directories of them")
+    p.add_argument("--run", default="build/release/auvplan", help="the auvplan binary")
+    p.add_argument("--runs", type=int, default=20)
+    p.add_argument("--planning-time", type=float, default=10.0)
+    a = p.parse_args()
+    files = []
+    for m in a.missions:
+        files += sorted(glob.glob(os.path.join(m, "*.json"))) if os.path.isdir(m) else [m]
+    files = [f for f in files if eligible(f)]
+    print("| mission | grade | system legs | planned [s] | flown [s] | cov mean / min [%] | full | lane legs | mid / turn "
+          "fixes | planned [s] | flown [s] | cov mean / min [%] | full | lane / system planned |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    ratios = []
+    for f in files:
+        m = json.load(open(f))
+        cmd = [a.run, "simulate", f, "--lanes", "--runs", str(a.runs), "--planning-time", str(a.planning_time),
+               "--baseline", "none", "--json"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        name = os.path.basename(f)
+        grade = m.get("vehicle", {}).get("navigation_grade", "-")
+        if r.returncode != 0:
+            print(f"| {name} | {grade} | | | | | | | | | | | | {r.stderr.strip().splitlines()[-1][:80] if r.stderr else r.returncode} |")
+            continue
+        d = json.loads(r.stdout)
+        sysp, lane = d["paths"]["planned"], d["paths"]["lane_plan"]
+        lp = d["lane_plan"]
+        sys_planned = d.get("certified_plan_operation_time_s", float("nan"))
+        lane_planned = lp["cost"]
+        ratio = lane_planned / sys_planned if sys_planned == sys_planned and sys_planned > 0 else float("nan")
+        ratios.append(ratio)
+        print(f"| {name} | {grade} | {d.get('certified_plan_legs', '')} | {sys_planned:.1f} | {sysp['operation_time_mean_s']:.1f} | "
+              f"{sysp['coverage_mean']:.2f} / {sysp['coverage_min']:.2f} | {sysp['runs_full']} | {lp['legs']} | "
+              f"{lp['fixes_mid_leg']} / {lp['fixes_in_turns']} | {lane_planned:.1f} | {lane['operation_time_mean_s']:.1f} | "
+              f"{lane['coverage_mean']:.2f} / {lane['coverage_min']:.2f} | {lane['runs_full']} | {ratio:.3f} |")
+        sys.stdout.flush()
+    ok = [x for x in ratios if x == x]
+    if ok:
+        print(f"\nlane / system planned time: mean {sum(ok) / len(ok):.3f} over {len(ok)} missions, "
+              f"min {min(ok):.3f}, max {max(ok):.3f}")
+
+
+if __name__ == "__main__":
+    main()
