@@ -67,13 +67,16 @@ constexpr const char* kLanePlanBasis =
 nlohmann::json lane_plan_json(const system::LanePlan& l) {
   nlohmann::json tried = nlohmann::json::array();
   for (const system::LaneLayoutTried& t : l.tried) {
-    tried.push_back({{"split", t.layout.split == generator::LaneLayoutOptions::Split::Joined ? "joined" : "parallel"},
-                     {"legs", t.legs},
-                     {"status", system::to_string(t.status)},
-                     {"cost", t.cost},
-                     {"optimal", t.optimal},
-                     {"certificate", t.certificate},
-                     {"time_s", t.time_s}});
+    tried.push_back(
+        {{"split", t.layout.split == generator::LaneLayoutOptions::Split::Joined ? "joined" : "parallel"},
+         {"legs", t.legs},
+         {"legs_along",
+          t.legs_along == generator::GeneratorParameters::LegsAlong::LongestEdge ? "longest_edge" : "shortest_edge"},
+         {"status", system::to_string(t.status)},
+         {"cost", t.cost},
+         {"optimal", t.optimal},
+         {"certificate", t.certificate},
+         {"time_s", t.time_s}});
   }
   nlohmann::json steps = nlohmann::json::array();
   for (const generator::PlanStep& s : l.steps) {

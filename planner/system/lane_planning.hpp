@@ -1,9 +1,10 @@
 #pragma once
 // Planning with the lane model (model/survey_lanes.hpp, generator/lane_problem.hpp; issue 15): the Task Planner on
-// the lane problem of every layout tried (both splits of the spare swath, 0 to max_extra_legs extra legs), the
-// cheapest validated plan kept and flown by the Path Planner. Each plan is validated by the exact validator against
-// its own problem (plan_task returns nothing else) and its optimality claim is checked by the independent
-// certificate checker where the search proved one.
+// the lane problem of every layout tried, the cheapest validated plan kept and flown by the Path Planner. The
+// layouts: the legs along the mission's edge and, when the mission does not fix it, along the other one; for each,
+// the leg counts around the least whose spare swath holds a lane's errors across a fix in every turn, both splits. Each
+// plan is validated by the exact validator against its own problem (plan_task returns nothing else) and its optimality
+// claim is checked by the independent certificate checker where the search proved one.
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ namespace auvplan::system {
 struct LaneLayoutTried {
   generator::LaneLayoutOptions layout;
   int legs = 0;
+  generator::GeneratorParameters::LegsAlong legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
   TaskPlanResult::Status status = TaskPlanResult::Status::Unsolvable;
   double cost = 0.0;
   bool optimal = false;
@@ -35,8 +37,8 @@ struct LanePlan {
   std::size_t fixes_mid_leg = 0, fixes_in_turns = 0;
 };
 
-// `time_limit_s` is shared by all layouts (each gets an equal part). Throws model::InputError for a mission the
-// lane model does not cover (generate_lane_problem).
-LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_extra_legs = 3);
+// `time_limit_s` is shared by the layouts (each gets an equal part), at most `max_layouts` of them. Throws
+// model::InputError for a mission the lane model does not cover (generate_lane_problem).
+LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts = 16);
 
 }  // namespace auvplan::system

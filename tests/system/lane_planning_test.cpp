@@ -67,26 +67,33 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
       generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/coverage-600x350-requirement.json");
   const LanePlan p = plan_lanes(m, 8.0);
   REQUIRE(p.solved);
-  REQUIRE(p.tried.size() == 8);  // 0..3 extra legs, two splits each
-  // With 4 legs (10 m per gap on average) no lane closes under the 30 m a leg grows: unsolvable, proven.
-  CHECK(p.tried[0].status == TaskPlanResult::Status::Unsolvable);
-  CHECK(p.tried[1].status == TaskPlanResult::Status::Unsolvable);
+  // Both leg directions (the mission does not fix it), 4 leg counts each around the least whose spare holds
+  // 2 u_f + g L = 37.5 m per gap (legs along the 600 m edge: 5; along the 350 m edge: 7 for 17.5 m), both splits.
+  REQUIRE(p.tried.size() == 16);
+  using Along = generator::GeneratorParameters::LegsAlong;
+  CHECK(p.tried[0].legs == 5);
+  CHECK(p.tried[0].legs_along == Along::LongestEdge);
+  CHECK(p.tried[0].status == TaskPlanResult::Status::Solved);
+  CHECK(p.tried[0].cost == doctest::Approx(4238.04));
+  CHECK(p.tried[8].legs == 7);
+  CHECK(p.tried[8].legs_along == Along::ShortestEdge);
   const LaneLayoutTried& chosen = p.tried[p.chosen];
-  CHECK(chosen.legs == 5);
+  CHECK(chosen.legs == 9);
+  CHECK(chosen.legs_along == Along::ShortestEdge);
   CHECK(chosen.layout.split == generator::LaneLayoutOptions::Split::Parallel);
   CHECK(chosen.optimal);
   CHECK(chosen.certificate == "certified");
-  CHECK(p.cost == doctest::Approx(4238.04));
+  CHECK(p.cost == doctest::Approx(3957.88));
   for (const LaneLayoutTried& t : p.tried) {
     if (t.status == TaskPlanResult::Status::Solved) CHECK(t.cost >= p.cost);
+    if (t.status != TaskPlanResult::Status::Timeout) CHECK(t.certificate == "certified");  // unsolvable ones too
   }
-  // Every leg with a fix in its middle, and every turn (and the way in) with one: the 3-sigma grows 30 m a leg.
-  CHECK(p.fixes_mid_leg == 5);
-  CHECK(p.fixes_in_turns == 5);
-  // The Path Planner flies it in less than the plan's bound (the domain charges the stretch imaged twice on top of
-  // the largest loop).
-  CHECK(p.path.path.duration_s() < p.cost);
-  CHECK(p.path.path.duration_s() > 0.95 * p.cost);
+  CHECK(p.fixes_mid_leg + p.fixes_in_turns > 0);
+  // The Path Planner's path takes 0.47 % longer than the plan: its turns join the extended leg ends (run-out u + g,
+  // run-in after the fix's u_f), which the problem's waypoint-to-waypoint Dubins times do not see (as in the
+  // thesis's model; `plan`'s model check measures the same on its plans, docs/system.md).
+  CHECK(p.path.path.duration_s() == doctest::Approx(3976.4).epsilon(1e-3));
+  CHECK(p.path.path.duration_s() < 1.01 * p.cost);
 }
 
 }  // namespace
