@@ -2,6 +2,11 @@
 # What more than one subcommand uses, and the cli tests test directly: the simulated scenario of a mission, the
 # statistical check of its coverage requirement, and dispatch's session logic, planned route, track and TCP link.
 add_library(cli_support STATIC
+  campaign_file.cpp
+  campaign_cells.cpp
+  campaign_results.cpp
+  campaign_plan_cache.cpp
+  campaign_plot.cpp
   sim_scenario.cpp
   navigation_summary.cpp
   model_check.cpp
@@ -18,6 +23,7 @@ target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlo
 add_executable(auvplan
   main.cpp
   mpi_ranks.cpp
+  campaign_command.cpp
   output.cpp
   dispatch_command.cpp
   domain_command.cpp

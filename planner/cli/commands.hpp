@@ -4,6 +4,7 @@
 
 namespace auvplan::cli {
 
+void register_campaign_command(CLI::App& app, CommandAction& selected);
 void register_dispatch_command(CLI::App& app, CommandAction& selected);
 void register_domain_command(CLI::App& app, CommandAction& selected);
 void register_generate_command(CLI::App& app, CommandAction& selected);

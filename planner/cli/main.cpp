@@ -19,6 +19,7 @@ int run_command(int argc, char** argv) {
 
   CommandAction selected;
   for (const CommandRegistrar registrar : {
+           &register_campaign_command,
            &register_dispatch_command,
            &register_domain_command,
            &register_generate_command,
