@@ -5,6 +5,12 @@ auvplan_add_test_executable(cli_tests
   dispatch_command_test.cpp
   dispatch_replan_test.cpp
   dispatch_session_test.cpp
+  campaign_cells_test.cpp
+  campaign_command_test.cpp
+  campaign_file_test.cpp
+  campaign_plan_cache_test.cpp
+  campaign_plot_test.cpp
+  campaign_results_test.cpp
   coverage_selection_test.cpp
   model_check_test.cpp
   domain_command_test.cpp
