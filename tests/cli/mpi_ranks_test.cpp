@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -80,4 +81,28 @@ TEST_CASE("mpirun -np 2: the coverage-requirement check and its claim are the si
   CHECK(j == without_timings(alone.out));
   CHECK(j["coverage_requirement"]["statistical_claim"]["runs_needed"] == 2995);
   CHECK(j["statistical_claim"]["runs_needed"] == 2995);
+}
+
+TEST_CASE("mpirun -np 2 auvplan campaign writes the single process's tables, byte for byte") {
+  namespace fs = std::filesystem;
+  const fs::path scratch = fs::path(auvplan::cli_test::temporary_file("campaign.marker", "")).parent_path();
+  const std::string campaign = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/campaigns/small.json";
+  const std::string alone_dir = (scratch / "campaign-alone").string(), spread_dir = (scratch / "campaign-mpi").string();
+  fs::remove_all(alone_dir);
+  fs::remove_all(spread_dir);
+  const ProgramResult alone = auvplan::cli_test::run_auvplan({"campaign", campaign, "-o", alone_dir, "--threads", "1"});
+  REQUIRE(alone.exit_code == 0);
+  const ProgramResult spread = run_mpi(2, {"campaign", campaign, "-o", spread_dir, "--threads", "1", "--json"});
+  INFO(spread.err);
+  REQUIRE(spread.exit_code == 0);
+  CHECK(nlohmann::json::parse(spread.out)["cells_flown"] == 8);
+  for (const char* name : {"campaign.csv", "campaign.json", "campaign.svg"}) {
+    CAPTURE(name);
+    const std::string table = auvplan::cli_test::slurp(alone_dir + "/" + name);
+    CHECK(!table.empty());
+    CHECK(auvplan::cli_test::slurp(spread_dir + "/" + name) == table);
+  }
+  // Rank 0 alone shows the progress: each cell once.
+  CHECK(spread.err.find("campaign: [8/8]") != std::string::npos);
+  CHECK(spread.err.find("campaign: [8/8]") == spread.err.rfind("campaign: [8/8]"));
 }
