@@ -64,7 +64,7 @@ CachedPlan plan_variant(const std::string& mission_text, const std::string& sour
   try {
     mission = generator::parse_mission(mission_text, source);
   } catch (const model::InputError& e) {
-    return {false, e.what(), {}};
+    return {false, e.what(), {}, false};
   }
   const ResourceLimits limits(LimitOptions{.time_limit_s = 3600.0});
   system::SystemOptions planning;
@@ -74,10 +74,10 @@ CachedPlan plan_variant(const std::string& mission_text, const std::string& sour
   planning.process_memory_limit_bytes = limits.memory_before(0.1);
   const system::SystemResult planned = system::plan_mission(*mission, planning);
   if (planned.status != system::SystemResult::Status::Planned || !planned.final)
-    return {false, "no plan: " + planned.explanation, {}};
+    return {false, "no plan: " + planned.explanation, {}, planned.stopped_by_time};
   if (!planned.final->validation || !planned.final->validation->valid)
-    return {false, "the final plan was not accepted by the exact validator", {}};
-  return {true, "", planned.final->path};
+    return {false, "the final plan was not accepted by the exact validator", {}, planned.stopped_by_time};
+  return {true, "", planned.final->path, planned.stopped_by_time};
 }
 
 // The cached plan of the variant (rank 0 reads it, or plans and writes it), on every rank.
@@ -88,7 +88,13 @@ CachedPlan variant_plan(const std::string& mission_text, const std::string& miss
     if (fs::exists(cache)) {
       text = read_text_file(cache);
     } else {
-      text = plan_cache_text(plan_variant(mission_text, mission_file, planning_time_s));
+      const CachedPlan plan = plan_variant(mission_text, mission_file, planning_time_s);
+      if (plan.time_limited)
+        std::fprintf(stderr,
+                     "campaign: the planning time (%g s) cut the planning of %s short: planning it again may give "
+                     "another plan (this one is kept in %s)\n",
+                     planning_time_s, mission_file.c_str(), cache.c_str());
+      text = plan_cache_text(plan);
       write_text_output(cache + ".tmp", text);
       fs::rename(cache + ".tmp", cache);
       ++planned_now;

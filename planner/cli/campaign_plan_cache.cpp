@@ -16,7 +16,10 @@ std::string plan_cache_text(const CachedPlan& plan) {
                         s.centre_x_m, s.centre_y_m, s.signed_radius_m, s.length_m, s.speed_mps, s.duration_s,
                         s.action});
   }
-  json j = {{"planned", plan.planned}, {"explanation", plan.explanation}, {"segments", segments}};
+  json j = {{"planned", plan.planned},
+            {"explanation", plan.explanation},
+            {"time_limited", plan.time_limited},
+            {"segments", segments}};
   return j.dump() + "\n";
 }
 
@@ -26,6 +29,7 @@ CachedPlan parse_plan_cache(const std::string& text, const std::string& source) 
     CachedPlan plan;
     plan.planned = j.at("planned").get<bool>();
     plan.explanation = j.at("explanation").get<std::string>();
+    plan.time_limited = j.value("time_limited", false);
     for (const auto& a : j.at("segments")) {
       if (a.size() != 17)
         throw model::InputError(source + ": a path segment of " + std::to_string(a.size()) + " fields");

@@ -11,8 +11,9 @@ namespace auvplan::cli {
 
 struct CachedPlan {
   bool planned = false;
-  std::string explanation;  // why there is no plan
-  generator::Path path;     // the certified plan's path (validated by the exact validator before it was cached)
+  std::string explanation;    // why there is no plan
+  generator::Path path;       // the certified plan's path (validated by the exact validator before it was cached)
+  bool time_limited = false;  // the planning time cut the planning short: planning again may give another plan
   friend bool operator==(const CachedPlan&, const CachedPlan&) = default;
 };
 

@@ -15,14 +15,14 @@ using namespace auvplan::cli;
 TEST_CASE("a cached plan reads back equal, every segment's numbers bit for bit") {
   const auto mission =
       auvplan::generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/thesis-12.5m-gps.json");
-  CachedPlan plan{true, "", auvplan::generator::lawnmower_path(mission)};
+  CachedPlan plan{true, "", auvplan::generator::lawnmower_path(mission), false};
   REQUIRE(plan.path.segments.size() > 5);
   plan.path.segments[0].start.x_m = std::nextafter(1.0 / 3.0, 1.0);
   plan.path.segments[1].action = "(survey wp0 \"wp1\")";
   const CachedPlan back = parse_plan_cache(plan_cache_text(plan), "cache.json");
   CHECK(back == plan);
   CHECK(back.path.duration_s() == plan.path.duration_s());
-  const CachedPlan none{false, "no plan: unsolvable", {}};
+  const CachedPlan none{false, "no plan: unsolvable", {}, true};
   CHECK(parse_plan_cache(plan_cache_text(none), "cache.json") == none);
 }
 
