@@ -72,7 +72,12 @@ CachedPlan plan_variant(const std::string& mission_text, const std::string& sour
   planning.search_memory_bytes = limits.memory_limit_bytes();
   planning.resident_bytes = resident_bytes;
   planning.process_memory_limit_bytes = limits.memory_before(0.1);
-  const system::SystemResult planned = system::plan_mission(*mission, planning);
+  system::SystemResult planned;
+  try {
+    planned = system::plan_mission(*mission, planning);
+  } catch (const model::InputError& e) {  // a mission the planning system cannot plan (simulate: exit 2)
+    return {false, e.what(), {}, false};
+  }
   if (planned.status != system::SystemResult::Status::Planned || !planned.final)
     return {false, "no plan: " + planned.explanation, {}, planned.stopped_by_time};
   if (!planned.final->validation || !planned.final->validation->valid)
@@ -148,12 +153,14 @@ int run_campaign(const CampaignOptions& o) {
     if (!any) continue;
     const MissionVariant& variant = variants[v];
     const std::string mission_text = variant_mission_text(campaign, variant);
-    const std::string mission_file = (root / "missions" / (variant.id + ".json")).string();
-    if (writer) write_text_output(mission_file, mission_text);
-    const CachedPlan plan = variant_plan(mission_text, mission_file, (root / "plans" / (variant.id + ".json")).string(),
+    // Named relative to the campaign's directory in what the tables keep (an error's explanation), so the tables do
+    // not depend on where the directory is.
+    const std::string mission_name = "missions/" + variant.id + ".json";
+    if (writer) write_text_output((root / mission_name).string(), mission_text);
+    const CachedPlan plan = variant_plan(mission_text, mission_name, (root / "plans" / (variant.id + ".json")).string(),
                                          campaign.planning_time_s, planned_now);
     std::optional<generator::Mission> mission;
-    if (plan.planned) mission = generator::parse_mission(mission_text, mission_file);
+    if (plan.planned) mission = generator::parse_mission(mission_text, mission_name);
     for (const CampaignCell& cell : cells) {
       if (cell.variant != v || done.count(cell.key)) continue;
       const auto c0 = std::chrono::steady_clock::now();
