@@ -118,6 +118,9 @@ std::string cell_label(const MissionVariant& v, const CampaignCell& c) {
 int run_campaign(const CampaignOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const Campaign campaign = load_campaign(o.file);
+  // A malformed mission is the campaign's input error (exit 2) before any work; what only a variant's grade or
+  // current makes unplannable is a row without a plan.
+  for (const std::string& m : campaign.missions) generator::load_mission(m);
   const std::vector<MissionVariant> variants = variants_of(campaign);
   const std::vector<CampaignCell> cells = cells_of(campaign, variants);
   const std::string dir = o.directory.empty() ? fs::path(o.file).stem().string() + "-campaign" : o.directory;

@@ -119,3 +119,14 @@ TEST_CASE("campaign: a bad campaign file is exit 2 with the file and the JSON po
   CHECK(r.exit_code == 2);
   CHECK(r.err.find(file + ": /variations/noise_scales/0: expected a noise scale >= 0") != std::string::npos);
 }
+
+TEST_CASE("campaign: a malformed mission is exit 2 naming the mission file, before anything is flown") {
+  const std::string mission = auvplan::cli_test::temporary_file("bad-mission.json", R"({"name": "x"})");
+  const std::string file =
+      auvplan::cli_test::temporary_file("campaign-bad-mission.json", R"({"missions": [")" + mission + R"("]})");
+  const std::string dir = fresh_directory("campaign-bad-mission");
+  const auto r = run_auvplan({"campaign", file, "-o", dir});
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find(mission + ": /") != std::string::npos);
+  CHECK(!fs::exists(dir + "/results.jsonl"));
+}
