@@ -124,7 +124,7 @@ std::string campaign_svg(const std::vector<CellRow>& rows) {
   // The coverage axis from a whole percent below the lowest interval (at least 1 % wide) to 100 %.
   coverage_low = std::clamp(std::floor(coverage_low), 0.0, 99.0);
   const double panel_width = kStep * static_cast<double>(widest) + 20.0;
-  const double width = kLeft + 2.0 * panel_width + kGap + 20.0;
+  const double width = std::max(760.0, kLeft + 2.0 * panel_width + kGap + 20.0);  // at least the title's width
   const double row_height = kTop + kPanelHeight + kBottom;
   const double height = 30.0 + row_height * static_cast<double>(missions.size());
   std::ostringstream svg;
