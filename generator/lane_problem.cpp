@@ -52,6 +52,13 @@ std::string waypoint(int i) {
   return "wp" + std::to_string(i);
 }
 
+// The slope k of the root-sum-square bound across a reset to `reset` (rounded as the problem states it) when every
+// absolute 3-sigma is at most `cap` (model/survey_lanes.hpp): the chord of sqrt(a^2 + reset^2) over [0, cap].
+double rss_slope(double reset, double cap) {
+  if (!(cap > 0.0) || !std::isfinite(cap)) return 1.0;
+  return std::clamp((std::sqrt(cap * cap + reset * reset) - reset) / cap, 0.0, 1.0);
+}
+
 }  // namespace
 
 GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions& o) {
@@ -112,6 +119,7 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
   // The horizon bounds the restart distance of a mid-leg fix; without one, a swath (a lane closes no wider error).
   const double cap = m.navigation.max_uncertainty_m > 0.0 ? m.navigation.max_uncertainty_m : swath;
   p.max_uncertainty = down(cap);
+  const double rounded_cap = round_down(cap, d);
 
   const auto add_moves = [&](const std::string& from, const std::string& to) {
     const Pose2 departure = layout.departure_pose(from, m.start), arrival = layout.arrival_pose(to, m.start);
@@ -128,7 +136,8 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
                                {}});
     if (!m.gps.allowed) return;
     const GpsTransit gps = plan_gps_transit(departure, arrival, m);
-    p.gps_transits.push_back({from, to, up(gps.time_s), up(gps.reset_uncertainty_m)});
+    const double reset = round_up(gps.reset_uncertainty_m, d);
+    p.gps_transits.push_back({from, to, up(gps.time_s), to_number(reset, d), up(rss_slope(reset, rounded_cap))});
     layout.gps_transits.push_back({from, to, "", gps.time_s, gps.reset_uncertainty_m, gps.length_m, gps.helix(), {}});
   };
 
@@ -159,6 +168,7 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
       lane.fix_mid = true;
       lane.fix_mid_time_s = up(loop_time);
       lane.fix_mid_uncertainty_m = up(reset);
+      lane.fix_mid_slope = up(rss_slope(round_up(reset, d), rounded_cap));
     }
     p.legs.push_back({from, to, lane});
     // Leg i - 1 ended at its b when it was flown forward.

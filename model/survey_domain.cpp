@@ -62,7 +62,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   // The lane model (survey_lanes.hpp) replaces the thesis's survey action and width sum.
   std::optional<LaneModel> lanes;
   if (options.lanes) {
-    lanes.emplace(d, waypoint);
+    lanes.emplace(d, waypoint, area);
     lanes->add_survey_actions(d, {waypoint, auv_at, can_survey, can_transit, is_survey, has_survey, total_time,
                                   total_uncertainty, total_data, survey_data, data_threshold, survey_speed, leg_length,
                                   uncertainty_survey, max_uncertainty, options.has_survey()});
@@ -134,7 +134,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
         guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr), uncertainty_gps(a, b)));
     transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
                                          assign(total_uncertainty(), uncertainty_gps(a, b)), assign(total_data(), 0)}));
-    if (lanes) transit_gps.effect(lanes->reset(uncertainty_gps(a, b)));
+    if (lanes) transit_gps.effect(lanes->reset(uncertainty_gps(a, b), lanes->slope_gps()(a, b)));
   }
   ActionBuilder transit_revisit = d.action("transit_revisit");  // revisit known contacts (SLAM)
   {
@@ -147,7 +147,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
         uncertainty_revisit(a, b, via)));
     transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
                                              assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
-    if (lanes) transit_revisit.effect(lanes->reset(uncertainty_revisit(a, b, via)));
+    if (lanes) transit_revisit.effect(lanes->reset(uncertainty_revisit(a, b, via), lanes->slope_revisit()(a, b, via)));
   }
   ActionBuilder transit_comm = d.action("transit_comm");  // hand over data: t += t_comm + d / r_b (eq. 4-3)
   {

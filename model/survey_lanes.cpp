@@ -4,7 +4,7 @@ namespace auvplan::model {
 
 using namespace dsl;
 
-LaneModel::LaneModel(DomainBuilder& d, const Type& waypoint) {
+LaneModel::LaneModel(DomainBuilder& d, const Type& waypoint, const Type& area) {
   // The leg surveyed last: its absolute 3-sigma at its start, at its middle on the way in (before a mid-leg fix)
   // and on the way out (after it; without a fix the same), and at its end [m].
   start_u_ = d.function("lane_start_u");
@@ -27,6 +27,10 @@ LaneModel::LaneModel(DomainBuilder& d, const Type& waypoint) {
   is_fix_mid_ = d.predicate("is_fix_mid", leg);                   // the leg allows a GPS fix in its middle
   time_fix_mid_ = d.function("time_fix_mid", leg);                // the loop to the surface and back to the line [s]
   uncertainty_fix_mid_ = d.function("uncertainty_fix_mid", leg);  // 3-sigma after the fix [m]
+  // The root-sum-square bound's slope across each kind of reset (survey_lanes.hpp), in [0, 1].
+  slope_gps_ = d.function("lane_slope_gps", leg);
+  slope_revisit_ = d.function("lane_slope_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
+  slope_fix_mid_ = d.function("lane_slope_fix_mid", leg);
 }
 
 std::vector<Eff> LaneModel::grow(const Expr& growth) const {
@@ -34,10 +38,11 @@ std::vector<Eff> LaneModel::grow(const Expr& growth) const {
           increase(drift_end_(), growth)};
 }
 
-std::vector<Eff> LaneModel::reset(const Expr& uncertainty_after) const {
-  return {assign(drift_start_(), start_u_() + uncertainty_after), assign(drift_mid_(), mid_u_() + uncertainty_after),
-          assign(drift_mid_restart_(), mid_restart_u_() + uncertainty_after),
-          assign(drift_end_(), end_u_() + uncertainty_after)};
+std::vector<Eff> LaneModel::reset(const Expr& uncertainty_after, const Expr& slope) const {
+  return {assign(drift_start_(), slope * start_u_() + uncertainty_after),
+          assign(drift_mid_(), slope * mid_u_() + uncertainty_after),
+          assign(drift_mid_restart_(), slope * mid_restart_u_() + uncertainty_after),
+          assign(drift_end_(), slope * end_u_() + uncertainty_after)};
 }
 
 void LaneModel::add_survey_actions(DomainBuilder& d, const LaneContext& c) const {
@@ -112,9 +117,13 @@ std::vector<NamedCondition> LaneModel::invariants() const {
 std::vector<NamedCondition> LaneModel::assumptions(const Type& waypoint) const {
   const Var w1 = DomainBuilder::variable("?w1", waypoint);
   const Var w2 = DomainBuilder::variable("?w2", waypoint);
+  const Var v = DomainBuilder::variable("?v", Type{"area"});
   return {
       {"time_fix_mid_nonnegative", forall({w1, w2}, time_fix_mid_(w1, w2) >= 0).c},
       {"uncertainty_fix_mid_nonnegative", forall({w1, w2}, uncertainty_fix_mid_(w1, w2) >= 0).c},
+      {"lane_slope_gps_nonnegative", forall({w1, w2}, slope_gps_(w1, w2) >= 0).c},
+      {"lane_slope_revisit_nonnegative", forall({w1, w2, v}, slope_revisit_(w1, w2, v) >= 0).c},
+      {"lane_slope_fix_mid_nonnegative", forall({w1, w2}, slope_fix_mid_(w1, w2) >= 0).c},
   };
 }
 

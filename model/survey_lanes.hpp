@@ -21,22 +21,25 @@
 //     where the first half ends and where the second half starts (after a mid-leg fix: the fix's), at its end [m];
 //   lane_drift_start/mid/mid_restart/end: a bound on the displacement of the vehicle now relative to that leg at
 //     the same four places: every continuous move of growth d adds d (the error grown between the two); a fix or
-//     revisit resetting the absolute 3-sigma to u sets it to lane_*_u + u (the errors before and after a jump are
-//     independent, so the bound is their sum).
+//     revisit resetting the absolute 3-sigma to u sets it to k lane_*_u + u: the errors before and after a jump
+//     are independent, so the 3-sigma of their difference is the root of the sum of squares, sqrt(a^2 + u^2), and
+//     k = (sqrt(c^2 + u^2) - u) / c, c the horizon's cap (every absolute 3-sigma is at most c), is the chord of that
+//     convex function over [0, c]: sqrt(a^2 + u^2) <= k a + u there, and for every larger u after later growth
+//     (k falls as u grows). The Problem Generator states k per move ((lane_slope_gps ?from ?to),
+//     (lane_slope_revisit ?from ?to ?via), (lane_slope_fix_mid ?from ?to)), rounded up; k = 1 is the plain sum.
 // A leg from ?from to ?to (growth g, start uncertainty u) needs
 //   at its start (beside the previous end)        lane_drift_end              <= lane_overlap_start
 //   first half at the middle (previous restart)   lane_drift_mid_restart + g/2 <= lane_overlap_mid
 //   second half at the middle (previous first half's end)
-//                                 no fix: lane_drift_mid + g/2;  fix to u_f: lane_mid_u + u_f  <= lane_overlap_mid
+//                                 no fix: lane_drift_mid + g/2;  fix to u_f: k lane_mid_u + u_f  <= lane_overlap_mid
 //   at its end (beside the previous start)
-//                                 no fix: lane_drift_start + g;  fix: lane_start_u + u_f + g/2 <= lane_overlap_end
+//                                 no fix: lane_drift_start + g;  fix: k lane_start_u + u_f + g/2 <= lane_overlap_end
 // The goal asks every leg surveyed and the last leg's absolute 3-sigma within the far edge's overlap at each of
 // its sections (lane_edge_*). A leg's run-in and run-out (eq. 4-2) are its absolute 3-sigma at its two ends; a
 // mid-leg fix adds (time_fix_mid ?from ?to), the loop to the surface and back, and the stretch imaged twice: back
 // over the split by the along-track 3-sigma before the fix (u + g/2) and after it (u_f).
 //
-// Errors are combined as the growth model bounds them (linear in the track flown, sums across a fix), not as
-// independent Gaussians would (root of the sum of squares): conservative by up to a factor sqrt(2) across fixes.
+// Along a track, errors add as the growth model bounds them (linear in the track flown).
 #include <vector>
 
 #include "model/domain.hpp"
@@ -56,12 +59,15 @@ struct LaneContext {
 
 class LaneModel {
  public:
-  explicit LaneModel(dsl::DomainBuilder& d, const dsl::Type& waypoint);
+  LaneModel(dsl::DomainBuilder& d, const dsl::Type& waypoint, const dsl::Type& area);
 
   // The effects a continuous move of this growth adds (transit, communication).
   std::vector<dsl::Eff> grow(const dsl::Expr& growth) const;
-  // The effects of a fix or revisit that resets the absolute 3-sigma to `uncertainty_after`.
-  std::vector<dsl::Eff> reset(const dsl::Expr& uncertainty_after) const;
+  // The effects of a fix or revisit that resets the absolute 3-sigma to `uncertainty_after`, with the slope of the
+  // root-sum-square bound (lane_slope_* below) of the move.
+  std::vector<dsl::Eff> reset(const dsl::Expr& uncertainty_after, const dsl::Expr& slope) const;
+  dsl::Function slope_gps() const { return slope_gps_; }
+  dsl::Function slope_revisit() const { return slope_revisit_; }
   // The two survey actions: survey (a whole leg) and survey_fix_mid (a leg with a GPS fix in its middle).
   void add_survey_actions(dsl::DomainBuilder& d, const LaneContext& c) const;
   // Non-negativity of the new fluents (invariants) and of the new problem functions (assumptions).
@@ -75,6 +81,7 @@ class LaneModel {
   dsl::Function edge_start_, edge_mid_, edge_end_;
   dsl::Predicate surveyed_, is_fix_mid_;
   dsl::Function time_fix_mid_, uncertainty_fix_mid_;
+  dsl::Function slope_gps_, slope_revisit_, slope_fix_mid_;
 };
 
 }  // namespace auvplan::model

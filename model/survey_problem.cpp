@@ -32,6 +32,8 @@ void write_lanes(ProblemBuilder& p, const SurveyProblemData& data) {
   p.init(fluent("lane_edge_start"), data.lane_far_edge.start);
   p.init(fluent("lane_edge_mid"), data.lane_far_edge.mid);
   p.init(fluent("lane_edge_end"), data.lane_far_edge.end);
+  for (const auto& m : data.gps_transits) p.init(fluent("lane_slope_gps", {m.from, m.to}), m.lane_slope);
+  for (const auto& m : data.revisits) p.init(fluent("lane_slope_revisit", {m.from, m.to, m.via}), m.lane_slope);
   for (const auto& leg : data.legs) {
     p.init(fluent("lane_overlap_start", {leg.a, leg.b}), leg.lane.overlap_start);
     p.init(fluent("lane_overlap_mid", {leg.a, leg.b}), leg.lane.overlap_mid);
@@ -39,6 +41,7 @@ void write_lanes(ProblemBuilder& p, const SurveyProblemData& data) {
     if (!leg.lane.fix_mid) continue;
     p.init(fluent("time_fix_mid", {leg.a, leg.b}), leg.lane.fix_mid_time_s);
     p.init(fluent("uncertainty_fix_mid", {leg.a, leg.b}), leg.lane.fix_mid_uncertainty_m);
+    p.init(fluent("lane_slope_fix_mid", {leg.a, leg.b}), leg.lane.fix_mid_slope);
   }
 }
 

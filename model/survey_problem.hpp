@@ -33,6 +33,7 @@ struct SurveyProblemData {
     Number overlap_start, overlap_mid, overlap_end;
     bool fix_mid = false;
     Number fix_mid_time_s, fix_mid_uncertainty_m;
+    Number fix_mid_slope = Number::from_integer(1);
   };
   struct Leg {  // a survey leg, flyable in both directions; with lanes only from a to b
     std::string a, b;
@@ -45,10 +46,12 @@ struct SurveyProblemData {
   struct Move {  // a transit or GPS transit from -> to
     std::string from, to;
     Number time_s, uncertainty_m;
+    Number lane_slope = Number::from_integer(1);  // lanes, GPS transits: the reset's slope (survey_lanes.hpp)
   };
   struct MoveVia {  // a revisit or communication transit from -> to via an area
     std::string from, to, via;
     Number time_s, uncertainty_m;
+    Number lane_slope = Number::from_integer(1);  // lanes, revisits: the reset's slope
   };
   struct AreaValue {
     std::string area;

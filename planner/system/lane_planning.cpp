@@ -13,29 +13,15 @@ namespace {
 using Split = generator::LaneLayoutOptions::Split;
 using Along = generator::GeneratorParameters::LegsAlong;
 
-// The least number of legs whose spare swath can hold, in every gap, what a lane absorbs with a GPS fix in every
-// turn (survey_lanes.hpp: the two legs' errors across the fix, 2 u_f + g L), and the least that leaves swath to
-// spare; the lane model needs no more than a few beyond the first (its sums are exact for that plan).
-std::pair<int, int> leg_counts(const generator::GeneratedProblem& base, const generator::Mission& m) {
-  const double swath = 2.0 * m.sonar_range_per_side_m, width = base.layout.area_width_m;
-  const int least = static_cast<int>(base.data.legs.size());
-  double reset = m.gps.fix_uncertainty_m;
-  for (const auto& t : base.data.gps_transits) reset = std::max(reset, t.uncertainty_m.value());
-  const double need = 2.0 * reset + base.layout.uncertainty_survey_m;
-  if (need >= swath) return {least, least + 3};  // only mid-leg fixes (half a leg's growth) can close a lane
-  const int enough = static_cast<int>(std::ceil((width + need) / (swath - need) - 1e-9));
-  return {std::max(least, enough - 2), std::max(least, enough + 1)};
-}
+// The most legs a layout is given (a lane model that needs more closes nothing a survey would fly).
+constexpr int kMaxLegs = 400;
+// Leg counts tried from the least that has a plan.
+constexpr int kCountsTried = 4;
 
 }  // namespace
 
 LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts) {
   LanePlan out;
-  struct Candidate {
-    generator::Mission mission;
-    generator::LaneLayoutOptions layout;
-  };
-  std::vector<Candidate> candidates;
   std::vector<generator::Mission> orientations{mission};
   if (!mission.parameters.legs_along_given) {
     generator::Mission other = mission;
@@ -43,29 +29,51 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
         mission.parameters.legs_along == Along::LongestEdge ? Along::ShortestEdge : Along::LongestEdge;
     orientations.push_back(other);
   }
-  for (const generator::Mission& m : orientations) {
-    const auto [first, last] = leg_counts(generator::generate_lane_problem(m), m);
-    const int least = static_cast<int>(generator::generate_lane_problem(m).data.legs.size());
-    for (int legs = first; legs <= last; ++legs) {
-      for (const Split split : {Split::Parallel, Split::Joined}) candidates.push_back({m, {split, legs - least}});
-    }
-  }
-  if (static_cast<int>(candidates.size()) > max_layouts) candidates.resize(static_cast<std::size_t>(max_layouts));
-  const double each_s = time_limit_s / static_cast<double>(candidates.size());
+  // Every Task Planner call gets the same share: the searches for the least leg count with a plan, then the
+  // layouts from it.
+  const double each_s = time_limit_s / static_cast<double>(max_layouts + 2 * 2 * 9);
   std::vector<verify::PlanStep> best_steps;
   const generator::Mission* best_mission = nullptr;
-  for (const Candidate& c : candidates) {
-    generator::GeneratedProblem g = generator::generate_lane_problem(c.mission, c.layout);
+  const auto attempt = [&](const generator::Mission& m, const generator::LaneLayoutOptions& layout) {
+    generator::GeneratedProblem g = generator::generate_lane_problem(m, layout);
     const TaskPlanResult r = plan_task(model::survey_domain(g.options), g.problem, each_s, {}, true);
-    out.tried.push_back({c.layout, static_cast<int>(g.data.legs.size()), c.mission.parameters.legs_along, r.status,
-                         r.cost, r.optimal, r.certificate ? r.certificate->result : "", r.time_s});
-    if (r.status != TaskPlanResult::Status::Solved || (out.solved && r.cost >= out.cost)) continue;
-    out.solved = true;
-    out.cost = r.cost;
-    out.chosen = out.tried.size() - 1;
-    out.problem = std::move(g);
-    best_steps = r.steps;
-    best_mission = &c.mission;
+    out.tried.push_back({layout, static_cast<int>(g.data.legs.size()), m.parameters.legs_along, r.status, r.cost,
+                         r.optimal, r.certificate ? r.certificate->result : "", r.time_s});
+    if (r.status == TaskPlanResult::Status::Solved && (!out.solved || r.cost < out.cost)) {
+      out.solved = true;
+      out.cost = r.cost;
+      out.chosen = out.tried.size() - 1;
+      out.problem = std::move(g);
+      best_steps = r.steps;
+      best_mission = &m;
+    }
+    return r.status == TaskPlanResult::Status::Solved;
+  };
+  for (const generator::Mission& m : orientations) {
+    int layouts = 0;
+    // More legs leave more spare swath in every gap, so whether a plan exists grows with the count: the least count
+    // with a plan by doubling and bisection over the parallel layouts, then the counts from it, both splits.
+    const int least = static_cast<int>(generator::generate_lane_problem(m).data.legs.size());
+    const auto solvable = [&](int legs) { return attempt(m, {Split::Parallel, legs - least}); };
+    int low = least - 1, high = least;  // low: no plan (or below the least), high: to be tried
+    while (high <= kMaxLegs && !solvable(high)) {
+      low = high;
+      high = least + 2 * (high - least + 1);
+    }
+    if (high > kMaxLegs) continue;
+    while (high - low > 1) {
+      const int mid = (low + high) / 2;
+      (solvable(mid) ? high : low) = mid;
+    }
+    for (int legs = high; legs < high + kCountsTried && layouts < max_layouts; ++legs) {
+      for (const Split split : {Split::Parallel, Split::Joined}) {
+        const bool tried = std::any_of(out.tried.begin(), out.tried.end(), [&](const LaneLayoutTried& t) {
+          return t.legs == legs && t.layout.split == split && t.legs_along == m.parameters.legs_along;
+        });
+        if (!tried) attempt(m, {split, legs - least});
+        ++layouts;
+      }
+    }
   }
   if (!out.solved) return out;
   for (const verify::PlanStep& s : best_steps) {

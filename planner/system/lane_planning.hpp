@@ -2,7 +2,8 @@
 // Planning with the lane model (model/survey_lanes.hpp, generator/lane_problem.hpp; issue 15): the Task Planner on
 // the lane problem of every layout tried, the cheapest validated plan kept and flown by the Path Planner. The
 // layouts: the legs along the mission's edge and, when the mission does not fix it, along the other one; for each,
-// the leg counts around the least whose spare swath holds a lane's errors across a fix in every turn, both splits. Each
+// the least leg count that has a plan (found by doubling and bisection: more legs leave more spare swath in every
+// gap) and the next three, both splits. Each
 // plan is validated by the exact validator against its own problem (plan_task returns nothing else) and its optimality
 // claim is checked by the independent certificate checker where the search proved one.
 #include <string>
@@ -37,8 +38,9 @@ struct LanePlan {
   std::size_t fixes_mid_leg = 0, fixes_in_turns = 0;
 };
 
-// `time_limit_s` is shared by the layouts (each gets an equal part), at most `max_layouts` of them. Throws
+// `time_limit_s` is shared by the Task Planner calls (each gets an equal part), at most `max_layouts` layouts per
+// leg direction after the searches for the least count. Throws
 // model::InputError for a mission the lane model does not cover (generate_lane_problem).
-LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts = 16);
+LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts = 8);
 
 }  // namespace auvplan::system

@@ -21,6 +21,9 @@
 (declare-fun uncertainty_comm (waypoint waypoint area) Real)
 (declare-fun time_fix_mid (waypoint waypoint) Real)
 (declare-fun uncertainty_fix_mid (waypoint waypoint) Real)
+(declare-fun lane_slope_gps (waypoint waypoint) Real)
+(declare-fun lane_slope_revisit (waypoint waypoint area) Real)
+(declare-fun lane_slope_fix_mid (waypoint waypoint) Real)
 (declare-fun auv_at (waypoint) Bool)
 (declare-fun can_transit () Bool)
 (declare-fun can_survey () Bool)
@@ -96,11 +99,23 @@
  (>= ?x82 0.0)))
  )
 (assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x85 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x85 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x89 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x89 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x88 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x88 0.0)))
+ )
+(assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x99 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x99)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -131,16 +146,16 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x142 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x139 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
- (let (($x134 (is_comm arg.from arg.to arg.via)))
- (let (($x133 (auv_at arg.from)))
- (and $x133 can_transit $x134 $x139 $x142))))))
+ (let (($x151 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
+ (let (($x148 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
+ (let (($x143 (is_comm arg.from arg.to arg.via)))
+ (let (($x142 (auv_at arg.from)))
+ (and $x142 can_transit $x143 $x148 $x151))))))
 (assert
- (let ((?x153 (bit_rate arg.via)))
- (and (distinct ?x153 0.0) true)))
+ (let ((?x162 (bit_rate arg.via)))
+ (and (distinct ?x162 0.0) true)))
 (assert
- (let (($x209 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
+ (let (($x224 (exists ((var.w waypoint) )(or (= arg.to var.w) (and (not (= arg.from var.w)) (auv_at var.w))))
  ))
- (not $x209)))
+ (not $x224)))
 (check-sat)

@@ -21,6 +21,9 @@
 (declare-fun uncertainty_comm (waypoint waypoint area) Real)
 (declare-fun time_fix_mid (waypoint waypoint) Real)
 (declare-fun uncertainty_fix_mid (waypoint waypoint) Real)
+(declare-fun lane_slope_gps (waypoint waypoint) Real)
+(declare-fun lane_slope_revisit (waypoint waypoint area) Real)
+(declare-fun lane_slope_fix_mid (waypoint waypoint) Real)
 (declare-fun auv_at (waypoint) Bool)
 (declare-fun can_transit () Bool)
 (declare-fun can_survey () Bool)
@@ -95,11 +98,23 @@
  (>= ?x81 0.0)))
  )
 (assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x84 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x88 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x88 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x87 0.0)))
+ )
+(assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x98 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x98)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -130,14 +145,14 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x142 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
- (let (($x138 (<= total_data 0.0)))
- (let (($x134 (has_survey arg.to)))
- (let (($x139 (or (and $x134 (< (+ total_data survey_data) data_threshold)) $x138)))
- (let (($x133 (is_transit arg.from arg.to)))
- (let (($x132 (auv_at arg.from)))
- (and $x132 can_transit $x133 $x139 $x142))))))))
+ (let (($x151 (<= (+ total_uncertainty (uncertainty_transit arg.from arg.to)) max_uncertainty)))
+ (let (($x147 (<= total_data 0.0)))
+ (let (($x143 (has_survey arg.to)))
+ (let (($x148 (or (and $x143 (< (+ total_data survey_data) data_threshold)) $x147)))
+ (let (($x142 (is_transit arg.from arg.to)))
+ (let (($x141 (auv_at arg.from)))
+ (and $x141 can_transit $x142 $x148 $x151))))))))
 (assert
- (let (($x192 (>= (+ lane_drift_end (uncertainty_transit arg.from arg.to)) 0.0)))
- (not $x192)))
+ (let (($x207 (>= (+ lane_drift_end (uncertainty_transit arg.from arg.to)) 0.0)))
+ (not $x207)))
 (check-sat)

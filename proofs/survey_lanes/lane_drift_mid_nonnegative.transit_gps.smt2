@@ -21,6 +21,9 @@
 (declare-fun uncertainty_comm (waypoint waypoint area) Real)
 (declare-fun time_fix_mid (waypoint waypoint) Real)
 (declare-fun uncertainty_fix_mid (waypoint waypoint) Real)
+(declare-fun lane_slope_gps (waypoint waypoint) Real)
+(declare-fun lane_slope_revisit (waypoint waypoint area) Real)
+(declare-fun lane_slope_fix_mid (waypoint waypoint) Real)
 (declare-fun auv_at (waypoint) Bool)
 (declare-fun can_transit () Bool)
 (declare-fun can_survey () Bool)
@@ -95,11 +98,23 @@
  (>= ?x81 0.0)))
  )
 (assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x84 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x88 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x88 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x87 0.0)))
+ )
+(assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x98 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x98)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -130,13 +145,14 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x138 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
- (let (($x133 (is_gps arg.from arg.to)))
- (let (($x132 (auv_at arg.from)))
- (and $x132 can_transit $x133 $x138 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))
+ (let (($x147 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
+ (let (($x142 (is_gps arg.from arg.to)))
+ (let (($x141 (auv_at arg.from)))
+ (and $x141 can_transit $x142 $x147 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))
 (assert
- (let ((?x139 (uncertainty_gps arg.from arg.to)))
- (let ((?x153 (+ lane_mid_u ?x139)))
- (let (($x187 (>= ?x153 0.0)))
- (not $x187)))))
+ (let ((?x148 (uncertainty_gps arg.from arg.to)))
+ (let ((?x161 (lane_slope_gps arg.from arg.to)))
+ (let ((?x209 (* lane_mid_u ?x161)))
+ (let (($x207 (>= (+ ?x209 ?x148) 0.0)))
+ (not $x207))))))
 (check-sat)

@@ -21,6 +21,9 @@
 (declare-fun uncertainty_comm (waypoint waypoint area) Real)
 (declare-fun time_fix_mid (waypoint waypoint) Real)
 (declare-fun uncertainty_fix_mid (waypoint waypoint) Real)
+(declare-fun lane_slope_gps (waypoint waypoint) Real)
+(declare-fun lane_slope_revisit (waypoint waypoint area) Real)
+(declare-fun lane_slope_fix_mid (waypoint waypoint) Real)
 (declare-fun auv_at (waypoint) Bool)
 (declare-fun can_transit () Bool)
 (declare-fun can_survey () Bool)
@@ -97,11 +100,23 @@
  (>= ?x81 0.0)))
  )
 (assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x84 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x88 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x88 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x87 0.0)))
+ )
+(assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x98 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x98)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -132,11 +147,11 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x146 (lane_overlap_end arg.from arg.to)))
- (let ((?x141 (lane_overlap_mid arg.from arg.to)))
- (let (($x133 (is_survey arg.from arg.to)))
- (let (($x132 (auv_at arg.from)))
- (and $x132 can_survey $x133 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart (/ uncertainty_survey 2.0)) ?x141) (<= (+ lane_drift_mid (/ uncertainty_survey 2.0)) ?x141) (<= (+ lane_drift_start uncertainty_survey) ?x146) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))))
+ (let ((?x155 (lane_overlap_end arg.from arg.to)))
+ (let ((?x150 (lane_overlap_mid arg.from arg.to)))
+ (let (($x142 (is_survey arg.from arg.to)))
+ (let (($x141 (auv_at arg.from)))
+ (and $x141 can_survey $x142 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart (/ uncertainty_survey 2.0)) ?x150) (<= (+ lane_drift_mid (/ uncertainty_survey 2.0)) ?x150) (<= (+ lane_drift_start uncertainty_survey) ?x155) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))))
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
@@ -152,6 +167,6 @@
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
- (let (($x214 (>= (+ total_uncertainty (* (/ 1.0 2.0) uncertainty_survey)) 0.0)))
- (not $x214)))
+ (let (($x229 (>= (+ total_uncertainty (* (/ 1.0 2.0) uncertainty_survey)) 0.0)))
+ (not $x229)))
 (check-sat)

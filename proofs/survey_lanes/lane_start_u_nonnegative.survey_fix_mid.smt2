@@ -21,6 +21,9 @@
 (declare-fun uncertainty_comm (waypoint waypoint area) Real)
 (declare-fun time_fix_mid (waypoint waypoint) Real)
 (declare-fun uncertainty_fix_mid (waypoint waypoint) Real)
+(declare-fun lane_slope_gps (waypoint waypoint) Real)
+(declare-fun lane_slope_revisit (waypoint waypoint area) Real)
+(declare-fun lane_slope_fix_mid (waypoint waypoint) Real)
 (declare-fun auv_at (waypoint) Bool)
 (declare-fun can_transit () Bool)
 (declare-fun can_survey () Bool)
@@ -98,11 +101,23 @@
  (>= ?x81 0.0)))
  )
 (assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x84 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x88 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x88 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x87 0.0)))
+ )
+(assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x98 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x98)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -133,15 +148,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x139 (/ uncertainty_survey 2.0)))
- (let ((?x144 (uncertainty_fix_mid arg.from arg.to)))
- (let ((?x153 (+ ?x144 ?x139)))
- (let ((?x149 (lane_overlap_end arg.from arg.to)))
- (let (($x143 (is_fix_mid arg.from arg.to)))
- (let ((?x141 (lane_overlap_mid arg.from arg.to)))
- (let (($x133 (is_survey arg.from arg.to)))
- (let (($x132 (auv_at arg.from)))
- (and $x132 can_survey $x133 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart ?x139) ?x141) $x143 (<= (+ lane_mid_u ?x144) ?x141) (<= (+ (+ lane_start_u ?x144) ?x139) ?x149) (<= (+ total_uncertainty ?x139) max_uncertainty) (<= ?x153 max_uncertainty)))))))))))
+ (let ((?x148 (/ uncertainty_survey 2.0)))
+ (let ((?x153 (uncertainty_fix_mid arg.from arg.to)))
+ (let ((?x162 (+ ?x153 ?x148)))
+ (let ((?x158 (lane_overlap_end arg.from arg.to)))
+ (let (($x152 (is_fix_mid arg.from arg.to)))
+ (let ((?x150 (lane_overlap_mid arg.from arg.to)))
+ (let (($x142 (is_survey arg.from arg.to)))
+ (let (($x141 (auv_at arg.from)))
+ (and $x141 can_survey $x142 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart ?x148) ?x150) $x152 (<= (+ lane_mid_u ?x153) ?x150) (<= (+ (+ lane_start_u ?x153) ?x148) ?x158) (<= (+ total_uncertainty ?x148) max_uncertainty) (<= ?x162 max_uncertainty)))))))))))
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
@@ -163,6 +178,6 @@
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
- (let (($x100 (>= total_uncertainty 0.0)))
- (not $x100)))
+ (let (($x109 (>= total_uncertainty 0.0)))
+ (not $x109)))
 (check-sat)

@@ -67,16 +67,20 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
       generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/coverage-600x350-requirement.json");
   const LanePlan p = plan_lanes(m, 8.0);
   REQUIRE(p.solved);
-  // Both leg directions (the mission does not fix it), 4 leg counts each around the least whose spare holds
-  // 2 u_f + g L = 37.5 m per gap (legs along the 600 m edge: 5; along the 350 m edge: 7 for 17.5 m), both splits.
-  REQUIRE(p.tried.size() == 16);
+  // Both leg directions (the mission does not fix it). Along the 600 m edge: 4 legs (10 m spare per gap against a
+  // leg's 30 m growth) have no plan, proven; 6 (the doubling's next) do, 5 (the bisection) too; then 5-8 legs, both
+  // splits. Along the 350 m edge: 7 no, 9 yes, 8 yes; then 8-11.
+  REQUIRE(p.tried.size() == 18);
   using Along = generator::GeneratorParameters::LegsAlong;
-  CHECK(p.tried[0].legs == 5);
-  CHECK(p.tried[0].legs_along == Along::LongestEdge);
-  CHECK(p.tried[0].status == TaskPlanResult::Status::Solved);
-  CHECK(p.tried[0].cost == doctest::Approx(4238.04));
-  CHECK(p.tried[8].legs == 7);
-  CHECK(p.tried[8].legs_along == Along::ShortestEdge);
+  CHECK(p.tried[0].legs == 4);
+  CHECK(p.tried[0].status == TaskPlanResult::Status::Unsolvable);
+  CHECK(p.tried[2].legs == 5);
+  CHECK(p.tried[2].legs_along == Along::LongestEdge);
+  CHECK(p.tried[2].status == TaskPlanResult::Status::Solved);
+  CHECK(p.tried[2].cost == doctest::Approx(4238.04));
+  CHECK(p.tried[9].legs == 7);
+  CHECK(p.tried[9].legs_along == Along::ShortestEdge);
+  CHECK(p.tried[9].status == TaskPlanResult::Status::Unsolvable);
   const LaneLayoutTried& chosen = p.tried[p.chosen];
   CHECK(chosen.legs == 9);
   CHECK(chosen.legs_along == Along::ShortestEdge);
