@@ -51,13 +51,19 @@ struct Flight {
   int fixes = 0;
 };
 
+// The growth over a leg (its (uncertainty_survey a b) before rounding).
+double leg_growth_m(const Mission& m, double length_m) {
+  return m.navigation.growth_straight_per_m * length_m;
+}
+
 // Flies the legs from `f` in the problem's rounded numbers: the width credited, or -1 when the guard or the cap fails.
-double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, double leg_growth, bool allow_fixes) {
+double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes) {
   const int d = m.parameters.decimals;
   const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
   const double cap = uncertainty_cap(m.navigation, d);
   double width = 0.0;
   for (const CellLeg& leg : legs) {
+    const double leg_growth = round_up(leg_growth_m(m, leg.length_m()), d);
     const double heading = std::atan2(leg.b.y_m - leg.a.y_m, leg.b.x_m - leg.a.x_m);
     const Pose2 arrive{leg.a.x_m, leg.a.y_m, heading};
     double next =
@@ -108,14 +114,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
   const std::vector<Cell> cells =
       visiting_order(decompose_by_cost(region, spacing, rho).cells, {m.start.x_m, m.start.y_m});
 
-  // The domain's one leg growth: over the longest a leg can be, the cell's whole extent along its legs.
-  double longest = 0.0;
-  for (const Cell& c : cells) {
-    const auto [lo, hi] = c.leg_span((c.t_min() + c.t_max()) / 2.0, c.width_m());
-    longest = std::max(longest, hi - lo);
-  }
   const int d = m.parameters.decimals;
-  const double leg_growth = round_up(m.navigation.growth_straight_per_m * longest, d);
 
   for (bool fixes : {false, true}) {
     if (fixes && !m.gps.allowed) break;
@@ -129,7 +128,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       for (int n = 1; n <= kMaxLegsPerCell && !cell_covered; ++n) {
         Flight trial = f;
         const std::vector<CellLeg> legs = ordered_legs(cell, n, {f.pose.x_m, f.pose.y_m}, obstacles, rho);
-        const double width = fly(legs, trial, m, leg_growth, fixes);
+        const double width = fly(legs, trial, m, fixes);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         cell_covered = true;
@@ -147,10 +146,11 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
           layout.waypoints.push_back({a, pa});
           layout.waypoints.push_back({b, pb});
           const Point2 v = cell.across();
-          layout.legs.push_back({a, b, pa.x_m * v.x_m + pa.y_m * v.y_m});
+          const double length = legs[i].length_m();
+          layout.legs.push_back({a, b, pa.x_m * v.x_m + pa.y_m * v.y_m, length, leg_growth_m(m, length)});
           layout.extension_limit_m[a] = distance(ra, pa);
           layout.extension_limit_m[b] = distance(rb, pb);
-          layout.leg_length_m = std::max(layout.leg_length_m, legs[i].length_m());
+          layout.leg_length_m = std::max(layout.leg_length_m, length);
         }
         layout.area_width_m += cell.width_m();
         layout.spacing_m =
@@ -164,7 +164,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       }
     }
     if (!covered) continue;
-    layout.uncertainty_survey_m = m.navigation.growth_straight_per_m * layout.leg_length_m;
+    layout.uncertainty_survey_m = leg_growth_m(m, layout.leg_length_m);
     // For drawings and the navigation model's estimates: the rectangle around the region, the first cell's axes.
     Polygon2 all;
     for (const SurveyArea& piece : region) all.insert(all.end(), piece.outline.begin(), piece.outline.end());

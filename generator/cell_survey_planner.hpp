@@ -5,9 +5,9 @@
 // it, continued from the cells before, credits the cell's width (the domain's guard and credit as in
 // survey_planner.hpp, with the problem's rounded numbers). The one PDDL problem then holds every cell's legs.
 //
-// The domain has one leg_length and one uncertainty_survey: they are the longest leg's (an upper bound for every leg,
-// so a plan valid for the problem keeps the guard on every real leg), and area_width is the sum of the cells' widths:
-// surveying all legs credits at least every cell's width, so the no-fix lawnmower plan is a valid plan.
+// Each leg has its own (leg_length a b) and (uncertainty_survey a b) (survey_domain.hpp, per_leg): its length
+// between its waypoints and the growth over it; area_width is the sum of the cells' widths: surveying all legs
+// credits at least every cell's width, so the no-fix lawnmower plan is a valid plan.
 #include "generator/layout.hpp"
 #include "generator/mission.hpp"
 #include "generator/survey_planner.hpp"

@@ -17,10 +17,14 @@ struct Waypoint {
   friend bool operator==(const Waypoint&, const Waypoint&) = default;
 };
 
-// A survey leg between waypoints a and b (flyable both ways), across_m its offset from the rectangle's first side.
+// A survey leg between waypoints a and b (flyable both ways), across_m its offset from the rectangle's first side
+// (a cell's legs: along the cell's across axis), length_m its length and uncertainty_m the growth over it (the
+// problem's (leg_length a b) and (uncertainty_survey a b), rounded up).
 struct Leg {
   std::string a, b;
   double across_m = 0.0;
+  double length_m = 0.0;
+  double uncertainty_m = 0.0;
   friend bool operator==(const Leg&, const Leg&) = default;
 };
 
@@ -68,22 +72,22 @@ struct LayoutCell {
 };
 
 struct SurveyLayout {
-  Polygon2 rectangle;     // minimum-area bounding rectangle, counter-clockwise
-  Point2 origin;          // the rectangle corner where along = across = 0
-  Point2 along;           // unit vector along the legs (from the waypoints a towards b)
-  Point2 across;          // unit vector across the legs (from leg 0 onwards)
-  double leg_length_m = 0.0;
+  Polygon2 rectangle;         // minimum-area bounding rectangle, counter-clockwise
+  Point2 origin;              // the rectangle corner where along = across = 0
+  Point2 along;               // unit vector along the legs (from the waypoints a towards b)
+  Point2 across;              // unit vector across the legs (from leg 0 onwards)
+  double leg_length_m = 0.0;  // the longest leg's (every leg's in the rectangle)
   double area_width_m = 0.0;
   double spacing_m = 0.0;
-  double uncertainty_survey_m = 0.0;  // growth over one leg
+  double uncertainty_survey_m = 0.0;  // growth over the longest leg
   std::vector<Waypoint> waypoints;    // "start" first, then wp0 wp1 ... (leg i joins wp2i and wp2i+1)
   std::vector<Leg> legs;
   std::vector<RevisitArea> revisit_areas;
   std::vector<CommCentre> comm_centres;
   std::vector<Move> transits, gps_transits, revisits, comms;
   // Decomposed areas only (empty for the bounding-rectangle layout): the cells, whose legs have their own lengths
-  // (the distance between their waypoints; leg_length_m is the longest), and how far beyond each leg end the
-  // along-track extension may run before it would enter a grown no-go zone.
+  // (Leg::length_m, the distance between their waypoints; leg_length_m is the longest), and how far beyond each leg end
+  // the along-track extension may run before it would enter a grown no-go zone.
   std::vector<LayoutCell> cells;
   std::map<std::string, double> extension_limit_m;
 

@@ -104,18 +104,20 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     if (s.schema == "survey") {
       const Leg* leg = layout.leg_of(s.arguments[0]);
       if (leg == nullptr || layout.leg_of(s.arguments[1]) != leg) fail(i, "no survey leg between these waypoints");
-      u += layout.uncertainty_survey_m;
+      u += leg->uncertainty_m;
       surveyed.emplace_back(leg, u);  // credited with the uncertainty it ends with (survey_domain.hpp)
       data += m.data_per_leg_bytes;
     } else {
-      const std::vector<Move>& moves = s.schema == "transit"       ? layout.transits
-                                       : s.schema == "transit_gps" ? layout.gps_transits
+      const std::vector<Move>& moves = s.schema == "transit"           ? layout.transits
+                                       : s.schema == "transit_gps"     ? layout.gps_transits
                                        : s.schema == "transit_revisit" ? layout.revisits
                                                                        : layout.comms;
       const Move* move = find_move(moves, s);
       if (move == nullptr) fail(i, "the problem has no such move");
-      if (s.schema == "transit_gps" || s.schema == "transit_revisit") u = move->uncertainty_m;
-      else u += move->uncertainty_m;
+      if (s.schema == "transit_gps" || s.schema == "transit_revisit")
+        u = move->uncertainty_m;
+      else
+        u += move->uncertainty_m;
       if (s.schema == "transit_gps" || s.schema == "transit_comm") data = 0.0;
     }
     at = s.arguments[1];
@@ -150,7 +152,9 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     Pose2 p = layout.arrival_pose(from, m.start);
     return advance(p, 0, 1.0, -extension);
   };
-  const auto extension = [&](std::size_t i) { return options.along_track_compensation ? out.uncertainty_before[i] : 0.0; };
+  const auto extension = [&](std::size_t i) {
+    return options.along_track_compensation ? out.uncertainty_before[i] : 0.0;
+  };
   // A decomposed area's leg end may lie before a grown no-go zone: the extension beyond it stops there.
   const auto limited = [&](const std::string& waypoint, double e) {
     const auto it = layout.extension_limit_m.find(waypoint);
@@ -179,7 +183,8 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
       if (std::hypot(begin.x_m - pose.x_m, begin.y_m - pose.y_m) > 1e-6) {  // e.g. a plan starting with a survey
         append(path, to_segments(dubins_shortest(pose, begin, rho), depth, vt, Activity::Transit, action));
       }
-      const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
+      const Point2 a = layout.find_waypoint(s.arguments[0])->position,
+                   b = layout.find_waypoint(s.arguments[1])->position;
       const double flown = layout.cells.empty() ? layout.leg_length_m + 2.0 * e
                                                 : std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) + e_begin + e_end;
       path.segments.push_back(straight(begin, flown, depth, vs, Activity::Survey, action));

@@ -51,7 +51,7 @@ model::SurveyProblemData problem_data(const SurveyLayout& layout, const Mission&
   p.data_threshold = to_number(threshold, d);
   p.initial_uncertainty = up(m.navigation.initial_uncertainty_m);
   if (m.navigation.max_uncertainty_m > 0.0) p.max_uncertainty = down(m.navigation.max_uncertainty_m);
-  for (const Leg& l : layout.legs) p.legs.push_back({l.a, l.b});
+  for (const Leg& l : layout.legs) p.legs.push_back({l.a, l.b, up(l.length_m), up(l.uncertainty_m)});
   for (const Move& t : layout.transits) p.transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});
   for (const Move& t : layout.gps_transits) p.gps_transits.push_back({t.from, t.to, up(t.time_s), up(t.uncertainty_m)});
   for (const Move& t : layout.revisits) p.revisits.push_back({t.from, t.to, t.via, up(t.time_s), up(t.uncertainty_m)});
@@ -80,9 +80,11 @@ GeneratedProblem generate_problem(const Mission& m) {
   if (!from_start) {
     double nearest = std::numeric_limits<double>::infinity();
     for (const Waypoint& w : g.layout.waypoints) {
-      if (w.name != "start") nearest = std::min(nearest, std::hypot(w.position.x_m - m.start.x_m, w.position.y_m - m.start.y_m));
+      if (w.name != "start")
+        nearest = std::min(nearest, std::hypot(w.position.x_m - m.start.x_m, w.position.y_m - m.start.y_m));
     }
-    throw model::InputError(m.source + ": /generator/distance_threshold_m: no move from the start: the nearest leg end is " +
+    throw model::InputError(m.source +
+                            ": /generator/distance_threshold_m: no move from the start: the nearest leg end is " +
                             std::to_string(nearest) + " m away, beyond the threshold of " +
                             std::to_string(m.parameters.distance_threshold_m) + " m");
   }

@@ -15,8 +15,12 @@ namespace {
 
 constexpr int kMaxLegs = 400;
 
-double dot(Point2 a, Point2 b) { return a.x_m * b.x_m + a.y_m * b.y_m; }
-Point2 minus(Point2 a, Point2 b) { return {a.x_m - b.x_m, a.y_m - b.y_m}; }
+double dot(Point2 a, Point2 b) {
+  return a.x_m * b.x_m + a.y_m * b.y_m;
+}
+Point2 minus(Point2 a, Point2 b) {
+  return {a.x_m - b.x_m, a.y_m - b.y_m};
+}
 
 // Legs at across offsets (i + 1/2) * width / n, wp2i at along = 0, wp2i+1 at along = length.
 void lay_legs(SurveyLayout& layout, int n) {
@@ -28,7 +32,7 @@ void lay_legs(SurveyLayout& layout, int n) {
     const std::string a = "wp" + std::to_string(2 * i), b = "wp" + std::to_string(2 * i + 1);
     layout.waypoints.push_back({a, layout.leg_point(0.0, across)});
     layout.waypoints.push_back({b, layout.leg_point(layout.leg_length_m, across)});
-    layout.legs.push_back({a, b, across});
+    layout.legs.push_back({a, b, across, layout.leg_length_m, layout.uncertainty_survey_m});
   }
 }
 
@@ -123,7 +127,8 @@ SurveyLayout plan_survey(const Mission& m, LegCount* count) {
     }
   }
   throw model::InputError(
-      m.source + ": /navigation: the area cannot be covered: without uncertainty-reducing actions the uncertainty reaches "
+      m.source +
+      ": /navigation: the area cannot be covered: without uncertainty-reducing actions the uncertainty reaches "
       "the sonar swath before the legs cover the area width" +
       std::string(m.gps.allowed ? ", and GPS fixes on every turn do not help either" : "; allow GPS fixes (/gps)"));
 }

@@ -31,7 +31,10 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function sonar_range = d.function("sonar_range");    // range of the sonar (both sides) [m]
   const Function survey_speed = d.function("survey_speed");  // [m/s]
   const Function area_width = d.function("area_width");      // width to cover [m]
-  const Function leg_length = d.function("leg_length");      // [m]
+  // [m]; per leg with options.per_leg (the leg's ends, as uncertainty_survey below).
+  const std::vector<Param> leg =
+      options.per_leg ? std::vector<Param>{{"?from", waypoint}, {"?to", waypoint}} : std::vector<Param>{};
+  const Function leg_length = d.function("leg_length", leg);
   // Communication functions.
   const Function bit_rate = d.function("bit_rate", {{"?a", area}});  // [byte/s]
   const Function survey_data = d.function("survey_data");            // data per survey leg [byte]
@@ -41,7 +44,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function time_gps = d.function("time_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Function time_revisit = d.function("time_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Function time_comm = d.function("time_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
-  const Function uncertainty_survey = d.function("uncertainty_survey");
+  const Function uncertainty_survey = d.function("uncertainty_survey", leg);
   const Function uncertainty_transit = d.function("uncertainty_transit", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_gps = d.function("uncertainty_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_revisit =
@@ -60,14 +63,16 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   ActionBuilder survey = d.action("survey");
   const Var from = survey.parameter("?from", waypoint);
   const Var to = survey.parameter("?to", waypoint);
-  const Expr credited = options.credit_leg_end ? total_uncertainty() + uncertainty_survey() : total_uncertainty();
+  const Expr growth = options.per_leg ? uncertainty_survey(from, to) : uncertainty_survey();
+  const Expr length = options.per_leg ? leg_length(from, to) : leg_length();
+  const Expr credited = options.credit_leg_end ? total_uncertainty() + growth : total_uncertainty();
   survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
-                                          sonar_range() > credited &&  // not beyond the sonar range
-                                          total_data() + survey_data() < data_threshold(),
-                                      total_uncertainty() + uncertainty_survey()));
+                                         sonar_range() > credited &&  // not beyond the sonar range
+                                         total_data() + survey_data() < data_threshold(),
+                                     total_uncertainty() + growth));
   survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
-                 increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
-                 increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
+                 increase(total_time(), (length + 2 * total_uncertainty()) / survey_speed()),
+                 increase(total_uncertainty(), growth), increase(total_data(), survey_data()),
                  increase(total_width(), sonar_range() - credited)});
   if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
 
@@ -75,12 +80,17 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   // and `data_after` are the transit's values of total_uncertainty and total_data (data_after null: zero).
   const auto guarded = [&](Cond pre, const Var& target, const Expr& uncertainty_after, const Expr* data_after) {
     if (options.deadlock_free_repaired) {
+      const auto room = [&](const Expr& leg_growth) {
+        return (options.credit_leg_end ? uncertainty_after + leg_growth : uncertainty_after) < sonar_range();
+      };
+      const Var next = DomainBuilder::variable("?next", waypoint);  // per leg: some leg out of the target has room
       const Cond next_survey_possible =
           has_survey(target) &&
-          (options.credit_leg_end ? uncertainty_after + uncertainty_survey() : uncertainty_after) < sonar_range() &&
+          (options.per_leg ? exists({next}, is_survey(target, next) && room(uncertainty_survey(target, next)))
+                           : room(uncertainty_survey())) &&
           (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
-      const Cond mission_end = data_after ? total_width() >= area_width() && *data_after <= 0
-                                          : (total_width() >= area_width());
+      const Cond mission_end =
+          data_after ? total_width() >= area_width() && *data_after <= 0 : (total_width() >= area_width());
       return pre && (next_survey_possible || mission_end);
     }
     return options.deadlock_free ? pre && has_survey(target) : pre;
@@ -99,7 +109,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var b = transit.parameter("?to", waypoint);
     const Expr data = total_data();
     const Expr after = total_uncertainty() + uncertainty_transit(a, b);
-    transit.precondition(within_horizon(guarded(auv_at(a) && can_transit() && is_transit(a, b), b, after, &data), after));
+    transit.precondition(
+        within_horizon(guarded(auv_at(a) && can_transit() && is_transit(a, b), b, after, &data), after));
     transit.effect(with(move(a, b), {increase(total_time(), time_transit(a, b)),
                                      increase(total_uncertainty(), uncertainty_transit(a, b))}));
   }
@@ -110,8 +121,7 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     transit_gps.precondition(within_horizon(
         guarded(auv_at(a) && can_transit() && is_gps(a, b), b, uncertainty_gps(a, b), nullptr), uncertainty_gps(a, b)));
     transit_gps.effect(with(move(a, b), {increase(total_time(), time_gps(a, b)),
-                                         assign(total_uncertainty(), uncertainty_gps(a, b)),
-                                         assign(total_data(), 0)}));
+                                         assign(total_uncertainty(), uncertainty_gps(a, b)), assign(total_data(), 0)}));
   }
   ActionBuilder transit_revisit = d.action("transit_revisit");  // revisit known contacts (SLAM)
   {
@@ -119,9 +129,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     const Var b = transit_revisit.parameter("?to", waypoint);
     const Var via = transit_revisit.parameter("?via", area);
     const Expr data = total_data();
-    transit_revisit.precondition(
-        within_horizon(guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b, uncertainty_revisit(a, b, via), &data),
-                       uncertainty_revisit(a, b, via)));
+    transit_revisit.precondition(within_horizon(
+        guarded(auv_at(a) && can_transit() && is_revisit(a, b, via), b, uncertainty_revisit(a, b, via), &data),
+        uncertainty_revisit(a, b, via)));
     transit_revisit.effect(with(move(a, b), {increase(total_time(), time_revisit(a, b, via)),
                                              assign(total_uncertainty(), uncertainty_revisit(a, b, via))}));
   }
@@ -134,9 +144,9 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     if (options.comm_guard) pre = pre && total_uncertainty() < comm_radius(via);
     const Expr after = total_uncertainty() + uncertainty_comm(a, b, via);
     transit_comm.precondition(within_horizon(guarded(pre, b, after, nullptr), after));
-    transit_comm.effect(with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
-                                          increase(total_uncertainty(), uncertainty_comm(a, b, via)),
-                                          assign(total_data(), 0)}));
+    transit_comm.effect(
+        with(move(a, b), {increase(total_time(), time_comm(a, b, via) + total_data() / bit_rate(via)),
+                          increase(total_uncertainty(), uncertainty_comm(a, b, via)), assign(total_data(), 0)}));
   }
 
   SurveyModel model;
@@ -165,10 +175,11 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   model.assumptions = {
       {"survey_speed_positive", (survey_speed() > 0).c},
       {"sonar_range_positive", (sonar_range() > 0).c},
-      {"leg_length_nonnegative", (leg_length() >= 0).c},
+      {"leg_length_nonnegative", (options.per_leg ? forall({w1, w2}, leg_length(w1, w2) >= 0) : leg_length() >= 0).c},
       {"survey_data_nonnegative", (survey_data() >= 0).c},
       {"data_threshold_positive", (data_threshold() > 0).c},
-      {"uncertainty_survey_nonnegative", (uncertainty_survey() >= 0).c},
+      {"uncertainty_survey_nonnegative",
+       (options.per_leg ? forall({w1, w2}, uncertainty_survey(w1, w2) >= 0) : uncertainty_survey() >= 0).c},
       {"bit_rate_positive", forall({v}, bit_rate(v) > 0).c},
       {"time_transit_nonnegative", forall({w1, w2}, time_transit(w1, w2) >= 0).c},
       {"time_gps_nonnegative", forall({w1, w2}, time_gps(w1, w2) >= 0).c},
@@ -182,6 +193,8 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   return model;
 }
 
-Domain survey_domain(const SurveyDomainOptions& options) { return survey_model(options).domain; }
+Domain survey_domain(const SurveyDomainOptions& options) {
+  return survey_model(options).domain;
+}
 
 }  // namespace auvplan::model

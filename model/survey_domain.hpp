@@ -27,11 +27,16 @@ struct SurveyDomainOptions {
   // its width (eq. 4-1); the thesis credits the uncertainty it starts with, which the vehicle has only at its start.
   bool uncertainty_horizon = false;
   bool credit_leg_end = false;
+  // Issue 16: each leg has its own length and growth, (leg_length ?from ?to) and (uncertainty_survey ?from ?to)
+  // (the generator writes both directions), in the survey's duration, growth and guard; the repaired transit's
+  // "next survey possible" asks for a leg out of its target whose growth the uncertainty leaves room for. Off: one
+  // (leg_length) and one (uncertainty_survey) for every leg, as in appendix B.
+  bool per_leg = false;
 
-  // The options with the navigation model on, as the Problem Generator writes them.
+  // The options with the navigation model (and per-leg lengths) on, as the Problem Generator writes them.
   SurveyDomainOptions with_navigation_model() const {
     SurveyDomainOptions o = *this;
-    o.uncertainty_horizon = o.credit_leg_end = true;
+    o.uncertainty_horizon = o.credit_leg_end = o.per_leg = true;
     return o;
   }
 

@@ -1,6 +1,7 @@
 #include "model/survey_problem.hpp"
 
 #include <set>
+#include <utility>
 
 #include "model/dsl.hpp"
 
@@ -53,11 +54,22 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
   p.init(fluent("sonar_range"), data.sonar_range);
   p.init(fluent("survey_speed"), data.survey_speed);
   p.init(fluent("area_width"), data.area_width);
-  p.init(fluent("leg_length"), data.leg_length);
+  if (!options.per_leg) p.init(fluent("leg_length"), data.leg_length);
   p.init(fluent("survey_data"), data.survey_data);
   p.init(fluent("data_threshold"), data.data_threshold);
   if (options.uncertainty_horizon) p.init(fluent("max_uncertainty"), data.max_uncertainty);
-  p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
+  if (options.per_leg) {
+    for (const auto& leg : data.legs) {
+      const Number& length = leg.length_m ? *leg.length_m : data.leg_length;
+      const Number& growth = leg.uncertainty_m ? *leg.uncertainty_m : data.uncertainty_survey;
+      for (const auto& [from, to] : {std::pair{leg.a, leg.b}, std::pair{leg.b, leg.a}}) {
+        p.init(fluent("leg_length", {from, to}), length);
+        p.init(fluent("uncertainty_survey", {from, to}), growth);
+      }
+    }
+  } else {
+    p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
+  }
   for (const auto& b : data.bit_rates) p.init(fluent("bit_rate", {b.area}), b.value);
   if (options.comm_guard) {
     for (const auto& r : data.comm_radii) p.init(fluent("comm_radius", {r.area}), r.value);

@@ -2,6 +2,7 @@
 // Survey problems for the survey domain (model/survey_domain.hpp), from plain data: what the Problem Generator
 // computes (generator/) and what benchmarks and tests write by hand. Names of predicates and functions live only in
 // the domain definition and here.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,9 +14,9 @@ namespace auvplan::model {
 
 struct SurveyProblemData {
   std::string name = "survey_task";
-  std::string start = "start";          // the waypoint the vehicle starts at (also listed in `waypoints`)
-  std::vector<std::string> waypoints;   // every waypoint object, "start" included
-  std::vector<std::string> areas;       // revisit and communication areas
+  std::string start = "start";         // the waypoint the vehicle starts at (also listed in `waypoints`)
+  std::vector<std::string> waypoints;  // every waypoint object, "start" included
+  std::vector<std::string> areas;      // revisit and communication areas
 
   Number sonar_range = Number::from_integer(100);
   Number survey_speed = Number::parse("1.2");
@@ -29,6 +30,9 @@ struct SurveyProblemData {
 
   struct Leg {  // a survey leg, flyable in both directions
     std::string a, b;
+    // With SurveyDomainOptions::per_leg: the leg's own length and growth, written for both directions; when
+    // absent, leg_length and uncertainty_survey above (which the domain without per_leg reads for every leg).
+    std::optional<Number> length_m = std::nullopt, uncertainty_m = std::nullopt;
   };
   struct Move {  // a transit or GPS transit from -> to
     std::string from, to;
@@ -47,9 +51,9 @@ struct SurveyProblemData {
   std::vector<Move> gps_transits;
   std::vector<MoveVia> revisits;
   std::vector<MoveVia> comms;
-  std::vector<AreaValue> bit_rates;     // byte/s per communication area
-  std::vector<AreaValue> comm_radii;    // m per communication area (used with comm_guard)
-  bool require_data_handover = true;    // goal (<= (total_data) 0), as in the thesis
+  std::vector<AreaValue> bit_rates;   // byte/s per communication area
+  std::vector<AreaValue> comm_radii;  // m per communication area (used with comm_guard)
+  bool require_data_handover = true;  // goal (<= (total_data) 0), as in the thesis
 };
 
 // The problem in the domain's vocabulary: init facts, numeric values, goal (>= total_width area_width) and

@@ -111,7 +111,8 @@ Flown fly(const Visit& v, const Pose2& from, const Pose2& to, const Mission& m, 
       f.assigns = true;
       f.move.length_m = in.length_m() + a->length_m + out.length_m();
       f.move.time_s = (in.length_m() + out.length_m()) / vt + a->length_m / m.vehicle.survey_speed_mps;
-      f.move.uncertainty_m = a->fix_uncertainty_m + generator::growth_m(m.navigation, a->length_m - a->fix_along_m, 0.0) +
+      f.move.uncertainty_m = a->fix_uncertainty_m +
+                             generator::growth_m(m.navigation, a->length_m - a->fix_along_m, 0.0) +
                              generator::growth_m(m.navigation, out);
       f.segments = generator::to_segments(in, z, vt, Activity::Transit, action);
       f.segments.push_back(straight(a->entry, a->exit, z, m.vehicle.survey_speed_mps, Activity::Revisit, action));
@@ -181,8 +182,8 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
   for (std::size_t i = 0; i < plan.visits.size(); ++i) {
     const Visit& v = plan.visits[i];
     const bool bad = v.leg < 0 || static_cast<std::size_t>(v.leg) >= n_legs;
-    const bool last_to_flown_leg = !bad && i + 1 == plan.visits.size() && !v.surveyed &&
-                                   visit_of[static_cast<std::size_t>(v.leg)] != -1;
+    const bool last_to_flown_leg =
+        !bad && i + 1 == plan.visits.size() && !v.surveyed && visit_of[static_cast<std::size_t>(v.leg)] != -1;
     if (bad || (visit_of[static_cast<std::size_t>(v.leg)] != -1 && !last_to_flown_leg))
       throw model::InputError("mission plan: visit " + std::to_string(i) + " names a bad or repeated leg");
     if (!last_to_flown_leg) visit_of[static_cast<std::size_t>(v.leg)] = static_cast<int>(i);
@@ -292,8 +293,8 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
         for (std::size_t i = 0; i <= n; ++i) {
           // A deficit (extra < 0: the bands do not cover) is shared by the lanes only, as equal overlap did.
           const double share = extra >= 0.0 ? (weight > 0.0 ? std::max(0.0, need[i] - minimum[i]) / weight
-                                                             : 1.0 / static_cast<double>(n + 1))
-                                             : (i == 0 || i == n ? 0.0 : 1.0 / static_cast<double>(n - 1));
+                                                            : 1.0 / static_cast<double>(n + 1))
+                                            : (i == 0 || i == n ? 0.0 : 1.0 / static_cast<double>(n - 1));
           margin[i] = minimum[i] + extra * share;
         }
         double centre = r / 2.0 - margin[0];
@@ -371,7 +372,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     name_b[k] = "wp" + std::to_string(2 * j + 1);
     out.layout.waypoints.push_back({name_a[k], base.leg_point(0.0, state[k].across)});
     out.layout.waypoints.push_back({name_b[k], base.leg_point(l, state[k].across)});
-    out.layout.legs.push_back({name_a[k], name_b[k], state[k].across});
+    out.layout.legs.push_back({name_a[k], name_b[k], state[k].across, l, base.uncertainty_survey_m});
     RealisedLeg leg;
     leg.leg = order[j];
     leg.a = name_a[k];
@@ -408,10 +409,18 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     append(out.path.segments, f.segments);
     out.moves.push_back(f.move);
     switch (v.move) {
-      case MoveKind::Transit: out.layout.transits.push_back(f.move); break;
-      case MoveKind::Gps: out.layout.gps_transits.push_back(f.move); break;
-      case MoveKind::Revisit: out.layout.revisits.push_back(f.move); break;
-      case MoveKind::Comm: out.layout.comms.push_back(f.move); break;
+      case MoveKind::Transit:
+        out.layout.transits.push_back(f.move);
+        break;
+      case MoveKind::Gps:
+        out.layout.gps_transits.push_back(f.move);
+        break;
+      case MoveKind::Revisit:
+        out.layout.revisits.push_back(f.move);
+        break;
+      case MoveKind::Comm:
+        out.layout.comms.push_back(f.move);
+        break;
     }
     if (!v.surveyed) break;
     verify::PlanStep survey;

@@ -30,7 +30,7 @@ void lay(SurveyLayout& L, double from, double width, int n) {
     const std::string a = "wp" + std::to_string(2 * i), b = "wp" + std::to_string(2 * i + 1);
     L.waypoints.push_back({a, L.leg_point(0.0, across)});
     L.waypoints.push_back({b, L.leg_point(L.leg_length_m, across)});
-    L.legs.push_back({a, b, across});
+    L.legs.push_back({a, b, across, L.leg_length_m, L.uncertainty_survey_m});
   }
 }
 
@@ -166,12 +166,15 @@ std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const Su
   const int d = m.parameters.decimals;
   if (!m.data_threshold_bytes) {
     sp.data.data_threshold = generator::to_number(
-        generator::round_up(prefix.end_data_bytes + m.data_per_leg_bytes * static_cast<double>(L.legs.size() + 1) + 1.0, d), d);
+        generator::round_up(prefix.end_data_bytes + m.data_per_leg_bytes * static_cast<double>(L.legs.size() + 1) + 1.0,
+                            d),
+        d);
   }
   sp.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard).with_navigation_model();
   sp.problem = model::survey_problem(sp.data, sp.options);
   for (model::FluentValue& v : sp.problem.initial_values) {
-    if (v.fluent.function == "total_data") v.value = generator::to_number(generator::round_up(prefix.end_data_bytes, d), d);
+    if (v.fluent.function == "total_data")
+      v.value = generator::to_number(generator::round_up(prefix.end_data_bytes, d), d);
   }
   return sp;
 }

@@ -7,10 +7,10 @@
  (declare-sort waypoint 0)
  (declare-fun survey_speed () Real)
 (declare-fun sonar_range () Real)
-(declare-fun leg_length () Real)
+(declare-fun leg_length (waypoint waypoint) Real)
 (declare-fun survey_data () Real)
 (declare-fun data_threshold () Real)
-(declare-fun uncertainty_survey () Real)
+(declare-fun uncertainty_survey (waypoint waypoint) Real)
 (declare-fun bit_rate (area) Real)
 (declare-fun time_transit (waypoint waypoint) Real)
 (declare-fun time_gps (waypoint waypoint) Real)
@@ -31,6 +31,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
+(declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_gps (waypoint waypoint) Bool)
 (assert
@@ -38,55 +39,59 @@
 (assert
  (> sonar_range 0.0))
 (assert
- (>= leg_length 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x40 (leg_length var.w1 var.w2)))
+ (>= ?x40 0.0)))
+ )
 (assert
  (>= survey_data 0.0))
 (assert
  (> data_threshold 0.0))
 (assert
- (>= uncertainty_survey 0.0))
-(assert
- (forall ((var.v area) )(let ((?x48 (bit_rate var.v)))
- (> ?x48 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x49 (uncertainty_survey var.w1 var.w2)))
+ (>= ?x49 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_transit var.w1 var.w2)))
- (>= ?x57 0.0)))
+ (forall ((var.v area) )(let ((?x52 (bit_rate var.v)))
+ (> ?x52 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_gps var.w1 var.w2)))
- (>= ?x60 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_transit var.w1 var.w2)))
+ (>= ?x59 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_revisit var.w1 var.w2 var.v)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (time_gps var.w1 var.w2)))
+ (>= ?x62 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x67 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x70 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x70 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x65 (uncertainty_transit var.w1 var.w2)))
  (>= ?x65 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_comm var.w1 var.w2 var.v)))
- (>= ?x68 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x75 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (uncertainty_transit var.w1 var.w2)))
- (>= ?x63 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x79 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x73 (uncertainty_gps var.w1 var.w2)))
- (>= ?x73 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x77 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x80 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x82 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x82 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x87)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x89)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -103,16 +108,18 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x121 (< (+ (uncertainty_gps arg.from arg.to) uncertainty_survey) sonar_range)))
- (let (($x118 (has_survey arg.to)))
- (let (($x126 (or (and $x118 $x121 (< survey_data data_threshold)) (>= total_width area_width))))
- (let (($x117 (is_gps arg.from arg.to)))
- (let (($x116 (auv_at arg.from)))
- (and $x116 can_transit $x117 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
-(assert
- (let (($x210 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x87 (= var.w1 var.w2)))
- (let (($x208 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
- (=> $x208 $x87))))
+ (let (($x133 (exists ((var.next waypoint) )(let ((?x123 (uncertainty_gps arg.from arg.to)))
+ (and (is_survey arg.to var.next) (< (+ ?x123 (uncertainty_survey arg.to var.next)) sonar_range))))
  ))
- (not $x210)))
+ (let (($x120 (has_survey arg.to)))
+ (let (($x126 (or (and $x120 $x133 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x119 (is_gps arg.from arg.to)))
+ (let (($x118 (auv_at arg.from)))
+ (and $x118 can_transit $x119 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
+(assert
+ (let (($x224 (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x89 (= var.w1 var.w2)))
+ (let (($x222 (and (or (= arg.to var.w1) (and (not (= arg.from var.w1)) (auv_at var.w1))) (or (= arg.to var.w2) (and (not (= arg.from var.w2)) (auv_at var.w2))))))
+ (=> $x222 $x89))))
+ ))
+ (not $x224)))
 (check-sat)

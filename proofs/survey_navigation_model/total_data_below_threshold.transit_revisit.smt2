@@ -7,10 +7,10 @@
  (declare-sort waypoint 0)
  (declare-fun survey_speed () Real)
 (declare-fun sonar_range () Real)
-(declare-fun leg_length () Real)
+(declare-fun leg_length (waypoint waypoint) Real)
 (declare-fun survey_data () Real)
 (declare-fun data_threshold () Real)
-(declare-fun uncertainty_survey () Real)
+(declare-fun uncertainty_survey (waypoint waypoint) Real)
 (declare-fun bit_rate (area) Real)
 (declare-fun time_transit (waypoint waypoint) Real)
 (declare-fun time_gps (waypoint waypoint) Real)
@@ -32,6 +32,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
+(declare-fun is_survey (waypoint waypoint) Bool)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
@@ -39,55 +40,59 @@
 (assert
  (> sonar_range 0.0))
 (assert
- (>= leg_length 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x41 (leg_length var.w1 var.w2)))
+ (>= ?x41 0.0)))
+ )
 (assert
  (>= survey_data 0.0))
 (assert
  (> data_threshold 0.0))
 (assert
- (>= uncertainty_survey 0.0))
-(assert
- (forall ((var.v area) )(let ((?x49 (bit_rate var.v)))
- (> ?x49 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x50 (uncertainty_survey var.w1 var.w2)))
+ (>= ?x50 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_transit var.w1 var.w2)))
- (>= ?x58 0.0)))
+ (forall ((var.v area) )(let ((?x53 (bit_rate var.v)))
+ (> ?x53 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (time_gps var.w1 var.w2)))
- (>= ?x61 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (time_transit var.w1 var.w2)))
+ (>= ?x60 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_revisit var.w1 var.w2 var.v)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x63 (time_gps var.w1 var.w2)))
+ (>= ?x63 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x68 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x68 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x71 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x71 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x66 (uncertainty_transit var.w1 var.w2)))
  (>= ?x66 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x69 (time_comm var.w1 var.w2 var.v)))
- (>= ?x69 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x76 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x76 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x64 (uncertainty_transit var.w1 var.w2)))
- (>= ?x64 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x80 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x80 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x74 (uncertainty_gps var.w1 var.w2)))
- (>= ?x74 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x78 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x81 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x81 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x83 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x83 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x88 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x88)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x90 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x90)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -104,14 +109,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x120 (uncertainty_revisit arg.from arg.to arg.via)))
- (let (($x119 (has_survey arg.to)))
- (let (($x125 (and $x119 (< (+ ?x120 uncertainty_survey) sonar_range) (< (+ total_data survey_data) data_threshold))))
- (let (($x130 (or $x125 (and (>= total_width area_width) (<= total_data 0.0)))))
- (let (($x118 (is_revisit arg.from arg.to arg.via)))
- (let (($x117 (auv_at arg.from)))
- (and $x117 can_transit $x118 $x130 (<= ?x120 max_uncertainty)))))))))
+ (let (($x134 (exists ((var.next waypoint) )(let ((?x124 (uncertainty_revisit arg.from arg.to arg.via)))
+ (and (is_survey arg.to var.next) (< (+ ?x124 (uncertainty_survey arg.to var.next)) sonar_range))))
+ ))
+ (let (($x121 (has_survey arg.to)))
+ (let (($x136 (or (and $x121 $x134 (< (+ total_data survey_data) data_threshold)) (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x120 (is_revisit arg.from arg.to arg.via)))
+ (let (($x119 (auv_at arg.from)))
+ (and $x119 can_transit $x120 $x136 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty))))))))
 (assert
- (let (($x102 (< total_data data_threshold)))
- (not $x102)))
+ (let (($x104 (< total_data data_threshold)))
+ (not $x104)))
 (check-sat)

@@ -64,6 +64,31 @@ TEST_CASE("an L-shaped area is one cell whose legs are clipped to it") {
   }
   CHECK(short_legs == 3);  // east of x = 403 (3 strips of 134.33 m) the legs span the southern 445 m only
   CHECK(total == doctest::Approx(3 * 890.0 + 3 * 445.0));
+  for (const Leg& leg : layout.legs) {  // each leg carries its own length and growth (0.004 per m)
+    CHECK(leg.length_m == doctest::Approx(leg_length(layout, leg)));
+    CHECK(leg.uncertainty_m == doctest::Approx(0.004 * leg_length(layout, leg)));
+  }
+}
+
+TEST_CASE("the L-shaped area's problem charges each leg its own length and growth, both ways, rounded up") {
+  const GeneratedProblem g = generate_problem(parse_mission(l_mission().dump(), "l.json"));
+  REQUIRE(g.options.per_leg);
+  REQUIRE(g.data.legs.size() == 6);
+  int long_legs = 0, short_legs = 0;
+  for (const model::SurveyProblemData::Leg& leg : g.data.legs) {
+    REQUIRE(leg.length_m.has_value());
+    REQUIRE(leg.uncertainty_m.has_value());
+    if (leg.length_m->canonical() == "890") {
+      ++long_legs;
+      CHECK(leg.uncertainty_m->canonical() == "3.56");
+    } else if (leg.length_m->canonical() == "445") {
+      ++short_legs;
+      CHECK(leg.uncertainty_m->canonical() == "1.78");
+    }
+  }
+  CHECK(long_legs == 3);
+  CHECK(short_legs == 3);
+  CHECK(g.data.leg_length.canonical() == "890");  // the scalar: the longest (generate --json's leg_length_m)
 }
 
 // The no-fix lawnmower in the layout's names: leg i entered at its a end when i is even (as the survey planner counts).
@@ -106,10 +131,12 @@ TEST_CASE("the L-shaped area's no-fix lawnmower is a plan of its problem and fli
   const Flown c = flown(plan_path(lawnmower_plan(gc.layout), gc, cells).path);
   const Flown r = flown(plan_path(lawnmower_plan(gr.layout), gr, rectangle).path);
   CHECK(r.survey_m > gr.layout.legs.size() * 890.0);
-  // Measured (issue 16): survey 4145.9 against 5472.62 m (0.758), the whole lawnmower 4740.64 against 5900.09 s.
-  CHECK(c.survey_m == doctest::Approx(4145.9).epsilon(1e-4));
+  // Measured (issue 16): survey 4135.22 against 5472.62 m (0.756), the whole lawnmower 4729.9 against 5900.09 s
+  // (with one leg growth for all, 4145.9 m and 4740.64 s: the short legs' smaller growth shortens the along-track
+  // extension after them).
+  CHECK(c.survey_m == doctest::Approx(4135.22).epsilon(1e-4));
   CHECK(r.survey_m == doctest::Approx(5472.62).epsilon(1e-4));
-  CHECK(c.time_s == doctest::Approx(4740.64).epsilon(1e-4));
+  CHECK(c.time_s == doctest::Approx(4729.9).epsilon(1e-4));
   CHECK(r.time_s == doctest::Approx(5900.09).epsilon(1e-4));
   CHECK(c.survey_m < 0.8 * r.survey_m);
   MESSAGE("L-shape lawnmower: cells survey " << c.survey_m << " m, total " << c.total_m << " m, " << c.time_s

@@ -46,6 +46,11 @@ TEST_CASE("the box mission gives a problem whose no-fix lawnmower plan reaches t
   CHECK(g.data.leg_length.canonical() == "350");
   CHECK(g.data.area_width.canonical() == "300");
   CHECK(g.data.uncertainty_survey.canonical() == "14");
+  for (const auto& leg : g.data.legs) {  // the rectangle's legs are all as long (survey_domain.hpp, per_leg)
+    REQUIRE(leg.length_m.has_value());
+    CHECK(leg.length_m->canonical() == "350");
+    CHECK(leg.uncertainty_m->canonical() == "14");
+  }
   CHECK(g.data.gps_transits.empty());
   CHECK(lawnmower_width(g.data) == doctest::Approx(311.4));
   CHECK(lawnmower_width(g.data) >= g.data.area_width.value());
@@ -62,8 +67,9 @@ TEST_CASE("a start farther from every leg end than distance_threshold_m is an er
   } catch (const model::InputError& e) {
     message = e.what();
   }
-  CHECK(message == "box.json: /generator/distance_threshold_m: no move from the start: the nearest leg end is "
-                   "50.000000 m away, beyond the threshold of 40.000000 m");
+  CHECK(message ==
+        "box.json: /generator/distance_threshold_m: no move from the start: the nearest leg end is "
+        "50.000000 m away, beyond the threshold of 40.000000 m");
   j["generator"]["distance_threshold_m"] = 50;  // just reached: transits from the start exist
   const GeneratedProblem g = generate_problem(parse_mission(j.dump(), "box.json"));
   CHECK(std::count_if(g.layout.transits.begin(), g.layout.transits.end(),

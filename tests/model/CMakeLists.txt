@@ -13,5 +13,6 @@ auvplan_add_test_executable(model_tests
   requirements_test.cpp
   survey_domain_test.cpp
   survey_domain_variant_test.cpp
+  survey_problem_test.cpp
 )
 target_link_libraries(model_tests PRIVATE model)

@@ -80,6 +80,36 @@ TEST_CASE("the navigation model caps the uncertainty every move leaves and credi
   CHECK(m.invariants.back().name == "total_uncertainty_within_horizon");
 }
 
+TEST_CASE(
+    "per leg (issue 16): the survey reads its leg's length and growth; the repaired guard asks for a leg with room") {
+  const SurveyDomainOptions options = SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model();
+  const Domain d = survey_domain(options);
+  REQUIRE(d.find_function("leg_length") != nullptr);
+  CHECK(d.find_function("leg_length")->parameters.size() == 2);
+  CHECK(d.find_function("uncertainty_survey")->parameters.size() == 2);
+  CHECK(survey_domain().find_function("leg_length")->parameters.empty());  // appendix B: one for every leg
+  const Action& survey = *d.find_action("survey");
+  const auto& guard =
+      survey.precondition.children[3];  // sonar_range > total_uncertainty + (uncertainty_survey ?from ?to)
+  REQUIRE(guard.rhs.operands.size() == 2);
+  CHECK(guard.rhs.operands[1].fluent.function == "uncertainty_survey");
+  CHECK(guard.rhs.operands[1].fluent.arguments == std::vector<Term>{{"?from"}, {"?to"}});
+  // The repaired transit's "next survey possible" is an exists over the leg out of the target.
+  const auto existential = [](const Domain& x) {
+    return std::find(x.requirements.begin(), x.requirements.end(), ":existential-preconditions") !=
+           x.requirements.end();
+  };
+  CHECK(existential(d));
+  CHECK_FALSE(existential(survey_domain({.deadlock_free_repaired = true})));
+  const SurveyModel m = survey_model(options);
+  for (const char* name : {"leg_length_nonnegative", "uncertainty_survey_nonnegative"}) {
+    const auto a = std::find_if(m.assumptions.begin(), m.assumptions.end(),
+                                [&](const NamedCondition& c) { return c.name == name; });
+    REQUIRE(a != m.assumptions.end());
+    CHECK(a->condition.kind == Condition::Kind::Forall);
+  }
+}
+
 TEST_CASE("invariants and assumptions are named") {
   const SurveyModel m = survey_model();
   CHECK(m.invariants.size() == 8);

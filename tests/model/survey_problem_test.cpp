@@ -1,0 +1,54 @@
+#include "model/survey_problem.hpp"
+
+#include <doctest/doctest.h>
+
+#include <optional>
+#include <string>
+
+using namespace auvplan::model;
+
+namespace {
+
+// Two legs of different lengths: wp0-wp1 with its own numbers, wp2-wp3 without (it takes the scalars).
+SurveyProblemData two_legs() {
+  SurveyProblemData d;
+  d.waypoints = {"start", "wp0", "wp1", "wp2", "wp3"};
+  d.area_width = Number::from_integer(180);
+  d.leg_length = Number::parse("890");
+  d.uncertainty_survey = Number::parse("3.56");
+  d.legs = {{"wp0", "wp1", Number::parse("445"), Number::parse("1.78")}, {"wp2", "wp3"}};
+  d.transits = {{"start", "wp0", Number::from_integer(10), Number::from_integer(1)}};
+  return d;
+}
+
+std::optional<Number> value(const Problem& p, const std::string& function, std::vector<std::string> arguments) {
+  for (const FluentValue& v : p.initial_values) {
+    if (v.fluent.function != function || v.fluent.arguments.size() != arguments.size()) continue;
+    bool same = true;
+    for (std::size_t i = 0; i < arguments.size(); ++i) same = same && v.fluent.arguments[i].name == arguments[i];
+    if (same) return v.value;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("per leg, each leg's length and growth are written for both directions, the scalars where a leg has none") {
+  const Problem p = survey_problem(two_legs(), SurveyDomainOptions{}.with_navigation_model());
+  CHECK(value(p, "leg_length", {"wp0", "wp1"}) == Number::parse("445"));
+  CHECK(value(p, "leg_length", {"wp1", "wp0"}) == Number::parse("445"));
+  CHECK(value(p, "uncertainty_survey", {"wp0", "wp1"}) == Number::parse("1.78"));
+  CHECK(value(p, "uncertainty_survey", {"wp1", "wp0"}) == Number::parse("1.78"));
+  CHECK(value(p, "leg_length", {"wp2", "wp3"}) == Number::parse("890"));
+  CHECK(value(p, "leg_length", {"wp3", "wp2"}) == Number::parse("890"));
+  CHECK(value(p, "uncertainty_survey", {"wp3", "wp2"}) == Number::parse("3.56"));
+  CHECK_FALSE(value(p, "leg_length", {"wp1", "wp2"}).has_value());  // not a leg
+  CHECK_FALSE(value(p, "leg_length", {}).has_value());              // no scalar in the per-leg domain
+}
+
+TEST_CASE("without per_leg, the one leg_length and uncertainty_survey of appendix B, whatever the legs hold") {
+  const Problem p = survey_problem(two_legs());
+  CHECK(value(p, "leg_length", {}) == Number::parse("890"));
+  CHECK(value(p, "uncertainty_survey", {}) == Number::parse("3.56"));
+  CHECK_FALSE(value(p, "leg_length", {"wp0", "wp1"}).has_value());
+}
