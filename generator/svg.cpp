@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <sstream>
 
+#include "generator/area_decomposition.hpp"
+#include "generator/geometry.hpp"
+
 namespace auvplan::generator {
 namespace {
 
@@ -28,10 +31,14 @@ struct Frame {
 std::string escape(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -48,6 +55,12 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
     ymax = std::max(ymax, y);
   };
   for (const Point2& p : m.area) grow(p.x_m, p.y_m);
+  for (const SurveyArea& a : m.areas) {
+    for (const Point2& p : a.outline) grow(p.x_m, p.y_m);
+  }
+  for (const NoGoZone& z : m.no_go) {
+    for (const Point2& p : z.polygon) grow(p.x_m, p.y_m);
+  }
   for (const Point2& p : layout.rectangle) grow(p.x_m, p.y_m);
   for (const RevisitArea& r : layout.revisit_areas) {
     for (const Point2& p : r.outline) grow(p.x_m, p.y_m);
@@ -73,7 +86,40 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
     for (const Point2& v : p) o << f.point(v.x_m, v.y_m) << " ";
     o << "\" " << style << "/>\n";
   };
-  polygon(m.area, "fill=\"#d8f0ee\" stroke=\"#1a8c80\" stroke-width=\"2\"");
+  // Several rings as one path, even-odd filled: an area's holes (and a grown zone's) stay unfilled.
+  const auto rings = [&](const SurveyArea& a, const std::string& style) {
+    o << "<path fill-rule=\"evenodd\" d=\"";
+    const auto ring = [&](const Polygon2& p) {
+      for (std::size_t i = 0; i < p.size(); ++i) o << (i == 0 ? "M" : "L") << f.point(p[i].x_m, p[i].y_m) << " ";
+      o << "Z ";
+    };
+    ring(a.outline);
+    for (const Polygon2& h : a.holes) ring(h);
+    o << "\" " << style << "/>\n";
+  };
+  if (m.areas.empty()) {
+    polygon(m.area, "fill=\"#d8f0ee\" stroke=\"#1a8c80\" stroke-width=\"2\"");
+  } else {
+    for (const SurveyArea& a : m.areas) rings(a, "fill=\"#d8f0ee\" stroke=\"#1a8c80\" stroke-width=\"2\"");
+  }
+  bool clearance = false;
+  for (const NoGoZone& z : m.no_go) clearance = clearance || z.clearance_m > 0.0;
+  if (clearance) {
+    for (const SurveyArea& g : grown_no_go(m)) rings(g, "fill=\"none\" stroke=\"#d0342c\" stroke-dasharray=\"4 3\"");
+  }
+  for (const NoGoZone& z : m.no_go) {
+    polygon(z.polygon, "fill=\"#f6d5d3\" stroke=\"#d0342c\" stroke-width=\"1.5\"");
+    const Point2 c = centroid(z.polygon);
+    o << "<text x=\"" << fmt(f.x(c.x_m)) << "\" y=\"" << fmt(f.y(c.y_m)) << "\" text-anchor=\"middle\">"
+      << escape(z.name) << "</text>\n";
+  }
+  for (std::size_t i = 0; i < layout.cells.size(); ++i) {
+    const LayoutCell& c = layout.cells[i];
+    polygon(c.outline, "fill=\"none\" stroke=\"#5a6fa8\" stroke-dasharray=\"8 3 2 3\"");
+    const Point2 centre = centroid(c.outline);
+    o << "<text x=\"" << fmt(f.x(centre.x_m)) << "\" y=\"" << fmt(f.y(centre.y_m)) << "\" fill=\"#5a6fa8\">cell " << i
+      << "</text>\n";
+  }
   polygon(layout.rectangle, "fill=\"none\" stroke=\"#1a8c80\" stroke-dasharray=\"6 4\"");
   for (const CommArea& c : m.comm_areas) polygon(c.polygon, "fill=\"#fff2cc\" stroke=\"#c79a00\"");
   for (const CommCentre& c : layout.comm_centres) {
@@ -119,8 +165,8 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
     flush();
   }
   for (const Waypoint& w : layout.waypoints) {
-    o << "<circle cx=\"" << fmt(f.x(w.position.x_m)) << "\" cy=\"" << fmt(f.y(w.position.y_m))
-      << "\" r=\"3\" fill=\"" << (w.name == "start" ? "#1f5fbf" : "#1a8c80") << "\"/>\n";
+    o << "<circle cx=\"" << fmt(f.x(w.position.x_m)) << "\" cy=\"" << fmt(f.y(w.position.y_m)) << "\" r=\"3\" fill=\""
+      << (w.name == "start" ? "#1f5fbf" : "#1a8c80") << "\"/>\n";
     o << "<text x=\"" << fmt(f.x(w.position.x_m) + 4) << "\" y=\"" << fmt(f.y(w.position.y_m) + 12) << "\">"
       << escape(w.name) << "</text>\n";
   }
@@ -158,6 +204,21 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
   };
   o << "<text x=\"" << fmt(lx) << "\" y=\"14\" font-weight=\"bold\">" << escape(m.name) << "</text>\n";
   entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#d8f0ee\" stroke=\"#1a8c80\"/>", "survey area");
+  if (!m.no_go.empty()) {
+    entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#f6d5d3\" stroke=\"#d0342c\"/>", "no-go zone");
+  }
+  if (clearance) {
+    entry(
+        "<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"none\" stroke=\"#d0342c\" "
+        "stroke-dasharray=\"4 3\"/>",
+        "no-go clearance");
+  }
+  if (!layout.cells.empty()) {
+    entry(
+        "<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"none\" stroke=\"#5a6fa8\" "
+        "stroke-dasharray=\"8 3 2 3\"/>",
+        "cell");
+  }
   entry("<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"#888\" stroke-dasharray=\"2 3\"/>", "survey legs");
   entry("<circle cx=\"11\" cy=\"0\" r=\"3\" fill=\"#1a8c80\"/>", "waypoint");
   entry("<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"#000\" stroke-width=\"2.5\"/>", "path, sonar on");
@@ -165,9 +226,10 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
   entry("<line x1=\"0\" y1=\"0\" x2=\"22\" y2=\"0\" stroke=\"#d0342c\" stroke-dasharray=\"5 3\"/>", "GPS fix");
   entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#eadcf5\" stroke=\"#7b3fa0\"/>", "revisit area");
   entry("<circle cx=\"11\" cy=\"0\" r=\"4\" fill=\"none\" stroke=\"#7b3fa0\"/>", "contact (heading tick)");
-  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#fff2cc\" stroke=\"#c79a00\"/>", "communication area");
-  o << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly + 10) << "\">frame: "
-    << (m.origin ? "local east-north from WGS84 origin" : "local east-north metres") << "</text>\n";
+  entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#fff2cc\" stroke=\"#c79a00\"/>",
+        "communication area");
+  o << "<text x=\"" << fmt(lx) << "\" y=\"" << fmt(ly + 10)
+    << "\">frame: " << (m.origin ? "local east-north from WGS84 origin" : "local east-north metres") << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }

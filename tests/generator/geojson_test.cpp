@@ -46,5 +46,56 @@ TEST_CASE("GeoJSON in local metres says so; with an origin it is lon/lat with cl
   CHECK(first[1].get<double>() == doctest::Approx(41.0));
 }
 
+// Signed area of a GeoJSON linear ring (closed: the last position repeats the first).
+double signed_area(const nlohmann::json& ring) {
+  double twice = 0.0;
+  for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+    twice += ring[i][0].get<double>() * ring[i + 1][1].get<double>() -
+             ring[i + 1][0].get<double>() * ring[i][1].get<double>();
+  }
+  return twice / 2.0;
+}
+
+TEST_CASE("GeoJSON of real areas (issue 16): a hole as a clockwise inner ring, the no-go zone, its clearance, cells") {
+  nlohmann::json j = testing::box_mission();
+  j["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 400}, {0, 400}};
+  j["area"]["holes"] = {{{80, 80}, {120, 80}, {120, 120}, {80, 120}}};
+  j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
+  j["no_go"] = {
+      {{"name", "wreck"}, {"polygon", {{250, 150}, {350, 150}, {350, 250}, {250, 250}}}, {"clearance_m", 20}}};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  const GeneratedProblem g = generate_problem(m);
+  const auto doc = nlohmann::json::parse(to_geojson(m, g.layout));
+  std::size_t cells = 0, legs = 0;
+  for (const auto& f : doc["features"]) {
+    const std::string kind = f["properties"]["kind"];
+    const auto& rings = f["geometry"]["coordinates"];
+    if (kind == "survey_area") {
+      REQUIRE(rings.size() == 2);
+      CHECK(signed_area(rings[0]) == doctest::Approx(600.0 * 400.0));
+      CHECK(signed_area(rings[1]) == doctest::Approx(-40.0 * 40.0));  // RFC 7946: holes clockwise
+      CHECK(f["properties"]["holes"] == 1);
+    } else if (kind == "no_go_zone") {
+      CHECK(f["properties"]["name"] == "wreck");
+      CHECK(f["properties"]["clearance_m"] == 20.0);
+      CHECK(signed_area(rings[0]) == doctest::Approx(100.0 * 100.0));
+    } else if (kind == "no_go_clearance") {
+      // The zone grown by a 16-gon of inscribed radius 20 m: between the rounded square and the square grown 20 m.
+      const double a = signed_area(rings[0]);
+      CHECK(a > 100.0 * 100.0 + 4 * 100.0 * 20.0 + 3.14159 * 20.0 * 20.0);
+      CHECK(a < 140.0 * 140.0);
+    } else if (kind == "cell") {
+      ++cells;
+      CHECK(f["properties"]["legs"].get<std::size_t>() >= 1);
+    } else if (kind == "leg") {
+      ++legs;
+      CHECK(f["properties"]["length_m"].get<double>() > 0.0);
+    }
+  }
+  CHECK(cells == g.layout.cells.size());
+  CHECK(cells >= 3);
+  CHECK(legs == g.layout.legs.size());
+}
+
 }  // namespace
 }  // namespace auvplan::generator
