@@ -45,6 +45,11 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function time_revisit = d.function("time_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Function time_comm = d.function("time_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Function uncertainty_survey = d.function("uncertainty_survey", leg);
+  // Per leg, for the repaired transit's guard: the largest growth of a leg out of ?wp (each waypoint the generator
+  // writes ends one leg: that leg's), so the guard needs no quantifier (an exists over the waypoints made the
+  // grounding of 339 legs 30 times slower).
+  const Function uncertainty_survey_from =
+      options.per_leg ? d.function("uncertainty_survey_from", {{"?wp", waypoint}}) : Function{};
   const Function uncertainty_transit = d.function("uncertainty_transit", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_gps = d.function("uncertainty_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_revisit =
@@ -80,14 +85,10 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   // and `data_after` are the transit's values of total_uncertainty and total_data (data_after null: zero).
   const auto guarded = [&](Cond pre, const Var& target, const Expr& uncertainty_after, const Expr* data_after) {
     if (options.deadlock_free_repaired) {
-      const auto room = [&](const Expr& leg_growth) {
-        return (options.credit_leg_end ? uncertainty_after + leg_growth : uncertainty_after) < sonar_range();
-      };
-      const Var next = DomainBuilder::variable("?next", waypoint);  // per leg: some leg out of the target has room
+      const Expr next_growth = options.per_leg ? uncertainty_survey_from(target) : uncertainty_survey();
       const Cond next_survey_possible =
           has_survey(target) &&
-          (options.per_leg ? exists({next}, is_survey(target, next) && room(uncertainty_survey(target, next)))
-                           : room(uncertainty_survey())) &&
+          (options.credit_leg_end ? uncertainty_after + next_growth : uncertainty_after) < sonar_range() &&
           (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
       const Cond mission_end =
           data_after ? total_width() >= area_width() && *data_after <= 0 : (total_width() >= area_width());

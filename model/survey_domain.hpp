@@ -29,8 +29,8 @@ struct SurveyDomainOptions {
   bool credit_leg_end = false;
   // Issue 16: each leg has its own length and growth, (leg_length ?from ?to) and (uncertainty_survey ?from ?to)
   // (the generator writes both directions), in the survey's duration, growth and guard; the repaired transit's
-  // "next survey possible" asks for a leg out of its target whose growth the uncertainty leaves room for. Off: one
-  // (leg_length) and one (uncertainty_survey) for every leg, as in appendix B.
+  // "next survey possible" reads (uncertainty_survey_from ?to), the largest growth of a leg out of its target. Off:
+  // one (leg_length) and one (uncertainty_survey) for every leg, as in appendix B.
   bool per_leg = false;
 
   // The options with the navigation model (and per-leg lengths) on, as the Problem Generator writes them.

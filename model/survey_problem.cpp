@@ -1,5 +1,6 @@
 #include "model/survey_problem.hpp"
 
+#include <map>
 #include <set>
 #include <utility>
 
@@ -59,14 +60,18 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
   p.init(fluent("data_threshold"), data.data_threshold);
   if (options.uncertainty_horizon) p.init(fluent("max_uncertainty"), data.max_uncertainty);
   if (options.per_leg) {
+    std::map<std::string, Number> growth_from;  // the largest growth of a leg out of each leg end
     for (const auto& leg : data.legs) {
       const Number& length = leg.length_m ? *leg.length_m : data.leg_length;
       const Number& growth = leg.uncertainty_m ? *leg.uncertainty_m : data.uncertainty_survey;
       for (const auto& [from, to] : {std::pair{leg.a, leg.b}, std::pair{leg.b, leg.a}}) {
         p.init(fluent("leg_length", {from, to}), length);
         p.init(fluent("uncertainty_survey", {from, to}), growth);
+        const auto [it, added] = growth_from.emplace(from, growth);
+        if (!added && it->second.value() < growth.value()) it->second = growth;
       }
     }
+    for (const auto& [wp, growth] : growth_from) p.init(fluent("uncertainty_survey_from", {wp}), growth);
   } else {
     p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
   }

@@ -30,8 +30,9 @@ struct SurveyProblemData {
 
   struct Leg {  // a survey leg, flyable in both directions
     std::string a, b;
-    // With SurveyDomainOptions::per_leg: the leg's own length and growth, written for both directions; when
-    // absent, leg_length and uncertainty_survey above (which the domain without per_leg reads for every leg).
+    // With SurveyDomainOptions::per_leg: the leg's own length and growth, written for both directions (and each
+    // end's (uncertainty_survey_from ?wp), the largest growth of its legs); when absent, leg_length and
+    // uncertainty_survey above (which the domain without per_leg reads for every leg).
     std::optional<Number> length_m = std::nullopt, uncertainty_m = std::nullopt;
   };
   struct Move {  // a transit or GPS transit from -> to

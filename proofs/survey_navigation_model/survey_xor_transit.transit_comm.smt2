@@ -32,7 +32,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
-(declare-fun is_survey (waypoint waypoint) Bool)
+(declare-fun uncertainty_survey_from (waypoint) Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_comm (waypoint waypoint area) Bool)
 (assert
@@ -109,21 +109,17 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x124 (uncertainty_comm arg.from arg.to arg.via)))
- (let ((?x126 (+ total_uncertainty ?x124)))
- (let (($x135 (exists ((var.next waypoint) )(let ((?x124 (uncertainty_comm arg.from arg.to arg.via)))
- (let ((?x126 (+ total_uncertainty ?x124)))
- (and (is_survey arg.to var.next) (< (+ ?x126 (uncertainty_survey arg.to var.next)) sonar_range)))))
- ))
+ (let ((?x122 (uncertainty_comm arg.from arg.to arg.via)))
+ (let ((?x124 (+ total_uncertainty ?x122)))
  (let (($x121 (has_survey arg.to)))
- (let (($x128 (or (and $x121 $x135 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x128 (and $x121 (< (+ ?x124 (uncertainty_survey_from arg.to)) sonar_range) (< survey_data data_threshold))))
  (let (($x120 (is_comm arg.from arg.to arg.via)))
  (let (($x119 (auv_at arg.from)))
- (and $x119 can_transit $x120 $x128 (<= ?x126 max_uncertainty))))))))))
+ (and $x119 can_transit $x120 (or $x128 (>= total_width area_width)) (<= ?x124 max_uncertainty)))))))))
 (assert
- (let ((?x159 (bit_rate arg.via)))
- (and (distinct ?x159 0.0) true)))
+ (let ((?x157 (bit_rate arg.via)))
+ (and (distinct ?x157 0.0) true)))
 (assert
- (let (($x214 (or (and true (not false)) (and (not true) false))))
- (not $x214)))
+ (let (($x207 (or (and true (not false)) (and (not true) false))))
+ (not $x207)))
 (check-sat)

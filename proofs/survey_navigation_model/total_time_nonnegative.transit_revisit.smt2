@@ -32,7 +32,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
-(declare-fun is_survey (waypoint waypoint) Bool)
+(declare-fun uncertainty_survey_from (waypoint) Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_revisit (waypoint waypoint area) Bool)
 (assert
@@ -109,15 +109,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x134 (exists ((var.next waypoint) )(let ((?x124 (uncertainty_revisit arg.from arg.to arg.via)))
- (and (is_survey arg.to var.next) (< (+ ?x124 (uncertainty_survey arg.to var.next)) sonar_range))))
- ))
+ (let ((?x123 (uncertainty_survey_from arg.to)))
+ (let ((?x122 (uncertainty_revisit arg.from arg.to arg.via)))
  (let (($x121 (has_survey arg.to)))
- (let (($x136 (or (and $x121 $x134 (< (+ total_data survey_data) data_threshold)) (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x128 (and $x121 (< (+ ?x122 ?x123) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x133 (or $x128 (and (>= total_width area_width) (<= total_data 0.0)))))
  (let (($x120 (is_revisit arg.from arg.to arg.via)))
  (let (($x119 (auv_at arg.from)))
- (and $x119 can_transit $x120 $x136 (<= (uncertainty_revisit arg.from arg.to arg.via) max_uncertainty))))))))
+ (and $x119 can_transit $x120 $x133 (<= ?x122 max_uncertainty))))))))))
 (assert
- (let (($x204 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
- (not $x204)))
+ (let (($x196 (>= (+ total_time (time_revisit arg.from arg.to arg.via)) 0.0)))
+ (not $x196)))
 (check-sat)

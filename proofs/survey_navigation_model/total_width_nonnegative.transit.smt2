@@ -31,7 +31,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
-(declare-fun is_survey (waypoint waypoint) Bool)
+(declare-fun uncertainty_survey_from (waypoint) Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_transit (waypoint waypoint) Bool)
 (assert
@@ -108,17 +108,14 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x123 (uncertainty_transit arg.from arg.to)))
- (let ((?x125 (+ total_uncertainty ?x123)))
- (let (($x134 (exists ((var.next waypoint) )(let ((?x123 (uncertainty_transit arg.from arg.to)))
- (let ((?x125 (+ total_uncertainty ?x123)))
- (and (is_survey arg.to var.next) (< (+ ?x125 (uncertainty_survey arg.to var.next)) sonar_range)))))
- ))
+ (let ((?x121 (uncertainty_transit arg.from arg.to)))
+ (let ((?x123 (+ total_uncertainty ?x121)))
  (let (($x120 (has_survey arg.to)))
- (let (($x136 (or (and $x120 $x134 (< (+ total_data survey_data) data_threshold)) (and (>= total_width area_width) (<= total_data 0.0)))))
+ (let (($x128 (and $x120 (< (+ ?x123 (uncertainty_survey_from arg.to)) sonar_range) (< (+ total_data survey_data) data_threshold))))
+ (let (($x133 (or $x128 (and (>= total_width area_width) (<= total_data 0.0)))))
  (let (($x119 (is_transit arg.from arg.to)))
  (let (($x118 (auv_at arg.from)))
- (and $x118 can_transit $x119 $x136 (<= ?x125 max_uncertainty))))))))))
+ (and $x118 can_transit $x119 $x133 (<= ?x123 max_uncertainty))))))))))
 (assert
  (let (($x112 (>= total_width 0.0)))
  (not $x112)))

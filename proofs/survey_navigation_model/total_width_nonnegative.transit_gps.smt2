@@ -31,7 +31,7 @@
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
 (declare-fun area_width () Real)
-(declare-fun is_survey (waypoint waypoint) Bool)
+(declare-fun uncertainty_survey_from (waypoint) Real)
 (declare-fun has_survey (waypoint) Bool)
 (declare-fun is_gps (waypoint waypoint) Bool)
 (assert
@@ -108,14 +108,13 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x133 (exists ((var.next waypoint) )(let ((?x123 (uncertainty_gps arg.from arg.to)))
- (and (is_survey arg.to var.next) (< (+ ?x123 (uncertainty_survey arg.to var.next)) sonar_range))))
- ))
+ (let ((?x122 (uncertainty_survey_from arg.to)))
+ (let ((?x121 (uncertainty_gps arg.from arg.to)))
  (let (($x120 (has_survey arg.to)))
- (let (($x126 (or (and $x120 $x133 (< survey_data data_threshold)) (>= total_width area_width))))
+ (let (($x126 (and $x120 (< (+ ?x121 ?x122) sonar_range) (< survey_data data_threshold))))
  (let (($x119 (is_gps arg.from arg.to)))
  (let (($x118 (auv_at arg.from)))
- (and $x118 can_transit $x119 $x126 (<= (uncertainty_gps arg.from arg.to) max_uncertainty))))))))
+ (and $x118 can_transit $x119 (or $x126 (>= total_width area_width)) (<= ?x121 max_uncertainty)))))))))
 (assert
  (let (($x112 (>= total_width 0.0)))
  (not $x112)))

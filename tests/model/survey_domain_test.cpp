@@ -94,13 +94,25 @@ TEST_CASE(
   REQUIRE(guard.rhs.operands.size() == 2);
   CHECK(guard.rhs.operands[1].fluent.function == "uncertainty_survey");
   CHECK(guard.rhs.operands[1].fluent.arguments == std::vector<Term>{{"?from"}, {"?to"}});
-  // The repaired transit's "next survey possible" is an exists over the leg out of the target.
-  const auto existential = [](const Domain& x) {
-    return std::find(x.requirements.begin(), x.requirements.end(), ":existential-preconditions") !=
-           x.requirements.end();
+  // The repaired transit's "next survey possible" reads the largest growth of a leg out of its target.
+  REQUIRE(d.find_function("uncertainty_survey_from") != nullptr);
+  CHECK(d.find_function("uncertainty_survey_from")->parameters.size() == 1);
+  CHECK(survey_domain().find_function("uncertainty_survey_from") == nullptr);
+  const auto reads = [](const Condition& c, const std::string& function, const auto& self) -> bool {
+    const auto in = [&](const Expression& e, const auto& expr_self) -> bool {
+      if (e.kind == Expression::Kind::Fluent && e.fluent.function == function) return true;
+      for (const Expression& o : e.operands)
+        if (expr_self(o, expr_self)) return true;
+      return false;
+    };
+    if (c.kind == Condition::Kind::Compare && (in(c.lhs, in) || in(c.rhs, in))) return true;
+    for (const Condition& child : c.children)
+      if (self(child, function, self)) return true;
+    return false;
   };
-  CHECK(existential(d));
-  CHECK_FALSE(existential(survey_domain({.deadlock_free_repaired = true})));
+  CHECK(reads(d.find_action("transit")->precondition, "uncertainty_survey_from", reads));
+  CHECK_FALSE(reads(d.find_action("transit")->precondition, "uncertainty_survey", reads));
+  CHECK(reads(survey.precondition, "uncertainty_survey", reads));
   const SurveyModel m = survey_model(options);
   for (const char* name : {"leg_length_nonnegative", "uncertainty_survey_nonnegative"}) {
     const auto a = std::find_if(m.assumptions.begin(), m.assumptions.end(),

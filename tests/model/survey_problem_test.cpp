@@ -42,6 +42,9 @@ TEST_CASE("per leg, each leg's length and growth are written for both directions
   CHECK(value(p, "leg_length", {"wp2", "wp3"}) == Number::parse("890"));
   CHECK(value(p, "leg_length", {"wp3", "wp2"}) == Number::parse("890"));
   CHECK(value(p, "uncertainty_survey", {"wp3", "wp2"}) == Number::parse("3.56"));
+  CHECK(value(p, "uncertainty_survey_from", {"wp0"}) == Number::parse("1.78"));  // the repaired guard's
+  CHECK(value(p, "uncertainty_survey_from", {"wp3"}) == Number::parse("3.56"));
+  CHECK_FALSE(value(p, "uncertainty_survey_from", {"start"}).has_value());
   CHECK_FALSE(value(p, "leg_length", {"wp1", "wp2"}).has_value());  // not a leg
   CHECK_FALSE(value(p, "leg_length", {}).has_value());              // no scalar in the per-leg domain
 }
