@@ -220,7 +220,7 @@ int run_plan(const PlanOptions& o) {
   write("initial_problem.pddl", model::write_problem(chosen.initial.problem, r.domain));
   write("plan.pddl", system::ipc_plan_text(r));
   progress("checking coverage");
-  const system::CoverageCheck coverage = system::check_coverage(chosen_mission.area, r);
+  const system::CoverageCheck coverage = system::check_coverage(chosen_mission, r);
   write("actions.json", system::dispatcher_actions(chosen_mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
   if (fly_pattern) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout

@@ -1,7 +1,7 @@
 # system: the planning system of section 3-2 (Algorithm 3.1) on top of every module: the Problem Generator, the Task
 # Planner, the exact validator and the certificates, the path, the dispatcher's actions and the report.
-# The `planner` library itself stays AUV-free; this is the top layer. CGAL stays inside coverage_check.cpp.
-find_package(CGAL REQUIRED)
+# The `planner` library itself stays AUV-free; this is the top layer. It uses no CGAL of its own: the coverage check
+# goes through the generator's region interface (generator/area_decomposition.hpp).
 
 add_library(system
   coverage_check.cpp
@@ -17,5 +17,4 @@ add_library(system
 )
 auvplan_target_defaults(system)
 find_package(Threads REQUIRED)
-target_link_libraries(system PUBLIC model planner verify generator nlohmann_json::nlohmann_json PRIVATE CGAL::CGAL Threads::Threads)
-auvplan_cgal_sources(coverage_check.cpp)
+target_link_libraries(system PUBLIC model planner verify generator nlohmann_json::nlohmann_json PRIVATE Threads::Threads)

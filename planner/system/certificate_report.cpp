@@ -25,8 +25,9 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
        r.validation && r.validation->metric ? json(r.validation->metric->exact_string()) : json(nullptr)},
       {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
   j["coverage"] = {{"method",
-                    "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
-                    "uncertainty-shrunk swaths (band r - u across, u the 3-sigma at the leg's end; length l along)"},
+                    "CGAL exact Boolean set operations: survey region (every area minus its holes minus the no-go "
+                    "zones grown by their clearance) minus the union of the legs' uncertainty-shrunk swaths (band r - "
+                    "u across, u the 3-sigma at the leg's end; length l along)"},
                    {"area_m2", coverage.area_m2},
                    {"uncovered_m2", coverage.uncovered_m2},
                    {"covered", coverage.covered},

@@ -1,5 +1,6 @@
 auvplan_add_test_executable(system_tests
   certificate_report_test.cpp
+  coverage_check_test.cpp
   dispatcher_test.cpp
   full_model_test.cpp
   outputs_test.cpp
