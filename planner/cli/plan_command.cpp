@@ -271,6 +271,7 @@ int run_plan(const PlanOptions& o) {
   }
   progress("certifying");
   nlohmann::json certificate = system::certificate_json(chosen, coverage);
+  system::record_no_go(certificate, system::check_no_go(chosen_mission, r.path));
   // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
   if (o.model_check_runs > 0) progress("checking the model");
   sim::MonteCarloConfig check_config{o.model_check_runs, 1, o.threads, terminal};

@@ -92,6 +92,26 @@ void record_model_check(json& certificate, const json& model_check) {
   certificate["not_certified_because"] = because;
 }
 
+void record_no_go(json& certificate, const NoGoPathCheck& no_go) {
+  json j{{"method",
+          "the path sampled every metre against the no-go zones grown by their clearance (a Minkowski sum with a "
+          "16-gon, generator/no_go_check.hpp); inside a grown zone is a violation, its boundary is not"},
+         {"zones", no_go.zones},
+         {"samples", no_go.samples},
+         {"clear", no_go.clear}};
+  if (no_go.first_inside) {
+    const auto& in = *no_go.first_inside;
+    j["first_inside"] = {
+        {"segment", in.segment}, {"action", in.action}, {"x_m", in.position.x_m}, {"y_m", in.position.y_m}};
+    certificate["verdict"] = "not certified";
+    json because = certificate.value("not_certified_because", json::array());
+    because.push_back("no-go: the path of " + in.action + " enters a no-go zone or its clearance at (" +
+                      std::to_string(in.position.x_m) + ", " + std::to_string(in.position.y_m) + ")");
+    certificate["not_certified_because"] = because;
+  }
+  certificate["no_go"] = j;
+}
+
 json optimality_summary(const json& certificate) {
   // Per chosen task plan: proven (search exhausted), bounded (Z3: no cheaper plan within the step bound), or a gap
   // (cost - lower bound) / cost with the larger of h-max at the initial state and the proving search's bound

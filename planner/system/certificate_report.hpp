@@ -26,6 +26,10 @@ nlohmann::json certificate_json(const SystemResult& result, const CoverageCheck&
 // "not_certified_because" (the validator's and the geometry's verdicts stay in final_problem and coverage).
 void record_model_check(nlohmann::json& certificate, const nlohmann::json& model_check);
 
+// The no-go check of the planned path as the certificate's "no_go"; a path that enters a grown zone makes the verdict
+// "not certified", with the segment's action and the point in "not_certified_because".
+void record_no_go(nlohmann::json& certificate, const NoGoPathCheck& no_go);
+
 // "proven" / "bounded" / "gap" with the summary's optimality object, from a certificate_json document.
 nlohmann::json optimality_summary(const nlohmann::json& certificate);
 

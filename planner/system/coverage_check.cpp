@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "generator/area_decomposition.hpp"
+#include "generator/no_go_check.hpp"
 
 namespace auvplan::system {
 
@@ -47,6 +48,21 @@ CoverageCheck check_coverage(const generator::Polygon2& area, const Realisation&
 
 CoverageCheck check_coverage(const generator::Mission& m, const Realisation& r) {
   return check(generator::surveyed_region(m), r);
+}
+
+NoGoPathCheck check_no_go(const generator::Mission& m, const generator::Path& path, double step_m) {
+  NoGoPathCheck c;
+  const generator::NoGoCheck zones(m);
+  c.zones = zones.zones().size();
+  if (zones.empty()) return c;
+  for (const generator::PathSample& s : path.sample(step_m)) {
+    ++c.samples;
+    if (!zones.inside({s.x_m, s.y_m})) continue;
+    c.clear = false;
+    c.first_inside = NoGoPathCheck::Inside{s.segment, path.segments[s.segment].action, {s.x_m, s.y_m}};
+    break;
+  }
+  return c;
 }
 
 }  // namespace auvplan::system

@@ -153,3 +153,26 @@ TEST_CASE("with check_optimality_certificates every call proven optimal carries 
   for (const json& t : plain_certificate["task_plans"]) CHECK_FALSE(t.contains("optimality_certificate"));
   CHECK(optimality_summary(plain.certificate())["certificate"] == "not checked");
 }
+
+TEST_CASE("the no-go check is recorded; a path inside a grown zone makes the certificate not certified") {
+  const PlannedThesisGps40 planned;
+  json clear = planned.certificate();
+  record_no_go(clear, check_no_go(planned.mission, planned.result.final->path));  // the mission has no zones
+  CHECK(clear["verdict"] == "certified");
+  CHECK(clear["no_go"]["zones"] == 0);
+  CHECK(clear["no_go"]["clear"] == true);
+  CHECK_FALSE(clear.contains("not_certified_because"));
+
+  NoGoPathCheck inside;
+  inside.zones = 1;
+  inside.samples = 12;
+  inside.clear = false;
+  inside.first_inside = NoGoPathCheck::Inside{3, "(transit wp1 wp2)", {120.0, 50.0}};
+  json entered = planned.certificate();
+  record_no_go(entered, inside);
+  CHECK(entered["verdict"] == "not certified");
+  CHECK(entered["no_go"]["clear"] == false);
+  CHECK(entered["no_go"]["first_inside"]["segment"] == 3);
+  REQUIRE(entered["not_certified_because"].size() == 1);
+  CHECK(entered["not_certified_because"][0].get<std::string>().rfind("no-go: the path of (transit wp1 wp2)", 0) == 0);
+}

@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "generator/mission.hpp"
@@ -90,6 +92,50 @@ TEST_CASE("a cell layout's swaths run between each leg's own waypoints") {
   CHECK(c.uncovered_m2 == doctest::Approx(80.0 * 50.0));
   REQUIRE(c.swaths.size() == 2);
   CHECK(c.swaths[1][1].x_m == doctest::Approx(120.0));
+}
+
+// A straight segment at 10 m depth, 1 m/s.
+generator::PathSegment straight(generator::Point2 a, generator::Point2 b, const std::string& action) {
+  generator::PathSegment s;
+  s.kind = generator::PathSegment::Kind::Straight;
+  s.activity = generator::Activity::Transit;
+  const double h = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m);
+  s.start = {a.x_m, a.y_m, h};
+  s.end = {b.x_m, b.y_m, h};
+  s.start_depth_m = s.end_depth_m = 10.0;
+  s.length_m = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  s.speed_mps = 1.0;
+  s.duration_s = s.length_m;
+  s.action = action;
+  return s;
+}
+
+TEST_CASE("the no-go check of a path: a transit through the grown zone is caught at its first sample inside") {
+  nlohmann::json extra;
+  extra["no_go"] = {{{"name", "wreck"}, {"polygon", {{90, 40}, {110, 40}, {110, 60}, {90, 60}}}, {"clearance_m", 10}}};
+  const generator::Mission m = mission(extra);
+  generator::Path path;
+  path.segments.push_back(straight({0, 20}, {200, 20}, "(transit wp0 wp1)"));  // 10 m from the zone: its boundary
+  path.segments.push_back(straight({200, 20}, {200, 50}, "(transit wp1 wp2)"));
+  const NoGoPathCheck clear = check_no_go(m, path);
+  CHECK(clear.zones == 1);
+  CHECK(clear.samples > 200);
+  // y = 20 passes the grown zone's flat side (y = 40 - 10) at 10 m from the wreck: on the boundary, allowed.
+  CHECK(clear.clear);
+  path.segments.push_back(straight({200, 50}, {0, 50}, "(transit wp2 wp3)"));  // through the wreck
+  const NoGoPathCheck through = check_no_go(m, path);
+  CHECK_FALSE(through.clear);
+  REQUIRE(through.first_inside.has_value());
+  CHECK(through.first_inside->segment == 2);
+  CHECK(through.first_inside->action == "(transit wp2 wp3)");
+  // Entering from the east: the first sample inside lies within a metre of x = 110 + 10.
+  CHECK(through.first_inside->position.x_m <= 120.0);
+  CHECK(through.first_inside->position.x_m >= 119.0);
+  // Without zones nothing is sampled.
+  const NoGoPathCheck none = check_no_go(mission(nlohmann::json::object()), path);
+  CHECK(none.zones == 0);
+  CHECK(none.samples == 0);
+  CHECK(none.clear);
 }
 
 }  // namespace
