@@ -23,7 +23,8 @@ using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 Polygon to_polygon(const Ring& ring) {
   Polygon p;
   for (const auto& v : ring) {
-    if (p.is_empty() || p.container().back() != Kernel::Point_2(v.x_m, v.y_m)) p.push_back(Kernel::Point_2(v.x_m, v.y_m));
+    if (p.is_empty() || p.container().back() != Kernel::Point_2(v.x_m, v.y_m))
+      p.push_back(Kernel::Point_2(v.x_m, v.y_m));
   }
   if (p.size() > 1 && p.container().front() == p.container().back()) p.container().pop_back();
   return p;
@@ -50,11 +51,10 @@ void add_swath(const Ring& swath, std::vector<Polygon>& out) {
   // The strip is forward along one edge and back along the other: quad i joins points i, i+1 of both edges.
   const std::size_t n = swath.size() / 2;
   for (std::size_t i = 0; i + 1 < n; ++i) {
-    const std::vector<Kernel::Point_2> corners{
-        {swath[i].x_m, swath[i].y_m},
-        {swath[i + 1].x_m, swath[i + 1].y_m},
-        {swath[2 * n - 2 - i].x_m, swath[2 * n - 2 - i].y_m},
-        {swath[2 * n - 1 - i].x_m, swath[2 * n - 1 - i].y_m}};
+    const std::vector<Kernel::Point_2> corners{{swath[i].x_m, swath[i].y_m},
+                                               {swath[i + 1].x_m, swath[i + 1].y_m},
+                                               {swath[2 * n - 2 - i].x_m, swath[2 * n - 2 - i].y_m},
+                                               {swath[2 * n - 1 - i].x_m, swath[2 * n - 1 - i].y_m}};
     std::vector<Kernel::Point_2> hull;
     CGAL::convex_hull_2(corners.begin(), corners.end(), std::back_inserter(hull));
     if (hull.size() >= 3) out.emplace_back(hull.begin(), hull.end());
@@ -90,13 +90,19 @@ double signed_area(const Ring& ring) {
   return 0.5 * twice;
 }
 
-CoverageResult compute_coverage(const Ring& area, const std::vector<Ring>& swaths, CoverageMap* map) {
-  Polygon boundary = to_polygon(area);
-  if (boundary.size() < 3 || !boundary.is_simple() || boundary.orientation() == CGAL::COLLINEAR) {
+namespace {
+
+Polygon simple_ccw(const Ring& ring) {
+  Polygon p = to_polygon(ring);
+  if (p.size() < 3 || !p.is_simple() || p.orientation() == CGAL::COLLINEAR) {
     throw model::InputError("coverage: the survey area must be a simple polygon with at least three corners");
   }
-  if (boundary.orientation() == CGAL::CLOCKWISE) boundary.reverse_orientation();
+  if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+  return p;
+}
 
+CoverageResult coverage_of(const PolygonSet& boundary, const Kernel::FT& area, const std::vector<Ring>& swaths,
+                           CoverageMap* map) {
   std::vector<Polygon> pieces;
   for (const auto& swath : swaths) add_swath(swath, pieces);
   PolygonSet imaged;
@@ -106,7 +112,7 @@ CoverageResult compute_coverage(const Ring& area, const std::vector<Ring>& swath
   covered.intersection(boundary);
 
   CoverageResult result;
-  result.area_m2 = CGAL::to_double(boundary.area());
+  result.area_m2 = CGAL::to_double(area);
   result.covered_m2 = area_of(covered, map ? &map->covered : nullptr);
   if (map) {
     PolygonSet uncovered(boundary);
@@ -114,6 +120,30 @@ CoverageResult compute_coverage(const Ring& area, const std::vector<Ring>& swath
     area_of(uncovered, &map->uncovered);
   }
   return result;
+}
+
+}  // namespace
+
+CoverageResult compute_coverage(const Ring& area, const std::vector<Ring>& swaths, CoverageMap* map) {
+  const Polygon boundary = simple_ccw(area);
+  return coverage_of(PolygonSet(boundary), boundary.area(), swaths, map);
+}
+
+CoverageResult compute_coverage(const std::vector<Region>& region, const std::vector<Ring>& swaths, CoverageMap* map) {
+  PolygonSet boundary;
+  for (const Region& piece : region) {
+    PolygonSet p(simple_ccw(piece.outer));
+    for (const Ring& hole : piece.holes) p.difference(simple_ccw(hole));
+    boundary.join(p);
+  }
+  std::vector<PolygonWithHoles> parts;
+  boundary.polygons_with_holes(std::back_inserter(parts));
+  Kernel::FT area = 0;
+  for (const auto& part : parts) {
+    area += part.outer_boundary().area();
+    for (auto h = part.holes_begin(); h != part.holes_end(); ++h) area += h->area();  // holes are clockwise
+  }
+  return coverage_of(boundary, area, swaths, map);
 }
 
 }  // namespace auvplan::sim

@@ -29,6 +29,11 @@ struct CoverageResult {
 // the union of the convex hulls of their consecutive quadrilaterals.
 CoverageResult compute_coverage(const Ring& area, const std::vector<Ring>& swaths, CoverageMap* map = nullptr);
 
+// The same over a real survey region (issue 16): pieces with holes (an area minus its holes and no-go zones; the
+// pieces' interiors disjoint). Each ring must be simple (else model::InputError); area_m2 is the region's.
+CoverageResult compute_coverage(const std::vector<Region>& region, const std::vector<Ring>& swaths,
+                                CoverageMap* map = nullptr);
+
 // Area of a simple polygon (shoelace), positive when counter-clockwise.
 double signed_area(const Ring& ring);
 

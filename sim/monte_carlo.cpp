@@ -14,6 +14,11 @@
 
 namespace auvplan::sim {
 
+CoverageResult scenario_coverage(const SurveyScenario& scenario, const std::vector<Ring>& swaths, CoverageMap* map) {
+  return scenario.region.empty() ? compute_coverage(scenario.area, swaths, map)
+                                 : compute_coverage(scenario.region, swaths, map);
+}
+
 RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenario, std::uint64_t seed,
                        Trajectory* trajectory, const AbortCheck& abort) {
   Trajectory t = simulate(path, scenario.simulation, seed, abort);
@@ -27,9 +32,9 @@ RunResult evaluate_run(const generator::Path& path, const SurveyScenario& scenar
   r.operation_time_s = t.operation_time_s;
   r.completed = t.completed;
   const auto coverage_start = std::chrono::steady_clock::now();
-  r.coverage = compute_coverage(scenario.area, swath_polygons(t, scenario.swath, TrackSource::True)).fraction();
+  r.coverage = scenario_coverage(scenario, swath_polygons(t, scenario.swath, TrackSource::True)).fraction();
   r.estimated_coverage =
-      compute_coverage(scenario.area, swath_polygons(t, scenario.swath, TrackSource::Estimated)).fraction();
+      scenario_coverage(scenario, swath_polygons(t, scenario.swath, TrackSource::Estimated)).fraction();
   r.coverage_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - coverage_start).count();
   if (trajectory) *trajectory = std::move(t);
   return r;

@@ -19,9 +19,15 @@ namespace auvplan::sim {
 
 struct SurveyScenario {
   Ring area;
+  // The real region to count (issue 16: every area minus its holes minus the grown no-go zones); empty: `area`.
+  std::vector<Region> region;
   SwathParams swath;
   SimulationParams simulation;
 };
+
+// Coverage of the scenario's region (its area polygon when it has none).
+CoverageResult scenario_coverage(const SurveyScenario& scenario, const std::vector<Ring>& swaths,
+                                 CoverageMap* map = nullptr);
 
 struct RunResult {
   std::uint64_t seed = 0;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "generator/area_decomposition.hpp"
+
 namespace auvplan::cli {
 
 // The simulated vehicle is the mission's (issue 14): its sensors (the named grade with the mission's overrides, or
@@ -13,6 +15,18 @@ namespace auvplan::cli {
 sim::SurveyScenario scenario_of(const generator::Mission& m, double noise_scale) {
   sim::SurveyScenario s;
   for (const auto& p : m.area) s.area.push_back({p.x_m, p.y_m});
+  // A real area (holes, no-go zones, several areas): only what is to be imaged counts.
+  if (m.areas.size() > 1 || !m.no_go.empty() || (!m.areas.empty() && !m.areas.front().holes.empty())) {
+    for (const generator::SurveyArea& piece : generator::surveyed_region(m)) {
+      sim::Region r;
+      for (const auto& p : piece.outline) r.outer.push_back({p.x_m, p.y_m});
+      for (const auto& hole : piece.holes) {
+        r.holes.emplace_back();
+        for (const auto& p : hole) r.holes.back().push_back({p.x_m, p.y_m});
+      }
+      s.region.push_back(std::move(r));
+    }
+  }
   s.swath.range_m = m.sonar_range_per_side_m;
   s.simulation.vehicle.min_turn_radius_m = m.vehicle.min_turn_radius_m;
   s.simulation.vehicle.max_pitch_rad = m.vehicle.max_pitch_rad;

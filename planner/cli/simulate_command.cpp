@@ -74,7 +74,7 @@ void print_diagnostics(const generator::Mission& m, const std::vector<sim::Monte
       sim::Trajectory t;
       const sim::RunResult r = sim::evaluate_run(c.path, scenario, o.seed + static_cast<std::uint64_t>(i), &t);
       sim::CoverageMap map;
-      sim::compute_coverage(scenario.area, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
+      sim::scenario_coverage(scenario, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
       const sim::RunDiagnostics d = sim::diagnose_run(c.path, t, map, model);
       std::cerr << c.name << " seed " << r.seed << ": coverage " << 100.0 * r.coverage << " %, "
                 << sim::format_diagnostics(d);
@@ -213,7 +213,7 @@ int run_simulate(const SimulateOptions& o) {
       sim::evaluate_run(c.path, scenario, o.seed, &t);
       sim::CoverageMap map;
       const auto cover =
-          sim::compute_coverage(scenario.area, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
+          sim::scenario_coverage(scenario, sim::swath_polygons(t, scenario.swath, sim::TrackSource::True), &map);
       const std::string title = c.name + ", seed " + std::to_string(o.seed) + ": " +
                                 std::to_string(100.0 * cover.fraction()).substr(0, 5) + " % covered";
       write_text_output(file("trajectory_" + c.name + ".svg"),

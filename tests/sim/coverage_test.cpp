@@ -10,7 +10,9 @@ namespace {
 
 using namespace auvplan::sim;
 
-Ring rectangle(double x0, double y0, double x1, double y1) { return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}; }
+Ring rectangle(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
 
 double region_area(const std::vector<Region>& regions) {
   double total = 0.0;
@@ -67,6 +69,31 @@ TEST_CASE("six legs at sonar-range spacing cover a 600 x 350 m rectangle exactly
   CHECK(r.area_m2 == doctest::Approx(210000.0));
   CHECK(r.covered_m2 == doctest::Approx(210000.0));
   CHECK(r.fraction() == doctest::Approx(1.0));
+}
+
+TEST_CASE("over a real region (issue 16) only what is to be imaged counts: a hole and a second area") {
+  // The 110 m legs of the next case over 600 x 350 m, with a hole over the first gap (x 100-110, y 100-200) and a
+  // second, unvisited 100 x 100 m area to the east.
+  std::vector<Ring> swaths;
+  for (int i = 0; i < 5; ++i) {
+    for (auto& s : straight_swath({50.0 + 110.0 * i, -40.0}, {50.0 + 110.0 * i, 390.0}, SwathParams{})) {
+      swaths.push_back(s);
+    }
+  }
+  const std::vector<Region> region = {{rectangle(0, 0, 600, 350), {rectangle(100, 100, 110, 200)}},
+                                      {rectangle(700, 0, 800, 100), {}}};
+  CoverageMap map;
+  const CoverageResult r = compute_coverage(region, swaths, &map);
+  CHECK(r.area_m2 == doctest::Approx(210000.0 - 1000.0 + 10000.0));
+  CHECK(r.covered_m2 == doctest::Approx(175000.0));  // the hole lay in a gap: nothing covered is lost
+  CHECK(region_area(map.uncovered) == doctest::Approx(35000.0 - 1000.0 + 10000.0));
+  // One piece without holes gives exactly the polygon's numbers.
+  const CoverageResult one = compute_coverage(std::vector<Region>{{rectangle(0, 0, 600, 350), {}}}, swaths);
+  const CoverageResult polygon = compute_coverage(rectangle(0, 0, 600, 350), swaths);
+  CHECK(one.area_m2 == polygon.area_m2);
+  CHECK(one.covered_m2 == polygon.covered_m2);
+  CHECK_THROWS_AS(compute_coverage(std::vector<Region>{{rectangle(0, 0, 0, 10), {}}}, swaths),
+                  auvplan::model::InputError);
 }
 
 TEST_CASE("legs 110 m apart leave 10 m gaps: covered area 5 x 100 x 350 m^2, and swaths are clipped to the area") {
