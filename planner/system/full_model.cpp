@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "generator/comm_planner.hpp"
@@ -451,6 +452,250 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     };
     out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
   }
+  return out;
+}
+
+Realisation realise_cells(const Mission& m, const SurveyLayout& base, const MissionAreas& areas,
+                          const MissionPlan& plan) {
+  const int d = m.parameters.decimals;
+  const auto up = [d](double v) { return generator::round_up(v, d); };
+  const double r = generator::round_down(2.0 * m.sonar_range_per_side_m, d);
+  const double leg_data = up(m.data_per_leg_bytes);
+  const double g = m.navigation.growth_straight_per_m;
+  const double unit = std::pow(10.0, -d);
+  const std::size_t n_legs = plan.leg_across.size();
+  if (plan.layout_leg.size() != n_legs) throw model::InputError("mission plan: legs without their layout legs");
+  const auto limit = [&](const std::string& waypoint) {
+    const auto it = base.extension_limit_m.find(waypoint);
+    return it == base.extension_limit_m.end() ? std::numeric_limits<double>::infinity() : it->second;
+  };
+
+  // Per plan leg: its base leg, cell, ends, and the visit that surveys it.
+  struct CellLegState {
+    const generator::Leg* leg = nullptr;
+    std::size_t cell = 0;
+    Point2 a, b;  // current ends (moved across only)
+    double shift = 0.0;
+    double run_in = 0.0, run_out = 0.0;  // at the entry and exit ends of its visit
+    int visit = -1;
+  };
+  std::vector<CellLegState> state(n_legs);
+  for (std::size_t k = 0; k < n_legs; ++k) {
+    const int bl = plan.layout_leg[k];
+    if (bl < 0 || static_cast<std::size_t>(bl) >= base.legs.size())
+      throw model::InputError("mission plan: a leg that is not a leg of the layout");
+    state[k].leg = &base.legs[static_cast<std::size_t>(bl)];
+    state[k].a = base.find_waypoint(state[k].leg->a)->position;
+    state[k].b = base.find_waypoint(state[k].leg->b)->position;
+    for (std::size_t c = 0; c < base.cells.size(); ++c) {
+      const auto& cell = base.cells[c];
+      if (static_cast<std::size_t>(bl) >= cell.first_leg && static_cast<std::size_t>(bl) < cell.first_leg + cell.legs)
+        state[k].cell = c;
+    }
+  }
+  for (std::size_t i = 0; i < plan.visits.size(); ++i) {
+    const Visit& v = plan.visits[i];
+    if (v.leg < 0 || static_cast<std::size_t>(v.leg) >= n_legs)
+      throw model::InputError("mission plan: visit " + std::to_string(i) + " names a bad leg");
+    if (v.surveyed || state[static_cast<std::size_t>(v.leg)].visit < 0)
+      state[static_cast<std::size_t>(v.leg)].visit = static_cast<int>(i);
+  }
+  const auto pose_at = [](Point2 p, Point2 from, Point2 to, double beyond) {
+    const double l = std::hypot(to.x_m - from.x_m, to.y_m - from.y_m);
+    const Point2 u{(to.x_m - from.x_m) / l, (to.y_m - from.y_m) / l};
+    return Pose2{p.x_m + beyond * u.x_m, p.y_m + beyond * u.y_m, std::atan2(u.y_m, u.x_m)};
+  };
+
+  Pass pass;
+  const auto forward_pass = [&] {
+    Pass p;
+    Pose2 pose = m.start;
+    double u = up(m.navigation.initial_uncertainty_m);
+    double data = 0.0, extra = 0.0;
+    for (const Visit& v : plan.visits) {
+      const CellLegState& ls = state[static_cast<std::size_t>(v.leg)];
+      const Point2 entry = v.forward ? ls.a : ls.b, exit = v.forward ? ls.b : ls.a;
+      const Pose2 to = pose_at(entry, entry, exit, -ls.run_in);
+      Flown f = fly(v, pose, to, m, areas, data, "");
+      if (f.assigns) {
+        u = up(f.move.uncertainty_m);
+      } else {
+        f.move.uncertainty_m += extra;
+        u += up(f.move.uncertainty_m);
+      }
+      if (v.move == MoveKind::Gps || v.move == MoveKind::Comm) data = 0.0;
+      p.moves.push_back(std::move(f));
+      p.leg_u.push_back(u);
+      if (v.surveyed) {
+        u += up(ls.leg->uncertainty_m);
+        data += leg_data;
+        extra = g * (ls.run_in + ls.run_out);
+        pose = pose_at(exit, entry, exit, ls.run_out);
+      } else {
+        extra = 0.0;
+        pose = to;
+      }
+    }
+    p.end = pose;
+    p.end_u = u + up(extra);
+    p.end_data = data;
+    return p;
+  };
+  const auto band = [&](std::size_t k, const Pass& p) {
+    const int vi = state[k].visit;
+    if (vi < 0 || !plan.visits[static_cast<std::size_t>(vi)].surveyed) return 0.0;
+    return r - p.leg_u[static_cast<std::size_t>(vi)] - up(state[k].leg->uncertainty_m);
+  };
+
+  Realisation out;
+  for (int iteration = 1; iteration <= 60; ++iteration) {
+    pass = forward_pass();
+    double change = 0.0;
+    // Runs: u at the leg's start, capped where a no-go zone is near.
+    for (std::size_t k = 0; k < n_legs; ++k) {
+      CellLegState& ls = state[k];
+      if (ls.visit < 0) continue;
+      const Visit& v = plan.visits[static_cast<std::size_t>(ls.visit)];
+      const double u0 = pass.leg_u[static_cast<std::size_t>(ls.visit)];
+      const double in = std::min(u0, limit(v.forward ? ls.leg->a : ls.leg->b));
+      const double run_out = std::min(u0, limit(v.forward ? ls.leg->b : ls.leg->a));
+      change = std::max({change, std::abs(in - ls.run_in), std::abs(run_out - ls.run_out)});
+      ls.run_in = in;
+      ls.run_out = run_out;
+    }
+    // Packing per cell, bands one rounding unit narrower than credited (a cycle of one unit then still covers).
+    for (std::size_t c = 0; c < base.cells.size(); ++c) {
+      const generator::LayoutCell& cell = base.cells[c];
+      const Point2 across{-std::sin(cell.heading_rad), std::cos(cell.heading_rad)};
+      double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo;
+      for (const Point2& q : cell.outline) {
+        t_lo = std::min(t_lo, q.x_m * across.x_m + q.y_m * across.y_m);
+        t_hi = std::max(t_hi, q.x_m * across.x_m + q.y_m * across.y_m);
+      }
+      std::vector<std::size_t> surveyed;
+      for (std::size_t k = 0; k < n_legs; ++k) {
+        if (state[k].cell == c && band(k, pass) > 0.0) surveyed.push_back(k);
+      }
+      if (surveyed.empty()) continue;
+      std::sort(surveyed.begin(), surveyed.end(),
+                [&](std::size_t x, std::size_t y) { return state[x].leg->across_m < state[y].leg->across_m; });
+      double sum = 0.0;
+      for (std::size_t k : surveyed) sum += band(k, pass) - unit;
+      const double extra = sum - (t_hi - t_lo);
+      if (extra < 0.0) continue;  // the bands cannot cover the cell: the legs stay (the coverage check says so)
+      const double margin = extra / static_cast<double>(surveyed.size() + 1);
+      double edge = t_lo - margin;  // where the next band starts
+      for (std::size_t k : surveyed) {
+        const double b = band(k, pass) - unit;
+        const double centre = edge + b / 2.0;
+        const double shift = centre - state[k].leg->across_m;
+        change = std::max(change, std::abs(shift - state[k].shift));
+        state[k].shift = shift;
+        const Point2 a0 = base.find_waypoint(state[k].leg->a)->position;
+        const Point2 b0 = base.find_waypoint(state[k].leg->b)->position;
+        state[k].a = {a0.x_m + shift * across.x_m, a0.y_m + shift * across.y_m};
+        state[k].b = {b0.x_m + shift * across.x_m, b0.y_m + shift * across.y_m};
+        edge += b - margin;
+      }
+    }
+    out.fixed_point_iterations = iteration;
+    if (change < 1e-7) {
+      out.converged = true;
+      break;
+    }
+  }
+  pass = forward_pass();
+
+  out.area_width_m = base.area_width_m;
+  out.layout = base;
+  out.layout.transits.clear();
+  out.layout.gps_transits.clear();
+  out.layout.revisits.clear();
+  out.layout.comms.clear();
+  out.layout.revisit_areas = areas.revisit;
+  out.layout.comm_centres = areas.comm;
+  for (std::size_t k = 0; k < n_legs; ++k) {
+    for (generator::Waypoint& w : out.layout.waypoints) {
+      if (w.name == state[k].leg->a) w.position = state[k].a;
+      if (w.name == state[k].leg->b) w.position = state[k].b;
+    }
+    for (generator::Leg& l : out.layout.legs) {
+      if (l.a == state[k].leg->a) l.across_m = state[k].leg->across_m + state[k].shift;
+    }
+    RealisedLeg leg;
+    leg.leg = static_cast<int>(k);
+    leg.a = state[k].leg->a;
+    leg.b = state[k].leg->b;
+    leg.across_m = state[k].leg->across_m + state[k].shift;
+    leg.visit = state[k].visit;
+    leg.surveyed = leg.visit >= 0 && plan.visits[static_cast<std::size_t>(leg.visit)].surveyed;
+    if (leg.visit >= 0) leg.uncertainty_m = pass.leg_u[static_cast<std::size_t>(leg.visit)];
+    leg.band_m = band(k, pass);
+    leg.run_m = std::max(state[k].run_in, state[k].run_out);
+    out.credited_width_m += leg.band_m;
+    out.legs.push_back(leg);
+  }
+
+  const double z = m.depth_m;
+  std::string at = "start";
+  for (std::size_t i = 0; i < plan.visits.size(); ++i) {
+    const Visit& v = plan.visits[i];
+    const CellLegState& ls = state[static_cast<std::size_t>(v.leg)];
+    const std::string entry = v.forward ? ls.leg->a : ls.leg->b;
+    const std::string exit = v.forward ? ls.leg->b : ls.leg->a;
+    verify::PlanStep move;
+    move.action = to_string(v.move);
+    move.arguments = {at, entry};
+    if (!v.via.empty()) move.arguments.push_back(v.via);
+    move.line = static_cast<int>(out.steps.size()) + 1;
+    out.steps.push_back(move);
+    Flown& f = pass.moves[i];
+    f.move.from = at;
+    f.move.to = entry;
+    const std::string label = move.to_string();
+    for (PathSegment& seg : f.segments) seg.action = label;
+    append(out.path.segments, f.segments);
+    out.moves.push_back(f.move);
+    switch (v.move) {
+      case MoveKind::Transit:
+        out.layout.transits.push_back(f.move);
+        break;
+      case MoveKind::Gps:
+        out.layout.gps_transits.push_back(f.move);
+        break;
+      case MoveKind::Revisit:
+        out.layout.revisits.push_back(f.move);
+        break;
+      case MoveKind::Comm:
+        out.layout.comms.push_back(f.move);
+        break;
+    }
+    if (!v.surveyed) break;
+    verify::PlanStep survey;
+    survey.action = "survey";
+    survey.arguments = {entry, exit};
+    survey.line = static_cast<int>(out.steps.size()) + 1;
+    out.steps.push_back(survey);
+    const Point2 pe = v.forward ? ls.a : ls.b, px = v.forward ? ls.b : ls.a;
+    out.path.segments.push_back(straight(pose_at(pe, pe, px, -ls.run_in), pose_at(px, pe, px, ls.run_out), z,
+                                         m.vehicle.survey_speed_mps, Activity::Survey, survey.to_string()));
+    at = exit;
+  }
+  out.end_pose = pass.end;
+  out.end_uncertainty_m = pass.end_u;
+  out.end_data_bytes = pass.end_data;
+
+  out.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard).with_navigation_model();
+  out.data = generator::problem_data(out.layout, m);
+  out.domain = model::survey_domain(out.options);
+  out.problem = model::survey_problem(out.data, out.options);
+  verify::ValidationOptions vo;
+  vo.keep_trace = false;
+  vo.on_state = [&out](std::size_t, const verify::State& st) {
+    const auto t = st.value(verify::GroundName{"total_time", {}});
+    out.step_end_times_s.push_back(t ? t->to_double() : 0.0);
+  };
+  out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
   return out;
 }
 

@@ -86,6 +86,16 @@ struct RealiseOptions {
 Realisation realise(const generator::Mission& mission, const generator::SurveyLayout& base, const MissionAreas& areas,
                     const MissionPlan& plan, const RealiseOptions& options = {});
 
+// The full model over a decomposed area's cells (issue 16): the plan's legs are those of `base` (plan.layout_leg),
+// each flown with a run-in and a run-out of u (its start's 3-sigma) capped by SurveyLayout::extension_limit_m, the
+// moves flown between the actual poses with the growth over the previous leg's runs added, as in realise(). Within
+// each cell the surveyed legs are re-packed across so that neighbouring bands r - u (u at the leg's end) touch and
+// the width the bands credit beyond the cell is shared equally by its edges and lanes (to a fixed point); a leg keeps
+// its along-track span (its waypoints move across only), so the coverage and the no-go zones are left to the
+// geometric checks (coverage_check.hpp), which the planning system runs on the result.
+Realisation realise_cells(const generator::Mission& mission, const generator::SurveyLayout& base,
+                          const MissionAreas& areas, const MissionPlan& plan);
+
 // Operation time of a validated realisation (the validator's exact metric), or nullopt if it is not valid.
 std::optional<double> operation_time_s(const Realisation& r);
 

@@ -26,7 +26,10 @@ MissionPlan to_mission_plan(const std::vector<verify::PlanStep>& steps, const ge
       const generator::Leg& l = layout.legs[i];
       if (l.a == waypoint || l.b == waypoint) {
         auto [it, added] = leg_index.emplace(l.a, static_cast<int>(plan.leg_across.size()));
-        if (added) plan.leg_across.push_back(l.across_m);
+        if (added) {
+          plan.leg_across.push_back(l.across_m);
+          plan.layout_leg.push_back(static_cast<int>(i));
+        }
         return std::make_pair(it->second, l.a == waypoint);
       }
     }
@@ -69,6 +72,8 @@ MissionPlan concatenate(const MissionPlan& head, const MissionPlan& tail) {
   MissionPlan out = head;
   const int offset = static_cast<int>(head.leg_across.size());
   out.leg_across.insert(out.leg_across.end(), tail.leg_across.begin(), tail.leg_across.end());
+  // The two plans' layouts differ (a sub-problem's legs are its own): the combined legs have no one layout.
+  out.layout_leg.assign(out.leg_across.size(), -1);
   for (Visit v : tail.visits) {
     v.leg += offset;
     out.visits.push_back(v);

@@ -25,6 +25,7 @@ struct Visit {
 
 struct MissionPlan {
   std::vector<double> leg_across;  // provisional offset across the rectangle of every leg the visits use [m]
+  std::vector<int> layout_leg;     // per leg: its index in the layout it was read from (to_mission_plan), or -1
   std::vector<Visit> visits;
   friend bool operator==(const MissionPlan&, const MissionPlan&) = default;
 };

@@ -14,6 +14,7 @@
 #include "model/survey_domain.hpp"
 #include "model/survey_domain_variant.hpp"
 #include "planner/operator_counting.hpp"
+#include "planner/system/coverage_check.hpp"
 #include "planner/system/sub_problem.hpp"
 #include "verify/validator.hpp"
 
@@ -39,6 +40,9 @@ MissionPlan take(const MissionPlan& plan, std::size_t count) {
     if (slot < 0) {
       slot = static_cast<int>(out.leg_across.size());
       out.leg_across.push_back(plan.leg_across[static_cast<std::size_t>(v.leg)]);
+      out.layout_leg.push_back(static_cast<std::size_t>(v.leg) < plan.layout_leg.size()
+                                   ? plan.layout_leg[static_cast<std::size_t>(v.leg)]
+                                   : -1);
     }
     v.leg = slot;
     out.visits.push_back(v);
@@ -72,14 +76,6 @@ class System {
   System(const Mission& m, const SystemOptions& o) : m_(m), o_(o), areas_(m), start_(Clock::now()) {}
 
   SystemResult run() {
-    // The full model's final layout and Algorithm 3.1's sub-problems lay the legs across one rectangle; they do not
-    // know an area's cells yet (issue 16), and laying cells' legs across a rectangle would cross holes and no-go zones.
-    if (m_.parameters.decomposition == generator::GeneratorParameters::Decomposition::Cells) {
-      throw model::InputError(m_.source +
-                              ": /generator/decomposition: the planning system cannot realise an area's cells yet (its "
-                              "final layout and Algorithm 3.1's sub-problems lay the legs across one rectangle); "
-                              "`auvplan generate` writes the cells' problem");
-    }
     SystemResult result;
     say("generating the initial problem");
     try {
@@ -95,6 +91,9 @@ class System {
     // kept has_survey's final hand-over possible here is gone; the repaired domain (the default) needs none, and
     // has_survey is the thesis's fix as it was, with its lost plans (docs/verification.md).
     base_ = result.initial.layout;
+    // A decomposed area (issue 16) is realised cell by cell (realise_cells) and its coverage checked geometrically
+    // over the real region; Algorithm 3.1's sub-problems lay legs across one rectangle, so it is planned once.
+    cells_ = !base_.cells.empty();
     // The realisation and coverage check after a search, and the caller's outputs after planning, are passes over
     // the legs like the generation and cannot be interrupted: a search leaves them twice the generation's time (224
     // legs: generation 0.34 s, planning's realisation and the outputs 0.2-0.6 s, which a 3 s limit overran).
@@ -169,7 +168,7 @@ class System {
         margin += std::max(0.5, linear_excess + deficit + 0.5);
         // A plan that flew every leg cannot credit more with the same legs: the re-plan gets one more equidistant
         // leg (the widened problem was otherwise unsolvable although one more leg covers it).
-        if (count(c.plan).legs >= static_cast<int>(base_.legs.size())) {
+        if (!cells_ && count(c.plan).legs >= static_cast<int>(base_.legs.size())) {
           result.initial = with_spare_leg(result.initial, m_);
           base_ = result.initial.layout;
         }
@@ -182,13 +181,17 @@ class System {
       }
     }
     result.sub_plans.back().chosen = true;
-    if (!best->real.validation || !best->real.validation->valid || !covers(best->real)) {
+    if (!best->real.validation || !best->real.validation->valid || !covered(best->real)) {
       // Three attempts and the full model still credits less than the area's width: no plan to output. Returned as
       // Planned, this reached plan's "every output passed the validator" check and exited 3 as an internal error
       // (found by tests/bench/random_missions.py).
       result.status = SystemResult::Status::Infeasible;
       result.explanation =
-          !covers(best->real)
+          !covered(best->real) && cells_
+              ? "no plan covers the area's cells in the full model: the plan's bands, re-packed in each cell, leave " +
+                    metres(check_coverage(m_, best->real).uncovered_m2) +
+                    " m^2 of the region uncovered (docs/mission-format.md, \"One problem\")"
+          : !covered(best->real)
               ? "no plan covers the area in the full model: after re-planning the initial problem with width margins "
                 "up to " +
                     metres(margin) + " m, the plan covers " + metres(best->real.credited_width_m) + " of " +
@@ -209,7 +212,7 @@ class System {
     double last_variant_s = kShortestSearchSlotS + realise_s_;
     const std::size_t workers =
         o_.workers > 0 ? o_.workers : std::max<std::size_t>(1, std::thread::hardware_concurrency());
-    if (o_.iterate && operation_time_s(best->real)) {
+    if (o_.iterate && !cells_ && operation_time_s(best->real)) {
       for (int iteration = 1; iteration <= o_.max_iterations; ++iteration) {
         const auto& visits = best->plan.visits;
         std::size_t j = processed;
@@ -329,9 +332,9 @@ class System {
   // leave room for (realise_s_, which the caller updates: variants run beside each other).
   Realised realise_measured(Candidate& c) const {
     const auto begin = Clock::now();
-    c.real = realise(m_, base_, areas_, c.plan);
+    c.real = cells_ ? realise_cells(m_, base_, areas_, c.plan) : realise(m_, base_, areas_, c.plan);
     Realised r{operation_time_s(c.real)};
-    r.covered = r.operation_time_s && covers(c.real);
+    r.covered = r.operation_time_s && covered(c.real);
     r.seconds = seconds_since(begin);
     return r;
   }
@@ -340,6 +343,10 @@ class System {
     realise_s_ = std::max(realise_s_, r.seconds);
     return r;
   }
+
+  // Cells: the geometric check over the real region (the sum of the bands says nothing about where the gaps are);
+  // the rectangle: the bands' sum, which its packing turns into coverage (full_model.hpp).
+  bool covered(const Realisation& r) const { return cells_ ? check_coverage(m_, r).covered : covers(r); }
 
   MemoryBudget search_memory() const {
     return {o_.search_memory_bytes, o_.process_memory_limit_bytes, o_.resident_bytes};
@@ -428,6 +435,7 @@ class System {
   MissionAreas areas_;
   Clock::time_point start_;
   generator::SurveyLayout base_;
+  bool cells_ = false;
 };
 
 }  // namespace

@@ -256,14 +256,47 @@ TEST_CASE("plan with a coverage requirement and a free leg direction: the other 
   std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("plan refuses a mission planned over cells, naming the key, until the planning system realises cells") {
+TEST_CASE(
+    "plan of the L-shaped harbour over its cell: validated, covered over the real region, cheaper than the rectangle") {
+  // --model-check 0: the example's navigation numbers (a growth per metre, no grade) understate the simulated
+  // vehicle's error, for the rectangle as for the cells (83.3 % of the legs within the 3-sigma): not the cells' doing.
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/harbour-l-806x890.json";
-  const auto r = run_auvplan({"plan", mission, "-o", output_dir("cells")});
-  CHECK(r.exit_code == 2);
-  CHECK(r.err.find("harbour-l-806x890.json: /generator/decomposition: the planning system cannot realise an area's "
-                   "cells yet") != std::string::npos);
-  // generate writes the cells' problem.
-  const auto g = run_auvplan({"generate", mission, "-o", output_dir("cells-generate"), "--json"});
-  CHECK(g.exit_code == 0);
-  CHECK(nlohmann::json::parse(g.out)["legs"] == 6);
+  const std::string dir = output_dir("cells");
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "4", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 6);
+  CHECK(summary["iterations"] == 0);  // Algorithm 3.1's sub-problems are rectangles: cells are planned once
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["final_problem"]["valid"] == true);
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["area_m2"].get<double>() == doctest::Approx(538005.0));  // the L, not its rectangle
+  CHECK(certificate["no_go"]["zones"] == 0);
+  // Against the same mission over its bounding rectangle (measured 3578.41 s against 4239.23 s).
+  std::ifstream in(mission);
+  nlohmann::json rectangle = nlohmann::json::parse(in);
+  rectangle["generator"]["decomposition"] = "bounding_rectangle";
+  const std::string rect_file = output_dir("cells-rectangle") + ".json";
+  std::ofstream(rect_file) << rectangle.dump();
+  const auto rr = run_auvplan({"plan", rect_file, "-o", output_dir("cells-rectangle-out"), "--time-limit", "4",
+                               "--model-check", "0", "--json"});
+  REQUIRE(rr.exit_code == 0);
+  const double cells = summary["operation_time_s"].get<double>();
+  const double rect = nlohmann::json::parse(rr.out)["operation_time_s"].get<double>();
+  CHECK(cells == doctest::Approx(3578.41).epsilon(1e-3));
+  CHECK(rect == doctest::Approx(4239.23).epsilon(1e-3));
+  CHECK(cells < 0.85 * rect);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CHECK(v.exit_code == 0);
+}
+
+TEST_CASE("plan of the wreck example says no plan covers the cells, with the uncovered area") {
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/wreck-600x400.json";
+  const auto r =
+      run_auvplan({"plan", mission, "-o", output_dir("wreck"), "--time-limit", "4", "--model-check", "0", "--json"});
+  CHECK(r.exit_code == 1);
+  CHECK(r.err.find("no plan covers the area's cells in the full model") != std::string::npos);
+  CHECK(r.err.find("m^2 of the region uncovered") != std::string::npos);
 }

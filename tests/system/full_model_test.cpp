@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "generator/mission.hpp"
 #include "generator/problem_generator.hpp"
@@ -49,7 +50,8 @@ TEST_CASE("spread packing: edges and lanes share the swath beyond the area by th
   const double range = 62.0, l = 600.0, g = 0.05, width = 350.0, leg_growth = g * l;
   // Margins: swath beyond the first edge, overlaps of neighbouring swaths, swath beyond the last edge.
   std::vector<double> margin{range - r.legs[0].across_m};
-  for (std::size_t i = 0; i + 1 < r.legs.size(); ++i) margin.push_back(2.0 * range - (r.legs[i + 1].across_m - r.legs[i].across_m));
+  for (std::size_t i = 0; i + 1 < r.legs.size(); ++i)
+    margin.push_back(2.0 * range - (r.legs[i + 1].across_m - r.legs[i].across_m));
   margin.push_back(r.legs[3].across_m + range - width);
   double sum = 0.0;
   for (double x : margin) sum += x;
@@ -118,4 +120,63 @@ TEST_CASE("a last hand-over move may end at a leg already flown when the deadloc
   // Any other repetition is still an error.
   plan.visits.back().surveyed = true;
   CHECK_THROWS_AS(realise(f.m, f.g.layout, MissionAreas(f.m), plan), model::InputError);
+}
+
+TEST_CASE("cells (issue 16): the L's no-fix lawnmower realised cell by cell, bands packed to touch, valid, covered") {
+  const generator::Mission m =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/harbour-l-806x890.json");
+  const generator::GeneratedProblem g = generator::generate_problem(m);
+  REQUIRE(g.layout.cells.size() == 1);
+  REQUIRE(g.layout.legs.size() == 6);
+  // The lawnmower in the layout's names: leg k entered at its a end when k is even (cell_survey_planner.cpp).
+  std::vector<verify::PlanStep> steps;
+  std::string at = "start";
+  for (std::size_t k = 0; k < g.layout.legs.size(); ++k) {
+    const generator::Leg& leg = g.layout.legs[k];
+    const std::string entry = k % 2 == 0 ? leg.a : leg.b, exit = k % 2 == 0 ? leg.b : leg.a;
+    verify::PlanStep move, survey;
+    move.action = "transit";
+    move.arguments = {at, entry};
+    survey.action = "survey";
+    survey.arguments = {entry, exit};
+    steps.push_back(move);
+    steps.push_back(survey);
+    at = exit;
+  }
+  const MissionPlan plan = to_mission_plan(steps, g.layout);
+  REQUIRE(plan.layout_leg == std::vector<int>{0, 1, 2, 3, 4, 5});
+  const Realisation r = realise_cells(m, g.layout, MissionAreas(m), plan);
+  CHECK(r.converged);
+  REQUIRE(r.validation.has_value());
+  CHECK(r.validation->valid);
+  // Equidistant at 134.33 m the bands 145.9 ... 128.5 m left gaps (docs/mission-format.md); packed, neighbours'
+  // bands overlap by the same margin, and the outer bands reach past the cell's edges (x = 0, x = 806) by it.
+  REQUIRE(r.legs.size() == 6);
+  const generator::LayoutCell& cell = g.layout.cells[0];
+  const double ax = -std::sin(cell.heading_rad), ay = std::cos(cell.heading_rad);  // the cell's across axis
+  double t_lo = 1e300, t_hi = -1e300;
+  for (const auto& p : cell.outline) {
+    t_lo = std::min(t_lo, p.x_m * ax + p.y_m * ay);
+    t_hi = std::max(t_hi, p.x_m * ax + p.y_m * ay);
+  }
+  CHECK(t_hi - t_lo == doctest::Approx(806.0));
+  std::vector<RealisedLeg> legs = r.legs;
+  std::sort(legs.begin(), legs.end(), [](const auto& x, const auto& y) { return x.across_m < y.across_m; });
+  const double margin = legs[0].band_m / 2.0 - (legs[0].across_m - t_lo);
+  CHECK(margin > 0.0);
+  for (std::size_t k = 0; k + 1 < legs.size(); ++k) {
+    const double overlap = (legs[k].band_m + legs[k + 1].band_m) / 2.0 - (legs[k + 1].across_m - legs[k].across_m);
+    CHECK(overlap == doctest::Approx(margin).epsilon(1e-2));
+  }
+  CHECK(legs[5].across_m + legs[5].band_m / 2.0 - t_hi == doctest::Approx(margin).epsilon(1e-2));
+  const CoverageCheck c = check_coverage(m, r);
+  CHECK(c.covered);
+  CHECK(c.area_m2 == doctest::Approx(538005.0));
+  // The waypoints moved across only: every leg keeps its length (3 x 890 m, 3 x 445 m).
+  for (const generator::Leg& leg : r.layout.legs) {
+    const auto a = r.layout.find_waypoint(leg.a)->position, b = r.layout.find_waypoint(leg.b)->position;
+    CHECK(std::hypot(b.x_m - a.x_m, b.y_m - a.y_m) == doctest::Approx(leg.length_m));
+  }
+  // The path flies what the final problem counts, up to rounding.
+  CHECK(r.path.duration_s() == doctest::Approx(*operation_time_s(r)).epsilon(0.01));
 }
