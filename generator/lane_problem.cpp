@@ -101,8 +101,10 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
     const Point2 a = layout.leg_point(0.0, across(at_0, i)), b = layout.leg_point(length, across(at_length, i));
     layout.waypoints.push_back({waypoint(2 * i), a});
     layout.waypoints.push_back({waypoint(2 * i + 1), b});
-    layout.legs.push_back({waypoint(2 * i), waypoint(2 * i + 1), 0.5 * (across(at_0, i) + across(at_length, i))});
-    longest = std::max(longest, std::hypot(b.x_m - a.x_m, b.y_m - a.y_m));
+    const double leg_length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    layout.legs.push_back({waypoint(2 * i), waypoint(2 * i + 1), 0.5 * (across(at_0, i) + across(at_length, i)),
+                           leg_length, g_straight * leg_length});
+    longest = std::max(longest, leg_length);
   }
   layout.leg_length_m = longest;
   layout.spacing_m = spacing;
@@ -170,7 +172,9 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
       lane.fix_mid_uncertainty_m = up(reset);
       lane.fix_mid_slope = up(rss_slope(round_up(reset, d), rounded_cap));
     }
-    p.legs.push_back({from, to, lane});
+    const Leg& own = layout.legs[static_cast<std::size_t>(i)];
+    p.legs.push_back(
+        {.a = from, .b = to, .length_m = up(own.length_m), .uncertainty_m = up(own.uncertainty_m), .lane = lane});
     // Leg i - 1 ended at its b when it was flown forward.
     add_moves(i == 0 ? "start" : waypoint(2 * (i - 1) + (forward ? 0 : 1)), from);
   }

@@ -45,7 +45,7 @@ std::vector<PathSegment> lane_leg_segments(const PlanStep& s, const Pose2& begin
                                            const Mission& m, const std::string& action) {
   const SurveyLayout& layout = g.layout;
   const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
-  const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), growth = layout.uncertainty_survey_m;
+  const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), growth = layout.leg_of(s.arguments[0])->uncertainty_m;
   const double vs = m.vehicle.survey_speed_mps;
   if (s.schema == "survey") return {survey_run(begin, u + length + u + growth, m.depth_m, vs, action)};
   const double uf = lane_leg(g.data, s)->fix_mid_uncertainty_m.value();
@@ -147,12 +147,12 @@ PlannedPath plan_path(const std::vector<PlanStep>& plan, const GeneratedProblem&
     if (s.schema == "survey_fix_mid") {
       const model::SurveyProblemData::LaneLeg* lane = lane_leg(g.data, s);
       if (!g.options.lanes || lane == nullptr || !lane->fix_mid) fail(i, "the problem has no mid-leg fix on this leg");
-      u = lane->fix_mid_uncertainty_m.value() + layout.uncertainty_survey_m / 2.0;
+      u = lane->fix_mid_uncertainty_m.value() + layout.leg_of(s.arguments[0])->uncertainty_m / 2.0;
       data += m.data_per_leg_bytes;
     } else if (s.schema == "survey") {
       const Leg* leg = layout.leg_of(s.arguments[0]);
       if (leg == nullptr || layout.leg_of(s.arguments[1]) != leg) fail(i, "no survey leg between these waypoints");
-      u += layout.uncertainty_survey_m;
+      u += leg->uncertainty_m;
       surveyed.emplace_back(leg, u);  // credited with the uncertainty it ends with (survey_domain.hpp)
       data += m.data_per_leg_bytes;
     } else {

@@ -35,7 +35,10 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function sonar_range = options.lanes ? Function{} : d.function("sonar_range");  // both sides [m]
   const Function survey_speed = d.function("survey_speed");                             // [m/s]
   const Function area_width = options.lanes ? Function{} : d.function("area_width");    // width to cover [m]
-  const Function leg_length = d.function("leg_length");                                 // [m]
+  // [m]; per leg with options.per_leg (the leg's ends, as uncertainty_survey below).
+  const std::vector<Param> leg =
+      options.per_leg ? std::vector<Param>{{"?from", waypoint}, {"?to", waypoint}} : std::vector<Param>{};
+  const Function leg_length = d.function("leg_length", leg);
   // Communication functions.
   const Function bit_rate = d.function("bit_rate", {{"?a", area}});  // [byte/s]
   const Function survey_data = d.function("survey_data");            // data per survey leg [byte]
@@ -45,7 +48,12 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   const Function time_gps = d.function("time_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Function time_revisit = d.function("time_revisit", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
   const Function time_comm = d.function("time_comm", {{"?from", waypoint}, {"?to", waypoint}, {"?via", area}});
-  const Function uncertainty_survey = d.function("uncertainty_survey");
+  const Function uncertainty_survey = d.function("uncertainty_survey", leg);
+  // Per leg, for the repaired transit's guard: the largest growth of a leg out of ?wp (each waypoint the generator
+  // writes ends one leg: that leg's), so the guard needs no quantifier (an exists over the waypoints made the
+  // grounding of 339 legs 30 times slower).
+  const Function uncertainty_survey_from =
+      options.per_leg ? d.function("uncertainty_survey_from", {{"?wp", waypoint}}) : Function{};
   const Function uncertainty_transit = d.function("uncertainty_transit", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_gps = d.function("uncertainty_gps", {{"?from", waypoint}, {"?to", waypoint}});
   const Function uncertainty_revisit =
@@ -65,21 +73,23 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
     lanes.emplace(d, waypoint, area);
     lanes->add_survey_actions(d, {waypoint, auv_at, can_survey, can_transit, is_survey, has_survey, total_time,
                                   total_uncertainty, total_data, survey_data, data_threshold, survey_speed, leg_length,
-                                  uncertainty_survey, max_uncertainty, options.has_survey()});
+                                  uncertainty_survey, max_uncertainty, options.has_survey(), options.per_leg});
   } else {
     // Travel a survey leg: widen the covered width by r - u (eq. 4-1), take (l + 2u) / v_s (eq. 4-2). With
     // credit_leg_end, u in the guard and the width is the uncertainty at the leg's end.
     ActionBuilder survey = d.action("survey");
     const Var from = survey.parameter("?from", waypoint);
     const Var to = survey.parameter("?to", waypoint);
-    const Expr credited = options.credit_leg_end ? total_uncertainty() + uncertainty_survey() : total_uncertainty();
+    const Expr growth = options.per_leg ? uncertainty_survey(from, to) : uncertainty_survey();
+    const Expr length = options.per_leg ? leg_length(from, to) : leg_length();
+    const Expr credited = options.credit_leg_end ? total_uncertainty() + growth : total_uncertainty();
     survey.precondition(within_horizon(auv_at(from) && can_survey() && is_survey(from, to) &&
                                            sonar_range() > credited &&  // not beyond the sonar range
                                            total_data() + survey_data() < data_threshold(),
-                                       total_uncertainty() + uncertainty_survey()));
+                                       total_uncertainty() + growth));
     survey.effect({!auv_at(from), auv_at(to), !is_survey(from, to), !is_survey(to, from), can_transit(), !can_survey(),
-                   increase(total_time(), (leg_length() + 2 * total_uncertainty()) / survey_speed()),
-                   increase(total_uncertainty(), uncertainty_survey()), increase(total_data(), survey_data()),
+                   increase(total_time(), (length + 2 * total_uncertainty()) / survey_speed()),
+                   increase(total_uncertainty(), growth), increase(total_data(), survey_data()),
                    increase(total_width(), sonar_range() - credited)});
     if (options.has_survey()) survey.effect({!has_survey(from), !has_survey(to)});
   }
@@ -96,9 +106,10 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
       return pre && (next_survey_possible || (data_after ? *data_after <= 0 : Cond(all_of({}))));
     }
     if (options.deadlock_free_repaired) {
+      const Expr next_growth = options.per_leg ? uncertainty_survey_from(target) : uncertainty_survey();
       const Cond next_survey_possible =
           has_survey(target) &&
-          (options.credit_leg_end ? uncertainty_after + uncertainty_survey() : uncertainty_after) < sonar_range() &&
+          (options.credit_leg_end ? uncertainty_after + next_growth : uncertainty_after) < sonar_range() &&
           (data_after ? *data_after + survey_data() < data_threshold() : survey_data() < data_threshold());
       const Cond mission_end =
           data_after ? total_width() >= area_width() && *data_after <= 0 : (total_width() >= area_width());
@@ -193,10 +204,11 @@ SurveyModel survey_model(const SurveyDomainOptions& options) {
   // Assumptions every generated survey problem satisfies; proofs over all problems may use them.
   model.assumptions = {
       {"survey_speed_positive", (survey_speed() > 0).c},
-      {"leg_length_nonnegative", (leg_length() >= 0).c},
+      {"leg_length_nonnegative", (options.per_leg ? forall({w1, w2}, leg_length(w1, w2) >= 0) : leg_length() >= 0).c},
       {"survey_data_nonnegative", (survey_data() >= 0).c},
       {"data_threshold_positive", (data_threshold() > 0).c},
-      {"uncertainty_survey_nonnegative", (uncertainty_survey() >= 0).c},
+      {"uncertainty_survey_nonnegative",
+       (options.per_leg ? forall({w1, w2}, uncertainty_survey(w1, w2) >= 0) : uncertainty_survey() >= 0).c},
       {"bit_rate_positive", forall({v}, bit_rate(v) > 0).c},
       {"time_transit_nonnegative", forall({w1, w2}, time_transit(w1, w2) >= 0).c},
       {"time_gps_nonnegative", forall({w1, w2}, time_gps(w1, w2) >= 0).c},

@@ -31,11 +31,16 @@ struct SurveyDomainOptions {
   // relative error, mid-leg GPS fixes (survey_fix_mid), a layout fixed by the Problem Generator. Replaces the
   // thesis's width sum (total_width, area_width, sonar_range) and credit_leg_end.
   bool lanes = false;
+  // Issue 16: each leg has its own length and growth, (leg_length ?from ?to) and (uncertainty_survey ?from ?to)
+  // (the generator writes both directions), in the survey's duration, growth and guard; the repaired transit's
+  // "next survey possible" reads (uncertainty_survey_from ?to), the largest growth of a leg out of its target. Off:
+  // one (leg_length) and one (uncertainty_survey) for every leg, as in appendix B.
+  bool per_leg = false;
 
-  // The options with the navigation model on, as the Problem Generator writes them.
+  // The options with the navigation model (and per-leg lengths) on, as the Problem Generator writes them.
   SurveyDomainOptions with_navigation_model() const {
     SurveyDomainOptions o = *this;
-    o.uncertainty_horizon = o.credit_leg_end = true;
+    o.uncertainty_horizon = o.credit_leg_end = o.per_leg = true;
     return o;
   }
 

@@ -52,9 +52,14 @@ void LaneModel::add_survey_actions(DomainBuilder& d, const LaneContext& c) const
   // What both actions need: the leg, room for its data, and the lane closed at this leg's start (against the
   // previous leg's end, which a boustrophedon turn joins to it) and on the first half's way to the middle (against
   // the previous leg's second half, which covers the same stretch).
-  const Expr g = c.uncertainty_survey();
-  const Expr half = g / 2;
+  const auto growth = [&](const Var& from, const Var& to) -> Expr {
+    return c.per_leg ? c.uncertainty_survey(from, to) : c.uncertainty_survey();
+  };
+  const auto length = [&](const Var& from, const Var& to) -> Expr {
+    return c.per_leg ? c.leg_length(from, to) : c.leg_length();
+  };
   const auto leg_ready = [&](const Var& from, const Var& to) -> Cond {
+    const Expr half = growth(from, to) / 2;
     return c.auv_at(from) && c.can_survey() && c.is_survey(from, to) &&
            c.total_data() + c.survey_data() < c.data_threshold() && drift_end_() <= overlap_start_(from, to) &&
            drift_mid_restart_() + half <= overlap_mid_(from, to);
@@ -72,11 +77,13 @@ void LaneModel::add_survey_actions(DomainBuilder& d, const LaneContext& c) const
   {
     const Var from = survey.parameter("?from", c.waypoint);
     const Var to = survey.parameter("?to", c.waypoint);
+    const Expr g = growth(from, to);
+    const Expr half = g / 2;
     survey.precondition(within_horizon(leg_ready(from, to) && drift_mid_() + half <= overlap_mid_(from, to) &&
                                            drift_start_() + g <= overlap_end_(from, to),
                                        u + g));
     leg_done(survey, from, to);
-    survey.effect({increase(c.total_time(), (c.leg_length() + 2 * u + g) / c.survey_speed()), assign(start_u_(), u),
+    survey.effect({increase(c.total_time(), (length(from, to) + 2 * u + g) / c.survey_speed()), assign(start_u_(), u),
                    assign(mid_u_(), u + half), assign(mid_restart_u_(), u + half), assign(end_u_(), u + g),
                    assign(drift_start_(), g), assign(drift_mid_(), half), assign(drift_mid_restart_(), half),
                    assign(drift_end_(), 0), increase(c.total_uncertainty(), g)});
@@ -84,24 +91,27 @@ void LaneModel::add_survey_actions(DomainBuilder& d, const LaneContext& c) const
 
   // The first half up to the middle, the loop to the surface for a fix (the uncertainty reset to u_f), the second
   // half from the restart point: its errors are independent of everything before the fix, so beside the previous
-  // leg's first half the bounds are sums of absolute errors.
+  // leg's first half the bounds are the root-sum-square bounds of absolute errors.
   ActionBuilder fix_mid = d.action("survey_fix_mid");
   {
     const Var from = fix_mid.parameter("?from", c.waypoint);
     const Var to = fix_mid.parameter("?to", c.waypoint);
+    const Expr g = growth(from, to);
+    const Expr half = g / 2;
     const Expr uf = uncertainty_fix_mid_(from, to);
+    const Expr k = slope_fix_mid_(from, to);  // the root-sum-square bound across the fix
     const Cond pre = leg_ready(from, to) && is_fix_mid_(from, to) &&
-                     mid_u_() + uf <= overlap_mid_(from, to) &&         // second half, at the middle
-                     start_u_() + uf + half <= overlap_end_(from, to);  // second half, at the end
+                     k * mid_u_() + uf <= overlap_mid_(from, to) &&         // second half, at the middle
+                     k * start_u_() + uf + half <= overlap_end_(from, to);  // second half, at the end
     fix_mid.precondition(within_horizon(within_horizon(pre, u + half), uf + half));
     leg_done(fix_mid, from, to);
     // Imaged: run-in u, the first half, back over the split by its along-track error on both sides (u + g/2
     // before, u_f after), the second half, run-out u_f + g/2; and the loop.
     fix_mid.effect(
-        {increase(c.total_time(), (c.leg_length() + 2 * u + 2 * uf + g) / c.survey_speed() + time_fix_mid_(from, to)),
+        {increase(c.total_time(), (length(from, to) + 2 * u + 2 * uf + g) / c.survey_speed() + time_fix_mid_(from, to)),
          assign(start_u_(), u), assign(mid_u_(), u + half), assign(mid_restart_u_(), uf), assign(end_u_(), uf + half),
-         assign(drift_start_(), u + uf + half), assign(drift_mid_(), u + uf + g), assign(drift_mid_restart_(), half),
-         assign(drift_end_(), 0), assign(c.total_uncertainty(), uf + half)});
+         assign(drift_start_(), k * u + uf + half), assign(drift_mid_(), k * (u + half) + uf + half),
+         assign(drift_mid_restart_(), half), assign(drift_end_(), 0), assign(c.total_uncertainty(), uf + half)});
   }
 }
 

@@ -55,6 +55,7 @@ struct LaneContext {
   dsl::Function survey_speed, leg_length, uncertainty_survey;
   dsl::Function max_uncertainty;  // empty name: no horizon
   bool has_survey_predicate = false;
+  bool per_leg = false;  // leg_length and uncertainty_survey are functions of the leg (?from ?to)
 };
 
 class LaneModel {

@@ -1,6 +1,8 @@
 #include "model/survey_problem.hpp"
 
+#include <map>
 #include <set>
+#include <utility>
 
 #include "model/dsl.hpp"
 
@@ -97,11 +99,26 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
     p.init(fluent("area_width"), data.area_width);
   }
   p.init(fluent("survey_speed"), data.survey_speed);
-  p.init(fluent("leg_length"), data.leg_length);
+  if (!options.per_leg) p.init(fluent("leg_length"), data.leg_length);
   p.init(fluent("survey_data"), data.survey_data);
   p.init(fluent("data_threshold"), data.data_threshold);
   if (options.uncertainty_horizon) p.init(fluent("max_uncertainty"), data.max_uncertainty);
-  p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
+  if (options.per_leg) {
+    std::map<std::string, Number> growth_from;  // the largest growth of a leg out of each leg end
+    for (const auto& leg : data.legs) {
+      const Number& length = leg.length_m ? *leg.length_m : data.leg_length;
+      const Number& growth = leg.uncertainty_m ? *leg.uncertainty_m : data.uncertainty_survey;
+      for (const auto& [from, to] : {std::pair{leg.a, leg.b}, std::pair{leg.b, leg.a}}) {
+        p.init(fluent("leg_length", {from, to}), length);
+        p.init(fluent("uncertainty_survey", {from, to}), growth);
+        const auto [it, added] = growth_from.emplace(from, growth);
+        if (!added && it->second.value() < growth.value()) it->second = growth;
+      }
+    }
+    for (const auto& [wp, growth] : growth_from) p.init(fluent("uncertainty_survey_from", {wp}), growth);
+  } else {
+    p.init(fluent("uncertainty_survey"), data.uncertainty_survey);
+  }
   for (const auto& b : data.bit_rates) p.init(fluent("bit_rate", {b.area}), b.value);
   if (options.comm_guard) {
     for (const auto& r : data.comm_radii) p.init(fluent("comm_radius", {r.area}), r.value);

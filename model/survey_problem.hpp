@@ -2,6 +2,7 @@
 // Survey problems for the survey domain (model/survey_domain.hpp), from plain data: what the Problem Generator
 // computes (generator/) and what benchmarks and tests write by hand. Names of predicates and functions live only in
 // the domain definition and here.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,10 @@ struct SurveyProblemData {
   };
   struct Leg {  // a survey leg, flyable in both directions; with lanes only from a to b
     std::string a, b;
+    // With SurveyDomainOptions::per_leg: the leg's own length and growth, written for both directions (and each
+    // end's (uncertainty_survey_from ?wp), the largest growth of its legs); when absent, leg_length and
+    // uncertainty_survey above (which the domain without per_leg reads for every leg).
+    std::optional<Number> length_m = std::nullopt, uncertainty_m = std::nullopt;
     LaneLeg lane{};
   };
   struct LaneEdge {  // the last leg's outer swath beyond the far edge, at its start, middle and end [m]

@@ -220,7 +220,7 @@ int run_plan(const PlanOptions& o) {
   write("initial_problem.pddl", model::write_problem(chosen.initial.problem, r.domain));
   write("plan.pddl", system::ipc_plan_text(r));
   progress("checking coverage");
-  const system::CoverageCheck coverage = system::check_coverage(chosen_mission.area, r);
+  const system::CoverageCheck coverage = system::check_coverage(chosen_mission, r);
   write("actions.json", system::dispatcher_actions(chosen_mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
   if (fly_pattern) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
@@ -271,6 +271,7 @@ int run_plan(const PlanOptions& o) {
   }
   progress("certifying");
   nlohmann::json certificate = system::certificate_json(chosen, coverage);
+  system::record_no_go(certificate, system::check_no_go(chosen_mission, r.path));
   // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
   if (o.model_check_runs > 0) progress("checking the model");
   sim::MonteCarloConfig check_config{o.model_check_runs, 1, o.threads, terminal};

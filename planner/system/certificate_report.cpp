@@ -25,8 +25,9 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
        r.validation && r.validation->metric ? json(r.validation->metric->exact_string()) : json(nullptr)},
       {"operation_time_s", operation_time_s(r) ? json(*operation_time_s(r)) : json(nullptr)}};
   j["coverage"] = {{"method",
-                    "CGAL exact Boolean set operations: survey polygon minus the union of the legs' "
-                    "uncertainty-shrunk swaths (band r - u across, u the 3-sigma at the leg's end; length l along)"},
+                    "CGAL exact Boolean set operations: survey region (every area minus its holes minus the no-go "
+                    "zones grown by their clearance) minus the union of the legs' uncertainty-shrunk swaths (band r - "
+                    "u across, u the 3-sigma at the leg's end; length l along)"},
                    {"area_m2", coverage.area_m2},
                    {"uncovered_m2", coverage.uncovered_m2},
                    {"covered", coverage.covered},
@@ -89,6 +90,26 @@ void record_model_check(json& certificate, const json& model_check) {
   json because = certificate.value("not_certified_because", json::array());
   for (const auto& reason : model_check["reasons"]) because.push_back("model check: " + reason.get<std::string>());
   certificate["not_certified_because"] = because;
+}
+
+void record_no_go(json& certificate, const NoGoPathCheck& no_go) {
+  json j{{"method",
+          "the path sampled every metre against the no-go zones grown by their clearance (a Minkowski sum with a "
+          "16-gon, generator/no_go_check.hpp); inside a grown zone is a violation, its boundary is not"},
+         {"zones", no_go.zones},
+         {"samples", no_go.samples},
+         {"clear", no_go.clear}};
+  if (no_go.first_inside) {
+    const auto& in = *no_go.first_inside;
+    j["first_inside"] = {
+        {"segment", in.segment}, {"action", in.action}, {"x_m", in.position.x_m}, {"y_m", in.position.y_m}};
+    certificate["verdict"] = "not certified";
+    json because = certificate.value("not_certified_because", json::array());
+    because.push_back("no-go: the path of " + in.action + " enters a no-go zone or its clearance at (" +
+                      std::to_string(in.position.x_m) + ", " + std::to_string(in.position.y_m) + ")");
+    certificate["not_certified_because"] = because;
+  }
+  certificate["no_go"] = j;
 }
 
 json optimality_summary(const json& certificate) {

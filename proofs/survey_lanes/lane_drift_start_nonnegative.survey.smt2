@@ -6,10 +6,10 @@
 (declare-sort area 0)
  (declare-sort waypoint 0)
  (declare-fun survey_speed () Real)
-(declare-fun leg_length () Real)
+(declare-fun leg_length (waypoint waypoint) Real)
 (declare-fun survey_data () Real)
 (declare-fun data_threshold () Real)
-(declare-fun uncertainty_survey () Real)
+(declare-fun uncertainty_survey (waypoint waypoint) Real)
 (declare-fun bit_rate (area) Real)
 (declare-fun time_transit (waypoint waypoint) Real)
 (declare-fun time_gps (waypoint waypoint) Real)
@@ -39,84 +39,88 @@
 (declare-fun lane_drift_mid_restart () Real)
 (declare-fun lane_drift_end () Real)
 (declare-fun max_uncertainty () Real)
-(declare-fun lane_overlap_end (waypoint waypoint) Real)
 (declare-fun arg.to () waypoint)
 (declare-fun arg.from () waypoint)
+(declare-fun lane_overlap_end (waypoint waypoint) Real)
 (declare-fun lane_overlap_mid (waypoint waypoint) Real)
 (declare-fun lane_overlap_start (waypoint waypoint) Real)
 (declare-fun is_survey (waypoint waypoint) Bool)
 (assert
  (> survey_speed 0.0))
 (assert
- (>= leg_length 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x36 (leg_length var.w1 var.w2)))
+ (>= ?x36 0.0)))
+ )
 (assert
  (>= survey_data 0.0))
 (assert
  (> data_threshold 0.0))
 (assert
- (>= uncertainty_survey 0.0))
-(assert
- (forall ((var.v area) )(let ((?x44 (bit_rate var.v)))
- (> ?x44 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x45 (uncertainty_survey var.w1 var.w2)))
+ (>= ?x45 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x53 (time_transit var.w1 var.w2)))
- (>= ?x53 0.0)))
+ (forall ((var.v area) )(let ((?x48 (bit_rate var.v)))
+ (> ?x48 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_gps var.w1 var.w2)))
- (>= ?x56 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x55 (time_transit var.w1 var.w2)))
+ (>= ?x55 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x61 (time_revisit var.w1 var.w2 var.v)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x58 (time_gps var.w1 var.w2)))
+ (>= ?x58 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x63 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x63 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x66 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x66 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x61 (uncertainty_transit var.w1 var.w2)))
  (>= ?x61 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_comm var.w1 var.w2 var.v)))
- (>= ?x64 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x71 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x71 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (uncertainty_transit var.w1 var.w2)))
- (>= ?x59 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x75 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x69 (uncertainty_gps var.w1 var.w2)))
- (>= ?x69 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x78 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x78 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x73 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x73 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x74 (time_fix_mid var.w1 var.w2)))
+ (>= ?x74 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x76 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x83 (uncertainty_fix_mid var.w1 var.w2)))
+ (>= ?x83 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x72 (time_fix_mid var.w1 var.w2)))
- (>= ?x72 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x86 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x86 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x81 (uncertainty_fix_mid var.w1 var.w2)))
- (>= ?x81 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x90 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x90 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (lane_slope_gps var.w1 var.w2)))
- (>= ?x84 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x88 (lane_slope_revisit var.w1 var.w2 var.v)))
- (>= ?x88 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_fix_mid var.w1 var.w2)))
- (>= ?x87 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x89 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x89 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x98 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x98)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x100 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x100)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -147,11 +151,12 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let ((?x155 (lane_overlap_end arg.from arg.to)))
- (let ((?x150 (lane_overlap_mid arg.from arg.to)))
- (let (($x142 (is_survey arg.from arg.to)))
- (let (($x141 (auv_at arg.from)))
- (and $x141 can_survey $x142 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart (/ uncertainty_survey 2.0)) ?x150) (<= (+ lane_drift_mid (/ uncertainty_survey 2.0)) ?x150) (<= (+ lane_drift_start uncertainty_survey) ?x155) (<= (+ total_uncertainty uncertainty_survey) max_uncertainty)))))))
+ (let ((?x149 (uncertainty_survey arg.from arg.to)))
+ (let ((?x160 (+ total_uncertainty ?x149)))
+ (let ((?x153 (lane_overlap_mid arg.from arg.to)))
+ (let (($x144 (is_survey arg.from arg.to)))
+ (let (($x143 (auv_at arg.from)))
+ (and $x143 can_survey $x144 (< (+ total_data survey_data) data_threshold) (<= lane_drift_end (lane_overlap_start arg.from arg.to)) (<= (+ lane_drift_mid_restart (/ ?x149 2.0)) ?x153) (<= (+ lane_drift_mid (/ ?x149 2.0)) ?x153) (<= (+ lane_drift_start ?x149) (lane_overlap_end arg.from arg.to)) (<= ?x160 max_uncertainty))))))))
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
@@ -167,6 +172,7 @@
 (assert
  (and (distinct 2.0 0.0) true))
 (assert
- (let (($x39 (>= uncertainty_survey 0.0)))
- (not $x39)))
+ (let ((?x149 (uncertainty_survey arg.from arg.to)))
+ (let (($x51 (>= ?x149 0.0)))
+ (not $x51))))
 (check-sat)

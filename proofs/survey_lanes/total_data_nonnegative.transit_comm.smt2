@@ -6,10 +6,10 @@
 (declare-sort area 0)
  (declare-sort waypoint 0)
  (declare-fun survey_speed () Real)
-(declare-fun leg_length () Real)
+(declare-fun leg_length (waypoint waypoint) Real)
 (declare-fun survey_data () Real)
 (declare-fun data_threshold () Real)
-(declare-fun uncertainty_survey () Real)
+(declare-fun uncertainty_survey (waypoint waypoint) Real)
 (declare-fun bit_rate (area) Real)
 (declare-fun time_transit (waypoint waypoint) Real)
 (declare-fun time_gps (waypoint waypoint) Real)
@@ -47,75 +47,79 @@
 (assert
  (> survey_speed 0.0))
 (assert
- (>= leg_length 0.0))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x37 (leg_length var.w1 var.w2)))
+ (>= ?x37 0.0)))
+ )
 (assert
  (>= survey_data 0.0))
 (assert
  (> data_threshold 0.0))
 (assert
- (>= uncertainty_survey 0.0))
-(assert
- (forall ((var.v area) )(let ((?x45 (bit_rate var.v)))
- (> ?x45 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x46 (uncertainty_survey var.w1 var.w2)))
+ (>= ?x46 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x54 (time_transit var.w1 var.w2)))
- (>= ?x54 0.0)))
+ (forall ((var.v area) )(let ((?x49 (bit_rate var.v)))
+ (> ?x49 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x57 (time_gps var.w1 var.w2)))
- (>= ?x57 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x56 (time_transit var.w1 var.w2)))
+ (>= ?x56 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x62 (time_revisit var.w1 var.w2 var.v)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x59 (time_gps var.w1 var.w2)))
+ (>= ?x59 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x64 (time_revisit var.w1 var.w2 var.v)))
+ (>= ?x64 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x67 (time_comm var.w1 var.w2 var.v)))
+ (>= ?x67 0.0)))
+ )
+(assert
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x62 (uncertainty_transit var.w1 var.w2)))
  (>= ?x62 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x65 (time_comm var.w1 var.w2 var.v)))
- (>= ?x65 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x72 (uncertainty_gps var.w1 var.w2)))
+ (>= ?x72 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x60 (uncertainty_transit var.w1 var.w2)))
- (>= ?x60 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x76 (uncertainty_revisit var.w1 var.w2 var.v)))
+ (>= ?x76 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x70 (uncertainty_gps var.w1 var.w2)))
- (>= ?x70 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x79 (uncertainty_comm var.w1 var.w2 var.v)))
+ (>= ?x79 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x74 (uncertainty_revisit var.w1 var.w2 var.v)))
- (>= ?x74 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x75 (time_fix_mid var.w1 var.w2)))
+ (>= ?x75 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x77 (uncertainty_comm var.w1 var.w2 var.v)))
- (>= ?x77 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x84 (uncertainty_fix_mid var.w1 var.w2)))
+ (>= ?x84 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x73 (time_fix_mid var.w1 var.w2)))
- (>= ?x73 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x87 (lane_slope_gps var.w1 var.w2)))
+ (>= ?x87 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x82 (uncertainty_fix_mid var.w1 var.w2)))
- (>= ?x82 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x91 (lane_slope_revisit var.w1 var.w2 var.v)))
+ (>= ?x91 0.0)))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x85 (lane_slope_gps var.w1 var.w2)))
- (>= ?x85 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) (var.v area) )(let ((?x89 (lane_slope_revisit var.w1 var.w2 var.v)))
- (>= ?x89 0.0)))
- )
-(assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x88 (lane_slope_fix_mid var.w1 var.w2)))
- (>= ?x88 0.0)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let ((?x90 (lane_slope_fix_mid var.w1 var.w2)))
+ (>= ?x90 0.0)))
  )
 (assert
  (exists ((var.w waypoint) )(auv_at var.w))
  )
 (assert
- (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x99 (= var.w1 var.w2)))
- (=> (and (auv_at var.w1) (auv_at var.w2)) $x99)))
+ (forall ((var.w1 waypoint) (var.w2 waypoint) )(let (($x101 (= var.w1 var.w2)))
+ (=> (and (auv_at var.w1) (auv_at var.w2)) $x101)))
  )
 (assert
  (or (and can_survey (not can_transit)) (and (not can_survey) can_transit)))
@@ -146,15 +150,15 @@
 (assert
  (<= total_uncertainty max_uncertainty))
 (assert
- (let (($x151 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
- (let (($x148 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
- (let (($x143 (is_comm arg.from arg.to arg.via)))
- (let (($x142 (auv_at arg.from)))
- (and $x142 can_transit $x143 $x148 $x151))))))
+ (let (($x153 (<= (+ total_uncertainty (uncertainty_comm arg.from arg.to arg.via)) max_uncertainty)))
+ (let (($x150 (or (and (has_survey arg.to) (< survey_data data_threshold)) and)))
+ (let (($x145 (is_comm arg.from arg.to arg.via)))
+ (let (($x144 (auv_at arg.from)))
+ (and $x144 can_transit $x145 $x150 $x153))))))
 (assert
- (let ((?x162 (bit_rate arg.via)))
- (and (distinct ?x162 0.0) true)))
+ (let ((?x164 (bit_rate arg.via)))
+ (and (distinct ?x164 0.0) true)))
 (assert
- (let (($x212 (>= 0.0 0.0)))
- (not $x212)))
+ (let (($x218 (>= 0.0 0.0)))
+ (not $x218)))
 (check-sat)

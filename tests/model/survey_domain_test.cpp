@@ -80,6 +80,48 @@ TEST_CASE("the navigation model caps the uncertainty every move leaves and credi
   CHECK(m.invariants.back().name == "total_uncertainty_within_horizon");
 }
 
+TEST_CASE(
+    "per leg (issue 16): the survey reads its leg's length and growth; the repaired guard asks for a leg with room") {
+  const SurveyDomainOptions options = SurveyDomainOptions{.deadlock_free_repaired = true}.with_navigation_model();
+  const Domain d = survey_domain(options);
+  REQUIRE(d.find_function("leg_length") != nullptr);
+  CHECK(d.find_function("leg_length")->parameters.size() == 2);
+  CHECK(d.find_function("uncertainty_survey")->parameters.size() == 2);
+  CHECK(survey_domain().find_function("leg_length")->parameters.empty());  // appendix B: one for every leg
+  const Action& survey = *d.find_action("survey");
+  const auto& guard =
+      survey.precondition.children[3];  // sonar_range > total_uncertainty + (uncertainty_survey ?from ?to)
+  REQUIRE(guard.rhs.operands.size() == 2);
+  CHECK(guard.rhs.operands[1].fluent.function == "uncertainty_survey");
+  CHECK(guard.rhs.operands[1].fluent.arguments == std::vector<Term>{{"?from"}, {"?to"}});
+  // The repaired transit's "next survey possible" reads the largest growth of a leg out of its target.
+  REQUIRE(d.find_function("uncertainty_survey_from") != nullptr);
+  CHECK(d.find_function("uncertainty_survey_from")->parameters.size() == 1);
+  CHECK(survey_domain().find_function("uncertainty_survey_from") == nullptr);
+  const auto reads = [](const Condition& c, const std::string& function, const auto& self) -> bool {
+    const auto in = [&](const Expression& e, const auto& expr_self) -> bool {
+      if (e.kind == Expression::Kind::Fluent && e.fluent.function == function) return true;
+      for (const Expression& o : e.operands)
+        if (expr_self(o, expr_self)) return true;
+      return false;
+    };
+    if (c.kind == Condition::Kind::Compare && (in(c.lhs, in) || in(c.rhs, in))) return true;
+    for (const Condition& child : c.children)
+      if (self(child, function, self)) return true;
+    return false;
+  };
+  CHECK(reads(d.find_action("transit")->precondition, "uncertainty_survey_from", reads));
+  CHECK_FALSE(reads(d.find_action("transit")->precondition, "uncertainty_survey", reads));
+  CHECK(reads(survey.precondition, "uncertainty_survey", reads));
+  const SurveyModel m = survey_model(options);
+  for (const char* name : {"leg_length_nonnegative", "uncertainty_survey_nonnegative"}) {
+    const auto a = std::find_if(m.assumptions.begin(), m.assumptions.end(),
+                                [&](const NamedCondition& c) { return c.name == name; });
+    REQUIRE(a != m.assumptions.end());
+    CHECK(a->condition.kind == Condition::Kind::Forall);
+  }
+}
+
 TEST_CASE("invariants and assumptions are named") {
   const SurveyModel m = survey_model();
   CHECK(m.invariants.size() == 8);

@@ -27,8 +27,8 @@ model::Problem two_leg_lane(const model::SurveyDomainOptions& options, int far_e
   d.uncertainty_survey = n(20);
   d.initial_uncertainty = n(2);
   d.max_uncertainty = n(200);
-  d.legs = {{"s1", "e1", {n(5), n(15), n(25), false, n(0), n(0)}},
-            {"s2", "e2", {n(5), n(25), n(45), true, n(100), n(3)}}};
+  d.legs = {{.a = "s1", .b = "e1", .lane = {n(5), n(15), n(25), false, n(0), n(0)}},
+            {.a = "s2", .b = "e2", .lane = {n(5), n(25), n(45), true, n(100), n(3)}}};
   d.lane_far_edge = {n(30), n(40), n(far_end)};
   d.transits = {{"start", "s1", n(10), n(1)}, {"e1", "s2", n(20), n(2)}};
   d.gps_transits = {{"e1", "s2", n(200), n(3)}};
