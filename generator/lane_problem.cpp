@@ -155,7 +155,7 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
     lane.overlap_start = down(overlap(start_end));
     lane.overlap_end = down(overlap(finish_end));
     lane.overlap_mid = down(0.5 * (overlap(start_end) + overlap(finish_end)));
-    if (m.gps.allowed) {
+    if (m.gps.allowed && o.mid_leg_fixes) {
       // The loop from the middle back onto the line, restarting up to the horizon's cap plus the fix behind it
       // (survey_lanes.hpp: the domain charges the stretch imaged twice; the loop is the rest).
       const Point2 a = layout.find_waypoint(from)->position, b = layout.find_waypoint(to)->position;

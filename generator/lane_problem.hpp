@@ -21,7 +21,8 @@ namespace auvplan::generator {
 struct LaneLayoutOptions {
   enum class Split { Parallel, Joined };
   Split split = Split::Joined;
-  int extra_legs = 0;  // legs beyond the least that leaves swath to spare
+  int extra_legs = 0;         // legs beyond the least that leaves swath to spare
+  bool mid_leg_fixes = true;  // offer survey_fix_mid (with GPS allowed); off: fixes in the turns only
 };
 
 // Throws model::InputError naming the field for what the lane model does not cover yet: a decomposed area (cells,

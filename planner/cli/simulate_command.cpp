@@ -84,7 +84,8 @@ nlohmann::json lane_plan_json(const system::LanePlan& l) {
     for (const std::string& a : s.arguments) text += " " + a;
     steps.push_back(text + ")");
   }
-  return {{"cost", l.cost},
+  return {{"solved", true},
+          {"cost", l.cost},
           {"validated", true},
           {"chosen", l.chosen},
           {"legs", l.problem.data.legs.size()},
@@ -192,10 +193,11 @@ int run_simulate(const SimulateOptions& o) {
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
   // The lane model's plan (planner/system/lane_planning.hpp): flown beside the others, and a certified candidate of
   // the coverage requirement.
-  std::optional<system::LanePlan> lanes;
+  std::optional<system::LanePlan> lanes, lanes_turn_fixes;  // the second without mid-leg fixes, for comparison
   if (o.lanes) {
-    lanes = system::plan_lanes(mission, o.planning_time_s);
+    lanes = system::plan_lanes(mission, o.planning_time_s / 2.0);
     if (!lanes->solved) throw model::InputError(o.mission + ": --lanes: no layout of the lane model has a plan");
+    lanes_turn_fixes = system::plan_lanes(mission, o.planning_time_s / 2.0, 8, false);
   }
   // A mission with a coverage requirement flies the path `plan` selects for it (the same runs on the
   // requirement's seeds, under the calibrated noise): the path an operator would fly.
@@ -220,6 +222,8 @@ int run_simulate(const SimulateOptions& o) {
   // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
   if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
   if (lanes) cases.push_back({"lane_plan", lanes->path.path});
+  if (lanes_turn_fixes && lanes_turn_fixes->solved)
+    cases.push_back({"lane_plan_turn_fixes", lanes_turn_fixes->path.path});
 
   sim::MonteCarloConfig config{o.runs, o.seed, threads_per_process(o.threads), true};
   config.ranks = process_ranks();                  // under mpirun: run i on rank i % N, every rank gets every result
@@ -244,6 +248,10 @@ int run_simulate(const SimulateOptions& o) {
                         {"wall_s", wall}};
   if (selection) out["coverage_requirement"] = selection_json(*selection);
   if (lanes) out["lane_plan"] = lane_plan_json(*lanes);
+  if (lanes_turn_fixes) {
+    out["lane_plan_turn_fixes"] =
+        lanes_turn_fixes->solved ? lane_plan_json(*lanes_turn_fixes) : nlohmann::json{{"solved", false}};
+  }
   if (const auto t = system::operation_time_s(final)) out["certified_plan_operation_time_s"] = *t;
   out["certified_plan_legs"] = final.legs.size();
   if (o.target_failure_rate) out["statistical_claim"] = claim_json(*o.target_failure_rate, summaries);
@@ -329,7 +337,8 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
                   "Print where the first K runs of each path lost coverage, per leg, to stderr (default 0)");
   cmd->add_flag("--lanes", options->lanes,
                 "Also fly the lane model's plan (issue 15; docs/verification.md), the cheapest validated plan over "
-                "its layouts within --planning-time, as path lane_plan");
+                "its layouts within --planning-time, as path lane_plan, and the same without mid-leg fixes as "
+                "lane_plan_turn_fixes");
   cmd->add_flag("--mid-leg-fixes", options->mid_leg_fixes,
                 "Also fly the mid-leg-fix pattern (GPS fixes in the middle of the legs, equal overlap; not a plan "
                 "of the planning system) as path mid_leg_fixes");

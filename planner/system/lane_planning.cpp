@@ -20,7 +20,7 @@ constexpr int kCountsTried = 4;
 
 }  // namespace
 
-LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts) {
+LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts, bool mid_leg_fixes) {
   LanePlan out;
   std::vector<generator::Mission> orientations{mission};
   if (!mission.parameters.legs_along_given) {
@@ -34,7 +34,8 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
   const double each_s = time_limit_s / static_cast<double>(max_layouts + 2 * 2 * 9);
   std::vector<verify::PlanStep> best_steps;
   const generator::Mission* best_mission = nullptr;
-  const auto attempt = [&](const generator::Mission& m, const generator::LaneLayoutOptions& layout) {
+  const auto attempt = [&](const generator::Mission& m, generator::LaneLayoutOptions layout) {
+    layout.mid_leg_fixes = mid_leg_fixes;
     generator::GeneratedProblem g = generator::generate_lane_problem(m, layout);
     const TaskPlanResult r = plan_task(model::survey_domain(g.options), g.problem, each_s, {}, true);
     out.tried.push_back({layout, static_cast<int>(g.data.legs.size()), m.parameters.legs_along, r.status, r.cost,

@@ -41,6 +41,8 @@ struct LanePlan {
 // `time_limit_s` is shared by the Task Planner calls (each gets an equal part), at most `max_layouts` layouts per
 // leg direction after the searches for the least count. Throws
 // model::InputError for a mission the lane model does not cover (generate_lane_problem).
-LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts = 8);
+// `mid_leg_fixes` false: the same layouts without survey_fix_mid (the comparison of issue 15's targets).
+LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int max_layouts = 8,
+                    bool mid_leg_fixes = true);
 
 }  // namespace auvplan::system

@@ -10,7 +10,8 @@ areas), runs
 which plans the mission with the planning system (path `planned`), plans it with the lane model over its layouts
 (path `lane_plan`), and flies both and the lawnmower on the same seeds. Prints a markdown table: planned and flown
 operation times, coverage mean / min and full runs (>= 99.5 %) of both plans, the lane plan's layout (legs, fixes
-mid-leg and in turns) and the ratio of the lane plan's planned time to the system's.
+mid-leg and in turns) and the ratio of the lane plan's planned time to the system's; and the lane model's plan
+without mid-leg fixes (path `lane_plan_turn_fixes`) with the ratio of the two lane plans' planned times.
 """
 import argparse
 import glob
@@ -37,9 +38,10 @@ def main():
         files += sorted(glob.glob(os.path.join(m, "*.json"))) if os.path.isdir(m) else [m]
     files = [f for f in files if eligible(f)]
     print("| mission | grade | system legs | planned [s] | flown [s] | cov mean / min [%] | full | lane legs | mid / turn "
-          "fixes | planned [s] | flown [s] | cov mean / min [%] | full | lane / system planned |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    ratios = []
+          "fixes | planned [s] | flown [s] | cov mean / min [%] | full | lane / system planned | turn fixes only: planned [s] | "
+          "cov mean / min [%] | full | lane / turn-fix lane planned |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    ratios, tf_ratios = [], []
     for f in files:
         m = json.load(open(f))
         cmd = [a.run, "simulate", f, "--lanes", "--runs", str(a.runs), "--planning-time", str(a.planning_time),
@@ -48,7 +50,7 @@ def main():
         name = os.path.basename(f)
         grade = m.get("vehicle", {}).get("navigation_grade", "-")
         if r.returncode != 0:
-            print(f"| {name} | {grade} | | | | | | | | | | | | {r.stderr.strip().splitlines()[-1][:80] if r.stderr else r.returncode} |")
+            print(f"| {name} | {grade} | | | | | | | | | | | | | | | | {r.stderr.strip().splitlines()[-1][:80] if r.stderr else r.returncode} |")
             continue
         d = json.loads(r.stdout)
         sysp, lane = d["paths"]["planned"], d["paths"]["lane_plan"]
@@ -57,15 +59,27 @@ def main():
         lane_planned = lp["cost"]
         ratio = lane_planned / sys_planned if sys_planned == sys_planned and sys_planned > 0 else float("nan")
         ratios.append(ratio)
+        tf = d.get("lane_plan_turn_fixes", {})
+        tfp = d["paths"].get("lane_plan_turn_fixes")
+        if tf.get("solved") and tfp:
+            tf_ratio = lane_planned / tf["cost"]
+            tf_ratios.append(tf_ratio)
+            tf_text = (f"{tf['cost']:.1f} | {tfp['coverage_mean']:.2f} / {tfp['coverage_min']:.2f} | {tfp['runs_full']} | "
+                       f"{tf_ratio:.3f}")
+        else:
+            tf_text = "no plan | | | "
         print(f"| {name} | {grade} | {d.get('certified_plan_legs', '')} | {sys_planned:.1f} | {sysp['operation_time_mean_s']:.1f} | "
               f"{sysp['coverage_mean']:.2f} / {sysp['coverage_min']:.2f} | {sysp['runs_full']} | {lp['legs']} | "
               f"{lp['fixes_mid_leg']} / {lp['fixes_in_turns']} | {lane_planned:.1f} | {lane['operation_time_mean_s']:.1f} | "
-              f"{lane['coverage_mean']:.2f} / {lane['coverage_min']:.2f} | {lane['runs_full']} | {ratio:.3f} |")
+              f"{lane['coverage_mean']:.2f} / {lane['coverage_min']:.2f} | {lane['runs_full']} | {ratio:.3f} | {tf_text} |")
         sys.stdout.flush()
     ok = [x for x in ratios if x == x]
     if ok:
         print(f"\nlane / system planned time: mean {sum(ok) / len(ok):.3f} over {len(ok)} missions, "
               f"min {min(ok):.3f}, max {max(ok):.3f}")
+    if tf_ratios:
+        print(f"lane / lane without mid-leg fixes planned time: mean {sum(tf_ratios) / len(tf_ratios):.3f} over "
+              f"{len(tf_ratios)} missions with both, min {min(tf_ratios):.3f}, max {max(tf_ratios):.3f}")
 
 
 if __name__ == "__main__":
