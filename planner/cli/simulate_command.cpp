@@ -72,6 +72,7 @@ nlohmann::json lane_plan_json(const system::LanePlan& l) {
          {"legs", t.legs},
          {"legs_along",
           t.legs_along == generator::GeneratorParameters::LegsAlong::LongestEdge ? "longest_edge" : "shortest_edge"},
+         {"mid_leg_fixes", t.layout.mid_leg_fixes},
          {"status", system::to_string(t.status)},
          {"cost", t.cost},
          {"optimal", t.optimal},

@@ -31,11 +31,10 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
   }
   // Every Task Planner call gets the same share: the searches for the least leg count with a plan, then the
   // layouts from it.
-  const double each_s = time_limit_s / static_cast<double>(max_layouts + 2 * 2 * 9);
+  const double each_s = time_limit_s / static_cast<double>(2 * max_layouts + 2 * 2 * 9);
   std::vector<verify::PlanStep> best_steps;
   const generator::Mission* best_mission = nullptr;
-  const auto attempt = [&](const generator::Mission& m, generator::LaneLayoutOptions layout) {
-    layout.mid_leg_fixes = mid_leg_fixes;
+  const auto attempt = [&](const generator::Mission& m, const generator::LaneLayoutOptions& layout) {
     generator::GeneratedProblem g = generator::generate_lane_problem(m, layout);
     const TaskPlanResult r = plan_task(model::survey_domain(g.options), g.problem, each_s, {}, true);
     out.tried.push_back({layout, static_cast<int>(g.data.legs.size()), m.parameters.legs_along, r.status, r.cost,
@@ -51,28 +50,39 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
     return r.status == TaskPlanResult::Status::Solved;
   };
   for (const generator::Mission& m : orientations) {
-    int layouts = 0;
-    // More legs leave more spare swath in every gap, so whether a plan exists grows with the count: the least count
-    // with a plan by doubling and bisection over the parallel layouts, then the counts from it, both splits.
     const int least = static_cast<int>(generator::generate_lane_problem(m).data.legs.size());
-    const auto solvable = [&](int legs) { return attempt(m, {Split::Parallel, legs - least}); };
-    int low = least - 1, high = least;  // low: no plan (or below the least), high: to be tried
-    while (high <= kMaxLegs && !solvable(high)) {
-      low = high;
-      high = least + 2 * (high - least + 1);
-    }
-    if (high > kMaxLegs) continue;
-    while (high - low > 1) {
-      const int mid = (low + high) / 2;
-      (solvable(mid) ? high : low) = mid;
-    }
-    for (int legs = high; legs < high + kCountsTried && layouts < max_layouts; ++legs) {
-      for (const Split split : {Split::Parallel, Split::Joined}) {
-        const bool tried = std::any_of(out.tried.begin(), out.tried.end(), [&](const LaneLayoutTried& t) {
-          return t.legs == legs && t.layout.split == split && t.legs_along == m.parameters.legs_along;
-        });
-        if (!tried) attempt(m, {split, legs - least});
-        ++layouts;
+    // More legs leave more spare swath in every gap, so whether a plan exists grows with the count: the least count
+    // with a plan by doubling and bisection over the parallel layouts.
+    const auto least_with_plan = [&](bool fixes_mid_leg) -> int {
+      const auto solvable = [&](int legs) { return attempt(m, {Split::Parallel, legs - least, fixes_mid_leg}); };
+      int low = least - 1, high = least;  // low: no plan (or below the least), high: to be tried
+      while (high <= kMaxLegs && !solvable(high)) {
+        low = high;
+        high = least + 2 * (high - least + 1);
+      }
+      if (high > kMaxLegs) return 0;
+      while (high - low > 1) {
+        const int mid = (low + high) / 2;
+        (solvable(mid) ? high : low) = mid;
+      }
+      return high;
+    };
+    // The counts from it, both splits; with mid-leg fixes also from the least count without them: fixes in the
+    // middle let fewer legs close their lanes, but more legs with fewer fixes may still cost less.
+    std::vector<int> starts{least_with_plan(mid_leg_fixes)};
+    if (mid_leg_fixes && m.gps.allowed) starts.push_back(least_with_plan(false));
+    for (const int first : starts) {
+      if (first == 0) continue;
+      int layouts = 0;
+      for (int legs = first; legs < first + kCountsTried && layouts < max_layouts; ++legs) {
+        for (const Split split : {Split::Parallel, Split::Joined}) {
+          const bool tried = std::any_of(out.tried.begin(), out.tried.end(), [&](const LaneLayoutTried& t) {
+            return t.legs == legs && t.layout.split == split && t.layout.mid_leg_fixes == mid_leg_fixes &&
+                   t.legs_along == m.parameters.legs_along;
+          });
+          if (!tried) attempt(m, {split, legs - least, mid_leg_fixes});
+          ++layouts;
+        }
       }
     }
   }

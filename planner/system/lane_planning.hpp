@@ -3,9 +3,9 @@
 // the lane problem of every layout tried, the cheapest validated plan kept and flown by the Path Planner. The
 // layouts: the legs along the mission's edge and, when the mission does not fix it, along the other one; for each,
 // the least leg count that has a plan (found by doubling and bisection: more legs leave more spare swath in every
-// gap) and the next three, both splits. Each
-// plan is validated by the exact validator against its own problem (plan_task returns nothing else) and its optimality
-// claim is checked by the independent certificate checker where the search proved one.
+// gap) and the next three, both splits; with mid-leg fixes, also from the least count that has a plan without them.
+// Each plan is validated by the exact validator against its own problem (plan_task returns nothing else) and its
+// optimality claim is checked by the independent certificate checker where the search proved one.
 #include <string>
 #include <vector>
 

@@ -78,6 +78,25 @@ TEST_CASE("lane problem: boustrophedon order, and only moves from a leg's end to
   CHECK(value(g.data.uncertainty_survey) <= m.navigation.growth_straight_per_m * 600.0 + 0.01);
 }
 
+TEST_CASE("lane problem: across a fix the root-sum-square chord k = (sqrt(c^2 + u^2) - u) / c, rounded up") {
+  const Mission m = coverage_example();  // no horizon: the cap is a swath, 100 m
+  const GeneratedProblem g = generate_lane_problem(m, {LaneLayoutOptions::Split::Parallel, 1});
+  const double cap = value(g.data.max_uncertainty);
+  CHECK(cap == doctest::Approx(100.0));
+  const auto chord = [&](double u) { return (std::sqrt(cap * cap + u * u) - u) / cap; };
+  for (const auto& t : g.data.gps_transits) {
+    const double u = value(t.uncertainty_m), k = value(t.lane_slope);
+    CHECK(k >= chord(u) - 1e-12);
+    CHECK(k <= chord(u) + 0.01);
+    // The chord bounds the root-sum-square over [0, cap] (convexity), tight at both ends.
+    for (const double a : {0.0, 10.0, 37.5, 100.0}) CHECK(std::sqrt(a * a + u * u) <= k * a + u + 1e-9);
+    CHECK(k < 1.0);  // tighter than the plain sum
+  }
+  for (const auto& leg : g.data.legs) {
+    CHECK(value(leg.lane.fix_mid_slope) >= chord(value(leg.lane.fix_mid_uncertainty_m)) - 1e-12);
+  }
+}
+
 TEST_CASE("lane problem: a mid-leg fix is flown as half, GPS loop back over the split, half") {
   const Mission m = coverage_example();
   const GeneratedProblem g = generate_lane_problem(m, {LaneLayoutOptions::Split::Parallel, 1});

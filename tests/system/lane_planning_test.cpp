@@ -68,9 +68,10 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
   const LanePlan p = plan_lanes(m, 8.0);
   REQUIRE(p.solved);
   // Both leg directions (the mission does not fix it). Along the 600 m edge: 4 legs (10 m spare per gap against a
-  // leg's 30 m growth) have no plan, proven; 6 (the doubling's next) do, 5 (the bisection) too; then 5-8 legs, both
-  // splits. Along the 350 m edge: 7 no, 9 yes, 8 yes; then 8-11.
-  REQUIRE(p.tried.size() == 18);
+  // leg's 30 m growth) have no plan, proven; 6 (the doubling's next) do, 5 (the bisection) too; without mid-leg fixes
+  // the least is 7 (4, 6 no; 10, 8, 7 yes). Then 5-8 and 7-10 legs, both splits. Along the 350 m edge: 7 no, 9 and 8
+  // yes (without mid-leg fixes 8 no); then 8-11 and 9-12.
+  REQUIRE(p.tried.size() == 32);
   using Along = generator::GeneratorParameters::LegsAlong;
   CHECK(p.tried[0].legs == 4);
   CHECK(p.tried[0].status == TaskPlanResult::Status::Unsolvable);
@@ -78,9 +79,12 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
   CHECK(p.tried[2].legs_along == Along::LongestEdge);
   CHECK(p.tried[2].status == TaskPlanResult::Status::Solved);
   CHECK(p.tried[2].cost == doctest::Approx(4238.04));
-  CHECK(p.tried[9].legs == 7);
-  CHECK(p.tried[9].legs_along == Along::ShortestEdge);
-  CHECK(p.tried[9].status == TaskPlanResult::Status::Unsolvable);
+  CHECK_FALSE(p.tried[7].layout.mid_leg_fixes);
+  CHECK(p.tried[7].legs == 7);
+  CHECK(p.tried[7].cost == doctest::Approx(4513.71));
+  CHECK(p.tried[18].legs == 7);
+  CHECK(p.tried[18].legs_along == Along::ShortestEdge);
+  CHECK(p.tried[18].status == TaskPlanResult::Status::Unsolvable);
   const LaneLayoutTried& chosen = p.tried[p.chosen];
   CHECK(chosen.legs == 9);
   CHECK(chosen.legs_along == Along::ShortestEdge);
