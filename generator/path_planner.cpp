@@ -16,26 +16,27 @@
 namespace auvplan::generator {
 namespace {
 
+PathSegment straight(const Pose2& from, double length, double depth, double speed, Activity activity,
+                     const std::string& action) {
+  PathSegment s;
+  s.kind = PathSegment::Kind::Straight;
+  s.activity = activity;
+  s.start = from;
+  s.end = advance(from, 0, 1.0, length);
+  s.start_depth_m = s.end_depth_m = depth;
+  s.length_m = length;
+  s.speed_mps = speed;
+  s.duration_s = length / speed;
+  s.action = action;
+  return s;
+}
+
 // The lane model's data for the leg a survey step flies (nullptr: none).
 const model::SurveyProblemData::LaneLeg* lane_leg(const model::SurveyProblemData& data, const PlanStep& s) {
   for (const auto& leg : data.legs) {
     if (leg.a == s.arguments[0] && leg.b == s.arguments[1]) return &leg.lane;
   }
   return nullptr;
-}
-
-PathSegment survey_run(const Pose2& from, double length, double depth, double speed, const std::string& action) {
-  PathSegment p;
-  p.kind = PathSegment::Kind::Straight;
-  p.activity = Activity::Survey;
-  p.start = from;
-  p.end = advance(from, 0, 1.0, length);
-  p.start_depth_m = p.end_depth_m = depth;
-  p.length_m = length;
-  p.speed_mps = speed;
-  p.duration_s = length / speed;
-  p.action = action;
-  return p;
 }
 
 // A leg of the lane model (model/survey_lanes.hpp) from `begin` (its start less the run-in u): run-out u + g at its
@@ -47,14 +48,14 @@ std::vector<PathSegment> lane_leg_segments(const PlanStep& s, const Pose2& begin
   const Point2 a = layout.find_waypoint(s.arguments[0])->position, b = layout.find_waypoint(s.arguments[1])->position;
   const double length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m), growth = layout.leg_of(s.arguments[0])->uncertainty_m;
   const double vs = m.vehicle.survey_speed_mps;
-  if (s.schema == "survey") return {survey_run(begin, u + length + u + growth, m.depth_m, vs, action)};
+  if (s.schema == "survey") return {straight(begin, u + length + u + growth, m.depth_m, vs, Activity::Survey, action)};
   const double uf = lane_leg(g.data, s)->fix_mid_uncertainty_m.value();
-  std::vector<PathSegment> out{survey_run(begin, u + length / 2.0, m.depth_m, vs, action)};
+  std::vector<PathSegment> out{straight(begin, u + length / 2.0, m.depth_m, vs, Activity::Survey, action)};
   const Pose2 middle = out.back().end;
   const double back = u + growth / 2.0 + uf;
   const Pose2 restart = advance(middle, 0, 1.0, -back);
   for (PathSegment& p : gps_segments(plan_gps_transit(middle, restart, m), m, action)) out.push_back(p);
-  out.push_back(survey_run(restart, back + length / 2.0 + uf + growth / 2.0, m.depth_m, vs, action));
+  out.push_back(straight(restart, back + length / 2.0 + uf + growth / 2.0, m.depth_m, vs, Activity::Survey, action));
   return out;
 }
 
@@ -73,21 +74,6 @@ const Move* find_move(const std::vector<Move>& moves, const PlanStep& s) {
 
 void append(Path& path, std::vector<PathSegment> segments) {
   for (PathSegment& s : segments) path.segments.push_back(std::move(s));
-}
-
-PathSegment straight(const Pose2& from, double length, double depth, double speed, Activity activity,
-                     const std::string& action) {
-  PathSegment s;
-  s.kind = PathSegment::Kind::Straight;
-  s.activity = activity;
-  s.start = from;
-  s.end = advance(from, 0, 1.0, length);
-  s.start_depth_m = s.end_depth_m = depth;
-  s.length_m = length;
-  s.speed_mps = speed;
-  s.duration_s = length / speed;
-  s.action = action;
-  return s;
 }
 
 }  // namespace

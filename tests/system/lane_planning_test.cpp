@@ -8,32 +8,14 @@
 #include "model/survey_domain.hpp"
 #include "model/survey_domain_variant.hpp"
 #include "model/survey_problem.hpp"
+#include "tests/model/two_leg_lane.hpp"
 
 namespace auvplan::system {
 namespace {
 
-model::Number n(int v) {
-  return model::Number::from_integer(v);
-}
-
-// Two 600 m legs growing 20 m each, 1 m/s, the second with a mid-leg fix (100 s loop, reset to 3 m) and a GPS fix
-// offered in the turn (200 s, 3 m); the far edge leaves `far_end` m at the second leg's end
-// (tests/verify/survey_lanes_validation_test.cpp works the same numbers through the validator).
+// tests/model/two_leg_lane.hpp (the validator's tests work it through step by step).
 model::Problem two_leg_lane(const model::SurveyDomainOptions& options, int far_end) {
-  model::SurveyProblemData d;
-  d.waypoints = {"start", "s1", "e1", "s2", "e2"};
-  d.survey_speed = n(1);
-  d.leg_length = n(600);
-  d.uncertainty_survey = n(20);
-  d.initial_uncertainty = n(2);
-  d.max_uncertainty = n(200);
-  d.legs = {{.a = "s1", .b = "e1", .lane = {n(5), n(15), n(25), false, n(0), n(0)}},
-            {.a = "s2", .b = "e2", .lane = {n(5), n(25), n(45), true, n(100), n(3)}}};
-  d.lane_far_edge = {n(30), n(40), n(far_end)};
-  d.transits = {{"start", "s1", n(10), n(1)}, {"e1", "s2", n(20), n(2)}};
-  d.gps_transits = {{"e1", "s2", n(200), n(3)}};
-  d.require_data_handover = false;
-  return model::survey_problem(d, options);
+  return model::survey_problem(model::test::two_leg_lane(far_end), options);
 }
 
 bool uses(const TaskPlanResult& r, const std::string& action) {

@@ -7,6 +7,7 @@
 #include "model/survey_domain.hpp"
 #include "model/survey_domain_variant.hpp"
 #include "model/survey_problem.hpp"
+#include "tests/model/two_leg_lane.hpp"
 #include "verify/plan_file.hpp"
 #include "verify/validator.hpp"
 
@@ -21,34 +22,13 @@ using auvplan::verify::ValidationResult;
 
 namespace {
 
-Number n(int v) {
-  return Number::from_integer(v);
-}
-
-// Two 600 m legs at 1 m/s growing 20 m each, s1 -> e1, turn e1 -> s2 (2 m), s2 -> e2; start 2 m, 1 m to s1.
-// Overlaps with the leg before: leg 1 with the near edge 5 / 15 / 25 m (start / middle / end), leg 2 with leg 1
-// 5 / 25 / 45 m. The far edge has 30 / 40 / far_end m.
+// tests/model/two_leg_lane.hpp: the problem, worked through below step by step.
 struct TwoLegLane {
   SurveyDomainOptions options = domain_options(SurveyDomainVariant::Repaired).with_lanes();
   Domain domain = survey_domain(options);
   Problem problem;
 
-  explicit TwoLegLane(int far_end = 50) {
-    SurveyProblemData d;
-    d.waypoints = {"start", "s1", "e1", "s2", "e2"};
-    d.survey_speed = n(1);
-    d.leg_length = n(600);
-    d.uncertainty_survey = n(20);
-    d.initial_uncertainty = n(2);
-    d.max_uncertainty = n(200);
-    d.legs = {{.a = "s1", .b = "e1", .lane = {n(5), n(15), n(25), false, n(0), n(0)}},
-              {.a = "s2", .b = "e2", .lane = {n(5), n(25), n(45), true, n(100), n(3)}}};
-    d.lane_far_edge = {n(30), n(40), n(far_end)};
-    d.transits = {{"start", "s1", n(10), n(1)}, {"e1", "s2", n(20), n(2)}};
-    d.gps_transits = {{"e1", "s2", n(200), n(3)}};
-    d.require_data_handover = false;
-    problem = survey_problem(d, options);
-  }
+  explicit TwoLegLane(int far_end = 50) : problem(survey_problem(test::two_leg_lane(far_end), options)) {}
   ValidationResult run(const std::string& plan) const { return validate(domain, problem, parse_plan(plan)); }
 };
 
