@@ -161,6 +161,50 @@ Pose2 leg_pose(const SurveyLayout& base, double along, double across, bool forwa
   return Pose2{p.x_m, p.y_m, h};
 }
 
+// A visit's move: its plan step in the final problem's names, its path labelled with it, and the move in the layout.
+void add_move(Realisation& out, const Visit& v, const std::string& at, const std::string& entry, Flown& f) {
+  verify::PlanStep move;
+  move.action = to_string(v.move);
+  move.arguments = {at, entry};
+  if (!v.via.empty()) move.arguments.push_back(v.via);
+  move.line = static_cast<int>(out.steps.size()) + 1;
+  out.steps.push_back(move);
+  f.move.from = at;
+  f.move.to = entry;
+  const std::string label = move.to_string();
+  for (PathSegment& s : f.segments) s.action = label;
+  append(out.path.segments, f.segments);
+  out.moves.push_back(f.move);
+  switch (v.move) {
+    case MoveKind::Transit:
+      out.layout.transits.push_back(f.move);
+      break;
+    case MoveKind::Gps:
+      out.layout.gps_transits.push_back(f.move);
+      break;
+    case MoveKind::Revisit:
+      out.layout.revisits.push_back(f.move);
+      break;
+    case MoveKind::Comm:
+      out.layout.comms.push_back(f.move);
+      break;
+  }
+}
+
+// The final problem of the realised layout, and the exact validator's verdict on the plan in it.
+void validate_realisation(Realisation& out, const Mission& m) {
+  out.data = generator::problem_data(out.layout, m);
+  out.domain = model::survey_domain(out.options);
+  out.problem = model::survey_problem(out.data, out.options);
+  verify::ValidationOptions vo;
+  vo.keep_trace = false;  // every state of a long plan would hold memory quadratic in the mission's size
+  vo.on_state = [&out](std::size_t, const verify::State& state) {
+    const auto t = state.value(verify::GroundName{"total_time", {}});
+    out.step_end_times_s.push_back(t ? t->to_double() : 0.0);
+  };
+  out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
+}
+
 }  // namespace
 
 Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAreas& areas, const MissionPlan& plan,
@@ -396,33 +440,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
     const auto k = static_cast<std::size_t>(v.leg);
     const std::string entry = v.forward ? name_a[k] : name_b[k];
     const std::string exit = v.forward ? name_b[k] : name_a[k];
-    verify::PlanStep move;
-    move.action = to_string(v.move);
-    move.arguments = {at, entry};
-    if (!v.via.empty()) move.arguments.push_back(v.via);
-    move.line = static_cast<int>(out.steps.size()) + 1;
-    out.steps.push_back(move);
-    Flown& f = pass.moves[i];
-    f.move.from = at;
-    f.move.to = entry;
-    const std::string label = move.to_string();
-    for (PathSegment& s : f.segments) s.action = label;
-    append(out.path.segments, f.segments);
-    out.moves.push_back(f.move);
-    switch (v.move) {
-      case MoveKind::Transit:
-        out.layout.transits.push_back(f.move);
-        break;
-      case MoveKind::Gps:
-        out.layout.gps_transits.push_back(f.move);
-        break;
-      case MoveKind::Revisit:
-        out.layout.revisits.push_back(f.move);
-        break;
-      case MoveKind::Comm:
-        out.layout.comms.push_back(f.move);
-        break;
-    }
+    add_move(out, v, at, entry, pass.moves[i]);
     if (!v.surveyed) break;
     verify::PlanStep survey;
     survey.action = "survey";
@@ -440,18 +458,7 @@ Realisation realise(const Mission& m, const SurveyLayout& base, const MissionAre
   out.end_data_bytes = pass.end_data;
 
   out.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard).with_navigation_model();
-  if (options.validate) {
-    out.data = generator::problem_data(out.layout, m);
-    out.domain = model::survey_domain(out.options);
-    out.problem = model::survey_problem(out.data, out.options);
-    verify::ValidationOptions vo;
-    vo.keep_trace = false;  // every state of a long plan would hold memory quadratic in the mission's size
-    vo.on_state = [&out](std::size_t, const verify::State& state) {
-      const auto t = state.value(verify::GroundName{"total_time", {}});
-      out.step_end_times_s.push_back(t ? t->to_double() : 0.0);
-    };
-    out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
-  }
+  if (options.validate) validate_realisation(out, m);
   return out;
 }
 
@@ -643,33 +650,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
     const CellLegState& ls = state[static_cast<std::size_t>(v.leg)];
     const std::string entry = v.forward ? ls.leg->a : ls.leg->b;
     const std::string exit = v.forward ? ls.leg->b : ls.leg->a;
-    verify::PlanStep move;
-    move.action = to_string(v.move);
-    move.arguments = {at, entry};
-    if (!v.via.empty()) move.arguments.push_back(v.via);
-    move.line = static_cast<int>(out.steps.size()) + 1;
-    out.steps.push_back(move);
-    Flown& f = pass.moves[i];
-    f.move.from = at;
-    f.move.to = entry;
-    const std::string label = move.to_string();
-    for (PathSegment& seg : f.segments) seg.action = label;
-    append(out.path.segments, f.segments);
-    out.moves.push_back(f.move);
-    switch (v.move) {
-      case MoveKind::Transit:
-        out.layout.transits.push_back(f.move);
-        break;
-      case MoveKind::Gps:
-        out.layout.gps_transits.push_back(f.move);
-        break;
-      case MoveKind::Revisit:
-        out.layout.revisits.push_back(f.move);
-        break;
-      case MoveKind::Comm:
-        out.layout.comms.push_back(f.move);
-        break;
-    }
+    add_move(out, v, at, entry, pass.moves[i]);
     if (!v.surveyed) break;
     verify::PlanStep survey;
     survey.action = "survey";
@@ -686,16 +667,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   out.end_data_bytes = pass.end_data;
 
   out.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard).with_navigation_model();
-  out.data = generator::problem_data(out.layout, m);
-  out.domain = model::survey_domain(out.options);
-  out.problem = model::survey_problem(out.data, out.options);
-  verify::ValidationOptions vo;
-  vo.keep_trace = false;
-  vo.on_state = [&out](std::size_t, const verify::State& st) {
-    const auto t = st.value(verify::GroundName{"total_time", {}});
-    out.step_end_times_s.push_back(t ? t->to_double() : 0.0);
-  };
-  out.validation = verify::validate(out.domain, out.problem, out.steps, vo);
+  validate_realisation(out, m);
   return out;
 }
 
