@@ -49,15 +49,15 @@ void LaneModel::add_survey_actions(DomainBuilder& d, const LaneContext& c) const
   const auto within_horizon = [&](Cond pre, const Expr& uncertainty) -> Cond {
     return c.max_uncertainty.name.empty() ? pre : pre && uncertainty <= c.max_uncertainty();
   };
-  // What both actions need: the leg, room for its data, and the lane closed at this leg's start (against the
-  // previous leg's end, which a boustrophedon turn joins to it) and on the first half's way to the middle (against
-  // the previous leg's second half, which covers the same stretch).
   const auto growth = [&](const Var& from, const Var& to) -> Expr {
     return c.per_leg ? c.uncertainty_survey(from, to) : c.uncertainty_survey();
   };
   const auto length = [&](const Var& from, const Var& to) -> Expr {
     return c.per_leg ? c.leg_length(from, to) : c.leg_length();
   };
+  // What both actions need: the leg, room for its data, and the lane closed at this leg's start (against the
+  // previous leg's end, which a boustrophedon turn joins to it) and on the first half's way to the middle (against
+  // the previous leg's second half, which covers the same stretch).
   const auto leg_ready = [&](const Var& from, const Var& to) -> Cond {
     const Expr half = growth(from, to) / 2;
     return c.auv_at(from) && c.can_survey() && c.is_survey(from, to) &&
