@@ -29,7 +29,7 @@ add_dependencies(cli_tests auvplan)
 
 # auvplan under mpirun against the single process (tests/cli/mpi_ranks_test.cpp): only when built with MPI.
 if(AUVPLAN_WITH_MPI)
-  auvplan_add_test_executable(mpi_tests run_program.cpp mpi_ranks_test.cpp)
+  auvplan_add_test_executable(mpi_tests SERIAL run_program.cpp mpi_ranks_test.cpp)
   target_link_libraries(mpi_tests PRIVATE nlohmann_json::nlohmann_json)
   target_compile_definitions(mpi_tests PRIVATE AUVPLAN_PROGRAM="$<TARGET_FILE:auvplan>"
                                                AUVPLAN_MPIEXEC="${MPIEXEC_EXECUTABLE}")
