@@ -92,6 +92,13 @@ TEST_CASE("mpirun -np 2 auvplan campaign writes the single process's tables, byt
   fs::remove_all(spread_dir);
   const ProgramResult alone = auvplan::cli_test::run_auvplan({"campaign", campaign, "-o", alone_dir, "--threads", "1"});
   REQUIRE(alone.exit_code == 0);
+  // The ranks fly the single process's plans (the campaign's plan cache): planning is cut by the campaign's 2 s
+  // limit, which a slow build (asan) reaches at different points in two runs, and what is compared here is how the
+  // runs are spread, not what the planner finds in 2 s.
+  fs::create_directories(spread_dir);
+  for (const char* cache : {"plans", "missions"}) {
+    fs::copy(fs::path(alone_dir) / cache, fs::path(spread_dir) / cache, fs::copy_options::recursive);
+  }
   const ProgramResult spread = run_mpi(2, {"campaign", campaign, "-o", spread_dir, "--threads", "1", "--json"});
   INFO(spread.err);
   REQUIRE(spread.exit_code == 0);
