@@ -92,73 +92,59 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
     return y;
   };
 
+  const int d = m.parameters.decimals;
+  const auto up = [d](double v) { return to_number(round_up(v, d), d); };
+  const auto down = [d](double v) { return to_number(round_down(std::max(v, 0.0), d), d); };
+  // The horizon bounds the restart distance of a mid-leg fix; without one, a swath (a lane closes no wider error).
+  const double cap = m.navigation.max_uncertainty_m > 0.0 ? m.navigation.max_uncertainty_m : swath;
+  const double rounded_cap = round_down(cap, d);
+
+  // The layout: leg i from its start to its end as flown (a at along 0 when i is even), the moves into it, and
+  // what the lane model adds to the problem's leg.
   layout.waypoints.resize(1);  // "start"
   layout.legs.clear();
   layout.transits.clear();
   layout.gps_transits.clear();
+  std::vector<model::SurveyProblemData::LaneLeg> lanes;
   double longest = 0.0;
   for (int i = 0; i < legs; ++i) {
-    const Point2 a = layout.leg_point(0.0, across(at_0, i)), b = layout.leg_point(length, across(at_length, i));
-    layout.waypoints.push_back({waypoint(2 * i), a});
-    layout.waypoints.push_back({waypoint(2 * i + 1), b});
-    const double leg_length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-    layout.legs.push_back({waypoint(2 * i), waypoint(2 * i + 1), 0.5 * (across(at_0, i) + across(at_length, i)),
-                           leg_length, g_straight * leg_length});
-    longest = std::max(longest, leg_length);
-  }
-  layout.leg_length_m = longest;
-  layout.spacing_m = spacing;
-  layout.uncertainty_survey_m = g_straight * longest;
-
-  const int d = m.parameters.decimals;
-  const auto up = [d](double v) { return to_number(round_up(v, d), d); };
-  const auto down = [d](double v) { return to_number(round_down(std::max(v, 0.0), d), d); };
-  model::SurveyProblemData& p = g.data;
-  p = problem_data(layout, m);  // the mission's numbers as the thesis's generator writes them; legs replaced below
-  p.legs.clear();
-  p.transits.clear();
-  p.gps_transits.clear();
-  // The horizon bounds the restart distance of a mid-leg fix; without one, a swath (a lane closes no wider error).
-  const double cap = m.navigation.max_uncertainty_m > 0.0 ? m.navigation.max_uncertainty_m : swath;
-  p.max_uncertainty = down(cap);
-  const double rounded_cap = round_down(cap, d);
-
-  const auto add_moves = [&](const std::string& from, const std::string& to) {
-    const Pose2 departure = layout.departure_pose(from, m.start), arrival = layout.arrival_pose(to, m.start);
-    const DubinsPath path = dubins_shortest(departure, arrival, rho);
-    p.transits.push_back(
-        {from, to, up(path.length_m() / m.vehicle.transit_speed_mps), up(growth_m(m.navigation, path))});
-    layout.transits.push_back({from,
-                               to,
-                               "",
-                               path.length_m() / m.vehicle.transit_speed_mps,
-                               growth_m(m.navigation, path),
-                               path.length_m(),
-                               false,
-                               {}});
-    if (!m.gps.allowed) return;
-    const GpsTransit gps = plan_gps_transit(departure, arrival, m);
-    const double reset = round_up(gps.reset_uncertainty_m, d);
-    p.gps_transits.push_back({from, to, up(gps.time_s), to_number(reset, d), up(rss_slope(reset, rounded_cap))});
-    layout.gps_transits.push_back({from, to, "", gps.time_s, gps.reset_uncertainty_m, gps.length_m, gps.helix(), {}});
-  };
-
-  for (int i = 0; i < legs; ++i) {
     const bool forward = i % 2 == 0;
+    const Point2 at_start = layout.leg_point(0.0, across(at_0, i)),
+                 at_end = layout.leg_point(length, across(at_length, i));
+    const Point2 a = forward ? at_start : at_end, b = forward ? at_end : at_start;
     const std::string from = waypoint(2 * i + (forward ? 0 : 1)), to = waypoint(2 * i + (forward ? 1 : 0));
+    layout.waypoints.push_back({waypoint(2 * i), at_start});
+    layout.waypoints.push_back({waypoint(2 * i + 1), at_end});
+    const double leg_length = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    layout.legs.push_back(
+        {from, to, 0.5 * (across(at_0, i) + across(at_length, i)), leg_length, g_straight * leg_length});
+    longest = std::max(longest, leg_length);
+
+    // Leg i - 1 ended at its b when it was flown forward.
+    const std::string previous_end = i == 0 ? "start" : waypoint(2 * (i - 1) + (forward ? 0 : 1));
+    const Pose2 departure = layout.departure_pose(previous_end, m.start), arrival = layout.arrival_pose(from, m.start);
+    const DubinsPath path = dubins_shortest(departure, arrival, rho);
+    const double transit_s = path.length_m() / m.vehicle.transit_speed_mps;
+    layout.transits.push_back(
+        {previous_end, from, "", transit_s, growth_m(m.navigation, path), path.length_m(), false, {}});
+    if (m.gps.allowed) {
+      const GpsTransit gps = plan_gps_transit(departure, arrival, m);
+      layout.gps_transits.push_back(
+          {previous_end, from, "", gps.time_s, gps.reset_uncertainty_m, gps.length_m, gps.helix(), {}});
+    }
+
     const EndOverlaps& start_end = forward ? at_0 : at_length;
     const EndOverlaps& finish_end = forward ? at_length : at_0;
     const auto overlap = [&](const EndOverlaps& e) {
       return i == 0 ? e.edge : e.lanes[static_cast<std::size_t>(i - 1)];
     };
-    model::SurveyProblemData::LaneLeg lane;
+    model::SurveyProblemData::LaneLeg& lane = lanes.emplace_back();
     lane.overlap_start = down(overlap(start_end));
     lane.overlap_end = down(overlap(finish_end));
     lane.overlap_mid = down(0.5 * (overlap(start_end) + overlap(finish_end)));
     if (m.gps.allowed && o.mid_leg_fixes) {
       // The loop from the middle back onto the line, restarting up to the horizon's cap plus the fix behind it
       // (survey_lanes.hpp: the domain charges the stretch imaged twice; the loop is the rest).
-      const Point2 a = layout.find_waypoint(from)->position, b = layout.find_waypoint(to)->position;
       const Pose2 middle{0.5 * (a.x_m + b.x_m), 0.5 * (a.y_m + b.y_m), std::atan2(b.y_m - a.y_m, b.x_m - a.x_m)};
       double loop_time = 0.0, reset = 0.0;
       for (int k = 0; k <= 10; ++k) {
@@ -172,20 +158,21 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
       lane.fix_mid_uncertainty_m = up(reset);
       lane.fix_mid_slope = up(rss_slope(round_up(reset, d), rounded_cap));
     }
-    const Leg& own = layout.legs[static_cast<std::size_t>(i)];
-    p.legs.push_back(
-        {.a = from, .b = to, .length_m = up(own.length_m), .uncertainty_m = up(own.uncertainty_m), .lane = lane});
-    // Leg i - 1 ended at its b when it was flown forward.
-    add_moves(i == 0 ? "start" : waypoint(2 * (i - 1) + (forward ? 0 : 1)), from);
   }
-  const int last = legs - 1;
-  const bool last_forward = last % 2 == 0;
-  const auto far_edge = [&](const EndOverlaps& e) { return e.edge; };
-  p.lane_far_edge.start = down(far_edge(last_forward ? at_0 : at_length));
-  p.lane_far_edge.end = down(far_edge(last_forward ? at_length : at_0));
+  layout.leg_length_m = longest;
+  layout.spacing_m = spacing;
+  layout.uncertainty_survey_m = g_straight * longest;
+
+  // The mission's numbers as the thesis's generator writes them (legs, moves, rounded), with the lane model's.
+  model::SurveyProblemData& p = g.data;
+  p = problem_data(layout, m);
+  p.max_uncertainty = down(cap);
+  for (std::size_t i = 0; i < lanes.size(); ++i) p.legs[i].lane = lanes[i];
+  for (auto& t : p.gps_transits) t.lane_slope = up(rss_slope(t.uncertainty_m.value(), rounded_cap));
+  const bool last_forward = (legs - 1) % 2 == 0;
+  p.lane_far_edge.start = down((last_forward ? at_0 : at_length).edge);
+  p.lane_far_edge.end = down((last_forward ? at_length : at_0).edge);
   p.lane_far_edge.mid = down(0.5 * (at_0.edge + at_length.edge));
-  p.leg_length = up(longest);
-  p.uncertainty_survey = up(layout.uncertainty_survey_m);
 
   g.options = model::domain_options(m.parameters.domain, m.parameters.comm_guard).with_lanes();
   g.problem = model::survey_problem(p, g.options);
