@@ -24,7 +24,6 @@ add_library(generator
   lawnmower.cpp
   layout.cpp
   lane_problem.cpp
-  mid_leg_fixes.cpp
   mission.cpp
   navigation_error.cpp
   no_go_check.cpp

@@ -25,6 +25,8 @@ void refuse_unsupported(const Mission& m) {
   if (!m.no_go.empty()) no("/no_go", "no-go zones");
   if (!m.contacts.empty()) no("/contacts", "revisits of contacts");
   if (!m.comm_areas.empty()) no("/comm_areas", "communication areas");
+  // The layout's moves end at the last leg: its data could never be handed over, so every problem would be unsolvable.
+  if (m.data_per_leg_bytes > 0.0) no("/data/per_leg_bytes", "data to hand over");
 }
 
 // The overlap of lane k (legs k and k + 1) and of the two edges at one end of the rectangle [m].

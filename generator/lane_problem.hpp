@@ -26,7 +26,7 @@ struct LaneLayoutOptions {
 };
 
 // Throws model::InputError naming the field for what the lane model does not cover yet: a decomposed area (cells,
-// holes, no-go zones, several areas), contacts (revisits), communication areas.
+// holes, no-go zones, several areas), contacts (revisits), communication areas, data to hand over.
 GeneratedProblem generate_lane_problem(const Mission& mission, const LaneLayoutOptions& options = {});
 
 }  // namespace auvplan::generator

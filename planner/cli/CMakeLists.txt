@@ -11,6 +11,7 @@ add_library(cli_support STATIC
   navigation_summary.cpp
   model_check.cpp
   coverage_selection.cpp
+  lane_candidate.cpp
   planned_route.cpp
   dispatch_session.cpp
   dispatch_replan.cpp
@@ -18,7 +19,7 @@ add_library(cli_support STATIC
   imc_tcp.cpp
 )
 auvplan_target_defaults(cli_support)
-target_link_libraries(cli_support PUBLIC generator sim system nlohmann_json::nlohmann_json)
+target_link_libraries(cli_support PUBLIC generator sim system verify nlohmann_json::nlohmann_json)
 
 add_executable(auvplan
   main.cpp

@@ -7,7 +7,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "generator/mid_leg_fixes.hpp"
 #include "model/error.hpp"
 #include "sim/confidence.hpp"
 
@@ -78,9 +77,7 @@ OtherEdgePlan plan_other_edge(const generator::Mission& mission, const system::S
   return out;
 }
 
-std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
-                                                   const std::vector<CertifiedPath>& certified,
-                                                   std::vector<CandidateNotApplicable>& not_applicable) {
+std::vector<CoverageCandidate> coverage_candidates(const std::vector<CertifiedPath>& certified) {
   std::vector<CoverageCandidate> candidates;
   for (const auto& c : certified) {
     candidates.push_back(
@@ -90,24 +87,6 @@ std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mis
              : c.basis,
          c.path});
   }
-  const auto add_pattern = [&](const generator::Mission& m, const std::string& name) {
-    if (!m.gps.allowed) {
-      not_applicable.push_back({name, "the mission does not allow GPS fixes"});
-    } else if (m.data_per_leg_bytes > 0.0) {
-      not_applicable.push_back({name, "the mission has data to hand over and the pattern has no communication stops"});
-    } else {
-      try {
-        candidates.push_back({name,
-                              "a fixed pattern (generator/mid_leg_fixes.hpp), not a plan of the PDDL domain: GPS "
-                              "fixes in the middle of the legs, which the thesis's actions cannot express",
-                              generator::mid_leg_fix_pattern(m).path});
-      } catch (const model::InputError& e) {
-        not_applicable.push_back({name, e.what()});
-      }
-    }
-  };
-  add_pattern(mission, "mid_leg_fixes");
-  if (!mission.parameters.legs_along_given) add_pattern(with_other_orientation(mission), "mid_leg_fixes_other_edge");
   return candidates;
 }
 
@@ -169,6 +148,7 @@ CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
       selection.not_applicable.push_back(
           {candidate.name, "planned " + format_percent(candidate.path.duration_s(), 1) + " s > max_operation_time_s " +
                                format_percent(*requirement.max_operation_time_s, 1) + " s"});
+      if (!selection.cheapest_over_time_bound_s) selection.cheapest_over_time_bound_s = candidate.path.duration_s();
       continue;  // the later ones are longer still, but each is listed with its time
     }
     const sim::BoundedMonteCarlo mc =
@@ -211,6 +191,23 @@ nlohmann::json claim_json(const CoverageSelection& s) {
           {"runs_flown", s.requirement.runs}};
 }
 
+// Why the verdict is what it is, in one sentence for the report.
+std::string verdict_reason(const CoverageSelection& s) {
+  if (const CandidateVerdict* chosen = s.selected()) {
+    return chosen->name + ": the cheapest certified candidate by planned operation time (" +
+           format_percent(chosen->planned_operation_time_s, 1) + " s) that meets the requirement on its " +
+           std::to_string(s.requirement.runs) + " runs";
+  }
+  if (s.stopped_by_limit) return "a time or memory limit stopped the runs: nothing is claimed";
+  std::string why =
+      s.evaluated.empty() ? "no certified candidate was flown" : "no certified candidate flown meets the requirement";
+  if (s.cheapest_over_time_bound_s) {
+    why += "; the cheapest above max_operation_time_s " + format_percent(*s.requirement.max_operation_time_s, 1) +
+           " s is planned at " + format_percent(*s.cheapest_over_time_bound_s, 1) + " s";
+  }
+  return why;
+}
+
 }  // namespace
 
 nlohmann::json selection_json(const CoverageSelection& s) {
@@ -247,10 +244,14 @@ nlohmann::json selection_json(const CoverageSelection& s) {
           {"method",
            "Monte Carlo in the simulated vehicle (docs/simulation.md), seeds seed .. seed + runs - 1, "
            "cheapest planned operation time first"},
+          {"admitted",
+           "certified plans only: plans of a survey domain validated by the exact validator against their problem, "
+           "the domain's invariants proven"},
           {"verdict", chosen               ? "met"
                       : s.stopped_by_limit ? "stopped"
                                            : "not met"},
           {"selected", chosen ? nlohmann::json(chosen->name) : nlohmann::json(nullptr)},
+          {"why", verdict_reason(s)},
           {"candidates", candidates},
           {"statistical_claim", claim_json(s)},
           {"not_applicable", skipped}};

@@ -3,8 +3,11 @@
 // "Coverage requirement"): the candidate paths are flown `runs` times each in the simulated vehicle, on the
 // requirement's seeds (disjoint from `simulate`'s defaults, so the check and a later evaluation do not share runs),
 // cheapest planned operation time first, and the first that meets the requirement is selected: the cheapest that
-// does. The thesis's model (eq. 4-1) cannot certify such a requirement (docs/simulation.md, "What a lane must
-// absorb"); this is the evidence that can, with its sampling error stated (Clopper-Pearson interval).
+// does. The candidates are certified plans only (issue 15): plans of a survey domain, validated by the exact
+// validator against their problem, whose domain's invariants are proven; the planning system's plan (along each
+// edge the mission leaves free) and the lane model's. The thesis's model (eq. 4-1) cannot certify such a
+// requirement (docs/simulation.md, "What a lane must absorb"); the runs are the evidence that can, with their
+// sampling error stated (Clopper-Pearson interval).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -20,7 +23,7 @@
 namespace auvplan::cli {
 
 struct CoverageCandidate {
-  std::string name;   // "certified_plan", "mid_leg_fixes", ... "_other_edge"
+  std::string name;   // "certified_plan", "certified_plan_other_edge", "lane_plan"
   std::string basis;  // what vouches for the path besides the simulation
   generator::Path path;
 };
@@ -51,6 +54,8 @@ struct CoverageSelection {
   std::vector<CandidateNotApplicable> not_applicable;
   std::optional<std::size_t> chosen;  // into `evaluated`: the cheapest that meets the requirement
   bool stopped_by_limit = false;      // a time or memory limit cut the runs short: nothing more is claimed
+  // The least planned operation time of the candidates above the requirement's max_operation_time_s, if any.
+  std::optional<double> cheapest_over_time_bound_s;
   // The statistical claim asked for: the rate of runs below full_threshold_percent bounded by `target_failure_rate`
   // at 95 % confidence, which needs `runs_needed` runs none of them below (--target-failure-rate, or else
   // 1 - full_runs_percent; absent when that is not in (0, 1)).
@@ -83,13 +88,8 @@ OtherEdgePlan plan_other_edge(const generator::Mission& mission, const system::S
                               std::vector<CertifiedPath>& certified,
                               std::vector<CandidateNotApplicable>& not_applicable);
 
-// The candidates for a mission: the certified plans' paths, and the mid-leg-fix pattern (generator/mid_leg_fixes.hpp)
-// when the mission allows it: GPS fixes allowed and no data to hand over (the pattern has no communication stops),
-// along the mission's edge and, when the mission does not fix it, along the other one too. The ones left out are
-// added to `not_applicable` with the reason.
-std::vector<CoverageCandidate> coverage_candidates(const generator::Mission& mission,
-                                                   const std::vector<CertifiedPath>& certified,
-                                                   std::vector<CandidateNotApplicable>& not_applicable);
+// The candidates: the certified plans' paths, each with what vouches for it.
+std::vector<CoverageCandidate> coverage_candidates(const std::vector<CertifiedPath>& certified);
 
 // Whether a sample meets the requirement; `shortfall` receives the reasons when not.
 bool meets_requirement(const std::vector<sim::RunResult>& runs, const generator::CoverageRequirement& requirement,
@@ -104,7 +104,8 @@ CoverageSelection select_for_coverage(std::vector<CoverageCandidate> candidates,
                                       const sim::SurveyScenario& scenario, sim::MonteCarloConfig config,
                                       std::optional<double> target_failure_rate = std::nullopt);
 
-// {"requirement": {...}, "verdict": "met" | "not met" | "stopped", "selected": name | null,
+// {"requirement": {...}, "admitted": the rule, "verdict": "met" | "not met" | "stopped", "selected": name | null,
+//  "why": the reason for the verdict,
 //  "candidates": [{name, basis, planned_operation_time_s, coverage_mean, coverage_mean_stderr, coverage_min,
 //  runs, runs_full, runs_full_ci95, runs_below_threshold, below_threshold_upper95, meets, shortfall, and
 //  meets_target_bound with a target}], "statistical_claim": {...} with a target, "not_applicable": [{name, reason}]}

@@ -5,8 +5,10 @@
 // searches stop before its resident memory passes 90 % of it, and the certificate's Z3 queries get what is left
 // (docs/reliability.md).
 // A mission with a coverage_requirement: the certified plan and the other candidates are flown in simulation on the
-// requirement's seeds and the cheapest that meets it is selected (planner/cli/coverage_selection.hpp); a selected
-// path other than the certified plan's is written as selected_*.
+// requirement's seeds and the cheapest that meets it is selected (planner/cli/coverage_selection.hpp). The candidates
+// are certified plans only: the planning system's (along each free edge) and the lane model's
+// (planner/cli/lane_candidate.hpp). A selected lane plan is written as selected_* (its domain, problem and plan as
+// PDDL, validated again from the files, its path, actions and vehicle plan) beside the certified plan's outputs.
 // The certified plan is flown --model-check N times against the model its certificate rests on
 // (planner/cli/model_check.hpp); where the model does not hold, the plan is not certified.
 // The vehicle plan (vehicle_plan.imc) is written only if it passes imc::check_plan against the mission's vehicle limits
@@ -40,6 +42,7 @@
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/lane_candidate.hpp"
 #include "planner/cli/model_check.hpp"
 #include "planner/cli/mpi_ranks.hpp"
 #include "planner/cli/navigation_summary.hpp"
@@ -184,13 +187,16 @@ int run_plan(const PlanOptions& o) {
   // The coverage requirement decides which plan is output: its candidates are flown before anything is written.
   std::optional<OtherEdgePlan> other;  // the plan with the legs along the other edge
   std::optional<CoverageSelection> selection;
+  std::optional<system::LanePlan> lanes;  // the lane model's plan, a candidate when the lane model covers the mission
   if (requirement) {
     std::vector<CertifiedPath> certified{{"certified_plan", result.final->path, ""}};
     std::vector<CandidateNotApplicable> not_applicable;
     if (!mission.parameters.legs_along_given) progress("planning with the legs along the other edge");
     other = plan_other_edge(mission, so, certified, not_applicable);
+    progress("planning with the lane model");
+    lanes = add_lane_candidate(mission, std::clamp(0.25 * limits.left_s(), 0.5, 4.0), certified, not_applicable);
     progress("checking the coverage requirement");
-    std::vector<CoverageCandidate> candidates = coverage_candidates(mission, certified, not_applicable);
+    std::vector<CoverageCandidate> candidates = coverage_candidates(certified);
     sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
                                  threads_per_process(o.threads), terminal};
     config.ranks = process_ranks();  // under mpirun: the candidates' runs spread over the ranks
@@ -204,8 +210,8 @@ int run_plan(const PlanOptions& o) {
   const system::SystemResult& chosen = other_selected ? *other->result : result;  // the certified plan written
   const generator::Mission& chosen_mission = other_selected ? other->mission : mission;
   const system::Realisation& r = *chosen.final;
-  const bool fly_pattern = selected && selected->name.rfind("mid_leg_fixes", 0) == 0;  // a pattern, not a plan
-  const generator::Path& flown = fly_pattern ? selected->path : r.path;
+  const bool fly_lanes = selected && selected->name == "lane_plan" && lanes;  // a plan of the lane model
+  const generator::Path& flown = fly_lanes ? lanes->path.path : r.path;
   const std::string flown_name = selected ? selected->name : "certified_plan";
 
   std::filesystem::create_directories(o.out_dir);
@@ -223,14 +229,23 @@ int run_plan(const PlanOptions& o) {
   const system::CoverageCheck coverage = system::check_coverage(chosen_mission, r);
   write("actions.json", system::dispatcher_actions(chosen_mission, r.path).dump(1) + "\n");
   write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
-  if (fly_pattern) {  // the selected pattern has legs of its own: only the area and its rectangle from the layout
-    generator::SurveyLayout frame;
-    frame.rectangle = r.layout.rectangle;
-    frame.origin = r.layout.origin;
-    frame.along = r.layout.along;
-    frame.across = r.layout.across;
+  // Outputs of an earlier run in the same directory must not be taken for this one's selection.
+  for (const char* stale : {"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl",
+                            "selected_actions.json", "selected_path.geojson"}) {
+    std::filesystem::remove(path(stale));
+  }
+  std::optional<LanePlanFiles> lane_files;
+  if (fly_lanes) {
+    lane_files = lane_plan_files(*lanes);
+    if (!lane_files->valid) {  // never: plan_lanes keeps only validated plans; the files are checked again
+      throw std::logic_error("the selected lane plan fails the exact validator from its files (" +
+                             lane_files->validation + "); not output");
+    }
+    write("selected_domain.pddl", lane_files->domain);
+    write("selected_problem.pddl", lane_files->problem);
+    write("selected_plan.pddl", lane_files->plan);
     write("selected_actions.json", system::dispatcher_actions(mission, flown).dump(1) + "\n");
-    write("selected_path.geojson", generator::to_geojson(mission, frame, &flown));
+    write("selected_path.geojson", generator::to_geojson(mission, lanes->problem.layout, &flown));
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   std::vector<imc::PlanIssue> vehicle_plan_issues;
@@ -260,7 +275,7 @@ int run_plan(const PlanOptions& o) {
     }
     write("vehicle_limits.json", imc::limits_to_json(plan_limits).dump(1) + "\n");
     if (write_plan("vehicle_plan", chosen_mission, r.path)) vehicle_plan = path("vehicle_plan.imc");
-    if (fly_pattern && write_plan("selected_vehicle_plan", mission, flown)) {
+    if (fly_lanes && write_plan("selected_vehicle_plan", mission, flown)) {
       vehicle_plan = path("selected_vehicle_plan.imc");
     }
     if (!vehicle_plan_issues.empty()) vehicle_plan = "not written: it fails the checks before sending";
@@ -286,9 +301,19 @@ int run_plan(const PlanOptions& o) {
   if (selection) {
     nlohmann::json requirement = selection_json(*selection);
     requirement["flown_path"] = flown_name;
-    requirement["flown_outputs"] = fly_pattern
-                                       ? nlohmann::json::array({"selected_path.geojson", "selected_actions.json"})
-                                       : nlohmann::json::array({"path.geojson", "actions.json"});
+    requirement["flown_outputs"] =
+        fly_lanes ? nlohmann::json::array({"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl",
+                                           "selected_path.geojson", "selected_actions.json"})
+                  : nlohmann::json::array({"path.geojson", "actions.json"});
+    if (lanes) {
+      requirement["lane_plan"] = lane_plan_json(*lanes);
+      if (lane_files) {
+        requirement["lane_plan"]["validation"] = {
+            {"files", {"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl"}},
+            {"validator", "auvplan's exact validator (rational arithmetic), on the files as written"},
+            {"result", lane_files->validation}};
+      }
+    }
     certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
   }
   if (o.simulate_runs > 0) {
@@ -298,7 +323,7 @@ int run_plan(const PlanOptions& o) {
     certificate_file["simulated_coverage"] = simulated;  // evidence beside the certificate, not part of its verdict
   }
   write("certificate.json", certificate_file.dump(2) + "\n");
-  write("report.svg", system::report_svg(chosen_mission, chosen, coverage, certificate));
+  write("report.svg", system::report_svg(chosen_mission, chosen, coverage, certificate_file));
   progress("done");
 
   nlohmann::json summary = system::summary_json(chosen);

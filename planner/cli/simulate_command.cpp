@@ -17,11 +17,11 @@
 #include <stdexcept>
 
 #include "generator/lawnmower.hpp"
-#include "generator/mid_leg_fixes.hpp"
 #include "generator/mission.hpp"
 #include "model/error.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
+#include "planner/cli/lane_candidate.hpp"
 #include "planner/cli/mpi_ranks.hpp"
 #include "planner/cli/navigation_summary.hpp"
 #include "planner/cli/output.hpp"
@@ -53,49 +53,10 @@ struct SimulateOptions {
   double noise_scale = 1.0;
   double planning_time_s = 4.0;
   int diagnose = 0;
-  bool mid_leg_fixes = false;
   bool lanes = false;
   std::optional<double> target_failure_rate;  // --target-failure-rate: the claim to state (sim/confidence.hpp)
   LimitOptions limits{.time_limit_s = 3600.0};
 };
-
-constexpr const char* kLanePlanBasis =
-    "a plan of the lane model (model/survey_lanes.hpp): validated against its problem, every lane closed under the "
-    "neighbour-relative 3-sigma; the domain's invariants proven (proofs/survey_lanes), its optimality certificate "
-    "checked";
-
-nlohmann::json lane_plan_json(const system::LanePlan& l) {
-  nlohmann::json tried = nlohmann::json::array();
-  for (const system::LaneLayoutTried& t : l.tried) {
-    tried.push_back(
-        {{"split", t.layout.split == generator::LaneLayoutOptions::Split::Joined ? "joined" : "parallel"},
-         {"legs", t.legs},
-         {"legs_along",
-          t.legs_along == generator::GeneratorParameters::LegsAlong::LongestEdge ? "longest_edge" : "shortest_edge"},
-         {"mid_leg_fixes", t.layout.mid_leg_fixes},
-         {"status", system::to_string(t.status)},
-         {"cost", t.cost},
-         {"optimal", t.optimal},
-         {"certificate", t.certificate},
-         {"time_s", t.time_s}});
-  }
-  nlohmann::json steps = nlohmann::json::array();
-  for (const generator::PlanStep& s : l.steps) {
-    std::string text = "(" + s.schema;
-    for (const std::string& a : s.arguments) text += " " + a;
-    steps.push_back(text + ")");
-  }
-  return {{"solved", true},
-          {"cost", l.cost},
-          {"validated", true},
-          {"chosen", l.chosen},
-          {"legs", l.problem.data.legs.size()},
-          {"fixes_mid_leg", l.fixes_mid_leg},
-          {"fixes_in_turns", l.fixes_in_turns},
-          {"path_duration_s", l.path.path.duration_s()},
-          {"layouts", tried},
-          {"plan", steps}};
-}
 
 // --diagnose K: where the first K runs of each path lost coverage (stderr): per leg the true across-track offset
 // against the plan's 3-sigma model and the filter's 3-sigma, the uncovered area by place, and the navigation error's
@@ -192,37 +153,34 @@ int run_simulate(const SimulateOptions& o) {
                            "; not simulated");
   }
   const sim::SurveyScenario scenario = scenario_of(mission, o.noise_scale);
-  // The lane model's plan (planner/system/lane_planning.hpp): flown beside the others, and a certified candidate of
-  // the coverage requirement.
+  // The lane model's plan (planner/system/lane_planning.hpp): with --lanes flown beside the others, and with a
+  // coverage requirement a certified candidate of it, as in `plan`.
   std::optional<system::LanePlan> lanes, lanes_turn_fixes;  // the second without mid-leg fixes, for comparison
-  if (o.lanes) {
-    lanes = system::plan_lanes(mission, o.planning_time_s / 2.0);
-    if (!lanes->solved) throw model::InputError(o.mission + ": --lanes: no layout of the lane model has a plan");
-    lanes_turn_fixes = system::plan_lanes(mission, o.planning_time_s / 2.0, 8, false);
+  std::vector<CertifiedPath> certified{{"certified_plan", final.path, ""}};
+  std::vector<CandidateNotApplicable> not_applicable;
+  if (o.lanes || mission.coverage_requirement) {
+    lanes = add_lane_candidate(mission, o.planning_time_s / 2.0, certified, not_applicable);
+    if (o.lanes && !lanes) throw model::InputError(o.mission + ": --lanes: " + not_applicable.back().reason);
   }
+  if (o.lanes) lanes_turn_fixes = system::plan_lanes(mission, o.planning_time_s / 2.0, 8, false);
   // A mission with a coverage requirement flies the path `plan` selects for it (the same runs on the
   // requirement's seeds, under the calibrated noise): the path an operator would fly.
   std::optional<CoverageSelection> selection;
   if (mission.coverage_requirement) {
-    std::vector<CandidateNotApplicable> not_applicable;
-    std::vector<CertifiedPath> certified{{"certified_plan", final.path, ""}};
-    if (lanes) certified.push_back({"lane_plan", lanes->path.path, kLanePlanBasis});
     plan_other_edge(mission, planning, certified, not_applicable);
     sim::MonteCarloConfig check{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
                                 threads_per_process(o.threads), true};
     check.ranks = process_ranks();
     check.deadline = limits.deadline_before(0.03);
     check.memory_limit_bytes = std::max<std::size_t>(limits.memory_left_bytes(), 1);
-    selection = select_for_coverage(coverage_candidates(mission, certified, not_applicable), std::move(not_applicable),
+    selection = select_for_coverage(coverage_candidates(certified), std::move(not_applicable),
                                     *mission.coverage_requirement, scenario_of(mission), check, o.target_failure_rate);
   }
   const CandidateVerdict* selected = selection ? selection->selected() : nullptr;
   const std::string planned_name = selected ? selected->name : "certified_plan";
   std::vector<sim::MonteCarloCase> cases{{"planned", selected ? selected->path : final.path}};
   if (o.baseline == "lawnmower") cases.push_back({"lawnmower", generator::lawnmower_path(mission)});
-  // A fixed pattern, not a plan of the planning system (generator/mid_leg_fixes.hpp): flown for comparison.
-  if (o.mid_leg_fixes) cases.push_back({"mid_leg_fixes", generator::mid_leg_fix_pattern(mission).path});
-  if (lanes) cases.push_back({"lane_plan", lanes->path.path});
+  if (o.lanes) cases.push_back({"lane_plan", lanes->path.path});
   if (lanes_turn_fixes && lanes_turn_fixes->solved)
     cases.push_back({"lane_plan_turn_fixes", lanes_turn_fixes->path.path});
 
@@ -340,9 +298,6 @@ void register_simulate_command(CLI::App& app, CommandAction& selected) {
                 "Also fly the lane model's plan (issue 15; docs/verification.md), the cheapest validated plan over "
                 "its layouts within --planning-time, as path lane_plan, and the same without mid-leg fixes as "
                 "lane_plan_turn_fixes");
-  cmd->add_flag("--mid-leg-fixes", options->mid_leg_fixes,
-                "Also fly the mid-leg-fix pattern (GPS fixes in the middle of the legs, equal overlap; not a plan "
-                "of the planning system) as path mid_leg_fixes");
   cmd->add_option("--target-failure-rate", options->target_failure_rate,
                   "State the claim 'at most this fraction of runs below 99.5 % (and below the coverage requirement's "
                   "threshold) at 95 % confidence': the runs it needs and whether each path supports it (e.g. 0.001)");

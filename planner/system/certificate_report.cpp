@@ -169,13 +169,14 @@ json optimality_summary(const json& certificate) {
                  "the start or the proving A*'s least open f, the larger)"},
                 {"task_plans", per_task}};
   }
-  return json{{"kind", "gap"},
-              {"gap", gap_known ? json(worst_gap) : json(nullptr)},
-              {"detail",
-               "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
-               "(cost - lower bound) / cost, the bound being the larger of the admissible h-max value at the initial state and "
-               "the least g + h left in the proving A*'s open list when it stopped"},
-              {"task_plans", per_task}};
+  return json{
+      {"kind", "gap"},
+      {"gap", gap_known ? json(worst_gap) : json(nullptr)},
+      {"detail",
+       "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
+       "(cost - lower bound) / cost, the bound being the larger of the admissible h-max value at the initial state and "
+       "the least g + h left in the proving A*'s open list when it stopped"},
+      {"task_plans", per_task}};
 }
 
 namespace {
@@ -233,7 +234,9 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const Frame fr{xmin, ymax, scale, 30.0};
   const double w = (xmax - xmin) * scale + 60.0, h = (ymax - ymin) * scale + 60.0;
   const bool checked = certificate.contains("model_check") && certificate["model_check"].contains("legs");
-  const double table_h = 230.0 + (certificate.contains("model_check") ? (checked ? 51.0 : 17.0) : 0.0),
+  const bool requirement = certificate.contains("coverage_requirement");
+  const double table_h = 230.0 + (certificate.contains("model_check") ? (checked ? 51.0 : 17.0) : 0.0) +
+                         (requirement ? 34.0 : 0.0),
                legend_w = 220.0;
   const double total_w = std::max(w + legend_w, 520.0);
   std::string s = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fmt("%.0f", total_w) + "\" height=\"" +
@@ -352,6 +355,14 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
            fmt(" against planned %.1f s", mc["planned_operation_time_s"].get<double>()) +
            fmt(" (%+.2f %%)", mc["time_error_percent"].get<double>()));
     }
+  }
+  // A coverage requirement: which certified candidate was selected, and why (planner/cli/coverage_selection.hpp).
+  if (requirement) {
+    const json& q = certificate["coverage_requirement"];
+    line("coverage requirement: " + q.value("verdict", std::string("?")) +
+         (q["selected"].is_string() ? ", selected " + q["selected"].get<std::string>() : std::string()) +
+         (q.contains("flown_path") ? ", flown " + q["flown_path"].get<std::string>() : std::string()));
+    line(q.value("why", std::string()));
   }
   s += "</svg>\n";
   return s;

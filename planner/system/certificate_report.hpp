@@ -33,6 +33,8 @@ void record_no_go(nlohmann::json& certificate, const NoGoPathCheck& no_go);
 // "proven" / "bounded" / "gap" with the summary's optimality object, from a certificate_json document.
 nlohmann::json optimality_summary(const nlohmann::json& certificate);
 
+// The report: the area, the swaths and the path, and a table of the certificate's verdicts (with a coverage
+// requirement in the certificate, the selection's verdict and why).
 std::string report_svg(const generator::Mission& mission, const SystemResult& result, const CoverageCheck& coverage,
                        const nlohmann::json& certificate);
 

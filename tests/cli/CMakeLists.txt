@@ -12,6 +12,7 @@ auvplan_add_test_executable(cli_tests
   campaign_plot_test.cpp
   campaign_results_test.cpp
   coverage_selection_test.cpp
+  lane_candidate_test.cpp
   model_check_test.cpp
   domain_command_test.cpp
   generate_command_test.cpp

@@ -14,13 +14,13 @@
 
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
+#include "planner/cli/lane_candidate.hpp"
 #include "planner/cli/sim_scenario.hpp"
 
 namespace auvplan::cli {
 namespace {
 
-// 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs, a mid-leg pattern of 4
-// (of 4 along the other edge too: 350 / 100 + 1).
+// 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs.
 generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0, bool fix_edge = true) {
   nlohmann::json j = nlohmann::json::parse(R"({
     "name": "small",
@@ -79,43 +79,18 @@ TEST_CASE("the verdict: the mean and the share of full runs, each at least what 
   CHECK(why == "no runs");
 }
 
-TEST_CASE("the candidates: the certified plan always, the mid-leg pattern when the mission allows it") {
+TEST_CASE("the candidates are the certified plans, each with what vouches for it") {
   const generator::Mission m = small_mission();
-  const generator::Path certified = generator::lawnmower_path(m);  // any path stands for the plan's here
-  std::vector<CandidateNotApplicable> skipped;
-  const std::vector<CertifiedPath> plans{{"certified_plan", certified, ""}};
-  const auto all = coverage_candidates(m, plans, skipped);
+  const generator::Path path = generator::lawnmower_path(m);  // any path stands for the plan's here
+  const auto all = coverage_candidates({{"certified_plan", path, ""}, {"lane_plan", path, "the lane model's"}});
   REQUIRE(all.size() == 2);
   CHECK(all[0].name == "certified_plan");
-  CHECK(all[0].path.duration_s() == certified.duration_s());
-  CHECK(all[1].name == "mid_leg_fixes");
-  CHECK(skipped.empty());
-
-  const auto no_gps = coverage_candidates(small_mission(false), plans, skipped);
-  CHECK(no_gps.size() == 1);
-  REQUIRE(skipped.size() == 1);
-  CHECK(skipped[0].reason == "the mission does not allow GPS fixes");
-  skipped.clear();
-  CHECK(coverage_candidates(small_mission(true, 1000.0), plans, skipped).size() == 1);
-  REQUIRE(skipped.size() == 1);
-  CHECK(skipped[0].reason == "the mission has data to hand over and the pattern has no communication stops");
-
-  // A mission that does not say along which edge: the pattern along the other one as well, turned by 90 degrees.
-  skipped.clear();
-  const generator::Mission free_edge = small_mission(true, 0.0, false);
-  const auto both = coverage_candidates(free_edge, plans, skipped);
-  REQUIRE(both.size() == 3);
-  CHECK(both[2].name == "mid_leg_fixes_other_edge");
-  CHECK(skipped.empty());
-  const auto first_leg = [](const generator::Path& p) {
-    for (const auto& s : p.segments)
-      if (s.activity == generator::Activity::Survey) return s;
-    return p.segments.front();
-  };
-  const auto a = first_leg(both[1].path), b = first_leg(both[2].path);
-  // Turned by 90 degrees, give or take the tilt of the tapered lanes (3 degrees here).
-  CHECK(std::abs(std::cos(a.start.heading_rad - b.start.heading_rad)) < 0.1);
-  CHECK(with_other_orientation(free_edge).parameters.legs_along ==
+  CHECK(all[0].path.duration_s() == path.duration_s());
+  CHECK(all[0].basis.find("validated and certified under the thesis's model") != std::string::npos);
+  CHECK(all[1].name == "lane_plan");
+  CHECK(all[1].basis == "the lane model's");
+  CHECK(coverage_candidates({}).empty());
+  CHECK(with_other_orientation(small_mission(true, 0.0, false)).parameters.legs_along ==
         generator::GeneratorParameters::LegsAlong::ShortestEdge);
 }
 
@@ -123,13 +98,19 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
   const generator::Mission m = small_mission();
   const sim::SurveyScenario scenario = scenario_of(m);
   sim::MonteCarloConfig config{0, 0, 2, false};
+  // Two real candidates: a plain lawnmower (no compensation: cheap, lanes open) and the lane model's plan.
   const generator::Path lawnmower = generator::lawnmower_path(m);
+  std::vector<CertifiedPath> certified{{"certified_plan", lawnmower, ""}};
+  std::vector<CandidateNotApplicable> lane_skipped;
+  REQUIRE(add_lane_candidate(m, 2.0, certified, lane_skipped));
+  REQUIRE(lane_skipped.empty());
+  REQUIRE(certified.size() == 2);
+  CHECK(certified[1].basis == kLanePlanBasis);
+  REQUIRE(lawnmower.duration_s() < certified[1].path.duration_s());
   const auto select = [&](const generator::CoverageRequirement& q, unsigned threads = 2) {
-    std::vector<CandidateNotApplicable> skipped;
     sim::MonteCarloConfig c = config;
     c.threads = threads;
-    return select_for_coverage(coverage_candidates(m, {{"certified_plan", lawnmower, ""}}, skipped), skipped, q,
-                               scenario, c);
+    return select_for_coverage(coverage_candidates(certified), {}, q, scenario, c);
   };
 
   const CoverageSelection easy = select(requirement(0.0, 0.0));
@@ -140,6 +121,8 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
   CHECK(easy.evaluated[0].summary.runs.front().seed == 11);
   CHECK(selection_json(easy)["verdict"] == "met");
   CHECK(selection_json(easy)["selected"] == "certified_plan");
+  CHECK(selection_json(easy)["admitted"].get<std::string>().find("certified plans only") == 0);
+  CHECK(selection_json(easy)["why"].get<std::string>().find("certified_plan: the cheapest certified candidate") == 0);
 
   // More than any path can reach (a mission file cannot say it; the check does not care).
   const generator::CoverageRequirement impossible = requirement(100.001, 0.0);
@@ -147,7 +130,7 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
   CHECK_FALSE(none.selected());
   REQUIRE(none.evaluated.size() == 2);
   CHECK(none.evaluated[0].planned_operation_time_s < none.evaluated[1].planned_operation_time_s);
-  CHECK(none.evaluated[1].name == "mid_leg_fixes");
+  CHECK(none.evaluated[1].name == "lane_plan");
   for (const auto& v : none.evaluated) {
     CHECK_FALSE(v.meets);
     CHECK(v.runs_full <= 8);
@@ -157,34 +140,39 @@ TEST_CASE("selection flies the cheapest first and stops at the first that meets 
   const nlohmann::json j = selection_json(none);
   CHECK(j["verdict"] == "not met");
   CHECK(j["selected"].is_null());
+  CHECK(j["why"] == "no certified candidate flown meets the requirement");
   CHECK(j["candidates"].size() == 2);
   CHECK(j["requirement"]["seed"] == 11);
 
-  // The requirement the pattern meets and the lawnmower does not (its mean over these 8 runs is below the pattern's):
-  // a mean between the two.
+  // The requirement the lane plan meets and the lawnmower does not (its lanes open by the growth it does not
+  // compensate): a mean between the two.
   const double lawnmower_mean = 100.0 * none.evaluated[0].summary.coverage_mean;
-  const double pattern_mean = 100.0 * none.evaluated[1].summary.coverage_mean;
-  REQUIRE(lawnmower_mean < pattern_mean);
-  const CoverageSelection between = select(requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0));
+  const double lane_mean = 100.0 * none.evaluated[1].summary.coverage_mean;
+  REQUIRE(lawnmower_mean < lane_mean);
+  const CoverageSelection between = select(requirement(0.5 * (lawnmower_mean + lane_mean), 0.0));
   REQUIRE(between.selected());
-  CHECK(between.selected()->name == "mid_leg_fixes");
+  CHECK(between.selected()->name == "lane_plan");
   CHECK(between.evaluated.size() == 2);
   CHECK_FALSE(between.evaluated[0].meets);
 
-  // A time bound below the pattern's planned time: the pattern is not flown, and says why.
-  generator::CoverageRequirement bounded = requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0);
+  // A time bound below the lane plan's planned time: it is not flown, and says why.
+  generator::CoverageRequirement bounded = requirement(0.5 * (lawnmower_mean + lane_mean), 0.0);
   bounded.max_operation_time_s =
       0.5 * (none.evaluated[0].planned_operation_time_s + none.evaluated[1].planned_operation_time_s);
   const CoverageSelection capped = select(bounded);
   CHECK_FALSE(capped.selected());
   CHECK(capped.evaluated.size() == 1);
   REQUIRE(capped.not_applicable.size() == 1);
-  CHECK(capped.not_applicable[0].name == "mid_leg_fixes");
+  CHECK(capped.not_applicable[0].name == "lane_plan");
   CHECK(capped.not_applicable[0].reason.find(" s > max_operation_time_s ") != std::string::npos);
   CHECK(selection_json(capped)["requirement"]["max_operation_time_s"] == *bounded.max_operation_time_s);
+  REQUIRE(capped.cheapest_over_time_bound_s);
+  CHECK(*capped.cheapest_over_time_bound_s == none.evaluated[1].planned_operation_time_s);
+  CHECK(selection_json(capped)["why"].get<std::string>().find(
+            "no certified candidate flown meets the requirement; the cheapest above max_operation_time_s ") == 0);
 
   // The same seeds give the same numbers on any thread count.
-  const CoverageSelection one_thread = select(requirement(0.5 * (lawnmower_mean + pattern_mean), 0.0), 1);
+  const CoverageSelection one_thread = select(requirement(0.5 * (lawnmower_mean + lane_mean), 0.0), 1);
   REQUIRE(one_thread.evaluated.size() == 2);
   for (std::size_t i = 0; i < 2; ++i) {
     CHECK(one_thread.evaluated[i].summary.coverage_mean == between.evaluated[i].summary.coverage_mean);
@@ -197,8 +185,8 @@ TEST_CASE("a limit that stops the runs claims nothing about the requirement") {
   config.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
   std::vector<CandidateNotApplicable> skipped;
   const CoverageSelection s =
-      select_for_coverage(coverage_candidates(m, {{"certified_plan", generator::lawnmower_path(m), ""}}, skipped),
-                          skipped, requirement(0.0, 0.0), scenario_of(m), config);
+      select_for_coverage(coverage_candidates({{"certified_plan", generator::lawnmower_path(m), ""}}), skipped,
+                          requirement(0.0, 0.0), scenario_of(m), config);
   CHECK(s.stopped_by_limit);
   CHECK_FALSE(s.selected());
   CHECK(s.evaluated.empty());

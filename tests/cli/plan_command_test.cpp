@@ -135,7 +135,7 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
     "coverage_requirement": {"mean_percent": 100, "full_threshold_percent": 100, "full_runs_percent": 100,
                              "runs": 6, "seed": 5}})");
-  if (data) {  // the pattern cannot hand data over, and the certified plan is planned longer than the bound
+  if (data) {  // the lane model cannot hand data over, and the certified plan is planned longer than the bound
     j["data"] = {{"per_leg_bytes", 1000}};
     j["coverage_requirement"]["max_operation_time_s"] = 1000;
   }
@@ -192,11 +192,24 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
   const std::string selected = summary["coverage_requirement"]["selected"];
   CHECK(selected == candidates.back()["name"].get<std::string>());
   CHECK(requirement["flown_path"] == selected);
-  if (selected == "mid_leg_fixes") {
-    // The path to fly is written beside the certified plan's, which stays as it is.
+  // Only certified plans are candidates: the mid-leg pattern is one of the lane model's plans now, not a path of its
+  // own.
+  for (const auto& c : candidates) {
+    CHECK((c["name"] == "certified_plan" || c["name"] == "lane_plan"));
+    CHECK(c["basis"].get<std::string>().find("validated") != std::string::npos);
+  }
+  CHECK(requirement["admitted"].get<std::string>().find("certified plans only") == 0);
+  CHECK(requirement["why"].get<std::string>().find(selected + ": the cheapest certified candidate") == 0);
+  if (selected == "lane_plan") {
+    // The lane plan to fly is written beside the certified plan's, which stays as it is, and validates from its files.
     CHECK(candidates.back()["coverage_mean"].get<double>() >= 99.99);
     CHECK(read_json(dir + "/selected_path.geojson")["type"] == "FeatureCollection");
     CHECK(std::filesystem::exists(dir + "/selected_actions.json"));
+    CHECK(requirement["lane_plan"]["validation"]["result"].get<std::string>().find("valid, metric = ") == 0);
+    const auto v = run_auvplan(
+        {"validate", dir + "/selected_domain.pddl", dir + "/selected_problem.pddl", dir + "/selected_plan.pddl"});
+    CAPTURE(v.out);
+    CHECK(v.exit_code == 0);
   } else {
     CHECK(selected == "certified_plan");
     CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
@@ -225,10 +238,13 @@ TEST_CASE("plan with a coverage requirement no candidate meets: exit 1, the reas
   const auto requirement = read_json(dir + "/certificate.json")["coverage_requirement"];
   CHECK(requirement["candidates"].empty());  // nothing is flown
   REQUIRE(requirement["not_applicable"].size() == 2);
-  CHECK(requirement["not_applicable"][0]["name"] == "mid_leg_fixes");
+  CHECK(requirement["not_applicable"][0]["name"] == "lane_plan");
+  CHECK(requirement["not_applicable"][0]["reason"].get<std::string>().find("/data/per_leg_bytes") != std::string::npos);
   CHECK(requirement["not_applicable"][1]["name"] == "certified_plan");
   CHECK(requirement["not_applicable"][1]["reason"].get<std::string>().find("> max_operation_time_s 1000.0 s") !=
         std::string::npos);
+  CHECK(requirement["why"].get<std::string>().find("no certified candidate was flown; the cheapest above "
+                                                   "max_operation_time_s 1000.0 s is planned at ") == 0);
   CHECK(requirement["flown_path"] == "certified_plan");
   CHECK_FALSE(std::filesystem::exists(dir + "/selected_path.geojson"));
   CHECK(std::filesystem::exists(dir + "/path.geojson"));

@@ -11,7 +11,6 @@ auvplan_add_test_executable(generator_tests
   imc_plan_test.cpp
   lane_problem_test.cpp
   lawnmower_test.cpp
-  mid_leg_fixes_test.cpp
   mission_adversarial_test.cpp
   mission_areas_test.cpp
   mission_domain_test.cpp

@@ -128,6 +128,9 @@ TEST_CASE("lane problem: what the lane model does not cover yet is refused, nami
   m.contacts.push_back({"c0", {100.0, 100.0}, 2.0, 0.0});
   CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/contacts"), model::InputError);
   m = coverage_example();
+  m.data_per_leg_bytes = 1000.0;  // handed over at a GPS fix, but no move follows the last leg
+  CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/data/per_leg_bytes"), model::InputError);
+  m = coverage_example();
   CHECK_THROWS_WITH_AS(generate_lane_problem(m, {LaneLayoutOptions::Split::Joined, -1}),
                        doctest::Contains("/generator/lanes/extra_legs"), model::InputError);
 }

@@ -1,0 +1,96 @@
+#include "planner/cli/lane_candidate.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "model/error.hpp"
+#include "model/pddl_reader.hpp"
+#include "model/pddl_writer.hpp"
+#include "model/survey_domain.hpp"
+#include "verify/plan_file.hpp"
+#include "verify/validator.hpp"
+
+namespace auvplan::cli {
+
+const char* const kLanePlanBasis =
+    "a plan of the lane model (model/survey_lanes.hpp): validated against its problem by the exact validator, every "
+    "lane closed under the neighbour-relative 3-sigma; the domain's invariants proven (proofs/survey_lanes), its "
+    "optimality claim checked by the certificate checker where the search made one";
+
+std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mission, double time_limit_s,
+                                                   std::vector<CertifiedPath>& certified,
+                                                   std::vector<CandidateNotApplicable>& not_applicable) {
+  const std::string name = "lane_plan";
+  try {
+    system::LanePlan plan = system::plan_lanes(mission, time_limit_s);
+    if (!plan.solved) {
+      not_applicable.push_back({name, "no layout of the lane model has a plan within its planning time"});
+      return std::nullopt;
+    }
+    certified.push_back({name, plan.path.path, kLanePlanBasis});
+    return plan;
+  } catch (const model::InputError& e) {
+    not_applicable.push_back({name, std::string("the lane model does not cover the mission: ") + e.what()});
+    return std::nullopt;
+  }
+}
+
+namespace {
+
+std::string step_text(const generator::PlanStep& s) {
+  std::string text = "(" + s.schema;
+  for (const std::string& a : s.arguments) text += " " + a;
+  return text + ")";
+}
+
+}  // namespace
+
+nlohmann::json lane_plan_json(const system::LanePlan& l) {
+  nlohmann::json tried = nlohmann::json::array();
+  for (const system::LaneLayoutTried& t : l.tried) {
+    tried.push_back(
+        {{"split", t.layout.split == generator::LaneLayoutOptions::Split::Joined ? "joined" : "parallel"},
+         {"legs", t.legs},
+         {"legs_along",
+          t.legs_along == generator::GeneratorParameters::LegsAlong::LongestEdge ? "longest_edge" : "shortest_edge"},
+         {"mid_leg_fixes", t.layout.mid_leg_fixes},
+         {"status", system::to_string(t.status)},
+         {"cost", t.cost},
+         {"optimal", t.optimal},
+         {"certificate", t.certificate},
+         {"time_s", t.time_s}});
+  }
+  nlohmann::json steps = nlohmann::json::array();
+  for (const generator::PlanStep& s : l.steps) steps.push_back(step_text(s));
+  return {{"solved", true},
+          {"cost", l.cost},
+          {"validated", true},
+          {"chosen", l.chosen},
+          {"legs", l.problem.data.legs.size()},
+          {"fixes_mid_leg", l.fixes_mid_leg},
+          {"fixes_in_turns", l.fixes_in_turns},
+          {"path_duration_s", l.path.path.duration_s()},
+          {"layouts", tried},
+          {"plan", steps}};
+}
+
+LanePlanFiles lane_plan_files(const system::LanePlan& l) {
+  LanePlanFiles files;
+  const model::Domain domain = model::survey_domain(l.problem.options);
+  files.domain = model::write_domain(domain);
+  files.problem = model::write_problem(l.problem.problem, domain);
+  std::string body;
+  for (const generator::PlanStep& s : l.steps) body += step_text(s) + "\n";
+  // The text written is the text validated: the three files parsed back, not the structures in memory.
+  const model::Domain read = model::read_domain(files.domain, "selected_domain.pddl");
+  verify::ValidationOptions options;
+  options.keep_trace = false;
+  const verify::ValidationResult v =
+      verify::validate(read, model::read_problem(files.problem, read, "selected_problem.pddl"),
+                       verify::parse_plan(body, "selected_plan.pddl"), options);
+  files.valid = v.valid;
+  files.validation = v.summary();
+  files.plan = "; lane-model plan for problem " + l.problem.problem.name + " (" + files.validation + ")\n" + body;
+  return files;
+}
+
+}  // namespace auvplan::cli
