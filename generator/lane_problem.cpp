@@ -1,5 +1,7 @@
 #include "generator/lane_problem.hpp"
 
+#include "generator/revisit_planner.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -8,6 +10,7 @@
 
 #include "generator/dubins.hpp"
 #include "generator/gps_path.hpp"
+#include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
 #include "generator/survey_planner.hpp"
 #include "generator/uncertainty.hpp"
@@ -23,7 +26,6 @@ void refuse_unsupported(const Mission& m) {
   };
   if (m.parameters.decomposition == GeneratorParameters::Decomposition::Cells) no("/generator/decomposition", "cells");
   if (!m.no_go.empty()) no("/no_go", "no-go zones");
-  if (!m.contacts.empty()) no("/contacts", "revisits of contacts");
   if (!m.comm_areas.empty()) no("/comm_areas", "communication areas");
   // The layout's moves end at the last leg: its data could never be handed over, so every problem would be unsolvable.
   if (m.data_per_leg_bytes > 0.0) no("/data/per_leg_bytes", "data to hand over");
@@ -107,6 +109,8 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
   layout.legs.clear();
   layout.transits.clear();
   layout.gps_transits.clear();
+  layout.revisit_areas = revisit_areas(m);
+  layout.revisits.clear();
   std::vector<model::SurveyProblemData::LaneLeg> lanes;
   double longest = 0.0;
   for (int i = 0; i < legs; ++i) {
@@ -134,6 +138,9 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
       layout.gps_transits.push_back(
           {previous_end, from, "", gps.time_s, gps.reset_uncertainty_m, gps.length_m, gps.helix(), {}});
     }
+    // A revisit of each contact cluster in the turn: a fix like the GPS one, at the cost of the detour.
+    for (const RevisitArea& area : layout.revisit_areas)
+      layout.revisits.push_back(revisit_move(layout, area, previous_end, from, m));
 
     const EndOverlaps& start_end = forward ? at_0 : at_length;
     const EndOverlaps& finish_end = forward ? at_length : at_0;
@@ -171,6 +178,7 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
   p.max_uncertainty = down(cap);
   for (std::size_t i = 0; i < lanes.size(); ++i) p.legs[i].lane = lanes[i];
   for (auto& t : p.gps_transits) t.lane_slope = up(rss_slope(t.uncertainty_m.value(), rounded_cap));
+  for (auto& t : p.revisits) t.lane_slope = up(rss_slope(t.uncertainty_m.value(), rounded_cap));
   const bool last_forward = (legs - 1) % 2 == 0;
   p.lane_far_edge.start = down((last_forward ? at_0 : at_length).edge);
   p.lane_far_edge.end = down((last_forward ? at_length : at_0).edge);

@@ -9,9 +9,10 @@
 // - Joined: each lane's overlap split between its ends in proportion to what the lane must absorb there with a fix
 //   in the middle of every leg (the lane model's steady state: the turn's growth at the end a turn joins, the fix's
 //   independent errors at the far end), the edges sharing what the lanes leave; the legs are slightly tilted.
-// The moves: start -> the first leg, each leg's end -> the next leg's start, as a Dubins transit and, with GPS
-// allowed, as a GPS transit (gps_path.hpp); every leg offers a mid-leg fix: the loop from its middle to the surface
-// and back onto its line, its time the largest over the restart distances the domain's horizon allows.
+// The moves: start -> the first leg, each leg's end -> the next leg's start, as a Dubins transit, with GPS allowed
+// as a GPS transit (gps_path.hpp), and through each contact cluster's revisit area (revisit_planner.hpp: the same
+// areas, fused fix and detour as the thesis's revisits); every leg offers a mid-leg fix: the loop from its middle to
+// the surface and back onto its line, its time the largest over the restart distances the domain's horizon allows.
 // Numbers are rounded safely (rounding.hpp): overlaps down; lengths, growths, times and reset uncertainties up.
 #include "generator/mission.hpp"
 #include "generator/problem_generator.hpp"
@@ -26,7 +27,7 @@ struct LaneLayoutOptions {
 };
 
 // Throws model::InputError naming the field for what the lane model does not cover yet: a decomposed area (cells,
-// holes, no-go zones, several areas), contacts (revisits), communication areas, data to hand over.
+// holes, no-go zones, several areas), communication areas, data to hand over.
 GeneratedProblem generate_lane_problem(const Mission& mission, const LaneLayoutOptions& options = {});
 
 }  // namespace auvplan::generator

@@ -12,7 +12,9 @@
 namespace auvplan::generator {
 namespace {
 
-double angle_difference(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi)); }
+double angle_difference(double a, double b) {
+  return std::abs(std::remainder(a - b, 2.0 * std::numbers::pi));
+}
 
 double mean_heading(const std::vector<Contact>& contacts, const std::vector<std::size_t>& members) {
   double s = 0.0, c = 0.0;
@@ -136,30 +138,39 @@ RevisitArea revisit_area(const ContactCluster& cluster, const Mission& m, const 
   return area;
 }
 
-void plan_revisits(SurveyLayout& layout, const Mission& m) {
-  layout.revisit_areas.clear();
-  layout.revisits.clear();
+std::vector<RevisitArea> revisit_areas(const Mission& m) {
+  std::vector<RevisitArea> areas;
   const auto clusters = cluster_contacts(m.contacts, m.parameters.cluster_max_length_m,
                                          m.parameters.cluster_max_angle_rad, 2.0 * m.sonar_range_per_side_m);
+  for (std::size_t c = 0; c < clusters.size(); ++c)
+    areas.push_back(revisit_area(clusters[c], m, "r" + std::to_string(c)));
+  return areas;
+}
+
+Move revisit_move(const SurveyLayout& layout, const RevisitArea& area, const std::string& from, const std::string& to,
+                  const Mission& m) {
   const double rho = m.vehicle.min_turn_radius_m;
-  for (std::size_t c = 0; c < clusters.size(); ++c) {
-    const RevisitArea area = revisit_area(clusters[c], m, "r" + std::to_string(c));
-    layout.revisit_areas.push_back(area);
+  const DubinsPath in = dubins_shortest(layout.departure_pose(from, m.start), area.entry, rho);
+  const DubinsPath out = dubins_shortest(area.exit, layout.arrival_pose(to, m.start), rho);
+  Move move;
+  move.from = from;
+  move.to = to;
+  move.via = area.name;
+  move.length_m = in.length_m() + area.length_m + out.length_m();
+  move.time_s =
+      (in.length_m() + out.length_m()) / m.vehicle.transit_speed_mps + area.length_m / m.vehicle.survey_speed_mps;
+  move.uncertainty_m = area.fix_uncertainty_m + growth_m(m.navigation, area.length_m - area.fix_along_m, 0.0) +
+                       growth_m(m.navigation, out);
+  return move;
+}
+
+void plan_revisits(SurveyLayout& layout, const Mission& m) {
+  layout.revisit_areas = revisit_areas(m);
+  layout.revisits.clear();
+  for (const RevisitArea& area : layout.revisit_areas) {
     const Point2 entry{area.entry.x_m, area.entry.y_m}, exit{area.exit.x_m, area.exit.y_m};
-    for (const auto& [from, to] : via_pairs(layout, entry, exit, m.parameters.nearest_connections)) {
-      const DubinsPath in = dubins_shortest(layout.departure_pose(from, m.start), area.entry, rho);
-      const DubinsPath out = dubins_shortest(area.exit, layout.arrival_pose(to, m.start), rho);
-      Move move;
-      move.from = from;
-      move.to = to;
-      move.via = area.name;
-      move.length_m = in.length_m() + area.length_m + out.length_m();
-      move.time_s = (in.length_m() + out.length_m()) / m.vehicle.transit_speed_mps +
-                    area.length_m / m.vehicle.survey_speed_mps;
-      move.uncertainty_m = area.fix_uncertainty_m +
-                           growth_m(m.navigation, area.length_m - area.fix_along_m, 0.0) + growth_m(m.navigation, out);
-      layout.revisits.push_back(move);
-    }
+    for (const auto& [from, to] : via_pairs(layout, entry, exit, m.parameters.nearest_connections))
+      layout.revisits.push_back(revisit_move(layout, area, from, to, m));
   }
 }
 

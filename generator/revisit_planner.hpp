@@ -33,6 +33,14 @@ double fused_uncertainty_m(const std::vector<double>& contact_uncertainties_m);
 
 RevisitArea revisit_area(const ContactCluster& cluster, const Mission& mission, const std::string& name);
 
+// The mission's contacts clustered into revisit areas r0, r1, ...
+std::vector<RevisitArea> revisit_areas(const Mission& mission);
+
+// The move from -> to through `area`: Dubins into its entry, the straight crossing, Dubins from its exit; the
+// uncertainty it leaves at `to` (the fused fix plus the growth after the last contact).
+Move revisit_move(const SurveyLayout& layout, const RevisitArea& area, const std::string& from, const std::string& to,
+                  const Mission& mission);
+
 // Fills layout.revisit_areas (r0, r1, ...) and layout.revisits.
 void plan_revisits(SurveyLayout& layout, const Mission& mission);
 

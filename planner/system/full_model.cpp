@@ -26,12 +26,7 @@ using generator::Point2;
 using generator::Pose2;
 using generator::SurveyLayout;
 
-MissionAreas::MissionAreas(const Mission& m) {
-  const auto clusters = generator::cluster_contacts(m.contacts, m.parameters.cluster_max_length_m,
-                                                    m.parameters.cluster_max_angle_rad, 2.0 * m.sonar_range_per_side_m);
-  for (std::size_t c = 0; c < clusters.size(); ++c) {
-    revisit.push_back(generator::revisit_area(clusters[c], m, "r" + std::to_string(c)));
-  }
+MissionAreas::MissionAreas(const Mission& m) : revisit(generator::revisit_areas(m)) {
   for (std::size_t i = 0; i < m.comm_areas.size(); ++i) comm.push_back(generator::comm_centre(m.comm_areas[i], i));
 }
 

@@ -55,8 +55,8 @@ TEST_CASE("the lane plan is a certified candidate where the lane model covers th
 
 TEST_CASE("a mission the lane model does not cover: the lane plan is not applicable, with the reason") {
   nlohmann::json j = small_mission_json();
-  j["contacts"] = {{{"name", "c0"}, {"position", {60, -70}}, {"uncertainty_m", 1.5}, {"heading_deg", 90}}};
-  const generator::Mission m = generator::parse_mission(j.dump(), "contact.json");
+  j["generator"]["decomposition"] = "cells";
+  const generator::Mission m = generator::parse_mission(j.dump(), "cells.json");
   std::vector<CertifiedPath> certified;
   std::vector<CandidateNotApplicable> skipped;
   CHECK_FALSE(add_lane_candidate(m, 1.0, certified, skipped));
@@ -64,7 +64,7 @@ TEST_CASE("a mission the lane model does not cover: the lane plan is not applica
   REQUIRE(skipped.size() == 1);
   CHECK(skipped[0].name == "lane_plan");
   CHECK(skipped[0].reason.find("the lane model does not cover the mission: ") == 0);
-  CHECK(skipped[0].reason.find("contacts") != std::string::npos);
+  CHECK(skipped[0].reason.find("/generator/decomposition") != std::string::npos);
 }
 
 TEST_CASE("the selected lane plan's files: validated from the text, and by `auvplan validate` too") {

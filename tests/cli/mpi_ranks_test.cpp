@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,8 @@ ProgramResult run_mpi(int ranks, const std::vector<std::string>& arguments) {
 nlohmann::json without_timings(const std::string& text) {
   nlohmann::json j = nlohmann::json::parse(text);
   for (const char* key : {"wall_s", "time_s", "peak_rss_mib", "accounted_mib"}) j.erase(key);
+  if (j.contains("lane_plan"))  // each layout's Task Planner call is timed
+    for (auto& layout : j["lane_plan"]["layouts"]) layout.erase("time_s");
   return j;
 }
 
@@ -63,8 +66,13 @@ TEST_CASE("mpirun -np 2 auvplan simulate gives the single process's JSON, apart 
 }
 
 TEST_CASE("mpirun -np 2: the coverage-requirement check and its claim are the single process's") {
+  // The requirement without its time bound, so that the certified candidates are flown (every one is planned above
+  // the example's 3062 s).
+  std::ifstream in(example("coverage-600x350-requirement.json"));
+  nlohmann::json mission = nlohmann::json::parse(in);
+  mission["coverage_requirement"].erase("max_operation_time_s");
   const std::vector<std::string> args{"simulate",
-                                      example("coverage-600x350-requirement.json"),
+                                      auvplan::cli_test::temporary_file("requirement-unbounded.json", mission.dump()),
                                       "--runs",
                                       "2",
                                       "--threads",
@@ -79,6 +87,7 @@ TEST_CASE("mpirun -np 2: the coverage-requirement check and its claim are the si
   REQUIRE(spread.exit_code == 0);
   const nlohmann::json j = without_timings(spread.out);
   CHECK(j == without_timings(alone.out));
+  CHECK_FALSE(j["coverage_requirement"]["candidates"].empty());
   CHECK(j["coverage_requirement"]["statistical_claim"]["runs_needed"] == 2995);
   CHECK(j["statistical_claim"]["runs_needed"] == 2995);
 }

@@ -45,11 +45,11 @@ TEST_CASE("simulate --lanes flies the lane model's plans beside the planned path
 }
 
 TEST_CASE("simulate --lanes on a mission the lane model does not cover: exit 2, naming the field") {
-  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/revisit-small-far.json";
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/harbour-l-806x890.json";
   const auto r = run_auvplan({"simulate", mission, "--runs", "1", "--lanes", "--json"});
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("--lanes: the lane model does not cover the mission") != std::string::npos);
-  CHECK(r.err.find("/contacts") != std::string::npos);
+  CHECK(r.err.find("/generator/decomposition") != std::string::npos);
 }
 
 }  // namespace

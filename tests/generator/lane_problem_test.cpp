@@ -3,12 +3,15 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <string>
 
 #include "generator/gps_path.hpp"
 #include "generator/path_planner.hpp"
 #include "model/error.hpp"
+#include "model/pddl_writer.hpp"
+#include "model/survey_domain.hpp"
 
 namespace auvplan::generator {
 namespace {
@@ -125,14 +128,44 @@ TEST_CASE("lane problem: a mid-leg fix is flown as half, GPS loop back over the 
 
 TEST_CASE("lane problem: what the lane model does not cover yet is refused, naming the field") {
   Mission m = coverage_example();
-  m.contacts.push_back({"c0", {100.0, 100.0}, 2.0, 0.0});
-  CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/contacts"), model::InputError);
+  m.parameters.decomposition = GeneratorParameters::Decomposition::Cells;
+  CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/generator/decomposition"), model::InputError);
   m = coverage_example();
   m.data_per_leg_bytes = 1000.0;  // handed over at a GPS fix, but no move follows the last leg
   CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/data/per_leg_bytes"), model::InputError);
   m = coverage_example();
   CHECK_THROWS_WITH_AS(generate_lane_problem(m, {LaneLayoutOptions::Split::Joined, -1}),
                        doctest::Contains("/generator/lanes/extra_legs"), model::InputError);
+}
+
+TEST_CASE(
+    "lane problem with contacts: a revisit of each cluster in every turn, a reset with its root-sum-square slope") {
+  Mission m = coverage_example();
+  m.contacts.push_back({"c0", {640.0, 175.0}, 1.0, std::numbers::pi / 2.0});  // beyond the legs' far ends
+  m.contacts.push_back({"c1", {-40.0, 175.0}, 1.0, std::numbers::pi / 2.0});  // and beyond their near ends
+  const GeneratedProblem g = generate_lane_problem(m);
+  REQUIRE(g.layout.revisit_areas.size() == 2);  // 680 m apart: two clusters
+  const std::size_t legs = g.data.legs.size();
+  REQUIRE(legs == 4);
+  // Into every leg (from the start, then from the previous leg's end) through each area: nothing else.
+  REQUIRE(g.data.revisits.size() == 2 * legs);
+  std::set<std::string> into;
+  for (std::size_t k = 0; k < g.data.revisits.size(); ++k) {
+    const auto& r = g.data.revisits[k];
+    const std::size_t leg = k / 2;
+    CHECK(r.to == g.data.legs[leg].a);
+    CHECK(r.from == (leg == 0 ? std::string("start") : g.data.legs[leg - 1].b));
+    CHECK(r.via == g.layout.revisit_areas[k % 2].name);
+    // The fused fix (1 m) and the growth after the contact: above the fix, below a swath.
+    CHECK(value(r.uncertainty_m) > 1.0);
+    CHECK(value(r.uncertainty_m) < 100.0);
+    CHECK(value(r.lane_slope) > 0.0);
+    CHECK(value(r.lane_slope) <= 1.0);
+    into.insert(r.to);
+  }
+  CHECK(into.size() == legs);
+  const std::string pddl = model::write_problem(g.problem, model::survey_domain(g.options));
+  CHECK(pddl.find("(= (lane_slope_revisit wp1 wp3 r") != std::string::npos);
 }
 
 }  // namespace

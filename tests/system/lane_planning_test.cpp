@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <numbers>
 #include <string>
 
 #include "model/survey_domain.hpp"
@@ -84,6 +85,39 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
   // thesis's model; `plan`'s model check measures the same on its plans, docs/system.md).
   CHECK(p.path.path.duration_s() == doctest::Approx(3976.4).epsilon(1e-3));
   CHECK(p.path.path.duration_s() < 1.01 * p.cost);
+}
+
+TEST_CASE(
+    "lanes: the planner takes a revisit in a turn where it is cheaper than the GPS fix, and not where it is not") {
+  generator::Mission m = generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/coverage-600x350.json");
+  const LanePlan without = plan_lanes(m, 8.0);
+  REQUIRE(without.solved);
+  CHECK(without.cost == doctest::Approx(4238.04));
+  const auto revisits = [](const LanePlan& p) {
+    return std::count_if(p.steps.begin(), p.steps.end(),
+                         [](const generator::PlanStep& s) { return s.schema == "transit_revisit"; });
+  };
+  // Contacts just beyond the legs' ends, on the area's centre line: a crossing there replaces a GPS fix in a turn.
+  generator::Mission near = m;
+  near.contacts.push_back({"c0", {640.0, 175.0}, 1.0, std::numbers::pi / 2.0});
+  near.contacts.push_back({"c1", {-40.0, 175.0}, 1.0, std::numbers::pi / 2.0});
+  const LanePlan with = plan_lanes(near, 30.0);  // each call ends when its search is exhausted (0.01-0.1 s here)
+  REQUIRE(with.solved);
+  double longest = 0.0;
+  for (const LaneLayoutTried& t : with.tried) longest = std::max(longest, t.time_s);
+  CAPTURE(longest);
+  CHECK(revisits(with) == 2);  // in two of the four turns of the 5 legs along the 600 m edge
+  CHECK(with.cost == doctest::Approx(4215.82));
+  CHECK(with.cost < without.cost);
+  CHECK(with.tried[with.chosen].optimal);
+  CHECK(with.tried[with.chosen].certificate == "certified");
+  // A contact 1.5 km away: the detour costs more than any fix it replaces.
+  generator::Mission far = m;
+  far.contacts.push_back({"c0", {300.0, 1500.0}, 1.0, 0.0});
+  const LanePlan ignored = plan_lanes(far, 8.0);
+  REQUIRE(ignored.solved);
+  CHECK(revisits(ignored) == 0);
+  CHECK(ignored.cost == doctest::Approx(without.cost));
 }
 
 }  // namespace
