@@ -13,8 +13,9 @@ namespace auvplan::cli {
 
 const char* const kLanePlanBasis =
     "a plan of the lane model (model/survey_lanes.hpp): validated against its problem by the exact validator, every "
-    "lane closed under the neighbour-relative 3-sigma; the domain's invariants proven (proofs/survey_lanes), its "
-    "optimality claim checked by the certificate checker where the search made one";
+    "lane closed under the neighbour-relative 3-sigma, the problem's overlaps measured against its layout; the "
+    "domain's invariants proven (proofs/survey_lanes), its optimality claim checked by the certificate checker where "
+    "the search made one";
 
 std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mission, double time_limit_s,
                                                    std::vector<CertifiedPath>& certified,
@@ -24,6 +25,11 @@ std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mis
     system::LanePlan plan = system::plan_lanes(mission, time_limit_s);
     if (!plan.solved) {
       not_applicable.push_back({name, "no layout of the lane model has a plan within its planning time"});
+      return std::nullopt;
+    }
+    if (!plan.geometry.holds) {  // a generator error: the problem's overlaps are not the layout's
+      not_applicable.push_back(
+          {name, "the lane problem's overlaps do not hold against its layout: " + plan.geometry.first_violation});
       return std::nullopt;
     }
     certified.push_back({name, plan.path.path, kLanePlanBasis});
@@ -43,6 +49,16 @@ std::string step_text(const generator::PlanStep& s) {
 }
 
 }  // namespace
+
+nlohmann::json lane_geometry_json(const system::LaneGeometryCheck& c) {
+  return {{"holds", c.holds},
+          {"overlaps_checked", c.overlaps_checked},
+          {"least_margin_m", c.least_margin_m},
+          {"first_violation", c.first_violation},
+          {"method",
+           "each stated lane_overlap_* / lane_edge_* against the overlap measured from the layout's waypoints "
+           "(planner/system/lane_geometry_check.hpp)"}};
+}
 
 nlohmann::json lane_plan_json(const system::LanePlan& l) {
   nlohmann::json tried = nlohmann::json::array();
@@ -68,6 +84,8 @@ nlohmann::json lane_plan_json(const system::LanePlan& l) {
           {"legs", l.problem.data.legs.size()},
           {"fixes_mid_leg", l.fixes_mid_leg},
           {"fixes_in_turns", l.fixes_in_turns},
+          {"revisits", l.revisits},
+          {"lane_geometry", lane_geometry_json(l.geometry)},
           {"path_duration_s", l.path.path.duration_s()},
           {"layouts", tried},
           {"plan", steps}};

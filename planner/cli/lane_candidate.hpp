@@ -17,9 +17,10 @@ namespace auvplan::cli {
 // What vouches for a lane plan besides the simulation.
 extern const char* const kLanePlanBasis;
 
-// The lane model's plan within `time_limit_s`, added to `certified` as "lane_plan"; a mission the lane model does
-// not cover (cells, no-go zones, contacts, communication areas) or no layout with a plan is added to
-// `not_applicable` with the reason instead, and nothing is returned.
+// The lane model's plan within `time_limit_s`, added to `certified` as "lane_plan". A mission the lane model does
+// not cover (cells, no-go zones, communication areas, data to hand over), no layout with a plan, or a problem whose
+// overlaps do not hold against its layout is added to `not_applicable` with the reason instead, and nothing is
+// returned.
 std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mission, double time_limit_s,
                                                    std::vector<CertifiedPath>& certified,
                                                    std::vector<CandidateNotApplicable>& not_applicable);
@@ -27,6 +28,9 @@ std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mis
 // The plan as `simulate` and certificate.json report it: the layouts tried, each with its status, cost, optimality
 // and certificate result; the legs, the fixes, the plan's steps.
 nlohmann::json lane_plan_json(const system::LanePlan& plan);
+
+// The geometry check as JSON: holds, overlaps_checked, least_margin_m, first_violation, method.
+nlohmann::json lane_geometry_json(const system::LaneGeometryCheck& check);
 
 // The lane plan as PDDL, the domain generated from the DSL with the plan's options, and the exact validator's
 // verdict on the three.

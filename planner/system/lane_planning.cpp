@@ -91,7 +91,9 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
     out.steps.push_back(generator::parse_plan_step(s.to_string()));
     if (s.action == "survey_fix_mid") ++out.fixes_mid_leg;
     if (s.action == "transit_gps") ++out.fixes_in_turns;
+    if (s.action == "transit_revisit") ++out.revisits;
   }
+  out.geometry = check_lane_geometry(*best_mission, out.problem);
   out.path = generator::plan_path(out.steps, out.problem, *best_mission);
   return out;
 }

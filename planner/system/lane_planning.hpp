@@ -5,13 +5,15 @@
 // the least leg count that has a plan (found by doubling and bisection: more legs leave more spare swath in every
 // gap) and the next three, both splits; with mid-leg fixes, also from the least count that has a plan without them.
 // Each plan is validated by the exact validator against its own problem (plan_task returns nothing else) and its
-// optimality claim is checked by the independent certificate checker where the search proved one.
+// optimality claim is checked by the independent certificate checker where the search proved one; the chosen
+// problem's overlaps are measured against its layout (lane_geometry_check.hpp).
 #include <string>
 #include <vector>
 
 #include "generator/lane_problem.hpp"
 #include "generator/mission.hpp"
 #include "generator/path_planner.hpp"
+#include "planner/system/lane_geometry_check.hpp"
 #include "planner/system/task_planning.hpp"
 
 namespace auvplan::system {
@@ -35,7 +37,9 @@ struct LanePlan {
   std::vector<generator::PlanStep> steps;
   generator::PlannedPath path;
   double cost = 0.0;
-  std::size_t fixes_mid_leg = 0, fixes_in_turns = 0;
+  std::size_t fixes_mid_leg = 0, fixes_in_turns = 0, revisits = 0;
+  // The chosen problem's overlaps measured from its layout's waypoints (lane_geometry_check.hpp).
+  LaneGeometryCheck geometry;
 };
 
 // `time_limit_s` is shared by the Task Planner calls (each gets an equal part), at most `max_layouts` layouts per

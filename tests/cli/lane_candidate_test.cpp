@@ -51,6 +51,8 @@ TEST_CASE("the lane plan is a certified candidate where the lane model covers th
   CHECK(j["layouts"].size() == lanes->tried.size());
   CHECK(j["layouts"][lanes->chosen]["status"] == "solved");
   CHECK(j["plan"].size() == lanes->steps.size());
+  CHECK(j["lane_geometry"]["holds"] == true);
+  CHECK(j["lane_geometry"]["overlaps_checked"] == 18);
 }
 
 TEST_CASE("a mission the lane model does not cover: the lane plan is not applicable, with the reason") {

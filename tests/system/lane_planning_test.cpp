@@ -75,6 +75,9 @@ TEST_CASE("lanes: the 600 x 350 m requirement mission planned over its layouts")
   CHECK(chosen.optimal);
   CHECK(chosen.certificate == "certified");
   CHECK(p.cost == doctest::Approx(3957.88));
+  // The chosen problem's overlaps hold against its layout (9 legs: 27 lane values and the far edge's 3).
+  CHECK(p.geometry.holds);
+  CHECK(p.geometry.overlaps_checked == 30);
   for (const LaneLayoutTried& t : p.tried) {
     if (t.status == TaskPlanResult::Status::Solved) CHECK(t.cost >= p.cost);
     if (t.status != TaskPlanResult::Status::Timeout) CHECK(t.certificate == "certified");  // unsolvable ones too
