@@ -39,6 +39,7 @@
 #include "generator/imc_plan.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
+#include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
 #include "planner/cli/coverage_selection.hpp"
@@ -79,6 +80,7 @@ struct PlanOptions {
   int model_check_runs = 20;  // --model-check N: fly the certified plan N times against its model (0: not)
   std::optional<double> target_failure_rate;  // --target-failure-rate: the claim the coverage check states
   unsigned threads = 0;  // --threads: the Task Planner calls of an iteration and the simulated runs (0: all cores)
+  bool lanes = false;    // --lanes: the lane model's plan is the one to fly (without a coverage requirement)
 };
 
 // --simulate N: the certified path and the lawnmower baseline flown N times (seeds 1..N, calibrated noise, as
@@ -188,13 +190,16 @@ int run_plan(const PlanOptions& o) {
   std::optional<OtherEdgePlan> other;  // the plan with the legs along the other edge
   std::optional<CoverageSelection> selection;
   std::optional<system::LanePlan> lanes;  // the lane model's plan, a candidate when the lane model covers the mission
-  if (requirement) {
-    std::vector<CertifiedPath> certified{{"certified_plan", result.final->path, ""}};
-    std::vector<CandidateNotApplicable> not_applicable;
-    if (!mission.parameters.legs_along_given) progress("planning with the legs along the other edge");
-    other = plan_other_edge(mission, so, certified, not_applicable);
+  std::vector<CertifiedPath> certified{{"certified_plan", result.final->path, ""}};
+  std::vector<CandidateNotApplicable> not_applicable;
+  if (requirement || o.lanes) {
     progress("planning with the lane model");
     lanes = add_lane_candidate(mission, std::clamp(0.25 * limits.left_s(), 0.5, 4.0), certified, not_applicable);
+    if (o.lanes && !lanes) throw model::InputError(o.mission + ": --lanes: " + not_applicable.back().reason);
+  }
+  if (requirement) {
+    if (!mission.parameters.legs_along_given) progress("planning with the legs along the other edge");
+    other = plan_other_edge(mission, so, certified, not_applicable);
     progress("checking the coverage requirement");
     std::vector<CoverageCandidate> candidates = coverage_candidates(certified);
     sim::MonteCarloConfig config{mission.coverage_requirement->runs, mission.coverage_requirement->seed,
@@ -210,9 +215,10 @@ int run_plan(const PlanOptions& o) {
   const system::SystemResult& chosen = other_selected ? *other->result : result;  // the certified plan written
   const generator::Mission& chosen_mission = other_selected ? other->mission : mission;
   const system::Realisation& r = *chosen.final;
-  const bool fly_lanes = selected && selected->name == "lane_plan" && lanes;  // a plan of the lane model
+  // The lane model's plan is flown when the requirement selects it or, without a requirement, when --lanes asks.
+  const bool fly_lanes = lanes && (selection ? selected && selected->name == "lane_plan" : o.lanes);
   const generator::Path& flown = fly_lanes ? lanes->path.path : r.path;
-  const std::string flown_name = selected ? selected->name : "certified_plan";
+  const std::string flown_name = fly_lanes ? "lane_plan" : selected ? selected->name : "certified_plan";
 
   std::filesystem::create_directories(o.out_dir);
   const auto path = [&](const std::string& name) { return (std::filesystem::path(o.out_dir) / name).string(); };
@@ -305,17 +311,19 @@ int run_plan(const PlanOptions& o) {
         fly_lanes ? nlohmann::json::array({"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl",
                                            "selected_path.geojson", "selected_actions.json"})
                   : nlohmann::json::array({"path.geojson", "actions.json"});
-    if (lanes) {
-      requirement["lane_plan"] = lane_plan_json(*lanes);
-      if (lane_files) {
-        requirement["lane_plan"]["validation"] = {
-            {"files", {"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl"}},
-            {"validator", "auvplan's exact validator (rational arithmetic), on the files as written"},
-            {"result", lane_files->validation}};
-      }
-    }
     certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
   }
+  if (lanes) {  // the lane model's plan, its own evidence: the certified plan's verdict above is not about it
+    nlohmann::json& lane = certificate_file["lane_plan"] = lane_plan_json(*lanes);
+    lane["basis"] = kLanePlanBasis;
+    lane["flown"] = fly_lanes;
+    if (lane_files) {
+      lane["validation"] = {{"files", {"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl"}},
+                            {"validator", "auvplan's exact validator (rational arithmetic), on the files as written"},
+                            {"result", lane_files->validation}};
+    }
+  }
+  if (!selection) certificate_file["flown_path"] = flown_name;
   if (o.simulate_runs > 0) {
     progress("simulating");
     simulated = simulated_coverage(mission, flown, lawnmower, o.simulate_runs, o.threads, limits);
@@ -341,6 +349,15 @@ int run_plan(const PlanOptions& o) {
     summary["coverage_requirement"] = {{"verdict", certificate_file["coverage_requirement"]["verdict"]},
                                        {"selected", certificate_file["coverage_requirement"]["selected"]},
                                        {"flown_path", certificate_file["coverage_requirement"]["flown_path"]}};
+  }
+  summary["flown_path"] = flown_name;
+  if (lanes) {
+    summary["lane_plan"] = {
+        {"operation_time_s", lanes->cost},
+        {"legs", lanes->problem.data.legs.size()},
+        {"lane_geometry", lanes->geometry.holds},
+        {"validation", lane_files ? nlohmann::json(lane_files->validation) : nlohmann::json(nullptr)},
+        {"flown", fly_lanes}};
   }
   summary["navigation"] = navigation_summary(chosen_mission);
   summary["outputs"] = written;
@@ -370,7 +387,17 @@ int run_plan(const PlanOptions& o) {
       std::cout << "simulated, " << simulated["runs_completed"] << " of " << o.simulate_runs << " runs (seeds 1..):\n"
                 << simulated["table"].get<std::string>();
     }
+    if (lanes) {
+      std::cout << "lane plan: " << lanes->cost << " s, " << lanes->problem.data.legs.size() << " legs ("
+                << lanes->fixes_mid_leg << " mid-leg fixes; " << lanes->fixes_in_turns << " GPS fixes and "
+                << lanes->revisits << " revisits between the legs, the way in included); overlaps against the layout: "
+                << (lanes->geometry.holds ? "hold" : lanes->geometry.first_violation);
+      if (lane_files) std::cout << "; selected_plan.pddl: " << lane_files->validation;
+      std::cout << (fly_lanes ? "; flown" : "") << "\n";
+    }
     if (selection) std::cout << requirement_text(*selection);
+    if (fly_lanes)
+      std::cout << "the model check below is the certified plan's, not the lane plan's (certificate.json)\n";
     std::cout << model_check_text(model_check);
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
@@ -428,6 +455,12 @@ void register_plan_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--threads", options->threads,
                   "Worker threads for the Task Planner calls of each iteration and for the simulated runs (default: "
                   "all cores); the plan does not depend on it unless the time limit cuts the planning short");
+  cmd->add_flag(
+      "--lanes", options->lanes,
+      "Also plan with the lane model (issue 15; docs/system.md) and, without a coverage_requirement, make its "
+      "plan the one to fly: selected_domain.pddl, selected_problem.pddl, selected_plan.pddl (validated), "
+      "selected_path.geojson, selected_actions.json and selected_vehicle_plan.imc beside the certified "
+      "plan's files; certificate.json's lane_plan holds its evidence");
   cmd->add_flag("--json", options->json, "Print the summary as one JSON object");
   cmd->callback([options, cmd, &selected] {
     options->time_limit_given = cmd->get_option("--time-limit")->count() > 0;

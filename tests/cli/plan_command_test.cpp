@@ -205,7 +205,8 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
     CHECK(candidates.back()["coverage_mean"].get<double>() >= 99.99);
     CHECK(read_json(dir + "/selected_path.geojson")["type"] == "FeatureCollection");
     CHECK(std::filesystem::exists(dir + "/selected_actions.json"));
-    CHECK(requirement["lane_plan"]["validation"]["result"].get<std::string>().find("valid, metric = ") == 0);
+    CHECK(read_json(dir + "/certificate.json")["lane_plan"]["validation"]["result"].get<std::string>().find(
+              "valid, metric = ") == 0);
     const auto v = run_auvplan(
         {"validate", dir + "/selected_domain.pddl", dir + "/selected_problem.pddl", dir + "/selected_plan.pddl"});
     CAPTURE(v.out);
@@ -223,6 +224,47 @@ TEST_CASE("plan with a coverage requirement selects the cheapest candidate that 
   const auto simulated = nlohmann::json::parse(s.out);
   CHECK(simulated["planned_path"] == selected);
   CHECK(simulated["coverage_requirement"]["candidates"] == requirement["candidates"]);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside the certified plan and validated") {
+  const std::string dir = output_dir("lanes");
+  std::filesystem::remove_all(dir);
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json";
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--lanes", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["flown_path"] == "lane_plan");
+  // 5 legs along the 600 m edge, each with a GPS fix in its middle (docs/benchmarks.md, "The lane model").
+  CHECK(summary["lane_plan"]["operation_time_s"].get<double>() == doctest::Approx(4238.04));
+  CHECK(summary["lane_plan"]["legs"] == 5);
+  CHECK(summary["lane_plan"]["lane_geometry"] == true);
+  CHECK(summary["lane_plan"]["validation"] == "valid, metric = 4238.04");
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["flown_path"] == "lane_plan");
+  CHECK(certificate["lane_plan"]["flown"] == true);
+  CHECK(certificate["lane_plan"]["fixes_mid_leg"] == 5);
+  CHECK(certificate["lane_plan"]["layouts"][certificate["lane_plan"]["chosen"].get<std::size_t>()]["certificate"] ==
+        "certified");
+  // The files to fly validate together, read back by the validator as any other PDDL; the certified plan's too.
+  const auto v = run_auvplan(
+      {"validate", dir + "/selected_domain.pddl", dir + "/selected_problem.pddl", dir + "/selected_plan.pddl"});
+  CAPTURE(v.out);
+  CHECK(v.exit_code == 0);
+  CHECK(run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"}).exit_code == 0);
+  CHECK(read_json(dir + "/selected_path.geojson")["type"] == "FeatureCollection");
+  CHECK(std::filesystem::exists(dir + "/selected_actions.json"));
+  // The lane model's domain and the thesis-model one differ: the lane plan does not validate against the other.
+  CHECK(run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/selected_plan.pddl"}).exit_code ==
+        1);
+
+  // A mission the lane model does not cover: exit 2, naming the field.
+  const auto cells = run_auvplan({"plan", std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/harbour-l-806x890.json",
+                                  "-o", dir, "--lanes", "--model-check", "0"});
+  CHECK(cells.exit_code == 2);
+  CHECK(cells.err.find("--lanes: the lane model does not cover the mission") != std::string::npos);
+  CHECK(cells.err.find("/generator/decomposition") != std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
