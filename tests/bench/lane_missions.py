@@ -2,15 +2,15 @@
 """The lane model against the planning system's certified plan, flown in the simulated vehicle (issue 15;
 docs/benchmarks.md, "The lane model (issue 15)").
 
-For every mission given (or every mission of DIR the lane model covers: GPS allowed, no contacts, no communication
-areas), runs
+For every mission given (or every mission of DIR the lane model covers, with GPS allowed: no communication areas, no
+data to hand over; contacts are revisited in the turns), runs
 
     auvplan simulate MISSION --lanes --runs N --planning-time T --json
 
 which plans the mission with the planning system (path `planned`), plans it with the lane model over its layouts
 (path `lane_plan`), and flies both and the lawnmower on the same seeds. Prints a markdown table: planned and flown
 operation times, coverage mean / min and full runs (>= 99.5 %) of both plans, the lane plan's layout (legs, fixes
-mid-leg and in turns) and the ratio of the lane plan's planned time to the system's; and the lane model's plan
+mid-leg and in turns, revisits) and the ratio of the lane plan's planned time to the system's; and the lane model's plan
 without mid-leg fixes (path `lane_plan_turn_fixes`) with the ratio of the two lane plans' planned times.
 """
 import argparse
@@ -23,7 +23,8 @@ import sys
 
 def eligible(path):
     m = json.load(open(path))
-    return m.get("gps", {}).get("allowed") and not m.get("contacts") and not m.get("communication_areas")
+    data = m.get("data", {}).get("per_leg_bytes", 0)
+    return m.get("gps", {}).get("allowed") and not m.get("communication_areas") and not data
 
 
 def main():
@@ -38,7 +39,7 @@ def main():
         files += sorted(glob.glob(os.path.join(m, "*.json"))) if os.path.isdir(m) else [m]
     files = [f for f in files if eligible(f)]
     print("| mission | grade | system legs | planned [s] | flown [s] | cov mean / min [%] | full | lane legs | mid / turn "
-          "fixes | planned [s] | flown [s] | cov mean / min [%] | full | lane / system planned | turn fixes only: planned [s] | "
+          "fixes / revisits | planned [s] | flown [s] | cov mean / min [%] | full | lane / system planned | turn fixes only: planned [s] | "
           "cov mean / min [%] | full | lane / turn-fix lane planned |")
     print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     ratios, tf_ratios = [], []
@@ -70,7 +71,7 @@ def main():
             tf_text = "no plan | | | "
         print(f"| {name} | {grade} | {d.get('certified_plan_legs', '')} | {sys_planned:.1f} | {sysp['operation_time_mean_s']:.1f} | "
               f"{sysp['coverage_mean']:.2f} / {sysp['coverage_min']:.2f} | {sysp['runs_full']} | {lp['legs']} | "
-              f"{lp['fixes_mid_leg']} / {lp['fixes_in_turns']} | {lane_planned:.1f} | {lane['operation_time_mean_s']:.1f} | "
+              f"{lp['fixes_mid_leg']} / {lp['fixes_in_turns']} / {lp.get('revisits', 0)} | {lane_planned:.1f} | {lane['operation_time_mean_s']:.1f} | "
               f"{lane['coverage_mean']:.2f} / {lane['coverage_min']:.2f} | {lane['runs_full']} | {ratio:.3f} | {tf_text} |")
         sys.stdout.flush()
     ok = [x for x in ratios if x == x]
