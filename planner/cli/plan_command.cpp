@@ -39,6 +39,7 @@
 #include "generator/imc_plan.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
+#include "generator/svg.hpp"
 #include "model/error.hpp"
 #include "model/pddl_writer.hpp"
 #include "planner/cli/commands.hpp"
@@ -237,7 +238,7 @@ int run_plan(const PlanOptions& o) {
   write("path.geojson", generator::to_geojson(chosen_mission, r.layout, &r.path));
   // Outputs of an earlier run in the same directory must not be taken for this one's selection.
   for (const char* stale : {"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl",
-                            "selected_actions.json", "selected_path.geojson"}) {
+                            "selected_actions.json", "selected_path.geojson", "selected_path.svg"}) {
     std::filesystem::remove(path(stale));
   }
   std::optional<LanePlanFiles> lane_files;
@@ -252,6 +253,7 @@ int run_plan(const PlanOptions& o) {
     write("selected_plan.pddl", lane_files->plan);
     write("selected_actions.json", system::dispatcher_actions(mission, flown).dump(1) + "\n");
     write("selected_path.geojson", generator::to_geojson(mission, lanes->problem.layout, &flown));
+    write("selected_path.svg", generator::to_svg(mission, lanes->problem.layout, &flown));
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   std::vector<imc::PlanIssue> vehicle_plan_issues;
@@ -309,7 +311,7 @@ int run_plan(const PlanOptions& o) {
     requirement["flown_path"] = flown_name;
     requirement["flown_outputs"] =
         fly_lanes ? nlohmann::json::array({"selected_domain.pddl", "selected_problem.pddl", "selected_plan.pddl",
-                                           "selected_path.geojson", "selected_actions.json"})
+                                           "selected_path.geojson", "selected_path.svg", "selected_actions.json"})
                   : nlohmann::json::array({"path.geojson", "actions.json"});
     certificate_file["coverage_requirement"] = requirement;  // statistical evidence, beside the model's verdict
   }

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "generator/imc/codec.hpp"
@@ -255,6 +256,10 @@ TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside
   CHECK(run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"}).exit_code == 0);
   CHECK(read_json(dir + "/selected_path.geojson")["type"] == "FeatureCollection");
   CHECK(std::filesystem::exists(dir + "/selected_actions.json"));
+  std::ifstream drawing(dir + "/selected_path.svg");
+  const std::string svg((std::istreambuf_iterator<char>(drawing)), std::istreambuf_iterator<char>());
+  CHECK(svg.rfind("<svg", 0) == 0);
+  CHECK(svg.find("<polyline") != std::string::npos);  // the path flown
   // The lane model's domain and the thesis-model one differ: the lane plan does not validate against the other.
   CHECK(run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/selected_plan.pddl"}).exit_code ==
         1);
