@@ -16,21 +16,14 @@
 #include "generator/mission.hpp"
 #include "planner/cli/lane_candidate.hpp"
 #include "planner/cli/sim_scenario.hpp"
+#include "tests/cli/small_mission.hpp"
 
 namespace auvplan::cli {
 namespace {
 
 // 350 m legs over a 300 m wide area, swath 100 m, GPS fixes allowed: a lawnmower of 3 legs.
 generator::Mission small_mission(bool gps = true, double data_per_leg = 0.0, bool fix_edge = true) {
-  nlohmann::json j = nlohmann::json::parse(R"({
-    "name": "small",
-    "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
-    "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
-    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20},
-    "sonar": {"range_per_side_m": 50},
-    "navigation": {"growth_straight_per_m": 0.05},
-    "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0}
-  })");
+  nlohmann::json j = cli_test::small_mission_json();
   j["gps"]["allowed"] = gps;
   if (data_per_leg > 0.0) j["data"] = {{"per_leg_bytes", data_per_leg}};
   if (fix_edge) j["generator"] = {{"legs_along", "longest_edge"}};  // else the other edge's pattern is a candidate too

@@ -6,34 +6,39 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "generator/mission.hpp"
 #include "tests/cli/run_program.hpp"
+#include "tests/cli/small_mission.hpp"
 
 namespace auvplan::cli {
 namespace {
 
-// 350 m legs over a 300 m wide area, swath 100 m, 0.05 per m, GPS fixes allowed.
+// The small mission with its legs along the 350 m edge.
 nlohmann::json small_mission_json() {
-  return nlohmann::json::parse(R"({
-    "name": "small",
-    "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
-    "start": {"position": [-30, -30], "heading_deg": 90, "uncertainty_m": 4.5},
-    "vehicle": {"survey_speed_mps": 1.2, "transit_speed_mps": 1.2, "min_turn_radius_m": 10, "max_pitch_deg": 20},
-    "sonar": {"range_per_side_m": 50},
-    "navigation": {"growth_straight_per_m": 0.05},
-    "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
-    "generator": {"legs_along": "longest_edge"}
-  })");
+  nlohmann::json j = cli_test::small_mission_json();
+  j["generator"] = {{"legs_along", "longest_edge"}};
+  return j;
+}
+
+struct Candidate {
+  std::vector<CertifiedPath> certified;
+  std::vector<CandidateNotApplicable> skipped;
+  std::optional<system::LanePlan> lanes;
+};
+
+Candidate lane_candidate(const nlohmann::json& mission, double time_limit_s = 2.0) {
+  Candidate c;
+  c.lanes =
+      add_lane_candidate(generator::parse_mission(mission.dump(), "small.json"), time_limit_s, c.certified, c.skipped);
+  return c;
 }
 
 TEST_CASE("the lane plan is a certified candidate where the lane model covers the mission") {
-  const generator::Mission m = generator::parse_mission(small_mission_json().dump(), "small.json");
-  std::vector<CertifiedPath> certified;
-  std::vector<CandidateNotApplicable> skipped;
-  const auto lanes = add_lane_candidate(m, 2.0, certified, skipped);
+  const auto [certified, skipped, lanes] = lane_candidate(small_mission_json());
   REQUIRE(lanes);
   CHECK(skipped.empty());
   REQUIRE(certified.size() == 1);
@@ -58,10 +63,8 @@ TEST_CASE("the lane plan is a certified candidate where the lane model covers th
 TEST_CASE("a mission the lane model does not cover: the lane plan is not applicable, with the reason") {
   nlohmann::json j = small_mission_json();
   j["generator"]["decomposition"] = "cells";
-  const generator::Mission m = generator::parse_mission(j.dump(), "cells.json");
-  std::vector<CertifiedPath> certified;
-  std::vector<CandidateNotApplicable> skipped;
-  CHECK_FALSE(add_lane_candidate(m, 1.0, certified, skipped));
+  const auto [certified, skipped, lanes] = lane_candidate(j, 1.0);
+  CHECK_FALSE(lanes);
   CHECK(certified.empty());
   REQUIRE(skipped.size() == 1);
   CHECK(skipped[0].name == "lane_plan");
@@ -70,10 +73,7 @@ TEST_CASE("a mission the lane model does not cover: the lane plan is not applica
 }
 
 TEST_CASE("the selected lane plan's files: validated from the text, and by `auvplan validate` too") {
-  const generator::Mission m = generator::parse_mission(small_mission_json().dump(), "small.json");
-  std::vector<CertifiedPath> certified;
-  std::vector<CandidateNotApplicable> skipped;
-  const auto lanes = add_lane_candidate(m, 2.0, certified, skipped);
+  const auto lanes = lane_candidate(small_mission_json()).lanes;
   REQUIRE(lanes);
   const LanePlanFiles files = lane_plan_files(*lanes);
   CHECK(files.valid);
