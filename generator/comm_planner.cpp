@@ -56,24 +56,32 @@ CommCentre comm_centre(const CommArea& area, std::size_t index) {
   return c;
 }
 
+std::vector<CommCentre> comm_centres(const Mission& m) {
+  std::vector<CommCentre> centres;
+  for (std::size_t i = 0; i < m.comm_areas.size(); ++i) centres.push_back(comm_centre(m.comm_areas[i], i));
+  return centres;
+}
+
+Move comm_move(const SurveyLayout& layout, const CommCentre& centre, const std::string& from, const std::string& to,
+               const Mission& m) {
+  const CommVia via = plan_comm_via(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start),
+                                    centre.centre, m.vehicle.min_turn_radius_m);
+  Move move;
+  move.from = from;
+  move.to = to;
+  move.via = centre.name;
+  move.length_m = via.length_m();
+  move.time_s = via.length_m() / m.vehicle.transit_speed_mps;
+  move.uncertainty_m = growth_m(m.navigation, via.in) + growth_m(m.navigation, via.out);
+  return move;
+}
+
 void plan_comms(SurveyLayout& layout, const Mission& m) {
-  layout.comm_centres.clear();
+  layout.comm_centres = comm_centres(m);
   layout.comms.clear();
-  for (std::size_t i = 0; i < m.comm_areas.size(); ++i) {
-    const CommCentre centre = comm_centre(m.comm_areas[i], i);
-    layout.comm_centres.push_back(centre);
-    for (const auto& [from, to] : via_pairs(layout, centre.centre, centre.centre, m.parameters.nearest_connections)) {
-      const CommVia via = plan_comm_via(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start),
-                                        centre.centre, m.vehicle.min_turn_radius_m);
-      Move move;
-      move.from = from;
-      move.to = to;
-      move.via = centre.name;
-      move.length_m = via.length_m();
-      move.time_s = via.length_m() / m.vehicle.transit_speed_mps;
-      move.uncertainty_m = growth_m(m.navigation, via.in) + growth_m(m.navigation, via.out);
-      layout.comms.push_back(move);
-    }
+  for (const CommCentre& centre : layout.comm_centres) {
+    for (const auto& [from, to] : via_pairs(layout, centre.centre, centre.centre, m.parameters.nearest_connections))
+      layout.comms.push_back(comm_move(layout, centre, from, to, m));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "generator/comm_planner.hpp"
 #include "generator/dubins.hpp"
 #include "generator/gps_path.hpp"
 #include "generator/revisit_planner.hpp"
@@ -26,9 +27,6 @@ void refuse_unsupported(const Mission& m) {
   };
   if (m.parameters.decomposition == GeneratorParameters::Decomposition::Cells) no("/generator/decomposition", "cells");
   if (!m.no_go.empty()) no("/no_go", "no-go zones");
-  if (!m.comm_areas.empty()) no("/comm_areas", "communication areas");
-  // The layout's moves end at the last leg: its data could never be handed over, so every problem would be unsolvable.
-  if (m.data_per_leg_bytes > 0.0) no("/data/per_leg_bytes", "data to hand over");
 }
 
 // The overlap of lane k (legs k and k + 1) and of the two edges at one end of the rectangle [m].
@@ -111,6 +109,8 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
   layout.gps_transits.clear();
   layout.revisit_areas = revisit_areas(m);
   layout.revisits.clear();
+  layout.comm_centres = comm_centres(m);
+  layout.comms.clear();
   std::vector<model::SurveyProblemData::LaneLeg> lanes;
   double longest = 0.0;
   for (int i = 0; i < legs; ++i) {
@@ -141,6 +141,9 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
     // A revisit of each contact cluster in the turn: a fix like the GPS one, at the cost of the detour.
     for (const RevisitArea& area : layout.revisit_areas)
       layout.revisits.push_back(revisit_move(layout, area, previous_end, from, m));
+    // A pass through each communication area in the turn, to hand the data over.
+    for (const CommCentre& centre : layout.comm_centres)
+      layout.comms.push_back(comm_move(layout, centre, previous_end, from, m));
 
     const EndOverlaps& start_end = forward ? at_0 : at_length;
     const EndOverlaps& finish_end = forward ? at_length : at_0;
@@ -167,6 +170,18 @@ GeneratedProblem generate_lane_problem(const Mission& m, const LaneLayoutOptions
       lane.fix_mid_uncertainty_m = up(reset);
       lane.fix_mid_slope = up(rss_slope(round_up(reset, d), rounded_cap));
     }
+  }
+  // With data to hand over, the way home after the last leg: a GPS fix or a pass through a communication area
+  // back to the start position, where the last leg's data is handed over (no other move follows the last leg).
+  if (m.data_per_leg_bytes > 0.0) {
+    const std::string last_end = layout.legs.back().b;
+    if (m.gps.allowed) {
+      const GpsTransit gps = plan_gps_transit(layout.departure_pose(last_end, m.start), m.start, m);
+      layout.gps_transits.push_back(
+          {last_end, "start", "", gps.time_s, gps.reset_uncertainty_m, gps.length_m, gps.helix(), {}});
+    }
+    for (const CommCentre& centre : layout.comm_centres)
+      layout.comms.push_back(comm_move(layout, centre, last_end, "start", m));
   }
   layout.leg_length_m = longest;
   layout.spacing_m = spacing;

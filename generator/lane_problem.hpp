@@ -11,7 +11,9 @@
 //   independent errors at the far end), the edges sharing what the lanes leave; the legs are slightly tilted.
 // The moves: start -> the first leg, each leg's end -> the next leg's start, as a Dubins transit, with GPS allowed
 // as a GPS transit (gps_path.hpp), and through each contact cluster's revisit area (revisit_planner.hpp: the same
-// areas, fused fix and detour as the thesis's revisits); every leg offers a mid-leg fix: the loop from its middle to
+// areas, fused fix and detour as the thesis's revisits) and through each communication area; with data to hand
+// over, the way home from the last leg's end to the start (a GPS fix, a communication area); every leg offers a
+// mid-leg fix: the loop from its middle to
 // the surface and back onto its line, its time the largest over the restart distances the domain's horizon allows.
 // Numbers are rounded safely (rounding.hpp): overlaps down; lengths, growths, times and reset uncertainties up.
 #include "generator/mission.hpp"
@@ -27,7 +29,7 @@ struct LaneLayoutOptions {
 };
 
 // Throws model::InputError naming the field for what the lane model does not cover yet: a decomposed area (cells,
-// holes, no-go zones, several areas), communication areas, data to hand over.
+// holes, no-go zones, several areas).
 GeneratedProblem generate_lane_problem(const Mission& mission, const LaneLayoutOptions& options = {});
 
 }  // namespace auvplan::generator

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 #include "model/error.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/pddl_writer.hpp"
@@ -17,6 +19,28 @@ const char* const kLanePlanBasis =
     "domain's invariants proven (proofs/survey_lanes), its optimality claim checked by the certificate checker where "
     "the search made one";
 
+namespace {
+
+// Why no layout has a plan: proven for every layout tried, or some stopped by the time limit.
+std::string no_plan_reason(const system::LanePlan& plan) {
+  std::size_t unsolvable = 0, stopped = 0;
+  int fewest = 0, most = 0;
+  for (const system::LaneLayoutTried& t : plan.tried) {
+    unsolvable += t.status == system::TaskPlanResult::Status::Unsolvable;
+    stopped += t.status == system::TaskPlanResult::Status::Timeout;
+    fewest = fewest == 0 ? t.legs : std::min(fewest, t.legs);
+    most = std::max(most, t.legs);
+  }
+  const std::string tried = std::to_string(plan.tried.size()) + " layouts of " + std::to_string(fewest) + "-" +
+                            std::to_string(most) + " legs tried";
+  if (stopped == 0 && unsolvable == plan.tried.size())
+    return "no layout of the lane model has a plan: the " + tried + " are proven unsolvable by the search";
+  return "no layout of the lane model has a plan within its planning time (" + tried + ", " + std::to_string(stopped) +
+         " stopped by the time limit)";
+}
+
+}  // namespace
+
 std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mission, double time_limit_s,
                                                    std::vector<CertifiedPath>& certified,
                                                    std::vector<CandidateNotApplicable>& not_applicable) {
@@ -24,7 +48,7 @@ std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mis
   try {
     system::LanePlan plan = system::plan_lanes(mission, time_limit_s);
     if (!plan.solved) {
-      not_applicable.push_back({name, "no layout of the lane model has a plan within its planning time"});
+      not_applicable.push_back({name, no_plan_reason(plan)});
       return std::nullopt;
     }
     if (!plan.geometry.holds) {  // a generator error: the problem's overlaps are not the layout's

@@ -18,9 +18,8 @@ namespace auvplan::cli {
 extern const char* const kLanePlanBasis;
 
 // The lane model's plan within `time_limit_s`, added to `certified` as "lane_plan". A mission the lane model does
-// not cover (cells, no-go zones, communication areas, data to hand over), no layout with a plan, or a problem whose
-// overlaps do not hold against its layout is added to `not_applicable` with the reason instead, and nothing is
-// returned.
+// not cover (cells, no-go zones), no layout with a plan, or a problem whose overlaps do not hold against its layout
+// is added to `not_applicable` with the reason instead, and nothing is returned.
 std::optional<system::LanePlan> add_lane_candidate(const generator::Mission& mission, double time_limit_s,
                                                    std::vector<CertifiedPath>& certified,
                                                    std::vector<CandidateNotApplicable>& not_applicable);

@@ -26,9 +26,7 @@ using generator::Point2;
 using generator::Pose2;
 using generator::SurveyLayout;
 
-MissionAreas::MissionAreas(const Mission& m) : revisit(generator::revisit_areas(m)) {
-  for (std::size_t i = 0; i < m.comm_areas.size(); ++i) comm.push_back(generator::comm_centre(m.comm_areas[i], i));
-}
+MissionAreas::MissionAreas(const Mission& m) : revisit(generator::revisit_areas(m)), comm(generator::comm_centres(m)) {}
 
 const generator::RevisitArea* MissionAreas::find_revisit(const std::string& name) const {
   for (const auto& a : revisit) {

@@ -2,8 +2,8 @@
 """The lane model against the planning system's certified plan, flown in the simulated vehicle (issue 15;
 docs/benchmarks.md, "The lane model (issue 15)").
 
-For every mission given (or every mission of DIR the lane model covers, with GPS allowed: no communication areas, no
-data to hand over; contacts are revisited in the turns), runs
+For every mission given (or every mission of DIR with GPS allowed and neither communication areas nor data to hand
+over: the set measured before the lane model covered those; contacts are revisited in the turns), runs
 
     auvplan simulate MISSION --lanes --runs N --planning-time T --json
 

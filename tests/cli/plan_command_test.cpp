@@ -136,7 +136,7 @@ std::string requirement_mission(bool data, bool fix_edge = true, double mean_per
     "gps": {"allowed": true, "surface_distance_m": 20, "surface_time_s": 10, "fix_uncertainty_m": 1.0},
     "coverage_requirement": {"mean_percent": 100, "full_threshold_percent": 100, "full_runs_percent": 100,
                              "runs": 6, "seed": 5}})");
-  if (data) {  // the lane model cannot hand data over, and the certified plan is planned longer than the bound
+  if (data) {  // every candidate is planned longer than the bound
     j["data"] = {{"per_leg_bytes", 1000}};
     j["coverage_requirement"]["max_operation_time_s"] = 1000;
   }
@@ -284,12 +284,12 @@ TEST_CASE("plan with a coverage requirement no candidate meets: exit 1, the reas
   CHECK(summary["coverage_requirement"]["selected"].is_null());
   const auto requirement = read_json(dir + "/certificate.json")["coverage_requirement"];
   CHECK(requirement["candidates"].empty());  // nothing is flown
+  // Both certified candidates, the lane plan (its data handed over on the way home) too, are planned above the bound.
   REQUIRE(requirement["not_applicable"].size() == 2);
-  CHECK(requirement["not_applicable"][0]["name"] == "lane_plan");
-  CHECK(requirement["not_applicable"][0]["reason"].get<std::string>().find("/data/per_leg_bytes") != std::string::npos);
-  CHECK(requirement["not_applicable"][1]["name"] == "certified_plan");
-  CHECK(requirement["not_applicable"][1]["reason"].get<std::string>().find("> max_operation_time_s 1000.0 s") !=
-        std::string::npos);
+  CHECK(requirement["not_applicable"][0]["name"] == "certified_plan");
+  CHECK(requirement["not_applicable"][1]["name"] == "lane_plan");
+  for (const auto& n : requirement["not_applicable"])
+    CHECK(n["reason"].get<std::string>().find("> max_operation_time_s 1000.0 s") != std::string::npos);
   CHECK(requirement["why"].get<std::string>().find("no certified candidate was flown; the cheapest above "
                                                    "max_operation_time_s 1000.0 s is planned at ") == 0);
   CHECK(requirement["flown_path"] == "certified_plan");

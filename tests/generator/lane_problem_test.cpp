@@ -131,9 +131,6 @@ TEST_CASE("lane problem: what the lane model does not cover yet is refused, nami
   m.parameters.decomposition = GeneratorParameters::Decomposition::Cells;
   CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/generator/decomposition"), model::InputError);
   m = coverage_example();
-  m.data_per_leg_bytes = 1000.0;  // handed over at a GPS fix, but no move follows the last leg
-  CHECK_THROWS_WITH_AS(generate_lane_problem(m), doctest::Contains("/data/per_leg_bytes"), model::InputError);
-  m = coverage_example();
   CHECK_THROWS_WITH_AS(generate_lane_problem(m, {LaneLayoutOptions::Split::Joined, -1}),
                        doctest::Contains("/generator/lanes/extra_legs"), model::InputError);
 }
@@ -166,6 +163,38 @@ TEST_CASE(
   CHECK(into.size() == legs);
   const std::string pddl = model::write_problem(g.problem, model::survey_domain(g.options));
   CHECK(pddl.find("(= (lane_slope_revisit wp1 wp3 r") != std::string::npos);
+}
+
+TEST_CASE("lane problem with data and a communication area: a pass in every turn, and the way home to hand over") {
+  Mission m = coverage_example();
+  m.data_per_leg_bytes = 1000.0;
+  CommArea area;
+  area.name = "c0";
+  area.polygon = {{650.0, 150.0}, {700.0, 150.0}, {700.0, 200.0}, {650.0, 200.0}};
+  area.bit_rate_bytes_per_s = 100.0;
+  m.comm_areas.push_back(area);
+  const GeneratedProblem g = generate_lane_problem(m);
+  const std::size_t legs = g.data.legs.size();
+  REQUIRE(legs == 4);
+  REQUIRE(g.layout.comm_centres.size() == 1);
+  // Into every leg through the area, and from the last leg's end home through it.
+  REQUIRE(g.data.comms.size() == legs + 1);
+  for (std::size_t k = 0; k < legs; ++k) {
+    CHECK(g.data.comms[k].to == g.data.legs[k].a);
+    CHECK(g.data.comms[k].via == "c0");
+  }
+  CHECK(g.data.comms.back().from == g.data.legs.back().b);
+  CHECK(g.data.comms.back().to == "start");
+  // The GPS fixes: into every leg, and the way home.
+  REQUIRE(g.data.gps_transits.size() == legs + 1);
+  CHECK(g.data.gps_transits.back().from == g.data.legs.back().b);
+  CHECK(g.data.gps_transits.back().to == "start");
+  CHECK(g.data.require_data_handover);
+  // Without data, no way home: nothing needs handing over after the last leg.
+  m.data_per_leg_bytes = 0.0;
+  const GeneratedProblem no_data = generate_lane_problem(m);
+  CHECK(no_data.data.gps_transits.size() == legs);
+  CHECK(no_data.data.comms.size() == legs);
 }
 
 }  // namespace

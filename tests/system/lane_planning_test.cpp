@@ -123,5 +123,21 @@ TEST_CASE(
   CHECK(ignored.cost == doctest::Approx(without.cost));
 }
 
+TEST_CASE("lanes: with data to hand over the plan ends on the way home with a hand-over, validated") {
+  // Fig. 6-4's mission: contacts, a communication area, data per leg, GPS allowed.
+  const generator::Mission m = generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/combined-fig-6-4.json");
+  REQUIRE(m.data_per_leg_bytes > 0.0);
+  const LanePlan p = plan_lanes(m, 8.0);
+  REQUIRE(p.solved);
+  REQUIRE_FALSE(p.steps.empty());
+  const generator::PlanStep& last = p.steps.back();
+  CHECK((last.schema == "transit_gps" || last.schema == "transit_comm"));
+  CHECK(last.arguments[1] == "start");
+  CHECK(p.cost == doctest::Approx(2168.95));
+  CHECK(p.tried[p.chosen].optimal);
+  CHECK(p.tried[p.chosen].certificate == "certified");
+  CHECK(p.geometry.holds);
+}
+
 }  // namespace
 }  // namespace auvplan::system
