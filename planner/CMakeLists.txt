@@ -2,6 +2,7 @@
 add_library(planner
   best_first_search.cpp
   compiled_expression.cpp
+  application_bounds.cpp
   compiled_task.cpp
   cost_model.cpp
   heuristic.cpp

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "planner/application_bounds.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
 namespace auvplan::planner {
@@ -143,11 +144,37 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<int> index_buffer;
   std::vector<double> value_buffer;
 
-  Impl(const CompiledTask& t, const Interrupt& interrupt)
+  // Where each action applies (application_bounds.hpp): its cost and its changes of the numeric variables are
+  // bounded over those values instead of the relaxed bounds of all reachable states. Empty: not used.
+  ApplicationBounds applies;
+  std::vector<double> cost_floor;  // per action: a lower bound of its cost wherever it applies, >= 0
+  std::vector<Interval> scratch;   // bounds_at's result
+
+  Impl(const CompiledTask& t, const Interrupt& interrupt, bool use_application_bounds)
       : task(t), hmax(t, RelaxationHeuristic::Kind::Max, 0.0, interrupt) {
     enabled = task.monotone_cost();
+    if (enabled && use_application_bounds) applies = application_bounds(task, interrupt);
     InterruptPoll poll(interrupt, "building the operator-counting LP");
     build(poll);
+  }
+
+  // `base` narrowed to the values where action a applies: sound wherever `base` is (both contain every state in
+  // which a applies). Returns `base` itself when there is nothing to narrow.
+  const std::vector<Interval>& bounds_at(int a, const std::vector<Interval>& base) {
+    if (applies.empty() || applies.per_action[a].empty()) return base;
+    scratch = applies.for_action(a, base);
+    return scratch;
+  }
+
+  // A lower bound of action a's cost in every state where it applies, from the bounds b.
+  double cost_bound(int a, const std::vector<Interval>& b) const {
+    const auto& act = task.actions()[a];
+    double lb = act.cost.evaluate(b.data()).lo;
+    for (const auto& ce : act.conditional) {
+      const double c = ce.cost.evaluate(b.data()).lo;
+      if (!(c >= 0.0)) lb += std::isnan(c) ? -kInf : std::min(0.0, c);
+    }
+    return std::isnan(lb) ? -kInf : lb;
   }
   ~Impl() {
     if (lp) glp_delete_prob(lp);
@@ -168,8 +195,13 @@ struct OperatorCountingHeuristic::Impl {
         if (!a.reachable) continue;
         const auto c = slot_change(a, slot, b);
         if (!c) continue;
-        // The slot's range before the action, as its linear numeric preconditions restrict it.
+        // The slot's range before the action, as its linear numeric preconditions restrict it (and where it applies).
         Interval before = b[slot];
+        if (!applies.empty() && !applies.per_action[ai].empty()) {
+          const Interval& at = applies.per_action[ai][slot];
+          if (!at.is_empty() && std::max(before.lo, at.lo) <= std::min(before.hi, at.hi))
+            before = {std::max(before.lo, at.lo), std::min(before.hi, at.hi)};
+        }
         const auto& pre = ground.actions[ai].precondition.numeric;
         for (const auto& n : pre) {
           model::GroundExpression diff;
@@ -293,14 +325,8 @@ struct OperatorCountingHeuristic::Impl {
       if (!std::isnan(values[s])) state_bounds[s].hi = std::min(state_bounds[s].hi, values[s]);
     for (int s = 0; s < task.slots(); ++s)
       if (state_bounds[s].is_empty()) state_bounds[s] = bounds[s];  // cannot happen for reachable states
-    const auto& actions = task.actions();
     for (const auto& d : dynamic_columns) {
-      double lb = actions[d.action].cost.evaluate(state_bounds.data()).lo;
-      for (const auto& ce : actions[d.action].conditional) {
-        const double c = ce.cost.evaluate(state_bounds.data()).lo;
-        if (!(c >= 0.0)) lb += std::isnan(c) ? -kInf : std::min(0.0, c);
-      }
-      if (std::isnan(lb)) lb = -kInf;
+      const double lb = cost_bound(d.action, bounds_at(d.action, state_bounds));
       cost_now[d.column] = std::max(d.static_cost, lb);
       glp_set_obj_coef(lp, d.column + 1, cost_now[d.column]);
     }
@@ -311,7 +337,7 @@ struct OperatorCountingHeuristic::Impl {
       std::vector<std::pair<int, double>> k;
       for (const auto& [a, j] : d.touching) {
         double hi = 0.0;
-        goal_change(a, goals[d.goal], state_bounds, hi);
+        goal_change(a, goals[d.goal], bounds_at(a, state_bounds), hi);
         if (!std::isfinite(hi)) hi = 0.0;  // cannot happen: finite over the looser global bounds
         k.emplace_back(j, hi);
         kmax = std::max(kmax, hi);
@@ -340,8 +366,23 @@ struct OperatorCountingHeuristic::Impl {
     }
   }
 
-  static double static_cost(const CompiledAction& a) {
-    return std::isfinite(a.cost_lower_bound) ? std::max(0.0, a.cost_lower_bound) : 0.0;
+  double static_cost(int a) const { return cost_floor[a]; }
+
+  // The static cost of every action: its cost lower bound over the relaxed bounds, or over where it applies.
+  void bound_costs(const std::vector<Interval>& b, InterruptPoll& poll) {
+    const auto& actions = task.actions();
+    cost_floor.assign(actions.size(), 0.0);
+    for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
+      poll.tick();
+      const double relaxed = actions[a].cost_lower_bound;
+      double lb = std::isfinite(relaxed) ? std::max(0.0, relaxed) : 0.0;
+      const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
+      if (std::isfinite(relaxed) && !nonlinear && !applies.empty() && !applies.per_action[a].empty()) {
+        const double at = cost_bound(a, applies.for_action(a, b));
+        if (std::isfinite(at)) lb = std::max(lb, at);
+      }
+      cost_floor[a] = lb;
+    }
   }
 
   // Columns with the same coefficients in every row and static costs: only the cheapest matters to the LP optimum.
@@ -363,9 +404,7 @@ struct OperatorCountingHeuristic::Impl {
       poll.tick();
       if (fixed[j]) continue;
       auto [it, inserted] = best.emplace(signature[j], j);
-      if (!inserted &&
-          static_cost(task.actions()[column_action[j]]) < static_cost(task.actions()[column_action[it->second]]))
-        it->second = j;
+      if (!inserted && static_cost(column_action[j]) < static_cost(column_action[it->second])) it->second = j;
     }
     std::vector<int> renumber(n, -1), kept;
     for (int j = 0; j < n; ++j) {
@@ -443,6 +482,7 @@ struct OperatorCountingHeuristic::Impl {
     }
     // Numeric variables.
     const std::vector<Interval> b = tightened_bounds(poll);
+    bound_costs(b, poll);
     std::vector<std::vector<std::pair<int, Interval>>> slot_changes(task.slots());
     for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
       poll.tick();
@@ -454,7 +494,7 @@ struct OperatorCountingHeuristic::Impl {
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       for (int s : touched)
-        if (const auto c = slot_change(actions[a], s, b)) slot_changes[s].emplace_back(a, *c);
+        if (const auto c = slot_change(actions[a], s, bounds_at(a, b))) slot_changes[s].emplace_back(a, *c);
     }
     bounds = b;
     for (int s = 0; s < task.slots(); ++s) {
@@ -527,7 +567,7 @@ struct OperatorCountingHeuristic::Impl {
           poll.tick();
           if (!actions[a].reachable) continue;
           double hi = 0.0;
-          if (!goal_change(a, g, b, hi)) continue;
+          if (!goal_change(a, g, bounds_at(a, b), hi)) continue;
           touching.push_back(a);
           if (!std::isfinite(hi)) finite = false;
           if (hi != 0.0) k.emplace_back(a, hi);
@@ -596,7 +636,7 @@ struct OperatorCountingHeuristic::Impl {
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       poll.tick();
       const int a = column_action[j];
-      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, std::max(0.0, actions[a].cost_lower_bound)});
+      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, static_cost(a)});
     }
     poll.check();
     glp_term_out(GLP_OFF);
@@ -606,7 +646,7 @@ struct OperatorCountingHeuristic::Impl {
     glp_add_cols(lp, static_cast<int>(column_action.size()));
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       glp_set_col_bnds(lp, j + 1, GLP_LO, 0.0, 0.0);
-      cost_now.push_back(static_cost(actions[column_action[j]]));
+      cost_now.push_back(static_cost(column_action[j]));
       glp_set_obj_coef(lp, j + 1, cost_now.back());
     }
     std::vector<int> ia{0}, ja{0};
@@ -744,8 +784,9 @@ struct OperatorCountingHeuristic::Impl {
   }
 };
 
-OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt)
-    : impl_(std::make_unique<Impl>(task, interrupt)) {}
+OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt,
+                                                     bool application_bounds)
+    : impl_(std::make_unique<Impl>(task, interrupt, application_bounds)) {}
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 

@@ -11,6 +11,9 @@
 //   preconditions of the actions that increase v, e.g. "data + d < threshold" before "data += d");
 // - linear numeric goals c + sum w v >= 0: L(s) + sum x_a * max change of L by a >= 0, plus the Chvatal-Gomory
 //   rounding of that row (action counts are integers): sum ceil(k_a / k_max) x_a >= ceil(gap / k_max).
+// Every cost lower bound and change above is taken over the values of the variables where the action applies
+// (application_bounds.hpp): the survey's width per leg is then below the sonar range, since no transit leaves the
+// uncertainty at 0, and the rounding may need one more leg.
 // An infeasible LP proves the state a dead end. GLPK stays inside operator_counting.cpp.
 #include <limits>
 #include <memory>
@@ -22,8 +25,10 @@ namespace auvplan::planner {
 class OperatorCountingHeuristic final : public Heuristic {
  public:
   // Building the LP (and its hmax) polls `interrupt` every few thousand items (interrupt.hpp) and throws Interrupted
-  // when it fires.
-  explicit OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt = {});
+  // when it fires. application_bounds: bound each action's cost and changes over the values where it applies
+  // (application_bounds.hpp) rather than over all reachable states; off only to measure what it adds.
+  explicit OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt = {},
+                                     bool application_bounds = true);
   ~OperatorCountingHeuristic() override;
   OperatorCountingHeuristic(const OperatorCountingHeuristic&) = delete;
   OperatorCountingHeuristic& operator=(const OperatorCountingHeuristic&) = delete;

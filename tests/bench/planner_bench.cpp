@@ -1,6 +1,7 @@
 // Planner benchmark (not a test): survey problems in the thesis's shape and the shared IPC 2023 numeric instances.
 //   planner_bench survey [TIME_LIMIT_S] [LEGS,...]     (default 60 s; legs 5,8,16,30)
 //   planner_bench ipc [TIME_LIMIT_S] [BENCHMARK_DIR]   (default AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
+//   planner_bench bounds [LEGS,...]                    (oc's initial-state bound with and without application bounds)
 // Each row: problem, domain variant, ground actions, first plan (time, cost), best cost, proven optimal, total time,
 // nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
 #include "planner/compiled_task.hpp"
+#include "planner/operator_counting.hpp"
 #include "planner/planner.hpp"
 #include "survey_bench_problems.hpp"
 #include "verify/validator.hpp"
@@ -164,6 +166,38 @@ int survey(double limit, const std::vector<int>& legs) {
   return 0;
 }
 
+// oc's bound in the initial state (metric value) with and without the application bounds, per survey row.
+int bounds(const std::vector<int>& legs) {
+  std::printf(
+      "| problem | variant | oc root bound, relaxed bounds | oc root bound, application bounds | build (s) |\n"
+      "|---|---|---:|---:|---:|\n");
+  for (int n : legs)
+    for (auto [g, r, c] :
+         {std::tuple{false, false, false}, std::tuple{true, false, false}, std::tuple{true, true, false},
+          std::tuple{true, false, true}, std::tuple{true, true, true}}) {
+      const bench::SurveyShape shape{n, g, r, c};
+      const auto data = bench::survey_bench_problem(shape);
+      for (bool deadlock_free : {false, true}) {
+        model::SurveyDomainOptions options;
+        options.deadlock_free = deadlock_free;
+        const model::Domain domain = model::survey_domain(options);
+        const model::Problem problem = model::survey_problem(data, options);
+        const model::GroundTask ground = model::ground(domain, problem);
+        const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
+        const planner::StateView s0{task.initial_bits().data(), task.initial_values().data()};
+        planner::OperatorCountingHeuristic plain(task, {}, false);
+        const auto start = std::chrono::steady_clock::now();
+        planner::OperatorCountingHeuristic at(task, {}, true);
+        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf("| %s | %s | %.2f | %.2f | %.3f |\n", shape.name().c_str(),
+                    deadlock_free ? "has_survey" : "original", task.metric_value(plain.evaluate(s0)),
+                    task.metric_value(at.evaluate(s0)), build);
+        std::fflush(stdout);
+      }
+    }
+  return 0;
+}
+
 // Instances with a best cost in an earlier `planner_bench ipc` output (its table rows).
 std::set<std::string> solved_in(const std::string& file) {
   std::set<std::string> solved;
@@ -255,6 +289,15 @@ int main(int argc, char** argv) {
       for (std::string t; std::getline(ss, t, ',');) legs.push_back(std::stoi(t));
     }
     return survey(limit, legs);
+  }
+  if (mode == "bounds") {
+    std::vector<int> legs = {5, 8, 12, 16, 30};
+    if (argc > 2) {
+      legs.clear();
+      std::stringstream ss(argv[2]);
+      for (std::string t; std::getline(ss, t, ',');) legs.push_back(std::stoi(t));
+    }
+    return bounds(legs);
   }
   if (mode == "ipc")
     return ipc(limit, argc > 3 ? fs::path(argv[3]) : fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric");

@@ -184,83 +184,6 @@ TEST_CASE(
   CHECK(d.dominates(bits.data(), t.data(), bits.data(), s.data()));
 }
 
-namespace {
-
-// Random small numeric tasks, each action usable once (a finite space where different orders meet with different
-// values). "free": any effects, conditions and costs, where the analysis must find what is unordered; "survey-like":
-// an uncertainty u that moves grow and fixes reset, a credit w += c - u, costs c + k u, u <= cap on the moves.
-model::GroundTask random_task(std::mt19937& rng, bool survey_like) {
-  auto pick = [&](int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); };
-  TaskBuilder b;
-  const int cost = b.variable("total-cost", 0.0);
-  const int vars = survey_like ? 2 : pick(1, 2);
-  std::vector<int> x;
-  for (int i = 0; i < vars; ++i) x.push_back(b.variable("x" + std::to_string(i), pick(0, 2)));
-  const auto any = [&] { return x[static_cast<std::size_t>(pick(0, vars - 1))]; };
-  const int props = pick(1, 2);
-  for (int p = 0; p < props; ++p) b.prop("p" + std::to_string(p));
-  b.task.initial_true = {0};
-  const int actions = pick(4, 7);
-  for (int k = 0; k < actions; ++k) {
-    auto& a = b.action("a" + std::to_string(k));
-    const int used = b.prop("used a" + std::to_string(k));
-    a.precondition.negative.push_back(used);
-    a.effects.add.push_back(used);
-    GroundExpression c = num(pick(1, 3));
-    if (survey_like) {
-      const int u = x[0], w = x[1];
-      if (pick(0, 2) == 0) {  // a fix
-        a.effects.numeric.push_back(eff(NumericOp::Assign, u, num(pick(0, 1))));
-        c = num(pick(3, 6));
-      } else {  // a leg
-        a.precondition.numeric.push_back(cmp(Comparison::LessEqual, var(u), num(pick(4, 8))));
-        a.effects.numeric.push_back(eff(NumericOp::Increase, u, num(pick(1, 3))));
-        a.effects.numeric.push_back(eff(NumericOp::Increase, w, sub(num(10), var(u))));
-        c = add(num(pick(1, 3)), mul(num(pick(0, 2)), var(u)));
-      }
-    } else {
-      const int target = any(), source = any();
-      switch (pick(0, 4)) {
-        case 0:
-          a.effects.numeric.push_back(eff(NumericOp::Increase, target, num(pick(1, 3))));
-          break;
-        case 1:
-          a.effects.numeric.push_back(eff(NumericOp::Decrease, target, num(pick(1, 3))));
-          break;
-        case 2:
-          a.effects.numeric.push_back(eff(NumericOp::Assign, target, num(pick(-3, 3))));
-          break;
-        case 3:
-          if (source != target) a.effects.numeric.push_back(eff(NumericOp::Increase, target, var(source)));
-          break;
-        case 4:
-          a.effects.numeric.push_back(eff(NumericOp::Assign, target, sub(num(pick(0, 4)), var(source))));
-          break;
-      }
-      if (pick(0, 1)) {
-        const Comparison cmp_kind = pick(0, 1) ? Comparison::LessEqual : Comparison::GreaterEqual;
-        a.precondition.numeric.push_back(cmp(cmp_kind, var(any()), num(pick(-3, 3))));
-      }
-      // Seven actions at most keep |x| far below 1000: a cost of 1000 +- x stays positive.
-      if (pick(0, 2) == 0) c = add(num(1000), mul(num(pick(0, 1) ? 1 : -1), var(any())));
-    }
-    if (pick(0, 2) == 0) a.precondition.positive.push_back(pick(0, props - 1));
-    if (pick(0, 2) == 0) a.effects.add.push_back(pick(0, props - 1));
-    if (pick(0, 3) == 0) a.effects.del.push_back(pick(0, props - 1));
-    a.effects.numeric.push_back(eff(NumericOp::Increase, cost, c));
-  }
-  if (survey_like) {
-    b.task.goal.numeric = {cmp(Comparison::GreaterEqual, var(x[1]), num(pick(10, 30)))};
-  } else {
-    const Comparison goal = pick(0, 1) ? Comparison::GreaterEqual : Comparison::LessEqual;
-    b.task.goal.numeric = {cmp(goal, var(any()), num(pick(-5, 5)))};
-  }
-  b.minimize(var(cost));
-  return b.task;
-}
-
-}  // namespace
-
 // Dominance must never change the optimum A* proves (the exhaustive solver's); on the survey-like tasks it must also
 // prune often, or this test would prove little.
 TEST_CASE("random numeric tasks: the optimum with dominance is the exhaustive optimum") {
@@ -270,7 +193,7 @@ TEST_CASE("random numeric tasks: the optimum with dominance is the exhaustive op
     int monotone = 0, enabled = 0, pruning = 0, solvable = 0;
     for (int trial = 0; trial < 300; ++trial) {
       CAPTURE(trial);
-      const model::GroundTask ground = random_task(rng, survey_like);
+      const model::GroundTask ground = random_numeric_task(rng, survey_like);
       const CompiledTask task(ground);
       if (!task.monotone_cost()) continue;
       ++monotone;

@@ -1,7 +1,8 @@
 #include "planner/operator_counting.hpp"
 
-#include <cmath>
 #include <doctest/doctest.h>
+#include <cmath>
+#include <random>
 
 #include "model/grounding.hpp"
 #include "model/survey_domain.hpp"
@@ -28,7 +29,9 @@ double oc0(const model::GroundTask& g) {
   return h.evaluate({t.initial_bits().data(), t.initial_values().data()});
 }
 
-model::Number n(const char* text) { return model::Number::parse(text); }
+model::Number n(const char* text) {
+  return model::Number::parse(text);
+}
 
 // Three legs 0-1, 2-3, 4-5, 30 m apart, from a start point; transits between neighbouring leg ends, GPS transits
 // (resetting the uncertainty) from every leg end, a communication transit (resetting the data) from every leg end back
@@ -45,8 +48,8 @@ model::SurveyProblemData three_leg_survey() {
   d.data_threshold = n("100");
   d.legs = {{"w0", "w1"}, {"w2", "w3"}, {"w4", "w5"}};
   d.transits = {{"start", "w0", n("10"), n("1")}, {"start", "w4", n("30"), n("3")}, {"w1", "w3", n("25"), n("2")},
-                {"w3", "w1", n("25"), n("2")},    {"w3", "w5", n("25"), n("2")},   {"w5", "w3", n("25"), n("2")},
-                {"w0", "w2", n("25"), n("2")},    {"w2", "w0", n("25"), n("2")},   {"w2", "w4", n("25"), n("2")},
+                {"w3", "w1", n("25"), n("2")},    {"w3", "w5", n("25"), n("2")},    {"w5", "w3", n("25"), n("2")},
+                {"w0", "w2", n("25"), n("2")},    {"w2", "w0", n("25"), n("2")},    {"w2", "w4", n("25"), n("2")},
                 {"w4", "w2", n("25"), n("2")}};
   for (const char* from : {"w0", "w1", "w2", "w3", "w4", "w5"})
     for (const char* to : {"w0", "w2", "w4"})
@@ -146,4 +149,46 @@ TEST_CASE("oc: an interrupt stops building the LP (and its hmax); one that never
     CHECK_THROWS_AS(OperatorCountingHeuristic(t, fires.callback()), Interrupted);
     CHECK(fires.calls == fire_at);
   }
+}
+
+// The application bounds (application_bounds.hpp) only narrow the values each action's cost and changes are bounded
+// over: on random tasks oc with them stays below the exhaustive cost-to-go of every reachable state, and above oc
+// without them; on some states strictly.
+TEST_CASE("oc with application bounds: admissible against exhaustive search, stronger than without") {
+  std::mt19937 rng(20261223);
+  int states = 0, stronger = 0;
+  for (const bool survey_like : {false, true})
+    for (int trial = 0; trial < 150; ++trial) {
+      CAPTURE(survey_like);
+      CAPTURE(trial);
+      const model::GroundTask g = random_numeric_task(rng, survey_like);
+      const CompiledTask t(g);
+      if (!t.monotone_cost()) continue;
+      const auto ex = solve_exhaustively(t);
+      OperatorCountingHeuristic with(t), without(t, {}, false);
+      for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
+        CAPTURE(s);
+        const StateView v{ex.bits[s].data(), ex.values[s].data()};
+        const double h = with.evaluate(v), h0 = without.evaluate(v);
+        ++states;
+        CHECK(h <= ex.cost_to_go[s] + 1e-6);
+        CHECK(h >= h0 - 1e-6);
+        if (h > h0 + 1e-6) ++stronger;
+      }
+    }
+  MESSAGE("states " << states << ", stronger on " << stronger);
+  CHECK(stronger > 0);
+}
+
+TEST_CASE("oc with application bounds on the three-leg survey: a survey never starts at uncertainty 0") {
+  const model::Domain domain = model::survey_domain({});
+  const model::Problem problem = model::survey_problem(three_leg_survey(), {});
+  const model::GroundTask g = model::ground(domain, problem);
+  const CompiledTask t(g);
+  const StateView s0{t.initial_bits().data(), t.initial_values().data()};
+  OperatorCountingHeuristic with(t), without(t, {}, false);
+  const double h = with.evaluate(s0), h0 = without.evaluate(s0);
+  MESSAGE("root: " << h0 << " -> " << h << ", optimum " << solve_exhaustively(t).cost_to_go[0]);
+  CHECK(h > h0 + 1e-6);
+  CHECK(h <= solve_exhaustively(t).cost_to_go[0] + 1e-6);
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -35,17 +36,29 @@ inline GroundExpression op(model::ArithmeticOp o, std::vector<GroundExpression> 
   e.operands = std::move(args);
   return e;
 }
-inline GroundExpression add(GroundExpression a, GroundExpression b) { return op(model::ArithmeticOp::Add, {a, b}); }
-inline GroundExpression sub(GroundExpression a, GroundExpression b) { return op(model::ArithmeticOp::Subtract, {a, b}); }
-inline GroundExpression mul(GroundExpression a, GroundExpression b) { return op(model::ArithmeticOp::Multiply, {a, b}); }
-inline GroundExpression div(GroundExpression a, GroundExpression b) { return op(model::ArithmeticOp::Divide, {a, b}); }
+inline GroundExpression add(GroundExpression a, GroundExpression b) {
+  return op(model::ArithmeticOp::Add, {a, b});
+}
+inline GroundExpression sub(GroundExpression a, GroundExpression b) {
+  return op(model::ArithmeticOp::Subtract, {a, b});
+}
+inline GroundExpression mul(GroundExpression a, GroundExpression b) {
+  return op(model::ArithmeticOp::Multiply, {a, b});
+}
+inline GroundExpression div(GroundExpression a, GroundExpression b) {
+  return op(model::ArithmeticOp::Divide, {a, b});
+}
 
-inline model::NumericCondition cmp(model::Comparison c, GroundExpression l, GroundExpression r) { return {c, l, r}; }
-inline model::NumericEffect eff(model::NumericOp o, int target, GroundExpression value) { return {o, target, value}; }
+inline model::NumericCondition cmp(model::Comparison c, GroundExpression l, GroundExpression r) {
+  return {c, l, r};
+}
+inline model::NumericEffect eff(model::NumericOp o, int target, GroundExpression value) {
+  return {o, target, value};
+}
 
 // Names propositions and variables on first use.
 class TaskBuilder {
-public:
+ public:
   int prop(const std::string& name) {
     auto it = props_.find(name);
     if (it != props_.end()) return it->second;
@@ -67,7 +80,7 @@ public:
   void maximize(GroundExpression e) { task.metric = model::GroundMetric{false, std::move(e)}; }
   model::GroundTask task;
 
-private:
+ private:
   std::map<std::string, int> props_;
 };
 
@@ -85,6 +98,10 @@ model::GroundTask grid_task(int n);
 // n counters x_i from 0, inc_i (x_i <= n): x_i += 1, total-cost += 1; goal x_i >= i + 1 for every i. Optimal cost
 // n(n+1)/2 (= hadd = the LP of oc), hmax n; 2n numeric conditions: large for interrupt tests of the heuristics.
 model::GroundTask counters_task(int n);
+// Random small numeric tasks, each action usable once (a finite space where different orders meet with different
+// values). "free": any effects, conditions and costs, where the analysis must find what is unordered; "survey-like":
+// an uncertainty u that moves grow and fixes reset, a credit w += c - u, costs c + k u, u <= cap on the moves.
+model::GroundTask random_numeric_task(std::mt19937& rng, bool survey_like);
 // Calls of an interrupt callback: never fires when fire_at is 0, else returns true on call number fire_at.
 struct CallCounter {
   int fire_at = 0;
