@@ -13,6 +13,11 @@
 // is in I_q(v) for every true q. Widening (an endpoint that still moves after a few rounds jumps to the relaxed
 // bound) and intersecting with the relaxed bounds keep every set a superset.
 //
+// The same sets for pairs: a proposition that a quarter of the actions need (a mode: "the vehicle may transit now")
+// together with each other proposition, so that the values where an action needs both are those where both hold
+// (a transit from a leg end needs can_transit and the vehicle there: only after a survey ended there, so with that
+// survey's uncertainty growth). h^2 (pairs of propositions never true together) drops what cannot co-occur.
+//
 // On the survey domain: a survey needs can_survey, which only the four transits add, so the uncertainty at a
 // survey's start is at least the least uncertainty a transit leaves (a GPS fix's 1.05 m on the 16-leg bench), not 0:
 // the width a survey covers (sonar range - u) is below the sonar range, and its time (l + 2u) / v above l / v.
@@ -29,6 +34,11 @@ struct ApplicationBounds {
   // Intersection of per_action[a] with `bounds` slot by slot (a slot where it would be empty keeps `bounds`).
   std::vector<Interval> for_action(int a, const std::vector<Interval>& bounds) const;
   bool empty() const { return per_action.empty(); }
+  // h^2 over the propositions (ignoring negative conditions and conditional deletes): false proves that p and q
+  // are never true in the same reachable state. True for every pair when the analysis was skipped.
+  bool compatible(int p, int q) const;
+  int propositions = 0;
+  std::vector<bool> pairs;  // p * propositions + q; empty: not computed
 };
 
 // Polls `interrupt` (interrupt.hpp) and throws Interrupted when it fires. Skipped (empty result) when the

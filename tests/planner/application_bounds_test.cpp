@@ -51,6 +51,8 @@ int check_against_reachable_states(const CompiledTask& task) {
   for (std::size_t s = 0; s < ex.bits.size(); ++s) {
     task.applicable_actions(ex.bits[s].data(), ex.values[s].data(), applicable);
     for (int a : applicable) {
+      CAPTURE(a);
+      CHECK_FALSE(ab.per_action[a].empty());  // empty: proven never applicable
       const auto j = ab.for_action(a, task.bounds());
       for (int v = 0; v < task.slots(); ++v) {
         const double x = ex.values[s][v];
@@ -88,11 +90,23 @@ TEST_CASE("application bounds on a two-leg survey: a survey starts with the unce
   int surveys = 0;
   for (int a = 0; a < static_cast<int>(g.actions.size()); ++a) {
     const Interval j = ab.for_action(a, t.bounds())[u];
+    CAPTURE(g.actions[a].to_string());
     if (g.actions[a].schema == "survey") {
       ++surveys;
-      CHECK(j.lo == doctest::Approx(0.5));  // the GPS fix's 0.5; the first transit leaves 1
+      // The start reaches only w0, and the survey from there deletes is_survey(w1 w0): h^2 finds that survey never
+      // applicable. The others start at the GPS fix's 0.5 (the first transit leaves 1), not at 0.
+      if (g.actions[a].arguments[0] == "w1") {
+        CHECK(ab.per_action[a].empty());
+      } else {
+        CHECK(j.lo == doctest::Approx(0.5));
+      }
     }
     if (g.actions[a].schema == "transit" && g.actions[a].arguments[0] == "start") CHECK(j.lo == 0.0);
+    // Pairs with can_transit: a transit from w1 follows the survey w0 -> w1 (u 0.5 or 1, plus 5).
+    if (g.actions[a].schema == "transit" && g.actions[a].arguments[0] == "w1") {
+      CHECK(j.lo == doctest::Approx(5.5));
+      CHECK(j.hi == doctest::Approx(6.0));
+    }
   }
   CHECK(surveys == 4);  // two legs, either direction
   CHECK(check_against_reachable_states(t) > 0);
