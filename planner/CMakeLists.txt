@@ -10,6 +10,7 @@ add_library(planner
   operator_counting.cpp
   plan.cpp
   plan_improvement.cpp
+  producer_contexts.cpp
   planner.cpp
   proof_log.cpp
   reachability.cpp

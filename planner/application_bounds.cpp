@@ -216,6 +216,12 @@ std::vector<bool> reachable_pairs(const CompiledTask& task, const std::vector<Ac
 
 }  // namespace
 
+std::vector<Interval> values_after(const CompiledTask& task, int a, const std::vector<Interval>& j) {
+  std::vector<Interval> out = j;
+  for (int v : describe(task, a).touched) out[v] = post_value(task.actions()[a], v, j, task.bounds());
+  return out;
+}
+
 bool ApplicationBounds::compatible(int p, int q) const {
   return pairs.empty() || pairs[static_cast<std::size_t>(p) * propositions + q];
 }

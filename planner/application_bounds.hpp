@@ -41,6 +41,10 @@ struct ApplicationBounds {
   std::vector<bool> pairs;  // p * propositions + q; empty: not computed
 };
 
+// The values of the slots after action a from a state within j (j itself on the slots a does not change),
+// within the relaxed bounds.
+std::vector<Interval> values_after(const CompiledTask& task, int a, const std::vector<Interval>& j);
+
 // Polls `interrupt` (interrupt.hpp) and throws Interrupted when it fires. Skipped (empty result) when the
 // propositions times the slots exceed max_cells.
 ApplicationBounds application_bounds(const CompiledTask& task, const Interrupt& interrupt = {},

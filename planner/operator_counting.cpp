@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "planner/application_bounds.hpp"
+#include "planner/producer_contexts.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
 namespace auvplan::planner {
@@ -101,7 +102,8 @@ std::optional<std::pair<int, int>> proposition_change(const CompiledAction& a, i
 struct OperatorCountingHeuristic::Impl {
   // One LP row: sum coef * x (sense GE or LE) against a right-hand side that depends on the state.
   struct Row {
-    enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded };
+    // Flow: sum_s y(s, t) - x_t <= 0 for producer t; Supply: sum_s y(s, before) <= [p holds] (producer_contexts.hpp).
+    enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded, Flow, Supply };
     Kind kind = Kind::Goal;
     int index = 0;       // proposition, slot, or goal form
     double bound = 0.0;  // target of the final value (Proposition*/Numeric*), or lambda (GoalRounded: the row is
@@ -117,6 +119,10 @@ struct OperatorCountingHeuristic::Impl {
   RelaxationHeuristic hmax;
   bool enabled = true;
   std::vector<int> column_action;  // column (0-based) -> action
+  // Column -> index into context_bounds (a consumer counted after one producer), -1: the action wherever it applies.
+  std::vector<int> column_context;
+  std::vector<std::vector<Interval>> context_bounds;
+  std::vector<double> column_cost;  // static objective coefficient per column
   std::vector<GoalForm> goals;
   std::vector<Row> rows;
   glp_prob* lp = nullptr;
@@ -150,10 +156,13 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<double> cost_floor;  // per action: a lower bound of its cost wherever it applies, >= 0
   std::vector<Interval> scratch;   // bounds_at's result
 
-  Impl(const CompiledTask& t, const Interrupt& interrupt, bool use_application_bounds)
+  std::vector<ConsumerSplit> splits;  // consumers counted per producer
+
+  Impl(const CompiledTask& t, const Interrupt& interrupt, bool use_application_bounds, bool use_producer_contexts)
       : task(t), hmax(t, RelaxationHeuristic::Kind::Max, 0.0, interrupt) {
     enabled = task.monotone_cost();
     if (enabled && use_application_bounds) applies = application_bounds(task, interrupt);
+    if (enabled && use_producer_contexts) splits = producer_contexts(task, applies, interrupt);
     InterruptPoll poll(interrupt, "building the operator-counting LP");
     build(poll);
   }
@@ -163,6 +172,19 @@ struct OperatorCountingHeuristic::Impl {
   const std::vector<Interval>& bounds_at(int a, const std::vector<Interval>& base) {
     if (applies.empty() || applies.per_action[a].empty()) return base;
     scratch = applies.for_action(a, base);
+    return scratch;
+  }
+
+  // `base` narrowed to the state column j counts its action in (its producer's context, or where it applies).
+  const std::vector<Interval>& bounds_of(int j, const std::vector<Interval>& base) {
+    const int ctx = column_context.empty() ? -1 : column_context[j];
+    if (ctx < 0) return bounds_at(column_action[j], base);
+    scratch = base;
+    for (std::size_t v = 0; v < scratch.size(); ++v) {
+      const Interval& c = context_bounds[ctx][v];
+      const Interval m{std::max(scratch[v].lo, c.lo), std::min(scratch[v].hi, c.hi)};
+      if (!m.is_empty() && !c.is_empty()) scratch[v] = m;
+    }
     return scratch;
   }
 
@@ -326,7 +348,7 @@ struct OperatorCountingHeuristic::Impl {
     for (int s = 0; s < task.slots(); ++s)
       if (state_bounds[s].is_empty()) state_bounds[s] = bounds[s];  // cannot happen for reachable states
     for (const auto& d : dynamic_columns) {
-      const double lb = cost_bound(d.action, bounds_at(d.action, state_bounds));
+      const double lb = cost_bound(d.action, bounds_of(d.column, state_bounds));
       cost_now[d.column] = std::max(d.static_cost, lb);
       glp_set_obj_coef(lp, d.column + 1, cost_now[d.column]);
     }
@@ -337,7 +359,7 @@ struct OperatorCountingHeuristic::Impl {
       std::vector<std::pair<int, double>> k;
       for (const auto& [a, j] : d.touching) {
         double hi = 0.0;
-        goal_change(a, goals[d.goal], bounds_at(a, state_bounds), hi);
+        goal_change(a, goals[d.goal], bounds_of(j, state_bounds), hi);
         if (!std::isfinite(hi)) hi = 0.0;  // cannot happen: finite over the looser global bounds
         k.emplace_back(j, hi);
         kmax = std::max(kmax, hi);
@@ -398,20 +420,26 @@ struct OperatorCountingHeuristic::Impl {
     for (const auto& d : dynamic_goals)
       for (const auto& [a, j] : d.touching) fixed[j] = true;
     for (int j = 0; j < n; ++j) fixed[j] = fixed[j] || dynamic_cost(column_action[j]);
+    // A consumer's columns differ in their flow rows; merging the producers' columns is sound (identical rows).
     std::map<std::vector<std::pair<int, double>>, int> best;  // signature -> kept column
     std::vector<int> keep_for(n, -1);
     for (int j = 0; j < n; ++j) {
       poll.tick();
       if (fixed[j]) continue;
       auto [it, inserted] = best.emplace(signature[j], j);
-      if (!inserted && static_cost(column_action[j]) < static_cost(column_action[it->second])) it->second = j;
+      if (!inserted && column_cost[j] < column_cost[it->second]) it->second = j;
     }
-    std::vector<int> renumber(n, -1), kept;
+    std::vector<int> renumber(n, -1), kept, kept_context;
+    std::vector<double> kept_cost;
     for (int j = 0; j < n; ++j) {
       if (!fixed[j] && best.at(signature[j]) != j) continue;
       renumber[j] = static_cast<int>(kept.size());
       kept.push_back(column_action[j]);
+      kept_context.push_back(column_context[j]);
+      kept_cost.push_back(column_cost[j]);
     }
+    column_context = std::move(kept_context);
+    column_cost = std::move(kept_cost);
     for (auto& r : rows) {
       poll.tick(r.coefficients.size() + 1);
       std::vector<std::pair<int, double>> c;
@@ -422,6 +450,70 @@ struct OperatorCountingHeuristic::Impl {
     for (auto& d : dynamic_goals)
       for (auto& [a, j] : d.touching) j = renumber[j];
     column_action = std::move(kept);
+  }
+
+  // Counts each split consumer per producer (producer_contexts.hpp): its column becomes y(s, before), and each
+  // producer t gets a column y(s, t) with the row coefficients of s bounded over t's context, under the flow rows
+  // sum_s y(s, t) <= x_t (all of t's columns) and the supply row sum_s y(s, before) <= [p holds].
+  template <class Column>
+  void split_consumers(const std::vector<Interval>& b, Column& column, InterruptPoll& poll) {
+    column_context.assign(column_action.size(), -1);
+    if (splits.empty()) return;
+    for (const auto& sp : splits) {
+      column(sp.action);
+      for (int t : sp.producers) column(t);
+    }
+    column_context.resize(column_action.size(), -1);
+    // The rows of each column before the split.
+    std::vector<std::vector<std::pair<int, double>>> entries(column_action.size());
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i)
+      for (const auto& [j, c] : rows[i].coefficients) entries[j].emplace_back(i, c);
+    std::map<std::pair<int, int>, int> flow_row;  // (p, producer) -> row
+    std::map<int, int> supply_row;                // p -> row
+    auto row_for = [&](auto& index, const auto& key, Row::Kind kind, int p) {
+      auto [it, inserted] = index.emplace(key, static_cast<int>(rows.size()));
+      if (inserted) rows.push_back(Row{kind, p, 0.0, {}});
+      return it->second;
+    };
+    const auto& actions = task.actions();
+    for (const auto& sp : splits) {
+      const int s = sp.action, base = column(s);
+      rows[row_for(supply_row, sp.proposition, Row::Kind::Supply, sp.proposition)].coefficients.emplace_back(base, 1.0);
+      for (std::size_t k = 0; k < sp.producers.size(); ++k) {
+        poll.tick(entries[base].size() + 1);
+        const int ctx = static_cast<int>(context_bounds.size());
+        context_bounds.push_back(sp.bounds[k]);
+        const int j = static_cast<int>(column_action.size());
+        column_action.push_back(s);
+        column_context.push_back(ctx);
+        const std::vector<Interval> at = bounds_of(j, b);
+        for (const auto& [i, c] : entries[base]) {
+          const Row& r = rows[i];
+          double v = c;
+          if (r.kind == Row::Kind::NumericLower || r.kind == Row::Kind::NumericUpper) {
+            if (const auto ch = slot_change(actions[s], r.index, at)) {
+              const double e = r.kind == Row::Kind::NumericLower ? ch->hi : ch->lo;
+              if (std::isfinite(e)) v = e;
+            }
+          } else if (r.kind == Row::Kind::Goal || r.kind == Row::Kind::GoalRounded) {
+            double hi = 0.0;
+            goal_change(s, goals[r.index], at, hi);
+            if (std::isfinite(hi)) v = r.kind == Row::Kind::Goal ? hi : std::min(c, std::ceil(hi * r.bound));
+          }
+          if (v != 0.0) rows[i].coefficients.emplace_back(j, v);
+        }
+        for (auto& d : dynamic_goals)
+          for (std::size_t x = 0, m = d.touching.size(); x < m; ++x)
+            if (d.touching[x].second == base) d.touching.emplace_back(s, j);
+        const int f = row_for(flow_row, std::pair{sp.proposition, sp.producers[k]}, Row::Kind::Flow, sp.proposition);
+        rows[f].coefficients.emplace_back(j, 1.0);
+      }
+    }
+    // Each flow row takes all the columns of its producer with -1.
+    std::vector<std::vector<int>> columns_of(actions.size());
+    for (int j = 0; j < static_cast<int>(column_action.size()); ++j) columns_of[column_action[j]].push_back(j);
+    for (const auto& [key, i] : flow_row)
+      for (int j : columns_of[key.second]) rows[i].coefficients.emplace_back(j, -1.0);
   }
 
   // Polls before the GLPK problem is created (so that nothing is left to free when it throws), not after.
@@ -628,6 +720,16 @@ struct OperatorCountingHeuristic::Impl {
       const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
       return reads && !nonlinear;
     };
+    split_consumers(b, column, poll);
+    column_cost.resize(column_action.size());
+    for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
+      const int a = column_action[j];
+      column_cost[j] = static_cost(a);
+      if (column_context[j] >= 0) {
+        const double at = cost_bound(a, bounds_of(j, b));
+        if (std::isfinite(at)) column_cost[j] = std::max(column_cost[j], at);
+      }
+    }
     merge_dominated_columns(dynamic_cost, poll);
     if (rows.empty() || column_action.empty()) {
       enabled = false;
@@ -636,7 +738,7 @@ struct OperatorCountingHeuristic::Impl {
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       poll.tick();
       const int a = column_action[j];
-      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, static_cost(a)});
+      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, column_cost[j]});
     }
     poll.check();
     glp_term_out(GLP_OFF);
@@ -646,7 +748,7 @@ struct OperatorCountingHeuristic::Impl {
     glp_add_cols(lp, static_cast<int>(column_action.size()));
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       glp_set_col_bnds(lp, j + 1, GLP_LO, 0.0, 0.0);
-      cost_now.push_back(static_cost(column_action[j]));
+      cost_now.push_back(column_cost[j]);
       glp_set_obj_coef(lp, j + 1, cost_now.back());
     }
     std::vector<int> ia{0}, ja{0};
@@ -695,12 +797,19 @@ struct OperatorCountingHeuristic::Impl {
         case Row::Kind::GoalRounded:
           v = r.bound > 0.0 ? std::ceil(-goal_value_in(goals[r.index], s.values) * r.bound - 1e-9) : -kInf;
           break;
+        case Row::Kind::Flow:
+          v = 0.0;
+          break;
+        case Row::Kind::Supply:
+          v = test_bit(s.bits, r.index) ? 1.0 : 0.0;
+          break;
       }
       rhs[i] = std::isnan(v) ? -kInf : v;
     }
   }
   static bool upper_row(const Row& r) {
-    return r.kind == Row::Kind::PropositionUpper || r.kind == Row::Kind::NumericUpper;
+    return r.kind == Row::Kind::PropositionUpper || r.kind == Row::Kind::NumericUpper || r.kind == Row::Kind::Flow ||
+           r.kind == Row::Kind::Supply;
   }
 
   // Weak duality: the duals y of an earlier LP (same rows, possibly other bounds and costs) give the lower bound
@@ -785,8 +894,8 @@ struct OperatorCountingHeuristic::Impl {
 };
 
 OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt,
-                                                     bool application_bounds)
-    : impl_(std::make_unique<Impl>(task, interrupt, application_bounds)) {}
+                                                     bool application_bounds, bool producer_contexts)
+    : impl_(std::make_unique<Impl>(task, interrupt, application_bounds, producer_contexts)) {}
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 

@@ -26,9 +26,10 @@ class OperatorCountingHeuristic final : public Heuristic {
  public:
   // Building the LP (and its hmax) polls `interrupt` every few thousand items (interrupt.hpp) and throws Interrupted
   // when it fires. application_bounds: bound each action's cost and changes over the values where it applies
-  // (application_bounds.hpp) rather than over all reachable states; off only to measure what it adds.
+  // (application_bounds.hpp) rather than over all reachable states; producer_contexts: count consumers per producer
+  // (producer_contexts.hpp, needs the application bounds). Off only to measure what they add.
   explicit OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt = {},
-                                     bool application_bounds = true);
+                                     bool application_bounds = true, bool producer_contexts = true);
   ~OperatorCountingHeuristic() override;
   OperatorCountingHeuristic(const OperatorCountingHeuristic&) = delete;
   OperatorCountingHeuristic& operator=(const OperatorCountingHeuristic&) = delete;

@@ -40,8 +40,9 @@ struct Row {
   std::uint64_t expanded = 0, generated = 0;
   double peak_mb = 0;
   std::string valid = "-";
-  double cpu = 0;  // process CPU time of this run (grounding, search, validation): the budget actually used on a
-                   // loaded machine, where the wall-clock limit buys less
+  double bound = -1;  // the best proven lower bound of the optimum (the cost itself when proven optimal)
+  double cpu = 0;     // process CPU time of this run (grounding, search, validation): the budget actually used on a
+                      // loaded machine, where the wall-clock limit buys less
 };
 
 Row run(const model::Domain& domain, const model::Problem& problem, double limit,
@@ -96,6 +97,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   if (r.status == planner::SearchStatus::Solved && r.stopped != planner::SearchStatus::Solved)
     row.status += "/" + std::string(planner::to_string(r.stopped));
   row.optimal = r.optimal;
+  if (r.lower_bound) row.bound = *r.lower_bound;
   row.expanded = r.expanded;
   row.generated = r.generated;
   row.peak_mb = static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0);
@@ -116,6 +118,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     row.valid = v.valid ? "yes" : "NO: " + v.summary();
   }
   row.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  if (row.optimal) row.bound = row.cost;
   return row;
 }
 
@@ -126,19 +129,20 @@ void print(const std::string& name, const std::string& variant, const Row& r) {
     std::snprintf(b, sizeof b, fmt, v);
     return std::string(b);
   };
-  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s | %.2f |\n", name.c_str(),
-              variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
+  const std::string gap = r.cost > 0 && r.bound >= 0 ? num(100.0 * (r.cost - r.bound) / r.cost, "%.2f") : "-";
+  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s | %.2f | %s | %s |\n",
+              name.c_str(), variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
               num(r.first_cost, "%.2f").c_str(), num(r.cost, "%.2f").c_str(), r.optimal ? "yes" : "no", r.time,
               static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.generated), r.peak_mb,
-              r.valid.c_str(), r.cpu);
+              r.valid.c_str(), r.cpu, num(r.bound, "%.2f").c_str(), gap.c_str());
   std::fflush(stdout);
 }
 
 void header() {
   std::printf(
       "| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
-      "expanded | generated | peak MiB | valid | cpu (s) "
-      "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
+      "expanded | generated | peak MiB | valid | cpu (s) | lower bound | gap % "
+      "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
 }
 
 int survey(double limit, const std::vector<int>& legs) {

@@ -1,6 +1,7 @@
 auvplan_add_test_executable(planner_tests
   test_tasks.cpp
   application_bounds_test.cpp
+  producer_contexts_test.cpp
   best_first_search_test.cpp
   compiled_expression_test.cpp
   compiled_task_test.cpp
