@@ -1,7 +1,7 @@
 // Planner benchmark (not a test): survey problems in the thesis's shape and the shared IPC 2023 numeric instances.
 //   planner_bench survey [TIME_LIMIT_S] [LEGS,...]     (default 60 s; legs 5,8,16,30)
 //   planner_bench ipc [TIME_LIMIT_S] [BENCHMARK_DIR]   (default AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
-//   planner_bench bounds [LEGS,...]                    (oc's initial-state bound with and without application bounds)
+//   planner_bench bounds [LEGS,...]  (oc's initial-state bound: relaxed bounds / application bounds / + producers)
 // Each row: problem, domain variant, ground actions, first plan (time, cost), best cost, proven optimal, total time,
 // nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
 #include <algorithm>
@@ -141,7 +141,7 @@ void print(const std::string& name, const std::string& variant, const Row& r) {
 void header() {
   std::printf(
       "| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
-      "expanded | generated | peak MiB | valid | cpu (s) | lower bound | gap % "
+      "expanded | generated | peak MiB | valid | cpu (s) | lower bound | gap (%%) "
       "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
 }
 
@@ -173,8 +173,8 @@ int survey(double limit, const std::vector<int>& legs) {
 // oc's bound in the initial state (metric value) with and without the application bounds, per survey row.
 int bounds(const std::vector<int>& legs) {
   std::printf(
-      "| problem | variant | oc root bound, relaxed bounds | oc root bound, application bounds | build (s) |\n"
-      "|---|---|---:|---:|---:|\n");
+      "| problem | variant | oc root bound, relaxed bounds | application bounds | and producer contexts | build (s) |\n"
+      "|---|---|---:|---:|---:|---:|\n");
   for (int n : legs)
     for (auto [g, r, c] :
          {std::tuple{false, false, false}, std::tuple{true, false, false}, std::tuple{true, true, false},
@@ -189,13 +189,13 @@ int bounds(const std::vector<int>& legs) {
         const model::GroundTask ground = model::ground(domain, problem);
         const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
         const planner::StateView s0{task.initial_bits().data(), task.initial_values().data()};
-        planner::OperatorCountingHeuristic plain(task, {}, false);
+        planner::OperatorCountingHeuristic plain(task, {}, false, false), applies(task, {}, true, false);
         const auto start = std::chrono::steady_clock::now();
-        planner::OperatorCountingHeuristic at(task, {}, true);
+        planner::OperatorCountingHeuristic at(task, {}, true, true);
         const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        std::printf("| %s | %s | %.2f | %.2f | %.3f |\n", shape.name().c_str(),
+        std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f |\n", shape.name().c_str(),
                     deadlock_free ? "has_survey" : "original", task.metric_value(plain.evaluate(s0)),
-                    task.metric_value(at.evaluate(s0)), build);
+                    task.metric_value(applies.evaluate(s0)), task.metric_value(at.evaluate(s0)), build);
         std::fflush(stdout);
       }
     }
