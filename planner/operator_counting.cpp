@@ -156,7 +156,7 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<double> cost_floor;  // per action: a lower bound of its cost wherever it applies, >= 0
   std::vector<Interval> scratch;   // bounds_at's result
 
-  std::vector<ConsumerSplit> splits;  // consumers counted per producer
+  ProducerContexts splits;  // consumers counted per producer group
 
   Impl(const CompiledTask& t, const Interrupt& interrupt, bool use_application_bounds, bool use_producer_contexts)
       : task(t), hmax(t, RelaxationHeuristic::Kind::Max, 0.0, interrupt) {
@@ -459,27 +459,28 @@ struct OperatorCountingHeuristic::Impl {
   void split_consumers(const std::vector<Interval>& b, Column& column, InterruptPoll& poll) {
     column_context.assign(column_action.size(), -1);
     if (splits.empty()) return;
-    for (const auto& sp : splits) {
+    for (const auto& sp : splits.splits) {
       column(sp.action);
-      for (int t : sp.producers) column(t);
+      for (int g : sp.groups)
+        for (int t : splits.groups[g].producers) column(t);
     }
     column_context.resize(column_action.size(), -1);
     // The rows of each column before the split.
     std::vector<std::vector<std::pair<int, double>>> entries(column_action.size());
     for (int i = 0; i < static_cast<int>(rows.size()); ++i)
       for (const auto& [j, c] : rows[i].coefficients) entries[j].emplace_back(i, c);
-    std::map<std::pair<int, int>, int> flow_row;  // (p, producer) -> row
-    std::map<int, int> supply_row;                // p -> row
+    std::map<int, int> flow_row;    // producer group -> row
+    std::map<int, int> supply_row;  // p -> row
     auto row_for = [&](auto& index, const auto& key, Row::Kind kind, int p) {
       auto [it, inserted] = index.emplace(key, static_cast<int>(rows.size()));
       if (inserted) rows.push_back(Row{kind, p, 0.0, {}});
       return it->second;
     };
     const auto& actions = task.actions();
-    for (const auto& sp : splits) {
+    for (const auto& sp : splits.splits) {
       const int s = sp.action, base = column(s);
       rows[row_for(supply_row, sp.proposition, Row::Kind::Supply, sp.proposition)].coefficients.emplace_back(base, 1.0);
-      for (std::size_t k = 0; k < sp.producers.size(); ++k) {
+      for (std::size_t k = 0; k < sp.groups.size(); ++k) {
         poll.tick(entries[base].size() + 1);
         const int ctx = static_cast<int>(context_bounds.size());
         context_bounds.push_back(sp.bounds[k]);
@@ -505,15 +506,16 @@ struct OperatorCountingHeuristic::Impl {
         for (auto& d : dynamic_goals)
           for (std::size_t x = 0, m = d.touching.size(); x < m; ++x)
             if (d.touching[x].second == base) d.touching.emplace_back(s, j);
-        const int f = row_for(flow_row, std::pair{sp.proposition, sp.producers[k]}, Row::Kind::Flow, sp.proposition);
+        const int f = row_for(flow_row, sp.groups[k], Row::Kind::Flow, sp.proposition);
         rows[f].coefficients.emplace_back(j, 1.0);
       }
     }
-    // Each flow row takes all the columns of its producer with -1.
+    // Each flow row takes all the columns of its group's producers with -1.
     std::vector<std::vector<int>> columns_of(actions.size());
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) columns_of[column_action[j]].push_back(j);
-    for (const auto& [key, i] : flow_row)
-      for (int j : columns_of[key.second]) rows[i].coefficients.emplace_back(j, -1.0);
+    for (const auto& [g, i] : flow_row)
+      for (int t : splits.groups[g].producers)
+        for (int j : columns_of[t]) rows[i].coefficients.emplace_back(j, -1.0);
   }
 
   // Polls before the GLPK problem is created (so that nothing is left to free when it throws), not after.

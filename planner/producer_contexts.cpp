@@ -1,6 +1,10 @@
 #include "planner/producer_contexts.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <tuple>
 
 namespace auvplan::planner {
 
@@ -23,15 +27,13 @@ Interval meet(const Interval& a, const Interval& b) {
 
 }  // namespace
 
-std::vector<ConsumerSplit> producer_contexts(const CompiledTask& task, const ApplicationBounds& applies,
-                                             const Interrupt& interrupt, std::size_t max_per_consumer,
-                                             std::size_t max_columns) {
-  std::vector<ConsumerSplit> splits;
-  if (applies.empty() || applies.pairs.empty()) return splits;
+ProducerContexts producer_contexts(const CompiledTask& task, const ApplicationBounds& applies,
+                                   const Interrupt& interrupt, std::size_t max_per_consumer, std::size_t max_columns) {
+  if (applies.empty() || applies.pairs.empty()) return {};
   InterruptPoll poll(interrupt, "splitting consumers by producer");
   const auto& actions = task.actions();
   const int n = static_cast<int>(actions.size()), props = task.proposition_count(), slots = task.slots();
-  if (static_cast<std::size_t>(n) * props > 50'000'000) return splits;
+  if (static_cast<std::size_t>(n) * props > 50'000'000) return {};
   // Per action: applicable at all, its adds, the deletes no add restores, conditional adds, slots its cost and
   // effect values read.
   std::vector<bool> live(n);
@@ -81,6 +83,46 @@ std::vector<ConsumerSplit> producer_contexts(const CompiledTask& task, const App
     }
     clean[p] = ok;
   }
+  std::vector<std::vector<Interval>> after(n);  // values_after(t, J_t), on first use
+  auto after_of = [&](int t) -> const std::vector<Interval>& {
+    if (after[t].empty()) after[t] = values_after(task, t, applies.per_action[t]);
+    return after[t];
+  };
+  // Producers of p with the same schema, the same adds and about the same values after them (the least value of
+  // each slot p's consumers read, in eighths of the slot's relaxed range) form one group: y(s, group) <= the sum of
+  // the group's x_t is the sum of their flow rows, and s's state after any of them is within the hull of their
+  // contexts, whose least values are the members' least.
+  ProducerContexts result;
+  std::vector<std::vector<int>> group_of(props);  // per p, parallel to producers_of[p]
+  const std::vector<Interval>& b = task.bounds();
+  auto bin = [&](int v, double lo) -> long {
+    if (!std::isfinite(lo)) return lo > 0 ? 1L << 40 : -(1L << 40);
+    const double scale = std::max(std::abs(b[v].lo), std::abs(b[v].hi));
+    if (std::isfinite(scale) && scale > 0.0) return static_cast<long>(std::floor(8.0 * lo / scale));
+    return static_cast<long>(std::floor(std::log2(1.0 + std::abs(lo)))) * (lo < 0 ? -1 : 1);
+  };
+  for (int p = 0; p < props; ++p) {
+    if (!clean[p]) continue;
+    std::vector<int> key_slots;
+    for (int c = 0; c < n; ++c)
+      if (live[c] && has(dels[c], p) &&
+          std::find(actions[c].precondition.positive.begin(), actions[c].precondition.positive.end(), p) !=
+              actions[c].precondition.positive.end())
+        key_slots.insert(key_slots.end(), reads[c].begin(), reads[c].end());
+    key_slots = sorted(std::move(key_slots));
+    if (key_slots.empty()) continue;  // no consumer to split
+    std::map<std::tuple<std::string, std::vector<int>, std::vector<long>>, int> index;
+    for (int t : producers_of[p]) {
+      poll.tick();
+      std::vector<long> bins;
+      for (int v : key_slots) bins.push_back(after_of(t)[v].is_empty() ? 0 : bin(v, after_of(t)[v].lo));
+      auto [it, inserted] = index.emplace(std::tuple{task.ground().actions[t].schema, adds[t], std::move(bins)},
+                                          static_cast<int>(result.groups.size()));
+      if (inserted) result.groups.push_back({p, {}});
+      result.groups[it->second].producers.push_back(t);
+      group_of[p].push_back(it->second);
+    }
+  }
   std::size_t columns = 0;
   for (int s = 0; s < n && columns < max_columns; ++s) {
     if (!live[s] || reads[s].empty()) continue;
@@ -89,10 +131,10 @@ std::vector<ConsumerSplit> producer_contexts(const CompiledTask& task, const App
     ConsumerSplit best;
     for (int p : pre) {
       poll.tick();
-      if (!clean[p] || !has(dels[s], p)) continue;
-      ConsumerSplit split{s, p, {}, {}};
-      bool narrower = false;
-      for (int t : producers_of[p]) {
+      if (!clean[p] || !has(dels[s], p) || group_of[p].empty()) continue;
+      std::map<int, std::vector<Interval>> hull;  // group -> hull of its compatible producers' contexts
+      for (std::size_t x = 0; x < producers_of[p].size(); ++x) {
+        const int t = producers_of[p][x];
         poll.tick();
         // The state right after t must satisfy s's preconditions: each added by t, or kept through t from a state
         // where t applied.
@@ -101,27 +143,33 @@ std::vector<ConsumerSplit> producer_contexts(const CompiledTask& task, const App
           fits = fits &&
                  (has(adds[t], q) || (!has(dels[t], q) && compatible_with_all(q, actions[t].precondition.positive)));
         if (!fits) continue;
-        std::vector<Interval> j = values_after(task, t, applies.per_action[t]);
+        std::vector<Interval> j = after_of(t);
         for (int v = 0; v < slots; ++v) j[v] = meet(j[v], js[v]);
         bool defined = true;
-        for (int v : reads[s]) {
-          defined = defined && !j[v].is_empty();
-          if (defined && !(j[v] == js[v])) narrower = true;
-        }
+        for (int v : reads[s]) defined = defined && !j[v].is_empty();
         if (!defined) continue;
         for (int v = 0; v < slots; ++v)
           if (j[v].is_empty()) j[v] = js[v];  // not read by s: any sound bound
-        split.producers.push_back(t);
-        split.bounds.push_back(std::move(j));
+        auto [it, inserted] = hull.emplace(group_of[p][x], j);
+        if (!inserted)
+          for (int v = 0; v < slots; ++v) it->second[v] = it->second[v].hull(j[v]);
       }
-      if (!narrower || split.producers.size() > max_per_consumer) continue;
-      if (best.action < 0 || split.producers.size() < best.producers.size()) best = std::move(split);
+      bool narrower = false;
+      for (const auto& [g, j] : hull)
+        for (int v : reads[s]) narrower = narrower || !(j[v] == js[v]);
+      if (!narrower || hull.size() > max_per_consumer) continue;
+      if (best.action >= 0 && hull.size() >= best.groups.size()) continue;
+      best = ConsumerSplit{s, p, {}, {}};
+      for (auto& [g, j] : hull) {
+        best.groups.push_back(g);
+        best.bounds.push_back(std::move(j));
+      }
     }
     if (best.action < 0) continue;
-    columns += best.producers.size() + 1;
-    splits.push_back(std::move(best));
+    columns += best.groups.size() + 1;
+    result.splits.push_back(std::move(best));
   }
-  return splits;
+  return result;
 }
 
 }  // namespace auvplan::planner

@@ -47,7 +47,8 @@ model::SurveyProblemData two_leg_survey() {
 // last producer); and a consumer applicable right after producer t sees values within t's context.
 int check_splits(const CompiledTask& task) {
   const ApplicationBounds ab = application_bounds(task);
-  const auto splits = producer_contexts(task, ab);
+  const ProducerContexts pc = producer_contexts(task, ab);
+  const auto& splits = pc.splits;
   const auto ex = solve_exhaustively(task);
   std::vector<int> applicable;
   std::vector<Word> bits(task.words());
@@ -73,12 +74,16 @@ int check_splits(const CompiledTask& task) {
       if (!task.apply(t, ex.bits[s].data(), ex.values[s].data(), bits.data(), values.data(), cost, scratch)) continue;
       for (const auto& sp : splits) {
         if (!task.applicable(sp.action, bits.data(), values.data())) continue;
-        const auto it = std::find(sp.producers.begin(), sp.producers.end(), t);
+        auto in = [&](int g) {
+          const auto& m = pc.groups[g].producers;
+          return pc.groups[g].proposition == sp.proposition && std::find(m.begin(), m.end(), t) != m.end();
+        };
+        const auto it = std::find_if(sp.groups.begin(), sp.groups.end(), in);
         CAPTURE(s);
         CAPTURE(t);
         CAPTURE(sp.action);
-        REQUIRE(it != sp.producers.end());  // every producer that can precede the consumer is listed
-        const auto& j = sp.bounds[static_cast<std::size_t>(it - sp.producers.begin())];
+        REQUIRE(it != sp.groups.end());  // every producer that can precede the consumer is in a listed group
+        const auto& j = sp.bounds[static_cast<std::size_t>(it - sp.groups.begin())];
         for (int v = 0; v < task.slots(); ++v) {
           if (std::isnan(values[v])) continue;
           CHECK(values[v] >= j[v].lo);
@@ -142,16 +147,19 @@ TEST_CASE("producer contexts on a two-leg survey: a survey after a GPS fix, or a
   const model::Problem problem = model::survey_problem(two_leg_survey(), {});
   const model::GroundTask g = model::ground(domain, problem);
   const CompiledTask t(g);
-  const auto splits = producer_contexts(t, application_bounds(t));
+  const ProducerContexts pc = producer_contexts(t, application_bounds(t));
   int u = -1;
   for (int v = 0; v < t.slots(); ++v)
     if (g.numeric_variables[t.variable_of(v)] == "(total_uncertainty)") u = v;
   REQUIRE(u >= 0);
   int gps = 0, plain = 0;
-  for (const auto& sp : splits) {
+  for (const auto& sp : pc.splits) {
     CHECK(g.actions[sp.action].schema == "survey");  // the only consumers whose cost reads a variable
-    for (std::size_t k = 0; k < sp.producers.size(); ++k) {
-      const auto& producer = g.actions[sp.producers[k]];
+    for (std::size_t k = 0; k < sp.groups.size(); ++k) {
+      // One group per schema and added facts: the transits of one kind into the survey's start.
+      const auto& members = pc.groups[sp.groups[k]].producers;
+      for (int m : members) CHECK(g.actions[m].schema == g.actions[members[0]].schema);
+      const auto& producer = g.actions[members[0]];
       CAPTURE(producer.to_string());
       const Interval j = sp.bounds[k][u];
       if (producer.schema == "transit_gps") {
