@@ -2,6 +2,7 @@
 add_library(planner
   best_first_search.cpp
   compiled_expression.cpp
+  application_bounds.cpp
   compiled_task.cpp
   cost_model.cpp
   heuristic.cpp
@@ -9,6 +10,7 @@ add_library(planner
   operator_counting.cpp
   plan.cpp
   plan_improvement.cpp
+  producer_contexts.cpp
   planner.cpp
   proof_log.cpp
   reachability.cpp

@@ -11,6 +11,8 @@
 #include <optional>
 #include <vector>
 
+#include "planner/application_bounds.hpp"
+#include "planner/producer_contexts.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
 namespace auvplan::planner {
@@ -100,7 +102,8 @@ std::optional<std::pair<int, int>> proposition_change(const CompiledAction& a, i
 struct OperatorCountingHeuristic::Impl {
   // One LP row: sum coef * x (sense GE or LE) against a right-hand side that depends on the state.
   struct Row {
-    enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded };
+    // Flow: sum_s y(s, t) - x_t <= 0 for producer t; Supply: sum_s y(s, before) <= [p holds] (producer_contexts.hpp).
+    enum class Kind { PropositionLower, PropositionUpper, NumericLower, NumericUpper, Goal, GoalRounded, Flow, Supply };
     Kind kind = Kind::Goal;
     int index = 0;       // proposition, slot, or goal form
     double bound = 0.0;  // target of the final value (Proposition*/Numeric*), or lambda (GoalRounded: the row is
@@ -116,6 +119,10 @@ struct OperatorCountingHeuristic::Impl {
   RelaxationHeuristic hmax;
   bool enabled = true;
   std::vector<int> column_action;  // column (0-based) -> action
+  // Column -> index into context_bounds (a consumer counted after one producer), -1: the action wherever it applies.
+  std::vector<int> column_context;
+  std::vector<std::vector<Interval>> context_bounds;
+  std::vector<double> column_cost;  // static objective coefficient per column
   std::vector<GoalForm> goals;
   std::vector<Row> rows;
   glp_prob* lp = nullptr;
@@ -143,11 +150,53 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<int> index_buffer;
   std::vector<double> value_buffer;
 
-  Impl(const CompiledTask& t, const Interrupt& interrupt)
+  // Where each action applies (application_bounds.hpp): its cost and its changes of the numeric variables are
+  // bounded over those values instead of the relaxed bounds of all reachable states. Empty: not used.
+  ApplicationBounds applies;
+  std::vector<double> cost_floor;  // per action: a lower bound of its cost wherever it applies, >= 0
+  std::vector<Interval> scratch;   // bounds_at's result
+
+  ProducerContexts splits;  // consumers counted per producer group
+
+  Impl(const CompiledTask& t, const Interrupt& interrupt, bool use_application_bounds, bool use_producer_contexts)
       : task(t), hmax(t, RelaxationHeuristic::Kind::Max, 0.0, interrupt) {
     enabled = task.monotone_cost();
+    if (enabled && use_application_bounds) applies = application_bounds(task, interrupt);
+    if (enabled && use_producer_contexts) splits = producer_contexts(task, applies, interrupt);
     InterruptPoll poll(interrupt, "building the operator-counting LP");
     build(poll);
+  }
+
+  // `base` narrowed to the values where action a applies: sound wherever `base` is (both contain every state in
+  // which a applies). Returns `base` itself when there is nothing to narrow.
+  const std::vector<Interval>& bounds_at(int a, const std::vector<Interval>& base) {
+    if (applies.empty() || applies.per_action[a].empty()) return base;
+    scratch = applies.for_action(a, base);
+    return scratch;
+  }
+
+  // `base` narrowed to the state column j counts its action in (its producer's context, or where it applies).
+  const std::vector<Interval>& bounds_of(int j, const std::vector<Interval>& base) {
+    const int ctx = column_context.empty() ? -1 : column_context[j];
+    if (ctx < 0) return bounds_at(column_action[j], base);
+    scratch = base;
+    for (std::size_t v = 0; v < scratch.size(); ++v) {
+      const Interval& c = context_bounds[ctx][v];
+      const Interval m{std::max(scratch[v].lo, c.lo), std::min(scratch[v].hi, c.hi)};
+      if (!m.is_empty() && !c.is_empty()) scratch[v] = m;
+    }
+    return scratch;
+  }
+
+  // A lower bound of action a's cost in every state where it applies, from the bounds b.
+  double cost_bound(int a, const std::vector<Interval>& b) const {
+    const auto& act = task.actions()[a];
+    double lb = act.cost.evaluate(b.data()).lo;
+    for (const auto& ce : act.conditional) {
+      const double c = ce.cost.evaluate(b.data()).lo;
+      if (!(c >= 0.0)) lb += std::isnan(c) ? -kInf : std::min(0.0, c);
+    }
+    return std::isnan(lb) ? -kInf : lb;
   }
   ~Impl() {
     if (lp) glp_delete_prob(lp);
@@ -168,8 +217,13 @@ struct OperatorCountingHeuristic::Impl {
         if (!a.reachable) continue;
         const auto c = slot_change(a, slot, b);
         if (!c) continue;
-        // The slot's range before the action, as its linear numeric preconditions restrict it.
+        // The slot's range before the action, as its linear numeric preconditions restrict it (and where it applies).
         Interval before = b[slot];
+        if (!applies.empty() && !applies.per_action[ai].empty()) {
+          const Interval& at = applies.per_action[ai][slot];
+          if (!at.is_empty() && std::max(before.lo, at.lo) <= std::min(before.hi, at.hi))
+            before = {std::max(before.lo, at.lo), std::min(before.hi, at.hi)};
+        }
         const auto& pre = ground.actions[ai].precondition.numeric;
         for (const auto& n : pre) {
           model::GroundExpression diff;
@@ -293,14 +347,8 @@ struct OperatorCountingHeuristic::Impl {
       if (!std::isnan(values[s])) state_bounds[s].hi = std::min(state_bounds[s].hi, values[s]);
     for (int s = 0; s < task.slots(); ++s)
       if (state_bounds[s].is_empty()) state_bounds[s] = bounds[s];  // cannot happen for reachable states
-    const auto& actions = task.actions();
     for (const auto& d : dynamic_columns) {
-      double lb = actions[d.action].cost.evaluate(state_bounds.data()).lo;
-      for (const auto& ce : actions[d.action].conditional) {
-        const double c = ce.cost.evaluate(state_bounds.data()).lo;
-        if (!(c >= 0.0)) lb += std::isnan(c) ? -kInf : std::min(0.0, c);
-      }
-      if (std::isnan(lb)) lb = -kInf;
+      const double lb = cost_bound(d.action, bounds_of(d.column, state_bounds));
       cost_now[d.column] = std::max(d.static_cost, lb);
       glp_set_obj_coef(lp, d.column + 1, cost_now[d.column]);
     }
@@ -311,7 +359,7 @@ struct OperatorCountingHeuristic::Impl {
       std::vector<std::pair<int, double>> k;
       for (const auto& [a, j] : d.touching) {
         double hi = 0.0;
-        goal_change(a, goals[d.goal], state_bounds, hi);
+        goal_change(a, goals[d.goal], bounds_of(j, state_bounds), hi);
         if (!std::isfinite(hi)) hi = 0.0;  // cannot happen: finite over the looser global bounds
         k.emplace_back(j, hi);
         kmax = std::max(kmax, hi);
@@ -340,8 +388,23 @@ struct OperatorCountingHeuristic::Impl {
     }
   }
 
-  static double static_cost(const CompiledAction& a) {
-    return std::isfinite(a.cost_lower_bound) ? std::max(0.0, a.cost_lower_bound) : 0.0;
+  double static_cost(int a) const { return cost_floor[a]; }
+
+  // The static cost of every action: its cost lower bound over the relaxed bounds, or over where it applies.
+  void bound_costs(const std::vector<Interval>& b, InterruptPoll& poll) {
+    const auto& actions = task.actions();
+    cost_floor.assign(actions.size(), 0.0);
+    for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
+      poll.tick();
+      const double relaxed = actions[a].cost_lower_bound;
+      double lb = std::isfinite(relaxed) ? std::max(0.0, relaxed) : 0.0;
+      const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
+      if (std::isfinite(relaxed) && !nonlinear && !applies.empty() && !applies.per_action[a].empty()) {
+        const double at = cost_bound(a, applies.for_action(a, b));
+        if (std::isfinite(at)) lb = std::max(lb, at);
+      }
+      cost_floor[a] = lb;
+    }
   }
 
   // Columns with the same coefficients in every row and static costs: only the cheapest matters to the LP optimum.
@@ -357,22 +420,26 @@ struct OperatorCountingHeuristic::Impl {
     for (const auto& d : dynamic_goals)
       for (const auto& [a, j] : d.touching) fixed[j] = true;
     for (int j = 0; j < n; ++j) fixed[j] = fixed[j] || dynamic_cost(column_action[j]);
+    // A consumer's columns differ in their flow rows; merging the producers' columns is sound (identical rows).
     std::map<std::vector<std::pair<int, double>>, int> best;  // signature -> kept column
     std::vector<int> keep_for(n, -1);
     for (int j = 0; j < n; ++j) {
       poll.tick();
       if (fixed[j]) continue;
       auto [it, inserted] = best.emplace(signature[j], j);
-      if (!inserted &&
-          static_cost(task.actions()[column_action[j]]) < static_cost(task.actions()[column_action[it->second]]))
-        it->second = j;
+      if (!inserted && column_cost[j] < column_cost[it->second]) it->second = j;
     }
-    std::vector<int> renumber(n, -1), kept;
+    std::vector<int> renumber(n, -1), kept, kept_context;
+    std::vector<double> kept_cost;
     for (int j = 0; j < n; ++j) {
       if (!fixed[j] && best.at(signature[j]) != j) continue;
       renumber[j] = static_cast<int>(kept.size());
       kept.push_back(column_action[j]);
+      kept_context.push_back(column_context[j]);
+      kept_cost.push_back(column_cost[j]);
     }
+    column_context = std::move(kept_context);
+    column_cost = std::move(kept_cost);
     for (auto& r : rows) {
       poll.tick(r.coefficients.size() + 1);
       std::vector<std::pair<int, double>> c;
@@ -383,6 +450,72 @@ struct OperatorCountingHeuristic::Impl {
     for (auto& d : dynamic_goals)
       for (auto& [a, j] : d.touching) j = renumber[j];
     column_action = std::move(kept);
+  }
+
+  // Counts each split consumer per producer (producer_contexts.hpp): its column becomes y(s, before), and each
+  // producer t gets a column y(s, t) with the row coefficients of s bounded over t's context, under the flow rows
+  // sum_s y(s, t) <= x_t (all of t's columns) and the supply row sum_s y(s, before) <= [p holds].
+  template <class Column>
+  void split_consumers(const std::vector<Interval>& b, Column& column, InterruptPoll& poll) {
+    column_context.assign(column_action.size(), -1);
+    if (splits.empty()) return;
+    for (const auto& sp : splits.splits) {
+      column(sp.action);
+      for (int g : sp.groups)
+        for (int t : splits.groups[g].producers) column(t);
+    }
+    column_context.resize(column_action.size(), -1);
+    // The rows of each column before the split.
+    std::vector<std::vector<std::pair<int, double>>> entries(column_action.size());
+    for (int i = 0; i < static_cast<int>(rows.size()); ++i)
+      for (const auto& [j, c] : rows[i].coefficients) entries[j].emplace_back(i, c);
+    std::map<int, int> flow_row;    // producer group -> row
+    std::map<int, int> supply_row;  // p -> row
+    auto row_for = [&](auto& index, const auto& key, Row::Kind kind, int p) {
+      auto [it, inserted] = index.emplace(key, static_cast<int>(rows.size()));
+      if (inserted) rows.push_back(Row{kind, p, 0.0, {}});
+      return it->second;
+    };
+    const auto& actions = task.actions();
+    for (const auto& sp : splits.splits) {
+      const int s = sp.action, base = column(s);
+      rows[row_for(supply_row, sp.proposition, Row::Kind::Supply, sp.proposition)].coefficients.emplace_back(base, 1.0);
+      for (std::size_t k = 0; k < sp.groups.size(); ++k) {
+        poll.tick(entries[base].size() + 1);
+        const int ctx = static_cast<int>(context_bounds.size());
+        context_bounds.push_back(sp.bounds[k]);
+        const int j = static_cast<int>(column_action.size());
+        column_action.push_back(s);
+        column_context.push_back(ctx);
+        const std::vector<Interval> at = bounds_of(j, b);
+        for (const auto& [i, c] : entries[base]) {
+          const Row& r = rows[i];
+          double v = c;
+          if (r.kind == Row::Kind::NumericLower || r.kind == Row::Kind::NumericUpper) {
+            if (const auto ch = slot_change(actions[s], r.index, at)) {
+              const double e = r.kind == Row::Kind::NumericLower ? ch->hi : ch->lo;
+              if (std::isfinite(e)) v = e;
+            }
+          } else if (r.kind == Row::Kind::Goal || r.kind == Row::Kind::GoalRounded) {
+            double hi = 0.0;
+            goal_change(s, goals[r.index], at, hi);
+            if (std::isfinite(hi)) v = r.kind == Row::Kind::Goal ? hi : std::min(c, std::ceil(hi * r.bound));
+          }
+          if (v != 0.0) rows[i].coefficients.emplace_back(j, v);
+        }
+        for (auto& d : dynamic_goals)
+          for (std::size_t x = 0, m = d.touching.size(); x < m; ++x)
+            if (d.touching[x].second == base) d.touching.emplace_back(s, j);
+        const int f = row_for(flow_row, sp.groups[k], Row::Kind::Flow, sp.proposition);
+        rows[f].coefficients.emplace_back(j, 1.0);
+      }
+    }
+    // Each flow row takes all the columns of its group's producers with -1.
+    std::vector<std::vector<int>> columns_of(actions.size());
+    for (int j = 0; j < static_cast<int>(column_action.size()); ++j) columns_of[column_action[j]].push_back(j);
+    for (const auto& [g, i] : flow_row)
+      for (int t : splits.groups[g].producers)
+        for (int j : columns_of[t]) rows[i].coefficients.emplace_back(j, -1.0);
   }
 
   // Polls before the GLPK problem is created (so that nothing is left to free when it throws), not after.
@@ -443,6 +576,7 @@ struct OperatorCountingHeuristic::Impl {
     }
     // Numeric variables.
     const std::vector<Interval> b = tightened_bounds(poll);
+    bound_costs(b, poll);
     std::vector<std::vector<std::pair<int, Interval>>> slot_changes(task.slots());
     for (int a = 0; a < static_cast<int>(actions.size()); ++a) {
       poll.tick();
@@ -454,7 +588,7 @@ struct OperatorCountingHeuristic::Impl {
       std::sort(touched.begin(), touched.end());
       touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
       for (int s : touched)
-        if (const auto c = slot_change(actions[a], s, b)) slot_changes[s].emplace_back(a, *c);
+        if (const auto c = slot_change(actions[a], s, bounds_at(a, b))) slot_changes[s].emplace_back(a, *c);
     }
     bounds = b;
     for (int s = 0; s < task.slots(); ++s) {
@@ -527,7 +661,7 @@ struct OperatorCountingHeuristic::Impl {
           poll.tick();
           if (!actions[a].reachable) continue;
           double hi = 0.0;
-          if (!goal_change(a, g, b, hi)) continue;
+          if (!goal_change(a, g, bounds_at(a, b), hi)) continue;
           touching.push_back(a);
           if (!std::isfinite(hi)) finite = false;
           if (hi != 0.0) k.emplace_back(a, hi);
@@ -588,6 +722,16 @@ struct OperatorCountingHeuristic::Impl {
       const bool nonlinear = task.cost_model().nonlinear && task.cost_model().touches_nonlinear_metric[a];
       return reads && !nonlinear;
     };
+    split_consumers(b, column, poll);
+    column_cost.resize(column_action.size());
+    for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
+      const int a = column_action[j];
+      column_cost[j] = static_cost(a);
+      if (column_context[j] >= 0) {
+        const double at = cost_bound(a, bounds_of(j, b));
+        if (std::isfinite(at)) column_cost[j] = std::max(column_cost[j], at);
+      }
+    }
     merge_dominated_columns(dynamic_cost, poll);
     if (rows.empty() || column_action.empty()) {
       enabled = false;
@@ -596,7 +740,7 @@ struct OperatorCountingHeuristic::Impl {
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       poll.tick();
       const int a = column_action[j];
-      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, std::max(0.0, actions[a].cost_lower_bound)});
+      if (dynamic_cost(a)) dynamic_columns.push_back({j, a, column_cost[j]});
     }
     poll.check();
     glp_term_out(GLP_OFF);
@@ -606,7 +750,7 @@ struct OperatorCountingHeuristic::Impl {
     glp_add_cols(lp, static_cast<int>(column_action.size()));
     for (int j = 0; j < static_cast<int>(column_action.size()); ++j) {
       glp_set_col_bnds(lp, j + 1, GLP_LO, 0.0, 0.0);
-      cost_now.push_back(static_cost(actions[column_action[j]]));
+      cost_now.push_back(column_cost[j]);
       glp_set_obj_coef(lp, j + 1, cost_now.back());
     }
     std::vector<int> ia{0}, ja{0};
@@ -655,12 +799,19 @@ struct OperatorCountingHeuristic::Impl {
         case Row::Kind::GoalRounded:
           v = r.bound > 0.0 ? std::ceil(-goal_value_in(goals[r.index], s.values) * r.bound - 1e-9) : -kInf;
           break;
+        case Row::Kind::Flow:
+          v = 0.0;
+          break;
+        case Row::Kind::Supply:
+          v = test_bit(s.bits, r.index) ? 1.0 : 0.0;
+          break;
       }
       rhs[i] = std::isnan(v) ? -kInf : v;
     }
   }
   static bool upper_row(const Row& r) {
-    return r.kind == Row::Kind::PropositionUpper || r.kind == Row::Kind::NumericUpper;
+    return r.kind == Row::Kind::PropositionUpper || r.kind == Row::Kind::NumericUpper || r.kind == Row::Kind::Flow ||
+           r.kind == Row::Kind::Supply;
   }
 
   // Weak duality: the duals y of an earlier LP (same rows, possibly other bounds and costs) give the lower bound
@@ -744,8 +895,9 @@ struct OperatorCountingHeuristic::Impl {
   }
 };
 
-OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt)
-    : impl_(std::make_unique<Impl>(task, interrupt)) {}
+OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, const Interrupt& interrupt,
+                                                     bool application_bounds, bool producer_contexts)
+    : impl_(std::make_unique<Impl>(task, interrupt, application_bounds, producer_contexts)) {}
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
 

@@ -1,6 +1,7 @@
 // Planner benchmark (not a test): survey problems in the thesis's shape and the shared IPC 2023 numeric instances.
 //   planner_bench survey [TIME_LIMIT_S] [LEGS,...]     (default 60 s; legs 5,8,16,30)
 //   planner_bench ipc [TIME_LIMIT_S] [BENCHMARK_DIR]   (default AUVPLAN_SHARED_DIR/benchmarks/ipc2023-numeric)
+//   planner_bench bounds [LEGS,...]  (oc's initial-state bound: relaxed bounds / application bounds / + producers)
 // Each row: problem, domain variant, ground actions, first plan (time, cost), best cost, proven optimal, total time,
 // nodes expanded / generated, peak search memory, and whether the validator (verify/) accepts the plan.
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
 #include "planner/compiled_task.hpp"
+#include "planner/operator_counting.hpp"
 #include "planner/planner.hpp"
 #include "survey_bench_problems.hpp"
 #include "verify/validator.hpp"
@@ -38,8 +40,9 @@ struct Row {
   std::uint64_t expanded = 0, generated = 0;
   double peak_mb = 0;
   std::string valid = "-";
-  double cpu = 0;  // process CPU time of this run (grounding, search, validation): the budget actually used on a
-                   // loaded machine, where the wall-clock limit buys less
+  double bound = -1;  // the best proven lower bound of the optimum (the cost itself when proven optimal)
+  double cpu = 0;     // process CPU time of this run (grounding, search, validation): the budget actually used on a
+                      // loaded machine, where the wall-clock limit buys less
 };
 
 Row run(const model::Domain& domain, const model::Problem& problem, double limit,
@@ -94,6 +97,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
   if (r.status == planner::SearchStatus::Solved && r.stopped != planner::SearchStatus::Solved)
     row.status += "/" + std::string(planner::to_string(r.stopped));
   row.optimal = r.optimal;
+  if (r.lower_bound) row.bound = *r.lower_bound;
   row.expanded = r.expanded;
   row.generated = r.generated;
   row.peak_mb = static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0);
@@ -114,6 +118,7 @@ Row run(const model::Domain& domain, const model::Problem& problem, double limit
     row.valid = v.valid ? "yes" : "NO: " + v.summary();
   }
   row.cpu = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  if (row.optimal) row.bound = row.cost;
   return row;
 }
 
@@ -124,19 +129,20 @@ void print(const std::string& name, const std::string& variant, const Row& r) {
     std::snprintf(b, sizeof b, fmt, v);
     return std::string(b);
   };
-  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s | %.2f |\n", name.c_str(),
-              variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
+  const std::string gap = r.cost > 0 && r.bound >= 0 ? num(100.0 * (r.cost - r.bound) / r.cost, "%.2f") : "-";
+  std::printf("| %s | %s | %s | %zu | %s | %s | %s | %s | %.3f | %llu | %llu | %.1f | %s | %.2f | %s | %s |\n",
+              name.c_str(), variant.c_str(), r.status.c_str(), r.actions, num(r.first_time, "%.3f").c_str(),
               num(r.first_cost, "%.2f").c_str(), num(r.cost, "%.2f").c_str(), r.optimal ? "yes" : "no", r.time,
               static_cast<unsigned long long>(r.expanded), static_cast<unsigned long long>(r.generated), r.peak_mb,
-              r.valid.c_str(), r.cpu);
+              r.valid.c_str(), r.cpu, num(r.bound, "%.2f").c_str(), gap.c_str());
   std::fflush(stdout);
 }
 
 void header() {
   std::printf(
       "| problem | variant | status | actions | first plan (s) | first cost | best cost | optimal | time (s) | "
-      "expanded | generated | peak MiB | valid | cpu (s) "
-      "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|\n");
+      "expanded | generated | peak MiB | valid | cpu (s) | lower bound | gap (%%) "
+      "|\n|---|---|---|---:|---:|---:|---:|---|---:|---:|---:|---:|---|---:|---:|---:|\n");
 }
 
 int survey(double limit, const std::vector<int>& legs) {
@@ -161,6 +167,38 @@ int survey(double limit, const std::vector<int>& legs) {
       }
     }
   }
+  return 0;
+}
+
+// oc's bound in the initial state (metric value) with and without the application bounds, per survey row.
+int bounds(const std::vector<int>& legs) {
+  std::printf(
+      "| problem | variant | oc root bound, relaxed bounds | application bounds | and producer contexts | build (s) |\n"
+      "|---|---|---:|---:|---:|---:|\n");
+  for (int n : legs)
+    for (auto [g, r, c] :
+         {std::tuple{false, false, false}, std::tuple{true, false, false}, std::tuple{true, true, false},
+          std::tuple{true, false, true}, std::tuple{true, true, true}}) {
+      const bench::SurveyShape shape{n, g, r, c};
+      const auto data = bench::survey_bench_problem(shape);
+      for (bool deadlock_free : {false, true}) {
+        model::SurveyDomainOptions options;
+        options.deadlock_free = deadlock_free;
+        const model::Domain domain = model::survey_domain(options);
+        const model::Problem problem = model::survey_problem(data, options);
+        const model::GroundTask ground = model::ground(domain, problem);
+        const planner::CompiledTask task(ground, planner::CompileOptions{.comparison_tolerance = 1e-9});
+        const planner::StateView s0{task.initial_bits().data(), task.initial_values().data()};
+        planner::OperatorCountingHeuristic plain(task, {}, false, false), applies(task, {}, true, false);
+        const auto start = std::chrono::steady_clock::now();
+        planner::OperatorCountingHeuristic at(task, {}, true, true);
+        const double build = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf("| %s | %s | %.2f | %.2f | %.2f | %.3f |\n", shape.name().c_str(),
+                    deadlock_free ? "has_survey" : "original", task.metric_value(plain.evaluate(s0)),
+                    task.metric_value(applies.evaluate(s0)), task.metric_value(at.evaluate(s0)), build);
+        std::fflush(stdout);
+      }
+    }
   return 0;
 }
 
@@ -255,6 +293,15 @@ int main(int argc, char** argv) {
       for (std::string t; std::getline(ss, t, ',');) legs.push_back(std::stoi(t));
     }
     return survey(limit, legs);
+  }
+  if (mode == "bounds") {
+    std::vector<int> legs = {5, 8, 12, 16, 30};
+    if (argc > 2) {
+      legs.clear();
+      std::stringstream ss(argv[2]);
+      for (std::string t; std::getline(ss, t, ',');) legs.push_back(std::stoi(t));
+    }
+    return bounds(legs);
   }
   if (mode == "ipc")
     return ipc(limit, argc > 3 ? fs::path(argv[3]) : fs::path(AUVPLAN_SHARED_DIR) / "benchmarks/ipc2023-numeric");
