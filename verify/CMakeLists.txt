@@ -3,6 +3,7 @@ add_library(verify
   certificate.cpp
   certificate_costs.cpp
   certificate_dominance.cpp
+  certificate_step.cpp
   compact_state.cpp
   counterexample_problem.cpp
   deadlock.cpp

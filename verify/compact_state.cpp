@@ -1,5 +1,8 @@
 #include "verify/compact_state.hpp"
 
+#include <algorithm>
+#include <utility>
+
 #include "verify/state_hash.hpp"
 
 namespace auvplan::verify {
@@ -19,20 +22,26 @@ CompactState StateInterner::compact(const State& s) {
   CompactState c;
   c.atoms.reserve(s.atoms.size());
   for (const auto& atom : s.atoms) c.atoms.push_back(id(atom, atom_ids_, atom_names_));
-  c.fluents.reserve(s.fluents.size());
-  c.values.reserve(s.fluents.size());
-  for (const auto& [fluent, value] : s.fluents) {
-    c.fluents.push_back(id(fluent, fluent_ids_, fluent_names_));
-    c.values.push_back(value);
+  std::sort(c.atoms.begin(), c.atoms.end());
+  std::vector<std::pair<std::uint32_t, const std::optional<Rational>*>> fluents;
+  fluents.reserve(s.fluents.size());
+  for (const auto& [fluent, value] : s.fluents) fluents.emplace_back(id(fluent, fluent_ids_, fluent_names_), &value);
+  std::sort(fluents.begin(), fluents.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  c.fluents.reserve(fluents.size());
+  c.values.reserve(fluents.size());
+  c.approx.reserve(fluents.size());
+  for (const auto& [fluent, value] : fluents) {
+    c.fluents.push_back(fluent);
+    c.values.push_back(*value);
+    c.approx.push_back(verify::approx(*value));
   }
   return c;
 }
 
 State StateInterner::expand(const CompactState& c) const {
   State s;
-  for (std::uint32_t a : c.atoms) s.atoms.insert(s.atoms.end(), atom_names_[a]);  // already in the set's order
-  for (std::size_t k = 0; k < c.fluents.size(); ++k)
-    s.fluents.emplace_hint(s.fluents.end(), fluent_names_[c.fluents[k]], c.values[k]);
+  for (std::uint32_t a : c.atoms) s.atoms.insert(atom_names_[a]);
+  for (std::size_t k = 0; k < c.fluents.size(); ++k) s.fluents.emplace(fluent_names_[c.fluents[k]], c.values[k]);
   s.statics = statics_;
   return s;
 }

@@ -1,22 +1,24 @@
 #pragma once
 // Validator states stored compactly for the certificate checker: atoms and fluent names interned as numbers, so a
 // certificate of a million states holds a few hundred bytes per state instead of the validator's sets of names.
-// Equal states have equal compact forms (both follow the State's sorted order).
+// Equal states have equal compact forms: atoms and fluents are listed by ascending id.
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
 
+#include "verify/approx_order.hpp"
 #include "verify/rational.hpp"
 #include "verify/state.hpp"
 
 namespace auvplan::verify {
 
 struct CompactState {
-  std::vector<std::uint32_t> atoms;             // the true non-static atoms' ids, in the State's order
-  std::vector<std::uint32_t> fluents;           // the non-static fluents' ids, in the State's order
+  std::vector<std::uint32_t> atoms;             // the true non-static atoms' ids, ascending
+  std::vector<std::uint32_t> fluents;           // the non-static fluents' ids, ascending
   std::vector<std::optional<Rational>> values;  // their values
+  std::vector<double> approx;                   // their doubles (approx_order.hpp), NaN for undefined
   friend bool operator==(const CompactState&, const CompactState&) = default;
 };
 
@@ -28,6 +30,10 @@ class StateInterner {
   State expand(const CompactState& c) const;
   const GroundName& fluent(std::uint32_t id) const { return fluent_names_[id]; }
   std::size_t fluent_count() const { return fluent_names_.size(); }
+  std::size_t atom_count() const { return atom_names_.size(); }
+  // The id of an atom or a fluent, interned on first use.
+  std::uint32_t atom_id(const GroundName& atom) { return id(atom, atom_ids_, atom_names_); }
+  std::uint32_t fluent_id(const GroundName& fluent) { return id(fluent, fluent_ids_, fluent_names_); }
 
  private:
   struct NameHash {

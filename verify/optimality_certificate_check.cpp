@@ -12,6 +12,7 @@
 #include "model/grounding.hpp"
 #include "verify/certificate_costs.hpp"
 #include "verify/certificate_dominance.hpp"
+#include "verify/certificate_step.hpp"
 #include "verify/compact_state.hpp"
 #include "verify/evaluator.hpp"
 #include "verify/state_hash.hpp"
@@ -27,6 +28,11 @@ struct Candidate {
   const model::Action* action = nullptr;
   Binding binding;
   std::string text;  // "(survey wp0 wp1)"
+};
+
+// The checker's compiled step and the validator disagree on a listed state: the checker cannot decide.
+struct Disagreement {
+  std::string reason;
 };
 
 // Thrown on the first failing item, caught in check_optimality_certificate().
@@ -69,14 +75,15 @@ bool is_goal(const Evaluator& ev, const model::Problem& problem, const State& s)
 class Checker {
  public:
   Checker(const model::Domain& domain, const model::Problem& problem, const OptimalityCertificate& certificate,
-          const CertificateCosts& costs, CertificateVerdict& verdict)
+          const CertificateCosts& costs, CertificateVerdict& verdict, const CertificateCheckOptions& options)
       : domain_(domain),
         problem_(problem),
         cert_(certificate),
         costs_(costs),
         dominance_(analyse_certificate_dominance(domain, problem, costs)),
         ev_(domain, problem),
-        v_(verdict) {
+        v_(verdict),
+        options_(options) {
     v_.dominance = dominance_.describe();
   }
 
@@ -86,6 +93,8 @@ class Checker {
                       "the certificate is for domain '" + cert_.domain + "', problem '" + cert_.problem + "', not '" +
                           domain_.name + "', '" + problem_.name + "'"};
     if (cert_.states.empty()) throw Rejection{-1, "", "initial state", "the certificate lists no state"};
+    initial_ = initial_state(domain_, problem_);
+    interner_ = StateInterner(initial_.statics);
     candidates();
     replay_states();
     const bool unsolvable = cert_.claim == OptimalityCertificate::Claim::Unsolvable;
@@ -105,29 +114,49 @@ class Checker {
     if (!cert_.states[0].expanded && below(Rational(0)))
       throw Rejection{0, "", "initial state in C",
                       "the initial state is not expanded and the bound " + bound_text() + " exceeds 0"};
+    CompactState compact;
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       if (!cert_.states[i].expanded) continue;
       ++v_.expanded;
-      const State s = interner_.expand(states_[i]);
+      std::optional<State> full;  // the validator's form of state i, built only for a fallback
+      auto s = [&]() -> const State& {
+        if (!full) full = interner_.expand(states_[i]);
+        return *full;
+      };
       const Rational& g = g_[i];
       const auto id = static_cast<long long>(i);
-      if (below(g) && is_goal(ev_, problem_, s))
+      view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
+      int goal = steps_->goal(view_);
+      if (goal < 0) goal = is_goal(ev_, problem_, s()) ? 1 : 0;
+      if (below(g) && goal == 1)
         throw Rejection{id, "", "goal state below the bound",
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
       const Rational& m = metric_[i];
-      for (const Candidate* candidate : applicable_candidates(s)) {
-        const Candidate& a = *candidate;
-        std::optional<State> next = successor(ev_, *a.action, a.binding, s);
-        if (!next) continue;
+      applicable_candidates(states_[i], offered_);
+      for (const std::size_t k : offered_) {
+        const Candidate& a = candidates_[k];
+        const StepOutcome outcome = steps_->apply(k, view_, compact);
+        if (outcome == StepOutcome::NotApplicable) continue;
+        std::optional<Rational> next_metric;
+        if (outcome == StepOutcome::Applied && !costs_.unit) next_metric = compiled_metric(compact);
+        if (outcome == StepOutcome::Fallback || (!costs_.unit && !next_metric)) {
+          ++v_.fallbacks;
+          std::optional<State> next = successor(ev_, *a.action, a.binding, s());
+          if (!next) continue;
+          if (!costs_.unit) next_metric = metric(*next, id, a.text);
+          compact = interner_.compact(*next);
+          view_.unload();  // the interner may have grown
+          view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
+        }
         ++v_.successors;
-        Rational cost = costs_.unit ? Rational(1) : metric(*next, id, a.text) - m;
+        Rational cost = costs_.unit ? Rational(1) : *next_metric - m;
         if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
-        const CompactState compact = interner_.compact(*next);
         const std::optional<std::size_t> match = find_expanded(compact);
-        if (match && g_[*match] <= ng) continue;
+        const double ng_approx = ng.to_double();
+        if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
         if (!below(ng)) continue;
-        if (dominated(compact, ng)) continue;
+        if (dominated(compact, ng, ng_approx)) continue;
         throw Rejection{
             id, a.text,
             !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
@@ -139,6 +168,7 @@ class Checker {
                 "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() + " < bound " +
                 bound_text()};
       }
+      view_.unload();
     }
   }
 
@@ -149,6 +179,15 @@ class Checker {
     } catch (const EvaluationError& e) {
       throw Rejection{id, action, "metric defined", e.what()};
     }
+  }
+
+  // The metric in minimisation form of a compiled successor; nullopt where the validator must decide.
+  std::optional<Rational> compiled_metric(const CompactState& next) {
+    next_view_.load(next, interner_.atom_count(), interner_.fluent_count());
+    std::optional<Rational> v = steps_->metric(next_view_);
+    next_view_.unload();
+    if (v && !costs_.minimize) v = -*v;
+    return v;
   }
 
   // Per fluent id: 0 cost function (no part of the search state), 1 Equal, 2 Less, 3 More.
@@ -174,7 +213,8 @@ class Checker {
       while (i < a.fluents.size() && role(a.fluents[i]) == 0) ++i;
       while (j < b.fluents.size() && role(b.fluents[j]) == 0) ++j;
       if (i == a.fluents.size() || j == b.fluents.size()) return i == a.fluents.size() && j == b.fluents.size();
-      if (a.fluents[i] != b.fluents[j] || !same(role(a.fluents[i]), a.values[i], b.values[j])) return false;
+      if (a.fluents[i] != b.fluents[j] || !same(role(a.fluents[i]), a.values[i], a.approx[i], b.values[j], b.approx[j]))
+        return false;
       ++i;
       ++j;
     }
@@ -188,23 +228,26 @@ class Checker {
       const int r = role(c.fluents[k]);
       if (r == 0) continue;
       h = hash_combine(h, c.fluents[k]);
-      h = hash_combine(h, !c.values[k] ? 1 : (group && r != 1) ? 2 : rational_hash(*c.values[k]));
+      // Equal rationals have equal doubles.
+      h = hash_combine(h, !c.values[k] ? 1 : (group && r != 1) ? 2 : std::hash<double>{}(c.approx[k]));
     }
     return h;
   }
 
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
-  bool dominated(const CompactState& s, const Rational& g) {
+  bool dominated(const CompactState& s, const Rational& g, double g_approx) {
     if (!dominance_.ordered()) return false;
     const auto it = groups_.find(hash(s, true));
     if (it == groups_.end()) return false;
     for (std::size_t t : it->second) {
       ++v_.dominance_comparisons;
-      if (!(g_[t] <= g) || states_[t].atoms != s.atoms) continue;
-      const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, const auto& b) {
+      if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || states_[t].atoms != s.atoms) continue;
+      const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, double da, const auto& b, double db) {
         if (a.has_value() != b.has_value()) return false;
         if (!a) return true;
-        return r == 1 ? *a == *b : r == 2 ? *a <= *b : *a >= *b;
+        return r == 1   ? exact_equal(*a, da, *b, db)
+               : r == 2 ? exact_less_equal(*a, da, *b, db)
+                        : exact_less_equal(*b, db, *a, da);
       });
       if (dominates) return true;
     }
@@ -218,7 +261,10 @@ class Checker {
     std::optional<std::size_t> best;
     for (std::size_t t : it->second) {
       if (states_[t].atoms != s.atoms) continue;
-      if (!pairwise(states_[t], s, [](int, const auto& a, const auto& b) { return a == b; })) continue;
+      const bool same = pairwise(states_[t], s, [](int, const auto& a, double da, const auto& b, double db) {
+        return a.has_value() == b.has_value() && (!a || exact_equal(*a, da, *b, db));
+      });
+      if (!same) continue;
       if (!best || g_[t] < g_[*best]) best = t;
     }
     return best;
@@ -239,6 +285,12 @@ class Checker {
       if (auto c = bind(ev_, domain_, step)) candidates_.push_back(std::move(*c));
     }
     v_.candidate_actions = candidates_.size();
+    std::vector<std::pair<const model::Action*, Binding>> ground;
+    for (std::size_t k = 0; k < candidates_.size(); ++k) {
+      ground.emplace_back(candidates_[k].action, candidates_[k].binding);
+      candidate_index_.emplace(candidates_[k].text, k);
+    }
+    steps_ = std::make_unique<CompiledSteps>(domain_, problem_, ev_, ground, initial_, interner_);
     index_candidates();
   }
 
@@ -253,7 +305,7 @@ class Checker {
     };
     for (const auto& action : domain_.actions)
       for (const auto& e : action.effects) collect(e, collect);
-    const State initial = initial_state(domain_, problem_);
+    const State& initial = initial_;
     for (std::size_t k = 0; k < candidates_.size(); ++k) {
       const Candidate& c = candidates_[k];
       std::vector<const model::Condition*> conjuncts;
@@ -271,7 +323,9 @@ class Checker {
           if (never) break;
           continue;
         }
-        by_atom_[atom].push_back(k);
+        const std::uint32_t atom_id = interner_.atom_id(atom);
+        if (by_atom_.size() <= atom_id) by_atom_.resize(atom_id + 1);
+        by_atom_[atom_id].push_back(k);
         indexed = true;
         break;
       }
@@ -279,45 +333,34 @@ class Checker {
     }
   }
 
-  std::vector<const Candidate*> applicable_candidates(const State& s) const {
-    std::vector<const Candidate*> out;
-    for (std::size_t k : unindexed_) out.push_back(&candidates_[k]);
-    for (const auto& atom : s.atoms) {
-      const auto it = by_atom_.find(atom);
-      if (it == by_atom_.end()) continue;
-      for (std::size_t k : it->second) out.push_back(&candidates_[k]);
-    }
-    return out;
+  // The candidates a state offers, in `out`.
+  void applicable_candidates(const CompactState& s, std::vector<std::size_t>& out) const {
+    out.assign(unindexed_.begin(), unindexed_.end());
+    for (const std::uint32_t atom : s.atoms)
+      if (atom < by_atom_.size()) out.insert(out.end(), by_atom_[atom].begin(), by_atom_[atom].end());
   }
 
-  // Recomputes every listed state from its parent with the validator's step; cross-checks the listed g and values.
+  // Recomputes every listed state from its parent, with the compiled step and (validator_replay) the validator's;
+  // cross-checks the listed g and values.
   void replay_states() {
-    const State initial = initial_state(domain_, problem_);
-    interner_ = StateInterner(initial.statics);
-    m0_ = metric(initial, 0, "");
+    m0_ = metric(initial_, 0, "");
+    value_ids_.clear();
+    for (const auto& name : cert_.value_names) value_ids_.push_back(interner_.fluent_id(name));
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       const CertificateState& cs = cert_.states[i];
       const auto id = static_cast<long long>(i);
-      State current;
+      CompactState current;
       if (cs.parent < 0) {
         if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
-        current = initial;
+        current = interner_.compact(initial_);
         g_.emplace_back(0);
         metric_.push_back(m0_);
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
-        const std::optional<Candidate> a = bind(ev_, domain_, *cs.action);
-        if (!a) throw Rejection{id, cs.action->to_string(), "known action", "no such ground action in the domain"};
-        const State parent = interner_.expand(states_[p]);
-        std::optional<State> next = successor(ev_, *a->action, a->binding, parent);
-        if (!next)
-          throw Rejection{id, a->text, "applicable in the parent",
-                          "the action is not applicable in state " + std::to_string(p)};
-        metric_.push_back(costs_.unit ? Rational(0) : metric(*next, id, a->text));
+        current = replay_step(id, p, *cs.action);
         const Rational cost = costs_.unit ? Rational(1) : metric_.back() - metric_[p];
         g_.push_back(g_[p] + cost);
-        current = std::move(*next);
       }
       // One-sided: a parent reached more cheaply after its expansion gives its children an exact g below the
       // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
@@ -329,7 +372,7 @@ class Checker {
       if (cs.values.size() != cert_.value_names.size())
         throw Rejection{id, "", "listed values", "wrong number of values"};
       for (std::size_t k = 0; k < cs.values.size(); ++k) {
-        const std::optional<Rational> exact = current.value(cert_.value_names[k]);
+        const std::optional<Rational> exact = listed_value(current, k);
         const bool same = exact ? cs.values[k] && close(*cs.values[k], *exact) : !cs.values[k];
         if (!same)
           throw Rejection{id, "", "listed values",
@@ -337,13 +380,65 @@ class Checker {
                               (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) + ", exactly " +
                               (exact ? exact->to_string() : std::string("undefined"))};
       }
-      states_.push_back(interner_.compact(current));
+      states_.push_back(std::move(current));
+      g_approx_.push_back(g_[i].to_double());
       if (cs.expanded) {
         expanded_[hash(states_[i], false)].push_back(i);
         if (dominance_.ordered()) groups_[hash(states_[i], true)].push_back(i);
       }
     }
     v_.states = cert_.states.size();
+  }
+
+  // State `id`: `step` applied in listed state `p`; pushes its metric.
+  CompactState replay_step(long long id, std::size_t p, const PlanStep& step) {
+    const std::string text = step.to_string();
+    std::optional<CompactState> compiled;
+    std::optional<Rational> compiled_m;
+    bool not_applicable = false;
+    if (const auto it = candidate_index_.find(text); it != candidate_index_.end()) {
+      CompactState next;
+      view_.load(states_[p], interner_.atom_count(), interner_.fluent_count());
+      const StepOutcome outcome = steps_->apply(it->second, view_, next);
+      view_.unload();
+      not_applicable = outcome == StepOutcome::NotApplicable;
+      if (outcome == StepOutcome::Applied) {
+        compiled_m = costs_.unit ? std::optional<Rational>(Rational(0)) : compiled_metric(next);
+        if (compiled_m) compiled = std::move(next);
+      }
+    }
+    if (compiled && !options_.validator_replay) {
+      metric_.push_back(std::move(*compiled_m));
+      return std::move(*compiled);
+    }
+    const std::optional<Candidate> a = bind(ev_, domain_, step);
+    if (!a) throw Rejection{id, text, "known action", "no such ground action in the domain"};
+    std::optional<State> next = successor(ev_, *a->action, a->binding, interner_.expand(states_[p]));
+    if (!next) {
+      if (compiled)
+        throw Disagreement{"the compiled step applies " + text + " in state " + std::to_string(p) +
+                           ", the validator does not"};
+      throw Rejection{id, a->text, "applicable in the parent",
+                      "the action is not applicable in state " + std::to_string(p)};
+    }
+    if (not_applicable)
+      throw Disagreement{"the validator applies " + text + " in state " + std::to_string(p) +
+                         ", the compiled step does not"};
+    metric_.push_back(costs_.unit ? Rational(0) : metric(*next, id, a->text));
+    CompactState exact = interner_.compact(*next);
+    if (compiled && (*compiled != exact || *compiled_m != metric_.back()))
+      throw Disagreement{"the compiled step and the validator compute different states for " + text + " in state " +
+                         std::to_string(p)};
+    return exact;
+  }
+
+  // The k-th listed value of a state: its own fluent, or a static one.
+  std::optional<Rational> listed_value(const CompactState& s, std::size_t k) const {
+    const auto it = std::lower_bound(s.fluents.begin(), s.fluents.end(), value_ids_[k]);
+    if (it != s.fluents.end() && *it == value_ids_[k])
+      return s.values[static_cast<std::size_t>(it - s.fluents.begin())];
+    return initial_.statics->fluents.contains(cert_.value_names[k]) ? initial_.statics->fluents.at(cert_.value_names[k])
+                                                                    : std::nullopt;
   }
 
   const model::Domain& domain_;
@@ -353,13 +448,21 @@ class Checker {
   const CertificateDominance dominance_;
   const Evaluator ev_;
   CertificateVerdict& v_;
+  const CertificateCheckOptions options_;
   std::vector<Candidate> candidates_;
-  std::map<GroundName, std::vector<std::size_t>> by_atom_;
+  std::vector<std::uint32_t> value_ids_;                          // per listed value name
+  std::vector<std::vector<std::size_t>> by_atom_;                 // by atom id
+  std::unordered_map<std::string, std::size_t> candidate_index_;  // by text
+  std::unique_ptr<CompiledSteps> steps_;
+  State initial_;
+  StateView view_, next_view_;
+  std::vector<std::size_t> offered_;
   std::vector<std::size_t> unindexed_;
   StateInterner interner_{nullptr};
   std::vector<CompactState> states_;
   std::vector<int> roles_;
   std::vector<Rational> g_;
+  std::vector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
   std::vector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
   Rational m0_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> expanded_;  // by state_hash
@@ -398,7 +501,8 @@ std::string CertificateVerdict::summary() const {
 }
 
 CertificateVerdict check_optimality_certificate(const model::Domain& domain, const model::Problem& problem,
-                                                const OptimalityCertificate& certificate) {
+                                                const OptimalityCertificate& certificate,
+                                                const CertificateCheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CertificateVerdict v;
   v.claim = certificate.claim == OptimalityCertificate::Claim::Optimal ? "optimal" : "unsolvable";
@@ -409,8 +513,11 @@ CertificateVerdict check_optimality_certificate(const model::Domain& domain, con
     v.reason = costs.reason;
   } else {
     try {
-      Checker(domain, problem, certificate, costs, v).run();
+      Checker(domain, problem, certificate, costs, v, options).run();
       v.kind = Kind::Certified;
+    } catch (const Disagreement& d) {
+      v.kind = Kind::Unsupported;
+      v.reason = "the checker's compiled step disagrees with the validator: " + d.reason;
     } catch (const Rejection& r) {
       v.kind = Kind::Rejected;
       v.state = r.state;

@@ -44,6 +44,8 @@ struct CertificateVerdict {
   std::string detail;
   std::string reason;  // Unsupported: why
   std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0, dominance_comparisons = 0;
+  // Successors the compiled step left to the validator (certificate_step.hpp: evaluation errors, conflicts).
+  std::size_t fallbacks = 0;
   std::string dominance;  // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
   double time_s = 0.0;
   // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or
@@ -51,7 +53,14 @@ struct CertificateVerdict {
   std::string summary() const;
 };
 
+struct CertificateCheckOptions {
+  // The validator's own successor() recomputes every listed state too, and the checker answers unsupported where the
+  // compiled step (certificate_step.hpp) disagrees. Off: the compiled step alone (the validator only for fallbacks).
+  bool validator_replay = false;
+};
+
 CertificateVerdict check_optimality_certificate(const model::Domain& domain, const model::Problem& problem,
-                                                const OptimalityCertificate& certificate);
+                                                const OptimalityCertificate& certificate,
+                                                const CertificateCheckOptions& options = {});
 
 }  // namespace auvplan::verify

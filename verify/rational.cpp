@@ -74,7 +74,12 @@ Rational Rational::fraction(std::string_view numerator, std::string_view denomin
 Rational::Rational(const Rational& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
 Rational::Rational(Rational&& other) noexcept : impl_(std::exchange(other.impl_, nullptr)) {}
 Rational& Rational::operator=(const Rational& other) {
-  if (this != &other) impl_ = std::make_unique<Impl>(*other.impl_);
+  if (this == &other) return *this;
+  if (impl_) {
+    impl_->value = other.impl_->value;  // reuses this number's storage
+  } else {
+    impl_ = std::make_unique<Impl>(*other.impl_);
+  }
   return *this;
 }
 Rational& Rational::operator=(Rational&& other) noexcept {
