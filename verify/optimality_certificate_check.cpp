@@ -15,6 +15,7 @@
 #include "verify/certificate_step.hpp"
 #include "verify/compact_state.hpp"
 #include "verify/evaluator.hpp"
+#include "verify/hash_index.hpp"
 #include "verify/state_hash.hpp"
 #include "verify/validator.hpp"
 
@@ -93,6 +94,8 @@ class Checker {
                       "the certificate is for domain '" + cert_.domain + "', problem '" + cert_.problem + "', not '" +
                           domain_.name + "', '" + problem_.name + "'"};
     if (cert_.states.empty()) throw Rejection{-1, "", "initial state", "the certificate lists no state"};
+    if (cert_.states.size() >= 0xffffffffULL)
+      throw Rejection{-1, "", "size", "more states than the checker numbers (2^32 - 1)"};
     initial_ = initial_state(domain_, problem_);
     interner_ = StateInterner(initial_.statics);
     candidates();
@@ -237,9 +240,7 @@ class Checker {
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
   bool dominated(const CompactState& s, const Rational& g, double g_approx) {
     if (!dominance_.ordered()) return false;
-    const auto it = groups_.find(hash(s, true));
-    if (it == groups_.end()) return false;
-    for (std::size_t t : it->second) {
+    for (const std::size_t t : groups_.find(hash(s, true))) {
       ++v_.dominance_comparisons;
       if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || states_[t].atoms != s.atoms) continue;
       const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, double da, const auto& b, double db) {
@@ -256,10 +257,8 @@ class Checker {
 
   // The expanded state equal to `s` (cost functions left out) with the least g.
   std::optional<std::size_t> find_expanded(const CompactState& s) {
-    const auto it = expanded_.find(hash(s, false));
-    if (it == expanded_.end()) return std::nullopt;
     std::optional<std::size_t> best;
-    for (std::size_t t : it->second) {
+    for (const std::size_t t : expanded_.find(hash(s, false))) {
       if (states_[t].atoms != s.atoms) continue;
       const bool same = pairwise(states_[t], s, [](int, const auto& a, double da, const auto& b, double db) {
         return a.has_value() == b.has_value() && (!a || exact_equal(*a, da, *b, db));
@@ -383,11 +382,13 @@ class Checker {
       states_.push_back(std::move(current));
       g_approx_.push_back(g_[i].to_double());
       if (cs.expanded) {
-        expanded_[hash(states_[i], false)].push_back(i);
-        if (dominance_.ordered()) groups_[hash(states_[i], true)].push_back(i);
+        expanded_.add(hash(states_[i], false), static_cast<std::uint32_t>(i));
+        if (dominance_.ordered()) groups_.add(hash(states_[i], true), static_cast<std::uint32_t>(i));
       }
     }
     v_.states = cert_.states.size();
+    expanded_.freeze();
+    groups_.freeze();
   }
 
   // State `id`: `step` applied in listed state `p`; pushes its metric.
@@ -465,8 +466,8 @@ class Checker {
   std::vector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
   std::vector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
   Rational m0_;
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> expanded_;  // by state_hash
-  std::unordered_map<std::uint64_t, std::vector<std::size_t>> groups_;    // by dominance_group_hash
+  HashIndex expanded_;  // expanded states by hash(s, false)
+  HashIndex groups_;    // by hash(s, true)
 };
 
 }  // namespace

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
+#include <limits>
+#include <numeric>
 #include <utility>
 
 namespace auvplan::verify {
@@ -15,6 +18,10 @@ struct Rational::Impl {
 };
 
 namespace {
+
+__extension__ typedef __int128 i128;  // GCC and Clang: exact products of two 63-bit numbers
+__extension__ typedef unsigned __int128 u128;
+constexpr std::int64_t kInlineMax = std::numeric_limits<std::int64_t>::max();
 
 mp::cpp_int parse_integer(std::string_view text) {
   std::size_t i = (!text.empty() && (text[0] == '-' || text[0] == '+')) ? 1 : 0;
@@ -37,11 +44,74 @@ std::string place_point(const mp::cpp_int& scaled, unsigned places) {
   return sign + digits.substr(0, digits.size() - places) + "." + digits.substr(digits.size() - places);
 }
 
+u128 magnitude(i128 v) {
+  return v < 0 ? static_cast<u128>(-v) : static_cast<u128>(v);
+}
+
+u128 gcd128(u128 a, u128 b) {
+  if (a <= std::numeric_limits<std::uint64_t>::max() && b <= std::numeric_limits<std::uint64_t>::max())
+    return std::gcd(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
+  while (b != 0) a = std::exchange(b, a % b);
+  return a;
+}
+
+mp::cpp_int big_integer(i128 v) {
+  const u128 m = magnitude(v);
+  mp::cpp_int r = static_cast<std::uint64_t>(m >> 64);
+  r <<= 64;
+  r += static_cast<std::uint64_t>(m);
+  return v < 0 ? mp::cpp_int(-r) : r;
+}
+
 }  // namespace
 
-Rational::Rational() : impl_(std::make_unique<Impl>()) {}
-Rational::Rational(std::int64_t value) : impl_(std::make_unique<Impl>(Impl{mp::cpp_rational(value)})) {}
-Rational::Rational(const model::Number& number) : impl_(std::make_unique<Impl>()) {
+// The two forms, and the one place that chooses between them.
+struct RationalAccess {
+  static mp::cpp_rational big(const Rational& r) { return r.impl_ ? r.impl_->value : mp::cpp_rational(r.num_, r.den_); }
+  static void set(Rational& r, mp::cpp_rational v) {
+    const mp::cpp_int& n = mp::numerator(v);
+    const mp::cpp_int& d = mp::denominator(v);
+    if (mp::abs(n) <= kInlineMax && d <= kInlineMax) {
+      r.num_ = n.convert_to<std::int64_t>();
+      r.den_ = d.convert_to<std::int64_t>();
+      r.impl_.reset();
+    } else if (r.impl_) {
+      r.impl_->value = std::move(v);
+    } else {
+      r.impl_ = std::make_unique<Rational::Impl>(Rational::Impl{std::move(v)});
+    }
+  }
+  // n / d in lowest terms (d != 0; |n|, |d| < 2^127).
+  static void set(Rational& r, i128 n, i128 d) {
+    if (d < 0) {
+      n = -n;
+      d = -d;
+    }
+    const u128 g = gcd128(magnitude(n), static_cast<u128>(d));
+    if (g > 1) {
+      n /= static_cast<i128>(g);
+      d /= static_cast<i128>(g);
+    }
+    if (magnitude(n) <= static_cast<u128>(kInlineMax) && d <= kInlineMax) {
+      r.num_ = static_cast<std::int64_t>(n);
+      r.den_ = static_cast<std::int64_t>(d);
+      r.impl_.reset();
+      return;
+    }
+    set(r, mp::cpp_rational(big_integer(n), big_integer(d)));
+  }
+  static bool inline_pair(const Rational& a, const Rational& b) { return !a.impl_ && !b.impl_; }
+};
+
+Rational::Rational() = default;
+Rational::Rational(std::int64_t value) {
+  if (value == std::numeric_limits<std::int64_t>::min()) {
+    RationalAccess::set(*this, mp::cpp_rational(value));
+  } else {
+    num_ = value;
+  }
+}
+Rational::Rational(const model::Number& number) {
   // Fast path: +-digits * 10^exponent with numerator and denominator within 18 decimal digits (int64).
   const std::string& digits = number.digits();
   const std::int64_t exponent = number.exponent();
@@ -52,7 +122,7 @@ Rational::Rational(const model::Number& number) : impl_(std::make_unique<Impl>()
     std::int64_t d = 1;
     for (std::int64_t i = 0; i < exponent; ++i) n *= 10;
     for (std::int64_t i = 0; i < -exponent; ++i) d *= 10;
-    impl_->value = mp::cpp_rational(number.negative() ? -n : n, d);
+    RationalAccess::set(*this, number.negative() ? -n : n, d);
     return;
   }
   *this = fraction(number.numerator(), number.denominator());
@@ -67,15 +137,21 @@ Rational Rational::fraction(std::string_view numerator, std::string_view denomin
   }
   if (d == 0) throw std::invalid_argument("zero denominator in " + std::string(numerator) + "/0");
   Rational r;
-  r.impl_->value = mp::cpp_rational(n, d);
+  RationalAccess::set(r, mp::cpp_rational(n, d));
   return r;
 }
 
-Rational::Rational(const Rational& other) : impl_(std::make_unique<Impl>(*other.impl_)) {}
-Rational::Rational(Rational&& other) noexcept : impl_(std::exchange(other.impl_, nullptr)) {}
+Rational::Rational(const Rational& other)
+    : num_(other.num_), den_(other.den_), impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
+Rational::Rational(Rational&& other) noexcept
+    : num_(other.num_), den_(other.den_), impl_(std::exchange(other.impl_, nullptr)) {}
 Rational& Rational::operator=(const Rational& other) {
   if (this == &other) return *this;
-  if (impl_) {
+  num_ = other.num_;
+  den_ = other.den_;
+  if (!other.impl_) {
+    impl_.reset();
+  } else if (impl_) {
     impl_->value = other.impl_->value;  // reuses this number's storage
   } else {
     impl_ = std::make_unique<Impl>(*other.impl_);
@@ -83,71 +159,111 @@ Rational& Rational::operator=(const Rational& other) {
   return *this;
 }
 Rational& Rational::operator=(Rational&& other) noexcept {
+  std::swap(num_, other.num_);
+  std::swap(den_, other.den_);
   std::swap(impl_, other.impl_);
   return *this;
 }
 Rational::~Rational() = default;
 
-// A moved-from Rational has no Impl; only assignment and destruction are valid on it.
+// Inline operands: the exact result in 128 bits (each product of two 63-bit magnitudes is below 2^126).
 Rational& Rational::operator+=(const Rational& other) {
-  impl_->value += other.impl_->value;
+  if (RationalAccess::inline_pair(*this, other)) {
+    if (den_ == other.den_) {
+      RationalAccess::set(*this, static_cast<i128>(num_) + other.num_, den_);
+    } else {
+      RationalAccess::set(*this, static_cast<i128>(num_) * other.den_ + static_cast<i128>(other.num_) * den_,
+                          static_cast<i128>(den_) * other.den_);
+    }
+    return *this;
+  }
+  RationalAccess::set(*this, RationalAccess::big(*this) + RationalAccess::big(other));
   return *this;
 }
 Rational& Rational::operator-=(const Rational& other) {
-  impl_->value -= other.impl_->value;
+  if (RationalAccess::inline_pair(*this, other)) {
+    if (den_ == other.den_) {
+      RationalAccess::set(*this, static_cast<i128>(num_) - other.num_, den_);
+    } else {
+      RationalAccess::set(*this, static_cast<i128>(num_) * other.den_ - static_cast<i128>(other.num_) * den_,
+                          static_cast<i128>(den_) * other.den_);
+    }
+    return *this;
+  }
+  RationalAccess::set(*this, RationalAccess::big(*this) - RationalAccess::big(other));
   return *this;
 }
 Rational& Rational::operator*=(const Rational& other) {
-  impl_->value *= other.impl_->value;
+  if (RationalAccess::inline_pair(*this, other)) {
+    RationalAccess::set(*this, static_cast<i128>(num_) * other.num_, static_cast<i128>(den_) * other.den_);
+    return *this;
+  }
+  RationalAccess::set(*this, RationalAccess::big(*this) * RationalAccess::big(other));
   return *this;
 }
 Rational& Rational::operator/=(const Rational& other) {
   if (other.is_zero()) throw DivisionByZero();
-  impl_->value /= other.impl_->value;
+  if (RationalAccess::inline_pair(*this, other)) {
+    RationalAccess::set(*this, static_cast<i128>(num_) * other.den_, static_cast<i128>(den_) * other.num_);
+    return *this;
+  }
+  RationalAccess::set(*this, RationalAccess::big(*this) / RationalAccess::big(other));
   return *this;
 }
 Rational Rational::operator-() const {
   Rational r(*this);
-  r.impl_->value = -r.impl_->value;
+  if (r.impl_) {
+    RationalAccess::set(r, -r.impl_->value);
+  } else {
+    r.num_ = -r.num_;  // |num_| <= 2^63 - 1
+  }
   return r;
 }
 
 bool operator==(const Rational& a, const Rational& b) {
-  return a.impl_->value == b.impl_->value;
+  if (RationalAccess::inline_pair(a, b)) return a.num_ == b.num_ && a.den_ == b.den_;
+  return RationalAccess::big(a) == RationalAccess::big(b);
 }
 std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
-  const int c = a.impl_->value.compare(b.impl_->value);
+  if (RationalAccess::inline_pair(a, b))
+    return static_cast<i128>(a.num_) * b.den_ <=> static_cast<i128>(b.num_) * a.den_;
+  const int c = RationalAccess::big(a).compare(RationalAccess::big(b));
   return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
 }
 
 bool Rational::is_zero() const {
-  return impl_->value.is_zero();
+  return impl_ ? impl_->value.is_zero() : num_ == 0;
 }
 std::size_t Rational::bits() const {
+  if (!impl_) {
+    const auto m = std::max(static_cast<std::uint64_t>(std::llabs(num_)), static_cast<std::uint64_t>(den_));
+    return num_ == 0 ? 0 : static_cast<std::size_t>(64 - __builtin_clzll(m));
+  }
   if (impl_->value.is_zero()) return 0;
   const mp::cpp_int n = mp::abs(mp::numerator(impl_->value)), d = mp::denominator(impl_->value);
   return static_cast<std::size_t>(mp::msb(n > d ? n : d)) + 1;
 }
 int Rational::sign() const {
-  return impl_->value.sign();
+  return impl_ ? impl_->value.sign() : (num_ > 0) - (num_ < 0);
 }
 std::string Rational::numerator() const {
-  return mp::numerator(impl_->value).str();
+  return impl_ ? mp::numerator(impl_->value).str() : std::to_string(num_);
 }
 std::string Rational::denominator() const {
-  return mp::denominator(impl_->value).str();
+  return impl_ ? mp::denominator(impl_->value).str() : std::to_string(den_);
 }
 
 bool Rational::is_finite_decimal() const {
-  mp::cpp_int d = mp::denominator(impl_->value);
+  mp::cpp_int d = mp::denominator(RationalAccess::big(*this));
   while (d % 2 == 0) d /= 2;
   while (d % 5 == 0) d /= 5;
   return d == 1;
 }
 
 std::string Rational::to_string() const {
-  const mp::cpp_int n = mp::numerator(impl_->value);
-  const mp::cpp_int d = mp::denominator(impl_->value);
+  const mp::cpp_rational value = RationalAccess::big(*this);
+  const mp::cpp_int n = mp::numerator(value);
+  const mp::cpp_int d = mp::denominator(value);
   if (is_finite_decimal()) {
     // d = 2^a 5^b: multiply by 10^max(a, b) to make the value an integer.
     unsigned places = 0;
@@ -172,7 +288,11 @@ std::string Rational::exact_string() const {
 }
 
 double Rational::to_double() const {
-  return impl_->value.convert_to<double>();
+  // Both operands exact in a double (at most 2^53): IEEE division rounds correctly, as Boost does.
+  constexpr std::int64_t kExact = std::int64_t{1} << 53;
+  if (!impl_ && num_ <= kExact && num_ >= -kExact && den_ <= kExact)
+    return static_cast<double>(num_) / static_cast<double>(den_);
+  return RationalAccess::big(*this).convert_to<double>();
 }
 
 }  // namespace auvplan::verify

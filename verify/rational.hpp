@@ -18,7 +18,9 @@ class DivisionByZero : public std::domain_error {
   DivisionByZero() : std::domain_error("division by zero") {}
 };
 
-// A value type: an arbitrary-precision fraction in lowest terms.
+// A value type: an arbitrary-precision fraction in lowest terms. A value whose numerator and denominator fit in 63 bits
+// is held inline (no allocation, arithmetic in 128-bit integers); a larger one in Boost's cpp_rational. Each value has
+// one form: the inline one whenever it fits.
 class Rational {
  public:
   Rational();
@@ -49,7 +51,7 @@ class Rational {
   friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
 
   bool is_zero() const;
-  int sign() const;                 // -1, 0, 1
+  int sign() const;  // -1, 0, 1
   // The bit length of the larger of |numerator| and denominator (0 for zero): the number's size in memory.
   std::size_t bits() const;
   std::string numerator() const;    // carries the sign
@@ -66,7 +68,11 @@ class Rational {
 
  private:
   struct Impl;
+  // The inline form (impl_ null): num_ / den_, den_ > 0, coprime, |num_| and den_ at most 2^63 - 1.
+  std::int64_t num_ = 0;
+  std::int64_t den_ = 1;
   std::unique_ptr<Impl> impl_;
+  friend struct RationalAccess;
 };
 
 }  // namespace auvplan::verify

@@ -1,0 +1,69 @@
+#pragma once
+// A multimap from 64-bit hashes to state numbers for the certificate checker, filled once and then only read: the
+// entries are sorted by hash into one array and the distinct hashes go into an open-addressing table of ranges.
+// Against an unordered_map of vectors (one node and one vector per hash) it needs no allocation per entry and reads
+// one or two cache lines per lookup, which at a million states is most of the lookup time.
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace auvplan::verify {
+
+class HashIndex {
+ public:
+  void add(std::uint64_t hash, std::uint32_t value) { entries_.emplace_back(hash, value); }
+
+  // After the last add(): builds the table.
+  void freeze() {
+    std::stable_sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    values_.resize(entries_.size());
+    for (std::size_t i = 0; i < entries_.size(); ++i) values_[i] = entries_[i].second;
+    std::size_t capacity = 16;
+    while (capacity < 2 * entries_.size()) capacity *= 2;
+    mask_ = capacity - 1;
+    keys_.assign(capacity, 0);
+    ranges_.assign(capacity, {0, 0});
+    for (std::size_t i = 0; i < entries_.size();) {
+      std::size_t j = i;
+      while (j < entries_.size() && entries_[j].first == entries_[i].first) ++j;
+      std::size_t slot = mix(entries_[i].first) & mask_;
+      while (ranges_[slot].second != 0) slot = (slot + 1) & mask_;
+      keys_[slot] = entries_[i].first;
+      ranges_[slot] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
+      i = j;
+    }
+    entries_.clear();
+    entries_.shrink_to_fit();
+  }
+
+  // The values added with `hash`, in the order added.
+  std::span<const std::uint32_t> find(std::uint64_t hash) const {
+    if (keys_.empty()) return {};
+    for (std::size_t slot = mix(hash) & mask_; ranges_[slot].second != 0; slot = (slot + 1) & mask_) {
+      if (keys_[slot] == hash)
+        return {values_.data() + ranges_[slot].first,
+                static_cast<std::size_t>(ranges_[slot].second - ranges_[slot].first)};
+    }
+    return {};
+  }
+
+ private:
+  // The slot from all bits of the hash (splitmix64's finaliser).
+  static std::uint64_t mix(std::uint64_t h) {
+    h ^= h >> 30;
+    h *= 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 27;
+    h *= 0x94d049bb133111ebULL;
+    return h ^ (h >> 31);
+  }
+
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> entries_;
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // [first, second) in values_; second 0: empty slot
+  std::vector<std::uint32_t> values_;
+  std::size_t mask_ = 0;
+};
+
+}  // namespace auvplan::verify
