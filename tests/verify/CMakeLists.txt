@@ -11,6 +11,9 @@ auvplan_add_test_executable(verify_tests
   ../bench/survey_bench_problems.cpp
   certificate_costs_test.cpp
   certificate_dominance_test.cpp
+  certificate_step_test.cpp
+  approx_order_test.cpp
+  hash_index_test.cpp
   optimality_certificate_check_test.cpp
   optimality_certificate_file_test.cpp
   validator_cross_test.cpp

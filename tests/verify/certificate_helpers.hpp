@@ -52,9 +52,11 @@ inline Certified certificate_of(const model::Domain& domain, const model::Proble
 }
 
 inline verify::CertificateVerdict check_text(const model::Domain& domain, const model::Problem& problem,
-                                             const std::string& text) {
+                                             const std::string& text,
+                                             const verify::CertificateCheckOptions& options = {}) {
   std::istringstream in(text);
-  return verify::check_optimality_certificate(domain, problem, verify::read_optimality_certificate(in, "<test>"));
+  return verify::check_optimality_certificate(domain, problem, verify::read_optimality_certificate(in, "<test>"),
+                                              options);
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {

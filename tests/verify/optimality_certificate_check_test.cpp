@@ -258,6 +258,31 @@ TEST_CASE("a survey certificate: certified, and a changed value, a changed actio
   }
 }
 
+TEST_CASE("with the validator recomputing every listed state too, the same verdicts; no fallback on the survey") {
+  const Task t = gps40();
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  const CertificateVerdict compiled = check_text(t.domain, t.problem, c.text);
+  const CertificateVerdict both = check_text(t.domain, t.problem, c.text, {.validator_replay = true});
+  INFO(both.summary());
+  CHECK(compiled.kind == CertificateVerdict::Kind::Certified);
+  CHECK(both.kind == CertificateVerdict::Kind::Certified);
+  CHECK(compiled.successors == both.successors);
+  CHECK(compiled.successors > 1000);
+  CHECK(compiled.fallbacks == 0);  // every step of the survey domain compiles and evaluates without error
+  const auto lines = lines_of(c.text);
+  for (const std::size_t id : {std::size_t{3}, std::size_t{40}, c.states - 1}) {
+    auto m = lines;
+    auto f = fields(m[state_line(lines, id)]);
+    f[3] = std::to_string(std::stod(f[3]) - 0.5);  // g lowered
+    m[state_line(lines, id)] = joined(f);
+    const CertificateVerdict a = check_text(t.domain, t.problem, text_of(m));
+    const CertificateVerdict b = check_text(t.domain, t.problem, text_of(m), {.validator_replay = true});
+    CHECK(a.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(a.summary() == b.summary());
+  }
+}
+
 TEST_CASE("the certifying search and a blind A* logging itself give certified certificates of one task") {
   const Task t = gps40();
   const auto blind = certificate_of(t.domain, t.problem, "blind");

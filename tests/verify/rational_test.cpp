@@ -2,7 +2,10 @@
 
 #include <doctest/doctest.h>
 
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
+#include <utility>
 
 using auvplan::model::Number;
 using auvplan::verify::DivisionByZero;
@@ -94,4 +97,49 @@ TEST_CASE("copies are independent, moved-from objects can be reassigned") {
   b = Rational(7);
   CHECK(b == Rational(7));
   CHECK(c.to_string() == "2.5");
+}
+
+TEST_CASE("values move between the inline and the big form without changing") {
+  const Rational max = Rational::fraction("9223372036854775807", "1");  // 2^63 - 1: the largest inline numerator
+  const Rational beyond = max + Rational(1);                            // 2^63: big
+  CHECK(beyond.to_string() == "9223372036854775808");
+  CHECK(beyond - Rational(1) == max);  // back inline, equal to the inline value
+  CHECK(beyond > max);
+  CHECK(-beyond < -max);
+  CHECK((max * max).to_string() == "85070591730234615847396907784232501249");
+  CHECK((max * max) / max == max);
+  CHECK(Rational(std::numeric_limits<std::int64_t>::min()).to_string() == "-9223372036854775808");
+  CHECK(Rational(std::numeric_limits<std::int64_t>::min()) + Rational(1) == -max);
+  // Denominators: 1 / (2^63 - 1) inline, its square big, the product of the two back to 1.
+  const Rational tiny = Rational(1) / max;
+  CHECK(tiny.denominator() == "9223372036854775807");
+  CHECK((tiny * tiny).denominator() == "85070591730234615847396907784232501249");
+  CHECK(tiny * tiny * max * max == Rational(1));
+  CHECK(max.bits() == 63);
+  CHECK(beyond.bits() == 64);
+  CHECK(Rational(0).bits() == 0);
+  CHECK(Rational(-5).sign() == -1);
+  CHECK((Rational(3) / Rational(-6)).to_string() == "-0.5");
+  CHECK((Rational(3) / Rational(-6)).denominator() == "2");
+}
+
+TEST_CASE("the nearest double, inline and big") {
+  CHECK(dec("0.1").to_double() == 0.1);
+  CHECK((Rational(1) / Rational(3)).to_double() == 1.0 / 3.0);
+  CHECK(Rational::fraction("9223372036854775807", "3").to_double() == 3074457345618258602.0);
+  CHECK(Rational::fraction("1", "100000000000000000000000").to_double() == 1e-23);
+}
+
+TEST_CASE("a copy assigned over another value, and a moved-from value reused") {
+  Rational a = Rational::fraction("100000000000000000000000", "7");  // big
+  const Rational b = dec("2.5");                                     // inline
+  a = b;
+  CHECK(a == b);
+  Rational c = dec("1.5");
+  c = Rational::fraction("100000000000000000000000", "7");
+  CHECK(c.numerator() == "100000000000000000000000");
+  Rational d = std::move(c);
+  c = Rational(4);
+  CHECK(c == Rational(4));
+  CHECK(d.denominator() == "7");
 }
