@@ -2,6 +2,8 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <sstream>
 
 namespace auvplan::planner {
@@ -19,19 +21,76 @@ void append_number(std::string& out, double v) {
   out.append(b, r.ptr);
 }
 
-}  // namespace
+void append_varint(std::string& out, std::uint64_t v) {
+  while (v >= 0x80) {
+    out += static_cast<char>((v & 0x7f) | 0x80);
+    v >>= 7;
+  }
+  out += static_cast<char>(v);
+}
 
-void write_optimality_certificate(std::ostream& sink, const CompiledTask& task, const ProofLog& log,
-                                  const std::string& claim, const std::string& bound_exact) {
-  constexpr std::size_t kChunk = std::size_t{1} << 20;
+void append_f64(std::string& out, double v) {
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof v);
+  for (int i = 0; i < 8; ++i) out += static_cast<char>((bits >> (8 * i)) & 0xff);  // little-endian
+}
+
+constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+std::string header(const CompiledTask& task, const std::string& claim, const std::string& bound_exact, int version) {
   const model::GroundTask& ground = task.ground();
-  std::string out = "auvplan-optimality-certificate 1\n";
+  std::string out = "auvplan-optimality-certificate " + std::to_string(version) + "\n";
   out += "domain " + ground.domain_name + "\n";
   out += "problem " + ground.problem_name + "\n";
   out += claim == "optimal" ? "claim optimal " + bound_exact + "\n" : "claim unsolvable\n";
   out += "values";
   for (int slot = 0; slot < task.slots(); ++slot) out += " " + ground.numeric_variables[task.variable_of(slot)];
-  out += "\nstates " + std::to_string(log.entries.size()) + "\n";
+  return out + "\n";
+}
+
+// Version 2: the actions the log names, numbered by first use, then one record per state.
+void write_binary(std::ostream& sink, const CompiledTask& task, const ProofLog& log, const std::string& claim,
+                  const std::string& bound_exact) {
+  const model::GroundTask& ground = task.ground();
+  std::vector<std::uint32_t> number(ground.actions.size(), 0);  // 0: not used; else its line + 1
+  std::vector<int> used;
+  for (const ProofLogEntry& e : log.entries) {
+    if (e.action < 0 || number[static_cast<std::size_t>(e.action)] != 0) continue;
+    used.push_back(e.action);
+    number[static_cast<std::size_t>(e.action)] = static_cast<std::uint32_t>(used.size());
+  }
+  std::string out = header(task, claim, bound_exact, 2);
+  out += "actions " + std::to_string(used.size()) + "\n";
+  for (int a : used) out += ground.actions[static_cast<std::size_t>(a)].to_string() + "\n";
+  out += "states " + std::to_string(log.entries.size()) + "\n";
+  out.reserve(out.size() + kChunk + 4096);
+  for (std::size_t i = 0; i < log.entries.size(); ++i) {
+    const ProofLogEntry& e = log.entries[i];
+    append_varint(out, e.parent < 0 ? 0 : i - static_cast<std::size_t>(e.parent));
+    out += e.expanded ? 'e' : 'r';
+    append_varint(out, e.action < 0 ? 0 : number[static_cast<std::size_t>(e.action)]);
+    append_f64(out, e.g);
+    for (double v : log.values_of(i)) append_f64(out, v);  // NaN: undefined
+    if (out.size() >= kChunk) {
+      sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+      out.clear();
+    }
+  }
+  out += "end\n";
+  sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+}
+
+}  // namespace
+
+void write_optimality_certificate(std::ostream& sink, const CompiledTask& task, const ProofLog& log,
+                                  const std::string& claim, const std::string& bound_exact, CertificateFormat format) {
+  if (format == CertificateFormat::Binary) {
+    write_binary(sink, task, log, claim, bound_exact);
+    return;
+  }
+  const model::GroundTask& ground = task.ground();
+  std::string out = header(task, claim, bound_exact, 1);
+  out += "states " + std::to_string(log.entries.size()) + "\n";
   // The action texts once each: a million states name a few hundred actions.
   std::vector<std::string> action_text(ground.actions.size());
   out.reserve(kChunk + 4096);
@@ -67,7 +126,7 @@ void write_optimality_certificate(std::ostream& sink, const CompiledTask& task, 
 std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,
                                          const std::string& bound_exact) {
   std::ostringstream out;
-  write_optimality_certificate(out, task, log, claim, bound_exact);
+  write_optimality_certificate(out, task, log, claim, bound_exact, CertificateFormat::Text);
   return std::move(out).str();
 }
 

@@ -34,12 +34,18 @@ struct ProofLog {
   std::string stopped_by;          // the limit that stopped the certifying search ("" when none did)
 };
 
-// Writes the certificate's line format (version 1, docs/verification.md). `claim` is "optimal" or "unsolvable";
-// `bound_exact` the exact metric value of the optimal plan (the validator's), ignored for "unsolvable".
+// The certificate's formats (docs/verification.md): version 1, one text line per state (what tests edit), or
+// version 2, the text header with a table of actions and one binary record per state (smaller, and written and read
+// without number formatting: what `solve --certificate` writes).
+enum class CertificateFormat { Text, Binary };
+
+// Writes version 1. `claim` is "optimal" or "unsolvable"; `bound_exact` the exact metric value of the optimal plan
+// (the validator's), ignored for "unsolvable".
 std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,
                                          const std::string& bound_exact);
-// The same text written to `out` as it is made, a megabyte at a time (a million states are 60 MB of text).
+// Written to `out` as it is made, a megabyte at a time (a million states are 60 MB of text, 50 MB of records).
 void write_optimality_certificate(std::ostream& out, const CompiledTask& task, const ProofLog& log,
-                                  const std::string& claim, const std::string& bound_exact);
+                                  const std::string& claim, const std::string& bound_exact,
+                                  CertificateFormat format = CertificateFormat::Binary);
 
 }  // namespace auvplan::planner

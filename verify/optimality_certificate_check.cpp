@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <span>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -357,7 +358,7 @@ class Checker {
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
-        current = replay_step(id, p, *cs.action);
+        current = replay_step(id, p, static_cast<std::size_t>(cs.action));
         const Rational cost = costs_.unit ? Rational(1) : metric_.back() - metric_[p];
         g_.push_back(g_[p] + cost);
       }
@@ -368,15 +369,15 @@ class Checker {
         throw Rejection{id, "", "listed g",
                         "the certificate says g = " + std::to_string(cs.g) + ", the exact cost of its path is " +
                             g_[i].to_string()};
-      if (cs.values.size() != cert_.value_names.size())
-        throw Rejection{id, "", "listed values", "wrong number of values"};
-      for (std::size_t k = 0; k < cs.values.size(); ++k) {
+      const std::span<const double> listed = cert_.values_of(i);
+      for (std::size_t k = 0; k < listed.size(); ++k) {
         const std::optional<Rational> exact = listed_value(current, k);
-        const bool same = exact ? cs.values[k] && close(*cs.values[k], *exact) : !cs.values[k];
+        const bool undefined = std::isnan(listed[k]);
+        const bool same = exact ? !undefined && close(listed[k], *exact) : undefined;
         if (!same)
           throw Rejection{id, "", "listed values",
                           cert_.value_names[k].to_string() + " is listed as " +
-                              (cs.values[k] ? std::to_string(*cs.values[k]) : std::string("undefined")) + ", exactly " +
+                              (undefined ? std::string("undefined") : std::to_string(listed[k])) + ", exactly " +
                               (exact ? exact->to_string() : std::string("undefined"))};
       }
       states_.push_back(std::move(current));
@@ -391,16 +392,22 @@ class Checker {
     groups_.freeze();
   }
 
-  // State `id`: `step` applied in listed state `p`; pushes its metric.
-  CompactState replay_step(long long id, std::size_t p, const PlanStep& step) {
-    const std::string text = step.to_string();
+  // State `id`: the certificate's action `action` applied in listed state `p`; pushes its metric.
+  CompactState replay_step(long long id, std::size_t p, std::size_t action) {
+    if (action_candidates_.empty()) {  // each of the certificate's actions: its candidate, or none
+      for (const PlanStep& step : cert_.actions) {
+        const auto it = candidate_index_.find(step.to_string());
+        action_candidates_.push_back(it == candidate_index_.end() ? -1 : static_cast<std::int64_t>(it->second));
+      }
+    }
+    const PlanStep& step = cert_.actions[action];
     std::optional<CompactState> compiled;
     std::optional<Rational> compiled_m;
     bool not_applicable = false;
-    if (const auto it = candidate_index_.find(text); it != candidate_index_.end()) {
+    if (const std::int64_t k = action_candidates_[action]; k >= 0) {
       CompactState next;
       view_.load(states_[p], interner_.atom_count(), interner_.fluent_count());
-      const StepOutcome outcome = steps_->apply(it->second, view_, next);
+      const StepOutcome outcome = steps_->apply(static_cast<std::size_t>(k), view_, next);
       view_.unload();
       not_applicable = outcome == StepOutcome::NotApplicable;
       if (outcome == StepOutcome::Applied) {
@@ -412,6 +419,7 @@ class Checker {
       metric_.push_back(std::move(*compiled_m));
       return std::move(*compiled);
     }
+    const std::string text = step.to_string();
     const std::optional<Candidate> a = bind(ev_, domain_, step);
     if (!a) throw Rejection{id, text, "known action", "no such ground action in the domain"};
     std::optional<State> next = successor(ev_, *a->action, a->binding, interner_.expand(states_[p]));
@@ -454,6 +462,7 @@ class Checker {
   std::vector<std::uint32_t> value_ids_;                          // per listed value name
   std::vector<std::vector<std::size_t>> by_atom_;                 // by atom id
   std::unordered_map<std::string, std::size_t> candidate_index_;  // by text
+  std::vector<std::int64_t> action_candidates_;                   // per certificate action: its candidate or -1
   std::unique_ptr<CompiledSteps> steps_;
   State initial_;
   StateView view_, next_view_;

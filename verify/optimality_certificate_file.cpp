@@ -3,8 +3,10 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <unordered_map>
 
 #include "model/error.hpp"
 
@@ -34,6 +36,7 @@ class Reader {
   std::vector<std::string> next(const char* expected) {
     for (std::string text; std::getline(in_, text);) {
       ++line_;
+      offset_ += text.size() + 1;
       auto tokens = split(text);
       if (!tokens.empty()) return tokens;
     }
@@ -86,22 +89,115 @@ class Reader {
     }
   }
   int line() const { return line_; }
+  std::size_t offset() const { return offset_; }  // bytes read so far
+  std::istream& stream() { return in_; }
+  const std::string& file() const { return file_; }
 
  private:
   std::istream& in_;
   const std::string& file_;
   int line_ = 0;
+  std::size_t offset_ = 0;
 };
+
+// Version 2's records, from the rest of the stream.
+class RecordReader {
+ public:
+  RecordReader(Reader& r) : r_(r), line_(r.line() + 1), base_(r.offset()) {
+    std::ostringstream rest;
+    rest << r.stream().rdbuf();
+    bytes_ = std::move(rest).str();
+  }
+
+  [[noreturn]] void fail(const std::string& message) const {
+    throw model::ParseError(
+        r_.file(), line_, 1,
+        "at byte " + std::to_string(base_ + at_) + " (state " + std::to_string(state_) + "): " + message);
+  }
+  void start(std::size_t state) { state_ = state; }
+  std::uint8_t byte(const char* field) {
+    if (at_ >= bytes_.size()) fail(std::string("the file ends inside a record, in ") + field);
+    return static_cast<std::uint8_t>(bytes_[at_++]);
+  }
+  std::uint64_t varint(const char* field) {
+    std::uint64_t v = 0;
+    for (int shift = 0; shift < 70; shift += 7) {
+      const std::uint8_t b = byte(field);
+      if (shift == 63 && b > 1) break;
+      v |= static_cast<std::uint64_t>(b & 0x7f) << shift;
+      if ((b & 0x80) == 0) return v;
+    }
+    fail(std::string("malformed ") + field + " (a varint beyond 64 bits)");
+  }
+  double f64(const char* field) {
+    if (bytes_.size() - at_ < 8) fail(std::string("the file ends inside a record, in ") + field);
+    std::uint64_t bits = 0;
+    for (int i = 0; i < 8; ++i)
+      bits |= static_cast<std::uint64_t>(static_cast<std::uint8_t>(bytes_[at_ + i])) << (8 * i);
+    at_ += 8;
+    double v = 0.0;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  // After the last record: exactly "end" and a newline.
+  void end() {
+    state_ = 0;
+    if (bytes_.compare(at_, std::string::npos, "end\n") != 0 && bytes_.compare(at_, std::string::npos, "end") != 0)
+      throw model::ParseError(r_.file(), line_, 1,
+                              "at byte " + std::to_string(base_ + at_) + ": expected 'end' after the states");
+  }
+
+ private:
+  Reader& r_;
+  int line_;
+  std::size_t base_;
+  std::string bytes_;
+  std::size_t at_ = 0;
+  std::size_t state_ = 0;
+};
+
+void read_records(Reader& r, OptimalityCertificate& c, std::size_t count) {
+  RecordReader b(r);
+  const std::size_t k = c.value_names.size();
+  c.states.reserve(count);
+  c.values.reserve(count * k);
+  for (std::size_t id = 0; id < count; ++id) {
+    b.start(id);
+    CertificateState s;
+    const std::uint64_t delta = b.varint("the parent");
+    if (delta > id) b.fail("parent: " + std::to_string(delta) + " states back is before the first state");
+    s.parent = delta == 0 ? -1 : static_cast<std::int64_t>(id - delta);
+    const std::uint8_t kind = b.byte("the kind");
+    if (kind != 'e' && kind != 'r') b.fail("kind: expected 'e' or 'r', got byte " + std::to_string(kind));
+    s.expanded = kind == 'e';
+    const std::uint64_t action = b.varint("the action");
+    if (action > c.actions.size())
+      b.fail("action: " + std::to_string(action) + " beyond the " + std::to_string(c.actions.size()) + " actions");
+    s.action = static_cast<std::int32_t>(action) - 1;
+    if ((s.parent < 0) != (s.action < 0)) b.fail("the initial state (parent none) and only it has no action");
+    s.g = b.f64("g");
+    if (!std::isfinite(s.g)) b.fail("malformed g (not a finite number)");
+    for (std::size_t v = 0; v < k; ++v) {
+      const double x = b.f64("a value");
+      if (std::isinf(x)) b.fail("malformed value (infinite)");
+      c.values.push_back(x);
+    }
+    c.states.push_back(s);
+  }
+  b.end();
+}
 
 }  // namespace
 
 OptimalityCertificate read_optimality_certificate(std::istream& in, const std::string& file_name) {
   Reader r(in, file_name);
   OptimalityCertificate c;
-  auto header = r.next("the header 'auvplan-optimality-certificate 1'");
+  auto header = r.next("the header 'auvplan-optimality-certificate 2'");
   if (header.size() != 2 || header[0] != "auvplan-optimality-certificate")
-    r.fail("not an auvplan optimality certificate (expected 'auvplan-optimality-certificate 1')");
-  if (header[1] != "1") r.fail("unsupported certificate version '" + header[1] + "' (this checker reads version 1)");
+    r.fail("not an auvplan optimality certificate (expected 'auvplan-optimality-certificate 2')");
+  if (header[1] != "1" && header[1] != "2")
+    r.fail("unsupported certificate version '" + header[1] + "' (this checker reads versions 1 and 2)");
+  c.version = header[1] == "1" ? 1 : 2;
   auto one = [&](const std::string& key) {
     auto rest = r.keyed(key);
     if (rest.size() != 1) r.fail("'" + key + "' takes one name");
@@ -120,10 +216,31 @@ OptimalityCertificate read_optimality_certificate(std::istream& in, const std::s
   }
   const auto values = r.keyed("values");
   for (std::size_t i = 0; i < values.size();) c.value_names.push_back(r.ground_name(values, i, "a value name"));
+  if (c.version == 2) {
+    const auto action_count = r.keyed("actions");
+    if (action_count.size() != 1) r.fail("'actions' takes the number of actions");
+    const auto m = static_cast<std::size_t>(r.integer(action_count[0], "action count"));
+    for (std::size_t a = 0; a < m; ++a) {
+      const auto t = r.next("an action line");
+      std::size_t i = 0;
+      const GroundName g = r.ground_name(t, i, "the action");
+      if (i != t.size()) r.fail("unexpected text after the action");
+      PlanStep step;
+      step.action = g.name;
+      step.arguments = g.arguments;
+      step.line = r.line();
+      c.actions.push_back(std::move(step));
+    }
+  }
   const auto count_tokens = r.keyed("states");
   if (count_tokens.size() != 1) r.fail("'states' takes the number of states");
   const auto count = static_cast<std::size_t>(r.integer(count_tokens[0], "state count"));
+  if (c.version == 2) {
+    read_records(r, c, count);
+    return c;
+  }
   const std::size_t k = c.value_names.size();
+  std::unordered_map<std::string, std::int32_t> action_index;  // version 1: the table built from the lines
   for (std::size_t id = 0; id < count; ++id) {
     const auto t = r.next("a state line");
     if (t.size() < 5 + k) r.fail("state line: expected ID PARENT KIND G, " + std::to_string(k) + " values and ACTION");
@@ -142,7 +259,7 @@ OptimalityCertificate read_optimality_certificate(std::istream& in, const std::s
     s.g = r.real(t[3], "g");
     for (std::size_t v = 0; v < k; ++v) {
       const std::string& text = t[4 + v];
-      s.values.push_back(text == "undefined" ? std::nullopt : std::optional<double>(r.real(text, "value")));
+      c.values.push_back(text == "undefined" ? std::nan("") : r.real(text, "value"));
     }
     std::size_t i = 4 + k;
     if (t[i] == "-") {
@@ -154,9 +271,11 @@ OptimalityCertificate read_optimality_certificate(std::istream& in, const std::s
       step.action = a.name;
       step.arguments = a.arguments;
       step.line = s.line;
-      s.action = std::move(step);
+      const auto [it, added] = action_index.try_emplace(step.to_string(), static_cast<std::int32_t>(c.actions.size()));
+      if (added) c.actions.push_back(std::move(step));
+      s.action = it->second;
     }
-    if ((s.parent < 0) != !s.action) r.fail("the initial state (parent '-') and only it has the action '-'");
+    if ((s.parent < 0) != (s.action < 0)) r.fail("the initial state (parent '-') and only it has the action '-'");
     c.states.push_back(std::move(s));
   }
   if (r.next("'end'") != std::vector<std::string>{"end"}) r.fail("expected 'end' after the states");

@@ -47,6 +47,8 @@ struct SolveOptions {
   bool json = false;
   bool no_dominance = false;     // --no-dominance: the search without dominance pruning (to measure it)
   std::string certificate_file;  // --certificate: the optimality certificate (planner/proof_log.hpp)
+  // --certificate-text: version 1 (text lines) instead of version 2 (records)
+  bool certificate_text = false;
 };
 
 struct CheckedPlan {
@@ -228,12 +230,13 @@ int run_solve(const SolveOptions& o) {
     if (why_not.empty()) {
       const std::string claim = unsolvable ? "unsolvable" : "optimal";
       const std::string bound = best ? best->cost_exact : "";
+      const auto format = o.certificate_text ? planner::CertificateFormat::Text : planner::CertificateFormat::Binary;
       if (o.certificate_file == "-") {
-        planner::write_optimality_certificate(std::cout, task, proof_log, claim, bound);
+        planner::write_optimality_certificate(std::cout, task, proof_log, claim, bound, format);
       } else {
         std::ofstream file(o.certificate_file, std::ios::binary);
         if (!file) throw model::InputError(o.certificate_file + ": cannot open file for writing");
-        planner::write_optimality_certificate(file, task, proof_log, claim, bound);
+        planner::write_optimality_certificate(file, task, proof_log, claim, bound, format);
         if (!file.flush()) throw model::InputError(o.certificate_file + ": write error");
       }
       certificate["states"] = proof_log.entries.size();
@@ -313,6 +316,9 @@ void register_solve_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--certificate", options->certificate_file,
                   "With --optimal: write an optimality (or unsolvability) certificate to FILE, checked by `auvplan "
                   "verify DOMAIN PROBLEM --check-certificate FILE` (docs/verification.md)");
+  cmd->add_flag("--certificate-text", options->certificate_text,
+                "Write the certificate in the text format (version 1: one line per state) instead of version 2 "
+                "(binary records)");
   cmd->add_flag("--no-dominance", options->no_dominance,
                 "Search without numeric dominance pruning (docs/benchmarks.md measures what it saves)");
   cmd->add_flag(

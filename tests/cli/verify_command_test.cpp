@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -144,8 +145,29 @@ TEST_CASE("auvplan verify --check-certificate: certified (exit 0), rejected (exi
                                                                                           "states x"));
   const auto b = run_auvplan({"verify", domain, problem, "--check-certificate", bad});
   CHECK(b.exit_code == 2);
-  CHECK(b.err.find("cert_roads_bad.cert:6:") != std::string::npos);
+  CHECK(text.starts_with("auvplan-optimality-certificate 2\n"));  // solve writes version 2
+  const auto states_line =
+      1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(text.find("states ")), '\n');
+  CHECK(states_line > 6);  // after the table of actions
+  CHECK(b.err.find("cert_roads_bad.cert:" + std::to_string(states_line) + ":") != std::string::npos);
   CHECK(b.err.find("state count") != std::string::npos);
+
+  // Version 2's records cut short: the error names the byte offset.
+  const std::string cut_text = text.substr(0, text.size() - 10);
+  const std::string cut = temporary_file("cert_roads_cut.cert", cut_text);
+  const auto t = run_auvplan({"verify", domain, problem, "--check-certificate", cut});
+  CAPTURE(t.err);
+  CHECK(t.exit_code == 2);
+  CHECK(t.err.find("cert_roads_cut.cert:" + std::to_string(states_line + 1) + ":1: at byte ") != std::string::npos);
+  CHECK(t.err.find("the file ends inside a record") != std::string::npos);
+
+  // Version 1, written with --certificate-text, is read and certified as well.
+  const std::string v1 = temporary_file("cert_roads_v1.cert", "");
+  const auto written = run_auvplan({"solve", domain, problem, "--optimal", "--certificate", v1, "--certificate-text"});
+  REQUIRE(written.exit_code == 0);
+  const auto w = run_auvplan({"verify", domain, problem, "--check-certificate", v1});
+  CHECK(w.exit_code == 0);
+  CHECK(w.out.find("certified") != std::string::npos);
 }
 
 TEST_CASE("auvplan solve --certificate needs --optimal (exit 2)") {

@@ -19,7 +19,8 @@
 namespace auvplan::verify_test {
 
 struct Certified {
-  std::string text;     // the certificate, empty when none was written
+  std::string text;     // the certificate (version 1), empty when none was written
+  std::string binary;   // the same in version 2
   std::string optimum;  // the validator's exact metric of the plan ("" when unsolvable)
   std::size_t states = 0;
 };
@@ -47,6 +48,9 @@ inline Certified certificate_of(const model::Domain& domain, const model::Proble
     claim = "optimal";
   }
   c.text = planner::write_optimality_certificate(task, log, claim, c.optimum);
+  std::ostringstream binary;
+  planner::write_optimality_certificate(binary, task, log, claim, c.optimum, planner::CertificateFormat::Binary);
+  c.binary = std::move(binary).str();
   c.states = log.entries.size();
   return c;
 }

@@ -2,9 +2,12 @@
 // accepted where the claim holds, and every kind of mutation rejected with the failing item named.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "model/pddl_reader.hpp"
@@ -281,6 +284,38 @@ TEST_CASE("with the validator recomputing every listed state too, the same verdi
     CHECK(a.kind == CertificateVerdict::Kind::Rejected);
     CHECK(a.summary() == b.summary());
   }
+}
+
+TEST_CASE("version 2 holds the same states as version 1, in half the bytes, and is certified the same") {
+  const Task t = gps40();
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.binary.empty());
+  std::istringstream in1(c.text), in2(c.binary);
+  const auto v1 = verify::read_optimality_certificate(in1, "v1");
+  const auto v2 = verify::read_optimality_certificate(in2, "v2");
+  CHECK(v1.version == 1);
+  CHECK(v2.version == 2);
+  REQUIRE(v1.states.size() == v2.states.size());
+  CHECK(v1.states.size() == c.states);
+  CHECK(v1.value_names == v2.value_names);
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < v1.states.size(); ++i) {
+    const auto &a = v1.states[i], &b = v2.states[i];
+    const bool values_same = std::equal(v1.values_of(i).begin(), v1.values_of(i).end(), v2.values_of(i).begin(),
+                                        [](double x, double y) { return x == y || (std::isnan(x) && std::isnan(y)); });
+    const bool action_same =
+        (a.action < 0 && b.action < 0) || (a.action >= 0 && b.action >= 0 &&
+                                           v1.actions[static_cast<std::size_t>(a.action)].to_string() ==
+                                               v2.actions[static_cast<std::size_t>(b.action)].to_string());
+    // Shortest round-trip decimals read back as the same doubles.
+    if (a.parent == b.parent && a.expanded == b.expanded && a.g == b.g && values_same && action_same) ++same;
+  }
+  CHECK(same == v1.states.size());
+  CHECK(2 * c.binary.size() < c.text.size() + c.text.size() / 4);  // at most ~62 % of the text
+  const CertificateVerdict a = check_text(t.domain, t.problem, c.text);
+  const CertificateVerdict b = check_text(t.domain, t.problem, c.binary);
+  CHECK(a.kind == CertificateVerdict::Kind::Certified);
+  CHECK(b.summary() == a.summary());
 }
 
 TEST_CASE("the certifying search and a blind A* logging itself give certified certificates of one task") {
