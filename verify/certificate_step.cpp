@@ -404,8 +404,11 @@ StepOutcome CompiledSteps::apply(std::size_t k, const StateView& s, CompactState
     effects.deletes.clear();
     effects.updates.clear();
     collect(c.effects, s, effects);
-    std::stable_sort(effects.updates.begin(), effects.updates.end(),
-                     [](const Update& a, const Update& b) { return a.fluent < b.fluent; });
+    // By fluent, keeping each fluent's updates in collection order: an insertion sort (a step has a few updates,
+    // and std::stable_sort would allocate a buffer per step).
+    auto& u = effects.updates;
+    for (std::size_t i = 1; i < u.size(); ++i)
+      for (std::size_t j = i; j > 0 && u[j].fluent < u[j - 1].fluent; --j) std::swap(u[j], u[j - 1]);
     next = s.state();
     for (std::size_t i = 0; i < effects.updates.size();) {
       std::size_t j = i;

@@ -2,7 +2,7 @@
 // A multimap from 64-bit hashes to state numbers for the certificate checker, filled once and then only read: the
 // entries are sorted by hash into one array and the distinct hashes go into an open-addressing table of ranges.
 // Against an unordered_map of vectors (one node and one vector per hash) it needs no allocation per entry and reads
-// one or two cache lines per lookup, which at a million states is most of the lookup time.
+// one cache line per lookup, and then the values, which at a million states is most of the lookup time.
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -23,28 +23,28 @@ class HashIndex {
     std::size_t capacity = 16;
     while (capacity < 2 * entries_.size()) capacity *= 2;
     mask_ = capacity - 1;
-    keys_.assign(capacity, 0);
-    ranges_.assign(capacity, {0, 0});
+    slots_.assign(capacity, Slot{});
     for (std::size_t i = 0; i < entries_.size();) {
       std::size_t j = i;
       while (j < entries_.size() && entries_[j].first == entries_[i].first) ++j;
       std::size_t slot = mix(entries_[i].first) & mask_;
-      while (ranges_[slot].second != 0) slot = (slot + 1) & mask_;
-      keys_[slot] = entries_[i].first;
-      ranges_[slot] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
+      while (slots_[slot].end != 0) slot = (slot + 1) & mask_;
+      slots_[slot] = Slot{entries_[i].first, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)};
       i = j;
     }
     entries_.clear();
     entries_.shrink_to_fit();
   }
 
+  // Every value, grouped by hash: find() returns a range of this array (for arrays laid out in the same order).
+  const std::vector<std::uint32_t>& values() const { return values_; }
+
   // The values added with `hash`, in the order added.
   std::span<const std::uint32_t> find(std::uint64_t hash) const {
-    if (keys_.empty()) return {};
-    for (std::size_t slot = mix(hash) & mask_; ranges_[slot].second != 0; slot = (slot + 1) & mask_) {
-      if (keys_[slot] == hash)
-        return {values_.data() + ranges_[slot].first,
-                static_cast<std::size_t>(ranges_[slot].second - ranges_[slot].first)};
+    if (slots_.empty()) return {};
+    for (std::size_t slot = mix(hash) & mask_; slots_[slot].end != 0; slot = (slot + 1) & mask_) {
+      const Slot& s = slots_[slot];
+      if (s.key == hash) return {values_.data() + s.first, static_cast<std::size_t>(s.end - s.first)};
     }
     return {};
   }
@@ -60,8 +60,13 @@ class HashIndex {
   }
 
   std::vector<std::pair<std::uint64_t, std::uint32_t>> entries_;
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges_;  // [first, second) in values_; second 0: empty slot
+  // A distinct hash and its values [first, end) in values_; end 0: an empty slot. One cache line holds four.
+  struct Slot {
+    std::uint64_t key = 0;
+    std::uint32_t first = 0;
+    std::uint32_t end = 0;
+  };
+  std::vector<Slot> slots_;
   std::vector<std::uint32_t> values_;
   std::size_t mask_ = 0;
 };

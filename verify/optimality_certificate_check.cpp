@@ -241,8 +241,14 @@ class Checker {
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
   bool dominated(const CompactState& s, const Rational& g, double g_approx) {
     if (!dominance_.ordered()) return false;
-    for (const std::size_t t : groups_.find(hash(s, true))) {
+    const std::span<const std::uint32_t> members = groups_.find(hash(s, true));
+    if (members.empty()) return false;
+    dominance_key(s, g_approx, key_);
+    const double* keys = group_keys_.data() + (members.data() - groups_.values().data()) * key_stride_;
+    for (std::size_t m = 0; m < members.size(); ++m) {
+      const std::size_t t = members[m];
       ++v_.dominance_comparisons;
+      if (!may_dominate(keys + m * key_stride_)) continue;
       if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || states_[t].atoms != s.atoms) continue;
       const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, double da, const auto& b, double db) {
         if (a.has_value() != b.has_value()) return false;
@@ -254,6 +260,41 @@ class Checker {
       if (dominates) return true;
     }
     return false;
+  }
+
+  // What the doubles say of dominance, in one row per state: g, then each ordered value (negated for More), so that
+  // t can dominate s only if no entry of t's row is definitely greater than s's (approx_order.hpp). States of one
+  // group have the same fluents, so their rows line up; rows are padded with NaN, which decides nothing.
+  std::size_t ordered_count(const CompactState& s) {
+    std::size_t n = 0;
+    for (const std::uint32_t f : s.fluents) n += role(f) >= 2 ? 1 : 0;
+    return n;
+  }
+  void dominance_key(const CompactState& s, double g_approx, std::vector<double>& out) {
+    out.assign(key_stride_, std::nan(""));
+    out[0] = g_approx;
+    std::size_t k = 1;
+    for (std::size_t i = 0; i < s.fluents.size() && k < key_stride_; ++i) {
+      const int r = role(s.fluents[i]);
+      if (r >= 2) out[k++] = r == 2 ? s.approx[i] : -s.approx[i];
+    }
+  }
+  bool may_dominate(const double* t_row) const {
+    for (std::size_t k = 0; k < key_stride_; ++k)
+      if (approx_order(t_row[k], key_[k]) > 0) return false;
+    return true;
+  }
+  // The rows of the group index's members, in its order: a group's rows are adjacent.
+  void build_group_keys() {
+    key_stride_ = 1;
+    for (const std::uint32_t t : groups_.values()) key_stride_ = std::max(key_stride_, 1 + ordered_count(states_[t]));
+    group_keys_.resize(groups_.values().size() * key_stride_);
+    std::vector<double> row;
+    for (std::size_t p = 0; p < groups_.values().size(); ++p) {
+      const std::uint32_t t = groups_.values()[p];
+      dominance_key(states_[t], g_approx_[t], row);
+      std::copy(row.begin(), row.end(), group_keys_.begin() + static_cast<std::ptrdiff_t>(p * key_stride_));
+    }
   }
 
   // The expanded state equal to `s` (cost functions left out) with the least g.
@@ -390,6 +431,7 @@ class Checker {
     v_.states = cert_.states.size();
     expanded_.freeze();
     groups_.freeze();
+    build_group_keys();
   }
 
   // State `id`: the certificate's action `action` applied in listed state `p`; pushes its metric.
@@ -475,8 +517,11 @@ class Checker {
   std::vector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
   std::vector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
   Rational m0_;
-  HashIndex expanded_;  // expanded states by hash(s, false)
-  HashIndex groups_;    // by hash(s, true)
+  HashIndex expanded_;              // expanded states by hash(s, false)
+  HashIndex groups_;                // by hash(s, true)
+  std::vector<double> group_keys_;  // dominance_key() rows of groups_' members, in its order
+  std::size_t key_stride_ = 1;
+  std::vector<double> key_;  // the row of the state dominated() looks at
 };
 
 }  // namespace
