@@ -137,8 +137,19 @@ class Checker {
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
       const Rational& m = metric_[i];
       applicable_candidates(states_[i], offered_);
+      for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c)
+        edge_[children_[c].candidate] = children_[c].state + 1;
       for (const std::size_t k : offered_) {
         const Candidate& a = candidates_[k];
+        if (const std::uint32_t edge = edge_[k]; edge != 0) {
+          // The successor is the listed state the replay computed from this one by this action: in C, with
+          // g = g + cost exactly. Only the cost's sign is left to check.
+          ++v_.successors;
+          ++v_.tree_edges;
+          const Rational cost = costs_.unit ? Rational(1) : metric_[edge - 1] - m;
+          if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
+          continue;
+        }
         const StepOutcome outcome = steps_->apply(k, view_, compact);
         if (outcome == StepOutcome::NotApplicable) continue;
         std::optional<Rational> next_metric;
@@ -172,8 +183,32 @@ class Checker {
                 "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() + " < bound " +
                 bound_text()};
       }
+      for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c) edge_[children_[c].candidate] = 0;
       view_.unload();
     }
+  }
+
+  // Per listed state, its expanded children reached by a candidate action (their successors need no recomputing).
+  void index_children() {
+    const std::size_t n = cert_.states.size();
+    child_begin_.assign(n + 1, 0);
+    auto edge_candidate = [&](std::size_t j) -> std::int64_t {
+      const CertificateState& cs = cert_.states[j];
+      if (cs.parent < 0 || !cs.expanded) return -1;
+      return action_candidates_[static_cast<std::size_t>(cs.action)];
+    };
+    for (std::size_t j = 1; j < n; ++j)
+      if (edge_candidate(j) >= 0) ++child_begin_[static_cast<std::size_t>(cert_.states[j].parent) + 1];
+    for (std::size_t i = 0; i < n; ++i) child_begin_[i + 1] += child_begin_[i];
+    children_.resize(child_begin_[n]);
+    std::vector<std::uint32_t> next(child_begin_.begin(), child_begin_.end() - 1);
+    for (std::size_t j = 1; j < n; ++j) {
+      const std::int64_t c = edge_candidate(j);
+      if (c < 0) continue;
+      children_[next[static_cast<std::size_t>(cert_.states[j].parent)]++] =
+          Child{static_cast<std::uint32_t>(c), static_cast<std::uint32_t>(j)};
+    }
+    edge_.assign(candidates_.size(), 0);
   }
 
  private:
@@ -332,6 +367,10 @@ class Checker {
       candidate_index_.emplace(candidates_[k].text, k);
     }
     steps_ = std::make_unique<CompiledSteps>(domain_, problem_, ev_, ground, initial_, interner_);
+    for (const PlanStep& step : cert_.actions) {  // each of the certificate's actions: its candidate, or none
+      const auto it = candidate_index_.find(step.to_string());
+      action_candidates_.push_back(it == candidate_index_.end() ? -1 : static_cast<std::int64_t>(it->second));
+    }
     index_candidates();
   }
 
@@ -432,16 +471,11 @@ class Checker {
     expanded_.freeze();
     groups_.freeze();
     build_group_keys();
+    index_children();
   }
 
   // State `id`: the certificate's action `action` applied in listed state `p`; pushes its metric.
   CompactState replay_step(long long id, std::size_t p, std::size_t action) {
-    if (action_candidates_.empty()) {  // each of the certificate's actions: its candidate, or none
-      for (const PlanStep& step : cert_.actions) {
-        const auto it = candidate_index_.find(step.to_string());
-        action_candidates_.push_back(it == candidate_index_.end() ? -1 : static_cast<std::int64_t>(it->second));
-      }
-    }
     const PlanStep& step = cert_.actions[action];
     std::optional<CompactState> compiled;
     std::optional<Rational> compiled_m;
@@ -504,7 +538,15 @@ class Checker {
   std::vector<std::uint32_t> value_ids_;                          // per listed value name
   std::vector<std::vector<std::size_t>> by_atom_;                 // by atom id
   std::unordered_map<std::string, std::size_t> candidate_index_;  // by text
-  std::vector<std::int64_t> action_candidates_;                   // per certificate action: its candidate or -1
+  std::vector<std::int64_t> action_candidates_;
+  struct Child {
+    std::uint32_t candidate;
+    std::uint32_t state;
+  };
+  std::vector<std::uint32_t> child_begin_;  // children_[child_begin_[i], child_begin_[i + 1]): state i's
+  std::vector<Child> children_;
+  std::vector<std::uint32_t> edge_;  // per candidate: its child's state + 1 while that state is checked, else 0 // per
+                                     // certificate action: its candidate or -1
   std::unique_ptr<CompiledSteps> steps_;
   State initial_;
   StateView view_, next_view_;

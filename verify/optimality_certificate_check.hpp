@@ -46,6 +46,8 @@ struct CertificateVerdict {
   std::size_t states = 0, expanded = 0, candidate_actions = 0, successors = 0, dominance_comparisons = 0;
   // Successors the compiled step left to the validator (certificate_step.hpp: evaluation errors, conflicts).
   std::size_t fallbacks = 0;
+  // Successors that are the listed child reached by that action (computed once, in the replay of the states).
+  std::size_t tree_edges = 0;
   std::string dominance;  // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
   double time_s = 0.0;
   // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or

@@ -288,6 +288,7 @@ int run_verify(const VerifyOptions& o) {
                      {"candidate_actions", v.candidate_actions},
                      {"successors", v.successors},
                      {"fallbacks", v.fallbacks},
+                     {"tree_edges", v.tree_edges},
                      {"dominance_comparisons", v.dominance_comparisons},
                      {"time_s", v.time_s},
                      {"failure", nullptr}};
