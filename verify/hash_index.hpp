@@ -36,6 +36,11 @@ class HashIndex {
     entries_.shrink_to_fit();
   }
 
+  // Asks the processor to fetch the slot a find(hash) starts at.
+  void prefetch(std::uint64_t hash) const {
+    if (!slots_.empty()) __builtin_prefetch(&slots_[mix(hash) & mask_]);
+  }
+
   // Every value, grouped by hash: find() returns a range of this array (for arrays laid out in the same order).
   const std::vector<std::uint32_t>& values() const { return values_; }
 

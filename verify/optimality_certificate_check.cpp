@@ -152,6 +152,16 @@ class Checker {
         }
         const StepOutcome outcome = steps_->apply(k, view_, compact);
         if (outcome == StepOutcome::NotApplicable) continue;
+        // The two lookups' slots are fetched while the metric is computed (they are cache misses at this scale).
+        std::uint64_t exact_hash = 0, group_hash = 0;
+        if (outcome == StepOutcome::Applied) {
+          exact_hash = hash(compact, false);
+          expanded_.prefetch(exact_hash);
+          if (dominance_.ordered()) {
+            group_hash = hash(compact, true);
+            groups_.prefetch(group_hash);
+          }
+        }
         std::optional<Rational> next_metric;
         if (outcome == StepOutcome::Applied && !costs_.unit) next_metric = compiled_metric(compact);
         if (outcome == StepOutcome::Fallback || (!costs_.unit && !next_metric)) {
@@ -160,6 +170,8 @@ class Checker {
           if (!next) continue;
           if (!costs_.unit) next_metric = metric(*next, id, a.text);
           compact = interner_.compact(*next);
+          exact_hash = hash(compact, false);
+          group_hash = dominance_.ordered() ? hash(compact, true) : 0;
           view_.unload();  // the interner may have grown
           view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
         }
@@ -167,11 +179,11 @@ class Checker {
         Rational cost = costs_.unit ? Rational(1) : *next_metric - m;
         if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
-        const std::optional<std::size_t> match = find_expanded(compact);
+        const std::optional<std::size_t> match = find_expanded(compact, exact_hash);
         const double ng_approx = ng.to_double();
         if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
         if (!below(ng)) continue;
-        if (dominated(compact, ng, ng_approx)) continue;
+        if (dominated(compact, group_hash, ng, ng_approx)) continue;
         throw Rejection{
             id, a.text,
             !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
@@ -274,9 +286,10 @@ class Checker {
   }
 
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
-  bool dominated(const CompactState& s, const Rational& g, double g_approx) {
+  // `group_hash`: hash(s, true).
+  bool dominated(const CompactState& s, std::uint64_t group_hash, const Rational& g, double g_approx) {
     if (!dominance_.ordered()) return false;
-    const std::span<const std::uint32_t> members = groups_.find(hash(s, true));
+    const std::span<const std::uint32_t> members = groups_.find(group_hash);
     if (members.empty()) return false;
     dominance_key(s, g_approx, key_);
     const double* keys = group_keys_.data() + (members.data() - groups_.values().data()) * key_stride_;
@@ -333,9 +346,10 @@ class Checker {
   }
 
   // The expanded state equal to `s` (cost functions left out) with the least g.
-  std::optional<std::size_t> find_expanded(const CompactState& s) {
+  // `exact_hash`: hash(s, false).
+  std::optional<std::size_t> find_expanded(const CompactState& s, std::uint64_t exact_hash) {
     std::optional<std::size_t> best;
-    for (const std::size_t t : expanded_.find(hash(s, false))) {
+    for (const std::size_t t : expanded_.find(exact_hash)) {
       if (states_[t].atoms != s.atoms) continue;
       const bool same = pairwise(states_[t], s, [](int, const auto& a, double da, const auto& b, double db) {
         return a.has_value() == b.has_value() && (!a || exact_equal(*a, da, *b, db));
@@ -426,6 +440,11 @@ class Checker {
     m0_ = metric(initial_, 0, "");
     value_ids_.clear();
     for (const auto& name : cert_.value_names) value_ids_.push_back(interner_.fluent_id(name));
+    const std::size_t n = cert_.states.size();  // no regrowth (and no double peak) of a million entries
+    states_.reserve(n);
+    g_.reserve(n);
+    g_approx_.reserve(n);
+    metric_.reserve(n);
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       const CertificateState& cs = cert_.states[i];
       const auto id = static_cast<long long>(i);
