@@ -318,7 +318,10 @@ Rational resolve(const Update* first, const Update* last, const StateView& s) {
     if (additive(u->op) != additive(first->op) || scaling(u->op) != scaling(first->op)) throw Fallback{};
     if (first->op == NumericOp::Assign && u->value != first->value) throw Fallback{};
   }
-  if (first->op == NumericOp::Assign) return first->value;
+  if (first->op == NumericOp::Assign) {
+    if (first->value.bits() > kMaxNumberBits) throw Fallback{};  // the validator's size limit holds for assignments too
+    return first->value;
+  }
   const Rational* current = s.value(first->fluent);
   if (current == nullptr) throw Fallback{};
   Rational result = *current;

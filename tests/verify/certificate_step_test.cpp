@@ -91,8 +91,10 @@ Agreement compare_with_validator(const std::string& domain_text, const std::stri
     view.load(compact, interner.atom_count(), interner.fluent_count());
     const bool goal = ev.holds(problem.goal, {}, s);
     if (steps.goal(view) != (goal ? 1 : 0)) ++r.mismatches;
-    const std::optional<verify::Rational> metric = steps.metric(view);
-    if (!metric || *metric != ev.value(problem.metric->expression, {}, s)) ++r.mismatches;
+    if (problem.metric) {
+      const std::optional<verify::Rational> metric = steps.metric(view);
+      if (!metric || *metric != ev.value(problem.metric->expression, {}, s)) ++r.mismatches;
+    }
     for (std::size_t k = 0; k < candidates.size(); ++k) {
       verify::CompactState next;
       const verify::StepOutcome outcome = steps.apply(k, view, next);
@@ -138,4 +140,22 @@ TEST_CASE("compiled steps agree with the validator on a road grid") {
   CHECK(r.mismatches == 0);
   CHECK(r.fallbacks == 0);
   CHECK(r.applied == 100);
+}
+
+TEST_CASE("a value beyond the validator's 10,000 digits, assigned or increased, is left to the validator") {
+  // x = 10^18 squared (or x + x^2) per step: 18 * 2^k digits, so the tenth step passes 10,000 digits.
+  for (const std::string effect : {"(assign (x) (* (x) (x)))", "(increase (x) (* (x) (x)))"}) {
+    CAPTURE(effect);
+    const std::string domain =
+        "(define (domain big) (:requirements :strips :fluents) (:functions (x)) (:action square :parameters () "
+        ":precondition (>= (x) 0) :effect " +
+        effect + "))";
+    const std::string problem =
+        "(define (problem p) (:domain big) (:init (= (x) 1000000000000000000)) (:goal (< (x) 0)))";
+    const Agreement r = compare_with_validator(domain, problem, 100);
+    CHECK(r.mismatches == 0);
+    CHECK(r.states == 10);
+    CHECK(r.applied == 9);
+    CHECK(r.fallbacks == 1);
+  }
 }
