@@ -19,7 +19,10 @@ struct CompactState {
   std::vector<std::uint32_t> fluents;           // the non-static fluents' ids, ascending
   std::vector<std::optional<Rational>> values;  // their values
   std::vector<double> approx;                   // their doubles (approx_order.hpp), NaN for undefined
-  friend bool operator==(const CompactState&, const CompactState&) = default;
+  // The doubles follow from the values (and NaN != NaN), so they are left out.
+  friend bool operator==(const CompactState& a, const CompactState& b) {
+    return a.atoms == b.atoms && a.fluents == b.fluents && a.values == b.values;
+  }
 };
 
 class StateInterner {
