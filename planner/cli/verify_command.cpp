@@ -42,6 +42,7 @@ struct VerifyOptions {
   std::string optimality_plan;
   std::string certificate;
   std::string check_certificate;  // --check-certificate: an optimality certificate of `solve --certificate`
+  bool validator_replay = false;  // --validator-replay: the validator recomputes every listed state as well
   std::string tolerance = "0";
   unsigned timeout_s = 600;
   bool deadlock_free = false;
@@ -274,7 +275,7 @@ int run_verify(const VerifyOptions& o) {
   }
   if (check_certificate) {
     const verify::CertificateVerdict v =
-        verify::check_optimality_certificate(domain, *problem, *optimality_certificate);
+        verify::check_optimality_certificate(domain, *problem, *optimality_certificate, {o.validator_replay});
     holds = holds && v.kind == verify::CertificateVerdict::Kind::Certified;
     const char* result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
                          : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"
@@ -286,6 +287,9 @@ int run_verify(const VerifyOptions& o) {
                      {"expanded", v.expanded},
                      {"candidate_actions", v.candidate_actions},
                      {"successors", v.successors},
+                     {"fallbacks", v.fallbacks},
+                     {"tree_edges", v.tree_edges},
+                     {"dominance_comparisons", v.dominance_comparisons},
                      {"time_s", v.time_s},
                      {"failure", nullptr}};
     if (v.kind == verify::CertificateVerdict::Kind::Rejected)
@@ -328,6 +332,9 @@ void register_verify_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("--check-certificate", options->check_certificate,
                   "Check an optimality certificate written by `solve --optimal --certificate FILE` (exact, without "
                   "Z3): exit 0 certified, 1 rejected or unsupported, 2 malformed");
+  cmd->add_flag("--validator-replay", options->validator_replay,
+                "With --check-certificate: the validator's own step recomputes every listed state too, and the check "
+                "is unsupported where the checker's compiled step disagrees (slower)");
   cmd->add_option("--timeout", options->timeout_s, "Z3 timeout per query in seconds (default 600)");
   add_limit_options(*cmd, options->limits,
                     "Wall-clock limit in seconds for the whole verification; queries not reached are unknown "

@@ -19,7 +19,8 @@
 namespace auvplan::verify_test {
 
 struct Certified {
-  std::string text;     // the certificate, empty when none was written
+  std::string text;     // the certificate (version 1), empty when none was written
+  std::string binary;   // the same in version 2
   std::string optimum;  // the validator's exact metric of the plan ("" when unsolvable)
   std::size_t states = 0;
 };
@@ -47,14 +48,19 @@ inline Certified certificate_of(const model::Domain& domain, const model::Proble
     claim = "optimal";
   }
   c.text = planner::write_optimality_certificate(task, log, claim, c.optimum);
+  std::ostringstream binary;
+  planner::write_optimality_certificate(binary, task, log, claim, c.optimum, planner::CertificateFormat::Binary);
+  c.binary = std::move(binary).str();
   c.states = log.entries.size();
   return c;
 }
 
 inline verify::CertificateVerdict check_text(const model::Domain& domain, const model::Problem& problem,
-                                             const std::string& text) {
+                                             const std::string& text,
+                                             const verify::CertificateCheckOptions& options = {}) {
   std::istringstream in(text);
-  return verify::check_optimality_certificate(domain, problem, verify::read_optimality_certificate(in, "<test>"));
+  return verify::check_optimality_certificate(domain, problem, verify::read_optimality_certificate(in, "<test>"),
+                                              options);
 }
 
 inline std::vector<std::string> lines_of(const std::string& text) {
