@@ -62,7 +62,7 @@ struct PlanFiles {
   imc::PlanLimits limits;
 };
 
-// The plan `plan` selected (selected_vehicle_plan.imc when a coverage requirement chose a pattern), and its limits.
+// The plan `plan` selected (selected_vehicle_plan.imc when it chose the lane model's plan), and its limits.
 PlanFiles read_plan_dir(const std::string& dir) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir))
