@@ -122,8 +122,7 @@ namespace {
 // 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
 // it. With the plan's time the flown time (issue 14) and legs credited with the uncertainty they end with, the
 // certified plan (fixes in the turns) covers most runs in full; `optimistic` names the calibrated grade and credits
-// it a third of its growth (0.02 per m), a model the requirement's runs catch: the certified plan then falls short,
-// the mid-leg pattern covers all 6. With the edge left free (and the area 330 m wide), the certified plan along the
+// it less than half its growth (0.02 per m). With the edge left free (and the area 330 m wide), the certified plan along the
 // other edge (5 legs of 330 m) is the cheapest candidate: 1793.92 s planned against 1867.95 s for 5 legs of 350 m.
 std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0, bool optimistic = false) {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
@@ -167,9 +166,10 @@ nlohmann::json read_json(const std::string& file) {
 TEST_CASE("plan with a coverage requirement selects the cheapest candidate that meets it and writes its path") {
   const std::string dir = output_dir("requirement");
   // The model check would (rightly) refuse to certify the optimistic model; here the requirement's runs decide. The
-  // figures differ in the last digits between the GCC and clang builds (GCC: the certified plan 99.985 % mean, worst
-  // run 99.936 %, the pattern 100 %; clang: 99.9987 / 99.992 % and 99.9984 / 99.994 %), so the rule is asserted, not
-  // the winner: candidates flown cheapest first, the first that meets selected, its path written.
+  // figures differ in the last digits between the GCC and clang builds (at 0bb1537 the certified plan meets it in both,
+  // 99.996 % mean against 99.9956 %, and no other candidate is flown; the lane plan's files are tested by `plan
+  // --lanes` below), so the rule is asserted, not the winner: candidates flown cheapest first, the first that meets
+  // selected, its path written.
   nlohmann::json j = read_json(requirement_mission(false, true, 100.0, true));
   j["coverage_requirement"]["mean_percent"] = 99.99;
   j["coverage_requirement"]["full_threshold_percent"] = 99.97;
