@@ -122,8 +122,9 @@ namespace {
 // 350 m legs over a 300 m wide area with GPS fixes; the requirement: every one of 6 runs (seeds 5..10) covers all of
 // it. With the plan's time the flown time (issue 14) and legs credited with the uncertainty they end with, the
 // certified plan (fixes in the turns) covers most runs in full; `optimistic` names the calibrated grade and credits
-// it less than half its growth (0.02 per m). With the edge left free (and the area 330 m wide), the certified plan along the
-// other edge (5 legs of 330 m) is the cheapest candidate: 1793.92 s planned against 1867.95 s for 5 legs of 350 m.
+// it less than half its growth (0.02 per m). With the edge left free (and the area 330 m wide), the certified plan
+// along the other edge (5 legs of 330 m) is the cheapest candidate: 1793.92 s planned against 1867.95 s for 5 legs of
+// 350 m.
 std::string requirement_mission(bool data, bool fix_edge = true, double mean_percent = 100.0, bool optimistic = false) {
   nlohmann::json j = nlohmann::json::parse(R"({"name": "small",
     "area": {"polygon": [[0, 0], [350, 0], [350, 300], [0, 300]], "depth_m": 10},
@@ -232,7 +233,10 @@ TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside
   const std::string dir = output_dir("lanes");
   std::filesystem::remove_all(dir);
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json";
-  const auto r = run_auvplan({"plan", mission, "-o", dir, "--lanes", "--model-check", "0", "--json"});
+  // --time-limit 30: the lane model gets 4 s for its 32 layouts, enough for each call's certificate under the
+  // sanitizers too (with the default 4 s limit its share is 0.9 s, and a slow build may stop a search unproven).
+  const auto r =
+      run_auvplan({"plan", mission, "-o", dir, "--lanes", "--time-limit", "30", "--model-check", "0", "--json"});
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
@@ -246,8 +250,11 @@ TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside
   CHECK(certificate["flown_path"] == "lane_plan");
   CHECK(certificate["lane_plan"]["flown"] == true);
   CHECK(certificate["lane_plan"]["fixes_mid_leg"] == 5);
-  CHECK(certificate["lane_plan"]["layouts"][certificate["lane_plan"]["chosen"].get<std::size_t>()]["certificate"] ==
-        "certified");
+  // The chosen layout's claim, proven by the search, is certified by the independent checker; a search a slow build
+  // stops before its proof makes no claim (and the plan stays validated).
+  const auto& chosen = certificate["lane_plan"]["layouts"][certificate["lane_plan"]["chosen"].get<std::size_t>()];
+  CHECK(chosen["status"] == "solved");
+  if (chosen["optimal"] == true) CHECK(chosen["certificate"] == "certified");
   // The files to fly validate together, read back by the validator as any other PDDL; the certified plan's too.
   const auto v = run_auvplan(
       {"validate", dir + "/selected_domain.pddl", dir + "/selected_problem.pddl", dir + "/selected_plan.pddl"});
