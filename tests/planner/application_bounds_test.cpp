@@ -16,31 +16,6 @@ using namespace auvplan::planner::test;
 
 namespace {
 
-model::Number n(const char* text) {
-  return model::Number::parse(text);
-}
-
-// Two legs 20 m apart from a start point: transits (growth 1 from the start, 2 between the legs), GPS transits
-// (the uncertainty set to 0.5) from every leg end to the other leg, a survey growth of 5 per leg.
-model::SurveyProblemData two_leg_survey() {
-  model::SurveyProblemData d;
-  d.name = "two";
-  d.waypoints = {"start", "w0", "w1", "w2", "w3"};
-  d.area_width = n("150");
-  d.leg_length = n("60");
-  d.uncertainty_survey = n("5");
-  d.legs = {{"w0", "w1"}, {"w2", "w3"}};
-  d.transits = {{"start", "w0", n("10"), n("1")},
-                {"w1", "w3", n("15"), n("2")},
-                {"w0", "w2", n("15"), n("2")},
-                {"w3", "w1", n("15"), n("2")},
-                {"w2", "w0", n("15"), n("2")}};
-  for (const char* from : {"w0", "w1", "w2", "w3"})
-    for (const char* to : {"w0", "w1", "w2", "w3"})
-      if ((from[1] < '2') != (to[1] < '2')) d.gps_transits.push_back({from, to, n("140"), n("0.5")});
-  return d;
-}
-
 // Every action applicable in a reachable state sees values inside its bounds; returns how many (action, slot)
 // bounds are strictly tighter than the task's relaxed bounds.
 int check_against_reachable_states(const CompiledTask& task) {

@@ -21,25 +21,19 @@ model::Number n(const char* text) {
   return model::Number::parse(text);
 }
 
-// Two legs from a start point (as in application_bounds_test.cpp): plain transits (growth 1 from the start, 2
-// between the legs), GPS transits (u := 0.5, 140 s) from every leg end to the other leg, a survey growth of 5.
-model::SurveyProblemData two_leg_survey() {
-  model::SurveyProblemData d;
-  d.name = "two";
-  d.waypoints = {"start", "w0", "w1", "w2", "w3"};
-  d.area_width = n("150");
-  d.leg_length = n("60");
-  d.uncertainty_survey = n("5");
-  d.legs = {{"w0", "w1"}, {"w2", "w3"}};
-  d.transits = {{"start", "w0", n("10"), n("1")},
-                {"w1", "w3", n("15"), n("2")},
-                {"w0", "w2", n("15"), n("2")},
-                {"w3", "w1", n("15"), n("2")},
-                {"w2", "w0", n("15"), n("2")}};
-  for (const char* from : {"w0", "w1", "w2", "w3"})
-    for (const char* to : {"w0", "w1", "w2", "w3"})
-      if ((from[1] < '2') != (to[1] < '2')) d.gps_transits.push_back({from, to, n("140"), n("0.5")});
-  return d;
+// oc with producer contexts against the exhaustive cost-to-go in every reachable state: never above it; returns the
+// number of states where it is strictly above oc without them.
+int admissible_and_stronger(const CompiledTask& t, const ExhaustiveResult& ex) {
+  OperatorCountingHeuristic with(t), without(t, {}, true, false);
+  int stronger = 0;
+  for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
+    const StateView v{ex.bits[s].data(), ex.values[s].data()};
+    const double h = with.evaluate(v);
+    CAPTURE(s);
+    CHECK(h <= ex.cost_to_go[s] + 1e-6);
+    if (h > without.evaluate(v) + 1e-6) ++stronger;
+  }
+  return stronger;
 }
 
 // The claims the LP relies on, checked on every reachable state: where a split's proposition p holds, every
@@ -199,15 +193,7 @@ TEST_CASE("producer contexts on random tasks: the claims hold in every reachable
       ++with_splits;
       checked += check_splits(t);
       if (!t.monotone_cost()) continue;
-      const auto ex = solve_exhaustively(t);
-      OperatorCountingHeuristic with(t), without(t, {}, true, false);
-      for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
-        const StateView v{ex.bits[s].data(), ex.values[s].data()};
-        const double h = with.evaluate(v);
-        CAPTURE(s);
-        CHECK(h <= ex.cost_to_go[s] + 1e-6);
-        if (h > without.evaluate(v) + 1e-6) ++stronger;
-      }
+      stronger += admissible_and_stronger(t, solve_exhaustively(t));
     }
   MESSAGE(with_splits << " tasks with splits, " << checked << " consumer contexts checked, stronger on " << stronger);
   CHECK(with_splits >= 100);  // mostly the alternating tasks
@@ -233,15 +219,7 @@ TEST_CASE("oc with producer contexts matches exhaustive search on three-leg surv
     CHECK(check_splits(t) > 0);
     const auto ex = solve_exhaustively(t);
     REQUIRE(std::isfinite(ex.cost_to_go[0]));
-    OperatorCountingHeuristic with(t), without(t, {}, true, false);
-    int stronger = 0;
-    for (std::size_t s = 0; s < ex.cost_to_go.size(); ++s) {
-      const StateView v{ex.bits[s].data(), ex.values[s].data()};
-      const double h = with.evaluate(v);
-      CAPTURE(s);
-      CHECK(h <= ex.cost_to_go[s] + 1e-6);
-      if (h > without.evaluate(v) + 1e-6) ++stronger;
-    }
+    const int stronger = admissible_and_stronger(t, ex);
     MESSAGE("states " << ex.cost_to_go.size() << ", stronger on " << stronger);
     CHECK(stronger > 0);
   }

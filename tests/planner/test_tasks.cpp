@@ -116,6 +116,26 @@ model::GroundTask counters_task(int n) {
   return b.task;
 }
 
+model::SurveyProblemData two_leg_survey() {
+  const auto n = [](const char* text) { return model::Number::parse(text); };
+  model::SurveyProblemData d;
+  d.name = "two";
+  d.waypoints = {"start", "w0", "w1", "w2", "w3"};
+  d.area_width = n("150");
+  d.leg_length = n("60");
+  d.uncertainty_survey = n("5");
+  d.legs = {{"w0", "w1"}, {"w2", "w3"}};
+  d.transits = {{"start", "w0", n("10"), n("1")},
+                {"w1", "w3", n("15"), n("2")},
+                {"w0", "w2", n("15"), n("2")},
+                {"w3", "w1", n("15"), n("2")},
+                {"w2", "w0", n("15"), n("2")}};
+  for (const char* from : {"w0", "w1", "w2", "w3"})
+    for (const char* to : {"w0", "w1", "w2", "w3"})
+      if ((from[1] < '2') != (to[1] < '2')) d.gps_transits.push_back({from, to, n("140"), n("0.5")});
+  return d;
+}
+
 ExhaustiveResult solve_exhaustively(const CompiledTask& task) {
   StateRegistry reg(task.words(), task.slots());
   std::vector<std::vector<std::pair<StateId, double>>> reverse;  // predecessor edges

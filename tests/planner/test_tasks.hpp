@@ -10,6 +10,7 @@
 
 #include "model/error.hpp"
 #include "model/ground_task.hpp"
+#include "model/survey_problem.hpp"
 #include "planner/compiled_task.hpp"
 
 namespace auvplan::planner::test {
@@ -102,6 +103,9 @@ model::GroundTask counters_task(int n);
 // values). "free": any effects, conditions and costs, where the analysis must find what is unordered; "survey-like":
 // an uncertainty u that moves grow and fixes reset, a credit w += c - u, costs c + k u, u <= cap on the moves.
 model::GroundTask random_numeric_task(std::mt19937& rng, bool survey_like);
+// Two legs w0-w1 and w2-w3, 20 m apart, from a start point: plain transits (growth 1 from the start, 2 between the
+// legs), GPS transits (the uncertainty set to 0.5, 140 s) from every leg end to the other leg, a survey growth of 5.
+model::SurveyProblemData two_leg_survey();
 // Calls of an interrupt callback: never fires when fire_at is 0, else returns true on call number fire_at.
 struct CallCounter {
   int fire_at = 0;
