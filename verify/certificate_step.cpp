@@ -247,22 +247,6 @@ Rational value(const CompiledExpression& e, const StateView& s) {
   return result;
 }
 
-bool compare(Comparison c, const Rational& a, const Rational& b) {
-  switch (c) {
-    case Comparison::Less:
-      return a < b;
-    case Comparison::LessEqual:
-      return a <= b;
-    case Comparison::Equal:
-      return a == b;
-    case Comparison::GreaterEqual:
-      return a >= b;
-    case Comparison::Greater:
-      return a > b;
-  }
-  return false;
-}
-
 bool holds(const CompiledCondition& c, const StateView& s) {
   using K = CompiledCondition::Kind;
   switch (c.kind) {

@@ -12,8 +12,6 @@ using model::Comparison;
 using model::Condition;
 using model::Expression;
 
-namespace {
-
 bool compare(Comparison c, const Rational& a, const Rational& b) {
   switch (c) {
     case Comparison::Less:
@@ -29,6 +27,8 @@ bool compare(Comparison c, const Rational& a, const Rational& b) {
   }
   return false;
 }
+
+namespace {
 
 std::string join(const std::vector<std::string>& parts, const std::string& separator) {
   std::string s;

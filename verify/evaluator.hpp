@@ -19,6 +19,9 @@ namespace auvplan::verify {
 // "?from" -> "wp0".
 using Binding = std::map<std::string, std::string>;
 
+// a <comparison> b, exactly: how every numeric condition is decided (the evaluator and the checker's compiled step).
+bool compare(model::Comparison comparison, const Rational& a, const Rational& b);
+
 // A read of an undefined fluent or a division by zero; what() says which, e.g.
 // "undefined fluent (total_uncertainty)" or "division by zero in (/ (total_data) (bit_rate c0)): (bit_rate c0) = 0".
 class EvaluationError : public std::runtime_error {
