@@ -39,27 +39,9 @@ struct LinearRow {
 std::vector<LinearRow> linear_rows(const CompiledTask& task, const model::GroundConjunction& pre) {
   std::vector<LinearRow> rows;
   for (const auto& n : pre.numeric) {
-    model::GroundExpression diff;
-    diff.kind = model::GroundExpression::Kind::Arithmetic;
-    diff.op = model::ArithmeticOp::Subtract;
-    diff.operands = {n.lhs, n.rhs};
-    const auto lin = linear_form(diff);
+    const auto lin = difference_form(n);
     if (!lin) continue;
-    std::vector<double> signs;
-    switch (n.comparison) {
-      case model::Comparison::Greater:
-      case model::Comparison::GreaterEqual:
-        signs = {1.0};
-        break;
-      case model::Comparison::Less:
-      case model::Comparison::LessEqual:
-        signs = {-1.0};
-        break;
-      case model::Comparison::Equal:
-        signs = {1.0, -1.0};
-        break;
-    }
-    for (double sign : signs) {
+    for (double sign : implied_signs(n.comparison)) {
       LinearRow r{sign * lin->constant, {}};
       bool ok = true;
       for (const auto& [var, coef] : lin->terms) {

@@ -132,6 +132,28 @@ void emit(const GroundExpression& e, std::span<const int> slot_of, std::vector<C
 
 }  // namespace
 
+std::optional<LinearForm> difference_form(const model::NumericCondition& condition) {
+  GroundExpression diff;
+  diff.kind = GroundExpression::Kind::Arithmetic;
+  diff.op = model::ArithmeticOp::Subtract;
+  diff.operands = {condition.lhs, condition.rhs};
+  return linear_form(diff);
+}
+
+std::vector<double> implied_signs(model::Comparison comparison) {
+  switch (comparison) {
+    case model::Comparison::Greater:
+    case model::Comparison::GreaterEqual:
+      return {1.0};
+    case model::Comparison::Less:
+    case model::Comparison::LessEqual:
+      return {-1.0};
+    case model::Comparison::Equal:
+      return {1.0, -1.0};
+  }
+  return {};
+}
+
 std::optional<LinearForm> linear_form(const GroundExpression& e) {
   auto l = linear(e);
   if (!l) return std::nullopt;

@@ -25,6 +25,11 @@ struct LinearForm {
 
 // The linear form of `e` over model variable ids, or nullopt if `e` is not linear (a product or quotient of variables).
 std::optional<LinearForm> linear_form(const model::GroundExpression& e);
+// The linear form of a numeric condition's lhs - rhs, or nullopt if it is not linear.
+std::optional<LinearForm> difference_form(const model::NumericCondition& condition);
+// The signs s for which the comparison implies s * (lhs - rhs) >= 0: {+1} for > and >=, {-1} for < and <=, {+1, -1}
+// for =.
+std::vector<double> implied_signs(model::Comparison comparison);
 
 class CompiledExpression {
 public:

@@ -226,20 +226,9 @@ struct OperatorCountingHeuristic::Impl {
         }
         const auto& pre = ground.actions[ai].precondition.numeric;
         for (const auto& n : pre) {
-          model::GroundExpression diff;
-          diff.kind = model::GroundExpression::Kind::Arithmetic;
-          diff.op = model::ArithmeticOp::Subtract;
-          diff.operands = {n.lhs, n.rhs};
-          const auto lin = linear_form(diff);
+          const auto lin = difference_form(n);
           if (!lin) continue;
-          for (double sign : {1.0, -1.0}) {
-            // sign * (lhs - rhs) >= 0 is implied by the comparison?
-            const bool implied =
-                n.comparison == model::Comparison::Equal ||
-                (sign > 0
-                     ? (n.comparison == model::Comparison::GreaterEqual || n.comparison == model::Comparison::Greater)
-                     : (n.comparison == model::Comparison::LessEqual || n.comparison == model::Comparison::Less));
-            if (!implied) continue;
+          for (double sign : implied_signs(n.comparison)) {
             // sign * (constant + sum c x) >= 0, solved for the slot's variable: w * v >= -rest.
             double w = 0.0;
             Interval rest = Interval::point(sign * lin->constant);
@@ -623,27 +612,9 @@ struct OperatorCountingHeuristic::Impl {
     }
     // Linear numeric goals.
     for (const auto& n : ground.goal.numeric) {
-      model::GroundExpression diff;
-      diff.kind = model::GroundExpression::Kind::Arithmetic;
-      diff.op = model::ArithmeticOp::Subtract;
-      diff.operands = {n.lhs, n.rhs};
-      const auto lin = linear_form(diff);
+      const auto lin = difference_form(n);
       if (!lin) continue;
-      std::vector<double> signs;
-      switch (n.comparison) {
-        case model::Comparison::Greater:
-        case model::Comparison::GreaterEqual:
-          signs = {1.0};
-          break;
-        case model::Comparison::Less:
-        case model::Comparison::LessEqual:
-          signs = {-1.0};
-          break;
-        case model::Comparison::Equal:
-          signs = {1.0, -1.0};
-          break;
-      }
-      for (double sign : signs) {
+      for (double sign : implied_signs(n.comparison)) {
         GoalForm g;
         g.constant = sign * lin->constant;
         bool ok = true;

@@ -51,11 +51,7 @@ RelaxationHeuristic::RelaxationHeuristic(const CompiledTask& task, Kind kind, do
   std::map<Key, int> linear_index;
   // Pseudo-facts of one ground numeric condition (two for an equality), deduplicated by linear form.
   auto numeric_nodes = [&](const model::NumericCondition& gn, const CompiledCondition& cn, std::vector<int>& nodes) {
-    model::GroundExpression diff;
-    diff.kind = model::GroundExpression::Kind::Arithmetic;
-    diff.op = model::ArithmeticOp::Subtract;
-    diff.operands = {gn.lhs, gn.rhs};
-    const auto lin = linear_form(diff);
+    const auto lin = difference_form(gn);
     std::vector<std::pair<model::Comparison, double>> parts;  // test comparison, sign of L = sign * (lhs - rhs)
     switch (gn.comparison) {
       case model::Comparison::Less: parts = {{model::Comparison::Less, -1.0}}; break;
