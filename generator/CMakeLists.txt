@@ -29,6 +29,7 @@ add_library(generator
   no_go_check.cpp
   navigation_model.cpp
   path.cpp
+  path_error.cpp
   path_planner.cpp
   problem_generator.cpp
   revisit_planner.cpp

@@ -3,11 +3,20 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <cmath>
+
+#include "generator/vehicle_model.hpp"
 
 namespace auvplan::generator {
 
-void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocity_mps, double dt_s,
-                              const ErrorStepNoise& noise) {
+ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
+  const double white = std::sqrt(s.sample_period_s * dt_s);
+  return {.heading_white_rad = s.heading_noise_rad * white,
+          .position_white_m = s.velocity_noise_mps * white,
+          .bias_walk_variance_rad2 = s.heading_bias_walk_rad_rts * s.heading_bias_walk_rad_rts * dt_s};
+}
+
+ErrorCovariance error_transition(const Eigen::Vector2d& velocity_mps, double dt_s) {
   const double vx = velocity_mps.x();
   const double vy = velocity_mps.y();
   ErrorCovariance Phi = ErrorCovariance::Identity();
@@ -15,6 +24,12 @@ void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocit
   Phi(1, 2) = -vx * dt_s;
   Phi(0, 3) = -vx * dt_s;
   Phi(1, 3) = -vy * dt_s;
+  return Phi;
+}
+
+ErrorCovariance error_process_noise(const Eigen::Vector2d& velocity_mps, const ErrorStepNoise& noise) {
+  const double vx = velocity_mps.x();
+  const double vy = velocity_mps.y();
   ErrorCovariance Q = ErrorCovariance::Zero();
   const double h = noise.heading_white_rad;
   Q(0, 0) = h * h * vy * vy;
@@ -24,7 +39,13 @@ void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocit
   Q(0, 0) += d * d;
   Q(1, 1) += d * d;
   Q(2, 2) = noise.bias_walk_variance_rad2;
-  P = Phi * P * Phi.transpose() + Q;
+  return Q;
+}
+
+void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocity_mps, double dt_s,
+                              const ErrorStepNoise& noise) {
+  const ErrorCovariance Phi = error_transition(velocity_mps, dt_s);
+  P = Phi * P * Phi.transpose() + error_process_noise(velocity_mps, noise);
 }
 
 Eigen::Matrix<double, 4, 2> position_fix_update(ErrorCovariance& P, double variance_in) {

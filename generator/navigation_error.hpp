@@ -19,6 +19,14 @@ struct ErrorStepNoise {
   double bias_walk_variance_rad2 = 0.0;
 };
 
+// The noise of one step of dt_s from the sensors' per-sample figures (their variance is sigma^2 * period * dt).
+struct NavigationSensors;
+ErrorStepNoise step_noise(const NavigationSensors& sensors, double dt_s);
+
+// The transition Phi and the process noise Q of one step of dt_s at the horizontal velocity `velocity_mps`.
+ErrorCovariance error_transition(const Eigen::Vector2d& velocity_mps, double dt_s);
+ErrorCovariance error_process_noise(const Eigen::Vector2d& velocity_mps, const ErrorStepNoise& noise);
+
 // P <- Phi P Phi^T + Q for one step of dt_s at the horizontal velocity `velocity_mps`.
 void predict_error_covariance(ErrorCovariance& P, const Eigen::Vector2d& velocity_mps, double dt_s,
                               const ErrorStepNoise& noise);

@@ -18,14 +18,6 @@ namespace {
 constexpr double kStepS = 1.0;        // propagation step: the error model is smooth at this scale (tests)
 constexpr double kMaxSteps = 1000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
 
-ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
-  // The white noises are per sample: over dt their variance is sigma^2 * sample_period * dt.
-  const double white = std::sqrt(s.sample_period_s * dt_s);
-  return {.heading_white_rad = s.heading_noise_rad * white,
-          .position_white_m = s.velocity_noise_mps * white,
-          .bias_walk_variance_rad2 = s.heading_bias_walk_rad_rts * s.heading_bias_walk_rad_rts * dt_s};
-}
-
 // Variance per axis of the integral over t of a first-order Gauss-Markov current (sigma, tau).
 double integrated_current_variance(const CurrentDescription& c, double t) {
   const double tau = c.variation_time_constant_s;

@@ -84,6 +84,20 @@ nlohmann::json lane_geometry_json(const system::LaneGeometryCheck& c) {
            "(planner/system/lane_geometry_check.hpp)"}};
 }
 
+nlohmann::json lane_error_json(const system::LaneErrorCheck& c) {
+  return {{"holds", c.holds},
+          {"sections_checked", c.sections_checked},
+          {"violations", c.violations},
+          {"least_margin_m", c.least_margin_m},
+          {"least_margin_at", c.least_margin_at},
+          {"largest_lane_three_sigma_m", c.largest_lane_three_sigma_m},
+          {"gps_readings", c.fixes},
+          {"method",
+           "the flown path's lanes, edges and ends under the vehicle's error-state model (the simulated filter's), "
+           "neighbours' errors jointly: a second opinion on the growth numbers, not part of the certificate "
+           "(planner/system/lane_error_check.hpp)"}};
+}
+
 nlohmann::json lane_plan_json(const system::LanePlan& l) {
   nlohmann::json tried = nlohmann::json::array();
   for (const system::LaneLayoutTried& t : l.tried) {
@@ -110,6 +124,7 @@ nlohmann::json lane_plan_json(const system::LanePlan& l) {
           {"fixes_in_turns", l.fixes_in_turns},
           {"revisits", l.revisits},
           {"lane_geometry", lane_geometry_json(l.geometry)},
+          {"error_model_check", lane_error_json(l.error_model)},
           {"path_duration_s", l.path.path.duration_s()},
           {"layouts", tried},
           {"plan", steps}};

@@ -12,6 +12,7 @@ add_library(system
   outputs.cpp
   planning_system.cpp
   lane_planning.cpp
+  lane_error_check.cpp
   lane_geometry_check.cpp
   solvability_check.cpp
   sub_problem.cpp

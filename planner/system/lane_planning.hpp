@@ -13,6 +13,7 @@
 #include "generator/lane_problem.hpp"
 #include "generator/mission.hpp"
 #include "generator/path_planner.hpp"
+#include "planner/system/lane_error_check.hpp"
 #include "planner/system/lane_geometry_check.hpp"
 #include "planner/system/task_planning.hpp"
 
@@ -40,6 +41,9 @@ struct LanePlan {
   std::size_t fixes_mid_leg = 0, fixes_in_turns = 0, revisits = 0;
   // The chosen problem's overlaps measured from its layout's waypoints (lane_geometry_check.hpp).
   LaneGeometryCheck geometry;
+  // The flown path's lanes under the vehicle's error-state model (lane_error_check.hpp): a second opinion on the
+  // linear growth numbers the plan is certified under.
+  LaneErrorCheck error_model;
 };
 
 // `time_limit_s` is shared by the Task Planner calls (each gets an equal part), at most `max_layouts` layouts per

@@ -16,3 +16,7 @@ auvplan_target_defaults(smt_bench)
 add_executable(survey_pddl survey_pddl.cpp survey_bench_problems.cpp)
 target_link_libraries(survey_pddl PRIVATE model)
 auvplan_target_defaults(survey_pddl)
+
+add_executable(lane_error_bench lane_error_bench.cpp)
+target_link_libraries(lane_error_bench PRIVATE system generator)
+auvplan_target_defaults(lane_error_bench)

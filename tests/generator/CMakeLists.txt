@@ -17,6 +17,7 @@ auvplan_add_test_executable(generator_tests
   mission_test.cpp
   navigation_model_test.cpp
   no_go_check_test.cpp
+  path_error_test.cpp
   path_planner_test.cpp
   problem_generator_test.cpp
   revisit_planner_test.cpp

@@ -4,6 +4,7 @@ auvplan_add_test_executable(system_tests
   dispatcher_test.cpp
   full_model_test.cpp
   lane_planning_test.cpp
+  lane_error_check_test.cpp
   lane_geometry_check_test.cpp
   outputs_test.cpp
   planning_system_test.cpp

@@ -1,0 +1,43 @@
+#pragma once
+// The navigation error of a flown path at chosen instants, jointly (issue 15): the error-state model of
+// navigation_error.hpp (the simulated vehicle's filter) propagated along the path's segments, with a GPS fix at
+// every reading the vehicle gets at the surface, and the position error of each marked instant kept as it was then.
+// A sonar image is placed with the estimate of its own instant, never revised later, so what decides whether two
+// swaths overlap is the difference of their two errors. Its covariance comes from the joint covariance: a heading
+// bias displaces two legs joined by a turn together, and the relative error of neighbours can be far smaller than
+// either absolute one, or (across a fix: the estimate jumps) about their root sum of squares.
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "generator/navigation_error.hpp"
+#include "generator/path.hpp"
+#include "generator/vehicle_model.hpp"
+
+namespace auvplan::generator {
+
+struct PathErrors {
+  // The joint covariance of the marks' horizontal position errors: rows 2i and 2i + 1 are mark i's east and north.
+  Eigen::MatrixXd position;
+  std::vector<double> mark_times_s;  // as given
+  std::size_t fixes = 0;             // GPS readings fused along the path
+  // Without a DVL the current is not observed: its variation over the time between two marks adds its integrated
+  // variance per axis and its mean the drift over that time (as navigation_model.hpp's straight propagation).
+  CurrentDescription current;
+  bool velocity_over_ground = true;
+
+  // 3-sigma of the difference of marks a and b along the unit `direction`.
+  double relative_three_sigma(std::size_t a, std::size_t b, const Eigen::Vector2d& direction) const;
+  // 3-sigma of mark a's error along `direction`.
+  double absolute_three_sigma(std::size_t a, const Eigen::Vector2d& direction) const;
+};
+
+// The errors at `mark_times_s` (seconds from the path's start, any order) of a vehicle flying `path` from `start`.
+// The vehicle reads GPS while the path's depth is within the antenna's, from gps_time_to_fix_s after reaching the
+// surface and then every gps_period_s (sim/sensors.hpp). Steps of at most 1 s.
+PathErrors propagate_path_errors(const NavigationSensors& sensors, const CurrentDescription& current,
+                                 const ErrorCovariance& start, const Path& path,
+                                 const std::vector<double>& mark_times_s);
+
+}  // namespace auvplan::generator

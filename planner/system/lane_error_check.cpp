@@ -1,0 +1,185 @@
+#include "planner/system/lane_error_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "generator/navigation_model.hpp"
+#include "generator/path_error.hpp"
+#include "generator/path_planner.hpp"
+
+namespace auvplan::system {
+namespace {
+
+// A sonar-on straight of one leg in the rectangle's frame, with the time it starts.
+struct Pass {
+  double along_start = 0.0, along_end = 0.0, across_start = 0.0, across_end = 0.0;
+  double time_start_s = 0.0, duration_s = 0.0;
+  bool covers(double s) const {
+    return std::min(along_start, along_end) - 1e-9 <= s && s <= std::max(along_start, along_end) + 1e-9;
+  }
+  double fraction(double s) const {
+    return std::abs(along_end - along_start) < 1e-9 ? 0.0 : (s - along_start) / (along_end - along_start);
+  }
+  double time_at(double s) const { return time_start_s + fraction(s) * duration_s; }
+  double across_at(double s) const { return across_start + fraction(s) * (across_end - across_start); }
+};
+
+std::string format(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.2f", v);
+  return buffer;
+}
+
+}  // namespace
+
+LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::GeneratedProblem& g,
+                                 const generator::Path& path, int sections) {
+  const generator::SurveyLayout& layout = g.layout;
+  const auto along = [&](const generator::Pose2& p) {
+    return (p.x_m - layout.origin.x_m) * layout.along.x_m + (p.y_m - layout.origin.y_m) * layout.along.y_m;
+  };
+  const auto across = [&](const generator::Pose2& p) {
+    return (p.x_m - layout.origin.x_m) * layout.across.x_m + (p.y_m - layout.origin.y_m) * layout.across.y_m;
+  };
+  double length = 0.0;
+  for (const generator::Point2& c : layout.rectangle) {
+    length = std::max(length,
+                      (c.x_m - layout.origin.x_m) * layout.along.x_m + (c.y_m - layout.origin.y_m) * layout.along.y_m);
+  }
+  // Each leg's passes, from the path's sonar-on straights of its survey action.
+  std::vector<std::vector<Pass>> passes(g.data.legs.size());
+  double t = 0.0;
+  for (const generator::PathSegment& s : path.segments) {
+    if (s.sonar_on() && s.activity == generator::Activity::Survey) {
+      const generator::PlanStep step = generator::parse_plan_step(s.action);
+      for (std::size_t i = 0; i < g.data.legs.size(); ++i) {
+        const auto& leg = g.data.legs[i];
+        if (step.arguments.size() >= 2 && step.arguments[0] == leg.a && step.arguments[1] == leg.b) {
+          passes[i].push_back({along(s.start), along(s.end), across(s.start), across(s.end), t, s.duration_s});
+        }
+      }
+    }
+    t += s.duration_s;
+  }
+  // The marks: every pass at every section.
+  const int n = std::max(sections, 2);
+  struct Mark {
+    std::size_t leg, pass;
+    double along_m, across_m;
+  };
+  std::vector<Mark> marks;
+  std::vector<double> times;
+  std::vector<std::vector<std::vector<std::size_t>>> at(g.data.legs.size(), std::vector<std::vector<std::size_t>>(n));
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    if (passes[i].empty()) {
+      throw std::logic_error("lane error check: the path does not survey leg " + g.data.legs[i].a + " -> " +
+                             g.data.legs[i].b);
+    }
+    for (int j = 0; j < n; ++j) {
+      const double s = length * j / (n - 1);
+      for (std::size_t p = 0; p < passes[i].size(); ++p) {
+        if (!passes[i][p].covers(s)) continue;
+        at[i][static_cast<std::size_t>(j)].push_back(marks.size());
+        marks.push_back({i, p, s, passes[i][p].across_at(s)});
+        times.push_back(passes[i][p].time_at(s));
+      }
+    }
+  }
+  const generator::NavigationSensors& sensors = m.navigation.sensors;
+  const generator::PathErrors errors = generator::propagate_path_errors(
+      sensors, m.current, generator::start_covariance(sensors, m.navigation.initial_uncertainty_m), path, times);
+  const Eigen::Vector2d across_dir(layout.across.x_m, layout.across.y_m), along_dir(layout.along.x_m, layout.along.y_m);
+
+  LaneErrorCheck out;
+  out.fixes = errors.fixes;
+  out.least_margin_m = std::numeric_limits<double>::infinity();
+  const double r = m.sonar_range_per_side_m, width = layout.area_width_m;
+  const auto compare = [&](LaneErrorSection::Kind kind, const std::string& where, double along_m, double overlap,
+                           double three_sigma) {
+    ++out.sections_checked;
+    out.sections.push_back({kind, where, along_m, overlap, three_sigma});
+    const double margin = overlap - three_sigma;
+    if (margin < 0.0) ++out.violations;
+    if (margin < out.least_margin_m) {
+      out.least_margin_m = margin;
+      out.least_margin_at = where + ": overlap " + format(overlap) + " m, 3-sigma " + format(three_sigma) + " m";
+    }
+  };
+  const auto leg_name = [&](std::size_t i) { return g.data.legs[i].a + " -> " + g.data.legs[i].b; };
+  const auto unimaged = [&](const std::string& where, double along_m) {
+    compare(LaneErrorSection::Kind::Lane, where + " (not imaged)", along_m, 0.0,
+            std::numeric_limits<double>::infinity());
+  };
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    for (int j = 0; j < n; ++j) {
+      const double s = length * j / (n - 1);
+      const std::string where = " at along " + format(s) + " m";
+      const auto& here = at[i][static_cast<std::size_t>(j)];
+      if (here.empty()) {
+        unimaged("leg " + leg_name(i) + where, s);
+        continue;
+      }
+      // The lane with the leg before: the best pair of passes (either image closes the place).
+      if (i > 0) {
+        const auto& before = at[i - 1][static_cast<std::size_t>(j)];
+        if (before.empty()) continue;  // reported as the previous leg's
+        double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
+        for (std::size_t a : before) {
+          for (std::size_t b : here) {
+            const double o = 2.0 * r - std::abs(marks[b].across_m - marks[a].across_m);
+            const double e = errors.relative_three_sigma(a, b, across_dir);
+            if (o - e > best_margin) {
+              best_margin = o - e;
+              overlap = o;
+              sigma = e;
+            }
+          }
+        }
+        out.largest_lane_three_sigma_m = std::max(out.largest_lane_three_sigma_m, sigma);
+        compare(LaneErrorSection::Kind::Lane, "lane " + leg_name(i - 1) + " / " + leg_name(i) + where, s, overlap,
+                sigma);
+      }
+      // The outer edges: the first leg's swath beyond across 0, the last's beyond the width.
+      const auto edge = [&](bool near) {
+        double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
+        for (std::size_t a : here) {
+          const double o = near ? r - marks[a].across_m : marks[a].across_m + r - width;
+          const double e = errors.absolute_three_sigma(a, across_dir);
+          if (o - e > best_margin) {
+            best_margin = o - e;
+            overlap = o;
+            sigma = e;
+          }
+        }
+        compare(LaneErrorSection::Kind::Edge, std::string(near ? "near" : "far") + " edge, leg " + leg_name(i) + where,
+                s, overlap, sigma);
+      };
+      if (i == 0) edge(true);
+      if (i + 1 == passes.size()) edge(false);
+      // The rectangle's ends: the imaging beyond the end against the along-track 3-sigma there.
+      if (j == 0 || j == n - 1) {
+        double best_margin = -std::numeric_limits<double>::infinity(), beyond = 0.0, sigma = 0.0;
+        for (std::size_t a : here) {
+          const Pass& p = passes[i][marks[a].pass];
+          const double b =
+              j == 0 ? -std::min(p.along_start, p.along_end) : std::max(p.along_start, p.along_end) - length;
+          const double e = errors.absolute_three_sigma(a, along_dir);
+          if (b - e > best_margin) {
+            best_margin = b - e;
+            beyond = b;
+            sigma = e;
+          }
+        }
+        compare(LaneErrorSection::Kind::End, "end of leg " + leg_name(i) + where, s, beyond, sigma);
+      }
+    }
+  }
+  out.holds = out.violations == 0;
+  return out;
+}
+
+}  // namespace auvplan::system

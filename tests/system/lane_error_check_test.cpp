@@ -1,0 +1,110 @@
+// The lane model's plans under the vehicle's error-state model (planner/system/lane_error_check.cpp).
+#include "planner/system/lane_error_check.hpp"
+
+#include <doctest/doctest.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "generator/lane_problem.hpp"
+#include "generator/path_planner.hpp"
+#include "planner/system/lane_planning.hpp"
+
+namespace auvplan::system {
+namespace {
+
+generator::Mission requirement_example() {
+  return generator::load_mission(AUVPLAN_SOURCE_DIR "/docs/examples/coverage-600x350-requirement.json");
+}
+
+// Every leg in order, each turn a plain transit (or a GPS fix where `gps_turns`), no mid-leg fix.
+std::vector<generator::PlanStep> boustrophedon(const generator::GeneratedProblem& g, bool gps_turns) {
+  std::vector<generator::PlanStep> steps;
+  for (std::size_t i = 0; i < g.layout.legs.size(); ++i) {
+    const bool gps = gps_turns && i > 0;
+    const auto& move = gps ? g.layout.gps_transits[i] : g.layout.transits[i];
+    steps.push_back({gps ? "transit_gps" : "transit", {move.from, move.to}});
+    steps.push_back({"survey", {g.layout.legs[i].a, g.layout.legs[i].b}});
+  }
+  return steps;
+}
+
+const LaneErrorSection& section(const LaneErrorCheck& c, LaneErrorSection::Kind kind, const std::string& lane_of,
+                                double along) {
+  for (const LaneErrorSection& s : c.sections) {
+    if (s.kind == kind && s.where.find(lane_of) != std::string::npos && std::abs(s.along_m - along) < 1e-6) return s;
+  }
+  throw std::logic_error("no section " + lane_of);
+}
+
+TEST_CASE("lane errors: four legs without a fix stay together where the turn joins them and open at the far end") {
+  // The 600 x 350 m requirement example, 4 legs along the long edge, every turn plain. The simulator measured the
+  // same lawnmower's lanes (`simulate ... --diagnose 60`, 180 lanes): 3-sigma opening 1.74 m at the joined end and
+  // 48.64 m at the far end; the error model says about 2 m and 53 m for this layout.
+  generator::Mission m = requirement_example();
+  m.parameters.legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
+  const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
+  REQUIRE(g.layout.legs.size() == 4);
+  const generator::PlannedPath p = generator::plan_path(boustrophedon(g, false), g, m);
+  const LaneErrorCheck c = check_lane_errors(m, g, p.path, 9);
+  CHECK_FALSE(c.holds);
+  CHECK(c.fixes == 0);
+  // Legs 0 and 1 are joined at along 600 m (leg 0 flown towards it), their far end is along 0.
+  const std::string first_lane = "lane " + g.data.legs[0].a + " -> " + g.data.legs[0].b;
+  const LaneErrorSection& joined = section(c, LaneErrorSection::Kind::Lane, first_lane, 600.0);
+  const LaneErrorSection& far = section(c, LaneErrorSection::Kind::Lane, first_lane, 0.0);
+  CHECK(joined.three_sigma_m > 0.5);
+  CHECK(joined.three_sigma_m < 3.0);
+  CHECK(far.three_sigma_m > 40.0);
+  CHECK(far.three_sigma_m < 60.0);
+  CHECK(joined.overlap_m >= joined.three_sigma_m);
+  CHECK(far.overlap_m < far.three_sigma_m);
+  CHECK(c.violations > 0);
+  CHECK(c.least_margin_m < -30.0);
+  // 4 legs x 9 places, 3 lanes x 9, the two edges x 9, the ends of 4 legs.
+  CHECK(c.sections_checked == 27 + 18 + 8);
+}
+
+TEST_CASE("lane errors: a GPS fix in every turn makes the far end's errors independent, not smaller than one leg's") {
+  generator::Mission m = requirement_example();
+  m.parameters.legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
+  const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
+  const LaneErrorCheck plain = check_lane_errors(m, g, generator::plan_path(boustrophedon(g, false), g, m).path);
+  const LaneErrorCheck fixed = check_lane_errors(m, g, generator::plan_path(boustrophedon(g, true), g, m).path);
+  CHECK(fixed.fixes >= 3 * 10);  // three fixes of at least ten readings each
+  const std::string first_lane = "lane " + g.data.legs[0].a + " -> " + g.data.legs[0].b;
+  const LaneErrorSection& joined_plain = section(plain, LaneErrorSection::Kind::Lane, first_lane, 600.0);
+  const LaneErrorSection& joined_fixed = section(fixed, LaneErrorSection::Kind::Lane, first_lane, 600.0);
+  const LaneErrorSection& far_plain = section(plain, LaneErrorSection::Kind::Lane, first_lane, 0.0);
+  const LaneErrorSection& far_fixed = section(fixed, LaneErrorSection::Kind::Lane, first_lane, 0.0);
+  // At the joined end the fix breaks the continuity: the leg's own error comes back in.
+  CHECK(joined_fixed.three_sigma_m > 5.0 * joined_plain.three_sigma_m);
+  // At the far end it removes the track between the two (the second leg starts from the fix).
+  CHECK(far_fixed.three_sigma_m < far_plain.three_sigma_m);
+  CHECK_FALSE(fixed.holds);
+}
+
+TEST_CASE("lane errors: the lane plan of the requirement example holds under the vehicle's error model") {
+  const generator::Mission m = requirement_example();
+  const LanePlan plan = plan_lanes(m, 10.0);
+  REQUIRE(plan.solved);
+  CHECK(plan.error_model.holds);
+  CHECK(plan.error_model.violations == 0);
+  CHECK(plan.error_model.least_margin_m > 0.0);
+  CHECK(plan.error_model.sections_checked > 50);
+}
+
+TEST_CASE("lane errors: a path that does not fly a leg of the problem is refused") {
+  generator::Mission m = requirement_example();
+  const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
+  std::vector<generator::PlanStep> steps = boustrophedon(g, false);
+  generator::PlannedPath p = generator::plan_path(steps, g, m);
+  std::erase_if(p.path.segments, [&](const generator::PathSegment& s) {
+    return s.action == "(survey " + g.layout.legs[1].a + " " + g.layout.legs[1].b + ")";
+  });
+  CHECK_THROWS_WITH_AS(check_lane_errors(m, g, p.path), doctest::Contains("does not survey leg"), std::logic_error);
+}
+
+}  // namespace
+}  // namespace auvplan::system
