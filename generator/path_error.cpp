@@ -19,51 +19,60 @@ double current_variance(const CurrentDescription& c, double t) {
   return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
 }
 
-// The joint covariance [marks | current state]: marks frozen, the current 4-state propagated and fixed.
+// The joint covariance of the marks and the vehicle's current error state. The marks are frozen; the state's
+// transitions compose exactly (Phi = I + A dt with A A' = 0: the bias and scale rows of A are zero), so the marks'
+// cross-covariance with the state takes the product of the transitions since it was last brought up to date, once,
+// at the next mark or fix: the propagation costs the same whatever the number of marks.
 class JointCovariance {
  public:
-  explicit JointCovariance(const ErrorCovariance& start) : P_(start) {}
+  JointCovariance(const ErrorCovariance& start, std::size_t marks)
+      : state_(start), cross_(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * marks), 4)),
+        marks_(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * marks), static_cast<Eigen::Index>(2 * marks))) {}
 
   void predict(const Eigen::Vector2d& velocity, double dt, const ErrorStepNoise& noise) {
-    const Eigen::Index c = current();
     const ErrorCovariance Phi = error_transition(velocity, dt);
-    P_.block(c, c, 4, 4) = Phi * P_.block(c, c, 4, 4) * Phi.transpose() + error_process_noise(velocity, noise);
-    if (c > 0) {
-      P_.block(0, c, c, 4) = P_.block(0, c, c, 4) * Phi.transpose();
-      P_.block(c, 0, 4, c) = P_.block(0, c, c, 4).transpose();
-    }
+    state_ = Phi * state_ * Phi.transpose() + error_process_noise(velocity, noise);
+    pending_ = Phi * pending_;
   }
 
   // The filter's own update (its gain from its 4-state covariance); the marks' recorded errors are not revised, so
   // their cross-covariance with the state takes the state's factor (I - K H).
   void fix(double variance_m2) {
-    const Eigen::Index c = current();
-    ErrorCovariance state = P_.block(c, c, 4, 4);
-    const Eigen::Matrix<double, 4, 2> K = position_fix_update(state, variance_m2);
-    P_.block(c, c, 4, 4) = state;
-    if (c > 0) {
-      Eigen::Matrix<double, 4, 4> IKH = Eigen::Matrix<double, 4, 4>::Identity();
-      IKH.leftCols<2>() -= K;
-      P_.block(0, c, c, 4) = P_.block(0, c, c, 4) * IKH.transpose();
-      P_.block(c, 0, 4, c) = P_.block(0, c, c, 4).transpose();
-    }
+    bring_up_to_date();
+    const Eigen::Matrix<double, 4, 2> K = position_fix_update(state_, variance_m2);
+    ErrorCovariance IKH = ErrorCovariance::Identity();
+    IKH.leftCols<2>() -= K;
+    const Eigen::Index filled = 2 * static_cast<Eigen::Index>(filled_);
+    cross_.topRows(filled) = cross_.topRows(filled) * IKH.transpose();
   }
 
-  // A copy of the current position error, inserted before the state.
+  // The current position error, recorded.
   void mark() {
-    const Eigen::Index n = P_.rows(), c = current();
-    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n + 2, n);
-    for (Eigen::Index i = 0; i < c; ++i) T(i, i) = 1.0;
-    T(c, c) = T(c + 1, c + 1) = 1.0;
-    for (Eigen::Index i = c; i < n; ++i) T(i + 2, i) = 1.0;
-    P_ = T * P_ * T.transpose();
+    bring_up_to_date();
+    const Eigen::Index k = 2 * static_cast<Eigen::Index>(filled_);
+    marks_.block<2, 2>(k, k) = state_.topLeftCorner<2, 2>();
+    if (k > 0) {
+      marks_.block(0, k, k, 2) = cross_.topRows(k).leftCols<2>();
+      marks_.block(k, 0, 2, k) = marks_.block(0, k, k, 2).transpose();
+    }
+    cross_.middleRows<2>(k) = state_.topRows<2>();
+    ++filled_;
   }
 
-  Eigen::MatrixXd marks() const { return P_.topLeftCorner(current(), current()); }
+  const Eigen::MatrixXd& marks() const { return marks_; }
 
  private:
-  Eigen::Index current() const { return P_.rows() - 4; }
-  Eigen::MatrixXd P_;
+  void bring_up_to_date() {
+    const Eigen::Index filled = 2 * static_cast<Eigen::Index>(filled_);
+    if (filled > 0) cross_.topRows(filled) = cross_.topRows(filled) * pending_.transpose();
+    pending_ = ErrorCovariance::Identity();
+  }
+
+  ErrorCovariance state_;
+  ErrorCovariance pending_ = ErrorCovariance::Identity();  // the transitions since the cross terms were updated
+  Eigen::MatrixXd cross_;                                  // marks x state
+  Eigen::MatrixXd marks_;
+  std::size_t filled_ = 0;
 };
 
 // The horizontal velocity and depth `t` seconds into a segment.
@@ -121,7 +130,7 @@ PathErrors propagate_path_errors(const NavigationSensors& sensors, const Current
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return mark_times_s[a] < mark_times_s[b]; });
-  JointCovariance joint(start);
+  JointCovariance joint(start, order.size());
   std::size_t next_mark = 0;
   const auto mark_until = [&](double t) {
     while (next_mark < order.size() && mark_times_s[order[next_mark]] <= t + 1e-9) {

@@ -85,7 +85,9 @@ nlohmann::json lane_geometry_json(const system::LaneGeometryCheck& c) {
 }
 
 nlohmann::json lane_error_json(const system::LaneErrorCheck& c) {
-  return {{"holds", c.holds},
+  if (!c.applicable) return {{"applicable", false}, {"why", c.not_applicable}};
+  return {{"applicable", true},
+          {"holds", c.holds},
           {"sections_checked", c.sections_checked},
           {"violations", c.violations},
           {"least_margin_m", c.least_margin_m},

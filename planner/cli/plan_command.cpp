@@ -295,6 +295,8 @@ int run_plan(const PlanOptions& o) {
   progress("certifying");
   nlohmann::json certificate = system::certificate_json(chosen, coverage);
   system::record_no_go(certificate, system::check_no_go(chosen_mission, r.path));
+  // A second opinion on the growth numbers: the swaths' lanes under the vehicle's own error-state model.
+  certificate["error_model_check"] = lane_error_json(system::check_lane_errors(chosen_mission, r.layout, r.path));
   // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
   if (o.model_check_runs > 0) progress("checking the model");
   sim::MonteCarloConfig check_config{o.model_check_runs, 1, o.threads, terminal};

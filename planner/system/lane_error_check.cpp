@@ -4,7 +4,6 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 #include "generator/navigation_model.hpp"
@@ -36,9 +35,13 @@ std::string format(double v) {
 
 }  // namespace
 
-LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::GeneratedProblem& g,
+LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::SurveyLayout& layout,
                                  const generator::Path& path, int sections) {
-  const generator::SurveyLayout& layout = g.layout;
+  LaneErrorCheck out;
+  if (!layout.cells.empty()) {
+    out.not_applicable = "a decomposed area: its cells' legs run in directions of their own";
+    return out;
+  }
   const auto along = [&](const generator::Pose2& p) {
     return (p.x_m - layout.origin.x_m) * layout.along.x_m + (p.y_m - layout.origin.y_m) * layout.along.y_m;
   };
@@ -50,21 +53,38 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::G
     length = std::max(length,
                       (c.x_m - layout.origin.x_m) * layout.along.x_m + (c.y_m - layout.origin.y_m) * layout.along.y_m);
   }
-  // Each leg's passes, from the path's sonar-on straights of its survey action.
-  std::vector<std::vector<Pass>> passes(g.data.legs.size());
+  // The surveyed lines: each survey step's sonar-on straights (two with a mid-leg fix), ordered across the area.
+  struct Line {
+    std::string name;
+    std::vector<Pass> passes;
+    double across_mean() const {
+      double sum = 0.0;
+      for (const Pass& p : passes) sum += 0.5 * (p.across_start + p.across_end);
+      return sum / static_cast<double>(passes.size());
+    }
+  };
+  std::vector<Line> lines;
+  std::string last_action;
   double t = 0.0;
   for (const generator::PathSegment& s : path.segments) {
     if (s.sonar_on() && s.activity == generator::Activity::Survey) {
-      const generator::PlanStep step = generator::parse_plan_step(s.action);
-      for (std::size_t i = 0; i < g.data.legs.size(); ++i) {
-        const auto& leg = g.data.legs[i];
-        if (step.arguments.size() >= 2 && step.arguments[0] == leg.a && step.arguments[1] == leg.b) {
-          passes[i].push_back({along(s.start), along(s.end), across(s.start), across(s.end), t, s.duration_s});
-        }
+      if (lines.empty() || s.action != last_action) {
+        const generator::PlanStep step = generator::parse_plan_step(s.action);
+        lines.push_back({step.arguments.size() >= 2 ? step.arguments[0] + " -> " + step.arguments[1] : s.action, {}});
       }
+      lines.back().passes.push_back({along(s.start), along(s.end), across(s.start), across(s.end), t, s.duration_s});
     }
+    last_action = s.action;
     t += s.duration_s;
   }
+  if (lines.empty()) {
+    out.not_applicable = "the path surveys no leg";
+    return out;
+  }
+  std::stable_sort(lines.begin(), lines.end(),
+                   [](const Line& a, const Line& b) { return a.across_mean() < b.across_mean(); });
+  std::vector<std::vector<Pass>> passes;
+  for (const Line& l : lines) passes.push_back(l.passes);
   // The marks: every pass at every section.
   const int n = std::max(sections, 2);
   struct Mark {
@@ -73,12 +93,8 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::G
   };
   std::vector<Mark> marks;
   std::vector<double> times;
-  std::vector<std::vector<std::vector<std::size_t>>> at(g.data.legs.size(), std::vector<std::vector<std::size_t>>(n));
+  std::vector<std::vector<std::vector<std::size_t>>> at(passes.size(), std::vector<std::vector<std::size_t>>(n));
   for (std::size_t i = 0; i < passes.size(); ++i) {
-    if (passes[i].empty()) {
-      throw std::logic_error("lane error check: the path does not survey leg " + g.data.legs[i].a + " -> " +
-                             g.data.legs[i].b);
-    }
     for (int j = 0; j < n; ++j) {
       const double s = length * j / (n - 1);
       for (std::size_t p = 0; p < passes[i].size(); ++p) {
@@ -94,7 +110,7 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::G
       sensors, m.current, generator::start_covariance(sensors, m.navigation.initial_uncertainty_m), path, times);
   const Eigen::Vector2d across_dir(layout.across.x_m, layout.across.y_m), along_dir(layout.along.x_m, layout.along.y_m);
 
-  LaneErrorCheck out;
+  out.applicable = true;
   out.fixes = errors.fixes;
   out.least_margin_m = std::numeric_limits<double>::infinity();
   const double r = m.sonar_range_per_side_m, width = layout.area_width_m;
@@ -109,7 +125,7 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::G
       out.least_margin_at = where + ": overlap " + format(overlap) + " m, 3-sigma " + format(three_sigma) + " m";
     }
   };
-  const auto leg_name = [&](std::size_t i) { return g.data.legs[i].a + " -> " + g.data.legs[i].b; };
+  const auto leg_name = [&](std::size_t i) { return lines[i].name; };
   const auto unimaged = [&](const std::string& where, double along_m) {
     compare(LaneErrorSection::Kind::Lane, where + " (not imaged)", along_m, 0.0,
             std::numeric_limits<double>::infinity());

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
+#include "generator/layout.hpp"
 #include "generator/mission.hpp"
 #include "generator/path.hpp"
-#include "generator/problem_generator.hpp"
 
 namespace auvplan::system {
 
@@ -30,6 +30,8 @@ struct LaneErrorSection {
 };
 
 struct LaneErrorCheck {
+  bool applicable = false;
+  std::string not_applicable;  // why not (a decomposed area, no leg surveyed)
   bool holds = false;
   std::size_t sections_checked = 0;  // lane, edge and end sections compared
   std::size_t fixes = 0;             // GPS readings fused along the path
@@ -40,9 +42,10 @@ struct LaneErrorCheck {
   std::vector<LaneErrorSection> sections;
 };
 
-// `sections` along the rectangle per lane, evenly from end to end (>= 2). Throws std::logic_error when the path does
-// not fly the problem's legs (the path planner's output always does).
-LaneErrorCheck check_lane_errors(const generator::Mission& mission, const generator::GeneratedProblem& problem,
+// `sections` along the rectangle per lane, evenly from end to end (>= 2). The lanes are between the path's surveyed
+// lines ordered across the rectangle of `layout` (any plan over it: the lane model's, or the thesis model's with its
+// legs re-spaced); a decomposed area is not applicable.
+LaneErrorCheck check_lane_errors(const generator::Mission& mission, const generator::SurveyLayout& layout,
                                  const generator::Path& path, int sections = 9);
 
 }  // namespace auvplan::system

@@ -95,7 +95,7 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
   }
   out.geometry = check_lane_geometry(*best_mission, out.problem);
   out.path = generator::plan_path(out.steps, out.problem, *best_mission);
-  out.error_model = check_lane_errors(*best_mission, out.problem, out.path.path);
+  out.error_model = check_lane_errors(*best_mission, out.path.layout, out.path.path);
   return out;
 }
 

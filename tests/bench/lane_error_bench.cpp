@@ -6,7 +6,9 @@
 // least margin. It does not ask the lane problem's linear growth numbers: it asks whether any plan of that shape
 // could be certified under a model that knows the heading-bias walk and its correlation through a turn.
 //
-//   lane_error_bench MISSION [MAX_EXTRA_LEGS=2] [TIME_BOUND_S]
+//   lane_error_bench MISSION [MAX_EXTRA_LEGS=2] [TIME_BOUND_S] [MAX_CHOICES=13]
+// (layouts with more than MAX_CHOICES binary choices, 2n - 1 for n legs, are skipped: 2^13 plans take minutes)
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -23,13 +25,14 @@ using namespace auvplan;
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: lane_error_bench MISSION [MAX_EXTRA_LEGS=2] [TIME_BOUND_S]\n");
+    std::fprintf(stderr, "usage: lane_error_bench MISSION [MAX_EXTRA_LEGS=2] [TIME_BOUND_S] [MAX_CHOICES=13]\n");
     return 2;
   }
   try {
     const generator::Mission mission = generator::load_mission(argv[1]);
     const int max_extra = argc > 2 ? std::atoi(argv[2]) : 2;
     const double bound = argc > 3 ? std::atof(argv[3]) : std::numeric_limits<double>::infinity();
+    const std::size_t max_choices = argc > 4 ? static_cast<std::size_t>(std::atoi(argv[4])) : 13;
     using Along = generator::GeneratorParameters::LegsAlong;
     using Split = generator::LaneLayoutOptions::Split;
     std::printf(
@@ -44,7 +47,7 @@ int main(int argc, char** argv) {
           const generator::GeneratedProblem g = generator::generate_lane_problem(m, {split, extra, true});
           const auto& legs = g.layout.legs;
           const std::size_t n = legs.size();
-          if (2 * n - 1 > 20) continue;  // 2^20 plans: too many to enumerate
+          if (2 * n - 1 > std::min<std::size_t>(max_choices, 20)) continue;
           std::size_t holding = 0, within = 0, plans = 0;
           double quickest_holding = std::numeric_limits<double>::infinity();
           double quickest = std::numeric_limits<double>::infinity(), quickest_margin = 0.0;
@@ -64,7 +67,7 @@ int main(int argc, char** argv) {
               ++plans;
               const generator::PlannedPath p = generator::plan_path(steps, g, m);
               const double t = p.path.duration_s();
-              const system::LaneErrorCheck c = system::check_lane_errors(m, g, p.path);
+              const system::LaneErrorCheck c = system::check_lane_errors(m, p.layout, p.path);
               if (c.holds) {
                 ++holding;
                 quickest_holding = std::min(quickest_holding, t);

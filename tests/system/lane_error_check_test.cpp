@@ -3,6 +3,7 @@
 
 #include <doctest/doctest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -47,7 +48,7 @@ TEST_CASE("lane errors: four legs without a fix stay together where the turn joi
   const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
   REQUIRE(g.layout.legs.size() == 4);
   const generator::PlannedPath p = generator::plan_path(boustrophedon(g, false), g, m);
-  const LaneErrorCheck c = check_lane_errors(m, g, p.path, 9);
+  const LaneErrorCheck c = check_lane_errors(m, p.layout, p.path, 9);
   CHECK_FALSE(c.holds);
   CHECK(c.fixes == 0);
   // Legs 0 and 1 are joined at along 600 m (leg 0 flown towards it), their far end is along 0.
@@ -70,8 +71,10 @@ TEST_CASE("lane errors: a GPS fix in every turn makes the far end's errors indep
   generator::Mission m = requirement_example();
   m.parameters.legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
   const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
-  const LaneErrorCheck plain = check_lane_errors(m, g, generator::plan_path(boustrophedon(g, false), g, m).path);
-  const LaneErrorCheck fixed = check_lane_errors(m, g, generator::plan_path(boustrophedon(g, true), g, m).path);
+  const generator::PlannedPath plain_path = generator::plan_path(boustrophedon(g, false), g, m);
+  const generator::PlannedPath fixed_path = generator::plan_path(boustrophedon(g, true), g, m);
+  const LaneErrorCheck plain = check_lane_errors(m, plain_path.layout, plain_path.path);
+  const LaneErrorCheck fixed = check_lane_errors(m, fixed_path.layout, fixed_path.path);
   CHECK(fixed.fixes >= 3 * 10);  // three fixes of at least ten readings each
   const std::string first_lane = "lane " + g.data.legs[0].a + " -> " + g.data.legs[0].b;
   const LaneErrorSection& joined_plain = section(plain, LaneErrorSection::Kind::Lane, first_lane, 600.0);
@@ -95,15 +98,26 @@ TEST_CASE("lane errors: the lane plan of the requirement example holds under the
   CHECK(plan.error_model.sections_checked > 50);
 }
 
-TEST_CASE("lane errors: a path that does not fly a leg of the problem is refused") {
+TEST_CASE("lane errors: the lanes are the surveyed lines' neighbours across the area, whatever the order flown") {
+  // Leg 1 not flown: legs 0 and 2 are neighbours, 2 spacings apart, and their lane does not close.
   generator::Mission m = requirement_example();
+  m.parameters.legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
   const generator::GeneratedProblem g = generator::generate_lane_problem(m, {});
-  std::vector<generator::PlanStep> steps = boustrophedon(g, false);
-  generator::PlannedPath p = generator::plan_path(steps, g, m);
-  std::erase_if(p.path.segments, [&](const generator::PathSegment& s) {
-    return s.action == "(survey " + g.layout.legs[1].a + " " + g.layout.legs[1].b + ")";
-  });
-  CHECK_THROWS_WITH_AS(check_lane_errors(m, g, p.path), doctest::Contains("does not survey leg"), std::logic_error);
+  generator::PlannedPath p = generator::plan_path(boustrophedon(g, false), g, m);
+  const std::string skipped = "(survey " + g.layout.legs[1].a + " " + g.layout.legs[1].b + ")";
+  std::erase_if(p.path.segments, [&](const generator::PathSegment& s) { return s.action == skipped; });
+  const LaneErrorCheck c = check_lane_errors(m, p.layout, p.path, 9);
+  REQUIRE(c.applicable);
+  const std::string lane = "lane " + g.data.legs[0].a + " -> " + g.data.legs[0].b + " / " + g.data.legs[2].a;
+  const LaneErrorSection& s = section(c, LaneErrorSection::Kind::Lane, lane, 300.0);
+  CHECK(s.overlap_m < 0.0);  // 2 r = 100 m of swath for about 180 m across
+  CHECK(c.sections_checked == 2 * 9 + 18 + 6);
+
+  // Nothing surveyed: not applicable, and why.
+  p.path.segments.clear();
+  const LaneErrorCheck none = check_lane_errors(m, p.layout, p.path);
+  CHECK_FALSE(none.applicable);
+  CHECK(none.not_applicable == "the path surveys no leg");
 }
 
 }  // namespace
