@@ -250,6 +250,16 @@ TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside
   CHECK(certificate["flown_path"] == "lane_plan");
   CHECK(certificate["lane_plan"]["flown"] == true);
   CHECK(certificate["lane_plan"]["fixes_mid_leg"] == 5);
+  // The vehicle's error model on both: the lane plan's lanes hold at 3-sigma (0.76 m to spare at a leg's run-out);
+  // the thesis-model plan's far edge has 18.47 m of swath beyond it for 47.26 m of 3-sigma (24 of 75 places).
+  const auto& lane_errors = certificate["lane_plan"]["error_model_check"];
+  CHECK(lane_errors["holds"] == true);
+  CHECK(lane_errors["sections_checked"] == 4 * 9 + 2 * 9 + 5 * 2);  // 4 lanes and 2 edges at 9 places, 5 legs x 2 ends
+  CHECK(lane_errors["least_margin_m"].get<double>() == doctest::Approx(0.76).epsilon(0.02));
+  const auto& certified_errors = certificate["error_model_check"];
+  CHECK(certified_errors["holds"] == false);
+  CHECK(certified_errors["violations"] == 24);
+  CHECK(certified_errors["least_margin_m"].get<double>() == doctest::Approx(-28.78).epsilon(0.01));
   // The chosen layout's claim, proven by the search, is certified by the independent checker; a search a slow build
   // stops before its proof makes no claim (and the plan stays validated).
   const auto& chosen = certificate["lane_plan"]["layouts"][certificate["lane_plan"]["chosen"].get<std::size_t>()];
