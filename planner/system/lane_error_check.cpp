@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <vector>
 
+#include "generator/geometry.hpp"
 #include "generator/navigation_model.hpp"
 #include "generator/path_error.hpp"
 #include "generator/path_planner.hpp"
@@ -126,6 +128,34 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
     }
   };
   const auto leg_name = [&](std::size_t i) { return lines[i].name; };
+  // The area, not the rectangle, is what must be imaged: a place outside it asks nothing, and an edge or an end is
+  // the area's boundary where the area does not reach the rectangle's (found on a 0.25 m grid).
+  constexpr double kGridM = 0.25;
+  const auto in_area = [&](double along_m, double across_m) {
+    const generator::Point2 p = layout.leg_point(along_m, across_m);
+    const auto on_boundary = [&](const generator::Polygon2& poly) {
+      return generator::distance_to_boundary_m(poly, p) < 1e-6;  // the layout's frame is rounded
+    };
+    for (const generator::SurveyArea& a : m.areas) {
+      if (!generator::contains(a.outline, p) && !on_boundary(a.outline)) continue;
+      if (std::none_of(a.holes.begin(), a.holes.end(),
+                       [&](const generator::Polygon2& h) { return generator::contains(h, p) && !on_boundary(h); }))
+        return true;
+    }
+    return false;
+  };
+  // The first place inside the area going from `from` to `to` on the line across (along fixed) or along (across
+  // fixed), if any.
+  const auto first_inside = [&](bool vary_across, double fixed, double from, double to) -> std::optional<double> {
+    const double step = from <= to ? kGridM : -kGridM;
+    const int count = static_cast<int>(std::floor(std::abs(to - from) / kGridM));
+    for (int k = 0; k <= count; ++k) {
+      const double v = from + k * step;
+      if (vary_across ? in_area(fixed, v) : in_area(v, fixed)) return v;
+    }
+    if (vary_across ? in_area(fixed, to) : in_area(to, fixed)) return to;
+    return std::nullopt;
+  };
   const auto unimaged = [&](const std::string& where, double along_m) {
     compare(LaneErrorSection::Kind::Lane, where + " (not imaged)", along_m, 0.0,
             std::numeric_limits<double>::infinity());
@@ -136,13 +166,14 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
       const std::string where = " at along " + format(s) + " m";
       const auto& here = at[i][static_cast<std::size_t>(j)];
       if (here.empty()) {
-        unimaged("leg " + leg_name(i) + where, s);
+        if (in_area(s, lines[i].across_mean())) unimaged("leg " + leg_name(i) + where, s);
         continue;
       }
       // The lane with the leg before: the best pair of passes (either image closes the place).
       if (i > 0) {
         const auto& before = at[i - 1][static_cast<std::size_t>(j)];
         if (before.empty()) continue;  // reported as the previous leg's
+        if (!in_area(s, 0.5 * (marks[before.front()].across_m + marks[here.front()].across_m))) continue;
         double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
         for (std::size_t a : before) {
           for (std::size_t b : here) {
@@ -163,7 +194,11 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
       const auto edge = [&](bool near) {
         double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
         for (std::size_t a : here) {
-          const double o = near ? r - marks[a].across_m : marks[a].across_m + r - width;
+          const double c = marks[a].across_m;
+          const std::optional<double> boundary =
+              near ? first_inside(true, s, 0.0, c + r) : first_inside(true, s, width, c - r);
+          if (!boundary) continue;  // the area does not come within the swath here
+          const double o = near ? *boundary - (c - r) : (c + r) - *boundary;
           const double e = errors.absolute_three_sigma(a, across_dir);
           if (o - e > best_margin) {
             best_margin = o - e;
@@ -171,6 +206,7 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
             sigma = e;
           }
         }
+        if (best_margin == -std::numeric_limits<double>::infinity()) return;
         compare(LaneErrorSection::Kind::Edge, std::string(near ? "near" : "far") + " edge, leg " + leg_name(i) + where,
                 s, overlap, sigma);
       };
@@ -181,8 +217,11 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
         double best_margin = -std::numeric_limits<double>::infinity(), beyond = 0.0, sigma = 0.0;
         for (std::size_t a : here) {
           const Pass& p = passes[i][marks[a].pass];
-          const double b =
-              j == 0 ? -std::min(p.along_start, p.along_end) : std::max(p.along_start, p.along_end) - length;
+          const std::optional<double> boundary = j == 0 ? first_inside(false, marks[a].across_m, 0.0, length)
+                                                        : first_inside(false, marks[a].across_m, length, 0.0);
+          if (!boundary) continue;  // the line crosses no area
+          const double b = j == 0 ? *boundary - std::min(p.along_start, p.along_end)
+                                  : std::max(p.along_start, p.along_end) - *boundary;
           const double e = errors.absolute_three_sigma(a, along_dir);
           if (b - e > best_margin) {
             best_margin = b - e;
@@ -190,7 +229,8 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
             sigma = e;
           }
         }
-        compare(LaneErrorSection::Kind::End, "end of leg " + leg_name(i) + where, s, beyond, sigma);
+        if (best_margin > -std::numeric_limits<double>::infinity())
+          compare(LaneErrorSection::Kind::End, "end of leg " + leg_name(i) + where, s, beyond, sigma);
       }
     }
   }

@@ -98,6 +98,27 @@ TEST_CASE("lane errors: the lane plan of the requirement example holds under the
   CHECK(plan.error_model.sections_checked > 50);
 }
 
+TEST_CASE("lane errors: the area is what must be imaged, not its bounding rectangle") {
+  // The example with its north-east corner cut (600,300)-(550,350): the same rectangle and layout, but at along
+  // 600 m the area ends 50 m short of the far edge, so the last leg's swath reaches 50 m further beyond it.
+  generator::Mission rectangle = requirement_example();
+  rectangle.parameters.legs_along = generator::GeneratorParameters::LegsAlong::LongestEdge;
+  generator::Mission cut = rectangle;
+  cut.area = {{0.0, 0.0}, {600.0, 0.0}, {600.0, 300.0}, {550.0, 350.0}, {0.0, 350.0}};
+  cut.areas.front().outline = cut.area;
+  const generator::GeneratedProblem g = generator::generate_lane_problem(rectangle, {});
+  const generator::PlannedPath p = generator::plan_path(boustrophedon(g, false), g, rectangle);
+  const LaneErrorCheck r = check_lane_errors(rectangle, p.layout, p.path, 9);
+  const LaneErrorCheck c = check_lane_errors(cut, p.layout, p.path, 9);
+  const std::string last = "far edge, leg " + g.data.legs[3].a;
+  CHECK(section(c, LaneErrorSection::Kind::Edge, last, 600.0).overlap_m ==
+        doctest::Approx(section(r, LaneErrorSection::Kind::Edge, last, 600.0).overlap_m + 50.0).epsilon(1e-3));
+  CHECK(section(c, LaneErrorSection::Kind::Edge, last, 525.0).overlap_m ==
+        doctest::Approx(section(r, LaneErrorSection::Kind::Edge, last, 525.0).overlap_m));
+  CHECK(section(c, LaneErrorSection::Kind::Edge, last, 600.0).three_sigma_m ==
+        doctest::Approx(section(r, LaneErrorSection::Kind::Edge, last, 600.0).three_sigma_m));
+}
+
 TEST_CASE("lane errors: the lanes are the surveyed lines' neighbours across the area, whatever the order flown") {
   // Leg 1 not flown: legs 0 and 2 are neighbours, 2 spacings apart, and their lane does not close.
   generator::Mission m = requirement_example();
