@@ -41,7 +41,7 @@ bool cheaper(double x, double bound) {
 
 // The expanded states and their ancestors, parents first (a node's parent may have a larger id after a reopening).
 void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
-                    ProofLog& log) {
+                    ProofLog& log, bool complete = true) {
   // Children per parent in one array (counting sort by parent): a vector each costs an allocation per state.
   std::vector<std::size_t> first_child(nodes.size() + 1, 0);
   for (StateId id = 0; id < nodes.size(); ++id)
@@ -83,7 +83,7 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
     for (std::size_t k = first_child[id]; k < first_child[id + 1]; ++k)
       if (needed[children[k]]) queue.push_back(children[k]);
   }
-  log.complete = true;
+  log.complete = complete;
 }
 
 }  // namespace
@@ -108,6 +108,16 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       double f = kInf;
       for (const Entry& e : c) f = std::min(f, e.f);
       return f;
+    }
+    // The least g among entries that are not stale (as the loop below skips them).
+    double least_live_g(const std::vector<Node>& nodes) const {
+      double g = kInf;
+      for (const Entry& e : c) {
+        const Node& n = nodes[e.id];
+        if (e.g > n.g || (n.closed && e.g >= n.g)) continue;
+        g = std::min(g, e.g);
+      }
+      return g;
     }
   } open;
   // Only an A* from the initial state with admissible pruning proves bounds (f = g + h with h admissible).
@@ -225,17 +235,31 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   }
   if (std::isfinite(nodes[root].h))
     open.push({options.g_weight * root_g + options.h_weight * nodes[root].h, nodes[root].h, root_g, root});
+  // A stop by the time or expansion limit (not memory: the log would need more), for the claim "bound"
+  // (proof_log.hpp): the expanded states, and the least g of a state not expanded: in the open list (stale entries
+  // left out: a cheaper entry of the same state, or the state closed: expanded, or dominated by a state with no
+  // greater g, itself expanded or open), pruned by g + h or dead by h (pruned_g), the interrupted expansion's, the
+  // incumbent's. Any admissible heuristic: the checker justifies the frontier with its own bound on h, not this one.
+  const bool logs_stop = options.proof_log != nullptr && proves_bounds;
+  double pruned_g = kInf;
+  auto log_stop = [&](double interrupted_g = kInf) {
+    if (!logs_stop) return;
+    fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log, false);
+    options.proof_log->stopped_bound_g = std::min({open.least_live_g(nodes), pruned_g, interrupted_g, bound_g});
+  };
 
   std::uint64_t ticks = 0, expanded_here = 0;
   while (!open.empty()) {
     if (budget.out_of_time()) {
       out.end = BestFirstOutcome::End::Timeout;
       stop_bound();
+      log_stop();
       break;
     }
     if (budget.out_of_expansions() || expanded_here >= options.max_expansions) {
       out.end = BestFirstOutcome::End::NodeLimit;
       stop_bound();
+      log_stop();
       break;
     }
     if ((++ticks & 255U) == 0) {
@@ -253,7 +277,10 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     open.pop();
     Node& n = nodes[e.id];
     if (e.g > n.g || (n.closed && e.g >= n.g)) continue;  // stale entry
-    if (monotone && !cheaper(n.g + (prune_h ? n.h : 0.0), bound_g)) continue;
+    if (monotone && !cheaper(n.g + (prune_h ? n.h : 0.0), bound_g)) {
+      pruned_g = std::min(pruned_g, n.g);
+      continue;
+    }
     const StateView s = registry.get(e.id);
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
@@ -284,6 +311,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
         if (dominance) file(key, sid);
       } else {
         Node& old = nodes[sid];
+        if (monotone && std::isinf(old.h) && cheaper(ng, old.g)) pruned_g = std::min(pruned_g, ng);
         if (!monotone || std::isinf(old.h) || !cheaper(ng, old.g)) continue;
         old.g = ng;
         old.parent = e.id;
@@ -307,19 +335,29 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
           out.end = BestFirstOutcome::End::Timeout;
           // The rest of this expansion's successors are not queued: the expanded state's own f still bounds them.
           stop_bound(g + nodes[e.id].h);
+          log_stop(g);
           budget.peak_bytes = std::max(budget.peak_bytes, bytes());
           return out;
         }
-        if (std::isinf(nodes[sid].h)) continue;
+        if (std::isinf(nodes[sid].h)) {
+          pruned_g = std::min(pruned_g, ng);
+          continue;
+        }
       }
       const double h = nodes[sid].h;
-      if (prune_h && !cheaper(ng + h, bound_g)) continue;
+      if (prune_h && !cheaper(ng + h, bound_g)) {
+        pruned_g = std::min(pruned_g, ng);
+        continue;
+      }
       open.push({options.g_weight * ng + options.h_weight * h, h, ng, sid});
     }
   }
   budget.peak_bytes = std::max(budget.peak_bytes, bytes());
-  if (logs && out.end == BestFirstOutcome::End::Exhausted)
+  if (logs && out.end == BestFirstOutcome::End::Exhausted) {
     fill_proof_log(nodes, registry, root, task.slots(), *options.proof_log);
+  } else if (out.end == BestFirstOutcome::End::Exhausted) {
+    log_stop();  // another heuristic's pruning: only the claim "bound" (the least pruned g, or the incumbent's)
+  }
   return out;
 }
 

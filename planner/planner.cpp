@@ -1,6 +1,7 @@
 #include "planner/planner.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "model/error.hpp"
@@ -148,6 +149,45 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (out.end != End::Exhausted) options.proof_log->stopped_by = to_string(status_of(out.end));
     if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
   };
+  // The bounding search (PlannerOptions::bound_search_share): the schedule ended unproven; blind A* in the time kept
+  // for it, logging where it stops.
+  auto bound_search = [&] {
+    if (!options.proof_log || options.proof_log->complete || options.bound_search_share <= 0.0) return;
+    if (options.algorithm != Algorithm::Anytime || !task.ground().unsolvable.empty() || !monotone || !minimising)
+      return;
+    if (!heuristic_admissible(options.bound_search_heuristic)) return;
+    if (result.optimal || (!result.plan && result.stopped == SearchStatus::Solved)) return;  // proven already
+    if (result.stopped == SearchStatus::Memory || budget.out_of_total_time() || budget.out_of_expansions()) return;
+    std::unique_ptr<Heuristic> h;
+    try {
+      h = make_heuristic(options.bound_search_heuristic, task, interrupt);
+    } catch (const Interrupted&) {
+      options.proof_log->stopped_by = to_string(interrupted_by);
+      return;
+    }
+    BestFirstOptions o;
+    if (result.plan) o.incumbent = result.plan->cost;
+    o.prune_with_h = true;
+    o.dominance = dominance_used;
+    o.proof_log = options.proof_log;
+    const double start = budget.elapsed_s();
+    const auto out = best_first_search(task, *h, o, budget, improve);
+    options.proof_log->certifying_search = true;
+    options.proof_log->search_time_s = budget.elapsed_s() - start;
+    record_bound(out);
+    if (out.end == End::Exhausted && !options.proof_log->complete) {
+      // Exhausted under pruning by g + h: optimal, its log supports the claim "bound" (the checker's own h).
+      if (result.plan) result.optimal = true;
+      result.stopped = SearchStatus::Solved;
+      return;
+    }
+    if (out.end == End::Exhausted) {
+      if (result.plan) result.optimal = true;
+      result.stopped = SearchStatus::Solved;  // exhausted: optimal, or (without a plan) unsolvable
+    } else {
+      options.proof_log->stopped_by = to_string(status_of(out.end));
+    }
+  };
   if (relaxed_unsolvable) {
     certify();
     return finish();
@@ -229,6 +269,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       break;
     }
     case Algorithm::Anytime: {
+      // With a bounding search to follow, the schedule runs under the rest of the time.
+      std::optional<BudgetPhase> schedule;
+      if (options.proof_log && options.bound_search_share > 0.0 && std::isfinite(options.limits.time_limit_s))
+        schedule.emplace(budget, 1.0 - std::min(options.bound_search_share, 1.0));
       if (first_plan() != End::FirstPlan) break;
       polish();
       if (monotone && options.blind_proof_max_expansions > 0) {
@@ -311,7 +355,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       break;
     }
   }
-  if (options.algorithm == Algorithm::Anytime) certify();
+  if (options.algorithm == Algorithm::Anytime) {
+    certify();
+    bound_search();
+  }
   return finish();
 }
 

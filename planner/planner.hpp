@@ -8,6 +8,7 @@
 // costs exhausted the space under the incumbent's cost with admissible pruning (or, for non-monotone costs over a
 // metric held entirely in the state, when every reachable state was enumerated).
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "planner/plan.hpp"
@@ -64,6 +65,15 @@ struct PlannerOptions {
   // second, certifying search after the schedule. ProofLog::complete stays false when that search was stopped by a
   // limit, or when the grounder alone proved the task unsolvable.
   ProofLog* proof_log = nullptr;
+  // Anytime with a proof_log: this share of the time limit is kept for a blind A* pruned by the incumbent (and
+  // dominance) that logs its expanded states, run when the schedule ends without a proof. Exhausted, it proves the
+  // incumbent optimal (ProofLog::complete); stopped by the limit, its log supports the claim "no plan cheaper than
+  // metric_value(ProofLog::stopped_bound_g)" (a checked lower bound). 0: no such search.
+  double bound_search_share = 0.0;
+  // Its heuristic (admissible): A* order and pruning. Only a blind one logs a complete proof when it exhausts the
+  // space (the checker re-checks h = 0 pruning only); stopped, any admissible one logs the claim "bound", whose
+  // frontier the checker justifies with its own goal bound (verify/certificate_goal_bound.hpp).
+  std::string_view bound_search_heuristic = "blind";  // a name of make_heuristic (a literal)
 };
 
 // Throws model::InputError for an unknown heuristic or an inadmissible one where optimality is required.

@@ -1,5 +1,6 @@
 #include "planner/proof_log.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -42,7 +43,7 @@ std::string header(const CompiledTask& task, const std::string& claim, const std
   std::string out = "auvplan-optimality-certificate " + std::to_string(version) + "\n";
   out += "domain " + ground.domain_name + "\n";
   out += "problem " + ground.problem_name + "\n";
-  out += claim == "optimal" ? "claim optimal " + bound_exact + "\n" : "claim unsolvable\n";
+  out += claim == "unsolvable" ? std::string("claim unsolvable\n") : "claim " + claim + " " + bound_exact + "\n";
   out += "values";
   for (int slot = 0; slot < task.slots(); ++slot) out += " " + ground.numeric_variables[task.variable_of(slot)];
   return out + "\n";
@@ -121,6 +122,18 @@ void write_optimality_certificate(std::ostream& sink, const CompiledTask& task, 
   }
   out += "end\n";
   sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+}
+
+std::string stopped_bound_text(const CompiledTask& task, double bound_g) {
+  // Lowered by a relative 1e-8: the search's g are sums of doubles, and it prunes within a relative 1e-9 of its
+  // bounds (best_first_search.cpp); the exact g the checker computes may lie that much below. A lower bound only
+  // claims less.
+  const double metric = task.metric_value(bound_g);
+  const double margin = 1e-8 * std::max(1.0, std::abs(metric));
+  const bool maximize = task.cost_model().has_metric && !task.cost_model().minimize;
+  std::string out;
+  append_number(out, maximize ? metric + margin : metric - margin);
+  return out;
 }
 
 std::string write_optimality_certificate(const CompiledTask& task, const ProofLog& log, const std::string& claim,

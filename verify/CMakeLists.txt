@@ -2,6 +2,7 @@
 add_library(verify
   certificate.cpp
   certificate_costs.cpp
+  certificate_goal_bound.cpp
   certificate_dominance.cpp
   certificate_step.cpp
   compact_state.cpp

@@ -13,6 +13,7 @@
 #include "model/grounding.hpp"
 #include "verify/certificate_costs.hpp"
 #include "verify/certificate_dominance.hpp"
+#include "verify/certificate_goal_bound.hpp"
 #include "verify/certificate_step.hpp"
 #include "verify/compact_state.hpp"
 #include "verify/evaluator.hpp"
@@ -114,6 +115,16 @@ class Checker {
       bound_g = claimed_min - m0_;
     }
     auto below = [&](const Rational& g) { return !bound_g || g < *bound_g; };
+    // The claim "bound": a frontier step (a successor neither in C nor dominated by a state of C) is justified by
+    // g + cost + h(successor) >= bound, h the admissible goal bound (certificate_goal_bound.hpp); the least such sum
+    // over the frontier (and the g of goal states in C, and h of the initial state when it is not in C) is the bound
+    // the certificate establishes (derived_bound), >= the claimed one.
+    const bool bound_claim = cert_.claim == OptimalityCertificate::Claim::Bound;
+    std::optional<Rational> derived;  // nullopt: +infinity
+    auto lower = [&](const Rational& x) {
+      if (!derived || x < *derived) derived = x;
+    };
+    if (bound_claim && !cert_.states[0].expanded) lower(goal_h(states_[0]));
     auto bound_text = [&] { return bound_g ? bound_g->to_string() : std::string("infinity (unsolvable)"); };
     if (!cert_.states[0].expanded && below(Rational(0)))
       throw Rejection{0, "", "initial state in C",
@@ -135,6 +146,7 @@ class Checker {
       if (below(g) && goal == 1)
         throw Rejection{id, "", "goal state below the bound",
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
+      if (bound_claim && goal == 1) lower(g);
       const Rational& m = metric_[i];
       applicable_candidates(states_[i], offered_);
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c)
@@ -182,6 +194,16 @@ class Checker {
         const std::optional<std::size_t> match = find_expanded(compact, exact_hash);
         const double ng_approx = ng.to_double();
         if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
+        if (bound_claim) {
+          Rational total = ng + goal_h(compact);
+          if (derived && total >= *derived) continue;  // lowers nothing, justified or not
+          if (dominated(compact, group_hash, ng, ng_approx)) continue;
+          if (!below(total)) {
+            lower(total);
+            continue;
+          }
+          ng = std::move(total);  // rejected below, with h included
+        }
         if (!below(ng)) continue;
         if (dominated(compact, group_hash, ng, ng_approx)) continue;
         throw Rejection{
@@ -198,6 +220,31 @@ class Checker {
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c) edge_[children_[c].candidate] = 0;
       view_.unload();
     }
+    if (bound_claim) {
+      // No frontier and no goal state: no plan at all; the claimed bound is what is stated.
+      const Rational d = derived ? *derived : *bound_g;
+      const Rational metric_min = d + m0_;
+      const Rational b = costs_.unit || costs_.minimize ? metric_min : -metric_min;
+      v_.derived_bound = b.exact_string();
+      v_.derived_bound_value = b.to_double();
+      v_.goal_bound = goal_bound_ ? goal_bound_->describe() : "none";
+    }
+  }
+
+  // h of a state for the claim "bound" (0 without a goal bound).
+  Rational goal_h(const CompactState& s) {
+    if (!goal_bound_ || !goal_bound_->enabled()) return Rational(0);
+    goal_values_.clear();
+    for (const std::uint32_t f : goal_fluents_) {
+      const auto it = std::lower_bound(s.fluents.begin(), s.fluents.end(), f);
+      goal_values_.push_back(it != s.fluents.end() && *it == f
+                                 ? s.values[static_cast<std::size_t>(it - s.fluents.begin())]
+                                 : std::nullopt);
+    }
+    goal_holds_.clear();
+    for (const std::uint32_t a : goal_atoms_)
+      goal_holds_.push_back(std::binary_search(s.atoms.begin(), s.atoms.end(), a));
+    return (*goal_bound_)(goal_values_, goal_holds_);
   }
 
   // Per listed state, its expanded children reached by a candidate action (their successors need no recomputing).
@@ -381,6 +428,11 @@ class Checker {
       candidate_index_.emplace(candidates_[k].text, k);
     }
     steps_ = std::make_unique<CompiledSteps>(domain_, problem_, ev_, ground, initial_, interner_);
+    if (cert_.claim == OptimalityCertificate::Claim::Bound) {
+      goal_bound_.emplace(task, costs_);
+      for (const GroundName& f : goal_bound_->functions()) goal_fluents_.push_back(interner_.fluent_id(f));
+      for (const GroundName& a : goal_bound_->atoms()) goal_atoms_.push_back(interner_.atom_id(a));
+    }
     for (const PlanStep& step : cert_.actions) {  // each of the certificate's actions: its candidate, or none
       const auto it = candidate_index_.find(step.to_string());
       action_candidates_.push_back(it == candidate_index_.end() ? -1 : static_cast<std::int64_t>(it->second));
@@ -554,7 +606,12 @@ class Checker {
   CertificateVerdict& v_;
   const CertificateCheckOptions options_;
   std::vector<Candidate> candidates_;
-  std::vector<std::uint32_t> value_ids_;                          // per listed value name
+  std::vector<std::uint32_t> value_ids_;     // per listed value name
+  std::optional<GoalCostBound> goal_bound_;  // the claim "bound": h
+  std::vector<std::uint32_t> goal_fluents_;  // the fluent ids of goal_bound_->functions()
+  std::vector<std::optional<Rational>> goal_values_;
+  std::vector<std::uint32_t> goal_atoms_;  // the atom ids of goal_bound_->atoms()
+  std::vector<bool> goal_holds_;
   std::vector<std::vector<std::size_t>> by_atom_;                 // by atom id
   std::unordered_map<std::string, std::size_t> candidate_index_;  // by text
   std::vector<std::int64_t> action_candidates_;
@@ -598,6 +655,10 @@ std::string CertificateVerdict::summary() const {
       return "certified: " +
              (claim == "unsolvable" ? std::string("no plan exists")
                                     : "every plan has metric " + readable + " or worse") +
+             (claim == "bound" ? " (a lower bound; with h the frontier establishes " +
+                                     (derived_bound.empty() ? readable : parse_bound(derived_bound).to_string()) +
+                                     "; h: " + goal_bound + ")"
+                               : std::string()) +
              " (" + std::to_string(states) + " states, " + std::to_string(expanded) + " expanded, " +
              std::to_string(successors) + " successors checked; dominance: " + dominance + ")";
     }
@@ -621,8 +682,10 @@ CertificateVerdict check_optimality_certificate(const model::Domain& domain, con
                                                 const CertificateCheckOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CertificateVerdict v;
-  v.claim = certificate.claim == OptimalityCertificate::Claim::Optimal ? "optimal" : "unsolvable";
-  if (certificate.claim == OptimalityCertificate::Claim::Optimal) v.bound = certificate.bound;
+  v.claim = certificate.claim == OptimalityCertificate::Claim::Optimal ? "optimal"
+            : certificate.claim == OptimalityCertificate::Claim::Bound ? "bound"
+                                                                       : "unsolvable";
+  if (certificate.claim != OptimalityCertificate::Claim::Unsolvable) v.bound = certificate.bound;
   const CertificateCosts costs = analyse_certificate_costs(domain, problem);
   if (!costs.supported) {
     v.kind = Kind::Unsupported;

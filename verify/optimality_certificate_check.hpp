@@ -5,7 +5,8 @@
 //
 // A certificate lists states, each reached from an earlier one by a named action; those marked expanded form the set
 // C. With g(s) the checker's exact cost of the listed path to s, and c the claimed bound (in minimisation form,
-// relative to the initial state's metric; +infinity for "unsolvable"), the checker establishes:
+// relative to the initial state's metric; +infinity for "unsolvable"; the same for "optimal" and "bound"), the checker
+// establishes:
 //   1. the initial state is in C (or c <= 0);
 //   2. for every s in C and every applicable ground action a, with s' = a(s) and cost k = M(s') - M(s):
 //      s' matches (exactly, cost functions left out) some t in C with g(t) <= g(s) + k, or some t in C with
@@ -33,8 +34,8 @@ namespace auvplan::verify {
 struct CertificateVerdict {
   enum class Kind { Certified, Rejected, Unsupported };
   Kind kind = Kind::Rejected;
-  std::string claim;  // "optimal" or "unsolvable"
-  std::string bound;  // the claimed optimum's metric value (exact), empty for "unsolvable"
+  std::string claim;  // "optimal", "bound" (a lower bound only) or "unsolvable"
+  std::string bound;  // the claimed optimum's (or lower bound's) metric value (exact), empty for "unsolvable"
   // Rejected: the first failing item. state: the certificate's state id (-1: the certificate as a whole); action:
   // the ground action ("" when none); condition: which check failed; detail: the values involved.
   long long state = -1;
@@ -49,6 +50,11 @@ struct CertificateVerdict {
   // Successors that are the listed child reached by that action (computed once, in the replay of the states).
   std::size_t tree_edges = 0;
   std::string dominance;  // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
+  // The claim "bound", certified: the lower bound the certificate establishes (exact metric value, >= the claimed
+  // one): the least g + cost + h over the frontier's steps and of the goal states in C (certificate_goal_bound.hpp).
+  std::string derived_bound;
+  double derived_bound_value = 0.0;  // its nearest double
+  std::string goal_bound;            // h's description ("none" when it is 0)
   double time_s = 0.0;
   // "certified: ...", "rejected: state 12 (line 19), action (survey wp0 wp1): CONDITION: DETAIL" or
   // "unsupported: REASON".

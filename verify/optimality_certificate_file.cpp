@@ -209,10 +209,13 @@ OptimalityCertificate read_optimality_certificate(std::istream& in, const std::s
   if (claim.size() == 2 && claim[0] == "optimal") {
     c.claim = OptimalityCertificate::Claim::Optimal;
     c.bound = claim[1];
+  } else if (claim.size() == 2 && claim[0] == "bound") {
+    c.claim = OptimalityCertificate::Claim::Bound;
+    c.bound = claim[1];
   } else if (claim.size() == 1 && claim[0] == "unsolvable") {
     c.claim = OptimalityCertificate::Claim::Unsolvable;
   } else {
-    r.fail("claim: expected 'optimal BOUND' or 'unsolvable'");
+    r.fail("claim: expected 'optimal BOUND', 'bound BOUND' or 'unsolvable'");
   }
   const auto values = r.keyed("values");
   for (std::size_t i = 0; i < values.size();) c.value_names.push_back(r.ground_name(values, i, "a value name"));

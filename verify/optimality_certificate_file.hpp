@@ -5,7 +5,7 @@
 //   auvplan-optimality-certificate 1
 //   domain NAME
 //   problem NAME
-//   claim optimal BOUND            (or: claim unsolvable)
+//   claim optimal BOUND            (or: claim unsolvable; or, since session 6 of issue 17: claim bound BOUND)
 //   values (f a) (g) ...           the numeric fluents each state line lists, in order
 //   states N
 //   ID PARENT KIND G V1 .. Vk ACTION      one line per state, parents first; PARENT "-" and ACTION "-" for the
@@ -21,8 +21,10 @@
 // A varint is LEB128 (7 bits a byte, low first, at most 10 bytes). Errors in the records name the byte offset.
 //
 // BOUND is an exact decimal or fraction ("1504.25", "10/3"): the claimed optimum's metric value (plan length without
-// a metric). G and the values are the search's doubles; the checker uses them only as cross-checks of its own exact
-// values.
+// a metric). "optimal BOUND" and "bound BOUND" claim the same of every plan: none has a better metric than BOUND;
+// "optimal" is written where a plan with that metric was found (the plan is validated apart), "bound" by a search
+// stopped by a limit (the states it expanded, the frontier being their successors: docs/verification.md). G and the
+// values are the search's doubles; the checker uses them only as cross-checks of its own exact values.
 #include <cstdint>
 #include <istream>
 #include <optional>
@@ -47,9 +49,9 @@ struct OptimalityCertificate {
   int version = 1;
   std::string domain;
   std::string problem;
-  enum class Claim { Optimal, Unsolvable };
+  enum class Claim { Optimal, Unsolvable, Bound };
   Claim claim = Claim::Optimal;
-  std::string bound;  // Claim::Optimal: the exact text
+  std::string bound;  // Claim::Optimal and Claim::Bound: the exact text
   std::vector<GroundName> value_names;
   std::vector<PlanStep> actions;  // the distinct actions the states name
   std::vector<CertificateState> states;

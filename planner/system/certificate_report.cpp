@@ -43,13 +43,20 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"planner_lower_bound", sp.result.lower_bound ? json(*sp.result.lower_bound) : json(nullptr)},
            {"planner_hmax_bound", sp.result.hmax_bound ? json(*sp.result.hmax_bound) : json(nullptr)},
            {"planner_search_bound", sp.result.search_bound ? json(*sp.result.search_bound) : json(nullptr)},
+           {"planner_checked_bound", sp.result.checked_bound ? json(*sp.result.checked_bound) : json(nullptr)},
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
     // The checked optimality certificate of the call's claim (SystemOptions::check_optimality_certificates).
     if (const auto& c = sp.result.certificate)
       s["optimality_certificate"] = {
-          {"result", c->result}, {"detail", c->detail}, {"states", c->states}, {"check_s", c->check_s}};
+          {"result", c->result},
+          {"claim", c->claim},
+          {"bound", c->bound.empty() ? json(nullptr) : json(c->bound)},
+          {"derived_bound", c->derived_bound.empty() ? json(nullptr) : json(c->derived_bound)},
+          {"detail", c->detail},
+          {"states", c->states},
+          {"check_s", c->check_s}};
     if (sp.chosen && sp.result.status == TaskPlanResult::Status::Solved && options.z3 &&
         sp.result.ground_actions <= options.max_ground_actions) {
       verify::CertificateOptions co;
@@ -118,8 +125,8 @@ json optimality_summary(const json& certificate) {
   // (task_planning.hpp).
   bool all_proven = true, all_bounded = true, any = false;
   bool all_certified = true;  // every chosen task plan's claim has a checked optimality certificate
-  double worst_gap = 0.0;
-  bool gap_known = true;
+  double worst_gap = 0.0, worst_checked_gap = 0.0;
+  bool gap_known = true, checked_gap_known = true;
   json per_task = json::array();
   for (const json& s : certificate["task_plans"]) {
     if (!s["chosen"].get<bool>()) continue;
@@ -136,7 +143,12 @@ json optimality_summary(const json& certificate) {
     all_bounded = all_bounded && (bounded || proven);
     const double cost = s["planner_cost"].get<double>();
     json t{{"label", label}, {"cost", cost}, {"lower_bound", s["planner_lower_bound"]}};
-    const bool certified = s.contains("optimality_certificate") && s["optimality_certificate"]["result"] == "certified";
+    // A "bound" certificate certifies a proven plan only where its checked bound reaches the cost.
+    const json checked_bound = s.value("planner_checked_bound", json(nullptr));
+    const bool certified = s.contains("optimality_certificate") &&
+                           s["optimality_certificate"]["result"] == "certified" &&
+                           (s["optimality_certificate"].value("claim", "") != "bound" ||
+                            (checked_bound.is_number() && checked_bound.get<double>() >= cost * (1.0 - 1e-6)));
     all_certified = all_certified && certified;
     if (s.contains("optimality_certificate")) t["optimality_certificate"] = s["optimality_certificate"]["result"];
     if (proven) {
@@ -149,6 +161,17 @@ json optimality_summary(const json& certificate) {
       t["gap"] = nullptr;
       gap_known = false;
     }
+    // The gap on the bound the independent checker certified (task_planning.hpp: checked_bound), where there is one.
+    const json checked = s.value("planner_checked_bound", json(nullptr));
+    if (checked.is_number() && cost > 0.0) {
+      const double gap = std::max(0.0, (cost - checked.get<double>()) / cost);
+      t["checked_bound"] = checked;
+      t["checked_gap"] = gap;
+      worst_checked_gap = std::max(worst_checked_gap, gap);
+    } else {
+      t["checked_gap"] = nullptr;
+      checked_gap_known = false;
+    }
     per_task.push_back(t);
   }
   if (!any) return json{{"kind", "gap"}, {"gap", nullptr}, {"detail", "no task plan was chosen"}};
@@ -160,9 +183,15 @@ json optimality_summary(const json& certificate) {
                 {"scope", "each chosen task plan, on its own (linearised) problem"},
                 {"task_plans", per_task}};
   }
+  // "bound": "checked" when every chosen plan's gap rests on a certified bound (then checked_gap = gap).
+  const json checked_gap = checked_gap_known ? json(worst_checked_gap) : json(nullptr);
+  const std::string bound_checked =
+      checked_gap_known && gap_known && worst_checked_gap <= worst_gap + 1e-12 ? "checked" : "unchecked";
   if (all_bounded) {
     return json{{"kind", "bounded"},
                 {"gap", gap_known ? json(worst_gap) : json(nullptr)},
+                {"checked_gap", checked_gap},
+                {"bound", bound_checked},
                 {"scope",
                  "each chosen task plan: proven by search, or by Z3 within its step bound; 'gap' is the "
                  "largest (cost - lower bound) / cost over the plans not proven by search (the lower bound: h-max at "
@@ -172,10 +201,14 @@ json optimality_summary(const json& certificate) {
   return json{
       {"kind", "gap"},
       {"gap", gap_known ? json(worst_gap) : json(nullptr)},
+      {"checked_gap", checked_gap},
+      {"bound", bound_checked},
       {"detail",
        "the anytime planner stopped before proving every chosen task plan optimal; gap = the largest "
        "(cost - lower bound) / cost, the bound being the larger of the admissible h-max value at the initial state and "
-       "the least g + h left in the proving A*'s open list when it stopped"},
+       "the least g + h left in the proving A*'s open list when it stopped; checked_gap = the same with the bounds the "
+       "independent checker certified (plan --check-optimality-certificates: the bounding search's 'bound' "
+       "certificates), null where a chosen plan has none; bound = checked when gap rests on them alone"},
       {"task_plans", per_task}};
 }
 
@@ -191,6 +224,15 @@ std::string fmt(const char* f, double a) {
   char b[64];
   std::snprintf(b, sizeof b, f, a);
   return b;
+}
+
+// After the gap: whether the independent checker certified its bound, and the gap it did certify when smaller.
+std::string gap_check_text(const json& optimality) {
+  if (optimality["kind"] == "proven" || !optimality["gap"].is_number()) return "";
+  if (optimality.value("bound", "") == "checked") return ", bound checked";
+  const json& checked = optimality.value("checked_gap", json(nullptr));
+  return ", bound unchecked" +
+         (checked.is_number() ? fmt(" (checked gap %.2f %%)", 100.0 * checked.get<double>()) : std::string());
 }
 
 std::string points(const Frame& fr, const generator::Polygon2& p) {
@@ -340,7 +382,8 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   line("certificate: " + certificate["verdict"].get<std::string>() +
        ", optimality: " + optimality["kind"].get<std::string>() +
        (optimality.value("certificate", "") == "checked" ? std::string(", certificate checked") : std::string()) +
-       (optimality["gap"].is_number() ? fmt(", gap %.2f %%", 100.0 * optimality["gap"].get<double>()) : std::string()));
+       (optimality["gap"].is_number() ? fmt(", gap %.2f %%", 100.0 * optimality["gap"].get<double>()) : std::string()) +
+       gap_check_text(optimality));
   // The model check: the plan flown in the simulated vehicle against the model the certificate rests on.
   if (certificate.contains("model_check")) {
     const json& mc = certificate["model_check"];

@@ -31,27 +31,51 @@ std::string to_string(TaskPlanResult::Status status) {
 
 namespace {
 
-// The certificate of a proven claim, written by the planner and checked by verify's independent checker.
+// The certificate of a claim, written by the planner (format version 2, in memory) and checked by verify's
+// independent checker. claim: "optimal" (bound: the validator's exact metric), "unsolvable" or "bound" (bound: the
+// log's stopped_bound_text).
 TaskPlanResult::CertificateCheck check_claim(const model::Domain& domain, const model::Problem& problem,
                                              const planner::CompiledTask& task, const planner::ProofLog& log,
-                                             const std::optional<std::string>& optimum) {
+                                             const std::string& claim, const std::string& bound) {
   TaskPlanResult::CertificateCheck c;
-  if (!log.complete) {
+  c.claim = claim;
+  c.bound = bound;
+  if (!log.complete && claim != "bound") {
     c.result = "not written";
     c.detail = log.stopped_by.empty() ? "no certifying search ran" : "the certifying search stopped: " + log.stopped_by;
     return c;
   }
-  std::istringstream text(planner::write_optimality_certificate(task, log, optimum ? "optimal" : "unsolvable",
-                                                                optimum.value_or("")));
+  std::stringstream data;
+  planner::write_optimality_certificate(data, task, log, claim, bound, planner::CertificateFormat::Binary);
   const verify::CertificateVerdict v = verify::check_optimality_certificate(
-      domain, problem, verify::read_optimality_certificate(text, "<certificate of " + problem.name + ">"));
-  c.result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
+      domain, problem, verify::read_optimality_certificate(data, "<certificate of " + problem.name + ">"));
+  c.result = v.kind == verify::CertificateVerdict::Kind::Certified  ? "certified"
              : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"
-                                                                     : "unsupported";
+                                                                    : "unsupported";
   c.detail = v.summary();
+  if (v.kind == verify::CertificateVerdict::Kind::Certified && claim == "bound") {
+    c.checked_bound = v.derived_bound_value;
+    c.derived_bound = v.derived_bound;
+  }
   c.states = log.entries.size();
   c.check_s = v.time_s;
   return c;
+}
+
+// Where the search stopped unproven: the bounding search's log, if it ran, checked as a lower bound.
+void check_stopped_bound(const model::Domain& domain, const model::Problem& problem, const planner::CompiledTask& task,
+                         const planner::ProofLog& log, TaskPlanResult& result) {
+  if (log.complete || !log.stopped_bound_g) {
+    TaskPlanResult::CertificateCheck c;
+    c.claim = "bound";
+    c.result = "not written";
+    c.detail = log.stopped_by.empty() ? "no bounding search ran" : "the bounding search stopped: " + log.stopped_by;
+    result.certificate = c;
+    return;
+  }
+  result.certificate =
+      check_claim(domain, problem, task, log, "bound", planner::stopped_bound_text(task, *log.stopped_bound_g));
+  if (result.certificate->result == "certified") result.checked_bound = result.certificate->checked_bound;
 }
 
 }  // namespace
@@ -94,7 +118,10 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   options.limits.resident_bytes = memory.resident;
   options.limits.process_memory_limit_bytes = memory.process_limit_bytes;
   planner::ProofLog proof_log;
-  if (check_certificate) options.proof_log = &proof_log;
+  if (check_certificate) {
+    options.proof_log = &proof_log;
+    options.bound_search_share = kBoundSearchShare;
+  }
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
@@ -134,19 +161,26 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
                       check.summary();
       result.steps.clear();
     }
-    if (check_certificate && result.optimal) {
+    if (check_certificate && result.optimal && !proof_log.complete && proof_log.stopped_bound_g) {
+      // Proven by the bounding search under pruning by g + h: checked as the claim "bound" (the checker's own h).
+      check_stopped_bound(domain, problem, task, proof_log, result);
+    } else if (check_certificate && result.optimal) {
       const std::string optimum = check.metric ? check.metric->exact_string() : std::to_string(result.steps.size());
-      result.certificate = check_claim(domain, problem, task, proof_log, optimum);
+      result.certificate = check_claim(domain, problem, task, proof_log, "optimal", optimum);
+      if (result.certificate->result == "certified") result.checked_bound = result.cost;
+    } else if (check_certificate && result.status == TaskPlanResult::Status::Solved) {
+      check_stopped_bound(domain, problem, task, proof_log, result);
     }
     return result;
   }
   if (r.status == planner::SearchStatus::Unsolvable) {
     result.reason = "the search space was exhausted without reaching the goal";
-    if (check_certificate) result.certificate = check_claim(domain, problem, task, proof_log, std::nullopt);
+    if (check_certificate) result.certificate = check_claim(domain, problem, task, proof_log, "unsolvable", "");
   } else {
     result.status = TaskPlanResult::Status::Timeout;
     result.reason = "no plan within the budget (" + std::string(planner::to_string(r.status)) + " after " +
                     std::to_string(r.expanded) + " expansions)";
+    if (check_certificate) check_stopped_bound(domain, problem, task, proof_log, result);
   }
   return result;
 }

@@ -35,13 +35,25 @@ struct TaskPlanResult {
   // With check_certificate: the optimality (or unsolvability) certificate of the claim, checked by the independent
   // checker (verify/optimality_certificate_check.hpp) in memory. result: "certified", "rejected", "unsupported" or
   // "not written"; detail: the checker's summary or why none was written.
+  // claim: "optimal", "unsolvable" or "bound" (the bounding search stopped by the limit: a lower bound only, whose
+  // metric value is `bound`).
   struct CertificateCheck {
     std::string result;
+    std::string claim;
+    std::string bound;
+    // claim "bound", certified: the bound the checker derived (>= bound: the frontier's g + cost + its goal bound h,
+    // verify/certificate_goal_bound.hpp), exact and as a double.
+    std::string derived_bound;
+    std::optional<double> checked_bound;
     std::string detail;
     std::size_t states = 0;
     double check_s = 0.0;
   };
   std::optional<CertificateCheck> certificate;
+  // The lower bound on every plan's metric that the independent checker certified: the cost when the optimality
+  // certificate was certified, the bound of a certified "bound" certificate when the search did not finish; nullopt
+  // when no certificate was certified (the gap then rests on lower_bound, unchecked).
+  std::optional<double> checked_bound;
 };
 
 std::string to_string(TaskPlanResult::Status status);
@@ -58,6 +70,9 @@ struct MemoryBudget {
 // Throws model::InputError when the problem cannot be grounded.
 // With check_certificate, a proven claim (optimal, or unsolvable by search) is certified (TaskPlanResult::certificate):
 // a certifying search, then the checker, both within the call's time (the certifying search shares its budget).
+// Where the anytime planner does not prove its plan, a bounding search (blind A*, kBoundSearchShare of the time)
+// logs its expanded states and the checker certifies the lower bound their frontier establishes (claim "bound").
+inline constexpr double kBoundSearchShare = 0.3;
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
                          const MemoryBudget& memory = {}, bool check_certificate = false);
 

@@ -52,10 +52,18 @@ TEST_CASE("an exhausted blind A* logs its expanded states, parents first, with t
   CHECK(expanded == 3);
 }
 
-TEST_CASE("a search stopped by a limit, or guided by another heuristic, logs nothing") {
+TEST_CASE("a search stopped by a limit, or exhausted under another heuristic's pruning, logs a lower bound only") {
   const auto ground = test::road_task();
   const CompiledTask task(ground);
-  CHECK_FALSE(blind_log(task, 1).complete);
+  const ProofLog cut = blind_log(task, 1);
+  CHECK_FALSE(cut.complete);
+  // Only a (g 0) expanded; its successors b (1) and c (2) are open, d (10) too: the least open g is 1.
+  REQUIRE(cut.stopped_bound_g.has_value());
+  CHECK(*cut.stopped_bound_g == 1.0);
+  REQUIRE(cut.entries.size() == 1);
+  CHECK(cut.entries[0].expanded);
+  const std::string text = write_optimality_certificate(task, cut, "bound", stopped_bound_text(task, 1.0));
+  CHECK(text.find("\nclaim bound 0.99999999\n") != std::string::npos);
   auto h = make_heuristic("hmax", task);
   BestFirstOptions o;
   o.prune_with_h = true;
@@ -63,7 +71,13 @@ TEST_CASE("a search stopped by a limit, or guided by another heuristic, logs not
   o.proof_log = &log;
   Budget budget({});
   best_first_search(task, *h, o, budget, {});
+  // Exhausted, but pruned by g + h-max: no complete proof for a checker of h = 0; the claim "bound" at the least
+  // pruned g or the incumbent's (a-c-d, 4), whichever is smaller.
   CHECK_FALSE(log.complete);
+  REQUIRE(log.stopped_bound_g.has_value());
+  CHECK(*log.stopped_bound_g <= 4.0);
+  CHECK(*log.stopped_bound_g > 0.0);
+  CHECK_FALSE(log.entries.empty());
 }
 
 TEST_CASE("solve --optimal with a proof log: the certifying search after oc, or the blind A* itself") {

@@ -73,7 +73,8 @@ TEST_CASE("plan_task: a disjunctive goal's auxiliary goal actions are no plan st
   CHECK(v.summary() == "valid, metric = 4");
 }
 
-TEST_CASE("plan_task: sums of decimals decide as exactly; a plan the exact validator rejects is Invalid (random missions)") {
+TEST_CASE(
+    "plan_task: sums of decimals decide as exactly; a plan the exact validator rejects is Invalid (random missions)") {
   // Found by tests/bench/random_missions.py: ten legs of 31.08 bytes against a threshold of 310.8. Summed in doubles,
   // nine legs are 279.7199999999999 and 279.7199999999999 + 31.08 < 310.8 holds; exactly, 310.8 < 310.8 does not.
   const auto data_domain = [](const char* comparison) {
@@ -83,7 +84,8 @@ TEST_CASE("plan_task: sums of decimals decide as exactly; a plan the exact valid
   (:functions (data) (per_leg) (threshold) (legs))
   (:action leg
     :parameters ()
-    :precondition ()") + comparison + R"( (+ (data) (per_leg)) (threshold))
+    :precondition ()") + comparison +
+                              R"( (+ (data) (per_leg)) (threshold))
     :effect (and (increase (data) (per_leg)) (increase (legs) 1)))
   (:action finish
     :parameters ()
@@ -92,8 +94,10 @@ TEST_CASE("plan_task: sums of decimals decide as exactly; a plan the exact valid
   };
   const auto problem_with = [](const model::Domain& domain, const char* threshold) {
     return model::read_problem(std::string(R"((define (problem ten) (:domain data)
-  (:init (= (data) 0) (= (per_leg) 31.08) (= (threshold) )") + threshold + R"() (= (legs) 0))
-  (:goal (done))))", domain);
+  (:init (= (data) 0) (= (per_leg) 31.08) (= (threshold) )") +
+                                   threshold + R"() (= (legs) 0))
+  (:goal (done))))",
+                               domain);
   };
   const model::Domain strict = data_domain("<");
   // 310.9: ten legs fit exactly (310.8 < 310.9), the plan is valid.
@@ -113,4 +117,31 @@ TEST_CASE("plan_task: sums of decimals decide as exactly; a plan the exact valid
   CHECK(to_string(r.status) == "invalid");
   CHECK(r.reason.find("fails the exact validator: step 10 (leg): (<= (+ (data) (per_leg)) (threshold)) is false: "
                       "310.8 <= 310.7999999999") != std::string::npos);
+}
+
+TEST_CASE("plan_task with check_certificate, cut off unproven: the bounding search's lower bound checked") {
+  // The 2000 x 1200 m area with GPS (11 legs, 1004 ground actions): no proof within 2 s.
+  const auto m =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/issue19/wide-2000x1200-grc.json");
+  const generator::GeneratedProblem g = generator::generate_problem(m);
+  const model::Domain domain = model::survey_domain(g.options);
+  const TaskPlanResult r = plan_task(domain, g.problem, 2.0, {}, true);
+  REQUIRE_FALSE(r.optimal);
+  REQUIRE(r.certificate.has_value());
+  INFO(r.certificate->detail);
+  CHECK(r.certificate->claim == "bound");
+  REQUIRE(r.certificate->result == "certified");
+  CHECK(r.certificate->states > 1);
+  REQUIRE(r.checked_bound.has_value());
+  CHECK(*r.checked_bound > 0.0);
+  // The claim is the blind frontier's least g; with its goal bound h (the width still to cover) the checker derives
+  // a higher one.
+  REQUIRE_FALSE(r.certificate->derived_bound.empty());
+  CHECK(*r.checked_bound > std::stod(r.certificate->bound));
+  CHECK(r.certificate->detail.find("(total_width)") != std::string::npos);
+  if (r.status == TaskPlanResult::Status::Solved) {
+    CHECK(*r.checked_bound < r.cost);
+    REQUIRE(r.lower_bound.has_value());
+    CHECK(*r.checked_bound <= *r.lower_bound + 1e-6 * r.cost);  // lower_bound is the best bound, checked or not
+  }
 }

@@ -10,6 +10,7 @@ auvplan_add_test_executable(verify_tests
   ../planner/test_tasks.cpp
   ../bench/survey_bench_problems.cpp
   certificate_costs_test.cpp
+  certificate_goal_bound_test.cpp
   certificate_dominance_test.cpp
   certificate_step_test.cpp
   approx_order_test.cpp

@@ -8,6 +8,7 @@
 #include "model/domain.hpp"
 #include "model/grounding.hpp"
 #include "model/problem.hpp"
+#include "planner/best_first_search.hpp"
 #include "planner/compiled_task.hpp"
 #include "planner/planner.hpp"
 #include "planner/proof_log.hpp"
@@ -21,7 +22,7 @@ namespace auvplan::verify_test {
 struct Certified {
   std::string text;     // the certificate (version 1), empty when none was written
   std::string binary;   // the same in version 2
-  std::string optimum;  // the validator's exact metric of the plan ("" when unsolvable)
+  std::string optimum;  // the validator's exact metric of the plan ("" when unsolvable); the bound of a "bound" claim
   std::size_t states = 0;
 };
 
@@ -53,6 +54,39 @@ inline Certified certificate_of(const model::Domain& domain, const model::Proble
   c.binary = std::move(binary).str();
   c.states = log.entries.size();
   return c;
+}
+
+// The claim "bound" of a blind A* stopped after `max_expansions` expansions (no incumbent): the version-1 text, the
+// search's least open g (stopped_bound_g) in `optimum`'s place as the metric text; empty when it finished.
+inline Certified bound_certificate_of(const model::Domain& domain, const model::Problem& problem,
+                                      std::uint64_t max_expansions, double* bound_g = nullptr) {
+  const model::GroundTask ground = model::ground(domain, problem);
+  const planner::CompiledTask task(ground);
+  planner::ProofLog log;
+  planner::BlindHeuristic h;
+  planner::BestFirstOptions o;
+  o.prune_with_h = true;
+  o.max_expansions = max_expansions;
+  o.proof_log = &log;
+  planner::Budget budget({});
+  planner::best_first_search(task, h, o, budget, {});
+  Certified c;
+  if (log.complete || !log.stopped_bound_g) return c;
+  if (bound_g) *bound_g = *log.stopped_bound_g;
+  c.optimum = planner::stopped_bound_text(task, *log.stopped_bound_g);
+  c.text = planner::write_optimality_certificate(task, log, "bound", c.optimum);
+  std::ostringstream binary;
+  planner::write_optimality_certificate(binary, task, log, "bound", c.optimum, planner::CertificateFormat::Binary);
+  c.binary = std::move(binary).str();
+  c.states = log.entries.size();
+  return c;
+}
+
+// "a/b" or a decimal, exactly.
+inline verify::Rational parse_rational(const std::string& text) {
+  const auto slash = text.find('/');
+  if (slash != std::string::npos) return verify::Rational::fraction(text.substr(0, slash), text.substr(slash + 1));
+  return verify::Rational(model::Number::parse(text));
 }
 
 inline verify::CertificateVerdict check_text(const model::Domain& domain, const model::Problem& problem,

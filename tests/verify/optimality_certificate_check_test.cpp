@@ -178,6 +178,102 @@ TEST_CASE("every state of a grid certificate with a lowered g or dropped from C 
   CHECK(rejected == mutants);
 }
 
+TEST_CASE("a search stopped by its node limit: its lower bound certified, just above it and every mutant rejected") {
+  const Task t = roads(7, "p6_6");
+  const auto full = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(full.text.empty());
+  const double optimum = std::stod(full.optimum);
+  for (const std::uint64_t cap : {1, 2, 5, 12, 20}) {
+    CAPTURE(cap);
+    double bound_g = 0.0;
+    const auto c = verify_test::bound_certificate_of(t.domain, t.problem, cap, &bound_g);
+    REQUIRE_FALSE(c.text.empty());
+    CHECK(c.text.find("\nclaim bound " + c.optimum + "\n") != std::string::npos);
+    // The least g of the open list, lowered by the relative 1e-8 (proof_log.hpp): integer road lengths, so the
+    // frontier's least g is the next integer up.
+    const double frontier = std::round(bound_g);
+    CHECK(bound_g == frontier);
+    CHECK(std::stod(c.optimum) < frontier);
+    CHECK(std::stod(c.optimum) > frontier - 1e-6);
+    CHECK(frontier < optimum);  // cut off before the proof
+    for (const std::string& certificate : {c.text, c.binary}) {
+      const CertificateVerdict v = check_text(t.domain, t.problem, certificate);
+      INFO(v.summary());
+      CHECK(v.kind == CertificateVerdict::Kind::Certified);
+      CHECK(v.claim == "bound");
+      CHECK(v.summary().find("(a lower bound; with h the frontier establishes") != std::string::npos);
+      // No numeric goal: h = 0, and the frontier's least g is what the certificate establishes.
+      CHECK(v.goal_bound == "none");
+      CHECK(v.derived_bound_value == frontier);
+    }
+    // The frontier's least g itself is certified too; anything above it is not: the claim is tight for h = 0.
+    auto claimed = [&](const std::string& bound) {
+      std::string m = c.text;
+      m.replace(m.find("\nclaim bound " + c.optimum), 13 + c.optimum.size(), "\nclaim bound " + bound);
+      return check_text(t.domain, t.problem, m);
+    };
+    const std::string at = std::to_string(static_cast<int>(frontier));
+    CHECK(claimed(at).kind == CertificateVerdict::Kind::Certified);
+    const CertificateVerdict above = claimed(at + ".001");
+    CHECK(above.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(above.detail.find("< bound") != std::string::npos);
+    CHECK(claimed(full.optimum).kind == CertificateVerdict::Kind::Rejected);
+    // Each expanded state with a lowered g, or dropped from C (below the bound: its parent's step to it is then a
+    // frontier step below the bound), rejected.
+    const auto lines = lines_of(c.text);
+    int mutants = 0, rejected = 0;
+    for (std::size_t id = 0; id < c.states; ++id) {
+      const auto f = fields(lines[state_line(lines, id)]);
+      if (f[2] != "e") continue;
+      auto lowered = lines;
+      auto g = f;
+      g[3] = std::to_string(std::stod(g[3]) - 0.5);
+      lowered[state_line(lines, id)] = joined(g);
+      const CertificateVerdict vl = check_text(t.domain, t.problem, text_of(lowered));
+      ++mutants;
+      if (vl.kind == CertificateVerdict::Kind::Rejected && vl.condition == "listed g") ++rejected;
+      if (std::stod(f[3]) >= frontier) continue;
+      auto dropped = lines;
+      auto r = f;
+      r[2] = "r";
+      dropped[state_line(lines, id)] = joined(r);
+      ++mutants;
+      if (check_text(t.domain, t.problem, text_of(dropped)).kind == CertificateVerdict::Kind::Rejected) ++rejected;
+    }
+    CHECK(mutants >= static_cast<int>(std::min<std::uint64_t>(cap, 12)));
+    CHECK(rejected == mutants);
+  }
+}
+
+TEST_CASE("a survey cut off: h (the width short of the goal) lifts the bound; a claim above it is rejected") {
+  const Task t = gps40();
+  const auto full = certificate_of(t.domain, t.problem, "blind");
+  REQUIRE_FALSE(full.text.empty());
+  const double optimum = verify::Rational::fraction("254299", "150").to_double();  // 1695.33
+  const auto c = verify_test::bound_certificate_of(t.domain, t.problem, 40);
+  REQUIRE_FALSE(c.text.empty());
+  const CertificateVerdict v = check_text(t.domain, t.problem, c.binary);
+  INFO(v.summary());
+  REQUIRE(v.kind == CertificateVerdict::Kind::Certified);
+  CHECK(v.goal_bound.find("per unit of 1 * (total_width)") != std::string::npos);
+  // The blind frontier's least g alone, and the bound with h: higher, and still below the optimum.
+  CHECK(v.derived_bound_value > std::stod(c.optimum) + 100.0);
+  CHECK(v.derived_bound_value <= optimum);
+  auto claimed = [&](const std::string& bound) {
+    std::string m = c.text;
+    m.replace(m.find("\nclaim bound " + c.optimum), 13 + c.optimum.size(), "\nclaim bound " + bound);
+    return check_text(t.domain, t.problem, m);
+  };
+  const CertificateVerdict at = claimed(v.derived_bound);
+  CHECK(at.kind == CertificateVerdict::Kind::Certified);
+  CHECK(at.derived_bound == v.derived_bound);
+  const verify::Rational above = verify_test::parse_rational(v.derived_bound) + verify::Rational::fraction("1", "1000");
+  const CertificateVerdict v_above = claimed(above.exact_string());
+  CHECK(v_above.kind == CertificateVerdict::Kind::Rejected);
+  CHECK(v_above.detail.find("< bound") != std::string::npos);
+  CHECK(claimed(full.optimum).kind == CertificateVerdict::Kind::Rejected);
+}
+
 TEST_CASE("1000 random mutants of a grid certificate: every false claim and every lowered g is rejected") {
   const Task t = roads(7, "p6_6");  // optimum 18 (Dijkstra by hand)
   const auto c = certificate_of(t.domain, t.problem);
