@@ -5,6 +5,7 @@ add_library(planner
   application_bounds.cpp
   compiled_task.cpp
   cost_model.cpp
+  goal_rate_heuristic.cpp
   heuristic.cpp
   lazy_search.cpp
   operator_counting.cpp

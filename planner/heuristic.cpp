@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "model/error.hpp"
+#include "planner/goal_rate_heuristic.hpp"
 #include "planner/operator_counting.hpp"
 #include "planner/relaxation_heuristic.hpp"
 
@@ -14,6 +15,7 @@ std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledT
     return std::make_unique<RelaxationHeuristic>(task, kind, offset, interrupt);
   };
   if (name == "blind") return std::make_unique<BlindHeuristic>();
+  if (name == "goalrate") return std::make_unique<GoalRateHeuristic>(task);
   if (name == "hmax") return relaxation(Kind::Max, 0.0);
   if (name == "hadd") return relaxation(Kind::Add, 0.0);
   if (name == "hmrp") return relaxation(Kind::RelaxedPlan, 0.0);
@@ -26,7 +28,7 @@ std::unique_ptr<Heuristic> make_heuristic(std::string_view name, const CompiledT
 }
 
 bool heuristic_admissible(std::string_view name) {
-  if (name == "blind" || name == "hmax" || name == "oc") return true;
+  if (name == "blind" || name == "hmax" || name == "oc" || name == "goalrate") return true;
   const auto names = heuristic_names();
   if (std::find(names.begin(), names.end(), name) != names.end()) return false;
   std::string known;
@@ -35,7 +37,7 @@ bool heuristic_admissible(std::string_view name) {
 }
 
 std::vector<std::string> heuristic_names() {
-  return {"blind", "hmax", "hadd", "hmrp", "hadd1", "hmrp1", "oc"};
+  return {"blind", "hmax", "hadd", "hmrp", "hadd1", "hmrp1", "oc", "goalrate"};
 }
 
 }  // namespace auvplan::planner

@@ -73,7 +73,7 @@ struct PlannerOptions {
   // Its heuristic (admissible): A* order and pruning. Only a blind one logs a complete proof when it exhausts the
   // space (the checker re-checks h = 0 pruning only); stopped, any admissible one logs the claim "bound", whose
   // frontier the checker justifies with its own goal bound (verify/certificate_goal_bound.hpp).
-  std::string_view bound_search_heuristic = "blind";  // a name of make_heuristic (a literal)
+  std::string_view bound_search_heuristic = "goalrate";  // a name of make_heuristic (a literal)
 };
 
 // Throws model::InputError for an unknown heuristic or an inadmissible one where optimality is required.

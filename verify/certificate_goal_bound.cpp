@@ -63,7 +63,52 @@ GroundName name_of(const std::string& text) {
 
 class Analysis {
  public:
-  Analysis(const model::GroundTask& task, const CertificateCosts& costs) : task_(task), costs_(costs) {}
+  Analysis(const model::GroundTask& task, const CertificateCosts& costs) : task_(task), costs_(costs) {
+    lower_bounds();
+  }
+
+  // Lower bounds above 0 of the nonnegative functions (v >= lower_[v] in every reachable state): an inductive set,
+  // from the initial values down: every assignment's value is at least the bound, every increase by a value >= 0, no
+  // decrease or scaling. A function that fails, or a set still moving after a few rounds, falls back to 0 (the sign
+  // analysis's own invariant).
+  void lower_bounds() {
+    for (std::size_t v = 0; v < task_.numeric_variables.size(); ++v) {
+      const auto& init = task_.initial_values[v];
+      if (!init || !costs_.nonnegative.contains(name_of(task_.numeric_variables[v]).name)) continue;
+      const Rational r(*init);
+      if (r.sign() > 0) lower_[static_cast<model::VariableId>(v)] = r;
+    }
+    auto each_effect = [&](auto&& f) {
+      for (const auto& a : task_.actions) {
+        for (const auto& n : a.effects.numeric) f(n);
+        for (const auto& ce : a.conditional_effects)
+          for (const auto& n : ce.effects.numeric) f(n);
+      }
+    };
+    for (int round = 0; round < 8; ++round) {
+      // Each effect judged under this round's bounds (lower_), the new ones collected in `next`.
+      std::map<model::VariableId, Rational> next = lower_;
+      each_effect([&](const model::NumericEffect& n) {
+        const auto it = next.find(n.target);
+        if (it == next.end()) return;
+        const Interval value = range(n.value);
+        std::optional<Rational> keeps;  // the least value the effect can leave
+        if (n.op == model::NumericOp::Assign) {
+          keeps = value.lo;
+        } else if (n.op == model::NumericOp::Increase && value.lo && value.lo->sign() >= 0) {
+          keeps = it->second;
+        }
+        if (!keeps || keeps->sign() <= 0) {
+          next.erase(it);
+        } else if (*keeps < it->second) {
+          it->second = *keeps;
+        }
+      });
+      if (next == lower_) return;
+      lower_ = std::move(next);
+    }
+    lower_.clear();
+  }
 
   // The value's range in every reachable state (variables: [0, inf) when proved >= 0, else unbounded).
   Interval range(const GroundExpression& e) const {
@@ -72,7 +117,9 @@ class Analysis {
         return Interval::point(Rational(e.constant));
       case GroundExpression::Kind::Variable: {
         const std::string& f = name_of(task_.numeric_variables[static_cast<std::size_t>(e.variable)]).name;
-        return costs_.nonnegative.contains(f) ? Interval{Rational(0), std::nullopt} : Interval::all();
+        if (!costs_.nonnegative.contains(f)) return Interval::all();
+        const auto lo = lower_.find(e.variable);
+        return {lo == lower_.end() ? Rational(0) : lo->second, std::nullopt};
       }
       case GroundExpression::Kind::Arithmetic:
         break;
@@ -219,6 +266,7 @@ class Analysis {
  private:
   const model::GroundTask& task_;
   const CertificateCosts& costs_;
+  std::map<model::VariableId, Rational> lower_;
 };
 
 // The turns of the steps that grow c * v (GoalCostBound, header): the atom q, the rate per unit and the least cost

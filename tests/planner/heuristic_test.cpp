@@ -27,7 +27,8 @@ TEST_CASE("heuristics by name declare admissibility") {
   CHECK_FALSE(make_heuristic("hmrp", t)->admissible());
   CHECK(make_heuristic("hmrp", t)->name() == "hmrp");
   CHECK_THROWS_AS(make_heuristic("ff", t), auvplan::model::InputError);
-  CHECK(heuristic_names().size() == 7);
+  CHECK(make_heuristic("goalrate", t)->admissible());
+  CHECK(heuristic_names().size() == 8);
 }
 
 TEST_CASE("initial heuristic values worked out by hand") {

@@ -256,6 +256,7 @@ TEST_CASE("a survey cut off: h (the width short of the goal) lifts the bound; a 
   INFO(v.summary());
   REQUIRE(v.kind == CertificateVerdict::Kind::Certified);
   CHECK(v.goal_bound.find("per unit of 1 * (total_width)") != std::string::npos);
+  CHECK(v.goal_bound.find("taking turns with (can_survey)") != std::string::npos);
   // The blind frontier's least g alone, and the bound with h: higher, and still below the optimum.
   CHECK(v.derived_bound_value > std::stod(c.optimum) + 100.0);
   CHECK(v.derived_bound_value <= optimum);
