@@ -54,8 +54,10 @@ struct VerifyOptions {
 };
 
 nlohmann::json counterexample_json(const verify::Counterexample& c) {
-  nlohmann::json j{{"universe", nlohmann::json::object()}, {"arguments", nlohmann::json::object()},
-                   {"values", nlohmann::json::array()}, {"truncated", c.truncated}};
+  nlohmann::json j{{"universe", nlohmann::json::object()},
+                   {"arguments", nlohmann::json::object()},
+                   {"values", nlohmann::json::array()},
+                   {"truncated", c.truncated}};
   for (const auto& u : c.universes) j["universe"][u.sort] = u.elements;
   for (const auto& a : c.arguments) j["arguments"][a.name] = a.before;
   for (const auto& v : c.values) {
@@ -78,7 +80,8 @@ int run_verify(const VerifyOptions& o) {
   model::SurveyModel survey;
   model::Domain domain;
   if (builtin) {
-    survey = model::survey_model({.deadlock_free = o.deadlock_free, .comm_guard = o.comm_guard,
+    survey = model::survey_model({.deadlock_free = o.deadlock_free,
+                                  .comm_guard = o.comm_guard,
                                   .deadlock_free_repaired = o.deadlock_free_repaired});
     domain = survey.domain;
   } else {
@@ -126,9 +129,12 @@ int run_verify(const VerifyOptions& o) {
   nlohmann::json out;
   if (o.invariants) {
     verify::InvariantFile inv;
-    if (!o.invariants_file.empty()) inv = verify::read_invariants_file(o.invariants_file, domain);
-    else if (builtin) inv = {survey.invariants, survey.assumptions};
-    else throw model::InputError("--invariants needs a FILE for a PDDL domain");
+    if (!o.invariants_file.empty())
+      inv = verify::read_invariants_file(o.invariants_file, domain);
+    else if (builtin)
+      inv = {survey.invariants, survey.assumptions};
+    else
+      throw model::InputError("--invariants needs a FILE for a PDDL domain");
     const verify::ProofOptions options{.timeout_ms = o.timeout_s * 1000};
     std::vector<verify::ObligationResult> results =
         verify::prove_preservation(domain, inv.invariants, inv.assumptions, options);
@@ -139,9 +145,12 @@ int run_verify(const VerifyOptions& o) {
     out["obligations"] = nlohmann::json::array();
     for (const auto& r : results) {
       holds = holds && r.verdict == verify::Verdict::Proven;
-      nlohmann::json j{{"name", r.obligation.name},     {"action", r.obligation.action},
-                       {"result", to_string(r.verdict)}, {"counterexample", nullptr},
-                       {"time_s", r.time_s},             {"vacuous", r.vacuous}};
+      nlohmann::json j{{"name", r.obligation.name},
+                       {"action", r.obligation.action},
+                       {"result", to_string(r.verdict)},
+                       {"counterexample", nullptr},
+                       {"time_s", r.time_s},
+                       {"vacuous", r.vacuous}};
       if (r.verdict == verify::Verdict::Refuted && r.obligation.name != "assumptions/init")
         j["counterexample"] = counterexample_json(r.counterexample);
       if (!r.reason.empty()) j["reason"] = r.reason;
@@ -158,12 +167,11 @@ int run_verify(const VerifyOptions& o) {
   std::optional<model::GroundTask> task;
   if (problem && (o.deadlock || !o.optimality_plan.empty())) task = model::ground(domain, *problem);
   if (o.deadlock) {
-    const verify::DeadlockResult r = verify::find_deadlock(
-        *task, {.bound = o.bound > 0 ? o.bound : 20, .timeout_ms = o.timeout_s * 1000});
+    const verify::DeadlockResult r =
+        verify::find_deadlock(*task, {.bound = o.bound > 0 ? o.bound : 20, .timeout_ms = o.timeout_s * 1000});
     holds = holds && (r.status == verify::DeadlockResult::Status::ProvenFree ||
                       r.status == verify::DeadlockResult::Status::NoneWithinBound);
-    out["deadlock"] = {{"result", to_string(r.status)}, {"bound", r.bound}, {"trace", r.trace},
-                       {"time_s", r.time_s}};
+    out["deadlock"] = {{"result", to_string(r.status)}, {"bound", r.bound}, {"trace", r.trace}, {"time_s", r.time_s}};
     if (r.longest_execution) out["deadlock"]["longest_execution"] = *r.longest_execution;
     if (r.induction_depth) out["deadlock"]["induction_depth"] = *r.induction_depth;
     if (!r.reason.empty()) out["deadlock"]["reason"] = r.reason;
@@ -185,8 +193,8 @@ int run_verify(const VerifyOptions& o) {
       std::cerr << "auvplan: the plan is invalid: " << c.validation.summary() << "\n";
       holds = false;
     }
-    nlohmann::json j{{"result", "unknown"}, {"bound", nullptr}, {"cost", nullptr}, {"plan", c.plan},
-                     {"global", c.global}};
+    nlohmann::json j{
+        {"result", "unknown"}, {"bound", nullptr}, {"cost", nullptr}, {"plan", c.plan}, {"global", c.global}};
     if (c.validation.metric) j["cost"] = c.validation.metric->exact_string();
     if (c.optimality) {
       const verify::OptimalityResult& r = *c.optimality;
@@ -236,15 +244,17 @@ int run_verify(const VerifyOptions& o) {
             "the loss counterexample's original plan");
       if (r.option_cost) check(domain, *problem, r.option_prefix, r.option_plan, "the option's plan");
     }
-    nlohmann::json j{{"result", to_string(r.status)}, {"prefix_bound", r.prefix_bound},
-                     {"suffix_bound", r.suffix_bound}, {"global", r.global}, {"iterations", r.iterations},
-                     {"time_s", r.time_s}};
+    nlohmann::json j{{"result", to_string(r.status)},  {"prefix_bound", r.prefix_bound},
+                     {"suffix_bound", r.suffix_bound}, {"global", r.global},
+                     {"iterations", r.iterations},     {"time_s", r.time_s}};
     if (!r.reason.empty()) j["reason"] = r.reason;
     note(r.reason);
     if (r.status == verify::LossResult::Status::Lost) {
       nlohmann::json values = nlohmann::json::object();
       for (const auto& [name, value] : r.state_values) values[name] = value.exact_string();
-      j["counterexample"] = {{"option_prefix", r.option_prefix}, {"state", r.state_true}, {"values", values},
+      j["counterexample"] = {{"option_prefix", r.option_prefix},
+                             {"state", r.state_true},
+                             {"values", values},
                              {"original_suffix", r.original_suffix},
                              {"original_cost", r.original_cost.exact_string()},
                              {"option_cost", r.option_cost ? nlohmann::json(r.option_cost->exact_string()) : nullptr},
@@ -277,9 +287,9 @@ int run_verify(const VerifyOptions& o) {
     const verify::CertificateVerdict v =
         verify::check_optimality_certificate(domain, *problem, *optimality_certificate, {o.validator_replay});
     holds = holds && v.kind == verify::CertificateVerdict::Kind::Certified;
-    const char* result = v.kind == verify::CertificateVerdict::Kind::Certified   ? "certified"
+    const char* result = v.kind == verify::CertificateVerdict::Kind::Certified  ? "certified"
                          : v.kind == verify::CertificateVerdict::Kind::Rejected ? "rejected"
-                                                                                 : "unsupported";
+                                                                                : "unsupported";
     nlohmann::json j{{"result", result},
                      {"claim", v.claim},
                      {"bound", v.bound.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.bound)},
@@ -292,6 +302,10 @@ int run_verify(const VerifyOptions& o) {
                      {"dominance_comparisons", v.dominance_comparisons},
                      {"time_s", v.time_s},
                      {"failure", nullptr}};
+    if (v.claim == "bound" && v.kind == verify::CertificateVerdict::Kind::Certified) {
+      j["derived_bound"] = v.derived_bound;  // the bound the frontier establishes with the checker's goal bound h
+      j["goal_bound"] = v.goal_bound;
+    }
     if (v.kind == verify::CertificateVerdict::Kind::Rejected)
       j["failure"] = {{"state", v.state >= 0 ? nlohmann::json(v.state) : nlohmann::json(nullptr)},
                       {"line", v.line > 0 ? nlohmann::json(v.line) : nlohmann::json(nullptr)},
@@ -304,9 +318,11 @@ int run_verify(const VerifyOptions& o) {
       std::cout << "certificate " << o.check_certificate << ": " << v.summary() << " (" << v.time_s << " s)\n";
   }
   out.update(limits.report(stopped));
-  if (o.json) std::cout << out.dump(2) << "\n";
-  else if (stopped != Stop::None) std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
-                                            << " limit after " << limits.elapsed_s() << " s\n";
+  if (o.json)
+    std::cout << out.dump(2) << "\n";
+  else if (stopped != Stop::None)
+    std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory") << " limit after "
+              << limits.elapsed_s() << " s\n";
   return holds ? kSuccess : kNo;
 }
 
@@ -319,13 +335,15 @@ void register_verify_command(CLI::App& app, CommandAction& selected) {
   cmd->add_option("domain", options->domain, "PDDL domain file, or 'survey' for the built-in survey domain")
       ->required();
   cmd->add_option("problem", options->problem, "PDDL problem file");
-  CLI::Option* invariants = cmd->add_option("--invariants", options->invariants_file,
-                  "Prove invariants: from FILE ((:invariant NAME COND) / (:assumption NAME COND)), or the survey "
-                  "domain's own")
-      ->expected(0, 1);
+  CLI::Option* invariants =
+      cmd->add_option("--invariants", options->invariants_file,
+                      "Prove invariants: from FILE ((:invariant NAME COND) / (:assumption NAME COND)), or the survey "
+                      "domain's own")
+          ->expected(0, 1);
   cmd->add_flag("--deadlock", options->deadlock, "Search deadlocks from the problem's initial state (BMC)");
-  cmd->add_option("--bound", options->bound, "Steps for --deadlock (default 20) and --optimality (default: the "
-                                             "proven execution-length bound)");
+  cmd->add_option("--bound", options->bound,
+                  "Steps for --deadlock (default 20) and --optimality (default: the "
+                  "proven execution-length bound)");
   cmd->add_option("--optimality", options->optimality_plan, "Certify that PLAN (IPC plan file) is cost-optimal");
   cmd->add_option("--tolerance", options->tolerance, "Cheaper means cheaper by more than this (default 0)");
   cmd->add_option("--certificate", options->certificate, "Write the plan certificate (JSON) to FILE");
