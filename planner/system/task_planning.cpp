@@ -75,7 +75,11 @@ void check_stopped_bound(const model::Domain& domain, const model::Problem& prob
   }
   result.certificate =
       check_claim(domain, problem, task, log, "bound", planner::stopped_bound_text(task, *log.stopped_bound_g));
-  if (result.certificate->result == "certified") result.checked_bound = result.certificate->checked_bound;
+  if (result.certificate->result == "certified" && result.certificate->checked_bound) {
+    result.checked_bound = result.certificate->checked_bound;  // a certified bound: the best one when larger
+    if (task.monotone_cost() && (!result.lower_bound || *result.checked_bound > *result.lower_bound))
+      result.lower_bound = result.checked_bound;
+  }
 }
 
 }  // namespace

@@ -21,8 +21,8 @@ struct TaskPlanResult {
   double cost = 0.0;                    // its metric value as the planner computed it (double arithmetic)
   bool optimal = false;                 // the planner exhausted the space under the plan's cost
   // A lower bound on the metric of every plan: the cost itself when optimal, else the larger of the admissible h-max
-  // at the initial state (planner/heuristic.hpp) and the bound the proving A* reached before it stopped (its least
-  // open g + h); nullopt when the costs are not monotone (then neither bounds anything).
+  // at the initial state (planner/heuristic.hpp), the bound the proving A* reached before it stopped (its least
+  // open g + h) and checked_bound; nullopt when the costs are not monotone (then none bounds anything).
   std::optional<double> lower_bound;
   std::optional<double> hmax_bound;    // the h-max part alone
   std::optional<double> search_bound;  // the proving search's part alone (planner::SearchResult::lower_bound)
