@@ -222,14 +222,26 @@ int run_solve(const SolveOptions& o) {
                                                   : "the certifying search stopped: " +
                                               (proof_log.stopped_by.empty() ? std::string(planner::to_string(r.stopped))
                                                                             : proof_log.stopped_by);
+    // Not proven, but a logging search stopped by a limit: the claim "bound" of what it expanded (the checker
+    // derives the bound its frontier establishes, docs/verification.md "Lower bounds of unfinished searches").
+    const bool lower_bound_only = !why_not.empty() && !has_goal_actions && task.monotone_cost() &&
+                                  !proof_log.complete && proof_log.stopped_bound_g.has_value();
     certificate = {{"file", o.certificate_file},
-                   {"written", why_not.empty()},
+                   {"written", why_not.empty() || lower_bound_only},
+                   {"claim", nullptr},
                    {"states", nullptr},
                    {"certifying_search", proof_log.certifying_search},
                    {"search_time_s", proof_log.search_time_s}};
-    if (why_not.empty()) {
-      const std::string claim = unsolvable ? "unsolvable" : "optimal";
-      const std::string bound = best ? best->cost_exact : "";
+    if (why_not.empty() || lower_bound_only) {
+      const std::string claim = lower_bound_only ? "bound" : unsolvable ? "unsolvable" : "optimal";
+      const std::string bound = lower_bound_only ? planner::stopped_bound_text(task, *proof_log.stopped_bound_g)
+                                : best           ? best->cost_exact
+                                                 : "";
+      certificate["claim"] = claim;
+      if (lower_bound_only) {
+        certificate["bound"] = bound;
+        certificate["reason"] = why_not + "; written: the claim 'bound' (a lower bound only)";
+      }
       const auto format = o.certificate_text ? planner::CertificateFormat::Text : planner::CertificateFormat::Binary;
       if (o.certificate_file == "-") {
         planner::write_optimality_certificate(std::cout, task, proof_log, claim, bound, format);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "model/pddl_writer.hpp"
@@ -63,8 +64,9 @@ TEST_CASE("auvplan verify --loss-check: the repaired option loses nothing and is
 TEST_CASE("auvplan verify --loss-check: bad input exits 2") {
   const std::string problem = handover_file({.deadlock_free = true}, "verify_loss_bad.pddl");
   CHECK(run_auvplan({"verify", "survey", "--deadlock-free", "--loss-check", "survey"}).exit_code == 2);
-  CHECK(run_auvplan({"verify", "survey", problem, "--deadlock-free", "--loss-check", "/no/such/domain.pddl"})
-            .exit_code == 2);
+  CHECK(
+      run_auvplan({"verify", "survey", problem, "--deadlock-free", "--loss-check", "/no/such/domain.pddl"}).exit_code ==
+      2);
   CHECK(run_auvplan({"verify", "survey", problem, "--deadlock-free", "--loss-check"}).exit_code == 2);
 }
 
@@ -141,8 +143,8 @@ TEST_CASE("auvplan verify --check-certificate: certified (exit 0), rejected (exi
   CHECK(rt.out.find("rejected: state ") != std::string::npos);
 
   // Malformed: the error names the file, the line and the field.
-  const std::string bad = temporary_file("cert_roads_bad.cert", std::string(text).replace(text.find("states "), 7,
-                                                                                          "states x"));
+  const std::string bad =
+      temporary_file("cert_roads_bad.cert", std::string(text).replace(text.find("states "), 7, "states x"));
   const auto b = run_auvplan({"verify", domain, problem, "--check-certificate", bad});
   CHECK(b.exit_code == 2);
   CHECK(text.starts_with("auvplan-optimality-certificate 2\n"));  // solve writes version 2
@@ -168,6 +170,52 @@ TEST_CASE("auvplan verify --check-certificate: certified (exit 0), rejected (exi
   const auto w = run_auvplan({"verify", domain, problem, "--check-certificate", v1});
   CHECK(w.exit_code == 0);
   CHECK(w.out.find("certified") != std::string::npos);
+}
+
+TEST_CASE(
+    "auvplan solve --certificate stopped by its time limit writes the claim 'bound'; verify derives the optimum") {
+  // x from 0 to 10^8 by 1 (cost 1) or 2 (cost 3): blind A* cannot finish in 0.5 s; the optimum is 10^8.
+  const std::string domain = temporary_file("cert_far_domain.pddl", R"((define (domain counter) (:requirements :fluents)
+    (:functions (x) (total-cost))
+    (:action inc1 :parameters () :effect (and (increase (x) 1) (increase (total-cost) 1)))
+    (:action inc2 :parameters () :effect (and (increase (x) 2) (increase (total-cost) 3)))))");
+  const std::string problem = temporary_file("cert_far_problem.pddl", R"((define (problem far) (:domain counter)
+    (:init (= (x) 0) (= (total-cost) 0)) (:goal (>= (x) 100000000)) (:metric minimize (total-cost))))");
+  const std::string certificate = temporary_file("cert_far.cert", "");
+  const auto s = run_auvplan({"solve", domain, problem, "--optimal", "--heuristic", "blind", "--time-limit", "0.5",
+                              "--certificate", certificate, "--json"});
+  CAPTURE(s.err);
+  REQUIRE(s.exit_code != 0);  // no plan within the limit
+  const auto sj = nlohmann::json::parse(s.out)["certificate"];
+  CHECK(sj["written"] == true);
+  CHECK(sj["claim"] == "bound");
+  const std::string claimed = sj["bound"].get<std::string>();
+  CHECK(std::stod(claimed) > 0.0);
+  CHECK(std::stod(claimed) < 1e8);  // the least g the search left: far below the optimum
+
+  const auto v = run_auvplan({"verify", domain, problem, "--check-certificate", certificate, "--json"});
+  CAPTURE(v.err);
+  CHECK(v.exit_code == 0);
+  const auto vj = nlohmann::json::parse(v.out)["certificate_check"];
+  CHECK(vj["result"] == "certified");
+  CHECK(vj["claim"] == "bound");
+  // Each frontier state x (g = its cost so far) needs 10^8 - x more, at least 1 per unit: g + h = 10^8 exactly.
+  CHECK(vj["derived_bound"] == "100000000");
+  CHECK(vj["goal_bound"] == "1 per unit of 1 * (x) short of 100000000");
+
+  // The same states claiming one more than that: rejected (exit 1).
+  std::string bytes;
+  {
+    std::ifstream in(certificate, std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::string line = "claim bound " + claimed + "\n";
+  REQUIRE(bytes.find(line) != std::string::npos);
+  bytes.replace(bytes.find(line), line.size(), "claim bound 100000001\n");
+  const std::string raised = temporary_file("cert_far_raised.cert", bytes);
+  const auto r = run_auvplan({"verify", domain, problem, "--check-certificate", raised, "--json"});
+  CHECK(r.exit_code == 1);
+  CHECK(nlohmann::json::parse(r.out)["certificate_check"]["result"] == "rejected");
 }
 
 TEST_CASE("auvplan solve --certificate needs --optimal (exit 2)") {
