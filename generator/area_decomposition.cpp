@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 #include "generator/dubins.hpp"
 
@@ -92,15 +93,72 @@ std::vector<double> edge_headings(const Region& region) {
   return headings;
 }
 
-// A cell's cheapest heading among `headings` in which it stays one cell (its own heading always does).
+// Whether cost a is lower than b: legs that span their strips first, then the track.
+bool cheaper(const CellCost& a, const CellCost& b) {
+  if (a.spans_strips != b.spans_strips) return a.spans_strips;
+  return a.track_m < b.track_m - 1e-6;
+}
+
+// The cells of one outline in one heading seen as one cell: on each band across, from the leftmost of their left
+// sides to the rightmost of their right sides (linear between the band's ends, so it contains them); the outline
+// stays the true one. Legs over it span every part's strip; where its lines cross an obstacle, cell_cost sees it
+// (spans_strips false). Nullopt when the parts leave a gap across.
+std::optional<Cell> spanning_cell(const std::vector<Cell>& parts, const Polygon2& outline) {
+  std::vector<double> levels;
+  for (const Cell& c : parts) {
+    for (const CellSlice& x : c.slices) {
+      levels.push_back(x.t_lo);
+      levels.push_back(x.t_hi);
+    }
+  }
+  std::sort(levels.begin(), levels.end());
+  levels.erase(std::unique(levels.begin(), levels.end(), [](double a, double b) { return b - a <= kEps; }),
+               levels.end());
+  Cell out;
+  out.heading_rad = parts.front().heading_rad;
+  out.outline = outline;
+  for (std::size_t k = 0; k + 1 < levels.size(); ++k) {
+    const double lo = levels[k], hi = levels[k + 1];
+    const double inf = std::numeric_limits<double>::infinity();
+    CellSlice z{lo, hi, inf, inf, -inf, -inf};
+    for (const Cell& c : parts) {
+      for (const CellSlice& x : c.slices) {
+        if (x.t_lo > lo + kEps || x.t_hi < hi - kEps) continue;
+        const auto at = [&x](double lo_v, double hi_v, double t) {
+          return lo_v + (hi_v - lo_v) * (t - x.t_lo) / (x.t_hi - x.t_lo);
+        };
+        z.left_lo = std::min(z.left_lo, at(x.left_lo, x.left_hi, lo));
+        z.left_hi = std::min(z.left_hi, at(x.left_lo, x.left_hi, hi));
+        z.right_lo = std::max(z.right_lo, at(x.right_lo, x.right_hi, lo));
+        z.right_hi = std::max(z.right_hi, at(x.right_lo, x.right_hi, hi));
+      }
+    }
+    if (z.left_lo == inf) return std::nullopt;
+    out.slices.push_back(z);
+  }
+  if (out.slices.empty()) return std::nullopt;
+  return out;
+}
+
+// A cell's cheapest heading among `headings`: one in which it stays one cell (its own heading always does) or,
+// beside obstacles, one over which it is spanned (spanning_cell): a leg direction along an obstacle's edge.
 std::pair<Cell, CellCost> best_heading(const Cell& cell, const std::vector<double>& headings, double spacing_m,
-                                       double turn_radius_m) {
-  std::pair<Cell, CellCost> best{cell, cell_cost(cell, spacing_m, turn_radius_m)};
+                                       double turn_radius_m, const Obstacles& obstacles) {
+  std::pair<Cell, CellCost> best{cell, cell_cost(cell, spacing_m, turn_radius_m, obstacles)};
   for (double h : headings) {
     const std::vector<Cell> again = decompose(SurveyArea{cell.outline, {}}, h);
-    if (again.size() != 1) continue;
-    const CellCost c = cell_cost(again.front(), spacing_m, turn_radius_m);
-    if (c.track_m < best.second.track_m - 1e-6) best = {again.front(), c};
+    if (again.empty()) continue;
+    if (again.size() == 1) {
+      const CellCost c = cell_cost(again.front(), spacing_m, turn_radius_m, obstacles);
+      if (cheaper(c, best.second)) best = {again.front(), c};
+      continue;
+    }
+    // Only where it lets legs span their strips that the cell's own direction cannot.
+    if (obstacles.zones.empty() || best.second.spans_strips) continue;
+    const std::optional<Cell> spanned = spanning_cell(again, cell.outline);
+    if (!spanned) continue;
+    const CellCost c = cell_cost(*spanned, spacing_m, turn_radius_m, obstacles);
+    if (c.spans_strips && cheaper(c, best.second)) best = {*spanned, c};
   }
   return best;
 }
@@ -262,13 +320,14 @@ double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacle
   return run;
 }
 
-}  // namespace
-
-std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
-                               double stand_off_m) {
+// cell_legs, and whether every leg spans its strip of the cell (false when a leg stops short of it before an
+// obstacle: the strip beside and before the obstacle is then not imaged by it).
+std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
+                             bool* spans_strips) {
   std::vector<CellLeg> legs;
   const double spacing = cell.width_m() / n;
   const Point2 u = cell.along();
+  if (spans_strips != nullptr) *spans_strips = true;
   for (int i = 0; i < n; ++i) {
     const double t = cell.t_min() + (i + 0.5) * spacing;
     // From the cell's own interval on the leg's line out to where the strip needs it, then the extension: both
@@ -282,6 +341,15 @@ std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, cons
     double back =
         std::min(wanted_back, free_run_m(a, {-u.x_m, -u.y_m}, wanted_back + stand_off_m, obstacles) - stand_off_m);
     double ahead = std::min(wanted_ahead, free_run_m(b, u, wanted_ahead + stand_off_m, obstacles) - stand_off_m);
+    if (spans_strips != nullptr && (back < on_lo - s_lo - 1e-6 || ahead < s_hi - on_hi - 1e-6)) {
+      *spans_strips = false;
+    }
+    // The leg's own interval crosses no obstacle (it may not, when the cell is a spanning_cell).
+    const double inside = on_hi - on_lo - 2e-3;
+    if (spans_strips != nullptr && inside > 0.0 &&
+        free_run_m(cell.point(on_lo + 1e-3, t), u, inside, obstacles) < inside - 1e-6) {
+      *spans_strips = false;
+    }
     const double room = on_hi - on_lo - 1.0;  // keep at least a metre of leg
     if (back + ahead < -room) {
       const double excess = -room - (back + ahead);
@@ -293,10 +361,19 @@ std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, cons
   return legs;
 }
 
-CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m) {
+}  // namespace
+
+std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
+                               double stand_off_m) {
+  return legs_in(cell, n, extension_m, obstacles, stand_off_m, nullptr);
+}
+
+CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles) {
   CellCost c;
   c.legs = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
-  const std::vector<CellLeg> legs = cell_legs(cell, c.legs, 0.0, {}, 0.0);
+  bool spans = true;
+  const std::vector<CellLeg> legs = legs_in(cell, c.legs, 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
+  c.spans_strips = spans;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     // Flown alternately: leg i from a to b when i is even.
     const bool forward = i % 2 == 0;
@@ -312,22 +389,29 @@ CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m) {
   return c;
 }
 
-Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m) {
+Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m,
+                                const Obstacles& obstacles) {
   const std::vector<double> headings = edge_headings(region);
+  const auto better = [](const Decomposition& a, const Decomposition& b) {
+    return a.short_cells != b.short_cells ? a.short_cells < b.short_cells : a.track_m < b.track_m;
+  };
   Decomposition best;
   best.track_m = std::numeric_limits<double>::infinity();
+  best.short_cells = std::numeric_limits<int>::max();
   for (double h : headings) {
     Decomposition d;
     for (const SurveyArea& piece : region) {
       for (const Cell& c : decompose(piece, h)) {
-        auto [cell, cost] = best_heading(c, headings, spacing_m, turn_radius_m);
+        auto [cell, cost] = best_heading(c, headings, spacing_m, turn_radius_m, obstacles);
         d.cells.push_back(std::move(cell));
         d.track_m += cost.track_m;
+        d.short_cells += cost.spans_strips ? 0 : 1;
       }
     }
-    if (d.track_m < best.track_m) best = std::move(d);
+    if (better(d, best)) best = std::move(d);
   }
-  // Merge neighbours while it pays: the merged cell must be one cell in some heading and cost less than the two.
+  // Merge neighbours while it pays: the merged cell must be one cell in some heading, its legs must span their
+  // strips wherever the two cells' legs did, and it must cost less than the two.
   for (bool merged = true; merged;) {
     merged = false;
     for (std::size_t i = 0; i < best.cells.size() && !merged; ++i) {
@@ -336,14 +420,18 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
         const Region joined =
             join_regions({SurveyArea{best.cells[i].outline, {}}}, {SurveyArea{best.cells[j].outline, {}}});
         if (joined.size() != 1 || !joined.front().holes.empty()) continue;
-        const double apart = cell_cost(best.cells[i], spacing_m, turn_radius_m).track_m +
-                             cell_cost(best.cells[j], spacing_m, turn_radius_m).track_m;
+        const CellCost ci = cell_cost(best.cells[i], spacing_m, turn_radius_m, obstacles),
+                       cj = cell_cost(best.cells[j], spacing_m, turn_radius_m, obstacles);
+        const double apart = ci.track_m + cj.track_m;
+        const bool both_span = ci.spans_strips && cj.spans_strips;
         for (double h : headings) {
           const std::vector<Cell> one = decompose(joined.front(), h);
           if (one.size() != 1) continue;
-          const double together = cell_cost(one.front(), spacing_m, turn_radius_m).track_m;
-          if (together < apart - 1e-6) {
-            best.track_m += together - apart;
+          const CellCost together = cell_cost(one.front(), spacing_m, turn_radius_m, obstacles);
+          if (both_span && !together.spans_strips) continue;
+          if (together.track_m < apart - 1e-6) {
+            best.track_m += together.track_m - apart;
+            best.short_cells += (together.spans_strips ? 0 : 1) - (ci.spans_strips ? 0 : 1) - (cj.spans_strips ? 0 : 1);
             best.cells[i] = one.front();
             best.cells.erase(best.cells.begin() + static_cast<std::ptrdiff_t>(j));
             merged = true;

@@ -67,22 +67,35 @@ struct CellLeg {
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
                                double stand_off_m);
 
+// The no-go zones a cell's legs stop before (grown by their clearance) and how far before them (cell_legs).
+struct Obstacles {
+  Region zones;
+  double stand_off_m = 0.0;
+};
+
 // What a leg direction costs in a cell: legs `spacing_m` apart (the fewest covering the width), their length and
-// the Dubins turns between them (radius turn_radius_m).
+// the Dubins turns between them (radius turn_radius_m); and whether those legs, stopped before the obstacles as
+// cell_legs stops them, still span their strips of the cell (when not, the corner beside the obstacle is imaged by
+// no leg of the cell: a leg direction along the obstacle's edge images it).
 struct CellCost {
   int legs = 0;
   double track_m = 0.0;  // legs + turns
+  bool spans_strips = true;
 };
-CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m);
+CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles = {});
 
 struct Decomposition {
   std::vector<Cell> cells;
   double track_m = 0.0;  // the sum of the cells' costs
+  int short_cells = 0;   // cells whose legs do not span their strips (CellCost::spans_strips)
 };
 
 // The region's cells with a leg direction each: over the directions of the region's edges, the decomposition whose
-// cells, each given the cheapest direction in which it stays one cell, cost least; then neighbouring cells are
-// merged while a merged cell, in its cheapest direction, costs less than the two.
-Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m);
+// cells, each given the cheapest direction in which it stays one cell, have the fewest legs stopped short of their
+// strips by an obstacle, then cost least (a direction whose legs span their strips is preferred to any that does
+// not); then neighbouring cells are merged while a merged cell, in its cheapest direction, costs less than the two
+// and its legs span their strips wherever theirs did.
+Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m,
+                                const Obstacles& obstacles = {});
 
 }  // namespace auvplan::generator

@@ -112,7 +112,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
   const double spacing = std::max(
       0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
   const std::vector<Cell> cells =
-      visiting_order(decompose_by_cost(region, spacing, rho).cells, {m.start.x_m, m.start.y_m});
+      visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, rho}).cells, {m.start.x_m, m.start.y_m});
 
   const int d = m.parameters.decimals;
 

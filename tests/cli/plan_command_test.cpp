@@ -362,11 +362,28 @@ TEST_CASE(
   CHECK(v.exit_code == 0);
 }
 
-TEST_CASE("plan of the wreck example says no plan covers the cells, with the uncovered area") {
+TEST_CASE("plan of the wreck example: validated, covered over the region around the zone, clear of the zone") {
+  // The cells west and east of the wreck get legs along the zone's side (north-south): legs towards it would stop a
+  // turning radius before the grown zone and leave the strips beside it unimaged (3843.24 m^2 before).
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/wreck-600x400.json";
-  const auto r =
-      run_auvplan({"plan", mission, "-o", output_dir("wreck"), "--time-limit", "4", "--model-check", "0", "--json"});
-  CHECK(r.exit_code == 1);
-  CHECK(r.err.find("no plan covers the area's cells in the full model") != std::string::npos);
-  CHECK(r.err.find("m^2 of the region uncovered") != std::string::npos);
+  const std::string dir = output_dir("wreck");
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 6);
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1803.47).epsilon(1e-3));
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["verdict"] == "certified");
+  CHECK(certificate["final_problem"]["valid"] == true);
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
+  // 600 x 400 less the wreck grown by 20 m (the 16-gon sum of a 100 m square).
+  CHECK(certificate["coverage"]["area_m2"].get<double>() == doctest::Approx(220726.96).epsilon(1e-6));
+  CHECK(certificate["no_go"]["zones"] == 1);
+  CHECK(certificate["no_go"]["clear"] == true);
+  CHECK(certificate["no_go"]["samples"].get<int>() > 1000);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CHECK(v.exit_code == 0);
 }

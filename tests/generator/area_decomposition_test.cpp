@@ -103,6 +103,36 @@ TEST_CASE("legs span their strip of the cell and their extension stops at an obs
   CHECK(clear[0].b.x_m == doctest::Approx(140.0));
 }
 
+TEST_CASE("beside an obstacle the cells get legs along its side, which span their strips") {
+  // A 100 m obstacle with chamfered corners in a 400 m square: the cells west and east of it are not monotone
+  // north-south (the chamfers), and legs east-west in them run into it.
+  const Polygon2 zone = {{160, 150}, {240, 150}, {250, 160}, {250, 240},
+                         {240, 250}, {160, 250}, {150, 240}, {150, 160}};
+  const Region region{{kSquare, {zone}}};
+  const Obstacles obstacles{{{zone, {}}}, 10.0};
+  // Legs east-west: the west cell's legs stop 10 m before the obstacle, short of their strips.
+  int short_cells = 0;
+  for (const Cell& c : decompose(region.front(), 0.0)) {
+    const CellCost with = cell_cost(c, 100.0, 10.0, obstacles);
+    CHECK(cell_cost(c, 100.0, 10.0).spans_strips);  // without obstacles nothing stops a leg
+    short_cells += with.spans_strips ? 0 : 1;
+  }
+  CHECK(short_cells == 2);
+  const Decomposition d = decompose_by_cost(region, 100.0, 10.0, obstacles);
+  CHECK(d.short_cells == 0);
+  check_exact_cover(region, d.cells);
+  for (const Cell& c : d.cells) {
+    CHECK(cell_cost(c, 100.0, 10.0, obstacles).spans_strips);
+    // No leg comes into the obstacle's square (sampled every metre).
+    for (const CellLeg& leg : cell_legs(c, cell_cost(c, 100.0, 10.0).legs, 0.0, obstacles.zones, 10.0)) {
+      for (double f = 0.0; f <= 1.0; f += 1.0 / std::ceil(leg.length_m())) {
+        const double x = leg.a.x_m + f * (leg.b.x_m - leg.a.x_m), y = leg.a.y_m + f * (leg.b.y_m - leg.a.y_m);
+        CHECK_FALSE((x > 150.0 && x < 250.0 && y > 150.0 && y < 250.0));
+      }
+    }
+  }
+}
+
 TEST_CASE("the cost chooses the leg direction with the fewer turns") {
   // 1000 m east by 200 m north: legs east-west need 2 legs of spacing 100 m, north-south 10.
   const Region region{{{{0, 0}, {1000, 0}, {1000, 200}, {0, 200}}, {}}};

@@ -3,6 +3,7 @@
 // grown no-go zone.
 #include "generator/cell_survey_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <doctest/doctest.h>
@@ -170,7 +171,25 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
     limited += (ea < 60.0 ? 1 : 0) + (eb < 60.0 ? 1 : 0);
     CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
   }
-  CHECK(limited > 0);  // some legs end at the zone
+  // The cells beside the zone have legs along its sides, not towards it: no leg stops a turning radius before the
+  // zone, and the legs' strips (each its cell's width / legs across, its length along) image the whole region.
+  CHECK(limited == 0);
+  Region strips;
+  for (const LayoutCell& c : layout.cells) {
+    const double half = c.width_m / static_cast<double>(c.legs) / 2.0;
+    const Point2 v{-std::sin(c.heading_rad), std::cos(c.heading_rad)};
+    for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
+      const Point2 a = layout.find_waypoint(layout.legs[i].a)->position,
+                   b = layout.find_waypoint(layout.legs[i].b)->position;
+      Polygon2 r{{a.x_m - half * v.x_m, a.y_m - half * v.y_m},
+                 {b.x_m - half * v.x_m, b.y_m - half * v.y_m},
+                 {b.x_m + half * v.x_m, b.y_m + half * v.y_m},
+                 {a.x_m + half * v.x_m, a.y_m + half * v.y_m}};
+      if ((b.x_m - a.x_m) * v.y_m - (b.y_m - a.y_m) * v.x_m > 0.0) std::reverse(r.begin(), r.end());
+      strips = join_regions(strips, {SurveyArea{r, {}}});
+    }
+  }
+  CHECK(difference_area_m2(surveyed_region(m), strips) < 1e-6);
   double width = 0.0;
   for (const LayoutCell& c : layout.cells) width += c.width_m;
   CHECK(layout.area_width_m == doctest::Approx(width));
