@@ -368,6 +368,12 @@ std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, cons
   return legs_in(cell, n, extension_m, obstacles, stand_off_m, nullptr);
 }
 
+bool legs_span_strips(const Cell& cell, int n, const Obstacles& obstacles) {
+  bool spans = true;
+  legs_in(cell, n, 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
+  return spans;
+}
+
 CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles) {
   CellCost c;
   c.legs = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));

@@ -83,6 +83,9 @@ struct CellCost {
   bool spans_strips = true;
 };
 CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles = {});
+// Whether n legs over the cell (cell_legs, stopped before the obstacles) span their strips and cross no obstacle
+// (a spanning cell's lines may cross one between its parts).
+bool legs_span_strips(const Cell& cell, int n, const Obstacles& obstacles);
 
 struct Decomposition {
   std::vector<Cell> cells;

@@ -16,7 +16,8 @@ namespace auvplan::generator {
 namespace {
 
 constexpr int kMaxLegsPerCell = 400;
-constexpr double kUnlimitedRunM = 1e7;  // an extension limit no along-track 3-sigma reaches
+constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
+constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
 
 double distance(Point2 a, Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -125,15 +126,32 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
     int legs_total = 0;
     for (const Cell& cell : cells) {
       bool cell_covered = false;
-      for (int n = 1; n <= kMaxLegsPerCell && !cell_covered; ++n) {
+      const Point2 at{f.pose.x_m, f.pose.y_m};
+      // The least number of legs that covers the cell; of it and a few more, the first whose legs span their strips
+      // and cross no no-go zone (a spanning cell's lines may cross one between its parts), if any does; else the
+      // least (the coverage and no-go checks then report its gaps).
+      int first_covering = 0, chosen = 0;
+      for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        const std::vector<CellLeg> legs = ordered_legs(cell, n, {f.pose.x_m, f.pose.y_m}, obstacles, rho);
-        const double width = fly(legs, trial, m, fixes);
+        const double width = fly(ordered_legs(cell, n, at, obstacles, rho), trial, m, fixes);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
+        if (first_covering == 0) first_covering = n;
+        if (legs_span_strips(cell, n, {obstacles, rho})) {
+          chosen = n;
+          break;
+        }
+        if (n >= first_covering + kMoreLegsForClearance) break;
+      }
+      if (chosen == 0) chosen = first_covering;
+      if (chosen > 0) {
+        const int n = chosen;
+        Flight trial = f;
+        const std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho);
+        fly(legs, trial, m, fixes);
         cell_covered = true;
         std::vector<CellLeg> runs;
-        ordered_legs(cell, n, {f.pose.x_m, f.pose.y_m}, obstacles, rho, &runs);
+        ordered_legs(cell, n, at, obstacles, rho, &runs);
         layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
         for (std::size_t i = 0; i < legs.size(); ++i) {
           // As the rectangle's legs (transit_planner.hpp, the lawnmower's own moves): leg k is entered at its "a"

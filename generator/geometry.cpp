@@ -1,6 +1,8 @@
 #include "generator/geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -129,6 +131,32 @@ bool strictly_inside(const Polygon2& outer, const Polygon2& inner) {
     }
   }
   return true;
+}
+
+std::optional<std::pair<double, double>> strip_extent(const Polygon2& polygon, Point2 along, Point2 across, double t_lo,
+                                                      double t_hi) {
+  const auto dot = [](Point2 a, Point2 b) { return a.x_m * b.x_m + a.y_m * b.y_m; };
+  std::optional<std::pair<double, double>> out;
+  const auto add = [&out](double s) {
+    out = out ? std::pair{std::min(out->first, s), std::max(out->second, s)} : std::pair{s, s};
+  };
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Point2 p = polygon[i], q = polygon[(i + 1) % polygon.size()];
+    const double tp = dot(p, across), tq = dot(q, across), sp = dot(p, along), sq = dot(q, along);
+    // The edge's part with t in [t_lo, t_hi], as a parameter interval [f0, f1] of p -> q.
+    double f0 = 0.0, f1 = 1.0;
+    if (std::abs(tq - tp) < 1e-12) {
+      if (tp < t_lo || tp > t_hi) continue;
+    } else {
+      const double fa = (t_lo - tp) / (tq - tp), fb = (t_hi - tp) / (tq - tp);
+      f0 = std::max(f0, std::min(fa, fb));
+      f1 = std::min(f1, std::max(fa, fb));
+      if (f0 > f1) continue;
+    }
+    add(sp + f0 * (sq - sp));
+    add(sp + f1 * (sq - sp));
+  }
+  return out;
 }
 
 }  // namespace auvplan::generator

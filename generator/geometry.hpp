@@ -22,5 +22,9 @@ double distance_to_boundary_m(const Polygon2& polygon, Point2 p);
 double distance_to_polygon_m(const Polygon2& polygon, Point2 p);
 // Whether `inner` lies strictly inside `outer`: every vertex in its interior and no edges meeting.
 bool strictly_inside(const Polygon2& outer, const Polygon2& inner);
+// The extent along unit `along` of the part of `polygon` whose coordinate along unit `across` lies in [t_lo, t_hi]
+// (the interval a leg across at [t_lo, t_hi] must span to image the polygon's strip); nullopt if that part is empty.
+std::optional<std::pair<double, double>> strip_extent(const Polygon2& polygon, Point2 along, Point2 across, double t_lo,
+                                                      double t_hi);
 
 }  // namespace auvplan::generator

@@ -61,6 +61,8 @@ model::SurveyProblemData problem_data(const SurveyLayout& layout, const Mission&
     p.comm_radii.push_back({c.name, down(c.radius_m)});
   }
   p.require_data_handover = m.data_per_leg_bytes > 0.0;
+  // Cells: each cell's legs cover that cell only, so every leg is asked for (the width sum counts all cells).
+  p.require_every_leg = !layout.cells.empty();
   return p;
 }
 

@@ -142,6 +142,9 @@ Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions&
 
   Cond goal = options.lanes ? lane_goal(data) : Cond(fluent("total_width") >= fluent("area_width"));
   if (data.require_data_handover) goal = goal && fluent("total_data") <= 0;
+  if (data.require_every_leg && options.has_survey() && !options.lanes) {
+    for (const std::string& w : leg_ends) goal = goal && !atom("has_survey", {w});
+  }
   p.goal(goal);
   p.minimize(fluent("total_time"));
   return p.build();

@@ -70,10 +70,15 @@ struct SurveyProblemData {
   std::vector<AreaValue> bit_rates;   // byte/s per communication area
   std::vector<AreaValue> comm_radii;  // m per communication area (used with comm_guard)
   bool require_data_handover = true;  // goal (<= (total_data) 0), as in the thesis
+  // Issue 16 (cells): every leg is needed for its own cell (the width sum alone let a plan skip a wide cell's legs
+  // while narrow cells' legs credited more than their width): the goal adds (not (has_survey ?wp)) at every leg
+  // end. Only with options.has_survey() and without lanes (whose goal already names every leg).
+  bool require_every_leg = false;
 };
 
 // The problem in the domain's vocabulary: init facts, numeric values, goal (>= total_width area_width) and
-// (<= total_data 0), metric minimize total_time. With options.has_survey() every leg end gets (has_survey ?wp).
+// (<= total_data 0), metric minimize total_time. With options.has_survey() every leg end gets (has_survey ?wp), and
+// with require_every_leg the goal asks for (not (has_survey ?wp)) at each.
 Problem survey_problem(const SurveyProblemData& data, const SurveyDomainOptions& options = {});
 
 }  // namespace auvplan::model

@@ -7,7 +7,9 @@
 
 #include "generator/comm_planner.hpp"
 #include "generator/dubins.hpp"
+#include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/problem_generator.hpp"
 #include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
@@ -474,9 +476,11 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   struct CellLegState {
     const generator::Leg* leg = nullptr;
     std::size_t cell = 0;
-    Point2 a, b;  // current ends (moved across only)
+    Point2 a, b;  // current ends: moved across, and clipped along to the part of the cell it covers
     double shift = 0.0;
-    double run_in = 0.0, run_out = 0.0;  // at the entry and exit ends of its visit
+    double run_in = 0.0, run_out = 0.0;   // at the entry and exit ends of its visit
+    double limit_a = 0.0, limit_b = 0.0;  // how far it may run on beyond a and b (before a no-go zone)
+    double growth_m = 0.0;                // its growth over its length
     int visit = -1;
   };
   std::vector<CellLegState> state(n_legs);
@@ -487,6 +491,9 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
     state[k].leg = &base.legs[static_cast<std::size_t>(bl)];
     state[k].a = base.find_waypoint(state[k].leg->a)->position;
     state[k].b = base.find_waypoint(state[k].leg->b)->position;
+    state[k].limit_a = limit(state[k].leg->a);
+    state[k].limit_b = limit(state[k].leg->b);
+    state[k].growth_m = state[k].leg->uncertainty_m;
     for (std::size_t c = 0; c < base.cells.size(); ++c) {
       const auto& cell = base.cells[c];
       if (static_cast<std::size_t>(bl) >= cell.first_leg && static_cast<std::size_t>(bl) < cell.first_leg + cell.legs)
@@ -527,7 +534,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       p.moves.push_back(std::move(f));
       p.leg_u.push_back(u);
       if (v.surveyed) {
-        u += up(ls.leg->uncertainty_m);
+        u += up(ls.growth_m);
         data += leg_data;
         extra = g * (ls.run_in + ls.run_out);
         pose = pose_at(exit, entry, exit, ls.run_out);
@@ -544,7 +551,35 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   const auto band = [&](std::size_t k, const Pass& p) {
     const int vi = state[k].visit;
     if (vi < 0 || !plan.visits[static_cast<std::size_t>(vi)].surveyed) return 0.0;
-    return r - p.leg_u[static_cast<std::size_t>(vi)] - up(state[k].leg->uncertainty_m);
+    return r - p.leg_u[static_cast<std::size_t>(vi)] - up(state[k].growth_m);
+  };
+
+  // Whether a leg from a to b, run on by run_a before a and run_b beyond b, comes into a grown no-go zone (sampled
+  // every metre, as the certificate's check).
+  const generator::NoGoCheck zones(m);
+  const auto enters = [&zones](Point2 a, Point2 b, double run_a, double run_b) {
+    if (zones.empty()) return false;
+    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    if (l <= 0.0) return zones.inside(a);
+    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
+    const double total = l + run_a + run_b;
+    const int n = static_cast<int>(std::ceil(total));
+    for (int i = 0; i <= n; ++i) {
+      const double s = -run_a + total * static_cast<double>(i) / static_cast<double>(std::max(n, 1));
+      if (zones.inside({a.x_m + s * u.x_m, a.y_m + s * u.y_m})) return true;
+    }
+    return false;
+  };
+  // A leg as the layout has it.
+  const auto unpacked = [&](const CellLegState& ls) {
+    CellLegState x = ls;
+    x.shift = 0.0;
+    x.a = base.find_waypoint(ls.leg->a)->position;
+    x.b = base.find_waypoint(ls.leg->b)->position;
+    x.limit_a = limit(ls.leg->a);
+    x.limit_b = limit(ls.leg->b);
+    x.growth_m = ls.leg->uncertainty_m;
+    return x;
   };
 
   Realisation out;
@@ -557,8 +592,8 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       if (ls.visit < 0) continue;
       const Visit& v = plan.visits[static_cast<std::size_t>(ls.visit)];
       const double u0 = pass.leg_u[static_cast<std::size_t>(ls.visit)];
-      const double in = std::min(u0, limit(v.forward ? ls.leg->a : ls.leg->b));
-      const double run_out = std::min(u0, limit(v.forward ? ls.leg->b : ls.leg->a));
+      const double in = std::min(u0, v.forward ? ls.limit_a : ls.limit_b);
+      const double run_out = std::min(u0, v.forward ? ls.limit_b : ls.limit_a);
       change = std::max({change, std::abs(in - ls.run_in), std::abs(run_out - ls.run_out)});
       ls.run_in = in;
       ls.run_out = run_out;
@@ -584,18 +619,76 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       const double extra = sum - (t_hi - t_lo);
       if (extra < 0.0) continue;  // the bands cannot cover the cell: the legs stay (the coverage check says so)
       const double margin = extra / static_cast<double>(surveyed.size() + 1);
+      // Each band covers its leg's share of the cell across: neighbouring bands overlap, and the share ends at the
+      // layout's own boundary between the two legs (midway between their equidistant positions) where it lies in
+      // the overlap, else at the overlap's nearer end.
+      std::vector<double> centre(surveyed.size()), share_lo(surveyed.size()), share_hi(surveyed.size());
       double edge = t_lo - margin;  // where the next band starts
-      for (std::size_t k : surveyed) {
-        const double b = band(k, pass) - unit;
-        const double centre = edge + b / 2.0;
-        const double shift = centre - state[k].leg->across_m;
-        change = std::max(change, std::abs(shift - state[k].shift));
-        state[k].shift = shift;
-        const Point2 a0 = base.find_waypoint(state[k].leg->a)->position;
-        const Point2 b0 = base.find_waypoint(state[k].leg->b)->position;
-        state[k].a = {a0.x_m + shift * across.x_m, a0.y_m + shift * across.y_m};
-        state[k].b = {b0.x_m + shift * across.x_m, b0.y_m + shift * across.y_m};
-        edge += b - margin;
+      for (std::size_t i = 0; i < surveyed.size(); ++i) {
+        const double b = band(surveyed[i], pass) - unit;
+        centre[i] = edge + b / 2.0;
+        share_lo[i] = i == 0 ? t_lo : share_hi[i - 1];
+        const double next_edge = edge + b - margin;
+        if (i + 1 < surveyed.size()) {
+          const double layout_boundary =
+              (state[surveyed[i]].leg->across_m + state[surveyed[i + 1]].leg->across_m) / 2.0;
+          share_hi[i] = std::clamp(layout_boundary, next_edge, edge + b);
+        } else {
+          share_hi[i] = t_hi;
+        }
+        edge = next_edge;
+      }
+      const Point2 along{std::cos(cell.heading_rad), std::sin(cell.heading_rad)};
+      const auto dot = [](Point2 p, Point2 q) { return p.x_m * q.x_m + p.y_m * q.y_m; };
+      std::vector<CellLegState> packed;
+      bool clear = true;
+      for (std::size_t i = 0; i < surveyed.size(); ++i) {
+        CellLegState ls = state[surveyed[i]];
+        const double shift = centre[i] - ls.leg->across_m;
+        const Point2 a0 = base.find_waypoint(ls.leg->a)->position;
+        const Point2 b0 = base.find_waypoint(ls.leg->b)->position;
+        // Along: the leg spans the cell over its share (a share only touching a part of the cell at its edge does
+        // not image it), never further than its ends may run on before a no-go zone, and keeps a metre at least.
+        const double sa0 = dot(a0, along), sb0 = dot(b0, along);
+        double sa = sa0, sb = sb0;
+        double limit_a = limit(ls.leg->a), limit_b = limit(ls.leg->b);
+        const auto span = generator::strip_extent(cell.outline, along, across, share_lo[i] + 1e-6, share_hi[i] - 1e-6);
+        if (span && share_hi[i] - share_lo[i] > 2e-6) {
+          const bool a_low = sa0 <= sb0;
+          const double want_a = a_low ? span->first : span->second, want_b = a_low ? span->second : span->first;
+          // How much further each end goes out (negative: drawn in).
+          const double out_a = a_low ? sa0 - want_a : want_a - sa0, out_b = a_low ? want_b - sb0 : sb0 - want_b;
+          const double go_a = std::min(out_a, limit_a), go_b = std::min(out_b, limit_b);
+          if (std::abs(sb0 - sa0) + go_a + go_b > 1.0) {
+            sa = a_low ? sa0 - go_a : sa0 + go_a;
+            sb = a_low ? sb0 + go_b : sb0 - go_b;
+            limit_a -= go_a;
+            limit_b -= go_b;
+          }
+        }
+        const double t = dot(a0, across) + shift;
+        const Point2 a{sa * along.x_m + t * across.x_m, sa * along.y_m + t * across.y_m};
+        const Point2 b{sb * along.x_m + t * across.x_m, sb * along.y_m + t * across.y_m};
+        ls.shift = shift;
+        ls.a = a;
+        ls.b = b;
+        ls.limit_a = limit_a;
+        ls.limit_b = limit_b;
+        ls.growth_m = g * std::abs(sb - sa);
+        // Moved across, a leg beside a no-go zone may cut into it, with its runs (up to u at either end).
+        const double u0 = ls.visit >= 0 ? pass.leg_u[static_cast<std::size_t>(ls.visit)] : 0.0;
+        clear = clear && !enters(a, b, std::min(u0, limit_a), std::min(u0, limit_b));
+        packed.push_back(ls);
+      }
+      // Packed legs that would enter a zone: the cell keeps the layout's equidistant legs (the coverage check then
+      // says whether their bands cover it).
+      for (std::size_t i = 0; i < surveyed.size(); ++i) {
+        CellLegState& ls = state[surveyed[i]];
+        const CellLegState next = clear ? packed[i] : unpacked(ls);
+        change =
+            std::max({change, std::abs(next.shift - ls.shift), std::hypot(next.a.x_m - ls.a.x_m, next.a.y_m - ls.a.y_m),
+                      std::hypot(next.b.x_m - ls.b.x_m, next.b.y_m - ls.b.y_m)});
+        ls = next;
       }
     }
     out.fixed_point_iterations = iteration;
@@ -620,8 +713,17 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       if (w.name == state[k].leg->b) w.position = state[k].b;
     }
     for (generator::Leg& l : out.layout.legs) {
-      if (l.a == state[k].leg->a) l.across_m = state[k].leg->across_m + state[k].shift;
+      if (l.a != state[k].leg->a) continue;
+      l.across_m = state[k].leg->across_m + state[k].shift;
+      l.length_m = std::hypot(state[k].b.x_m - state[k].a.x_m, state[k].b.y_m - state[k].a.y_m);
+      l.uncertainty_m = state[k].growth_m;
     }
+    out.layout.extension_limit_m[state[k].leg->a] = state[k].limit_a;
+    out.layout.extension_limit_m[state[k].leg->b] = state[k].limit_b;
+    out.layout.leg_length_m = k == 0 ? 0.0 : out.layout.leg_length_m;
+    out.layout.leg_length_m =
+        std::max(out.layout.leg_length_m, std::hypot(state[k].b.x_m - state[k].a.x_m, state[k].b.y_m - state[k].a.y_m));
+    out.layout.uncertainty_survey_m = g * out.layout.leg_length_m;
     RealisedLeg leg;
     leg.leg = static_cast<int>(k);
     leg.a = state[k].leg->a;

@@ -30,7 +30,7 @@ TEST_CASE("self-intersections are found with their edge indices") {
   REQUIRE(bowtie);
   CHECK(bowtie->first == 0);
   CHECK(bowtie->second == 2);
-  CHECK(first_self_intersection({{0, 0}, {10, 0}, {5, 0}, {5, 5}}));  // folds back on itself
+  CHECK(first_self_intersection({{0, 0}, {10, 0}, {5, 0}, {5, 5}}));    // folds back on itself
   CHECK(first_self_intersection({{0, 0}, {10, 0}, {10, 0}, {0, 10}}));  // repeated vertex
 }
 
@@ -47,6 +47,25 @@ TEST_CASE("centroid, containment and distance to the border") {
   const Point2 lc = centroid(l);
   CHECK(lc.x_m == doctest::Approx((200 * 5.0 + 100 * 15.0) / 300.0));
   CHECK(lc.y_m == doctest::Approx((200 * 10.0 + 100 * 5.0) / 300.0));
+}
+
+TEST_CASE("the extent along of a polygon's strip across, for legs clipped to their share of a cell") {
+  // A right triangle (0,0) (100,0) (0,100): along x, across y; at across y the triangle spans x in [0, 100 - y].
+  const Polygon2 triangle{{0, 0}, {100, 0}, {0, 100}};
+  const Point2 along{1, 0}, across{0, 1};
+  const auto low = strip_extent(triangle, along, across, 20.0, 40.0);
+  REQUIRE(low);
+  CHECK(low->first == doctest::Approx(0.0));
+  CHECK(low->second == doctest::Approx(80.0));  // the strip's widest place, at y = 20
+  const auto high = strip_extent(triangle, along, across, 60.0, 80.0);
+  REQUIRE(high);
+  CHECK(high->second == doctest::Approx(40.0));
+  CHECK_FALSE(strip_extent(triangle, along, across, 120.0, 130.0));  // beyond it
+  // Turned by 90 degrees (along y, across -x): the same triangle spans y in [0, 100 - x] at x.
+  const auto turned = strip_extent(triangle, {0, 1}, {-1, 0}, -30.0, -10.0);
+  REQUIRE(turned);
+  CHECK(turned->first == doctest::Approx(0.0));
+  CHECK(turned->second == doctest::Approx(90.0));
 }
 
 }  // namespace

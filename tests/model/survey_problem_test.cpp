@@ -5,6 +5,9 @@
 #include <optional>
 #include <string>
 
+#include "model/pddl_writer.hpp"
+#include "model/survey_domain_variant.hpp"
+
 using namespace auvplan::model;
 
 namespace {
@@ -54,4 +57,24 @@ TEST_CASE("without per_leg, the one leg_length and uncertainty_survey of appendi
   CHECK(value(p, "leg_length", {}) == Number::parse("890"));
   CHECK(value(p, "uncertainty_survey", {}) == Number::parse("3.56"));
   CHECK_FALSE(value(p, "leg_length", {"wp0", "wp1"}).has_value());
+}
+
+TEST_CASE("require_every_leg (cells): the goal asks for every leg end's has_survey gone, only where it exists") {
+  SurveyProblemData d = two_legs();
+  const SurveyDomainOptions repaired = domain_options(SurveyDomainVariant::Repaired).with_navigation_model();
+  REQUIRE(repaired.has_survey());
+  const auto goal = [](const SurveyProblemData& data, const SurveyDomainOptions& o) {
+    return to_pddl(survey_problem(data, o).goal);
+  };
+  CHECK(goal(d, repaired).find("has_survey") == std::string::npos);  // off: the width sum alone
+  d.require_every_leg = true;
+  const std::string with = goal(d, repaired);
+  for (const char* w : {"wp0", "wp1", "wp2", "wp3"}) {
+    CAPTURE(w);
+    CHECK(with.find(std::string("(not (has_survey ") + w + "))") != std::string::npos);
+  }
+  CHECK(with.find("(has_survey start)") == std::string::npos);  // not a leg end
+  CHECK(with.find("(>= (total_width) (area_width))") != std::string::npos);
+  // Without has_survey (appendix B's domain) there is nothing to ask for: the width sum only.
+  CHECK(goal(d, SurveyDomainOptions{}.with_navigation_model()).find("has_survey") == std::string::npos);
 }
