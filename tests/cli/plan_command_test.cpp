@@ -387,3 +387,27 @@ TEST_CASE("plan of the wreck example: validated, covered over the region around 
   const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
   CHECK(v.exit_code == 0);
 }
+
+TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
+  // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
+  // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone.
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-holes-zone.json";
+  const std::string dir = output_dir("random-area");
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 13);  // every leg of the generated layout
+  CHECK(summary["actions"]["survey"] == 13);
+  const double lower_bound = summary["optimality"]["task_plans"][0]["lower_bound"].get<double>();
+  CHECK(summary["operation_time_s"].get<double>() >= lower_bound);
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["final_problem"]["valid"] == true);
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
+  CHECK(certificate["no_go"]["zones"] == 1);
+  CHECK(certificate["no_go"]["clear"] == true);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CHECK(v.exit_code == 0);
+}
