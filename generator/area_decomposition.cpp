@@ -7,9 +7,12 @@
 #include <optional>
 
 #include "generator/dubins.hpp"
+#include "generator/geometry.hpp"
 
 namespace auvplan::generator {
 namespace {
+
+bool lines_clear(const Cell& cell, const Region& obstacles);
 
 constexpr double kEps = 1e-7;  // metres: thinner bands and shorter overlaps are degenerate
 
@@ -138,6 +141,28 @@ std::optional<Cell> spanning_cell(const std::vector<Cell>& parts, const Polygon2
   }
   if (out.slices.empty()) return std::nullopt;
   return out;
+}
+
+// A rough length of the moves between cells: visited nearest first by their centroids, from the first.
+double between_cells_m(const std::vector<Cell>& cells) {
+  std::vector<Point2> left;
+  for (const Cell& c : cells) left.push_back(centroid(c.outline));
+  double total = 0.0;
+  if (left.empty()) return total;
+  Point2 at = left.front();
+  left.erase(left.begin());
+  while (!left.empty()) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < left.size(); ++i) {
+      if (std::hypot(left[i].x_m - at.x_m, left[i].y_m - at.y_m) <
+          std::hypot(left[best].x_m - at.x_m, left[best].y_m - at.y_m))
+        best = i;
+    }
+    total += std::hypot(left[best].x_m - at.x_m, left[best].y_m - at.y_m);
+    at = left[best];
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+  return total;
 }
 
 // A cell's cheapest heading among `headings`: one in which it stays one cell (its own heading always does) or,
@@ -361,6 +386,23 @@ std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const 
   return legs;
 }
 
+// Whether every line across the cell (every metre, and at both sides) crosses no obstacle between the cell's ends
+// on it: a spanning cell's lines may, between its parts, whatever the number of legs. Asked of a piece's sweep
+// (wide: some leg would meet the zone); a cell spanned beside a zone (the wreck's rounded corners) is only asked
+// that its legs cross none (cell_cost, and the cell planner's leg count).
+bool lines_clear(const Cell& cell, const Region& obstacles) {
+  if (obstacles.empty()) return true;
+  const Point2 u = cell.along();
+  const int steps = std::max(1, static_cast<int>(std::ceil(cell.width_m())));
+  for (int i = 0; i <= steps; ++i) {
+    const double t = cell.t_min() + cell.width_m() * static_cast<double>(i) / static_cast<double>(steps);
+    const auto [lo, hi] = cell.leg_span(t, 0.0);
+    const double inside = hi - lo - 2e-3;
+    if (inside > 0.0 && free_run_m(cell.point(lo + 1e-3, t), u, inside, obstacles) < inside - 1e-6) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
@@ -406,15 +448,34 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
   best.short_cells = std::numeric_limits<int>::max();
   for (double h : headings) {
     Decomposition d;
+    // And one sweep per piece in this heading: its cells spanned as one (spanning_cell), the legs running over its
+    // holes, as the bounding rectangle's do but clipped to the piece (lines that cross a no-go zone are short).
+    Decomposition sweep;
     for (const SurveyArea& piece : region) {
-      for (const Cell& c : decompose(piece, h)) {
+      const std::vector<Cell> parts = decompose(piece, h);
+      for (const Cell& c : parts) {
         auto [cell, cost] = best_heading(c, headings, spacing_m, turn_radius_m, obstacles);
         d.cells.push_back(std::move(cell));
         d.track_m += cost.track_m;
         d.short_cells += cost.spans_strips ? 0 : 1;
       }
+      std::optional<Cell> one =
+          parts.size() == 1 ? std::optional<Cell>(parts.front()) : spanning_cell(parts, piece.outline);
+      if (!one || sweep.short_cells < 0 || (parts.size() > 1 && !lines_clear(*one, obstacles.zones))) {
+        sweep.short_cells = -1;  // no sweep of this piece: not a candidate
+        continue;
+      }
+      const CellCost cost = cell_cost(*one, spacing_m, turn_radius_m, obstacles);
+      sweep.cells.push_back(std::move(*one));
+      sweep.track_m += cost.track_m;
+      sweep.short_cells += cost.spans_strips ? 0 : 1;
     }
+    d.track_m += between_cells_m(d.cells);
     if (better(d, best)) best = std::move(d);
+    if (sweep.short_cells >= 0) {
+      sweep.track_m += between_cells_m(sweep.cells);
+      if (better(sweep, best)) best = std::move(sweep);
+    }
   }
   // Merge neighbours while it pays: the merged cell must be one cell in some heading, its legs must span their
   // strips wherever the two cells' legs did, and it must cost less than the two.

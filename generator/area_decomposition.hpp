@@ -89,7 +89,7 @@ bool legs_span_strips(const Cell& cell, int n, const Obstacles& obstacles);
 
 struct Decomposition {
   std::vector<Cell> cells;
-  double track_m = 0.0;  // the sum of the cells' costs
+  double track_m = 0.0;  // the sum of the cells' costs and the centroid distances between them (nearest first)
   int short_cells = 0;   // cells whose legs do not span their strips (CellCost::spans_strips)
 };
 
@@ -97,7 +97,9 @@ struct Decomposition {
 // cells, each given the cheapest direction in which it stays one cell, have the fewest legs stopped short of their
 // strips by an obstacle, then cost least (a direction whose legs span their strips is preferred to any that does
 // not); then neighbouring cells are merged while a merged cell, in its cheapest direction, costs less than the two
-// and its legs span their strips wherever theirs did.
+// and its legs span their strips wherever theirs did. Each heading also offers one sweep per piece (its cells
+// spanned as one, the legs over its holes: the bounding rectangle's sweep clipped to the piece), compared the same
+// way; the moves between cells count by their centroids' distances, nearest first.
 Decomposition decompose_by_cost(const Region& region, double spacing_m, double turn_radius_m,
                                 const Obstacles& obstacles = {});
 

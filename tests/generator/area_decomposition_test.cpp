@@ -133,6 +133,25 @@ TEST_CASE("beside an obstacle the cells get legs along its side, which span thei
   }
 }
 
+TEST_CASE("an area with a hole is swept as one cell whose legs run over the hole, when that costs less") {
+  // The 400 m square with a 100 m hole: its boustrophedon cells (4, with moves between them) cost more than one sweep
+  // of the square, whose legs cross the hole (a hole is only not surveyed; nothing forbids flying over it).
+  const Region region{{kSquare, {kMiddle}}};
+  REQUIRE(decompose(region.front(), 0.0).size() == 4);
+  const Decomposition d = decompose_by_cost(region, 100.0, 10.0);
+  REQUIRE(d.cells.size() == 1);
+  const Cell& sweep = d.cells.front();
+  CHECK(sweep.width_m() == doctest::Approx(400.0));
+  CHECK(difference_area_m2(region, cells_region(d.cells)) == doctest::Approx(0.0).scale(1));  // covers the region
+  // Its legs span the square at every across position (4 legs at spacing 100: 4 x 400 m and 3 turns).
+  const std::vector<CellLeg> legs = cell_legs(sweep, 4, 0.0, {}, 0.0);
+  for (const CellLeg& leg : legs) CHECK(leg.length_m() == doctest::Approx(400.0));
+  CHECK(d.track_m == doctest::Approx(cell_cost(sweep, 100.0, 10.0).track_m));
+  // A no-go zone in the middle instead: legs may not cross it, so the sweep is no candidate.
+  const Decomposition with_zone = decompose_by_cost(region, 100.0, 10.0, {{{kMiddle, {}}}, 10.0});
+  CHECK(with_zone.cells.size() > 1);
+}
+
 TEST_CASE("the cost chooses the leg direction with the fewer turns") {
   // 1000 m east by 200 m north: legs east-west need 2 legs of spacing 100 m, north-south 10.
   const Region region{{{{0, 0}, {1000, 0}, {1000, 200}, {0, 200}}, {}}};
