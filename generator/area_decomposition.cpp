@@ -12,8 +12,6 @@
 namespace auvplan::generator {
 namespace {
 
-bool lines_clear(const Cell& cell, const Region& obstacles);
-
 constexpr double kEps = 1e-7;  // metres: thinner bands and shorter overlaps are degenerate
 
 double dot(Point2 a, Point2 b) {
@@ -141,6 +139,17 @@ std::optional<Cell> spanning_cell(const std::vector<Cell>& parts, const Polygon2
   }
   if (out.slices.empty()) return std::nullopt;
   return out;
+}
+
+// Whether the legs of a piece's sweep cross no zone at the cost's leg count, one fewer and up to 3 more (the cell
+// planner's count lies there as a rule: its spacing is the cost's less the growth).
+bool legs_clear_near(const Cell& cell, double spacing_m, const Obstacles& obstacles) {
+  if (obstacles.zones.empty()) return true;
+  const int n = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
+  for (int k = std::max(1, n - 1); k <= n + 3; ++k) {
+    if (!legs_span_strips(cell, k, obstacles)) return false;
+  }
+  return true;
 }
 
 // A rough length of the moves between cells: visited nearest first by their centroids, from the first.
@@ -386,23 +395,6 @@ std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const 
   return legs;
 }
 
-// Whether every line across the cell (every metre, and at both sides) crosses no obstacle between the cell's ends
-// on it: a spanning cell's lines may, between its parts, whatever the number of legs. Asked of a piece's sweep
-// (wide: some leg would meet the zone); a cell spanned beside a zone (the wreck's rounded corners) is only asked
-// that its legs cross none (cell_cost, and the cell planner's leg count).
-bool lines_clear(const Cell& cell, const Region& obstacles) {
-  if (obstacles.empty()) return true;
-  const Point2 u = cell.along();
-  const int steps = std::max(1, static_cast<int>(std::ceil(cell.width_m())));
-  for (int i = 0; i <= steps; ++i) {
-    const double t = cell.t_min() + cell.width_m() * static_cast<double>(i) / static_cast<double>(steps);
-    const auto [lo, hi] = cell.leg_span(t, 0.0);
-    const double inside = hi - lo - 2e-3;
-    if (inside > 0.0 && free_run_m(cell.point(lo + 1e-3, t), u, inside, obstacles) < inside - 1e-6) return false;
-  }
-  return true;
-}
-
 }  // namespace
 
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
@@ -461,7 +453,7 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
       }
       std::optional<Cell> one =
           parts.size() == 1 ? std::optional<Cell>(parts.front()) : spanning_cell(parts, piece.outline);
-      if (!one || sweep.short_cells < 0 || (parts.size() > 1 && !lines_clear(*one, obstacles.zones))) {
+      if (!one || sweep.short_cells < 0 || (parts.size() > 1 && !legs_clear_near(*one, spacing_m, obstacles))) {
         sweep.short_cells = -1;  // no sweep of this piece: not a candidate
         continue;
       }
