@@ -390,7 +390,9 @@ TEST_CASE("plan of the wreck example: validated, covered over the region around 
 
 TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
   // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
-  // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone.
+  // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone;
+  // now the area is one sweep whose 4 legs run over the holes and pass the zone (1417.69 s; its bounding
+  // rectangle's plan, the holes and zone ignored, 1391.16 s).
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-holes-zone.json";
   const std::string dir = output_dir("random-area");
   const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
@@ -398,10 +400,10 @@ TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/rand
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
   CHECK(summary["certified"] == true);
-  CHECK(summary["legs"] == 13);  // every leg of the generated layout
-  CHECK(summary["actions"]["survey"] == 13);
-  const double lower_bound = summary["optimality"]["task_plans"][0]["lower_bound"].get<double>();
-  CHECK(summary["operation_time_s"].get<double>() >= lower_bound);
+  CHECK(summary["legs"] == 4);  // every leg of the generated layout
+  CHECK(summary["actions"]["survey"] == 4);
+  CHECK(summary["optimality"]["kind"] == "proven");
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1417.69).epsilon(1e-3));
   const auto certificate = read_json(dir + "/certificate.json");
   CHECK(certificate["final_problem"]["valid"] == true);
   CHECK(certificate["coverage"]["covered"] == true);
