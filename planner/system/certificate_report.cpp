@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "generator/area_decomposition.hpp"
+#include "generator/geometry.hpp"
 #include "planner/system/outputs.hpp"
 #include "verify/certificate.hpp"
 
@@ -224,6 +226,8 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   const auto grow = [&](double x, double y) {
     xmin = std::min(xmin, x), xmax = std::max(xmax, x), ymin = std::min(ymin, y), ymax = std::max(ymax, y);
   };
+  for (const auto& a : m.areas)
+    for (const auto& p : a.outline) grow(p.x_m, p.y_m);
   for (const auto& p : m.area) grow(p.x_m, p.y_m);
   for (const auto& p : r.path.sample(2.0)) grow(p.x_m, p.y_m);  // arcs and helices bulge beyond their ends
   for (const auto& a : r.layout.revisit_areas)
@@ -244,7 +248,32 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   s += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (const auto& sw : coverage.swaths)
     s += "<polygon points=\"" + points(fr, sw) + "\" fill=\"#9ecae1\" fill-opacity=\"0.35\" stroke=\"none\"/>\n";
-  s += "<polygon points=\"" + points(fr, m.area) + "\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>\n";
+  // Issue 16: every area with its holes, the no-go zones and their clearance, the cells.
+  for (std::size_t i = 0; i < m.areas.size(); ++i) {
+    const auto& a = m.areas[i];
+    if (i > 0)  // the first is m.area, drawn below
+      s += "<polygon class=\"survey_area\" points=\"" + points(fr, a.outline) +
+           "\" fill=\"none\" stroke=\"#2ca02c\" stroke-width=\"2\"/>\n";
+    for (const auto& hole : a.holes)
+      s += "<polygon class=\"hole\" points=\"" + points(fr, hole) +
+           "\" fill=\"#fff\" fill-opacity=\"0.6\" stroke=\"#2ca02c\" stroke-dasharray=\"3 2\"/>\n";
+  }
+  if (!m.no_go.empty()) {
+    for (const auto& piece : generator::grown_no_go(m))
+      s += "<polygon class=\"no_go_clearance\" points=\"" + points(fr, piece.outline) +
+           "\" fill=\"none\" stroke=\"#d62728\" stroke-dasharray=\"4 3\"/>\n";
+    for (const auto& z : m.no_go)
+      s += "<polygon class=\"no_go_zone\" points=\"" + points(fr, z.polygon) +
+           "\" fill=\"#d62728\" fill-opacity=\"0.35\" stroke=\"#d62728\"/>\n";
+  }
+  for (std::size_t i = 0; i < r.layout.cells.size(); ++i) {
+    const auto& cell = r.layout.cells[i];
+    s += "<polygon class=\"cell\" points=\"" + points(fr, cell.outline) +
+         "\" fill=\"none\" stroke=\"#1f5fbf\" stroke-dasharray=\"6 3\" stroke-width=\"0.8\"/>\n";
+    const generator::Point2 c = generator::centroid(cell.outline);
+    s += "<text class=\"cell_label\" x=\"" + fmt("%.1f", fr.x(c.x_m)) + "\" y=\"" + fmt("%.1f", fr.y(c.y_m)) +
+         "\" fill=\"#1f5fbf\">" + std::to_string(i) + "</text>\n";
+  }
   s += "<polygon points=\"" + points(fr, r.layout.rectangle) +
        "\" fill=\"none\" stroke=\"#999\" stroke-dasharray=\"4 3\"/>\n";
   for (const auto& a : r.layout.revisit_areas)
@@ -289,8 +318,11 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   s += "<text x=\"" + fmt("%.1f", nx - 4.0) + "\" y=\"74\" font-weight=\"bold\">N</text>\n";
   const double lx = w + 5.0;
   double ly = 46.0;
+  const bool holes =
+      std::any_of(m.areas.begin(), m.areas.end(), [](const generator::SurveyArea& a) { return !a.holes.empty(); });
+  const int extra_entries = (holes ? 1 : 0) + (m.no_go.empty() ? 0 : 2) + (r.layout.cells.empty() ? 0 : 1);
   s += "<g id=\"legend\"><rect x=\"" + fmt("%.1f", lx - 8.0) + "\" y=\"10\" width=\"" + fmt("%.0f", legend_w - 12.0) +
-       "\" height=\"275\" fill=\"#fff\" stroke=\"#444\"/>\n";
+       "\" height=\"" + fmt("%.0f", 275.0 + 19.0 * extra_entries) + "\" fill=\"#fff\" stroke=\"#444\"/>\n";
   s += "<text x=\"" + fmt("%.1f", lx) + "\" y=\"28\" font-weight=\"bold\">legend</text>\n";
   const auto entry = [&](const std::string& swatch, const std::string& label) {
     s += "<g transform=\"translate(" + fmt("%.1f", lx) + "," + fmt("%.1f", ly) + ")\">" + swatch +
@@ -317,6 +349,19 @@ std::string report_svg(const generator::Mission& m, const SystemResult& result, 
   entry("<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#8e44ad\" fill-opacity=\"0.12\" stroke=\"#8e44ad\"/>",
         "communication area");
   entry("<circle cx=\"11\" cy=\"0\" r=\"4\" fill=\"#8e44ad\"/>", "holding, communicating");
+  if (holes)
+    entry(
+        "<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#fff\" stroke=\"#2ca02c\" "
+        "stroke-dasharray=\"3 2\"/>",
+        "hole (not surveyed)");
+  if (!m.no_go.empty()) {
+    entry(
+        "<rect x=\"0\" y=\"-5\" width=\"22\" height=\"10\" fill=\"#d62728\" fill-opacity=\"0.35\" "
+        "stroke=\"#d62728\"/>",
+        "no-go zone");
+    entry(stroke("#d62728", "1", "4 3"), "no-go clearance");
+  }
+  if (!r.layout.cells.empty()) entry(stroke("#1f5fbf", "0.8", "6 3"), "cell (numbered)");
   s += "<text x=\"" + fmt("%.1f", lx) + "\" y=\"" + fmt("%.1f", ly + 4.0) + "\">" +
        (m.origin ? "frame: east-north, WGS84 origin" : "frame: east-north metres") + "</text></g>\n";
   // Table.

@@ -176,3 +176,30 @@ TEST_CASE("the no-go check is recorded; a path inside a grown zone makes the cer
   REQUIRE(entered["not_certified_because"].size() == 1);
   CHECK(entered["not_certified_because"][0].get<std::string>().rfind("no-go: the path of (transit wp1 wp2)", 0) == 0);
 }
+
+TEST_CASE("the report of a cell mission draws its no-go zone, the clearance and the numbered cells (issue 16)") {
+  const generator::Mission m =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/wreck-600x400.json");
+  const SystemResult r = plan_mission(m, one_second());
+  REQUIRE(r.final.has_value());
+  REQUIRE(r.final->layout.cells.size() == 4);
+  const CoverageCheck coverage = check_coverage(m, *r.final);
+  const std::string svg = report_svg(m, r, coverage, certificate_json(r, coverage, CertifyOptions{.z3 = false}));
+  const auto count = [&svg](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = svg.find(what); at != std::string::npos; at = svg.find(what, at + 1)) ++n;
+    return n;
+  };
+  CHECK(count("class=\"no_go_zone\"") == 1);
+  CHECK(count("class=\"no_go_clearance\"") == 1);
+  CHECK(count("class=\"cell\"") == 4);
+  CHECK(count("class=\"cell_label\"") == 4);
+  CHECK(svg.find(">no-go zone</text>") != std::string::npos);
+  CHECK(svg.find(">cell (numbered)</text>") != std::string::npos);
+  CHECK(svg.find(">hole (not surveyed)</text>") == std::string::npos);  // the wreck's area has no hole
+  // A rectangle mission draws none of them.
+  const PlannedThesisGps40 plain;
+  const std::string plain_svg = report_svg(plain.mission, plain.result, plain.coverage, plain.certificate());
+  CHECK(plain_svg.find("class=\"cell\"") == std::string::npos);
+  CHECK(plain_svg.find("no-go") == std::string::npos);
+}
