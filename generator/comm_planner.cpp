@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "generator/geometry.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/uncertainty.hpp"
 #include "generator/via_pairs.hpp"
 
@@ -79,9 +80,17 @@ Move comm_move(const SurveyLayout& layout, const CommCentre& centre, const std::
 void plan_comms(SurveyLayout& layout, const Mission& m) {
   layout.comm_centres = comm_centres(m);
   layout.comms.clear();
+  // A communication transit whose track enters a grown no-go zone is not a move (issue 16).
+  const NoGoCheck no_go(m);
   for (const CommCentre& centre : layout.comm_centres) {
-    for (const auto& [from, to] : via_pairs(layout, centre.centre, centre.centre, m.parameters.nearest_connections))
+    for (const auto& [from, to] : via_pairs(layout, centre.centre, centre.centre, m.parameters.nearest_connections)) {
+      if (!no_go.empty()) {
+        const CommVia via = plan_comm_via(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start),
+                                          centre.centre, m.vehicle.min_turn_radius_m);
+        if (no_go.enters(via.in) || no_go.enters(via.out)) continue;
+      }
       layout.comms.push_back(comm_move(layout, centre, from, to, m));
+    }
   }
 }
 

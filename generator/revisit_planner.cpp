@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "generator/dubins.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/uncertainty.hpp"
 #include "generator/via_pairs.hpp"
 
@@ -167,10 +168,18 @@ Move revisit_move(const SurveyLayout& layout, const RevisitArea& area, const std
 void plan_revisits(SurveyLayout& layout, const Mission& m) {
   layout.revisit_areas = revisit_areas(m);
   layout.revisits.clear();
+  // A revisit whose track (to the crossing, the crossing, back) enters a grown no-go zone is not a move (issue 16).
+  const NoGoCheck no_go(m);
+  const double rho = m.vehicle.min_turn_radius_m;
   for (const RevisitArea& area : layout.revisit_areas) {
+    if (no_go.enters(dubins_shortest(area.entry, area.exit, rho))) continue;
     const Point2 entry{area.entry.x_m, area.entry.y_m}, exit{area.exit.x_m, area.exit.y_m};
-    for (const auto& [from, to] : via_pairs(layout, entry, exit, m.parameters.nearest_connections))
+    for (const auto& [from, to] : via_pairs(layout, entry, exit, m.parameters.nearest_connections)) {
+      if (!no_go.empty() && (no_go.enters(dubins_shortest(layout.departure_pose(from, m.start), area.entry, rho)) ||
+                             no_go.enters(dubins_shortest(area.exit, layout.arrival_pose(to, m.start), rho))))
+        continue;
       layout.revisits.push_back(revisit_move(layout, area, from, to, m));
+    }
   }
 }
 

@@ -34,6 +34,24 @@ TEST_CASE("the centre of a communication area, its guard radius and the moves th
   }
 }
 
+TEST_CASE("a communication transit whose track would enter a no-go zone is not a move (issue 16)") {
+  // The area east of the box; a zone wall between them (x 310 .. 340, all along) cuts every track to it; the same
+  // wall west of the box leaves them.
+  const auto comms = [](const nlohmann::json& wall) {
+    nlohmann::json j = testing::box_mission();
+    j["communication_areas"] = {
+        {{"name", "c0"}, {"polygon", {{350, 100}, {450, 100}, {450, 160}, {350, 160}}}, {"bit_rate_bytes_per_s", 10}}};
+    j["generator"]["decomposition"] = "cells";
+    j["no_go"] = {{{"name", "wall"}, {"polygon", wall}}};
+    const Mission m = parse_mission(j.dump());
+    SurveyLayout layout = plan_survey(m);
+    plan_comms(layout, m);
+    return layout.comms.size();
+  };
+  CHECK(comms({{310, -400}, {340, -400}, {340, 800}, {310, 800}}) == 0);
+  CHECK(comms({{-100, -400}, {-60, -400}, {-60, 800}, {-100, 800}}) > 0);
+}
+
 TEST_CASE("a non-convex area whose centroid is outside is passed at an interior point") {
   // A thin U: the centroid falls in the notch.
   const CommArea u{"c1", {{0, 0}, {100, 0}, {100, 100}, {90, 100}, {90, 10}, {10, 10}, {10, 100}, {0, 100}}, 5};
