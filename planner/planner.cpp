@@ -129,6 +129,19 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (options.on_plan) options.on_plan(p);
   };
   using End = BestFirstOutcome::End;
+  // A logging A* pruned by g + h under the incumbent: the certifying and the bounding searches.
+  auto logged_search = [&](Heuristic& h) {
+    BestFirstOptions o;
+    if (result.plan) o.incumbent = result.plan->cost;
+    o.prune_with_h = true;
+    o.dominance = dominance_used;
+    o.proof_log = options.proof_log;
+    const double start = budget.elapsed_s();
+    const auto out = best_first_search(task, h, o, budget, improve);
+    options.proof_log->certifying_search = true;
+    options.proof_log->search_time_s = budget.elapsed_s() - start;
+    return out;
+  };
   // The certifying search (PlannerOptions::proof_log): blind A*, pruned by the claimed optimum.
   auto certify = [&] {
     if (!options.proof_log || options.proof_log->complete) return;
@@ -136,15 +149,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (!task.ground().unsolvable.empty() || !monotone || result.stopped != SearchStatus::Solved) return;
     if (result.plan && !result.optimal) return;
     BlindHeuristic blind_h;
-    BestFirstOptions o;
-    if (result.plan) o.incumbent = result.plan->cost;
-    o.prune_with_h = true;
-    o.dominance = dominance_used;
-    o.proof_log = options.proof_log;
-    const double start = budget.elapsed_s();
-    const auto out = best_first_search(task, blind_h, o, budget, improve);
-    options.proof_log->certifying_search = true;
-    options.proof_log->search_time_s = budget.elapsed_s() - start;
+    const auto out = logged_search(blind_h);
     // A limit stops only the certificate: the proving search's verdict stands.
     if (out.end != End::Exhausted) options.proof_log->stopped_by = to_string(status_of(out.end));
     if (out.end == End::Exhausted && result.plan) result.optimal = true;  // a cheaper plan found here is optimal
@@ -165,15 +170,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       options.proof_log->stopped_by = to_string(interrupted_by);
       return;
     }
-    BestFirstOptions o;
-    if (result.plan) o.incumbent = result.plan->cost;
-    o.prune_with_h = true;
-    o.dominance = dominance_used;
-    o.proof_log = options.proof_log;
-    const double start = budget.elapsed_s();
-    const auto out = best_first_search(task, *h, o, budget, improve);
-    options.proof_log->certifying_search = true;
-    options.proof_log->search_time_s = budget.elapsed_s() - start;
+    const auto out = logged_search(*h);
     record_bound(out);
     if (out.end == End::Exhausted && !options.proof_log->complete) {
       // Exhausted under pruning by g + h: optimal, its log supports the claim "bound" (the checker's own h).
