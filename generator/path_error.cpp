@@ -19,15 +19,15 @@ double current_variance(const CurrentDescription& c, double t) {
   return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
 }
 
-// The joint covariance of the marks and the vehicle's current error state. The marks are frozen; the state's
-// transitions compose exactly (Phi = I + A dt with A A' = 0: the bias and scale rows of A are zero), so the marks'
-// cross-covariance with the state takes the product of the transitions since it was last brought up to date, once,
-// at the next mark or fix: the propagation costs the same whatever the number of marks.
+// The marks and the vehicle's current error state. The marks are frozen; the state's transitions compose exactly
+// (Phi = I + A dt with A A' = 0: the bias and scale rows of A are zero), so the marks' cross-covariance with the state
+// takes the product of the transitions since it was last brought up to date, once, at the next mark or fix: the
+// propagation costs the same whatever the number of marks. A mark's covariance with an earlier one is its
+// cross-covariance with the state's position at its own instant.
 class JointCovariance {
  public:
   JointCovariance(const ErrorCovariance& start, std::size_t marks)
-      : state_(start), cross_(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * marks), 4)),
-        marks_(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * marks), static_cast<Eigen::Index>(2 * marks))) {}
+      : state_(start), cross_(Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(2 * marks), 4)) {}
 
   void predict(const Eigen::Vector2d& velocity, double dt, const ErrorStepNoise& noise) {
     const ErrorCovariance Phi = error_transition(velocity, dt);
@@ -46,20 +46,19 @@ class JointCovariance {
     cross_.topRows(filled) = cross_.topRows(filled) * IKH.transpose();
   }
 
-  // The current position error, recorded.
-  void mark() {
+  // The current position error, recorded in the next slot; returns the slot.
+  std::size_t mark() {
     bring_up_to_date();
     const Eigen::Index k = 2 * static_cast<Eigen::Index>(filled_);
-    marks_.block<2, 2>(k, k) = state_.topLeftCorner<2, 2>();
-    if (k > 0) {
-      marks_.block(0, k, k, 2) = cross_.topRows(k).leftCols<2>();
-      marks_.block(k, 0, 2, k) = marks_.block(0, k, k, 2).transpose();
-    }
     cross_.middleRows<2>(k) = state_.topRows<2>();
-    ++filled_;
+    return filled_++;
   }
 
-  const Eigen::MatrixXd& marks() const { return marks_; }
+  Eigen::Matrix2d own(std::size_t slot) const { return cross_.block<2, 2>(2 * static_cast<Eigen::Index>(slot), 0); }
+  // E[e_earlier e_now^T] for an earlier slot, now (up to date: right after mark()).
+  Eigen::Matrix2d with_now(std::size_t earlier) const {
+    return cross_.block<2, 2>(2 * static_cast<Eigen::Index>(earlier), 0);
+  }
 
  private:
   void bring_up_to_date() {
@@ -71,7 +70,6 @@ class JointCovariance {
   ErrorCovariance state_;
   ErrorCovariance pending_ = ErrorCovariance::Identity();  // the transitions since the cross terms were updated
   Eigen::MatrixXd cross_;                                  // marks x state
-  Eigen::MatrixXd marks_;
   std::size_t filled_ = 0;
 };
 
@@ -95,10 +93,14 @@ Motion motion_at(const PathSegment& s, double t) {
 }  // namespace
 
 double PathErrors::relative_three_sigma(std::size_t a, std::size_t b, const Eigen::Vector2d& d) const {
-  const auto ia = static_cast<Eigen::Index>(2 * a), ib = static_cast<Eigen::Index>(2 * b);
-  const Eigen::Matrix2d aa = position.block<2, 2>(ia, ia), bb = position.block<2, 2>(ib, ib),
-                        ab = position.block<2, 2>(ia, ib);
-  double variance = d.dot((aa + bb - ab - ab.transpose()) * d);
+  Eigen::Matrix2d ab = Eigen::Matrix2d::Zero();
+  if (a != b) {
+    ab = cross.at({std::min(a, b), std::max(a, b)});
+    if (a > b) ab.transposeInPlace();
+  } else {
+    ab = own.at(a);
+  }
+  double variance = d.dot((own.at(a) + own.at(b) - ab - ab.transpose()) * d);
   double drift = 0.0;
   if (!velocity_over_ground) {
     const double dt = std::abs(mark_times_s[a] - mark_times_s[b]);
@@ -109,8 +111,7 @@ double PathErrors::relative_three_sigma(std::size_t a, std::size_t b, const Eige
 }
 
 double PathErrors::absolute_three_sigma(std::size_t a, const Eigen::Vector2d& d) const {
-  const auto ia = static_cast<Eigen::Index>(2 * a);
-  double variance = d.dot(position.block<2, 2>(ia, ia) * d);
+  double variance = d.dot(own.at(a) * d);
   double drift = 0.0;
   if (!velocity_over_ground) {
     variance += current_variance(current, mark_times_s[a]);
@@ -121,20 +122,49 @@ double PathErrors::absolute_three_sigma(std::size_t a, const Eigen::Vector2d& d)
 
 PathErrors propagate_path_errors(const NavigationSensors& sensors, const CurrentDescription& current,
                                  const ErrorCovariance& start, const Path& path,
-                                 const std::vector<double>& mark_times_s) {
+                                 const std::vector<double>& mark_times_s, const MarkPairs* pairs) {
   PathErrors out;
   out.mark_times_s = mark_times_s;
   out.current = current;
   out.velocity_over_ground = sensors.velocity_over_ground;
-  std::vector<std::size_t> order(mark_times_s.size());
+  const std::size_t marks = mark_times_s.size();
+  std::vector<std::size_t> order(marks);
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return mark_times_s[a] < mark_times_s[b]; });
-  JointCovariance joint(start, order.size());
+  // Each mark's partners; a pair is taken when the later of its two is marked.
+  std::vector<std::vector<std::size_t>> partners(marks);
+  if (pairs == nullptr) {
+    for (std::size_t a = 0; a < marks; ++a) {
+      for (std::size_t b = 0; b < marks; ++b) {
+        if (a != b) partners[a].push_back(b);
+      }
+    }
+  } else {
+    for (const auto& [a, b] : *pairs) {
+      if (a >= marks || b >= marks || a == b) continue;
+      partners[a].push_back(b);
+      partners[b].push_back(a);
+    }
+  }
+  out.own.resize(marks);
+  std::vector<std::size_t> slot(marks, marks);  // marks: not yet marked
+  JointCovariance joint(start, marks);
   std::size_t next_mark = 0;
   const auto mark_until = [&](double t) {
     while (next_mark < order.size() && mark_times_s[order[next_mark]] <= t + 1e-9) {
-      joint.mark();
+      const std::size_t k = order[next_mark];
+      slot[k] = joint.mark();
+      out.own[k] = joint.own(slot[k]);
+      for (const std::size_t p : partners[k]) {
+        if (slot[p] == marks || p == k) continue;
+        const Eigen::Matrix2d earlier_now = joint.with_now(slot[p]);  // E[e_p e_k^T]
+        if (p < k) {
+          out.cross[{p, k}] = earlier_now;
+        } else {
+          out.cross[{k, p}] = earlier_now.transpose();
+        }
+      }
       ++next_mark;
     }
   };
@@ -169,17 +199,6 @@ PathErrors propagate_path_errors(const NavigationSensors& sensors, const Current
     }
   }
   mark_until(std::numeric_limits<double>::infinity());
-  // The joint matrix holds the marks in time order: put them back in the order given.
-  const Eigen::MatrixXd sorted = joint.marks();
-  const auto n = static_cast<Eigen::Index>(order.size());
-  out.position = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      out.position.block<2, 2>(2 * static_cast<Eigen::Index>(order[static_cast<std::size_t>(i)]),
-                               2 * static_cast<Eigen::Index>(order[static_cast<std::size_t>(j)])) =
-          sorted.block<2, 2>(2 * i, 2 * j);
-    }
-  }
   return out;
 }
 

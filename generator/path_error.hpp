@@ -7,6 +7,8 @@
 // bias displaces two legs joined by a turn together, and the relative error of neighbours can be far smaller than
 // either absolute one, or (across a fix: the estimate jumps) about their root sum of squares.
 #include <cstddef>
+#include <map>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -17,9 +19,13 @@
 
 namespace auvplan::generator {
 
+// Pairs of marks whose joint errors are wanted (indices into the marks as given).
+using MarkPairs = std::vector<std::pair<std::size_t, std::size_t>>;
+
 struct PathErrors {
-  // The joint covariance of the marks' horizontal position errors: rows 2i and 2i + 1 are mark i's east and north.
-  Eigen::MatrixXd position;
+  std::vector<Eigen::Matrix2d> own;  // each mark's position error covariance (east, north)
+  // The cross-covariance E[e_a e_b^T] of each wanted pair (a, b), a < b.
+  std::map<std::pair<std::size_t, std::size_t>, Eigen::Matrix2d> cross;
   std::vector<double> mark_times_s;  // as given
   std::size_t fixes = 0;             // GPS readings fused along the path
   // Without a DVL the current is not observed: its variation over the time between two marks adds its integrated
@@ -27,17 +33,19 @@ struct PathErrors {
   CurrentDescription current;
   bool velocity_over_ground = true;
 
-  // 3-sigma of the difference of marks a and b along the unit `direction`.
+  // 3-sigma of the difference of marks a and b along the unit `direction`; throws std::out_of_range for a pair
+  // that was not asked for.
   double relative_three_sigma(std::size_t a, std::size_t b, const Eigen::Vector2d& direction) const;
   // 3-sigma of mark a's error along `direction`.
   double absolute_three_sigma(std::size_t a, const Eigen::Vector2d& direction) const;
 };
 
-// The errors at `mark_times_s` (seconds from the path's start, any order) of a vehicle flying `path` from `start`.
-// The vehicle reads GPS while the path's depth is within the antenna's, from gps_time_to_fix_s after reaching the
-// surface and then every gps_period_s (sim/sensors.hpp). Steps of at most 1 s.
+// The errors at `mark_times_s` (seconds from the path's start, any order) of a vehicle flying `path` from `start`,
+// jointly for the `pairs` asked for (nullptr: every pair; memory and time linear in the marks and pairs). The vehicle
+// reads GPS while the path's depth is within the antenna's, from gps_time_to_fix_s after reaching the surface and then
+// every gps_period_s (sim/sensors.hpp). Steps of at most 1 s.
 PathErrors propagate_path_errors(const NavigationSensors& sensors, const CurrentDescription& current,
                                  const ErrorCovariance& start, const Path& path,
-                                 const std::vector<double>& mark_times_s);
+                                 const std::vector<double>& mark_times_s, const MarkPairs* pairs = nullptr);
 
 }  // namespace auvplan::generator

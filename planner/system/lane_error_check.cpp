@@ -107,9 +107,19 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
       }
     }
   }
+  // The pairs a lane compares: each pass of a line with each of its neighbour's at the same place.
+  generator::MarkPairs pairs;
+  for (std::size_t i = 1; i < passes.size(); ++i) {
+    for (int j = 0; j < n; ++j) {
+      for (std::size_t a : at[i - 1][static_cast<std::size_t>(j)]) {
+        for (std::size_t b : at[i][static_cast<std::size_t>(j)]) pairs.emplace_back(a, b);
+      }
+    }
+  }
   const generator::NavigationSensors& sensors = m.navigation.sensors;
   const generator::PathErrors errors = generator::propagate_path_errors(
-      sensors, m.current, generator::start_covariance(sensors, m.navigation.initial_uncertainty_m), path, times);
+      sensors, m.current, generator::start_covariance(sensors, m.navigation.initial_uncertainty_m), path, times,
+      &pairs);
   const Eigen::Vector2d across_dir(layout.across.x_m, layout.across.y_m), along_dir(layout.along.x_m, layout.along.y_m);
 
   out.applicable = true;

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <vector>
 
 namespace auvplan::generator {
 namespace {
@@ -77,6 +79,20 @@ TEST_CASE("path errors: the same instant twice differs by nothing; the start's e
   CHECK(e.absolute_three_sigma(0, kNorth) == doctest::Approx(6.0));
   CHECK(e.absolute_three_sigma(1, kNorth) > 6.0);
   CHECK(e.fixes == 0);
+}
+
+TEST_CASE("path errors: only the pairs asked for are kept, with the values of the full computation") {
+  const NavigationSensors s;
+  const std::vector<double> times{10.0, 60.0, 150.0, 250.0};
+  const PathErrors all = propagate_path_errors(s, {}, ErrorCovariance::Zero(), out_and_back(), times);
+  const MarkPairs wanted{{3, 1}};
+  const PathErrors some = propagate_path_errors(s, {}, ErrorCovariance::Zero(), out_and_back(), times, &wanted);
+  CHECK(some.cross.size() == 1);
+  CHECK(all.cross.size() == 6);
+  CHECK(some.relative_three_sigma(1, 3, kNorth) == doctest::Approx(all.relative_three_sigma(1, 3, kNorth)));
+  CHECK(some.relative_three_sigma(3, 1, kEast) == doctest::Approx(all.relative_three_sigma(1, 3, kEast)));
+  CHECK(some.absolute_three_sigma(0, kNorth) == doctest::Approx(all.absolute_three_sigma(0, kNorth)));
+  CHECK_THROWS_AS(some.relative_three_sigma(0, 2, kNorth), std::out_of_range);
 }
 
 TEST_CASE("path errors: a heading bias displaces two legs joined by a turn together across the track") {
