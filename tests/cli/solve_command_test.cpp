@@ -122,8 +122,8 @@ TEST_CASE("auvplan solve --plan writes a plan the validator accepts") {
 TEST_CASE("auvplan solve on a shared IPC 2023 instance: the plan is valid") {
   const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/counters/";
   const std::string plan = temporary_file("counters1.plan", "");
-  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "20",
-                              "--plan", plan, "--json"});
+  const auto r = run_auvplan(
+      {"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "20", "--plan", plan, "--json"});
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "solved");
@@ -133,11 +133,12 @@ TEST_CASE("auvplan solve on a shared IPC 2023 instance: the plan is valid") {
   CHECK(j["cost"] == j["plan"].size());  // no metric: the cost is the plan length
 }
 
-TEST_CASE("auvplan solve on IPC 2023 zenotravel pfile2: its (total-time) metric is the plan length, as the validator's") {
+TEST_CASE(
+    "auvplan solve on IPC 2023 zenotravel pfile2: its (total-time) metric is the plan length, as the validator's") {
   const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/zenotravel/";
   const std::string plan = temporary_file("zenotravel2.plan", "");
-  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile2.pddl", "--time-limit", "20",
-                              "--plan", plan, "--json"});
+  const auto r = run_auvplan(
+      {"solve", root + "domain.pddl", root + "instances/pfile2.pddl", "--time-limit", "20", "--plan", plan, "--json"});
   REQUIRE(r.exit_code == 0);  // exit 3 if the lifted validator disagreed with the planner's cost
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "solved");
@@ -152,8 +153,8 @@ TEST_CASE("auvplan solve on IPC 2023 zenotravel pfile2: its (total-time) metric 
 TEST_CASE("auvplan solve on IPC 2023 block-grouping pfile1: a disjunctive goal, no goal action in the plan") {
   const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/";
   const std::string plan = temporary_file("block_grouping1.plan", "");
-  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "2",
-                              "--plan", plan, "--json"});
+  const auto r = run_auvplan(
+      {"solve", root + "domain.pddl", root + "instances/pfile1.pddl", "--time-limit", "2", "--plan", plan, "--json"});
   REQUIRE(r.exit_code == 0);
   const auto j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "solved");
@@ -251,14 +252,13 @@ TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0
 TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a large task are built") {
   // IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
   // hadd's achiever tables alone takes about 2 s (release) after a 0.15 s grounding. It used to end at 2.4 s.
-  const std::string domain =
-      std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/domain.pddl";
+  const std::string domain = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/domain.pddl";
   std::string text = "(define (problem blocks150) (:domain mt-block-grouping) (:objects";
   for (int i = 1; i <= 150; ++i) text += " b" + std::to_string(i);
   text += " - block) (:init (= (max_x) 40) (= (min_x) 1) (= (max_y) 40) (= (min_y) 1)";
   for (int i = 1; i <= 150; ++i)
-    text += " (= (x b" + std::to_string(i) + ") " + std::to_string(7 * i % 40 + 1) + ") (= (y b" +
-            std::to_string(i) + ") " + std::to_string(13 * i % 40 + 1) + ")";
+    text += " (= (x b" + std::to_string(i) + ") " + std::to_string(7 * i % 40 + 1) + ") (= (y b" + std::to_string(i) +
+            ") " + std::to_string(13 * i % 40 + 1) + ")";
   text += ") (:goal (and";
   for (int i = 1; i <= 150; ++i)
     for (int k = i + 1; k <= 150; ++k) {
@@ -268,18 +268,29 @@ TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a la
   text += ")))";
   const std::string problem = temporary_file("blocks150.pddl", text);
 #if defined(AUVPLAN_SANITIZED)
-  const double limit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
+  double limit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
 #else
-  const double limit = 1.0;
+  double limit = 1.0;
 #endif
-  const auto r = run_auvplan({"solve", domain, problem, "--time-limit", std::to_string(limit), "--json"});
-  CHECK(r.exit_code == 1);
-  const auto j = nlohmann::json::parse(r.out);
-  CHECK(j["status"] == "timeout");
+  // The tables are built after reading, grounding and compiling (about 1.0 s here, alone) and take about 0.3 s more.
+  // On a slower or loaded machine every phase takes longer alike: the limit is raised by 12 % at a time until it no
+  // longer falls in the grounding or the compilation, so one of the steps falls while the tables are built. (A limit
+  // that falls in the grounding of this task is noticed up to 0.6 s late, alone: the goal's 11 175 disjunctions are
+  // read and compiled before the grounding's first poll; docs/reliability.md.)
+  nlohmann::json j;
+  for (int step = 0;; ++step) {
+    CAPTURE(limit);
+    const auto r = run_auvplan({"solve", domain, problem, "--time-limit", std::to_string(limit), "--json"});
+    CHECK(r.exit_code == 1);
+    j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "timeout");
+    CHECK(j["plan"].is_null());
+    if (!j.contains("stopped_in") || step == 12) break;
+    limit *= 1.12;
+  }
   CHECK(j["stopped_by"] == "timeout");
   CHECK_FALSE(j.contains("stopped_in"));  // not in the grounding or the compilation: while the tables are built
   CHECK(j["expanded"] == 0);
-  CHECK(j["plan"].is_null());
   // Reported within 0.3 s of the limit.
   CHECK(j["time_s"].get<double>() >= limit);
   CHECK(j["time_s"].get<double>() <= limit + 0.3);
