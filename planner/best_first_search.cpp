@@ -210,8 +210,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     root_bits.swap(succ_bits);
     root_values.swap(succ_values);
   }
-  const auto [root, inserted] = registry.insert(root_bits.data(), root_values.data());
-  (void)inserted;
+  // Not a structured binding: the stop's log lambda below captures it (clang 14 refuses a captured binding).
+  const auto root = registry.insert(root_bits.data(), root_values.data()).first;
   nodes.push_back({});
   nodes[root].g = root_g;
   if (dominance) file(dominance->key(root_bits.data(), root_values.data()), root);
