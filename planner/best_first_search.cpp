@@ -1,6 +1,7 @@
 #include "planner/best_first_search.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <queue>
 #include <unordered_map>
@@ -12,6 +13,7 @@ namespace auvplan::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one expansion's)
 
 struct Node {
   double g = 0.0;
@@ -104,6 +106,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   std::vector<Node> nodes;
   // The priority queue with its entries readable: the lower bound at a stop is the least f among them.
   struct Open : std::priority_queue<Entry, std::vector<Entry>, std::greater<>> {
+    MemoryUse memory(std::size_t max_new) const { return vector_use(c, max_new); }
     double least_f() const {
       double f = kInf;
       for (const Entry& e : c) f = std::min(f, e.f);
@@ -161,7 +164,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   const NumericDominance* dominance =
       options.dominance && options.dominance->enabled() && monotone ? options.dominance : nullptr;
   std::unordered_map<std::uint64_t, std::vector<StateId>> same_key;
-  std::size_t same_key_entries = 0;
+  std::size_t same_key_entries = 0, same_key_longest = 0;
   // The latest dominance_window states of a key are the ones compared.
   auto window_start = [&](const std::vector<StateId>& ids) {
     return ids.size() > options.dominance_window ? ids.size() - options.dominance_window : std::size_t{0};
@@ -192,11 +195,34 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     }
     ids.push_back(id);
     ++same_key_entries;
+    same_key_longest = std::max(same_key_longest, ids.size());
   };
-  auto bytes = [&] {
-    return registry.bytes() + nodes.capacity() * sizeof(Node) + open.size() * sizeof(Entry) * 2 +
-           same_key_entries * sizeof(StateId) + same_key.size() * 64;
+  // The memory of the lists if at most `max_new` states are generated (and queued) before the next check.
+  auto memory = [&](std::size_t max_new) {
+    MemoryUse use = registry.memory(max_new);
+    use += vector_use(nodes, max_new);
+    use += open.memory(max_new);
+    if (dominance) {
+      // Estimated: a hash node per key (64 bytes, the allocator's included), the keys' vectors (at most twice their
+      // entries), the buckets; growth: new keys and entries, the longest vector's doubling, a rehash.
+      use.held +=
+          same_key.size() * 64 + same_key_entries * sizeof(StateId) * 2 + same_key.bucket_count() * sizeof(void*);
+      use.growth +=
+          max_new * (64 + 2 * sizeof(StateId)) + 2 * std::bit_ceil(same_key_longest + max_new) * sizeof(StateId);
+      std::size_t buckets = same_key.bucket_count();
+      const auto keys = static_cast<double>(same_key.size() + max_new);
+      if (keys > static_cast<double>(buckets) * same_key.max_load_factor()) {
+        while (keys > static_cast<double>(buckets) * same_key.max_load_factor()) buckets = 2 * buckets + 1;
+        use.growth += 2 * buckets * sizeof(void*);
+      }
+    }
+    return use;
   };
+  auto bytes = [&] { return memory(0).held; };
+  // The memory is checked every 256 expansions, and at the first expansion after kCheckGenerated successors since the
+  // last check: at most that many and one expansion's (at most every action) before the next.
+  const std::size_t max_new_per_check = kCheckGenerated + task.actions().size();
+  std::uint64_t generated_at_check = budget.generated;
 
   std::vector<Word> root_bits = task.initial_bits();
   std::vector<double> root_values = task.initial_values();
@@ -262,12 +288,14 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       log_stop();
       break;
     }
-    if ((++ticks & 255U) == 0) {
-      const std::size_t b = bytes();
+    if ((++ticks & 255U) == 0 || budget.generated - generated_at_check >= kCheckGenerated) {
+      generated_at_check = budget.generated;
+      const MemoryUse use = memory(max_new_per_check);
+      const std::size_t b = use.held;
       budget.peak_bytes = std::max(budget.peak_bytes, b);
-      // The containers grow by doubling, at most once each before the next check: stop while that growth would
-      // still fit, so the search never holds more than the limit (it uses between half of it and all of it).
-      if (budget.out_of_memory(2 * b)) {
+      // Stop while the containers' growth before the next check (a full one doubles) would still fit, so the search
+      // never holds more than the limit.
+      if (budget.out_of_memory(use)) {
         out.end = BestFirstOutcome::End::Memory;
         stop_bound();
         break;

@@ -12,6 +12,8 @@ namespace auvplan::planner {
 
 namespace {
 
+constexpr std::uint64_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one step's)
+
 struct Node {
   StateId parent = 0;
   int action = -1;  // -1: the root
@@ -31,7 +33,9 @@ struct Entry {
   }
 };
 
-using Queue = std::priority_queue<Entry, std::vector<Entry>, std::greater<>>;
+struct Queue : std::priority_queue<Entry, std::vector<Entry>, std::greater<>> {
+  MemoryUse memory(std::size_t max_new) const { return vector_use(c, max_new); }
+};
 
 // One greedy best-first search, advanced one expansion at a time (see the header for the two modes).
 class GreedyEngine {
@@ -60,11 +64,21 @@ public:
     return lazy_ ? step_lazy(budget, out, on_plan) : step_eager(budget, out, on_plan);
   }
 
-  std::size_t bytes() const {
-    return registry_.bytes() + nodes_.capacity() * sizeof(Node) + (open_[0].size() + open_[1].size()) * sizeof(Entry) * 2 +
-           preferred_.size();
+  // The memory of its lists if it takes all of at most `steps` steps, of at most `successors` successors in all,
+  // before the next check: one new state per lazy step (and at most `successors` queued in each list), a state per
+  // successor of an eager step.
+  MemoryUse memory(std::size_t steps, std::size_t successors) const {
+    const std::size_t states = lazy_ ? steps : successors;
+    MemoryUse use = registry_.memory(states);
+    use += vector_use(nodes_, states);
+    use += open_[0].memory(successors);
+    use += open_[1].memory(successors);
+    use.held += preferred_.capacity();
+    return use;
   }
+  std::size_t bytes() const { return memory(0, 0).held; }
 
+  std::size_t actions() const { return task_.actions().size(); }
   double seconds = 0.0;  // time spent in step(), kept by the portfolio
 
 private:
@@ -188,11 +202,16 @@ BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const 
   BestFirstOutcome out;
   using End = BestFirstOutcome::End;
   const std::uint64_t start_expanded = budget.expanded;
-  auto bytes = [&] {
-    std::size_t b = 0;
-    for (const auto& e : engines) b += e->bytes();
-    return b;
+  // Checked every 256 steps, and at the first step after kCheckGenerated successors since the last check: at most
+  // that many and one step's (at most every action) before the next, all in any one engine.
+  auto memory = [&](std::size_t steps, std::size_t successors) {
+    MemoryUse use;
+    for (const auto& e : engines) use += e->memory(steps, successors);
+    return use;
   };
+  auto bytes = [&] { return memory(0, 0).held; };
+  const std::size_t max_successors = kCheckGenerated + (engines.empty() ? 0 : engines.front()->actions());
+  std::uint64_t generated_at_check = budget.generated;
   const bool timed = engines.size() > 1;
   for (std::uint64_t ticks = 0;; ++ticks) {
     if (budget.out_of_time()) {
@@ -203,10 +222,12 @@ BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const 
       out.end = End::NodeLimit;
       break;
     }
-    if ((ticks & 255U) == 0) {
-      const std::size_t b = bytes();
+    if ((ticks & 255U) == 0 || budget.generated - generated_at_check >= kCheckGenerated) {
+      generated_at_check = budget.generated;
+      const MemoryUse use = memory(256, max_successors);
+      const std::size_t b = use.held;
       budget.peak_bytes = std::max(budget.peak_bytes, b);
-      if (budget.out_of_memory(2 * b)) {  // the containers may still double once before the next check
+      if (budget.out_of_memory(use)) {  // the containers' growth before the next check would not fit
         out.end = End::Memory;
         break;
       }

@@ -54,11 +54,25 @@ Budget::TimePoint Budget::begin_phase(double share_of_time_left) {
   return enclosing;
 }
 
-bool Budget::out_of_memory(std::size_t projected_bytes) const {
-  if (projected_bytes > limits_.memory_limit_bytes) return true;
+MemoryUse vector_use(std::size_t size, std::size_t capacity, std::size_t element_bytes, std::size_t max_new,
+                     std::size_t piece) {
+  MemoryUse use{capacity * element_bytes, max_new * element_bytes};
+  const std::size_t needed = size + max_new;
+  if (needed <= capacity) return use;
+  std::size_t before = capacity, after = capacity;
+  while (after < needed) {
+    before = after;
+    after += std::max({after, piece, std::size_t{1}});
+  }
+  use.growth += (before + after - capacity) * element_bytes;  // the last reallocation's peak: old and new buffers
+  return use;
+}
+
+bool Budget::out_of_memory(const MemoryUse& use) const {
+  if (use.held > limits_.memory_limit_bytes || use.growth > limits_.memory_limit_bytes - use.held) return true;
   if (!limits_.resident_bytes) return false;
-  const std::size_t resident = limits_.resident_bytes(), growth = projected_bytes / 2;
-  return resident >= limits_.process_memory_limit_bytes || growth > limits_.process_memory_limit_bytes - resident;
+  const std::size_t resident = limits_.resident_bytes();
+  return resident >= limits_.process_memory_limit_bytes || use.growth > limits_.process_memory_limit_bytes - resident;
 }
 
 double Budget::elapsed_s() const {

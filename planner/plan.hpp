@@ -29,7 +29,7 @@ std::optional<double> replay(const CompiledTask& task, std::span<const int> acti
 struct SearchLimits {
   double time_limit_s = std::numeric_limits<double>::infinity();
   std::uint64_t max_expansions = std::numeric_limits<std::uint64_t>::max();
-  std::size_t memory_limit_bytes = std::size_t{2} << 30;  // closed + open lists, approximately
+  std::size_t memory_limit_bytes = std::size_t{2} << 30;  // closed + open lists: their capacity and next growth
   // Optional bound on the whole process (the caller's --memory-limit): `resident_bytes` reports the memory it holds
   // (RSS); a search stops while that plus its own next growth still fits under process_memory_limit_bytes. Without it
   // only the search's own lists are bounded, and the grounding, the heuristics and the caller's data are not counted.
@@ -55,6 +55,29 @@ struct SearchResult {
   double time_s = 0.0;
 };
 
+// The memory of a search's containers: `held`, their capacity in bytes (an upper bound on what they keep resident),
+// and `growth`, the most that their growth before the next memory check may add to the memory the process holds: the
+// elements written, and for a container that may reallocate, its new buffer while the old one is still held (a full
+// std::vector doubles: old + new is three times its capacity at the peak, the old one freed after).
+struct MemoryUse {
+  std::size_t held = 0, growth = 0;
+  MemoryUse& operator+=(const MemoryUse& o) {
+    held += o.held;
+    growth += o.growth;
+    return *this;
+  }
+};
+
+// A vector of `size` elements of `element_bytes` in `capacity` that receives at most `max_new` more elements before
+// the next check, in pieces of at most `piece` elements (an insert of a range): a full vector grows to twice its
+// capacity (libstdc++: size + max(size, piece)), repeatedly if one doubling does not make room for all of them.
+MemoryUse vector_use(std::size_t size, std::size_t capacity, std::size_t element_bytes, std::size_t max_new,
+                     std::size_t piece = 1);
+template <class T>
+MemoryUse vector_use(const std::vector<T>& v, std::size_t max_new, std::size_t piece = 1) {
+  return vector_use(v.size(), v.capacity(), sizeof(T), max_new, piece);
+}
+
 // The shared resource budget of one planner run (possibly several search phases).
 class Budget {
  public:
@@ -70,9 +93,9 @@ class Budget {
   bool out_of_time() const { return std::chrono::steady_clock::now() >= std::min(deadline_, phase_deadline_); }
   bool out_of_total_time() const { return std::chrono::steady_clock::now() >= deadline_; }
   bool out_of_expansions() const { return expanded >= limits_.max_expansions; }
-  // `projected_bytes`: what the search would hold after its containers' next growth by doubling (twice what it
-  // holds). Against the process bound, that growth (half of it) is added to the memory the process holds now.
-  bool out_of_memory(std::size_t projected_bytes) const;
+  // Whether the search's containers could pass the limits before the next check: what they hold plus their growth
+  // against memory_limit_bytes, and the memory the process holds now plus that growth against the process bound.
+  bool out_of_memory(const MemoryUse& use) const;
   std::uint64_t expanded = 0, generated = 0, dominance_pruned = 0;
   std::size_t peak_bytes = 0;
 

@@ -61,7 +61,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   const Interrupt interrupt = [&] {
     if (budget.out_of_total_time()) {
       interrupted_by = SearchStatus::Timeout;
-    } else if ((++polls & 15U) == 0 && budget.out_of_memory(0)) {
+    } else if ((++polls & 15U) == 0 && budget.out_of_memory({})) {
       interrupted_by = SearchStatus::Memory;
     }
     return interrupted_by != SearchStatus::Solved;

@@ -72,9 +72,19 @@ bool StateRegistry::contains(const Word* bits, const double* values) const {
   return false;
 }
 
-std::size_t StateRegistry::bytes() const {
-  return bits_.capacity() * sizeof(Word) + values_.capacity() * sizeof(double) +
-         hashes_.capacity() * sizeof(std::uint64_t) + table_.capacity() * sizeof(StateId);
+MemoryUse StateRegistry::memory(std::size_t max_new) const {
+  MemoryUse use = vector_use(bits_, max_new * words_, words_);
+  use += vector_use(values_, max_new * slots_, slots_);
+  use += vector_use(hashes_, max_new);
+  // The table is filled when allocated: a growth (at a load above 0.7) holds the old one and the new, twice as large.
+  use.held += table_.capacity() * sizeof(StateId);
+  std::size_t before = table_.size(), after = table_.size();
+  while ((hashes_.size() + max_new) * 10 > after * 7) {
+    before = after;
+    after *= 2;
+  }
+  if (after > table_.size()) use.growth += (before + after - table_.size()) * sizeof(StateId);
+  return use;
 }
 
 }  // namespace auvplan::planner

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "planner/compiled_task.hpp"
+#include "planner/plan.hpp"
 
 namespace auvplan::planner {
 
@@ -28,8 +29,10 @@ public:
     return {bits_.data() + static_cast<std::size_t>(id) * words_, values_.data() + static_cast<std::size_t>(id) * slots_};
   }
   std::size_t size() const { return hashes_.size(); }
-  // Approximate memory held (bytes), capacity included.
-  std::size_t bytes() const;
+  // The memory held (bytes): the capacity of its arrays.
+  std::size_t bytes() const { return memory(0).held; }
+  // That, and the growth of its arrays (plan.hpp) if at most `max_new` states are inserted before the next check.
+  MemoryUse memory(std::size_t max_new) const;
 
 private:
   std::uint64_t hash(const Word* bits, const double* values) const;
