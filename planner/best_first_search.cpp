@@ -13,7 +13,7 @@ namespace auvplan::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr std::uint64_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one expansion's)
+constexpr std::size_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one expansion's)
 
 struct Node {
   double g = 0.0;
@@ -220,8 +220,10 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   };
   auto bytes = [&] { return memory(0).held; };
   // The memory is checked every 256 expansions, and at the first expansion after kCheckGenerated successors since the
-  // last check: at most that many and one expansion's (at most every action) before the next.
-  const std::size_t max_new_per_check = kCheckGenerated + task.actions().size();
+  // last check: at most that many and one expansion's (at most every action) before the next, nor more than 256
+  // expansions'.
+  const std::size_t actions = std::max<std::size_t>(task.actions().size(), 1),
+                    max_new_per_check = std::min(kCheckGenerated + actions, 256 * actions);
   std::uint64_t generated_at_check = budget.generated;
 
   std::vector<Word> root_bits = task.initial_bits();

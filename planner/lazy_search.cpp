@@ -12,7 +12,7 @@ namespace auvplan::planner {
 
 namespace {
 
-constexpr std::uint64_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one step's)
+constexpr std::size_t kCheckGenerated = 4096;  // successors between memory checks, at most (and one step's)
 
 struct Node {
   StateId parent = 0;
@@ -203,14 +203,15 @@ BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const 
   using End = BestFirstOutcome::End;
   const std::uint64_t start_expanded = budget.expanded;
   // Checked every 256 steps, and at the first step after kCheckGenerated successors since the last check: at most
-  // that many and one step's (at most every action) before the next, all in any one engine.
+  // that many and one step's (at most every action) before the next, nor more than 256 steps', all in any one engine.
   auto memory = [&](std::size_t steps, std::size_t successors) {
     MemoryUse use;
     for (const auto& e : engines) use += e->memory(steps, successors);
     return use;
   };
   auto bytes = [&] { return memory(0, 0).held; };
-  const std::size_t max_successors = kCheckGenerated + (engines.empty() ? 0 : engines.front()->actions());
+  const std::size_t actions = std::max<std::size_t>(engines.empty() ? 1 : engines.front()->actions(), 1),
+                    max_successors = std::min(kCheckGenerated + actions, 256 * actions);
   std::uint64_t generated_at_check = budget.generated;
   const bool timed = engines.size() > 1;
   for (std::uint64_t ticks = 0;; ++ticks) {

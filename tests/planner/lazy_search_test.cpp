@@ -153,6 +153,26 @@ TEST_CASE("greedy searches exhaust an unsolvable task and stop at their limits")
   CHECK(budget.expanded == 100);
 }
 
+TEST_CASE("greedy searches stop by memory before their lists' next growth would pass the limit") {
+  TaskBuilder b;  // x += 2 forever, goal x = 5: infinitely many states
+  const int x = b.variable("x", 0.0);
+  b.action("inc2").effects.numeric = {eff(auvplan::model::NumericOp::Increase, x, num(2))};
+  b.task.goal.numeric = {cmp(auvplan::model::Comparison::Equal, var(x), num(5))};
+  const CompiledTask t(b.task);
+  for (Mode mode : {Mode::Lazy, Mode::Eager, Mode::Portfolio}) {
+    CAPTURE(static_cast<int>(mode));
+    SearchLimits limits;
+    limits.memory_limit_bytes = 4 << 20;
+    Budget budget(limits);
+    const auto out = greedy(t, "blind", mode, budget, true, "blind");
+    CHECK(out.end == BestFirstOutcome::End::Memory);
+    // The capacities held: never more than the limit; the registry's arrays may double at about the same time (at
+    // worst a third of the limit held), here 2.5 MiB of the 4.
+    CHECK(budget.peak_bytes <= limits.memory_limit_bytes);
+    CHECK(budget.peak_bytes >= limits.memory_limit_bytes / 2);
+  }
+}
+
 TEST_CASE("the planner's first-plan modes: greedy finds a plan, anytime still proves the optimum") {
   const std::vector<std::pair<auvplan::model::GroundTask, double>> tasks = {
       {road_task(), 4.0}, {counter_task(), 4.0}, {mini_survey_task(), 23.0}, {grid_task(5), 8.0}};
