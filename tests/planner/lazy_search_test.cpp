@@ -166,10 +166,10 @@ TEST_CASE("greedy searches stop by memory before their lists' next growth would 
     Budget budget(limits);
     const auto out = greedy(t, "blind", mode, budget, true, "blind");
     CHECK(out.end == BestFirstOutcome::End::Memory);
-    // The capacities held: never more than the limit; the registry's arrays may double at about the same time (at
-    // worst a third of the limit held), here 2.5 MiB of the 4.
+    // The capacities held: never more than the limit, and at least a third of it (where every array would double at
+    // once: old and new buffers); 2.5 MiB of the 4 here.
     CHECK(budget.peak_bytes <= limits.memory_limit_bytes);
-    CHECK(budget.peak_bytes >= limits.memory_limit_bytes / 2);
+    CHECK(budget.peak_bytes >= limits.memory_limit_bytes / 3);
   }
 }
 

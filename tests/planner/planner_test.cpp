@@ -125,9 +125,10 @@ TEST_CASE("node and memory limits give their status") {
   o.limits.memory_limit_bytes = 1 << 20;
   r = solve(t, o);
   CHECK(r.status == SearchStatus::Memory);
-  // The search stops before a container doubling would cross the limit, so it used between half and all of it.
+  // The search stops before its containers' next growth would cross the limit: it holds at most all of it, and at
+  // least a third (where every array would double at once: old and new buffers). The portfolio's turns go by time.
   CHECK(r.peak_bytes <= o.limits.memory_limit_bytes);
-  CHECK(r.peak_bytes >= o.limits.memory_limit_bytes / 2);
+  CHECK(r.peak_bytes >= o.limits.memory_limit_bytes / 3);
 }
 
 TEST_CASE("a limit hit after a plan was found keeps the plan, unproven") {
