@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -127,6 +128,7 @@ struct OperatorCountingHeuristic::Impl {
   std::vector<Row> rows;
   glp_prob* lp = nullptr;
   glp_smcp parm{};
+  std::function<double()> seconds_left;  // set_time_left
   // State-dependent tightening: a slot that no action decreases (increases) stays >= (<=) its value in s in every
   // state reachable from s, so costs and goal-row coefficients that read it are re-bounded per state.
   std::vector<Interval> bounds;      // tightened_bounds()
@@ -837,7 +839,13 @@ struct OperatorCountingHeuristic::Impl {
     }
     // The dual simplex's objective only grows and bounds the optimum from below: stop once it reaches `bound`.
     parm.obj_ul = std::isfinite(bound) ? bound + 1e-7 * std::max(1.0, std::abs(bound)) : DBL_MAX;
+    parm.tm_lim = INT_MAX;
+    if (seconds_left) {
+      const double ms = std::ceil(1000.0 * seconds_left());
+      parm.tm_lim = ms >= static_cast<double>(INT_MAX) ? INT_MAX : std::max(1, static_cast<int>(ms));
+    }
     int rc = glp_simplex(lp, &parm);
+    if (rc == GLP_ETMLIM) return 0.0;  // out of time: no bound from the LP
     if (rc != 0 && rc != GLP_EOBJUL) {
       glp_adv_basis(lp, 0);
       rc = glp_simplex(lp, &parm);
@@ -871,6 +879,10 @@ OperatorCountingHeuristic::OperatorCountingHeuristic(const CompiledTask& task, c
     : impl_(std::make_unique<Impl>(task, interrupt, application_bounds, producer_contexts)) {}
 
 OperatorCountingHeuristic::~OperatorCountingHeuristic() = default;
+
+void OperatorCountingHeuristic::set_time_left(std::function<double()> seconds_left) {
+  impl_->seconds_left = std::move(seconds_left);
+}
 
 double OperatorCountingHeuristic::evaluate(StateView s) {
   return evaluate(s, kInf);

@@ -15,6 +15,7 @@
 // (application_bounds.hpp): the survey's width per leg is then below the sonar range, since no transit leaves the
 // uncertainty at 0, and the rounding may need one more leg.
 // An infeasible LP proves the state a dead end. GLPK stays inside operator_counting.cpp.
+#include <functional>
 #include <limits>
 #include <memory>
 
@@ -40,6 +41,10 @@ class OperatorCountingHeuristic final : public Heuristic {
   // Skips the LP when hmax already reaches `bound`, and stops the dual simplex once its objective (a lower bound of
   // the LP optimum) reaches it.
   double evaluate(StateView s, double bound) override;
+  // Bounds each LP's simplex by the seconds `seconds_left` reports (GLPK's tm_lim), so a search's time limit holds
+  // while one LP is solved (45,300 actions: the root's LP alone took 1.3 s); an LP stopped so bounds nothing beyond
+  // hmax (still admissible). Unset: no limit.
+  void set_time_left(std::function<double()> seconds_left);
   // The LP bound alone (without the hmax part); +infinity when the LP is infeasible.
   double lp_bound(StateView s, double bound = std::numeric_limits<double>::infinity());
   int rows() const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace auvplan::planner {
 
@@ -73,6 +74,12 @@ bool Budget::out_of_memory(const MemoryUse& use) const {
   if (!limits_.resident_bytes) return false;
   const std::size_t resident = limits_.resident_bytes();
   return resident >= limits_.process_memory_limit_bytes || use.growth > limits_.process_memory_limit_bytes - resident;
+}
+
+double Budget::seconds_left() const {
+  const TimePoint end = std::min(deadline_, phase_deadline_);
+  if (end == TimePoint::max()) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count());
 }
 
 double Budget::elapsed_s() const {

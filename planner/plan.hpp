@@ -92,6 +92,8 @@ class Budget {
   void end_phase(TimePoint enclosing) { phase_deadline_ = enclosing; }
   bool out_of_time() const { return std::chrono::steady_clock::now() >= std::min(deadline_, phase_deadline_); }
   bool out_of_total_time() const { return std::chrono::steady_clock::now() >= deadline_; }
+  // Until the end of the phase (or of the run); +infinity without a time limit.
+  double seconds_left() const;
   bool out_of_expansions() const { return expanded >= limits_.max_expansions; }
   // Whether the search's containers could pass the limits before the next check: what they hold plus their growth
   // against memory_limit_bytes, and the memory the process holds now plus that growth against the process bound.

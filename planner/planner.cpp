@@ -8,6 +8,7 @@
 #include "planner/best_first_search.hpp"
 #include "planner/lazy_search.hpp"
 #include "planner/numeric_dominance.hpp"
+#include "planner/operator_counting.hpp"
 #include "planner/plan_improvement.hpp"
 
 namespace auvplan::planner {
@@ -66,7 +67,13 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     }
     return interrupted_by != SearchStatus::Solved;
   };
-  auto build = [&](const std::string& name) { return make_heuristic(name, task, interrupt); };
+  auto build = [&](const std::string& name) {
+    std::unique_ptr<Heuristic> h = make_heuristic(name, task, interrupt);
+    // One LP can outlast the time left (the search checks the clock only between evaluations).
+    if (auto* oc = dynamic_cast<OperatorCountingHeuristic*>(h.get()))
+      oc->set_time_left([&budget] { return budget.seconds_left(); });
+    return h;
+  };
   std::unique_ptr<Heuristic> guide, proving, restarting, neighbourhood, lazy_guide, blind;
   try {
     guide = build(options.heuristic);
@@ -165,7 +172,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     if (result.stopped == SearchStatus::Memory || budget.out_of_total_time() || budget.out_of_expansions()) return;
     std::unique_ptr<Heuristic> h;
     try {
-      h = make_heuristic(options.bound_search_heuristic, task, interrupt);
+      h = build(std::string(options.bound_search_heuristic));
     } catch (const Interrupted&) {
       options.proof_log->stopped_by = to_string(interrupted_by);
       return;

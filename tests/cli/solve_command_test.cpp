@@ -4,6 +4,9 @@
 
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tests/cli/run_program.hpp"
 #include "tests/cli/small_domains.hpp"
@@ -249,10 +252,9 @@ TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0
   CHECK(j["optimal"] == true);
 }
 
-TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a large task are built") {
-  // IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
-  // hadd's achiever tables alone takes about 2 s (release) after a 0.15 s grounding. It used to end at 2.4 s.
-  const std::string domain = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/domain.pddl";
+// IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
+// hadd's achiever tables takes about 0.3 s (release) after about 1.0 s of reading, grounding and compiling.
+std::string blocks150_problem() {
   std::string text = "(define (problem blocks150) (:domain mt-block-grouping) (:objects";
   for (int i = 1; i <= 150; ++i) text += " b" + std::to_string(i);
   text += " - block) (:init (= (max_x) 40) (= (min_x) 1) (= (max_y) 40) (= (min_y) 1)";
@@ -266,32 +268,58 @@ TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a la
       text += " (or (not (= (x " + a + ") (x " + b + "))) (not (= (y " + a + ") (y " + b + "))))";
     }
   text += ")))";
-  const std::string problem = temporary_file("blocks150.pddl", text);
-#if defined(AUVPLAN_SANITIZED)
-  double limit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
-#else
-  double limit = 1.0;
-#endif
-  // The tables are built after reading, grounding and compiling (about 1.0 s here, alone) and take about 0.3 s more.
-  // On a slower or loaded machine every phase takes longer alike: the limit is raised by 12 % at a time until it no
-  // longer falls in the grounding or the compilation, so one of the steps falls while the tables are built. (A limit
-  // that falls in the grounding of this task is noticed up to 0.6 s late, alone: the goal's 11 175 disjunctions are
-  // read and compiled before the grounding's first poll; docs/reliability.md.)
+  return temporary_file("blocks150.pddl", text);
+}
+
+const std::string kBlockGroupingDomain =
+    std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/block-grouping/domain.pddl";
+
+// `solve` of the 150-block task with the time limit raised by 12 % at a time, from `limit`, until it no longer falls in
+// the grounding or the compilation: on a slower or loaded machine every phase takes longer alike, and one of the
+// steps then falls in the phase after them. (A limit that falls in the grounding of this task is noticed up to 0.6 s
+// late, alone: the goal's 11 175 disjunctions are read and compiled before the grounding's first poll;
+// docs/reliability.md.) The JSON of that step, and its limit.
+std::pair<nlohmann::json, double> solve_past_compilation(const std::vector<std::string>& options, double limit) {
+  const std::string problem = blocks150_problem();
   nlohmann::json j;
   for (int step = 0;; ++step) {
     CAPTURE(limit);
-    const auto r = run_auvplan({"solve", domain, problem, "--time-limit", std::to_string(limit), "--json"});
+    std::vector<std::string> args{"solve",        kBlockGroupingDomain,  problem,
+                                  "--time-limit", std::to_string(limit), "--json"};
+    args.insert(args.end(), options.begin(), options.end());
+    const auto r = run_auvplan(args);
     CHECK(r.exit_code == 1);
     j = nlohmann::json::parse(r.out);
     CHECK(j["status"] == "timeout");
     CHECK(j["plan"].is_null());
-    if (!j.contains("stopped_in") || step == 12) break;
+    if (!j.contains("stopped_in") || step == 12) return {j, limit};
     limit *= 1.12;
   }
+}
+
+#if defined(AUVPLAN_SANITIZED)
+constexpr double kBlocksFirstLimit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
+#else
+constexpr double kBlocksFirstLimit = 1.0;
+#endif
+
+TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a large task are built") {
+  const auto [j, limit] = solve_past_compilation({}, kBlocksFirstLimit);
   CHECK(j["stopped_by"] == "timeout");
   CHECK_FALSE(j.contains("stopped_in"));  // not in the grounding or the compilation: while the tables are built
   CHECK(j["expanded"] == 0);
   // Reported within 0.3 s of the limit.
+  CHECK(j["time_s"].get<double>() >= limit);
+  CHECK(j["time_s"].get<double>() <= limit + 0.3);
+}
+
+TEST_CASE("auvplan solve --optimal --time-limit holds while the root state's operator-counting LP is solved") {
+  // The root's LP over 45,300 actions takes about 1.3 s in GLPK's simplex, which the search's clock does not
+  // interrupt: its time limit comes from the budget (GLPK's tm_lim). Before, every limit from 1.0 to 2.0 s ended at
+  // 2.5 s.
+  const auto [j, limit] = solve_past_compilation({"--optimal"}, kBlocksFirstLimit * 1.3);
+  CHECK(j["stopped_by"] == "timeout");
+  CHECK_FALSE(j.contains("stopped_in"));
   CHECK(j["time_s"].get<double>() >= limit);
   CHECK(j["time_s"].get<double>() <= limit + 0.3);
 }
