@@ -102,14 +102,15 @@ TEST_CASE("the time limit is honoured within 5 %") {
   const CompiledTask t(g);
   PlannerOptions o;
   o.heuristic = "blind";
-  // Two seconds: 5 % is then 100 ms, well above the clock-check granularity even under the sanitizers, and above
-  // the stalls of this kind of VM (at 1 s, 3 of 10 runs on an idle machine once took 1.06-1.09 s; 0 of 30 later).
-  o.limits.time_limit_s = 2.0;
+  // Four seconds: 5 % is then 200 ms, well above the clock-check granularity even under the sanitizers, and above
+  // the stalls of this kind of VM (at 1 s, 3 of 10 runs on an idle machine once took 1.06-1.09 s; at 2 s, one CI run
+  // took 2.134 s beside the tests that fill their memory limits; alone 2.005-2.018 s).
+  o.limits.time_limit_s = 4.0;
   o.limits.memory_limit_bytes = std::size_t{1} << 40;
   const auto r = solve(t, o);
   CHECK(r.status == SearchStatus::Timeout);
-  CHECK(r.time_s >= 2.0);
-  CHECK(r.time_s <= 2.1);
+  CHECK(r.time_s >= 4.0);
+  CHECK(r.time_s <= 4.2);
 }
 
 TEST_CASE("node and memory limits give their status") {
