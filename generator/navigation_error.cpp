@@ -16,6 +16,12 @@ ErrorStepNoise step_noise(const NavigationSensors& s, double dt_s) {
           .bias_walk_variance_rad2 = s.heading_bias_walk_rad_rts * s.heading_bias_walk_rad_rts * dt_s};
 }
 
+double integrated_current_variance(const CurrentDescription& c, double t) {
+  const double tau = c.variation_time_constant_s;
+  if (!(c.variation_sigma_mps > 0.0) || !(tau > 0.0) || !(t > 0.0)) return 0.0;
+  return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
+}
+
 ErrorCovariance error_transition(const Eigen::Vector2d& velocity_mps, double dt_s) {
   const double vx = velocity_mps.x();
   const double vy = velocity_mps.y();

@@ -23,6 +23,11 @@ struct ErrorStepNoise {
 struct NavigationSensors;
 ErrorStepNoise step_noise(const NavigationSensors& sensors, double dt_s);
 
+// Variance per axis of the integral over t of a first-order Gauss-Markov current (sigma, tau): what a current a
+// velocity through the water does not see adds to the position error (0 for t <= 0).
+struct CurrentDescription;
+double integrated_current_variance(const CurrentDescription& current, double t_s);
+
 // The transition Phi and the process noise Q of one step of dt_s at the horizontal velocity `velocity_mps`.
 ErrorCovariance error_transition(const Eigen::Vector2d& velocity_mps, double dt_s);
 ErrorCovariance error_process_noise(const Eigen::Vector2d& velocity_mps, const ErrorStepNoise& noise);

@@ -18,13 +18,6 @@ namespace {
 constexpr double kStepS = 1.0;        // propagation step: the error model is smooth at this scale (tests)
 constexpr double kMaxSteps = 1000.0;  // longer stretches take longer steps (a 1e8 m area must not take 1e8 steps)
 
-// Variance per axis of the integral over t of a first-order Gauss-Markov current (sigma, tau).
-double integrated_current_variance(const CurrentDescription& c, double t) {
-  const double tau = c.variation_time_constant_s;
-  if (!(c.variation_sigma_mps > 0.0) || !(tau > 0.0)) return 0.0;
-  return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
-}
-
 // P propagated over `distance_m` flown straight (east) at `speed_mps`.
 void advance(const NavigationSensors& s, ErrorCovariance& P, double speed_mps, double distance_m) {
   const double total_s = distance_m / speed_mps;

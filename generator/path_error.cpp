@@ -12,13 +12,6 @@ namespace {
 
 constexpr double kStepS = 1.0;
 
-// Per axis, the integrated variance of a first-order Gauss-Markov current over t (as navigation_model.cpp).
-double current_variance(const CurrentDescription& c, double t) {
-  const double tau = c.variation_time_constant_s;
-  if (!(c.variation_sigma_mps > 0.0) || !(tau > 0.0) || !(t > 0.0)) return 0.0;
-  return 2.0 * c.variation_sigma_mps * c.variation_sigma_mps * tau * (t - tau * (1.0 - std::exp(-t / tau)));
-}
-
 // The marks and the vehicle's current error state. The marks are frozen; the state's transitions compose exactly
 // (Phi = I + A dt with A A' = 0: the bias and scale rows of A are zero), so the marks' cross-covariance with the state
 // takes the product of the transitions since it was last brought up to date, once, at the next mark or fix: the
@@ -104,7 +97,7 @@ double PathErrors::relative_three_sigma(std::size_t a, std::size_t b, const Eige
   double drift = 0.0;
   if (!velocity_over_ground) {
     const double dt = std::abs(mark_times_s[a] - mark_times_s[b]);
-    variance += current_variance(current, dt);
+    variance += integrated_current_variance(current, dt);
     drift = std::hypot(current.east_mps, current.north_mps) * dt;
   }
   return 3.0 * std::sqrt(std::max(0.0, variance)) + drift;
@@ -114,7 +107,7 @@ double PathErrors::absolute_three_sigma(std::size_t a, const Eigen::Vector2d& d)
   double variance = d.dot(own.at(a) * d);
   double drift = 0.0;
   if (!velocity_over_ground) {
-    variance += current_variance(current, mark_times_s[a]);
+    variance += integrated_current_variance(current, mark_times_s[a]);
     drift = std::hypot(current.east_mps, current.north_mps) * mark_times_s[a];
   }
   return 3.0 * std::sqrt(std::max(0.0, variance)) + drift;
