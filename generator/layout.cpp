@@ -1,5 +1,6 @@
 #include "generator/layout.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace auvplan::generator {
@@ -16,6 +17,20 @@ const Leg* SurveyLayout::leg_of(const std::string& waypoint) const {
     if (l.a == waypoint || l.b == waypoint) return &l;
   }
   return nullptr;
+}
+
+double SurveyLayout::along_of(Point2 p) const {
+  return (p.x_m - origin.x_m) * along.x_m + (p.y_m - origin.y_m) * along.y_m;
+}
+
+double SurveyLayout::across_of(Point2 p) const {
+  return (p.x_m - origin.x_m) * across.x_m + (p.y_m - origin.y_m) * across.y_m;
+}
+
+double SurveyLayout::rectangle_length_m() const {
+  double length = 0.0;
+  for (const Point2& corner : rectangle) length = std::max(length, along_of(corner));
+  return length;
 }
 
 Point2 SurveyLayout::leg_point(double along_m, double across_m) const {

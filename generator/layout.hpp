@@ -98,6 +98,10 @@ struct SurveyLayout {
   Pose2 departure_pose(const std::string& waypoint, const Pose2& start) const;
   Pose2 arrival_pose(const std::string& waypoint, const Pose2& start) const;
   Point2 leg_point(double along_m, double across_m) const;
+  // The inverse: a point's coordinates in the rectangle's frame, and the rectangle's extent along the legs.
+  double along_of(Point2 p) const;
+  double across_of(Point2 p) const;
+  double rectangle_length_m() const;
 };
 
 }  // namespace auvplan::generator

@@ -29,6 +29,19 @@ struct Pass {
   double across_at(double s) const { return across_start + fraction(s) * (across_end - across_start); }
 };
 
+// Of the passes imaging one place, the one with the most overlap to spare over its 3-sigma (either image closes it).
+struct BestPass {
+  double margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
+  void offer(double o, double e) {
+    if (o - e > margin) {
+      margin = o - e;
+      overlap = o;
+      sigma = e;
+    }
+  }
+  bool found() const { return margin > -std::numeric_limits<double>::infinity(); }
+};
+
 std::string format(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.2f", v);
@@ -44,17 +57,9 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
     out.not_applicable = "a decomposed area: its cells' legs run in directions of their own";
     return out;
   }
-  const auto along = [&](const generator::Pose2& p) {
-    return (p.x_m - layout.origin.x_m) * layout.along.x_m + (p.y_m - layout.origin.y_m) * layout.along.y_m;
-  };
-  const auto across = [&](const generator::Pose2& p) {
-    return (p.x_m - layout.origin.x_m) * layout.across.x_m + (p.y_m - layout.origin.y_m) * layout.across.y_m;
-  };
-  double length = 0.0;
-  for (const generator::Point2& c : layout.rectangle) {
-    length = std::max(length,
-                      (c.x_m - layout.origin.x_m) * layout.along.x_m + (c.y_m - layout.origin.y_m) * layout.along.y_m);
-  }
+  const auto along = [&](const generator::Pose2& p) { return layout.along_of({p.x_m, p.y_m}); };
+  const auto across = [&](const generator::Pose2& p) { return layout.across_of({p.x_m, p.y_m}); };
+  const double length = layout.rectangle_length_m();
   // The surveyed lines: each survey step's sonar-on straights (two with a mid-leg fix), ordered across the area.
   struct Line {
     std::string name;
@@ -85,31 +90,30 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
   }
   std::stable_sort(lines.begin(), lines.end(),
                    [](const Line& a, const Line& b) { return a.across_mean() < b.across_mean(); });
-  std::vector<std::vector<Pass>> passes;
-  for (const Line& l : lines) passes.push_back(l.passes);
   // The marks: every pass at every section.
   const int n = std::max(sections, 2);
   struct Mark {
-    std::size_t leg, pass;
-    double along_m, across_m;
+    std::size_t pass;
+    double across_m;
   };
   std::vector<Mark> marks;
   std::vector<double> times;
-  std::vector<std::vector<std::vector<std::size_t>>> at(passes.size(), std::vector<std::vector<std::size_t>>(n));
-  for (std::size_t i = 0; i < passes.size(); ++i) {
+  std::vector<std::vector<std::vector<std::size_t>>> at(lines.size(), std::vector<std::vector<std::size_t>>(n));
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const std::vector<Pass>& passes = lines[i].passes;
     for (int j = 0; j < n; ++j) {
       const double s = length * j / (n - 1);
-      for (std::size_t p = 0; p < passes[i].size(); ++p) {
-        if (!passes[i][p].covers(s)) continue;
+      for (std::size_t p = 0; p < passes.size(); ++p) {
+        if (!passes[p].covers(s)) continue;
         at[i][static_cast<std::size_t>(j)].push_back(marks.size());
-        marks.push_back({i, p, s, passes[i][p].across_at(s)});
-        times.push_back(passes[i][p].time_at(s));
+        marks.push_back({p, passes[p].across_at(s)});
+        times.push_back(passes[p].time_at(s));
       }
     }
   }
   // The pairs a lane compares: each pass of a line with each of its neighbour's at the same place.
   generator::MarkPairs pairs;
-  for (std::size_t i = 1; i < passes.size(); ++i) {
+  for (std::size_t i = 1; i < lines.size(); ++i) {
     for (int j = 0; j < n; ++j) {
       for (std::size_t a : at[i - 1][static_cast<std::size_t>(j)]) {
         for (std::size_t b : at[i][static_cast<std::size_t>(j)]) pairs.emplace_back(a, b);
@@ -170,7 +174,7 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
     compare(LaneErrorSection::Kind::Lane, where + " (not imaged)", along_m, 0.0,
             std::numeric_limits<double>::infinity());
   };
-  for (std::size_t i = 0; i < passes.size(); ++i) {
+  for (std::size_t i = 0; i < lines.size(); ++i) {
     for (int j = 0; j < n; ++j) {
       const double s = length * j / (n - 1);
       const std::string where = " at along " + format(s) + " m";
@@ -184,63 +188,47 @@ LaneErrorCheck check_lane_errors(const generator::Mission& m, const generator::S
         const auto& before = at[i - 1][static_cast<std::size_t>(j)];
         if (before.empty()) continue;  // reported as the previous leg's
         if (!in_area(s, 0.5 * (marks[before.front()].across_m + marks[here.front()].across_m))) continue;
-        double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
+        BestPass best;
         for (std::size_t a : before) {
           for (std::size_t b : here) {
-            const double o = 2.0 * r - std::abs(marks[b].across_m - marks[a].across_m);
-            const double e = errors.relative_three_sigma(a, b, across_dir);
-            if (o - e > best_margin) {
-              best_margin = o - e;
-              overlap = o;
-              sigma = e;
-            }
+            best.offer(2.0 * r - std::abs(marks[b].across_m - marks[a].across_m),
+                       errors.relative_three_sigma(a, b, across_dir));
           }
         }
-        out.largest_lane_three_sigma_m = std::max(out.largest_lane_three_sigma_m, sigma);
-        compare(LaneErrorSection::Kind::Lane, "lane " + leg_name(i - 1) + " / " + leg_name(i) + where, s, overlap,
-                sigma);
+        out.largest_lane_three_sigma_m = std::max(out.largest_lane_three_sigma_m, best.sigma);
+        compare(LaneErrorSection::Kind::Lane, "lane " + leg_name(i - 1) + " / " + leg_name(i) + where, s, best.overlap,
+                best.sigma);
       }
       // The outer edges: the first leg's swath beyond across 0, the last's beyond the width.
       const auto edge = [&](bool near) {
-        double best_margin = -std::numeric_limits<double>::infinity(), overlap = 0.0, sigma = 0.0;
+        BestPass best;
         for (std::size_t a : here) {
           const double c = marks[a].across_m;
           const std::optional<double> boundary =
               near ? first_inside(true, s, 0.0, c + r) : first_inside(true, s, width, c - r);
           if (!boundary) continue;  // the area does not come within the swath here
-          const double o = near ? *boundary - (c - r) : (c + r) - *boundary;
-          const double e = errors.absolute_three_sigma(a, across_dir);
-          if (o - e > best_margin) {
-            best_margin = o - e;
-            overlap = o;
-            sigma = e;
-          }
+          best.offer(near ? *boundary - (c - r) : (c + r) - *boundary, errors.absolute_three_sigma(a, across_dir));
         }
-        if (best_margin == -std::numeric_limits<double>::infinity()) return;
+        if (!best.found()) return;
         compare(LaneErrorSection::Kind::Edge, std::string(near ? "near" : "far") + " edge, leg " + leg_name(i) + where,
-                s, overlap, sigma);
+                s, best.overlap, best.sigma);
       };
       if (i == 0) edge(true);
-      if (i + 1 == passes.size()) edge(false);
+      if (i + 1 == lines.size()) edge(false);
       // The rectangle's ends: the imaging beyond the end against the along-track 3-sigma there.
       if (j == 0 || j == n - 1) {
-        double best_margin = -std::numeric_limits<double>::infinity(), beyond = 0.0, sigma = 0.0;
+        BestPass best;
         for (std::size_t a : here) {
-          const Pass& p = passes[i][marks[a].pass];
+          const Pass& p = lines[i].passes[marks[a].pass];
           const std::optional<double> boundary = j == 0 ? first_inside(false, marks[a].across_m, 0.0, length)
                                                         : first_inside(false, marks[a].across_m, length, 0.0);
           if (!boundary) continue;  // the line crosses no area
-          const double b = j == 0 ? *boundary - std::min(p.along_start, p.along_end)
-                                  : std::max(p.along_start, p.along_end) - *boundary;
-          const double e = errors.absolute_three_sigma(a, along_dir);
-          if (b - e > best_margin) {
-            best_margin = b - e;
-            beyond = b;
-            sigma = e;
-          }
+          best.offer(j == 0 ? *boundary - std::min(p.along_start, p.along_end)
+                            : std::max(p.along_start, p.along_end) - *boundary,
+                     errors.absolute_three_sigma(a, along_dir));
         }
-        if (best_margin > -std::numeric_limits<double>::infinity())
-          compare(LaneErrorSection::Kind::End, "end of leg " + leg_name(i) + where, s, beyond, sigma);
+        if (best.found())
+          compare(LaneErrorSection::Kind::End, "end of leg " + leg_name(i) + where, s, best.overlap, best.sigma);
       }
     }
   }

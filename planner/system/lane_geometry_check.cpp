@@ -13,16 +13,6 @@ namespace {
 // A leg's ends less than this off the rectangle's ends count as on them (the waypoints are written in doubles).
 constexpr double kEndToleranceM = 1e-6;
 
-struct Frame {
-  const generator::SurveyLayout& layout;
-  double along(generator::Point2 p) const {
-    return (p.x_m - layout.origin.x_m) * layout.along.x_m + (p.y_m - layout.origin.y_m) * layout.along.y_m;
-  }
-  double across(generator::Point2 p) const {
-    return (p.x_m - layout.origin.x_m) * layout.across.x_m + (p.y_m - layout.origin.y_m) * layout.across.y_m;
-  }
-};
-
 // A leg's line in the frame: its across-track position at along-track position s (linear between its ends).
 struct LegLine {
   double along_a = 0.0, across_a = 0.0, along_b = 0.0, across_b = 0.0;
@@ -42,10 +32,8 @@ std::string format_m(double v) {
 
 LaneGeometryCheck check_lane_geometry(const generator::Mission& mission, const generator::GeneratedProblem& g) {
   const generator::SurveyLayout& layout = g.layout;
-  const Frame frame{layout};
   // The rectangle's extent along the legs (layout.leg_length_m is the longest leg's, longer where legs are tilted).
-  double length = 0.0;
-  for (const generator::Point2& corner : layout.rectangle) length = std::max(length, frame.along(corner));
+  const double length = layout.rectangle_length_m();
   const double r = mission.sonar_range_per_side_m, width = layout.area_width_m;
   LaneGeometryCheck out;
   out.least_margin_m = std::numeric_limits<double>::infinity();
@@ -68,7 +56,7 @@ LaneGeometryCheck check_lane_geometry(const generator::Mission& mission, const g
   for (std::size_t i = 0; i < g.data.legs.size(); ++i) {
     const auto& leg = g.data.legs[i];
     const generator::Point2 a = point_of(leg.a), b = point_of(leg.b);
-    const LegLine line{frame.along(a), frame.across(a), frame.along(b), frame.across(b)};
+    const LegLine line{layout.along_of(a), layout.across_of(a), layout.along_of(b), layout.across_of(b)};
     const std::string name = "leg " + leg.a + " -> " + leg.b;
     // The leg spans the rectangle, from one end to the other.
     const double start_end = line.along_a < 0.5 * length ? 0.0 : length;
