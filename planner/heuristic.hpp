@@ -1,5 +1,6 @@
 #pragma once
 // The heuristic interface (one narrow call) and the registry of heuristics by name.
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -31,6 +32,9 @@ class Heuristic {
     (void)out;
     return false;
   }
+  // The seconds the search has left, for a heuristic whose one evaluation can outlast them (an LP): the search checks
+  // the clock only between evaluations. Ignored by heuristics that evaluate quickly.
+  virtual void set_time_left(std::function<double()> seconds_left) { (void)seconds_left; }
 };
 
 // "blind" (0; admissible), "hmax" (admissible numeric h-max with cost lower bounds), "hadd" (numeric h-add with

@@ -44,7 +44,7 @@ class OperatorCountingHeuristic final : public Heuristic {
   // Bounds each LP's simplex by the seconds `seconds_left` reports (GLPK's tm_lim), so a search's time limit holds
   // while one LP is solved (45,300 actions: the root's LP alone took 1.3 s); an LP stopped so bounds nothing beyond
   // hmax (still admissible). Unset: no limit.
-  void set_time_left(std::function<double()> seconds_left);
+  void set_time_left(std::function<double()> seconds_left) override;
   // The LP bound alone (without the hmax part); +infinity when the LP is infeasible.
   double lp_bound(StateView s, double bound = std::numeric_limits<double>::infinity());
   int rows() const;

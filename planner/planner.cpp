@@ -8,7 +8,6 @@
 #include "planner/best_first_search.hpp"
 #include "planner/lazy_search.hpp"
 #include "planner/numeric_dominance.hpp"
-#include "planner/operator_counting.hpp"
 #include "planner/plan_improvement.hpp"
 
 namespace auvplan::planner {
@@ -69,9 +68,7 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   };
   auto build = [&](const std::string& name) {
     std::unique_ptr<Heuristic> h = make_heuristic(name, task, interrupt);
-    // One LP can outlast the time left (the search checks the clock only between evaluations).
-    if (auto* oc = dynamic_cast<OperatorCountingHeuristic*>(h.get()))
-      oc->set_time_left([&budget] { return budget.seconds_left(); });
+    h->set_time_left([&budget] { return budget.seconds_left(); });
     return h;
   };
   std::unique_ptr<Heuristic> guide, proving, restarting, neighbourhood, lazy_guide, blind;
