@@ -77,6 +77,11 @@ TEST_CASE("mpirun -np 2: the coverage-requirement check and its claim are the si
                                       "2",
                                       "--threads",
                                       "1",
+                                      // The lane model's layouts must each finish their proof in both runs (the
+                                      // list of layouts tried is compared): at the default 4 s its calls got too
+                                      // little time under the sanitizers with two ranks on two cores.
+                                      "--planning-time",
+                                      "16",
                                       "--target-failure-rate",
                                       "0.001",
                                       "--json"};
