@@ -1,6 +1,7 @@
 #include "planner/system/lane_planning.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <utility>
 
@@ -29,14 +30,23 @@ LanePlan plan_lanes(const generator::Mission& mission, double time_limit_s, int 
         mission.parameters.legs_along == Along::LongestEdge ? Along::ShortestEdge : Along::LongestEdge;
     orientations.push_back(other);
   }
-  // Every Task Planner call gets the same share: the searches for the least leg count with a plan, then the
-  // layouts from it.
-  const double each_s = time_limit_s / static_cast<double>(2 * max_layouts + 2 * 2 * 9);
+  // The Task Planner calls expected: the searches for the least leg count with a plan, then the layouts from it.
+  // Each call gets at least an equal part of the limit, and the time the calls before it left unused: most calls
+  // prove their layout in milliseconds, and a call cut off by its share makes the layout's result depend on the
+  // machine's speed.
+  const int calls_expected = 2 * max_layouts + 2 * 2 * 9;
+  const double least_share_s = time_limit_s / static_cast<double>(calls_expected);
+  const auto started = std::chrono::steady_clock::now();
+  const auto share_s = [&] {
+    const double used_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const int calls_left = std::max(1, calls_expected - static_cast<int>(out.tried.size()));
+    return std::max(least_share_s, (time_limit_s - used_s) / static_cast<double>(calls_left));
+  };
   std::vector<verify::PlanStep> best_steps;
   const generator::Mission* best_mission = nullptr;
   const auto attempt = [&](const generator::Mission& m, const generator::LaneLayoutOptions& layout) {
     generator::GeneratedProblem g = generator::generate_lane_problem(m, layout);
-    const TaskPlanResult r = plan_task(model::survey_domain(g.options), g.problem, each_s, {}, true);
+    const TaskPlanResult r = plan_task(model::survey_domain(g.options), g.problem, share_s(), {}, true);
     out.tried.push_back({layout, static_cast<int>(g.data.legs.size()), m.parameters.legs_along, r.status, r.cost,
                          r.optimal, r.certificate ? r.certificate->result : "", r.time_s});
     if (r.status == TaskPlanResult::Status::Solved && (!out.solved || r.cost < out.cost)) {

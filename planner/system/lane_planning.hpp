@@ -46,7 +46,8 @@ struct LanePlan {
   LaneErrorCheck error_model;
 };
 
-// `time_limit_s` is shared by the Task Planner calls (each gets an equal part), at most `max_layouts` layouts per
+// `time_limit_s` is shared by the Task Planner calls (each gets an equal part of it, or more: an equal part of what
+// is left when the calls before it left time unused), at most `max_layouts` layouts per
 // leg direction after the searches for the least count. Throws
 // model::InputError for a mission the lane model does not cover (generate_lane_problem).
 // `mid_leg_fixes` false: the same layouts without survey_fix_mid (the comparison of issue 15's targets).
