@@ -90,10 +90,17 @@ class Remapper {
 // alternative k that adds it. An ordinary action that changes an atom or a variable the disjunction reads deletes
 // the proposition, so it holds at the end only if the disjunction does.
 void add_goal_actions(const std::vector<Dnf>& disjunctions, Workspace& ws, GroundConjunction& goal) {
+  if (disjunctions.empty()) return;
+  // Tens of thousands of disjunctions take a while: polled every 1024 of them and every 4096 actions updated.
+  const auto poll = [&](std::size_t i, std::size_t mask) {
+    if ((i & mask) == mask && ws.options.interrupt && ws.options.interrupt())
+      throw GroundingInterrupted("grounding interrupted while compiling the goal's disjunctions");
+  };
   const std::size_t ordinary = ws.actions.size();
   std::vector<std::vector<PropositionId>> by_proposition(ws.propositions.size()), by_variable(ws.variables.size());
   std::vector<PropositionId> goal_propositions;
   for (std::size_t i = 0; i < disjunctions.size(); ++i) {
+    poll(i, 1023U);
     const std::string number = std::to_string(i + 1);
     const PropositionId g = ws.propositions.intern_named(Key{-1, static_cast<int>(i)}, "(#goal " + number + ")");
     goal_propositions.push_back(g);
@@ -123,6 +130,7 @@ void add_goal_actions(const std::vector<Dnf>& disjunctions, Workspace& ws, Groun
     for (const auto& n : e.numeric) add(by_variable[static_cast<std::size_t>(n.target)]);
   };
   for (std::size_t a = 0; a < ordinary; ++a) {
+    poll(a, 4095U);
     GroundAction& action = ws.actions[a];
     std::vector<PropositionId> deletes;
     touched(action.effects, deletes);

@@ -634,8 +634,12 @@ GoalClauses ground_goal(const LCond& goal, std::vector<int>& env, Workspace& ws,
   const std::function<std::string()> describe = [] { return std::string("goal"); };
   ConditionGrounder grounder(ws, env, limit, describe);
   GoalClauses out;
+  // A goal of tens of thousands of quantified parts takes a while too: polled every 1024 of them.
+  unsigned polls = 0;
   std::function<void(const LCond&)> split = [&](const LCond& c) {
     if (!out.possible) return;
+    if ((++polls & 1023U) == 0 && ws.options.interrupt && ws.options.interrupt())
+      throw GroundingInterrupted("grounding interrupted while grounding the goal");
     if (c.kind == LCond::Kind::And) {
       for (const auto& child : c.children) split(child);
       return;

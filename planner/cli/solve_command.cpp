@@ -111,6 +111,9 @@ int run_solve(const SolveOptions& o) {
   auto since_start = [&] { return limits.elapsed_s(); };
   const model::Domain domain = model::read_domain_file(o.domain);
   const model::Problem problem = model::read_problem_file(o.problem, domain);
+  // Reading is not polled (a problem file of megabytes takes a few tenths of a second); a limit it used up is
+  // reported here, before the grounding starts.
+  const bool read_past_limit = limits.left_s() <= 0.0;
   // Fail on a bad heuristic name before the (possibly long) grounding.
   planner::PlannerOptions options;
   if (o.optimal) {
@@ -160,6 +163,7 @@ int run_solve(const SolveOptions& o) {
     }
     return end_without_teardown(kNo);
   };
+  if (read_past_limit) return stopped_early(Stop::Timeout, "reading");
   std::optional<model::GroundTask> grounded;
   try {
     grounded.emplace(model::ground(domain, problem, grounding));

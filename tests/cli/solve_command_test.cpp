@@ -276,9 +276,8 @@ const std::string kBlockGroupingDomain =
 
 // `solve` of the 150-block task with the time limit raised by 12 % at a time, from `limit`, until it no longer falls in
 // the grounding or the compilation: on a slower or loaded machine every phase takes longer alike, and one of the
-// steps then falls in the phase after them. (A limit that falls in the grounding of this task is noticed up to 0.6 s
-// late, alone: the goal's 11 175 disjunctions are read and compiled before the grounding's first poll;
-// docs/reliability.md.) The JSON of that step, and its limit.
+// steps then falls in the phase after them. (A limit that falls in the reading of this task's 700 KB is noticed when
+// the reading ends: docs/reliability.md.) The JSON of that step, and its limit.
 std::pair<nlohmann::json, double> solve_past_compilation(const std::vector<std::string>& options, double limit) {
   const std::string problem = blocks150_problem();
   nlohmann::json j;
@@ -302,6 +301,17 @@ constexpr double kBlocksFirstLimit = 2.5;  // reading and grounding alone take 1
 #else
 constexpr double kBlocksFirstLimit = 1.0;
 #endif
+
+TEST_CASE("auvplan solve: a time limit the reading of the files used up is reported before the grounding") {
+  // Reading the 150-block problem (700 KB) takes 0.3 s and more; the grounding would take as long again.
+  const auto r = run_auvplan({"solve", kBlockGroupingDomain, blocks150_problem(), "--time-limit", "0.05", "--json"});
+  CHECK(r.exit_code == 1);
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  CHECK(j["status"] == "timeout");
+  CHECK(j["stopped_in"] == "reading");
+  CHECK(j["plan"].is_null());
+  CHECK(j["expanded"] == 0);
+}
 
 TEST_CASE("auvplan solve --time-limit holds while the heuristics' tables of a large task are built") {
   const auto [j, limit] = solve_past_compilation({}, kBlocksFirstLimit);

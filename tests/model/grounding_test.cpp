@@ -489,3 +489,37 @@ TEST_CASE("GroundingOptions::interrupt stops a long instantiation with Grounding
     CHECK(calls == fire_at);
   }
 }
+
+TEST_CASE("GroundingOptions::interrupt is polled while a goal of thousands of disjunctions is compiled") {
+  // 64 objects: a goal of 64^2 = 4096 quantified parts, 4032 of them disjunctions of 2 alternatives, each a goal
+  // action; the 4096 ordinary actions each delete the goal propositions they touch.
+  const char* const domain = R"((define (domain pairs) (:predicates (r ?a ?b))
+  (:action link :parameters (?a ?b) :precondition (and) :effect (r ?a ?b))))";
+  const auto problem = [](const std::string& goal) {
+    std::string p = "(define (problem w) (:domain pairs) (:objects";
+    for (int i = 0; i < 64; ++i) p += " o" + std::to_string(i);
+    return p + ") (:init) (:goal " + goal + "))";
+  };
+  const auto polls = [&](const std::string& goal) {
+    GroundingOptions options;
+    int calls = 0;
+    options.interrupt = [&] { return ++calls < 0; };
+    ground_text(domain, problem(goal), options);
+    return calls;
+  };
+  const std::string disjunctive = "(forall (?a ?b) (or (r ?a ?b) (r ?b ?a)))";
+  const int plain = polls("(r o0 o1)");
+  const int with_disjunctions = polls(disjunctive);
+  // The goal's parts (4096: 4 polls), its disjunctions (4032: 3) and the actions they delete from (4096: 1), and
+  // the 4032 goal actions the reachability and the renumbering go through (in rounds of 4096 actions).
+  CHECK(with_disjunctions - plain >= 4 + 3 + 1);
+  // Firing at any of them stops the grounding.
+  for (int fire_at = plain; fire_at <= with_disjunctions; ++fire_at) {
+    CAPTURE(fire_at);
+    GroundingOptions options;
+    int calls = 0;
+    options.interrupt = [&] { return ++calls == fire_at; };
+    CHECK_THROWS_AS(ground_text(domain, problem(disjunctive), options), GroundingInterrupted);
+    CHECK(calls == fire_at);
+  }
+}
