@@ -1,5 +1,7 @@
 #include "planner/cli/lane_candidate.hpp"
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -98,6 +100,16 @@ nlohmann::json lane_error_json(const system::LaneErrorCheck& c) {
            "the flown path's lanes, edges and ends under the vehicle's error-state model (the simulated filter's), "
            "neighbours' errors jointly: a second opinion on the growth numbers, not part of the certificate "
            "(planner/system/lane_error_check.hpp)"}};
+}
+
+std::string lane_error_text(const system::LaneErrorCheck& c) {
+  if (!c.applicable) return "not applicable (" + c.not_applicable + ")";
+  char margin[64];
+  std::snprintf(margin, sizeof margin, "%.2f m", c.least_margin_m);
+  return (c.holds
+              ? "holds at all " + std::to_string(c.sections_checked) + " places"
+              : "FAILS at " + std::to_string(c.violations) + " of " + std::to_string(c.sections_checked) + " places") +
+         "; least margin " + margin + " (" + c.least_margin_at + ")";
 }
 
 nlohmann::json lane_plan_json(const system::LanePlan& l) {

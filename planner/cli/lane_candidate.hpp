@@ -31,6 +31,8 @@ nlohmann::json lane_plan_json(const system::LanePlan& plan);
 // The geometry check as JSON: holds, overlaps_checked, least_margin_m, first_violation, method.
 nlohmann::json lane_geometry_json(const system::LaneGeometryCheck& check);
 nlohmann::json lane_error_json(const system::LaneErrorCheck& check);
+// One line for the summary: the verdict, the places violated and checked, the least margin and where.
+std::string lane_error_text(const system::LaneErrorCheck& check);
 
 // The lane plan as PDDL, the domain generated from the DSL with the plan's options, and the exact validator's
 // verdict on the three.

@@ -296,7 +296,8 @@ int run_plan(const PlanOptions& o) {
   nlohmann::json certificate = system::certificate_json(chosen, coverage);
   system::record_no_go(certificate, system::check_no_go(chosen_mission, r.path));
   // A second opinion on the growth numbers: the swaths' lanes under the vehicle's own error-state model.
-  certificate["error_model_check"] = lane_error_json(system::check_lane_errors(chosen_mission, r.layout, r.path));
+  const system::LaneErrorCheck error_check = system::check_lane_errors(chosen_mission, r.layout, r.path);
+  certificate["error_model_check"] = lane_error_json(error_check);
   // The certificate checks its model: the certified plan flown against the 3-sigma and the time it was planned with.
   if (o.model_check_runs > 0) progress("checking the model");
   sim::MonteCarloConfig check_config{o.model_check_runs, 1, o.threads, terminal};
@@ -347,6 +348,14 @@ int run_plan(const PlanOptions& o) {
     if (certificate["model_check"].contains(key)) summary["model_check"][key] = certificate["model_check"][key];
   }
   summary["optimality"] = system::optimality_summary(certificate);
+  // The second opinion is shown where the verdict is, so that a certified plan it disagrees with is seen as such.
+  summary["error_model_check"] = {{"applicable", error_check.applicable}};
+  if (error_check.applicable) {
+    summary["error_model_check"].update({{"holds", error_check.holds},
+                                         {"violations", error_check.violations},
+                                         {"sections_checked", error_check.sections_checked},
+                                         {"least_margin_m", error_check.least_margin_m}});
+  }
   // The baseline of table 6-1: a plain lawnmower (swath spacing, no compensation, no fixes) of the same rectangle.
   summary["lawnmower_operation_time_s"] = lawnmower.duration_s();
   if (selection) {
@@ -360,6 +369,8 @@ int run_plan(const PlanOptions& o) {
         {"operation_time_s", lanes->cost},
         {"legs", lanes->problem.data.legs.size()},
         {"lane_geometry", lanes->geometry.holds},
+        {"error_model_check_holds",
+         lanes->error_model.applicable ? nlohmann::json(lanes->error_model.holds) : nlohmann::json(nullptr)},
         {"validation", lane_files ? nlohmann::json(lane_files->validation) : nlohmann::json(nullptr)},
         {"flown", fly_lanes}};
   }
@@ -398,11 +409,14 @@ int run_plan(const PlanOptions& o) {
                 << (lanes->geometry.holds ? "hold" : lanes->geometry.first_violation);
       if (lane_files) std::cout << "; selected_plan.pddl: " << lane_files->validation;
       std::cout << (fly_lanes ? "; flown" : "") << "\n";
+      std::cout << "lane plan under the vehicle's error model: " << lane_error_text(lanes->error_model) << "\n";
     }
     if (selection) std::cout << requirement_text(*selection);
     if (fly_lanes)
       std::cout << "the model check below is the certified plan's, not the lane plan's (certificate.json)\n";
     std::cout << model_check_text(model_check);
+    std::cout << "certified plan under the vehicle's error model (a second opinion, not part of the certificate): "
+              << lane_error_text(error_check) << "\n";
     if (stopped != Stop::None)
       std::cout << "stopped by the " << (stopped == Stop::Timeout ? "time" : "memory")
                 << " limit: the best validated plan so far\n";

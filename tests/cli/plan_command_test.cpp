@@ -260,6 +260,10 @@ TEST_CASE("plan --lanes: the lane model's plan is the one to fly, written beside
   CHECK(certified_errors["holds"] == false);
   CHECK(certified_errors["violations"] == 24);
   CHECK(certified_errors["least_margin_m"].get<double>() == doctest::Approx(-28.78).epsilon(0.01));
+  // The summary shows both verdicts beside the certificate's, so a disagreement is not hidden in certificate.json.
+  CHECK(summary["error_model_check"]["holds"] == false);
+  CHECK(summary["error_model_check"]["violations"] == 24);
+  CHECK(summary["lane_plan"]["error_model_check_holds"] == true);
   // The chosen layout's claim, proven by the search, is certified by the independent checker; a search a slow build
   // stops before its proof makes no claim (and the plan stays validated).
   const auto& chosen = certificate["lane_plan"]["layouts"][certificate["lane_plan"]["chosen"].get<std::size_t>()];
