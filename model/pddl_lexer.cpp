@@ -39,22 +39,28 @@ bool is_operator(std::string_view word) {
 
 class Lexer {
  public:
-  Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {}
+  Lexer(std::string_view text, const std::string& file) : text_(text), file_(file) {
+    if (text_.starts_with("\xEF\xBB\xBF")) i_ = 3;  // a UTF-8 byte-order mark is not part of the text
+  }
+
+  // The next token, or false at the end of the text: the tokens one at a time, so that a file of tens of megabytes
+  // is never held as a token list beside its s-expressions.
+  bool next(Token& token) {
+    skip_space_and_comments();
+    if (i_ >= text_.size()) return false;
+    const char c = text_[i_];
+    if (c == '(' || c == ')') {
+      token = {c == '(' ? Token::Kind::Open : Token::Kind::Close, std::string(1, c), here()};
+      advance();
+    } else {
+      token = word();
+    }
+    return true;
+  }
 
   std::vector<Token> run() {
     std::vector<Token> tokens;
-    if (text_.starts_with("\xEF\xBB\xBF")) i_ = 3;  // a UTF-8 byte-order mark is not part of the text
-    while (true) {
-      skip_space_and_comments();
-      if (i_ >= text_.size()) break;
-      const char c = text_[i_];
-      if (c == '(' || c == ')') {
-        tokens.push_back({c == '(' ? Token::Kind::Open : Token::Kind::Close, std::string(1, c), here()});
-        advance();
-      } else {
-        tokens.push_back(word());
-      }
-    }
+    for (Token t; next(t);) tokens.push_back(std::move(t));
     return tokens;
   }
 
@@ -149,11 +155,9 @@ std::vector<Token> tokenize(std::string_view text, const std::string& file) {
 
 SExprFile parse_sexprs(std::string_view text, const std::string& file) {
   Lexer lexer(text, file);
-  std::vector<Token> tokens = lexer.run();
   SExprFile result;
-  result.end = lexer.here();
   std::vector<SExpr> open;  // the lists not yet closed, outermost first
-  for (Token& token : tokens) {
+  for (Token token; lexer.next(token);) {
     const Position p = token.position;
     switch (token.kind) {
       case Token::Kind::Open:
@@ -174,6 +178,7 @@ SExprFile parse_sexprs(std::string_view text, const std::string& file) {
         (open.empty() ? result.items : open.back().items).push_back(SExpr{std::move(token), {}, {}});
     }
   }
+  result.end = lexer.here();
   if (!open.empty()) {
     const Position p = open.back().token.position;
     throw ParseError(file, result.end.line, result.end.column,
