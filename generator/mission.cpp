@@ -171,7 +171,6 @@ public:
     top.finish();
     check_magnitudes(m);
     check_limits(m);
-    check_width(m);
     // The one-leg check needs the growth: the mission's own numbers now, propagated ones after the derivation.
     const bool propagated = m.navigation.source == NavigationSource::Propagated;
     if (!propagated) check_geometry(m);
@@ -539,19 +538,6 @@ private:
 
   std::string area_pointer(std::size_t i) const {
     return areas_listed_ ? "/areas/" + std::to_string(i) : std::string("/area");
-  }
-
-  // The area must be wider than one swath (before the navigation model lays lawnmowers over it).
-  void check_width(const Mission& m) {
-    for (std::size_t i = 0; i < m.areas.size(); ++i) {
-      const double width = length_and_width(m, m.areas[i].outline).second;
-      const double swath = 2.0 * m.sonar_range_per_side_m;
-      if (width <= swath) {
-        throw_input_error(source_, area_pointer(i) + "/polygon",
-                          "expected an area wider than one sonar swath (" + std::to_string(swath) +
-                              " m across the legs), but it is " + std::to_string(width) + " m wide");
-      }
-    }
   }
 
   // Checks that need the growth: one leg must not use up the sonar's margin by itself.

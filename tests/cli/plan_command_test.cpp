@@ -427,3 +427,28 @@ TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/rand
   const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
   CHECK(v.exit_code == 0);
 }
+
+TEST_CASE("plan of a channel narrower than one sonar swath: one leg down it, certified and covered") {
+  // The 600 x 350 m example cut to a 600 x 20 m channel (swath 100 m): the reader used to reject any area not wider
+  // than a swath, though one leg covers it (eq. 4-1: 50 m per side less the 3-sigma).
+  std::ifstream in(std::string(AUVPLAN_SOURCE_DIR) + "/docs/examples/coverage-600x350.json");
+  nlohmann::json mission = nlohmann::json::parse(in);
+  mission["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 20}, {0, 20}};
+  const std::string file = auvplan::cli_test::temporary_file("channel-600x20.json", mission.dump());
+  const std::string dir = output_dir("channel");
+  const auto r = run_auvplan({"plan", file, "-o", dir, "--time-limit", "10", "--model-check", "5", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 1);
+  CHECK(summary["model_check"]["verdict"] == "holds");
+  CHECK(summary["error_model_check"]["holds"] == true);
+  // The leg's length and run-in / run-out at 1.2 m/s, and the transit from the start (-30, -30).
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(554.84).epsilon(1e-3));
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
+  CHECK(run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"}).exit_code == 0);
+  std::filesystem::remove_all(dir);
+}

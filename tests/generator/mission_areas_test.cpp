@@ -32,6 +32,15 @@ TEST_CASE("holes and no-go zones are read with their defaults") {
   CHECK(m.no_go[1].clearance_m == 0.0);
 }
 
+TEST_CASE("an area narrower than one sonar swath is read: one leg covers it") {
+  json j = testing::box_mission();
+  j["areas"] = {j["area"], {{"polygon", {{500, 0}, {560, 0}, {560, 300}, {500, 300}}}, {"depth_m", 10}}};
+  j.erase("area");
+  const Mission m = parse_mission(j.dump(), "m.json");
+  REQUIRE(m.areas.size() == 2);
+  CHECK(m.areas[1].outline[1] == Point2{560, 0});
+}
+
 TEST_CASE("several survey areas are read in order at one depth") {
   json j = testing::box_mission();
   j["areas"] = {j["area"], {{"polygon", {{500, 0}, {800, 0}, {800, 300}, {500, 300}}}, {"depth_m", 10}}};
@@ -86,11 +95,6 @@ TEST_CASE("bad areas, holes and no-go zones are rejected naming the JSON pointer
     j["areas"] = {j["area"], {{"polygon", {{500, 0}, {800, 0}, {800, 300}, {500, 300}}}, {"depth_m", 20}}};
     j.erase("area");
     CHECK(testing::mission_error(j).find("m.json: /areas/1/depth_m: expected the depth of /areas/0") == 0);
-  }
-  SUBCASE("a second area narrower than a swath") {
-    j["areas"] = {j["area"], {{"polygon", {{500, 0}, {560, 0}, {560, 300}, {500, 300}}}, {"depth_m", 10}}};
-    j.erase("area");
-    CHECK(testing::mission_error(j).find("m.json: /areas/1/polygon: expected an area wider than one sonar swath") == 0);
   }
   SUBCASE("an empty areas list") {
     j["areas"] = json::array();

@@ -102,12 +102,6 @@ TEST_CASE("bad missions are rejected with the JSON pointer and what was expected
     const std::string e = testing::mission_error(j);
     CHECK(e.find("m.json: /area/polygon: expected a simple polygon, but edges 0 and 2 intersect") == 0);
   }
-  SUBCASE("area smaller than one swath") {
-    json j = testing::box_mission();
-    j["area"]["polygon"] = {{0, 0}, {80, 0}, {80, 350}, {0, 350}};
-    CHECK(testing::mission_error(j).find(
-              "m.json: /area/polygon: expected an area wider than one sonar swath (112.000000 m") == 0);
-  }
   SUBCASE("zero bit rate") {
     json j = testing::box_mission();
     j["communication_areas"] =
