@@ -19,6 +19,11 @@ namespace auvplan::generator {
 namespace {
 
 constexpr double kMaxLocalCoordinateM = 1e8;
+// A geographic point farther than this from the mission's origin is an error: the local frame is the tangent plane
+// at the origin, whose scale away from it is off by about (d / R)^2 / 2 (6e-5 at 100 km: 0.6 m in 10 km of legs);
+// across a hemisphere the plane folds the area (an area beyond the antimeridian from its origin read as an eighth of
+// its size), so the plan would be made for the wrong water.
+constexpr double kMaxGeographicDistanceM = 100e3;
 
 using nlohmann::json;
 
@@ -208,7 +213,19 @@ private:
   Point2 point(const json& value, const std::string& pointer) {
     const Point2 p = raw_point(value, pointer);
     if (!geographic_) return p;
-    return to_local(*origin_, LonLat{p.x_m, p.y_m});
+    const Point2 local = to_local(*origin_, LonLat{p.x_m, p.y_m});
+    check_near_origin(local, pointer);
+    return local;
+  }
+
+  void check_near_origin(Point2 local, const std::string& pointer) const {
+    const double distance = std::hypot(local.x_m, local.y_m);
+    if (distance > kMaxGeographicDistanceM) {
+      throw_input_error(source_, pointer,
+                        "expected a point within 100 km of the mission's origin (/origin, or the first vertex of the "
+                        "first area), where its local plane is accurate, but it is " +
+                            std::to_string(distance / 1000.0) + " km from it");
+    }
   }
 
   Polygon2 polygon(const json& value, const std::string& pointer) {
@@ -316,8 +333,9 @@ private:
     };
     check({m.start.x_m, m.start.y_m}, "/start/position", "a start");
     if (m.vehicle.home && m.origin) {
-      check(to_local(*m.origin, LonLat{m.vehicle.home->position.lon_deg, m.vehicle.home->position.lat_deg}),
-            "/vehicle/home", "a home");
+      const Point2 home = to_local(*m.origin, LonLat{m.vehicle.home->position.lon_deg, m.vehicle.home->position.lat_deg});
+      check_near_origin(home, "/vehicle/home");
+      check(home, "/vehicle/home", "a home");
     }
   }
 

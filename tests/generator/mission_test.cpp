@@ -43,6 +43,31 @@ TEST_CASE("a WGS84 mission is converted to local metres around its origin") {
   CHECK(m.area[2].y_m == doctest::Approx(350.0).epsilon(0.005));
 }
 
+TEST_CASE("a WGS84 area across the antimeridian is the same area; a point far from the origin is rejected") {
+  json j = testing::box_mission();
+  j["coordinates"] = "wgs84";
+  const double dlon = 300.0 / (111320.0 * std::cos(41.0 * std::numbers::pi / 180.0));
+  const double dlat = 350.0 / 111035.0;
+  const double west = 180.0 - dlon / 2;  // the area's east half lies beyond the antimeridian, at -180 + dlon / 2
+  j["area"]["polygon"] = {
+      {west, 41.0}, {west + dlon - 360.0, 41.0}, {west + dlon - 360.0, 41.0 + dlat}, {west, 41.0 + dlat}};
+  j["start"]["position"] = {west, 41.0 - dlat / 7};
+  const Mission m = parse_mission(j.dump(), "m.json");
+  CHECK(m.area[1].x_m == doctest::Approx(300.0).epsilon(0.005));
+  CHECK(m.area[2].y_m == doctest::Approx(350.0).epsilon(0.005));
+  // The same polygon with an origin on the other side of the Earth: its tangent plane would fold the area (to an
+  // eighth of its size and a tenth of its width), so the point is rejected, naming it.
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", -8.7}};
+  CHECK(testing::mission_error(j).find("m.json: /area/polygon/0: expected a point within 100 km of the mission's "
+                                       "origin") == 0);
+  // 100 km is the bound: an origin 90 km west of the area is accepted, 110 km is not.
+  const double per_km = 1.0 / (111.32 * std::cos(41.0 * std::numbers::pi / 180.0));
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", west - 90.0 * per_km}};
+  CHECK_NOTHROW(parse_mission(j.dump(), "m.json"));
+  j["origin"] = {{"lat_deg", 41.0}, {"lon_deg", west - 110.0 * per_km}};
+  CHECK(testing::mission_error(j).find("m.json: /area/polygon/0: expected a point within 100 km") == 0);
+}
+
 TEST_CASE("a POD curve and threshold give the sonar range (eq. 3-1)") {
   json j = testing::box_mission();
   j["sonar"] = {{"pod_curve",
