@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <set>
 
 #include "planner/cli/sim_scenario.hpp"
 #include "sim/leg_diagnostics.hpp"
@@ -50,6 +51,15 @@ ModelCheck check_model(const generator::Mission& mission, const generator::Path&
   if (runs <= 0) {
     out.reasons.push_back("not run (--model-check 0)");
     return out;
+  }
+  std::set<std::string> revisits;
+  for (const generator::PathSegment& segment : path.segments)
+    if (segment.activity == generator::Activity::Revisit) revisits.insert(segment.action);
+  if (!revisits.empty()) {
+    out.untested.push_back(
+        std::to_string(revisits.size()) + " contact revisit" + (revisits.size() == 1 ? "" : "s") +
+        " (SLAM): the plan's model resets the uncertainty there, the simulated vehicle images the contacts but fuses "
+        "nothing from them, and its legs are compared with the 3-sigma grown since the last GPS fix");
   }
   config.runs = runs;
   config.seed = out.seed;
@@ -119,7 +129,8 @@ nlohmann::json model_check_json(const ModelCheck& c) {
                    {"thresholds",
                     {{"legs_within_percent", c.thresholds.legs_within_percent},
                      {"time_error_percent", c.thresholds.time_error_percent}}},
-                   {"reasons", c.reasons}};
+                   {"reasons", c.reasons},
+                   {"untested", c.untested}};
   if (c.verdict == ModelCheck::Verdict::Holds || c.verdict == ModelCheck::Verdict::DoesNotHold) {
     j["legs"] = c.legs;
     j["legs_within_3sigma"] = c.legs_within;
@@ -144,7 +155,7 @@ std::string model_check_text(const ModelCheck& c) {
              100.0 * c.coverage_mean) +
          fmt(", worst %.2f %%; flown %.1f s", 100.0 * c.coverage_min, c.flown_time_mean_s) +
          fmt(" against planned %.1f s (%+.2f %%): ", c.planned_time_s, c.time_error_percent()) + to_string(c.verdict) +
-         "\n";
+         (c.untested.empty() ? std::string() : "; not tested: " + c.untested.front()) + "\n";
 }
 
 }  // namespace auvplan::cli

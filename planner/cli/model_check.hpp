@@ -41,6 +41,9 @@ struct ModelCheck {
   int runs_incomplete = 0;  // runs the simulation's own time limit stopped
   ModelCheckThresholds thresholds;
   std::vector<std::string> reasons;  // why it does not hold, or why it claims nothing
+  // Parts of the plan's model the simulated vehicle does not test (the contact revisits: it images the contacts
+  // but fuses nothing from them), said beside the verdict rather than left to be assumed.
+  std::vector<std::string> untested;
   double legs_within_percent() const { return legs > 0 ? 100.0 * legs_within / legs : 0.0; }
   double time_error_percent() const {
     return planned_time_s > 0.0 ? 100.0 * (flown_time_mean_s - planned_time_s) / planned_time_s : 0.0;

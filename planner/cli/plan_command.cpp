@@ -343,8 +343,9 @@ int run_plan(const PlanOptions& o) {
   summary["certified"] = certificate["verdict"] == "certified";
   summary["model_check"] = {{"verdict", certificate["model_check"]["verdict"]},
                             {"reasons", certificate["model_check"]["reasons"]}};
-  for (const char* key : {"legs_within_percent", "coverage_mean_percent", "coverage_min_percent",
-                          "planned_operation_time_s", "flown_operation_time_mean_s", "time_error_percent"}) {
+  for (const char* key :
+       {"legs_within_percent", "coverage_mean_percent", "coverage_min_percent", "planned_operation_time_s",
+        "flown_operation_time_mean_s", "time_error_percent", "untested"}) {
     if (certificate["model_check"].contains(key)) summary["model_check"][key] = certificate["model_check"][key];
   }
   summary["optimality"] = system::optimality_summary(certificate);

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -157,6 +158,26 @@ TEST_CASE("a deep GPS transit at a steep pitch (untuned mission 56's vehicle): t
   REQUIRE(c.runs_completed == 6);
   MESSAGE("planned " << c.planned_time_s << " s, flown " << c.flown_time_mean_s << " s");
   CHECK(std::abs(c.time_error_percent()) < 2.0);
+}
+
+TEST_CASE(
+    "model check names what it does not test: the contact revisits, which the simulated vehicle fuses nothing from") {
+  Planned p = planned(graded_mission(-1.0));
+  const ModelCheck plain = check_model(p.mission, p.path, p.time_s, 1, two_threads());
+  CHECK(plain.untested.empty());
+  CHECK(model_check_text(plain).find("not tested") == std::string::npos);
+  // The way in marked as a revisit, as the Path Planner marks transit_revisit's segments.
+  const auto way_in = std::find_if(p.path.segments.begin(), p.path.segments.end(), [](const generator::PathSegment& s) {
+    return s.activity != generator::Activity::Survey;
+  });
+  REQUIRE(way_in != p.path.segments.end());
+  way_in->activity = generator::Activity::Revisit;
+  way_in->action = "(transit_revisit start wp0 r0)";
+  const ModelCheck c = check_model(p.mission, p.path, p.time_s, 1, two_threads());
+  REQUIRE(c.untested.size() == 1);
+  CHECK(c.untested.front().find("1 contact revisit (SLAM)") == 0);
+  CHECK(model_check_json(c)["untested"].size() == 1);
+  CHECK(model_check_text(c).find("; not tested: 1 contact revisit") != std::string::npos);
 }
 
 TEST_CASE("model check: the flown operation time off the planned is a reason of its own; 0 runs skip it") {
