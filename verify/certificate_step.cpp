@@ -334,18 +334,21 @@ Rational resolve(const Update* first, const Update* last, const StateView& s) {
 
 }  // namespace
 
-void StateView::load(const CompactState& s, std::size_t atom_count, std::size_t fluent_count) {
-  state_ = &s;
+void StateView::load(const CompactStateRef& s, std::size_t atom_count, std::size_t fluent_count, bool atoms) {
+  state_ = s;
+  atoms_loaded_ = atoms;
   if (atom_true_.size() < atom_count) atom_true_.resize(atom_count, 0);
   if (slot_.size() < fluent_count) slot_.resize(fluent_count, -1);
-  for (std::uint32_t a : s.atoms) atom_true_[a] = 1;
+  if (atoms)
+    for (std::uint32_t a : s.atoms) atom_true_[a] = 1;
   for (std::size_t k = 0; k < s.fluents.size(); ++k) slot_[s.fluents[k]] = static_cast<std::int32_t>(k);
 }
 
 void StateView::unload() {
-  for (std::uint32_t a : state_->atoms) atom_true_[a] = 0;
-  for (std::uint32_t f : state_->fluents) slot_[f] = -1;
-  state_ = nullptr;
+  if (atoms_loaded_)
+    for (std::uint32_t a : state_.atoms) atom_true_[a] = 0;
+  for (std::uint32_t f : state_.fluents) slot_[f] = -1;
+  state_ = {};
 }
 
 CompiledSteps::CompiledSteps(const model::Domain& domain, const model::Problem& problem, const Evaluator& ev,
@@ -396,7 +399,7 @@ StepOutcome CompiledSteps::apply(std::size_t k, const StateView& s, CompactState
     auto& u = effects.updates;
     for (std::size_t i = 1; i < u.size(); ++i)
       for (std::size_t j = i; j > 0 && u[j].fluent < u[j - 1].fluent; --j) std::swap(u[j], u[j - 1]);
-    next = s.state();
+    next.assign(s.state());
     for (std::size_t i = 0; i < effects.updates.size();) {
       std::size_t j = i;
       while (j < effects.updates.size() && effects.updates[j].fluent == effects.updates[i].fluent) ++j;

@@ -26,19 +26,21 @@ namespace auvplan::verify {
 // values, -1 when the state has no such fluent). load() and unload() touch only the state's own entries.
 class StateView {
  public:
-  void load(const CompactState& s, std::size_t atom_count, std::size_t fluent_count);
+  // `atoms` false: only the fluents (enough for an expression such as the metric).
+  void load(const CompactStateRef& s, std::size_t atom_count, std::size_t fluent_count, bool atoms = true);
   void unload();
   bool holds(std::uint32_t atom) const { return atom_true_[atom] != 0; }
   // nullptr: undefined.
   const Rational* value(std::uint32_t fluent) const {
     const std::int32_t k = slot_[fluent];
-    return k < 0 || !state_->values[static_cast<std::size_t>(k)] ? nullptr
-                                                                 : &*state_->values[static_cast<std::size_t>(k)];
+    return k < 0 || !state_.values[static_cast<std::size_t>(k)] ? nullptr
+                                                                : &*state_.values[static_cast<std::size_t>(k)];
   }
-  const CompactState& state() const { return *state_; }
+  const CompactStateRef& state() const { return state_; }
 
  private:
-  const CompactState* state_ = nullptr;
+  CompactStateRef state_;
+  bool atoms_loaded_ = false;
   std::vector<std::uint8_t> atom_true_;
   std::vector<std::int32_t> slot_;
 };

@@ -38,12 +38,30 @@ CompactState StateInterner::compact(const State& s) {
   return c;
 }
 
-State StateInterner::expand(const CompactState& c) const {
+State StateInterner::expand(const CompactStateRef& c) const {
   State s;
   for (std::uint32_t a : c.atoms) s.atoms.insert(atom_names_[a]);
   for (std::size_t k = 0; k < c.fluents.size(); ++k) s.fluents.emplace(fluent_names_[c.fluents[k]], c.values[k]);
   s.statics = statics_;
   return s;
+}
+
+void StateStore::reserve(std::size_t states, std::size_t atoms, std::size_t fluents) {
+  atoms_.reserve(states * atoms);
+  fluents_.reserve(states * fluents);
+  values_.reserve(states * fluents);
+  approx_.reserve(states * fluents);
+  atom_end_.reserve(states);
+  fluent_end_.reserve(states);
+}
+
+void StateStore::add(const CompactStateRef& s) {
+  atoms_.insert(atoms_.end(), s.atoms.begin(), s.atoms.end());
+  fluents_.insert(fluents_.end(), s.fluents.begin(), s.fluents.end());
+  values_.insert(values_.end(), s.values.begin(), s.values.end());
+  approx_.insert(approx_.end(), s.approx.begin(), s.approx.end());
+  atom_end_.push_back(atoms_.size());
+  fluent_end_.push_back(fluents_.size());
 }
 
 }  // namespace auvplan::verify

@@ -167,10 +167,10 @@ class Checker {
         // The two lookups' slots are fetched while the metric is computed (they are cache misses at this scale).
         std::uint64_t exact_hash = 0, group_hash = 0;
         if (outcome == StepOutcome::Applied) {
-          exact_hash = hash(compact, false);
+          exact_hash = hash(compact.ref(), false);
           expanded_.prefetch(exact_hash);
           if (dominance_.ordered()) {
-            group_hash = hash(compact, true);
+            group_hash = hash(compact.ref(), true);
             groups_.prefetch(group_hash);
           }
         }
@@ -182,8 +182,8 @@ class Checker {
           if (!next) continue;
           if (!costs_.unit) next_metric = metric(*next, id, a.text);
           compact = interner_.compact(*next);
-          exact_hash = hash(compact, false);
-          group_hash = dominance_.ordered() ? hash(compact, true) : 0;
+          exact_hash = hash(compact.ref(), false);
+          group_hash = dominance_.ordered() ? hash(compact.ref(), true) : 0;
           view_.unload();  // the interner may have grown
           view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
         }
@@ -191,13 +191,13 @@ class Checker {
         Rational cost = costs_.unit ? Rational(1) : *next_metric - m;
         if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
         Rational ng = g + cost;
-        const std::optional<std::size_t> match = find_expanded(compact, exact_hash);
+        const std::optional<std::size_t> match = find_expanded(compact.ref(), exact_hash);
         const double ng_approx = ng.to_double();
         if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
         if (bound_claim) {
-          Rational total = ng + goal_h(compact);
+          Rational total = ng + goal_h(compact.ref());
           if (derived && total >= *derived) continue;  // lowers nothing, justified or not
-          if (dominated(compact, group_hash, ng, ng_approx)) continue;
+          if (dominated(compact.ref(), group_hash, ng, ng_approx)) continue;
           if (!below(total)) {
             lower(total);
             continue;
@@ -205,7 +205,7 @@ class Checker {
           ng = std::move(total);  // rejected below, with h included
         }
         if (!below(ng)) continue;
-        if (dominated(compact, group_hash, ng, ng_approx)) continue;
+        if (dominated(compact.ref(), group_hash, ng, ng_approx)) continue;
         throw Rejection{
             id, a.text,
             !match ? "successor in C (or dominated by a state of C) with g <= g + cost, "
@@ -232,7 +232,7 @@ class Checker {
   }
 
   // h of a state for the claim "bound" (0 without a goal bound).
-  Rational goal_h(const CompactState& s) {
+  Rational goal_h(const CompactStateRef& s) {
     if (!goal_bound_ || !goal_bound_->enabled()) return Rational(0);
     goal_values_.clear();
     for (const std::uint32_t f : goal_fluents_) {
@@ -281,7 +281,7 @@ class Checker {
 
   // The metric in minimisation form of a compiled successor; nullopt where the validator must decide.
   std::optional<Rational> compiled_metric(const CompactState& next) {
-    next_view_.load(next, interner_.atom_count(), interner_.fluent_count());
+    next_view_.load(next.ref(), interner_.atom_count(), interner_.fluent_count(), false);
     std::optional<Rational> v = steps_->metric(next_view_);
     next_view_.unload();
     if (v && !costs_.minimize) v = -*v;
@@ -305,7 +305,7 @@ class Checker {
   // Calls same(role, a's value, b's value) for the fluents of a and b that are no cost functions; false when they
   // are not the same fluents, or when `same` says so.
   template <typename Same>
-  bool pairwise(const CompactState& a, const CompactState& b, Same same) {
+  bool pairwise(const CompactStateRef& a, const CompactStateRef& b, Same same) {
     std::size_t i = 0, j = 0;
     for (;;) {
       while (i < a.fluents.size() && role(a.fluents[i]) == 0) ++i;
@@ -319,7 +319,7 @@ class Checker {
   }
 
   // Hash of the search state (cost functions left out); with `group`, of what dominance needs equal.
-  std::uint64_t hash(const CompactState& c, bool group) {
+  std::uint64_t hash(const CompactStateRef& c, bool group) {
     std::uint64_t h = 0;
     for (std::uint32_t a : c.atoms) h = hash_combine(h, a);
     for (std::size_t k = 0; k < c.fluents.size(); ++k) {
@@ -334,7 +334,7 @@ class Checker {
 
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
   // `group_hash`: hash(s, true).
-  bool dominated(const CompactState& s, std::uint64_t group_hash, const Rational& g, double g_approx) {
+  bool dominated(const CompactStateRef& s, std::uint64_t group_hash, const Rational& g, double g_approx) {
     if (!dominance_.ordered()) return false;
     const std::span<const std::uint32_t> members = groups_.find(group_hash);
     if (members.empty()) return false;
@@ -344,7 +344,8 @@ class Checker {
       const std::size_t t = members[m];
       ++v_.dominance_comparisons;
       if (!may_dominate(keys + m * key_stride_)) continue;
-      if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || states_[t].atoms != s.atoms) continue;
+      if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || !std::ranges::equal(states_[t].atoms, s.atoms))
+        continue;
       const bool dominates = pairwise(states_[t], s, [](int r, const auto& a, double da, const auto& b, double db) {
         if (a.has_value() != b.has_value()) return false;
         if (!a) return true;
@@ -360,12 +361,12 @@ class Checker {
   // What the doubles say of dominance, in one row per state: g, then each ordered value (negated for More), so that
   // t can dominate s only if no entry of t's row is definitely greater than s's (approx_order.hpp). States of one
   // group have the same fluents, so their rows line up; rows are padded with NaN, which decides nothing.
-  std::size_t ordered_count(const CompactState& s) {
+  std::size_t ordered_count(const CompactStateRef& s) {
     std::size_t n = 0;
     for (const std::uint32_t f : s.fluents) n += role(f) >= 2 ? 1 : 0;
     return n;
   }
-  void dominance_key(const CompactState& s, double g_approx, std::vector<double>& out) {
+  void dominance_key(const CompactStateRef& s, double g_approx, std::vector<double>& out) {
     out.assign(key_stride_, std::nan(""));
     out[0] = g_approx;
     std::size_t k = 1;
@@ -394,10 +395,10 @@ class Checker {
 
   // The expanded state equal to `s` (cost functions left out) with the least g.
   // `exact_hash`: hash(s, false).
-  std::optional<std::size_t> find_expanded(const CompactState& s, std::uint64_t exact_hash) {
+  std::optional<std::size_t> find_expanded(const CompactStateRef& s, std::uint64_t exact_hash) {
     std::optional<std::size_t> best;
     for (const std::size_t t : expanded_.find(exact_hash)) {
-      if (states_[t].atoms != s.atoms) continue;
+      if (!std::ranges::equal(states_[t].atoms, s.atoms)) continue;
       const bool same = pairwise(states_[t], s, [](int, const auto& a, double da, const auto& b, double db) {
         return a.has_value() == b.has_value() && (!a || exact_equal(*a, da, *b, db));
       });
@@ -480,7 +481,7 @@ class Checker {
   }
 
   // The candidates a state offers, in `out`.
-  void applicable_candidates(const CompactState& s, std::vector<std::size_t>& out) const {
+  void applicable_candidates(const CompactStateRef& s, std::vector<std::size_t>& out) const {
     out.assign(unindexed_.begin(), unindexed_.end());
     for (const std::uint32_t atom : s.atoms)
       if (atom < by_atom_.size()) out.insert(out.end(), by_atom_[atom].begin(), by_atom_[atom].end());
@@ -493,14 +494,17 @@ class Checker {
     value_ids_.clear();
     for (const auto& name : cert_.value_names) value_ids_.push_back(interner_.fluent_id(name));
     const std::size_t n = cert_.states.size();  // no regrowth (and no double peak) of a million entries
-    states_.reserve(n);
+    {
+      const CompactState c0 = interner_.compact(initial_);  // states of its size: a hint
+      states_.reserve(n, c0.atoms.size(), c0.fluents.size());
+    }
     g_.reserve(n);
     g_approx_.reserve(n);
     metric_.reserve(n);
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       const CertificateState& cs = cert_.states[i];
       const auto id = static_cast<long long>(i);
-      CompactState current;
+      CompactState& current = replayed_;
       if (cs.parent < 0) {
         if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
         current = interner_.compact(initial_);
@@ -509,7 +513,7 @@ class Checker {
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
-        current = replay_step(id, p, static_cast<std::size_t>(cs.action));
+        replay_step(id, p, static_cast<std::size_t>(cs.action), current);
         const Rational cost = costs_.unit ? Rational(1) : metric_.back() - metric_[p];
         g_.push_back(g_[p] + cost);
       }
@@ -522,7 +526,7 @@ class Checker {
                             g_[i].to_string()};
       const std::span<const double> listed = cert_.values_of(i);
       for (std::size_t k = 0; k < listed.size(); ++k) {
-        const std::optional<Rational> exact = listed_value(current, k);
+        const std::optional<Rational> exact = listed_value(current.ref(), k);
         const bool undefined = std::isnan(listed[k]);
         const bool same = exact ? !undefined && close(listed[k], *exact) : undefined;
         if (!same)
@@ -531,7 +535,7 @@ class Checker {
                               (undefined ? std::string("undefined") : std::to_string(listed[k])) + ", exactly " +
                               (exact ? exact->to_string() : std::string("undefined"))};
       }
-      states_.push_back(std::move(current));
+      states_.add(current.ref());
       g_approx_.push_back(g_[i].to_double());
       if (cs.expanded) {
         expanded_.add(hash(states_[i], false), static_cast<std::uint32_t>(i));
@@ -545,26 +549,25 @@ class Checker {
     index_children();
   }
 
-  // State `id`: the certificate's action `action` applied in listed state `p`; pushes its metric.
-  CompactState replay_step(long long id, std::size_t p, std::size_t action) {
+  // State `id`, in `out`: the certificate's action `action` applied in listed state `p`; pushes its metric.
+  void replay_step(long long id, std::size_t p, std::size_t action, CompactState& out) {
     const PlanStep& step = cert_.actions[action];
-    std::optional<CompactState> compiled;
+    bool compiled = false;  // `out` holds the compiled step's successor
     std::optional<Rational> compiled_m;
     bool not_applicable = false;
     if (const std::int64_t k = action_candidates_[action]; k >= 0) {
-      CompactState next;
       view_.load(states_[p], interner_.atom_count(), interner_.fluent_count());
-      const StepOutcome outcome = steps_->apply(static_cast<std::size_t>(k), view_, next);
+      const StepOutcome outcome = steps_->apply(static_cast<std::size_t>(k), view_, out);
       view_.unload();
       not_applicable = outcome == StepOutcome::NotApplicable;
       if (outcome == StepOutcome::Applied) {
-        compiled_m = costs_.unit ? std::optional<Rational>(Rational(0)) : compiled_metric(next);
-        if (compiled_m) compiled = std::move(next);
+        compiled_m = costs_.unit ? std::optional<Rational>(Rational(0)) : compiled_metric(out);
+        compiled = compiled_m.has_value();
       }
     }
     if (compiled && !options_.validator_replay) {
       metric_.push_back(std::move(*compiled_m));
-      return std::move(*compiled);
+      return;
     }
     const std::string text = step.to_string();
     const std::optional<Candidate> a = bind(ev_, domain_, step);
@@ -582,14 +585,14 @@ class Checker {
                          ", the compiled step does not"};
     metric_.push_back(costs_.unit ? Rational(0) : metric(*next, id, a->text));
     CompactState exact = interner_.compact(*next);
-    if (compiled && (*compiled != exact || *compiled_m != metric_.back()))
+    if (compiled && (out != exact || *compiled_m != metric_.back()))
       throw Disagreement{"the compiled step and the validator compute different states for " + text + " in state " +
                          std::to_string(p)};
-    return exact;
+    out = std::move(exact);
   }
 
   // The k-th listed value of a state: its own fluent, or a static one.
-  std::optional<Rational> listed_value(const CompactState& s, std::size_t k) const {
+  std::optional<Rational> listed_value(const CompactStateRef& s, std::size_t k) const {
     const auto it = std::lower_bound(s.fluents.begin(), s.fluents.end(), value_ids_[k]);
     if (it != s.fluents.end() && *it == value_ids_[k])
       return s.values[static_cast<std::size_t>(it - s.fluents.begin())];
@@ -629,7 +632,8 @@ class Checker {
   std::vector<std::size_t> offered_;
   std::vector<std::size_t> unindexed_;
   StateInterner interner_{nullptr};
-  std::vector<CompactState> states_;
+  StateStore states_;
+  CompactState replayed_;  // replay_states()' scratch
   std::vector<int> roles_;
   std::vector<Rational> g_;
   std::vector<double> g_approx_;  // g_'s doubles (approx_order.hpp)

@@ -15,6 +15,7 @@ auvplan_add_test_executable(verify_tests
   certificate_step_test.cpp
   approx_order_test.cpp
   hash_index_test.cpp
+  compact_state_test.cpp
   optimality_certificate_check_test.cpp
   optimality_certificate_file_test.cpp
   validator_cross_test.cpp

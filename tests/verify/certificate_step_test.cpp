@@ -83,12 +83,14 @@ Agreement compare_with_validator(const std::string& domain_text, const std::stri
   std::set<std::string> seen{initial.to_string()};
   std::deque<verify::State> open{initial};
   verify::StateView view, next_view;
+  verify::StateStore store;
   while (!open.empty() && r.states < limit) {
     const verify::State s = std::move(open.front());
     open.pop_front();
     ++r.states;
-    const verify::CompactState compact = interner.compact(s);
-    view.load(compact, interner.atom_count(), interner.fluent_count());
+    // Read from a StateStore, as the checker reads its listed states.
+    store.add(interner.compact(s).ref());
+    view.load(store[store.size() - 1], interner.atom_count(), interner.fluent_count());
     const bool goal = ev.holds(problem.goal, {}, s);
     if (steps.goal(view) != (goal ? 1 : 0)) ++r.mismatches;
     if (problem.metric) {
