@@ -103,10 +103,23 @@ class Reader {
 // Version 2's records, from the rest of the stream.
 class RecordReader {
  public:
+  // Reads the rest of the stream at once: into a string of its size where the stream can tell it (a file), so that
+  // the bytes are copied once.
   RecordReader(Reader& r) : r_(r), line_(r.line() + 1), base_(r.offset()) {
-    std::ostringstream rest;
-    rest << r.stream().rdbuf();
-    bytes_ = std::move(rest).str();
+    std::istream& in = r.stream();
+    const std::istream::pos_type here = in.tellg();
+    if (here != std::istream::pos_type(-1) && in.seekg(0, std::ios::end)) {
+      const std::istream::pos_type end = in.tellg();
+      in.seekg(here);
+      if (end != std::istream::pos_type(-1) && end >= here) {
+        bytes_.resize(static_cast<std::size_t>(end - here));
+        in.read(bytes_.data(), static_cast<std::streamsize>(bytes_.size()));
+        bytes_.resize(static_cast<std::size_t>(in.gcount()));
+      }
+    }
+    in.clear();
+    char chunk[1 << 16];  // what is left (all of it where the size is unknown)
+    while (in.read(chunk, sizeof chunk) || in.gcount() > 0) bytes_.append(chunk, static_cast<std::size_t>(in.gcount()));
   }
 
   [[noreturn]] void fail(const std::string& message) const {

@@ -74,11 +74,11 @@ struct RationalAccess {
     if (mp::abs(n) <= kInlineMax && d <= kInlineMax) {
       r.num_ = n.convert_to<std::int64_t>();
       r.den_ = d.convert_to<std::int64_t>();
-      r.impl_.reset();
+      reset(r);
     } else if (r.impl_) {
       r.impl_->value = std::move(v);
     } else {
-      r.impl_ = std::make_unique<Rational::Impl>(Rational::Impl{std::move(v)});
+      r.impl_ = new Rational::Impl{std::move(v)};
     }
   }
   // n / d in lowest terms (d != 0; |n|, |d| < 2^127).
@@ -86,6 +86,22 @@ struct RationalAccess {
     if (d < 0) {
       n = -n;
       d = -d;
+    }
+    // Both within 63 bits (the common case): gcd and divisions in 64 bits, not 128 (a library call).
+    if (magnitude(n) <= static_cast<u128>(kInlineMax) && d <= kInlineMax) {
+      auto n64 = static_cast<std::int64_t>(n), d64 = static_cast<std::int64_t>(d);
+      if (d64 != 1) {
+        const std::uint64_t g =
+            std::gcd(static_cast<std::uint64_t>(n64 < 0 ? -n64 : n64), static_cast<std::uint64_t>(d64));
+        if (g > 1) {
+          n64 /= static_cast<std::int64_t>(g);
+          d64 /= static_cast<std::int64_t>(g);
+        }
+      }
+      r.num_ = n64;
+      r.den_ = d64;
+      reset(r);
+      return;
     }
     const u128 g = gcd128(magnitude(n), static_cast<u128>(d));
     if (g > 1) {
@@ -95,12 +111,16 @@ struct RationalAccess {
     if (magnitude(n) <= static_cast<u128>(kInlineMax) && d <= kInlineMax) {
       r.num_ = static_cast<std::int64_t>(n);
       r.den_ = static_cast<std::int64_t>(d);
-      r.impl_.reset();
+      reset(r);
       return;
     }
     set(r, mp::cpp_rational(big_integer(n), big_integer(d)));
   }
   static bool inline_pair(const Rational& a, const Rational& b) { return !a.impl_ && !b.impl_; }
+  static void reset(Rational& r) {
+    Rational::destroy(r.impl_);
+    r.impl_ = nullptr;
+  }
 };
 
 Rational::Rational() = default;
@@ -141,30 +161,25 @@ Rational Rational::fraction(std::string_view numerator, std::string_view denomin
   return r;
 }
 
-Rational::Rational(const Rational& other)
-    : num_(other.num_), den_(other.den_), impl_(other.impl_ ? std::make_unique<Impl>(*other.impl_) : nullptr) {}
-Rational::Rational(Rational&& other) noexcept
-    : num_(other.num_), den_(other.den_), impl_(std::exchange(other.impl_, nullptr)) {}
-Rational& Rational::operator=(const Rational& other) {
+Rational::Impl* Rational::clone(const Impl& impl) {
+  return new Impl(impl);
+}
+void Rational::destroy(Impl* impl) noexcept {
+  delete impl;
+}
+Rational& Rational::assign_big(const Rational& other) {
   if (this == &other) return *this;
   num_ = other.num_;
   den_ = other.den_;
   if (!other.impl_) {
-    impl_.reset();
+    RationalAccess::reset(*this);
   } else if (impl_) {
     impl_->value = other.impl_->value;  // reuses this number's storage
   } else {
-    impl_ = std::make_unique<Impl>(*other.impl_);
+    impl_ = clone(*other.impl_);
   }
   return *this;
 }
-Rational& Rational::operator=(Rational&& other) noexcept {
-  std::swap(num_, other.num_);
-  std::swap(den_, other.den_);
-  std::swap(impl_, other.impl_);
-  return *this;
-}
-Rational::~Rational() = default;
 
 // Inline operands: the exact result in 128 bits (each product of two 63-bit magnitudes is below 2^126).
 Rational& Rational::operator+=(const Rational& other) {
@@ -231,8 +246,8 @@ std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
   return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
 }
 
-bool Rational::is_zero() const {
-  return impl_ ? impl_->value.is_zero() : num_ == 0;
+bool Rational::big_is_zero() const {
+  return impl_->value.is_zero();
 }
 std::size_t Rational::bits() const {
   if (!impl_) {
@@ -243,8 +258,8 @@ std::size_t Rational::bits() const {
   const mp::cpp_int n = mp::abs(mp::numerator(impl_->value)), d = mp::denominator(impl_->value);
   return static_cast<std::size_t>(mp::msb(n > d ? n : d)) + 1;
 }
-int Rational::sign() const {
-  return impl_ ? impl_->value.sign() : (num_ > 0) - (num_ < 0);
+int Rational::big_sign() const {
+  return impl_->value.sign();
 }
 std::string Rational::numerator() const {
   return impl_ ? mp::numerator(impl_->value).str() : std::to_string(num_);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "model/number.hpp"
 
@@ -31,11 +32,27 @@ class Rational {
   // denominator.
   static Rational fraction(std::string_view numerator, std::string_view denominator);
 
-  Rational(const Rational& other);
-  Rational(Rational&& other) noexcept;
-  Rational& operator=(const Rational& other);
-  Rational& operator=(Rational&& other) noexcept;
-  ~Rational();
+  // Copies, moves and destruction of the inline form are inline (the checker copies values by the million).
+  Rational(const Rational& other)
+      : num_(other.num_), den_(other.den_), impl_(other.impl_ ? clone(*other.impl_) : nullptr) {}
+  Rational(Rational&& other) noexcept : num_(other.num_), den_(other.den_), impl_(other.impl_) {
+    other.impl_ = nullptr;
+  }
+  Rational& operator=(const Rational& other) {
+    if (impl_ || other.impl_) return assign_big(other);
+    num_ = other.num_;
+    den_ = other.den_;
+    return *this;
+  }
+  Rational& operator=(Rational&& other) noexcept {
+    std::swap(num_, other.num_);
+    std::swap(den_, other.den_);
+    std::swap(impl_, other.impl_);
+    return *this;
+  }
+  ~Rational() {
+    if (impl_) destroy(impl_);
+  }
 
   Rational& operator+=(const Rational& other);
   Rational& operator-=(const Rational& other);
@@ -50,8 +67,8 @@ class Rational {
   friend bool operator==(const Rational& a, const Rational& b);
   friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
 
-  bool is_zero() const;
-  int sign() const;  // -1, 0, 1
+  bool is_zero() const { return impl_ ? big_is_zero() : num_ == 0; }
+  int sign() const { return impl_ ? big_sign() : (num_ > 0) - (num_ < 0); }  // -1, 0, 1
   // The bit length of the larger of |numerator| and denominator (0 for zero): the number's size in memory.
   std::size_t bits() const;
   std::string numerator() const;    // carries the sign
@@ -68,10 +85,16 @@ class Rational {
 
  private:
   struct Impl;
-  // The inline form (impl_ null): num_ / den_, den_ > 0, coprime, |num_| and den_ at most 2^63 - 1.
+  static Impl* clone(const Impl& impl);
+  static void destroy(Impl* impl) noexcept;
+  Rational& assign_big(const Rational& other);  // either is big
+  bool big_is_zero() const;
+  int big_sign() const;
+  // The inline form (impl_ null): num_ / den_, den_ > 0, coprime, |num_| and den_ at most 2^63 - 1. Else impl_
+  // (owned, allocated by clone() or RationalAccess) holds the value.
   std::int64_t num_ = 0;
   std::int64_t den_ = 1;
-  std::unique_ptr<Impl> impl_;
+  Impl* impl_ = nullptr;
   friend struct RationalAccess;
 };
 
