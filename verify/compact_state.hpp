@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "verify/approx_order.hpp"
+#include "verify/large_array.hpp"
 #include "verify/rational.hpp"
 #include "verify/state.hpp"
 
@@ -63,10 +64,10 @@ class StateStore {
   }
 
  private:
-  std::vector<std::uint32_t> atoms_, fluents_;
-  std::vector<std::optional<Rational>> values_;
-  std::vector<double> approx_;
-  std::vector<std::uint64_t> atom_end_, fluent_end_;  // per state, the end of its entries
+  LargeVector<std::uint32_t> atoms_, fluents_;
+  LargeVector<std::optional<Rational>> values_;
+  LargeVector<double> approx_;
+  LargeVector<std::uint64_t> atom_end_, fluent_end_;  // per state, the end of its entries
 };
 
 // Exact equality of two compact states (their doubles follow from the values).

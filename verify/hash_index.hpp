@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include "verify/large_array.hpp"
+
 namespace auvplan::verify {
 
 class HashIndex {
@@ -42,7 +44,7 @@ class HashIndex {
   }
 
   // Every value, grouped by hash: find() returns a range of this array (for arrays laid out in the same order).
-  const std::vector<std::uint32_t>& values() const { return values_; }
+  const LargeVector<std::uint32_t>& values() const { return values_; }
 
   // The values added with `hash`, in the order added.
   std::span<const std::uint32_t> find(std::uint64_t hash) const {
@@ -64,15 +66,15 @@ class HashIndex {
     return h ^ (h >> 31);
   }
 
-  std::vector<std::pair<std::uint64_t, std::uint32_t>> entries_;
+  LargeVector<std::pair<std::uint64_t, std::uint32_t>> entries_;
   // A distinct hash and its values [first, end) in values_; end 0: an empty slot. One cache line holds four.
   struct Slot {
     std::uint64_t key = 0;
     std::uint32_t first = 0;
     std::uint32_t end = 0;
   };
-  std::vector<Slot> slots_;
-  std::vector<std::uint32_t> values_;
+  LargeVector<Slot> slots_;
+  LargeVector<std::uint32_t> values_;
   std::size_t mask_ = 0;
 };
 

@@ -622,8 +622,8 @@ class Checker {
     std::uint32_t candidate;
     std::uint32_t state;
   };
-  std::vector<std::uint32_t> child_begin_;  // children_[child_begin_[i], child_begin_[i + 1]): state i's
-  std::vector<Child> children_;
+  LargeVector<std::uint32_t> child_begin_;  // children_[child_begin_[i], child_begin_[i + 1]): state i's
+  LargeVector<Child> children_;
   std::vector<std::uint32_t> edge_;  // per candidate: its child's state + 1 while that state is checked, else 0 // per
                                      // certificate action: its candidate or -1
   std::unique_ptr<CompiledSteps> steps_;
@@ -635,13 +635,13 @@ class Checker {
   StateStore states_;
   CompactState replayed_;  // replay_states()' scratch
   std::vector<int> roles_;
-  std::vector<Rational> g_;
-  std::vector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
-  std::vector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
+  LargeVector<Rational> g_;
+  LargeVector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
+  LargeVector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
   Rational m0_;
   HashIndex expanded_;              // expanded states by hash(s, false)
   HashIndex groups_;                // by hash(s, true)
-  std::vector<double> group_keys_;  // dominance_key() rows of groups_' members, in its order
+  LargeVector<double> group_keys_;  // dominance_key() rows of groups_' members, in its order
   std::size_t key_stride_ = 1;
   std::vector<double> key_;  // the row of the state dominated() looks at
 };

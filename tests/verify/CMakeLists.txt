@@ -16,6 +16,7 @@ auvplan_add_test_executable(verify_tests
   approx_order_test.cpp
   hash_index_test.cpp
   compact_state_test.cpp
+  large_array_test.cpp
   optimality_certificate_check_test.cpp
   optimality_certificate_file_test.cpp
   validator_cross_test.cpp
