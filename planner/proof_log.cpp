@@ -22,21 +22,41 @@ void append_number(std::string& out, double v) {
   out.append(b, r.ptr);
 }
 
-void append_varint(std::string& out, std::uint64_t v) {
-  while (v >= 0x80) {
-    out += static_cast<char>((v & 0x7f) | 0x80);
-    v >>= 7;
-  }
-  out += static_cast<char>(v);
-}
-
-void append_f64(std::string& out, double v) {
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &v, sizeof v);
-  for (int i = 0; i < 8; ++i) out += static_cast<char>((bits >> (8 * i)) & 0xff);  // little-endian
-}
-
 constexpr std::size_t kChunk = std::size_t{1} << 20;
+
+// Version 2's records are put into a fixed buffer through a pointer (a record is at most 21 + 8 k bytes) and the
+// buffer is written out a megabyte at a time: no per-byte append with its capacity check.
+class RecordBuffer {
+ public:
+  RecordBuffer(std::ostream& sink, std::size_t record_max) : sink_(sink), buffer_(kChunk + record_max), at_(0) {}
+  // Room for one more record of at most record_max bytes.
+  void make_room() {
+    if (at_ >= kChunk) flush();
+  }
+  void varint(std::uint64_t v) {
+    while (v >= 0x80) {
+      buffer_[at_++] = static_cast<char>((v & 0x7f) | 0x80);
+      v >>= 7;
+    }
+    buffer_[at_++] = static_cast<char>(v);
+  }
+  void byte(char c) { buffer_[at_++] = c; }
+  void f64(double v) {
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &v, sizeof v);
+    for (int i = 0; i < 8; ++i) buffer_[at_ + static_cast<std::size_t>(i)] = static_cast<char>((bits >> (8 * i)) & 0xff);
+    at_ += 8;  // little-endian, whatever the machine's order
+  }
+  void flush() {
+    sink_.write(buffer_.data(), static_cast<std::streamsize>(at_));
+    at_ = 0;
+  }
+
+ private:
+  std::ostream& sink_;
+  std::vector<char> buffer_;
+  std::size_t at_;
+};
 
 std::string header(const CompiledTask& task, const std::string& claim, const std::string& bound_exact, int version) {
   const model::GroundTask& ground = task.ground();
@@ -64,21 +84,19 @@ void write_binary(std::ostream& sink, const CompiledTask& task, const ProofLog& 
   out += "actions " + std::to_string(used.size()) + "\n";
   for (int a : used) out += ground.actions[static_cast<std::size_t>(a)].to_string() + "\n";
   out += "states " + std::to_string(log.entries.size()) + "\n";
-  out.reserve(out.size() + kChunk + 4096);
+  sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+  RecordBuffer records(sink, 10 + 1 + 10 + 8 * (1 + static_cast<std::size_t>(std::max(log.slots, 0))));
   for (std::size_t i = 0; i < log.entries.size(); ++i) {
     const ProofLogEntry& e = log.entries[i];
-    append_varint(out, e.parent < 0 ? 0 : i - static_cast<std::size_t>(e.parent));
-    out += e.expanded ? 'e' : 'r';
-    append_varint(out, e.action < 0 ? 0 : number[static_cast<std::size_t>(e.action)]);
-    append_f64(out, e.g);
-    for (double v : log.values_of(i)) append_f64(out, v);  // NaN: undefined
-    if (out.size() >= kChunk) {
-      sink.write(out.data(), static_cast<std::streamsize>(out.size()));
-      out.clear();
-    }
+    records.make_room();
+    records.varint(e.parent < 0 ? 0 : i - static_cast<std::size_t>(e.parent));
+    records.byte(e.expanded ? 'e' : 'r');
+    records.varint(e.action < 0 ? 0 : number[static_cast<std::size_t>(e.action)]);
+    records.f64(e.g);
+    for (double v : log.values_of(i)) records.f64(v);  // NaN: undefined
   }
-  out += "end\n";
-  sink.write(out.data(), static_cast<std::streamsize>(out.size()));
+  records.flush();
+  sink.write("end\n", 4);
 }
 
 }  // namespace

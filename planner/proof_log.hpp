@@ -17,10 +17,11 @@
 
 namespace auvplan::planner {
 
+// 24 bytes (the wide fields first: no padding between them): a log holds one per listed state.
 struct ProofLogEntry {
   std::int64_t parent = -1;  // index into ProofLog::entries (parents come first); -1 for the initial state
-  int action = -1;           // ground action index reaching it from the parent; -1 for the initial state
   double g = 0.0;            // the search's g (metric change from the initial state)
+  int action = -1;           // ground action index reaching it from the parent; -1 for the initial state
   bool expanded = false;     // false: listed only as an ancestor of an expanded state
 };
 
