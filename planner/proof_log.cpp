@@ -44,7 +44,8 @@ class RecordBuffer {
   void f64(double v) {
     std::uint64_t bits = 0;
     std::memcpy(&bits, &v, sizeof v);
-    for (int i = 0; i < 8; ++i) buffer_[at_ + static_cast<std::size_t>(i)] = static_cast<char>((bits >> (8 * i)) & 0xff);
+    for (int i = 0; i < 8; ++i)
+      buffer_[at_ + static_cast<std::size_t>(i)] = static_cast<char>((bits >> (8 * i)) & 0xff);
     at_ += 8;  // little-endian, whatever the machine's order
   }
   void flush() {

@@ -1,6 +1,6 @@
 #pragma once
 // An allocator for the certificate checker's large flat arrays (its states, hash tables, g values): a block of
-// 4 MiB or more is mapped on its own, 2 MiB aligned, and marked for transparent huge pages (Linux
+// 1 MiB or more is mapped on its own (rounded up to whole huge pages), 2 MiB aligned, and marked for transparent huge pages (Linux
 // madvise(MADV_HUGEPAGE)), so that filling a few hundred megabytes takes a few hundred page faults instead of a
 // hundred thousand (on the shared test machine a fault of 4 KiB costs about 4 us, a tenth of the check of a million
 // states). Smaller blocks, and every block where huge pages are not offered, come from operator new. Nothing about
@@ -19,7 +19,7 @@ namespace auvplan::verify {
 namespace large_array {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
-inline constexpr std::size_t kThreshold = std::size_t{4} << 20;
+inline constexpr std::size_t kThreshold = std::size_t{1} << 20;
 
 // The mapping's length for `bytes` (a whole number of huge pages).
 inline std::size_t mapped_length(std::size_t bytes) {
