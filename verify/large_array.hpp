@@ -1,10 +1,10 @@
 #pragma once
 // An allocator for the certificate checker's large flat arrays (its states, hash tables, g values): a block of
-// 1 MiB or more is mapped on its own (rounded up to whole huge pages), 2 MiB aligned, and marked for transparent huge pages (Linux
-// madvise(MADV_HUGEPAGE)), so that filling a few hundred megabytes takes a few hundred page faults instead of a
-// hundred thousand (on the shared test machine a fault of 4 KiB costs about 4 us, a tenth of the check of a million
-// states). Smaller blocks, and every block where huge pages are not offered, come from operator new. Nothing about
-// the contents changes: this is only where the bytes live.
+// 1 MiB or more is mapped on its own, in whole huge pages, 2 MiB aligned, and marked for transparent huge pages
+// (Linux madvise(MADV_HUGEPAGE)), so that filling a few hundred megabytes takes a few hundred page faults instead of
+// a hundred thousand (on the shared test machine a fault of 4 KiB costs about 4 us: a tenth of the check of a
+// million states). Smaller blocks, and every block where huge pages are not offered, come from operator new.
+// Nothing about the contents changes: this is only where the bytes live.
 #include <cstddef>
 #include <cstdint>
 #include <new>

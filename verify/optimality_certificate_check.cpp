@@ -162,6 +162,7 @@ class Checker {
           if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
           continue;
         }
+        if (!requirements_hold(k)) continue;  // not applicable
         const StepOutcome outcome = steps_->apply(k, view_, compact);
         if (outcome == StepOutcome::NotApplicable) continue;
         // The two lookups' slots are fetched while the metric is computed (they are cache misses at this scale).
@@ -443,7 +444,9 @@ class Checker {
 
   // Each candidate under one dynamic atom its precondition requires (a top-level positive conjunct): a state offers
   // only the candidates of its true atoms, and those requiring none. Candidates requiring a static atom that is false
-  // are never applicable.
+  // are never applicable. Every dynamic atom so required is listed (required_): a candidate offered with one of them
+  // false is not applicable either (its precondition is false, or fails on an evaluation error: the validator's
+  // successor() is nullopt both ways), so it is skipped before its step is tried.
   void index_candidates() {
     std::set<std::string> changed;
     auto collect = [&](const model::Effect& e, auto& self) -> void {
@@ -464,6 +467,7 @@ class Checker {
       bool indexed = false, never = false;
       for (const model::Condition* conjunct : conjuncts) {
         if (conjunct->kind != model::Condition::Kind::Atom) continue;
+        if (conjunct->atom.predicate == "=") continue;  // the evaluator's equality of terms, no atom of a state
         const GroundName atom = ev_.ground(conjunct->atom, c.binding);
         if (!changed.contains(atom.name)) {
           never = !initial.holds(atom);  // static: as in the initial state
@@ -471,13 +475,22 @@ class Checker {
           continue;
         }
         const std::uint32_t atom_id = interner_.atom_id(atom);
+        required_.push_back(atom_id);
+        if (indexed) continue;
         if (by_atom_.size() <= atom_id) by_atom_.resize(atom_id + 1);
         by_atom_[atom_id].push_back(k);
         indexed = true;
-        break;
       }
+      required_end_.push_back(static_cast<std::uint32_t>(required_.size()));
       if (!indexed && !never) unindexed_.push_back(k);
     }
+  }
+
+  // Every dynamic atom candidate k's precondition requires holds in the loaded state.
+  bool requirements_hold(std::size_t k) const {
+    for (std::size_t r = k == 0 ? 0 : required_end_[k - 1]; r < required_end_[k]; ++r)
+      if (!view_.holds(required_[r])) return false;
+    return true;
   }
 
   // The candidates a state offers, in `out`.
@@ -615,7 +628,9 @@ class Checker {
   std::vector<std::optional<Rational>> goal_values_;
   std::vector<std::uint32_t> goal_atoms_;  // the atom ids of goal_bound_->atoms()
   std::vector<bool> goal_holds_;
-  std::vector<std::vector<std::size_t>> by_atom_;                 // by atom id
+  std::vector<std::vector<std::size_t>> by_atom_;  // by atom id
+  std::vector<std::uint32_t> required_;            // per candidate, the dynamic atoms its precondition requires,
+  std::vector<std::uint32_t> required_end_;        // in required_[required_end_[k - 1], required_end_[k])
   std::unordered_map<std::string, std::size_t> candidate_index_;  // by text
   std::vector<std::int64_t> action_candidates_;
   struct Child {
