@@ -48,6 +48,17 @@ u128 magnitude(i128 v) {
   return v < 0 ? static_cast<u128>(-v) : static_cast<u128>(v);
 }
 
+// One Euclid step first: a numerator much larger than its denominator (a value of many units in hundredths) then
+// leaves the binary gcd only the denominator's bits to run over.
+std::uint64_t gcd64(std::uint64_t a, std::uint64_t b) {
+  if (a > b) {
+    if (b != 0) a %= b;
+  } else if (a != 0) {
+    b %= a;
+  }
+  return std::gcd(a, b);
+}
+
 u128 gcd128(u128 a, u128 b) {
   if (a <= std::numeric_limits<std::uint64_t>::max() && b <= std::numeric_limits<std::uint64_t>::max())
     return std::gcd(static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b));
@@ -92,7 +103,7 @@ struct RationalAccess {
       auto n64 = static_cast<std::int64_t>(n), d64 = static_cast<std::int64_t>(d);
       if (d64 != 1) {
         const std::uint64_t g =
-            std::gcd(static_cast<std::uint64_t>(n64 < 0 ? -n64 : n64), static_cast<std::uint64_t>(d64));
+            gcd64(static_cast<std::uint64_t>(n64 < 0 ? -n64 : n64), static_cast<std::uint64_t>(d64));
         if (g > 1) {
           n64 /= static_cast<std::int64_t>(g);
           d64 /= static_cast<std::int64_t>(g);
