@@ -54,8 +54,11 @@ for task in "${TASKS[@]}"; do
     read -r k_cpu k_rss <<< "$(measure "$bin" verify "$dom" "$prob" --check-certificate "$T/cert")"
     REPEATS=$reps
     result=$(grep -o -m1 'certified\|rejected\|unsupported' "$T/out" || echo none)
-    over=$(echo "scale=1; 100 * ($c_cpu - $s_cpu) / $s_cpu" | bc)
-    ratio=$(echo "scale=2; $k_cpu / $s_cpu" | bc)
+    over=- ratio=-  # a search below the 0.01 s resolution: no ratio
+    if (($(echo "$s_cpu > 0" | bc))); then
+      over=$(echo "scale=1; 100 * ($c_cpu - $s_cpu) / $s_cpu" | bc)
+      ratio=$(echo "scale=2; $k_cpu / $s_cpu" | bc)
+    fi
     printf "%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\t%s\n" "$name" "$label" "$s_cpu" "$s_rss" "$c_cpu" "$c_rss" \
       "$over" "$bytes" "${states:-0}" "$k_cpu" "$k_rss" "$ratio" "$result"
   done
