@@ -158,8 +158,8 @@ class Checker {
           // g = g + cost exactly. Only the cost's sign is left to check.
           ++v_.successors;
           ++v_.tree_edges;
-          const Rational cost = costs_.unit ? Rational(1) : metric_[edge - 1] - m;
-          if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
+          if (!costs_.unit && metric_[edge - 1] < m)  // the cost M(child) - M(s) < 0
+            throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (metric_[edge - 1] - m).to_string()};
           continue;
         }
         if (!requirements_hold(k)) continue;  // not applicable
@@ -189,9 +189,11 @@ class Checker {
           view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
         }
         ++v_.successors;
-        Rational cost = costs_.unit ? Rational(1) : *next_metric - m;
-        if (cost.sign() < 0) throw Rejection{id, a.text, "step cost >= 0", "the step costs " + cost.to_string()};
-        Rational ng = g + cost;
+        // The cost is M(s') - M(s); a listed state's g is its metric less the initial one (the costs telescope
+        // along its path: replay_states), so g + cost = M(s') - M(s0), one subtraction.
+        if (!costs_.unit && *next_metric < m)
+          throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (*next_metric - m).to_string()};
+        Rational ng = costs_.unit ? g + Rational(1) : *next_metric - m0_;
         const std::optional<std::size_t> match = find_expanded(compact.ref(), exact_hash);
         const double ng_approx = ng.to_double();
         if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
@@ -215,8 +217,8 @@ class Checker {
             (!match ? std::string("the successor is no expanded state of the certificate, "
                                   "nor dominated by one with g <= g + cost")
                     : "the successor is state " + std::to_string(*match) + " with g = " + g_[*match].to_string()) +
-                "; g + cost = " + g.to_string() + " + " + cost.to_string() + " = " + ng.to_string() + " < bound " +
-                bound_text()};
+                "; g + cost = " + g.to_string() + " + " + (costs_.unit ? Rational(1) : *next_metric - m).to_string() +
+                " = " + ng.to_string() + " < bound " + bound_text()};
       }
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c) edge_[children_[c].candidate] = 0;
       view_.unload();
@@ -527,8 +529,8 @@ class Checker {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
         replay_step(id, p, static_cast<std::size_t>(cs.action), current);
-        const Rational cost = costs_.unit ? Rational(1) : metric_.back() - metric_[p];
-        g_.push_back(g_[p] + cost);
+        // g_[p] + (M(state) - M(p)) = M(state) - M(s0), g_[p] being M(p) - M(s0) (by induction from g_[0] = 0).
+        g_.push_back(costs_.unit ? g_[p] + Rational(1) : metric_.back() - m0_);
       }
       // One-sided: a parent reached more cheaply after its expansion gives its children an exact g below the
       // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
