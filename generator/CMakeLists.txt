@@ -19,6 +19,7 @@ add_library(generator
   geometry.cpp
   gps_path.cpp
   gps_planner.cpp
+  headland.cpp
   imc_plan.cpp
   json_reader.cpp
   lawnmower.cpp

@@ -24,8 +24,9 @@ double region_area_m2(const Region& region);
 // The area of a minus b (exact, CGAL), for checks that cells cover a region.
 double difference_area_m2(const Region& a, const Region& b);
 Region join_regions(const Region& a, const Region& b);
-// a minus b (exact, CGAL).
+// a minus b, and a and b (exact, CGAL).
 Region difference_regions(const Region& a, const Region& b);
+Region intersect_regions(const Region& a, const Region& b);
 
 // One trapezoid of a cell in the cell's frame: t across the legs, s along them; left (smaller s) and right sides
 // linear in t between t_lo and t_hi.

@@ -125,6 +125,12 @@ Region difference_regions(const Region& a, const Region& b) {
   return to_region(set);
 }
 
+Region intersect_regions(const Region& a, const Region& b) {
+  PolygonSet set = to_set(a);
+  set.intersection(to_set(b));
+  return to_region(set);
+}
+
 Region join_regions(const Region& a, const Region& b) {
   PolygonSet set = to_set(a);
   set.join(to_set(b));

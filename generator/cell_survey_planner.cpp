@@ -8,8 +8,10 @@
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
+#include "generator/headland.hpp"
 #include "generator/rounding.hpp"
 #include "generator/uncertainty.hpp"
+#include "generator/uncovered_region.hpp"
 #include "model/error.hpp"
 
 namespace auvplan::generator {
@@ -98,6 +100,100 @@ std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
   return order;
 }
 
+// The strip each cell leg images in the cell's own split: its width / n across, over the leg's length.
+std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
+  std::vector<Polygon2> strips;
+  for (const LayoutCell& c : layout.cells) {
+    for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
+      const Leg& leg = layout.legs[k];
+      strips.push_back(swath_rectangle(layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position,
+                                       c.width_m / (2.0 * static_cast<double>(c.legs))));
+    }
+  }
+  return strips;
+}
+
+// Appends leg `l` (entered at `entry`) as the layout's next leg, named as the cells' legs are (entered at its "a" end
+// when its index is even).
+void append_leg(SurveyLayout& layout, const Mission& m, Point2 entry, Point2 exit, double run_entry, double run_exit) {
+  const std::size_t k = layout.legs.size();
+  const bool entered_at_a = k % 2 == 0;
+  const std::string a = "wp" + std::to_string(2 * k), b = "wp" + std::to_string(2 * k + 1);
+  const Point2 pa = entered_at_a ? entry : exit, pb = entered_at_a ? exit : entry;
+  const double length = distance(pa, pb);
+  const Point2 left{-(pb.y_m - pa.y_m) / length, (pb.x_m - pa.x_m) / length};
+  layout.waypoints.push_back({a, pa});
+  layout.waypoints.push_back({b, pb});
+  layout.legs.push_back({a, b, pa.x_m * left.x_m + pa.y_m * left.y_m, length, leg_growth_m(m, length)});
+  layout.extension_limit_m[a] = entered_at_a ? run_entry : run_exit;
+  layout.extension_limit_m[b] = entered_at_a ? run_exit : run_entry;
+  layout.leg_length_m = std::max(layout.leg_length_m, length);
+}
+
+// Headland passes (headland.hpp) where the cells' strips leave part of the region unimaged: flown after the cells in
+// the no-fix lawnmower (nearest end first), each counted with 0.9 of the half band it gets there (estimated from the
+// uncertainty before it, then again from the narrowest band it got, at most three times). The layout and the flight
+// are left unchanged when the strips image everything, no pass images what they leave, or the passes would fail the
+// guard.
+void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Region& region, const Region& obstacles,
+                   bool fixes) {
+  const Region unimaged = unimaged_region(region, cell_strips(layout));
+  if (unimaged.empty()) return;
+  std::vector<Polygon2> outlines;
+  for (const SurveyArea& a : m.areas) outlines.push_back(a.outline);
+  const double swath = round_down(2.0 * m.sonar_range_per_side_m, m.parameters.decimals);
+  const double rho = m.vehicle.min_turn_radius_m;
+  double u = f.u;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    HeadlandParameters p;
+    p.offsets_m = {2.0 * rho + 1.0, rho};
+    p.half_band_m = 0.45 * (swath - u);
+    p.min_length_m = 2.0 * rho;
+    std::vector<HeadlandLeg> legs = headland_legs(unimaged, obstacles, outlines, p);
+    if (legs.empty()) return;
+    // Nearest first, each entered at its nearer end.
+    Flight trial = f;
+    std::vector<std::pair<HeadlandLeg, bool>> order;  // (leg, entered at a)
+    while (!legs.empty()) {
+      const Point2 at{trial.pose.x_m, trial.pose.y_m};
+      std::size_t best = 0;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < legs.size(); ++i) {
+        const double d = std::min(distance(at, legs[i].leg.a), distance(at, legs[i].leg.b));
+        if (d < nearest) {
+          nearest = d;
+          best = i;
+        }
+      }
+      HeadlandLeg l = legs[best];
+      legs.erase(legs.begin() + static_cast<std::ptrdiff_t>(best));
+      const bool from_a = distance(at, l.leg.a) <= distance(at, l.leg.b);
+      const Point2 exit = from_a ? l.leg.b : l.leg.a;
+      trial.pose = Pose2{exit.x_m, exit.y_m, 0.0};
+      order.emplace_back(l, from_a);
+    }
+    trial = f;
+    double narrowest = swath;
+    for (const auto& [l, from_a] : order) {
+      const CellLeg flown = from_a ? l.leg : CellLeg{l.leg.b, l.leg.a};
+      const double band = fly({flown}, trial, m, fixes);
+      if (band < 0.0) return;  // the guard or the cap fails: no headland
+      narrowest = std::min(narrowest, band);
+    }
+    if (0.5 * narrowest < p.half_band_m && attempt < 2) {
+      u = swath - narrowest;
+      continue;
+    }
+    for (const auto& [l, from_a] : order) {
+      append_leg(layout, m, from_a ? l.leg.a : l.leg.b, from_a ? l.leg.b : l.leg.a, from_a ? l.run_a_m : l.run_b_m,
+                 from_a ? l.run_b_m : l.run_a_m);
+    }
+    layout.headland_legs = order.size();
+    f = trial;
+    return;
+  }
+}
+
 }  // namespace
 
 SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
@@ -182,6 +278,10 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       }
     }
     if (!covered) continue;
+    if (!obstacles.empty()) {
+      add_headlands(layout, f, m, region, obstacles, fixes);
+      legs_total += static_cast<int>(layout.headland_legs);
+    }
     layout.uncertainty_survey_m = leg_growth_m(m, layout.leg_length_m);
     // For drawings and the navigation model's estimates: the rectangle around the region, the first cell's axes.
     Polygon2 all;

@@ -90,6 +90,9 @@ struct SurveyLayout {
   // the along-track extension may run before it would enter a grown no-go zone.
   std::vector<LayoutCell> cells;
   std::map<std::string, double> extension_limit_m;
+  // Decomposed areas beside no-go zones: the last headland_legs legs are headland passes (generator/headland.hpp),
+  // straight legs along the grown zones' edges in no cell, added where the cells' strips leave the region unimaged.
+  std::size_t headland_legs = 0;
 
   const Waypoint* find_waypoint(const std::string& name) const;
   const Leg* leg_of(const std::string& waypoint) const;  // nullptr for "start"

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <set>
 
 #include "generator/comm_planner.hpp"
+#include "generator/detour.hpp"
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
@@ -46,6 +48,8 @@ const generator::CommCentre* MissionAreas::find_comm(const std::string& name) co
 
 namespace {
 
+constexpr std::size_t kNoCell = static_cast<std::size_t>(-1);
+
 PathSegment straight(const Pose2& a, const Pose2& b, double depth, double speed, Activity activity,
                      const std::string& action) {
   PathSegment s;
@@ -69,11 +73,15 @@ void append(std::vector<PathSegment>& out, const std::vector<PathSegment>& more)
 struct Flown {
   Move move;
   bool assigns = false;  // GPS and revisit assign the uncertainty; transit and communication add to it
+  bool enters = false;   // transits flown with the zones given: the path enters a grown no-go zone
   std::vector<PathSegment> segments;
 };
 
+// A transit whose direct Dubins path enters a grown no-go zone goes around it when `detours` is given and finds a
+// clear detour between the actual poses (detour.hpp; the decomposed areas' realisation), else it is flown direct.
 Flown fly(const Visit& v, const Pose2& from, const Pose2& to, const Mission& m, const MissionAreas& areas,
-          double data_bytes, const std::string& action) {
+          double data_bytes, const std::string& action, const generator::NoGoCheck* zones = nullptr,
+          const generator::DetourPlanner* detours = nullptr) {
   const double rho = m.vehicle.min_turn_radius_m;
   const double vt = m.vehicle.transit_speed_mps;
   const double z = m.depth_m;
@@ -81,11 +89,20 @@ Flown fly(const Visit& v, const Pose2& from, const Pose2& to, const Mission& m, 
   f.move.via = v.via;
   switch (v.move) {
     case MoveKind::Transit: {
-      const auto p = generator::dubins_shortest(from, to, rho);
-      f.move.length_m = p.length_m();
-      f.move.time_s = p.length_m() / vt;
-      f.move.uncertainty_m = generator::growth_m(m.navigation, p);
-      f.segments = generator::to_segments(p, z, vt, Activity::Transit, action);
+      std::vector<generator::DubinsPath> paths{generator::dubins_shortest(from, to, rho)};
+      if (zones != nullptr && detours != nullptr && zones->enters(paths.front())) {
+        if (const auto via = detours->find(from, to)) {
+          f.move.detour = *via;
+          paths = generator::detour_paths(from, to, *via, rho);
+        }
+      }
+      for (const generator::DubinsPath& p : paths) {
+        f.enters = f.enters || (zones != nullptr && zones->enters(p));
+        f.move.length_m += p.length_m();
+        f.move.uncertainty_m += generator::growth_m(m.navigation, p);
+        append(f.segments, generator::to_segments(p, z, vt, Activity::Transit, action));
+      }
+      f.move.time_s = f.move.length_m / vt;
       break;
     }
     case MoveKind::Gps: {
@@ -475,8 +492,8 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   // Per plan leg: its base leg, cell, ends, and the visit that surveys it.
   struct CellLegState {
     const generator::Leg* leg = nullptr;
-    std::size_t cell = 0;
-    Point2 a, b;  // current ends: moved across, and clipped along to the part of the cell it covers
+    std::size_t cell = kNoCell;  // headland passes are in no cell (not re-packed)
+    Point2 a, b;                 // current ends: moved across, and clipped along to the part of the cell it covers
     double shift = 0.0;
     double run_in = 0.0, run_out = 0.0;   // at the entry and exit ends of its visit
     double limit_a = 0.0, limit_b = 0.0;  // how far it may run on beyond a and b (before a no-go zone)
@@ -513,6 +530,12 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
     return Pose2{p.x_m + beyond * u.x_m, p.y_m + beyond * u.y_m, std::atan2(u.y_m, u.x_m)};
   };
 
+  // Transits between the actual poses go around the grown no-go zones as the transit planner's do (the runs move
+  // the poses: a direct path between them may cut into a zone the layout's avoided).
+  const generator::NoGoCheck zones(m);
+  const std::optional<generator::DetourPlanner> detours =
+      zones.empty() ? std::nullopt
+                    : std::optional<generator::DetourPlanner>(std::in_place, zones, m.vehicle.min_turn_radius_m);
   Pass pass;
   const auto forward_pass = [&] {
     Pass p;
@@ -523,7 +546,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       const CellLegState& ls = state[static_cast<std::size_t>(v.leg)];
       const Point2 entry = v.forward ? ls.a : ls.b, exit = v.forward ? ls.b : ls.a;
       const Pose2 to = pose_at(entry, entry, exit, -ls.run_in);
-      Flown f = fly(v, pose, to, m, areas, data, "");
+      Flown f = fly(v, pose, to, m, areas, data, "", &zones, detours ? &*detours : nullptr);
       if (f.assigns) {
         u = up(f.move.uncertainty_m);
       } else {
@@ -556,7 +579,6 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
 
   // Whether a leg from a to b, run on by run_a before a and run_b beyond b, comes into a grown no-go zone (sampled
   // every metre, as the certificate's check).
-  const generator::NoGoCheck zones(m);
   const auto enters = [&zones](Point2 a, Point2 b, double run_a, double run_b) {
     if (zones.empty()) return false;
     const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -583,17 +605,37 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   };
 
   Realisation out;
+  // Leg ends whose run-in or run-out a transit, flown between the run-on poses, could not keep out of a grown no-go
+  // zone (not even around it): they get none (the layout's poses, between which the transit planner found the move
+  // clear). Only ever added to, so the loop still settles.
+  std::set<std::string> no_run;
   for (int iteration = 1; iteration <= 60; ++iteration) {
     pass = forward_pass();
     double change = 0.0;
+    for (std::size_t i = 0; i < plan.visits.size(); ++i) {
+      if (!pass.moves[i].enters) continue;
+      const Visit& v = plan.visits[i];
+      const generator::Leg& into = *state[static_cast<std::size_t>(v.leg)].leg;
+      std::vector<std::string> ends{v.forward ? into.a : into.b};
+      if (i > 0 && plan.visits[i - 1].surveyed) {
+        const Visit& w = plan.visits[i - 1];
+        const generator::Leg& from = *state[static_cast<std::size_t>(w.leg)].leg;
+        ends.push_back(w.forward ? from.b : from.a);
+      }
+      for (const std::string& e : ends) {
+        if (no_run.insert(e).second) change = std::max(change, 1.0);
+      }
+    }
     // Runs: u at the leg's start, capped where a no-go zone is near.
     for (std::size_t k = 0; k < n_legs; ++k) {
       CellLegState& ls = state[k];
       if (ls.visit < 0) continue;
       const Visit& v = plan.visits[static_cast<std::size_t>(ls.visit)];
       const double u0 = pass.leg_u[static_cast<std::size_t>(ls.visit)];
-      const double in = std::min(u0, v.forward ? ls.limit_a : ls.limit_b);
-      const double run_out = std::min(u0, v.forward ? ls.limit_b : ls.limit_a);
+      const double cap_a = no_run.count(ls.leg->a) ? 0.0 : ls.limit_a,
+                   cap_b = no_run.count(ls.leg->b) ? 0.0 : ls.limit_b;
+      const double in = std::min(u0, v.forward ? cap_a : cap_b);
+      const double run_out = std::min(u0, v.forward ? cap_b : cap_a);
       change = std::max({change, std::abs(in - ls.run_in), std::abs(run_out - ls.run_out)});
       ls.run_in = in;
       ls.run_out = run_out;
