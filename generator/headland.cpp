@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <optional>
 
@@ -161,7 +162,8 @@ Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips
   }
   Region out;
   for (SurveyArea& piece : difference_regions(region, imaged)) {
-    if (2.0 * piece_area_m2(piece) / perimeter_m(piece.outline) < min_width_m) continue;
+    const double area = piece_area_m2(piece);
+    if (area < min_width_m * min_width_m || 2.0 * area / perimeter_m(piece.outline) < min_width_m) continue;
     out.push_back(std::move(piece));
   }
   return out;
@@ -169,8 +171,7 @@ Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips
 
 std::vector<HeadlandLeg> headland_legs(const Region& unimaged, const Region& zones,
                                        const std::vector<Polygon2>& outlines, const HeadlandParameters& p) {
-  std::vector<HeadlandLeg> legs;
-  if (unimaged.empty() || zones.empty() || p.half_band_m <= 0.0) return legs;
+  if (unimaged.empty() || zones.empty() || p.half_band_m <= 0.0) return {};
   // No line need reach further than the outlines' extent.
   double reach = 0.0;
   for (const Polygon2& o : outlines) {
@@ -178,35 +179,42 @@ std::vector<HeadlandLeg> headland_legs(const Region& unimaged, const Region& zon
       for (const Point2& b : o) reach = std::max(reach, std::hypot(b.x_m - a.x_m, b.y_m - a.y_m));
     }
   }
+  std::vector<double> offsets = p.offsets_m;
+  std::sort(offsets.begin(), offsets.end(), std::greater<>());
   std::vector<Line> lines;
-  for (const SurveyArea& z : zones) {
-    for (std::size_t i = 0; i < z.outline.size(); ++i) {
-      const Point2 a = z.outline[i], b = z.outline[(i + 1) % z.outline.size()];
-      for (double offset : p.offsets_m) {
-        if (offset >= p.half_band_m) continue;  // its swath would not reach the zone
+  std::vector<HeadlandLeg> legs;
+  // The largest offset alone first (the turns at the passes' ends keep further from the zones); the smaller ones too
+  // only when it leaves something unimaged.
+  for (double offset : offsets) {
+    if (offset >= p.half_band_m) continue;  // its swath would not reach the zone
+    for (const SurveyArea& z : zones) {
+      for (std::size_t i = 0; i < z.outline.size(); ++i) {
+        const Point2 a = z.outline[i], b = z.outline[(i + 1) % z.outline.size()];
         if (const auto line = clear_line(a, b, offset, reach, zones, outlines)) lines.push_back(*line);
       }
     }
-  }
-  std::vector<Sample> left = samples_of(unimaged);
-  while (static_cast<int>(legs.size()) < p.max_legs && !left.empty()) {
-    std::vector<Candidate> all;
-    for (const Line& line : lines) {
-      if (auto c = candidate(line, left, p)) all.push_back(*c);
-    }
-    double most = 0.0;
-    for (const Candidate& c : all) most = std::max(most, c.gain_m2);
-    std::optional<Candidate> best;
-    for (const Candidate& c : all) {
-      if (c.gain_m2 < 0.99 * most) continue;
-      if (!best || c.offset_m > best->offset_m + 1e-9 ||
-          (std::abs(c.offset_m - best->offset_m) <= 1e-9 && c.leg.leg.length_m() < best->leg.leg.length_m())) {
-        best = c;
+    legs.clear();
+    std::vector<Sample> left = samples_of(unimaged);
+    while (static_cast<int>(legs.size()) < p.max_legs && !left.empty()) {
+      std::vector<Candidate> all;
+      for (const Line& line : lines) {
+        if (auto c = candidate(line, left, p)) all.push_back(*c);
       }
+      double most = 0.0;
+      for (const Candidate& c : all) most = std::max(most, c.gain_m2);
+      std::optional<Candidate> best;
+      for (const Candidate& c : all) {
+        if (c.gain_m2 < 0.99 * most) continue;
+        if (!best || c.offset_m > best->offset_m + 1e-9 ||
+            (std::abs(c.offset_m - best->offset_m) <= 1e-9 && c.leg.leg.length_m() < best->leg.leg.length_m())) {
+          best = c;
+        }
+      }
+      if (!best) break;
+      legs.push_back(best->leg);
+      std::erase_if(left, [&](const Sample& x) { return in_swath(best->leg.leg, p.half_band_m, x.p); });
     }
-    if (!best) break;
-    legs.push_back(best->leg);
-    std::erase_if(left, [&](const Sample& x) { return in_swath(best->leg.leg, p.half_band_m, x.p); });
+    if (left.empty()) break;
   }
   return legs;
 }

@@ -12,7 +12,7 @@
 namespace auvplan::generator {
 
 // The part of the region that no strip images (exact, CGAL), without slivers (pieces whose mean width, 2 x area /
-// perimeter, is below min_width_m: rounding between strips that touch).
+// perimeter, is below min_width_m, or whose area is below its square: rounding between strips that touch).
 Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips, double min_width_m = 0.01);
 
 struct HeadlandLeg {
@@ -29,7 +29,8 @@ struct HeadlandParameters {
 };
 
 // Greedy, while a pass images at least min_gain_m2 of `unimaged` (and at most max_legs): of the straight lines along
-// the grown zones' outline edges at the offsets outward, each clipped to the stretch around the edge's middle where
+// the grown zones' outline edges at the largest offset outward (then, if they leave something unimaged, at every
+// offset: the greedy starts again), each clipped to the stretch around the edge's middle where
 // it stays at least its offset from every grown zone and inside one of `outlines` (the survey areas), then to the
 // part along it whose swath (half_band_m to each side) images what is still unimaged, the one imaging most (near
 // ties: the larger offset, then the shorter leg). Each is returned with how far it may run on along its line. What is

@@ -609,6 +609,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   // zone (not even around it): they get none (the layout's poses, between which the transit planner found the move
   // clear). Only ever added to, so the loop still settles.
   std::set<std::string> no_run;
+  std::set<std::size_t> as_laid_out;  // cells not re-packed
   for (int iteration = 1; iteration <= 60; ++iteration) {
     pass = forward_pass();
     double change = 0.0;
@@ -622,8 +623,17 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
         const generator::Leg& from = *state[static_cast<std::size_t>(w.leg)].leg;
         ends.push_back(w.forward ? from.b : from.a);
       }
-      for (const std::string& e : ends) {
-        if (no_run.insert(e).second) change = std::max(change, 1.0);
+      bool added = false;
+      for (const std::string& e : ends) added = no_run.insert(e).second || added;
+      if (added) {
+        change = std::max(change, 1.0);
+        continue;
+      }
+      // Without runs still in: the legs' cells keep the layout's equidistant legs (the transit planner's poses,
+      // across as well as along).
+      for (std::size_t k : {static_cast<std::size_t>(v.leg),
+                            static_cast<std::size_t>(i > 0 ? plan.visits[i - 1].leg : v.leg)}) {
+        if (state[k].cell != kNoCell && as_laid_out.insert(state[k].cell).second) change = std::max(change, 1.0);
       }
     }
     // Runs: u at the leg's start, capped where a no-go zone is near.
@@ -683,7 +693,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       const Point2 along{std::cos(cell.heading_rad), std::sin(cell.heading_rad)};
       const auto dot = [](Point2 p, Point2 q) { return p.x_m * q.x_m + p.y_m * q.y_m; };
       std::vector<CellLegState> packed;
-      bool clear = true;
+      bool clear = as_laid_out.count(c) == 0;
       for (std::size_t i = 0; i < surveyed.size(); ++i) {
         CellLegState ls = state[surveyed[i]];
         const double shift = centre[i] - ls.leg->across_m;

@@ -8,6 +8,7 @@ auvplan_add_test_executable(generator_tests
   geojson_test.cpp
   geometry_test.cpp
   gps_path_test.cpp
+  headland_test.cpp
   imc_plan_test.cpp
   lane_problem_test.cpp
   lawnmower_test.cpp
