@@ -9,6 +9,7 @@
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
 #include "generator/headland.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/rounding.hpp"
 #include "generator/uncertainty.hpp"
 #include "generator/uncovered_region.hpp"
@@ -20,6 +21,7 @@ namespace {
 constexpr int kMaxLegsPerCell = 400;
 constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
 constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
+constexpr double kSplitStepM = 0.5;       // a leg's line is sampled this often for the zones it crosses
 
 double distance(Point2 a, Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -46,6 +48,51 @@ std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Re
   }
   if (runs != nullptr) *runs = std::move(far);
   return legs;
+}
+
+// A leg whose own stretch crosses a grown no-go zone (a spanning cell's line over a zone between its parts, when no
+// leg count near the cost's avoids one) is flown as the clear stretches of its line, each stopped a turning radius
+// before the zone (so the turn after it is clear) and kept if a metre long at least; their order is the leg's
+// direction. `runs` (the legs run on as far as they may go, the same lines) is split with them: a cut end does not
+// run on.
+void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho) {
+  if (zones.empty()) return;
+  std::vector<CellLeg> out, out_runs;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const CellLeg& leg = legs[i];
+    const double length = leg.length_m();
+    const Point2 u{(leg.b.x_m - leg.a.x_m) / length, (leg.b.y_m - leg.a.y_m) / length};
+    const auto at = [&](double s) { return Point2{leg.a.x_m + s * u.x_m, leg.a.y_m + s * u.y_m}; };
+    const int n = static_cast<int>(std::ceil(length / kSplitStepM));
+    std::vector<std::pair<double, double>> clear;  // stretches between samples inside a zone
+    double from = 0.0;
+    bool open = true, crossed = false;
+    for (int k = 0; k <= n; ++k) {
+      const double s = length * k / std::max(n, 1);
+      const bool in = zones.inside(at(s));
+      crossed = crossed || in;
+      if (in && open) clear.emplace_back(from, s - kSplitStepM);
+      if (!in && !open) from = s;
+      open = !in;
+    }
+    if (open) clear.emplace_back(from, length);
+    if (!crossed) {
+      out.push_back(leg);
+      if (runs != nullptr) out_runs.push_back((*runs)[i]);
+      continue;
+    }
+    for (std::size_t c = 0; c < clear.size(); ++c) {
+      const double lo = clear[c].first + (c == 0 && clear[c].first == 0.0 ? 0.0 : rho);
+      const double hi = clear[c].second - (c + 1 == clear.size() && clear[c].second == length ? 0.0 : rho);
+      if (hi - lo < 1.0) continue;
+      out.push_back({at(lo), at(hi)});
+      if (runs != nullptr) {
+        out_runs.push_back({lo == 0.0 ? (*runs)[i].a : at(lo), hi == length ? (*runs)[i].b : at(hi)});
+      }
+    }
+  }
+  legs = std::move(out);
+  if (runs != nullptr) *runs = std::move(out_runs);
 }
 
 struct Flight {
@@ -104,10 +151,17 @@ std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
 std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
   std::vector<Polygon2> strips;
   for (const LayoutCell& c : layout.cells) {
+    // Its lines: the legs split at a zone (split_at_zones) share one.
+    std::vector<double> lines;
+    for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
+      const double t = layout.legs[k].across_m;
+      if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
+        lines.push_back(t);
+    }
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
       const Leg& leg = layout.legs[k];
       strips.push_back(swath_rectangle(layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position,
-                                       c.width_m / (2.0 * static_cast<double>(c.legs))));
+                                       c.width_m / (2.0 * static_cast<double>(lines.size()))));
     }
   }
   return strips;
@@ -202,6 +256,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
     throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
   }
   const Region obstacles = grown_no_go(m);
+  const NoGoCheck zones(m);
   const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
   // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
   // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
@@ -229,7 +284,9 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       int first_covering = 0, chosen = 0;
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        const double width = fly(ordered_legs(cell, n, at, obstacles, rho), trial, m, fixes);
+        std::vector<CellLeg> tried = ordered_legs(cell, n, at, obstacles, rho);
+        split_at_zones(tried, nullptr, zones, rho);
+        const double width = fly(tried, trial, m, fixes);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
@@ -243,11 +300,11 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       if (chosen > 0) {
         const int n = chosen;
         Flight trial = f;
-        const std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho);
+        std::vector<CellLeg> runs;
+        std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho, &runs);
+        split_at_zones(legs, &runs, zones, rho);
         fly(legs, trial, m, fixes);
         cell_covered = true;
-        std::vector<CellLeg> runs;
-        ordered_legs(cell, n, at, obstacles, rho, &runs);
         layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
         for (std::size_t i = 0; i < legs.size(); ++i) {
           // As the rectangle's legs (transit_planner.hpp, the lawnmower's own moves): leg k is entered at its "a"
@@ -269,7 +326,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
         layout.area_width_m += cell.width_m();
         layout.spacing_m =
             layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
-        legs_total += n;
+        legs_total += static_cast<int>(legs.size());
         f = trial;
       }
       if (!cell_covered) {

@@ -610,6 +610,15 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   // clear). Only ever added to, so the loop still settles.
   std::set<std::string> no_run;
   std::set<std::size_t> as_laid_out;  // cells not re-packed
+  // Nor cells with a line of legs split at a no-go zone (its pieces share the line: packing is by line).
+  for (std::size_t c = 0; c < base.cells.size(); ++c) {
+    const generator::LayoutCell& cell = base.cells[c];
+    for (std::size_t i = cell.first_leg; i < cell.first_leg + cell.legs; ++i) {
+      for (std::size_t j = i + 1; j < cell.first_leg + cell.legs; ++j) {
+        if (std::abs(base.legs[i].across_m - base.legs[j].across_m) < 1e-6) as_laid_out.insert(c);
+      }
+    }
+  }
   for (int iteration = 1; iteration <= 60; ++iteration) {
     pass = forward_pass();
     double change = 0.0;
@@ -631,8 +640,8 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
       }
       // Without runs still in: the legs' cells keep the layout's equidistant legs (the transit planner's poses,
       // across as well as along).
-      for (std::size_t k : {static_cast<std::size_t>(v.leg),
-                            static_cast<std::size_t>(i > 0 ? plan.visits[i - 1].leg : v.leg)}) {
+      for (std::size_t k :
+           {static_cast<std::size_t>(v.leg), static_cast<std::size_t>(i > 0 ? plan.visits[i - 1].leg : v.leg)}) {
         if (state[k].cell != kNoCell && as_laid_out.insert(state[k].cell).second) change = std::max(change, 1.0);
       }
     }

@@ -398,6 +398,30 @@ TEST_CASE("plan of the wreck example: validated, covered over the region around 
   CHECK(v.exit_code == 0);
 }
 
+TEST_CASE("plan of a random area with two oblique no-go zones: a headland pass images the strip corners, certified") {
+  // Seed 16, mission 3 of tests/bench/random_areas.py: a 6-vertex outline, one hole, two zones. The cells' legs stop
+  // a turning radius before each grown zone; beside the zones' oblique edges the strips' corners were imaged by no
+  // leg ("no plan covers": 137.25 m^2 uncovered). Now one headland pass along a zone edge (generator/headland.hpp) is
+  // the 19th leg of the problem and the plan covers the region, its path clear of the zones.
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-oblique-zones.json";
+  const std::string dir = output_dir("random-area-oblique");
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 19);  // 18 cell legs and the headland pass
+  CHECK(summary["actions"]["survey"] == 19);
+  const auto certificate = read_json(dir + "/certificate.json");
+  CHECK(certificate["final_problem"]["valid"] == true);
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
+  CHECK(certificate["no_go"]["zones"] == 2);
+  CHECK(certificate["no_go"]["clear"] == true);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CHECK(v.exit_code == 0);
+}
+
 TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
   // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
   // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone;
