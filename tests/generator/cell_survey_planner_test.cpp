@@ -5,14 +5,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include <doctest/doctest.h>
 
 #include "generator/area_decomposition.hpp"
 #include "generator/geometry.hpp"
+#include "generator/headland.hpp"
 #include "generator/path_planner.hpp"
 #include "generator/problem_generator.hpp"
 #include "generator/rounding.hpp"
+#include "generator/uncovered_region.hpp"
 #include "test_missions.hpp"
 
 namespace auvplan::generator {
@@ -194,6 +197,88 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
   for (const LayoutCell& c : layout.cells) width += c.width_m;
   CHECK(layout.area_width_m == doctest::Approx(width));
   CHECK(g.data.area_width.canonical() == to_number(round_up(width, 2), 2).canonical());
+}
+
+// The strips of a layout's cell legs (each its cell's width / lines across, its length along; split legs share their
+// line) and what of the region they leave unimaged.
+double unimaged_by_cells_m2(const Mission& m, const SurveyLayout& layout) {
+  std::vector<Polygon2> strips;
+  for (const LayoutCell& c : layout.cells) {
+    std::vector<double> lines;
+    for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
+      const double t = layout.legs[i].across_m;
+      if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
+        lines.push_back(t);
+    }
+    for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
+      strips.push_back(swath_rectangle(layout.find_waypoint(layout.legs[i].a)->position,
+                                       layout.find_waypoint(layout.legs[i].b)->position,
+                                       c.width_m / static_cast<double>(lines.size()) / 2.0));
+    }
+  }
+  const Region left = unimaged_region(surveyed_region(m), strips);
+  return left.empty() ? 0.0 : region_area_m2(left);
+}
+
+TEST_CASE("beside oblique no-go zones the cells' strips leave corners: a headland pass, the last leg, images them") {
+  // tests/bench/random_areas.py, seed 16, mission 3 (the cli test plans it: covered, clear of the zones).
+  const Mission m = load_mission(AUVPLAN_SOURCE_DIR "/tests/cli/data/random-area-oblique-zones.json");
+  LegCount count;
+  const SurveyLayout layout = plan_cell_survey(m, &count);
+  REQUIRE(layout.headland_legs == 1);
+  CHECK(layout.legs.size() == 19);
+  CHECK(count.legs == 19);
+  std::size_t in_cells = 0;
+  for (const LayoutCell& c : layout.cells) in_cells += c.legs;
+  CHECK(in_cells == 18);  // the headland pass is in no cell
+  CHECK(unimaged_by_cells_m2(m, layout) > 1.0);
+  // The pass, run on as far as its limits allow, keeps out of the grown zones; so does every other leg.
+  const Region zones = grown_no_go(m);
+  for (const Leg& leg : layout.legs) {
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
+    const double ea = std::min(100.0, layout.extension_limit_m.at(leg.a)),
+                 eb = std::min(100.0, layout.extension_limit_m.at(leg.b));
+    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
+  }
+  // The pass follows a grown zone's edge at the larger offset (twice the turning radius and a metre): its middle is
+  // that far from the zone or, beyond the edge's end on its line, a little further.
+  const Leg& pass = layout.legs.back();
+  const Point2 mid{(layout.find_waypoint(pass.a)->position.x_m + layout.find_waypoint(pass.b)->position.x_m) / 2.0,
+                   (layout.find_waypoint(pass.a)->position.y_m + layout.find_waypoint(pass.b)->position.y_m) / 2.0};
+  double nearest = 1e9;
+  for (const SurveyArea& z : zones) nearest = std::min(nearest, distance_to_polygon_m(z.outline, mid));
+  const double offset = 2.0 * m.vehicle.min_turn_radius_m + 1.0;
+  CHECK(nearest >= offset - 1e-6);
+  CHECK(nearest <= offset + 1.0);
+  // Without the zones no pass is added.
+  nlohmann::json j =
+      nlohmann::json::parse(std::ifstream(AUVPLAN_SOURCE_DIR "/tests/cli/data/random-area-oblique-zones.json"));
+  j.erase("no_go");
+  const SurveyLayout free = plan_cell_survey(parse_mission(j.dump(), "free.json"));
+  CHECK(free.headland_legs == 0);
+  CHECK(unimaged_by_cells_m2(parse_mission(j.dump(), "free.json"), free) == 0.0);
+}
+
+TEST_CASE("a spanning cell's line over a no-go zone is split into legs that stop a turning radius before it") {
+  // tests/bench/random_areas.py, seed 16, mission 19: two of its legs crossed a zone before.
+  const Mission m = load_mission(AUVPLAN_SOURCE_DIR "/tests/bench/data/random_areas/area-019.json");
+  const SurveyLayout layout = plan_cell_survey(m);
+  const Region zones = grown_no_go(m);
+  int split_lines = 0;
+  for (const LayoutCell& c : layout.cells) {
+    for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
+      for (std::size_t j = i + 1; j < c.first_leg + c.legs; ++j) {
+        split_lines += std::abs(layout.legs[i].across_m - layout.legs[j].across_m) < 1e-6 ? 1 : 0;
+      }
+    }
+  }
+  CHECK(split_lines == 2);
+  for (const Leg& leg : layout.legs) {
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    CHECK_FALSE(enters(zones, a, b));
+  }
 }
 
 TEST_CASE("two areas are surveyed as cells of one problem") {
