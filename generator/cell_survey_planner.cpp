@@ -250,7 +250,7 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
 
 }  // namespace
 
-SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
   const Region region = surveyed_region(m);
   if (region.empty() || region_area_m2(region) <= 1e-6) {
     throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
@@ -275,7 +275,8 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
     Flight f{m.start, round_up(m.navigation.initial_uncertainty_m, d), 0};
     bool covered = true;
     int legs_total = 0;
-    for (const Cell& cell : cells) {
+    for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+      const Cell& cell = cells[ci];
       bool cell_covered = false;
       const Point2 at{f.pose.x_m, f.pose.y_m};
       // The least number of legs that covers the cell; of it and a few more, the first whose legs span their strips
@@ -297,6 +298,13 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
         if (n >= first_covering + kMoreLegsForClearance) break;
       }
       if (chosen == 0) chosen = first_covering;
+      // More legs where asked, if the lawnmower still flies them.
+      if (chosen > 0 && ci < extra_legs.size() && extra_legs[ci] > 0) {
+        Flight trial = f;
+        std::vector<CellLeg> more = ordered_legs(cell, chosen + extra_legs[ci], at, obstacles, rho);
+        split_at_zones(more, nullptr, zones, rho);
+        if (fly(more, trial, m, fixes) >= 0.0) chosen += extra_legs[ci];
+      }
       if (chosen > 0) {
         const int n = chosen;
         Flight trial = f;

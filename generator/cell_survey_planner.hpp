@@ -14,6 +14,10 @@
 
 namespace auvplan::generator {
 
-SurveyLayout plan_cell_survey(const Mission& mission, LegCount* count = nullptr);
+// extra_legs[i]: legs beyond the least covering count for the i-th cell in visiting order (the order of
+// SurveyLayout::cells), where the no-fix lawnmower still flies them (the planning system's re-plan of cells whose
+// realised bands left part of them uncovered).
+SurveyLayout plan_cell_survey(const Mission& mission, LegCount* count = nullptr,
+                              const std::vector<int>& extra_legs = {});
 
 }  // namespace auvplan::generator

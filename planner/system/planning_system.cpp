@@ -9,6 +9,7 @@
 #include <mutex>
 #include <thread>
 
+#include "generator/area_decomposition.hpp"
 #include "generator/rounding.hpp"
 #include "model/error.hpp"
 #include "model/survey_domain.hpp"
@@ -23,6 +24,12 @@ namespace auvplan::system {
 using generator::Mission;
 
 namespace {
+
+generator::Region swath_region(const CoverageCheck& c) {
+  generator::Region r;
+  for (const generator::Polygon2& s : c.swaths) r.push_back({s, {}});
+  return r;
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -104,6 +111,7 @@ class System {
     double margin = 0.0;
     double short_credit_m = 0.0, base_width_m = 0.0;  // of the last attempt whose plan the full model did not cover
     std::optional<Candidate> best;
+    std::vector<int> extra_cell_legs;  // per cell: legs added after a realisation left it uncovered
     for (int attempt = 0; attempt < 3 && !best; ++attempt) {
       model::Problem problem = result.initial.problem;
       if (margin > 0.0) widen(problem, margin);
@@ -171,6 +179,28 @@ class System {
         if (!cells_ && count(c.plan).legs >= static_cast<int>(base_.legs.size())) {
           result.initial = with_spare_leg(result.initial, m_);
           base_ = result.initial.layout;
+        }
+        // Over cells: one more leg in every cell of which the realised bands left more than 1 m^2 uncovered (the
+        // cells' legs are all asked for, so a wider width alone cannot add one).
+        if (cells_) {
+          // What is not to be imaged counts as imaged: a spanning cell's outline holds the piece's holes and zones.
+          generator::Region swaths = swath_region(check_coverage(m_, c.real));
+          for (const generator::SurveyArea& z : generator::grown_no_go(m_)) swaths.push_back({z.outline, {}});
+          for (const generator::SurveyArea& a : m_.areas) {
+            for (const generator::Polygon2& h : a.holes) swaths.push_back({h, {}});
+          }
+          extra_cell_legs.resize(base_.cells.size(), 0);
+          bool more = false;
+          for (std::size_t i = 0; i < base_.cells.size(); ++i) {
+            if (generator::difference_area_m2({{base_.cells[i].outline, {}}}, swaths) > 1.0) {
+              ++extra_cell_legs[i];
+              more = true;
+            }
+          }
+          if (more) {
+            result.initial = with_extra_cell_legs(result.initial, m_, extra_cell_legs);
+            base_ = result.initial.layout;
+          }
         }
         short_credit_m = c.real.credited_width_m;
         base_width_m = c.real.area_width_m;

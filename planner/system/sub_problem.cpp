@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 
+#include "generator/cell_survey_planner.hpp"
 #include "generator/comm_planner.hpp"
 #include "generator/gps_planner.hpp"
 #include "generator/problem_generator.hpp"
@@ -94,6 +95,20 @@ std::string problem_name(const std::string& mission_name, const std::string& suf
 generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& m) {
   generator::GeneratedProblem g = generated;
   lay(g.layout, 0.0, g.layout.area_width_m, static_cast<int>(generated.layout.legs.size()) + 1);
+  generator::plan_transits(g.layout, m);
+  generator::plan_gps(g.layout, m);
+  generator::plan_revisits(g.layout, m);
+  generator::plan_comms(g.layout, m);
+  g.data = generator::problem_data(g.layout, m);
+  g.data.name = problem_name(m.name, "");
+  g.problem = model::survey_problem(g.data, g.options);
+  return g;
+}
+
+generator::GeneratedProblem with_extra_cell_legs(const generator::GeneratedProblem& generated,
+                                                 const generator::Mission& m, const std::vector<int>& extra_legs) {
+  generator::GeneratedProblem g = generated;
+  g.layout = generator::plan_cell_survey(m, &g.leg_count, extra_legs);
   generator::plan_transits(g.layout, m);
   generator::plan_gps(g.layout, m);
   generator::plan_revisits(g.layout, m);

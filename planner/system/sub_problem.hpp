@@ -37,6 +37,12 @@ struct SubProblem {
 // which is generate's unchanged (docs/system.md).
 generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& mission);
 
+// The initial problem of a decomposed area laid again with extra_legs[i] more legs in its i-th cell
+// (generator::plan_cell_survey), its moves planned again: the re-plan of cells whose realised bands left part of them
+// uncovered (planning_system.cpp).
+generator::GeneratedProblem with_extra_cell_legs(const generator::GeneratedProblem& generated,
+                                                 const generator::Mission& mission, const std::vector<int>& extra_legs);
+
 // A PDDL-safe problem name from a mission name.
 std::string problem_name(const std::string& mission_name, const std::string& suffix);
 

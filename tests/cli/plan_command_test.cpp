@@ -422,6 +422,28 @@ TEST_CASE("plan of a random area with two oblique no-go zones: a headland pass i
   CHECK(v.exit_code == 0);
 }
 
+TEST_CASE("plan of a random area whose realised bands leave an acute corner: re-planned with more cell legs") {
+  // Seed 16, mission 26 of tests/bench/random_areas.py: the cells' strips image the region, but the full model's
+  // packed bands left 2.28 m^2 at the outline's vertex (-143.77, -159.16) ("no plan covers"). The planning system now
+  // re-lays each cell of which the realisation left more than 1 m^2 with one more leg and plans again: 7 -> 9 legs.
+  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-acute-corner.json";
+  const std::string dir = output_dir("random-area-corner");
+  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
+  CAPTURE(r.err);
+  REQUIRE(r.exit_code == 0);
+  const auto summary = nlohmann::json::parse(r.out);
+  CHECK(summary["certified"] == true);
+  CHECK(summary["legs"] == 9);
+  const auto certificate = read_json(dir + "/certificate.json");
+  REQUIRE(certificate["task_plans"].size() == 2);  // the first plan's realisation did not cover
+  CHECK(certificate["final_problem"]["valid"] == true);
+  CHECK(certificate["coverage"]["covered"] == true);
+  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
+  CHECK(certificate["no_go"]["clear"] == true);
+  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
+  CHECK(v.exit_code == 0);
+}
+
 TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
   // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
   // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone;

@@ -74,6 +74,18 @@ TEST_CASE("an L-shaped area is one cell whose legs are clipped to it") {
   }
 }
 
+TEST_CASE("plan_cell_survey with extra legs: the cell gets that many more, equidistant, same width") {
+  const Mission m = parse_mission(l_mission().dump(), "l.json");
+  LegCount count;
+  const SurveyLayout more = plan_cell_survey(m, &count, {1});
+  REQUIRE(more.cells.size() == 1);
+  CHECK(more.legs.size() == 7);  // 6 without (the test above)
+  CHECK(count.legs == 7);
+  CHECK(more.area_width_m == doctest::Approx(806.0));
+  CHECK(more.spacing_m == doctest::Approx(806.0 / 7.0));
+  CHECK(plan_cell_survey(m, nullptr, {0}).legs.size() == 6);
+}
+
 TEST_CASE("the L-shaped area's problem charges each leg its own length and growth, both ways, rounded up") {
   const GeneratedProblem g = generate_problem(parse_mission(l_mission().dump(), "l.json"));
   REQUIRE(g.options.per_leg);
