@@ -112,7 +112,9 @@ class System {
     double short_credit_m = 0.0, base_width_m = 0.0;  // of the last attempt whose plan the full model did not cover
     std::optional<Candidate> best;
     std::vector<int> extra_cell_legs;  // per cell: legs added after a realisation left it uncovered
-    for (int attempt = 0; attempt < 3 && !best; ++attempt) {
+    // Over cells one attempt more: a cell re-laid with more legs (below) needs a plan of its own.
+    const int attempts = cells_ ? 4 : 3;
+    for (int attempt = 0; attempt < attempts && !best; ++attempt) {
       model::Problem problem = result.initial.problem;
       if (margin > 0.0) widen(problem, margin);
       say(attempt == 0 ? "planning the initial problem" : "re-planning the initial problem with a width margin");
@@ -204,7 +206,7 @@ class System {
         }
         short_credit_m = c.real.credited_width_m;
         base_width_m = c.real.area_width_m;
-        if (attempt == 2) {
+        if (attempt == attempts - 1) {
           c.cost = cost.value_or(0.0);
           best = std::move(c);  // reported as invalid below
         }
@@ -212,9 +214,9 @@ class System {
     }
     result.sub_plans.back().chosen = true;
     if (!best->real.validation || !best->real.validation->valid || !covered(best->real)) {
-      // Three attempts and the full model still credits less than the area's width: no plan to output. Returned as
-      // Planned, this reached plan's "every output passed the validator" check and exited 3 as an internal error
-      // (found by tests/bench/random_missions.py).
+      // Three attempts (four over cells) and the full model still credits less than the area's width (or, over cells,
+      // does not cover): no plan to output. Returned as Planned, this reached plan's "every output passed the
+      // validator" check and exited 3 as an internal error (found by tests/bench/random_missions.py).
       result.status = SystemResult::Status::Infeasible;
       result.explanation =
           !covered(best->real) && cells_
