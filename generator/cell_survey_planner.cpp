@@ -8,8 +8,11 @@
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
+#include "generator/headland.hpp"
+#include "generator/no_go_check.hpp"
 #include "generator/rounding.hpp"
 #include "generator/uncertainty.hpp"
+#include "generator/uncovered_region.hpp"
 #include "model/error.hpp"
 
 namespace auvplan::generator {
@@ -18,6 +21,7 @@ namespace {
 constexpr int kMaxLegsPerCell = 400;
 constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
 constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
+constexpr double kSplitStepM = 0.5;       // a leg's line is sampled this often for the zones it crosses
 
 double distance(Point2 a, Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -44,6 +48,51 @@ std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Re
   }
   if (runs != nullptr) *runs = std::move(far);
   return legs;
+}
+
+// A leg whose own stretch crosses a grown no-go zone (a spanning cell's line over a zone between its parts, when no
+// leg count near the cost's avoids one) is flown as the clear stretches of its line, each stopped a turning radius
+// before the zone (so the turn after it is clear) and kept if a metre long at least; their order is the leg's
+// direction. `runs` (the legs run on as far as they may go, the same lines) is split with them: a cut end does not
+// run on.
+void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho) {
+  if (zones.empty()) return;
+  std::vector<CellLeg> out, out_runs;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const CellLeg& leg = legs[i];
+    const double length = leg.length_m();
+    const Point2 u{(leg.b.x_m - leg.a.x_m) / length, (leg.b.y_m - leg.a.y_m) / length};
+    const auto at = [&](double s) { return Point2{leg.a.x_m + s * u.x_m, leg.a.y_m + s * u.y_m}; };
+    const int n = static_cast<int>(std::ceil(length / kSplitStepM));
+    std::vector<std::pair<double, double>> clear;  // stretches between samples inside a zone
+    double from = 0.0;
+    bool open = true, crossed = false;
+    for (int k = 0; k <= n; ++k) {
+      const double s = length * k / std::max(n, 1);
+      const bool in = zones.inside(at(s));
+      crossed = crossed || in;
+      if (in && open) clear.emplace_back(from, s - kSplitStepM);
+      if (!in && !open) from = s;
+      open = !in;
+    }
+    if (open) clear.emplace_back(from, length);
+    if (!crossed) {
+      out.push_back(leg);
+      if (runs != nullptr) out_runs.push_back((*runs)[i]);
+      continue;
+    }
+    for (std::size_t c = 0; c < clear.size(); ++c) {
+      const double lo = clear[c].first + (c == 0 && clear[c].first == 0.0 ? 0.0 : rho);
+      const double hi = clear[c].second - (c + 1 == clear.size() && clear[c].second == length ? 0.0 : rho);
+      if (hi - lo < 1.0) continue;
+      out.push_back({at(lo), at(hi)});
+      if (runs != nullptr) {
+        out_runs.push_back({lo == 0.0 ? (*runs)[i].a : at(lo), hi == length ? (*runs)[i].b : at(hi)});
+      }
+    }
+  }
+  legs = std::move(out);
+  if (runs != nullptr) *runs = std::move(out_runs);
 }
 
 struct Flight {
@@ -98,14 +147,116 @@ std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
   return order;
 }
 
+// The strip each cell leg images in the cell's own split: its width / n across, over the leg's length.
+std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
+  std::vector<Polygon2> strips;
+  for (const LayoutCell& c : layout.cells) {
+    // Its lines: the legs split at a zone (split_at_zones) share one.
+    std::vector<double> lines;
+    for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
+      const double t = layout.legs[k].across_m;
+      if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
+        lines.push_back(t);
+    }
+    for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
+      const Leg& leg = layout.legs[k];
+      strips.push_back(swath_rectangle(layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position,
+                                       c.width_m / (2.0 * static_cast<double>(lines.size()))));
+    }
+  }
+  return strips;
+}
+
+// Appends leg `l` (entered at `entry`) as the layout's next leg, named as the cells' legs are (entered at its "a" end
+// when its index is even).
+void append_leg(SurveyLayout& layout, const Mission& m, Point2 entry, Point2 exit, double run_entry, double run_exit) {
+  const std::size_t k = layout.legs.size();
+  const bool entered_at_a = k % 2 == 0;
+  const std::string a = "wp" + std::to_string(2 * k), b = "wp" + std::to_string(2 * k + 1);
+  const Point2 pa = entered_at_a ? entry : exit, pb = entered_at_a ? exit : entry;
+  const double length = distance(pa, pb);
+  const Point2 left{-(pb.y_m - pa.y_m) / length, (pb.x_m - pa.x_m) / length};
+  layout.waypoints.push_back({a, pa});
+  layout.waypoints.push_back({b, pb});
+  layout.legs.push_back({a, b, pa.x_m * left.x_m + pa.y_m * left.y_m, length, leg_growth_m(m, length)});
+  layout.extension_limit_m[a] = entered_at_a ? run_entry : run_exit;
+  layout.extension_limit_m[b] = entered_at_a ? run_exit : run_entry;
+  layout.leg_length_m = std::max(layout.leg_length_m, length);
+}
+
+// Headland passes (headland.hpp) where the cells' strips leave part of the region unimaged: flown after the cells in
+// the no-fix lawnmower (nearest end first), each counted with 0.9 of the half band it gets there (estimated from the
+// uncertainty before it, then again from the narrowest band it got, at most three times). The layout and the flight
+// are left unchanged when the strips image everything, no pass images what they leave, or the passes would fail the
+// guard.
+void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Region& region, const Region& obstacles,
+                   bool fixes) {
+  const Region unimaged = unimaged_region(region, cell_strips(layout));
+  if (unimaged.empty()) return;
+  std::vector<Polygon2> outlines;
+  for (const SurveyArea& a : m.areas) outlines.push_back(a.outline);
+  const double swath = round_down(2.0 * m.sonar_range_per_side_m, m.parameters.decimals);
+  const double rho = m.vehicle.min_turn_radius_m;
+  double u = f.u;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    HeadlandParameters p;
+    p.offsets_m = {2.0 * rho + 1.0, rho};
+    p.half_band_m = 0.45 * (swath - u);
+    p.min_length_m = 2.0 * rho;
+    std::vector<HeadlandLeg> legs = headland_legs(unimaged, obstacles, outlines, p);
+    if (legs.empty()) return;
+    // Nearest first, each entered at its nearer end.
+    Flight trial = f;
+    std::vector<std::pair<HeadlandLeg, bool>> order;  // (leg, entered at a)
+    while (!legs.empty()) {
+      const Point2 at{trial.pose.x_m, trial.pose.y_m};
+      std::size_t best = 0;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < legs.size(); ++i) {
+        const double d = std::min(distance(at, legs[i].leg.a), distance(at, legs[i].leg.b));
+        if (d < nearest) {
+          nearest = d;
+          best = i;
+        }
+      }
+      HeadlandLeg l = legs[best];
+      legs.erase(legs.begin() + static_cast<std::ptrdiff_t>(best));
+      const bool from_a = distance(at, l.leg.a) <= distance(at, l.leg.b);
+      const Point2 exit = from_a ? l.leg.b : l.leg.a;
+      trial.pose = Pose2{exit.x_m, exit.y_m, 0.0};
+      order.emplace_back(l, from_a);
+    }
+    trial = f;
+    double narrowest = swath;
+    for (const auto& [l, from_a] : order) {
+      const CellLeg flown = from_a ? l.leg : CellLeg{l.leg.b, l.leg.a};
+      const double band = fly({flown}, trial, m, fixes);
+      if (band < 0.0) return;  // the guard or the cap fails: no headland
+      narrowest = std::min(narrowest, band);
+    }
+    if (0.5 * narrowest < p.half_band_m && attempt < 2) {
+      u = swath - narrowest;
+      continue;
+    }
+    for (const auto& [l, from_a] : order) {
+      append_leg(layout, m, from_a ? l.leg.a : l.leg.b, from_a ? l.leg.b : l.leg.a, from_a ? l.run_a_m : l.run_b_m,
+                 from_a ? l.run_b_m : l.run_a_m);
+    }
+    layout.headland_legs = order.size();
+    f = trial;
+    return;
+  }
+}
+
 }  // namespace
 
-SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
   const Region region = surveyed_region(m);
   if (region.empty() || region_area_m2(region) <= 1e-6) {
     throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
   }
   const Region obstacles = grown_no_go(m);
+  const NoGoCheck zones(m);
   const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
   // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
   // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
@@ -124,7 +275,8 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
     Flight f{m.start, round_up(m.navigation.initial_uncertainty_m, d), 0};
     bool covered = true;
     int legs_total = 0;
-    for (const Cell& cell : cells) {
+    for (std::size_t ci = 0; ci < cells.size(); ++ci) {
+      const Cell& cell = cells[ci];
       bool cell_covered = false;
       const Point2 at{f.pose.x_m, f.pose.y_m};
       // The least number of legs that covers the cell; of it and a few more, the first whose legs span their strips
@@ -133,7 +285,9 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       int first_covering = 0, chosen = 0;
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        const double width = fly(ordered_legs(cell, n, at, obstacles, rho), trial, m, fixes);
+        std::vector<CellLeg> tried = ordered_legs(cell, n, at, obstacles, rho);
+        split_at_zones(tried, nullptr, zones, rho);
+        const double width = fly(tried, trial, m, fixes);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
@@ -144,14 +298,21 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
         if (n >= first_covering + kMoreLegsForClearance) break;
       }
       if (chosen == 0) chosen = first_covering;
+      // More legs where asked, if the lawnmower still flies them.
+      if (chosen > 0 && ci < extra_legs.size() && extra_legs[ci] > 0) {
+        Flight trial = f;
+        std::vector<CellLeg> more = ordered_legs(cell, chosen + extra_legs[ci], at, obstacles, rho);
+        split_at_zones(more, nullptr, zones, rho);
+        if (fly(more, trial, m, fixes) >= 0.0) chosen += extra_legs[ci];
+      }
       if (chosen > 0) {
         const int n = chosen;
         Flight trial = f;
-        const std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho);
+        std::vector<CellLeg> runs;
+        std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho, &runs);
+        split_at_zones(legs, &runs, zones, rho);
         fly(legs, trial, m, fixes);
         cell_covered = true;
-        std::vector<CellLeg> runs;
-        ordered_legs(cell, n, at, obstacles, rho, &runs);
         layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
         for (std::size_t i = 0; i < legs.size(); ++i) {
           // As the rectangle's legs (transit_planner.hpp, the lawnmower's own moves): leg k is entered at its "a"
@@ -173,7 +334,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
         layout.area_width_m += cell.width_m();
         layout.spacing_m =
             layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
-        legs_total += n;
+        legs_total += static_cast<int>(legs.size());
         f = trial;
       }
       if (!cell_covered) {
@@ -182,6 +343,10 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count) {
       }
     }
     if (!covered) continue;
+    if (!obstacles.empty()) {
+      add_headlands(layout, f, m, region, obstacles, fixes);
+      legs_total += static_cast<int>(layout.headland_legs);
+    }
     layout.uncertainty_survey_m = leg_growth_m(m, layout.leg_length_m);
     // For drawings and the navigation model's estimates: the rectangle around the region, the first cell's axes.
     Polygon2 all;
