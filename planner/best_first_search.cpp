@@ -6,6 +6,7 @@
 #include <queue>
 #include <unordered_map>
 
+#include "planner/chunked_vector.hpp"
 #include "planner/state_registry.hpp"
 
 namespace auvplan::planner {
@@ -42,7 +43,7 @@ bool cheaper(double x, double bound) {
 }
 
 // The expanded states and their ancestors, parents first (a node's parent may have a larger id after a reopening).
-void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
+void fill_proof_log(const ChunkedVector<Node>& nodes, const StateRegistry& registry, StateId root, int slots,
                     ProofLog& log, bool complete = true) {
   // Children per parent in one array (counting sort by parent): a vector each costs an allocation per state.
   std::vector<std::size_t> first_child(nodes.size() + 1, 0);
@@ -71,6 +72,7 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
   log.entries.reserve(log.entries.size() + listed);
   log.slots = slots;
   log.values.reserve(log.values.size() + listed * static_cast<std::size_t>(slots));
+  StateBuffer state;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const StateId id = queue[q];
     ProofLogEntry e;
@@ -78,7 +80,7 @@ void fill_proof_log(const std::vector<Node>& nodes, const StateRegistry& registr
     e.action = id == root ? -1 : nodes[id].action;
     e.g = nodes[id].g;
     e.expanded = nodes[id].expanded;
-    const StateView v = registry.get(id);
+    const StateView v = registry.read(id, state);
     log.values.insert(log.values.end(), v.values, v.values + slots);
     index[id] = static_cast<std::int64_t>(log.entries.size());
     log.entries.push_back(e);
@@ -103,7 +105,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   double bound_g = options.incumbent ? g_of(*options.incumbent) : kInf;
 
   StateRegistry registry(task.words(), task.slots());
-  std::vector<Node> nodes;
+  ChunkedVector<Node> nodes;
   // The priority queue with its entries readable: the lower bound at a stop is the least f among them.
   struct Open : std::priority_queue<Entry, std::vector<Entry>, std::greater<>> {
     MemoryUse memory(std::size_t max_new) const { return vector_use(c, max_new); }
@@ -113,7 +115,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       return f;
     }
     // The least g among entries that are not stale (as the loop below skips them).
-    double least_live_g(const std::vector<Node>& nodes) const {
+    double least_live_g(const ChunkedVector<Node>& nodes) const {
       double g = kInf;
       for (const Entry& e : c) {
         const Node& n = nodes[e.id];
@@ -133,6 +135,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   std::vector<int> applicable;
   std::vector<Word> succ_bits(task.words());
   std::vector<double> succ_values(task.slots());
+  const StateView succ{succ_bits.data(), succ_values.data()};
+  StateBuffer expanding, compared;  // the state expanded, and one compared with a new state for dominance
   ApplyScratch scratch;
 
   auto trace = [&](StateId id) {
@@ -175,19 +179,19 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     const std::vector<StateId>& ids = it->second;
     const std::size_t first = window_start(ids);
     for (std::size_t k = ids.size(); k-- > first;) {
-      const StateView t = registry.get(ids[k]);
+      const StateView t = registry.read(ids[k], compared);
       if (!cheaper(g, nodes[ids[k]].g) && dominance->dominates(t.bits, t.values, bits, values)) return true;
     }
     return false;
   };
-  // Files a new state under its key and closes the open states it dominates at no smaller g.
-  auto file = [&](std::uint64_t key, StateId id) {
-    const StateView s = registry.get(id);
+  // Files a new state (`s`, its words and values) under its key and closes the open states it dominates at no
+  // smaller g.
+  auto file = [&](std::uint64_t key, StateId id, StateView s) {
     std::vector<StateId>& ids = same_key[key];
     for (std::size_t k = window_start(ids); k < ids.size(); ++k) {
       Node& other = nodes[ids[k]];
       if (other.closed || cheaper(other.g, nodes[id].g)) continue;
-      const StateView o = registry.get(ids[k]);
+      const StateView o = registry.read(ids[k], compared);
       if (dominance->dominates(s.bits, s.values, o.bits, o.values)) {
         other.closed = true;  // its queue entries are stale now; a cheaper path to it reopens it
         ++budget.dominance_pruned;
@@ -200,7 +204,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   // The memory of the lists if at most `max_new` states are generated (and queued) before the next check.
   auto memory = [&](std::size_t max_new) {
     MemoryUse use = registry.memory(max_new);
-    use += vector_use(nodes, max_new);
+    use += nodes.memory(max_new);
     use += open.memory(max_new);
     if (dominance) {
       // Estimated: a hash node per key (64 bytes, the allocator's included), the keys' vectors (at most twice their
@@ -242,10 +246,9 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   const auto root = registry.insert(root_bits.data(), root_values.data()).first;
   nodes.push_back({});
   nodes[root].g = root_g;
-  if (dominance) file(dominance->key(root_bits.data(), root_values.data()), root);
-  nodes[root].h =
-      prune_h ? heuristic.evaluate(registry.get(root), bound_g - root_g) : heuristic.evaluate(registry.get(root));
-  const auto root_view = registry.get(root);
+  const StateView root_view{root_bits.data(), root_values.data()};
+  if (dominance) file(dominance->key(root_bits.data(), root_values.data()), root, root_view);
+  nodes[root].h = prune_h ? heuristic.evaluate(root_view, bound_g - root_g) : heuristic.evaluate(root_view);
   if (task.is_goal(root_view.bits, root_view.values)) {
     record(root, root_g);
     if (options.stop_at_first && out.best) {
@@ -295,6 +298,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       const MemoryUse use = memory(max_new_per_check);
       const std::size_t b = use.held;
       budget.peak_bytes = std::max(budget.peak_bytes, b);
+      budget.note_states(registry.size(), registry.bytes());
       // Stop while the containers' growth before the next check (a full one doubles) would still fit, so the search
       // never holds more than the limit.
       if (budget.out_of_memory(use)) {
@@ -311,7 +315,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       pruned_g = std::min(pruned_g, n.g);
       continue;
     }
-    const StateView s = registry.get(e.id);
+    const StateView s = registry.read(e.id, expanding);
     if (monotone && task.is_goal(s.bits, s.values)) continue;  // extensions cannot be cheaper
     n.closed = true;
     n.expanded = true;
@@ -321,9 +325,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     task.applicable_actions(s.bits, s.values, applicable);
     for (int a : applicable) {
       double cost = 0.0;
-      // `s` stays valid: the registry only grows after the copy below.
-      const StateView cur = registry.get(e.id);
-      if (!task.apply(a, cur.bits, cur.values, succ_bits.data(), succ_values.data(), cost, scratch)) continue;
+      if (!task.apply(a, s.bits, s.values, succ_bits.data(), succ_values.data(), cost, scratch)) continue;
       ++budget.generated;
       const double ng = g + cost;
       if (monotone && !cheaper(ng, bound_g)) continue;
@@ -338,7 +340,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       const auto [sid, is_new] = registry.insert(succ_bits.data(), succ_values.data());
       if (is_new) {
         nodes.push_back({ng, 0.0, e.id, a, false, false});
-        if (dominance) file(key, sid);
+        if (dominance) file(key, sid, succ);
       } else {
         Node& old = nodes[sid];
         if (monotone && std::isinf(old.h) && cheaper(ng, old.g)) pruned_g = std::min(pruned_g, ng);
@@ -356,8 +358,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
       }
       if (goal && monotone) continue;
       if (is_new) {
-        nodes[sid].h =
-            prune_h ? heuristic.evaluate(registry.get(sid), bound_g - ng) : heuristic.evaluate(registry.get(sid));
+        nodes[sid].h = prune_h ? heuristic.evaluate(succ, bound_g - ng) : heuristic.evaluate(succ);
         // One expansion may evaluate hundreds of successors with a costly heuristic (block-grouping: ~0.1 s each):
         // the time limit is checked after every evaluation, not only per expansion.
         if (budget.out_of_time()) {

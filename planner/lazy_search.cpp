@@ -4,8 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
-#include <queue>
-
+#include "planner/chunked_vector.hpp"
 #include "planner/state_registry.hpp"
 
 namespace auvplan::planner {
@@ -33,9 +32,9 @@ struct Entry {
   }
 };
 
-struct Queue : std::priority_queue<Entry, std::vector<Entry>, std::greater<>> {
-  MemoryUse memory(std::size_t max_new) const { return vector_use(c, max_new); }
-};
+// Entries are distinct ((parent, action) once per list, an evaluated state once), so the order is total and any
+// binary heap pops the same sequence; in blocks, a list of tens of millions never doubles.
+using Queue = ChunkedHeap<Entry>;
 
 // One greedy best-first search, advanced one expansion at a time (see the header for the two modes).
 class GreedyEngine {
@@ -49,10 +48,11 @@ public:
   Step step(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
     if (!started_) {
       started_ = true;
-      registry_.insert(task_.initial_bits().data(), task_.initial_values().data());
+      const StateView root{task_.initial_bits().data(), task_.initial_values().data()};
+      registry_.insert(root.bits, root.values);
       nodes_.push_back({});
-      if (goal(0, out, on_plan)) return Step::Plan;
-      const double h = heuristic_.evaluate(registry_.get(0));
+      if (goal(0, root, out, on_plan)) return Step::Plan;
+      const double h = heuristic_.evaluate(root);
       if (std::isinf(h)) return Step::Exhausted;
       if (lazy_) {
         expand_lazy(0, h, budget);
@@ -70,13 +70,15 @@ public:
   MemoryUse memory(std::size_t steps, std::size_t successors) const {
     const std::size_t states = lazy_ ? steps : successors;
     MemoryUse use = registry_.memory(states);
-    use += vector_use(nodes_, states);
+    use += nodes_.memory(states);
     use += open_[0].memory(successors);
     use += open_[1].memory(successors);
     use.held += preferred_.capacity();
     return use;
   }
   std::size_t bytes() const { return memory(0, 0).held; }
+  std::size_t states() const { return registry_.size(); }
+  std::size_t state_bytes() const { return registry_.bytes(); }
 
   std::size_t actions() const { return task_.actions().size(); }
   double seconds = 0.0;  // time spent in step(), kept by the portfolio
@@ -92,9 +94,8 @@ private:
     return plan;
   }
 
-  // Records the plan to `id` if it is a goal state.
-  bool goal(StateId id, BestFirstOutcome& out, const PlanCallback& on_plan) const {
-    const StateView s = registry_.get(id);
+  // Records the plan to `id` if it is a goal state (`s`, its words and values).
+  bool goal(StateId id, StateView s, BestFirstOutcome& out, const PlanCallback& on_plan) const {
     if (!task_.is_goal(s.bits, s.values)) return false;
     Plan p;
     p.actions = trace(id);
@@ -106,10 +107,21 @@ private:
     return true;
   }
 
-  // Generates the successor of `parent` by `action`; the new state's id, or nothing for an inapplicable action or a
-  // state generated before.
+  // The words and values of state `id`, decoded once for the successors of the same parent.
+  StateView state(StateId id) {
+    if (decoded_ != id) {
+      registry_.read(id, decoded_state_);
+      decoded_ = id;
+    }
+    return decoded_state_.view();
+  }
+  // The successor generated last: succ_bits_ and succ_values_.
+  StateView successor() const { return {succ_bits_.data(), succ_values_.data()}; }
+
+  // Generates the successor of `parent` by `action` (into successor()); the new state's id, or nothing for an
+  // inapplicable action or a state generated before.
   std::optional<StateId> generate(StateId parent, int action) {
-    const StateView s = registry_.get(parent);
+    const StateView s = state(parent);
     double cost = 0.0;
     if (!task_.apply(action, s.bits, s.values, succ_bits_.data(), succ_values_.data(), cost, scratch_)) return {};
     const auto [id, is_new] = registry_.insert(succ_bits_.data(), succ_values_.data());
@@ -129,7 +141,7 @@ private:
     relaxed_plan_.clear();
     const bool use_preferred = options_.preferred_operators && heuristic_.relaxed_plan_actions(relaxed_plan_);
     for (int a : relaxed_plan_) preferred_[a] = 1;
-    const StateView s = registry_.get(id);
+    const StateView s = state(id);
     task_.applicable_actions(s.bits, s.values, applicable_);
     for (int a : applicable_) {
       double cost = 0.0;
@@ -151,8 +163,8 @@ private:
     open_[q].pop();
     const auto id = generate(e.parent, e.action);
     if (!id) return Step::Continue;
-    if (goal(*id, out, on_plan)) return Step::Plan;
-    const double h = heuristic_.evaluate(registry_.get(*id));
+    if (goal(*id, successor(), out, on_plan)) return Step::Plan;
+    const double h = heuristic_.evaluate(successor());
     if (!std::isinf(h)) expand_lazy(*id, h, budget);  // else a dead end
     return Step::Continue;
   }
@@ -163,15 +175,15 @@ private:
     open_[0].pop();
     ++budget.expanded;
     {
-      const StateView s = registry_.get(e.parent);
+      const StateView s = state(e.parent);
       task_.applicable_actions(s.bits, s.values, applicable_);
     }
     budget.generated += applicable_.size();
     for (std::size_t i = 0; i < applicable_.size(); ++i) {
       const auto id = generate(e.parent, applicable_[i]);
       if (!id) continue;
-      if (goal(*id, out, on_plan)) return Step::Plan;
-      const double h = heuristic_.evaluate(registry_.get(*id));
+      if (goal(*id, successor(), out, on_plan)) return Step::Plan;
+      const double h = heuristic_.evaluate(successor());
       if (!std::isinf(h)) open_[0].push({h, *id, -1});
       // One expansion may evaluate hundreds of successors with a costly heuristic: the time limit is checked after
       // every evaluation. The rest of this expansion is lost, but the search ends here anyway.
@@ -185,13 +197,15 @@ private:
   bool lazy_;
   GreedyOptions options_;
   StateRegistry registry_;
-  std::vector<Node> nodes_;
+  ChunkedVector<Node> nodes_;
   Queue open_[2];  // lazy: 0 every successor, 1 successors by a preferred operator; eager: 0 only
   int priority_[2] = {0, 0};
   std::vector<int> applicable_, relaxed_plan_;
   std::vector<char> preferred_;
   std::vector<Word> succ_bits_;
   std::vector<double> succ_values_;
+  StateBuffer decoded_state_;
+  StateId decoded_ = 0xffffffffU;  // the id decoded into decoded_state_, if any
   ApplyScratch scratch_;
   double best_h_ = std::numeric_limits<double>::infinity();
   bool started_ = false;
@@ -228,6 +242,13 @@ BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const 
       const MemoryUse use = memory(256, max_successors);
       const std::size_t b = use.held;
       budget.peak_bytes = std::max(budget.peak_bytes, b);
+      std::uint64_t states = 0;
+      std::size_t state_bytes = 0;
+      for (const auto& e : engines) {
+        states += e->states();
+        state_bytes += e->state_bytes();
+      }
+      budget.note_states(states, state_bytes);
       if (budget.out_of_memory(use)) {  // the containers' growth before the next check would not fit
         out.end = End::Memory;
         break;

@@ -52,6 +52,10 @@ struct SearchResult {
   std::uint64_t expanded = 0, generated = 0;
   std::uint64_t dominance_pruned = 0;  // states dropped or closed as dominated (numeric_dominance.hpp)
   std::size_t peak_bytes = 0;
+  // The states the registries held at the memory check that saw the most (every phase's and engine's together), and
+  // the registries' bytes then: memory per stored state.
+  std::uint64_t states = 0;
+  std::size_t state_bytes = 0;
   double time_s = 0.0;
 };
 
@@ -100,6 +104,14 @@ class Budget {
   bool out_of_memory(const MemoryUse& use) const;
   std::uint64_t expanded = 0, generated = 0, dominance_pruned = 0;
   std::size_t peak_bytes = 0;
+  // The most states the searches' registries held at a memory check, and their bytes then (SearchResult::states).
+  void note_states(std::uint64_t stored, std::size_t bytes) {
+    if (stored < states) return;
+    states = stored;
+    state_bytes = bytes;
+  }
+  std::uint64_t states = 0;
+  std::size_t state_bytes = 0;
 
  private:
   SearchLimits limits_;

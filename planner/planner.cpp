@@ -44,6 +44,8 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
     result.generated = budget.generated;
     result.dominance_pruned = budget.dominance_pruned;
     result.peak_bytes = budget.peak_bytes;
+    result.states = budget.states;
+    result.state_bytes = budget.state_bytes;
     result.time_s = budget.elapsed_s();
     if (result.plan) {
       result.status = SearchStatus::Solved;

@@ -1,5 +1,6 @@
 #include "planner/state_registry.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 
@@ -11,79 +12,221 @@ inline std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
   h *= 0xff51afd7ed558ccdULL;
   return h ^ (h >> 32);
 }
+
+constexpr std::size_t kFirstBlock = 4096, kLastBlock = std::size_t{1} << 20;  // bytes of the rows' blocks
+constexpr std::size_t kValueBytes = 1 + sizeof(double);                       // a value stored as it is
+
+// Varints: 7 bits a byte, the high bit set on every byte but the last. 0 is the escape before a value as it is.
+inline std::uint8_t* put_varint(std::uint8_t* p, std::uint32_t x) {
+  while (x >= 0x80) {
+    *p++ = static_cast<std::uint8_t>(x | 0x80);
+    x >>= 7;
+  }
+  *p++ = static_cast<std::uint8_t>(x);
+  return p;
+}
+inline const std::uint8_t* get_varint(const std::uint8_t* p, std::uint32_t& x) {
+  x = 0;
+  for (int shift = 0;; shift += 7) {
+    const std::uint8_t b = *p++;
+    x |= static_cast<std::uint32_t>(b & 0x7f) << shift;
+    if (b < 0x80) return p;
+  }
+}
+inline std::uint64_t bits_of(double v) {
+  std::uint64_t x;
+  std::memcpy(&x, &v, sizeof x);
+  return x;
+}
 }  // namespace
 
-StateRegistry::StateRegistry(int words, int slots) : words_(words), slots_(slots), table_(1024, kEmpty) {}
+std::uint32_t StateRegistry::Dictionary::code(std::uint64_t value) {
+  if (table.empty()) table.assign(16, 0);
+  std::size_t mask = table.size() - 1, i = mix(0, value) & mask;
+  for (; table[i] != 0; i = (i + 1) & mask)
+    if (values[table[i] - 1] == value) return table[i] - 1;
+  if (values.size() >= kMaxCodes) return kMaxCodes;
+  const auto c = static_cast<std::uint32_t>(values.size());
+  values.push_back(value);
+  table[i] = c + 1;
+  if (values.size() * 2 > table.size()) {
+    std::vector<std::uint32_t> t(table.size() * 2, 0);
+    mask = t.size() - 1;
+    for (std::uint32_t k = 0; k < values.size(); ++k) {
+      std::size_t j = mix(0, values[k]) & mask;
+      while (t[j] != 0) j = (j + 1) & mask;
+      t[j] = k + 1;
+    }
+    table = std::move(t);
+  }
+  return c;
+}
+
+MemoryUse StateRegistry::Dictionary::memory(std::size_t max_new) const {
+  const std::size_t n = std::min<std::size_t>(max_new, kMaxCodes - values.size());
+  MemoryUse use = vector_use(values, n);
+  use.held += table.capacity() * sizeof(std::uint32_t);
+  // The table is filled when allocated (16 entries at the first value): a growth holds the old one and the new.
+  const std::size_t size = table.size();
+  std::size_t before = size, after = size;
+  if (n > 0 && after == 0) after = 16;
+  while ((values.size() + n) * 2 > after) {
+    before = after;
+    after *= 2;
+  }
+  if (after > size) use.growth += (before + after - size) * sizeof(std::uint32_t);
+  return use;
+}
+
+StateRegistry::StateRegistry(int words, int slots)
+    : words_(words),
+      slots_(slots),
+      max_row_(sizeof(Word) * static_cast<std::size_t>(words) + kValueBytes * static_cast<std::size_t>(slots)),
+      dictionaries_(static_cast<std::size_t>(slots)),
+      table_(1024, kEmpty),
+      scratch_(max_row_) {}
+
+std::size_t StateRegistry::block_capacity(std::size_t index) const {
+  const std::size_t grown = index >= 8 ? kLastBlock : std::min(kFirstBlock << index, kLastBlock);
+  return std::max({grown, max_row_, std::size_t{1}});
+}
 
 std::uint64_t StateRegistry::hash(const Word* bits, const double* values) const {
   std::uint64_t h = 0x12345678ULL;
   for (int i = 0; i < words_; ++i) h = mix(h, bits[i]);
-  for (int i = 0; i < slots_; ++i) {
-    std::uint64_t x;
-    std::memcpy(&x, values + i, sizeof x);
-    h = mix(h, x);
-  }
+  for (int i = 0; i < slots_; ++i) h = mix(h, bits_of(values[i]));
   return h;
 }
 
 bool StateRegistry::equal(StateId id, const Word* bits, const double* values) const {
-  const StateView s = get(id);
-  return std::memcmp(s.bits, bits, sizeof(Word) * words_) == 0 &&
-         (slots_ == 0 || std::memcmp(s.values, values, sizeof(double) * slots_) == 0);
+  const std::uint8_t* p = row(id);
+  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
+  if (word_bytes > 0 && std::memcmp(p, bits, word_bytes) != 0) return false;
+  p += word_bytes;
+  for (int i = 0; i < slots_; ++i) {
+    std::uint32_t c;
+    p = get_varint(p, c);
+    std::uint64_t stored;
+    if (c == 0) {
+      std::memcpy(&stored, p, sizeof stored);
+      p += sizeof stored;
+    } else {
+      stored = dictionaries_[static_cast<std::size_t>(i)].values[c - 1];
+    }
+    if (stored != bits_of(values[i])) return false;
+  }
+  return true;
 }
 
-void StateRegistry::grow() {
-  std::vector<StateId> t(table_.size() * 2, kEmpty);
+StateView StateRegistry::read(StateId id, StateBuffer& out) const {
+  out.bits.resize(static_cast<std::size_t>(words_));
+  out.values.resize(static_cast<std::size_t>(slots_));
+  const std::uint8_t* p = row(id);
+  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
+  if (word_bytes > 0) std::memcpy(out.bits.data(), p, word_bytes);
+  p += word_bytes;
+  for (int i = 0; i < slots_; ++i) {
+    std::uint32_t c;
+    p = get_varint(p, c);
+    std::uint64_t x;
+    if (c == 0) {
+      std::memcpy(&x, p, sizeof x);
+      p += sizeof x;
+    } else {
+      x = dictionaries_[static_cast<std::size_t>(i)].values[c - 1];
+    }
+    std::memcpy(&out.values[static_cast<std::size_t>(i)], &x, sizeof x);
+  }
+  return out.view();
+}
+
+std::size_t StateRegistry::find(std::uint64_t h, const Word* bits, const double* values) const {
+  const std::uint64_t h32 = h & 0xffffffffU;
+  const std::size_t mask = table_.size() - 1;
+  std::size_t i = h32 & mask;
+  for (; table_[i] != kEmpty; i = (i + 1) & mask) {
+    const std::uint64_t e = table_[i];
+    if ((e >> 32) == h32 && equal(static_cast<StateId>(e & 0xffffffffU), bits, values)) return i;
+  }
+  return i;
+}
+
+void StateRegistry::grow_table() {
+  std::vector<std::uint64_t> t(table_.size() * 2, kEmpty);
   const std::size_t mask = t.size() - 1;
-  for (StateId id = 0; id < hashes_.size(); ++id) {
-    std::size_t i = hashes_[id] & mask;
+  for (const std::uint64_t e : table_) {
+    if (e == kEmpty) continue;
+    std::size_t i = (e >> 32) & mask;
     while (t[i] != kEmpty) i = (i + 1) & mask;
-    t[i] = id;
+    t[i] = e;
   }
   table_ = std::move(t);
 }
 
 std::pair<StateId, bool> StateRegistry::insert(const Word* bits, const double* values) {
   const std::uint64_t h = hash(bits, values);
-  const std::size_t mask = table_.size() - 1;
-  std::size_t i = h & mask;
-  while (table_[i] != kEmpty) {
-    const StateId id = table_[i];
-    if (hashes_[id] == h && equal(id, bits, values)) return {id, false};
-    i = (i + 1) & mask;
+  const std::size_t i = find(h, bits, values);
+  if (table_[i] != kEmpty) return {static_cast<StateId>(table_[i] & 0xffffffffU), false};
+  if (rows_.size() >= kNoId) throw std::length_error("state registry full");
+  // Encode the row, then place it in the last block, or a new one where it does not fit.
+  std::uint8_t* p = scratch_.data();
+  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
+  if (word_bytes > 0) std::memcpy(p, bits, word_bytes);
+  p += word_bytes;
+  for (int k = 0; k < slots_; ++k) {
+    const std::uint64_t x = bits_of(values[k]);
+    const std::uint32_t c = dictionaries_[static_cast<std::size_t>(k)].code(x);
+    if (c < kMaxCodes) {
+      p = put_varint(p, c + 1);
+    } else {
+      *p++ = 0;
+      std::memcpy(p, &x, sizeof x);
+      p += sizeof x;
+    }
   }
-  if (hashes_.size() >= kEmpty - 1) throw std::length_error("state registry full");
-  const auto id = static_cast<StateId>(hashes_.size());
-  table_[i] = id;
-  hashes_.push_back(h);
-  bits_.insert(bits_.end(), bits, bits + words_);
-  if (slots_ > 0) values_.insert(values_.end(), values, values + slots_);
-  if (hashes_.size() * 10 > table_.size() * 7) grow();
+  const auto length = static_cast<std::size_t>(p - scratch_.data());
+  if (blocks_.empty() || blocks_.back().capacity() - blocks_.back().size() < length) {
+    blocks_.emplace_back();
+    blocks_.back().reserve(block_capacity(blocks_.size() - 1));
+  }
+  std::vector<std::uint8_t>& block = blocks_.back();
+  rows_.push_back((static_cast<std::uint64_t>(blocks_.size() - 1) << 32) | block.size());
+  block.insert(block.end(), scratch_.data(), p);
+  const auto id = static_cast<StateId>(rows_.size() - 1);
+  table_[i] = ((h & 0xffffffffU) << 32) | id;
+  if (rows_.size() * 10 > table_.size() * 7) grow_table();
   return {id, true};
 }
 
 bool StateRegistry::contains(const Word* bits, const double* values) const {
-  const std::uint64_t h = hash(bits, values);
-  const std::size_t mask = table_.size() - 1;
-  for (std::size_t i = h & mask; table_[i] != kEmpty; i = (i + 1) & mask) {
-    const StateId id = table_[i];
-    if (hashes_[id] == h && equal(id, bits, values)) return true;
-  }
-  return false;
+  return table_[find(hash(bits, values), bits, values)] != kEmpty;
 }
 
 MemoryUse StateRegistry::memory(std::size_t max_new) const {
-  MemoryUse use = vector_use(bits_, max_new * words_, words_);
-  use += vector_use(values_, max_new * slots_, slots_);
-  use += vector_use(hashes_, max_new);
+  MemoryUse use = rows_.memory(max_new);
+  for (const Dictionary& d : dictionaries_) use += d.memory(max_new);
+  use.held += dictionaries_.capacity() * sizeof(Dictionary) + scratch_.capacity();
+  // The rows' blocks: at least (room / longest row) more fit in the last one, then new blocks, reserved in full.
+  for (const auto& block : blocks_) use.held += block.capacity();
+  use.held += blocks_.capacity() * sizeof(std::vector<std::uint8_t>);
+  const std::size_t longest = std::max<std::size_t>(max_row_, 1);
+  std::size_t left = max_new, new_blocks = 0;
+  if (!blocks_.empty()) left -= std::min(left, (blocks_.back().capacity() - blocks_.back().size()) / longest);
+  while (left > 0) {
+    const std::size_t capacity = block_capacity(blocks_.size() + new_blocks);
+    use.growth += capacity;
+    left -= std::min(left, capacity / longest);
+    ++new_blocks;
+  }
+  use.growth += vector_use(blocks_, new_blocks).growth;
   // The table is filled when allocated: a growth (at a load above 0.7) holds the old one and the new, twice as large.
-  use.held += table_.capacity() * sizeof(StateId);
+  use.held += table_.capacity() * sizeof(std::uint64_t);
   std::size_t before = table_.size(), after = table_.size();
-  while ((hashes_.size() + max_new) * 10 > after * 7) {
+  while ((rows_.size() + max_new) * 10 > after * 7) {
     before = after;
     after *= 2;
   }
-  if (after > table_.size()) use.growth += (before + after - table_.size()) * sizeof(StateId);
+  if (after > table_.size()) use.growth += (before + after - table_.size()) * sizeof(std::uint64_t);
   return use;
 }
 

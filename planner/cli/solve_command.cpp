@@ -270,6 +270,10 @@ int run_solve(const SolveOptions& o) {
                      {"dominance_pruned", r.dominance_pruned},
                      {"peak_search_mib", static_cast<double>(r.peak_bytes) / (1024.0 * 1024.0)},
                      {"peak_rss_mib", static_cast<double>(peak_resident_bytes()) / (1024.0 * 1024.0)},
+                     {"states", r.states},
+                     {"bytes_per_state",
+                      r.states > 0 ? nlohmann::json(static_cast<double>(r.state_bytes) / static_cast<double>(r.states))
+                                   : nlohmann::json(nullptr)},
                      {"stopped_by", std::string(planner::to_string(r.stopped))},
                      {"ground_actions", ground.actions.size()},
                      {"time_s", time_s}};

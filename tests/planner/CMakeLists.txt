@@ -3,6 +3,7 @@ auvplan_add_test_executable(planner_tests
   application_bounds_test.cpp
   producer_contexts_test.cpp
   best_first_search_test.cpp
+  chunked_vector_test.cpp
   compiled_expression_test.cpp
   compiled_task_test.cpp
   cost_model_test.cpp

@@ -157,8 +157,10 @@ ExhaustiveResult solve_exhaustively(const CompiledTask& task) {
   ApplyScratch scratch;
   for (std::size_t q = 0; q < queue.size(); ++q) {
     const StateId id = queue[q];
-    std::vector<Word> b(reg.get(id).bits, reg.get(id).bits + task.words());
-    std::vector<double> v(reg.get(id).values, reg.get(id).values + task.slots());
+    StateBuffer state;
+    reg.read(id, state);
+    const std::vector<Word> b = state.bits;
+    const std::vector<double> v = state.values;
     task.applicable_actions(b.data(), v.data(), app);
     for (int a : app) {
       double c = 0.0;
@@ -188,8 +190,10 @@ ExhaustiveResult solve_exhaustively(const CompiledTask& task) {
       }
   }
   for (StateId s = 0; s < n; ++s) {
-    r.bits.emplace_back(reg.get(s).bits, reg.get(s).bits + task.words());
-    r.values.emplace_back(reg.get(s).values, reg.get(s).values + task.slots());
+    StateBuffer state;
+    reg.read(s, state);
+    r.bits.push_back(state.bits);
+    r.values.push_back(state.values);
   }
   return r;
 }

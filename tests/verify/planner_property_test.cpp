@@ -152,9 +152,10 @@ Exhaustive uniform_cost(const planner::CompiledTask& task, std::size_t max_state
     const auto [cost, id] = open.top();
     open.pop();
     if (cost > g[id]) continue;
-    const planner::StateView s = registry.get(id);
-    std::copy(s.bits, s.bits + task.words(), bits.begin());
-    std::copy(s.values, s.values + task.slots(), values.begin());
+    planner::StateBuffer state;
+    registry.read(id, state);
+    bits = state.bits;
+    values = state.values;
     if (task.is_goal(bits.data(), values.data())) {
       result.optimum_g = cost;
       break;
