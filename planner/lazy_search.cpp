@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include "planner/chunked_vector.hpp"
+#include "planner/group_queue.hpp"
 #include "planner/state_registry.hpp"
 
 namespace auvplan::planner {
@@ -18,9 +19,10 @@ struct Node {
   int action = -1;  // -1: the root
 };
 
-// Lazy: the successor by `action` of `parent`, not evaluated yet, queued with the parent's h. Eager: the evaluated
-// state `parent` (action -1), queued with its own h. Among equal keys the newest state comes first (ids grow), and
-// a state's successors in the order of their actions. 16 bytes: the lazy lists hold one per applicable action.
+// Eager: the evaluated state `parent` (action -1), queued with its own h; among equal keys the newest state first
+// (ids grow). The lazy lists (GroupQueue) hold the successor by `action` of `parent`, not evaluated yet, queued with
+// the parent's h, in the same order: among equal keys the newest parent first, its successors in the order of their
+// actions.
 struct Entry {
   double key;
   StateId parent;
@@ -32,8 +34,8 @@ struct Entry {
   }
 };
 
-// Entries are distinct ((parent, action) once per list, an evaluated state once), so the order is total and any
-// binary heap pops the same sequence; in blocks, a list of tens of millions never doubles.
+// Entries are distinct (an evaluated state once), so the order is total and any binary heap pops the same sequence;
+// in blocks, a list of millions never doubles.
 using Queue = ChunkedHeap<Entry>;
 
 // One greedy best-first search, advanced one expansion at a time (see the header for the two modes).
@@ -57,7 +59,7 @@ public:
       if (lazy_) {
         expand_lazy(0, h, budget);
       } else {
-        open_[0].push({h, 0, -1});
+        open_.push({h, 0, -1});
       }
       return Step::Continue;
     }
@@ -71,8 +73,10 @@ public:
     const std::size_t states = lazy_ ? steps : successors;
     MemoryUse use = registry_.memory(states);
     use += nodes_.memory(states);
-    use += open_[0].memory(successors);
-    use += open_[1].memory(successors);
+    use += open_.memory(lazy_ ? 0 : successors);
+    // A lazy step queues one group in each list.
+    use += lazy_open_[0].memory(lazy_ ? successors : 0, lazy_ ? steps : 0);
+    use += lazy_open_[1].memory(lazy_ ? successors : 0, lazy_ ? steps : 0);
     use.held += preferred_.capacity();
     return use;
   }
@@ -143,24 +147,28 @@ private:
     for (int a : relaxed_plan_) preferred_[a] = 1;
     const StateView s = state(id);
     task_.applicable_actions(s.bits, s.values, applicable_);
+    queued_[0].clear();
+    queued_[1].clear();
     for (int a : applicable_) {
       double cost = 0.0;
       if (!task_.apply(a, s.bits, s.values, succ_bits_.data(), succ_values_.data(), cost, scratch_) ||
           registry_.contains(succ_bits_.data(), succ_values_.data()))
         continue;
       ++budget.generated;
-      open_[0].push({h, id, a});
-      if (use_preferred && preferred_[a]) open_[1].push({h, id, a});
+      queued_[0].push_back(a);
+      if (use_preferred && preferred_[a]) queued_[1].push_back(a);
     }
     for (int a : relaxed_plan_) preferred_[a] = 0;
+    lazy_open_[0].push_group(h, id, queued_[0]);  // ids grow: each group's parent is the greatest so far
+    lazy_open_[1].push_group(h, id, queued_[1]);
   }
 
   Step step_lazy(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
-    if (open_[0].empty() && open_[1].empty()) return Step::Exhausted;
-    const int q = open_[0].empty() || (!open_[1].empty() && priority_[1] < priority_[0]) ? 1 : 0;
+    if (lazy_open_[0].empty() && lazy_open_[1].empty()) return Step::Exhausted;
+    const int q = lazy_open_[0].empty() || (!lazy_open_[1].empty() && priority_[1] < priority_[0]) ? 1 : 0;
     ++priority_[q];
-    const Entry e = open_[q].top();
-    open_[q].pop();
+    const GroupQueue::Entry e = lazy_open_[q].top();
+    lazy_open_[q].pop();
     const auto id = generate(e.parent, e.action);
     if (!id) return Step::Continue;
     if (goal(*id, successor(), out, on_plan)) return Step::Plan;
@@ -170,9 +178,9 @@ private:
   }
 
   Step step_eager(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
-    if (open_[0].empty()) return Step::Exhausted;
-    const Entry e = open_[0].top();
-    open_[0].pop();
+    if (open_.empty()) return Step::Exhausted;
+    const Entry e = open_.top();
+    open_.pop();
     ++budget.expanded;
     {
       const StateView s = state(e.parent);
@@ -184,7 +192,7 @@ private:
       if (!id) continue;
       if (goal(*id, successor(), out, on_plan)) return Step::Plan;
       const double h = heuristic_.evaluate(successor());
-      if (!std::isinf(h)) open_[0].push({h, *id, -1});
+      if (!std::isinf(h)) open_.push({h, *id, -1});
       // One expansion may evaluate hundreds of successors with a costly heuristic: the time limit is checked after
       // every evaluation. The rest of this expansion is lost, but the search ends here anyway.
       if (budget.out_of_time()) return Step::Timeout;
@@ -198,7 +206,9 @@ private:
   GreedyOptions options_;
   StateRegistry registry_;
   ChunkedVector<Node> nodes_;
-  Queue open_[2];  // lazy: 0 every successor, 1 successors by a preferred operator; eager: 0 only
+  Queue open_;                  // eager
+  GroupQueue lazy_open_[2];     // lazy: 0 every successor, 1 successors by a preferred operator
+  std::vector<int> queued_[2];  // an expansion's actions queued in each
   int priority_[2] = {0, 0};
   std::vector<int> applicable_, relaxed_plan_;
   std::vector<char> preferred_;

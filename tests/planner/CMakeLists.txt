@@ -8,6 +8,7 @@ auvplan_add_test_executable(planner_tests
   compiled_task_test.cpp
   cost_model_test.cpp
   goal_rate_heuristic_test.cpp
+  group_queue_test.cpp
   heuristic_test.cpp
   lazy_search_test.cpp
   numeric_dominance_test.cpp
