@@ -35,6 +35,25 @@ struct Entry {
   }
 };
 
+// The decoded states of the dominance windows (direct-mapped by id): the latest states of a key are compared with
+// every new state of that key, and decoding them each time costs more than the comparison.
+class DecodedStates {
+ public:
+  StateView get(const StateRegistry& registry, StateId id) {
+    const std::size_t slot = id & (kSlots - 1);
+    if (ids_[slot] != id) {
+      registry.read(id, states_[slot]);
+      ids_[slot] = id;
+    }
+    return states_[slot].view();
+  }
+
+ private:
+  static constexpr std::size_t kSlots = 256;
+  std::vector<StateId> ids_ = std::vector<StateId>(kSlots, 0xffffffffU);
+  std::vector<StateBuffer> states_ = std::vector<StateBuffer>(kSlots);
+};
+
 // "x is cheaper than bound", with a tolerance: the same plan cost reached by another order of additions must not
 // count as better.
 bool cheaper(double x, double bound) {
@@ -136,7 +155,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   std::vector<Word> succ_bits(task.words());
   std::vector<double> succ_values(task.slots());
   const StateView succ{succ_bits.data(), succ_values.data()};
-  StateBuffer expanding, compared;  // the state expanded, and one compared with a new state for dominance
+  StateBuffer expanding;   // the state expanded
+  DecodedStates compared;  // states compared with a new state for dominance
   ApplyScratch scratch;
 
   auto trace = [&](StateId id) {
@@ -179,7 +199,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     const std::vector<StateId>& ids = it->second;
     const std::size_t first = window_start(ids);
     for (std::size_t k = ids.size(); k-- > first;) {
-      const StateView t = registry.read(ids[k], compared);
+      const StateView t = compared.get(registry, ids[k]);
       if (!cheaper(g, nodes[ids[k]].g) && dominance->dominates(t.bits, t.values, bits, values)) return true;
     }
     return false;
@@ -191,7 +211,7 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
     for (std::size_t k = window_start(ids); k < ids.size(); ++k) {
       Node& other = nodes[ids[k]];
       if (other.closed || cheaper(other.g, nodes[id].g)) continue;
-      const StateView o = registry.read(ids[k], compared);
+      const StateView o = compared.get(registry, ids[k]);
       if (dominance->dominates(s.bits, s.values, o.bits, o.values)) {
         other.closed = true;  // its queue entries are stale now; a cheaper path to it reopens it
         ++budget.dominance_pruned;
