@@ -136,6 +136,19 @@ TEST_CASE("auvplan solve on a shared IPC 2023 instance: the plan is valid") {
   CHECK(j["cost"] == j["plan"].size());  // no metric: the cost is the plan length
 }
 
+TEST_CASE("auvplan solve --json reports the registries' states and bytes per state: packed, not 8 bytes a value") {
+  // counters pfile20: no facts, 40 numeric variables (a word and 40 doubles: 336 bytes a state unpacked, with no hash
+  // and no table); not solved in 5 s.
+  const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/counters/";
+  const auto r = run_auvplan({"solve", root + "domain.pddl", root + "instances/pfile20.pddl", "--time-limit", "5",
+                              "--memory-limit", "1024", "--json"});
+  const auto j = nlohmann::json::parse(r.out);
+  REQUIRE(j["status"] == "timeout");
+  REQUIRE(j["states"].get<double>() > 20000);  // the per-slot dictionaries' few kilobytes are spread thin
+  CHECK(j["bytes_per_state"].get<double>() > 8 + 40);
+  CHECK(j["bytes_per_state"].get<double>() < 150);
+}
+
 TEST_CASE(
     "auvplan solve on IPC 2023 zenotravel pfile2: its (total-time) metric is the plan length, as the validator's") {
   const std::string root = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/zenotravel/";
