@@ -4,6 +4,7 @@
 // the actions in one run of 4-byte entries), a list of tens of millions of entries takes a quarter of the 16 bytes
 // an entry of its own needs.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <span>
@@ -73,7 +74,11 @@ class GroupQueue {
     std::uint32_t parent;
     std::uint32_t below;  // the group pushed before it with the same key, or kNone
   };
-  std::map<double, std::uint32_t> buckets_;  // key -> its latest group with entries left
+  // A total order on keys, NaN after every number (a NaN key would break std::map's order).
+  struct KeyLess {
+    bool operator()(double a, double b) const { return a < b || (!std::isnan(a) && std::isnan(b)); }
+  };
+  std::map<double, std::uint32_t, KeyLess> buckets_;  // key -> its latest group with entries left
   ChunkedVector<Group> groups_;
   ChunkedVector<int> actions_;
   std::size_t size_ = 0;

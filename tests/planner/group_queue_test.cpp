@@ -2,6 +2,7 @@
 
 #include <doctest/doctest.h>
 
+#include <limits>
 #include <queue>
 #include <random>
 #include <tuple>
@@ -62,6 +63,22 @@ TEST_CASE("the group queue pops what a binary heap of single entries pops") {
     CHECK(pushed > 100000);
     CHECK(differences == 0);
   }
+}
+
+TEST_CASE("a NaN key sorts after every number and keeps the queue's order") {
+  GroupQueue queue;
+  std::vector<int> a{3, 1}, b{2}, c{5}, d{4};
+  queue.push_group(std::numeric_limits<double>::quiet_NaN(), 0, a);
+  queue.push_group(2.0, 1, b);
+  queue.push_group(std::numeric_limits<double>::quiet_NaN(), 2, c);
+  queue.push_group(1.0, 3, d);
+  std::vector<std::pair<std::uint32_t, int>> popped;
+  while (!queue.empty()) {
+    popped.emplace_back(queue.top().parent, queue.top().action);
+    queue.pop();
+  }
+  const std::vector<std::pair<std::uint32_t, int>> expected{{3, 4}, {1, 2}, {2, 5}, {0, 1}, {0, 3}};
+  CHECK(popped == expected);
 }
 
 TEST_CASE("the group queue takes about 4 bytes an entry, and its growth bounds what the next groups add") {
