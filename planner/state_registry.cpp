@@ -81,8 +81,8 @@ MemoryUse StateRegistry::Dictionary::memory(std::size_t max_new) const {
 StateRegistry::StateRegistry(int words, int slots)
     : words_(words),
       slots_(slots),
-      max_row_(sizeof(Word) * static_cast<std::size_t>(words) + kValueBytes * static_cast<std::size_t>(slots)),
-      dictionaries_(static_cast<std::size_t>(slots)),
+      max_row_(kValueBytes * static_cast<std::size_t>(words + slots)),
+      dictionaries_(static_cast<std::size_t>(words + slots)),
       table_(1024, kEmpty),
       scratch_(max_row_) {}
 
@@ -98,22 +98,27 @@ std::uint64_t StateRegistry::hash(const Word* bits, const double* values) const 
   return h;
 }
 
+const std::uint8_t* StateRegistry::decode(int k, const std::uint8_t* p, std::uint64_t& x) const {
+  std::uint32_t c;
+  p = get_varint(p, c);
+  if (c == 0) {
+    std::memcpy(&x, p, sizeof x);
+    return p + sizeof x;
+  }
+  x = dictionaries_[static_cast<std::size_t>(k)].values[c - 1];
+  return p;
+}
+
 bool StateRegistry::equal(StateId id, const Word* bits, const double* values) const {
   const std::uint8_t* p = row(id);
-  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
-  if (word_bytes > 0 && std::memcmp(p, bits, word_bytes) != 0) return false;
-  p += word_bytes;
+  std::uint64_t x;
+  for (int i = 0; i < words_; ++i) {
+    p = decode(i, p, x);
+    if (x != bits[i]) return false;
+  }
   for (int i = 0; i < slots_; ++i) {
-    std::uint32_t c;
-    p = get_varint(p, c);
-    std::uint64_t stored;
-    if (c == 0) {
-      std::memcpy(&stored, p, sizeof stored);
-      p += sizeof stored;
-    } else {
-      stored = dictionaries_[static_cast<std::size_t>(i)].values[c - 1];
-    }
-    if (stored != bits_of(values[i])) return false;
+    p = decode(words_ + i, p, x);
+    if (x != bits_of(values[i])) return false;
   }
   return true;
 }
@@ -122,19 +127,13 @@ StateView StateRegistry::read(StateId id, StateBuffer& out) const {
   out.bits.resize(static_cast<std::size_t>(words_));
   out.values.resize(static_cast<std::size_t>(slots_));
   const std::uint8_t* p = row(id);
-  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
-  if (word_bytes > 0) std::memcpy(out.bits.data(), p, word_bytes);
-  p += word_bytes;
+  std::uint64_t x;
+  for (int i = 0; i < words_; ++i) {
+    p = decode(i, p, x);
+    out.bits[static_cast<std::size_t>(i)] = x;
+  }
   for (int i = 0; i < slots_; ++i) {
-    std::uint32_t c;
-    p = get_varint(p, c);
-    std::uint64_t x;
-    if (c == 0) {
-      std::memcpy(&x, p, sizeof x);
-      p += sizeof x;
-    } else {
-      x = dictionaries_[static_cast<std::size_t>(i)].values[c - 1];
-    }
+    p = decode(words_ + i, p, x);
     std::memcpy(&out.values[static_cast<std::size_t>(i)], &x, sizeof x);
   }
   return out.view();
@@ -170,11 +169,8 @@ std::pair<StateId, bool> StateRegistry::insert(const Word* bits, const double* v
   if (rows_.size() >= kNoId) throw std::length_error("state registry full");
   // Encode the row, then place it in the last block, or a new one where it does not fit.
   std::uint8_t* p = scratch_.data();
-  const std::size_t word_bytes = sizeof(Word) * static_cast<std::size_t>(words_);
-  if (word_bytes > 0) std::memcpy(p, bits, word_bytes);
-  p += word_bytes;
-  for (int k = 0; k < slots_; ++k) {
-    const std::uint64_t x = bits_of(values[k]);
+  for (int k = 0; k < words_ + slots_; ++k) {
+    const std::uint64_t x = k < words_ ? bits[k] : bits_of(values[k - words_]);
     const std::uint32_t c = dictionaries_[static_cast<std::size_t>(k)].code(x);
     if (c < kMaxCodes) {
       p = put_varint(p, c + 1);

@@ -1,9 +1,10 @@
 #pragma once
 // Duplicate detection: every distinct search state (bitset words + numeric values) is stored once, packed, and
-// identified by a dense 32-bit id (in order of insertion). A state's row holds its bitset words as they are and each
-// numeric value as a short code: the value's index in that slot's dictionary of values seen (a varint, 1-3 bytes), or
-// where the dictionary is full, the value itself (9 bytes). Rows lie in blocks of at most 1 MiB, so the registry
-// never reallocates what it stores. Open addressing over the ids; values compare bitwise (NaN equals itself).
+// identified by a dense 32-bit id (in order of insertion). A state's row holds each of its bitset words and numeric
+// values as a short code: its index in that word's or slot's dictionary of the 64-bit patterns seen there (a varint,
+// 1-3 bytes), or where the dictionary is full, the pattern itself (9 bytes). Rows lie in blocks of at most 1 MiB, so
+// the registry never reallocates what it stores. Open addressing over the ids; values compare bitwise (NaN equals
+// itself).
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -44,11 +45,11 @@ class StateRegistry {
   // That, and the growth of its arrays (plan.hpp) if at most `max_new` states are inserted before the next check.
   MemoryUse memory(std::size_t max_new) const;
 
-  // Codes per slot; a full dictionary leaves new values as they are (exposed for the tests).
+  // Codes per word or slot; a full dictionary leaves new patterns as they are (exposed for the tests).
   static constexpr std::uint32_t kMaxCodes = 1U << 16;
 
  private:
-  // One slot's distinct values (bit patterns) in order of first appearance.
+  // One word's or slot's distinct values (bit patterns) in order of first appearance.
   struct Dictionary {
     std::vector<std::uint64_t> values;  // by code
     std::vector<std::uint32_t> table;   // open addressing: code + 1, or 0 (empty); a power of two, load <= 1/2
@@ -58,6 +59,8 @@ class StateRegistry {
   };
   std::uint64_t hash(const Word* bits, const double* values) const;
   bool equal(StateId id, const Word* bits, const double* values) const;
+  // Reads the code of element `k` (a word, then the slots) at `p` into `x`; the position after it.
+  const std::uint8_t* decode(int k, const std::uint8_t* p, std::uint64_t& x) const;
   // The table position of the state: its entry, or the empty entry where it goes.
   std::size_t find(std::uint64_t h, const Word* bits, const double* values) const;
   const std::uint8_t* row(StateId id) const {
@@ -68,8 +71,8 @@ class StateRegistry {
   void grow_table();
 
   int words_, slots_;
-  std::size_t max_row_;  // bytes of the longest row: the words and 9 bytes per value
-  std::vector<Dictionary> dictionaries_;
+  std::size_t max_row_;                            // bytes of the longest row: 9 a word or value
+  std::vector<Dictionary> dictionaries_;           // the words', then the slots'
   std::vector<std::vector<std::uint8_t>> blocks_;  // rows, each within one block (reserved: never reallocated)
   ChunkedVector<std::uint64_t> rows_;              // per id: (block << 32) | offset of its row
   std::vector<std::uint64_t> table_;               // per entry: (low 32 bits of the hash << 32) | id, or kEmpty

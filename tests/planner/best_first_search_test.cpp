@@ -104,8 +104,8 @@ TEST_CASE("memory limit stops the search") {
   const auto t_ground = grid_task(60);
   const CompiledTask t(t_ground);
   SearchLimits limits;
-  // The first check comes after 256 expansions: ~500 states of 57 words, 0.23 MB in rows (blocks of 4-128 KiB).
-  limits.memory_limit_bytes = 128 * 1024;
+  // The first check comes after 256 expansions: ~500 states of 57 words (one bit set), packed to a byte a word.
+  limits.memory_limit_bytes = 64 * 1024;
   Budget budget(limits);
   const auto out = run(t, "blind", 1, 1, true, budget);
   CHECK(out.end == BestFirstOutcome::End::Memory);
