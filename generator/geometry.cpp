@@ -65,6 +65,15 @@ double polygon_area_m2(const Polygon2& polygon) {
   return std::abs(CGAL::to_double(to_cgal(polygon).area()));
 }
 
+double perimeter_m(const Polygon2& ring) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
+    sum += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  }
+  return sum;
+}
+
 Polygon2 min_area_rectangle(const Polygon2& polygon) {
   std::vector<Point> points;
   for (const Point2& v : polygon) points.emplace_back(v.x_m, v.y_m);

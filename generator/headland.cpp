@@ -16,15 +16,6 @@ constexpr double kStepM = 1.0;            // the clear line is sampled every met
 constexpr double kGridM = 0.5;            // the unimaged pieces are sampled at most this far apart
 constexpr double kVertexWeightM2 = 1e-3;  // a piece's vertex: it counts, but less than any grid point
 
-double perimeter_m(const Polygon2& ring) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
-    sum += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-  }
-  return sum;
-}
-
 double piece_area_m2(const SurveyArea& piece) {
   double a = polygon_area_m2(piece.outline);
   for (const Polygon2& h : piece.holes) a -= polygon_area_m2(h);

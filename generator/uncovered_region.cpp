@@ -6,18 +6,6 @@
 #include "generator/geometry.hpp"
 
 namespace auvplan::generator {
-namespace {
-
-double perimeter_m(const Polygon2& ring) {
-  double sum = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Point2 a = ring[i], b = ring[(i + 1) % ring.size()];
-    sum += std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-  }
-  return sum;
-}
-
-}  // namespace
 
 Polygon2 swath_rectangle(Point2 a, Point2 b, double half_width_m) {
   const double dx = b.x_m - a.x_m, dy = b.y_m - a.y_m, length = std::hypot(dx, dy);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <utility>
 
 #include "generator/cell_survey_planner.hpp"
 #include "generator/comm_planner.hpp"
@@ -92,9 +93,10 @@ std::string problem_name(const std::string& mission_name, const std::string& suf
   return s;
 }
 
-generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& m) {
-  generator::GeneratedProblem g = generated;
-  lay(g.layout, 0.0, g.layout.area_width_m, static_cast<int>(generated.layout.legs.size()) + 1);
+namespace {
+
+// The moves and the problem of a re-laid layout.
+generator::GeneratedProblem with_moves_and_problem(generator::GeneratedProblem g, const generator::Mission& m) {
   generator::plan_transits(g.layout, m);
   generator::plan_gps(g.layout, m);
   generator::plan_revisits(g.layout, m);
@@ -105,18 +107,19 @@ generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& ge
   return g;
 }
 
+}  // namespace
+
+generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& generated, const generator::Mission& m) {
+  generator::GeneratedProblem g = generated;
+  lay(g.layout, 0.0, g.layout.area_width_m, static_cast<int>(generated.layout.legs.size()) + 1);
+  return with_moves_and_problem(std::move(g), m);
+}
+
 generator::GeneratedProblem with_extra_cell_legs(const generator::GeneratedProblem& generated,
                                                  const generator::Mission& m, const std::vector<int>& extra_legs) {
   generator::GeneratedProblem g = generated;
   g.layout = generator::plan_cell_survey(m, &g.leg_count, extra_legs);
-  generator::plan_transits(g.layout, m);
-  generator::plan_gps(g.layout, m);
-  generator::plan_revisits(g.layout, m);
-  generator::plan_comms(g.layout, m);
-  g.data = generator::problem_data(g.layout, m);
-  g.data.name = problem_name(m.name, "");
-  g.problem = model::survey_problem(g.data, g.options);
-  return g;
+  return with_moves_and_problem(std::move(g), m);
 }
 
 std::optional<SubProblem> make_sub_problem(const generator::Mission& m, const SurveyLayout& base,
