@@ -110,6 +110,7 @@ class System {
     // Initial plan, with a width margin when the full model credits less than the linearised one promised.
     double margin = 0.0;
     double short_credit_m = 0.0, base_width_m = 0.0;  // of the last attempt whose plan the full model did not cover
+    double short_uncovered_m2 = 0.0;                  // over cells: what that plan left of the region
     std::optional<Candidate> best;
     std::vector<int> extra_cell_legs;  // per cell: legs added after a realisation left it uncovered
     // Over cells one attempt more: a cell re-laid with more legs (below) needs a plan of its own.
@@ -136,12 +137,16 @@ class System {
         result.status = SystemResult::Status::Infeasible;
         // After the first attempt the problem is the initial one widened: say why, or the message would claim the
         // mission's own initial problem unsolvable although it was solved (found by tests/bench/random_missions.py).
+        // Over cells the width sum says nothing (a cell's legs overlap others' strips): what the last plan left
+        // uncovered does.
         const std::string what =
             attempt == 0 ? "the initial problem"
-                         : "the initial problem with a width margin of " + metres(margin) +
-                               " m (its plan covers only " + metres(short_credit_m) + " of " + metres(base_width_m) +
-                               " m in the full model: run-in and run-out of 2u per leg and the growth on the real "
-                               "moves; the linearised problem is optimistic)";
+            : cells_     ? "the initial problem re-laid with more legs in the cells the last plan left uncovered (" +
+                           metres(short_uncovered_m2) + " m^2 of the region in the full model)"
+                     : "the initial problem with a width margin of " + metres(margin) + " m (its plan covers only " +
+                           metres(short_credit_m) + " of " + metres(base_width_m) +
+                           " m in the full model: run-in and run-out of 2u per leg and the growth on the real "
+                           "moves; the linearised problem is optimistic)";
         result.explanation =
             sp.result.status == TaskPlanResult::Status::Unsolvable
                 ? "the Task Planner proved " + what + " unsolvable: " + sp.result.reason +
@@ -186,7 +191,9 @@ class System {
         // cells' legs are all asked for, so a wider width alone cannot add one).
         if (cells_) {
           // What is not to be imaged counts as imaged: a spanning cell's outline holds the piece's holes and zones.
-          generator::Region swaths = swath_region(check_coverage(m_, c.real));
+          const CoverageCheck coverage = check_coverage(m_, c.real);
+          short_uncovered_m2 = coverage.uncovered_m2;
+          generator::Region swaths = swath_region(coverage);
           for (const generator::SurveyArea& z : generator::grown_no_go(m_)) swaths.push_back({z.outline, {}});
           for (const generator::SurveyArea& a : m_.areas) {
             for (const generator::Polygon2& h : a.holes) swaths.push_back({h, {}});
