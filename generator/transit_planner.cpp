@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include "generator/dubins.hpp"
 #include "generator/detour.hpp"
@@ -61,29 +62,40 @@ std::vector<std::pair<std::string, std::string>> transit_pairs(const SurveyLayou
   return out;
 }
 
+TransitFlight fly_transit(const Pose2& departure, const Pose2& arrival, const Mission& m, const NoGoCheck* no_go,
+                          const DetourPlanner* detours) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  TransitFlight f;
+  f.paths = {dubins_shortest(departure, arrival, rho)};
+  if (no_go != nullptr && no_go->enters(f.paths.front())) {
+    const auto via = detours != nullptr ? detours->find(departure, arrival) : std::nullopt;
+    if (via) {
+      f.move.detour = *via;
+      f.paths = detour_paths(departure, arrival, *via, rho);  // each clear (DetourPlanner::find)
+    } else {
+      f.clear = false;
+    }
+  }
+  for (const DubinsPath& p : f.paths) {
+    f.move.length_m += p.length_m();
+    f.move.uncertainty_m += growth_m(m.navigation, p);
+  }
+  f.move.time_s = f.move.length_m / m.vehicle.transit_speed_mps;
+  return f;
+}
+
 void plan_transits(SurveyLayout& layout, const Mission& m) {
   layout.transits.clear();
   const NoGoCheck no_go(m);
   const std::optional<DetourPlanner> detours =
       no_go.empty() ? std::nullopt : std::optional<DetourPlanner>(std::in_place, no_go, m.vehicle.min_turn_radius_m);
   for (const auto& [from, to] : transit_pairs(layout, m.parameters)) {
-    const Pose2 departure = layout.departure_pose(from, m.start), arrival = layout.arrival_pose(to, m.start);
-    std::vector<DubinsPath> paths{dubins_shortest(departure, arrival, m.vehicle.min_turn_radius_m)};
-    Move move;
-    if (no_go.enters(paths.front())) {
-      const auto via = detours->find(departure, arrival);
-      if (!via) continue;  // not a move: it would enter a no-go zone or its clearance, and no detour is clear
-      move.detour = *via;
-      paths = detour_paths(departure, arrival, *via, m.vehicle.min_turn_radius_m);
-    }
-    move.from = from;
-    move.to = to;
-    for (const DubinsPath& p : paths) {
-      move.length_m += p.length_m();
-      move.uncertainty_m += growth_m(m.navigation, p);
-    }
-    move.time_s = move.length_m / m.vehicle.transit_speed_mps;
-    layout.transits.push_back(move);
+    TransitFlight f = fly_transit(layout.departure_pose(from, m.start), layout.arrival_pose(to, m.start), m, &no_go,
+                                  detours ? &*detours : nullptr);
+    if (!f.clear) continue;  // not a move: it would enter a no-go zone or its clearance, and no detour is clear
+    f.move.from = from;
+    f.move.to = to;
+    layout.transits.push_back(std::move(f.move));
   }
 }
 

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <utility>
 
 #include "generator/comm_planner.hpp"
 #include "generator/detour.hpp"
@@ -15,6 +16,7 @@
 #include "generator/problem_generator.hpp"
 #include "generator/revisit_planner.hpp"
 #include "generator/rounding.hpp"
+#include "generator/transit_planner.hpp"
 #include "generator/uncertainty.hpp"
 #include "model/error.hpp"
 #include "model/survey_domain.hpp"
@@ -89,20 +91,12 @@ Flown fly(const Visit& v, const Pose2& from, const Pose2& to, const Mission& m, 
   f.move.via = v.via;
   switch (v.move) {
     case MoveKind::Transit: {
-      std::vector<generator::DubinsPath> paths{generator::dubins_shortest(from, to, rho)};
-      if (zones != nullptr && detours != nullptr && zones->enters(paths.front())) {
-        if (const auto via = detours->find(from, to)) {
-          f.move.detour = *via;
-          paths = generator::detour_paths(from, to, *via, rho);
-        }
-      }
-      for (const generator::DubinsPath& p : paths) {
-        f.enters = f.enters || (zones != nullptr && zones->enters(p));
-        f.move.length_m += p.length_m();
-        f.move.uncertainty_m += generator::growth_m(m.navigation, p);
+      generator::TransitFlight t = generator::fly_transit(from, to, m, zones, detours);
+      f.enters = !t.clear;
+      t.move.via = f.move.via;
+      f.move = std::move(t.move);
+      for (const generator::DubinsPath& p : t.paths)
         append(f.segments, generator::to_segments(p, z, vt, Activity::Transit, action));
-      }
-      f.move.time_s = f.move.length_m / vt;
       break;
     }
     case MoveKind::Gps: {
