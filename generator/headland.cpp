@@ -16,12 +16,6 @@ constexpr double kStepM = 1.0;            // the clear line is sampled every met
 constexpr double kGridM = 0.5;            // the unimaged pieces are sampled at most this far apart
 constexpr double kVertexWeightM2 = 1e-3;  // a piece's vertex: it counts, but less than any grid point
 
-double piece_area_m2(const SurveyArea& piece) {
-  double a = polygon_area_m2(piece.outline);
-  for (const Polygon2& h : piece.holes) a -= polygon_area_m2(h);
-  return a;
-}
-
 // A line along a zone edge: points origin + s * along, s over [s_lo, s_hi] clear.
 struct Line {
   Point2 origin, along;
@@ -145,20 +139,6 @@ bool in_swath(const CellLeg& leg, double half_width_m, Point2 q) {
 }
 
 }  // namespace
-
-Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips, double min_width_m) {
-  Region imaged;
-  for (const Polygon2& s : strips) {
-    if (s.size() >= 3) imaged.push_back({s, {}});
-  }
-  Region out;
-  for (SurveyArea& piece : difference_regions(region, imaged)) {
-    const double area = piece_area_m2(piece);
-    if (area < min_width_m * min_width_m || 2.0 * area / perimeter_m(piece.outline) < min_width_m) continue;
-    out.push_back(std::move(piece));
-  }
-  return out;
-}
 
 std::vector<HeadlandLeg> headland_legs(const Region& unimaged, const Region& zones,
                                        const std::vector<Polygon2>& outlines, const HeadlandParameters& p) {

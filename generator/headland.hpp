@@ -11,10 +11,6 @@
 
 namespace auvplan::generator {
 
-// The part of the region that no strip images (exact, CGAL), without slivers (pieces whose mean width, 2 x area /
-// perimeter, is below min_width_m, or whose area is below its square: rounding between strips that touch).
-Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips, double min_width_m = 0.01);
-
 struct HeadlandLeg {
   CellLeg leg;
   double run_a_m = 0.0, run_b_m = 0.0;  // how far it may run on before a and beyond b and stay on its clear line

@@ -3,6 +3,7 @@
 // the re-plan of `auvplan dispatch --replan` surveys it.
 #include <vector>
 
+#include "generator/area_decomposition.hpp"
 #include "generator/mission.hpp"
 
 namespace auvplan::generator {
@@ -21,5 +22,12 @@ struct UncoveredRegion {
 // The area minus the union of the swaths. Pieces whose mean width (2 x area / perimeter) is below min_width_m are
 // slivers a swath's edge left along its neighbour's, not ground to survey again, and are dropped.
 UncoveredRegion uncovered_region(const Polygon2& area, const std::vector<Polygon2>& swaths, double min_width_m);
+
+// The part of the region that no strip images (exact, CGAL), without slivers (pieces whose mean width, 2 x area /
+// perimeter, is below min_width_m, or whose area is below its square: rounding between strips that touch).
+Region unimaged_region(const Region& region, const std::vector<Polygon2>& strips, double min_width_m = 0.01);
+
+// A piece's area: its outline's less its holes'.
+double piece_area_m2(const SurveyArea& piece);
 
 }  // namespace auvplan::generator
