@@ -39,10 +39,8 @@ struct CompactState {
     values.assign(s.values.begin(), s.values.end());
     approx.assign(s.approx.begin(), s.approx.end());
   }
-  // The doubles follow from the values (and NaN != NaN), so they are left out.
-  friend bool operator==(const CompactState& a, const CompactState& b) {
-    return a.atoms == b.atoms && a.fluents == b.fluents && a.values == b.values;
-  }
+  // The doubles follow from the values (and NaN != NaN), so they are left out (same_state, below).
+  friend bool operator==(const CompactState& a, const CompactState& b);
 };
 
 // Compact states appended one after another into flat arrays, read back by number: against a vector of
@@ -74,6 +72,10 @@ class StateStore {
 inline bool same_state(const CompactStateRef& a, const CompactStateRef& b) {
   return std::ranges::equal(a.atoms, b.atoms) && std::ranges::equal(a.fluents, b.fluents) &&
          std::ranges::equal(a.values, b.values);
+}
+
+inline bool operator==(const CompactState& a, const CompactState& b) {
+  return same_state(a.ref(), b.ref());
 }
 
 class StateInterner {
