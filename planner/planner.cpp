@@ -39,7 +39,19 @@ bool metric_in_state(const CompiledTask& task) {
 SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   Budget budget(options.limits);
   SearchResult result;
+  // Anytime's fallback plan (PlannerOptions::fallback_plan), if it reaches the goal.
+  std::optional<Plan> fallback;
+  if (options.algorithm == Algorithm::Anytime && !options.fallback_plan.empty()) {
+    if (const auto cost = replay(task, options.fallback_plan)) fallback = Plan{options.fallback_plan, *cost};
+  }
+  auto adopt_fallback = [&] {
+    result.plan = fallback;
+    result.fallback_used = true;
+    if (options.on_plan) options.on_plan(*fallback);
+  };
   auto finish = [&] {
+    // Stopped by a limit before any plan (building the heuristics, or the first-plan search): the fallback.
+    if (!result.plan && fallback && result.stopped != SearchStatus::Solved) adopt_fallback();
     result.expanded = budget.expanded;
     result.generated = budget.generated;
     result.dominance_pruned = budget.dominance_pruned;
@@ -276,7 +288,21 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
       std::optional<BudgetPhase> schedule;
       if (options.proof_log && options.bound_search_share > 0.0 && std::isfinite(options.limits.time_limit_s))
         schedule.emplace(budget, 1.0 - std::min(options.bound_search_share, 1.0));
-      if (first_plan() != End::FirstPlan) break;
+      // With a fallback plan, the first-plan search has a share of the time; if it ends there (or at a limit)
+      // without a plan, the fallback is the first plan.
+      End first = End::Timeout;
+      if (fallback) {
+        const BudgetPhase share(budget, std::clamp(options.fallback_after_share, 0.0, 1.0));
+        first = first_plan();
+      } else {
+        first = first_plan();
+      }
+      if (first != End::FirstPlan) {
+        if (!fallback || first == End::Exhausted) break;  // exhausted: unsolvable (cannot be with a fallback)
+        adopt_fallback();
+        if (first == End::Memory || budget.out_of_total_time() || budget.out_of_expansions()) break;
+        result.stopped = SearchStatus::Solved;  // only the first-plan search's share: on with the fallback
+      }
       polish();
       if (monotone && options.blind_proof_max_expansions > 0) {
         End end = End::NodeLimit;

@@ -39,6 +39,17 @@ MissionPlan to_mission_plan(const std::vector<verify::PlanStep>& steps, const ge
 // Appends `tail` to `head`, renumbering tail's legs after head's.
 MissionPlan concatenate(const MissionPlan& head, const MissionPlan& tail);
 
+// A plan that surveys every leg of the layout once, each entered by one of the layout's transits (Move, as the
+// problem's is_transit) from the end of the one before (the first from "start"): a depth-first search over the next
+// leg under several orderings, tried in turn up to `node_limit` nodes each: the layout's order, the lawnmower's end
+// first (the no-fix lawnmower when its moves are all in the layout); fewest onward moves first (Warnsdorff's rule for
+// Hamiltonian paths), then the layout's order; fewest onward moves, then the shortest move; the shortest move. A
+// branch is given up where a leg not yet surveyed could no longer be entered (no transit into either of its ends
+// from the current end or from an end of another leg not yet surveyed). Empty when no ordering finds one. Only the
+// moves are checked here, not the problem's numbers (the uncertainty guards, the width): plan_task replays the
+// steps and drops them if they fail.
+std::vector<verify::PlanStep> every_leg_steps(const generator::SurveyLayout& layout, std::size_t node_limit = 50000);
+
 // Counts over the plan.
 struct PlanCounts {
   int legs = 0, transits = 0, gps_fixes = 0, revisits = 0, comms = 0;

@@ -123,12 +123,17 @@ class System {
       sp.label = attempt == 0 ? "initial" : "initial, width margin " + std::to_string(margin) + " m";
       sp.problem = problem;
       sp.options = result.initial.options;
-      // Within what is left of the limit: the problem generation before it counts.
+      // Within what is left of the limit: the problem generation before it counts. Over cells every leg is to be
+      // surveyed, and the problem's transits join only near leg ends: finding an order is finding a Hamiltonian path,
+      // where the greedy search, whose relaxation does not see a leg cut off by the legs surveyed around it, can get
+      // lost (random area 012, 30 legs: its first plan after 44 s). A plan of every leg found over the layout's
+      // transits (every_leg_steps; the no-fix lawnmower where its moves are all there) is the search's fallback: if
+      // the search finds no first plan in half its time, it improves that one instead of ending without a plan.
+      const std::vector<verify::PlanStep> fallback = cells_ ? every_leg_steps(base_) : std::vector<verify::PlanStep>{};
       const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
-      sp.result =
-          plan_task(model::survey_domain(sp.options), problem,
-                    std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)), search_memory(),
-                    o_.check_optimality_certificates);
+      sp.result = plan_task(model::survey_domain(sp.options), problem,
+                            std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),
+                            search_memory(), o_.check_optimality_certificates, fallback);
       result.stopped_by_memory = result.stopped_by_memory || sp.result.memory_limited;
       // Planning once, the initial search has the whole limit: its end by time is the limit's.
       result.stopped_by_time = result.stopped_by_time || (!o_.iterate && sp.result.time_limited);

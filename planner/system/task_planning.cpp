@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <unordered_map>
 
 #include "model/grounding.hpp"
 #include "planner/compiled_task.hpp"
@@ -30,6 +31,10 @@ std::string to_string(TaskPlanResult::Status status) {
 }
 
 namespace {
+
+// With a fallback plan, the first-plan search's share of the schedule: the rest is for improving the fallback if that
+// search finds no plan of its own.
+constexpr double kFallbackAfterShare = 0.5;
 
 // The certificate of a claim, written by the planner (format version 2, in memory) and checked by verify's
 // independent checker. claim: "optimal" (bound: the validator's exact metric), "unsolvable" or "bound" (bound: the
@@ -85,7 +90,8 @@ void check_stopped_bound(const model::Domain& domain, const model::Problem& prob
 }  // namespace
 
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         const MemoryBudget& memory, bool check_certificate) {
+                         const MemoryBudget& memory, bool check_certificate,
+                         const std::vector<verify::PlanStep>& fallback) {
   const auto start = std::chrono::steady_clock::now();
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   TaskPlanResult result;
@@ -121,6 +127,24 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   options.limits.memory_limit_bytes = memory.search_bytes;
   options.limits.resident_bytes = memory.resident;
   options.limits.process_memory_limit_bytes = memory.process_limit_bytes;
+  if (!fallback.empty()) {
+    // The steps as ground actions, by their IPC form; the planner replays them (an unknown step: no fallback).
+    std::unordered_map<std::string, int> id_of;
+    for (std::size_t i = 0; i < ground.actions.size(); ++i) {
+      if (!ground.actions[i].auxiliary) id_of.emplace(ground.actions[i].to_string(), static_cast<int>(i));
+    }
+    for (const verify::PlanStep& step : fallback) {
+      const auto it = id_of.find(step.to_string());
+      if (it == id_of.end()) {
+        options.fallback_plan.clear();
+        break;
+      }
+      options.fallback_plan.push_back(it->second);
+    }
+    result.fallback_valid = !options.fallback_plan.empty() && planner::replay(task, options.fallback_plan).has_value();
+    if (!result.fallback_valid) options.fallback_plan.clear();
+    options.fallback_after_share = kFallbackAfterShare;
+  }
   planner::ProofLog proof_log;
   if (check_certificate) {
     options.proof_log = &proof_log;
@@ -128,6 +152,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   }
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
+  result.fallback_used = r.fallback_used;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
   result.time_limited = r.status == planner::SearchStatus::Timeout || r.stopped == planner::SearchStatus::Timeout;
   result.time_s = elapsed();

@@ -30,6 +30,10 @@ struct TaskPlanResult {
   double time_s = 0.0;                 // grounding and search
   std::uint64_t expanded = 0;
   std::size_t ground_actions = 0;
+  // The caller's fallback plan (plan_task's `fallback`): whether it reached the goal in the ground task, and whether
+  // the search started from it (it found no first plan of its own in its share of the time).
+  bool fallback_valid = false;
+  bool fallback_used = false;
   bool memory_limited = false;  // the search stopped at its memory limit (with or without a plan)
   bool time_limited = false;    // the search stopped at its time limit (with or without a plan)
   // With check_certificate: the optimality (or unsolvability) certificate of the claim, checked by the independent
@@ -72,8 +76,13 @@ struct MemoryBudget {
 // a certifying search, then the checker, both within the call's time (the certifying search shares its budget).
 // Where the anytime planner does not prove its plan, a bounding search (blind A*, kBoundSearchShare of the time)
 // logs its expanded states and the checker certifies the lower bound their frontier establishes (claim "bound").
+// `fallback`: a plan of the problem known before the search (the planning system's no-fix lawnmower), as IPC steps;
+// if it reaches the goal, the anytime search takes it as its first plan when its first-plan search finds none in
+// planner::PlannerOptions::fallback_after_share of the time, and improves it (a limit then returns it, not no plan).
+// Steps that name no ground action, or that do not reach the goal, leave the search as without one.
 inline constexpr double kBoundSearchShare = 0.3;
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
-                         const MemoryBudget& memory = {}, bool check_certificate = false);
+                         const MemoryBudget& memory = {}, bool check_certificate = false,
+                         const std::vector<verify::PlanStep>& fallback = {});
 
 }  // namespace auvplan::system

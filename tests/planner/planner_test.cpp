@@ -196,3 +196,106 @@ TEST_CASE("the process memory bound stops building the heuristics' tables, befor
   CHECK(solved.plan->cost == 210.0);
   CHECK(solved.plan->actions.size() == 210);
 }
+
+namespace {
+// x and y from 0. inc2: x += 2 and dec2: x -= 2 (forever); incy: y += 1 when x = 0; odd: x += 1 when y = 1. Goal
+// x = 5: only (incy odd inc2 inc2) and longer plans reach it (odd is the only way to an odd x), cost 4 (the plan's
+// length). Guided by nothing (blind: every state alike), the first-plan searches never find it: the eager one
+// expands its newest state first (dec2's, the last action) and runs down x = -2, -4, ...; the lazy one takes the
+// newest state's first action (inc2) and runs up x = 2, 4, ...
+auvplan::model::GroundTask hidden_plan_task() {
+  TaskBuilder b;
+  const int x = b.variable("x", 0.0), y = b.variable("y", 0.0);
+  b.action("inc2").effects.numeric = {eff(NumericOp::Increase, x, num(2))};
+  auto& incy = b.action("incy");
+  incy.precondition.numeric = {cmp(Comparison::Equal, var(x), num(0))};
+  incy.effects.numeric = {eff(NumericOp::Increase, y, num(1))};
+  auto& odd = b.action("odd");
+  odd.precondition.numeric = {cmp(Comparison::Equal, var(y), num(1))};
+  odd.effects.numeric = {eff(NumericOp::Increase, x, num(1))};
+  b.action("dec2").effects.numeric = {eff(NumericOp::Decrease, x, num(2))};
+  b.task.goal.numeric = {cmp(Comparison::Equal, var(x), num(5))};
+  return b.task;
+}
+constexpr int kInc2 = 0, kIncy = 1, kOdd = 2, kDec2 = 3;
+}  // namespace
+
+TEST_CASE("a fallback plan is the first plan when the first-plan search finds none in its share of the time") {
+  const auto g = hidden_plan_task();
+  const CompiledTask t(g);
+  PlannerOptions o;
+  o.heuristic = "blind";
+  o.limits.time_limit_s = 1.0;
+  o.limits.memory_limit_bytes = std::size_t{1} << 40;
+  const auto without = solve(t, o);
+  CHECK(without.status == SearchStatus::Timeout);
+  CHECK_FALSE(without.plan);
+  CHECK_FALSE(without.fallback_used);
+
+  // A longer plan than the optimum: the schedule takes it at half the time, then its blind proof (pruned by the
+  // fallback's cost) finds the optimum and proves it.
+  o.fallback_plan = {kIncy, kOdd, kInc2, kInc2, kInc2, kDec2};  // x = 0, 1, 3, 5, 7, 5: cost 6
+  REQUIRE(replay(t, o.fallback_plan) == 6.0);
+  std::vector<double> reported;
+  o.on_plan = [&](const Plan& p) { reported.push_back(p.cost); };
+  const auto with = solve(t, o);
+  REQUIRE(with.status == SearchStatus::Solved);
+  CHECK(with.fallback_used);
+  REQUIRE(with.plan);
+  CHECK(with.plan->cost == 4.0);
+  CHECK(replay(t, with.plan->actions) == 4.0);  // incy first, odd anywhere after it, two inc2
+  CHECK(with.optimal);
+  REQUIRE(reported.size() >= 2);
+  CHECK(reported.front() == 6.0);  // the fallback, reported as the first plan
+  CHECK(reported.back() == 4.0);
+  // The first-plan search had half the time (fallback_after_share), the proof a few states after it.
+  CHECK(with.time_s >= 0.5);
+  CHECK(with.time_s < 0.9);
+}
+
+TEST_CASE("a fallback plan is used only when it reaches the goal, and only when the search finds no plan itself") {
+  const auto g = hidden_plan_task();
+  const CompiledTask t(g);
+  PlannerOptions o;
+  o.heuristic = "blind";
+  o.limits.max_expansions = 1000;          // no time limit: the first-plan search stops at the node limit
+  o.fallback_plan = {kIncy, kOdd, kInc2};  // x = 3: not the goal
+  REQUIRE_FALSE(replay(t, o.fallback_plan));
+  auto r = solve(t, o);
+  CHECK(r.status == SearchStatus::NodeLimit);
+  CHECK_FALSE(r.plan);
+  CHECK_FALSE(r.fallback_used);
+  // A valid one, and the node limit reached by the first-plan search: the fallback is the plan, unproven.
+  o.fallback_plan = {kIncy, kOdd, kInc2, kInc2, kInc2, kDec2};
+  r = solve(t, o);
+  REQUIRE(r.status == SearchStatus::Solved);
+  CHECK(r.stopped == SearchStatus::NodeLimit);
+  CHECK(r.fallback_used);
+  CHECK_FALSE(r.optimal);
+  REQUIRE(r.plan);
+  CHECK(r.plan->cost == 6.0);
+  CHECK(r.expanded == 1000);
+
+  // Where the search finds its own first plan the fallback changes nothing: the same plan, cost and proof.
+  const auto grid_ground = grid_task(5);
+  const CompiledTask grid(grid_ground);
+  PlannerOptions plain;
+  const auto expected = solve(grid, plain);
+  PlannerOptions seeded = plain;
+  for (const char* step :
+       {"(move c0_0 c1_0)", "(move c1_0 c0_0)", "(move c0_0 c0_1)", "(move c0_1 c0_2)", "(move c0_2 c0_3)",
+        "(move c0_3 c0_4)", "(move c0_4 c1_4)", "(move c1_4 c2_4)", "(move c2_4 c3_4)", "(move c3_4 c4_4)"}) {
+    for (std::size_t i = 0; i < grid_ground.actions.size(); ++i) {
+      if (grid_ground.actions[i].to_string() == step) seeded.fallback_plan.push_back(static_cast<int>(i));
+    }
+  }
+  REQUIRE(replay(grid, seeded.fallback_plan) == 10.0);
+  const auto got = solve(grid, seeded);
+  REQUIRE(got.plan);
+  REQUIRE(expected.plan);
+  CHECK_FALSE(got.fallback_used);
+  CHECK(got.plan->actions == expected.plan->actions);
+  CHECK(got.plan->cost == 8.0);
+  CHECK(got.optimal == expected.optimal);
+  CHECK(got.optimal);
+}

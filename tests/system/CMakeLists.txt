@@ -6,6 +6,7 @@ auvplan_add_test_executable(system_tests
   lane_planning_test.cpp
   lane_error_check_test.cpp
   lane_geometry_check_test.cpp
+  mission_plan_test.cpp
   outputs_test.cpp
   planning_system_test.cpp
   task_planning_test.cpp

@@ -7,6 +7,7 @@
 #include "generator/problem_generator.hpp"
 #include "model/pddl_reader.hpp"
 #include "model/survey_domain.hpp"
+#include "planner/system/mission_plan.hpp"
 #include "verify/validator.hpp"
 
 using namespace auvplan;
@@ -145,4 +146,32 @@ TEST_CASE("plan_task with check_certificate, cut off unproven: the bounding sear
     REQUIRE(r.lower_bound.has_value());
     CHECK(*r.lower_bound >= *r.checked_bound);  // the best bound, checked or not
   }
+}
+
+TEST_CASE("plan_task with a fallback plan: improved from it where the greedy search finds no first plan in time") {
+  // Seed 16, mission 12 of tests/bench/random_areas.py (30 legs in cells): the greedy search's first plan took 44 s
+  // (`auvplan solve` of the generated problem, 2.8 M expansions), the planning system's initial search had 3.6 s.
+  const auto m =
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-012.json");
+  const generator::GeneratedProblem g = generator::generate_problem(m);
+  const model::Domain domain = model::survey_domain(g.options);
+  const TaskPlanResult alone = plan_task(domain, g.problem, 1.0);
+  CHECK(alone.status == TaskPlanResult::Status::Timeout);
+  CHECK_FALSE(alone.fallback_valid);
+  const std::vector<verify::PlanStep> fallback = every_leg_steps(g.layout);
+  const verify::ValidationResult replay = verify::validate(domain, g.problem, fallback);
+  REQUIRE(replay.valid);
+  REQUIRE(replay.metric_value().has_value());
+  const TaskPlanResult r = plan_task(domain, g.problem, 1.0, {}, false, fallback);
+  REQUIRE(r.status == TaskPlanResult::Status::Solved);
+  CHECK(r.fallback_valid);
+  CHECK(r.fallback_used);
+  CHECK(r.cost <= *replay.metric_value() + 1e-6);  // the fallback, or better
+  CHECK(verify::validate(domain, g.problem, r.steps).valid);
+  // A fallback that is no plan of the problem (a leg short) is dropped: the search alone, as without one.
+  std::vector<verify::PlanStep> short_one(fallback.begin(), fallback.end() - 2);
+  const TaskPlanResult dropped = plan_task(domain, g.problem, 0.5, {}, false, short_one);
+  CHECK_FALSE(dropped.fallback_valid);
+  CHECK_FALSE(dropped.fallback_used);
+  CHECK(dropped.status == TaskPlanResult::Status::Timeout);
 }
