@@ -115,6 +115,8 @@ class System {
     std::vector<int> extra_cell_legs;  // per cell: legs added after a realisation left it uncovered
     // Over cells one attempt more: a cell re-laid with more legs (below) needs a plan of its own.
     const int attempts = cells_ ? 4 : 3;
+    std::vector<verify::PlanStep> fallback;  // over cells: the Task Planner's fallback for base_ (below)
+    std::size_t fallback_legs = 0;           // the legs of the layout it was found for
     for (int attempt = 0; attempt < attempts && !best; ++attempt) {
       model::Problem problem = result.initial.problem;
       if (margin > 0.0) widen(problem, margin);
@@ -128,8 +130,13 @@ class System {
       // where the greedy search, whose relaxation does not see a leg cut off by the legs surveyed around it, can get
       // lost (random area 012, 30 legs: its first plan after 44 s). A plan of every leg found over the layout's
       // transits (every_leg_steps; the no-fix lawnmower where its moves are all there) is the search's fallback: if
-      // the search finds no first plan in half its time, it improves that one instead of ending without a plan.
-      const std::vector<verify::PlanStep> fallback = cells_ ? every_leg_steps(base_) : std::vector<verify::PlanStep>{};
+      // the search finds no first plan in 90 % of its time, it improves that one instead of ending without a plan.
+      // Searched once per layout (at most 4 x 5000 nodes: 0.1-0.5 s where the orderings fail; at 50000, tried, random
+      // area 018 took 21 s of a 10 s limit over its four attempts).
+      if (cells_ && fallback_legs != base_.legs.size()) {
+        fallback = every_leg_steps(base_, 5000);
+        fallback_legs = base_.legs.size();
+      }
       const double left = o_.time_limit_s - seconds_since(start_) - uninterruptible_s;
       sp.result = plan_task(model::survey_domain(sp.options), problem,
                             std::max(0.05, std::min(std::max(0.2, initial_budget / (attempt + 1)), left)),

@@ -33,8 +33,10 @@ std::string to_string(TaskPlanResult::Status status) {
 namespace {
 
 // With a fallback plan, the first-plan search's share of the schedule: the rest is for improving the fallback if that
-// search finds no plan of its own.
-constexpr double kFallbackAfterShare = 0.5;
+// search finds no plan of its own. Most of it, so that a search that finds its own first plan late keeps it: at 0.5
+// (tried) random area 001's greedy search, which finds its first plan after about 1.7 s of the 3.6 s, was cut off
+// under load and the plan improved from the fallback cost 6338.5 s instead of 5998.0 s.
+constexpr double kFallbackAfterShare = 0.9;
 
 // The certificate of a claim, written by the planner (format version 2, in memory) and checked by verify's
 // independent checker. claim: "optimal" (bound: the validator's exact metric), "unsolvable" or "bound" (bound: the
