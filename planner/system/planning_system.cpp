@@ -130,7 +130,7 @@ class System {
       // where the greedy search, whose relaxation does not see a leg cut off by the legs surveyed around it, can get
       // lost (random area 012, 30 legs: its first plan after 44 s). A plan of every leg found over the layout's
       // transits (every_leg_steps; the no-fix lawnmower where its moves are all there) is the search's fallback: if
-      // the search finds no first plan in 90 % of its time, it improves that one instead of ending without a plan.
+      // the search finds no first plan in its time, that one is its plan instead of none.
       // Searched once per layout (at most 4 x 5000 nodes: 0.1-0.5 s where the orderings fail; at 50000, tried, random
       // area 018 took 21 s of a 10 s limit over its four attempts).
       if (cells_ && fallback_legs != base_.legs.size()) {

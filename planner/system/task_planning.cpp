@@ -32,11 +32,13 @@ std::string to_string(TaskPlanResult::Status status) {
 
 namespace {
 
-// With a fallback plan, the first-plan search's share of the schedule: the rest is for improving the fallback if that
-// search finds no plan of its own. Most of it, so that a search that finds its own first plan late keeps it: at 0.5
-// (tried) random area 001's greedy search, which finds its first plan after about 1.7 s of the 3.6 s, was cut off
-// under load and the plan improved from the fallback cost 6338.5 s instead of 5998.0 s.
-constexpr double kFallbackAfterShare = 0.9;
+// With a fallback plan, the first-plan search's share of the schedule: all of it, so that a search that finds its own
+// first plan keeps exactly the time and the plan it had without a fallback, and the fallback is the plan only where
+// the limit stopped that search without one. Tried: 0.5 and 0.9 (the rest for improving the fallback) cut off random
+// area 001's greedy search under load (its first plan after about 1.7-3.3 s of the 3.6 s) and its plan was the
+// fallback improved, 6338.5 s instead of 5998.0 s; on the areas that need the fallback (012, 013) the improvement
+// phases had not improved it in the time they had.
+constexpr double kFallbackAfterShare = 1.0;
 
 // The certificate of a claim, written by the planner (format version 2, in memory) and checked by verify's
 // independent checker. claim: "optimal" (bound: the validator's exact metric), "unsolvable" or "bound" (bound: the

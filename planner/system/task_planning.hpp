@@ -77,9 +77,8 @@ struct MemoryBudget {
 // Where the anytime planner does not prove its plan, a bounding search (blind A*, kBoundSearchShare of the time)
 // logs its expanded states and the checker certifies the lower bound their frontier establishes (claim "bound").
 // `fallback`: a plan of the problem known before the search (the planning system's no-fix lawnmower), as IPC steps;
-// if it reaches the goal, the anytime search takes it as its first plan when its first-plan search finds none in 90 %
-// of the time (planner::PlannerOptions::fallback_after_share), and improves it (a limit then returns it, not no
-// plan).
+// if it reaches the goal, it is the plan where the anytime search's first-plan search finds none in the time
+// (planner::PlannerOptions::fallback_after_share is 1 here: a search that finds its own keeps its time and plan).
 // Steps that name no ground action, or that do not reach the goal, leave the search as without one.
 inline constexpr double kBoundSearchShare = 0.3;
 TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& problem, double time_limit_s,
