@@ -58,8 +58,8 @@ struct PlannerOptions {
   // The best-first phases drop states another known state dominates at no greater cost (numeric_dominance.hpp);
   // sound for the optimality proof. Off only to measure what it saves.
   bool dominance_pruning = true;
-  // Anytime: a plan the caller knows before the search (ground action ids; the planning system's no-fix lawnmower of
-  // a survey's legs), taken as the first plan when the first-plan search has found none within
+  // Anytime: a plan the caller knows before the search (ground action ids; a construction of its own, which need not
+  // be good), taken as the first plan when the first-plan search has found none within
   // fallback_after_share of the schedule's time (or stopped at a limit before): the schedule then improves it as it
   // would the greedy's plan, and a limit that stops the run returns it rather than no plan. Used only if it replays
   // to the goal (replay()); with it the first-plan search ends at that share, without it at the limit.

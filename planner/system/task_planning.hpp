@@ -76,7 +76,8 @@ struct MemoryBudget {
 // a certifying search, then the checker, both within the call's time (the certifying search shares its budget).
 // Where the anytime planner does not prove its plan, a bounding search (blind A*, kBoundSearchShare of the time)
 // logs its expanded states and the checker certifies the lower bound their frontier establishes (claim "bound").
-// `fallback`: a plan of the problem known before the search (the planning system's no-fix lawnmower), as IPC steps;
+// `fallback`: a plan of the problem known before the search (over cells: every_leg_steps, mission_plan.hpp), as IPC
+// steps;
 // if it reaches the goal, it is the plan where the anytime search's first-plan search finds none in the time
 // (planner::PlannerOptions::fallback_after_share is 1 here: a search that finds its own keeps its time and plan).
 // Steps that name no ground action, or that do not reach the goal, leave the search as without one.
