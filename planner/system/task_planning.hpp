@@ -77,8 +77,7 @@ struct MemoryBudget {
 // Where the anytime planner does not prove its plan, a bounding search (blind A*, kBoundSearchShare of the time)
 // logs its expanded states and the checker certifies the lower bound their frontier establishes (claim "bound").
 // `fallback`: a plan of the problem known before the search (over cells: every_leg_steps, mission_plan.hpp), as IPC
-// steps;
-// if it reaches the goal, it is the plan where the anytime search's first-plan search finds none in the time
+// steps; if it reaches the goal, it is the plan where the anytime search's first-plan search finds none in the time
 // (planner::PlannerOptions::fallback_after_share is 1 here: a search that finds its own keeps its time and plan).
 // Steps that name no ground action, or that do not reach the goal, leave the search as without one.
 inline constexpr double kBoundSearchShare = 0.3;
