@@ -276,7 +276,8 @@ TEST_CASE("a fallback plan is used only when it reaches the goal, and only when 
   CHECK(r.plan->cost == 6.0);
   CHECK(r.expanded == 1000);
 
-  // Where the search finds its own first plan the fallback changes nothing: the same plan, cost and proof.
+  // Where the search finds its own first plan the fallback changes nothing: the same cost and proof (not always the
+  // same plan of that cost: the first-plan portfolio's two searches take turns by measured time).
   const auto grid_ground = grid_task(5);
   const CompiledTask grid(grid_ground);
   PlannerOptions plain;
@@ -294,7 +295,7 @@ TEST_CASE("a fallback plan is used only when it reaches the goal, and only when 
   REQUIRE(got.plan);
   REQUIRE(expected.plan);
   CHECK_FALSE(got.fallback_used);
-  CHECK(got.plan->actions == expected.plan->actions);
+  CHECK(got.plan->cost == expected.plan->cost);
   CHECK(got.plan->cost == 8.0);
   CHECK(got.optimal == expected.optimal);
   CHECK(got.optimal);
