@@ -24,6 +24,15 @@ inline int approx_order(double a, double b) {
   return b - a > margin ? -1 : a - b > margin ? 1 : 0;
 }
 
+// For doubles a and b of exact values A and B (each within one unit in the last place, as above): true only when
+// a >= 0, b >= 0 and every exact value whose double is >= a exceeds B, so that a row of doubles sorted ascending can
+// be cut at its first entry beyond b. With a' >= a the double of A', A' >= a (1 - 2^-52) - 2^-1074 and
+// B <= b (1 + 2^-52) + 2^-1074, and a - b > 1e-12 a + 1e-300 leaves A' - B > 0. False near equality, for NaN and for
+// infinity (the exact values decide those).
+inline bool beyond_from(double a, double b) {
+  return a >= 0 && b >= 0 && a - b > 1e-12 * a + 1e-300;
+}
+
 inline bool exact_less_equal(const Rational& a, double da, const Rational& b, double db) {
   const int order = approx_order(da, db);
   return order != 0 ? order < 0 : a <= b;

@@ -15,15 +15,31 @@ namespace auvplan::verify {
 
 class HashIndex {
  public:
-  void add(std::uint64_t hash, std::uint32_t value) { entries_.emplace_back(hash, value); }
+  // Room for `n` add()s (a hint: more still fit).
+  void reserve(std::size_t n) { entries_.reserve(n); }
+  void add(std::uint64_t hash, std::uint32_t value) {
+    if (!entries_.empty() && value < entries_.back().second) ascending_ = false;
+    entries_.emplace_back(hash, value);
+  }
 
   // After the last add(): builds the table.
   void freeze() {
-    std::stable_sort(entries_.begin(), entries_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    // Values added in ascending order (the checker's state numbers): sorting the pairs puts each hash's values in
+    // the order added, without the buffer std::stable_sort allocates.
+    if (ascending_) {
+      std::sort(entries_.begin(), entries_.end());
+    } else {
+      std::stable_sort(entries_.begin(), entries_.end(),
+                       [](const auto& a, const auto& b) { return a.first < b.first; });
+    }
     values_.resize(entries_.size());
-    for (std::size_t i = 0; i < entries_.size(); ++i) values_[i] = entries_[i].second;
-    std::size_t capacity = 16;
-    while (capacity < 2 * entries_.size()) capacity *= 2;
+    std::size_t distinct = 0;
+    for (std::size_t i = 0; i < entries_.size(); ++i) {
+      values_[i] = entries_[i].second;
+      distinct += i == 0 || entries_[i].first != entries_[i - 1].first ? 1 : 0;
+    }
+    std::size_t capacity = 16;  // a slot per distinct hash, at most half full
+    while (capacity < 2 * distinct) capacity *= 2;
     mask_ = capacity - 1;
     slots_.assign(capacity, Slot{});
     for (std::size_t i = 0; i < entries_.size();) {
@@ -36,6 +52,13 @@ class HashIndex {
     }
     entries_.clear();
     entries_.shrink_to_fit();
+  }
+
+  // After freeze(): reorders each hash's values by `less` (find() then returns them in that order).
+  template <typename Less>
+  void sort_each(Less less) {
+    for (const Slot& s : slots_)
+      if (s.end != 0) std::sort(values_.begin() + s.first, values_.begin() + s.end, less);
   }
 
   // Asks the processor to fetch the slot a find(hash) starts at.
@@ -76,6 +99,7 @@ class HashIndex {
   LargeVector<Slot> slots_;
   LargeVector<std::uint32_t> values_;
   std::size_t mask_ = 0;
+  bool ascending_ = true;  // every add()'s value >= the one before
 };
 
 }  // namespace auvplan::verify

@@ -1,10 +1,13 @@
 #pragma once
 // An allocator for the certificate checker's large flat arrays (its states, hash tables, g values): a block of
-// 1 MiB or more is mapped on its own, in whole huge pages, 2 MiB aligned, and marked for transparent huge pages
-// (Linux madvise(MADV_HUGEPAGE)), so that filling a few hundred megabytes takes a few hundred page faults instead of
-// a hundred thousand (on the shared test machine a fault of 4 KiB costs about 4 us: a tenth of the check of a
-// million states). Smaller blocks, and every block where huge pages are not offered, come from operator new.
-// Nothing about the contents changes: this is only where the bytes live.
+// 1 MiB or more is mapped on its own, 2 MiB aligned, and marked for transparent huge pages (Linux
+// madvise(MADV_HUGEPAGE)), so that filling a few hundred megabytes takes a few hundred page faults instead of a
+// hundred thousand (on the shared test machine a fault of 4 KiB costs about 4 us: a tenth of the check of a million
+// states). The mapping ends at the block's last 4 KiB page, not at a whole huge page: the kernel puts huge pages
+// only where a whole aligned 2 MiB lies inside it, and small pages in the tail, so a block's first touch of its
+// end does not clear up to 2 MiB the block never uses (session 8: about a fifth of the fresh memory of a check of
+// 40k states). Smaller blocks, and every block where huge pages are not offered, come from operator new. Nothing
+// about the contents changes: this is only where the bytes live.
 #include <cstddef>
 #include <cstdint>
 #include <new>
@@ -19,11 +22,12 @@ namespace auvplan::verify {
 namespace large_array {
 
 inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
+inline constexpr std::size_t kSmallPage = std::size_t{4} << 10;
 inline constexpr std::size_t kThreshold = std::size_t{1} << 20;
 
-// The mapping's length for `bytes` (a whole number of huge pages).
+// The mapping's length for `bytes` (a whole number of 4 KiB pages).
 inline std::size_t mapped_length(std::size_t bytes) {
-  return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+  return (bytes + kSmallPage - 1) / kSmallPage * kSmallPage;
 }
 
 // nullptr where no mapping is made (small, or not Linux): the caller uses operator new.

@@ -1,5 +1,6 @@
 #include "verify/optimality_certificate_check.hpp"
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <map>
@@ -11,6 +12,7 @@
 
 #include "model/error.hpp"
 #include "model/grounding.hpp"
+#include "verify/approx_order.hpp"
 #include "verify/certificate_costs.hpp"
 #include "verify/certificate_dominance.hpp"
 #include "verify/certificate_goal_bound.hpp"
@@ -147,7 +149,13 @@ class Checker {
         throw Rejection{id, "", "goal state below the bound",
                         "a goal state with g = " + g.to_string() + " < bound " + bound_text()};
       if (bound_claim && goal == 1) lower(g);
-      const Rational& m = metric_[i];
+      if (!bound_claim && !below(g)) {
+        // g >= c: every successor has g + cost >= c (costs are >= 0 in every reachable state, by the sign analysis
+        // of certificate_costs.hpp), so condition 2 holds for each without computing it.
+        ++v_.beyond_bound;
+        view_.unload();
+        continue;
+      }
       applicable_candidates(states_[i], offered_);
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c)
         edge_[children_[c].candidate] = children_[c].state + 1;
@@ -158,8 +166,9 @@ class Checker {
           // g = g + cost exactly. Only the cost's sign is left to check.
           ++v_.successors;
           ++v_.tree_edges;
-          if (!costs_.unit && metric_[edge - 1] < m)  // the cost M(child) - M(s) < 0
-            throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (metric_[edge - 1] - m).to_string()};
+          // The cost M(child) - M(s) = g(child) - g(s) (a listed state's g is its metric less the initial one).
+          if (!costs_.unit && g_[edge - 1] < g)
+            throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (g_[edge - 1] - g).to_string()};
           continue;
         }
         if (!requirements_hold(k)) continue;  // not applicable
@@ -168,12 +177,9 @@ class Checker {
         // The two lookups' slots are fetched while the metric is computed (they are cache misses at this scale).
         std::uint64_t exact_hash = 0, group_hash = 0;
         if (outcome == StepOutcome::Applied) {
-          exact_hash = hash(compact.ref(), false);
+          hashes(compact.ref(), exact_hash, group_hash);
           expanded_.prefetch(exact_hash);
-          if (dominance_.ordered()) {
-            group_hash = hash(compact.ref(), true);
-            groups_.prefetch(group_hash);
-          }
+          if (dominance_.ordered()) groups_.prefetch(group_hash);
         }
         std::optional<Rational> next_metric;
         if (outcome == StepOutcome::Applied && !costs_.unit) next_metric = compiled_metric(compact);
@@ -183,17 +189,20 @@ class Checker {
           if (!next) continue;
           if (!costs_.unit) next_metric = metric(*next, id, a.text);
           compact = interner_.compact(*next);
-          exact_hash = hash(compact.ref(), false);
-          group_hash = dominance_.ordered() ? hash(compact.ref(), true) : 0;
+          hashes(compact.ref(), exact_hash, group_hash);
           view_.unload();  // the interner may have grown
           view_.load(states_[i], interner_.atom_count(), interner_.fluent_count());
         }
         ++v_.successors;
         // The cost is M(s') - M(s); a listed state's g is its metric less the initial one (the costs telescope
-        // along its path: replay_states), so g + cost = M(s') - M(s0), one subtraction.
-        if (!costs_.unit && *next_metric < m)
-          throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (*next_metric - m).to_string()};
+        // along its path: replay_states), so g + cost = M(s') - M(s0), one subtraction, and the cost is < 0 exactly
+        // when g + cost < g.
         Rational ng = costs_.unit ? g + Rational(1) : *next_metric - m0_;
+        if (!costs_.unit && ng < g)
+          throw Rejection{id, a.text, "step cost >= 0", "the step costs " + (ng - g).to_string()};
+        // g + cost >= c justifies the step whatever the successor is (for the claim "bound", h may lower the
+        // derived bound: below).
+        if (!bound_claim && !below(ng)) continue;
         const std::optional<std::size_t> match = find_expanded(compact.ref(), exact_hash);
         const double ng_approx = ng.to_double();
         if (match && exact_less_equal(g_[*match], g_approx_[*match], ng, ng_approx)) continue;
@@ -217,8 +226,9 @@ class Checker {
             (!match ? std::string("the successor is no expanded state of the certificate, "
                                   "nor dominated by one with g <= g + cost")
                     : "the successor is state " + std::to_string(*match) + " with g = " + g_[*match].to_string()) +
-                "; g + cost = " + g.to_string() + " + " + (costs_.unit ? Rational(1) : *next_metric - m).to_string() +
-                " = " + ng.to_string() + " < bound " + bound_text()};
+                "; g + cost = " + g.to_string() + " + " +
+                (costs_.unit ? Rational(1) : *next_metric - m0_ - g).to_string() + " = " + ng.to_string() +
+                " < bound " + bound_text()};
       }
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c) edge_[children_[c].candidate] = 0;
       view_.unload();
@@ -292,7 +302,8 @@ class Checker {
   }
 
   // Per fluent id: 0 cost function (no part of the search state), 1 Equal, 2 Less, 3 More.
-  int role(std::uint32_t fluent) {
+  int role(std::uint32_t fluent) { return fluent < roles_.size() ? roles_[fluent] : new_role(fluent); }
+  int new_role(std::uint32_t fluent) {
     while (roles_.size() <= fluent) {
       const std::string& name = interner_.fluent(static_cast<std::uint32_t>(roles_.size())).name;
       const auto it = dominance_.directions.find(name);
@@ -321,18 +332,24 @@ class Checker {
     }
   }
 
-  // Hash of the search state (cost functions left out); with `group`, of what dominance needs equal.
-  std::uint64_t hash(const CompactStateRef& c, bool group) {
+  // In one pass, the hash of the search state (cost functions left out) and, in `group`, of what dominance needs
+  // equal (the same as before session 8's single pass: the ordered functions' values read as 2).
+  void hashes(const CompactStateRef& c, std::uint64_t& exact, std::uint64_t& group) {
     std::uint64_t h = 0;
     for (std::uint32_t a : c.atoms) h = hash_combine(h, a);
+    std::uint64_t g = h;
     for (std::size_t k = 0; k < c.fluents.size(); ++k) {
       const int r = role(c.fluents[k]);
       if (r == 0) continue;
       h = hash_combine(h, c.fluents[k]);
-      // Equal rationals have equal doubles.
-      h = hash_combine(h, !c.values[k] ? 1 : (group && r != 1) ? 2 : std::hash<double>{}(c.approx[k]));
+      g = hash_combine(g, c.fluents[k]);
+      // Equal rationals have equal doubles (the same bits: one canonical form, one correctly rounded double).
+      const std::uint64_t v = !c.values[k] ? 1 : std::bit_cast<std::uint64_t>(c.approx[k]);
+      h = hash_combine(h, v);
+      g = hash_combine(g, !c.values[k] ? 1 : r != 1 ? 2 : v);
     }
-    return h;
+    exact = h;
+    group = g;
   }
 
   // Some expanded state dominates `s` (certificate_dominance.hpp) with g <= `g`.
@@ -345,6 +362,9 @@ class Checker {
     const double* keys = group_keys_.data() + (members.data() - groups_.values().data()) * key_stride_;
     for (std::size_t m = 0; m < members.size(); ++m) {
       const std::size_t t = members[m];
+      // The members are in ascending order of g's doubles: from one whose g is beyond g (approx_order.hpp), every
+      // later member's exact g exceeds g too, and none can dominate with g(t) <= g.
+      if (beyond_from(keys[m * key_stride_], g_approx)) break;
       ++v_.dominance_comparisons;
       if (!may_dominate(keys + m * key_stride_)) continue;
       if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || !std::ranges::equal(states_[t].atoms, s.atoms))
@@ -515,7 +535,8 @@ class Checker {
     }
     g_.reserve(n);
     g_approx_.reserve(n);
-    metric_.reserve(n);
+    expanded_.reserve(n);
+    if (dominance_.ordered()) groups_.reserve(n);
     for (std::size_t i = 0; i < cert_.states.size(); ++i) {
       const CertificateState& cs = cert_.states[i];
       const auto id = static_cast<long long>(i);
@@ -524,13 +545,12 @@ class Checker {
         if (i != 0) throw Rejection{id, "", "one initial state", "only state 0 may have no parent"};
         current = interner_.compact(initial_);
         g_.emplace_back(0);
-        metric_.push_back(m0_);
       } else {
         if (i == 0) throw Rejection{0, "", "initial state", "state 0 must be the initial state (parent '-')"};
         const auto p = static_cast<std::size_t>(cs.parent);
         replay_step(id, p, static_cast<std::size_t>(cs.action), current);
         // g_[p] + (M(state) - M(p)) = M(state) - M(s0), g_[p] being M(p) - M(s0) (by induction from g_[0] = 0).
-        g_.push_back(costs_.unit ? g_[p] + Rational(1) : metric_.back() - m0_);
+        g_.push_back(costs_.unit ? g_[p] + Rational(1) : replayed_metric_ - m0_);
       }
       // One-sided: a parent reached more cheaply after its expansion gives its children an exact g below the
       // listed one, which only helps the proof; an exact g above the listed one means the search and the validator
@@ -553,18 +573,25 @@ class Checker {
       states_.add(current.ref());
       g_approx_.push_back(g_[i].to_double());
       if (cs.expanded) {
-        expanded_.add(hash(states_[i], false), static_cast<std::uint32_t>(i));
-        if (dominance_.ordered()) groups_.add(hash(states_[i], true), static_cast<std::uint32_t>(i));
+        std::uint64_t exact_hash = 0, group_hash = 0;
+        hashes(states_[i], exact_hash, group_hash);
+        expanded_.add(exact_hash, static_cast<std::uint32_t>(i));
+        if (dominance_.ordered()) groups_.add(group_hash, static_cast<std::uint32_t>(i));
       }
     }
     v_.states = cert_.states.size();
     expanded_.freeze();
     groups_.freeze();
+    // Each group by g, ascending: dominated() stops at the first member whose g is beyond the successor's.
+    groups_.sort_each([&](std::uint32_t a, std::uint32_t b) {
+      return g_approx_[a] < g_approx_[b] || (g_approx_[a] == g_approx_[b] && a < b);
+    });
     build_group_keys();
     index_children();
   }
 
-  // State `id`, in `out`: the certificate's action `action` applied in listed state `p`; pushes its metric.
+  // State `id`, in `out`: the certificate's action `action` applied in listed state `p`; its metric in
+  // replayed_metric_.
   void replay_step(long long id, std::size_t p, std::size_t action, CompactState& out) {
     const PlanStep& step = cert_.actions[action];
     bool compiled = false;  // `out` holds the compiled step's successor
@@ -581,7 +608,7 @@ class Checker {
       }
     }
     if (compiled && !options_.validator_replay) {
-      metric_.push_back(std::move(*compiled_m));
+      replayed_metric_ = std::move(*compiled_m);
       return;
     }
     const std::string text = step.to_string();
@@ -598,9 +625,9 @@ class Checker {
     if (not_applicable)
       throw Disagreement{"the validator applies " + text + " in state " + std::to_string(p) +
                          ", the compiled step does not"};
-    metric_.push_back(costs_.unit ? Rational(0) : metric(*next, id, a->text));
+    replayed_metric_ = costs_.unit ? Rational(0) : metric(*next, id, a->text);
     CompactState exact = interner_.compact(*next);
-    if (compiled && (out != exact || *compiled_m != metric_.back()))
+    if (compiled && (out != exact || *compiled_m != replayed_metric_))
       throw Disagreement{"the compiled step and the validator compute different states for " + text + " in state " +
                          std::to_string(p)};
     out = std::move(exact);
@@ -654,7 +681,7 @@ class Checker {
   std::vector<int> roles_;
   LargeVector<Rational> g_;
   LargeVector<double> g_approx_;  // g_'s doubles (approx_order.hpp)
-  LargeVector<Rational> metric_;  // per listed state, its metric in minimisation form (0 for unit costs)
+  Rational replayed_metric_;      // replay_step()'s state's metric in minimisation form (0 for unit costs)
   Rational m0_;
   HashIndex expanded_;              // expanded states by hash(s, false)
   HashIndex groups_;                // by hash(s, true)

@@ -49,6 +49,9 @@ struct CertificateVerdict {
   std::size_t fallbacks = 0;
   // Successors that are the listed child reached by that action (computed once, in the replay of the states).
   std::size_t tree_edges = 0;
+  // Expanded states with g >= c (not for the claim "bound"): their successors all have g + cost >= c, so none is
+  // computed.
+  std::size_t beyond_bound = 0;
   std::string dominance;  // the checker's own dominance directions ("total_uncertainty less, ...", or "none")
   // The claim "bound", certified: the lower bound the certificate establishes (exact metric value, >= the claimed
   // one): the least g + cost + h over the frontier's steps and of the goal states in C (certificate_goal_bound.hpp).

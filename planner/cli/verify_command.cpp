@@ -299,6 +299,7 @@ int run_verify(const VerifyOptions& o) {
                      {"successors", v.successors},
                      {"fallbacks", v.fallbacks},
                      {"tree_edges", v.tree_edges},
+                     {"beyond_bound", v.beyond_bound},
                      {"dominance_comparisons", v.dominance_comparisons},
                      {"time_s", v.time_s},
                      {"failure", nullptr}};

@@ -49,3 +49,25 @@ TEST_CASE("ten thousand hashes, each with its own values") {
   CHECK(found == 10000 + 3334);
   CHECK(index.find(12345).empty());
 }
+
+TEST_CASE("values added out of order keep their order; sort_each reorders within each hash only") {
+  HashIndex index;
+  index.add(5, 9);
+  index.add(2, 4);
+  index.add(5, 1);  // below the value before: the index keeps the order added
+  index.add(5, 6);
+  index.add(2, 3);
+  index.freeze();
+  auto values = [&](std::uint64_t h) {
+    const auto v = index.find(h);
+    return std::vector<std::uint32_t>(v.begin(), v.end());
+  };
+  CHECK(values(5) == std::vector<std::uint32_t>{9, 1, 6});
+  CHECK(values(2) == std::vector<std::uint32_t>{4, 3});
+  index.sort_each([](std::uint32_t a, std::uint32_t b) { return a > b; });
+  CHECK(values(5) == std::vector<std::uint32_t>{9, 6, 1});
+  CHECK(values(2) == std::vector<std::uint32_t>{4, 3});
+  index.sort_each([](std::uint32_t a, std::uint32_t b) { return a < b; });
+  CHECK(values(5) == std::vector<std::uint32_t>{1, 6, 9});
+  CHECK(values(2) == std::vector<std::uint32_t>{3, 4});
+}

@@ -37,8 +37,10 @@ TEST_CASE("blocks from the threshold on are 2 MiB aligned, smaller ones are not 
   CHECK(p[0] + p[big - 1] == 4.0);
   a.deallocate(p, big);
   CHECK(large_array::map(large_array::kThreshold - 1) == nullptr);
-  CHECK(large_array::mapped_length(1) == large_array::kHugePage);
-  CHECK(large_array::mapped_length(large_array::kHugePage + 1) == 2 * large_array::kHugePage);
+  // Whole 4 KiB pages, not whole huge pages: the tail of a block is not cleared in 2 MiB steps.
+  CHECK(large_array::mapped_length(1) == large_array::kSmallPage);
+  CHECK(large_array::mapped_length(large_array::kHugePage + 1) == large_array::kHugePage + large_array::kSmallPage);
+  CHECK(large_array::mapped_length(3 * large_array::kSmallPage) == 3 * large_array::kSmallPage);
   double* small = a.allocate(10);
   small[9] = 3.0;
   CHECK(small[9] == 3.0);
