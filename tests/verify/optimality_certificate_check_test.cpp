@@ -144,6 +144,40 @@ TEST_CASE("claiming the wrong bound or unsolvability is rejected") {
   }
 }
 
+TEST_CASE("expanded states with g >= the bound: their successors are justified without being computed") {
+  // g + cost >= g >= c for every successor (costs >= 0 by the sign analysis): condition 2 holds without them.
+  const Task t = roads(5, "p4_4");
+  const auto c = certificate_of(t.domain, t.problem);
+  REQUIRE_FALSE(c.text.empty());
+  const CertificateVerdict full = check_text(t.domain, t.problem, c.text);
+  REQUIRE(full.kind == CertificateVerdict::Kind::Certified);
+  std::string text = c.text;
+  text.replace(text.find("claim optimal 12"), 16, "claim optimal 5");
+  const CertificateVerdict five = check_text(t.domain, t.problem, text);
+  INFO(five.summary());
+  CHECK(five.kind == CertificateVerdict::Kind::Certified);
+  CHECK(five.beyond_bound > 0);
+  CHECK(five.beyond_bound < five.expanded);
+  CHECK(five.successors < full.successors);
+  text.replace(text.find("claim optimal 5"), 15, "claim optimal 0");
+  const CertificateVerdict zero = check_text(t.domain, t.problem, text);
+  CHECK(zero.kind == CertificateVerdict::Kind::Certified);
+  CHECK(zero.beyond_bound == zero.expanded);  // every g >= 0
+  CHECK(zero.successors == 0);
+  SUBCASE("a listed g below the exact one is still rejected") {
+    // The replay's cross-check comes before any successor: state 1's g lowered by 0.5.
+    const auto line = text.find("\n1 0 e ");
+    REQUIRE(line != std::string::npos);
+    const auto g_at = line + 7;
+    const auto g_end = text.find(' ', g_at);
+    const double g = std::stod(text.substr(g_at, g_end - g_at));
+    text.replace(g_at, g_end - g_at, std::to_string(g - 0.5));
+    const CertificateVerdict lowered = check_text(t.domain, t.problem, text);
+    CHECK(lowered.kind == CertificateVerdict::Kind::Rejected);
+    CHECK(lowered.condition == "listed g");
+  }
+}
+
 TEST_CASE("every state of a grid certificate with a lowered g or dropped from C is rejected (mutants)") {
   const Task t = roads(7, "p6_6");
   const auto c = certificate_of(t.domain, t.problem);
