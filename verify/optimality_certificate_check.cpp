@@ -360,11 +360,19 @@ class Checker {
     if (members.empty()) return false;
     dominance_key(s, g_approx, key_);
     const double* keys = group_keys_.data() + (members.data() - groups_.values().data()) * key_stride_;
-    for (std::size_t m = 0; m < members.size(); ++m) {
+    // The members are in descending order of g's doubles. The search ends at `first` with beyond_from true for
+    // member first - 1 (when first > 0: `first` only moves past a member where it holds); every member before it has a
+    // double >= that one's, so its exact g exceeds g too (approx_order.hpp), and none can dominate with g(t) <= g.
+    std::size_t first = 0, hi = members.size();
+    while (first < hi) {
+      const std::size_t mid = first + (hi - first) / 2;
+      if (beyond_from(keys[mid * key_stride_], g_approx))
+        first = mid + 1;
+      else
+        hi = mid;
+    }
+    for (std::size_t m = first; m < members.size(); ++m) {
       const std::size_t t = members[m];
-      // The members are in ascending order of g's doubles: from one whose g is beyond g (approx_order.hpp), every
-      // later member's exact g exceeds g too, and none can dominate with g(t) <= g.
-      if (beyond_from(keys[m * key_stride_], g_approx)) break;
       ++v_.dominance_comparisons;
       if (!may_dominate(keys + m * key_stride_)) continue;
       if (!exact_less_equal(g_[t], g_approx_[t], g, g_approx) || !std::ranges::equal(states_[t].atoms, s.atoms))
@@ -582,9 +590,10 @@ class Checker {
     v_.states = cert_.states.size();
     expanded_.freeze();
     groups_.freeze();
-    // Each group by g, ascending: dominated() stops at the first member whose g is beyond the successor's.
+    // Each group by g, descending: dominated() skips the members whose g is beyond the successor's by a binary
+    // search, and then meets those of the nearest g first.
     groups_.sort_each([&](std::uint32_t a, std::uint32_t b) {
-      return g_approx_[a] < g_approx_[b] || (g_approx_[a] == g_approx_[b] && a < b);
+      return g_approx_[a] > g_approx_[b] || (g_approx_[a] == g_approx_[b] && a < b);
     });
     build_group_keys();
     index_children();
