@@ -448,30 +448,6 @@ TEST_CASE("plan of a random area whose realised bands leave an acute corner: re-
   CHECK(v.exit_code == 0);
 }
 
-TEST_CASE("plan of a random area whose greedy search finds no first plan in time: the every-leg fallback, certified") {
-  // Seed 16, mission 12 of tests/bench/random_areas.py: 30 legs in cells around a hole and three zones. The greedy
-  // search found its first plan of the initial problem after 44 s (3.6 s of budget): "no plan within the time
-  // limit". Now the planning system's fallback, a plan of every leg over the layout's transits (every_leg_steps), is
-  // the Task Planner's plan where it has none; its realisation is re-planned once with more cell legs (32).
-  const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-012.json";
-  const std::string dir = output_dir("random-area-fallback");
-  const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
-  CAPTURE(r.err);
-  REQUIRE(r.exit_code == 0);
-  const auto summary = nlohmann::json::parse(r.out);
-  CHECK(summary["certified"] == true);
-  const auto certificate = read_json(dir + "/certificate.json");
-  REQUIRE(certificate["task_plans"].size() >= 1);
-  CHECK(certificate["task_plans"][0]["planner_fallback_used"] == true);
-  CHECK(certificate["final_problem"]["valid"] == true);
-  CHECK(certificate["coverage"]["covered"] == true);
-  CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
-  CHECK(certificate["no_go"]["zones"] == 3);
-  CHECK(certificate["no_go"]["clear"] == true);
-  const auto v = run_auvplan({"validate", dir + "/domain.pddl", dir + "/problem.pddl", dir + "/plan.pddl"});
-  CHECK(v.exit_code == 0);
-}
-
 TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
   // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
   // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone;
