@@ -144,7 +144,9 @@ TEST_CASE("auvplan solve --json reports the registries' states and bytes per sta
                               "--memory-limit", "1024", "--json"});
   const auto j = nlohmann::json::parse(r.out);
   REQUIRE(j["status"] == "timeout");
-  REQUIRE(j["states"].get<double>() > 20000);  // the per-slot dictionaries' few kilobytes are spread thin
+  // Enough states that the per-slot dictionaries' few kilobytes are spread thin (under ASan with the suite beside it:
+  // 18,888 in the 5 s once, so the bound is well below what a slow run reaches).
+  REQUIRE(j["states"].get<double>() > 5000);
   CHECK(j["bytes_per_state"].get<double>() > 8 + 40);
   CHECK(j["bytes_per_state"].get<double>() < 150);
 }
