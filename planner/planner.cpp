@@ -290,13 +290,10 @@ SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
         schedule.emplace(budget, 1.0 - std::min(options.bound_search_share, 1.0));
       // With a fallback plan, the first-plan search has a share of the time; if it ends there (or at a limit)
       // without a plan, the fallback is the first plan.
-      End first = End::Timeout;
-      if (fallback) {
-        const BudgetPhase share(budget, std::clamp(options.fallback_after_share, 0.0, 1.0));
-        first = first_plan();
-      } else {
-        first = first_plan();
-      }
+      std::optional<BudgetPhase> share;
+      if (fallback) share.emplace(budget, std::clamp(options.fallback_after_share, 0.0, 1.0));
+      const End first = first_plan();
+      share.reset();
       if (first != End::FirstPlan) {
         if (!fallback || first == End::Exhausted) break;  // exhausted: unsolvable (cannot be with a fallback)
         adopt_fallback();

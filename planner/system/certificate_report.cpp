@@ -48,7 +48,7 @@ json certificate_json(const SystemResult& result, const CoverageCheck& coverage,
            {"planner_checked_bound", sp.result.checked_bound ? json(*sp.result.checked_bound) : json(nullptr)},
            {"planner_time_s", sp.result.time_s},
            {"ground_actions", sp.result.ground_actions},
-           // Whether the search started from the caller's fallback (over cells: the no-fix lawnmower), having found
+           // Whether the search started from the caller's fallback (over cells: every_leg_steps), having found
            // no first plan of its own in its share of the time.
            {"planner_fallback_used", sp.result.fallback_used},
            {"total_operation_time_s", sp.total_operation_time_s ? json(*sp.total_operation_time_s) : json(nullptr)}};
