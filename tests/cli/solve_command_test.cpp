@@ -268,7 +268,7 @@ TEST_CASE("auvplan solve: a condition that holds only by rounding is not used (0
 }
 
 // IPC 2023 block-grouping with 150 blocks: 4 x 11 175 goal actions, one numeric pseudo-fact each, so that building
-// hadd's achiever tables takes about 0.3 s (release) after about 1.0 s of reading, grounding and compiling.
+// hadd's achiever tables takes about 0.6 s (release) after about 0.25 s of reading, grounding and compiling.
 std::string blocks150_problem() {
   std::string text = "(define (problem blocks150) (:domain mt-block-grouping) (:objects";
   for (int i = 1; i <= 150; ++i) text += " b" + std::to_string(i);
@@ -292,34 +292,58 @@ const std::string kBlockGroupingDomain =
 // `solve` of the 150-block task with the time limit raised by 12 % at a time, from `limit`, until it no longer falls in
 // the grounding or the compilation: on a slower or loaded machine every phase takes longer alike, and one of the
 // steps then falls in the phase after them. (A limit that falls in the reading of this task's 700 KB is noticed when
-// the reading ends: docs/reliability.md.) The JSON of that step, and its limit.
+// the reading ends: docs/reliability.md.) A step that overshoots the phase after them too (the search expanded
+// states: a fast machine builds the tables in less than 12 % of the limit) is bisected against the last step that
+// fell in the compilation (or against 0 when the first step already overshot). The JSON of the step that fell in the
+// tables' phase, and its limit.
 std::pair<nlohmann::json, double> solve_past_compilation(const std::vector<std::string>& options, double limit) {
   const std::string problem = blocks150_problem();
-  nlohmann::json j;
-  for (int step = 0;; ++step) {
-    CAPTURE(limit);
-    std::vector<std::string> args{"solve",        kBlockGroupingDomain,  problem,
-                                  "--time-limit", std::to_string(limit), "--json"};
+  const auto solve_with = [&](double l) {
+    CAPTURE(l);
+    std::vector<std::string> args{"solve", kBlockGroupingDomain, problem, "--time-limit", std::to_string(l), "--json"};
     args.insert(args.end(), options.begin(), options.end());
     const auto r = run_auvplan(args);
     CHECK(r.exit_code == 1);
-    j = nlohmann::json::parse(r.out);
+    nlohmann::json j = nlohmann::json::parse(r.out);
     CHECK(j["status"] == "timeout");
     CHECK(j["plan"].is_null());
-    if (!j.contains("stopped_in") || step == 12) return {j, limit};
+    return j;
+  };
+  const auto past_tables = [](const nlohmann::json& j) { return j.value("expanded", 0) > 0; };
+  double in_compilation = 0.0;
+  nlohmann::json j;
+  for (int step = 0;; ++step) {
+    j = solve_with(limit);
+    if (!j.contains("stopped_in") && !past_tables(j)) return {j, limit};
+    if (!j.contains("stopped_in")) break;
+    if (step == 12) return {j, limit};
+    in_compilation = limit;
     limit *= 1.12;
   }
+  double past = limit;
+  for (int halving = 0; halving < 6; ++halving) {
+    limit = (in_compilation + past) / 2;
+    j = solve_with(limit);
+    if (j.contains("stopped_in"))
+      in_compilation = limit;
+    else if (past_tables(j))
+      past = limit;
+    else
+      break;
+  }
+  return {j, limit};
 }
 
 #if defined(AUVPLAN_SANITIZED)
 constexpr double kBlocksFirstLimit = 2.5;  // reading and grounding alone take 1.7 s under the sanitizers
 #else
-constexpr double kBlocksFirstLimit = 1.0;
+constexpr double kBlocksFirstLimit = 0.4;
 #endif
 
 TEST_CASE("auvplan solve: a time limit the reading of the files used up is reported before the grounding") {
-  // Reading the 150-block problem (700 KB) takes 0.3 s and more; the grounding would take as long again.
-  const auto r = run_auvplan({"solve", kBlockGroupingDomain, blocks150_problem(), "--time-limit", "0.05", "--json"});
+  // Reading the 150-block problem (700 KB) takes about 0.07 s (release, since the lexer streams its tokens); the
+  // grounding takes twice as long.
+  const auto r = run_auvplan({"solve", kBlockGroupingDomain, blocks150_problem(), "--time-limit", "0.02", "--json"});
   CHECK(r.exit_code == 1);
   const nlohmann::json j = nlohmann::json::parse(r.out);
   CHECK(j["status"] == "timeout");
