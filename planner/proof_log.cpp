@@ -7,6 +7,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "planner/varint.hpp"
+
 namespace auvplan::planner {
 
 namespace {
@@ -33,13 +35,7 @@ class RecordBuffer {
   void make_room() {
     if (at_ >= kChunk) flush();
   }
-  void varint(std::uint64_t v) {
-    while (v >= 0x80) {
-      buffer_[at_++] = static_cast<char>((v & 0x7f) | 0x80);
-      v >>= 7;
-    }
-    buffer_[at_++] = static_cast<char>(v);
-  }
+  void varint(std::uint64_t v) { at_ = static_cast<std::size_t>(put_varint(buffer_.data() + at_, v) - buffer_.data()); }
   void byte(char c) { buffer_[at_++] = c; }
   void f64(double v) {
     std::uint64_t bits = 0;

@@ -4,6 +4,8 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "planner/varint.hpp"
+
 namespace auvplan::planner {
 
 namespace {
@@ -16,23 +18,7 @@ inline std::uint64_t mix(std::uint64_t h, std::uint64_t x) {
 constexpr std::size_t kFirstBlock = 4096, kLastBlock = std::size_t{1} << 20;  // bytes of the rows' blocks
 constexpr std::size_t kValueBytes = 1 + sizeof(double);                       // a value stored as it is
 
-// Varints: 7 bits a byte, the high bit set on every byte but the last. 0 is the escape before a value as it is.
-inline std::uint8_t* put_varint(std::uint8_t* p, std::uint32_t x) {
-  while (x >= 0x80) {
-    *p++ = static_cast<std::uint8_t>(x | 0x80);
-    x >>= 7;
-  }
-  *p++ = static_cast<std::uint8_t>(x);
-  return p;
-}
-inline const std::uint8_t* get_varint(const std::uint8_t* p, std::uint32_t& x) {
-  x = 0;
-  for (int shift = 0;; shift += 7) {
-    const std::uint8_t b = *p++;
-    x |= static_cast<std::uint32_t>(b & 0x7f) << shift;
-    if (b < 0x80) return p;
-  }
-}
+// A row's value: its dictionary index + 1 as a varint, or 0 (the escape) and the value as it is.
 inline std::uint64_t bits_of(double v) {
   std::uint64_t x;
   std::memcpy(&x, &v, sizeof x);

@@ -19,5 +19,6 @@ auvplan_add_test_executable(planner_tests
   planner_test.cpp
   reachability_test.cpp
   state_registry_test.cpp
+  varint_test.cpp
 )
 target_link_libraries(planner_tests PRIVATE planner)
