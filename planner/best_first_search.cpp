@@ -35,25 +35,6 @@ struct Entry {
   }
 };
 
-// The decoded states of the dominance windows (direct-mapped by id): the latest states of a key are compared with
-// every new state of that key, and decoding them each time costs more than the comparison.
-class DecodedStates {
- public:
-  StateView get(const StateRegistry& registry, StateId id) {
-    const std::size_t slot = id & (kSlots - 1);
-    if (ids_[slot] != id) {
-      registry.read(id, states_[slot]);
-      ids_[slot] = id;
-    }
-    return states_[slot].view();
-  }
-
- private:
-  static constexpr std::size_t kSlots = 256;
-  std::vector<StateId> ids_ = std::vector<StateId>(kSlots, 0xffffffffU);
-  std::vector<StateBuffer> states_ = std::vector<StateBuffer>(kSlots);
-};
-
 // "x is cheaper than bound", with a tolerance: the same plan cost reached by another order of additions must not
 // count as better.
 bool cheaper(double x, double bound) {
@@ -155,8 +136,8 @@ BestFirstOutcome best_first_search(const CompiledTask& task, Heuristic& heuristi
   std::vector<Word> succ_bits(task.words());
   std::vector<double> succ_values(task.slots());
   const StateView succ{succ_bits.data(), succ_values.data()};
-  StateBuffer expanding;   // the state expanded
-  DecodedStates compared;  // states compared with a new state for dominance
+  StateBuffer expanding;            // the state expanded
+  DecodedStateCache<256> compared;  // states compared with a new state for dominance
   ApplyScratch scratch;
 
   auto trace = [&](StateId id) {

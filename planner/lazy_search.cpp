@@ -40,12 +40,18 @@ using Queue = ChunkedHeap<Entry>;
 
 // One greedy best-first search, advanced one expansion at a time (see the header for the two modes).
 class GreedyEngine {
-public:
+ public:
   enum class Step { Continue, Plan, Exhausted, Timeout };
 
   GreedyEngine(const CompiledTask& task, Heuristic& heuristic, bool lazy, const GreedyOptions& options)
-      : task_(task), heuristic_(heuristic), lazy_(lazy), options_(options), registry_(task.words(), task.slots()),
-        preferred_(task.actions().size(), 0), succ_bits_(task.words()), succ_values_(task.slots()) {}
+      : task_(task),
+        heuristic_(heuristic),
+        lazy_(lazy),
+        options_(options),
+        registry_(task.words(), task.slots()),
+        preferred_(task.actions().size(), 0),
+        succ_bits_(task.words()),
+        succ_values_(task.slots()) {}
 
   Step step(Budget& budget, BestFirstOutcome& out, const PlanCallback& on_plan) {
     if (!started_) {
@@ -87,7 +93,7 @@ public:
   std::size_t actions() const { return task_.actions().size(); }
   double seconds = 0.0;  // time spent in step(), kept by the portfolio
 
-private:
+ private:
   std::vector<int> trace(StateId id) const {
     std::vector<int> plan;
     while (nodes_[id].action >= 0) {
@@ -112,13 +118,7 @@ private:
   }
 
   // The words and values of state `id`, decoded once for the successors of the same parent.
-  StateView state(StateId id) {
-    if (decoded_ != id) {
-      registry_.read(id, decoded_state_);
-      decoded_ = id;
-    }
-    return decoded_state_.view();
-  }
+  StateView state(StateId id) { return decoded_.get(registry_, id); }
   // The successor generated last: succ_bits_ and succ_values_.
   StateView successor() const { return {succ_bits_.data(), succ_values_.data()}; }
 
@@ -214,15 +214,14 @@ private:
   std::vector<char> preferred_;
   std::vector<Word> succ_bits_;
   std::vector<double> succ_values_;
-  StateBuffer decoded_state_;
-  StateId decoded_ = 0xffffffffU;  // the id decoded into decoded_state_, if any
+  DecodedStateCache<1> decoded_;
   ApplyScratch scratch_;
   double best_h_ = std::numeric_limits<double>::infinity();
   bool started_ = false;
 };
 
-BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const GreedyOptions& options,
-                     Budget& budget, const PlanCallback& on_plan) {
+BestFirstOutcome run(std::vector<std::unique_ptr<GreedyEngine>>& engines, const GreedyOptions& options, Budget& budget,
+                     const PlanCallback& on_plan) {
   BestFirstOutcome out;
   using End = BestFirstOutcome::End;
   const std::uint64_t start_expanded = budget.expanded;

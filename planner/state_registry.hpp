@@ -5,6 +5,7 @@
 // 1-3 bytes), or where the dictionary is full, the pattern itself (9 bytes). Rows lie in blocks of at most 1 MiB, so
 // the registry never reallocates what it stores. Open addressing over the ids; values compare bitwise (NaN equals
 // itself).
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -79,6 +80,27 @@ class StateRegistry {
   std::vector<std::uint8_t> scratch_;              // a row being encoded
   static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
   static constexpr StateId kNoId = 0xffffffffU;
+};
+
+// The last decoded states, direct-mapped by id (`Slots` a power of two): decoding a state each time it is needed
+// costs more than what the searches do with it (the successors of one parent, a dominance window's comparisons).
+template <std::size_t Slots>
+class DecodedStateCache {
+  static_assert(Slots > 0 && (Slots & (Slots - 1)) == 0);
+
+ public:
+  StateView get(const StateRegistry& registry, StateId id) {
+    const std::size_t slot = id & (Slots - 1);
+    if (ids_[slot] != id) {
+      registry.read(id, states_[slot]);
+      ids_[slot] = id;
+    }
+    return states_[slot].view();
+  }
+
+ private:
+  std::vector<StateId> ids_ = std::vector<StateId>(Slots, 0xffffffffU);
+  std::vector<StateBuffer> states_ = std::vector<StateBuffer>(Slots);
 };
 
 }  // namespace auvplan::planner

@@ -133,3 +133,22 @@ TEST_CASE("the registry's memory is the capacity it holds, and its growth bounds
   const double per_state = static_cast<double>(reg.bytes()) / static_cast<double>(reg.size());
   CHECK(per_state < 16 + 3 * 9 + 8 + 23 + 20);
 }
+
+TEST_CASE("the decoded-state cache gives each id's own state, also when two ids share a slot") {
+  StateRegistry reg(1, 1);
+  for (int i = 0; i < 10; ++i) {
+    const Word bits[1] = {static_cast<Word>(100 + i)};
+    const double v[1] = {i + 0.25};
+    reg.insert(bits, v);
+  }
+  DecodedStateCache<4> cache;
+  for (const StateId id : {StateId{1}, StateId{5}, StateId{1}, StateId{9}, StateId{2}, StateId{5}}) {
+    CAPTURE(id);  // 1, 5 and 9 share slot 1
+    const StateView s = cache.get(reg, id);
+    CHECK(s.bits[0] == 100 + id);
+    CHECK(s.values[0] == id + 0.25);
+  }
+  DecodedStateCache<1> one;
+  CHECK(one.get(reg, 3).values[0] == 3.25);
+  CHECK(one.get(reg, 7).values[0] == 7.25);
+}
