@@ -49,7 +49,9 @@ struct SearchResult {
   std::optional<double> lower_bound;
   // Why the search stopped (Solved when it ended normally: exhausted, or first plan wanted).
   SearchStatus stopped = SearchStatus::Solved;
-  // The first plan was PlannerOptions::fallback_plan (the first-plan search found none in its share of the time).
+  // PlannerOptions::fallback_plan reached the goal when replayed; the first plan was it (the first-plan search found
+  // none in its share of the time).
+  bool fallback_valid = false;
   bool fallback_used = false;
   std::uint64_t expanded = 0, generated = 0;
   std::uint64_t dominance_pruned = 0;  // states dropped or closed as dominated (numeric_dominance.hpp)

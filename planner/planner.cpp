@@ -39,10 +39,13 @@ bool metric_in_state(const CompiledTask& task) {
 SearchResult solve(const CompiledTask& task, const PlannerOptions& options) {
   Budget budget(options.limits);
   SearchResult result;
-  // Anytime's fallback plan (PlannerOptions::fallback_plan), if it reaches the goal.
+  // The fallback plan (PlannerOptions::fallback_plan), if it reaches the goal; only Anytime uses it.
   std::optional<Plan> fallback;
-  if (options.algorithm == Algorithm::Anytime && !options.fallback_plan.empty()) {
-    if (const auto cost = replay(task, options.fallback_plan)) fallback = Plan{options.fallback_plan, *cost};
+  if (!options.fallback_plan.empty()) {
+    if (const auto cost = replay(task, options.fallback_plan)) {
+      result.fallback_valid = true;
+      if (options.algorithm == Algorithm::Anytime) fallback = Plan{options.fallback_plan, *cost};
+    }
   }
   auto adopt_fallback = [&] {
     result.plan = fallback;

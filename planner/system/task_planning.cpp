@@ -145,9 +145,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
       }
       options.fallback_plan.push_back(it->second);
     }
-    result.fallback_valid = !options.fallback_plan.empty() && planner::replay(task, options.fallback_plan).has_value();
-    if (!result.fallback_valid) options.fallback_plan.clear();
-    options.fallback_after_share = kFallbackAfterShare;
+    options.fallback_after_share = kFallbackAfterShare;  // solve() replays the fallback and ignores it if invalid
   }
   planner::ProofLog proof_log;
   if (check_certificate) {
@@ -156,6 +154,7 @@ TaskPlanResult plan_task(const model::Domain& domain, const model::Problem& prob
   }
   const planner::SearchResult r = planner::solve(task, options);
   result.expanded = r.expanded;
+  result.fallback_valid = r.fallback_valid;
   result.fallback_used = r.fallback_used;
   result.memory_limited = r.status == planner::SearchStatus::Memory || r.stopped == planner::SearchStatus::Memory;
   result.time_limited = r.status == planner::SearchStatus::Timeout || r.stopped == planner::SearchStatus::Timeout;

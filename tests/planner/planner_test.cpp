@@ -153,7 +153,8 @@ TEST_CASE("the improvement phases leave the proving search its time (IPC 2023 fa
   // proving A*, which needs a few hundred expansions, never ran and the plan was reported unproven.
   const std::string dir = std::string(AUVPLAN_SHARED_DIR) + "/benchmarks/ipc2023-numeric/farmland/";
   const auto domain = auvplan::model::read_domain_file(dir + "domain.pddl");
-  const auto ground = auvplan::model::ground(domain, auvplan::model::read_problem_file(dir + "instances/pfile1.pddl", domain));
+  const auto ground =
+      auvplan::model::ground(domain, auvplan::model::read_problem_file(dir + "instances/pfile1.pddl", domain));
   const CompiledTask t(ground);
   PlannerOptions o;
   o.limits.time_limit_s = 4.0;
@@ -264,12 +265,14 @@ TEST_CASE("a fallback plan is used only when it reaches the goal, and only when 
   auto r = solve(t, o);
   CHECK(r.status == SearchStatus::NodeLimit);
   CHECK_FALSE(r.plan);
+  CHECK_FALSE(r.fallback_valid);
   CHECK_FALSE(r.fallback_used);
   // A valid one, and the node limit reached by the first-plan search: the fallback is the plan, unproven.
   o.fallback_plan = {kIncy, kOdd, kInc2, kInc2, kInc2, kDec2};
   r = solve(t, o);
   REQUIRE(r.status == SearchStatus::Solved);
   CHECK(r.stopped == SearchStatus::NodeLimit);
+  CHECK(r.fallback_valid);
   CHECK(r.fallback_used);
   CHECK_FALSE(r.optimal);
   REQUIRE(r.plan);
