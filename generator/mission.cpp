@@ -236,6 +236,14 @@ private:
     for (std::size_t i = 0; i < value.size(); ++i) result.push_back(point(value.at(i), pointer + "/" + std::to_string(i)));
     if (result.size() > 3 && result.front() == result.back()) result.pop_back();  // a closed ring, GeoJSON style
     if (result.size() < 3) throw_input_error(source_, pointer, "expected at least 3 distinct vertices");
+    for (std::size_t i = 0; i < result.size(); ++i) {
+      const std::size_t next = (i + 1) % result.size();
+      if (result[i] == result[next]) {
+        throw_input_error(source_, pointer + "/" + std::to_string(next),
+                          "expected a vertex other than its neighbour " + pointer + "/" + std::to_string(i) +
+                              ", but both are the same point (a repeated vertex leaves an edge of length 0)");
+      }
+    }
     if (auto crossing = first_self_intersection(result)) {
       throw_input_error(source_, pointer,
                         "expected a simple polygon, but edges " + std::to_string(crossing->first) + " and " +

@@ -28,7 +28,9 @@ json with_polygon(const json& polygon, double dx = 0.0, double dy = 0.0) {
   return m;
 }
 
-Mission parse(const json& m) { return parse_mission(m.dump(), "m.json"); }
+Mission parse(const json& m) {
+  return parse_mission(m.dump(), "m.json");
+}
 
 const json kBox = json::parse("[[0, 0], [300, 0], [300, 350], [0, 350]]");
 
@@ -36,7 +38,8 @@ const json kBox = json::parse("[[0, 0], [300, 0], [300, 350], [0, 350]]");
 
 TEST_CASE("counter-clockwise, clockwise and closed rings give the same survey") {
   const GeneratedProblem ccw = generate_problem(parse(with_polygon(kBox)));
-  const GeneratedProblem cw = generate_problem(parse(with_polygon(json::parse("[[0, 0], [0, 350], [300, 350], [300, 0]]"))));
+  const GeneratedProblem cw =
+      generate_problem(parse(with_polygon(json::parse("[[0, 0], [0, 350], [300, 350], [300, 0]]"))));
   const GeneratedProblem closed =
       generate_problem(parse(with_polygon(json::parse("[[0, 0], [300, 0], [300, 350], [0, 350], [0, 0]]"))));
   CHECK(ccw.layout.legs.size() == 5);  // hand-checked in survey_planner_test.cpp
@@ -50,8 +53,13 @@ TEST_CASE("counter-clockwise, clockwise and closed rings give the same survey") 
 TEST_CASE("repeated vertices are an error naming the polygon, not a crash") {
   const json repeated = json::parse("[[0, 0], [300, 0], [300, 0], [300, 350], [0, 350]]");
   CHECK_THROWS_WITH_AS(parse(with_polygon(repeated)),
-                       "m.json: /area/polygon: expected a simple polygon, but edges 1 and 2 intersect (edge i joins "
-                       "vertex i and i+1)",
+                       "m.json: /area/polygon/2: expected a vertex other than its neighbour /area/polygon/1, but both "
+                       "are the same point (a repeated vertex leaves an edge of length 0)",
+                       InputError);
+  // The last vertex repeating the first of a triangle (a ring of 3 is not taken as closed).
+  CHECK_THROWS_WITH_AS(parse(with_polygon(json::parse("[[0, 0], [300, 0], [0, 0]]"))),
+                       doctest::Contains("m.json: /area/polygon/0: expected a vertex other than its neighbour "
+                                         "/area/polygon/2"),
                        InputError);
   // All vertices equal: fewer than 3 distinct ones.
   CHECK_THROWS_AS(parse(with_polygon(json::parse("[[5, 5], [5, 5], [5, 5], [5, 5]]"))), InputError);
