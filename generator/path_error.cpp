@@ -47,10 +47,9 @@ class JointCovariance {
     return filled_++;
   }
 
-  Eigen::Matrix2d own(std::size_t slot) const { return cross_.block<2, 2>(2 * static_cast<Eigen::Index>(slot), 0); }
-  // E[e_earlier e_now^T] for an earlier slot, now (up to date: right after mark()).
-  Eigen::Matrix2d with_now(std::size_t earlier) const {
-    return cross_.block<2, 2>(2 * static_cast<Eigen::Index>(earlier), 0);
+  // E[e_slot e_now^T], up to date right after mark(); for the slot mark() just returned, that mark's own covariance.
+  Eigen::Matrix2d with_now(std::size_t slot) const {
+    return cross_.block<2, 2>(2 * static_cast<Eigen::Index>(slot), 0);
   }
 
  private:
@@ -148,7 +147,7 @@ PathErrors propagate_path_errors(const NavigationSensors& sensors, const Current
     while (next_mark < order.size() && mark_times_s[order[next_mark]] <= t + 1e-9) {
       const std::size_t k = order[next_mark];
       slot[k] = joint.mark();
-      out.own[k] = joint.own(slot[k]);
+      out.own[k] = joint.with_now(slot[k]);
       for (const std::size_t p : partners[k]) {
         if (slot[p] == marks || p == k) continue;
         const Eigen::Matrix2d earlier_now = joint.with_now(slot[p]);  // E[e_p e_k^T]
