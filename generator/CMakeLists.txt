@@ -20,6 +20,7 @@ add_library(generator
   gps_path.cpp
   gps_planner.cpp
   headland.cpp
+  imc_map.cpp
   imc_plan.cpp
   json_reader.cpp
   lawnmower.cpp

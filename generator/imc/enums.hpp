@@ -45,6 +45,16 @@ enum class PlanProperties : std::uint8_t { Basic = 0, Nonlinear = 0x01, Infinite
 // PlanVariable type (prefix PVT) and access (prefix PVA).
 enum class VariableType : std::uint8_t { Boolean = 0, Number = 1, Text = 2, Message = 3 };
 enum class VariableAccess : std::uint8_t { Input = 0, Output = 1, Local = 2 };
+// MapFeature type (prefix FTYPE).
+enum class MapFeatureType : std::uint8_t {
+  PointOfInterest = 0,
+  FilledPolygon = 1,
+  ContouredPolygon = 2,
+  Line = 3,
+  Transponder = 4,
+  StartLocation = 5,
+  HomeReference = 6
+};
 
 template <class E>
 struct EnumInfo;
@@ -89,6 +99,10 @@ AUVPLAN_IMC_ENUM(VariableType, false, {VariableType::Boolean, "BOOLEAN"}, {Varia
                  {VariableType::Text, "TEXT"}, {VariableType::Message, "MESSAGE"})
 AUVPLAN_IMC_ENUM(VariableAccess, false, {VariableAccess::Input, "INPUT"}, {VariableAccess::Output, "OUTPUT"},
                  {VariableAccess::Local, "LOCAL"})
+AUVPLAN_IMC_ENUM(MapFeatureType, false, {MapFeatureType::PointOfInterest, "POI"},
+                 {MapFeatureType::FilledPolygon, "FILLEDPOLY"}, {MapFeatureType::ContouredPolygon, "CONTOUREDPOLY"},
+                 {MapFeatureType::Line, "LINE"}, {MapFeatureType::Transponder, "TRANSPONDER"},
+                 {MapFeatureType::StartLocation, "STARTLOC"}, {MapFeatureType::HomeReference, "HOMEREF"})
 
 #undef AUVPLAN_IMC_ENUM
 

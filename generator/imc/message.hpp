@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "generator/imc/maneuvers.hpp"
+#include "generator/imc/map_messages.hpp"
 #include "generator/imc/plan_messages.hpp"
 #include "generator/imc/vehicle_messages.hpp"
 
@@ -15,7 +16,7 @@ namespace auvplan::imc {
 using MessageVariant =
     std::variant<Heartbeat, Announce, EstimatedState, Goto, PopUp, Loiter, FollowPath, PathPoint, StationKeeping,
                  PlanSpecification, PlanManeuver, PlanTransition, PlanControl, PlanControlState, PlanStatistics,
-                 PlanVariable, EntityParameter, SetEntityParameters>;
+                 PlanVariable, EntityParameter, SetEntityParameters, Map, MapFeature, MapPoint>;
 
 struct Message {
   MessageVariant value;

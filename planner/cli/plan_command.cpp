@@ -33,9 +33,11 @@
 
 #include "generator/geojson.hpp"
 #include "generator/imc/codec.hpp"
+#include "generator/imc/error.hpp"
 #include "generator/imc/json.hpp"
 #include "generator/imc/plan_check.hpp"
 #include "generator/imc/plan_limits_json.hpp"
+#include "generator/imc_map.hpp"
 #include "generator/imc_plan.hpp"
 #include "generator/lawnmower.hpp"
 #include "generator/mission.hpp"
@@ -257,6 +259,7 @@ int run_plan(const PlanOptions& o) {
   }
   std::string vehicle_plan = "not written: a local_m mission without /origin has no WGS84 position (IMC needs one)";
   std::vector<imc::PlanIssue> vehicle_plan_issues;
+  std::string console_map = "not written: a local_m mission without /origin has no WGS84 position";
   if (mission.origin) {
     // The binary IMC packet for DUNE and Neptus, and auvplan's JSON form of the same PlanSpecification, written only
     // when it passes the checks a vehicle does not make (generator/imc/plan_check.hpp); the limits go beside it for
@@ -282,6 +285,19 @@ int run_plan(const PlanOptions& o) {
       std::filesystem::remove(path(stale));
     }
     write("vehicle_limits.json", imc::limits_to_json(plan_limits).dump(1) + "\n");
+    // The areas, zones and cells as an IMC Map for the console beside the plan (Neptus draws its features); a map
+    // beyond IMC's 65535-byte payload (thousands of vertices) is left out and said, the plan is not.
+    std::filesystem::remove(path("map.imc"));
+    std::filesystem::remove(path("map.imc.json"));
+    const imc::Map map = generator::imc_map(chosen_mission, r.layout, mission.name);
+    try {
+      const std::vector<std::uint8_t> map_packet = imc::encode(map);
+      write("map.imc", std::string(map_packet.begin(), map_packet.end()));
+      write("map.imc.json", imc::to_json(map).dump(1) + "\n");
+      console_map = path("map.imc");
+    } catch (const imc::EncodeError& e) {
+      console_map = std::string("not written: ") + e.what();
+    }
     if (write_plan("vehicle_plan", chosen_mission, r.path)) vehicle_plan = path("vehicle_plan.imc");
     if (fly_lanes && write_plan("selected_vehicle_plan", mission, flown)) {
       vehicle_plan = path("selected_vehicle_plan.imc");
@@ -379,6 +395,7 @@ int run_plan(const PlanOptions& o) {
   summary["outputs"] = written;
   if (!simulated.is_null()) summary["simulated_coverage"] = simulated;
   summary["vehicle_plan"] = vehicle_plan;
+  summary["map"] = console_map;
   if (!vehicle_plan_issues.empty()) {
     summary["vehicle_plan_issues"] = nlohmann::json::array();
     for (const imc::PlanIssue& i : vehicle_plan_issues)

@@ -77,6 +77,18 @@ TEST_CASE("plan of a georeferenced mission writes the IMC PlanSpecification as a
   const auto limits = nlohmann::json::parse(limits_in);
   CHECK(limits["max_depth_m"].get<double>() == doctest::Approx(25.01));
   CHECK_FALSE(limits.contains("home"));
+  // The console's map beside it: the pentagon (5 vertices, contoured) and the start.
+  CHECK(nlohmann::json::parse(r.out)["map"] == dir + "/map.imc");
+  std::ifstream map_in(dir + "/map.imc", std::ios::binary);
+  const std::vector<std::uint8_t> map_bytes{std::istreambuf_iterator<char>(map_in), std::istreambuf_iterator<char>()};
+  const auvplan::imc::Packet map_packet = auvplan::imc::decode(map_bytes);
+  const auto* map = map_packet.message.get_if<auvplan::imc::Map>();
+  REQUIRE(map != nullptr);
+  REQUIRE(map->features.size() == 2);
+  CHECK(map->features[0].id == "area0");
+  CHECK(map->features[0].feature_type == auvplan::imc::MapFeatureType::ContouredPolygon);
+  CHECK(map->features[0].feature.size() == 5);
+  CHECK(map->features[1].feature_type == auvplan::imc::MapFeatureType::StartLocation);
   std::filesystem::remove_all(dir);
 }
 

@@ -9,6 +9,7 @@ auvplan_add_test_executable(generator_tests
   geometry_test.cpp
   gps_path_test.cpp
   headland_test.cpp
+  imc_map_test.cpp
   imc_plan_test.cpp
   lane_problem_test.cpp
   lawnmower_test.cpp

@@ -1,6 +1,6 @@
 // The plan command's outputs in their tools' formats: path.geojson against RFC 7946's structure, the vehicle plan
 // against IMC's message definitions (LSTS IMC.xml: PlanSpecification, PlanManeuver, PlanTransition, FollowPath,
-// PathPoint, PopUp, Goto), the IPC plan text and the summary.
+// PathPoint, PopUp, Goto; the console map's Map, MapFeature, MapPoint), the IPC plan text and the summary.
 #include "planner/system/outputs.hpp"
 
 #include <doctest/doctest.h>
@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "generator/geojson.hpp"
+#include "generator/imc/json.hpp"
+#include "generator/imc_map.hpp"
 #include "generator/imc_plan.hpp"
 #include "generator/mission.hpp"
 #include "planner/system/planning_system.hpp"
@@ -115,7 +117,7 @@ struct GeoCheck {
 
 // ---- IMC (field names and types of IMC.xml) -------------------------------------------------------------------
 
-enum class T { Text, Fp, U8Enum, U8Bits, U16, Message, MessageList };
+enum class T { Text, Fp, U8, U8Enum, U8Bits, U16, Message, MessageList };
 using Schema = std::map<std::string, std::map<std::string, T>>;
 
 const Schema& imc_schema() {
@@ -138,6 +140,11 @@ const Schema& imc_schema() {
       {"Goto",
        {{"timeout", T::U16}, {"lat", T::Fp}, {"lon", T::Fp}, {"z", T::Fp}, {"z_units", T::U8Enum}, {"speed", T::Fp},
         {"speed_units", T::U8Enum}, {"roll", T::Fp}, {"pitch", T::Fp}, {"yaw", T::Fp}, {"custom", T::Text}}},
+      {"Map", {{"id", T::Text}, {"features", T::MessageList}}},
+      {"MapFeature",
+       {{"id", T::Text}, {"feature_type", T::U8Enum}, {"rgb_red", T::U8}, {"rgb_green", T::U8}, {"rgb_blue", T::U8},
+        {"feature", T::MessageList}}},
+      {"MapPoint", {{"lat", T::Fp}, {"lon", T::Fp}, {"alt", T::Fp}}},
   };
   return s;
 }
@@ -173,9 +180,13 @@ struct ImcCheck {
         case T::U16:
           if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 65535) fail(w, "uint16_t");
           break;
+        case T::U8:
+          if (!v.is_number_integer() || v.get<long long>() < 0 || v.get<long long>() > 255) fail(w, "uint8_t");
+          break;
         case T::U8Enum: {
-          static const std::set<std::string> names = {"NONE", "DEPTH", "ALTITUDE", "HEIGHT", "METERS_PS", "RPM",
-                                                      "PERCENTAGE"};
+          static const std::set<std::string> names = {
+              "NONE",       "DEPTH",       "ALTITUDE", "HEIGHT",      "METERS_PS", "RPM",     "PERCENTAGE", "POI",
+              "FILLEDPOLY", "CONTOUREDPOLY", "LINE",   "TRANSPONDER", "STARTLOC",  "HOMEREF"};
           if (!(v.is_string() && names.contains(v.get<std::string>())) && !v.is_number_unsigned()) fail(w, "an enum value");
           break;
         }
@@ -288,6 +299,21 @@ TEST_CASE("the vehicle plan is an IMC PlanSpecification: IMC.xml field names and
     CHECK(std::abs(pm["data"]["lat"].get<double>() - lat0) < 1e-3 / 6.371);
     CHECK(std::abs(pm["data"]["lon"].get<double>() - lon0) < 1e-3 / 6.371 / std::cos(lat0));
   }
+}
+
+TEST_CASE("the console's map is an IMC Map: IMC.xml field names and types, radians, the area and the start") {
+  const generator::Mission m = mission("from_docs.json");
+  const SystemResult& r = planned_from_docs();
+  REQUIRE(r.final.has_value());
+  const json map = imc::to_json(generator::imc_map(m, r.final->layout, m.name));
+  ImcCheck check;
+  check.message(map, "");
+  CHECK(check.errors.empty());
+  for (const auto& e : check.errors) MESSAGE(e);
+  CHECK(check.messages["Map"] == 1);
+  CHECK(check.messages["MapFeature"] == 2);  // the area and the start (no holes, zones or cells)
+  CHECK(map["features"][0]["feature"].size() == m.area.size());
+  CHECK(map["features"][1]["feature_type"] == "STARTLOC");
 }
 
 TEST_CASE("the IMC check rejects a wrong field name, a missing field and a timeout beyond uint16_t") {

@@ -17,6 +17,9 @@ TEST_CASE("a message knows its IMC id and name; ids name the messages auvplan kn
   CHECK(message_name(350) == "EstimatedState");
   CHECK(message_name(150) == "Heartbeat");
   CHECK(message_name(804) == "SetEntityParameters");
+  CHECK(message_name(602) == "Map");
+  CHECK(message_name(603) == "MapFeature");
+  CHECK(message_name(604) == "MapPoint");
   CHECK(message_name(454).empty());  // Rows: an IMC message auvplan does not decode
   CHECK(message_name(0xFFFF).empty());
 }

@@ -2,6 +2,7 @@
 // One message of every kind the codec knows, with values as a survey near DUNE's simulated home (Porto, 41.1850 N
 // 8.7062 W) would have them. Shared by the codec and JSON tests.
 #include <numbers>
+#include <utility>
 #include <vector>
 
 #include "generator/imc/message.hpp"
@@ -50,6 +51,15 @@ inline PlanSpecification sample_plan() {
   s.maneuvers.push_back(popup);
   s.transitions.push_back({"1", "2", "ManeuverIsDone", {}});
   return s;
+}
+
+// A map: a zone as a filled polygon and the start.
+inline Map sample_map() {
+  MapFeature zone{"no_go_wreck", MapFeatureType::FilledPolygon, 220, 0, 0, {}};
+  for (const auto& [lat, lon] : {std::pair{41.1850, -8.7062}, {41.1852, -8.7062}, {41.1852, -8.7059}})
+    zone.feature.push_back(MapPoint{lat * kRad, lon * kRad, 0.0f});
+  MapFeature start{"start", MapFeatureType::StartLocation, 0, 0, 0, {MapPoint{41.1849 * kRad, -8.7063 * kRad, 0.0f}}};
+  return Map{"harbour_approach", {zone, start}};
 }
 
 inline std::vector<Message> sample_messages() {
@@ -129,7 +139,10 @@ inline std::vector<Message> sample_messages() {
                          "Total=2130", "", "Total=12.5"},
           PlanVariable{"n", "1", VariableType::Number, VariableAccess::Local},
           EntityParameter{"Active", "true"},
-          SetEntityParameters{"Sidescan", {{"Active", "true"}}}};
+          SetEntityParameters{"Sidescan", {{"Active", "true"}}},
+          sample_map(),
+          sample_map().features[0],
+          MapPoint{41.185 * kRad, -8.7062 * kRad, -2.5f}};
 }
 
 }  // namespace auvplan::imc::testing
