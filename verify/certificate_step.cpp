@@ -289,6 +289,12 @@ void collect(const std::vector<CompiledEffect>& effects, const StateView& s, Col
   }
 }
 
+// Ascending (a step adds or deletes a few atoms: an insertion sort, no buffer).
+void sort_small(std::vector<std::uint32_t>& v) {
+  for (std::size_t i = 1; i < v.size(); ++i)
+    for (std::size_t j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
+}
+
 bool additive(NumericOp op) {
   return op == NumericOp::Increase || op == NumericOp::Decrease;
 }
@@ -399,33 +405,67 @@ StepOutcome CompiledSteps::apply(std::size_t k, const StateView& s, CompactState
     auto& u = effects.updates;
     for (std::size_t i = 1; i < u.size(); ++i)
       for (std::size_t j = i; j > 0 && u[j].fluent < u[j - 1].fluent; --j) std::swap(u[j], u[j - 1]);
-    next.assign(s.state());
-    for (std::size_t i = 0; i < effects.updates.size();) {
+    // Each fluent's new value, into the first of its updates (resolve() reads the state, not the updates it
+    // replaces).
+    std::size_t resolved = 0;
+    for (std::size_t i = 0; i < u.size();) {
       std::size_t j = i;
-      while (j < effects.updates.size() && effects.updates[j].fluent == effects.updates[i].fluent) ++j;
-      Rational v = resolve(&effects.updates[i], &effects.updates[0] + j, s);
-      const std::uint32_t f = effects.updates[i].fluent;
-      const auto it = std::lower_bound(next.fluents.begin(), next.fluents.end(), f);
-      const auto at = it - next.fluents.begin();
-      const double d = v.to_double();
-      if (it != next.fluents.end() && *it == f) {
-        next.values[static_cast<std::size_t>(at)] = std::move(v);
-        next.approx[static_cast<std::size_t>(at)] = d;
-      } else {
-        next.fluents.insert(it, f);
-        next.values.insert(next.values.begin() + at, std::move(v));
-        next.approx.insert(next.approx.begin() + at, d);
-      }
+      while (j < u.size() && u[j].fluent == u[i].fluent) ++j;
+      Rational v = resolve(&u[i], &u[0] + j, s);
+      u[resolved].fluent = u[i].fluent;
+      u[resolved].value = std::move(v);
+      ++resolved;
       i = j;
     }
-    for (std::uint32_t a : effects.deletes) {
-      const auto it = std::lower_bound(next.atoms.begin(), next.atoms.end(), a);
-      if (it != next.atoms.end() && *it == a) next.atoms.erase(it);
+    // The successor in one merge of the state with its changes, instead of a copy and a sorted insert each: the
+    // values the updates replace are never copied. The arrays keep their size from step to step and are written by
+    // index (no push_back: its capacity check per element).
+    const CompactStateRef& from = s.state();
+    std::size_t fresh = 0;  // updated fluents the state does not have
+    for (std::size_t r = 0, k = 0; r < resolved; ++r) {
+      while (k < from.fluents.size() && from.fluents[k] < u[r].fluent) ++k;
+      if (k == from.fluents.size() || from.fluents[k] != u[r].fluent) ++fresh;
     }
-    for (std::uint32_t a : effects.adds) {
-      const auto it = std::lower_bound(next.atoms.begin(), next.atoms.end(), a);
-      if (it == next.atoms.end() || *it != a) next.atoms.insert(it, a);
+    const std::size_t fluent_count = from.fluents.size() + fresh;
+    next.fluents.resize(fluent_count);
+    next.values.resize(fluent_count);
+    next.approx.resize(fluent_count);
+    std::size_t out = 0, r = 0;
+    auto put_update = [&](Update& update) {
+      next.approx[out] = update.value.to_double();
+      next.fluents[out] = update.fluent;
+      next.values[out++] = std::move(update.value);
+    };
+    for (std::size_t k = 0; k < from.fluents.size(); ++k) {
+      while (r < resolved && u[r].fluent < from.fluents[k]) put_update(u[r++]);
+      if (r < resolved && u[r].fluent == from.fluents[k]) {
+        put_update(u[r++]);
+        continue;
+      }
+      next.fluents[out] = from.fluents[k];
+      next.values[out] = from.values[k];
+      next.approx[out++] = from.approx[k];
     }
+    while (r < resolved) put_update(u[r++]);
+    // Atoms: (state \ deletes) + adds, the validator's order (an atom both deleted and added stays), in one merge.
+    sort_small(effects.adds);
+    sort_small(effects.deletes);
+    const auto& adds = effects.adds;
+    const auto& deletes = effects.deletes;
+    next.atoms.resize(from.atoms.size() + adds.size());  // at most
+    std::uint32_t* atoms = next.atoms.data();
+    std::size_t n = 0, a = 0, d = 0;
+    for (const std::uint32_t atom : from.atoms) {
+      for (; a < adds.size() && adds[a] <= atom; ++a)
+        if (adds[a] < atom && (n == 0 || atoms[n - 1] != adds[a])) atoms[n++] = adds[a];
+      while (d < deletes.size() && deletes[d] < atom) ++d;
+      const bool deleted = d < deletes.size() && deletes[d] == atom;
+      const bool added = a > 0 && adds[a - 1] == atom;
+      if (!deleted || added) atoms[n++] = atom;
+    }
+    for (; a < adds.size(); ++a)
+      if (n == 0 || atoms[n - 1] != adds[a]) atoms[n++] = adds[a];
+    next.atoms.resize(n);
     return StepOutcome::Applied;
   } catch (const Fallback&) {
     return StepOutcome::Fallback;
@@ -448,6 +488,16 @@ std::optional<Rational> CompiledSteps::metric(const StateView& s) const {
   } catch (const Fallback&) {
     return std::nullopt;
   }
+}
+
+std::optional<Rational> CompiledSteps::metric_direct(const CompactStateRef& s, bool& handled) const {
+  using K = CompiledExpression::Kind;
+  handled = metric_ && (metric_->kind == K::Fluent || metric_->kind == K::Constant);
+  if (!handled) return std::nullopt;
+  if (metric_->kind == K::Constant) return metric_->constant;
+  const auto it = std::lower_bound(s.fluents.begin(), s.fluents.end(), metric_->fluent);
+  if (it == s.fluents.end() || *it != metric_->fluent) return std::nullopt;  // value(): no slot, Fallback
+  return s.values[static_cast<std::size_t>(it - s.fluents.begin())];         // nullopt when undefined, as value()
 }
 
 }  // namespace auvplan::verify

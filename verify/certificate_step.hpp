@@ -71,6 +71,10 @@ class CompiledSteps {
   int goal(const StateView& s) const;
   // The metric expression's value (nullopt: fallback; unit costs and no metric are the caller's business).
   std::optional<Rational> metric(const StateView& s) const;
+  // The metric's value in a state read directly, without a StateView, where the metric is one fluent alone (the
+  // survey's total_time) or a constant: the same value and the same fallback (undefined, or no such fluent) as
+  // metric(); nullopt in `handled` where the metric is something else (then ask metric()).
+  std::optional<Rational> metric_direct(const CompactStateRef& s, bool& handled) const;
 
  private:
   struct Candidate;

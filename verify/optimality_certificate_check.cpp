@@ -294,6 +294,11 @@ class Checker {
 
   // The metric in minimisation form of a compiled successor; nullopt where the validator must decide.
   std::optional<Rational> compiled_metric(const CompactState& next) {
+    bool handled = false;
+    if (std::optional<Rational> v = steps_->metric_direct(next.ref(), handled); handled) {
+      if (v && !costs_.minimize) v = -*v;
+      return v;
+    }
     next_view_.load(next.ref(), interner_.atom_count(), interner_.fluent_count(), false);
     std::optional<Rational> v = steps_->metric(next_view_);
     next_view_.unload();
@@ -335,8 +340,11 @@ class Checker {
   // In one pass, the hash of the search state (cost functions left out) and, in `group`, of what dominance needs
   // equal (the same as before session 8's single pass: the ordered functions' values read as 2).
   void hashes(const CompactStateRef& c, std::uint64_t& exact, std::uint64_t& group) {
+    // The atoms two at a time (ids are 32 bits): half the combining steps.
     std::uint64_t h = 0;
-    for (std::uint32_t a : c.atoms) h = hash_combine(h, a);
+    std::size_t n = 0;
+    for (; n + 1 < c.atoms.size(); n += 2) h = hash_combine(h, std::uint64_t{c.atoms[n]} << 32 | c.atoms[n + 1]);
+    if (n < c.atoms.size()) h = hash_combine(h, c.atoms[n]);
     std::uint64_t g = h;
     for (std::size_t k = 0; k < c.fluents.size(); ++k) {
       const int r = role(c.fluents[k]);

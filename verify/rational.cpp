@@ -66,6 +66,52 @@ u128 gcd128(u128 a, u128 b) {
   return a;
 }
 
+std::uint64_t magnitude64(std::int64_t v) {
+  return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
+
+// Knuth's sum of two reduced fractions (TAOCP vol. 2, 4.5.1) in 64 bits: the gcds are taken of the denominators,
+// g = gcd(b, d), and of t = a (d / g) +- c (b / g) with g, instead of the products' gcd; the result
+// (t / g2) / ((b / g) (d / g2)), g2 = gcd(t, g), is reduced. False on a 64-bit overflow (the caller's 128-bit path
+// decides; nothing is written).
+bool knuth_sum(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t d, bool subtract, std::int64_t& num,
+               std::int64_t& den) {
+  const auto g = static_cast<std::int64_t>(gcd64(static_cast<std::uint64_t>(b), static_cast<std::uint64_t>(d)));
+  const std::int64_t b1 = b / g;
+  std::int64_t x = 0, y = 0, t = 0;
+  if (__builtin_mul_overflow(a, d / g, &x) || __builtin_mul_overflow(c, b1, &y)) return false;
+  if (subtract ? __builtin_sub_overflow(x, y, &t) : __builtin_add_overflow(x, y, &t)) return false;
+  if (t == std::numeric_limits<std::int64_t>::min()) return false;
+  if (t == 0) {
+    num = 0;
+    den = 1;
+    return true;
+  }
+  const auto g2 = g == 1 ? 1 : static_cast<std::int64_t>(gcd64(magnitude64(t), static_cast<std::uint64_t>(g)));
+  if (__builtin_mul_overflow(b1, d / g2, &den)) return false;
+  num = t / g2;
+  return true;
+}
+
+// Knuth's product (a / b) (c / d) of reduced fractions, b, d > 0: ((a / g1) (c / g2)) / ((b / g2) (d / g1)) with
+// g1 = gcd(a, d), g2 = gcd(c, b) is reduced. False on a 64-bit overflow.
+bool knuth_product(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t d, std::int64_t& num,
+                   std::int64_t& den) {
+  if (a == 0 || c == 0) {
+    num = 0;
+    den = 1;
+    return true;
+  }
+  const auto g1 = static_cast<std::int64_t>(gcd64(magnitude64(a), static_cast<std::uint64_t>(d)));
+  const auto g2 = static_cast<std::int64_t>(gcd64(magnitude64(c), static_cast<std::uint64_t>(b)));
+  std::int64_t n = 0, m = 0;
+  if (__builtin_mul_overflow(a / g1, c / g2, &n) || n == std::numeric_limits<std::int64_t>::min()) return false;
+  if (__builtin_mul_overflow(b / g2, d / g1, &m)) return false;
+  num = n;
+  den = m;
+  return true;
+}
+
 mp::cpp_int big_integer(i128 v) {
   const u128 m = magnitude(v);
   mp::cpp_int r = static_cast<std::uint64_t>(m >> 64);
@@ -193,8 +239,13 @@ Rational& Rational::assign_big(const Rational& other) {
 }
 
 // Inline operands: the exact result in 128 bits (each product of two 63-bit magnitudes is below 2^126).
-Rational& Rational::operator+=(const Rational& other) {
+Rational& Rational::add_general(const Rational& other) {
   if (RationalAccess::inline_pair(*this, other)) {
+    if (std::int64_t n = 0, d = 0; knuth_sum(num_, den_, other.num_, other.den_, false, n, d)) {
+      num_ = n;
+      den_ = d;
+      return *this;
+    }
     if (den_ == other.den_) {
       RationalAccess::set(*this, static_cast<i128>(num_) + other.num_, den_);
     } else {
@@ -206,8 +257,13 @@ Rational& Rational::operator+=(const Rational& other) {
   RationalAccess::set(*this, RationalAccess::big(*this) + RationalAccess::big(other));
   return *this;
 }
-Rational& Rational::operator-=(const Rational& other) {
+Rational& Rational::subtract_general(const Rational& other) {
   if (RationalAccess::inline_pair(*this, other)) {
+    if (std::int64_t n = 0, d = 0; knuth_sum(num_, den_, other.num_, other.den_, true, n, d)) {
+      num_ = n;
+      den_ = d;
+      return *this;
+    }
     if (den_ == other.den_) {
       RationalAccess::set(*this, static_cast<i128>(num_) - other.num_, den_);
     } else {
@@ -219,8 +275,13 @@ Rational& Rational::operator-=(const Rational& other) {
   RationalAccess::set(*this, RationalAccess::big(*this) - RationalAccess::big(other));
   return *this;
 }
-Rational& Rational::operator*=(const Rational& other) {
+Rational& Rational::multiply_general(const Rational& other) {
   if (RationalAccess::inline_pair(*this, other)) {
+    if (std::int64_t n = 0, d = 0; knuth_product(num_, den_, other.num_, other.den_, n, d)) {
+      num_ = n;
+      den_ = d;
+      return *this;
+    }
     RationalAccess::set(*this, static_cast<i128>(num_) * other.num_, static_cast<i128>(den_) * other.den_);
     return *this;
   }
@@ -230,6 +291,13 @@ Rational& Rational::operator*=(const Rational& other) {
 Rational& Rational::operator/=(const Rational& other) {
   if (other.is_zero()) throw DivisionByZero();
   if (RationalAccess::inline_pair(*this, other)) {
+    // Times the reciprocal (sign on the numerator): |c| <= 2^63 - 1, so the reciprocal is inline and reduced.
+    const std::int64_t rn = other.num_ < 0 ? -other.den_ : other.den_, rd = other.num_ < 0 ? -other.num_ : other.num_;
+    if (std::int64_t n = 0, d = 0; knuth_product(num_, den_, rn, rd, n, d)) {
+      num_ = n;
+      den_ = d;
+      return *this;
+    }
     RationalAccess::set(*this, static_cast<i128>(num_) * other.den_, static_cast<i128>(den_) * other.num_);
     return *this;
   }
@@ -246,13 +314,10 @@ Rational Rational::operator-() const {
   return r;
 }
 
-bool operator==(const Rational& a, const Rational& b) {
-  if (RationalAccess::inline_pair(a, b)) return a.num_ == b.num_ && a.den_ == b.den_;
+bool Rational::equal_general(const Rational& a, const Rational& b) {
   return RationalAccess::big(a) == RationalAccess::big(b);
 }
-std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
-  if (RationalAccess::inline_pair(a, b))
-    return static_cast<i128>(a.num_) * b.den_ <=> static_cast<i128>(b.num_) * a.den_;
+std::strong_ordering Rational::compare_general(const Rational& a, const Rational& b) {
   const int c = RationalAccess::big(a).compare(RationalAccess::big(b));
   return c < 0 ? std::strong_ordering::less : c > 0 ? std::strong_ordering::greater : std::strong_ordering::equal;
 }
@@ -260,14 +325,13 @@ std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
 bool Rational::big_is_zero() const {
   return impl_->value.is_zero();
 }
-std::size_t Rational::bits() const {
-  if (!impl_) {
-    const auto m = std::max(static_cast<std::uint64_t>(std::llabs(num_)), static_cast<std::uint64_t>(den_));
-    return num_ == 0 ? 0 : static_cast<std::size_t>(64 - __builtin_clzll(m));
-  }
+std::size_t Rational::big_bits() const {
   if (impl_->value.is_zero()) return 0;
   const mp::cpp_int n = mp::abs(mp::numerator(impl_->value)), d = mp::denominator(impl_->value);
   return static_cast<std::size_t>(mp::msb(n > d ? n : d)) + 1;
+}
+std::uint64_t Rational::small_gcd(std::uint64_t a, std::uint64_t b) {
+  return gcd64(a, b);
 }
 int Rational::big_sign() const {
   return impl_->value.sign();
@@ -313,11 +377,7 @@ std::string Rational::exact_string() const {
   return numerator() + "/" + denominator();
 }
 
-double Rational::to_double() const {
-  // Both operands exact in a double (at most 2^53): IEEE division rounds correctly, as Boost does.
-  constexpr std::int64_t kExact = std::int64_t{1} << 53;
-  if (!impl_ && num_ <= kExact && num_ >= -kExact && den_ <= kExact)
-    return static_cast<double>(num_) / static_cast<double>(den_);
+double Rational::to_double_general() const {
   return RationalAccess::big(*this).convert_to<double>();
 }
 

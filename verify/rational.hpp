@@ -54,9 +54,21 @@ class Rational {
     if (impl_) destroy(impl_);
   }
 
-  Rational& operator+=(const Rational& other);
-  Rational& operator-=(const Rational& other);
-  Rational& operator*=(const Rational& other);
+  // Inline fast paths where the result needs no gcd to be in lowest terms (an integer operand: (a + n b) / b and
+  // a n / b after one gcd of n and b are already reduced), each checked for 64-bit overflow; everything else, and every
+  // overflow, takes the general path (128-bit products, then Boost).
+  Rational& operator+=(const Rational& other) {
+    if (!impl_ && !other.impl_ && add_integer(other, false)) return *this;
+    return add_general(other);
+  }
+  Rational& operator-=(const Rational& other) {
+    if (!impl_ && !other.impl_ && add_integer(other, true)) return *this;
+    return subtract_general(other);
+  }
+  Rational& operator*=(const Rational& other) {
+    if (!impl_ && !other.impl_ && multiply_integer(other)) return *this;
+    return multiply_general(other);
+  }
   Rational& operator/=(const Rational& other);  // throws DivisionByZero
   friend Rational operator+(Rational a, const Rational& b) { return a += b; }
   friend Rational operator-(Rational a, const Rational& b) { return a -= b; }
@@ -64,13 +76,28 @@ class Rational {
   friend Rational operator/(Rational a, const Rational& b) { return a /= b; }
   Rational operator-() const;
 
-  friend bool operator==(const Rational& a, const Rational& b);
-  friend std::strong_ordering operator<=>(const Rational& a, const Rational& b);
+  // Inline operands: one form per value, so equality is equality of the pairs; the order by exact 128-bit products.
+  friend bool operator==(const Rational& a, const Rational& b) {
+    if (!a.impl_ && !b.impl_) return a.num_ == b.num_ && a.den_ == b.den_;
+    return equal_general(a, b);
+  }
+  friend std::strong_ordering operator<=>(const Rational& a, const Rational& b) {
+    if (!a.impl_ && !b.impl_) {
+      if (a.den_ == b.den_) return a.num_ <=> b.num_;
+      return static_cast<Wide>(a.num_) * b.den_ <=> static_cast<Wide>(b.num_) * a.den_;
+    }
+    return compare_general(a, b);
+  }
 
   bool is_zero() const { return impl_ ? big_is_zero() : num_ == 0; }
   int sign() const { return impl_ ? big_sign() : (num_ > 0) - (num_ < 0); }  // -1, 0, 1
   // The bit length of the larger of |numerator| and denominator (0 for zero): the number's size in memory.
-  std::size_t bits() const;
+  std::size_t bits() const {
+    if (impl_) return big_bits();
+    const std::uint64_t n = num_ < 0 ? 0 - static_cast<std::uint64_t>(num_) : static_cast<std::uint64_t>(num_);
+    const std::uint64_t m = n > static_cast<std::uint64_t>(den_) ? n : static_cast<std::uint64_t>(den_);
+    return num_ == 0 ? 0 : static_cast<std::size_t>(64 - __builtin_clzll(m));
+  }
   std::string numerator() const;    // carries the sign
   std::string denominator() const;  // > 0
   // True when the value has a finite decimal expansion (the reduced denominator has no prime factors but 2, 5).
@@ -80,8 +107,14 @@ class Rational {
   std::string to_string() const;
   // Exact only: the decimal when finite, else "numerator/denominator" ("10/3"); what machine-read output carries.
   std::string exact_string() const;
-  // The nearest double (exact conversion, correctly rounded by Boost).
-  double to_double() const;
+  // The nearest double (exact conversion, correctly rounded by Boost; inline where both parts are exact doubles,
+  // at most 2^53: IEEE division rounds correctly).
+  double to_double() const {
+    constexpr std::int64_t kExact = std::int64_t{1} << 53;
+    if (!impl_ && num_ <= kExact && num_ >= -kExact && den_ <= kExact)
+      return static_cast<double>(num_) / static_cast<double>(den_);
+    return to_double_general();
+  }
 
  private:
   struct Impl;
@@ -90,6 +123,57 @@ class Rational {
   Rational& assign_big(const Rational& other);  // either is big
   bool big_is_zero() const;
   int big_sign() const;
+  std::size_t big_bits() const;
+  double to_double_general() const;
+  __extension__ typedef __int128 Wide;  // GCC and Clang: exact products of two 63-bit numbers
+  Rational& add_general(const Rational& other);
+  Rational& subtract_general(const Rational& other);
+  Rational& multiply_general(const Rational& other);
+  static bool equal_general(const Rational& a, const Rational& b);
+  static std::strong_ordering compare_general(const Rational& a, const Rational& b);
+  // this +- other with one of them an integer (both inline), when it fits in 63 bits: the result is in lowest terms
+  // without a gcd (gcd(a + n b, b) = gcd(a, b) = 1). False (nothing changed): the general path decides.
+  bool add_integer(const Rational& other, bool subtract) {
+    std::int64_t n = 0, r = 0;
+    if (other.den_ == 1) {  // a / b +- c
+      if (__builtin_mul_overflow(other.num_, den_, &n)) return false;
+      if (subtract ? __builtin_sub_overflow(num_, n, &r) : __builtin_add_overflow(num_, n, &r)) return false;
+      if (r == kMinInt) return false;  // the inline form holds |numerator| <= 2^63 - 1
+      num_ = r;
+      return true;
+    }
+    if (den_ != 1) return false;
+    // a +- c / d = (a d +- c) / d
+    if (__builtin_mul_overflow(num_, other.den_, &n)) return false;
+    if (subtract ? __builtin_sub_overflow(n, other.num_, &r) : __builtin_add_overflow(n, other.num_, &r)) return false;
+    if (r == kMinInt) return false;
+    num_ = r;
+    den_ = other.den_;
+    return true;
+  }
+  // this * other with one of them an integer n (both inline): a n / b in lowest terms after dividing n and b by
+  // their gcd (gcd(a, b) = 1); false when a product would overflow.
+  bool multiply_integer(const Rational& other) {
+    if (den_ != 1 && other.den_ != 1) return false;
+    const std::int64_t n = den_ == 1 ? num_ : other.num_;  // the integer
+    const Rational& f = den_ == 1 ? other : *this;         // the other factor, a / b
+    std::int64_t a = f.num_, b = f.den_, m = n;
+    if (b != 1) {
+      const std::uint64_t g = small_gcd(m < 0 ? 0 - static_cast<std::uint64_t>(m) : static_cast<std::uint64_t>(m),
+                                        static_cast<std::uint64_t>(b));
+      if (g > 1) {
+        m /= static_cast<std::int64_t>(g);
+        b /= static_cast<std::int64_t>(g);
+      }
+    }
+    std::int64_t r = 0;
+    if (__builtin_mul_overflow(a, m, &r) || r == kMinInt) return false;
+    num_ = r;
+    den_ = b;
+    return true;
+  }
+  static std::uint64_t small_gcd(std::uint64_t a, std::uint64_t b);  // gcd(0, b) = b
+  static constexpr std::int64_t kMinInt = -0x7fffffffffffffffLL - 1;
   // The inline form (impl_ null): num_ / den_, den_ > 0, coprime, |num_| and den_ at most 2^63 - 1. Else impl_
   // (owned, allocated by clone() or RationalAccess) holds the value.
   std::int64_t num_ = 0;

@@ -2,6 +2,7 @@ auvplan_add_test_executable(verify_tests
   plan_file_test.cpp
   planner_property_test.cpp
   rational_test.cpp
+  rational_fast_path_test.cpp
   smt_certificate_test.cpp
   smt_deadlock_test.cpp
   smt_invariants_test.cpp

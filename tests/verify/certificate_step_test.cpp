@@ -57,6 +57,7 @@ constexpr const char* kCoverageProblem = R"((define (problem cover) (:domain cov
 
 struct Agreement {
   std::size_t states = 0, applied = 0, not_applicable = 0, fallbacks = 0, mismatches = 0;
+  std::size_t metrics_direct = 0;  // states whose metric metric_direct() read (the same value as metric())
 };
 
 // Breadth first from the initial state with the validator's successor, up to `limit` states.
@@ -84,6 +85,7 @@ Agreement compare_with_validator(const std::string& domain_text, const std::stri
   std::deque<verify::State> open{initial};
   verify::StateView view, next_view;
   verify::StateStore store;
+  verify::CompactState scratch;
   while (!open.empty() && r.states < limit) {
     const verify::State s = std::move(open.front());
     open.pop_front();
@@ -96,10 +98,19 @@ Agreement compare_with_validator(const std::string& domain_text, const std::stri
     if (problem.metric) {
       const std::optional<verify::Rational> metric = steps.metric(view);
       if (!metric || *metric != ev.value(problem.metric->expression, {}, s)) ++r.mismatches;
+      bool handled = false;
+      const std::optional<verify::Rational> direct = steps.metric_direct(store[store.size() - 1], handled);
+      if (handled) {
+        ++r.metrics_direct;
+        if (direct != metric) ++r.mismatches;
+      }
     }
     for (std::size_t k = 0; k < candidates.size(); ++k) {
+      // Into a fresh state and into the scratch state of every step before (as the checker does): the same state.
       verify::CompactState next;
       const verify::StepOutcome outcome = steps.apply(k, view, next);
+      if (steps.apply(k, view, scratch) != outcome || (outcome == verify::StepOutcome::Applied && scratch != next))
+        ++r.mismatches;
       const std::optional<verify::State> exact = verify::successor(ev, *candidates[k].first, candidates[k].second, s);
       if (outcome == verify::StepOutcome::Applied) {
         ++r.applied;
@@ -126,6 +137,60 @@ TEST_CASE("compiled steps agree with the validator on every construct, and leave
   CHECK(r.not_applicable > 100);
   // div at v = 1, clash with different values, readw with w undefined: each occurs in the first 400 states.
   CHECK(r.fallbacks > 10);
+  CHECK(r.metrics_direct == 400);  // the metric (total-cost) is one fluent: read directly, the same value
+}
+
+// The successor's merge of atoms and fluents (certificate_step.cpp): an atom both deleted and added (true after the
+// step, deletes first), one added that is already true or twice, one deleted that is false, a fluent assigned that
+// the state does not have yet (u, undefined in the initial state), below and above the state's other fluents.
+TEST_CASE("compiled steps merge deletes, adds and new fluents as the validator does") {
+  const std::string domain = R"((define (domain merge) (:requirements :strips :typing :fluents)
+  (:types c)
+  (:predicates (on ?x - c) (seen ?x - c) (free))
+  (:functions (a0) (v ?x - c) (u) (z9) (total-cost))
+  (:action mark :parameters (?x ?y - c)
+    :precondition (on ?x)
+    :effect (and (not (on ?x)) (on ?x) (seen ?x) (seen ?x) (not (seen ?y)) (not (free)) (assign (u) (v ?x))
+                 (increase (v ?y) 1) (increase (total-cost) 1)))
+  (:action spread :parameters (?x - c)
+    :precondition (and (seen ?x) (< (v ?x) 3))
+    :effect (and (on ?x) (free) (not (free)) (assign (a0) (v ?x)) (assign (z9) (+ (v ?x) 0.5))
+                 (increase (total-cost) 2)))))";
+  const std::string problem = R"((define (problem m) (:domain merge) (:objects p q r - c)
+  (:init (on p) (free) (= (v p) 0) (= (v q) 1.25) (= (v r) 2) (= (total-cost) 0))
+  (:goal (and (seen r) (> (u) 2)))
+  (:metric minimize (total-cost))))";
+  const Agreement r = compare_with_validator(domain, problem, 300);
+  MESSAGE("states " << r.states << ", applied " << r.applied);
+  CHECK(r.states > 50);
+  CHECK(r.mismatches == 0);
+  CHECK(r.fallbacks == 0);
+  CHECK(r.applied > 200);
+  CHECK(r.metrics_direct == r.states);
+}
+
+TEST_CASE("the metric read directly: one fluent, undefined, or left to metric()") {
+  const std::string domain = R"((define (domain d) (:requirements :strips :fluents) (:predicates (done))
+  (:functions (cost) (x))
+  (:action go :parameters () :precondition (not (done)) :effect (and (done) (increase (x) 1)))))";
+  auto metric_of = [&](const std::string& metric, const std::string& init, bool& handled) {
+    const model::Domain dom = model::read_domain(domain);
+    const model::Problem prob = model::read_problem(
+        "(define (problem p) (:domain d) (:init " + init + ") (:goal (done)) (:metric minimize " + metric + "))", dom);
+    const verify::Evaluator ev(dom, prob);
+    const verify::State initial = verify::initial_state(dom, prob);
+    verify::StateInterner interner(initial.statics);
+    const verify::CompiledSteps steps(dom, prob, ev, {}, initial, interner);
+    const verify::CompactState c = interner.compact(initial);
+    return steps.metric_direct(c.ref(), handled);
+  };
+  bool handled = false;
+  CHECK(metric_of("(x)", "(= (x) 2.5) (= (cost) 1)", handled) == verify::Rational(model::Number::parse("2.5")));
+  CHECK(handled);
+  CHECK(!metric_of("(x)", "(= (cost) 1)", handled).has_value());  // x undefined: the fallback, as metric()
+  CHECK(handled);
+  CHECK(!metric_of("(+ (x) 1)", "(= (x) 2)", handled).has_value());  // an expression: metric() decides
+  CHECK(!handled);
 }
 
 TEST_CASE("compiled steps agree with the validator on a road grid") {
