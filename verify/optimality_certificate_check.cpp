@@ -349,12 +349,12 @@ class Checker {
     for (std::size_t k = 0; k < c.fluents.size(); ++k) {
       const int r = role(c.fluents[k]);
       if (r == 0) continue;
-      h = hash_combine(h, c.fluents[k]);
-      g = hash_combine(g, c.fluents[k]);
       // Equal rationals have equal doubles (the same bits: one canonical form, one correctly rounded double).
+      // The fluent's id is mixed into its value: one combining step per fluent and hash.
       const std::uint64_t v = !c.values[k] ? 1 : std::bit_cast<std::uint64_t>(c.approx[k]);
-      h = hash_combine(h, v);
-      g = hash_combine(g, !c.values[k] ? 1 : r != 1 ? 2 : v);
+      const std::uint64_t id = (std::uint64_t{c.fluents[k]} + 1) * 0x9e3779b97f4a7c15ULL;
+      h = hash_combine(h, id ^ v);
+      g = hash_combine(g, id ^ (!c.values[k] ? 1 : r != 1 ? 2 : v));
     }
     exact = h;
     group = g;
