@@ -294,6 +294,11 @@ class Checker {
 
   // The metric in minimisation form of a compiled successor; nullopt where the validator must decide.
   std::optional<Rational> compiled_metric(const CompactState& next) {
+    bool handled = false;
+    if (std::optional<Rational> v = steps_->metric_direct(next.ref(), handled); handled) {
+      if (v && !costs_.minimize) v = -*v;
+      return v;
+    }
     next_view_.load(next.ref(), interner_.atom_count(), interner_.fluent_count(), false);
     std::optional<Rational> v = steps_->metric(next_view_);
     next_view_.unload();
@@ -335,18 +340,21 @@ class Checker {
   // In one pass, the hash of the search state (cost functions left out) and, in `group`, of what dominance needs
   // equal (the same as before session 8's single pass: the ordered functions' values read as 2).
   void hashes(const CompactStateRef& c, std::uint64_t& exact, std::uint64_t& group) {
+    // The atoms two at a time (ids are 32 bits): half the combining steps.
     std::uint64_t h = 0;
-    for (std::uint32_t a : c.atoms) h = hash_combine(h, a);
+    std::size_t n = 0;
+    for (; n + 1 < c.atoms.size(); n += 2) h = hash_combine(h, std::uint64_t{c.atoms[n]} << 32 | c.atoms[n + 1]);
+    if (n < c.atoms.size()) h = hash_combine(h, c.atoms[n]);
     std::uint64_t g = h;
     for (std::size_t k = 0; k < c.fluents.size(); ++k) {
       const int r = role(c.fluents[k]);
       if (r == 0) continue;
-      h = hash_combine(h, c.fluents[k]);
-      g = hash_combine(g, c.fluents[k]);
       // Equal rationals have equal doubles (the same bits: one canonical form, one correctly rounded double).
+      // The fluent's id is mixed into its value: one combining step per fluent and hash.
       const std::uint64_t v = !c.values[k] ? 1 : std::bit_cast<std::uint64_t>(c.approx[k]);
-      h = hash_combine(h, v);
-      g = hash_combine(g, !c.values[k] ? 1 : r != 1 ? 2 : v);
+      const std::uint64_t id = (std::uint64_t{c.fluents[k]} + 1) * 0x9e3779b97f4a7c15ULL;
+      h = hash_combine(h, id ^ v);
+      g = hash_combine(g, id ^ (!c.values[k] ? 1 : r != 1 ? 2 : v));
     }
     exact = h;
     group = g;
