@@ -56,13 +56,14 @@ TEST_CASE("integer operands: no gcd, lowest terms kept, overflow to the big form
   CHECK(form(Rational(-3) * Rational::fraction("5", "6")) == "-5/2");
   CHECK(form(Rational(0) * Rational::fraction("7", "3")) == "0/1");
   CHECK(form(Rational::fraction("7", "3") * Rational(0)) == "0/1");
-  // Aliasing: x op= x.
+  // Aliasing: x op= x (through a reference: clang warns of a literal self-assignment).
   Rational x(9);
-  x += x;
+  const Rational& same = x;
+  x += same;
   CHECK(form(x) == "18/1");
-  x *= x;
+  x *= same;
   CHECK(form(x) == "324/1");
-  x -= x;
+  x -= same;
   CHECK(form(x) == "0/1");
 
   // Overflows: the general path gives the exact value (big), and coming back it is inline again.
