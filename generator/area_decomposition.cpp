@@ -152,6 +152,35 @@ bool legs_clear_near(const Cell& cell, double spacing_m, const Obstacles& obstac
   return true;
 }
 
+// What a sweep whose lines cross grown no-go zones pays for them beyond its legs' length (cell_cost counts a crossing
+// line whole, about the detour between its split stretches): the cell planner splits such a line before each zone
+// (split_at_zones) and images what the split leaves beside the zone with headland passes, estimated here as two
+// passes as long as the zone is wide across the legs, each with a turn at both ends. 0 when no line crosses a zone.
+double zone_crossings_m(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles) {
+  const int n = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
+  const double step = cell.width_m() / n;
+  const Point2 u = cell.along(), v = cell.across();
+  double total = 0.0;
+  for (const SurveyArea& zone : obstacles.zones) {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
+    for (const Point2& p : zone.outline) {
+      t_lo = std::min(t_lo, dot(p, v));
+      t_hi = std::max(t_hi, dot(p, v));
+      s_lo = std::min(s_lo, dot(p, u));
+      s_hi = std::max(s_hi, dot(p, u));
+    }
+    bool crossed = false;
+    for (int i = 0; i < n && !crossed; ++i) {
+      const double t = cell.t_min() + (i + 0.5) * step;
+      if (t <= t_lo || t >= t_hi) continue;
+      const auto [on_lo, on_hi] = cell.leg_span(t, 0.0);
+      crossed = on_lo < s_hi && on_hi > s_lo;
+    }
+    if (crossed) total += 2.0 * (t_hi - t_lo + 2.0 * std::numbers::pi * turn_radius_m);
+  }
+  return total;
+}
+
 // A rough length of the moves between cells: visited nearest first by their centroids, from the first.
 double between_cells_m(const std::vector<Cell>& cells) {
   std::vector<Point2> left;
@@ -442,7 +471,7 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     Decomposition d;
     // And one sweep per piece in this heading: its cells spanned as one (spanning_cell), the legs running over its
     // holes, as the bounding rectangle's do but clipped to the piece (lines that cross a no-go zone are short).
-    Decomposition sweep;
+    Decomposition sweep, split;
     for (const SurveyArea& piece : region) {
       const std::vector<Cell> parts = decompose(piece, h);
       for (const Cell& c : parts) {
@@ -453,6 +482,13 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
       }
       std::optional<Cell> one =
           parts.size() == 1 ? std::optional<Cell>(parts.front()) : spanning_cell(parts, piece.outline);
+      if (!one || split.short_cells < 0 || obstacles.zones.empty()) {
+        split.short_cells = -1;
+      } else {
+        const double crossings = zone_crossings_m(*one, spacing_m, turn_radius_m, obstacles);
+        split.cells.push_back(*one);
+        split.track_m += cell_cost(*one, spacing_m, turn_radius_m).track_m + crossings;
+      }
       if (!one || sweep.short_cells < 0 || (parts.size() > 1 && !legs_clear_near(*one, spacing_m, obstacles))) {
         sweep.short_cells = -1;  // no sweep of this piece: not a candidate
         continue;
@@ -464,6 +500,13 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     }
     d.track_m += between_cells_m(d.cells);
     if (better(d, best)) best = std::move(d);
+    // A sweep whose lines run across the zones (split there, the corners beside them imaged by headland passes)
+    // when that costs less than the best so far, whatever its short cells: cells that go round a small zone cost
+    // a turn and a move per cell, more than the passes that image beside it.
+    if (split.short_cells >= 0 && split.track_m > 0.0) {
+      split.track_m += between_cells_m(split.cells);
+      if (split.track_m < best.track_m - 1e-6) best = std::move(split);
+    }
     if (sweep.short_cells >= 0) {
       sweep.track_m += between_cells_m(sweep.cells);
       if (better(sweep, best)) best = std::move(sweep);

@@ -55,9 +55,16 @@ std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Re
 // before the zone (so the turn after it is clear) and kept if a metre long at least; their order is the leg's
 // direction. `runs` (the legs run on as far as they may go, the same lines) is split with them: a cut end does not
 // run on.
-void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho) {
+// `line_of`, if given, gets for each output leg the index of the input leg (its line) it was split from.
+void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho,
+                    std::vector<int>* line_of = nullptr) {
+  if (line_of != nullptr) {
+    line_of->clear();
+    for (std::size_t i = 0; i < legs.size(); ++i) line_of->push_back(static_cast<int>(i));
+  }
   if (zones.empty()) return;
   std::vector<CellLeg> out, out_runs;
+  std::vector<int> out_lines;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const CellLeg& leg = legs[i];
     const double length = leg.length_m();
@@ -78,6 +85,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
     if (open) clear.emplace_back(from, length);
     if (!crossed) {
       out.push_back(leg);
+      out_lines.push_back(static_cast<int>(i));
       if (runs != nullptr) out_runs.push_back((*runs)[i]);
       continue;
     }
@@ -86,6 +94,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
       const double hi = clear[c].second - (c + 1 == clear.size() && clear[c].second == length ? 0.0 : rho);
       if (hi - lo < 1.0) continue;
       out.push_back({at(lo), at(hi)});
+      out_lines.push_back(static_cast<int>(i));
       if (runs != nullptr) {
         out_runs.push_back({lo == 0.0 ? (*runs)[i].a : at(lo), hi == length ? (*runs)[i].b : at(hi)});
       }
@@ -93,6 +102,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
   }
   legs = std::move(out);
   if (runs != nullptr) *runs = std::move(out_runs);
+  if (line_of != nullptr) *line_of = std::move(out_lines);
 }
 
 struct Flight {
@@ -107,12 +117,16 @@ double leg_growth_m(const Mission& m, double length_m) {
 }
 
 // Flies the legs from `f` in the problem's rounded numbers: the width credited, or -1 when the guard or the cap fails.
-double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes) {
+// With `line_of` (split_at_zones), the stretches of one split line credit its width once, by their narrowest band:
+// each images only its part of the line's strip.
+double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes,
+           const std::vector<int>* line_of = nullptr) {
   const int d = m.parameters.decimals;
   const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
   const double cap = uncertainty_cap(m.navigation, d);
-  double width = 0.0;
-  for (const CellLeg& leg : legs) {
+  double width = 0.0, line_band = 0.0;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const CellLeg& leg = legs[i];
     const double leg_growth = round_up(leg_growth_m(m, leg.length_m()), d);
     const double heading = std::atan2(leg.b.y_m - leg.a.y_m, leg.b.x_m - leg.a.x_m);
     const Pose2 arrive{leg.a.x_m, leg.a.y_m, heading};
@@ -123,7 +137,15 @@ double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool a
       ++f.fixes;
     }
     if (!(swath > next + leg_growth) || next + leg_growth > cap) return -1.0;
-    width += swath - (next + leg_growth);
+    const double band = swath - (next + leg_growth);
+    const bool same_line = line_of != nullptr && i > 0 && (*line_of)[i] == (*line_of)[i - 1];
+    if (same_line) {
+      width -= line_band;
+      line_band = std::min(line_band, band);
+    } else {
+      line_band = band;
+    }
+    width += line_band;
     f.u = next + leg_growth;
     f.pose = Pose2{leg.b.x_m, leg.b.y_m, heading};
   }
@@ -286,8 +308,9 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
         std::vector<CellLeg> tried = ordered_legs(cell, n, at, obstacles, rho);
-        split_at_zones(tried, nullptr, zones, rho);
-        const double width = fly(tried, trial, m, fixes);
+        std::vector<int> lines;
+        split_at_zones(tried, nullptr, zones, rho, &lines);
+        const double width = fly(tried, trial, m, fixes, &lines);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
