@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "generator/geometry.hpp"
+
 namespace auvplan::generator {
 namespace {
 
@@ -37,13 +39,25 @@ bool NoGoCheck::inside(Point2 p) const {
   return false;
 }
 
+bool NoGoCheck::near(Point2 p, double margin_m) const {
+  if (inside(p)) return true;
+  for (const SurveyArea& z : zones_) {
+    if (distance_to_polygon_m(z.outline, p) < margin_m) return true;
+    for (const Polygon2& h : z.holes) {
+      if (distance_to_polygon_m(h, p) < margin_m) return true;
+    }
+  }
+  return false;
+}
+
 bool NoGoCheck::enters(const DubinsPath& path, double step_m) const {
   if (zones_.empty()) return false;
   const double length = path.length_m();
   const int n = static_cast<int>(std::ceil(length / step_m));
+  const double margin = length / std::max(n, 1) / 2.0 + 1e-6;
   for (int i = 0; i <= n; ++i) {
     const Pose2 p = path.at(length * i / std::max(n, 1));
-    if (inside({p.x_m, p.y_m})) return true;
+    if (near({p.x_m, p.y_m}, margin)) return true;
   }
   return false;
 }
@@ -54,7 +68,7 @@ bool NoGoCheck::enters(const GpsTransit& transit, double turn_radius_m, double s
   const int n = static_cast<int>(std::ceil(loop / step_m));
   for (int i = 0; transit.loops > 0 && i <= n; ++i) {
     const Pose2 p = advance(transit.dubins.start, transit.loop_turn, turn_radius_m, loop * i / n);
-    if (inside({p.x_m, p.y_m})) return true;
+    if (near({p.x_m, p.y_m}, loop / n / 2.0 + 1e-6)) return true;
   }
   return enters(transit.dubins, step_m);
 }

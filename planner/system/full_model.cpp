@@ -572,7 +572,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
   };
 
   // Whether a leg from a to b, run on by run_a before a and run_b beyond b, comes into a grown no-go zone (sampled
-  // every metre, as the certificate's check).
+  // every metre, as the certificate's check; a sample within half that of a zone counts, NoGoCheck::enters).
   const auto enters = [&zones](Point2 a, Point2 b, double run_a, double run_b) {
     if (zones.empty()) return false;
     const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -582,7 +582,7 @@ Realisation realise_cells(const Mission& m, const SurveyLayout& base, const Miss
     const int n = static_cast<int>(std::ceil(total));
     for (int i = 0; i <= n; ++i) {
       const double s = -run_a + total * static_cast<double>(i) / static_cast<double>(std::max(n, 1));
-      if (zones.inside({a.x_m + s * u.x_m, a.y_m + s * u.y_m})) return true;
+      if (zones.near({a.x_m + s * u.x_m, a.y_m + s * u.y_m}, total / std::max(n, 1) / 2.0 + 1e-6)) return true;
     }
     return false;
   };
