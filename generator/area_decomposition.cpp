@@ -385,18 +385,22 @@ double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacle
 
 // cell_legs, and whether every leg spans its strip of the cell (false when a leg stops short of it before an
 // obstacle: the strip beside and before the obstacle is then not imaged by it).
-std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
-                             bool* spans_strips) {
+std::vector<CellLeg> legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                             const Region& obstacles, double stand_off_m, bool* spans_strips) {
   std::vector<CellLeg> legs;
-  const double spacing = cell.width_m() / n;
   const Point2 u = cell.along();
   if (spans_strips != nullptr) *spans_strips = true;
-  for (int i = 0; i < n; ++i) {
-    const double t = cell.t_min() + (i + 0.5) * spacing;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const double t = lines[i];
+    // Its strip: from midway to the line below to midway to the line above (the cell's edges beyond the first and
+    // the last), taken symmetric by its wider half.
+    const double lower = i == 0 ? cell.t_min() : (lines[i - 1] + t) / 2.0;
+    const double upper = i + 1 == lines.size() ? cell.t_max() : (t + lines[i + 1]) / 2.0;
+    const double half = std::max(t - lower, upper - t);
     // From the cell's own interval on the leg's line out to where the strip needs it, then the extension: both
     // stop before an obstacle (the strip's far corner may lie beside a no-go zone the line itself runs into).
     const auto [on_lo, on_hi] = cell.leg_span(t, 0.0);
-    const auto [s_lo, s_hi] = cell.leg_span(t, spacing / 2.0);
+    const auto [s_lo, s_hi] = cell.leg_span(t, half);
     const Point2 a = cell.point(on_lo, t), b = cell.point(on_hi, t);
     // A leg ends stand_off_m before an obstacle (pulled back into the cell if need be), so the turn after it is
     // clear.
@@ -424,7 +428,69 @@ std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const 
   return legs;
 }
 
+std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
+                             bool* spans_strips) {
+  return legs_on(cell, equidistant_lines(cell, n), extension_m, obstacles, stand_off_m, spans_strips);
+}
+
 }  // namespace
+
+std::vector<double> equidistant_lines(const Cell& cell, int n) {
+  std::vector<double> lines;
+  for (int i = 0; i < n; ++i) lines.push_back(cell.t_min() + (i + 0.5) * cell.width_m() / n);
+  return lines;
+}
+
+std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                                  const Region& obstacles, double stand_off_m, bool* spans_strips) {
+  return legs_on(cell, lines, extension_m, obstacles, stand_off_m, spans_strips);
+}
+
+std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_gap_m, const Obstacles& obstacles,
+                                                   int max_lines) {
+  // The across positions a line may not take: each zone's across range and a metre, where the zone lies along
+  // the cell (between the least and the most along of the cell's outline).
+  const Point2 u = cell.along(), v = cell.across();
+  double cell_lo = std::numeric_limits<double>::infinity(), cell_hi = -cell_lo;
+  for (const Point2& p : cell.outline) {
+    cell_lo = std::min(cell_lo, dot(p, u));
+    cell_hi = std::max(cell_hi, dot(p, u));
+  }
+  std::vector<std::pair<double, double>> forbidden;
+  for (const SurveyArea& zone : obstacles.zones) {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
+    for (const Point2& p : zone.outline) {
+      t_lo = std::min(t_lo, dot(p, v));
+      t_hi = std::max(t_hi, dot(p, v));
+      s_lo = std::min(s_lo, dot(p, u));
+      s_hi = std::max(s_hi, dot(p, u));
+    }
+    if (s_hi < cell_lo || s_lo > cell_hi) continue;
+    forbidden.emplace_back(t_lo - 1.0, t_hi + 1.0);
+  }
+  // Greedy from the lowest edge: each line as far as the gap allows, moved down below a zone it would cross.
+  std::vector<double> lines;
+  double t = cell.t_min() + max_gap_m / 2.0;
+  for (int k = 0; k < max_lines; ++k) {
+    const double floor = lines.empty() ? cell.t_min() : lines.back();
+    t = std::min(t, cell.t_max() - kEps);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const auto& [lo, hi] : forbidden) {
+        if (t > lo && t < hi) {
+          t = lo;
+          moved = true;
+        }
+      }
+    }
+    if (t <= floor + 1e-3) return std::nullopt;  // a zone too wide for the gap: no line between it and the last
+    lines.push_back(t);
+    if (t + max_gap_m / 2.0 >= cell.t_max() - 1e-9) return lines;
+    t += max_gap_m;
+    if (t + max_gap_m / 2.0 > cell.t_max()) t = cell.t_max() - max_gap_m / 2.0;  // above the last: not past the edge
+  }
+  return std::nullopt;
+}
 
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
                                double stand_off_m) {

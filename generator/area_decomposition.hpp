@@ -5,6 +5,7 @@
 // decomposition computed here: the region is cut into trapezoids between the across-positions of its vertices,
 // and a trapezoid is joined to the one next to it across the legs when each is the other's only neighbour there,
 // so every line along the legs meets a cell in one interval (the cell is monotone across the legs).
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -68,6 +69,14 @@ struct CellLeg {
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
                                double stand_off_m);
 
+// The across positions of n equidistant lines (width / n apart, half that from the cell's edges): cell_legs' lines.
+std::vector<double> equidistant_lines(const Cell& cell, int n);
+// cell_legs on the given lines (increasing across), each spanning its share of the cell (midway to the next lines,
+// the cell's edge beyond the first and the last); spans_strips, if given, says whether every leg, stopped before
+// the obstacles, spans its share and crosses none.
+std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                                  const Region& obstacles, double stand_off_m, bool* spans_strips = nullptr);
+
 // The no-go zones a cell's legs stop before (grown by their clearance) and how far before them (cell_legs).
 struct Obstacles {
   Region zones;
@@ -87,6 +96,14 @@ CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, con
 // Whether n legs over the cell (cell_legs, stopped before the obstacles) span their strips and cross no obstacle
 // (a spanning cell's lines may cross one between its parts).
 bool legs_span_strips(const Cell& cell, int n, const Obstacles& obstacles);
+
+// Lines across the cell that pass beside the zones instead of crossing them: at most max_gap_m apart and half that
+// from the cell's edges, none within a metre of a zone's across range where the zone lies along the cell; placed
+// greedily from the lower edge, each as far up as the gap allows and moved down below a zone it would meet. Nullopt
+// when a zone leaves no room (it is wider than the gap allows) or more than max_lines are needed. The legs beside
+// a zone then image the strip around it, and no line is split there.
+std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_gap_m, const Obstacles& obstacles,
+                                                   int max_lines);
 
 struct Decomposition {
   std::vector<Cell> cells;

@@ -20,6 +20,7 @@ namespace {
 
 constexpr int kMaxLegsPerCell = 400;
 constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
+constexpr int kMoreLinesBesideZones = 2;  // lines beyond the least, allowed to pass beside the zones
 constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
 constexpr double kSplitStepM = 0.5;       // a leg's line is sampled this often for the zones it crosses
 
@@ -30,10 +31,10 @@ double distance(Point2 a, Point2 b) {
 // The cell's legs in flying order from `from`: the nearest side first, each leg entered at the end that the
 // alternating lawnmower reaches; with each, how far it may run on at either end before a no-go zone (`runs`, in the
 // same order and direction).
-std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Region& obstacles, double stand_off_m,
-                                  std::vector<CellLeg>* runs = nullptr) {
-  std::vector<CellLeg> legs = cell_legs(cell, n, 0.0, obstacles, stand_off_m);
-  std::vector<CellLeg> far = runs != nullptr ? cell_legs(cell, n, kUnlimitedRunM, obstacles, stand_off_m) : legs;
+std::vector<CellLeg> ordered_legs(const Cell& cell, const std::vector<double>& lines, Point2 from,
+                                  const Region& obstacles, double stand_off_m, std::vector<CellLeg>* runs = nullptr) {
+  std::vector<CellLeg> legs = cell_legs_on(cell, lines, 0.0, obstacles, stand_off_m);
+  std::vector<CellLeg> far = runs != nullptr ? cell_legs_on(cell, lines, kUnlimitedRunM, obstacles, stand_off_m) : legs;
   if (std::min(distance(from, legs.back().a), distance(from, legs.back().b)) <
       std::min(distance(from, legs.front().a), distance(from, legs.front().b))) {
     std::reverse(legs.begin(), legs.end());
@@ -120,7 +121,8 @@ double leg_growth_m(const Mission& m, double length_m) {
 // With `line_of` (split_at_zones), the stretches of one split line credit its width once, by their narrowest band:
 // each images only its part of the line's strip.
 double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes,
-           const std::vector<int>* line_of = nullptr) {
+           const std::vector<int>* line_of = nullptr, std::vector<double>* bands = nullptr) {
+  if (bands != nullptr) bands->clear();
   const int d = m.parameters.decimals;
   const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
   const double cap = uncertainty_cap(m.navigation, d);
@@ -138,6 +140,7 @@ double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool a
     }
     if (!(swath > next + leg_growth) || next + leg_growth > cap) return -1.0;
     const double band = swath - (next + leg_growth);
+    if (bands != nullptr) bands->push_back(band);
     const bool same_line = line_of != nullptr && i > 0 && (*line_of)[i] == (*line_of)[i - 1];
     if (same_line) {
       width -= line_band;
@@ -169,10 +172,18 @@ std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
   return order;
 }
 
-// The strip each cell leg images in the cell's own split: its width / n across, over the leg's length.
+// The strip each cell leg images in the cell's own split: its share across (from midway to the line below to midway
+// to the line above, the cell's edges beyond the first and the last: width / n for equidistant lines), over the
+// leg's length.
 std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
   std::vector<Polygon2> strips;
   for (const LayoutCell& c : layout.cells) {
+    const Point2 v{-std::sin(c.heading_rad), std::cos(c.heading_rad)};
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (const Point2& p : c.outline) {
+      t_min = std::min(t_min, p.x_m * v.x_m + p.y_m * v.y_m);
+      t_max = std::max(t_max, p.x_m * v.x_m + p.y_m * v.y_m);
+    }
     // Its lines: the legs split at a zone (split_at_zones) share one.
     std::vector<double> lines;
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
@@ -180,10 +191,20 @@ std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
       if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
         lines.push_back(t);
     }
+    std::sort(lines.begin(), lines.end());
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
       const Leg& leg = layout.legs[k];
-      strips.push_back(swath_rectangle(layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position,
-                                       c.width_m / (2.0 * static_cast<double>(lines.size()))));
+      const double t = leg.across_m;
+      const auto i = static_cast<std::size_t>(
+          std::min_element(lines.begin(), lines.end(),
+                           [t](double x, double y) { return std::abs(x - t) < std::abs(y - t); }) -
+          lines.begin());
+      const double lower = i == 0 ? t_min : (lines[i - 1] + lines[i]) / 2.0;
+      const double upper = i + 1 == lines.size() ? t_max : (lines[i] + lines[i + 1]) / 2.0;
+      const double shift = (lower + upper) / 2.0 - t;
+      const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+      strips.push_back(swath_rectangle({a.x_m + shift * v.x_m, a.y_m + shift * v.y_m},
+                                       {b.x_m + shift * v.x_m, b.y_m + shift * v.y_m}, (upper - lower) / 2.0));
     }
   }
   return strips;
@@ -270,6 +291,51 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
   }
 }
 
+// Lines beside the zones (zone_free_lines) for a cell whose equidistant lines cross one: the gap is the narrowest
+// band of the least covering equidistant legs, narrowed step by step until the lines, flown from `f`, credit every
+// gap (each band covers half of the gaps on either side of its line, the first and last band the cell's edges) and
+// span their strips without crossing a zone; at most kMoreLinesBesideZones lines more than the equidistant. Empty
+// when no gap gives such lines.
+std::vector<double> lines_beside_zones(const Cell& cell, int equidistant, const Flight& f, Point2 at, const Mission& m,
+                                       bool fixes, const Region& obstacles, const NoGoCheck& zones) {
+  if (zones.empty()) return {};
+  const double rho = m.vehicle.min_turn_radius_m;
+  const double unit = 2.0 * std::pow(10.0, -m.parameters.decimals);  // the full model packs a unit narrower
+  std::vector<double> bands;
+  Flight trial = f;
+  std::vector<CellLeg> legs = ordered_legs(cell, equidistant_lines(cell, equidistant), at, obstacles, rho);
+  split_at_zones(legs, nullptr, zones, rho);
+  if (fly(legs, trial, m, fixes, nullptr, &bands) < 0.0 || bands.empty()) return {};
+  const double widest = *std::min_element(bands.begin(), bands.end()) - unit;
+  const Point2 v = cell.across();
+  for (int step = 0; step < 10; ++step) {
+    const double gap = widest * (1.0 - 0.03 * step);
+    if (gap <= 0.0) break;
+    const std::optional<std::vector<double>> lines =
+        zone_free_lines(cell, gap, {obstacles, rho}, equidistant + kMoreLinesBesideZones);
+    if (!lines) continue;
+    bool spans = true;
+    cell_legs_on(cell, *lines, 0.0, obstacles, rho, &spans);
+    if (!spans) continue;
+    trial = f;
+    const std::vector<CellLeg> flown = ordered_legs(cell, *lines, at, obstacles, rho);
+    if (fly(flown, trial, m, fixes, nullptr, &bands) < 0.0) continue;
+    // The bands by line, in increasing across order.
+    std::vector<std::pair<double, double>> by_line;
+    for (std::size_t i = 0; i < flown.size(); ++i) {
+      by_line.emplace_back(flown[i].a.x_m * v.x_m + flown[i].a.y_m * v.y_m, bands[i] - unit);
+    }
+    std::sort(by_line.begin(), by_line.end());
+    bool credits = by_line.front().second / 2.0 >= lines->front() - cell.t_min() &&
+                   by_line.back().second / 2.0 >= cell.t_max() - lines->back();
+    for (std::size_t i = 0; i + 1 < by_line.size(); ++i) {
+      credits = credits && (by_line[i].second + by_line[i + 1].second) / 2.0 >= (*lines)[i + 1] - (*lines)[i];
+    }
+    if (credits) return *lines;
+  }
+  return {};
+}
+
 }  // namespace
 
 SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
@@ -304,10 +370,11 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       // The least number of legs that covers the cell; of it and a few more, the first whose legs span their strips
       // and cross no no-go zone (a spanning cell's lines may cross one between its parts), if any does; else the
       // least (the coverage and no-go checks then report its gaps).
-      int first_covering = 0, chosen = 0;
+      int first_covering = 0;
+      std::vector<double> chosen;
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        std::vector<CellLeg> tried = ordered_legs(cell, n, at, obstacles, rho);
+        std::vector<CellLeg> tried = ordered_legs(cell, equidistant_lines(cell, n), at, obstacles, rho);
         std::vector<int> lines;
         split_at_zones(tried, nullptr, zones, rho, &lines);
         const double width = fly(tried, trial, m, fixes, &lines);
@@ -315,24 +382,30 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
         if (legs_span_strips(cell, n, {obstacles, rho})) {
-          chosen = n;
+          chosen = equidistant_lines(cell, n);
           break;
         }
         if (n >= first_covering + kMoreLegsForClearance) break;
       }
-      if (chosen == 0) chosen = first_covering;
-      // More legs where asked, if the lawnmower still flies them.
-      if (chosen > 0 && ci < extra_legs.size() && extra_legs[ci] > 0) {
-        Flight trial = f;
-        std::vector<CellLeg> more = ordered_legs(cell, chosen + extra_legs[ci], at, obstacles, rho);
-        split_at_zones(more, nullptr, zones, rho);
-        if (fly(more, trial, m, fixes) >= 0.0) chosen += extra_legs[ci];
+      // Lines that cross a zone are split there and need headland passes beside it: lines beside the zones instead,
+      // if at most kMoreLinesBesideZones more cover the cell.
+      if (chosen.empty() && first_covering > 0) {
+        chosen = lines_beside_zones(cell, first_covering, f, at, m, fixes, obstacles, zones);
       }
-      if (chosen > 0) {
-        const int n = chosen;
+      if (chosen.empty() && first_covering > 0) chosen = equidistant_lines(cell, first_covering);
+      // More legs where asked, if the lawnmower still flies them.
+      if (!chosen.empty() && ci < extra_legs.size() && extra_legs[ci] > 0) {
+        Flight trial = f;
+        const std::vector<double> lines = equidistant_lines(cell, static_cast<int>(chosen.size()) + extra_legs[ci]);
+        std::vector<CellLeg> more = ordered_legs(cell, lines, at, obstacles, rho);
+        split_at_zones(more, nullptr, zones, rho);
+        if (fly(more, trial, m, fixes) >= 0.0) chosen = lines;
+      }
+      if (!chosen.empty()) {
+        const std::size_t n = chosen.size();
         Flight trial = f;
         std::vector<CellLeg> runs;
-        std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho, &runs);
+        std::vector<CellLeg> legs = ordered_legs(cell, chosen, at, obstacles, rho, &runs);
         split_at_zones(legs, &runs, zones, rho);
         fly(legs, trial, m, fixes);
         cell_covered = true;
@@ -355,8 +428,9 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
           layout.leg_length_m = std::max(layout.leg_length_m, length);
         }
         layout.area_width_m += cell.width_m();
-        layout.spacing_m =
-            layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
+        layout.spacing_m = layout.spacing_m == 0.0
+                               ? cell.width_m() / static_cast<double>(n)
+                               : std::min(layout.spacing_m, cell.width_m() / static_cast<double>(n));
         legs_total += static_cast<int>(legs.size());
         f = trial;
       }
