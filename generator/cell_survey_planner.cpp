@@ -336,6 +336,28 @@ std::vector<double> lines_beside_zones(const Cell& cell, int equidistant, const 
   return {};
 }
 
+// Lines beside the zones, at least `wanted` of them (the re-plan's extra legs), where that many equidistant lines
+// would cross a zone or not span their strips: the widest gap of `lines` narrowed until zone_free_lines gives that
+// many, at most one more, spanning their strips and flown within the guard. Empty when the equidistant lines do or
+// no gap gives such lines.
+std::vector<double> more_lines_beside_zones(const Cell& cell, const std::vector<double>& lines, int wanted,
+                                            const Flight& f, Point2 at, const Mission& m, bool fixes,
+                                            const Region& obstacles) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  if (obstacles.empty() || legs_span_strips(cell, wanted, {obstacles, rho})) return {};
+  double gap = 2.0 * std::max(lines.front() - cell.t_min(), cell.t_max() - lines.back());
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) gap = std::max(gap, lines[i + 1] - lines[i]);
+  for (int step = 0; step < 40 && gap > 1.0; ++step, gap *= 0.97) {
+    const std::optional<std::vector<double>> more = zone_free_lines(cell, gap, {obstacles, rho}, wanted + 1);
+    if (!more || static_cast<int>(more->size()) < wanted) continue;
+    bool spans = true;
+    cell_legs_on(cell, *more, 0.0, obstacles, rho, &spans);
+    Flight trial = f;
+    if (spans && fly(ordered_legs(cell, *more, at, obstacles, rho), trial, m, fixes) >= 0.0) return *more;
+  }
+  return {};
+}
+
 }  // namespace
 
 SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
@@ -394,9 +416,12 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       }
       if (chosen.empty() && first_covering > 0) chosen = equidistant_lines(cell, first_covering);
       // More legs where asked, if the lawnmower still flies them.
+      // Lines beside the zones stay beside them, narrower (the equidistant lines of the larger count would cross).
       if (!chosen.empty() && ci < extra_legs.size() && extra_legs[ci] > 0) {
+        const int wanted = static_cast<int>(chosen.size()) + extra_legs[ci];
+        std::vector<double> lines = more_lines_beside_zones(cell, chosen, wanted, f, at, m, fixes, obstacles);
+        if (lines.empty()) lines = equidistant_lines(cell, wanted);
         Flight trial = f;
-        const std::vector<double> lines = equidistant_lines(cell, static_cast<int>(chosen.size()) + extra_legs[ci]);
         std::vector<CellLeg> more = ordered_legs(cell, lines, at, obstacles, rho);
         split_at_zones(more, nullptr, zones, rho);
         if (fly(more, trial, m, fixes) >= 0.0) chosen = lines;

@@ -212,11 +212,24 @@ class System {
           }
           extra_cell_legs.resize(base_.cells.size(), 0);
           bool more = false;
+          // Where no cell has more than 1 m^2 left, the cell with the most (a residue the widened width alone does
+          // not image: random areas 005 and 012, 0.02 and 0.004 m^2 left after four attempts).
+          std::size_t most = base_.cells.size();
+          double most_m2 = 0.0;
           for (std::size_t i = 0; i < base_.cells.size(); ++i) {
-            if (generator::difference_area_m2({{base_.cells[i].outline, {}}}, swaths) > 1.0) {
+            const double left_m2 = generator::difference_area_m2({{base_.cells[i].outline, {}}}, swaths);
+            if (left_m2 > 1.0) {
               ++extra_cell_legs[i];
               more = true;
             }
+            if (left_m2 > most_m2) {
+              most_m2 = left_m2;
+              most = i;
+            }
+          }
+          if (!more && most < base_.cells.size() && most_m2 > 1e-6) {
+            ++extra_cell_legs[most];
+            more = true;
           }
           if (more) {
             result.initial = with_extra_cell_legs(result.initial, m_, extra_cell_legs);
@@ -455,8 +468,8 @@ class System {
       // A quarter of what is left, but never past the point where the realisation after it would pass the limit.
       const double slot = std::min(std::clamp(left / 4.0, kShortestSearchSlotS, 0.25 * o_.time_limit_s),
                                    std::max(0.02, 0.95 * left - realise_s_));
-      sp.result = plan_task(model::survey_domain(sub->options), sub->problem, slot, memory,
-                            o_.check_optimality_certificates);
+      sp.result =
+          plan_task(model::survey_domain(sub->options), sub->problem, slot, memory, o_.check_optimality_certificates);
       if (sp.result.status != TaskPlanResult::Status::Solved) {
         out.sub_plans.push_back(sp);
         return out;
