@@ -569,8 +569,9 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     // A sweep whose lines run across the zones (split there, the corners beside them imaged by headland passes)
     // when that costs less than the best so far, whatever its short cells: cells that go round a small zone cost
     // a turn and a move per cell, more than the passes that image beside it.
-    if (split.short_cells >= 0 && split.track_m > 0.0) {
+    if (obstacles.split_sweeps && split.short_cells >= 0 && split.track_m > 0.0) {
       split.track_m += between_cells_m(split.cells);
+      split.split = true;
       if (split.track_m < best.track_m - 1e-6) best = std::move(split);
     }
     if (sweep.short_cells >= 0) {

@@ -81,6 +81,7 @@ std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& l
 struct Obstacles {
   Region zones;
   double stand_off_m = 0.0;
+  bool split_sweeps = true;  // decompose_by_cost may offer sweeps whose lines cross the zones (split there)
 };
 
 // What a leg direction costs in a cell: legs `spacing_m` apart (the fewest covering the width), their length and
@@ -109,6 +110,7 @@ struct Decomposition {
   std::vector<Cell> cells;
   double track_m = 0.0;  // the sum of the cells' costs and the centroid distances between them (nearest first)
   int short_cells = 0;   // cells whose legs do not span their strips (CellCost::spans_strips)
+  bool split = false;    // a sweep whose lines cross zones (Obstacles::split_sweeps)
 };
 
 // The region's cells with a leg direction each: over the directions of the region's edges, the decomposition whose

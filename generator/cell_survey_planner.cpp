@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include "generator/area_decomposition.hpp"
+#include "generator/detour.hpp"
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
@@ -21,8 +24,11 @@ namespace {
 constexpr int kMaxLegsPerCell = 400;
 constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
 constexpr int kMoreLinesBesideZones = 2;  // lines beyond the least, allowed to pass beside the zones
-constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
-constexpr double kSplitStepM = 0.5;       // a leg's line is sampled this often for the zones it crosses
+// A leg stops this much more than a turning radius before a zone, so the turn after it keeps off the zone's boundary
+// by more than the planning checks' margin (NoGoCheck::enters counts a sample within half a metre as inside).
+constexpr double kTurnClearanceM = 1.0;
+constexpr double kUnlimitedRunM = 1e7;  // an extension limit no along-track 3-sigma reaches
+constexpr double kSplitStepM = 0.5;     // a leg's line is sampled this often for the zones it crosses
 
 double distance(Point2 a, Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -243,7 +249,7 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
   double u = f.u;
   for (int attempt = 0; attempt < 3; ++attempt) {
     HeadlandParameters p;
-    p.offsets_m = {2.0 * rho + 1.0, rho};
+    p.offsets_m = {2.0 * rho + 1.0, rho + kTurnClearanceM};
     p.half_band_m = 0.45 * (swath - u);
     p.min_length_m = 2.0 * rho;
     std::vector<HeadlandLeg> legs = headland_legs(unimaged, obstacles, outlines, p);
@@ -299,7 +305,7 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
 std::vector<double> lines_beside_zones(const Cell& cell, int equidistant, const Flight& f, Point2 at, const Mission& m,
                                        bool fixes, const Region& obstacles, const NoGoCheck& zones) {
   if (zones.empty()) return {};
-  const double rho = m.vehicle.min_turn_radius_m;
+  const double rho = m.vehicle.min_turn_radius_m + kTurnClearanceM;  // the legs' stand-off before a zone
   const double unit = 2.0 * std::pow(10.0, -m.parameters.decimals);  // the full model packs a unit narrower
   std::vector<double> bands;
   Flight trial = f;
@@ -343,7 +349,7 @@ std::vector<double> lines_beside_zones(const Cell& cell, int equidistant, const 
 std::vector<double> more_lines_beside_zones(const Cell& cell, const std::vector<double>& lines, int wanted,
                                             const Flight& f, Point2 at, const Mission& m, bool fixes,
                                             const Region& obstacles) {
-  const double rho = m.vehicle.min_turn_radius_m;
+  const double rho = m.vehicle.min_turn_radius_m + kTurnClearanceM;  // the legs' stand-off before a zone
   if (obstacles.empty() || legs_span_strips(cell, wanted, {obstacles, rho})) return {};
   double gap = 2.0 * std::max(lines.front() - cell.t_min(), cell.t_max() - lines.back());
   for (std::size_t i = 0; i + 1 < lines.size(); ++i) gap = std::max(gap, lines[i + 1] - lines[i]);
@@ -358,24 +364,13 @@ std::vector<double> more_lines_beside_zones(const Cell& cell, const std::vector<
   return {};
 }
 
-}  // namespace
-
-SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
-  const Region region = surveyed_region(m);
-  if (region.empty() || region_area_m2(region) <= 1e-6) {
-    throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
-  }
-  const Region obstacles = grown_no_go(m);
-  const NoGoCheck zones(m);
-  const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
-  // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
-  // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
-  const double track = region_area_m2(region) / swath;
-  const double spacing = std::max(
-      0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
-  const std::vector<Cell> cells =
-      visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, rho}).cells, {m.start.x_m, m.start.y_m});
-
+// The layout of the cells (in visiting order) with the fewest legs each that the no-fix lawnmower, continued from
+// the cells before, credits (GPS fixes on the turns where the mission allows them and the lawnmower needs them);
+// nullopt when some cell cannot be covered either way.
+std::optional<SurveyLayout> lay_out(const Mission& m, const std::vector<Cell>& cells, const Region& region,
+                                    const Region& obstacles, const NoGoCheck& zones, LegCount* count,
+                                    const std::vector<int>& extra_legs) {
+  const double stand_off = m.vehicle.min_turn_radius_m + kTurnClearanceM;
   const int d = m.parameters.decimals;
 
   for (bool fixes : {false, true}) {
@@ -396,14 +391,14 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       std::vector<double> chosen;
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        std::vector<CellLeg> tried = ordered_legs(cell, equidistant_lines(cell, n), at, obstacles, rho);
+        std::vector<CellLeg> tried = ordered_legs(cell, equidistant_lines(cell, n), at, obstacles, stand_off);
         std::vector<int> lines;
-        split_at_zones(tried, nullptr, zones, rho, &lines);
+        split_at_zones(tried, nullptr, zones, stand_off, &lines);
         const double width = fly(tried, trial, m, fixes, &lines);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
-        if (legs_span_strips(cell, n, {obstacles, rho})) {
+        if (legs_span_strips(cell, n, {obstacles, stand_off})) {
           chosen = equidistant_lines(cell, n);
           break;
         }
@@ -422,16 +417,16 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
         std::vector<double> lines = more_lines_beside_zones(cell, chosen, wanted, f, at, m, fixes, obstacles);
         if (lines.empty()) lines = equidistant_lines(cell, wanted);
         Flight trial = f;
-        std::vector<CellLeg> more = ordered_legs(cell, lines, at, obstacles, rho);
-        split_at_zones(more, nullptr, zones, rho);
+        std::vector<CellLeg> more = ordered_legs(cell, lines, at, obstacles, stand_off);
+        split_at_zones(more, nullptr, zones, stand_off);
         if (fly(more, trial, m, fixes) >= 0.0) chosen = lines;
       }
       if (!chosen.empty()) {
         const std::size_t n = chosen.size();
         Flight trial = f;
         std::vector<CellLeg> runs;
-        std::vector<CellLeg> legs = ordered_legs(cell, chosen, at, obstacles, rho, &runs);
-        split_at_zones(legs, &runs, zones, rho);
+        std::vector<CellLeg> legs = ordered_legs(cell, chosen, at, obstacles, stand_off, &runs);
+        split_at_zones(legs, &runs, zones, stand_off);
         fly(legs, trial, m, fixes);
         cell_covered = true;
         layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
@@ -481,6 +476,69 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
     if (count != nullptr) *count = LegCount{legs_total, f.fixes};
     return layout;
   }
+  return std::nullopt;
+}
+
+// The track of the layout's legs flown in order, each entered at the end the move to costs less: the shortest
+// Dubins path, around the zones where it enters one (a detour, DetourPlanner; where there is none, a turn and the
+// way back added), and the leg.
+double lawnmower_track_m(const SurveyLayout& layout, const Mission& m, const NoGoCheck& zones) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  const DetourPlanner detours(zones, rho);
+  const auto move_m = [&](const Pose2& from, const Pose2& to) {
+    const DubinsPath direct = dubins_shortest(from, to, rho);
+    if (!zones.enters(direct)) return direct.length_m();
+    if (const std::optional<std::vector<Point2>> via = detours.find(from, to)) {
+      double length = 0.0;
+      for (const DubinsPath& p : detour_paths(from, to, *via, rho)) length += p.length_m();
+      return length;
+    }
+    return direct.length_m() + 2.0 * std::numbers::pi * rho + 2.0 * distance({from.x_m, from.y_m}, {to.x_m, to.y_m});
+  };
+  Pose2 at = m.start;
+  double track = 0.0;
+  for (const Leg& leg : layout.legs) {
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    const double ab = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m), ba = std::atan2(a.y_m - b.y_m, a.x_m - b.x_m);
+    const double via_a = move_m(at, {a.x_m, a.y_m, ab}), via_b = move_m(at, {b.x_m, b.y_m, ba});
+    track += std::min(via_a, via_b) + distance(a, b);
+    at = via_a <= via_b ? Pose2{b.x_m, b.y_m, ab} : Pose2{a.x_m, a.y_m, ba};
+  }
+  return track;
+}
+
+}  // namespace
+
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
+  const Region region = surveyed_region(m);
+  if (region.empty() || region_area_m2(region) <= 1e-6) {
+    throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
+  }
+  const Region obstacles = grown_no_go(m);
+  const NoGoCheck zones(m);
+  const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
+  const double stand_off = rho + kTurnClearanceM;
+  // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
+  // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
+  const double track = region_area_m2(region) / swath;
+  const double spacing = std::max(
+      0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
+  const Point2 start{m.start.x_m, m.start.y_m};
+  const Decomposition by_cost = decompose_by_cost(region, spacing, rho, {obstacles, stand_off});
+  std::vector<Cell> cells = visiting_order(by_cost.cells, start);
+  // A sweep split at the zones was costed with estimated headland passes: laid out, it is compared with the best
+  // decomposition without it by the lawnmower's track (without extra legs, so a re-plan keeps the choice).
+  if (by_cost.split) {
+    const std::vector<Cell> apart =
+        visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
+    const std::optional<SurveyLayout> swept = lay_out(m, cells, region, obstacles, zones, nullptr, {});
+    const std::optional<SurveyLayout> in_cells = lay_out(m, apart, region, obstacles, zones, nullptr, {});
+    if (in_cells && (!swept || lawnmower_track_m(*in_cells, m, zones) < lawnmower_track_m(*swept, m, zones)))
+      cells = apart;
+  }
+  const std::optional<SurveyLayout> layout = lay_out(m, cells, region, obstacles, zones, count, extra_legs);
+  if (layout) return *layout;
+
   throw model::InputError(
       m.source +
       ": /navigation: the area's cells cannot be covered: without uncertainty-reducing actions the "
