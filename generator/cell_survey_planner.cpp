@@ -509,7 +509,8 @@ double lawnmower_track_m(const SurveyLayout& layout, const Mission& m, const NoG
 
 }  // namespace
 
-SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs,
+                              std::optional<bool> cells_apart) {
   const Region region = surveyed_region(m);
   if (region.empty() || region_area_m2(region) <= 1e-6) {
     throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
@@ -528,16 +529,33 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
   std::vector<Cell> cells = visiting_order(by_cost.cells, start);
   // A sweep split at the zones was costed with estimated headland passes: laid out, it is compared with the best
   // decomposition without it by the lawnmower's track (without extra legs, so a re-plan keeps the choice).
-  if (by_cost.split) {
+  const bool more = std::any_of(extra_legs.begin(), extra_legs.end(), [](int n) { return n > 0; });
+  bool apart_chosen = false;
+  if (by_cost.split && cells_apart) {
+    apart_chosen = *cells_apart;
+  } else if (by_cost.split) {
     const std::vector<Cell> apart =
         visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
-    const std::optional<SurveyLayout> swept = lay_out(m, cells, region, obstacles, zones, nullptr, {});
-    const std::optional<SurveyLayout> in_cells = lay_out(m, apart, region, obstacles, zones, nullptr, {});
-    if (in_cells && (!swept || lawnmower_track_m(*in_cells, m, zones) < lawnmower_track_m(*swept, m, zones)))
-      cells = apart;
+    LegCount swept_count, apart_count;
+    std::optional<SurveyLayout> swept = lay_out(m, cells, region, obstacles, zones, &swept_count, {});
+    std::optional<SurveyLayout> in_cells = lay_out(m, apart, region, obstacles, zones, &apart_count, {});
+    apart_chosen = in_cells && (!swept || lawnmower_track_m(*in_cells, m, zones) < lawnmower_track_m(*swept, m, zones));
+    // Without extra legs the layout is the one just compared.
+    std::optional<SurveyLayout>& chosen = apart_chosen ? in_cells : swept;
+    if (!more && chosen) {
+      if (count != nullptr) *count = apart_chosen ? apart_count : swept_count;
+      chosen->cells_apart = apart_chosen;
+      return std::move(*chosen);
+    }
   }
-  const std::optional<SurveyLayout> layout = lay_out(m, cells, region, obstacles, zones, count, extra_legs);
-  if (layout) return *layout;
+  if (apart_chosen) {
+    cells = visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
+  }
+  std::optional<SurveyLayout> layout = lay_out(m, cells, region, obstacles, zones, count, extra_legs);
+  if (layout) {
+    layout->cells_apart = apart_chosen;
+    return std::move(*layout);
+  }
 
   throw model::InputError(
       m.source +

@@ -93,6 +93,9 @@ struct SurveyLayout {
   // Decomposed areas beside no-go zones: the last headland_legs legs are headland passes (generator/headland.hpp),
   // straight legs along the grown zones' edges in no cell, added where the cells' strips leave the region unimaged.
   std::size_t headland_legs = 0;
+  // Decomposed areas beside no-go zones: the cells are the best decomposition without a sweep split at the zones,
+  // chosen over one by the lawnmower's track (plan_cell_survey; a re-plan with extra legs keeps the choice).
+  bool cells_apart = false;
 
   const Waypoint* find_waypoint(const std::string& name) const;
   const Leg* leg_of(const std::string& waypoint) const;  // nullptr for "start"

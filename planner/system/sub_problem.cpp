@@ -118,7 +118,7 @@ generator::GeneratedProblem with_spare_leg(const generator::GeneratedProblem& ge
 generator::GeneratedProblem with_extra_cell_legs(const generator::GeneratedProblem& generated,
                                                  const generator::Mission& m, const std::vector<int>& extra_legs) {
   generator::GeneratedProblem g = generated;
-  g.layout = generator::plan_cell_survey(m, &g.leg_count, extra_legs);
+  g.layout = generator::plan_cell_survey(m, &g.leg_count, extra_legs, generated.layout.cells_apart);
   return with_moves_and_problem(std::move(g), m);
 }
 

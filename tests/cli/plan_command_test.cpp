@@ -402,11 +402,11 @@ TEST_CASE("plan of the wreck example: validated, covered over the region around 
   CHECK(v.exit_code == 0);
 }
 
-TEST_CASE("plan of a random area with two oblique no-go zones: a headland pass images the strip corners, certified") {
-  // Seed 16, mission 3 of tests/bench/random_areas.py: a 6-vertex outline, one hole, two zones. The cells' legs stop
-  // a turning radius before each grown zone; beside the zones' oblique edges the strips' corners were imaged by no
-  // leg ("no plan covers": 137.25 m^2 uncovered). Now one headland pass along a zone edge (generator/headland.hpp) is
-  // the 19th leg of the problem and the plan covers the region, its path clear of the zones.
+TEST_CASE("plan of a random area with two oblique no-go zones: one sweep, its lines beside the zones, certified") {
+  // Seed 16, mission 3 of tests/bench/random_areas.py: a 6-vertex outline, one hole, two zones. In cells around the
+  // zones its legs stopped a turning radius before each grown zone and a headland pass imaged the strips' corners
+  // (19 legs, 3752.7 s). Now the area is one sweep whose 4 lines pass beside both zones (zone_free_lines): no split
+  // line, no pass, 1982.99 s (its bounding rectangle's plan, the zones ignored: 1735.3 s).
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-oblique-zones.json";
   const std::string dir = output_dir("random-area-oblique");
   const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
@@ -414,8 +414,9 @@ TEST_CASE("plan of a random area with two oblique no-go zones: a headland pass i
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
   CHECK(summary["certified"] == true);
-  CHECK(summary["legs"] == 19);  // 18 cell legs and the headland pass
-  CHECK(summary["actions"]["survey"] == 19);
+  CHECK(summary["legs"] == 4);
+  CHECK(summary["actions"]["survey"] == 4);
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1982.99).epsilon(1e-3));
   const auto certificate = read_json(dir + "/certificate.json");
   CHECK(certificate["final_problem"]["valid"] == true);
   CHECK(certificate["coverage"]["covered"] == true);
@@ -426,10 +427,10 @@ TEST_CASE("plan of a random area with two oblique no-go zones: a headland pass i
   CHECK(v.exit_code == 0);
 }
 
-TEST_CASE("plan of a random area whose realised bands leave an acute corner: re-planned with more cell legs") {
-  // Seed 16, mission 26 of tests/bench/random_areas.py: the cells' strips image the region, but the full model's
-  // packed bands left 2.28 m^2 at the outline's vertex (-143.77, -159.16) ("no plan covers"). The planning system now
-  // re-lays each cell of which the realisation left more than 1 m^2 with one more leg and plans again: 7 -> 9 legs.
+TEST_CASE("plan of a random area with an acute corner and a zone: one sweep beside the zone, covered at once") {
+  // Seed 16, mission 26 of tests/bench/random_areas.py: in cells, the full model's packed bands left 2.28 m^2 at the
+  // outline's vertex (-143.77, -159.16) and a re-plan with one more leg per such cell covered it (7 -> 9 legs,
+  // 1859.3 s). Now one sweep of 4 lines beside the zone covers it in the first plan: 1391.95 s.
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-acute-corner.json";
   const std::string dir = output_dir("random-area-corner");
   const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
@@ -437,9 +438,10 @@ TEST_CASE("plan of a random area whose realised bands leave an acute corner: re-
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
   CHECK(summary["certified"] == true);
-  CHECK(summary["legs"] == 9);
+  CHECK(summary["legs"] == 4);
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1391.95).epsilon(1e-3));
   const auto certificate = read_json(dir + "/certificate.json");
-  REQUIRE(certificate["task_plans"].size() == 2);  // the first plan's realisation did not cover
+  REQUIRE(certificate["task_plans"].size() == 1);  // the first plan's realisation covers
   CHECK(certificate["final_problem"]["valid"] == true);
   CHECK(certificate["coverage"]["covered"] == true);
   CHECK(certificate["coverage"]["uncovered_m2"].get<double>() < 1e-6);
@@ -451,8 +453,9 @@ TEST_CASE("plan of a random area whose realised bands leave an acute corner: re-
 TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/random_areas.py): every leg, covered") {
   // Seed 16, mission 8: a 10-vertex star-shaped outline, 4 holes, one zone. Before every leg was asked for, the plan
   // skipped legs (the width sum of 14 cells was met by the narrow cells' legs), and packing moved a leg into the zone;
-  // now the area is one sweep whose 4 legs run over the holes and pass the zone (1417.69 s; its bounding
-  // rectangle's plan, the holes and zone ignored, 1391.16 s).
+  // now the area is one sweep whose legs run over the holes and pass beside the zone: 3 legs (1189.59 s; before
+  // the lines beside the zones 4 legs, 1417.69 s; its bounding rectangle's plan, the holes and zone ignored,
+  // 1391.16 s).
   const std::string mission = std::string(AUVPLAN_SOURCE_DIR) + "/tests/cli/data/random-area-holes-zone.json";
   const std::string dir = output_dir("random-area");
   const auto r = run_auvplan({"plan", mission, "-o", dir, "--time-limit", "10", "--model-check", "0", "--json"});
@@ -460,10 +463,10 @@ TEST_CASE("plan of a random area with 4 holes and a no-go zone (tests/bench/rand
   REQUIRE(r.exit_code == 0);
   const auto summary = nlohmann::json::parse(r.out);
   CHECK(summary["certified"] == true);
-  CHECK(summary["legs"] == 4);  // every leg of the generated layout
-  CHECK(summary["actions"]["survey"] == 4);
+  CHECK(summary["legs"] == 3);  // every leg of the generated layout
+  CHECK(summary["actions"]["survey"] == 3);
   CHECK(summary["optimality"]["kind"] == "proven");
-  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1417.69).epsilon(1e-3));
+  CHECK(summary["operation_time_s"].get<double>() == doctest::Approx(1189.59).epsilon(1e-3));
   const auto certificate = read_json(dir + "/certificate.json");
   CHECK(certificate["final_problem"]["valid"] == true);
   CHECK(certificate["coverage"]["covered"] == true);

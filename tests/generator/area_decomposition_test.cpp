@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 
 #include <doctest/doctest.h>
 
@@ -147,9 +148,34 @@ TEST_CASE("an area with a hole is swept as one cell whose legs run over the hole
   const std::vector<CellLeg> legs = cell_legs(sweep, 4, 0.0, {}, 0.0);
   for (const CellLeg& leg : legs) CHECK(leg.length_m() == doctest::Approx(400.0));
   CHECK(d.track_m == doctest::Approx(cell_cost(sweep, 100.0, 10.0).track_m));
-  // A no-go zone in the middle instead: legs may not cross it, so the sweep is no candidate.
+  // A no-go zone in the middle instead: the sweep's lines that cross it are split there (the cell planner's
+  // split_at_zones, with headland passes beside the zone), costed with two passes: still cheaper than the 4 cells.
   const Decomposition with_zone = decompose_by_cost(region, 100.0, 10.0, {{{kMiddle, {}}}, 10.0});
-  CHECK(with_zone.cells.size() > 1);
+  REQUIRE(with_zone.cells.size() == 1);
+  CHECK(with_zone.cells.front().width_m() == doctest::Approx(400.0));
+}
+
+TEST_CASE("zone_free_lines: lines at most the gap apart, none across a zone") {
+  // The 400 m square as one cell, legs east-west (across: north), the 100 m zone kMiddle (north 150-250).
+  const std::vector<Cell> cells = decompose(SurveyArea{kSquare, {}}, 0.0);
+  REQUIRE(cells.size() == 1);
+  const Obstacles zone{{{kMiddle, {}}}, 10.0};
+  // Equidistant at spacing 100 m, the lines at 50, 150, 250, 350: two on the zone's edges, one meets it at 150.
+  CHECK_FALSE(legs_span_strips(cells.front(), 4, zone));
+  // A 120 m gap: 60, then 180 (inside 149-251) moved down to 149, then 269, then 389 capped at 340 (the edge).
+  const std::optional<std::vector<double>> lines = zone_free_lines(cells.front(), 120.0, zone, 6);
+  REQUIRE(lines);
+  REQUIRE(lines->size() == 4);
+  CHECK((*lines)[0] == doctest::Approx(60.0));
+  CHECK((*lines)[1] == doctest::Approx(149.0));
+  CHECK((*lines)[2] == doctest::Approx(269.0));
+  CHECK((*lines)[3] == doctest::Approx(340.0));
+  bool spans = false;
+  const std::vector<CellLeg> legs = cell_legs_on(cells.front(), *lines, 0.0, zone.zones, 10.0, &spans);
+  CHECK(spans);
+  for (const CellLeg& leg : legs) CHECK(leg.length_m() == doctest::Approx(400.0));
+  // A zone wider than the gap leaves no room: 100 m gaps cannot pass a 102 m forbidden band.
+  CHECK_FALSE(zone_free_lines(cells.front(), 100.0, zone, 10));
 }
 
 TEST_CASE("the cost chooses the leg direction with the fewer turns") {

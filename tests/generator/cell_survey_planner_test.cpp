@@ -211,40 +211,56 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
   CHECK(g.data.area_width.canonical() == to_number(round_up(width, 2), 2).canonical());
 }
 
-// The strips of a layout's cell legs (each its cell's width / lines across, its length along; split legs share their
-// line) and what of the region they leave unimaged.
+// The strips of a layout's cell legs (each its share of the cell across, from midway to the line below to midway to
+// the line above or the cell's edge: its cell's width / lines for equidistant lines; its length along; split legs
+// share their line) and what of the region they leave unimaged.
 double unimaged_by_cells_m2(const Mission& m, const SurveyLayout& layout) {
   std::vector<Polygon2> strips;
   for (const LayoutCell& c : layout.cells) {
+    const Point2 v{-std::sin(c.heading_rad), std::cos(c.heading_rad)};
+    double t_min = 1e18, t_max = -1e18;
+    for (const Point2& p : c.outline) {
+      t_min = std::min(t_min, p.x_m * v.x_m + p.y_m * v.y_m);
+      t_max = std::max(t_max, p.x_m * v.x_m + p.y_m * v.y_m);
+    }
     std::vector<double> lines;
     for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
       const double t = layout.legs[i].across_m;
       if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
         lines.push_back(t);
     }
+    std::sort(lines.begin(), lines.end());
     for (std::size_t i = c.first_leg; i < c.first_leg + c.legs; ++i) {
-      strips.push_back(swath_rectangle(layout.find_waypoint(layout.legs[i].a)->position,
-                                       layout.find_waypoint(layout.legs[i].b)->position,
-                                       c.width_m / static_cast<double>(lines.size()) / 2.0));
+      const double t = layout.legs[i].across_m;
+      std::size_t k = 0;
+      while (k + 1 < lines.size() && std::abs(lines[k] - t) > 1e-6) ++k;
+      const double lower = k == 0 ? t_min : (lines[k - 1] + lines[k]) / 2.0;
+      const double upper = k + 1 == lines.size() ? t_max : (lines[k] + lines[k + 1]) / 2.0;
+      const double shift = (lower + upper) / 2.0 - t;
+      const Point2 a = layout.find_waypoint(layout.legs[i].a)->position;
+      const Point2 b = layout.find_waypoint(layout.legs[i].b)->position;
+      strips.push_back(swath_rectangle({a.x_m + shift * v.x_m, a.y_m + shift * v.y_m},
+                                       {b.x_m + shift * v.x_m, b.y_m + shift * v.y_m}, (upper - lower) / 2.0));
     }
   }
   const Region left = unimaged_region(surveyed_region(m), strips);
   return left.empty() ? 0.0 : region_area_m2(left);
 }
 
-TEST_CASE("beside oblique no-go zones the cells' strips leave corners: a headland pass, the last leg, images them") {
-  // tests/bench/random_areas.py, seed 16, mission 3 (the cli test plans it: covered, clear of the zones).
+TEST_CASE("beside oblique no-go zones one sweep's lines pass the zones: no split line, no headland pass") {
+  // tests/bench/random_areas.py, seed 16, mission 3 (the cli test plans it: covered, clear of the zones). In cells
+  // around the zones the strips' corners beside their oblique edges were imaged by no leg and a headland pass was
+  // added (19 legs); now one sweep whose 4 lines pass beside both zones (zone_free_lines) images everything.
   const Mission m = load_mission(AUVPLAN_SOURCE_DIR "/tests/cli/data/random-area-oblique-zones.json");
   LegCount count;
   const SurveyLayout layout = plan_cell_survey(m, &count);
-  REQUIRE(layout.headland_legs == 1);
-  CHECK(layout.legs.size() == 19);
-  CHECK(count.legs == 19);
-  std::size_t in_cells = 0;
-  for (const LayoutCell& c : layout.cells) in_cells += c.legs;
-  CHECK(in_cells == 18);  // the headland pass is in no cell
-  CHECK(unimaged_by_cells_m2(m, layout) > 1.0);
-  // The pass, run on as far as its limits allow, keeps out of the grown zones; so does every other leg.
+  REQUIRE(layout.cells.size() == 1);
+  CHECK(layout.headland_legs == 0);
+  CHECK(layout.legs.size() == 4);
+  CHECK(count.legs == 4);
+  CHECK(layout.cells[0].legs == 4);
+  CHECK(unimaged_by_cells_m2(m, layout) == doctest::Approx(0.0).scale(1));
+  // No leg, run on as far as its limits allow, enters the grown zones; the lines are not equidistant.
   const Region zones = grown_no_go(m);
   for (const Leg& leg : layout.legs) {
     const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
@@ -254,16 +270,10 @@ TEST_CASE("beside oblique no-go zones the cells' strips leave corners: a headlan
                  eb = std::min(100.0, layout.extension_limit_m.at(leg.b));
     CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
   }
-  // The pass follows a grown zone's edge at the larger offset (twice the turning radius and a metre): its middle is
-  // that far from the zone or, beyond the edge's end on its line, a little further.
-  const Leg& pass = layout.legs.back();
-  const Point2 mid{(layout.find_waypoint(pass.a)->position.x_m + layout.find_waypoint(pass.b)->position.x_m) / 2.0,
-                   (layout.find_waypoint(pass.a)->position.y_m + layout.find_waypoint(pass.b)->position.y_m) / 2.0};
-  double nearest = 1e9;
-  for (const SurveyArea& z : zones) nearest = std::min(nearest, distance_to_polygon_m(z.outline, mid));
-  const double offset = 2.0 * m.vehicle.min_turn_radius_m + 1.0;
-  CHECK(nearest >= offset - 1e-6);
-  CHECK(nearest <= offset + 1.0);
+  std::vector<double> across;
+  for (const Leg& leg : layout.legs) across.push_back(leg.across_m);
+  std::sort(across.begin(), across.end());
+  CHECK(std::abs((across[1] - across[0]) - (across[3] - across[2])) > 1.0);
   // Without the zones no pass is added.
   nlohmann::json j =
       nlohmann::json::parse(std::ifstream(AUVPLAN_SOURCE_DIR "/tests/cli/data/random-area-oblique-zones.json"));
@@ -274,7 +284,8 @@ TEST_CASE("beside oblique no-go zones the cells' strips leave corners: a headlan
 }
 
 TEST_CASE("a spanning cell's line over a no-go zone is split into legs that stop a turning radius before it") {
-  // tests/bench/random_areas.py, seed 16, mission 19: two of its legs crossed a zone before.
+  // tests/bench/random_areas.py, seed 16, mission 19: two of its legs crossed a zone before. Now one sweep of 5
+  // lines, one of them split into three stretches at the two zones it meets (3 pairs of legs on one line).
   const Mission m = load_mission(AUVPLAN_SOURCE_DIR "/tests/bench/data/random_areas/area-019.json");
   const SurveyLayout layout = plan_cell_survey(m);
   const Region zones = grown_no_go(m);
@@ -286,11 +297,55 @@ TEST_CASE("a spanning cell's line over a no-go zone is split into legs that stop
       }
     }
   }
-  CHECK(split_lines == 2);
+  CHECK(split_lines == 3);
   for (const Leg& leg : layout.legs) {
     const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
     CHECK_FALSE(enters(zones, a, b));
   }
+}
+
+TEST_CASE("a rectangle with one small no-go zone is swept as one cell, its lines beside the zone") {
+  // 600 x 500 m, swath 140 m, a 40 m zone with 10 m clearance in the middle (grown: about 60 m across). Before, the
+  // zone split the area into 4 cells with 2-4 legs each (turns and moves between them); now one sweep whose lines
+  // pass beside the zone: no line is split and no headland pass is needed, at most one line more than without it.
+  nlohmann::json j = testing::box_mission();
+  j["area"]["polygon"] = {{0, 0}, {600, 0}, {600, 500}, {0, 500}};
+  j["sonar"]["range_per_side_m"] = 70;
+  j["navigation"] = {{"growth_straight_per_m", 0.004}, {"growth_turning_per_m", 0.006}};
+  j["generator"]["decomposition"] = "cells";
+  const SurveyLayout free = plan_cell_survey(parse_mission(j.dump(), "free.json"));
+  j["no_go"] = {
+      {{"name", "wreck"}, {"polygon", {{280, 230}, {320, 230}, {320, 270}, {280, 270}}}, {"clearance_m", 10}}};
+  const Mission m = parse_mission(j.dump(), "zone.json");
+  LegCount count;
+  const SurveyLayout layout = plan_cell_survey(m, &count);
+  REQUIRE(free.cells.size() == 1);
+  CHECK(free.legs.size() == 4);
+  REQUIRE(layout.cells.size() == 1);
+  CHECK(layout.headland_legs == 0);
+  CHECK(layout.legs.size() <= free.legs.size() + 1);
+  CHECK(count.legs == static_cast<int>(layout.legs.size()));
+  // One leg per line (none split), and no leg, run on as far as its limits allow, enters the grown zone.
+  const Region zones = grown_no_go(m);
+  double track = 0.0, free_track = 0.0;
+  for (std::size_t i = 0; i < layout.legs.size(); ++i) {
+    const Leg& leg = layout.legs[i];
+    for (std::size_t k = i + 1; k < layout.legs.size(); ++k) {
+      CHECK(std::abs(layout.legs[k].across_m - leg.across_m) > 1.0);
+    }
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
+    const double ea = std::min(100.0, layout.extension_limit_m.at(leg.a)),
+                 eb = std::min(100.0, layout.extension_limit_m.at(leg.b));
+    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
+    track += l;
+  }
+  for (const Leg& leg : free.legs) free_track += leg_length(free, leg);
+  // The legs run the area's full length: at most one line (500 m) more than without the zone.
+  CHECK(track <= free_track + 500.0 + 1e-6);
+  // The strips (each leg's share between its neighbours) image the whole region: nothing is left for a pass.
+  CHECK(unimaged_by_cells_m2(m, layout) == doctest::Approx(0.0).scale(1));
 }
 
 TEST_CASE("two areas are surveyed as cells of one problem") {

@@ -54,26 +54,28 @@ TEST_CASE("every_leg_steps: the no-fix lawnmower where the layout has all its mo
 }
 
 TEST_CASE("every_leg_steps: a plan of every leg where the lawnmower's move between two cells is not in the layout") {
-  // Seed 16, mission 12 of tests/bench/random_areas.py: 30 legs in cells around a hole and three zones. The lawnmower
-  // would go from leg 13's a end (wp26) to leg 14's (wp28), 322 m across the area; that transit is not in the layout
-  // (no clear path: it would enter a grown zone). The Task Planner's greedy search found its first plan of this
-  // problem only after 44 s (`auvplan solve` of the generated problem); the depth-first search here finds one at once.
+  // Seed 16, mission 25 of tests/bench/random_areas.py: 20 legs, one sweep split at two zones with headland passes
+  // beside them. The lawnmower would go from leg 6's b end (wp13) to leg 7's (wp15); that transit is not in the
+  // layout (no clear path: it would enter a grown zone). The Task Planner's greedy search finds no first plan of this
+  // problem in seconds (the planning system used this fallback in all three calls of the benchmark run,
+  // docs/benchmarks.md, session 9); the depth-first search here finds one at once. (Mission 12, whose 30-leg layout
+  // this test used before, is now swept with 14 legs.)
   const generator::Mission m =
-      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-012.json");
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-025.json");
   const generator::GeneratedProblem g = generator::generate_problem(m);
-  REQUIRE(g.layout.legs.size() == 30);
+  REQUIRE(g.layout.legs.size() == 20);
   std::set<std::pair<std::string, std::string>> moves;
   for (const generator::Move& t : g.layout.transits) moves.insert({t.from, t.to});
-  CHECK(moves.count({"wp26", "wp28"}) == 0);
+  CHECK(moves.count({"wp13", "wp15"}) == 0);
   const std::vector<verify::PlanStep> steps = every_leg_steps(g.layout);
-  REQUIRE(steps.size() == 60);
+  REQUIRE(steps.size() == 40);
   std::set<std::string> surveyed;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     CHECK(steps[i].action == (i % 2 == 0 ? "transit" : "survey"));
     if (i % 2 == 0) CHECK(moves.count({steps[i].arguments[0], steps[i].arguments[1]}) == 1);
     if (i % 2 == 1) surveyed.insert(steps[i].arguments[0]);
   }
-  CHECK(surveyed.size() == 30);  // each leg once
+  CHECK(surveyed.size() == 20);  // each leg once
   const verify::ValidationResult v = verify::validate(model::survey_domain(g.options), g.problem, steps);
   INFO(v.summary());
   CHECK(v.valid);

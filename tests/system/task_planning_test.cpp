@@ -149,10 +149,11 @@ TEST_CASE("plan_task with check_certificate, cut off unproven: the bounding sear
 }
 
 TEST_CASE("plan_task with a fallback plan: improved from it where the greedy search finds no first plan in time") {
-  // Seed 16, mission 12 of tests/bench/random_areas.py (30 legs in cells): the greedy search's first plan took 44 s
-  // (`auvplan solve` of the generated problem, 2.8 M expansions), the planning system's initial search had 3.6 s.
+  // Seed 16, mission 25 of tests/bench/random_areas.py (20 legs, a sweep split at two zones, headland passes): the
+  // greedy search finds no first plan in its seconds (`auvplan generate`'s check: none after 115,227 expansions in
+  // 1 s). Mission 12 (30 legs in cells, its first plan after 44 s) was this test's before it was swept.
   const auto m =
-      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-012.json");
+      generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-025.json");
   const generator::GeneratedProblem g = generator::generate_problem(m);
   const model::Domain domain = model::survey_domain(g.options);
   const TaskPlanResult alone = plan_task(domain, g.problem, 1.0);
