@@ -119,7 +119,14 @@ TEST_CASE("beside an obstacle the cells get legs along its side, which span thei
     short_cells += with.spans_strips ? 0 : 1;
   }
   CHECK(short_cells == 2);
-  const Decomposition d = decompose_by_cost(region, 100.0, 10.0, obstacles);
+  // With split sweeps offered, one sweep of the square whose lines cross the zone is cheaper by the estimate (the
+  // cell planner lays out both and keeps the one that flies less); without them, the cells:
+  const Decomposition swept = decompose_by_cost(region, 100.0, 10.0, obstacles);
+  CHECK(swept.split);
+  REQUIRE(swept.cells.size() == 1);
+  CHECK(swept.cells.front().width_m() == doctest::Approx(400.0));
+  const Decomposition d = decompose_by_cost(region, 100.0, 10.0, {obstacles.zones, obstacles.stand_off_m, false});
+  CHECK_FALSE(d.split);
   CHECK(d.short_cells == 0);
   check_exact_cover(region, d.cells);
   for (const Cell& c : d.cells) {
