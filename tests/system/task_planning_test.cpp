@@ -150,20 +150,21 @@ TEST_CASE("plan_task with check_certificate, cut off unproven: the bounding sear
 
 TEST_CASE("plan_task with a fallback plan: improved from it where the greedy search finds no first plan in time") {
   // Seed 16, mission 25 of tests/bench/random_areas.py (20 legs, a sweep split at two zones, headland passes): the
-  // greedy search finds no first plan in its seconds (`auvplan generate`'s check: none after 115,227 expansions in
-  // 1 s). Mission 12 (30 legs in cells, its first plan after 44 s) was this test's before it was swept.
+  // greedy search's first plan comes after 0.91 s and 100,000s of expansions (`auvplan solve` of the generated
+  // problem), so within 0.1 s it has none. Mission 12 (30 legs in cells, its first plan after 44 s) was this test's
+  // before it was swept.
   const auto m =
       generator::load_mission(std::string(AUVPLAN_SOURCE_DIR) + "/tests/bench/data/random_areas/area-025.json");
   const generator::GeneratedProblem g = generator::generate_problem(m);
   const model::Domain domain = model::survey_domain(g.options);
-  const TaskPlanResult alone = plan_task(domain, g.problem, 1.0);
+  const TaskPlanResult alone = plan_task(domain, g.problem, 0.1);
   CHECK(alone.status == TaskPlanResult::Status::Timeout);
   CHECK_FALSE(alone.fallback_valid);
   const std::vector<verify::PlanStep> fallback = every_leg_steps(g.layout);
   const verify::ValidationResult replay = verify::validate(domain, g.problem, fallback);
   REQUIRE(replay.valid);
   REQUIRE(replay.metric_value().has_value());
-  const TaskPlanResult r = plan_task(domain, g.problem, 1.0, {}, false, fallback);
+  const TaskPlanResult r = plan_task(domain, g.problem, 0.1, {}, false, fallback);
   REQUIRE(r.status == TaskPlanResult::Status::Solved);
   CHECK(r.fallback_valid);
   CHECK(r.fallback_used);
@@ -171,7 +172,7 @@ TEST_CASE("plan_task with a fallback plan: improved from it where the greedy sea
   CHECK(verify::validate(domain, g.problem, r.steps).valid);
   // A fallback that is no plan of the problem (a leg short) is dropped: the search alone, as without one.
   std::vector<verify::PlanStep> short_one(fallback.begin(), fallback.end() - 2);
-  const TaskPlanResult dropped = plan_task(domain, g.problem, 0.5, {}, false, short_one);
+  const TaskPlanResult dropped = plan_task(domain, g.problem, 0.1, {}, false, short_one);
   CHECK_FALSE(dropped.fallback_valid);
   CHECK_FALSE(dropped.fallback_used);
   CHECK(dropped.status == TaskPlanResult::Status::Timeout);
