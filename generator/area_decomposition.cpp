@@ -152,6 +152,35 @@ bool legs_clear_near(const Cell& cell, double spacing_m, const Obstacles& obstac
   return true;
 }
 
+// What a sweep whose lines cross grown no-go zones pays for them beyond its legs' length (cell_cost counts a crossing
+// line whole, about the detour between its split stretches): the cell planner splits such a line before each zone
+// (split_at_zones) and images what the split leaves beside the zone with headland passes, estimated here as two
+// passes as long as the zone is wide across the legs, each with a turn at both ends. 0 when no line crosses a zone.
+double zone_crossings_m(const Cell& cell, double spacing_m, double turn_radius_m, const Obstacles& obstacles) {
+  const int n = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
+  const double step = cell.width_m() / n;
+  const Point2 u = cell.along(), v = cell.across();
+  double total = 0.0;
+  for (const SurveyArea& zone : obstacles.zones) {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
+    for (const Point2& p : zone.outline) {
+      t_lo = std::min(t_lo, dot(p, v));
+      t_hi = std::max(t_hi, dot(p, v));
+      s_lo = std::min(s_lo, dot(p, u));
+      s_hi = std::max(s_hi, dot(p, u));
+    }
+    bool crossed = false;
+    for (int i = 0; i < n && !crossed; ++i) {
+      const double t = cell.t_min() + (i + 0.5) * step;
+      if (t <= t_lo || t >= t_hi) continue;
+      const auto [on_lo, on_hi] = cell.leg_span(t, 0.0);
+      crossed = on_lo < s_hi && on_hi > s_lo;
+    }
+    if (crossed) total += 2.0 * (t_hi - t_lo + 2.0 * std::numbers::pi * turn_radius_m);
+  }
+  return total;
+}
+
 // A rough length of the moves between cells: visited nearest first by their centroids, from the first.
 double between_cells_m(const std::vector<Cell>& cells) {
   std::vector<Point2> left;
@@ -356,18 +385,22 @@ double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacle
 
 // cell_legs, and whether every leg spans its strip of the cell (false when a leg stops short of it before an
 // obstacle: the strip beside and before the obstacle is then not imaged by it).
-std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
-                             bool* spans_strips) {
+std::vector<CellLeg> legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                             const Region& obstacles, double stand_off_m, bool* spans_strips) {
   std::vector<CellLeg> legs;
-  const double spacing = cell.width_m() / n;
   const Point2 u = cell.along();
   if (spans_strips != nullptr) *spans_strips = true;
-  for (int i = 0; i < n; ++i) {
-    const double t = cell.t_min() + (i + 0.5) * spacing;
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const double t = lines[i];
+    // Its strip: from midway to the line below to midway to the line above (the cell's edges beyond the first and
+    // the last), taken symmetric by its wider half.
+    const double lower = i == 0 ? cell.t_min() : (lines[i - 1] + t) / 2.0;
+    const double upper = i + 1 == lines.size() ? cell.t_max() : (t + lines[i + 1]) / 2.0;
+    const double half = std::max(t - lower, upper - t);
     // From the cell's own interval on the leg's line out to where the strip needs it, then the extension: both
     // stop before an obstacle (the strip's far corner may lie beside a no-go zone the line itself runs into).
     const auto [on_lo, on_hi] = cell.leg_span(t, 0.0);
-    const auto [s_lo, s_hi] = cell.leg_span(t, spacing / 2.0);
+    const auto [s_lo, s_hi] = cell.leg_span(t, half);
     const Point2 a = cell.point(on_lo, t), b = cell.point(on_hi, t);
     // A leg ends stand_off_m before an obstacle (pulled back into the cell if need be), so the turn after it is
     // clear.
@@ -395,7 +428,69 @@ std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const 
   return legs;
 }
 
+std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
+                             bool* spans_strips) {
+  return legs_on(cell, equidistant_lines(cell, n), extension_m, obstacles, stand_off_m, spans_strips);
+}
+
 }  // namespace
+
+std::vector<double> equidistant_lines(const Cell& cell, int n) {
+  std::vector<double> lines;
+  for (int i = 0; i < n; ++i) lines.push_back(cell.t_min() + (i + 0.5) * cell.width_m() / n);
+  return lines;
+}
+
+std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                                  const Region& obstacles, double stand_off_m, bool* spans_strips) {
+  return legs_on(cell, lines, extension_m, obstacles, stand_off_m, spans_strips);
+}
+
+std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_gap_m, const Obstacles& obstacles,
+                                                   int max_lines) {
+  // The across positions a line may not take: each zone's across range and a metre, where the zone lies along
+  // the cell (between the least and the most along of the cell's outline).
+  const Point2 u = cell.along(), v = cell.across();
+  double cell_lo = std::numeric_limits<double>::infinity(), cell_hi = -cell_lo;
+  for (const Point2& p : cell.outline) {
+    cell_lo = std::min(cell_lo, dot(p, u));
+    cell_hi = std::max(cell_hi, dot(p, u));
+  }
+  std::vector<std::pair<double, double>> forbidden;
+  for (const SurveyArea& zone : obstacles.zones) {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
+    for (const Point2& p : zone.outline) {
+      t_lo = std::min(t_lo, dot(p, v));
+      t_hi = std::max(t_hi, dot(p, v));
+      s_lo = std::min(s_lo, dot(p, u));
+      s_hi = std::max(s_hi, dot(p, u));
+    }
+    if (s_hi < cell_lo || s_lo > cell_hi) continue;
+    forbidden.emplace_back(t_lo - 1.0, t_hi + 1.0);
+  }
+  // Greedy from the lowest edge: each line as far as the gap allows, moved down below a zone it would cross.
+  std::vector<double> lines;
+  double t = cell.t_min() + max_gap_m / 2.0;
+  for (int k = 0; k < max_lines; ++k) {
+    const double floor = lines.empty() ? cell.t_min() : lines.back();
+    t = std::min(t, cell.t_max() - kEps);
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const auto& [lo, hi] : forbidden) {
+        if (t > lo && t < hi) {
+          t = lo;
+          moved = true;
+        }
+      }
+    }
+    if (t <= floor + 1e-3) return std::nullopt;  // a zone too wide for the gap: no line between it and the last
+    lines.push_back(t);
+    if (t + max_gap_m / 2.0 >= cell.t_max() - 1e-9) return lines;
+    t += max_gap_m;
+    if (t + max_gap_m / 2.0 > cell.t_max()) t = cell.t_max() - max_gap_m / 2.0;  // above the last: not past the edge
+  }
+  return std::nullopt;
+}
 
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
                                double stand_off_m) {
@@ -442,7 +537,7 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     Decomposition d;
     // And one sweep per piece in this heading: its cells spanned as one (spanning_cell), the legs running over its
     // holes, as the bounding rectangle's do but clipped to the piece (lines that cross a no-go zone are short).
-    Decomposition sweep;
+    Decomposition sweep, split;
     for (const SurveyArea& piece : region) {
       const std::vector<Cell> parts = decompose(piece, h);
       for (const Cell& c : parts) {
@@ -453,6 +548,13 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
       }
       std::optional<Cell> one =
           parts.size() == 1 ? std::optional<Cell>(parts.front()) : spanning_cell(parts, piece.outline);
+      if (!one || split.short_cells < 0 || obstacles.zones.empty()) {
+        split.short_cells = -1;
+      } else {
+        const double crossings = zone_crossings_m(*one, spacing_m, turn_radius_m, obstacles);
+        split.cells.push_back(*one);
+        split.track_m += cell_cost(*one, spacing_m, turn_radius_m).track_m + crossings;
+      }
       if (!one || sweep.short_cells < 0 || (parts.size() > 1 && !legs_clear_near(*one, spacing_m, obstacles))) {
         sweep.short_cells = -1;  // no sweep of this piece: not a candidate
         continue;
@@ -464,6 +566,14 @@ Decomposition decompose_by_cost(const Region& region, double spacing_m, double t
     }
     d.track_m += between_cells_m(d.cells);
     if (better(d, best)) best = std::move(d);
+    // A sweep whose lines run across the zones (split there, the corners beside them imaged by headland passes)
+    // when that costs less than the best so far, whatever its short cells: cells that go round a small zone cost
+    // a turn and a move per cell, more than the passes that image beside it.
+    if (obstacles.split_sweeps && split.short_cells >= 0 && split.track_m > 0.0) {
+      split.track_m += between_cells_m(split.cells);
+      split.split = true;
+      if (split.track_m < best.track_m - 1e-6) best = std::move(split);
+    }
     if (sweep.short_cells >= 0) {
       sweep.track_m += between_cells_m(sweep.cells);
       if (better(sweep, best)) best = std::move(sweep);

@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
+#include <optional>
 
 #include "generator/area_decomposition.hpp"
+#include "generator/detour.hpp"
 #include "generator/dubins.hpp"
 #include "generator/geometry.hpp"
 #include "generator/gps_path.hpp"
@@ -20,8 +23,12 @@ namespace {
 
 constexpr int kMaxLegsPerCell = 400;
 constexpr int kMoreLegsForClearance = 3;  // legs beyond the least that covers a cell, tried for clear legs
-constexpr double kUnlimitedRunM = 1e7;    // an extension limit no along-track 3-sigma reaches
-constexpr double kSplitStepM = 0.5;       // a leg's line is sampled this often for the zones it crosses
+constexpr int kMoreLinesBesideZones = 2;  // lines beyond the least, allowed to pass beside the zones
+// A leg stops this much more than a turning radius before a zone, so the turn after it keeps off the zone's boundary
+// by more than the planning checks' margin (NoGoCheck::enters counts a sample within half a metre as inside).
+constexpr double kTurnClearanceM = 1.0;
+constexpr double kUnlimitedRunM = 1e7;  // an extension limit no along-track 3-sigma reaches
+constexpr double kSplitStepM = 0.5;     // a leg's line is sampled this often for the zones it crosses
 
 double distance(Point2 a, Point2 b) {
   return std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
@@ -30,10 +37,10 @@ double distance(Point2 a, Point2 b) {
 // The cell's legs in flying order from `from`: the nearest side first, each leg entered at the end that the
 // alternating lawnmower reaches; with each, how far it may run on at either end before a no-go zone (`runs`, in the
 // same order and direction).
-std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Region& obstacles, double stand_off_m,
-                                  std::vector<CellLeg>* runs = nullptr) {
-  std::vector<CellLeg> legs = cell_legs(cell, n, 0.0, obstacles, stand_off_m);
-  std::vector<CellLeg> far = runs != nullptr ? cell_legs(cell, n, kUnlimitedRunM, obstacles, stand_off_m) : legs;
+std::vector<CellLeg> ordered_legs(const Cell& cell, const std::vector<double>& lines, Point2 from,
+                                  const Region& obstacles, double stand_off_m, std::vector<CellLeg>* runs = nullptr) {
+  std::vector<CellLeg> legs = cell_legs_on(cell, lines, 0.0, obstacles, stand_off_m);
+  std::vector<CellLeg> far = runs != nullptr ? cell_legs_on(cell, lines, kUnlimitedRunM, obstacles, stand_off_m) : legs;
   if (std::min(distance(from, legs.back().a), distance(from, legs.back().b)) <
       std::min(distance(from, legs.front().a), distance(from, legs.front().b))) {
     std::reverse(legs.begin(), legs.end());
@@ -55,9 +62,16 @@ std::vector<CellLeg> ordered_legs(const Cell& cell, int n, Point2 from, const Re
 // before the zone (so the turn after it is clear) and kept if a metre long at least; their order is the leg's
 // direction. `runs` (the legs run on as far as they may go, the same lines) is split with them: a cut end does not
 // run on.
-void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho) {
+// `line_of`, if given, gets for each output leg the index of the input leg (its line) it was split from.
+void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, const NoGoCheck& zones, double rho,
+                    std::vector<int>* line_of = nullptr) {
+  if (line_of != nullptr) {
+    line_of->clear();
+    for (std::size_t i = 0; i < legs.size(); ++i) line_of->push_back(static_cast<int>(i));
+  }
   if (zones.empty()) return;
   std::vector<CellLeg> out, out_runs;
+  std::vector<int> out_lines;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     const CellLeg& leg = legs[i];
     const double length = leg.length_m();
@@ -78,6 +92,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
     if (open) clear.emplace_back(from, length);
     if (!crossed) {
       out.push_back(leg);
+      out_lines.push_back(static_cast<int>(i));
       if (runs != nullptr) out_runs.push_back((*runs)[i]);
       continue;
     }
@@ -86,6 +101,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
       const double hi = clear[c].second - (c + 1 == clear.size() && clear[c].second == length ? 0.0 : rho);
       if (hi - lo < 1.0) continue;
       out.push_back({at(lo), at(hi)});
+      out_lines.push_back(static_cast<int>(i));
       if (runs != nullptr) {
         out_runs.push_back({lo == 0.0 ? (*runs)[i].a : at(lo), hi == length ? (*runs)[i].b : at(hi)});
       }
@@ -93,6 +109,7 @@ void split_at_zones(std::vector<CellLeg>& legs, std::vector<CellLeg>* runs, cons
   }
   legs = std::move(out);
   if (runs != nullptr) *runs = std::move(out_runs);
+  if (line_of != nullptr) *line_of = std::move(out_lines);
 }
 
 struct Flight {
@@ -107,12 +124,17 @@ double leg_growth_m(const Mission& m, double length_m) {
 }
 
 // Flies the legs from `f` in the problem's rounded numbers: the width credited, or -1 when the guard or the cap fails.
-double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes) {
+// With `line_of` (split_at_zones), the stretches of one split line credit its width once, by their narrowest band:
+// each images only its part of the line's strip.
+double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool allow_fixes,
+           const std::vector<int>* line_of = nullptr, std::vector<double>* bands = nullptr) {
+  if (bands != nullptr) bands->clear();
   const int d = m.parameters.decimals;
   const double swath = round_down(2.0 * m.sonar_range_per_side_m, d);
   const double cap = uncertainty_cap(m.navigation, d);
-  double width = 0.0;
-  for (const CellLeg& leg : legs) {
+  double width = 0.0, line_band = 0.0;
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    const CellLeg& leg = legs[i];
     const double leg_growth = round_up(leg_growth_m(m, leg.length_m()), d);
     const double heading = std::atan2(leg.b.y_m - leg.a.y_m, leg.b.x_m - leg.a.x_m);
     const Pose2 arrive{leg.a.x_m, leg.a.y_m, heading};
@@ -123,7 +145,16 @@ double fly(const std::vector<CellLeg>& legs, Flight& f, const Mission& m, bool a
       ++f.fixes;
     }
     if (!(swath > next + leg_growth) || next + leg_growth > cap) return -1.0;
-    width += swath - (next + leg_growth);
+    const double band = swath - (next + leg_growth);
+    if (bands != nullptr) bands->push_back(band);
+    const bool same_line = line_of != nullptr && i > 0 && (*line_of)[i] == (*line_of)[i - 1];
+    if (same_line) {
+      width -= line_band;
+      line_band = std::min(line_band, band);
+    } else {
+      line_band = band;
+    }
+    width += line_band;
     f.u = next + leg_growth;
     f.pose = Pose2{leg.b.x_m, leg.b.y_m, heading};
   }
@@ -147,10 +178,18 @@ std::vector<Cell> visiting_order(std::vector<Cell> cells, Point2 start) {
   return order;
 }
 
-// The strip each cell leg images in the cell's own split: its width / n across, over the leg's length.
+// The strip each cell leg images in the cell's own split: its share across (from midway to the line below to midway
+// to the line above, the cell's edges beyond the first and the last: width / n for equidistant lines), over the
+// leg's length.
 std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
   std::vector<Polygon2> strips;
   for (const LayoutCell& c : layout.cells) {
+    const Point2 v{-std::sin(c.heading_rad), std::cos(c.heading_rad)};
+    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
+    for (const Point2& p : c.outline) {
+      t_min = std::min(t_min, p.x_m * v.x_m + p.y_m * v.y_m);
+      t_max = std::max(t_max, p.x_m * v.x_m + p.y_m * v.y_m);
+    }
     // Its lines: the legs split at a zone (split_at_zones) share one.
     std::vector<double> lines;
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
@@ -158,10 +197,20 @@ std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
       if (std::none_of(lines.begin(), lines.end(), [t](double x) { return std::abs(x - t) < 1e-6; }))
         lines.push_back(t);
     }
+    std::sort(lines.begin(), lines.end());
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
       const Leg& leg = layout.legs[k];
-      strips.push_back(swath_rectangle(layout.find_waypoint(leg.a)->position, layout.find_waypoint(leg.b)->position,
-                                       c.width_m / (2.0 * static_cast<double>(lines.size()))));
+      const double t = leg.across_m;
+      const auto i = static_cast<std::size_t>(
+          std::min_element(lines.begin(), lines.end(),
+                           [t](double x, double y) { return std::abs(x - t) < std::abs(y - t); }) -
+          lines.begin());
+      const double lower = i == 0 ? t_min : (lines[i - 1] + lines[i]) / 2.0;
+      const double upper = i + 1 == lines.size() ? t_max : (lines[i] + lines[i + 1]) / 2.0;
+      const double shift = (lower + upper) / 2.0 - t;
+      const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+      strips.push_back(swath_rectangle({a.x_m + shift * v.x_m, a.y_m + shift * v.y_m},
+                                       {b.x_m + shift * v.x_m, b.y_m + shift * v.y_m}, (upper - lower) / 2.0));
     }
   }
   return strips;
@@ -200,7 +249,7 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
   double u = f.u;
   for (int attempt = 0; attempt < 3; ++attempt) {
     HeadlandParameters p;
-    p.offsets_m = {2.0 * rho + 1.0, rho};
+    p.offsets_m = {2.0 * rho + 1.0, rho + kTurnClearanceM};
     p.half_band_m = 0.45 * (swath - u);
     p.min_length_m = 2.0 * rho;
     std::vector<HeadlandLeg> legs = headland_legs(unimaged, obstacles, outlines, p);
@@ -248,24 +297,80 @@ void add_headlands(SurveyLayout& layout, Flight& f, const Mission& m, const Regi
   }
 }
 
-}  // namespace
-
-SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs) {
-  const Region region = surveyed_region(m);
-  if (region.empty() || region_area_m2(region) <= 1e-6) {
-    throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
+// Lines beside the zones (zone_free_lines) for a cell whose equidistant lines cross one: the gap is the narrowest
+// band of the least covering equidistant legs, narrowed step by step until the lines, flown from `f`, credit every
+// gap (each band covers half of the gaps on either side of its line, the first and last band the cell's edges) and
+// span their strips without crossing a zone; at most kMoreLinesBesideZones lines more than the equidistant. Empty
+// when no gap gives such lines.
+std::vector<double> lines_beside_zones(const Cell& cell, int equidistant, const Flight& f, Point2 at, const Mission& m,
+                                       bool fixes, const Region& obstacles, const NoGoCheck& zones) {
+  if (zones.empty()) return {};
+  const double rho = m.vehicle.min_turn_radius_m + kTurnClearanceM;  // the legs' stand-off before a zone
+  const double unit = 2.0 * std::pow(10.0, -m.parameters.decimals);  // the full model packs a unit narrower
+  std::vector<double> bands;
+  Flight trial = f;
+  std::vector<CellLeg> legs = ordered_legs(cell, equidistant_lines(cell, equidistant), at, obstacles, rho);
+  split_at_zones(legs, nullptr, zones, rho);
+  if (fly(legs, trial, m, fixes, nullptr, &bands) < 0.0 || bands.empty()) return {};
+  const double widest = *std::min_element(bands.begin(), bands.end()) - unit;
+  const Point2 v = cell.across();
+  for (int step = 0; step < 10; ++step) {
+    const double gap = widest * (1.0 - 0.03 * step);
+    if (gap <= 0.0) break;
+    const std::optional<std::vector<double>> lines =
+        zone_free_lines(cell, gap, {obstacles, rho}, equidistant + kMoreLinesBesideZones);
+    if (!lines) continue;
+    bool spans = true;
+    cell_legs_on(cell, *lines, 0.0, obstacles, rho, &spans);
+    if (!spans) continue;
+    trial = f;
+    const std::vector<CellLeg> flown = ordered_legs(cell, *lines, at, obstacles, rho);
+    if (fly(flown, trial, m, fixes, nullptr, &bands) < 0.0) continue;
+    // The bands by line, in increasing across order.
+    std::vector<std::pair<double, double>> by_line;
+    for (std::size_t i = 0; i < flown.size(); ++i) {
+      by_line.emplace_back(flown[i].a.x_m * v.x_m + flown[i].a.y_m * v.y_m, bands[i] - unit);
+    }
+    std::sort(by_line.begin(), by_line.end());
+    bool credits = by_line.front().second / 2.0 >= lines->front() - cell.t_min() &&
+                   by_line.back().second / 2.0 >= cell.t_max() - lines->back();
+    for (std::size_t i = 0; i + 1 < by_line.size(); ++i) {
+      credits = credits && (by_line[i].second + by_line[i + 1].second) / 2.0 >= (*lines)[i + 1] - (*lines)[i];
+    }
+    if (credits) return *lines;
   }
-  const Region obstacles = grown_no_go(m);
-  const NoGoCheck zones(m);
-  const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
-  // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
-  // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
-  const double track = region_area_m2(region) / swath;
-  const double spacing = std::max(
-      0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
-  const std::vector<Cell> cells =
-      visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, rho}).cells, {m.start.x_m, m.start.y_m});
+  return {};
+}
 
+// Lines beside the zones, at least `wanted` of them (the re-plan's extra legs), where that many equidistant lines
+// would cross a zone or not span their strips: the widest gap of `lines` narrowed until zone_free_lines gives that
+// many, at most one more, spanning their strips and flown within the guard. Empty when the equidistant lines do or
+// no gap gives such lines.
+std::vector<double> more_lines_beside_zones(const Cell& cell, const std::vector<double>& lines, int wanted,
+                                            const Flight& f, Point2 at, const Mission& m, bool fixes,
+                                            const Region& obstacles) {
+  const double rho = m.vehicle.min_turn_radius_m + kTurnClearanceM;  // the legs' stand-off before a zone
+  if (obstacles.empty() || legs_span_strips(cell, wanted, {obstacles, rho})) return {};
+  double gap = 2.0 * std::max(lines.front() - cell.t_min(), cell.t_max() - lines.back());
+  for (std::size_t i = 0; i + 1 < lines.size(); ++i) gap = std::max(gap, lines[i + 1] - lines[i]);
+  for (int step = 0; step < 40 && gap > 1.0; ++step, gap *= 0.97) {
+    const std::optional<std::vector<double>> more = zone_free_lines(cell, gap, {obstacles, rho}, wanted + 1);
+    if (!more || static_cast<int>(more->size()) < wanted) continue;
+    bool spans = true;
+    cell_legs_on(cell, *more, 0.0, obstacles, rho, &spans);
+    Flight trial = f;
+    if (spans && fly(ordered_legs(cell, *more, at, obstacles, rho), trial, m, fixes) >= 0.0) return *more;
+  }
+  return {};
+}
+
+// The layout of the cells (in visiting order) with the fewest legs each that the no-fix lawnmower, continued from
+// the cells before, credits (GPS fixes on the turns where the mission allows them and the lawnmower needs them);
+// nullopt when some cell cannot be covered either way.
+std::optional<SurveyLayout> lay_out(const Mission& m, const std::vector<Cell>& cells, const Region& region,
+                                    const Region& obstacles, const NoGoCheck& zones, LegCount* count,
+                                    const std::vector<int>& extra_legs) {
+  const double stand_off = m.vehicle.min_turn_radius_m + kTurnClearanceM;
   const int d = m.parameters.decimals;
 
   for (bool fixes : {false, true}) {
@@ -282,35 +387,46 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       // The least number of legs that covers the cell; of it and a few more, the first whose legs span their strips
       // and cross no no-go zone (a spanning cell's lines may cross one between its parts), if any does; else the
       // least (the coverage and no-go checks then report its gaps).
-      int first_covering = 0, chosen = 0;
+      int first_covering = 0;
+      std::vector<double> chosen;
       for (int n = 1; n <= kMaxLegsPerCell; ++n) {
         Flight trial = f;
-        std::vector<CellLeg> tried = ordered_legs(cell, n, at, obstacles, rho);
-        split_at_zones(tried, nullptr, zones, rho);
-        const double width = fly(tried, trial, m, fixes);
+        std::vector<CellLeg> tried = ordered_legs(cell, equidistant_lines(cell, n), at, obstacles, stand_off);
+        std::vector<int> lines;
+        split_at_zones(tried, nullptr, zones, stand_off, &lines);
+        const double width = fly(tried, trial, m, fixes, &lines);
         if (width < 0.0) break;  // more legs only add uncertainty
         if (width < round_up(cell.width_m(), d)) continue;
         if (first_covering == 0) first_covering = n;
-        if (legs_span_strips(cell, n, {obstacles, rho})) {
-          chosen = n;
+        if (legs_span_strips(cell, n, {obstacles, stand_off})) {
+          chosen = equidistant_lines(cell, n);
           break;
         }
         if (n >= first_covering + kMoreLegsForClearance) break;
       }
-      if (chosen == 0) chosen = first_covering;
-      // More legs where asked, if the lawnmower still flies them.
-      if (chosen > 0 && ci < extra_legs.size() && extra_legs[ci] > 0) {
-        Flight trial = f;
-        std::vector<CellLeg> more = ordered_legs(cell, chosen + extra_legs[ci], at, obstacles, rho);
-        split_at_zones(more, nullptr, zones, rho);
-        if (fly(more, trial, m, fixes) >= 0.0) chosen += extra_legs[ci];
+      // Lines that cross a zone are split there and need headland passes beside it: lines beside the zones instead,
+      // if at most kMoreLinesBesideZones more cover the cell.
+      if (chosen.empty() && first_covering > 0) {
+        chosen = lines_beside_zones(cell, first_covering, f, at, m, fixes, obstacles, zones);
       }
-      if (chosen > 0) {
-        const int n = chosen;
+      if (chosen.empty() && first_covering > 0) chosen = equidistant_lines(cell, first_covering);
+      // More legs where asked, if the lawnmower still flies them.
+      // Lines beside the zones stay beside them, narrower (the equidistant lines of the larger count would cross).
+      if (!chosen.empty() && ci < extra_legs.size() && extra_legs[ci] > 0) {
+        const int wanted = static_cast<int>(chosen.size()) + extra_legs[ci];
+        std::vector<double> lines = more_lines_beside_zones(cell, chosen, wanted, f, at, m, fixes, obstacles);
+        if (lines.empty()) lines = equidistant_lines(cell, wanted);
+        Flight trial = f;
+        std::vector<CellLeg> more = ordered_legs(cell, lines, at, obstacles, stand_off);
+        split_at_zones(more, nullptr, zones, stand_off);
+        if (fly(more, trial, m, fixes) >= 0.0) chosen = lines;
+      }
+      if (!chosen.empty()) {
+        const std::size_t n = chosen.size();
         Flight trial = f;
         std::vector<CellLeg> runs;
-        std::vector<CellLeg> legs = ordered_legs(cell, n, at, obstacles, rho, &runs);
-        split_at_zones(legs, &runs, zones, rho);
+        std::vector<CellLeg> legs = ordered_legs(cell, chosen, at, obstacles, stand_off, &runs);
+        split_at_zones(legs, &runs, zones, stand_off);
         fly(legs, trial, m, fixes);
         cell_covered = true;
         layout.cells.push_back({cell.outline, cell.heading_rad, cell.width_m(), layout.legs.size(), legs.size()});
@@ -332,8 +448,9 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
           layout.leg_length_m = std::max(layout.leg_length_m, length);
         }
         layout.area_width_m += cell.width_m();
-        layout.spacing_m =
-            layout.spacing_m == 0.0 ? cell.width_m() / n : std::min(layout.spacing_m, cell.width_m() / n);
+        layout.spacing_m = layout.spacing_m == 0.0
+                               ? cell.width_m() / static_cast<double>(n)
+                               : std::min(layout.spacing_m, cell.width_m() / static_cast<double>(n));
         legs_total += static_cast<int>(legs.size());
         f = trial;
       }
@@ -359,6 +476,87 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
     if (count != nullptr) *count = LegCount{legs_total, f.fixes};
     return layout;
   }
+  return std::nullopt;
+}
+
+// The track of the layout's legs flown in order, each entered at the end the move to costs less: the shortest
+// Dubins path, around the zones where it enters one (a detour, DetourPlanner; where there is none, a turn and the
+// way back added), and the leg.
+double lawnmower_track_m(const SurveyLayout& layout, const Mission& m, const NoGoCheck& zones) {
+  const double rho = m.vehicle.min_turn_radius_m;
+  const DetourPlanner detours(zones, rho);
+  const auto move_m = [&](const Pose2& from, const Pose2& to) {
+    const DubinsPath direct = dubins_shortest(from, to, rho);
+    if (!zones.enters(direct)) return direct.length_m();
+    if (const std::optional<std::vector<Point2>> via = detours.find(from, to)) {
+      double length = 0.0;
+      for (const DubinsPath& p : detour_paths(from, to, *via, rho)) length += p.length_m();
+      return length;
+    }
+    return direct.length_m() + 2.0 * std::numbers::pi * rho + 2.0 * distance({from.x_m, from.y_m}, {to.x_m, to.y_m});
+  };
+  Pose2 at = m.start;
+  double track = 0.0;
+  for (const Leg& leg : layout.legs) {
+    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+    const double ab = std::atan2(b.y_m - a.y_m, b.x_m - a.x_m), ba = std::atan2(a.y_m - b.y_m, a.x_m - b.x_m);
+    const double via_a = move_m(at, {a.x_m, a.y_m, ab}), via_b = move_m(at, {b.x_m, b.y_m, ba});
+    track += std::min(via_a, via_b) + distance(a, b);
+    at = via_a <= via_b ? Pose2{b.x_m, b.y_m, ab} : Pose2{a.x_m, a.y_m, ba};
+  }
+  return track;
+}
+
+}  // namespace
+
+SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vector<int>& extra_legs,
+                              std::optional<bool> cells_apart) {
+  const Region region = surveyed_region(m);
+  if (region.empty() || region_area_m2(region) <= 1e-6) {
+    throw model::InputError(m.source + ": /no_go: the no-go zones and their clearance cover every survey area");
+  }
+  const Region obstacles = grown_no_go(m);
+  const NoGoCheck zones(m);
+  const double swath = 2.0 * m.sonar_range_per_side_m, rho = m.vehicle.min_turn_radius_m;
+  const double stand_off = rho + kTurnClearanceM;
+  // The directions are costed at the spacing the legs will roughly get: the swath less the mean uncertainty at the
+  // legs' ends over a no-fix lawnmower of the region (about area / swath of track), at least a quarter swath.
+  const double track = region_area_m2(region) / swath;
+  const double spacing = std::max(
+      0.25 * swath, swath - m.navigation.initial_uncertainty_m - m.navigation.growth_straight_per_m * track / 2.0);
+  const Point2 start{m.start.x_m, m.start.y_m};
+  const Decomposition by_cost = decompose_by_cost(region, spacing, rho, {obstacles, stand_off});
+  std::vector<Cell> cells = visiting_order(by_cost.cells, start);
+  // A sweep split at the zones was costed with estimated headland passes: laid out, it is compared with the best
+  // decomposition without it by the lawnmower's track (without extra legs, so a re-plan keeps the choice).
+  const bool more = std::any_of(extra_legs.begin(), extra_legs.end(), [](int n) { return n > 0; });
+  bool apart_chosen = false;
+  if (by_cost.split && cells_apart) {
+    apart_chosen = *cells_apart;
+  } else if (by_cost.split) {
+    const std::vector<Cell> apart =
+        visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
+    LegCount swept_count, apart_count;
+    std::optional<SurveyLayout> swept = lay_out(m, cells, region, obstacles, zones, &swept_count, {});
+    std::optional<SurveyLayout> in_cells = lay_out(m, apart, region, obstacles, zones, &apart_count, {});
+    apart_chosen = in_cells && (!swept || lawnmower_track_m(*in_cells, m, zones) < lawnmower_track_m(*swept, m, zones));
+    // Without extra legs the layout is the one just compared.
+    std::optional<SurveyLayout>& chosen = apart_chosen ? in_cells : swept;
+    if (!more && chosen) {
+      if (count != nullptr) *count = apart_chosen ? apart_count : swept_count;
+      chosen->cells_apart = apart_chosen;
+      return std::move(*chosen);
+    }
+  }
+  if (apart_chosen) {
+    cells = visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
+  }
+  std::optional<SurveyLayout> layout = lay_out(m, cells, region, obstacles, zones, count, extra_legs);
+  if (layout) {
+    layout->cells_apart = apart_chosen;
+    return std::move(*layout);
+  }
+
   throw model::InputError(
       m.source +
       ": /navigation: the area's cells cannot be covered: without uncertainty-reducing actions the "
