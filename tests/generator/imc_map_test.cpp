@@ -49,7 +49,7 @@ double distance_to_polygon(Point2 p, const Polygon2& poly) {
 TEST_CASE("the IMC map holds the area, its hole, the zone, its clearance, the cells, the start and the home") {
   const Mission m = georeferenced_box_with_zone();
   const GeneratedProblem g = generate_problem(m);
-  REQUIRE(g.layout.cells.size() >= 2);  // the zone splits the box
+  REQUIRE_FALSE(g.layout.cells.empty());  // laid out over cells (one: its lines pass beside the zone)
   const imc::Map map = imc_map(m, g.layout, "box");
   CHECK(map.id == "box");
   const auto find = [&](const std::string& id) {
