@@ -18,6 +18,16 @@ double dot(Point2 a, Point2 b) {
   return a.x_m * b.x_m + a.y_m * b.y_m;
 }
 
+// The least and the greatest of the ring's vertices along `axis` (a unit vector): its extent that way.
+std::pair<double, double> projected(const Polygon2& ring, Point2 axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Point2& p : ring) {
+    lo = std::min(lo, dot(p, axis));
+    hi = std::max(hi, dot(p, axis));
+  }
+  return {lo, hi};
+}
+
 // An edge in the frame (s along, t across), with t_a <= t_b.
 struct FrameEdge {
   double s_a, t_a, s_b, t_b;
@@ -162,13 +172,8 @@ double zone_crossings_m(const Cell& cell, double spacing_m, double turn_radius_m
   const Point2 u = cell.along(), v = cell.across();
   double total = 0.0;
   for (const SurveyArea& zone : obstacles.zones) {
-    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
-    for (const Point2& p : zone.outline) {
-      t_lo = std::min(t_lo, dot(p, v));
-      t_hi = std::max(t_hi, dot(p, v));
-      s_lo = std::min(s_lo, dot(p, u));
-      s_hi = std::max(s_hi, dot(p, u));
-    }
+    const auto [t_lo, t_hi] = projected(zone.outline, v);
+    const auto [s_lo, s_hi] = projected(zone.outline, u);
     bool crossed = false;
     for (int i = 0; i < n && !crossed; ++i) {
       const double t = cell.t_min() + (i + 0.5) * step;
@@ -451,20 +456,11 @@ std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_
   // The across positions a line may not take: each zone's across range and a metre, where the zone lies along
   // the cell (between the least and the most along of the cell's outline).
   const Point2 u = cell.along(), v = cell.across();
-  double cell_lo = std::numeric_limits<double>::infinity(), cell_hi = -cell_lo;
-  for (const Point2& p : cell.outline) {
-    cell_lo = std::min(cell_lo, dot(p, u));
-    cell_hi = std::max(cell_hi, dot(p, u));
-  }
+  const auto [cell_lo, cell_hi] = projected(cell.outline, u);
   std::vector<std::pair<double, double>> forbidden;
   for (const SurveyArea& zone : obstacles.zones) {
-    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, s_lo = t_lo, s_hi = -t_lo;
-    for (const Point2& p : zone.outline) {
-      t_lo = std::min(t_lo, dot(p, v));
-      t_hi = std::max(t_hi, dot(p, v));
-      s_lo = std::min(s_lo, dot(p, u));
-      s_hi = std::max(s_hi, dot(p, u));
-    }
+    const auto [t_lo, t_hi] = projected(zone.outline, v);
+    const auto [s_lo, s_hi] = projected(zone.outline, u);
     if (s_hi < cell_lo || s_lo > cell_hi) continue;
     forbidden.emplace_back(t_lo - 1.0, t_hi + 1.0);
   }
