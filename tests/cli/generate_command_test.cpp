@@ -79,7 +79,7 @@ TEST_CASE("every example's generated problem is solved by auvplan solve and its 
       CHECK(check["cost"].get<double>() == doctest::Approx(solved["cost"].get<double>()).epsilon(1e-9));
     std::filesystem::remove_all(dir);
   }
-  CHECK(examples == 18);
+  CHECK(examples == 19);
 }
 
 TEST_CASE("the three hand-over examples' optimal costs, as generated") {

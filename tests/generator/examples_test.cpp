@@ -39,7 +39,7 @@ TEST_CASE("every example mission generates a problem that reads back and grounds
     CHECK(g.layout.revisit_areas.empty() == m.contacts.empty());
     CHECK(g.layout.comm_centres.size() == m.comm_areas.size());
   }
-  CHECK(examples == 18);
+  CHECK(examples == 19);
 }
 
 }  // namespace
