@@ -374,7 +374,14 @@ Problem Reader::problem(std::string_view text, const Domain& domain) {
       }
       if (!e.items.empty() && e.items[0].is_symbol("=")) {
         const SExpr& target = item(e, 1, "a fluent after '='");
-        if (skippable_value(target, domain)) continue;
+        if (skippable_value(target, domain)) {
+          std::string text;
+          for (const SExpr& x : target.items)
+            text += (text.empty() ? "" : " ") + (x.is_list() ? "(...)" : x.token.text);
+          note(target, "the initial value of (" + text + ") is ignored: the domain declares no function '" +
+                           target.items.front().token.text + "' (no action, goal or metric can read it)");
+          continue;
+        }
         FluentTerm f = fluent(target, scope);
         const SExpr& v = item(e, 2, "the initial value of " + key_of(f));
         if (!v.is_number()) fail(v, "expected a number as the initial value of " + key_of(f) + ", got " + describe(v));
@@ -428,16 +435,17 @@ Domain read_domain(std::string_view text, std::string file_name) {
   return pddl_reading::Reader(std::move(file_name)).domain(text);
 }
 
-Problem read_problem(std::string_view text, const Domain& domain, std::string file_name) {
-  return pddl_reading::Reader(std::move(file_name)).problem(text, domain);
+Problem read_problem(std::string_view text, const Domain& domain, std::string file_name,
+                     std::vector<std::string>* notes) {
+  return pddl_reading::Reader(std::move(file_name), notes).problem(text, domain);
 }
 
 Domain read_domain_file(const std::string& path) {
   return read_domain(read_file(path), path);
 }
 
-Problem read_problem_file(const std::string& path, const Domain& domain) {
-  return read_problem(read_file(path), domain, path);
+Problem read_problem_file(const std::string& path, const Domain& domain, std::vector<std::string>* notes) {
+  return read_problem(read_file(path), domain, path, notes);
 }
 
 }  // namespace auvplan::model

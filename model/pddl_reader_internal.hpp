@@ -25,7 +25,8 @@ bool is_plain_name(const SExpr& e);
 
 class Reader {
  public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
+  explicit Reader(std::string file, std::vector<std::string>* notes = nullptr)
+      : file_(std::move(file)), notes_(notes) {}
 
   Domain domain(std::string_view text);
   Problem problem(std::string_view text, const Domain& domain);
@@ -36,6 +37,13 @@ class Reader {
     throw ParseError(file_, p.line, p.column, message);
   }
   [[noreturn]] void fail(const SExpr& e, const std::string& message) const { fail(e.position(), message); }
+  // What was accepted but ignored, for the caller to show (read_problem's `notes`).
+  void note(const SExpr& e, const std::string& message) const {
+    if (notes_ != nullptr) {
+      notes_->push_back(file_ + ":" + std::to_string(e.position().line) + ":" + std::to_string(e.position().column) +
+                        ": " + message);
+    }
+  }
 
   // string_view parameters: the messages are built only on failure, which keeps the frames of the recursive
   // formula readers small (they are the stack-depth bottleneck under ASan).
@@ -108,6 +116,7 @@ class Reader {
   void unsupported_timing(const SExpr& e) const;
 
   std::string file_;
+  std::vector<std::string>* notes_ = nullptr;  // read_problem's, when given
 };
 
 }  // namespace auvplan::model::pddl_reading

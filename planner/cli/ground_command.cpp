@@ -8,6 +8,7 @@
 #include "model/grounding.hpp"
 #include "model/pddl_reader.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
 
 namespace auvplan::cli {
 
@@ -21,7 +22,9 @@ struct GroundOptions {
 
 int run_ground(const GroundOptions& o) {
   const model::Domain domain = model::read_domain_file(o.domain);
-  const model::Problem problem = model::read_problem_file(o.problem, domain);
+  std::vector<std::string> notes;
+  const model::Problem problem = model::read_problem_file(o.problem, domain, &notes);
+  print_reader_notes(notes);
   const model::GroundTask task = model::ground(domain, problem);
   const model::GroundingStatistics& s = task.statistics;
   if (o.json) {

@@ -30,4 +30,8 @@ void write_text_output(const std::string& path, const std::string& text) {
   if (!out) throw model::InputError(path + ": write error");
 }
 
+void print_reader_notes(const std::vector<std::string>& notes) {
+  for (const std::string& n : notes) std::cerr << "auvplan: note: " << n << "\n";
+}
+
 }  // namespace auvplan::cli

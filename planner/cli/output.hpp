@@ -1,6 +1,7 @@
 #pragma once
 // Small helpers shared by subcommands: reading files, writing text to a file or stdout.
 #include <string>
+#include <vector>
 
 namespace auvplan::cli {
 
@@ -9,5 +10,9 @@ std::string read_text_file(const std::string& path);
 
 // Writes `text` to `path`, or to stdout when `path` is empty or "-"; throws model::InputError on failure.
 void write_text_output(const std::string& path, const std::string& text);
+
+// The PDDL reader's notes (what it accepted but ignored, model/pddl_reader.hpp) on stderr, one "auvplan: note: " line
+// each: --json keeps stdout for the JSON.
+void print_reader_notes(const std::vector<std::string>& notes);
 
 }  // namespace auvplan::cli

@@ -8,6 +8,7 @@
 
 #include "model/pddl_reader.hpp"
 #include "planner/cli/commands.hpp"
+#include "planner/cli/output.hpp"
 #include "verify/plan_file.hpp"
 #include "verify/validator.hpp"
 
@@ -24,7 +25,9 @@ struct ValidateOptions {
 
 int run_validate(const ValidateOptions& o) {
   const model::Domain domain = model::read_domain_file(o.domain);
-  const model::Problem problem = model::read_problem_file(o.problem, domain);
+  std::vector<std::string> notes;
+  const model::Problem problem = model::read_problem_file(o.problem, domain, &notes);
+  print_reader_notes(notes);
   const std::vector<verify::PlanStep> plan = verify::read_plan_file(o.plan);
   const verify::ValidationResult r = verify::validate(domain, problem, plan, {.keep_trace = false, .on_state = {}});
   if (o.json) {

@@ -55,6 +55,23 @@ TEST_CASE("auvplan ground on a shared IPC 2023 instance") {
   CHECK(j["actions"] == 8);
 }
 
+TEST_CASE("an initial value of an undeclared function is grounded without it, and said on stderr") {
+  const std::string d = temporary_file("hops-domain.pddl", kHopDomain);
+  std::string problem = kProblem;
+  const std::string init = "(:init (at x)";
+  problem.replace(problem.find(init), init.size(), "(:init (at x) (= (fuel-used) 2)");
+  const std::string p = temporary_file("hops-fuel-used.pddl", problem);
+  for (const char* command : {"ground", "solve"}) {
+    CAPTURE(command);
+    const auto r = run_auvplan({command, d, p, "--json"});
+    CHECK(r.exit_code == 0);
+    CHECK(r.err == "auvplan: note: " + p +
+                       ":4:20: the initial value of (fuel-used) is ignored: the domain declares no function "
+                       "'fuel-used' (no action, goal or metric can read it)\n");
+    CHECK(nlohmann::json::parse(r.out).is_object());  // stdout stays the JSON
+  }
+}
+
 TEST_CASE("malformed inputs exit 2 with file:line:col on stderr, never a crash") {
   const Malformed cases[] = {
       {"unbalanced parentheses", "(define (domain d) (:predicates (p)", nullptr, ":1:"},

@@ -268,6 +268,24 @@ TEST_CASE("total-time in a metric reads as a nullary fluent the domain does not 
   CHECK(d.find_function("total-time") == nullptr);
 }
 
+TEST_CASE("an initial value of a function the domain does not declare is skipped, with a note naming its place") {
+  const Domain d = read_domain(kProblemDomain, "d.pddl");
+  const std::string text =
+      "(define (problem p) (:domain d)\n"
+      "  (:init (= (cost) 0) (= (fuel-used) 3)\n"
+      "         (= (fuel) 7)) (:goal (and)))";
+  std::vector<std::string> notes;
+  const Problem p = read_problem(text, d, "p.pddl", &notes);
+  CHECK(p.initial_values.size() == 1);  // (cost) alone
+  REQUIRE(notes.size() == 2);
+  CHECK(notes[0] ==
+        "p.pddl:2:26: the initial value of (fuel-used) is ignored: the domain declares no function 'fuel-used' (no "
+        "action, goal or metric can read it)");
+  CHECK(notes[1].starts_with("p.pddl:3:13: the initial value of (fuel) is ignored"));
+  // Without a notes vector the same problem, nothing said.
+  CHECK(read_problem(text, d, "p.pddl") == p);
+}
+
 TEST_CASE("repeated :derived and :durative-action sections are unsupported features, not duplicate sections") {
   // Axiom and temporal domains declare many of each; the first one is reported, at its keyword.
   const MalformedCase cases[] = {
