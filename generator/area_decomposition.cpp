@@ -18,16 +18,6 @@ double dot(Point2 a, Point2 b) {
   return a.x_m * b.x_m + a.y_m * b.y_m;
 }
 
-// The least and the greatest of the ring's vertices along `axis` (a unit vector): its extent that way.
-std::pair<double, double> projected(const Polygon2& ring, Point2 axis) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (const Point2& p : ring) {
-    lo = std::min(lo, dot(p, axis));
-    hi = std::max(hi, dot(p, axis));
-  }
-  return {lo, hi};
-}
-
 // An edge in the frame (s along, t across), with t_a <= t_b.
 struct FrameEdge {
   double s_a, t_a, s_b, t_b;
@@ -172,8 +162,8 @@ double zone_crossings_m(const Cell& cell, double spacing_m, double turn_radius_m
   const Point2 u = cell.along(), v = cell.across();
   double total = 0.0;
   for (const SurveyArea& zone : obstacles.zones) {
-    const auto [t_lo, t_hi] = projected(zone.outline, v);
-    const auto [s_lo, s_hi] = projected(zone.outline, u);
+    const auto [t_lo, t_hi] = extent_along(zone.outline, v);
+    const auto [s_lo, s_hi] = extent_along(zone.outline, u);
     bool crossed = false;
     for (int i = 0; i < n && !crossed; ++i) {
       const double t = cell.t_min() + (i + 0.5) * step;
@@ -388,10 +378,12 @@ double free_run_m(Point2 from, Point2 dir, double wanted, const Region& obstacle
   return run;
 }
 
-// cell_legs, and whether every leg spans its strip of the cell (false when a leg stops short of it before an
-// obstacle: the strip beside and before the obstacle is then not imaged by it).
-std::vector<CellLeg> legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
-                             const Region& obstacles, double stand_off_m, bool* spans_strips) {
+}  // namespace
+
+// And whether every leg spans its strip of the cell (false when a leg stops short of it before an obstacle: the
+// strip beside and before the obstacle is then not imaged by it).
+std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
+                                  const Region& obstacles, double stand_off_m, bool* spans_strips) {
   std::vector<CellLeg> legs;
   const Point2 u = cell.along();
   if (spans_strips != nullptr) *spans_strips = true;
@@ -433,22 +425,10 @@ std::vector<CellLeg> legs_on(const Cell& cell, const std::vector<double>& lines,
   return legs;
 }
 
-std::vector<CellLeg> legs_in(const Cell& cell, int n, double extension_m, const Region& obstacles, double stand_off_m,
-                             bool* spans_strips) {
-  return legs_on(cell, equidistant_lines(cell, n), extension_m, obstacles, stand_off_m, spans_strips);
-}
-
-}  // namespace
-
 std::vector<double> equidistant_lines(const Cell& cell, int n) {
   std::vector<double> lines;
   for (int i = 0; i < n; ++i) lines.push_back(cell.t_min() + (i + 0.5) * cell.width_m() / n);
   return lines;
-}
-
-std::vector<CellLeg> cell_legs_on(const Cell& cell, const std::vector<double>& lines, double extension_m,
-                                  const Region& obstacles, double stand_off_m, bool* spans_strips) {
-  return legs_on(cell, lines, extension_m, obstacles, stand_off_m, spans_strips);
 }
 
 std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_gap_m, const Obstacles& obstacles,
@@ -456,11 +436,11 @@ std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_
   // The across positions a line may not take: each zone's across range and a metre, where the zone lies along
   // the cell (between the least and the most along of the cell's outline).
   const Point2 u = cell.along(), v = cell.across();
-  const auto [cell_lo, cell_hi] = projected(cell.outline, u);
+  const auto [cell_lo, cell_hi] = extent_along(cell.outline, u);
   std::vector<std::pair<double, double>> forbidden;
   for (const SurveyArea& zone : obstacles.zones) {
-    const auto [t_lo, t_hi] = projected(zone.outline, v);
-    const auto [s_lo, s_hi] = projected(zone.outline, u);
+    const auto [t_lo, t_hi] = extent_along(zone.outline, v);
+    const auto [s_lo, s_hi] = extent_along(zone.outline, u);
     if (s_hi < cell_lo || s_lo > cell_hi) continue;
     forbidden.emplace_back(t_lo - 1.0, t_hi + 1.0);
   }
@@ -490,12 +470,12 @@ std::optional<std::vector<double>> zone_free_lines(const Cell& cell, double max_
 
 std::vector<CellLeg> cell_legs(const Cell& cell, int n, double extension_m, const Region& obstacles,
                                double stand_off_m) {
-  return legs_in(cell, n, extension_m, obstacles, stand_off_m, nullptr);
+  return cell_legs_on(cell, equidistant_lines(cell, n), extension_m, obstacles, stand_off_m);
 }
 
 bool legs_span_strips(const Cell& cell, int n, const Obstacles& obstacles) {
   bool spans = true;
-  legs_in(cell, n, 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
+  cell_legs_on(cell, equidistant_lines(cell, n), 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
   return spans;
 }
 
@@ -503,7 +483,8 @@ CellCost cell_cost(const Cell& cell, double spacing_m, double turn_radius_m, con
   CellCost c;
   c.legs = std::max(1, static_cast<int>(std::ceil(cell.width_m() / spacing_m - 1e-9)));
   bool spans = true;
-  const std::vector<CellLeg> legs = legs_in(cell, c.legs, 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
+  const std::vector<CellLeg> legs =
+      cell_legs_on(cell, equidistant_lines(cell, c.legs), 0.0, obstacles.zones, obstacles.stand_off_m, &spans);
   c.spans_strips = spans;
   for (std::size_t i = 0; i < legs.size(); ++i) {
     // Flown alternately: leg i from a to b when i is even.

@@ -185,11 +185,7 @@ std::vector<Polygon2> cell_strips(const SurveyLayout& layout) {
   std::vector<Polygon2> strips;
   for (const LayoutCell& c : layout.cells) {
     const Point2 v{-std::sin(c.heading_rad), std::cos(c.heading_rad)};
-    double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
-    for (const Point2& p : c.outline) {
-      t_min = std::min(t_min, p.x_m * v.x_m + p.y_m * v.y_m);
-      t_max = std::max(t_max, p.x_m * v.x_m + p.y_m * v.y_m);
-    }
+    const auto [t_min, t_max] = extent_along(c.outline, v);
     // Its lines: the legs split at a zone (split_at_zones) share one.
     std::vector<double> lines;
     for (std::size_t k = c.first_leg; k < c.first_leg + c.legs; ++k) {
@@ -530,15 +526,21 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
   // A sweep split at the zones was costed with estimated headland passes: laid out, it is compared with the best
   // decomposition without it by the lawnmower's track (without extra legs, so a re-plan keeps the choice).
   const bool more = std::any_of(extra_legs.begin(), extra_legs.end(), [](int n) { return n > 0; });
+  // The best decomposition without a split sweep, in visiting order (decomposed once, where needed).
+  std::optional<std::vector<Cell>> apart;
+  const auto cells_without_split = [&]() -> const std::vector<Cell>& {
+    if (!apart)
+      apart = visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
+    return *apart;
+  };
   bool apart_chosen = false;
   if (by_cost.split && cells_apart) {
     apart_chosen = *cells_apart;
   } else if (by_cost.split) {
-    const std::vector<Cell> apart =
-        visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
     LegCount swept_count, apart_count;
     std::optional<SurveyLayout> swept = lay_out(m, cells, region, obstacles, zones, &swept_count, {});
-    std::optional<SurveyLayout> in_cells = lay_out(m, apart, region, obstacles, zones, &apart_count, {});
+    std::optional<SurveyLayout> in_cells =
+        lay_out(m, cells_without_split(), region, obstacles, zones, &apart_count, {});
     apart_chosen = in_cells && (!swept || lawnmower_track_m(*in_cells, m, zones) < lawnmower_track_m(*swept, m, zones));
     // Without extra legs the layout is the one just compared.
     std::optional<SurveyLayout>& chosen = apart_chosen ? in_cells : swept;
@@ -548,9 +550,7 @@ SurveyLayout plan_cell_survey(const Mission& m, LegCount* count, const std::vect
       return std::move(*chosen);
     }
   }
-  if (apart_chosen) {
-    cells = visiting_order(decompose_by_cost(region, spacing, rho, {obstacles, stand_off, false}).cells, start);
-  }
+  if (apart_chosen) cells = cells_without_split();
   std::optional<SurveyLayout> layout = lay_out(m, cells, region, obstacles, zones, count, extra_legs);
   if (layout) {
     layout->cells_apart = apart_chosen;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -63,6 +64,16 @@ std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const
 
 double polygon_area_m2(const Polygon2& polygon) {
   return std::abs(CGAL::to_double(to_cgal(polygon).area()));
+}
+
+std::pair<double, double> extent_along(const Polygon2& ring, Point2 axis) {
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Point2& p : ring) {
+    const double x = p.x_m * axis.x_m + p.y_m * axis.y_m;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  return {lo, hi};
 }
 
 double perimeter_m(const Polygon2& ring) {

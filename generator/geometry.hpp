@@ -12,6 +12,8 @@ namespace auvplan::generator {
 std::optional<std::pair<std::size_t, std::size_t>> first_self_intersection(const Polygon2& polygon);
 double polygon_area_m2(const Polygon2& polygon);  // absolute value
 double perimeter_m(const Polygon2& ring);         // closed: the last vertex joins the first
+// The least and the greatest coordinate of the ring's vertices along unit `axis`: its extent that way.
+std::pair<double, double> extent_along(const Polygon2& ring, Point2 axis);
 // The minimum-area enclosing rectangle (CGAL::min_rectangle_2 of the convex hull), counter-clockwise corners.
 Polygon2 min_area_rectangle(const Polygon2& polygon);
 Point2 centroid(const Polygon2& polygon);  // area centroid
