@@ -66,10 +66,6 @@ u128 gcd128(u128 a, u128 b) {
   return a;
 }
 
-std::uint64_t magnitude64(std::int64_t v) {
-  return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
-}
-
 // Knuth's sum of two reduced fractions (TAOCP vol. 2, 4.5.1) in 64 bits: the gcds are taken of the denominators,
 // g = gcd(b, d), and of t = a (d / g) +- c (b / g) with g, instead of the products' gcd; the result
 // (t / g2) / ((b / g) (d / g2)), g2 = gcd(t, g), is reduced. False on a 64-bit overflow (the caller's 128-bit path
@@ -87,7 +83,10 @@ bool knuth_sum(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t d, b
     den = 1;
     return true;
   }
-  const auto g2 = g == 1 ? 1 : static_cast<std::int64_t>(gcd64(magnitude64(t), static_cast<std::uint64_t>(g)));
+  const auto g2 =
+      g == 1
+          ? 1
+          : static_cast<std::int64_t>(gcd64(static_cast<std::uint64_t>(magnitude(t)), static_cast<std::uint64_t>(g)));
   if (__builtin_mul_overflow(b1, d / g2, &den)) return false;
   num = t / g2;
   return true;
@@ -102,8 +101,10 @@ bool knuth_product(std::int64_t a, std::int64_t b, std::int64_t c, std::int64_t 
     den = 1;
     return true;
   }
-  const auto g1 = static_cast<std::int64_t>(gcd64(magnitude64(a), static_cast<std::uint64_t>(d)));
-  const auto g2 = static_cast<std::int64_t>(gcd64(magnitude64(c), static_cast<std::uint64_t>(b)));
+  const auto g1 =
+      static_cast<std::int64_t>(gcd64(static_cast<std::uint64_t>(magnitude(a)), static_cast<std::uint64_t>(d)));
+  const auto g2 =
+      static_cast<std::int64_t>(gcd64(static_cast<std::uint64_t>(magnitude(c)), static_cast<std::uint64_t>(b)));
   std::int64_t n = 0, m = 0;
   if (__builtin_mul_overflow(a / g1, c / g2, &n) || n == std::numeric_limits<std::int64_t>::min()) return false;
   if (__builtin_mul_overflow(b / g2, d / g1, &m)) return false;
@@ -239,40 +240,26 @@ Rational& Rational::assign_big(const Rational& other) {
 }
 
 // Inline operands: the exact result in 128 bits (each product of two 63-bit magnitudes is below 2^126).
-Rational& Rational::add_general(const Rational& other) {
+Rational& Rational::add_general(const Rational& other, bool subtract) {
   if (RationalAccess::inline_pair(*this, other)) {
-    if (std::int64_t n = 0, d = 0; knuth_sum(num_, den_, other.num_, other.den_, false, n, d)) {
+    if (std::int64_t n = 0, d = 0; knuth_sum(num_, den_, other.num_, other.den_, subtract, n, d)) {
       num_ = n;
       den_ = d;
       return *this;
     }
+    const i128 c = subtract ? -static_cast<i128>(other.num_) : static_cast<i128>(other.num_);
     if (den_ == other.den_) {
-      RationalAccess::set(*this, static_cast<i128>(num_) + other.num_, den_);
+      RationalAccess::set(*this, static_cast<i128>(num_) + c, den_);
     } else {
-      RationalAccess::set(*this, static_cast<i128>(num_) * other.den_ + static_cast<i128>(other.num_) * den_,
-                          static_cast<i128>(den_) * other.den_);
+      RationalAccess::set(*this, static_cast<i128>(num_) * other.den_ + c * den_, static_cast<i128>(den_) * other.den_);
     }
     return *this;
   }
-  RationalAccess::set(*this, RationalAccess::big(*this) + RationalAccess::big(other));
-  return *this;
-}
-Rational& Rational::subtract_general(const Rational& other) {
-  if (RationalAccess::inline_pair(*this, other)) {
-    if (std::int64_t n = 0, d = 0; knuth_sum(num_, den_, other.num_, other.den_, true, n, d)) {
-      num_ = n;
-      den_ = d;
-      return *this;
-    }
-    if (den_ == other.den_) {
-      RationalAccess::set(*this, static_cast<i128>(num_) - other.num_, den_);
-    } else {
-      RationalAccess::set(*this, static_cast<i128>(num_) * other.den_ - static_cast<i128>(other.num_) * den_,
-                          static_cast<i128>(den_) * other.den_);
-    }
-    return *this;
+  if (subtract) {
+    RationalAccess::set(*this, RationalAccess::big(*this) - RationalAccess::big(other));
+  } else {
+    RationalAccess::set(*this, RationalAccess::big(*this) + RationalAccess::big(other));
   }
-  RationalAccess::set(*this, RationalAccess::big(*this) - RationalAccess::big(other));
   return *this;
 }
 Rational& Rational::multiply_general(const Rational& other) {

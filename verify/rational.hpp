@@ -59,11 +59,11 @@ class Rational {
   // overflow, takes the general path (128-bit products, then Boost).
   Rational& operator+=(const Rational& other) {
     if (!impl_ && !other.impl_ && add_integer(other, false)) return *this;
-    return add_general(other);
+    return add_general(other, false);
   }
   Rational& operator-=(const Rational& other) {
     if (!impl_ && !other.impl_ && add_integer(other, true)) return *this;
-    return subtract_general(other);
+    return add_general(other, true);
   }
   Rational& operator*=(const Rational& other) {
     if (!impl_ && !other.impl_ && multiply_integer(other)) return *this;
@@ -94,7 +94,7 @@ class Rational {
   // The bit length of the larger of |numerator| and denominator (0 for zero): the number's size in memory.
   std::size_t bits() const {
     if (impl_) return big_bits();
-    const std::uint64_t n = num_ < 0 ? 0 - static_cast<std::uint64_t>(num_) : static_cast<std::uint64_t>(num_);
+    const std::uint64_t n = abs64(num_);
     const std::uint64_t m = n > static_cast<std::uint64_t>(den_) ? n : static_cast<std::uint64_t>(den_);
     return num_ == 0 ? 0 : static_cast<std::size_t>(64 - __builtin_clzll(m));
   }
@@ -125,9 +125,8 @@ class Rational {
   int big_sign() const;
   std::size_t big_bits() const;
   double to_double_general() const;
-  __extension__ typedef __int128 Wide;  // GCC and Clang: exact products of two 63-bit numbers
-  Rational& add_general(const Rational& other);
-  Rational& subtract_general(const Rational& other);
+  __extension__ typedef __int128 Wide;                          // GCC and Clang: exact products of two 63-bit numbers
+  Rational& add_general(const Rational& other, bool subtract);  // this + other, or this - other
   Rational& multiply_general(const Rational& other);
   static bool equal_general(const Rational& a, const Rational& b);
   static std::strong_ordering compare_general(const Rational& a, const Rational& b);
@@ -159,8 +158,7 @@ class Rational {
     const Rational& f = den_ == 1 ? other : *this;         // the other factor, a / b
     std::int64_t a = f.num_, b = f.den_, m = n;
     if (b != 1) {
-      const std::uint64_t g = small_gcd(m < 0 ? 0 - static_cast<std::uint64_t>(m) : static_cast<std::uint64_t>(m),
-                                        static_cast<std::uint64_t>(b));
+      const std::uint64_t g = small_gcd(abs64(m), static_cast<std::uint64_t>(b));
       if (g > 1) {
         m /= static_cast<std::int64_t>(g);
         b /= static_cast<std::int64_t>(g);
@@ -173,6 +171,10 @@ class Rational {
     return true;
   }
   static std::uint64_t small_gcd(std::uint64_t a, std::uint64_t b);  // gcd(0, b) = b
+  // |v| without overflow (2^63 for the least int64).
+  static std::uint64_t abs64(std::int64_t v) {
+    return v < 0 ? 0 - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+  }
   static constexpr std::int64_t kMinInt = -0x7fffffffffffffffLL - 1;
   // The inline form (impl_ null): num_ / den_, den_ > 0, coprime, |num_| and den_ at most 2^63 - 1. Else impl_
   // (owned, allocated by clone() or RationalAccess) holds the value.
