@@ -1,6 +1,7 @@
 #include "verify/certificate_step.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <set>
 #include <string>
 #include <utility>
@@ -289,10 +290,11 @@ void collect(const std::vector<CompiledEffect>& effects, const StateView& s, Col
   }
 }
 
-// Ascending (a step adds or deletes a few atoms: an insertion sort, no buffer).
-void sort_small(std::vector<std::uint32_t>& v) {
+// Stable, ascending by `less` (a step adds, deletes or updates a few: an insertion sort, no buffer).
+template <typename T, typename Less = std::less<T>>
+void sort_small(std::vector<T>& v, Less less = {}) {
   for (std::size_t i = 1; i < v.size(); ++i)
-    for (std::size_t j = i; j > 0 && v[j] < v[j - 1]; --j) std::swap(v[j], v[j - 1]);
+    for (std::size_t j = i; j > 0 && less(v[j], v[j - 1]); --j) std::swap(v[j], v[j - 1]);
 }
 
 bool additive(NumericOp op) {
@@ -403,8 +405,7 @@ StepOutcome CompiledSteps::apply(std::size_t k, const StateView& s, CompactState
     // By fluent, keeping each fluent's updates in collection order: an insertion sort (a step has a few updates,
     // and std::stable_sort would allocate a buffer per step).
     auto& u = effects.updates;
-    for (std::size_t i = 1; i < u.size(); ++i)
-      for (std::size_t j = i; j > 0 && u[j].fluent < u[j - 1].fluent; --j) std::swap(u[j], u[j - 1]);
+    sort_small(u, [](const Update& x, const Update& y) { return x.fluent < y.fluent; });
     // Each fluent's new value, into the first of its updates (resolve() reads the state, not the updates it
     // replaces).
     std::size_t resolved = 0;

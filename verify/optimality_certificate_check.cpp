@@ -226,9 +226,8 @@ class Checker {
             (!match ? std::string("the successor is no expanded state of the certificate, "
                                   "nor dominated by one with g <= g + cost")
                     : "the successor is state " + std::to_string(*match) + " with g = " + g_[*match].to_string()) +
-                "; g + cost = " + g.to_string() + " + " +
-                (costs_.unit ? Rational(1) : *next_metric - m0_ - g).to_string() + " = " + ng.to_string() +
-                " < bound " + bound_text()};
+                "; g + cost = " + g.to_string() + " + " + (costs_.unit ? Rational(1) : ng - g).to_string() + " = " +
+                ng.to_string() + " < bound " + bound_text()};
       }
       for (std::size_t c = child_begin_[i]; c < child_begin_[i + 1]; ++c) edge_[children_[c].candidate] = 0;
       view_.unload();
