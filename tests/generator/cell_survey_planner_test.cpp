@@ -48,6 +48,16 @@ bool enters(const Region& zones, Point2 a, Point2 b) {
   return false;
 }
 
+// Whether the leg, run on at each end as far as its extension limit allows (at most `most_m`), enters a zone.
+bool run_on_enters(const Region& zones, const SurveyLayout& layout, const Leg& leg, double most_m) {
+  const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
+  const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
+  const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
+  const double ea = std::min(most_m, layout.extension_limit_m.at(leg.a)),
+               eb = std::min(most_m, layout.extension_limit_m.at(leg.b));
+  return enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m});
+}
+
 TEST_CASE("an L-shaped area is one cell whose legs are clipped to it") {
   const Mission m = parse_mission(l_mission().dump(), "l.json");
   LegCount count;
@@ -178,13 +188,9 @@ TEST_CASE("an area with a no-go zone gets legs that never enter the zone grown b
   // Extended along-track as far as the path planner may (up to 60 m each end), the legs stay out of the zone too.
   int limited = 0;
   for (const Leg& leg : layout.legs) {
-    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
-    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
-    const double ea = std::min(60.0, layout.extension_limit_m.at(leg.a)),
-                 eb = std::min(60.0, layout.extension_limit_m.at(leg.b));
-    limited += (ea < 60.0 ? 1 : 0) + (eb < 60.0 ? 1 : 0);
-    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
+    limited +=
+        (layout.extension_limit_m.at(leg.a) < 60.0 ? 1 : 0) + (layout.extension_limit_m.at(leg.b) < 60.0 ? 1 : 0);
+    CHECK_FALSE(run_on_enters(zones, layout, leg, 60.0));
   }
   // The cells beside the zone have legs along its sides, not towards it: no leg stops a turning radius before the
   // zone, and the legs' strips (each its cell's width / legs across, its length along) image the whole region.
@@ -262,14 +268,7 @@ TEST_CASE("beside oblique no-go zones one sweep's lines pass the zones: no split
   CHECK(unimaged_by_cells_m2(m, layout) == doctest::Approx(0.0).scale(1));
   // No leg, run on as far as its limits allow, enters the grown zones; the lines are not equidistant.
   const Region zones = grown_no_go(m);
-  for (const Leg& leg : layout.legs) {
-    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
-    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
-    const double ea = std::min(100.0, layout.extension_limit_m.at(leg.a)),
-                 eb = std::min(100.0, layout.extension_limit_m.at(leg.b));
-    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
-  }
+  for (const Leg& leg : layout.legs) CHECK_FALSE(run_on_enters(zones, layout, leg, 100.0));
   std::vector<double> across;
   for (const Leg& leg : layout.legs) across.push_back(leg.across_m);
   std::sort(across.begin(), across.end());
@@ -333,13 +332,8 @@ TEST_CASE("a rectangle with one small no-go zone is swept as one cell, its lines
     for (std::size_t k = i + 1; k < layout.legs.size(); ++k) {
       CHECK(std::abs(layout.legs[k].across_m - leg.across_m) > 1.0);
     }
-    const Point2 a = layout.find_waypoint(leg.a)->position, b = layout.find_waypoint(leg.b)->position;
-    const double l = std::hypot(b.x_m - a.x_m, b.y_m - a.y_m);
-    const Point2 u{(b.x_m - a.x_m) / l, (b.y_m - a.y_m) / l};
-    const double ea = std::min(100.0, layout.extension_limit_m.at(leg.a)),
-                 eb = std::min(100.0, layout.extension_limit_m.at(leg.b));
-    CHECK_FALSE(enters(zones, {a.x_m - ea * u.x_m, a.y_m - ea * u.y_m}, {b.x_m + eb * u.x_m, b.y_m + eb * u.y_m}));
-    track += l;
+    CHECK_FALSE(run_on_enters(zones, layout, leg, 100.0));
+    track += leg_length(layout, leg);
   }
   for (const Leg& leg : free.legs) free_track += leg_length(free, leg);
   // The legs run the area's full length: at most one line (500 m) more than without the zone.
