@@ -22,6 +22,12 @@ std::string output_dir(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("auvplan-plan-test-" + name)).string();
 }
 
+// The one IMC packet a file holds.
+auvplan::imc::Packet decode_file(const std::string& path) {
+  const std::string text = auvplan::cli_test::slurp(path);
+  return auvplan::imc::decode(std::vector<std::uint8_t>(text.begin(), text.end()));
+}
+
 }  // namespace
 
 TEST_CASE("plan --simulate N: the same runs as simulate --runs N, in the summary and beside the certificate") {
@@ -62,9 +68,7 @@ TEST_CASE("plan of a georeferenced mission writes the IMC PlanSpecification as a
   CAPTURE(r.err);
   REQUIRE(r.exit_code == 0);
   CHECK(nlohmann::json::parse(r.out)["vehicle_plan"] == dir + "/vehicle_plan.imc");
-  std::ifstream in(dir + "/vehicle_plan.imc", std::ios::binary);
-  const std::vector<std::uint8_t> bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  const auvplan::imc::Packet packet = auvplan::imc::decode(bytes);
+  const auvplan::imc::Packet packet = decode_file(dir + "/vehicle_plan.imc");
   const auto* spec = packet.message.get_if<auvplan::imc::PlanSpecification>();
   REQUIRE(spec != nullptr);
   CHECK(spec->plan_id == "lonlat_pentagon");
@@ -79,9 +83,7 @@ TEST_CASE("plan of a georeferenced mission writes the IMC PlanSpecification as a
   CHECK_FALSE(limits.contains("home"));
   // The console's map beside it: the pentagon (5 vertices, contoured) and the start.
   CHECK(nlohmann::json::parse(r.out)["map"] == dir + "/map.imc");
-  std::ifstream map_in(dir + "/map.imc", std::ios::binary);
-  const std::vector<std::uint8_t> map_bytes{std::istreambuf_iterator<char>(map_in), std::istreambuf_iterator<char>()};
-  const auvplan::imc::Packet map_packet = auvplan::imc::decode(map_bytes);
+  const auvplan::imc::Packet map_packet = decode_file(dir + "/map.imc");
   const auto* map = map_packet.message.get_if<auvplan::imc::Map>();
   REQUIRE(map != nullptr);
   REQUIRE(map->features.size() == 2);
