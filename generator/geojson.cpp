@@ -71,7 +71,7 @@ std::string to_geojson(const Mission& m, const SurveyLayout& layout, const Path*
   // Every survey area with its holes (a mission's `area` is areas[0]); the no-go zones, and with a clearance the
   // zones grown by it (what the legs and transits keep out of, area_decomposition.hpp); the cells of a decomposed
   // area with their leg direction.
-  const std::vector<SurveyArea> areas = m.areas.empty() ? std::vector<SurveyArea>{{m.area, {}}} : m.areas;
+  const std::vector<SurveyArea> areas = survey_areas(m);
   for (std::size_t i = 0; i < areas.size(); ++i) {
     json properties = {{"name", m.name}, {"depth_m", m.depth_m}};
     if (areas.size() > 1) properties["area"] = i;
@@ -83,9 +83,7 @@ std::string to_geojson(const Mission& m, const SurveyLayout& layout, const Path*
     features.push_back(w.feature("no_go_zone", {{"type", "Polygon"}, {"coordinates", w.ring(z.polygon)}},
                                  {{"name", z.name}, {"clearance_m", z.clearance_m}}));
   }
-  bool clearance = false;
-  for (const NoGoZone& z : m.no_go) clearance = clearance || z.clearance_m > 0.0;
-  if (clearance) {
+  if (has_clearance(m)) {
     for (const SurveyArea& g : grown_no_go(m)) {
       features.push_back(w.feature("no_go_clearance", {{"type", "Polygon"}, {"coordinates", w.rings(g)}}));
     }

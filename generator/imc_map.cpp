@@ -54,7 +54,7 @@ imc::Map imc_map(const Mission& m, const SurveyLayout& layout, const std::string
   MapWriter w(*m.origin);
   w.map.id = map_id;
   using Type = imc::MapFeatureType;
-  const std::vector<SurveyArea> areas = m.areas.empty() ? std::vector<SurveyArea>{{m.area, {}}} : m.areas;
+  const std::vector<SurveyArea> areas = survey_areas(m);
   for (std::size_t i = 0; i < areas.size(); ++i) {
     const std::string name = "area" + std::to_string(i);
     w.add(name, Type::ContouredPolygon, kArea, areas[i].outline);
@@ -62,12 +62,8 @@ imc::Map imc_map(const Mission& m, const SurveyLayout& layout, const std::string
       w.add(name + "_hole" + std::to_string(k), Type::ContouredPolygon, kHole, areas[i].holes[k]);
     }
   }
-  bool clearance = false;
-  for (const NoGoZone& z : m.no_go) {
-    w.add("no_go_" + z.name, Type::FilledPolygon, kZone, z.polygon);
-    clearance = clearance || z.clearance_m > 0.0;
-  }
-  if (clearance) {
+  for (const NoGoZone& z : m.no_go) w.add("no_go_" + z.name, Type::FilledPolygon, kZone, z.polygon);
+  if (has_clearance(m)) {
     const Region grown = grown_no_go(m);
     for (std::size_t i = 0; i < grown.size(); ++i) {
       const std::string name = "no_go_clearance" + std::to_string(i);

@@ -656,6 +656,14 @@ Mission parse_mission(const std::string& text, const std::string& source) {
   return MissionReader(source).read(root);
 }
 
+std::vector<SurveyArea> survey_areas(const Mission& m) {
+  return m.areas.empty() ? std::vector<SurveyArea>{{m.area, {}}} : m.areas;
+}
+
+bool has_clearance(const Mission& m) {
+  return std::any_of(m.no_go.begin(), m.no_go.end(), [](const NoGoZone& z) { return z.clearance_m > 0.0; });
+}
+
 Mission load_mission(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw model::InputError(path + ": cannot open the mission file");

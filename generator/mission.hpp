@@ -173,4 +173,9 @@ struct Mission {
 Mission parse_mission(const std::string& text, const std::string& source = "mission");
 Mission load_mission(const std::string& path);
 
+// Every survey area with its holes: `areas`, or the one `area` outline without holes of a mission built in code.
+std::vector<SurveyArea> survey_areas(const Mission& m);
+// Whether some no-go zone has a clearance (its grown zone differs from the zone).
+bool has_clearance(const Mission& m);
+
 }  // namespace auvplan::generator

@@ -102,8 +102,7 @@ std::string to_svg(const Mission& m, const SurveyLayout& layout, const Path* pat
   } else {
     for (const SurveyArea& a : m.areas) rings(a, "fill=\"#d8f0ee\" stroke=\"#1a8c80\" stroke-width=\"2\"");
   }
-  bool clearance = false;
-  for (const NoGoZone& z : m.no_go) clearance = clearance || z.clearance_m > 0.0;
+  const bool clearance = has_clearance(m);
   if (clearance) {
     for (const SurveyArea& g : grown_no_go(m)) rings(g, "fill=\"none\" stroke=\"#d0342c\" stroke-dasharray=\"4 3\"");
   }
