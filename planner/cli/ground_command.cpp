@@ -22,9 +22,7 @@ struct GroundOptions {
 
 int run_ground(const GroundOptions& o) {
   const model::Domain domain = model::read_domain_file(o.domain);
-  std::vector<std::string> notes;
-  const model::Problem problem = model::read_problem_file(o.problem, domain, &notes);
-  print_reader_notes(notes);
+  const model::Problem problem = read_problem_noting(o.problem, domain);
   const model::GroundTask task = model::ground(domain, problem);
   const model::GroundingStatistics& s = task.statistics;
   if (o.json) {

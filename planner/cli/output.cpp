@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "model/error.hpp"
+#include "model/pddl_reader.hpp"
 #include "planner/cli/mpi_ranks.hpp"
 
 namespace auvplan::cli {
@@ -30,8 +31,11 @@ void write_text_output(const std::string& path, const std::string& text) {
   if (!out) throw model::InputError(path + ": write error");
 }
 
-void print_reader_notes(const std::vector<std::string>& notes) {
+model::Problem read_problem_noting(const std::string& path, const model::Domain& domain) {
+  std::vector<std::string> notes;
+  model::Problem problem = model::read_problem_file(path, domain, &notes);
   for (const std::string& n : notes) std::cerr << "auvplan: note: " << n << "\n";
+  return problem;
 }
 
 }  // namespace auvplan::cli

@@ -3,6 +3,9 @@
 #include <string>
 #include <vector>
 
+#include "model/domain.hpp"
+#include "model/problem.hpp"
+
 namespace auvplan::cli {
 
 // Reads a whole file; throws model::InputError naming the file when it cannot be read.
@@ -11,8 +14,8 @@ std::string read_text_file(const std::string& path);
 // Writes `text` to `path`, or to stdout when `path` is empty or "-"; throws model::InputError on failure.
 void write_text_output(const std::string& path, const std::string& text);
 
-// The PDDL reader's notes (what it accepted but ignored, model/pddl_reader.hpp) on stderr, one "auvplan: note: " line
-// each: --json keeps stdout for the JSON.
-void print_reader_notes(const std::vector<std::string>& notes);
+// model::read_problem_file, its notes (what the reader accepted but ignored, model/pddl_reader.hpp) on stderr, one
+// "auvplan: note: " line each: --json keeps stdout for the JSON.
+model::Problem read_problem_noting(const std::string& path, const model::Domain& domain);
 
 }  // namespace auvplan::cli

@@ -110,9 +110,7 @@ int run_solve(const SolveOptions& o) {
   const ResourceLimits limits(o.limits);
   auto since_start = [&] { return limits.elapsed_s(); };
   const model::Domain domain = model::read_domain_file(o.domain);
-  std::vector<std::string> notes;
-  const model::Problem problem = model::read_problem_file(o.problem, domain, &notes);
-  print_reader_notes(notes);
+  const model::Problem problem = read_problem_noting(o.problem, domain);
   // Reading is not polled (a problem file of megabytes takes a few tenths of a second); a limit it used up is
   // reported here, before the grounding starts.
   const bool read_past_limit = limits.left_s() <= 0.0;

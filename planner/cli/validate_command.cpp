@@ -25,9 +25,7 @@ struct ValidateOptions {
 
 int run_validate(const ValidateOptions& o) {
   const model::Domain domain = model::read_domain_file(o.domain);
-  std::vector<std::string> notes;
-  const model::Problem problem = model::read_problem_file(o.problem, domain, &notes);
-  print_reader_notes(notes);
+  const model::Problem problem = read_problem_noting(o.problem, domain);
   const std::vector<verify::PlanStep> plan = verify::read_plan_file(o.plan);
   const verify::ValidationResult r = verify::validate(domain, problem, plan, {.keep_trace = false, .on_state = {}});
   if (o.json) {

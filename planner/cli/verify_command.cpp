@@ -91,11 +91,7 @@ int run_verify(const VerifyOptions& o) {
     domain = model::read_domain_file(o.domain);
   }
   std::optional<model::Problem> problem;
-  if (!o.problem.empty()) {
-    std::vector<std::string> notes;
-    problem = model::read_problem_file(o.problem, domain, &notes);
-    print_reader_notes(notes);
-  }
+  if (!o.problem.empty()) problem = read_problem_noting(o.problem, domain);
   const bool loss = !o.loss_check.empty();
   const bool check_certificate = !o.check_certificate.empty();
   if ((o.deadlock || !o.optimality_plan.empty() || loss || check_certificate) && !problem)
